@@ -1,0 +1,64 @@
+cmake_minimum_required(VERSION 3.25)
+project(Skytrace VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Workbench for passive-RF UAV localization experiments")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_AUTOMOC ON)
+set(CMAKE_AUTORCC ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(SKYTRACE_BUILD_TESTS "Build the QtTest suites" ON)
+option(SKYTRACE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(SKYTRACE_BUILD_GUI "Build the widgets library and the GUI" ON)
+
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Svg PrintSupport Test LinguistTools)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(GDAL CONFIG REQUIRED)
+find_package(QCustomPlotQt6 CONFIG)
+
+# Flags for our own code only (targets call skytrace_set_warnings).
+function(skytrace_set_warnings target)
+    target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
+    target_compile_definitions(${target} PRIVATE
+        QT_NO_CAST_FROM_ASCII QT_NO_CAST_TO_ASCII QT_NO_FOREACH
+        QT_DISABLE_DEPRECATED_BEFORE=0x060400 QT_NO_URL_CAST_FROM_STRING)
+endfunction()
+
+set(SKYTRACE_VERSION_STRING ${PROJECT_VERSION})
+
+add_subdirectory(core)
+
+# DESIGN §1: the core library must never depend on widgets or QCustomPlot.
+get_target_property(_core_links skytrace_core LINK_LIBRARIES)
+foreach(_lib IN LISTS _core_links)
+    if(_lib MATCHES "Widgets|QCustomPlot|PrintSupport")
+        message(FATAL_ERROR "skytrace_core must not link ${_lib} (core has no widgets; see DESIGN.md §1)")
+    endif()
+endforeach()
+
+if(SKYTRACE_BUILD_GUI)
+    if(NOT QCustomPlotQt6_FOUND)
+        message(FATAL_ERROR "QCustomPlot for Qt 6 not found: install libqcustomplot-dev (packaging/install-deps.sh)")
+    endif()
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/widgets/CMakeLists.txt)
+        add_subdirectory(widgets)
+    endif()
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/CMakeLists.txt)
+    add_subdirectory(app)
+endif()
+
+if(SKYTRACE_BUILD_TESTS)
+    enable_testing()
+    add_subdirectory(tests)
+endif()
+
+# Developer tools (simulator front end) live in tools/.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tools/CMakeLists.txt)
+    add_subdirectory(tools)
+endif()

@@ -1,0 +1,38 @@
+# Skytrace — the two commands: `make demo` and `make test`.
+# Both install missing Debian packages, configure and build first.
+
+BUILD_DIR ?= build
+JOBS      ?= $(shell nproc 2>/dev/null || echo 2)
+SKYTRACE  := $(BUILD_DIR)/app/skytrace
+DEMO_OUT  ?= demo-report
+
+.PHONY: all deps configure build test demo clean bench
+
+all: build
+
+deps:
+	@bash packaging/install-deps.sh
+
+configure: deps
+	@cmake --preset default >/dev/null
+
+build: configure
+	@cmake --build $(BUILD_DIR) --parallel $(JOBS)
+
+test: build
+	@cd $(BUILD_DIR) && QT_QPA_PLATFORM=offscreen ctest --output-on-failure --parallel $(JOBS)
+
+demo: build
+	@if [ -n "$$DISPLAY$$WAYLAND_DISPLAY" ]; then \
+		echo "Opening the demo experiment in Skytrace…"; \
+		$(SKYTRACE) --demo; \
+	else \
+		QT_QPA_PLATFORM=offscreen $(SKYTRACE) --headless --demo --out $(DEMO_OUT) && \
+		echo "No display: the headless report of the demo is in ./$(DEMO_OUT)/ (report.json, points.csv, tables, figures)"; \
+	fi
+
+bench: build
+	@for b in $(BUILD_DIR)/tests/bench/bench_*; do [ -x "$$b" ] && "$$b" --benchmark_min_time=0.2; done
+
+clean:
+	@rm -rf $(BUILD_DIR) $(DEMO_OUT)

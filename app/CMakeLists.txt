@@ -1,0 +1,24 @@
+# skytrace_app: the command line, the headless runner and (with the GUI) the main window, as a library
+# so that tests/app can drive them; the executable is a thin main.cpp.
+file(GLOB SKYTRACE_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
+list(FILTER SKYTRACE_APP_SOURCES EXCLUDE REGEX "/main\\.cpp$")
+if(NOT TARGET skytrace_widgets)
+    list(FILTER SKYTRACE_APP_SOURCES EXCLUDE REGEX "/(mainwindow|gui)[^/]*\\.(cpp|h)$")
+endif()
+
+add_library(skytrace_app STATIC ${SKYTRACE_APP_SOURCES})
+target_include_directories(skytrace_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(skytrace_app PUBLIC skytrace_core Qt6::Gui)
+if(TARGET skytrace_widgets)
+    target_link_libraries(skytrace_app PUBLIC skytrace_widgets)
+    target_compile_definitions(skytrace_app PUBLIC SKYTRACE_WITH_GUI=1)
+endif()
+target_compile_definitions(skytrace_app PRIVATE
+    SKYTRACE_SOURCE_DEMO_DIR="${PROJECT_SOURCE_DIR}/resources/demo")
+skytrace_set_warnings(skytrace_app)
+
+add_executable(skytrace main.cpp)
+target_link_libraries(skytrace PRIVATE skytrace_app)
+skytrace_set_warnings(skytrace)
+install(TARGETS skytrace RUNTIME DESTINATION bin)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/demo/ DESTINATION share/skytrace/demo OPTIONAL)

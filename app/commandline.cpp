@@ -1,0 +1,119 @@
+#include "commandline.h"
+
+#include <QCommandLineParser>
+#include <QRegularExpression>
+
+namespace skytrace {
+
+CommandLine parseCommandLine(const QStringList &arguments)
+{
+    CommandLine cl;
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QStringLiteral(
+        "Skytrace — workbench for passive-RF UAV localization experiments.\n"
+        "Without --headless, opens the GUI. Exit codes: 0 ok, 1 usage, 2 bad input, 3 cannot write output."));
+    const QCommandLineOption helpOption({ QStringLiteral("h"), QStringLiteral("help") },
+                                        QStringLiteral("Show this help and exit."));
+    const QCommandLineOption versionOption({ QStringLiteral("v"), QStringLiteral("version") },
+                                           QStringLiteral("Show the version and exit."));
+    const QCommandLineOption headless(QStringLiteral("headless"),
+                                      QStringLiteral("Run the analysis without a window and write the report."));
+    const QCommandLineOption demo(QStringLiteral("demo"), QStringLiteral("Use the shipped demo experiment."));
+    const QCommandLineOption project({ QStringLiteral("p"), QStringLiteral("project") },
+                                     QStringLiteral("The project file (*.skytrace.json)."), QStringLiteral("FILE"));
+    const QCommandLineOption out({ QStringLiteral("o"), QStringLiteral("out") },
+                                 QStringLiteral("Output folder of the headless run."), QStringLiteral("DIR"));
+    const QCommandLineOption formats(QStringLiteral("formats"),
+                                     QStringLiteral("Figure formats, comma separated: png,pdf,svg (default all)."),
+                                     QStringLiteral("LIST"));
+    const QCommandLineOption size(QStringLiteral("size"),
+                                  QStringLiteral("Figure size WxH in inches (default 7.16x4, IEEE double column); "
+                                                 "or the presets 'single' (3.5 in) and 'double' (7.16 in)."),
+                                  QStringLiteral("WxH"));
+    const QCommandLineOption dpi(QStringLiteral("dpi"), QStringLiteral("PNG resolution (default 300)."),
+                                 QStringLiteral("N"));
+    parser.addOptions({ helpOption, versionOption, headless, demo, project, out, formats, size, dpi });
+    parser.addPositionalArgument(QStringLiteral("file"), QStringLiteral("A project file to open in the GUI."),
+                                 QStringLiteral("[file]"));
+    cl.helpText = parser.helpText();
+
+    if (!parser.parse(arguments)) {
+        cl.error = parser.errorText();
+        return cl;
+    }
+    cl.help = parser.isSet(helpOption);
+    cl.version = parser.isSet(versionOption);
+    cl.headless = parser.isSet(headless);
+    cl.demo = parser.isSet(demo);
+    cl.project = parser.value(project);
+    cl.outDir = parser.value(out);
+    const QStringList positional = parser.positionalArguments();
+    if (positional.size() > 1) {
+        cl.error = QStringLiteral("only one project file can be given");
+        return cl;
+    }
+    if (!positional.isEmpty()) {
+        if (!cl.project.isEmpty()) {
+            cl.error = QStringLiteral("give the project either with --project or as an argument, not both");
+            return cl;
+        }
+        cl.project = positional.front();
+    }
+    if (cl.help || cl.version)
+        return cl;
+    if (cl.demo && !cl.project.isEmpty()) {
+        cl.error = QStringLiteral("--demo and --project exclude each other");
+        return cl;
+    }
+    if (parser.isSet(formats)) {
+        cl.formats.clear();
+        for (const QString &f : parser.value(formats).split(QLatin1Char(','), Qt::SkipEmptyParts)) {
+            const QString format = f.trimmed().toLower();
+            if (format != QLatin1String("png") && format != QLatin1String("pdf") && format != QLatin1String("svg")) {
+                cl.error = QStringLiteral("unknown figure format \"%1\" (png, pdf, svg)").arg(f);
+                return cl;
+            }
+            if (!cl.formats.contains(format))
+                cl.formats << format;
+        }
+    }
+    if (parser.isSet(size)) {
+        const QString v = parser.value(size).trimmed().toLower();
+        if (v == QLatin1String("single")) {
+            cl.sizeInches = { 3.5, 2.6 };
+        } else if (v == QLatin1String("double")) {
+            cl.sizeInches = { 7.16, 4.0 };
+        } else {
+            static const QRegularExpression re(QStringLiteral("^([0-9]*\\.?[0-9]+)x([0-9]*\\.?[0-9]+)$"));
+            const auto m = re.match(v);
+            const double w = m.hasMatch() ? m.captured(1).toDouble() : 0;
+            const double h = m.hasMatch() ? m.captured(2).toDouble() : 0;
+            if (!m.hasMatch() || w < 1 || h < 1 || w > 40 || h > 40) {
+                cl.error = QStringLiteral("--size must be WxH in inches between 1 and 40, e.g. 7.16x4, or single/double");
+                return cl;
+            }
+            cl.sizeInches = { w, h };
+        }
+    }
+    if (parser.isSet(dpi)) {
+        bool ok = false;
+        cl.dpi = parser.value(dpi).toInt(&ok);
+        if (!ok || cl.dpi < 50 || cl.dpi > 2400) {
+            cl.error = QStringLiteral("--dpi must be an integer between 50 and 2400");
+            return cl;
+        }
+    }
+    if (cl.headless) {
+        if (!cl.demo && cl.project.isEmpty()) {
+            cl.error = QStringLiteral("--headless needs --project FILE or --demo");
+            return cl;
+        }
+        if (cl.outDir.isEmpty()) {
+            cl.error = QStringLiteral("--headless needs --out DIR");
+            return cl;
+        }
+    }
+    return cl;
+}
+
+} // namespace skytrace

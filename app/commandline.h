@@ -1,0 +1,34 @@
+#pragma once
+
+// The command line of DESIGN §9: parsed into a plain struct, errors as text (exit code 1).
+//   skytrace [--demo | --project FILE | FILE]                     GUI
+//   skytrace --headless (--project FILE | --demo) --out DIR [--formats png,pdf,svg] [--size WxH] [--dpi N]
+
+#include <QSize>
+#include <QString>
+#include <QStringList>
+
+#include <optional>
+
+namespace skytrace {
+
+enum ExitCode { ExitOk = 0, ExitUsage = 1, ExitBadInput = 2, ExitCannotWrite = 3 };
+
+struct CommandLine
+{
+    bool headless = false;
+    bool demo = false;
+    bool help = false;
+    bool version = false;
+    QString project;
+    QString outDir;
+    QStringList formats { QStringLiteral("png"), QStringLiteral("pdf"), QStringLiteral("svg") };
+    QSizeF sizeInches { 7.16, 4.0 }; // IEEE double column
+    int dpi = 300;
+    QString helpText;
+    QString error; // set when the arguments are wrong
+};
+
+CommandLine parseCommandLine(const QStringList &arguments);
+
+} // namespace skytrace

@@ -1,0 +1,56 @@
+// skytrace: the GUI, or with --headless the batch analysis (DESIGN §9). Kept thin: parsing in
+// commandline.cpp, the batch run in headlessrunner.cpp, the window in mainwindow.cpp.
+
+#include "commandline.h"
+#include "headlessrunner.h"
+#include "skytrace_version.h"
+
+#ifdef SKYTRACE_WITH_GUI
+#include "guiapp.h"
+#endif
+
+#include <QCoreApplication>
+#include <QTextStream>
+
+#include <cstdio>
+#include <cstring>
+
+int main(int argc, char *argv[])
+{
+    using namespace skytrace;
+    // Decide the platform before any QGuiApplication exists: headless always renders offscreen.
+    bool headless = false;
+    for (int i = 1; i < argc; ++i)
+        headless = headless || std::strcmp(argv[i], "--headless") == 0;
+    if (headless && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
+        qputenv("QT_QPA_PLATFORM", "offscreen");
+
+    QStringList arguments;
+    for (int i = 0; i < argc; ++i)
+        arguments << QString::fromLocal8Bit(argv[i]);
+    const CommandLine cl = parseCommandLine(arguments);
+    QTextStream out(stdout);
+    QTextStream err(stderr);
+    if (!cl.error.isEmpty()) {
+        err << "skytrace: " << cl.error << "\nTry 'skytrace --help'.\n";
+        return ExitUsage;
+    }
+    if (cl.help) {
+        out << cl.helpText;
+        return ExitOk;
+    }
+    if (cl.version) {
+        out << "skytrace " << SKYTRACE_VERSION << '\n';
+        return ExitOk;
+    }
+#ifdef SKYTRACE_WITH_GUI
+    return runGuiApplication(argc, argv, cl);
+#else
+    if (!cl.headless) {
+        err << "skytrace: this build has no GUI; use --headless\n";
+        return ExitUsage;
+    }
+    QCoreApplication app(argc, argv);
+    return runHeadless(cl, out, err);
+#endif
+}

@@ -1,0 +1,14 @@
+# skytrace_core: parsing, frames, alignment, tracking, analysis, simulation, project file.
+# Qt6::Core, Eigen and GDAL only — never Widgets or QCustomPlot (checked in the top-level CMakeLists).
+# Sources are collected per sub-directory so that adding a class needs no edit here.
+file(GLOB_RECURSE SKYTRACE_CORE_SOURCES CONFIGURE_DEPENDS
+    ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
+
+add_library(skytrace_core STATIC ${SKYTRACE_CORE_SOURCES})
+target_include_directories(skytrace_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+target_link_libraries(skytrace_core PUBLIC Qt6::Core Eigen3::Eigen GDAL::GDAL)
+configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/skytrace_version.h @ONLY)
+skytrace_set_warnings(skytrace_core)
+# Eigen headers are third-party: keep their warnings out of ours.
+get_target_property(_eigen_inc Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+target_include_directories(skytrace_core SYSTEM PUBLIC ${_eigen_inc})

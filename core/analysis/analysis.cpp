@@ -1,0 +1,257 @@
+#include "analysis/analysis.h"
+
+#include "tracking/consistency.h"
+#include "tracking/noisedefaults.h"
+#include "tracking/segmentfilter.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace skytrace {
+
+std::pair<int, int> truthRange(const PreparedData &data, double startS, double endS)
+{
+    const auto first = std::lower_bound(data.truthT.begin(), data.truthT.end(), startS);
+    const auto last = std::upper_bound(first, data.truthT.end(), endS);
+    return { int(first - data.truthT.begin()), int(last - data.truthT.begin()) };
+}
+
+ProcessNoise defaultProcessNoiseFor(const PreparedData &data, const Segment &segment)
+{
+    const auto [first, last] = truthRange(data, segment.startS, segment.endS);
+    const std::size_t n = std::size_t(std::max(0, last - first));
+    const auto slice = [&](const std::vector<double> &v) { return std::span<const double>(v).subspan(std::size_t(first), n); };
+    const MotionModel model = toMotionModel(segment.model).value_or(MotionModel::CV);
+    return defaultProcessNoise(model, slice(data.truthT), slice(data.truthX), slice(data.truthY));
+}
+
+MeasurementNoise defaultMeasurementNoiseFor(const PreparedData &data, const Project &project, const Segment &segment)
+{
+    std::vector<double> ex, ey;
+    for (const PairedPoint &p : data.alignment.pairs) {
+        const double t = data.toSeconds(p.t);
+        if (!segment.contains(t))
+            continue;
+        const Eigen::Vector2d e = p.estimate - p.truth;
+        if (e.norm() <= project.maxErrorM) {
+            ex.push_back(e.x());
+            ey.push_back(e.y());
+        }
+    }
+    return defaultMeasurementNoise(ex, ey, project.filter.rDefault);
+}
+
+namespace {
+
+// Mean and sample std of the truth speed and acceleration magnitude inside a truth index range.
+void truthKinematics(const PreparedData &data, int first, int last, SegmentResult &out)
+{
+    std::vector<double> speed, accel, tau;
+    for (int i = first; i + 1 < last; ++i) {
+        const double dt = data.truthT[std::size_t(i + 1)] - data.truthT[std::size_t(i)];
+        if (dt <= 0)
+            continue;
+        const double vx = (data.truthX[std::size_t(i + 1)] - data.truthX[std::size_t(i)]) / dt;
+        const double vy = (data.truthY[std::size_t(i + 1)] - data.truthY[std::size_t(i)]) / dt;
+        speed.push_back(std::hypot(vx, vy));
+        tau.push_back(0.5 * (data.truthT[std::size_t(i + 1)] + data.truthT[std::size_t(i)]));
+    }
+    for (std::size_t i = 0; i + 1 < speed.size(); ++i) {
+        const double dt = tau[i + 1] - tau[i];
+        if (dt > 0)
+            accel.push_back(std::abs(speed[i + 1] - speed[i]) / dt);
+    }
+    const ErrorStatistics s = computeErrorStatistics(speed);
+    const ErrorStatistics a = computeErrorStatistics(accel);
+    out.meanSpeed = s.n ? s.mean : 0;
+    out.stdSpeed = s.n ? s.std : 0;
+    out.meanAccel = a.n ? a.mean : 0;
+    out.stdAccel = a.n ? a.std : 0;
+}
+
+} // namespace
+
+AnalysisResult analyze(const PreparedData &data, const Project &project)
+{
+    AnalysisResult result;
+    result.truthSamples = data.truthCount();
+    result.estimates = data.estimateCount();
+    result.unpaired = data.alignment.unpaired;
+    result.maxErrorM = project.maxErrorM;
+
+    const auto &pairs = data.alignment.pairs;
+    result.points.resize(pairs.size());
+    for (std::size_t i = 0; i < pairs.size(); ++i) {
+        PointResult &p = result.points[i];
+        p.k = int(i) + 1;
+        p.estimateIndex = pairs[i].estimateIndex;
+        p.t = pairs[i].t;
+        p.tS = data.toSeconds(pairs[i].t);
+        p.truth = pairs[i].truth;
+        p.rf = pairs[i].estimate;
+        p.rfError = (p.rf - p.truth).norm();
+        p.clean = p.rfError <= project.maxErrorM;
+        if (!p.clean)
+            ++result.cleanedAway;
+    }
+    result.paired = int(result.points.size());
+
+    if (const auto problem = project.validateSegments())
+        result.warnings << *problem + QStringLiteral("; no segment was filtered");
+
+    std::vector<Measurement> rawIn, cleanIn;
+    std::vector<int> rawIdx, cleanIdx;
+    std::vector<FilterPoint> filtered, smoothed;
+    std::vector<double> ekfRawAll, ekfCleanAll, smoothRawAll, smoothCleanAll;
+
+    const bool segmentsValid = !project.validateSegments();
+    result.segments.reserve(project.segments.size());
+    for (std::size_t si = 0; si < project.segments.size(); ++si) {
+        const Segment &seg = project.segments[si];
+        SegmentResult sr;
+        sr.segment = seg;
+        sr.model = seg.model;
+
+        // Points inside [start, end] (points are sorted by time).
+        const auto firstIt = std::lower_bound(result.points.begin(), result.points.end(), seg.startS,
+                                              [](const PointResult &p, double t) { return p.tS < t; });
+        const auto lastIt = std::upper_bound(firstIt, result.points.end(), seg.endS,
+                                             [](double t, const PointResult &p) { return t < p.tS; });
+        if (firstIt != lastIt && segmentsValid) {
+            sr.firstPoint = int(firstIt - result.points.begin());
+            sr.lastPoint = int(lastIt - result.points.begin()) - 1;
+        }
+        const auto [tFirst, tLast] = truthRange(data, seg.startS, seg.endS);
+        truthKinematics(data, tFirst, tLast, sr);
+
+        rawIn.clear();
+        cleanIn.clear();
+        rawIdx.clear();
+        cleanIdx.clear();
+        std::vector<double> rfRawErr, rfCleanErr;
+        if (sr.firstPoint >= 0) {
+            for (int i = sr.firstPoint; i <= sr.lastPoint; ++i) {
+                PointResult &p = result.points[std::size_t(i)];
+                p.segment = int(si);
+                rawIn.push_back({ p.tS, p.rf });
+                rawIdx.push_back(i);
+                rfRawErr.push_back(p.rfError);
+                if (p.clean) {
+                    cleanIn.push_back({ p.tS, p.rf });
+                    cleanIdx.push_back(i);
+                    rfCleanErr.push_back(p.rfError);
+                }
+            }
+        }
+        sr.n = int(rawIn.size());
+        sr.nClean = int(cleanIn.size());
+        sr.rfRaw = computeErrorStatistics(rfRawErr);
+        sr.rfClean = computeErrorStatistics(rfCleanErr);
+
+        const std::optional<MotionModel> model = toMotionModel(seg.model);
+        sr.qFromData = !seg.q.has_value();
+        sr.rFromData = !seg.r.has_value();
+        sr.q = seg.q ? *seg.q : defaultProcessNoiseFor(data, seg);
+        sr.r = seg.r ? *seg.r : defaultMeasurementNoiseFor(data, project, seg);
+
+        if (!segmentsValid) {
+            sr.warning = QStringLiteral("invalid segmentation");
+        } else if (!model) {
+            // excluded: not filtered, no warning
+        } else if (sr.n < 2) {
+            sr.warning = QStringLiteral("%1 paired point%2 inside; at least 2 are needed to filter")
+                             .arg(sr.n)
+                             .arg(sr.n == 1 ? QString() : QStringLiteral("s"));
+        }
+
+        FilterSettings settings;
+        settings.model = model.value_or(MotionModel::CV);
+        settings.noise = project.filter.noise;
+        settings.q = sr.q;
+        settings.r = sr.r;
+        settings.init = project.filter.init;
+        settings.gating = project.filter.gating;
+        settings.smoother = project.filter.smoother;
+        if (model && sr.warning.isEmpty()) {
+            if (const auto problem = validate(settings))
+                sr.warning = *problem;
+        }
+        if (!sr.warning.isEmpty())
+            result.warnings << QStringLiteral("segment \"%1\": %2").arg(seg.name, sr.warning);
+
+        if (model && sr.warning.isEmpty()) {
+            std::vector<double> ekfRawErr, ekfCleanErr, smoothCleanErr;
+            // Raw run: every point of the segment, glitches included.
+            runSegmentFilter(rawIn, settings, filtered, settings.smoother ? &smoothed : nullptr);
+            for (std::size_t j = 0; j < rawIdx.size(); ++j) {
+                PointResult &p = result.points[std::size_t(rawIdx[j])];
+                p.ekfRaw = filtered[j].position();
+                p.ekfRawError = (*p.ekfRaw - p.truth).norm();
+                p.nisRaw = filtered[j].nis;
+                p.gated = filtered[j].gated;
+                if (p.gated)
+                    ++result.gatedCount;
+                ekfRawErr.push_back(p.ekfRawError);
+                ekfRawAll.push_back(p.ekfRawError);
+                if (settings.smoother && j < smoothed.size()) {
+                    p.smoothRaw = smoothed[j].position();
+                    p.smoothRawError = (*p.smoothRaw - p.truth).norm();
+                    smoothRawAll.push_back(p.smoothRawError);
+                }
+            }
+            // Clean run: the segment's clean points only (a separate filter, DESIGN §5).
+            if (cleanIn.size() >= 2) {
+                runSegmentFilter(cleanIn, settings, filtered, settings.smoother ? &smoothed : nullptr);
+                for (std::size_t j = 0; j < cleanIdx.size(); ++j) {
+                    PointResult &p = result.points[std::size_t(cleanIdx[j])];
+                    p.ekfClean = filtered[j].position();
+                    p.ekfCleanError = (*p.ekfClean - p.truth).norm();
+                    p.nisClean = filtered[j].nis;
+                    p.neesClean = positionNees(p.truth, filtered[j]);
+                    ekfCleanErr.push_back(p.ekfCleanError);
+                    ekfCleanAll.push_back(p.ekfCleanError);
+                    if (settings.smoother && j < smoothed.size()) {
+                        p.smoothClean = smoothed[j].position();
+                        p.smoothCleanError = (*p.smoothClean - p.truth).norm();
+                        smoothCleanErr.push_back(p.smoothCleanError);
+                        smoothCleanAll.push_back(p.smoothCleanError);
+                    }
+                }
+            } else {
+                sr.warning = QStringLiteral("fewer than 2 clean points: the clean run was not filtered");
+                result.warnings << QStringLiteral("segment \"%1\": %2").arg(seg.name, sr.warning);
+            }
+            sr.ekfRaw = computeErrorStatistics(ekfRawErr);
+            sr.ekfClean = computeErrorStatistics(ekfCleanErr);
+            sr.smoothClean = computeErrorStatistics(smoothCleanErr);
+        } else {
+            sr.ekfRaw = computeErrorStatistics({});
+            sr.ekfClean = computeErrorStatistics({});
+            sr.smoothClean = computeErrorStatistics({});
+        }
+        result.segments.push_back(std::move(sr));
+    }
+
+    std::vector<double> rfRawAll, rfCleanAll;
+    rfRawAll.reserve(result.points.size());
+    for (const PointResult &p : result.points) {
+        rfRawAll.push_back(p.rfError);
+        if (p.clean)
+            rfCleanAll.push_back(p.rfError);
+    }
+    result.rfRaw = computeErrorStatistics(rfRawAll);
+    result.rfClean = computeErrorStatistics(rfCleanAll);
+    result.ekfRaw = computeErrorStatistics(ekfRawAll);
+    result.ekfClean = computeErrorStatistics(ekfCleanAll);
+    result.smoothRaw = computeErrorStatistics(smoothRawAll);
+    result.smoothClean = computeErrorStatistics(smoothCleanAll);
+    result.cdfRfRaw = empiricalCdf(rfRawAll);
+    result.cdfRfClean = empiricalCdf(rfCleanAll);
+    result.cdfEkfRaw = empiricalCdf(ekfRawAll);
+    result.cdfEkfClean = empiricalCdf(ekfCleanAll);
+    result.cdfSmoothRaw = empiricalCdf(smoothRawAll);
+    result.cdfSmoothClean = empiricalCdf(smoothCleanAll);
+    return result;
+}
+
+} // namespace skytrace

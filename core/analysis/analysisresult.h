@@ -1,0 +1,89 @@
+#pragma once
+
+// Everything the views, tables, exports and the headless report show: a plain value produced by
+// analyze() from (PreparedData, Project). Positions are in the project frame (metres), times in
+// seconds from t0. Points are the paired estimates k = 1…K in time order.
+
+#include "analysis/errorstatistics.h"
+#include "project/project.h"
+#include "tracking/filtersettings.h"
+
+#include <Eigen/Core>
+#include <QString>
+#include <QStringList>
+
+#include <limits>
+#include <optional>
+#include <vector>
+
+namespace skytrace {
+
+struct PointResult
+{
+    int k = 0;            // 1-based index among paired points
+    int estimateIndex = 0;
+    TimeNs t = 0;         // UTC ns
+    double tS = 0.0;      // seconds from t0
+    Eigen::Vector2d truth = Eigen::Vector2d::Zero();
+    Eigen::Vector2d rf = Eigen::Vector2d::Zero();
+    double rfError = 0.0;
+    bool clean = false; // rfError <= max_error_m
+    int segment = -1;   // index into AnalysisResult::segments, -1 = in no segment
+
+    // Filter outputs; absent outside segments, in excluded ones, and (clean run) for glitches.
+    std::optional<Eigen::Vector2d> ekfRaw;
+    std::optional<Eigen::Vector2d> ekfClean;
+    std::optional<Eigen::Vector2d> smoothRaw;
+    std::optional<Eigen::Vector2d> smoothClean;
+    double ekfRawError = std::numeric_limits<double>::quiet_NaN();
+    double ekfCleanError = std::numeric_limits<double>::quiet_NaN();
+    double smoothRawError = std::numeric_limits<double>::quiet_NaN();
+    double smoothCleanError = std::numeric_limits<double>::quiet_NaN();
+    double nisRaw = std::numeric_limits<double>::quiet_NaN();
+    double nisClean = std::numeric_limits<double>::quiet_NaN();
+    double neesClean = std::numeric_limits<double>::quiet_NaN(); // position NEES against truth
+    bool gated = false; // rejected by the NIS gate in the raw run (where the glitches are)
+};
+
+struct SegmentResult
+{
+    Segment segment;            // as configured
+    SegmentModel model = SegmentModel::CV;
+    int firstPoint = -1;        // index into points of the first point inside, -1 if none
+    int lastPoint = -1;
+    int n = 0;                  // paired points inside
+    int nClean = 0;
+    ProcessNoise q;             // used (configured or default from truth)
+    MeasurementNoise r;
+    bool qFromData = false;
+    bool rFromData = false;
+    // The paper's Tables III/IV: RF and EKF over the segment's clean points.
+    ErrorStatistics rfClean, ekfClean;
+    ErrorStatistics rfRaw, ekfRaw;
+    ErrorStatistics smoothClean;
+    double meanSpeed = 0, stdSpeed = 0; // truth speed inside (m/s)
+    double meanAccel = 0, stdAccel = 0; // truth |a| inside (m/s²)
+    QString warning;                    // why the segment was not filtered, or other notes
+    bool filtered() const { return warning.isEmpty() && model != SegmentModel::Excluded; }
+};
+
+struct AnalysisResult
+{
+    std::vector<PointResult> points;
+    std::vector<SegmentResult> segments;
+
+    // Overall: RF over all paired points (raw) and their clean subset; EKF over the filtered points.
+    ErrorStatistics rfRaw, rfClean, ekfRaw, ekfClean, smoothRaw, smoothClean;
+    EmpiricalCdf cdfRfRaw, cdfRfClean, cdfEkfRaw, cdfEkfClean, cdfSmoothRaw, cdfSmoothClean;
+
+    int truthSamples = 0;
+    int estimates = 0;
+    int paired = 0;
+    int unpaired = 0;
+    int cleanedAway = 0; // paired points with error > max_error_m
+    int gatedCount = 0;
+    double maxErrorM = 60.0;
+    QStringList warnings;
+};
+
+} // namespace skytrace

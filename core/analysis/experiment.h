@@ -1,0 +1,30 @@
+#pragma once
+
+// The raw inputs of one experiment as read from the project's files, with what the readers reported.
+// loadExperiment() is the only place that touches the input files; everything after it is pure
+// computation. On failure the Error names the file, the line and the problem (exit code 2 headless).
+
+#include "data/track.h"
+#include "io/readoptions.h"
+#include "project/project.h"
+#include "util/expected.h"
+
+#include <vector>
+
+namespace skytrace {
+
+struct Experiment
+{
+    Track truth;
+    Track estimates;
+    std::vector<Sensor> sensors;
+    ReadReport truthReport;
+    ReadReport estimatesReport;
+    ReadReport sensorsReport;
+};
+
+ReadOptions readOptionsFor(const InputSpec &input);
+
+Expected<Experiment> loadExperiment(const Project &project);
+
+} // namespace skytrace

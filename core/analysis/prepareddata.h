@@ -1,0 +1,39 @@
+#pragma once
+
+// The experiment in the local metric frame, paired by time: the stage of the pipeline that only
+// changes when the inputs, the frame or the alignment change. The live rerun (analyze()) starts from
+// here, so parameter edits never touch PROJ or the input files.
+
+#include "analysis/experiment.h"
+#include "data/alignment.h"
+#include "geo/localframe.h"
+
+#include <memory>
+#include <vector>
+
+namespace skytrace {
+
+struct PreparedData
+{
+    std::shared_ptr<const LocalFrame> frame; // shared: results keep it for exporting back to WGS84
+    TimeNs t0 = 0;                           // first kept truth sample
+
+    // Truth in the frame, structure of arrays (seconds from t0, metres) for cheap per-segment slices.
+    std::vector<double> truthT, truthX, truthY, truthAlt;
+    std::vector<LocalSample> truthLocal;
+    std::vector<LocalSample> estimatesLocal;
+    std::vector<Eigen::Vector2d> sensorsLocal;
+    std::vector<QString> sensorNames;
+
+    AlignmentResult alignment;
+
+    int truthCount() const { return int(truthT.size()); }
+    int estimateCount() const { return int(estimatesLocal.size()); }
+    double toSeconds(TimeNs t) const { return nsToSeconds(t - t0); }
+};
+
+// Frame origin (sensors' mean lat/lon, else first truth fix, or explicit), conversion, alignment.
+// Errors: invalid frame, no truth, estimates that do not overlap the truth in time.
+Expected<PreparedData> prepareData(const Experiment &experiment, const Project &project);
+
+} // namespace skytrace

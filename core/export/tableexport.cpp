@@ -1,0 +1,215 @@
+#include "export/tableexport.h"
+
+#include "export/csvtext.h"
+
+#include <QStringList>
+
+#include <cmath>
+
+namespace skytrace {
+
+namespace {
+
+struct StatRow
+{
+    const char *label;
+    double ErrorStatistics::*member;
+};
+constexpr StatRow kRows[] = { { "min", &ErrorStatistics::min },
+                              { "max", &ErrorStatistics::max },
+                              { "mean", &ErrorStatistics::mean },
+                              { "std", &ErrorStatistics::std } };
+
+// Segments that appear in the tables: filtered (not excluded) ones.
+std::vector<const SegmentResult *> tableSegments(const AnalysisResult &result)
+{
+    std::vector<const SegmentResult *> out;
+    for (const SegmentResult &s : result.segments)
+        if (s.model != SegmentModel::Excluded)
+            out.push_back(&s);
+    return out;
+}
+
+QString fmt(double v)
+{
+    return std::isfinite(v) ? QString::number(v, 'f', 2) : QString();
+}
+
+// Bold the lower of the pair, compared at the printed precision (ties: neither).
+std::pair<bool, bool> lowerOfPair(double rf, double ekf)
+{
+    if (!std::isfinite(rf) || !std::isfinite(ekf))
+        return { false, false };
+    const double a = std::round(rf * 100.0);
+    const double b = std::round(ekf * 100.0);
+    return { a < b, b < a };
+}
+
+QString modelColour(SegmentModel m)
+{
+    switch (m) {
+    case SegmentModel::CT:
+        return QStringLiteral("FD6864");
+    case SegmentModel::CA:
+        return QStringLiteral("67FD9A");
+    case SegmentModel::CV:
+        return QStringLiteral("FFFE65");
+    case SegmentModel::Excluded:
+        return QStringLiteral("FFFFFF");
+    }
+    return {};
+}
+
+} // namespace
+
+QString latexEscape(const QString &text)
+{
+    QString out;
+    out.reserve(text.size() + 8);
+    for (const QChar c : text) {
+        switch (c.unicode()) {
+        case '\\':
+            out += QLatin1String("\\textbackslash{}");
+            break;
+        case '&':
+        case '%':
+        case '$':
+        case '#':
+        case '_':
+        case '{':
+        case '}':
+            out += QLatin1Char('\\') + c;
+            break;
+        case '~':
+            out += QLatin1String("\\textasciitilde{}");
+            break;
+        case '^':
+            out += QLatin1String("\\textasciicircum{}");
+            break;
+        default:
+            out += c;
+        }
+    }
+    return out;
+}
+
+QByteArray segmentsCsv(const AnalysisResult &result)
+{
+    QStringList lines;
+    QStringList header { QStringLiteral("segment"), QStringLiteral("model"), QStringLiteral("start_s"),
+                         QStringLiteral("end_s"), QStringLiteral("k_first"), QStringLiteral("k_last"),
+                         QStringLiteral("n"), QStringLiteral("n_clean") };
+    for (const char *run : { "rf", "ekf" })
+        for (const StatRow &r : kRows)
+            header << QStringLiteral("%1_%2_m").arg(QLatin1String(run), QLatin1String(r.label));
+    header << QStringLiteral("q_x") << QStringLiteral("q_y") << QStringLiteral("q_omega") << QStringLiteral("r_x_m2")
+           << QStringLiteral("r_y_m2") << QStringLiteral("warning");
+    lines << header.join(QLatin1Char(','));
+    for (const SegmentResult &s : result.segments) {
+        QStringList row { csvText(s.segment.name), segmentModelName(s.model), csvNumber(s.segment.startS, 3),
+                          csvNumber(s.segment.endS, 3), s.firstPoint >= 0 ? QString::number(s.firstPoint + 1) : QString(),
+                          s.lastPoint >= 0 ? QString::number(s.lastPoint + 1) : QString(), QString::number(s.n),
+                          QString::number(s.nClean) };
+        for (const ErrorStatistics *st : { &s.rfClean, &s.ekfClean })
+            for (const StatRow &r : kRows)
+                row << csvNumber(st->*r.member, 3);
+        const bool filtered = s.model != SegmentModel::Excluded;
+        row << (filtered ? csvNumber(s.q.qx, 6) : QString()) << (filtered ? csvNumber(s.q.qy, 6) : QString())
+            << (s.model == SegmentModel::CT ? csvNumber(s.q.qOmega, 6) : QString())
+            << (filtered ? csvNumber(s.r.rx, 4) : QString()) << (filtered ? csvNumber(s.r.ry, 4) : QString())
+            << csvText(s.warning);
+        lines << row.join(QLatin1Char(','));
+    }
+    return (lines.join(QLatin1Char('\n')) + QLatin1Char('\n')).toUtf8();
+}
+
+QByteArray overallCsv(const AnalysisResult &result)
+{
+    QStringList lines { QStringLiteral("set,n,min_m,max_m,mean_m,std_m,median_m,p90_m,rmse_m") };
+    const std::pair<const char *, const ErrorStatistics *> sets[] = {
+        { "rf_raw", &result.rfRaw }, { "rf_clean", &result.rfClean }, { "ekf_raw", &result.ekfRaw },
+        { "ekf_clean", &result.ekfClean }
+    };
+    for (const auto &[name, s] : sets)
+        lines << QStringList { QLatin1String(name), QString::number(s->n), csvNumber(s->min, 3), csvNumber(s->max, 3),
+                               csvNumber(s->mean, 3), csvNumber(s->std, 3), csvNumber(s->median, 3),
+                               csvNumber(s->p90, 3), csvNumber(s->rmse, 3) }
+                     .join(QLatin1Char(','));
+    return (lines.join(QLatin1Char('\n')) + QLatin1Char('\n')).toUtf8();
+}
+
+QByteArray segmentsMarkdown(const AnalysisResult &result)
+{
+    const auto segs = tableSegments(result);
+    QString md = QStringLiteral("Error statistics for each segment (clean data, error ≤ %1 m). Lower of RF/EKF in bold.\n\n")
+                     .arg(result.maxErrorM);
+    QStringList header { QStringLiteral("Err. stats.") };
+    QStringList align { QStringLiteral(":--") };
+    for (const SegmentResult *s : segs) {
+        QString name = s->segment.name;
+        name.replace(QLatin1Char('|'), QLatin1String("\\|"));
+        header << QStringLiteral("%1 (%2) RF").arg(name, segmentModelName(s->model)) << QStringLiteral("%1 EKF").arg(name);
+        align << QStringLiteral("--:") << QStringLiteral("--:");
+    }
+    md += QLatin1String("| ") + header.join(QLatin1String(" | ")) + QLatin1String(" |\n");
+    md += QLatin1String("|") + align.join(QLatin1String("|")) + QLatin1String("|\n");
+    for (const StatRow &r : kRows) {
+        QStringList cells { QStringLiteral("%1 (m)").arg(QLatin1String(r.label)) };
+        for (const SegmentResult *s : segs) {
+            const double a = s->rfClean.*r.member;
+            const double b = s->ekfClean.*r.member;
+            const auto [boldA, boldB] = lowerOfPair(a, b);
+            cells << (boldA ? QStringLiteral("**%1**").arg(fmt(a)) : fmt(a))
+                  << (boldB ? QStringLiteral("**%1**").arg(fmt(b)) : fmt(b));
+        }
+        md += QLatin1String("| ") + cells.join(QLatin1String(" | ")) + QLatin1String(" |\n");
+    }
+    return md.toUtf8();
+}
+
+QByteArray segmentsLatex(const AnalysisResult &result, int segmentsPerTable)
+{
+    const auto segs = tableSegments(result);
+    segmentsPerTable = std::max(1, segmentsPerTable);
+    QString tex = QStringLiteral("%% Generated by Skytrace. Needs \\usepackage{booktabs,multirow} and "
+                                 "\\usepackage[table]{xcolor}.\n");
+    const int tables = std::max(1, int((segs.size() + std::size_t(segmentsPerTable) - 1) / std::size_t(segmentsPerTable)));
+    for (int t = 0; t < tables; ++t) {
+        const std::size_t from = std::size_t(t * segmentsPerTable);
+        const std::size_t to = std::min(segs.size(), from + std::size_t(segmentsPerTable));
+        tex += QStringLiteral("\\begin{table}[!t]\n\\centering\n\\caption{Error statistics for each segment (clean data, "
+                              "error $\\le$ %1\\,m)%2.}\n\\label{tab:skytrace-segments-%3}\n")
+                   .arg(result.maxErrorM)
+                   .arg(tables > 1 ? QStringLiteral(", part %1 of %2").arg(t + 1).arg(tables) : QString())
+                   .arg(t + 1);
+        tex += QStringLiteral("\\setlength{\\tabcolsep}{3pt}\n\\begin{tabular}{l%1}\n\\toprule\n")
+                   .arg(QString(QStringLiteral("rr")).repeated(int(to - from)));
+        QString names = QStringLiteral("\\multirow{2}{*}{\\textbf{Err. stats.}}");
+        QString rules;
+        QString sub = QStringLiteral(" ");
+        for (std::size_t i = from; i < to; ++i) {
+            const SegmentResult *s = segs[i];
+            names += QStringLiteral(" & \\multicolumn{2}{c}{\\cellcolor[HTML]{%1}\\textbf{%2} (%3)}")
+                         .arg(modelColour(s->model), latexEscape(s->segment.name), segmentModelName(s->model));
+            const int col = 2 + 2 * int(i - from);
+            rules += QStringLiteral("\\cmidrule(lr){%1-%2}").arg(col).arg(col + 1);
+            sub += QStringLiteral(" & \\textbf{RF} & \\textbf{EKF}");
+        }
+        tex += names + QStringLiteral(" \\\\\n") + rules + QLatin1Char('\n') + sub + QStringLiteral(" \\\\\n\\midrule\n");
+        for (const StatRow &r : kRows) {
+            QString line = QStringLiteral("\\textbf{%1 (m)}").arg(QLatin1String(r.label));
+            for (std::size_t i = from; i < to; ++i) {
+                const double a = segs[i]->rfClean.*r.member;
+                const double b = segs[i]->ekfClean.*r.member;
+                const auto [boldA, boldB] = lowerOfPair(a, b);
+                line += QStringLiteral(" & ") + (boldA ? QStringLiteral("\\textbf{%1}").arg(fmt(a)) : fmt(a));
+                line += QStringLiteral(" & ") + (boldB ? QStringLiteral("\\textbf{%1}").arg(fmt(b)) : fmt(b));
+            }
+            tex += line + QStringLiteral(" \\\\\n");
+        }
+        tex += QStringLiteral("\\bottomrule\n\\end{tabular}\n\\end{table}\n");
+    }
+    return tex.toUtf8();
+}
+
+} // namespace skytrace

@@ -1,0 +1,73 @@
+#pragma once
+
+// LocalFrame converts WGS84 lat/lon to a local metric frame (x = east, y = north, metres) and back,
+// through GDAL/PROJ. The transformations are created once in create() and reused for every point.
+// Kinds (DESIGN §3): "enu" (PROJ topocentric at the origin, ellipsoidal height 0), "utm" (zone from
+// the origin or given), "crs" (any EPSG code or PROJ string, projected in metres).
+// Every point is converted at ellipsoidal height 0 (the RF estimates have no altitude).
+// A LocalFrame is cheap to move, not copyable; it is not thread-safe (PROJ contexts), so each
+// thread that converts needs its own.
+
+#include "util/expected.h"
+
+#include <Eigen/Core>
+#include <QString>
+
+#include <memory>
+
+namespace skytrace {
+
+struct FrameSpec
+{
+    enum class Kind { Enu, Utm, Crs };
+    Kind kind = Kind::Enu;
+    int utmZone = 0;      // 0 = from the origin; for Utm
+    bool utmNorth = true; // used when utmZone != 0
+    QString crs;          // "EPSG:32617" or a PROJ string; for Crs
+};
+
+struct GeoPoint
+{
+    double lat = 0.0;
+    double lon = 0.0;
+};
+
+class LocalFrame
+{
+public:
+    static Expected<LocalFrame> create(const FrameSpec &spec, double originLat, double originLon);
+
+    LocalFrame(LocalFrame &&) noexcept;
+    LocalFrame &operator=(LocalFrame &&) noexcept;
+    ~LocalFrame();
+
+    Eigen::Vector2d toLocal(double lat, double lon) const;
+    GeoPoint toGeo(double x, double y) const;
+    Eigen::Vector2d toLocal(const GeoPoint &p) const { return toLocal(p.lat, p.lon); }
+
+    // In-place batch conversion (faster than point by point). lat/lon in, x/y out.
+    void toLocal(double *latX, double *lonY, int count) const;
+
+    const FrameSpec &spec() const noexcept { return m_spec; }
+    GeoPoint origin() const noexcept { return m_origin; }
+    int utmZone() const noexcept { return m_utmZone; } // resolved zone for Utm, else 0
+    bool utmNorth() const noexcept { return m_utmNorth; }
+    // Human-readable description for reports: "enu origin 35.77000,-78.65700", "utm 17N", ...
+    QString description() const;
+    // The PROJ definition used for the forward transformation.
+    QString definition() const { return m_definition; }
+
+    static int utmZoneFor(double lat, double lon);
+
+private:
+    LocalFrame();
+    struct Impl;
+    std::unique_ptr<Impl> m_impl;
+    FrameSpec m_spec;
+    GeoPoint m_origin;
+    int m_utmZone = 0;
+    bool m_utmNorth = true;
+    QString m_definition;
+};
+
+} // namespace skytrace

@@ -1,0 +1,281 @@
+#include "io/csvreader.h"
+
+#include <array>
+#include <cstring>
+
+namespace skytrace {
+
+CsvReader::CsvReader(QIODevice *device, qsizetype blockSize)
+    : m_device(device)
+    , m_blockSize(std::max<qsizetype>(blockSize, 4))
+{
+}
+
+bool CsvReader::fill()
+{
+    if (m_eof)
+        return false;
+    if (m_pos > 0) {
+        std::memmove(m_buffer.data(), m_buffer.data() + m_pos, size_t(m_end - m_pos));
+        m_consumedBefore += m_pos;
+        m_end -= m_pos;
+        m_pos = 0;
+    }
+    if (m_buffer.empty())
+        m_buffer.resize(size_t(m_blockSize));
+    if (m_end == qsizetype(m_buffer.size())) // one record larger than the buffer: grow
+        m_buffer.resize(m_buffer.size() * 2);
+    const qint64 n = m_device->read(m_buffer.data() + m_end, qint64(m_buffer.size()) - m_end);
+    if (n < 0) {
+        m_error = makeError(QStringLiteral("read error: %1").arg(m_device->errorString()));
+        m_eof = true;
+        return false;
+    }
+    if (n == 0) {
+        m_eof = true;
+        return false;
+    }
+    m_end += qsizetype(n);
+    return true;
+}
+
+Status CsvReader::start(char delimiter)
+{
+    // Detection looks at the first 64 KiB (or the whole data when shorter).
+    constexpr qsizetype kProbe = 65536;
+    while (!m_eof && m_end < kProbe)
+        fill();
+    if (m_error)
+        return *m_error;
+    if (m_end >= 2
+        && ((uchar(m_buffer[0]) == 0xFF && uchar(m_buffer[1]) == 0xFE)
+            || (uchar(m_buffer[0]) == 0xFE && uchar(m_buffer[1]) == 0xFF))) {
+        m_error = makeError(QStringLiteral("the file is UTF-16 text; save it as UTF-8"));
+        return *m_error;
+    }
+    if (m_end >= 3 && uchar(m_buffer[0]) == 0xEF && uchar(m_buffer[1]) == 0xBB && uchar(m_buffer[2]) == 0xBF)
+        m_pos = 3;
+    const qsizetype probe = std::min<qsizetype>(m_end, kProbe);
+    const void *nul = std::memchr(m_buffer.data(), 0, size_t(probe));
+    if (nul) {
+        const qsizetype at = static_cast<const char *>(nul) - m_buffer.data();
+        qint64 line = 1;
+        for (qsizetype i = 0; i < at; ++i)
+            line += m_buffer[size_t(i)] == '\n';
+        m_error = makeError(QStringLiteral("not a text file (binary data at byte %1)").arg(at), QString(), line);
+        return *m_error;
+    }
+    m_delimiter = delimiter != 0
+        ? delimiter
+        : detectDelimiter(std::string_view(m_buffer.data() + m_pos, size_t(std::min<qsizetype>(m_end - m_pos, kProbe))));
+    return Ok {};
+}
+
+char CsvReader::detectDelimiter(std::string_view sample)
+{
+    static constexpr std::array<char, 4> kCandidates = { ',', ';', '\t', '|' };
+    constexpr int kLines = 10;
+    std::array<std::array<int, kLines>, 4> counts {};
+    int lines = 0;
+    bool inQuotes = false;
+    bool lineStart = true;
+    bool comment = false;
+    std::array<int, 4> current {};
+    for (size_t i = 0; i < sample.size() && lines < kLines; ++i) {
+        const char c = sample[i];
+        if (lineStart) {
+            lineStart = false;
+            comment = c == '#';
+            if (c == '\n' || c == '\r') { // blank line
+                lineStart = true;
+                continue;
+            }
+        }
+        if (c == '"') {
+            inQuotes = !inQuotes;
+        } else if (!inQuotes && (c == '\n' || c == '\r')) {
+            if (!comment) {
+                for (size_t k = 0; k < kCandidates.size(); ++k)
+                    counts[k][size_t(lines)] = current[k];
+                ++lines;
+            }
+            current = {};
+            lineStart = true;
+        } else if (!inQuotes && !comment) {
+            for (size_t k = 0; k < kCandidates.size(); ++k)
+                current[k] += c == kCandidates[k];
+        }
+    }
+    if (lines < kLines && !comment && current != std::array<int, 4> {}) { // a last line without newline
+        for (size_t k = 0; k < kCandidates.size(); ++k)
+            counts[k][size_t(lines)] = current[k];
+        ++lines;
+    }
+    // The header decides (names rarely contain delimiters, while data may hold decimal commas);
+    // among equals, prefer the candidate whose count is the same on every line.
+    int best = -1;
+    long bestScore = 0;
+    for (size_t k = 0; k < kCandidates.size(); ++k) {
+        const int header = lines > 0 ? counts[k][0] : 0;
+        if (header == 0)
+            continue;
+        int consistent = 0;
+        for (int l = 1; l < lines; ++l)
+            consistent += counts[k][size_t(l)] == header;
+        const long score = long(header) * 1000 + consistent;
+        if (score > bestScore) {
+            bestScore = score;
+            best = int(k);
+        }
+    }
+    return best < 0 ? ',' : kCandidates[size_t(best)];
+}
+
+CsvReader::Parse CsvReader::parseRecord()
+{
+    const char *const base = m_buffer.data();
+    const char *p = base + m_pos;
+    const char *const end = base + m_end;
+    qint64 line = m_nextLine;
+
+    // Blank lines and comments between records.
+    for (;;) {
+        if (p == end)
+            return m_eof ? Parse::End : Parse::NeedMore;
+        const char c = *p;
+        if (c == '\n') {
+            ++p;
+            ++line;
+        } else if (c == '\r') {
+            if (p + 1 == end && !m_eof)
+                return Parse::NeedMore;
+            ++p;
+            if (p != end && *p == '\n')
+                ++p;
+            ++line;
+        } else if (c == '#') {
+            const void *nl = std::memchr(p, '\n', size_t(end - p));
+            if (!nl) {
+                if (!m_eof)
+                    return Parse::NeedMore;
+                p = end;
+            } else {
+                p = static_cast<const char *>(nl) + 1;
+                ++line;
+            }
+        } else {
+            break;
+        }
+    }
+
+    const qint64 recordLine = line;
+    const char delim = m_delimiter;
+    m_fields.clear();
+    m_scratch.clear();
+    for (;;) {
+        Field f;
+        if (p != end && *p == '"') {
+            ++p;
+            f.quoted = true;
+            f.begin = p - base;
+            bool escaped = false;
+            const char *segment = p;
+            for (;;) {
+                const char *q = static_cast<const char *>(std::memchr(p, '"', size_t(end - p)));
+                if (!q) {
+                    if (!m_eof)
+                        return Parse::NeedMore;
+                    m_error = makeError(QStringLiteral("unterminated quoted field (the quote opens here)"), QString(),
+                                        recordLine);
+                    return Parse::Failed;
+                }
+                for (const char *s = p; s < q; ++s)
+                    line += *s == '\n';
+                if (q + 1 == end && !m_eof)
+                    return Parse::NeedMore;
+                if (q + 1 != end && q[1] == '"') { // doubled quote
+                    if (!escaped) {
+                        escaped = true;
+                        f.inScratch = true;
+                        const qsizetype at = qsizetype(m_scratch.size());
+                        m_scratch.append(segment, size_t(q + 1 - segment));
+                        f.begin = at;
+                    } else {
+                        m_scratch.append(p, size_t(q + 1 - p));
+                    }
+                    p = q + 2;
+                    continue;
+                }
+                if (escaped) {
+                    m_scratch.append(p, size_t(q - p));
+                    f.size = qsizetype(m_scratch.size()) - f.begin;
+                } else {
+                    f.size = q - segment;
+                }
+                p = q + 1;
+                break;
+            }
+            // Be lenient about text between the closing quote and the delimiter ("a" x,): drop it.
+            while (p != end && *p != delim && *p != '\n' && *p != '\r')
+                ++p;
+            if (p == end && !m_eof)
+                return Parse::NeedMore;
+        } else {
+            const char *s = p;
+            while (s != end) {
+                const char c = *s;
+                if (c == delim || c == '\n' || c == '\r')
+                    break;
+                ++s;
+            }
+            if (s == end && !m_eof)
+                return Parse::NeedMore;
+            f.begin = p - base;
+            f.size = s - p;
+            p = s;
+        }
+        m_fields.push_back(f);
+        if (p == end)
+            break; // last record without a newline
+        if (*p == delim) {
+            ++p;
+            continue;
+        }
+        if (*p == '\r') {
+            if (p + 1 == end && !m_eof)
+                return Parse::NeedMore;
+            ++p;
+            if (p != end && *p == '\n')
+                ++p;
+        } else {
+            ++p; // '\n'
+        }
+        ++line;
+        break;
+    }
+    m_pos = p - base;
+    m_nextLine = line;
+    m_recordLine = recordLine;
+    return Parse::Record;
+}
+
+bool CsvReader::next()
+{
+    if (m_error)
+        return false;
+    for (;;) {
+        switch (parseRecord()) {
+        case Parse::Record:
+            return true;
+        case Parse::End:
+        case Parse::Failed:
+            return false;
+        case Parse::NeedMore:
+            if (!fill() && m_error)
+                return false;
+            break;
+        }
+    }
+}
+
+} // namespace skytrace

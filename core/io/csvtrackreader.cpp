@@ -1,0 +1,466 @@
+#include "io/csvtrackreader.h"
+
+#include "data/timeparser.h"
+#include "io/columnmatcher.h"
+#include "io/csvreader.h"
+#include "io/fixcollector.h"
+#include "io/inputfile.h"
+#include "io/numberparser.h"
+
+#include <QFile>
+
+#include <memory>
+#include <string>
+
+namespace skytrace {
+
+namespace {
+
+// Rows kept in memory before streaming: the time format is detected from them.
+constexpr int kStashRows = 20;
+
+struct StashRow
+{
+    qint64 line = 0;
+    std::vector<std::string> fields;
+};
+
+QString cellText(std::string_view cell)
+{
+    QString s = QString::fromUtf8(cell.data(), qsizetype(cell.size())).trimmed();
+    if (s.size() > 40)
+        s = s.left(37) + QStringLiteral("...");
+    return s;
+}
+
+bool isBlankRecord(const CsvReader &csv)
+{
+    if (csv.size() != 1 || csv.isQuoted(0))
+        return false;
+    for (char c : csv.field(0))
+        if (c != ' ' && c != '\t')
+            return false;
+    return true;
+}
+
+char delimiterFromOption(const QString &option)
+{
+    const QString d = option.trimmed().toLower();
+    if (d.isEmpty() || d == QLatin1String("auto"))
+        return 0;
+    if (d == QLatin1String("tab") || d == QLatin1String("\\t") || option == QLatin1String("\t"))
+        return '\t';
+    if (d == QLatin1String("comma"))
+        return ',';
+    if (d == QLatin1String("semicolon"))
+        return ';';
+    if (d == QLatin1String("pipe"))
+        return '|';
+    return d.size() == 1 && d[0].unicode() < 128 ? char(d[0].unicode()) : 0;
+}
+
+// Opening, header, column layout and the first rows: shared by tracks, sensors and the preview.
+struct CsvSession
+{
+    QString path;
+    std::unique_ptr<CsvReader> csv;
+    QStringList header;
+    qint64 headerLine = 0;
+    std::vector<StashRow> stash;
+    bool ended = false; // the stash holds every row
+
+    Status open(QIODevice *device, const ReadOptions &options)
+    {
+        csv = std::make_unique<CsvReader>(device);
+        if (Status s = csv->start(delimiterFromOption(options.delimiter)); !s) {
+            Error e = s.error();
+            e.file = path;
+            return e;
+        }
+        if (!csv->next()) {
+            if (csv->error())
+                return withFile(*csv->error());
+            return makeError(QStringLiteral("the file is empty (no header, no data)"), path);
+        }
+        headerLine = csv->line();
+        for (int i = 0; i < csv->size(); ++i)
+            header << QString::fromUtf8(csv->field(i).data(), qsizetype(csv->field(i).size())).trimmed();
+        while (int(stash.size()) < kStashRows) {
+            if (!csv->next()) {
+                if (csv->error())
+                    return withFile(*csv->error());
+                ended = true;
+                break;
+            }
+            if (isBlankRecord(*csv))
+                continue;
+            StashRow row;
+            row.line = csv->line();
+            row.fields.reserve(size_t(csv->size()));
+            for (int i = 0; i < csv->size(); ++i)
+                row.fields.emplace_back(csv->field(i));
+            stash.push_back(std::move(row));
+        }
+        return Ok {};
+    }
+
+    Error withFile(Error e) const
+    {
+        e.file = path;
+        return e;
+    }
+
+    Error headerOnly() const
+    {
+        return makeError(QStringLiteral("only a header, no data rows"), path, headerLine);
+    }
+
+    // Calls row(line, count, fieldAt) for every data row: the stash first, then the stream.
+    template<typename RowFunction>
+    Status forEachRow(RowFunction &&row)
+    {
+        for (const StashRow &r : stash) {
+            row(r.line, int(r.fields.size()), [&r](int i) { return std::string_view(r.fields[size_t(i)]); });
+        }
+        if (ended)
+            return Ok {};
+        CsvReader &reader = *csv;
+        const auto fieldAt = [&reader](int i) { return reader.field(i); };
+        while (reader.next()) {
+            if (isBlankRecord(reader))
+                continue;
+            row(reader.line(), reader.size(), fieldAt);
+        }
+        if (reader.error())
+            return withFile(*reader.error());
+        return Ok {};
+    }
+
+    size_t estimatedRows(qint64 deviceSize) const
+    {
+        if (stash.empty() || deviceSize <= 0)
+            return stash.size();
+        const double perRow = double(csv->bytesConsumed()) / double(stash.size() + 1);
+        return size_t(double(deviceSize) / std::max(perRow, 8.0) * 1.05) + 16;
+    }
+};
+
+// Ragged = fewer fields than the header, or more with a non-empty extra one.
+template<typename FieldAt>
+bool checkRagged(FixCollector &collector, qint64 line, int count, int headerCount, FieldAt fieldAt)
+{
+    bool ragged = count < headerCount;
+    for (int i = headerCount; i < count && !ragged; ++i) {
+        for (char c : fieldAt(i))
+            if (c != ' ' && c != '\t') {
+                ragged = true;
+                break;
+            }
+    }
+    if (ragged)
+        collector.skipRow(line, QStringLiteral("ragged row"),
+                          QStringLiteral("%1 fields, the header has %2").arg(count).arg(headerCount));
+    return !ragged;
+}
+
+// A number cell; records the problem and returns false when the row must be skipped.
+template<typename FieldAt>
+bool numberCell(FixCollector &collector, const QStringList &header, qint64 line, int column, bool required,
+                bool decimalComma, FieldAt fieldAt, double &out)
+{
+    const std::string_view cell = fieldAt(column);
+    switch (parseNumber(cell, decimalComma, out)) {
+    case NumberStatus::Ok:
+        return true;
+    case NumberStatus::Missing:
+        out = kNaN;
+        if (!required)
+            return true;
+        collector.skipRow(line, QStringLiteral("missing value"),
+                          QStringLiteral("%1 is empty").arg(header.value(column)));
+        return false;
+    case NumberStatus::Bad:
+        break;
+    }
+    collector.skipRow(line, QStringLiteral("bad number"),
+                      QStringLiteral("%1 \"%2\" is not a number").arg(header.value(column), cellText(cell)));
+    return false;
+}
+
+Expected<TimeParser> makeTimeParser(const ReadOptions &options, const QString &path)
+{
+    const auto format = TimeParser::formatFromName(options.timeFormat);
+    if (!format)
+        return makeError(QStringLiteral("unknown time_format \"%1\" (use %2)")
+                             .arg(options.timeFormat, TimeParser::formatNames()),
+                         path);
+    TimeParser::Settings settings;
+    settings.format = *format;
+    settings.timezone = options.timezone;
+    settings.date = options.date;
+    if (options.timeBase.isValid())
+        settings.relativeBase = TimeNs(options.timeBase.toMSecsSinceEpoch()) * kNsPerMs;
+    auto parser = TimeParser::create(settings);
+    if (!parser) {
+        Error e = parser.error();
+        e.file = path;
+        return e;
+    }
+    return parser;
+}
+
+} // namespace
+
+Expected<Track> CsvTrackReader::readTrack(const QString &path, InputRole role, const ReadOptions &options,
+                                          ReadReport *report)
+{
+    if (Status s = checkInputFile(path); !s)
+        return s.error();
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly))
+        return makeError(QStringLiteral("cannot open: %1").arg(file.errorString()), path);
+    return readTrack(&file, path, role, options, report);
+}
+
+Expected<Track> CsvTrackReader::readTrack(QIODevice *device, const QString &path, InputRole role,
+                                          const ReadOptions &options, ReadReport *report)
+{
+    CsvSession session;
+    session.path = path;
+    if (Status s = session.open(device, options); !s)
+        return s.error();
+    auto layoutOr = ColumnMatcher::match(session.header, role, options.columns);
+    if (!layoutOr) {
+        Error e = layoutOr.error();
+        e.file = path;
+        e.line = session.headerLine;
+        return e;
+    }
+    const ColumnLayout layout = *layoutOr;
+    if (session.stash.empty())
+        return session.headerOnly();
+
+    FixCollector collector(path, options.maxBadRowFraction, report);
+    ReadReport &rep = collector.report();
+    rep.preset = layout.preset;
+    rep.delimiter = QLatin1Char(session.csv->delimiter());
+    const bool decimalComma = session.csv->delimiter() != ',';
+    const int headerCount = int(session.header.size());
+
+    auto parserOr = makeTimeParser(options, path);
+    if (!parserOr)
+        return parserOr.error();
+    TimeParser parser = std::move(parserOr).value();
+    TimeNs djiBase = 0;
+    if (layout.djiTime) {
+        // DJI AirData: absolute time = the first row's datetime(utc) (1 s resolution) + time(millisecond).
+        const StashRow &first = session.stash.front();
+        const std::string_view cell = int(first.fields.size()) > layout.djiDateTime
+            ? std::string_view(first.fields[size_t(layout.djiDateTime)])
+            : std::string_view();
+        TimeParser::CivilTime civil;
+        TimeNs firstMs = 0;
+        if (!TimeParser::parseIsoLike(cell, civil)
+            || !TimeParser::parseDecimal(first.fields.size() > size_t(layout.time) ? first.fields[size_t(layout.time)] : std::string(),
+                                         kNsPerMs, firstMs))
+            return makeError(QStringLiteral("DJI AirData: the first row needs datetime(utc) and time(millisecond) "
+                                            "(got \"%1\"); the absolute time is taken from it")
+                                 .arg(cellText(cell)),
+                             path, first.line);
+        djiBase = (civil.localSeconds - (civil.hasZone ? civil.zoneOffsetS : 0)) * kNsPerSecond + civil.nanos;
+        rep.timeFormat = QStringLiteral("dji: datetime(utc) of the first row + time(millisecond)");
+    } else {
+        std::vector<std::string_view> samples;
+        for (const StashRow &r : session.stash)
+            if (int(r.fields.size()) > layout.time)
+                samples.emplace_back(r.fields[size_t(layout.time)]);
+        if (Status s = parser.resolve(samples); !s)
+            return makeError(QStringLiteral("time column \"%1\": %2 (first value \"%3\")")
+                                 .arg(session.header.value(layout.time), s.error().message,
+                                      cellText(samples.empty() ? std::string_view() : samples.front())),
+                             path, session.stash.front().line);
+        rep.timeFormat = TimeParser::formatName(parser.format());
+    }
+
+    collector.reserve(session.estimatedRows(device->size()));
+    const QString timeFormatName = TimeParser::formatName(parser.format());
+    const Status streamed = session.forEachRow([&](qint64 line, int count, auto fieldAt) {
+        collector.countRow();
+        if (!checkRagged(collector, line, count, headerCount, fieldAt))
+            return;
+        GeoFix fix;
+        fix.sourceLine = line;
+        if (!numberCell(collector, session.header, line, layout.lat, true, decimalComma, fieldAt, fix.lat)
+            || !numberCell(collector, session.header, line, layout.lon, true, decimalComma, fieldAt, fix.lon))
+            return;
+        if (layout.djiNoFixRows && fix.lat == 0.0 && fix.lon == 0.0) {
+            collector.dropNoFix(line);
+            return;
+        }
+        if (!collector.checkPosition(line, fix.lat, fix.lon))
+            return;
+        const std::string_view timeCell = fieldAt(layout.time);
+        bool timeOk = false;
+        if (layout.djiTime) {
+            TimeNs ms = 0;
+            timeOk = TimeParser::parseDecimal(timeCell, kNsPerMs, ms);
+            fix.t = djiBase + ms;
+        } else {
+            timeOk = parser.parse(timeCell, fix.t);
+        }
+        if (!timeOk) {
+            collector.skipRow(line, QStringLiteral("bad time"),
+                              QStringLiteral("%1 \"%2\" is not a %3 time")
+                                  .arg(session.header.value(layout.time), cellText(timeCell),
+                                       layout.djiTime ? QStringLiteral("millisecond") : timeFormatName));
+            return;
+        }
+        if (layout.alt >= 0) {
+            if (!numberCell(collector, session.header, line, layout.alt, false, decimalComma, fieldAt, fix.alt))
+                return;
+            fix.alt *= layout.altScale;
+        }
+        if (layout.sigma >= 0) {
+            if (!numberCell(collector, session.header, line, layout.sigma, false, decimalComma, fieldAt, fix.sigma))
+                return;
+            fix.sigma *= layout.sigmaScale;
+        }
+        collector.add(fix);
+    });
+    if (!streamed)
+        return streamed.error();
+    return collector.finishTrack();
+}
+
+Expected<std::vector<Sensor>> CsvTrackReader::readSensors(const QString &path, const ReadOptions &options,
+                                                          ReadReport *report)
+{
+    if (Status s = checkInputFile(path); !s)
+        return s.error();
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly))
+        return makeError(QStringLiteral("cannot open: %1").arg(file.errorString()), path);
+    return readSensors(&file, path, options, report);
+}
+
+Expected<std::vector<Sensor>> CsvTrackReader::readSensors(QIODevice *device, const QString &path,
+                                                          const ReadOptions &options, ReadReport *report)
+{
+    CsvSession session;
+    session.path = path;
+    if (Status s = session.open(device, options); !s)
+        return s.error();
+    auto layoutOr = ColumnMatcher::match(session.header, InputRole::Sensors, options.columns);
+    if (!layoutOr) {
+        Error e = layoutOr.error();
+        e.file = path;
+        e.line = session.headerLine;
+        return e;
+    }
+    const ColumnLayout layout = *layoutOr;
+    if (session.stash.empty())
+        return session.headerOnly();
+    FixCollector collector(path, options.maxBadRowFraction, report);
+    ReadReport &rep = collector.report();
+    rep.preset = layout.preset;
+    rep.delimiter = QLatin1Char(session.csv->delimiter());
+    const bool decimalComma = session.csv->delimiter() != ',';
+    const int headerCount = int(session.header.size());
+    std::vector<Sensor> sensors;
+    const Status streamed = session.forEachRow([&](qint64 line, int count, auto fieldAt) {
+        collector.countRow();
+        if (!checkRagged(collector, line, count, headerCount, fieldAt))
+            return;
+        Sensor sensor;
+        if (!numberCell(collector, session.header, line, layout.lat, true, decimalComma, fieldAt, sensor.lat)
+            || !numberCell(collector, session.header, line, layout.lon, true, decimalComma, fieldAt, sensor.lon)
+            || !collector.checkPosition(line, sensor.lat, sensor.lon))
+            return;
+        if (layout.alt >= 0) {
+            if (!numberCell(collector, session.header, line, layout.alt, false, decimalComma, fieldAt, sensor.alt))
+                return;
+            sensor.alt *= layout.altScale;
+        }
+        if (layout.name >= 0) {
+            const std::string_view cell = fieldAt(layout.name);
+            sensor.name = QString::fromUtf8(cell.data(), qsizetype(cell.size())).trimmed();
+        }
+        if (sensor.name.isEmpty())
+            sensor.name = QStringLiteral("S%1").arg(sensors.size() + 1);
+        sensors.push_back(sensor);
+    });
+    if (!streamed)
+        return streamed.error();
+    if (Status s = collector.checkRows(qint64(sensors.size())); !s)
+        return s.error();
+    rep.rowsKept = qint64(sensors.size());
+    return sensors;
+}
+
+Expected<CsvPreview> CsvTrackReader::preview(const QString &path, int maxRows, InputRole role,
+                                             const ReadOptions &options)
+{
+    if (Status s = checkInputFile(path); !s)
+        return s.error();
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly))
+        return makeError(QStringLiteral("cannot open: %1").arg(file.errorString()), path);
+    CsvSession session;
+    session.path = path;
+    if (Status s = session.open(&file, options); !s)
+        return s.error();
+    CsvPreview out;
+    out.delimiter = QLatin1Char(session.csv->delimiter());
+    out.header = session.header;
+    auto addRow = [&out](qint64 line, const std::vector<std::string> &fields) {
+        QStringList row;
+        for (const std::string &f : fields)
+            row << QString::fromStdString(f);
+        out.rows << row;
+        out.lines << line;
+    };
+    for (const StashRow &r : session.stash) {
+        if (out.rows.size() >= maxRows)
+            break;
+        addRow(r.line, r.fields);
+    }
+    while (!session.ended && out.rows.size() < maxRows && session.csv->next()) {
+        if (isBlankRecord(*session.csv))
+            continue;
+        std::vector<std::string> fields;
+        for (int i = 0; i < session.csv->size(); ++i)
+            fields.emplace_back(session.csv->field(i));
+        addRow(session.csv->line(), fields);
+    }
+    auto layout = ColumnMatcher::match(session.header, role, options.columns);
+    if (!layout) {
+        out.problem = layout.error().message;
+        return out;
+    }
+    out.preset = layout->preset;
+    auto roleColumn = [&](const char *role, int index) {
+        if (index >= 0)
+            out.columns.insert(QLatin1String(role), session.header.value(index));
+    };
+    roleColumn("time", layout->time);
+    roleColumn("lat", layout->lat);
+    roleColumn("lon", layout->lon);
+    roleColumn("alt", layout->alt);
+    roleColumn("sigma", layout->sigma);
+    roleColumn("name", layout->name);
+    if (layout->djiTime) {
+        out.timeFormat = QStringLiteral("dji");
+    } else if (layout->time >= 0) {
+        std::vector<std::string_view> samples;
+        for (const StashRow &r : session.stash)
+            if (int(r.fields.size()) > layout->time)
+                samples.emplace_back(r.fields[size_t(layout->time)]);
+        if (const auto format = TimeParser::detectFormat(samples))
+            out.timeFormat = TimeParser::formatName(*format);
+        else if (!samples.empty())
+            out.problem = QStringLiteral("time format of column \"%1\" not recognised").arg(session.header.value(layout->time));
+    }
+    return out;
+}
+
+} // namespace skytrace

@@ -1,0 +1,53 @@
+#pragma once
+
+// FixCollector applies the row policy of DESIGN §2 for every reader (CSV, GDAL, KML): a bad row is
+// skipped with a "file:line: problem" message and counted per reason; lat/lon are range-checked;
+// at the end the file is rejected when no row is usable or more than maxBadFraction of the rows
+// are invalid, and a track is sorted (stable) and freed of duplicate timestamps (the first wins).
+// It owns the fixes until finishTrack() moves them out; the ReadReport is the caller's (or its own
+// when none is given).
+
+#include "data/track.h"
+#include "io/readoptions.h"
+#include "util/expected.h"
+
+#include <QString>
+
+#include <vector>
+
+namespace skytrace {
+
+class FixCollector
+{
+public:
+    FixCollector(QString path, double maxBadFraction, ReadReport *report);
+
+    void reserve(size_t n);
+    void countRow() noexcept { ++m_report->rowsRead; }
+    void skipRow(qint64 line, const QString &reason, const QString &detail);
+    void dropNoFix(qint64 line);
+    // False (and the row skipped) when lat ∉ [-90, 90] or lon ∉ [-180, 180].
+    bool checkPosition(qint64 line, double lat, double lon);
+    void add(const GeoFix &fix) { m_fixes.push_back(fix); }
+    void warn(const QString &message) { m_report->warnings << message; }
+
+    // "no usable row" / "too many invalid rows" as an Error; kept counts the usable rows.
+    Status checkRows(qint64 kept) const;
+    // checkRows, then stable sort by time and drop duplicate timestamps.
+    Expected<Track> finishTrack();
+
+    ReadReport &report() noexcept { return *m_report; }
+    const QString &path() const noexcept { return m_path; }
+
+private:
+    QString m_path;
+    double m_maxBadFraction;
+    ReadReport m_ownReport;
+    ReadReport *m_report;
+    std::vector<GeoFix> m_fixes;
+    qint64 m_firstBadLine = 0;
+    QString m_firstBadMessage;
+    qint64 m_firstNoFixLine = 0;
+};
+
+} // namespace skytrace

@@ -1,0 +1,456 @@
+#include "io/gdalreader.h"
+
+#include "data/timeparser.h"
+#include "io/columnmatcher.h"
+#include "io/fixcollector.h"
+#include "io/inputfile.h"
+
+#include <cpl_error.h>
+#include <gdal.h>
+#include <ogr_api.h>
+#include <ogr_srs_api.h>
+
+#include <cmath>
+#include <initializer_list>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <type_traits>
+
+namespace skytrace {
+
+namespace {
+
+struct DatasetCloser
+{
+    void operator()(GDALDatasetH h) const { GDALClose(h); }
+};
+struct FeatureDestroyer
+{
+    void operator()(OGRFeatureH h) const { OGR_F_Destroy(h); }
+};
+struct SrsReleaser
+{
+    void operator()(OGRSpatialReferenceH h) const { OSRRelease(h); }
+};
+struct TransformDestroyer
+{
+    void operator()(OGRCoordinateTransformationH h) const { OCTDestroyCoordinateTransformation(h); }
+};
+using DatasetPtr = std::unique_ptr<std::remove_pointer_t<GDALDatasetH>, DatasetCloser>;
+using FeaturePtr = std::unique_ptr<std::remove_pointer_t<OGRFeatureH>, FeatureDestroyer>;
+using SrsPtr = std::unique_ptr<std::remove_pointer_t<OGRSpatialReferenceH>, SrsReleaser>;
+using TransformPtr = std::unique_ptr<std::remove_pointer_t<OGRCoordinateTransformationH>, TransformDestroyer>;
+
+// GDAL prints to stderr by default; keep it quiet for the duration of a read and collect the
+// last message for our Error instead.
+class QuietGdalErrors
+{
+public:
+    QuietGdalErrors()
+    {
+        CPLPushErrorHandler(CPLQuietErrorHandler);
+        CPLErrorReset();
+    }
+    ~QuietGdalErrors() { CPLPopErrorHandler(); }
+    QuietGdalErrors(const QuietGdalErrors &) = delete;
+    QuietGdalErrors &operator=(const QuietGdalErrors &) = delete;
+};
+
+QString lastGdalMessage()
+{
+    const char *msg = CPLGetLastErrorMsg();
+    return msg && *msg ? QString::fromUtf8(msg) : QString();
+}
+
+QString withGdalMessage(const QString &text)
+{
+    const QString gdal = lastGdalMessage();
+    return gdal.isEmpty() ? text : text + QStringLiteral(" (GDAL: ") + gdal + QLatin1Char(')');
+}
+
+const char *driverFor(const QString &format)
+{
+    const QString f = format.trimmed().toLower();
+    if (f == QLatin1String("gpx"))
+        return "GPX";
+    if (f == QLatin1String("geojson") || f == QLatin1String("json"))
+        return "GeoJSON";
+    if (f == QLatin1String("gpkg"))
+        return "GPKG";
+    if (f == QLatin1String("shp"))
+        return "ESRI Shapefile";
+    return nullptr;
+}
+
+struct FieldInfo
+{
+    QString name;
+    OGRFieldType type = OFTString;
+};
+
+std::vector<FieldInfo> layerFields(OGRLayerH layer)
+{
+    std::vector<FieldInfo> fields;
+    OGRFeatureDefnH defn = OGR_L_GetLayerDefn(layer);
+    const int n = OGR_FD_GetFieldCount(defn);
+    for (int i = 0; i < n; ++i) {
+        OGRFieldDefnH fd = OGR_FD_GetFieldDefn(defn, i);
+        fields.push_back({ QString::fromUtf8(OGR_Fld_GetNameRef(fd)), OGR_Fld_GetType(fd) });
+    }
+    return fields;
+}
+
+QString fieldList(const std::vector<FieldInfo> &fields)
+{
+    QStringList names;
+    for (const FieldInfo &f : fields)
+        names << f.name;
+    return names.isEmpty() ? QStringLiteral("(none)") : names.join(QStringLiteral(", "));
+}
+
+// -1 = none; an explicit mapping must exist (error otherwise).
+Expected<int> findField(const std::vector<FieldInfo> &fields, const ReadOptions &options, const char *role,
+                        std::initializer_list<const char *> aliases)
+{
+    const QString wanted = options.columns.value(QLatin1String(role)).trimmed();
+    if (!wanted.isEmpty()) {
+        for (size_t i = 0; i < fields.size(); ++i)
+            if (fields[i].name.compare(wanted, Qt::CaseInsensitive) == 0
+                || ColumnMatcher::normalize(fields[i].name) == ColumnMatcher::normalize(wanted))
+                return int(i);
+        return makeError(QStringLiteral("field \"%1\" given for %2 is not in the layer (fields: %3)")
+                             .arg(wanted, QLatin1String(role), fieldList(fields)));
+    }
+    for (const char *alias : aliases)
+        for (size_t i = 0; i < fields.size(); ++i)
+            if (ColumnMatcher::normalize(fields[i].name) == QLatin1String(alias))
+                return int(i);
+    return -1;
+}
+
+bool isPointLayer(OGRLayerH layer)
+{
+    const OGRwkbGeometryType t = wkbFlatten(OGR_L_GetGeomType(layer));
+    return t == wkbPoint || t == wkbUnknown;
+}
+
+// GPX: the named layers in order of preference; others: the first point layer.
+OGRLayerH chooseLayer(GDALDatasetH ds, bool gpx, bool forSensors)
+{
+    if (gpx) {
+        static constexpr const char *kForSensors[] = { "waypoints", "track_points", "route_points" };
+        static constexpr const char *kForTracks[] = { "track_points", "route_points", "waypoints" };
+        for (const char *name : forSensors ? kForSensors : kForTracks) {
+            OGRLayerH layer = GDALDatasetGetLayerByName(ds, name);
+            if (layer && OGR_L_GetFeatureCount(layer, TRUE) > 0)
+                return layer;
+        }
+        return nullptr;
+    }
+    const int n = GDALDatasetGetLayerCount(ds);
+    for (int i = 0; i < n; ++i) {
+        OGRLayerH layer = GDALDatasetGetLayer(ds, i);
+        if (isPointLayer(layer))
+            return layer;
+    }
+    return n > 0 ? GDALDatasetGetLayer(ds, 0) : nullptr;
+}
+
+struct OpenedLayer
+{
+    DatasetPtr dataset;
+    OGRLayerH layer = nullptr;
+    TransformPtr toWgs84; // null when the layer is WGS84 (or has no CRS) already
+    bool gpx = false;
+};
+
+Expected<OpenedLayer> openLayer(const QString &path, const ReadOptions &options, bool forSensors)
+{
+    if (Status s = checkInputFile(path); !s)
+        return s.error();
+    GdalReader::ensureRegistered();
+    const char *driver = driverFor(options.format);
+    const char *const allowed[] = { driver, nullptr };
+    OpenedLayer out;
+    out.dataset.reset(GDALOpenEx(path.toUtf8().constData(), GDAL_OF_VECTOR | GDAL_OF_READONLY,
+                                 driver ? allowed : nullptr, nullptr, nullptr));
+    if (!out.dataset)
+        return makeError(withGdalMessage(driver ? QStringLiteral("cannot open as %1 vector data").arg(QLatin1String(driver))
+                                                : QStringLiteral("cannot open as vector data")),
+                         path);
+    GDALDriverH used = GDALGetDatasetDriver(out.dataset.get());
+    out.gpx = used && QLatin1String(GDALGetDriverShortName(used)) == QLatin1String("GPX");
+    out.layer = chooseLayer(out.dataset.get(), out.gpx, forSensors);
+    if (!out.layer)
+        return makeError(out.gpx ? QStringLiteral("GPX has no track points, route points or waypoints")
+                                 : QStringLiteral("no layer with point features"),
+                         path);
+    if (OGRSpatialReferenceH src = OGR_L_GetSpatialRef(out.layer)) {
+        SrsPtr wgs84(OSRNewSpatialReference(nullptr));
+        OSRImportFromEPSG(wgs84.get(), 4326);
+        OSRSetAxisMappingStrategy(wgs84.get(), OAMS_TRADITIONAL_GIS_ORDER);
+        SrsPtr source(OSRClone(src));
+        OSRSetAxisMappingStrategy(source.get(), OAMS_TRADITIONAL_GIS_ORDER);
+        if (!OSRIsSame(source.get(), wgs84.get())) {
+            out.toWgs84.reset(OCTNewCoordinateTransformation(source.get(), wgs84.get()));
+            if (!out.toWgs84)
+                return makeError(withGdalMessage(QStringLiteral("cannot transform the layer's CRS to WGS84")), path);
+        }
+    }
+    return out;
+}
+
+// Position of a point feature in WGS84; false when the feature is not a usable point.
+bool pointOf(OGRFeatureH feature, OGRCoordinateTransformationH ct, double &lat, double &lon, double &z, bool &hasZ,
+             QString &problem)
+{
+    OGRGeometryH g = OGR_F_GetGeometryRef(feature);
+    if (!g) {
+        problem = QStringLiteral("no geometry");
+        return false;
+    }
+    if (wkbFlatten(OGR_G_GetGeometryType(g)) == wkbMultiPoint && OGR_G_GetGeometryCount(g) == 1)
+        g = OGR_G_GetGeometryRef(g, 0);
+    if (wkbFlatten(OGR_G_GetGeometryType(g)) != wkbPoint || OGR_G_IsEmpty(g)) {
+        problem = QStringLiteral("not a point (%1)").arg(QString::fromUtf8(OGR_G_GetGeometryName(g)));
+        return false;
+    }
+    double x = OGR_G_GetX(g, 0), y = OGR_G_GetY(g, 0);
+    hasZ = OGR_G_GetCoordinateDimension(g) == 3;
+    z = hasZ ? OGR_G_GetZ(g, 0) : 0.0;
+    if (ct && !OCTTransform(ct, 1, &x, &y, &z)) {
+        problem = QStringLiteral("cannot be transformed to WGS84");
+        return false;
+    }
+    lon = x;
+    lat = y;
+    return true;
+}
+
+bool numberField(OGRFeatureH feature, int index, double &out)
+{
+    if (index < 0 || !OGR_F_IsFieldSetAndNotNull(feature, index))
+        return false;
+    out = OGR_F_GetFieldAsDouble(feature, index);
+    return std::isfinite(out);
+}
+
+constexpr std::initializer_list<const char *> kAltFields = { "ele", "alt", "altitude", "height", "elevation" };
+
+} // namespace
+
+void GdalReader::ensureRegistered()
+{
+    static std::once_flag once;
+    std::call_once(once, [] { GDALAllRegister(); });
+}
+
+Expected<Track> GdalReader::readTrack(const QString &path, InputRole role, const ReadOptions &options,
+                                      ReadReport *report)
+{
+    QuietGdalErrors quiet;
+    auto opened = openLayer(path, options, false);
+    if (!opened)
+        return opened.error();
+    OGRLayerH layer = opened->layer;
+    const std::vector<FieldInfo> fields = layerFields(layer);
+
+    auto timeField = findField(fields, options, "time", { "time", "timestamp", "datetime", "t" });
+    if (!timeField)
+        return makeError(timeField.error().message, path);
+    int timeIndex = *timeField;
+    for (size_t i = 0; i < fields.size() && timeIndex < 0; ++i)
+        if (fields[i].type == OFTDateTime)
+            timeIndex = int(i);
+    if (timeIndex < 0)
+        return makeError(QStringLiteral("no time field (expected time, timestamp, datetime or a DateTime field; "
+                                        "or map role \"time\"); the layer has: %1")
+                             .arg(fieldList(fields)),
+                         path);
+    auto altField = findField(fields, options, "alt", kAltFields);
+    auto sigmaField = findField(fields, options, "sigma", { "sigma_m", "cep_m", "sigma", "cep" });
+    if (!altField || !sigmaField)
+        return makeError((!altField ? altField.error() : sigmaField.error()).message, path);
+    const int altIndex = *altField;
+    const int sigmaIndex = *sigmaField;
+    double altScale = 1.0;
+    if (altIndex >= 0) {
+        QString unit;
+        ColumnMatcher::normalize(fields[size_t(altIndex)].name, &unit);
+        if (unit == QLatin1String("feet") || unit == QLatin1String("ft"))
+            altScale = 0.3048;
+    }
+
+    const auto format = TimeParser::formatFromName(options.timeFormat);
+    if (!format)
+        return makeError(QStringLiteral("unknown time_format \"%1\" (use %2)").arg(options.timeFormat, TimeParser::formatNames()),
+                         path);
+    TimeParser::Settings settings;
+    settings.format = *format;
+    settings.timezone = options.timezone;
+    settings.date = options.date;
+    if (options.timeBase.isValid())
+        settings.relativeBase = TimeNs(options.timeBase.toMSecsSinceEpoch()) * kNsPerMs;
+    auto parserOr = TimeParser::create(settings);
+    if (!parserOr)
+        return makeError(parserOr.error().message, path);
+    TimeParser parser = std::move(parserOr).value();
+    const OGRFieldType timeType = fields[size_t(timeIndex)].type;
+    const bool ogrDateTime = timeType == OFTDateTime || timeType == OFTDate;
+    const QString timeName = fields[size_t(timeIndex)].name;
+    if (!ogrDateTime) {
+        // Detect the text format from the first values.
+        std::vector<std::string> texts;
+        OGR_L_ResetReading(layer);
+        while (texts.size() < 20) {
+            FeaturePtr f(OGR_L_GetNextFeature(layer));
+            if (!f)
+                break;
+            if (OGR_F_IsFieldSetAndNotNull(f.get(), timeIndex))
+                texts.emplace_back(OGR_F_GetFieldAsString(f.get(), timeIndex));
+        }
+        std::vector<std::string_view> samples(texts.begin(), texts.end());
+        if (Status s = parser.resolve(samples); !s)
+            return makeError(QStringLiteral("time field \"%1\": %2 (first value \"%3\")")
+                                 .arg(timeName, s.error().message,
+                                      texts.empty() ? QString() : QString::fromStdString(texts.front())),
+                             path);
+    }
+
+    FixCollector collector(path, options.maxBadRowFraction, report);
+    ReadReport &rep = collector.report();
+    rep.preset = opened->gpx ? QStringLiteral("gpx") : QStringLiteral("ogr");
+    rep.timeFormat = ogrDateTime ? QStringLiteral("ogr datetime") : TimeParser::formatName(parser.format());
+    Q_UNUSED(role);
+    const GIntBig count = OGR_L_GetFeatureCount(layer, FALSE);
+    if (count > 0)
+        collector.reserve(size_t(count));
+
+    OGR_L_ResetReading(layer);
+    qint64 featureNumber = 0;
+    for (;;) {
+        FeaturePtr feature(OGR_L_GetNextFeature(layer));
+        if (!feature)
+            break;
+        ++featureNumber;
+        collector.countRow();
+        const QString where = QStringLiteral("feature %1").arg(featureNumber);
+        GeoFix fix;
+        fix.sourceLine = featureNumber;
+        double z = 0;
+        bool hasZ = false;
+        QString problem;
+        if (!pointOf(feature.get(), opened->toWgs84.get(), fix.lat, fix.lon, z, hasZ, problem)) {
+            collector.skipRow(0, QStringLiteral("bad geometry"), where + QStringLiteral(": ") + problem);
+            continue;
+        }
+        if (!std::isfinite(fix.lat) || !std::isfinite(fix.lon)) {
+            collector.skipRow(0, QStringLiteral("bad number"), where + QStringLiteral(": coordinates are not numbers"));
+            continue;
+        }
+        if (!(fix.lat >= -90.0 && fix.lat <= 90.0) || !(fix.lon >= -180.0 && fix.lon <= 180.0)) {
+            collector.skipRow(0, fix.lat < -90.0 || fix.lat > 90.0 ? QStringLiteral("latitude out of range")
+                                                                   : QStringLiteral("longitude out of range"),
+                              where + QStringLiteral(": %1, %2").arg(fix.lat).arg(fix.lon));
+            continue;
+        }
+        bool timeOk = false;
+        if (OGR_F_IsFieldSetAndNotNull(feature.get(), timeIndex)) {
+            if (ogrDateTime) {
+                int y = 0, mo = 0, d = 0, h = 0, mi = 0, tz = 0;
+                float sec = 0;
+                if (OGR_F_GetFieldAsDateTimeEx(feature.get(), timeIndex, &y, &mo, &d, &h, &mi, &sec, &tz)
+                    && mo >= 1 && d >= 1) {
+                    const qint64 ms = std::llround(double(sec) * 1000.0);
+                    TimeParser::CivilTime civil;
+                    civil.localSeconds = TimeParser::daysFromCivil(y, unsigned(mo), unsigned(d)) * 86400 + h * 3600
+                        + mi * 60 + ms / 1000;
+                    civil.nanos = qint32((ms % 1000) * kNsPerMs);
+                    civil.hasZone = tz >= 2; // 0 unknown, 1 local time, 100 = UTC, 100 ± n = n·15 min
+                    civil.zoneOffsetS = (tz - 100) * 15 * 60;
+                    fix.t = parser.toUtc(civil);
+                    timeOk = true;
+                }
+            } else {
+                timeOk = parser.parse(OGR_F_GetFieldAsString(feature.get(), timeIndex), fix.t);
+            }
+        }
+        if (!timeOk) {
+            collector.skipRow(0, QStringLiteral("bad time"),
+                              where + QStringLiteral(": %1 \"%2\" is not a time")
+                                          .arg(timeName, QString::fromUtf8(OGR_F_GetFieldAsString(feature.get(), timeIndex))));
+            continue;
+        }
+        double alt = 0;
+        if (numberField(feature.get(), altIndex, alt))
+            fix.alt = alt * altScale;
+        else if (hasZ)
+            fix.alt = z;
+        double sigma = 0;
+        if (numberField(feature.get(), sigmaIndex, sigma))
+            fix.sigma = sigma;
+        collector.add(fix);
+    }
+    if (featureNumber == 0)
+        return makeError(QStringLiteral("the layer \"%1\" has no features").arg(QString::fromUtf8(OGR_L_GetName(layer))),
+                         path);
+    return collector.finishTrack();
+}
+
+Expected<std::vector<Sensor>> GdalReader::readSensors(const QString &path, const ReadOptions &options,
+                                                      ReadReport *report)
+{
+    QuietGdalErrors quiet;
+    auto opened = openLayer(path, options, true);
+    if (!opened)
+        return opened.error();
+    OGRLayerH layer = opened->layer;
+    const std::vector<FieldInfo> fields = layerFields(layer);
+    auto nameField = findField(fields, options, "name", { "name", "id", "sensor", "sensor_name", "sensor_id" });
+    auto altField = findField(fields, options, "alt", kAltFields);
+    if (!nameField || !altField)
+        return makeError((!nameField ? nameField.error() : altField.error()).message, path);
+    FixCollector collector(path, options.maxBadRowFraction, report);
+    collector.report().preset = QStringLiteral("sensors");
+    std::vector<Sensor> sensors;
+    OGR_L_ResetReading(layer);
+    qint64 featureNumber = 0;
+    for (;;) {
+        FeaturePtr feature(OGR_L_GetNextFeature(layer));
+        if (!feature)
+            break;
+        ++featureNumber;
+        collector.countRow();
+        const QString where = QStringLiteral("feature %1").arg(featureNumber);
+        Sensor sensor;
+        double z = 0;
+        bool hasZ = false;
+        QString problem;
+        if (!pointOf(feature.get(), opened->toWgs84.get(), sensor.lat, sensor.lon, z, hasZ, problem)) {
+            collector.skipRow(0, QStringLiteral("bad geometry"), where + QStringLiteral(": ") + problem);
+            continue;
+        }
+        if (!(sensor.lat >= -90.0 && sensor.lat <= 90.0) || !(sensor.lon >= -180.0 && sensor.lon <= 180.0)) {
+            collector.skipRow(0, QStringLiteral("position out of range"),
+                              where + QStringLiteral(": %1, %2").arg(sensor.lat).arg(sensor.lon));
+            continue;
+        }
+        double alt = 0;
+        if (numberField(feature.get(), *altField, alt))
+            sensor.alt = alt;
+        else if (hasZ)
+            sensor.alt = z;
+        if (*nameField >= 0 && OGR_F_IsFieldSetAndNotNull(feature.get(), *nameField))
+            sensor.name = QString::fromUtf8(OGR_F_GetFieldAsString(feature.get(), *nameField)).trimmed();
+        if (sensor.name.isEmpty())
+            sensor.name = QStringLiteral("S%1").arg(sensors.size() + 1);
+        sensors.push_back(sensor);
+    }
+    if (Status s = collector.checkRows(qint64(sensors.size())); !s)
+        return s.error();
+    collector.report().rowsKept = qint64(sensors.size());
+    return sensors;
+}
+
+} // namespace skytrace

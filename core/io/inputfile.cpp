@@ -1,0 +1,21 @@
+#include "io/inputfile.h"
+
+#include <QFileInfo>
+
+namespace skytrace {
+
+Status checkInputFile(const QString &path)
+{
+    if (path.isEmpty())
+        return makeError(QStringLiteral("no input file given"));
+    const QFileInfo info(path);
+    if (!info.exists())
+        return makeError(QStringLiteral("file not found"), path);
+    if (info.isDir())
+        return makeError(QStringLiteral("is a directory, not a file"), path);
+    if (!info.isReadable())
+        return makeError(QStringLiteral("cannot be read (permission denied)"), path);
+    return Ok {};
+}
+
+} // namespace skytrace

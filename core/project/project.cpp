@@ -1,0 +1,552 @@
+#include "project/project.h"
+
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include "export/atomicwrite.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace skytrace {
+
+QString segmentModelName(SegmentModel model)
+{
+    switch (model) {
+    case SegmentModel::CV:
+        return QStringLiteral("CV");
+    case SegmentModel::CA:
+        return QStringLiteral("CA");
+    case SegmentModel::CT:
+        return QStringLiteral("CT");
+    case SegmentModel::Excluded:
+        return QStringLiteral("excluded");
+    }
+    return {};
+}
+
+std::optional<SegmentModel> parseSegmentModel(const QString &text)
+{
+    const QString t = text.trimmed().toLower();
+    if (t == QLatin1String("excluded"))
+        return SegmentModel::Excluded;
+    if (const auto m = parseMotionModel(text)) {
+        switch (*m) {
+        case MotionModel::CV:
+            return SegmentModel::CV;
+        case MotionModel::CA:
+            return SegmentModel::CA;
+        case MotionModel::CT:
+            return SegmentModel::CT;
+        }
+    }
+    return std::nullopt;
+}
+
+std::optional<MotionModel> toMotionModel(SegmentModel model)
+{
+    switch (model) {
+    case SegmentModel::CV:
+        return MotionModel::CV;
+    case SegmentModel::CA:
+        return MotionModel::CA;
+    case SegmentModel::CT:
+        return MotionModel::CT;
+    case SegmentModel::Excluded:
+        return std::nullopt;
+    }
+    return std::nullopt;
+}
+
+QString Project::displayName() const
+{
+    if (filePath.isEmpty())
+        return QStringLiteral("Untitled");
+    QString name = QFileInfo(filePath).fileName();
+    for (const auto suffix : { QLatin1String(".skytrace.json"), QLatin1String(".json") }) {
+        if (name.endsWith(suffix, Qt::CaseInsensitive)) {
+            name.chop(suffix.size());
+            break;
+        }
+    }
+    return name;
+}
+
+std::optional<QString> Project::validateSegments() const
+{
+    for (std::size_t i = 0; i < segments.size(); ++i) {
+        const Segment &s = segments[i];
+        const QString who = QStringLiteral("segments[%1] \"%2\"").arg(i).arg(s.name);
+        if (!std::isfinite(s.startS) || !std::isfinite(s.endS))
+            return QStringLiteral("%1: start_s and end_s must be finite numbers").arg(who);
+        if (s.endS < s.startS)
+            return QStringLiteral("%1: end_s %2 is before start_s %3").arg(who).arg(s.endS).arg(s.startS);
+        if (i > 0 && s.startS <= segments[i - 1].endS)
+            return QStringLiteral("%1 (%2–%3 s) overlaps segments[%4] \"%5\" (%6–%7 s); segments must be sorted and "
+                                  "must not overlap")
+                .arg(who)
+                .arg(s.startS)
+                .arg(s.endS)
+                .arg(i - 1)
+                .arg(segments[i - 1].name)
+                .arg(segments[i - 1].startS)
+                .arg(segments[i - 1].endS);
+        const auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
+        if (s.q && (!positive(s.q->qx) || !positive(s.q->qy) || (s.model == SegmentModel::CT && !positive(s.q->qOmega))))
+            return QStringLiteral("%1: q values must be positive finite numbers").arg(who);
+        if (s.r && (!positive(s.r->rx) || !positive(s.r->ry)))
+            return QStringLiteral("%1: r values must be positive finite numbers").arg(who);
+    }
+    return std::nullopt;
+}
+
+namespace {
+
+// Reading helpers: every failure names the key path so the user can find it in the file.
+class Reader
+{
+public:
+    explicit Reader(QString file)
+        : m_file(std::move(file))
+    {
+    }
+    const std::optional<Error> &error() const { return m_error; }
+    void fail(const QString &message)
+    {
+        if (!m_error)
+            m_error = makeError(message, m_file);
+    }
+
+    double number(const QJsonObject &o, const QString &key, const QString &path, double fallback)
+    {
+        const QJsonValue v = o.value(key);
+        if (v.isUndefined() || v.isNull())
+            return fallback;
+        if (!v.isDouble()) {
+            fail(QStringLiteral("\"%1.%2\" must be a number").arg(path, key));
+            return fallback;
+        }
+        return v.toDouble();
+    }
+    QString string(const QJsonObject &o, const QString &key, const QString &path, const QString &fallback)
+    {
+        const QJsonValue v = o.value(key);
+        if (v.isUndefined() || v.isNull())
+            return fallback;
+        if (!v.isString()) {
+            fail(QStringLiteral("\"%1.%2\" must be a string").arg(path, key));
+            return fallback;
+        }
+        return v.toString();
+    }
+    bool boolean(const QJsonObject &o, const QString &key, const QString &path, bool fallback)
+    {
+        const QJsonValue v = o.value(key);
+        if (v.isUndefined() || v.isNull())
+            return fallback;
+        if (!v.isBool()) {
+            fail(QStringLiteral("\"%1.%2\" must be true or false").arg(path, key));
+            return fallback;
+        }
+        return v.toBool();
+    }
+    QJsonObject object(const QJsonObject &o, const QString &key, const QString &path)
+    {
+        const QJsonValue v = o.value(key);
+        if (v.isUndefined() || v.isNull())
+            return {};
+        if (!v.isObject()) {
+            fail(QStringLiteral("\"%1%2\" must be an object").arg(path.isEmpty() ? QString() : path + QLatin1Char('.'), key));
+            return {};
+        }
+        return v.toObject();
+    }
+
+private:
+    QString m_file;
+    std::optional<Error> m_error;
+};
+
+QJsonObject withoutKeys(QJsonObject o, std::initializer_list<const char *> keys)
+{
+    for (const char *k : keys)
+        o.remove(QLatin1String(k));
+    return o;
+}
+
+QString resolve(const QDir &base, const QString &path)
+{
+    if (path.isEmpty())
+        return {};
+    return QDir::cleanPath(base.absoluteFilePath(path));
+}
+
+InputSpec readInput(Reader &r, const QJsonObject &root, const QString &key, const QDir &base, bool required)
+{
+    InputSpec in;
+    const QJsonValue v = root.value(key);
+    if (v.isUndefined() || v.isNull()) {
+        if (required)
+            r.fail(QStringLiteral("the project has no \"%1\" input").arg(key));
+        return in;
+    }
+    QJsonObject o;
+    if (v.isString())
+        o.insert(QStringLiteral("path"), v);
+    else if (v.isObject())
+        o = v.toObject();
+    else {
+        r.fail(QStringLiteral("\"%1\" must be an object with a \"path\"").arg(key));
+        return in;
+    }
+    const QString rel = r.string(o, QStringLiteral("path"), key, {});
+    if (rel.isEmpty() && required)
+        r.fail(QStringLiteral("\"%1.path\" is missing").arg(key));
+    in.path = resolve(base, rel);
+    in.format = r.string(o, QStringLiteral("format"), key, in.format);
+    in.timeFormat = r.string(o, QStringLiteral("time_format"), key, in.timeFormat);
+    in.timezone = r.string(o, QStringLiteral("timezone"), key, in.timezone);
+    const QString date = r.string(o, QStringLiteral("date"), key, {});
+    if (!date.isEmpty()) {
+        in.date = QDate::fromString(date, Qt::ISODate);
+        if (!in.date.isValid())
+            r.fail(QStringLiteral("\"%1.date\" must be a date YYYY-MM-DD, got \"%2\"").arg(key, date));
+    }
+    in.maxBadRows = r.number(o, QStringLiteral("max_bad_rows"), key, in.maxBadRows);
+    if (!(in.maxBadRows >= 0.0 && in.maxBadRows <= 1.0))
+        r.fail(QStringLiteral("\"%1.max_bad_rows\" must be a fraction between 0 and 1").arg(key));
+    const QJsonObject columns = r.object(o, QStringLiteral("columns"), key);
+    for (auto it = columns.begin(); it != columns.end(); ++it) {
+        if (!it.value().isString())
+            r.fail(QStringLiteral("\"%1.columns.%2\" must be a column name").arg(key, it.key()));
+        else
+            in.columns.insert(it.key(), it.value().toString());
+    }
+    in.extra = withoutKeys(o, { "path", "format", "time_format", "timezone", "date", "max_bad_rows", "columns" });
+    return in;
+}
+
+QJsonObject writeInput(const InputSpec &in, const QDir &base)
+{
+    QJsonObject o = in.extra;
+    o.insert(QStringLiteral("path"), in.path.isEmpty() ? QString() : base.relativeFilePath(in.path));
+    o.insert(QStringLiteral("format"), in.format);
+    o.insert(QStringLiteral("time_format"), in.timeFormat);
+    o.insert(QStringLiteral("timezone"), in.timezone);
+    if (in.date.isValid())
+        o.insert(QStringLiteral("date"), in.date.toString(Qt::ISODate));
+    if (in.maxBadRows != 0.05)
+        o.insert(QStringLiteral("max_bad_rows"), in.maxBadRows);
+    QJsonObject columns;
+    for (auto it = in.columns.begin(); it != in.columns.end(); ++it)
+        columns.insert(it.key(), it.value());
+    o.insert(QStringLiteral("columns"), columns);
+    return o;
+}
+
+int lineOfOffset(const QByteArray &data, int offset)
+{
+    return 1 + int(std::count(data.begin(), data.begin() + std::clamp(offset, 0, int(data.size())), '\n'));
+}
+
+} // namespace
+
+Expected<Project> parseProject(const QByteArray &json, const QString &path)
+{
+    QJsonParseError parseError;
+    const QJsonDocument doc = QJsonDocument::fromJson(json, &parseError);
+    if (parseError.error != QJsonParseError::NoError)
+        return makeError(QStringLiteral("not valid JSON: %1").arg(parseError.errorString()), path,
+                         lineOfOffset(json, parseError.offset));
+    if (!doc.isObject())
+        return makeError(QStringLiteral("a project file must hold a JSON object"), path, 1);
+    const QJsonObject root = doc.object();
+    const QJsonValue version = root.value(QStringLiteral("skytrace"));
+    if (version.isUndefined())
+        return makeError(QStringLiteral("not a Skytrace project: the \"skytrace\" version key is missing"), path);
+    if (!version.isDouble() || version.toDouble() != std::floor(version.toDouble()) || version.toDouble() < 1)
+        return makeError(QStringLiteral("\"skytrace\" must be the integer file version, e.g. 1"), path);
+    if (version.toInt() > Project::kVersion)
+        return makeError(QStringLiteral("project file version %1 is newer than this Skytrace reads (version %2); "
+                                        "update Skytrace to open it")
+                             .arg(version.toInt())
+                             .arg(Project::kVersion),
+                         path);
+
+    Reader r(path);
+    const QDir base = QFileInfo(path).absoluteDir();
+    Project p;
+    p.filePath = path.isEmpty() ? QString() : QFileInfo(path).absoluteFilePath();
+    p.truth = readInput(r, root, QStringLiteral("truth"), base, true);
+    p.estimates = readInput(r, root, QStringLiteral("estimates"), base, true);
+
+    const QJsonValue sensors = root.value(QStringLiteral("sensors"));
+    if (sensors.isArray()) {
+        p.sensorsInline = true;
+        const QJsonArray arr = sensors.toArray();
+        for (int i = 0; i < arr.size(); ++i) {
+            const QJsonObject s = arr.at(i).toObject();
+            const QString where = QStringLiteral("sensors[%1]").arg(i);
+            Sensor sensor;
+            sensor.name = r.string(s, QStringLiteral("name"), where, QStringLiteral("S%1").arg(i + 1));
+            sensor.lat = r.number(s, QStringLiteral("lat"), where, kNaN);
+            sensor.lon = r.number(s, QStringLiteral("lon"), where, kNaN);
+            sensor.alt = r.number(s, QStringLiteral("alt"), where, kNaN);
+            if (!(std::abs(sensor.lat) <= 90.0) || !(std::abs(sensor.lon) <= 180.0))
+                r.fail(QStringLiteral("\"%1\" needs \"lat\" in [-90, 90] and \"lon\" in [-180, 180]").arg(where));
+            p.inlineSensors.push_back(sensor);
+        }
+    } else {
+        p.sensorsFile = readInput(r, root, QStringLiteral("sensors"), base, false);
+    }
+
+    const QJsonObject frame = r.object(root, QStringLiteral("frame"), {});
+    const QString type = r.string(frame, QStringLiteral("type"), QStringLiteral("frame"), QStringLiteral("enu")).toLower();
+    if (type == QLatin1String("enu"))
+        p.frame.spec.kind = FrameSpec::Kind::Enu;
+    else if (type == QLatin1String("utm"))
+        p.frame.spec.kind = FrameSpec::Kind::Utm;
+    else if (type == QLatin1String("crs"))
+        p.frame.spec.kind = FrameSpec::Kind::Crs;
+    else
+        r.fail(QStringLiteral("\"frame.type\" must be \"enu\", \"utm\" or \"crs\", got \"%1\"").arg(type));
+    p.frame.spec.utmZone = int(r.number(frame, QStringLiteral("zone"), QStringLiteral("frame"), 0));
+    p.frame.spec.utmNorth = r.string(frame, QStringLiteral("hemisphere"), QStringLiteral("frame"), QStringLiteral("N"))
+                                .toUpper()
+        != QLatin1String("S");
+    p.frame.spec.crs = r.string(frame, QStringLiteral("crs"), QStringLiteral("frame"), {});
+    if (p.frame.spec.kind == FrameSpec::Kind::Crs && p.frame.spec.crs.isEmpty())
+        r.fail(QStringLiteral("\"frame.crs\" is needed when \"frame.type\" is \"crs\""));
+    const QJsonValue origin = frame.value(QStringLiteral("origin"));
+    if (origin.isObject()) {
+        p.frame.origin = FrameOrigin::Explicit;
+        p.frame.originLat = r.number(origin.toObject(), QStringLiteral("lat"), QStringLiteral("frame.origin"), kNaN);
+        p.frame.originLon = r.number(origin.toObject(), QStringLiteral("lon"), QStringLiteral("frame.origin"), kNaN);
+    } else if (origin.isString() && origin.toString() == QLatin1String("truth")) {
+        p.frame.origin = FrameOrigin::Truth;
+    } else if (!origin.isUndefined() && !(origin.isString() && origin.toString() == QLatin1String("sensors"))) {
+        r.fail(QStringLiteral("\"frame.origin\" must be \"sensors\", \"truth\" or {\"lat\", \"lon\"}"));
+    }
+    p.frame.extra = withoutKeys(frame, { "type", "zone", "hemisphere", "crs", "origin" });
+
+    const QJsonObject alignment = r.object(root, QStringLiteral("alignment"), {});
+    const QString mode = r.string(alignment, QStringLiteral("mode"), QStringLiteral("alignment"), QStringLiteral("interpolate"));
+    if (const auto m = parseAlignmentMode(mode))
+        p.alignment.mode = *m;
+    else
+        r.fail(QStringLiteral("\"alignment.mode\" must be \"exact\", \"nearest\" or \"interpolate\", got \"%1\"").arg(mode));
+    p.alignment.toleranceS = r.number(alignment, QStringLiteral("tolerance_s"), QStringLiteral("alignment"), 0.05);
+    p.alignment.maxGapS = r.number(alignment, QStringLiteral("max_gap_s"), QStringLiteral("alignment"), 0.5);
+    p.alignment.offsetS = r.number(alignment, QStringLiteral("offset_s"), QStringLiteral("alignment"), 0.0);
+    if (!(p.alignment.toleranceS >= 0) || !(p.alignment.maxGapS > 0) || !std::isfinite(p.alignment.offsetS))
+        r.fail(QStringLiteral("\"alignment\": tolerance_s must be ≥ 0, max_gap_s > 0 and offset_s finite"));
+
+    const QJsonObject cleaning = r.object(root, QStringLiteral("cleaning"), {});
+    p.maxErrorM = r.number(cleaning, QStringLiteral("max_error_m"), QStringLiteral("cleaning"), 60.0);
+    if (!(p.maxErrorM > 0))
+        r.fail(QStringLiteral("\"cleaning.max_error_m\" must be a positive number of metres"));
+
+    const QJsonObject filter = r.object(root, QStringLiteral("filter"), {});
+    const QString noise = r.string(filter, QStringLiteral("noise"), QStringLiteral("filter"), QStringLiteral("continuous"));
+    if (const auto n = parseNoiseConvention(noise))
+        p.filter.noise = *n;
+    else
+        r.fail(QStringLiteral("\"filter.noise\" must be \"continuous\" or \"discrete\", got \"%1\"").arg(noise));
+    const QJsonObject init = r.object(filter, QStringLiteral("init"), QStringLiteral("filter"));
+    p.filter.init.sigmaV = r.number(init, QStringLiteral("sigma_v"), QStringLiteral("filter.init"), 10.0);
+    p.filter.init.sigmaA = r.number(init, QStringLiteral("sigma_a"), QStringLiteral("filter.init"), 3.0);
+    p.filter.init.sigmaOmega = r.number(init, QStringLiteral("sigma_omega"), QStringLiteral("filter.init"), 0.3);
+    const QJsonObject gating = r.object(filter, QStringLiteral("gating"), QStringLiteral("filter"));
+    p.filter.gating.enabled = r.boolean(gating, QStringLiteral("enabled"), QStringLiteral("filter.gating"), false);
+    p.filter.gating.probability = r.number(gating, QStringLiteral("probability"), QStringLiteral("filter.gating"), 0.99);
+    p.filter.gating.maxConsecutive = int(r.number(gating, QStringLiteral("max_consecutive"), QStringLiteral("filter.gating"), 3));
+    p.filter.smoother = r.boolean(filter, QStringLiteral("smoother"), QStringLiteral("filter"), false);
+    const QString rDefault = r.string(filter, QStringLiteral("r_default"), QStringLiteral("filter"),
+                                      measurementNoisePresetName(MeasurementNoisePreset::MeanSquare));
+    if (const auto preset = parseMeasurementNoisePreset(rDefault))
+        p.filter.rDefault = *preset;
+    else
+        r.fail(QStringLiteral("\"filter.r_default\" must be \"mean-square\" or \"paper-literal\", got \"%1\"").arg(rDefault));
+    p.filter.extra = withoutKeys(filter, { "noise", "init", "gating", "smoother", "r_default" });
+    {
+        FilterSettings check;
+        check.init = p.filter.init;
+        check.gating = p.filter.gating;
+        check.model = MotionModel::CT; // checks every init sigma
+        if (const auto message = validate(check))
+            r.fail(QStringLiteral("\"filter\": %1").arg(*message));
+    }
+
+    const QJsonValue segments = root.value(QStringLiteral("segments"));
+    if (!segments.isUndefined() && !segments.isArray())
+        r.fail(QStringLiteral("\"segments\" must be an array"));
+    const QJsonArray segArray = segments.toArray();
+    for (int i = 0; i < segArray.size(); ++i) {
+        const QString where = QStringLiteral("segments[%1]").arg(i);
+        if (!segArray.at(i).isObject()) {
+            r.fail(QStringLiteral("\"%1\" must be an object").arg(where));
+            continue;
+        }
+        const QJsonObject so = segArray.at(i).toObject();
+        Segment s;
+        s.name = r.string(so, QStringLiteral("name"), where, QStringLiteral("S%1").arg(i + 1));
+        if (!so.contains(QStringLiteral("start_s")) || !so.contains(QStringLiteral("end_s")))
+            r.fail(QStringLiteral("\"%1\" needs \"start_s\" and \"end_s\"").arg(where));
+        s.startS = r.number(so, QStringLiteral("start_s"), where, 0);
+        s.endS = r.number(so, QStringLiteral("end_s"), where, 0);
+        const QString model = r.string(so, QStringLiteral("model"), where, QStringLiteral("CV"));
+        if (const auto m = parseSegmentModel(model))
+            s.model = *m;
+        else
+            r.fail(QStringLiteral("\"%1.model\" must be CV, CA, CT or excluded, got \"%2\"").arg(where, model));
+        if (so.contains(QStringLiteral("q"))) {
+            const QJsonObject q = r.object(so, QStringLiteral("q"), where);
+            ProcessNoise pn;
+            pn.qx = r.number(q, QStringLiteral("x"), where + QStringLiteral(".q"), kNaN);
+            pn.qy = r.number(q, QStringLiteral("y"), where + QStringLiteral(".q"), kNaN);
+            pn.qOmega = r.number(q, QStringLiteral("omega"), where + QStringLiteral(".q"), 0.01);
+            s.q = pn;
+        }
+        if (so.contains(QStringLiteral("r"))) {
+            const QJsonObject rr = r.object(so, QStringLiteral("r"), where);
+            MeasurementNoise mn;
+            mn.rx = r.number(rr, QStringLiteral("x"), where + QStringLiteral(".r"), kNaN);
+            mn.ry = r.number(rr, QStringLiteral("y"), where + QStringLiteral(".r"), kNaN);
+            s.r = mn;
+        }
+        s.extra = withoutKeys(so, { "name", "start_s", "end_s", "model", "q", "r" });
+        p.segments.push_back(s);
+    }
+    if (!r.error()) {
+        if (const auto message = p.validateSegments())
+            r.fail(*message);
+    }
+    p.extra = withoutKeys(root, { "skytrace", "truth", "estimates", "sensors", "frame", "alignment", "cleaning",
+                                  "filter", "segments" });
+    p.alignmentExtra = withoutKeys(alignment, { "mode", "tolerance_s", "max_gap_s", "offset_s" });
+    p.cleaningExtra = withoutKeys(cleaning, { "max_error_m" });
+
+    if (r.error())
+        return *r.error();
+    return p;
+}
+
+Expected<Project> loadProject(const QString &path)
+{
+    const QFileInfo info(path);
+    if (!info.exists())
+        return makeError(QStringLiteral("project file does not exist"), path);
+    if (info.isDir())
+        return makeError(QStringLiteral("is a folder, not a project file"), path);
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly))
+        return makeError(QStringLiteral("cannot read: %1").arg(file.errorString()), path);
+    if (file.size() > 64 * 1024 * 1024)
+        return makeError(QStringLiteral("too large for a project file (%1 MiB)").arg(file.size() >> 20), path);
+    return parseProject(file.readAll(), path);
+}
+
+QByteArray serializeProject(const Project &p, const QString &path)
+{
+    const QDir base = QFileInfo(path).absoluteDir();
+    QJsonObject root = p.extra;
+    root.insert(QStringLiteral("skytrace"), Project::kVersion);
+    root.insert(QStringLiteral("truth"), writeInput(p.truth, base));
+    root.insert(QStringLiteral("estimates"), writeInput(p.estimates, base));
+    if (p.sensorsInline) {
+        QJsonArray arr;
+        for (const Sensor &s : p.inlineSensors) {
+            QJsonObject o { { QStringLiteral("name"), s.name }, { QStringLiteral("lat"), s.lat }, { QStringLiteral("lon"), s.lon } };
+            if (std::isfinite(s.alt))
+                o.insert(QStringLiteral("alt"), s.alt);
+            arr.append(o);
+        }
+        root.insert(QStringLiteral("sensors"), arr);
+    } else if (!p.sensorsFile.path.isEmpty()) {
+        root.insert(QStringLiteral("sensors"), writeInput(p.sensorsFile, base));
+    }
+
+    QJsonObject frame = p.frame.extra;
+    switch (p.frame.spec.kind) {
+    case FrameSpec::Kind::Enu:
+        frame.insert(QStringLiteral("type"), QStringLiteral("enu"));
+        break;
+    case FrameSpec::Kind::Utm:
+        frame.insert(QStringLiteral("type"), QStringLiteral("utm"));
+        if (p.frame.spec.utmZone != 0) {
+            frame.insert(QStringLiteral("zone"), p.frame.spec.utmZone);
+            frame.insert(QStringLiteral("hemisphere"), p.frame.spec.utmNorth ? QStringLiteral("N") : QStringLiteral("S"));
+        }
+        break;
+    case FrameSpec::Kind::Crs:
+        frame.insert(QStringLiteral("type"), QStringLiteral("crs"));
+        frame.insert(QStringLiteral("crs"), p.frame.spec.crs);
+        break;
+    }
+    switch (p.frame.origin) {
+    case FrameOrigin::Sensors:
+        frame.insert(QStringLiteral("origin"), QStringLiteral("sensors"));
+        break;
+    case FrameOrigin::Truth:
+        frame.insert(QStringLiteral("origin"), QStringLiteral("truth"));
+        break;
+    case FrameOrigin::Explicit:
+        frame.insert(QStringLiteral("origin"),
+                     QJsonObject { { QStringLiteral("lat"), p.frame.originLat }, { QStringLiteral("lon"), p.frame.originLon } });
+        break;
+    }
+    root.insert(QStringLiteral("frame"), frame);
+
+    QJsonObject alignment = p.alignmentExtra;
+    alignment.insert(QStringLiteral("mode"), alignmentModeName(p.alignment.mode));
+    alignment.insert(QStringLiteral("tolerance_s"), p.alignment.toleranceS);
+    alignment.insert(QStringLiteral("max_gap_s"), p.alignment.maxGapS);
+    alignment.insert(QStringLiteral("offset_s"), p.alignment.offsetS);
+    root.insert(QStringLiteral("alignment"), alignment);
+    QJsonObject cleaning = p.cleaningExtra;
+    cleaning.insert(QStringLiteral("max_error_m"), p.maxErrorM);
+    root.insert(QStringLiteral("cleaning"), cleaning);
+
+    QJsonObject filter = p.filter.extra;
+    filter.insert(QStringLiteral("noise"), noiseConventionName(p.filter.noise));
+    filter.insert(QStringLiteral("init"),
+                  QJsonObject { { QStringLiteral("sigma_v"), p.filter.init.sigmaV },
+                                { QStringLiteral("sigma_a"), p.filter.init.sigmaA },
+                                { QStringLiteral("sigma_omega"), p.filter.init.sigmaOmega } });
+    filter.insert(QStringLiteral("gating"),
+                  QJsonObject { { QStringLiteral("enabled"), p.filter.gating.enabled },
+                                { QStringLiteral("probability"), p.filter.gating.probability },
+                                { QStringLiteral("max_consecutive"), p.filter.gating.maxConsecutive } });
+    filter.insert(QStringLiteral("smoother"), p.filter.smoother);
+    filter.insert(QStringLiteral("r_default"), measurementNoisePresetName(p.filter.rDefault));
+    root.insert(QStringLiteral("filter"), filter);
+
+    QJsonArray segments;
+    for (const Segment &s : p.segments) {
+        QJsonObject o = s.extra;
+        o.insert(QStringLiteral("name"), s.name);
+        o.insert(QStringLiteral("start_s"), s.startS);
+        o.insert(QStringLiteral("end_s"), s.endS);
+        o.insert(QStringLiteral("model"), segmentModelName(s.model));
+        if (s.q) {
+            QJsonObject q { { QStringLiteral("x"), s.q->qx }, { QStringLiteral("y"), s.q->qy } };
+            if (s.model == SegmentModel::CT)
+                q.insert(QStringLiteral("omega"), s.q->qOmega);
+            o.insert(QStringLiteral("q"), q);
+        }
+        if (s.r)
+            o.insert(QStringLiteral("r"), QJsonObject { { QStringLiteral("x"), s.r->rx }, { QStringLiteral("y"), s.r->ry } });
+        segments.append(o);
+    }
+    root.insert(QStringLiteral("segments"), segments);
+    return QJsonDocument(root).toJson(QJsonDocument::Indented);
+}
+
+Status saveProject(const Project &project, const QString &path)
+{
+    return writeFileAtomically(path, serializeProject(project, path));
+}
+
+} // namespace skytrace

@@ -1,0 +1,129 @@
+#pragma once
+
+// The project: everything a user sets up for one experiment, as stored in a `*.skytrace.json` file
+// (DESIGN §8, version 1). A plain value type: the GUI's document owns one and edits it through undo
+// commands; the analysis pipeline reads it. Input paths are held absolute in memory and written
+// relative to the project file on save, so Save As to another folder keeps them valid.
+// Unknown keys of the file are kept (in `extra` members) and written back on save.
+
+#include "data/alignment.h"
+#include "data/track.h"
+#include "geo/localframe.h"
+#include "tracking/filtersettings.h"
+#include "tracking/noisedefaults.h"
+#include "util/expected.h"
+
+#include <QDate>
+#include <QHash>
+#include <QJsonObject>
+#include <QString>
+
+#include <optional>
+#include <vector>
+
+namespace skytrace {
+
+// One input file and how to read it.
+struct InputSpec
+{
+    QString path;                   // absolute (resolved against the project file's folder)
+    QString format = QStringLiteral("auto");
+    QHash<QString, QString> columns; // role ("time", "lat", ...) -> column name
+    QString timeFormat = QStringLiteral("auto");
+    QString timezone = QStringLiteral("UTC");
+    QDate date;                     // for hh:mm:ss times
+    double maxBadRows = 0.05;       // fraction of invalid rows that makes the file an error
+    QJsonObject extra;              // unknown keys, kept on save
+};
+
+enum class SegmentModel { CV, CA, CT, Excluded };
+QString segmentModelName(SegmentModel model);
+std::optional<SegmentModel> parseSegmentModel(const QString &text);
+std::optional<MotionModel> toMotionModel(SegmentModel model);
+
+struct Segment
+{
+    QString name;
+    double startS = 0.0; // seconds from t0, inclusive
+    double endS = 0.0;   // inclusive
+    SegmentModel model = SegmentModel::CV;
+    std::optional<ProcessNoise> q;     // nullopt: default from the truth in the segment (§6)
+    std::optional<MeasurementNoise> r; // nullopt: default from the segment's clean errors (§6)
+    QJsonObject extra;
+
+    bool contains(double t) const { return t >= startS && t <= endS; }
+    friend bool operator==(const Segment &a, const Segment &b)
+    {
+        auto sameQ = [](const std::optional<ProcessNoise> &x, const std::optional<ProcessNoise> &y) {
+            return x.has_value() == y.has_value()
+                && (!x || (x->qx == y->qx && x->qy == y->qy && x->qOmega == y->qOmega));
+        };
+        auto sameR = [](const std::optional<MeasurementNoise> &x, const std::optional<MeasurementNoise> &y) {
+            return x.has_value() == y.has_value() && (!x || (x->rx == y->rx && x->ry == y->ry));
+        };
+        return a.name == b.name && a.startS == b.startS && a.endS == b.endS && a.model == b.model
+            && sameQ(a.q, b.q) && sameR(a.r, b.r);
+    }
+};
+
+enum class FrameOrigin { Sensors, Truth, Explicit };
+
+struct FrameSettings
+{
+    FrameSpec spec;
+    FrameOrigin origin = FrameOrigin::Sensors;
+    double originLat = 0.0; // for Explicit
+    double originLon = 0.0;
+    QJsonObject extra;
+};
+
+struct FilterConfig
+{
+    NoiseConvention noise = NoiseConvention::Continuous;
+    FilterInit init;
+    GatingOptions gating;
+    bool smoother = false;
+    MeasurementNoisePreset rDefault = MeasurementNoisePreset::MeanSquare;
+    QJsonObject extra;
+};
+
+struct Project
+{
+    static constexpr int kVersion = 1;
+
+    QString filePath; // where it was loaded from / last saved to; empty for a new project
+
+    InputSpec truth;
+    InputSpec estimates;
+    InputSpec sensorsFile;               // used when inlineSensors is empty
+    std::vector<Sensor> inlineSensors;   // "sensors": [ {name, lat, lon}, ... ]
+    bool sensorsInline = false;
+
+    FrameSettings frame;
+    AlignmentSettings alignment;
+    double maxErrorM = 60.0; // cleaning threshold
+    FilterConfig filter;
+    std::vector<Segment> segments;
+
+    QJsonObject extra;          // unknown top-level keys
+    QJsonObject alignmentExtra; // unknown keys of "alignment"
+    QJsonObject cleaningExtra;  // unknown keys of "cleaning"
+
+    // Display name: the file name without ".skytrace.json", or "Untitled".
+    QString displayName() const;
+
+    // Segments sorted, non-overlapping, valid times and noise values: nullopt if fine, else a message
+    // naming the segment ("segments[2] \"S3\": end_s 10 is before start_s 12").
+    std::optional<QString> validateSegments() const;
+};
+
+// Reads and validates a project file. Errors name the file and, for JSON syntax errors, the line.
+Expected<Project> loadProject(const QString &path);
+// Parses project JSON as if it had been read from `path` (relative paths resolve against its folder).
+Expected<Project> parseProject(const QByteArray &json, const QString &path);
+// The JSON of a project as it would be saved to `path` (input paths relative to that file's folder).
+QByteArray serializeProject(const Project &project, const QString &path);
+// Atomic save (QSaveFile): the old file stays intact if anything fails.
+Status saveProject(const Project &project, const QString &path);
+
+} // namespace skytrace

@@ -1,0 +1,66 @@
+#pragma once
+
+// Constant-velocity motion model (DESIGN §6), s = [x, y, vx, vy]. A stateless value type: the EKF,
+// the smoother and the IMM are templated on it, so everything is fixed-size and inline.
+
+#include "tracking/filtersettings.h"
+#include "tracking/processnoiseblocks.h"
+
+#include <Eigen/Core>
+
+#include <array>
+
+namespace skytrace::tracking {
+
+struct CvModel
+{
+    static constexpr int N = 4;
+    static constexpr MotionModel kModel = MotionModel::CV;
+    static constexpr std::array<int, N> kCommonIndex { 0, 1, 2, 3 };
+    using State = Eigen::Matrix<double, N, 1>;
+    using Matrix = Eigen::Matrix<double, N, N>;
+
+    static State f(const State &s, double T) noexcept
+    {
+        State out = s;
+        out.head<2>() += T * s.segment<2>(2);
+        return out;
+    }
+
+    static Matrix F(const State &, double T) noexcept
+    {
+        Matrix m = Matrix::Identity();
+        m(0, 2) = T;
+        m(1, 3) = T;
+        return m;
+    }
+
+    // f and F together (one evaluation of the shared terms; the EKF's predict uses this).
+    static State propagate(const State &s, double T, Matrix &jacobian) noexcept
+    {
+        jacobian = F(s, T);
+        return f(s, T);
+    }
+
+    static Matrix Q(double T, const ProcessNoise &q, NoiseConvention c) noexcept
+    {
+        const Eigen::Matrix2d b = velocityNoiseBlock(T, c);
+        Matrix m = Matrix::Zero();
+        const double qi[2] = { q.qx, q.qy };
+        for (int i = 0; i < 2; ++i) {
+            m(i, i) = qi[i] * b(0, 0);
+            m(i, i + 2) = m(i + 2, i) = qi[i] * b(0, 1);
+            m(i + 2, i + 2) = qi[i] * b(1, 1);
+        }
+        return m;
+    }
+
+    // Diagonal of P₀ (§7): position from R, velocity from the prior.
+    static State initialVariances(const MeasurementNoise &r, const FilterInit &init) noexcept
+    {
+        const double v2 = init.sigmaV * init.sigmaV;
+        return State(r.rx, r.ry, v2, v2);
+    }
+};
+
+} // namespace skytrace::tracking

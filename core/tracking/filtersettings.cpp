@@ -1,0 +1,99 @@
+#include "tracking/filtersettings.h"
+
+#include <cmath>
+
+namespace skytrace {
+
+QString motionModelName(MotionModel model)
+{
+    switch (model) {
+    case MotionModel::CV:
+        return QStringLiteral("CV");
+    case MotionModel::CA:
+        return QStringLiteral("CA");
+    case MotionModel::CT:
+        return QStringLiteral("CT");
+    }
+    return {};
+}
+
+std::optional<MotionModel> parseMotionModel(const QString &text)
+{
+    const QString t = text.trimmed();
+    for (MotionModel m : { MotionModel::CV, MotionModel::CA, MotionModel::CT }) {
+        if (t.compare(motionModelName(m), Qt::CaseInsensitive) == 0)
+            return m;
+    }
+    return std::nullopt;
+}
+
+QString noiseConventionName(NoiseConvention convention)
+{
+    switch (convention) {
+    case NoiseConvention::Continuous:
+        return QStringLiteral("continuous");
+    case NoiseConvention::Discrete:
+        return QStringLiteral("discrete");
+    }
+    return {};
+}
+
+std::optional<NoiseConvention> parseNoiseConvention(const QString &text)
+{
+    const QString t = text.trimmed();
+    for (NoiseConvention c : { NoiseConvention::Continuous, NoiseConvention::Discrete }) {
+        if (t.compare(noiseConventionName(c), Qt::CaseInsensitive) == 0)
+            return c;
+    }
+    return std::nullopt;
+}
+
+namespace {
+
+    // A variance or standard deviation: zero would make P or S singular, NaN poisons every later step.
+    std::optional<QString> checkPositive(const char *key, double value)
+    {
+        if (std::isfinite(value) && value > 0.0)
+            return std::nullopt;
+        return QStringLiteral("%1 must be a positive finite number, got %2")
+            .arg(QLatin1StringView(key), QString::number(value));
+    }
+
+} // namespace
+
+std::optional<QString> validate(const FilterSettings &s)
+{
+    const struct
+    {
+        const char *key;
+        double value;
+        bool used;
+    } checks[] = {
+        { "q.x", s.q.qx, true },
+        { "q.y", s.q.qy, true },
+        { "q.omega", s.q.qOmega, s.model == MotionModel::CT },
+        { "r.x", s.r.rx, true },
+        { "r.y", s.r.ry, true },
+        { "init.sigma_v", s.init.sigmaV, true },
+        { "init.sigma_a", s.init.sigmaA, s.model == MotionModel::CA },
+        { "init.sigma_omega", s.init.sigmaOmega, s.model == MotionModel::CT },
+    };
+    for (const auto &c : checks) {
+        if (!c.used)
+            continue;
+        if (auto message = checkPositive(c.key, c.value))
+            return message;
+    }
+    if (s.gating.enabled) {
+        const double p = s.gating.probability;
+        if (!(p > 0.0 && p < 1.0)) // also rejects NaN
+            return QStringLiteral("gating.probability must lie strictly between 0 and 1, got %1")
+                .arg(QString::number(p));
+        if (s.gating.maxConsecutive < 0)
+            return QStringLiteral("gating.max_consecutive must be 0 or more, got %1")
+                .arg(s.gating.maxConsecutive);
+    }
+    return std::nullopt;
+}
+
+} // namespace skytrace

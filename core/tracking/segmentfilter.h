@@ -1,0 +1,60 @@
+#pragma once
+
+// The per-segment filter run of DESIGN §5–7: one motion model, one set of parameters, the EKF from the
+// first to the last measurement of the segment, with optional NIS gating and RTS smoothing. A plain
+// function of its inputs, called by the analysis pipeline once per segment and run (raw / clean), by
+// the headless runner and by tests alike.
+//
+//   std::vector<FilterPoint> filtered, smoothed;           // keep them: capacity is reused
+//   if (auto problem = validate(settings)) { /* refuse, show *problem */ }
+//   runSegmentFilter(measurements, settings, filtered, settings.smoother ? &smoothed : nullptr);
+//   filtered[k].position() is the EKF output for measurements[k].
+
+#include "tracking/commonstate.h"
+#include "tracking/filtersettings.h"
+
+#include <Eigen/Core>
+
+#include <limits>
+#include <span>
+#include <vector>
+
+namespace skytrace {
+
+// One RF position estimate in the project frame: t in seconds (from t0), z = (x, y) in metres.
+struct Measurement
+{
+    double t = 0.0;
+    Eigen::Vector2d z = Eigen::Vector2d::Zero();
+};
+
+// The filter's output at one measurement. The estimate is in the common layout
+// [x, y, vx, vy, ax, ay, ω]; components the model does not have are 0 with zero (co)variance.
+struct FilterPoint
+{
+    CommonState state = CommonState::Zero();
+    CommonCovariance covariance = CommonCovariance::Zero();
+    // νᵀS⁻¹ν of this point's measurement against the prediction; NaN at the first point and wherever
+    // the filter was (re)initialised. For a gated point it is the value that failed the gate.
+    double nis = std::numeric_limits<double>::quiet_NaN();
+    bool gated = false;         // measurement rejected by the gate: the output is the prediction
+    bool reinitialized = false; // filter restarted here (s = [z, 0, …], P = P₀): output is z
+
+    Eigen::Vector2d position() const { return state.head<2>(); }
+    Eigen::Matrix2d positionCovariance() const { return covariance.topLeftCorner<2, 2>(); }
+    Eigen::Vector2d velocity() const { return state.segment<2>(kVx); }
+};
+
+// Runs the EKF of settings.model over one segment's measurements (sorted by t; T = t_k − t_k−1 <= 0
+// means no prediction step). filtered gets one point per measurement; the first is z₀ with covariance
+// R. If `smoothed` is non-null it gets the RTS-smoothed run when settings.smoother is set (equal to
+// `filtered` at the last point and at each point before a re-initialisation; nis/gated/reinitialized
+// copied from the forward run), and is cleared otherwise. Vectors are resized, never shrunk in
+// capacity: reuse them across calls and the only allocations are the first calls' (also for the
+// smoother's internal per-thread buffers). Preconditions: validate(settings) returned nullopt and all
+// inputs are finite; otherwise the outputs are unspecified (NaN), but the call is still safe.
+// Thread-safe: concurrent calls on different output vectors are fine.
+void runSegmentFilter(std::span<const Measurement> measurements, const FilterSettings &settings,
+                      std::vector<FilterPoint> &filtered, std::vector<FilterPoint> *smoothed) noexcept;
+
+} // namespace skytrace

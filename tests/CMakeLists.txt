@@ -1,0 +1,41 @@
+# One QtTest executable per tst_*.cpp file; the file name (without tst_) is the test name.
+# Core tests link only skytrace_core; widget/app tests also link the widgets library.
+
+set(SKYTRACE_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set(SKYTRACE_SOURCE_DIR ${PROJECT_SOURCE_DIR})
+
+function(skytrace_add_tests dir)
+    cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+    file(GLOB _tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/tst_*.cpp)
+    foreach(_src IN LISTS _tests)
+        get_filename_component(_name ${_src} NAME_WE)
+        set(_target ${dir}_${_name})
+        add_executable(${_target} ${_src})
+        target_link_libraries(${_target} PRIVATE ${ARG_LIBS} Qt6::Test)
+        target_compile_definitions(${_target} PRIVATE
+            SKYTRACE_TEST_DATA_DIR="${SKYTRACE_TEST_DATA_DIR}"
+            SKYTRACE_SOURCE_DIR="${SKYTRACE_SOURCE_DIR}"
+            SKYTRACE_BINARY_DIR="${PROJECT_BINARY_DIR}")
+        skytrace_set_warnings(${_target})
+        add_test(NAME ${_target} COMMAND ${_target})
+        set_tests_properties(${_target} PROPERTIES
+            ENVIRONMENT "QT_QPA_PLATFORM=offscreen;LC_ALL=C.UTF-8" TIMEOUT 300)
+    endforeach()
+endfunction()
+
+skytrace_add_tests(core LIBS skytrace_core)
+if(TARGET skytrace_widgets)
+    skytrace_add_tests(widgets LIBS skytrace_widgets)
+endif()
+if(TARGET skytrace_app)
+    skytrace_add_tests(app LIBS skytrace_app)
+endif()
+
+if(SKYTRACE_BUILD_BENCHMARKS)
+    find_package(benchmark CONFIG)
+    if(benchmark_FOUND)
+        add_subdirectory(bench)
+    else()
+        message(STATUS "Google Benchmark not found: benchmarks not built")
+    endif()
+endif()

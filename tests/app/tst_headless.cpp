@@ -1,0 +1,247 @@
+// End-to-end tests of `skytrace --headless`: the real binary, real files on disk, exit codes and the
+// one-line messages of DESIGN §9.
+
+#include <QDir>
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <cmath>
+
+namespace {
+
+const QString kBinary = QStringLiteral(SKYTRACE_BINARY_DIR "/app/skytrace");
+
+struct Run
+{
+    int exitCode = -1;
+    QString out;
+    QString err;
+};
+
+Run runSkytrace(const QStringList &args)
+{
+    QProcess p;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
+    p.setProcessEnvironment(env);
+    p.start(kBinary, args);
+    if (!p.waitForFinished(120000))
+        return {};
+    return { p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -2, QString::fromUtf8(p.readAllStandardOutput()),
+             QString::fromUtf8(p.readAllStandardError()) };
+}
+
+void writeFile(const QString &path, const QByteArray &data)
+{
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write(data);
+}
+
+// A straight east-bound flight at 10 m/s near Raleigh, truth at 10 Hz for 60 s; estimates at 1 Hz with
+// a fixed north offset of `offsetDeg` (and one big glitch), so every error is known in closed form.
+QByteArray truthCsv()
+{
+    QByteArray csv = "time,lat,lon,alt\n";
+    for (int i = 0; i <= 600; ++i) {
+        const double t = i * 0.1;
+        const double lon = -78.66 + t * 10.0 / 90000.0; // ~ 0.9 m per 1e-5 deg at 35.77 N
+        csv += QStringLiteral("2024-05-14T14:00:%1Z,35.77,%2,100\n")
+                   .arg(t, 6, 'f', 3, QLatin1Char('0'))
+                   .arg(lon, 0, 'f', 9)
+                   .toUtf8();
+    }
+    return csv;
+}
+
+QByteArray estimatesCsv(double offsetDeg, bool glitch)
+{
+    QByteArray csv = "time,lat,lon\n";
+    for (int i = 1; i < 60; ++i) {
+        const double t = i + 0.05;
+        const double lon = -78.66 + t * 10.0 / 90000.0;
+        const double lat = 35.77 + offsetDeg + ((glitch && i == 30) ? 0.0015 : 0.0);
+        csv += QStringLiteral("2024-05-14T14:00:%1Z,%2,%3\n")
+                   .arg(t, 6, 'f', 3, QLatin1Char('0'))
+                   .arg(lat, 0, 'f', 9)
+                   .arg(lon, 0, 'f', 9)
+                   .toUtf8();
+    }
+    return csv;
+}
+
+QByteArray projectJson(const QString &truth, const QString &estimates, const QString &extra = {})
+{
+    return QStringLiteral(R"({"skytrace": 1, "truth": {"path": "%1"}, "estimates": {"path": "%2"},
+        "sensors": [{"name": "A", "lat": 35.769, "lon": -78.661}, {"name": "B", "lat": 35.771, "lon": -78.659}]%3})")
+        .arg(truth, estimates, extra)
+        .toUtf8();
+}
+
+} // namespace
+
+class TestHeadless : public QObject
+{
+    Q_OBJECT
+private slots:
+    void helpAndVersion()
+    {
+        const Run help = runSkytrace({ QStringLiteral("--help") });
+        QCOMPARE(help.exitCode, 0);
+        QVERIFY(help.out.contains(QStringLiteral("--headless")));
+        const Run version = runSkytrace({ QStringLiteral("--version") });
+        QCOMPARE(version.exitCode, 0);
+        QVERIFY(version.out.startsWith(QStringLiteral("skytrace ")));
+        QCOMPARE(runSkytrace({ QStringLiteral("--headless") }).exitCode, 1);
+        QCOMPARE(runSkytrace({ QStringLiteral("--bogus") }).exitCode, 1);
+        QCOMPARE(runSkytrace({ QStringLiteral("--headless"), QStringLiteral("--demo"), QStringLiteral("--out"),
+                               QStringLiteral("/tmp/x"), QStringLiteral("--formats"), QStringLiteral("bmp") })
+                     .exitCode,
+                 1);
+    }
+
+    void analysisOfAKnownExperiment()
+    {
+        QTemporaryDir dir;
+        writeFile(dir.filePath(QStringLiteral("gps.csv")), truthCsv());
+        writeFile(dir.filePath(QStringLiteral("rf.csv")), estimatesCsv(0.0001, true)); // ≈ 11.09 m north
+        writeFile(dir.filePath(QStringLiteral("p.skytrace.json")),
+                  projectJson(QStringLiteral("gps.csv"), QStringLiteral("rf.csv"),
+                              QStringLiteral(R"(, "segments": [{"name": "S1", "start_s": 0, "end_s": 59.5, "model": "CV"}])")));
+        const QString out = dir.filePath(QStringLiteral("out"));
+        const Run r = runSkytrace({ QStringLiteral("--headless"), QStringLiteral("--project"),
+                                    dir.filePath(QStringLiteral("p.skytrace.json")), QStringLiteral("--out"), out,
+                                    QStringLiteral("--formats"), QStringLiteral("png") });
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+
+        QFile reportFile(out + QStringLiteral("/report.json"));
+        QVERIFY(reportFile.open(QIODevice::ReadOnly));
+        const QJsonObject report = QJsonDocument::fromJson(reportFile.readAll()).object();
+        const QJsonObject counts = report.value(QStringLiteral("counts")).toObject();
+        QCOMPARE(counts.value(QStringLiteral("truth_samples")).toInt(), 601);
+        QCOMPARE(counts.value(QStringLiteral("estimates")).toInt(), 59);
+        QCOMPARE(counts.value(QStringLiteral("paired")).toInt(), 59);
+        QCOMPARE(counts.value(QStringLiteral("unpaired")).toInt(), 0);
+        QCOMPARE(counts.value(QStringLiteral("cleaned_away")).toInt(), 1); // the glitch (≈ 177 m)
+
+        // Independent number: 0.0001° of latitude at 35.77° N on WGS84 is M·Δφ with the meridian radius
+        // M = a(1−e²)/(1−e² sin²φ)^1.5 → 11.0935 m (the local frame is at height 0, no altitude).
+        const double a = 6378137.0, f = 1 / 298.257223563, e2 = f * (2 - f);
+        const double s = std::sin(35.77 * M_PI / 180);
+        const double meridian = a * (1 - e2) / std::pow(1 - e2 * s * s, 1.5);
+        const double expected = meridian * 0.0001 * M_PI / 180;
+        const QJsonObject clean = report.value(QStringLiteral("overall")).toObject().value(QStringLiteral("rf_clean")).toObject();
+        QCOMPARE(clean.value(QStringLiteral("n")).toInt(), 58);
+        QVERIFY2(std::abs(clean.value(QStringLiteral("mean")).toDouble() - expected) < 0.02,
+                 qPrintable(QString::number(clean.value(QStringLiteral("mean")).toDouble())));
+        QVERIFY(clean.value(QStringLiteral("std")).toDouble() < 0.02);
+        const QJsonObject raw = report.value(QStringLiteral("overall")).toObject().value(QStringLiteral("rf_raw")).toObject();
+        QVERIFY(std::abs(raw.value(QStringLiteral("max")).toDouble() - meridian * 0.0016 * M_PI / 180) < 0.1);
+
+        QFile points(out + QStringLiteral("/points.csv"));
+        QVERIFY(points.open(QIODevice::ReadOnly));
+        const QList<QByteArray> lines = points.readAll().split('\n');
+        QCOMPARE(lines.front(), QByteArray("k,t_s,time_utc,segment,model,gps_x_m,gps_y_m,rf_x_m,rf_y_m,rf_err_m,clean,"
+                                           "ekf_raw_x_m,ekf_raw_y_m,ekf_raw_err_m,ekf_clean_x_m,ekf_clean_y_m,"
+                                           "ekf_clean_err_m,gated"));
+        QCOMPARE(lines.size(), 59 + 2); // header, 59 rows, trailing empty
+        const QList<QByteArray> first = lines[1].split(',');
+        QCOMPARE(first.size(), 18);
+        QCOMPARE(first[0], QByteArray("1"));
+        QCOMPARE(first[2], QByteArray("2024-05-14T14:00:01.050Z"));
+        QCOMPARE(first[3], QByteArray("S1"));
+        QCOMPARE(first[10], QByteArray("1"));
+        QCOMPARE(lines[30].split(',')[10], QByteArray("0")); // the glitch is not clean
+        QVERIFY(QFile::exists(out + QStringLiteral("/segments.tex")));
+        QVERIFY(QFile::exists(out + QStringLiteral("/segments.md")));
+    }
+
+    void badInput_data()
+    {
+        QTest::addColumn<QByteArray>("truth");
+        QTest::addColumn<QByteArray>("estimates");
+        QTest::addColumn<QString>("extra");
+        QTest::addColumn<QString>("file");    // the file the message must name
+        QTest::addColumn<QString>("problem"); // a word of the problem
+        QTest::addColumn<QString>("line");    // ":N" when a line applies
+
+        const QByteArray truth = truthCsv();
+        const QByteArray est = estimatesCsv(0.0001, false);
+        QTest::newRow("empty truth") << QByteArray() << est << QString() << "gps.csv" << "empty" << QString();
+        QTest::newRow("header only") << QByteArray("time,lat,lon\n") << est << QString() << "gps.csv" << "row" << QString();
+        QTest::newRow("missing lat") << QByteArray("time,lon\n2024-05-14T14:00:00Z,-78.6\n") << est << QString()
+                                     << "gps.csv" << "lat" << ":1";
+        QTest::newRow("missing lon") << truth << QByteArray("time,lat\n2024-05-14T14:00:01Z,35.77\n") << QString()
+                                     << "rf.csv" << "lon" << ":1";
+        QTest::newRow("missing time") << QByteArray("lat,lon\n35.77,-78.66\n") << est << QString() << "gps.csv"
+                                      << "time" << ":1";
+        QTest::newRow("unparseable time") << QByteArray("time,lat,lon\nyesterday,35.77,-78.66\nlater,35.77,-78.66\n")
+                                          << est << QString() << "gps.csv" << "time" << ":2";
+        QByteArray outOfRange = "time,lat,lon\n";
+        for (int i = 0; i < 10; ++i)
+            outOfRange += QStringLiteral("2024-05-14T14:00:0%1Z,%2,-78.66\n").arg(i).arg(i < 5 ? 95.0 : 35.77).toUtf8();
+        QTest::newRow("lat out of range") << outOfRange << est << QString() << "gps.csv" << "lat" << ":2";
+        QByteArray lonOut = "time,lat,lon\n";
+        for (int i = 0; i < 10; ++i)
+            lonOut += QStringLiteral("2024-05-14T14:00:0%1Z,35.77,%2\n").arg(i).arg(i < 5 ? 200.0 : -78.66).toUtf8();
+        QTest::newRow("lon out of range") << truth << lonOut << QString() << "rf.csv" << "lon" << ":2";
+        QByteArray later = estimatesCsv(0.0001, false);
+        later.replace("2024-05-14", "2024-05-15");
+        QTest::newRow("no overlap") << truth << later << QString() << "rf.csv" << "overlap" << QString();
+        QTest::newRow("unknown version") << truth << est << QStringLiteral("VERSION") << "p.skytrace.json" << "newer"
+                                         << QString();
+        QTest::newRow("missing file") << truth << est << QStringLiteral("MISSING") << "nothere.csv" << "not found"
+                                      << QString();
+    }
+    void badInput()
+    {
+        QFETCH(QByteArray, truth);
+        QFETCH(QByteArray, estimates);
+        QFETCH(QString, extra);
+        QFETCH(QString, file);
+        QFETCH(QString, problem);
+        QFETCH(QString, line);
+        QTemporaryDir dir;
+        writeFile(dir.filePath(QStringLiteral("gps.csv")), truth);
+        writeFile(dir.filePath(QStringLiteral("rf.csv")), estimates);
+        QByteArray project = projectJson(QStringLiteral("gps.csv"),
+                                         extra == QLatin1String("MISSING") ? QStringLiteral("nothere.csv") : QStringLiteral("rf.csv"));
+        if (extra == QLatin1String("VERSION"))
+            project.replace("\"skytrace\": 1", "\"skytrace\": 7");
+        writeFile(dir.filePath(QStringLiteral("p.skytrace.json")), project);
+        const Run r = runSkytrace({ QStringLiteral("--headless"), QStringLiteral("--project"),
+                                    dir.filePath(QStringLiteral("p.skytrace.json")), QStringLiteral("--out"),
+                                    dir.filePath(QStringLiteral("out")) });
+        QCOMPARE(r.exitCode, 2);
+        const QStringList errLines = r.err.trimmed().split(QLatin1Char('\n'));
+        QCOMPARE(errLines.size(), 1);
+        const QString message = errLines.front();
+        QVERIFY2(message.contains(file), qPrintable(message));
+        QVERIFY2(message.contains(problem, Qt::CaseInsensitive), qPrintable(message));
+        if (!line.isEmpty())
+            QVERIFY2(message.contains(file + line), qPrintable(message));
+        QVERIFY(!QFile::exists(dir.filePath(QStringLiteral("out/report.json"))));
+    }
+
+    void cannotWriteOutput()
+    {
+        QTemporaryDir dir;
+        writeFile(dir.filePath(QStringLiteral("gps.csv")), truthCsv());
+        writeFile(dir.filePath(QStringLiteral("rf.csv")), estimatesCsv(0.0001, false));
+        writeFile(dir.filePath(QStringLiteral("p.skytrace.json")), projectJson(QStringLiteral("gps.csv"), QStringLiteral("rf.csv")));
+        writeFile(dir.filePath(QStringLiteral("blocker")), "a file, not a folder");
+        const Run r = runSkytrace({ QStringLiteral("--headless"), QStringLiteral("--project"),
+                                    dir.filePath(QStringLiteral("p.skytrace.json")), QStringLiteral("--out"),
+                                    dir.filePath(QStringLiteral("blocker/out")) });
+        QCOMPARE(r.exitCode, 3);
+        QVERIFY(r.err.contains(QStringLiteral("blocker")));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestHeadless)
+#include "tst_headless.moc"

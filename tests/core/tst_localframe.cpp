@@ -1,0 +1,118 @@
+#include "geo/localframe.h"
+
+#include <QTest>
+
+#include <cmath>
+#include <numbers>
+
+using namespace skytrace;
+
+// Independent reference: the local ENU east/north of a small offset, from the WGS84 radii of curvature
+// (N = a/sqrt(1-e²sin²φ) for east, M = a(1-e²)/(1-e²sin²φ)^1.5 for north).
+static double primeVerticalRadius(double latDeg)
+{
+    const double a = 6378137.0;
+    const double f = 1.0 / 298.257223563;
+    const double e2 = f * (2 - f);
+    const double s = std::sin(latDeg * std::numbers::pi / 180.0);
+    return a / std::sqrt(1 - e2 * s * s);
+}
+
+class TestLocalFrame : public QObject
+{
+    Q_OBJECT
+private slots:
+    void enuKnownDistance()
+    {
+        auto frame = LocalFrame::create(FrameSpec {}, 47.0, 8.0);
+        QVERIFY2(frame, qPrintable(frame ? QString() : frame.error().toString()));
+        const Eigen::Vector2d p = frame->toLocal(47.0, 8.001);
+        // 0.001° east at 47°N: 76.06 m (issue #2), ±0.01 m.
+        QVERIFY2(std::abs(p.x() - 76.06) < 0.01, qPrintable(QString::number(p.x(), 'f', 4)));
+        QVERIFY(std::abs(p.y()) < 0.01); // topocentric: the point drops slightly below the tangent plane
+        const double expectedEast
+            = primeVerticalRadius(47.0) * std::cos(47.0 * std::numbers::pi / 180.0) * 0.001 * std::numbers::pi / 180.0;
+        QVERIFY(std::abs(p.x() - expectedEast) < 0.001);
+        const Eigen::Vector2d o = frame->toLocal(47.0, 8.0);
+        QVERIFY(o.norm() < 1e-6);
+    }
+
+    void roundTrip_data()
+    {
+        QTest::addColumn<int>("kind");
+        QTest::addColumn<double>("lat");
+        QTest::addColumn<double>("lon");
+        QTest::newRow("enu near") << 0 << 47.0012 << 7.9987;
+        QTest::newRow("enu 5 km") << 0 << 47.04 << 8.05;
+        QTest::newRow("utm") << 1 << 47.0012 << 7.9987;
+        QTest::newRow("crs epsg") << 2 << 47.0012 << 7.9987;
+        QTest::newRow("crs proj") << 3 << 47.0012 << 7.9987;
+    }
+    void roundTrip()
+    {
+        QFETCH(int, kind);
+        QFETCH(double, lat);
+        QFETCH(double, lon);
+        FrameSpec spec;
+        spec.kind = FrameSpec::Kind(std::min(kind, 2));
+        spec.crs = kind == 2 ? QStringLiteral("EPSG:32632")
+                             : QStringLiteral("+proj=tmerc +lat_0=47 +lon_0=8 +k=1 +x_0=0 +y_0=0 +ellps=WGS84 +units=m");
+        auto frame = LocalFrame::create(spec, 47.0, 8.0);
+        QVERIFY2(frame, qPrintable(frame ? QString() : frame.error().toString()));
+        const Eigen::Vector2d p = frame->toLocal(lat, lon);
+        const GeoPoint back = frame->toGeo(p.x(), p.y());
+        QVERIFY2(std::abs(back.lat - lat) < 1e-9, qPrintable(QString::number(back.lat - lat)));
+        QVERIFY(std::abs(back.lon - lon) < 1e-9);
+    }
+
+    void batchMatchesSingle()
+    {
+        auto frame = LocalFrame::create(FrameSpec {}, 35.77, -78.657);
+        QVERIFY(frame);
+        std::vector<double> a { 35.771, 35.769, 35.7705 };
+        std::vector<double> b { -78.656, -78.658, -78.657 };
+        const auto lat = a;
+        const auto lon = b;
+        frame->toLocal(a.data(), b.data(), 3);
+        for (int i = 0; i < 3; ++i) {
+            const Eigen::Vector2d p = frame->toLocal(lat[i], lon[i]);
+            QCOMPARE(a[i], p.x());
+            QCOMPARE(b[i], p.y());
+        }
+    }
+
+    void utmZone()
+    {
+        QCOMPARE(LocalFrame::utmZoneFor(35.77, -78.66), 17);
+        QCOMPARE(LocalFrame::utmZoneFor(47.0, 8.0), 32);
+        QCOMPARE(LocalFrame::utmZoneFor(60.0, 5.0), 32); // Norway exception
+        FrameSpec spec;
+        spec.kind = FrameSpec::Kind::Utm;
+        auto frame = LocalFrame::create(spec, 35.77, -78.66);
+        QVERIFY(frame);
+        QCOMPARE(frame->utmZone(), 17);
+        QVERIFY(frame->utmNorth());
+        QCOMPARE(frame->description(), QStringLiteral("utm 17N"));
+        // UTM easting of the central meridian (-81° for zone 17) is 500 km.
+        const Eigen::Vector2d cm = frame->toLocal(35.77, -81.0);
+        QVERIFY(std::abs(cm.x() - 500000.0) < 1e-3);
+    }
+
+    void badSpecs()
+    {
+        FrameSpec spec;
+        spec.kind = FrameSpec::Kind::Crs;
+        spec.crs = QStringLiteral("EPSG:999999");
+        auto unknown = LocalFrame::create(spec, 47, 8);
+        QVERIFY(!unknown);
+        QVERIFY(unknown.error().message.contains(QStringLiteral("EPSG:999999")));
+        spec.crs = QStringLiteral("EPSG:4326");
+        auto geographic = LocalFrame::create(spec, 47, 8);
+        QVERIFY(!geographic);
+        QVERIFY(geographic.error().message.contains(QStringLiteral("geographic")));
+        QVERIFY(!LocalFrame::create(FrameSpec {}, 95, 8));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestLocalFrame)
+#include "tst_localframe.moc"

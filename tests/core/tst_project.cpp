@@ -1,0 +1,151 @@
+#include "project/project.h"
+
+#include <QDir>
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QTemporaryDir>
+#include <QTest>
+
+using namespace skytrace;
+
+namespace {
+const char *kExample = R"({
+  "skytrace": 1,
+  "truth":     {"path": "gps.csv", "format": "auto", "columns": {"time": "ts"}, "time_format": "auto", "timezone": "UTC", "note": "kept"},
+  "estimates": {"path": "sub/rf.csv"},
+  "sensors":   {"path": "sensors.csv"},
+  "frame":     {"type": "utm", "origin": "sensors"},
+  "alignment": {"mode": "nearest", "tolerance_s": 0.1, "max_gap_s": 0.5, "offset_s": -1.5},
+  "cleaning":  {"max_error_m": 55},
+  "filter":    {"noise": "discrete", "init": {"sigma_v": 8, "sigma_a": 2, "sigma_omega": 0.2},
+                "gating": {"enabled": true, "probability": 0.95, "max_consecutive": 4},
+                "smoother": true},
+  "segments":  [{"name": "S1", "start_s": 12.0, "end_s": 40.5, "model": "CT",
+                 "q": {"x": 0.5, "y": 0.5, "omega": 0.01}, "r": {"x": 60, "y": 60}, "colour": "red"},
+                {"name": "S2", "start_s": 41, "end_s": 60, "model": "excluded"}],
+  "future_section": {"a": 1}
+})";
+} // namespace
+
+class TestProject : public QObject
+{
+    Q_OBJECT
+private slots:
+    void parseExample()
+    {
+        auto p = parseProject(kExample, QStringLiteral("/data/exp/flight.skytrace.json"));
+        QVERIFY2(p, qPrintable(p ? QString() : p.error().toString()));
+        QCOMPARE(p->truth.path, QStringLiteral("/data/exp/gps.csv"));
+        QCOMPARE(p->estimates.path, QStringLiteral("/data/exp/sub/rf.csv"));
+        QCOMPARE(p->truth.columns.value(QStringLiteral("time")), QStringLiteral("ts"));
+        QCOMPARE(p->frame.spec.kind, FrameSpec::Kind::Utm);
+        QCOMPARE(p->alignment.mode, AlignmentMode::Nearest);
+        QCOMPARE(p->alignment.offsetS, -1.5);
+        QCOMPARE(p->maxErrorM, 55.0);
+        QCOMPARE(p->filter.noise, NoiseConvention::Discrete);
+        QCOMPARE(p->filter.init.sigmaV, 8.0);
+        QVERIFY(p->filter.gating.enabled);
+        QCOMPARE(p->filter.gating.maxConsecutive, 4);
+        QVERIFY(p->filter.smoother);
+        QCOMPARE(int(p->segments.size()), 2);
+        QCOMPARE(p->segments[0].model, SegmentModel::CT);
+        QVERIFY(p->segments[0].q);
+        QCOMPARE(p->segments[0].q->qOmega, 0.01);
+        QCOMPARE(p->segments[0].r->ry, 60.0);
+        QCOMPARE(p->segments[1].model, SegmentModel::Excluded);
+        QVERIFY(!p->segments[1].q);
+        QCOMPARE(p->displayName(), QStringLiteral("flight"));
+    }
+
+    void saveKeepsUnknownKeysAndRelativePaths()
+    {
+        QTemporaryDir dir;
+        auto p = parseProject(kExample, dir.filePath(QStringLiteral("a.skytrace.json")));
+        QVERIFY(p);
+        const QString target = dir.filePath(QStringLiteral("nested/b.skytrace.json"));
+        QVERIFY(QDir().mkpath(dir.filePath(QStringLiteral("nested"))));
+        QVERIFY(saveProject(*p, target));
+        QFile f(target);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QJsonObject root = QJsonDocument::fromJson(f.readAll()).object();
+        QCOMPARE(root.value(QStringLiteral("truth")).toObject().value(QStringLiteral("path")).toString(),
+                 QStringLiteral("../gps.csv"));
+        QCOMPARE(root.value(QStringLiteral("truth")).toObject().value(QStringLiteral("note")).toString(),
+                 QStringLiteral("kept"));
+        QCOMPARE(root.value(QStringLiteral("future_section")).toObject().value(QStringLiteral("a")).toInt(), 1);
+        QCOMPARE(root.value(QStringLiteral("segments")).toArray().at(0).toObject().value(QStringLiteral("colour")).toString(),
+                 QStringLiteral("red"));
+        // Reloading gives the same project (paths resolve to the same absolute files).
+        auto again = loadProject(target);
+        QVERIFY2(again, qPrintable(again ? QString() : again.error().toString()));
+        QCOMPARE(again->truth.path, p->truth.path);
+        QCOMPARE(again->estimates.path, p->estimates.path);
+        QCOMPARE(again->segments.size(), p->segments.size());
+        for (std::size_t i = 0; i < p->segments.size(); ++i)
+            QVERIFY(again->segments[i] == p->segments[i]);
+        QCOMPARE(again->filter.gating.probability, 0.95);
+        QCOMPARE(serializeProject(*again, target), serializeProject(*p, target));
+    }
+
+    void errors_data()
+    {
+        QTest::addColumn<QByteArray>("json");
+        QTest::addColumn<QString>("expected");
+        QTest::addColumn<int>("line");
+        QTest::newRow("syntax") << QByteArray("{\n \"skytrace\": 1,\n \"truth\": ,\n}") << QStringLiteral("not valid JSON") << 3;
+        QTest::newRow("not object") << QByteArray("[1]") << QStringLiteral("JSON object") << 1;
+        QTest::newRow("no version") << QByteArray(R"({"truth": "a.csv"})") << QStringLiteral("version key is missing") << 0;
+        QTest::newRow("newer") << QByteArray(R"({"skytrace": 2, "truth": "a", "estimates": "b"})")
+                               << QStringLiteral("version 2 is newer") << 0;
+        QTest::newRow("no truth") << QByteArray(R"({"skytrace": 1, "estimates": "b"})") << QStringLiteral("no \"truth\"") << 0;
+        QTest::newRow("bad mode") << QByteArray(R"({"skytrace":1,"truth":"a","estimates":"b","alignment":{"mode":"x"}})")
+                                  << QStringLiteral("alignment.mode") << 0;
+        QTest::newRow("bad model") << QByteArray(R"({"skytrace":1,"truth":"a","estimates":"b","segments":[{"name":"A","start_s":0,"end_s":1,"model":"jerk"}]})")
+                                   << QStringLiteral("segments[0].model") << 0;
+        QTest::newRow("end before start") << QByteArray(R"({"skytrace":1,"truth":"a","estimates":"b","segments":[{"name":"A","start_s":5,"end_s":1}]})")
+                                          << QStringLiteral("before start_s") << 0;
+        QTest::newRow("overlap") << QByteArray(R"({"skytrace":1,"truth":"a","estimates":"b","segments":[{"name":"A","start_s":0,"end_s":10},{"name":"B","start_s":5,"end_s":20}]})")
+                                 << QStringLiteral("overlaps") << 0;
+        QTest::newRow("negative q") << QByteArray(R"({"skytrace":1,"truth":"a","estimates":"b","segments":[{"name":"A","start_s":0,"end_s":10,"q":{"x":-1,"y":1}}]})")
+                                    << QStringLiteral("q values must be positive") << 0;
+        QTest::newRow("zero r") << QByteArray(R"({"skytrace":1,"truth":"a","estimates":"b","segments":[{"name":"A","start_s":0,"end_s":10,"r":{"x":0,"y":1}}]})")
+                                << QStringLiteral("r values must be positive") << 0;
+        QTest::newRow("bad sigma") << QByteArray(R"({"skytrace":1,"truth":"a","estimates":"b","filter":{"init":{"sigma_v":0}}})")
+                                   << QStringLiteral("sigma_v") << 0;
+        QTest::newRow("bad threshold") << QByteArray(R"({"skytrace":1,"truth":"a","estimates":"b","cleaning":{"max_error_m":-3}})")
+                                       << QStringLiteral("max_error_m") << 0;
+    }
+    void errors()
+    {
+        QFETCH(QByteArray, json);
+        QFETCH(QString, expected);
+        QFETCH(int, line);
+        auto p = parseProject(json, QStringLiteral("x.skytrace.json"));
+        QVERIFY(!p);
+        QVERIFY2(p.error().message.contains(expected), qPrintable(p.error().toString()));
+        QCOMPARE(p.error().file, QStringLiteral("x.skytrace.json"));
+        QCOMPARE(int(p.error().line), line);
+    }
+
+    void missingFile()
+    {
+        auto p = loadProject(QStringLiteral("/nonexistent/p.skytrace.json"));
+        QVERIFY(!p);
+        QVERIFY(p.error().toString().startsWith(QStringLiteral("/nonexistent/p.skytrace.json: ")));
+    }
+
+    void inlineSensors()
+    {
+        auto p = parseProject(R"({"skytrace":1,"truth":"a","estimates":"b","sensors":[{"name":"N1","lat":35.77,"lon":-78.66},{"name":"N2","lat":35.771,"lon":-78.659,"alt":90}]})",
+                              QStringLiteral("/tmp/x.json"));
+        QVERIFY(p);
+        QVERIFY(p->sensorsInline);
+        QCOMPARE(int(p->inlineSensors.size()), 2);
+        QCOMPARE(p->inlineSensors[1].alt, 90.0);
+    }
+};
+
+QTEST_GUILESS_MAIN(TestProject)
+#include "tst_project.moc"

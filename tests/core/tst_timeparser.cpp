@@ -1,0 +1,225 @@
+// TimeParser: every format against hand-computed nanosecond values (days counted from
+// 1970-01-01 by hand: 2021-01-01 = day 18628, 2021-09-06 = day 18876).
+
+#include "data/timeparser.h"
+
+#include <QTest>
+
+#include <string>
+
+using namespace skytrace;
+
+Q_DECLARE_METATYPE(skytrace::TimeFormat)
+
+namespace {
+
+// 2021-09-06T02:47:58Z = 18876 * 86400 + 2*3600 + 47*60 + 58
+constexpr qint64 kFlightS = 1630896478;
+
+TimeParser makeParser(TimeFormat format, const QString &zone = QStringLiteral("UTC"), QDate date = {})
+{
+    TimeParser::Settings s;
+    s.format = format;
+    s.timezone = zone;
+    s.date = date;
+    auto p = TimeParser::create(s);
+    if (!p)
+        qFatal("cannot create parser: %s", qPrintable(p.error().toString()));
+    return std::move(p).value();
+}
+
+} // namespace
+
+class TestTimeParser : public QObject
+{
+    Q_OBJECT
+private slots:
+    void daysFromCivil()
+    {
+        QCOMPARE(TimeParser::daysFromCivil(1970, 1, 1), 0);
+        QCOMPARE(TimeParser::daysFromCivil(2021, 1, 1), 18628);
+        QCOMPARE(TimeParser::daysFromCivil(2021, 9, 6), 18876);
+        QCOMPARE(TimeParser::daysFromCivil(1969, 12, 31), -1);
+        // Against Qt's independent Julian day arithmetic over a wide range.
+        for (QDate d(1900, 1, 1); d < QDate(2101, 1, 1); d = d.addDays(37))
+            QCOMPARE(TimeParser::daysFromCivil(d.year(), unsigned(d.month()), unsigned(d.day())),
+                     d.toJulianDay() - 2440588);
+    }
+
+    void parse_data()
+    {
+        QTest::addColumn<TimeFormat>("format");
+        QTest::addColumn<QString>("zone");
+        QTest::addColumn<QDate>("date");
+        QTest::addColumn<QString>("text");
+        QTest::addColumn<qint64>("expected");
+        const QString utc = QStringLiteral("UTC");
+        const qint64 s = kFlightS * kNsPerSecond;
+        QTest::newRow("iso Z ms") << TimeFormat::Iso << utc << QDate() << "2021-09-06T02:47:58.123Z"
+                                  << qint64(1630896478123000000);
+        QTest::newRow("iso epoch") << TimeFormat::Iso << utc << QDate() << "1970-01-01T00:00:00Z" << qint64(0);
+        QTest::newRow("iso leap day") << TimeFormat::Iso << utc << QDate() << "2000-02-29T12:00:00Z"
+                                      << qint64(951825600) * kNsPerSecond;
+        QTest::newRow("iso +02:00") << TimeFormat::Iso << utc << QDate() << "2021-09-06T04:47:58.123+02:00"
+                                    << s + 123000000;
+        QTest::newRow("iso -0500") << TimeFormat::Iso << utc << QDate() << "2021-09-05T21:47:58.123-0500"
+                                   << s + 123000000;
+        QTest::newRow("iso -04:30 day wrap") << TimeFormat::Iso << utc << QDate() << "2021-09-05T22:17:58-04:30" << s;
+        QTest::newRow("iso +05") << TimeFormat::Iso << utc << QDate() << "2021-09-06T07:47:58+05" << s;
+        QTest::newRow("iso no zone = configured") << TimeFormat::Iso << QStringLiteral("+01:00") << QDate()
+                                                  << "2021-09-06T03:47:58" << s;
+        QTest::newRow("iso zone beats configured") << TimeFormat::Iso << QStringLiteral("+01:00") << QDate()
+                                                   << "2021-09-06T02:47:58Z" << s;
+        QTest::newRow("iso date only") << TimeFormat::Iso << utc << QDate() << "2021-09-06" << qint64(18876) * 86400 * kNsPerSecond;
+        const char *fractions[] = { "1", "12", "123", "1234", "12345", "123456", "1234567", "12345678", "123456789" };
+        const qint64 nanos[] = { 100000000, 120000000, 123000000, 123400000, 123450000,
+                                 123456000, 123456700, 123456780, 123456789 };
+        for (int i = 0; i < 9; ++i)
+            QTest::addRow("fraction %d digits", i + 1)
+                << TimeFormat::Iso << utc << QDate() << QStringLiteral("2021-09-06T02:47:58.%1Z").arg(QLatin1String(fractions[i]))
+                << s + nanos[i];
+        QTest::newRow("fraction 12 digits truncated") << TimeFormat::Iso << utc << QDate() << "2021-09-06T02:47:58.123456789999Z"
+                                                      << s + 123456789;
+        QTest::newRow("datetime") << TimeFormat::DateTime << utc << QDate() << "2021-09-06 02:47:58.5" << s + 500000000;
+        QTest::newRow("datetime Berlin summer") << TimeFormat::DateTime << QStringLiteral("Europe/Berlin") << QDate()
+                                                << "2021-09-06 04:47:58" << s;
+        QTest::newRow("datetime Berlin winter") << TimeFormat::DateTime << QStringLiteral("Europe/Berlin") << QDate()
+                                                << "2021-01-15 13:00:00" << qint64(1610712000) * kNsPerSecond;
+        QTest::newRow("datetime fixed +05:30") << TimeFormat::DateTime << QStringLiteral("+05:30") << QDate()
+                                               << "2021-09-06 08:17:58" << s;
+        QTest::newRow("datetime UTC-5") << TimeFormat::DateTime << QStringLiteral("UTC-5") << QDate()
+                                        << "2021-09-05 21:47:58" << s;
+        QTest::newRow("epoch s") << TimeFormat::EpochSeconds << utc << QDate() << "1630896478.123" << s + 123000000;
+        QTest::newRow("epoch s 9 digits") << TimeFormat::EpochSeconds << utc << QDate() << "1630896478.123456789"
+                                          << s + 123456789;
+        QTest::newRow("epoch ms") << TimeFormat::EpochMillis << utc << QDate() << "1630896478123" << s + 123000000;
+        QTest::newRow("epoch ms fraction") << TimeFormat::EpochMillis << utc << QDate() << "1630896478123.5"
+                                           << s + 123500000;
+        QTest::newRow("hms on date") << TimeFormat::Hms << utc << QDate(2021, 9, 6) << "02:47:58.123" << s + 123000000;
+        QTest::newRow("hms on date Berlin") << TimeFormat::Hms << QStringLiteral("Europe/Berlin") << QDate(2021, 9, 6)
+                                            << "04:47:58" << s;
+        QTest::newRow("hms single-digit hour") << TimeFormat::Hms << utc << QDate(2021, 9, 6) << "2:47:58" << s;
+        QTest::newRow("relative") << TimeFormat::Relative << utc << QDate() << "12.5" << qint64(12500000000);
+        QTest::newRow("relative negative") << TimeFormat::Relative << utc << QDate() << "-0.25" << qint64(-250000000);
+        QTest::newRow("relative on date") << TimeFormat::Relative << utc << QDate(2021, 9, 6) << "10078"
+                                          << s; // 2*3600 + 47*60 + 58 s after 00:00
+    }
+
+    void parse()
+    {
+        QFETCH(TimeFormat, format);
+        QFETCH(QString, zone);
+        QFETCH(QDate, date);
+        QFETCH(QString, text);
+        QFETCH(qint64, expected);
+        const TimeParser parser = makeParser(format, zone, date);
+        const std::string bytes = text.toStdString();
+        TimeNs t = 0;
+        QVERIFY2(parser.parse(bytes, t), qPrintable(text));
+        QCOMPARE(t, expected);
+    }
+
+    void garbage_data()
+    {
+        QTest::addColumn<TimeFormat>("format");
+        QTest::addColumn<QString>("text");
+        QTest::newRow("empty") << TimeFormat::Iso << "";
+        QTest::newRow("word") << TimeFormat::Iso << "abc";
+        QTest::newRow("month 13") << TimeFormat::Iso << "2021-13-01T00:00:00Z";
+        QTest::newRow("feb 29 2021") << TimeFormat::Iso << "2021-02-29T00:00:00Z";
+        QTest::newRow("hour 24") << TimeFormat::Iso << "2021-09-06T24:00:00Z";
+        QTest::newRow("empty fraction") << TimeFormat::Iso << "2021-09-06T02:47:58.Z";
+        QTest::newRow("bad zone") << TimeFormat::Iso << "2021-09-06T02:47:58+2";
+        QTest::newRow("bad separator") << TimeFormat::Iso << "2021-09-06X02:47:58";
+        QTest::newRow("trailing junk") << TimeFormat::Iso << "2021-09-06T02:47:58Zjunk";
+        QTest::newRow("epoch word") << TimeFormat::EpochSeconds << "12a";
+        QTest::newRow("epoch dot only") << TimeFormat::EpochSeconds << ".";
+        QTest::newRow("epoch overflow") << TimeFormat::EpochSeconds << "99999999999999999999";
+        QTest::newRow("hms minutes 60") << TimeFormat::Hms << "12:60:00";
+        QTest::newRow("hms iso") << TimeFormat::Hms << "2021-09-06T02:47:58Z";
+        QTest::newRow("relative iso") << TimeFormat::Relative << "2021-09-06";
+    }
+
+    void garbage()
+    {
+        QFETCH(TimeFormat, format);
+        QFETCH(QString, text);
+        const TimeParser parser = makeParser(format, QStringLiteral("UTC"), QDate(2021, 9, 6));
+        TimeNs t = 0;
+        QVERIFY(!parser.parse(text.toStdString(), t));
+    }
+
+    void noFloatDriftAt1e9Seconds()
+    {
+        const TimeParser s = makeParser(TimeFormat::EpochSeconds);
+        const TimeParser iso = makeParser(TimeFormat::Iso);
+        for (int ms = 0; ms < 1000; ++ms) {
+            const QString frac = QStringLiteral("%1").arg(ms, 3, 10, QLatin1Char('0'));
+            const qint64 expected = kFlightS * kNsPerSecond + qint64(ms) * kNsPerMs;
+            TimeNs a = 0, b = 0;
+            QVERIFY(s.parse((QString::number(kFlightS) + QLatin1Char('.') + frac).toStdString(), a));
+            QVERIFY(iso.parse((QStringLiteral("2021-09-06T02:47:58.") + frac + QLatin1Char('Z')).toStdString(), b));
+            QCOMPARE(a, expected);
+            QCOMPARE(b, expected);
+        }
+    }
+
+    void detect_data()
+    {
+        QTest::addColumn<QString>("samples"); // separated by |
+        QTest::addColumn<int>("expected"); // -1 = none
+        QTest::newRow("iso") << "2021-09-06T02:47:58Z|2021-09-06T02:47:59Z" << int(TimeFormat::Iso);
+        QTest::newRow("datetime") << "2021-09-06 02:47:58|2021-09-06 02:47:59" << int(TimeFormat::DateTime);
+        QTest::newRow("epoch s") << "1630896478.1|1630896478.2" << int(TimeFormat::EpochSeconds);
+        QTest::newRow("epoch ms") << "1630896478100|1630896478200" << int(TimeFormat::EpochMillis);
+        QTest::newRow("relative") << "0|0.1|0.2" << int(TimeFormat::Relative);
+        QTest::newRow("hms") << "02:47:58.1|02:47:58.2" << int(TimeFormat::Hms);
+        QTest::newRow("one bad of three") << "x|2021-09-06T02:47:58Z|2021-09-06T02:47:59Z"
+                                          << int(TimeFormat::Iso);
+        QTest::newRow("garbage") << "abc|def" << -1;
+        QTest::newRow("empty") << "" << -1;
+    }
+
+    void detect()
+    {
+        QFETCH(QString, samples);
+        QFETCH(int, expected);
+        std::vector<std::string> bytes;
+        for (const QString &s : samples.split(QLatin1Char('|'), Qt::SkipEmptyParts))
+            bytes.push_back(s.toStdString());
+        const std::vector<std::string_view> views(bytes.begin(), bytes.end());
+        const auto format = TimeParser::detectFormat(views);
+        QCOMPARE(format ? int(*format) : -1, expected);
+    }
+
+    void createErrors()
+    {
+        TimeParser::Settings s;
+        s.timezone = QStringLiteral("Mars/Olympus_Mons");
+        QVERIFY(!TimeParser::create(s));
+        s.timezone = QStringLiteral("UTC");
+        s.format = TimeFormat::Hms; // no date
+        QVERIFY(!TimeParser::create(s));
+        QCOMPARE(TimeParser::formatFromName(QStringLiteral("epoch_ms")), std::optional(TimeFormat::EpochMillis));
+        QVERIFY(!TimeParser::formatFromName(QStringLiteral("julian")));
+    }
+
+    void resolveAuto()
+    {
+        TimeParser::Settings s;
+        auto p = TimeParser::create(s);
+        QVERIFY(p);
+        const std::vector<std::string_view> samples = { "1630896478123", "1630896478223" };
+        QVERIFY(p->resolve(samples));
+        QCOMPARE(p->format(), TimeFormat::EpochMillis);
+        TimeNs t = 0;
+        QVERIFY(p->parse("1630896478123", t));
+        QCOMPARE(t, qint64(1630896478123000000));
+        auto q = TimeParser::create(s);
+        const std::vector<std::string_view> hms = { "02:47:58" };
+        QVERIFY(!q->resolve(hms)); // times of day need a date
+    }
+};
+
+QTEST_GUILESS_MAIN(TestTimeParser)
+#include "tst_timeparser.moc"
