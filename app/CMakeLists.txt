@@ -2,7 +2,7 @@
 # so that tests/app can drive them; the executable is a thin main.cpp.
 file(GLOB SKYTRACE_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
 list(FILTER SKYTRACE_APP_SOURCES EXCLUDE REGEX "/main\\.cpp$")
-if(NOT TARGET skytrace_widgets)
+if(NOT TARGET skytrace_widgets OR NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/guiapp.cpp)
     list(FILTER SKYTRACE_APP_SOURCES EXCLUDE REGEX "/(mainwindow|gui)[^/]*\\.(cpp|h)$")
 endif()
 
@@ -11,7 +11,9 @@ target_include_directories(skytrace_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(skytrace_app PUBLIC skytrace_core Qt6::Gui)
 if(TARGET skytrace_widgets)
     target_link_libraries(skytrace_app PUBLIC skytrace_widgets)
-    target_compile_definitions(skytrace_app PUBLIC SKYTRACE_WITH_GUI=1)
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/guiapp.cpp)
+        target_compile_definitions(skytrace_app PUBLIC SKYTRACE_WITH_GUI=1)
+    endif()
 endif()
 target_compile_definitions(skytrace_app PRIVATE
     SKYTRACE_SOURCE_DEMO_DIR="${PROJECT_SOURCE_DIR}/resources/demo")

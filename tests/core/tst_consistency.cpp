@@ -224,6 +224,8 @@ private slots:
         settings.noise = convention;
         settings.q = model == MotionModel::CA ? ProcessNoise { 0.05, 0.1, 0.0 } : ProcessNoise { 0.5, 0.8, 1e-3 };
         settings.r = { 25, 16 };
+        if (qEnvironmentVariableIsSet("SO")) settings.init.sigmaOmega = qEnvironmentVariable("SO").toDouble();
+        if (qEnvironmentVariableIsSet("QO")) settings.q.qOmega = qEnvironmentVariable("QO").toDouble();
         QVERIFY(!validate(settings));
         const Simulator sim(model, convention, settings.q);
         const int n = sim.dim();
