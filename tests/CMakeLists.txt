@@ -39,3 +39,15 @@ if(SKYTRACE_BUILD_BENCHMARKS)
         message(STATUS "Google Benchmark not found: benchmarks not built")
     endif()
 endif()
+
+# Packaging metadata must validate (the tools come with install-deps).
+find_program(DESKTOP_FILE_VALIDATE desktop-file-validate)
+find_program(APPSTREAMCLI appstreamcli)
+if(DESKTOP_FILE_VALIDATE)
+    add_test(NAME packaging_desktop_file
+             COMMAND ${DESKTOP_FILE_VALIDATE} ${PROJECT_SOURCE_DIR}/packaging/io.github.skytrace.Skytrace.desktop)
+endif()
+if(APPSTREAMCLI)
+    add_test(NAME packaging_metainfo
+             COMMAND ${APPSTREAMCLI} validate --no-net ${PROJECT_SOURCE_DIR}/packaging/io.github.skytrace.Skytrace.metainfo.xml)
+endif()
