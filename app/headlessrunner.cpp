@@ -6,6 +6,10 @@
 #include "export/pointscsv.h"
 #include "export/reportjson.h"
 #include "export/tableexport.h"
+#include "export/trackexport.h"
+#ifdef SKYTRACE_WITH_GUI
+#include "figures/figureexporter.h"
+#endif
 
 #include <QDir>
 #include <QJsonDocument>
@@ -61,6 +65,19 @@ int runHeadless(const CommandLine &options, QTextStream &out, QTextStream &err)
             return ExitCannotWrite;
         }
     }
+    // Tracks back in WGS84 (GPX, KML, GeoJSON) and the figures in every requested format.
+    if (const Status s = exportAllTracks(r, dir.absolutePath(), &written); !s) {
+        err << s.error().toString() << '\n';
+        return ExitCannotWrite;
+    }
+#ifdef SKYTRACE_WITH_GUI
+    if (const Status s
+        = FigureExporter::exportAllFigures(r, dir.absolutePath(), options.formats, options.sizeInches, options.dpi, &written);
+        !s) {
+        err << s.error().toString() << '\n';
+        return ExitCannotWrite;
+    }
+#endif
 
     for (const QString &w : r.result.warnings)
         err << "warning: " << w << '\n';

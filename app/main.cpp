@@ -12,8 +12,12 @@
 #include <QCoreApplication>
 #include <QTextStream>
 
+#include <cerrno>
 #include <cstdio>
 #include <cstring>
+
+#include <sys/stat.h>
+#include <unistd.h>
 
 int main(int argc, char *argv[])
 {
@@ -24,6 +28,13 @@ int main(int argc, char *argv[])
         headless = headless || std::strcmp(argv[i], "--headless") == 0;
     if (headless && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
         qputenv("QT_QPA_PLATFORM", "offscreen");
+    // Batch and CI environments often have no XDG_RUNTIME_DIR; Qt then warns on stderr, which would
+    // break the "one line on stderr" contract of bad input. Give it the private folder it would pick.
+    if (headless && qEnvironmentVariableIsEmpty("XDG_RUNTIME_DIR")) {
+        const QByteArray dir = QByteArray("/tmp/runtime-") + QByteArray::number(qulonglong(getuid()));
+        if (::mkdir(dir.constData(), 0700) == 0 || errno == EEXIST)
+            qputenv("XDG_RUNTIME_DIR", dir);
+    }
 
     QStringList arguments;
     for (int i = 0; i < argc; ++i)

@@ -58,8 +58,8 @@ inline bool fraction(const char *&p, const char *e, qint32 &nanos) noexcept
             ++n;
         }
     }
-    static constexpr qint32 kScale[10] = { 1000000000, 100000000, 10000000, 1000000, 100000,
-                                           10000,      1000,      100,      10,      1 };
+    static constexpr qint32 kScale[10]
+        = { 1000000000, 100000000, 10000000, 1000000, 100000, 10000, 1000, 100, 10, 1 };
     nanos = v * kScale[n];
     return true;
 }
@@ -234,7 +234,8 @@ bool TimeParser::parseDecimal(std::string_view text, TimeNs unitNs, TimeNs &out)
     qint64 whole = 0;
     int intDigits = 0;
     for (; p != e && isDigit(*p); ++p, ++intDigits) {
-        if (__builtin_mul_overflow(whole, qint64(10), &whole) || __builtin_add_overflow(whole, *p - '0', &whole))
+        if (__builtin_mul_overflow(whole, qint64(10), &whole)
+            || __builtin_add_overflow(whole, *p - '0', &whole))
             return false;
     }
     // Fraction: keep as many digits as the unit resolves (unitNs = 10^k ns → 9 - k digits... any).
@@ -314,7 +315,10 @@ QString TimeParser::formatName(TimeFormat format)
     return {};
 }
 
-QString TimeParser::formatNames() { return QStringLiteral("auto, iso, datetime, epoch_s, epoch_ms, hms, relative"); }
+QString TimeParser::formatNames()
+{
+    return QStringLiteral("auto, iso, datetime, epoch_s, epoch_ms, hms, relative");
+}
 
 Expected<TimeParser> TimeParser::create(const Settings &settings)
 {
@@ -334,13 +338,14 @@ Expected<TimeParser> TimeParser::create(const Settings &settings)
     }
     if (settings.date.isValid()) {
         parser.m_dateLocalSeconds = daysFromCivil(settings.date.year(), unsigned(settings.date.month()),
-                                                  unsigned(settings.date.day()))
+                                        unsigned(settings.date.day()))
             * kSecondsPerDay;
     }
     if (settings.relativeBase) {
         parser.m_relativeBase = *settings.relativeBase;
     } else if (settings.date.isValid()) {
-        parser.m_relativeBase = (parser.m_dateLocalSeconds - parser.zoneOffsetForLocal(parser.m_dateLocalSeconds))
+        parser.m_relativeBase
+            = (parser.m_dateLocalSeconds - parser.zoneOffsetForLocal(parser.m_dateLocalSeconds))
             * kNsPerSecond;
     }
     if (settings.format == TimeFormat::Hms && !settings.date.isValid())
@@ -399,10 +404,11 @@ Status TimeParser::resolve(const std::vector<std::string_view> &samples)
         return Ok {};
     const auto detected = detectFormat(samples);
     if (!detected)
-        return makeError(QStringLiteral("time format not recognised; set time_format to one of: %1")
-                             .arg(formatNames()));
+        return makeError(
+            QStringLiteral("time format not recognised; set time_format to one of: %1").arg(formatNames()));
     if (*detected == TimeFormat::Hms && !m_settings.date.isValid())
-        return makeError(QStringLiteral("times are times of day (hh:mm:ss) without a date; set the date option"));
+        return makeError(
+            QStringLiteral("times are times of day (hh:mm:ss) without a date; set the date option"));
     m_settings.format = *detected;
     return Ok {};
 }

@@ -26,7 +26,16 @@
 
 namespace skytrace {
 
-enum class TimeFormat { Auto, Iso, DateTime, EpochSeconds, EpochMillis, Hms, Relative };
+enum class TimeFormat
+{
+    Auto,
+    Iso,
+    DateTime,
+    EpochSeconds,
+    EpochMillis,
+    Hms,
+    Relative
+};
 
 class TimeParser
 {
@@ -35,8 +44,8 @@ public:
     {
         TimeFormat format = TimeFormat::Auto;
         QString timezone = QStringLiteral("UTC"); // for values without a zone
-        QDate date;                               // for Hms (and the base of Relative when set)
-        std::optional<TimeNs> relativeBase;       // base of Relative; else `date` at 00:00, else 0
+        QDate date; // for Hms (and the base of Relative when set)
+        std::optional<TimeNs> relativeBase; // base of Relative; else `date` at 00:00, else 0
     };
 
     // Fails on an unknown time zone, or Hms without a date.

@@ -15,10 +15,8 @@ struct StatRow
     const char *label;
     double ErrorStatistics::*member;
 };
-constexpr StatRow kRows[] = { { "min", &ErrorStatistics::min },
-                              { "max", &ErrorStatistics::max },
-                              { "mean", &ErrorStatistics::mean },
-                              { "std", &ErrorStatistics::std } };
+constexpr StatRow kRows[] = { { "min", &ErrorStatistics::min }, { "max", &ErrorStatistics::max },
+    { "mean", &ErrorStatistics::mean }, { "std", &ErrorStatistics::std } };
 
 // Segments that appear in the tables: filtered (not excluded) ones.
 std::vector<const SegmentResult *> tableSegments(const AnalysisResult &result)
@@ -30,10 +28,7 @@ std::vector<const SegmentResult *> tableSegments(const AnalysisResult &result)
     return out;
 }
 
-QString fmt(double v)
-{
-    return std::isfinite(v) ? QString::number(v, 'f', 2) : QString();
-}
+QString fmt(double v) { return std::isfinite(v) ? QString::number(v, 'f', 2) : QString(); }
 
 // Bold the lower of the pair, compared at the printed precision (ties: neither).
 std::pair<bool, bool> lowerOfPair(double rf, double ekf)
@@ -58,6 +53,24 @@ QString modelColour(SegmentModel m)
         return QStringLiteral("FFFFFF");
     }
     return {};
+}
+
+// Segment names in a Markdown table cell: no line breaks, and the characters that would start
+// emphasis, code, links, HTML or end the cell are backslash-escaped.
+QString markdownEscape(const QString &text)
+{
+    QString out;
+    out.reserve(text.size() + 4);
+    for (const QChar c : text) {
+        if (c == QLatin1Char('\n') || c == QLatin1Char('\r') || c == QLatin1Char('\t')) {
+            out += QLatin1Char(' ');
+            continue;
+        }
+        if (QStringView(u"\\`*_[]<>|#").contains(c))
+            out += QLatin1Char('\\');
+        out += c;
+    }
+    return out;
 }
 
 } // namespace
@@ -86,6 +99,22 @@ QString latexEscape(const QString &text)
         case '^':
             out += QLatin1String("\\textasciicircum{}");
             break;
+        // In the default OT1 encoding these print as other glyphs (¡ ¿ —) outside math mode, and
+        // \\textless is not available there: math mode works with any font encoding.
+        case '<':
+            out += QLatin1String("\\ensuremath{<}");
+            break;
+        case '>':
+            out += QLatin1String("\\ensuremath{>}");
+            break;
+        case '|':
+            out += QLatin1String("\\ensuremath{|}");
+            break;
+        case '\n':
+        case '\r':
+        case '\t':
+            out += QLatin1Char(' '); // a blank line would end the paragraph inside a cell
+            break;
         default:
             out += c;
         }
@@ -97,19 +126,19 @@ QByteArray segmentsCsv(const AnalysisResult &result)
 {
     QStringList lines;
     QStringList header { QStringLiteral("segment"), QStringLiteral("model"), QStringLiteral("start_s"),
-                         QStringLiteral("end_s"), QStringLiteral("k_first"), QStringLiteral("k_last"),
-                         QStringLiteral("n"), QStringLiteral("n_clean") };
+        QStringLiteral("end_s"), QStringLiteral("k_first"), QStringLiteral("k_last"), QStringLiteral("n"),
+        QStringLiteral("n_clean") };
     for (const char *run : { "rf", "ekf" })
         for (const StatRow &r : kRows)
             header << QStringLiteral("%1_%2_m").arg(QLatin1String(run), QLatin1String(r.label));
-    header << QStringLiteral("q_x") << QStringLiteral("q_y") << QStringLiteral("q_omega") << QStringLiteral("r_x_m2")
-           << QStringLiteral("r_y_m2") << QStringLiteral("warning");
+    header << QStringLiteral("q_x") << QStringLiteral("q_y") << QStringLiteral("q_omega")
+           << QStringLiteral("r_x_m2") << QStringLiteral("r_y_m2") << QStringLiteral("warning");
     lines << header.join(QLatin1Char(','));
     for (const SegmentResult &s : result.segments) {
         QStringList row { csvText(s.segment.name), segmentModelName(s.model), csvNumber(s.segment.startS, 3),
-                          csvNumber(s.segment.endS, 3), s.firstPoint >= 0 ? QString::number(s.firstPoint + 1) : QString(),
-                          s.lastPoint >= 0 ? QString::number(s.lastPoint + 1) : QString(), QString::number(s.n),
-                          QString::number(s.nClean) };
+            csvNumber(s.segment.endS, 3), s.firstPoint >= 0 ? QString::number(s.firstPoint + 1) : QString(),
+            s.lastPoint >= 0 ? QString::number(s.lastPoint + 1) : QString(), QString::number(s.n),
+            QString::number(s.nClean) };
         for (const ErrorStatistics *st : { &s.rfClean, &s.ekfClean })
             for (const StatRow &r : kRows)
                 row << csvNumber(st->*r.member, 3);
@@ -126,14 +155,12 @@ QByteArray segmentsCsv(const AnalysisResult &result)
 QByteArray overallCsv(const AnalysisResult &result)
 {
     QStringList lines { QStringLiteral("set,n,min_m,max_m,mean_m,std_m,median_m,p90_m,rmse_m") };
-    const std::pair<const char *, const ErrorStatistics *> sets[] = {
-        { "rf_raw", &result.rfRaw }, { "rf_clean", &result.rfClean }, { "ekf_raw", &result.ekfRaw },
-        { "ekf_clean", &result.ekfClean }
-    };
+    const std::pair<const char *, const ErrorStatistics *> sets[] = { { "rf_raw", &result.rfRaw },
+        { "rf_clean", &result.rfClean }, { "ekf_raw", &result.ekfRaw }, { "ekf_clean", &result.ekfClean } };
     for (const auto &[name, s] : sets)
-        lines << QStringList { QLatin1String(name), QString::number(s->n), csvNumber(s->min, 3), csvNumber(s->max, 3),
-                               csvNumber(s->mean, 3), csvNumber(s->std, 3), csvNumber(s->median, 3),
-                               csvNumber(s->p90, 3), csvNumber(s->rmse, 3) }
+        lines << QStringList { QLatin1String(name), QString::number(s->n), csvNumber(s->min, 3),
+            csvNumber(s->max, 3), csvNumber(s->mean, 3), csvNumber(s->std, 3), csvNumber(s->median, 3),
+            csvNumber(s->p90, 3), csvNumber(s->rmse, 3) }
                      .join(QLatin1Char(','));
     return (lines.join(QLatin1Char('\n')) + QLatin1Char('\n')).toUtf8();
 }
@@ -141,14 +168,15 @@ QByteArray overallCsv(const AnalysisResult &result)
 QByteArray segmentsMarkdown(const AnalysisResult &result)
 {
     const auto segs = tableSegments(result);
-    QString md = QStringLiteral("Error statistics for each segment (clean data, error ≤ %1 m). Lower of RF/EKF in bold.\n\n")
+    QString md = QStringLiteral(
+        "Error statistics for each segment (clean data, error ≤ %1 m). Lower of RF/EKF in bold.\n\n")
                      .arg(result.maxErrorM);
     QStringList header { QStringLiteral("Err. stats.") };
     QStringList align { QStringLiteral(":--") };
     for (const SegmentResult *s : segs) {
-        QString name = s->segment.name;
-        name.replace(QLatin1Char('|'), QLatin1String("\\|"));
-        header << QStringLiteral("%1 (%2) RF").arg(name, segmentModelName(s->model)) << QStringLiteral("%1 EKF").arg(name);
+        const QString name = markdownEscape(s->segment.name);
+        header << QStringLiteral("%1 (%2) RF").arg(name, segmentModelName(s->model))
+               << QStringLiteral("%1 EKF").arg(name);
         align << QStringLiteral("--:") << QStringLiteral("--:");
     }
     md += QLatin1String("| ") + header.join(QLatin1String(" | ")) + QLatin1String(" |\n");
@@ -171,31 +199,36 @@ QByteArray segmentsLatex(const AnalysisResult &result, int segmentsPerTable)
 {
     const auto segs = tableSegments(result);
     segmentsPerTable = std::max(1, segmentsPerTable);
-    QString tex = QStringLiteral("%% Generated by Skytrace. Needs \\usepackage{booktabs,multirow} and "
+    QString tex = QStringLiteral("%% Generated by Skytrace. Needs \\usepackage{booktabs} and "
                                  "\\usepackage[table]{xcolor}.\n");
-    const int tables = std::max(1, int((segs.size() + std::size_t(segmentsPerTable) - 1) / std::size_t(segmentsPerTable)));
+    const int tables
+        = std::max(1, int((segs.size() + std::size_t(segmentsPerTable) - 1) / std::size_t(segmentsPerTable)));
     for (int t = 0; t < tables; ++t) {
         const std::size_t from = std::size_t(t * segmentsPerTable);
         const std::size_t to = std::min(segs.size(), from + std::size_t(segmentsPerTable));
-        tex += QStringLiteral("\\begin{table}[!t]\n\\centering\n\\caption{Error statistics for each segment (clean data, "
-                              "error $\\le$ %1\\,m)%2.}\n\\label{tab:skytrace-segments-%3}\n")
+        tex += QStringLiteral(
+            "\\begin{table}[!t]\n\\centering\n\\caption{Error statistics for each segment (clean data, "
+            "error $\\le$ %1\\,m)%2.}\n\\label{tab:skytrace-segments-%3}\n")
                    .arg(result.maxErrorM)
                    .arg(tables > 1 ? QStringLiteral(", part %1 of %2").arg(t + 1).arg(tables) : QString())
                    .arg(t + 1);
         tex += QStringLiteral("\\setlength{\\tabcolsep}{3pt}\n\\begin{tabular}{l%1}\n\\toprule\n")
                    .arg(QString(QStringLiteral("rr")).repeated(int(to - from)));
-        QString names = QStringLiteral("\\multirow{2}{*}{\\textbf{Err. stats.}}");
+        // Laid out like the paper's Tables III/IV: segment names over RF | EKF, "Err. stats." below.
+        QString names;
         QString rules;
-        QString sub = QStringLiteral(" ");
+        QString sub = QStringLiteral("\\textbf{Err. stats.}");
         for (std::size_t i = from; i < to; ++i) {
             const SegmentResult *s = segs[i];
-            names += QStringLiteral(" & \\multicolumn{2}{c}{\\cellcolor[HTML]{%1}\\textbf{%2} (%3)}")
-                         .arg(modelColour(s->model), latexEscape(s->segment.name), segmentModelName(s->model));
+            names
+                += QStringLiteral(" & \\multicolumn{2}{c}{\\cellcolor[HTML]{%1}\\textbf{%2} (%3)}")
+                       .arg(modelColour(s->model), latexEscape(s->segment.name), segmentModelName(s->model));
             const int col = 2 + 2 * int(i - from);
             rules += QStringLiteral("\\cmidrule(lr){%1-%2}").arg(col).arg(col + 1);
             sub += QStringLiteral(" & \\textbf{RF} & \\textbf{EKF}");
         }
-        tex += names + QStringLiteral(" \\\\\n") + rules + QLatin1Char('\n') + sub + QStringLiteral(" \\\\\n\\midrule\n");
+        tex += names + QStringLiteral(" \\\\\n") + rules + QLatin1Char('\n') + sub
+            + QStringLiteral(" \\\\\n\\midrule\n");
         for (const StatRow &r : kRows) {
             QString line = QStringLiteral("\\textbf{%1 (m)}").arg(QLatin1String(r.label));
             for (std::size_t i = from; i < to; ++i) {

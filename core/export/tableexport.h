@@ -1,10 +1,11 @@
 #pragma once
 
 // The per-segment tables of the paper (Tables III/IV): RF vs EKF over each segment's clean points,
-// rows min/max/mean/std, in CSV, Markdown and a LaTeX fragment (booktabs, multirow, xcolor[table];
-// `\input` it into a paper). In each RF/EKF pair the lower value is bold. Long tables are split into
-// several tables of at most `segmentsPerTable` segments, as the paper splits its eleven into 6 + 5.
-// Segment names come from user files: they are escaped for LaTeX and neutralised in CSV.
+// rows min/max/mean/std, in CSV, Markdown and a LaTeX fragment to `\input` into a paper (needs only
+// booktabs and xcolor[table]; multirow is not used, so TeX installs without it compile it too). In each
+// RF/EKF pair the lower value is bold. Long tables are split into several tables of at most
+// `segmentsPerTable` segments, as the paper splits its eleven into 6 + 5. Segment names come from user files:
+// they are escaped for LaTeX and neutralised in CSV.
 
 #include "analysis/analysisresult.h"
 

@@ -61,9 +61,11 @@ QString headerList(const QStringList &header)
 constexpr std::initializer_list<const char *> kTimeAliases = { "time", "timestamp", "datetime", "t" };
 constexpr std::initializer_list<const char *> kLatAliases = { "lat", "latitude" };
 constexpr std::initializer_list<const char *> kLonAliases = { "lon", "lng", "long", "longitude" };
-constexpr std::initializer_list<const char *> kAltAliases = { "alt", "altitude", "height", "ele", "elevation" };
+constexpr std::initializer_list<const char *> kAltAliases
+    = { "alt", "altitude", "height", "ele", "elevation" };
 constexpr std::initializer_list<const char *> kSigmaAliases = { "sigma_m", "cep_m", "sigma", "cep" };
-constexpr std::initializer_list<const char *> kNameAliases = { "name", "id", "sensor", "sensor_name", "sensor_id" };
+constexpr std::initializer_list<const char *> kNameAliases
+    = { "name", "id", "sensor", "sensor_name", "sensor_id" };
 
 } // namespace
 
@@ -88,11 +90,11 @@ QString ColumnMatcher::normalize(const QString &header, QString *unit)
 QStringList ColumnMatcher::roleNames()
 {
     return { QStringLiteral("time"), QStringLiteral("lat"), QStringLiteral("lon"), QStringLiteral("alt"),
-             QStringLiteral("sigma"), QStringLiteral("name") };
+        QStringLiteral("sigma"), QStringLiteral("name") };
 }
 
-Expected<ColumnLayout> ColumnMatcher::match(const QStringList &header, InputRole role,
-                                            const QHash<QString, QString> &explicitColumns)
+Expected<ColumnLayout> ColumnMatcher::match(
+    const QStringList &header, InputRole role, const QHash<QString, QString> &explicitColumns)
 {
     std::vector<Normalized> columns;
     columns.reserve(size_t(header.size()));
@@ -125,7 +127,7 @@ Expected<ColumnLayout> ColumnMatcher::match(const QStringList &header, InputRole
             layout.time = findColumn(columns, kTimeAliases);
             layout.sigma = findColumn(columns, kSigmaAliases);
             layout.preset = role == InputRole::Estimates || layout.sigma >= 0 ? QStringLiteral("estimates")
-                                                                            : QStringLiteral("generic");
+                                                                              : QStringLiteral("generic");
         }
         layout.lat = findColumn(columns, kLatAliases);
         layout.lon = findColumn(columns, kLonAliases);
@@ -142,7 +144,8 @@ Expected<ColumnLayout> ColumnMatcher::match(const QStringList &header, InputRole
         if (index < 0) {
             const QString n = normalize(wanted);
             for (size_t i = 0; i < columns.size() && index < 0; ++i)
-                if (columns[i].name == n || header[qsizetype(i)].trimmed().compare(wanted.trimmed(), Qt::CaseInsensitive) == 0)
+                if (columns[i].name == n
+                    || header[qsizetype(i)].trimmed().compare(wanted.trimmed(), Qt::CaseInsensitive) == 0)
                     index = int(i);
         }
         if (index < 0)
@@ -173,9 +176,10 @@ Expected<ColumnLayout> ColumnMatcher::match(const QStringList &header, InputRole
         layout.sigmaScale = unitScale(columns[size_t(layout.sigma)].unit);
 
     auto missing = [&](const char *what, const char *roleKey, std::initializer_list<const char *> aliases) {
-        return makeError(QStringLiteral("no %1 column (expected one of: %2; or map role \"%3\" explicitly); "
-                                        "the header has: %4")
-                             .arg(QLatin1String(what), aliasList(aliases), QLatin1String(roleKey), headerList(header)));
+        return makeError(
+            QStringLiteral("no %1 column (expected one of: %2; or map role \"%3\" explicitly); "
+                           "the header has: %4")
+                .arg(QLatin1String(what), aliasList(aliases), QLatin1String(roleKey), headerList(header)));
     };
     if (layout.lat < 0)
         return missing("latitude", "lat", kLatAliases);

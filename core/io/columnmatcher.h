@@ -18,17 +18,17 @@ namespace skytrace {
 
 struct ColumnLayout
 {
-    QString preset;     // generic | dji-airdata | estimates | sensors
-    int time = -1;      // column indices, -1 = absent
+    QString preset; // generic | dji-airdata | estimates | sensors
+    int time = -1; // column indices, -1 = absent
     int lat = -1;
     int lon = -1;
     int alt = -1;
     int sigma = -1;
     int name = -1;
-    int djiDateTime = -1;   // DJI: datetime(utc), read from the first row only
-    bool djiTime = false;   // time = first row's datetime(utc) + time(millisecond)
+    int djiDateTime = -1; // DJI: datetime(utc), read from the first row only
+    bool djiTime = false; // time = first row's datetime(utc) + time(millisecond)
     bool djiNoFixRows = false; // rows at lat = lon = 0 are "no fix yet", dropped and counted
-    double altScale = 1.0;  // to metres (feet columns: 0.3048)
+    double altScale = 1.0; // to metres (feet columns: 0.3048)
     double sigmaScale = 1.0;
     int maxIndex() const;
 };
@@ -39,8 +39,8 @@ public:
     // Lower-case name without the "(unit)" suffix and spaces; the unit (lower case) to *unit.
     static QString normalize(const QString &header, QString *unit = nullptr);
 
-    static Expected<ColumnLayout> match(const QStringList &header, InputRole role,
-                                        const QHash<QString, QString> &explicitColumns);
+    static Expected<ColumnLayout> match(
+        const QStringList &header, InputRole role, const QHash<QString, QString> &explicitColumns);
 
     // The role names accepted in explicit mappings.
     static QStringList roleNames();

@@ -8,8 +8,7 @@ namespace skytrace {
 CsvReader::CsvReader(QIODevice *device, qsizetype blockSize)
     : m_device(device)
     , m_blockSize(std::max<qsizetype>(blockSize, 4))
-{
-}
+{ }
 
 bool CsvReader::fill()
 {
@@ -62,12 +61,13 @@ Status CsvReader::start(char delimiter)
         qint64 line = 1;
         for (qsizetype i = 0; i < at; ++i)
             line += m_buffer[size_t(i)] == '\n';
-        m_error = makeError(QStringLiteral("not a text file (binary data at byte %1)").arg(at), QString(), line);
+        m_error
+            = makeError(QStringLiteral("not a text file (binary data at byte %1)").arg(at), QString(), line);
         return *m_error;
     }
-    m_delimiter = delimiter != 0
-        ? delimiter
-        : detectDelimiter(std::string_view(m_buffer.data() + m_pos, size_t(std::min<qsizetype>(m_end - m_pos, kProbe))));
+    m_delimiter = delimiter != 0 ? delimiter
+                                 : detectDelimiter(std::string_view(m_buffer.data() + m_pos,
+                                     size_t(std::min<qsizetype>(m_end - m_pos, kProbe))));
     return Ok {};
 }
 
@@ -185,8 +185,8 @@ CsvReader::Parse CsvReader::parseRecord()
                 if (!q) {
                     if (!m_eof)
                         return Parse::NeedMore;
-                    m_error = makeError(QStringLiteral("unterminated quoted field (the quote opens here)"), QString(),
-                                        recordLine);
+                    m_error = makeError(QStringLiteral("unterminated quoted field (the quote opens here)"),
+                        QString(), recordLine);
                     return Parse::Failed;
                 }
                 for (const char *s = p; s < q; ++s)

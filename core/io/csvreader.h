@@ -56,7 +56,13 @@ private:
         bool quoted = false;
         bool inScratch = false;
     };
-    enum class Parse { Record, NeedMore, End, Failed };
+    enum class Parse
+    {
+        Record,
+        NeedMore,
+        End,
+        Failed
+    };
 
     bool fill();
     Parse parseRecord();

@@ -159,14 +159,14 @@ bool checkRagged(FixCollector &collector, qint64 line, int count, int headerCoun
     }
     if (ragged)
         collector.skipRow(line, QStringLiteral("ragged row"),
-                          QStringLiteral("%1 fields, the header has %2").arg(count).arg(headerCount));
+            QStringLiteral("%1 fields, the header has %2").arg(count).arg(headerCount));
     return !ragged;
 }
 
 // A number cell; records the problem and returns false when the row must be skipped.
 template<typename FieldAt>
 bool numberCell(FixCollector &collector, const QStringList &header, qint64 line, int column, bool required,
-                bool decimalComma, FieldAt fieldAt, double &out)
+    bool decimalComma, FieldAt fieldAt, double &out)
 {
     const std::string_view cell = fieldAt(column);
     switch (parseNumber(cell, decimalComma, out)) {
@@ -176,14 +176,14 @@ bool numberCell(FixCollector &collector, const QStringList &header, qint64 line,
         out = kNaN;
         if (!required)
             return true;
-        collector.skipRow(line, QStringLiteral("missing value"),
-                          QStringLiteral("%1 is empty").arg(header.value(column)));
+        collector.skipRow(
+            line, QStringLiteral("missing value"), QStringLiteral("%1 is empty").arg(header.value(column)));
         return false;
     case NumberStatus::Bad:
         break;
     }
     collector.skipRow(line, QStringLiteral("bad number"),
-                      QStringLiteral("%1 \"%2\" is not a number").arg(header.value(column), cellText(cell)));
+        QStringLiteral("%1 \"%2\" is not a number").arg(header.value(column), cellText(cell)));
     return false;
 }
 
@@ -193,7 +193,7 @@ Expected<TimeParser> makeTimeParser(const ReadOptions &options, const QString &p
     if (!format)
         return makeError(QStringLiteral("unknown time_format \"%1\" (use %2)")
                              .arg(options.timeFormat, TimeParser::formatNames()),
-                         path);
+            path);
     TimeParser::Settings settings;
     settings.format = *format;
     settings.timezone = options.timezone;
@@ -211,8 +211,8 @@ Expected<TimeParser> makeTimeParser(const ReadOptions &options, const QString &p
 
 } // namespace
 
-Expected<Track> CsvTrackReader::readTrack(const QString &path, InputRole role, const ReadOptions &options,
-                                          ReadReport *report)
+Expected<Track> CsvTrackReader::readTrack(
+    const QString &path, InputRole role, const ReadOptions &options, ReadReport *report)
 {
     if (Status s = checkInputFile(path); !s)
         return s.error();
@@ -222,8 +222,8 @@ Expected<Track> CsvTrackReader::readTrack(const QString &path, InputRole role, c
     return readTrack(&file, path, role, options, report);
 }
 
-Expected<Track> CsvTrackReader::readTrack(QIODevice *device, const QString &path, InputRole role,
-                                          const ReadOptions &options, ReadReport *report)
+Expected<Track> CsvTrackReader::readTrack(
+    QIODevice *device, const QString &path, InputRole role, const ReadOptions &options, ReadReport *report)
 {
     CsvSession session;
     session.path = path;
@@ -261,12 +261,14 @@ Expected<Track> CsvTrackReader::readTrack(QIODevice *device, const QString &path
         TimeParser::CivilTime civil;
         TimeNs firstMs = 0;
         if (!TimeParser::parseIsoLike(cell, civil)
-            || !TimeParser::parseDecimal(first.fields.size() > size_t(layout.time) ? first.fields[size_t(layout.time)] : std::string(),
-                                         kNsPerMs, firstMs))
-            return makeError(QStringLiteral("DJI AirData: the first row needs datetime(utc) and time(millisecond) "
-                                            "(got \"%1\"); the absolute time is taken from it")
-                                 .arg(cellText(cell)),
-                             path, first.line);
+            || !TimeParser::parseDecimal(
+                first.fields.size() > size_t(layout.time) ? first.fields[size_t(layout.time)] : std::string(),
+                kNsPerMs, firstMs))
+            return makeError(
+                QStringLiteral("DJI AirData: the first row needs datetime(utc) and time(millisecond) "
+                               "(got \"%1\"); the absolute time is taken from it")
+                    .arg(cellText(cell)),
+                path, first.line);
         djiBase = (civil.localSeconds - (civil.hasZone ? civil.zoneOffsetS : 0)) * kNsPerSecond + civil.nanos;
         rep.timeFormat = QStringLiteral("dji: datetime(utc) of the first row + time(millisecond)");
     } else {
@@ -277,8 +279,8 @@ Expected<Track> CsvTrackReader::readTrack(QIODevice *device, const QString &path
         if (Status s = parser.resolve(samples); !s)
             return makeError(QStringLiteral("time column \"%1\": %2 (first value \"%3\")")
                                  .arg(session.header.value(layout.time), s.error().message,
-                                      cellText(samples.empty() ? std::string_view() : samples.front())),
-                             path, session.stash.front().line);
+                                     cellText(samples.empty() ? std::string_view() : samples.front())),
+                path, session.stash.front().line);
         rep.timeFormat = TimeParser::formatName(parser.format());
     }
 
@@ -310,18 +312,20 @@ Expected<Track> CsvTrackReader::readTrack(QIODevice *device, const QString &path
         }
         if (!timeOk) {
             collector.skipRow(line, QStringLiteral("bad time"),
-                              QStringLiteral("%1 \"%2\" is not a %3 time")
-                                  .arg(session.header.value(layout.time), cellText(timeCell),
-                                       layout.djiTime ? QStringLiteral("millisecond") : timeFormatName));
+                QStringLiteral("%1 \"%2\" does not parse as a time (format %3)")
+                    .arg(session.header.value(layout.time), cellText(timeCell),
+                        layout.djiTime ? QStringLiteral("millisecond") : timeFormatName));
             return;
         }
         if (layout.alt >= 0) {
-            if (!numberCell(collector, session.header, line, layout.alt, false, decimalComma, fieldAt, fix.alt))
+            if (!numberCell(
+                    collector, session.header, line, layout.alt, false, decimalComma, fieldAt, fix.alt))
                 return;
             fix.alt *= layout.altScale;
         }
         if (layout.sigma >= 0) {
-            if (!numberCell(collector, session.header, line, layout.sigma, false, decimalComma, fieldAt, fix.sigma))
+            if (!numberCell(
+                    collector, session.header, line, layout.sigma, false, decimalComma, fieldAt, fix.sigma))
                 return;
             fix.sigma *= layout.sigmaScale;
         }
@@ -332,8 +336,8 @@ Expected<Track> CsvTrackReader::readTrack(QIODevice *device, const QString &path
     return collector.finishTrack();
 }
 
-Expected<std::vector<Sensor>> CsvTrackReader::readSensors(const QString &path, const ReadOptions &options,
-                                                          ReadReport *report)
+Expected<std::vector<Sensor>> CsvTrackReader::readSensors(
+    const QString &path, const ReadOptions &options, ReadReport *report)
 {
     if (Status s = checkInputFile(path); !s)
         return s.error();
@@ -343,8 +347,8 @@ Expected<std::vector<Sensor>> CsvTrackReader::readSensors(const QString &path, c
     return readSensors(&file, path, options, report);
 }
 
-Expected<std::vector<Sensor>> CsvTrackReader::readSensors(QIODevice *device, const QString &path,
-                                                          const ReadOptions &options, ReadReport *report)
+Expected<std::vector<Sensor>> CsvTrackReader::readSensors(
+    QIODevice *device, const QString &path, const ReadOptions &options, ReadReport *report)
 {
     CsvSession session;
     session.path = path;
@@ -373,11 +377,13 @@ Expected<std::vector<Sensor>> CsvTrackReader::readSensors(QIODevice *device, con
             return;
         Sensor sensor;
         if (!numberCell(collector, session.header, line, layout.lat, true, decimalComma, fieldAt, sensor.lat)
-            || !numberCell(collector, session.header, line, layout.lon, true, decimalComma, fieldAt, sensor.lon)
+            || !numberCell(
+                collector, session.header, line, layout.lon, true, decimalComma, fieldAt, sensor.lon)
             || !collector.checkPosition(line, sensor.lat, sensor.lon))
             return;
         if (layout.alt >= 0) {
-            if (!numberCell(collector, session.header, line, layout.alt, false, decimalComma, fieldAt, sensor.alt))
+            if (!numberCell(
+                    collector, session.header, line, layout.alt, false, decimalComma, fieldAt, sensor.alt))
                 return;
             sensor.alt *= layout.altScale;
         }
@@ -397,8 +403,8 @@ Expected<std::vector<Sensor>> CsvTrackReader::readSensors(QIODevice *device, con
     return sensors;
 }
 
-Expected<CsvPreview> CsvTrackReader::preview(const QString &path, int maxRows, InputRole role,
-                                             const ReadOptions &options)
+Expected<CsvPreview> CsvTrackReader::preview(
+    const QString &path, int maxRows, InputRole role, const ReadOptions &options)
 {
     if (Status s = checkInputFile(path); !s)
         return s.error();
@@ -458,7 +464,8 @@ Expected<CsvPreview> CsvTrackReader::preview(const QString &path, int maxRows, I
         if (const auto format = TimeParser::detectFormat(samples))
             out.timeFormat = TimeParser::formatName(*format);
         else if (!samples.empty())
-            out.problem = QStringLiteral("time format of column \"%1\" not recognised").arg(session.header.value(layout->time));
+            out.problem = QStringLiteral("time format of column \"%1\" not recognised")
+                              .arg(session.header.value(layout->time));
     }
     return out;
 }

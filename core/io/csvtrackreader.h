@@ -4,6 +4,7 @@
 // the streaming CsvReader: the header is matched by ColumnMatcher (presets, explicit mapping),
 // the time column by TimeParser (format detected from the first values or given), every row goes
 // through FixCollector's policy (skip + count bad rows, reject the file when too many are bad).
+// With a delimiter other than ',' a ',' inside a number is its decimal separator ("47,5").
 // Stateless: each call opens, reads and closes the file. Errors name file, line and problem.
 
 #include "data/track.h"
@@ -26,28 +27,28 @@ struct CsvPreview
     QChar delimiter;
     QStringList header;
     QList<QStringList> rows;
-    QList<qint64> lines;             // source line of each row
-    QString preset;                  // detected preset, empty when the header matches none
+    QList<qint64> lines; // source line of each row
+    QString preset; // detected preset, empty when the header matches none
     QHash<QString, QString> columns; // role → header column, as detected
-    QString timeFormat;              // detected time format name, empty when unknown
-    QString problem;                 // why detection failed (a missing column, ...), else empty
+    QString timeFormat; // detected time format name, empty when unknown
+    QString problem; // why detection failed (a missing column, ...), else empty
 };
 
 class CsvTrackReader
 {
 public:
-    static Expected<Track> readTrack(const QString &path, InputRole role, const ReadOptions &options,
-                                     ReadReport *report = nullptr);
-    static Expected<std::vector<Sensor>> readSensors(const QString &path, const ReadOptions &options,
-                                                     ReadReport *report = nullptr);
-    static Expected<CsvPreview> preview(const QString &path, int maxRows = 20, InputRole role = InputRole::Truth,
-                                        const ReadOptions &options = {});
+    static Expected<Track> readTrack(
+        const QString &path, InputRole role, const ReadOptions &options, ReadReport *report = nullptr);
+    static Expected<std::vector<Sensor>> readSensors(
+        const QString &path, const ReadOptions &options, ReadReport *report = nullptr);
+    static Expected<CsvPreview> preview(const QString &path, int maxRows = 20,
+        InputRole role = InputRole::Truth, const ReadOptions &options = {});
 
     // The same on an open device; `path` is only used in messages.
     static Expected<Track> readTrack(QIODevice *device, const QString &path, InputRole role,
-                                     const ReadOptions &options, ReadReport *report = nullptr);
-    static Expected<std::vector<Sensor>> readSensors(QIODevice *device, const QString &path,
-                                                     const ReadOptions &options, ReadReport *report = nullptr);
+        const ReadOptions &options, ReadReport *report = nullptr);
+    static Expected<std::vector<Sensor>> readSensors(
+        QIODevice *device, const QString &path, const ReadOptions &options, ReadReport *report = nullptr);
 };
 
 } // namespace skytrace

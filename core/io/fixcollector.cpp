@@ -13,8 +13,7 @@ FixCollector::FixCollector(QString path, double maxBadFraction, ReadReport *repo
     : m_path(std::move(path))
     , m_maxBadFraction(maxBadFraction)
     , m_report(report ? report : &m_ownReport)
-{
-}
+{ }
 
 void FixCollector::reserve(size_t n)
 {
@@ -57,11 +56,13 @@ void FixCollector::dropNoFix(qint64 line)
 bool FixCollector::checkPosition(qint64 line, double lat, double lon)
 {
     if (!(lat >= -90.0 && lat <= 90.0)) {
-        skipRow(line, QStringLiteral("latitude out of range"), QStringLiteral("%1 is not in [-90, 90]").arg(lat));
+        skipRow(
+            line, QStringLiteral("latitude out of range"), QStringLiteral("%1 is not in [-90, 90]").arg(lat));
         return false;
     }
     if (!(lon >= -180.0 && lon <= 180.0)) {
-        skipRow(line, QStringLiteral("longitude out of range"), QStringLiteral("%1 is not in [-180, 180]").arg(lon));
+        skipRow(line, QStringLiteral("longitude out of range"),
+            QStringLiteral("%1 is not in [-180, 180]").arg(lon));
         return false;
     }
     return true;
@@ -75,22 +76,24 @@ Status FixCollector::checkRows(qint64 kept) const
         return makeError(QStringLiteral("no data rows"), m_path);
     if (kept == 0) {
         if (r.rowsSkipped == 0 && r.noFixDropped > 0)
-            return makeError(QStringLiteral("no usable row: all %1 rows have no GPS fix (lat = lon = 0)").arg(r.noFixDropped),
-                             m_path, m_firstNoFixLine);
+            return makeError(QStringLiteral("no usable row: all %1 rows have no GPS fix (lat = lon = 0)")
+                                 .arg(r.noFixDropped),
+                m_path, m_firstNoFixLine);
         return makeError(QStringLiteral("no usable row: all %1 rows are invalid; the first: %2")
                              .arg(r.rowsSkipped)
                              .arg(m_firstBadMessage),
-                         m_path, m_firstBadLine);
+            m_path, m_firstBadLine);
     }
     if (candidates > 0 && double(r.rowsSkipped) > m_maxBadFraction * double(candidates)) {
-        return makeError(QStringLiteral("%1 of %2 rows (%3 %) are invalid, more than the allowed %4 % (max_bad_rows); "
-                                        "the first: %5")
-                             .arg(r.rowsSkipped)
-                             .arg(candidates)
-                             .arg(100.0 * double(r.rowsSkipped) / double(candidates), 0, 'f', 1)
-                             .arg(100.0 * m_maxBadFraction, 0, 'g', 3)
-                             .arg(m_firstBadMessage),
-                         m_path, m_firstBadLine);
+        return makeError(
+            QStringLiteral("%1 of %2 rows (%3 %) are invalid, more than the allowed %4 % (max_bad_rows); "
+                           "the first: %5")
+                .arg(r.rowsSkipped)
+                .arg(candidates)
+                .arg(100.0 * double(r.rowsSkipped) / double(candidates), 0, 'f', 1)
+                .arg(100.0 * m_maxBadFraction, 0, 'g', 3)
+                .arg(m_firstBadMessage),
+            m_path, m_firstBadLine);
     }
     return Ok {};
 }
@@ -112,8 +115,8 @@ Expected<Track> FixCollector::finishTrack()
         warn(QStringLiteral("%1: rows are not in time order; sorted by time").arg(m_path));
     }
     // Keep the first of equal timestamps (stable sort keeps file order among equals).
-    const auto last = std::unique(m_fixes.begin(), m_fixes.end(),
-                                  [](const GeoFix &a, const GeoFix &b) { return a.t == b.t; });
+    const auto last = std::unique(
+        m_fixes.begin(), m_fixes.end(), [](const GeoFix &a, const GeoFix &b) { return a.t == b.t; });
     const qint64 duplicates = qint64(m_fixes.end() - last);
     if (duplicates > 0) {
         m_fixes.erase(last, m_fixes.end());

@@ -111,7 +111,7 @@ QString fieldList(const std::vector<FieldInfo> &fields)
 
 // -1 = none; an explicit mapping must exist (error otherwise).
 Expected<int> findField(const std::vector<FieldInfo> &fields, const ReadOptions &options, const char *role,
-                        std::initializer_list<const char *> aliases)
+    std::initializer_list<const char *> aliases)
 {
     const QString wanted = options.columns.value(QLatin1String(role)).trimmed();
     if (!wanted.isEmpty()) {
@@ -174,18 +174,19 @@ Expected<OpenedLayer> openLayer(const QString &path, const ReadOptions &options,
     const char *const allowed[] = { driver, nullptr };
     OpenedLayer out;
     out.dataset.reset(GDALOpenEx(path.toUtf8().constData(), GDAL_OF_VECTOR | GDAL_OF_READONLY,
-                                 driver ? allowed : nullptr, nullptr, nullptr));
+        driver ? allowed : nullptr, nullptr, nullptr));
     if (!out.dataset)
-        return makeError(withGdalMessage(driver ? QStringLiteral("cannot open as %1 vector data").arg(QLatin1String(driver))
-                                                : QStringLiteral("cannot open as vector data")),
-                         path);
+        return makeError(withGdalMessage(driver
+                                 ? QStringLiteral("cannot open as %1 vector data").arg(QLatin1String(driver))
+                                 : QStringLiteral("cannot open as vector data")),
+            path);
     GDALDriverH used = GDALGetDatasetDriver(out.dataset.get());
     out.gpx = used && QLatin1String(GDALGetDriverShortName(used)) == QLatin1String("GPX");
     out.layer = chooseLayer(out.dataset.get(), out.gpx, forSensors);
     if (!out.layer)
         return makeError(out.gpx ? QStringLiteral("GPX has no track points, route points or waypoints")
                                  : QStringLiteral("no layer with point features"),
-                         path);
+            path);
     if (OGRSpatialReferenceH src = OGR_L_GetSpatialRef(out.layer)) {
         SrsPtr wgs84(OSRNewSpatialReference(nullptr));
         OSRImportFromEPSG(wgs84.get(), 4326);
@@ -195,15 +196,16 @@ Expected<OpenedLayer> openLayer(const QString &path, const ReadOptions &options,
         if (!OSRIsSame(source.get(), wgs84.get())) {
             out.toWgs84.reset(OCTNewCoordinateTransformation(source.get(), wgs84.get()));
             if (!out.toWgs84)
-                return makeError(withGdalMessage(QStringLiteral("cannot transform the layer's CRS to WGS84")), path);
+                return makeError(
+                    withGdalMessage(QStringLiteral("cannot transform the layer's CRS to WGS84")), path);
         }
     }
     return out;
 }
 
 // Position of a point feature in WGS84; false when the feature is not a usable point.
-bool pointOf(OGRFeatureH feature, OGRCoordinateTransformationH ct, double &lat, double &lon, double &z, bool &hasZ,
-             QString &problem)
+bool pointOf(OGRFeatureH feature, OGRCoordinateTransformationH ct, double &lat, double &lon, double &z,
+    bool &hasZ, QString &problem)
 {
     OGRGeometryH g = OGR_F_GetGeometryRef(feature);
     if (!g) {
@@ -236,7 +238,8 @@ bool numberField(OGRFeatureH feature, int index, double &out)
     return std::isfinite(out);
 }
 
-constexpr std::initializer_list<const char *> kAltFields = { "ele", "alt", "altitude", "height", "elevation" };
+constexpr std::initializer_list<const char *> kAltFields
+    = { "ele", "alt", "altitude", "height", "elevation" };
 
 } // namespace
 
@@ -246,8 +249,8 @@ void GdalReader::ensureRegistered()
     std::call_once(once, [] { GDALAllRegister(); });
 }
 
-Expected<Track> GdalReader::readTrack(const QString &path, InputRole role, const ReadOptions &options,
-                                      ReadReport *report)
+Expected<Track> GdalReader::readTrack(
+    const QString &path, InputRole role, const ReadOptions &options, ReadReport *report)
 {
     QuietGdalErrors quiet;
     auto opened = openLayer(path, options, false);
@@ -264,10 +267,11 @@ Expected<Track> GdalReader::readTrack(const QString &path, InputRole role, const
         if (fields[i].type == OFTDateTime)
             timeIndex = int(i);
     if (timeIndex < 0)
-        return makeError(QStringLiteral("no time field (expected time, timestamp, datetime or a DateTime field; "
-                                        "or map role \"time\"); the layer has: %1")
-                             .arg(fieldList(fields)),
-                         path);
+        return makeError(
+            QStringLiteral("no time field (expected time, timestamp, datetime or a DateTime field; "
+                           "or map role \"time\"); the layer has: %1")
+                .arg(fieldList(fields)),
+            path);
     auto altField = findField(fields, options, "alt", kAltFields);
     auto sigmaField = findField(fields, options, "sigma", { "sigma_m", "cep_m", "sigma", "cep" });
     if (!altField || !sigmaField)
@@ -284,8 +288,9 @@ Expected<Track> GdalReader::readTrack(const QString &path, InputRole role, const
 
     const auto format = TimeParser::formatFromName(options.timeFormat);
     if (!format)
-        return makeError(QStringLiteral("unknown time_format \"%1\" (use %2)").arg(options.timeFormat, TimeParser::formatNames()),
-                         path);
+        return makeError(QStringLiteral("unknown time_format \"%1\" (use %2)")
+                             .arg(options.timeFormat, TimeParser::formatNames()),
+            path);
     TimeParser::Settings settings;
     settings.format = *format;
     settings.timezone = options.timezone;
@@ -314,8 +319,8 @@ Expected<Track> GdalReader::readTrack(const QString &path, InputRole role, const
         if (Status s = parser.resolve(samples); !s)
             return makeError(QStringLiteral("time field \"%1\": %2 (first value \"%3\")")
                                  .arg(timeName, s.error().message,
-                                      texts.empty() ? QString() : QString::fromStdString(texts.front())),
-                             path);
+                                     texts.empty() ? QString() : QString::fromStdString(texts.front())),
+                path);
     }
 
     FixCollector collector(path, options.maxBadRowFraction, report);
@@ -346,13 +351,15 @@ Expected<Track> GdalReader::readTrack(const QString &path, InputRole role, const
             continue;
         }
         if (!std::isfinite(fix.lat) || !std::isfinite(fix.lon)) {
-            collector.skipRow(0, QStringLiteral("bad number"), where + QStringLiteral(": coordinates are not numbers"));
+            collector.skipRow(
+                0, QStringLiteral("bad number"), where + QStringLiteral(": coordinates are not numbers"));
             continue;
         }
         if (!(fix.lat >= -90.0 && fix.lat <= 90.0) || !(fix.lon >= -180.0 && fix.lon <= 180.0)) {
-            collector.skipRow(0, fix.lat < -90.0 || fix.lat > 90.0 ? QStringLiteral("latitude out of range")
-                                                                   : QStringLiteral("longitude out of range"),
-                              where + QStringLiteral(": %1, %2").arg(fix.lat).arg(fix.lon));
+            collector.skipRow(0,
+                fix.lat < -90.0 || fix.lat > 90.0 ? QStringLiteral("latitude out of range")
+                                                  : QStringLiteral("longitude out of range"),
+                where + QStringLiteral(": %1, %2").arg(fix.lat).arg(fix.lon));
             continue;
         }
         bool timeOk = false;
@@ -364,8 +371,8 @@ Expected<Track> GdalReader::readTrack(const QString &path, InputRole role, const
                     && mo >= 1 && d >= 1) {
                     const qint64 ms = std::llround(double(sec) * 1000.0);
                     TimeParser::CivilTime civil;
-                    civil.localSeconds = TimeParser::daysFromCivil(y, unsigned(mo), unsigned(d)) * 86400 + h * 3600
-                        + mi * 60 + ms / 1000;
+                    civil.localSeconds = TimeParser::daysFromCivil(y, unsigned(mo), unsigned(d)) * 86400
+                        + h * 3600 + mi * 60 + ms / 1000;
                     civil.nanos = qint32((ms % 1000) * kNsPerMs);
                     civil.hasZone = tz >= 2; // 0 unknown, 1 local time, 100 = UTC, 100 ± n = n·15 min
                     civil.zoneOffsetS = (tz - 100) * 15 * 60;
@@ -378,8 +385,10 @@ Expected<Track> GdalReader::readTrack(const QString &path, InputRole role, const
         }
         if (!timeOk) {
             collector.skipRow(0, QStringLiteral("bad time"),
-                              where + QStringLiteral(": %1 \"%2\" is not a time")
-                                          .arg(timeName, QString::fromUtf8(OGR_F_GetFieldAsString(feature.get(), timeIndex))));
+                where
+                    + QStringLiteral(": %1 \"%2\" is not a time")
+                          .arg(
+                              timeName, QString::fromUtf8(OGR_F_GetFieldAsString(feature.get(), timeIndex))));
             continue;
         }
         double alt = 0;
@@ -393,13 +402,14 @@ Expected<Track> GdalReader::readTrack(const QString &path, InputRole role, const
         collector.add(fix);
     }
     if (featureNumber == 0)
-        return makeError(QStringLiteral("the layer \"%1\" has no features").arg(QString::fromUtf8(OGR_L_GetName(layer))),
-                         path);
+        return makeError(
+            QStringLiteral("the layer \"%1\" has no features").arg(QString::fromUtf8(OGR_L_GetName(layer))),
+            path);
     return collector.finishTrack();
 }
 
-Expected<std::vector<Sensor>> GdalReader::readSensors(const QString &path, const ReadOptions &options,
-                                                      ReadReport *report)
+Expected<std::vector<Sensor>> GdalReader::readSensors(
+    const QString &path, const ReadOptions &options, ReadReport *report)
 {
     QuietGdalErrors quiet;
     auto opened = openLayer(path, options, true);
@@ -407,7 +417,8 @@ Expected<std::vector<Sensor>> GdalReader::readSensors(const QString &path, const
         return opened.error();
     OGRLayerH layer = opened->layer;
     const std::vector<FieldInfo> fields = layerFields(layer);
-    auto nameField = findField(fields, options, "name", { "name", "id", "sensor", "sensor_name", "sensor_id" });
+    auto nameField
+        = findField(fields, options, "name", { "name", "id", "sensor", "sensor_name", "sensor_id" });
     auto altField = findField(fields, options, "alt", kAltFields);
     if (!nameField || !altField)
         return makeError((!nameField ? nameField.error() : altField.error()).message, path);
@@ -433,7 +444,7 @@ Expected<std::vector<Sensor>> GdalReader::readSensors(const QString &path, const
         }
         if (!(sensor.lat >= -90.0 && sensor.lat <= 90.0) || !(sensor.lon >= -180.0 && sensor.lon <= 180.0)) {
             collector.skipRow(0, QStringLiteral("position out of range"),
-                              where + QStringLiteral(": %1, %2").arg(sensor.lat).arg(sensor.lon));
+                where + QStringLiteral(": %1, %2").arg(sensor.lat).arg(sensor.lon));
             continue;
         }
         double alt = 0;

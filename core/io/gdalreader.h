@@ -23,10 +23,10 @@ class GdalReader
 {
 public:
     // format: gpx | geojson | gpkg | shp, or empty/auto to let GDAL decide.
-    static Expected<Track> readTrack(const QString &path, InputRole role, const ReadOptions &options,
-                                     ReadReport *report = nullptr);
-    static Expected<std::vector<Sensor>> readSensors(const QString &path, const ReadOptions &options,
-                                                     ReadReport *report = nullptr);
+    static Expected<Track> readTrack(
+        const QString &path, InputRole role, const ReadOptions &options, ReadReport *report = nullptr);
+    static Expected<std::vector<Sensor>> readSensors(
+        const QString &path, const ReadOptions &options, ReadReport *report = nullptr);
 
     // GDALAllRegister(), once per process.
     static void ensureRegistered();

@@ -57,7 +57,8 @@ KmlPoint parseTuple(const QString &text, QChar separator)
         return p;
     auto number = [](const QString &s, double &out) {
         const QByteArray bytes = s.trimmed().toLatin1();
-        return parseNumber(std::string_view(bytes.constData(), size_t(bytes.size())), false, out) == NumberStatus::Ok;
+        return parseNumber(std::string_view(bytes.constData(), size_t(bytes.size())), false, out)
+            == NumberStatus::Ok;
     };
     if (!number(parts[0], p.lon) || !number(parts[1], p.lat))
         return p;
@@ -89,7 +90,8 @@ Expected<KmlContent> parseKml(const QString &path)
             const qint64 line = xml.lineNumber();
             if (stack.empty()) {
                 if (name != QLatin1String("kml"))
-                    return makeError(QStringLiteral("not a KML document (root element <%1>)").arg(name), path, line);
+                    return makeError(
+                        QStringLiteral("not a KML document (root element <%1>)").arg(name), path, line);
                 sawKml = true;
             }
             if (name == QLatin1String("Placemark")) {
@@ -99,7 +101,8 @@ Expected<KmlContent> parseKml(const QString &path)
             } else if (name == QLatin1String("name") && parent == QLatin1String("Placemark") && placemark) {
                 placemark->name = xml.readElementText(QXmlStreamReader::IncludeChildElements).trimmed();
                 continue;
-            } else if (name == QLatin1String("coordinates") && parent == QLatin1String("Point") && placemark) {
+            } else if (name == QLatin1String("coordinates") && parent == QLatin1String("Point")
+                && placemark) {
                 placemark->hasPoint = true;
                 placemark->pointLine = line;
                 placemark->pointCoordinates = xml.readElementText();
@@ -120,7 +123,8 @@ Expected<KmlContent> parseKml(const QString &path)
             } else if (name == QLatin1String("coord") && parent == QLatin1String("Track")) {
                 // The <gx:coord> elements follow the <when> elements of their track, in the same order.
                 if (coordIndex >= content.trackPoints.size())
-                    return makeError(QStringLiteral("gx:Track has more <gx:coord> than <when> elements"), path, line);
+                    return makeError(
+                        QStringLiteral("gx:Track has more <gx:coord> than <when> elements"), path, line);
                 content.trackPoints[coordIndex++].coord = xml.readElementText();
                 continue;
             } else if (name == QLatin1String("Track")) {
@@ -136,13 +140,14 @@ Expected<KmlContent> parseKml(const QString &path)
                     return makeError(QStringLiteral("gx:Track has %1 <when> but %2 <gx:coord> elements")
                                          .arg(content.trackPoints.size() - trackStart)
                                          .arg(coordIndex - trackStart),
-                                     path, trackLine);
+                        path, trackLine);
                 stack.pop_back();
             }
         }
     }
     if (xml.hasError())
-        return makeError(QStringLiteral("not valid KML/XML: %1").arg(xml.errorString()), path, xml.lineNumber());
+        return makeError(
+            QStringLiteral("not valid KML/XML: %1").arg(xml.errorString()), path, xml.lineNumber());
     if (!sawKml)
         return makeError(QStringLiteral("the file is empty (no KML document)"), path);
     return content;
@@ -150,8 +155,8 @@ Expected<KmlContent> parseKml(const QString &path)
 
 } // namespace
 
-Expected<Track> KmlReader::readTrack(const QString &path, InputRole role, const ReadOptions &options,
-                                     ReadReport *report)
+Expected<Track> KmlReader::readTrack(
+    const QString &path, InputRole role, const ReadOptions &options, ReadReport *report)
 {
     Q_UNUSED(role);
     auto content = parseKml(path);
@@ -163,15 +168,18 @@ Expected<Track> KmlReader::readTrack(const QString &path, InputRole role, const 
             timed.push_back({ p.timeStamp, p.timeStampLine, p.pointCoordinates });
     if (timed.empty()) {
         if (content->lineStrings > 0)
-            return makeError(QStringLiteral("KML has no timestamps (LineString); export a gx:Track or use CSV/GPX"),
-                             path, content->firstLineStringLine);
-        return makeError(QStringLiteral("KML has no timed positions (no gx:Track, no Placemark with a TimeStamp)"), path);
+            return makeError(
+                QStringLiteral("KML has no timestamps (LineString); export a gx:Track or use CSV/GPX"), path,
+                content->firstLineStringLine);
+        return makeError(
+            QStringLiteral("KML has no timed positions (no gx:Track, no Placemark with a TimeStamp)"), path);
     }
 
     const auto format = TimeParser::formatFromName(options.timeFormat);
     if (!format)
-        return makeError(QStringLiteral("unknown time_format \"%1\" (use %2)").arg(options.timeFormat, TimeParser::formatNames()),
-                         path);
+        return makeError(QStringLiteral("unknown time_format \"%1\" (use %2)")
+                             .arg(options.timeFormat, TimeParser::formatNames()),
+            path);
     TimeParser::Settings settings;
     settings.format = *format;
     settings.timezone = options.timezone;
@@ -188,8 +196,9 @@ Expected<Track> KmlReader::readTrack(const QString &path, InputRole role, const 
     for (size_t i = 0; i < whenBytes.size() && i < 20; ++i)
         samples.emplace_back(whenBytes[i].constData(), size_t(whenBytes[i].size()));
     if (Status s = parser.resolve(samples); !s)
-        return makeError(QStringLiteral("<when>: %1 (first value \"%2\")").arg(s.error().message, timed.front().when), path,
-                         timed.front().whenLine);
+        return makeError(
+            QStringLiteral("<when>: %1 (first value \"%2\")").arg(s.error().message, timed.front().when),
+            path, timed.front().whenLine);
 
     FixCollector collector(path, options.maxBadRowFraction, report);
     collector.report().preset = QStringLiteral("kml");
@@ -202,7 +211,7 @@ Expected<Track> KmlReader::readTrack(const QString &path, InputRole role, const 
         const KmlPoint p = parseTuple(t.coord, isTrack ? QLatin1Char(' ') : QLatin1Char(','));
         if (!p.valid) {
             collector.skipRow(t.whenLine, QStringLiteral("bad number"),
-                              QStringLiteral("coordinates \"%1\" are not lon lat [alt]").arg(t.coord.simplified()));
+                QStringLiteral("coordinates \"%1\" are not lon lat [alt]").arg(t.coord.simplified()));
             continue;
         }
         if (!collector.checkPosition(t.whenLine, p.lat, p.lon))
@@ -214,7 +223,8 @@ Expected<Track> KmlReader::readTrack(const QString &path, InputRole role, const 
         fix.sourceLine = t.whenLine;
         const QByteArray &w = whenBytes[i];
         if (!parser.parse(std::string_view(w.constData(), size_t(w.size())), fix.t)) {
-            collector.skipRow(t.whenLine, QStringLiteral("bad time"), QStringLiteral("<when> \"%1\" is not a time").arg(t.when));
+            collector.skipRow(t.whenLine, QStringLiteral("bad time"),
+                QStringLiteral("<when> \"%1\" is not a time").arg(t.when));
             continue;
         }
         collector.add(fix);
@@ -222,8 +232,8 @@ Expected<Track> KmlReader::readTrack(const QString &path, InputRole role, const 
     return collector.finishTrack();
 }
 
-Expected<std::vector<Sensor>> KmlReader::readSensors(const QString &path, const ReadOptions &options,
-                                                     ReadReport *report)
+Expected<std::vector<Sensor>> KmlReader::readSensors(
+    const QString &path, const ReadOptions &options, ReadReport *report)
 {
     auto content = parseKml(path);
     if (!content)
@@ -238,7 +248,8 @@ Expected<std::vector<Sensor>> KmlReader::readSensors(const QString &path, const 
         const KmlPoint p = parseTuple(pm.pointCoordinates, QLatin1Char(','));
         if (!p.valid) {
             collector.skipRow(pm.pointLine, QStringLiteral("bad number"),
-                              QStringLiteral("coordinates \"%1\" are not lon,lat[,alt]").arg(pm.pointCoordinates.simplified()));
+                QStringLiteral("coordinates \"%1\" are not lon,lat[,alt]")
+                    .arg(pm.pointCoordinates.simplified()));
             continue;
         }
         if (!collector.checkPosition(pm.pointLine, p.lat, p.lon))

@@ -19,10 +19,10 @@ namespace skytrace {
 class KmlReader
 {
 public:
-    static Expected<Track> readTrack(const QString &path, InputRole role, const ReadOptions &options,
-                                     ReadReport *report = nullptr);
-    static Expected<std::vector<Sensor>> readSensors(const QString &path, const ReadOptions &options,
-                                                     ReadReport *report = nullptr);
+    static Expected<Track> readTrack(
+        const QString &path, InputRole role, const ReadOptions &options, ReadReport *report = nullptr);
+    static Expected<std::vector<Sensor>> readSensors(
+        const QString &path, const ReadOptions &options, ReadReport *report = nullptr);
 };
 
 } // namespace skytrace

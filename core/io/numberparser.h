@@ -11,7 +11,12 @@
 
 namespace skytrace {
 
-enum class NumberStatus { Ok, Missing, Bad };
+enum class NumberStatus
+{
+    Ok,
+    Missing,
+    Bad
+};
 
 inline NumberStatus parseNumber(std::string_view s, bool decimalComma, double &out) noexcept
 {

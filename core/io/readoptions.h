@@ -12,7 +12,12 @@
 
 namespace skytrace {
 
-enum class InputRole { Truth, Estimates, Sensors };
+enum class InputRole
+{
+    Truth,
+    Estimates,
+    Sensors
+};
 
 QString inputRoleName(InputRole role); // "truth", "estimates", "sensors"
 
@@ -22,11 +27,11 @@ struct ReadOptions
     // Explicit column (or field) per role, overriding detection. Roles: time, lat, lon, alt, sigma, name.
     QHash<QString, QString> columns;
     QString timeFormat = QStringLiteral("auto"); // auto|iso|datetime|epoch_s|epoch_ms|hms|relative
-    QString timezone = QStringLiteral("UTC");    // for times without a zone: UTC, +02:00, Europe/Berlin
-    QDate date;                                  // for hms times; also the base of relative times
-    QDateTime timeBase;                          // base of relative times (overrides `date`)
-    QString delimiter;                           // CSV: empty = detect among , ; TAB |
-    double maxBadRowFraction = 0.05;             // more invalid rows than this is a file error
+    QString timezone = QStringLiteral("UTC"); // for times without a zone: UTC, +02:00, Europe/Berlin
+    QDate date; // for hms times; also the base of relative times
+    QDateTime timeBase; // base of relative times (overrides `date`)
+    QString delimiter; // CSV: empty = detect among , ; TAB |
+    double maxBadRowFraction = 0.05; // more invalid rows than this is a file error
 };
 
 // What a reader did. `messages` holds the first kMaxMessages row problems as "file:line: problem";
@@ -35,15 +40,15 @@ struct ReadReport
 {
     static constexpr int kMaxMessages = 20;
 
-    QString preset;     // generic | dji-airdata | estimates | sensors | gpx | ogr | kml
+    QString preset; // generic | dji-airdata | estimates | sensors | gpx | ogr | kml
     QString timeFormat; // the format used (detected or given)
-    QChar delimiter;    // CSV only
-    qint64 rowsRead = 0;          // data rows (or features / track points) seen
-    qint64 rowsKept = 0;          // fixes (or sensors) returned
-    qint64 rowsSkipped = 0;       // invalid rows, counted per reason in skippedByReason
-    qint64 noFixDropped = 0;      // DJI rows at lat=lon=0 (not counted as invalid)
+    QChar delimiter; // CSV only
+    qint64 rowsRead = 0; // data rows (or features / track points) seen
+    qint64 rowsKept = 0; // fixes (or sensors) returned
+    qint64 rowsSkipped = 0; // invalid rows, counted per reason in skippedByReason
+    qint64 noFixDropped = 0; // DJI rows at lat=lon=0 (not counted as invalid)
     qint64 duplicatesDropped = 0; // later rows with an already seen timestamp
-    bool wasSorted = false;       // the input was not in time order and was sorted (stable)
+    bool wasSorted = false; // the input was not in time order and was sorted (stable)
     QMap<QString, qint64> skippedByReason;
     QStringList messages;
     QStringList warnings;

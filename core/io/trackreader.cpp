@@ -23,8 +23,8 @@ QString inputRoleName(InputRole role)
 
 Expected<QString> resolveInputFormat(const QString &path, const QString &format)
 {
-    static const QStringList kFormats = { QStringLiteral("csv"),     QStringLiteral("gpx"),  QStringLiteral("kml"),
-                                          QStringLiteral("geojson"), QStringLiteral("gpkg"), QStringLiteral("shp") };
+    static const QStringList kFormats = { QStringLiteral("csv"), QStringLiteral("gpx"), QStringLiteral("kml"),
+        QStringLiteral("geojson"), QStringLiteral("gpkg"), QStringLiteral("shp") };
     const QString f = format.trimmed().toLower();
     if (!f.isEmpty() && f != QLatin1String("auto")) {
         if (f == QLatin1String("tsv") || f == QLatin1String("txt"))
@@ -32,8 +32,9 @@ Expected<QString> resolveInputFormat(const QString &path, const QString &format)
         if (f == QLatin1String("json"))
             return QStringLiteral("geojson");
         if (!kFormats.contains(f))
-            return makeError(QStringLiteral("unknown format \"%1\" (use auto, %2)").arg(format, kFormats.join(QStringLiteral(", "))),
-                             path);
+            return makeError(QStringLiteral("unknown format \"%1\" (use auto, %2)")
+                                 .arg(format, kFormats.join(QStringLiteral(", "))),
+                path);
         return f;
     }
     const QString ext = QFileInfo(path).suffix().toLower();
@@ -43,9 +44,10 @@ Expected<QString> resolveInputFormat(const QString &path, const QString &format)
         return QStringLiteral("geojson");
     if (kFormats.contains(ext))
         return ext;
-    return makeError(QStringLiteral("cannot tell the format from the extension \".%1\"; set format to one of: %2")
-                         .arg(ext, kFormats.join(QStringLiteral(", "))),
-                     path);
+    return makeError(
+        QStringLiteral("cannot tell the format from the extension \".%1\"; set format to one of: %2")
+            .arg(ext, kFormats.join(QStringLiteral(", "))),
+        path);
 }
 
 Expected<Track> readTrack(const QString &path, InputRole role, const ReadOptions &options, ReadReport *report)

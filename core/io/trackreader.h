@@ -19,15 +19,15 @@
 
 namespace skytrace {
 
-Expected<Track> readTrack(const QString &path, InputRole role, const ReadOptions &options = {},
-                          ReadReport *report = nullptr);
-Expected<std::vector<Sensor>> readSensors(const QString &path, const ReadOptions &options = {},
-                                          ReadReport *report = nullptr);
+Expected<Track> readTrack(
+    const QString &path, InputRole role, const ReadOptions &options = {}, ReadReport *report = nullptr);
+Expected<std::vector<Sensor>> readSensors(
+    const QString &path, const ReadOptions &options = {}, ReadReport *report = nullptr);
 
 // For the GUI import dialog: header + the first maxRows rows as text, detected delimiter, preset,
 // column roles and time format (CsvPreview::problem says what detection could not resolve).
 Expected<CsvPreview> previewCsv(const QString &path, int maxRows = 20, InputRole role = InputRole::Truth,
-                                const ReadOptions &options = {});
+    const ReadOptions &options = {});
 
 // "csv", "gpx", "kml", "geojson", "gpkg", "shp" from options.format, or from the extension when
 // "auto"; an Error for an unknown format or extension.

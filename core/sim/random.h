@@ -22,7 +22,7 @@ public:
     // Uniform in [0, 1) with 53 random bits.
     double uniform() noexcept;
     double uniform(double low, double high) noexcept { return low + (high - low) * uniform(); }
-    // Uniform integer in [0, n), n > 0 (Lemire-free simple modulo is biased; uses rejection).
+    // Uniform integer in [0, n) for n > 0, unbiased (rejection sampling).
     int uniformInt(int n) noexcept;
     bool bernoulli(double probability) noexcept { return uniform() < probability; }
     // Standard normal (Box–Muller; the second variate of each pair is kept for the next call).

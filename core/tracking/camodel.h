@@ -45,6 +45,17 @@ struct CaModel
         return f(s, T);
     }
 
+    // P ← F P Fᵀ through F's structure: per axis p += T·v + T²/2·a, then v += T·a, on rows and then on
+    // columns (p first, while v still holds its old value).
+    static void predictCovariance(Matrix &P, const Matrix &, double T) noexcept
+    {
+        const double h = 0.5 * T * T;
+        P.template topRows<2>() += T * P.template middleRows<2>(2) + h * P.template bottomRows<2>();
+        P.template middleRows<2>(2) += T * P.template bottomRows<2>();
+        P.template leftCols<2>() += T * P.template middleCols<2>(2) + h * P.template rightCols<2>();
+        P.template middleCols<2>(2) += T * P.template rightCols<2>();
+    }
+
     static Matrix Q(double T, const ProcessNoise &q, NoiseConvention c) noexcept
     {
         const Eigen::Matrix3d b = accelerationNoiseBlock(T, c);

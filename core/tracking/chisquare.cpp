@@ -8,57 +8,57 @@ namespace skytrace {
 
 namespace {
 
-    constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-    constexpr double kEps = 1e-16;
-    constexpr int kMaxIterations = 100000;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kEps = 1e-16;
+constexpr int kMaxIterations = 100000;
 
-    // exp(−x + a ln x − ln Γ(a)), the common prefactor of both expansions.
-    double gammaPrefactor(double a, double x) noexcept
-    {
-        // lgamma_r: std::lgamma writes the global signgam, a data race between analysis threads.
-        int sign = 0;
-        return std::exp(-x + a * std::log(x) - ::lgamma_r(a, &sign));
-    }
+// exp(−x + a ln x − ln Γ(a)), the common prefactor of both expansions.
+double gammaPrefactor(double a, double x) noexcept
+{
+    // lgamma_r: std::lgamma writes the global signgam, a data race between analysis threads.
+    int sign = 0;
+    return std::exp(-x + a * std::log(x) - ::lgamma_r(a, &sign));
+}
 
-    // P(a, x) by its power series; converges quickly for x < a + 1.
-    double lowerGammaSeries(double a, double x) noexcept
-    {
-        double term = 1.0 / a;
-        double sum = term;
-        for (int n = 1; n < kMaxIterations; ++n) {
-            term *= x / (a + n);
-            sum += term;
-            if (std::abs(term) < std::abs(sum) * kEps)
-                break;
-        }
-        return sum * gammaPrefactor(a, x);
+// P(a, x) by its power series; converges quickly for x < a + 1.
+double lowerGammaSeries(double a, double x) noexcept
+{
+    double term = 1.0 / a;
+    double sum = term;
+    for (int n = 1; n < kMaxIterations; ++n) {
+        term *= x / (a + n);
+        sum += term;
+        if (std::abs(term) < std::abs(sum) * kEps)
+            break;
     }
+    return sum * gammaPrefactor(a, x);
+}
 
-    // Q(a, x) = 1 − P(a, x) by its continued fraction (modified Lentz); converges for x > a + 1.
-    double upperGammaContinuedFraction(double a, double x) noexcept
-    {
-        constexpr double tiny = 1e-300;
-        double b = x + 1.0 - a;
-        double c = 1.0 / tiny;
-        double d = 1.0 / b;
-        double h = d;
-        for (int i = 1; i < kMaxIterations; ++i) {
-            const double an = -i * (i - a);
-            b += 2.0;
-            d = an * d + b;
-            if (std::abs(d) < tiny)
-                d = tiny;
-            c = b + an / c;
-            if (std::abs(c) < tiny)
-                c = tiny;
-            d = 1.0 / d;
-            const double delta = d * c;
-            h *= delta;
-            if (std::abs(delta - 1.0) < kEps)
-                break;
-        }
-        return gammaPrefactor(a, x) * h;
+// Q(a, x) = 1 − P(a, x) by its continued fraction (modified Lentz); converges for x > a + 1.
+double upperGammaContinuedFraction(double a, double x) noexcept
+{
+    constexpr double tiny = 1e-300;
+    double b = x + 1.0 - a;
+    double c = 1.0 / tiny;
+    double d = 1.0 / b;
+    double h = d;
+    for (int i = 1; i < kMaxIterations; ++i) {
+        const double an = -i * (i - a);
+        b += 2.0;
+        d = an * d + b;
+        if (std::abs(d) < tiny)
+            d = tiny;
+        c = b + an / c;
+        if (std::abs(c) < tiny)
+            c = tiny;
+        d = 1.0 / d;
+        const double delta = d * c;
+        h *= delta;
+        if (std::abs(delta - 1.0) < kEps)
+            break;
     }
+    return gammaPrefactor(a, x) * h;
+}
 
 } // namespace
 

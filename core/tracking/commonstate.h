@@ -14,6 +14,15 @@ using CommonState = Eigen::Matrix<double, kCommonStateSize, 1>;
 using CommonCovariance = Eigen::Matrix<double, kCommonStateSize, kCommonStateSize>;
 
 // Positions of the components in CommonState.
-enum CommonComponent : int { kX = 0, kY = 1, kVx = 2, kVy = 3, kAx = 4, kAy = 5, kOmega = 6 };
+enum CommonComponent : int
+{
+    kX = 0,
+    kY = 1,
+    kVx = 2,
+    kVy = 3,
+    kAx = 4,
+    kAy = 5,
+    kOmega = 6
+};
 
 } // namespace skytrace

@@ -12,30 +12,30 @@ namespace skytrace {
 
 namespace {
 
-    template<int N>
-    double normalizedSquare(const Eigen::Matrix<double, N, 1> &error,
-                            const Eigen::Matrix<double, N, N> &covariance) noexcept
-    {
-        const Eigen::LLT<Eigen::Matrix<double, N, N>> llt(covariance);
-        if (llt.info() != Eigen::Success)
-            return std::numeric_limits<double>::quiet_NaN();
-        // eᵀP⁻¹e = |L⁻¹e|² with P = LLᵀ.
-        return llt.matrixL().solve(error).squaredNorm();
-    }
+template<int N>
+double normalizedSquare(
+    const Eigen::Matrix<double, N, 1> &error, const Eigen::Matrix<double, N, N> &covariance) noexcept
+{
+    const Eigen::LLT<Eigen::Matrix<double, N, N>> llt(covariance);
+    if (llt.info() != Eigen::Success)
+        return std::numeric_limits<double>::quiet_NaN();
+    // eᵀP⁻¹e = |L⁻¹e|² with P = LLᵀ.
+    return llt.matrixL().solve(error).squaredNorm();
+}
 
-    template<typename Model>
-    double modelNees(const CommonState &truth, const FilterPoint &estimate) noexcept
-    {
-        typename Model::State e;
-        typename Model::Matrix P;
-        for (int i = 0; i < Model::N; ++i) {
-            const int ci = Model::kCommonIndex[i];
-            e(i) = truth(ci) - estimate.state(ci);
-            for (int j = 0; j < Model::N; ++j)
-                P(i, j) = estimate.covariance(ci, Model::kCommonIndex[j]);
-        }
-        return normalizedSquare<Model::N>(e, P);
+template<typename Model>
+double modelNees(const CommonState &truth, const FilterPoint &estimate) noexcept
+{
+    typename Model::State e;
+    typename Model::Matrix P;
+    for (int i = 0; i < Model::N; ++i) {
+        const int ci = Model::kCommonIndex[i];
+        e(i) = truth(ci) - estimate.state(ci);
+        for (int j = 0; j < Model::N; ++j)
+            P(i, j) = estimate.covariance(ci, Model::kCommonIndex[j]);
     }
+    return normalizedSquare<Model::N>(e, P);
+}
 
 } // namespace
 

@@ -44,9 +44,10 @@ struct CtModel
             t.da = -w * T2 * T / 3.0;
             t.db = T2 / 2.0 - w2 * T2 * T2 / 8.0;
         } else {
-            const double h = std::sin(0.5 * u);
             t.a = t.S / w;
-            t.b = 2.0 * h * h / w; // 1−cos(u) = 2 sin²(u/2): no cancellation for small u
+            // 1 − cos u cancels for small u; sin²u/(1 + cos u) is the same number without cancellation
+            // (and without a third trigonometric call), valid while cos u is not near −1.
+            t.b = (t.C > 0.0 ? t.S * t.S / (1.0 + t.C) : 1.0 - t.C) / w;
             t.da = (T * t.C - t.a) / w;
             t.db = (T * t.S - t.b) / w;
         }
@@ -62,6 +63,20 @@ struct CtModel
         const TurnTerms t = turnTerms(s(4), T);
         jac = jacobian(s, T, t);
         return apply(s, t);
+    }
+
+    // P ← F P Fᵀ through F's block structure F = [[I₂, A], [0, B]] (A = F[0:2, 2:5], B = F[2:5, 2:5]).
+    static void predictCovariance(Matrix &P, const Matrix &F, double) noexcept
+    {
+        const auto A = F.template block<2, 3>(0, 2);
+        const auto B = F.template block<3, 3>(2, 2);
+        Matrix X; // F P
+        X.template topRows<2>() = P.template topRows<2>();
+        X.template topRows<2>().noalias() += A * P.template bottomRows<3>();
+        X.template bottomRows<3>().noalias() = B * P.template bottomRows<3>();
+        P.template leftCols<2>() = X.template leftCols<2>();
+        P.template leftCols<2>().noalias() += X.template rightCols<3>() * A.transpose();
+        P.template rightCols<3>().noalias() = X.template rightCols<3>() * B.transpose();
     }
 
     static Matrix Q(double T, const ProcessNoise &q, NoiseConvention c) noexcept

@@ -42,6 +42,14 @@ struct CvModel
         return f(s, T);
     }
 
+    // P ← F P Fᵀ for F = F(·, T), through F's structure (p += T·v on rows, then on columns): a quarter
+    // of the work of the dense product on the per-step path.
+    static void predictCovariance(Matrix &P, const Matrix &, double T) noexcept
+    {
+        P.template topRows<2>() += T * P.template middleRows<2>(2);
+        P.template leftCols<2>() += T * P.template middleCols<2>(2);
+    }
+
     static Matrix Q(double T, const ProcessNoise &q, NoiseConvention c) noexcept
     {
         const Eigen::Matrix2d b = velocityNoiseBlock(T, c);

@@ -25,16 +25,15 @@ public:
 
     struct Innovation
     {
-        Eigen::Vector2d nu;   // z − H s⁻
-        Eigen::Matrix2d S;    // H P⁻ Hᵀ + R
+        Eigen::Vector2d nu; // z − H s⁻
+        Eigen::Matrix2d S; // H P⁻ Hᵀ + R
         Eigen::Matrix2d Sinv; // S⁻¹, reused by the update
-        double nis;           // νᵀ S⁻¹ ν
+        double nis; // νᵀ S⁻¹ ν
     };
 
     Ekf() noexcept
         : Ekf(ProcessNoise {}, NoiseConvention::Continuous, MeasurementNoise {}, FilterInit {})
-    {
-    }
+    { }
 
     Ekf(const ProcessNoise &q, NoiseConvention convention, const MeasurementNoise &r,
         const FilterInit &init) noexcept
@@ -64,9 +63,7 @@ public:
             return;
         }
         m_s = Model::propagate(m_s, T, m_F);
-        Matrix FP;
-        FP.noalias() = m_F * m_P;
-        m_P.noalias() = FP * m_F.transpose();
+        Model::predictCovariance(m_P, m_F, T); // F P Fᵀ, exploiting F's sparsity
         m_P += Model::Q(T, m_q, m_convention);
         symmetrize();
     }

@@ -50,14 +50,14 @@ std::optional<NoiseConvention> parseNoiseConvention(const QString &text)
 
 namespace {
 
-    // A variance or standard deviation: zero would make P or S singular, NaN poisons every later step.
-    std::optional<QString> checkPositive(const char *key, double value)
-    {
-        if (std::isfinite(value) && value > 0.0)
-            return std::nullopt;
-        return QStringLiteral("%1 must be a positive finite number, got %2")
-            .arg(QLatin1StringView(key), QString::number(value));
-    }
+// A variance or standard deviation: zero would make P or S singular, NaN poisons every later step.
+std::optional<QString> checkPositive(const char *key, double value)
+{
+    if (std::isfinite(value) && value > 0.0)
+        return std::nullopt;
+    return QStringLiteral("%1 must be a positive finite number, got %2")
+        .arg(QLatin1StringView(key), QString::number(value));
+}
 
 } // namespace
 

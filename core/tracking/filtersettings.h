@@ -12,11 +12,20 @@
 
 namespace skytrace {
 
-enum class MotionModel { CV, CA, CT };
+enum class MotionModel
+{
+    CV,
+    CA,
+    CT
+};
 
 // Process-noise discretisation (§6). Continuous = integrated white noise (L&J eq. 17, 22), the default;
 // Discrete = piecewise-constant white acceleration (CV, CT) or jerk-like increment (CA).
-enum class NoiseConvention { Continuous, Discrete };
+enum class NoiseConvention
+{
+    Continuous,
+    Discrete
+};
 
 // Intensities per axis. Units depend on model and convention: CV continuous m²/s³ (white acceleration
 // PSD), CA continuous m²/s⁵ (white jerk PSD), discrete: variance of the per-step increment driver.
@@ -38,8 +47,8 @@ struct MeasurementNoise
 // Prior standard deviations of the components that the first measurement does not observe (§7).
 struct FilterInit
 {
-    double sigmaV = 10.0;    // m/s
-    double sigmaA = 3.0;     // m/s²
+    double sigmaV = 10.0; // m/s
+    double sigmaA = 3.0; // m/s²
     double sigmaOmega = 0.3; // rad/s
 };
 

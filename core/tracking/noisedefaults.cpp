@@ -9,54 +9,54 @@ namespace skytrace {
 
 namespace {
 
-    // Welford's running mean/variance: stable for the large offsets of projected coordinates.
-    class RunningVariance
+// Welford's running mean/variance: stable for the large offsets of projected coordinates.
+class RunningVariance
+{
+public:
+    void add(double v) noexcept
     {
-    public:
-        void add(double v) noexcept
-        {
-            ++m_n;
-            const double d = v - m_mean;
-            m_mean += d / double(m_n);
-            m_m2 += d * (v - m_mean);
-        }
-        // Sample variance; 0 with fewer than two values (the floor then applies).
-        double variance() const noexcept { return m_n > 1 ? m_m2 / double(m_n - 1) : 0.0; }
-
-    private:
-        qint64 m_n = 0;
-        double m_mean = 0.0;
-        double m_m2 = 0.0;
-    };
-
-    struct Sample
-    {
-        double t, x, y;
-    };
-
-    // First differences of a time series of 2-D values, at the interval midpoints.
-    std::vector<Sample> differentiate(const std::vector<Sample> &in)
-    {
-        std::vector<Sample> out;
-        out.reserve(in.size());
-        for (std::size_t k = 0; k + 1 < in.size(); ++k) {
-            const double dt = in[k + 1].t - in[k].t;
-            if (!(dt > 0.0))
-                continue;
-            const Sample d { 0.5 * (in[k].t + in[k + 1].t), (in[k + 1].x - in[k].x) / dt,
-                             (in[k + 1].y - in[k].y) / dt };
-            if (std::isfinite(d.x) && std::isfinite(d.y))
-                out.push_back(d);
-        }
-        return out;
+        ++m_n;
+        const double d = v - m_mean;
+        m_mean += d / double(m_n);
+        m_m2 += d * (v - m_mean);
     }
+    // Sample variance; 0 with fewer than two values (the floor then applies).
+    double variance() const noexcept { return m_n > 1 ? m_m2 / double(m_n - 1) : 0.0; }
 
-    double floored(double v, double floor) noexcept { return std::isfinite(v) ? std::max(v, floor) : floor; }
+private:
+    qint64 m_n = 0;
+    double m_mean = 0.0;
+    double m_m2 = 0.0;
+};
+
+struct Sample
+{
+    double t, x, y;
+};
+
+// First differences of a time series of 2-D values, at the interval midpoints.
+std::vector<Sample> differentiate(const std::vector<Sample> &in)
+{
+    std::vector<Sample> out;
+    out.reserve(in.size());
+    for (std::size_t k = 0; k + 1 < in.size(); ++k) {
+        const double dt = in[k + 1].t - in[k].t;
+        if (!(dt > 0.0))
+            continue;
+        const Sample d { 0.5 * (in[k].t + in[k + 1].t), (in[k + 1].x - in[k].x) / dt,
+            (in[k + 1].y - in[k].y) / dt };
+        if (std::isfinite(d.x) && std::isfinite(d.y))
+            out.push_back(d);
+    }
+    return out;
+}
+
+double floored(double v, double floor) noexcept { return std::isfinite(v) ? std::max(v, floor) : floor; }
 
 } // namespace
 
-ProcessNoise defaultProcessNoise(MotionModel model, std::span<const double> t, std::span<const double> x,
-                                 std::span<const double> y)
+ProcessNoise defaultProcessNoise(
+    MotionModel model, std::span<const double> t, std::span<const double> x, std::span<const double> y)
 {
     const std::size_t n = std::min({ t.size(), x.size(), y.size() });
     std::vector<Sample> positions;
@@ -91,8 +91,8 @@ ProcessNoise defaultProcessNoise(MotionModel model, std::span<const double> t, s
             dTheta += 2.0 * std::numbers::pi;
         qOmega.add(dTheta / dt);
     }
-    return ProcessNoise { floored(qx.variance(), kProcessNoiseFloor), floored(qy.variance(), kProcessNoiseFloor),
-                          floored(qOmega.variance(), kProcessNoiseFloor) };
+    return ProcessNoise { floored(qx.variance(), kProcessNoiseFloor),
+        floored(qy.variance(), kProcessNoiseFloor), floored(qOmega.variance(), kProcessNoiseFloor) };
 }
 
 QString measurementNoisePresetName(MeasurementNoisePreset preset)
@@ -109,7 +109,8 @@ QString measurementNoisePresetName(MeasurementNoisePreset preset)
 std::optional<MeasurementNoisePreset> parseMeasurementNoisePreset(const QString &text)
 {
     const QString t = text.trimmed();
-    for (MeasurementNoisePreset p : { MeasurementNoisePreset::MeanSquare, MeasurementNoisePreset::PaperLiteral }) {
+    for (MeasurementNoisePreset p :
+        { MeasurementNoisePreset::MeanSquare, MeasurementNoisePreset::PaperLiteral }) {
         if (t.compare(measurementNoisePresetName(p), Qt::CaseInsensitive) == 0)
             return p;
     }
@@ -118,23 +119,23 @@ std::optional<MeasurementNoisePreset> parseMeasurementNoisePreset(const QString 
 
 namespace {
 
-    double axisNoise(std::span<const double> e, MeasurementNoisePreset preset) noexcept
-    {
-        double sum = 0.0;
-        qint64 n = 0;
-        for (double v : e) {
-            if (!std::isfinite(v))
-                continue;
-            sum += preset == MeasurementNoisePreset::MeanSquare ? v * v : std::abs(v);
-            ++n;
-        }
-        return n > 0 ? std::max(sum / double(n), kMeasurementNoiseFloor) : kMeasurementNoiseFloor;
+double axisNoise(std::span<const double> e, MeasurementNoisePreset preset) noexcept
+{
+    double sum = 0.0;
+    qint64 n = 0;
+    for (double v : e) {
+        if (!std::isfinite(v))
+            continue;
+        sum += preset == MeasurementNoisePreset::MeanSquare ? v * v : std::abs(v);
+        ++n;
     }
+    return n > 0 ? std::max(sum / double(n), kMeasurementNoiseFloor) : kMeasurementNoiseFloor;
+}
 
 } // namespace
 
-MeasurementNoise defaultMeasurementNoise(std::span<const double> ex, std::span<const double> ey,
-                                         MeasurementNoisePreset preset)
+MeasurementNoise defaultMeasurementNoise(
+    std::span<const double> ex, std::span<const double> ey, MeasurementNoisePreset preset)
 {
     return MeasurementNoise { axisNoise(ex, preset), axisNoise(ey, preset) };
 }

@@ -14,7 +14,7 @@
 
 namespace skytrace {
 
-inline constexpr double kProcessNoiseFloor = 1e-3;    // every q component
+inline constexpr double kProcessNoiseFloor = 1e-3; // every q component
 inline constexpr double kMeasurementNoiseFloor = 1.0; // m², every r component
 // Below this speed (m/s) the heading of a finite-difference velocity is noise; such samples give no
 // turn rate (a hovering take-off would otherwise dominate var(ω)).
@@ -29,11 +29,12 @@ inline constexpr double kMinSpeedForHeading = 0.5;
 // CA: (var ax, var ay); CT: (var vx, var vy). qOmega = var ω for every model (only CT uses it).
 // Each component is floored at kProcessNoiseFloor. t, x, y must have the same length (the shortest
 // is used otherwise).
-ProcessNoise defaultProcessNoise(MotionModel model, std::span<const double> t, std::span<const double> x,
-                                 std::span<const double> y);
+ProcessNoise defaultProcessNoise(
+    MotionModel model, std::span<const double> t, std::span<const double> x, std::span<const double> y);
 
-enum class MeasurementNoisePreset {
-    MeanSquare,  // r = mean(e²): the variance of a zero-mean error (default)
+enum class MeasurementNoisePreset
+{
+    MeanSquare, // r = mean(e²): the variance of a zero-mean error (default)
     PaperLiteral // r = mean|e| used as m², as the paper's text reads
 };
 // "mean-square", "paper-literal".
@@ -43,6 +44,6 @@ std::optional<MeasurementNoisePreset> parseMeasurementNoisePreset(const QString 
 // Per-axis r from the errors e = estimate − truth of the segment's clean points, floored at
 // kMeasurementNoiseFloor. Non-finite errors are ignored.
 MeasurementNoise defaultMeasurementNoise(std::span<const double> ex, std::span<const double> ey,
-                                         MeasurementNoisePreset preset = MeasurementNoisePreset::MeanSquare);
+    MeasurementNoisePreset preset = MeasurementNoisePreset::MeanSquare);
 
 } // namespace skytrace

@@ -33,7 +33,7 @@ public:
     // Records point k. prior/priorCov/F are ignored when restart is true. Must not be called more than
     // the `points` given to reset() (it would allocate).
     void push(const State &prior, const Matrix &priorCov, const Matrix &F, const State &posterior,
-              const Matrix &posteriorCov, bool restart) noexcept
+        const Matrix &posteriorCov, bool restart) noexcept
     {
         m_steps.push_back(Step { prior, posterior, priorCov, posteriorCov, F, restart });
     }

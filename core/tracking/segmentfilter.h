@@ -37,7 +37,7 @@ struct FilterPoint
     // νᵀS⁻¹ν of this point's measurement against the prediction; NaN at the first point and wherever
     // the filter was (re)initialised. For a gated point it is the value that failed the gate.
     double nis = std::numeric_limits<double>::quiet_NaN();
-    bool gated = false;         // measurement rejected by the gate: the output is the prediction
+    bool gated = false; // measurement rejected by the gate: the output is the prediction
     bool reinitialized = false; // filter restarted here (s = [z, 0, …], P = P₀): output is z
 
     Eigen::Vector2d position() const { return state.head<2>(); }
@@ -55,6 +55,6 @@ struct FilterPoint
 // inputs are finite; otherwise the outputs are unspecified (NaN), but the call is still safe.
 // Thread-safe: concurrent calls on different output vectors are fine.
 void runSegmentFilter(std::span<const Measurement> measurements, const FilterSettings &settings,
-                      std::vector<FilterPoint> &filtered, std::vector<FilterPoint> *smoothed) noexcept;
+    std::vector<FilterPoint> &filtered, std::vector<FilterPoint> *smoothed) noexcept;
 
 } // namespace skytrace

@@ -228,6 +228,44 @@ private slots:
         QVERIFY(!QFile::exists(dir.filePath(QStringLiteral("out/report.json"))));
     }
 
+    void demoRun()
+    {
+        QTemporaryDir dir;
+        const QString out = dir.filePath(QStringLiteral("demo"));
+        const Run r = runSkytrace({ QStringLiteral("--headless"), QStringLiteral("--demo"), QStringLiteral("--out"), out,
+                                    QStringLiteral("--formats"), QStringLiteral("png") });
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        QFile reportFile(out + QStringLiteral("/report.json"));
+        QVERIFY(reportFile.open(QIODevice::ReadOnly));
+        const QJsonObject report = QJsonDocument::fromJson(reportFile.readAll()).object();
+        const int paired = report.value(QStringLiteral("counts")).toObject().value(QStringLiteral("paired")).toInt();
+        QVERIFY2(paired > 150 && paired < 400, qPrintable(QString::number(paired)));
+        // DESIGN §11 shape: ~10 % glitches, clean mean and p90 of the paper's order, raw max ~200 m.
+        const QJsonObject overall = report.value(QStringLiteral("overall")).toObject();
+        const int cleanedAway = report.value(QStringLiteral("counts")).toObject().value(QStringLiteral("cleaned_away")).toInt();
+        QVERIFY(cleanedAway > paired * 0.05 && cleanedAway < paired * 0.15);
+        const QJsonObject clean = overall.value(QStringLiteral("rf_clean")).toObject();
+        QVERIFY(clean.value(QStringLiteral("mean")).toDouble() > 5 && clean.value(QStringLiteral("mean")).toDouble() < 11);
+        QVERIFY(clean.value(QStringLiteral("p90")).toDouble() > 10 && clean.value(QStringLiteral("p90")).toDouble() < 18);
+        const double rawMax = overall.value(QStringLiteral("rf_raw")).toObject().value(QStringLiteral("max")).toDouble();
+        QVERIFY(rawMax > 150 && rawMax < 260);
+        // Eleven filtered segments S1..S11 with the paper's models.
+        QStringList models;
+        for (const QJsonValue &v : report.value(QStringLiteral("segments")).toArray()) {
+            const QJsonObject s = v.toObject();
+            if (s.value(QStringLiteral("model")).toString() != QLatin1String("excluded"))
+                models << s.value(QStringLiteral("name")).toString() + QLatin1Char(':') + s.value(QStringLiteral("model")).toString();
+        }
+        QCOMPARE(models, QStringList({ QStringLiteral("S1:CT"), QStringLiteral("S2:CT"), QStringLiteral("S3:CV"),
+                                       QStringLiteral("S4:CA"), QStringLiteral("S5:CA"), QStringLiteral("S6:CV"),
+                                       QStringLiteral("S7:CA"), QStringLiteral("S8:CV"), QStringLiteral("S9:CV"),
+                                       QStringLiteral("S10:CV"), QStringLiteral("S11:CV") }));
+        // points.csv: one row per paired point.
+        QFile points(out + QStringLiteral("/points.csv"));
+        QVERIFY(points.open(QIODevice::ReadOnly));
+        QCOMPARE(points.readAll().count('\n'), paired + 1);
+    }
+
     void cannotWriteOutput()
     {
         QTemporaryDir dir;

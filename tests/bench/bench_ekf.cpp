@@ -41,8 +41,8 @@ template<typename Model>
 void BM_EkfStep(benchmark::State &state)
 {
     const std::vector<Measurement> m = flight(1024);
-    tracking::Ekf<Model> ekf(ProcessNoise { 0.5, 0.5, 0.01 }, NoiseConvention::Continuous, { 50, 50 },
-                             FilterInit {});
+    tracking::Ekf<Model> ekf(
+        ProcessNoise { 0.5, 0.5, 0.01 }, NoiseConvention::Continuous, { 50, 50 }, FilterInit {});
     ekf.initialize(m[0].z);
     std::size_t k = 1;
     for (auto _ : state) {
@@ -75,7 +75,7 @@ void BM_Segment3600(benchmark::State &state)
     }
     state.SetItemsProcessed(state.iterations() * std::int64_t(m.size()));
     state.SetLabel(motionModelName(s.model).toStdString() + (s.gating.enabled ? " gated" : "")
-                   + (s.smoother ? " smoothed" : ""));
+        + (s.smoother ? " smoothed" : ""));
 }
 
 } // namespace

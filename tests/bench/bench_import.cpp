@@ -40,10 +40,10 @@ const QString &truthFile()
             const int dayOfMonth = int(days - 18876) + 6; // 2021-09-06 is day 18876
             const int month = dayOfMonth > 30 ? 10 : 9;
             const int day = dayOfMonth > 30 ? dayOfMonth - 30 : dayOfMonth;
-            const int n = std::snprintf(line, sizeof line, "2021-%02d-%02dT%02d:%02d:%02d.%03dZ,%.8f,%.8f,%.2f\n", month,
-                                        day, sod / 3600, sod / 60 % 60, sod % 60, int(ms % 1000),
-                                        47.5726 + 1e-4 * std::sin(i * 1e-3), -122.6266 + 1e-4 * std::cos(i * 1e-3),
-                                        30.0 + (i % 1000) * 0.01);
+            const int n = std::snprintf(line, sizeof line,
+                "2021-%02d-%02dT%02d:%02d:%02d.%03dZ,%.8f,%.8f,%.2f\n", month, day, sod / 3600, sod / 60 % 60,
+                sod % 60, int(ms % 1000), 47.5726 + 1e-4 * std::sin(i * 1e-3),
+                -122.6266 + 1e-4 * std::cos(i * 1e-3), 30.0 + (i % 1000) * 0.01);
             block.append(line, n);
             if (block.size() > (1 << 20)) {
                 file.write(block);
@@ -75,7 +75,7 @@ void BM_ReadTruthCsv(benchmark::State &state)
     }
     state.counters["rows"] = benchmark::Counter(double(rows), benchmark::Counter::kIsRate);
     state.counters["bytes"] = benchmark::Counter(double(QFile(path).size()) * double(state.iterations()),
-                                                 benchmark::Counter::kIsRate, benchmark::Counter::kIs1024);
+        benchmark::Counter::kIsRate, benchmark::Counter::kIs1024);
 }
 
 } // namespace

@@ -39,7 +39,7 @@ QString tokenize(const QByteArray &data, qsizetype blockSize, char *delimiter, Q
 }
 
 Expected<Track> readCsv(const QByteArray &data, ReadReport *report = nullptr, const ReadOptions &options = {},
-                        InputRole role = InputRole::Truth)
+    InputRole role = InputRole::Truth)
 {
     QBuffer buffer;
     buffer.setData(data);
@@ -62,31 +62,34 @@ private slots:
         QTest::newRow("semicolon") << QByteArray("a;b;c\n1;2;3\n") << ';' << "1:a|b|c\n2:1|2|3";
         QTest::newRow("tab") << QByteArray("a\tb\tc\n1\t2\t3\n") << '\t' << "1:a|b|c\n2:1|2|3";
         QTest::newRow("pipe") << QByteArray("a|b|c\n1|2|3\n") << '|' << "1:a;b;c\n2:1;2;3";
-        QTest::newRow("semicolon with decimal commas") << QByteArray("t;lat;lon\n0;47,5;-122,6\n1;47,6;-122,7\n")
-                                                       << ';' << "1:t|lat|lon\n2:0|47,5|-122,6\n3:1|47,6|-122,7";
+        QTest::newRow("semicolon with decimal commas")
+            << QByteArray("t;lat;lon\n0;47,5;-122,6\n1;47,6;-122,7\n") << ';'
+            << "1:t|lat|lon\n2:0|47,5|-122,6\n3:1|47,6|-122,7";
         QTest::newRow("quoted delimiter") << QByteArray("name,x\n\"a,b\",1\n") << ',' << "1:name|x\n2:a,b|1";
-        QTest::newRow("doubled quote") << QByteArray("name,x\n\"say \"\"hi\"\"\",1\n") << ','
-                                       << "1:name|x\n2:say \"hi\"|1";
+        QTest::newRow("doubled quote")
+            << QByteArray("name,x\n\"say \"\"hi\"\"\",1\n") << ',' << "1:name|x\n2:say \"hi\"|1";
         QTest::newRow("only doubled quotes") << QByteArray("n\n\"\"\"\"\n") << ',' << "1:n\n2:\"";
         QTest::newRow("quoted newline keeps line numbers")
             << QByteArray("n,x\n\"line1\nline2\",1\n3,4\n") << ',' << "1:n|x\n2:line1\\nline2|1\n4:3|4";
         QTest::newRow("quoted CRLF") << QByteArray("n,x\r\n\"a\r\nb\",1\r\n3,4\r\n") << ','
                                      << "1:n|x\n2:a\r\\nb|1\n4:3|4";
         QTest::newRow("empty quoted") << QByteArray("a,b\n\"\",2\n") << ',' << "1:a|b\n2:|2";
-        QTest::newRow("BOM") << QByteArray("\xEF\xBB\xBF" "a,b\n1,2\n") << ',' << "1:a|b\n2:1|2";
+        QTest::newRow("BOM") << QByteArray("\xEF\xBB\xBF"
+                                           "a,b\n1,2\n")
+                             << ',' << "1:a|b\n2:1|2";
         QTest::newRow("CRLF") << QByteArray("a,b\r\n1,2\r\n") << ',' << "1:a|b\n2:1|2";
         QTest::newRow("CR only") << QByteArray("a,b\r1,2\r") << ',' << "1:a|b\n2:1|2";
-        QTest::newRow("comments") << QByteArray("# exported 2021, by hand\na,b\n# another; line\n1,2\n") << ','
-                                  << "2:a|b\n4:1|2";
+        QTest::newRow("comments") << QByteArray("# exported 2021, by hand\na,b\n# another; line\n1,2\n")
+                                  << ',' << "2:a|b\n4:1|2";
         QTest::newRow("blank lines") << QByteArray("a,b\n\n\r\n1,2\n\n") << ',' << "1:a|b\n4:1|2";
         QTest::newRow("no final newline") << QByteArray("a,b\n1,2") << ',' << "1:a|b\n2:1|2";
         QTest::newRow("empty cells") << QByteArray("a,b,c\n1,,3\n,,\n") << ',' << "1:a|b|c\n2:1||3\n3:||";
         QTest::newRow("trailing delimiter at eof") << QByteArray("a,b\n1,") << ',' << "1:a|b\n2:1|";
-        QTest::newRow("ragged kept by tokenizer") << QByteArray("a,b,c\n1,2\n1,2,3,4\n") << ','
-                                                  << "1:a|b|c\n2:1|2\n3:1|2|3|4";
+        QTest::newRow("ragged kept by tokenizer")
+            << QByteArray("a,b,c\n1,2\n1,2,3,4\n") << ',' << "1:a|b|c\n2:1|2\n3:1|2|3|4";
         QTest::newRow("single column") << QByteArray("time\n1\n2\n") << ',' << "1:time\n2:1\n3:2";
-        QTest::newRow("DJI-style spaces kept") << QByteArray("a, xSpeed(mph)\n1, 2.3\n") << ','
-                                               << "1:a| xSpeed(mph)\n2:1| 2.3";
+        QTest::newRow("DJI-style spaces kept")
+            << QByteArray("a, xSpeed(mph)\n1, 2.3\n") << ',' << "1:a| xSpeed(mph)\n2:1| 2.3";
     }
 
     void tokenizer()
@@ -138,7 +141,8 @@ private slots:
     {
         QFETCH(QByteArray, sample);
         QFETCH(char, expected);
-        QCOMPARE(CsvReader::detectDelimiter(std::string_view(sample.constData(), size_t(sample.size()))), expected);
+        QCOMPARE(CsvReader::detectDelimiter(std::string_view(sample.constData(), size_t(sample.size()))),
+            expected);
     }
 
     // Rows → fixes.
@@ -147,12 +151,15 @@ private slots:
     {
         QTest::addColumn<QByteArray>("data");
         QTest::newRow("comma") << QByteArray("time,lat,lon\n0,47.5,-122.5\n1.5,47.6,-122.6\n");
-        QTest::newRow("semicolon, decimal comma") << QByteArray("time;lat;lon\n0;47,5;-122,5\n1,5;47,6;-122,6\n");
+        QTest::newRow("semicolon, decimal comma")
+            << QByteArray("time;lat;lon\n0;47,5;-122,5\n1,5;47,6;-122,6\n");
         QTest::newRow("tab") << QByteArray("time\tlat\tlon\n0\t47.5\t-122.5\n1.5\t47.6\t-122.6\n");
         QTest::newRow("pipe") << QByteArray("time|lat|lon\n0|47.5|-122.5\n1.5|47.6|-122.6\n");
-        QTest::newRow("quoted cells, CRLF, BOM") << QByteArray("\xEF\xBB\xBF\"time\",\"lat\",\"lon\"\r\n\"0\",\"47.5\",\"-122.5\"\r\n"
-                                                               "\"1.5\",\"47.6\",\"-122.6\"\r\n");
-        QTest::newRow("comments and spaces") << QByteArray("# truth\ntime , lat , lon\n0, 47.5, -122.5\n# pause\n1.5, +47.6, -122.6\n");
+        QTest::newRow("quoted cells, CRLF, BOM")
+            << QByteArray("\xEF\xBB\xBF\"time\",\"lat\",\"lon\"\r\n\"0\",\"47.5\",\"-122.5\"\r\n"
+                          "\"1.5\",\"47.6\",\"-122.6\"\r\n");
+        QTest::newRow("comments and spaces")
+            << QByteArray("# truth\ntime , lat , lon\n0, 47.5, -122.5\n# pause\n1.5, +47.6, -122.6\n");
     }
 
     void eachDelimiterReadsTheSameTrack()
@@ -173,13 +180,14 @@ private slots:
     void nanAndEmptyCells()
     {
         ReadReport report;
-        auto track = readCsv(QByteArray("time,lat,lon,alt\n0,47.5,-122.5,NaN\n1,47.5,-122.5,\n2,47.5,-122.5,12.5\n"
-                                        "3,nan,-122.5,1\n4,,-122.5,1\n"),
-                             &report, [] {
-                                 ReadOptions o;
-                                 o.maxBadRowFraction = 0.5;
-                                 return o;
-                             }());
+        auto track
+            = readCsv(QByteArray("time,lat,lon,alt\n0,47.5,-122.5,NaN\n1,47.5,-122.5,\n2,47.5,-122.5,12.5\n"
+                                 "3,nan,-122.5,1\n4,,-122.5,1\n"),
+                &report, [] {
+                    ReadOptions o;
+                    o.maxBadRowFraction = 0.5;
+                    return o;
+                }());
         QVERIFY2(track, qPrintable(track ? QString() : track.error().toString()));
         QCOMPARE(track->fixes.size(), size_t(3));
         QVERIFY(std::isnan(track->fixes[0].alt));
@@ -197,14 +205,16 @@ private slots:
         for (int i = 0; i < 40; ++i)
             data += QByteArray::number(i) + ",47.5,-122.5\n";
         data += "\"40\nstill 40\",47.5\n"; // a quoted newline before: the ragged row starts on line 42
-        data += "41,47.5,-122.5,9\n";      // line 44: one field too many
-        data += "42,47.5,-122.5,\n";       // a trailing empty field is tolerated
+        data += "41,47.5,-122.5,9\n"; // line 44: one field too many
+        data += "42,47.5,-122.5,\n"; // a trailing empty field is tolerated
         ReadReport report;
         auto track = readCsv(data, &report);
         QVERIFY2(track, qPrintable(track ? QString() : track.error().toString()));
         QCOMPARE(report.skippedByReason.value(QStringLiteral("ragged row")), 2);
-        QCOMPARE(report.messages.value(0), QStringLiteral("mem.csv:42: ragged row: 2 fields, the header has 3"));
-        QCOMPARE(report.messages.value(1), QStringLiteral("mem.csv:44: ragged row: 4 fields, the header has 3"));
+        QCOMPARE(
+            report.messages.value(0), QStringLiteral("mem.csv:42: ragged row: 2 fields, the header has 3"));
+        QCOMPARE(
+            report.messages.value(1), QStringLiteral("mem.csv:44: ragged row: 4 fields, the header has 3"));
         QCOMPARE(track->fixes.size(), size_t(41));
         QCOMPARE(track->fixes.back().sourceLine, 45);
     }

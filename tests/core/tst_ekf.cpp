@@ -30,8 +30,8 @@ namespace {
 class TextbookFilter
 {
 public:
-    TextbookFilter(MotionModel model, NoiseConvention convention, const ProcessNoise &q, const MeasurementNoise &r,
-                   const FilterInit &init)
+    TextbookFilter(MotionModel model, NoiseConvention convention, const ProcessNoise &q,
+        const MeasurementNoise &r, const FilterInit &init)
         : m_model(model)
         , m_convention(convention)
         , m_q(q)
@@ -125,8 +125,8 @@ private:
                 block << std::pow(T, 5) / 20, std::pow(T, 4) / 8, std::pow(T, 3) / 6, std::pow(T, 4) / 8,
                     std::pow(T, 3) / 3, T * T / 2, std::pow(T, 3) / 6, T * T / 2, T;
             else
-                block << std::pow(T, 4) / 4, std::pow(T, 3) / 2, T * T / 2, std::pow(T, 3) / 2, T * T, T, T * T / 2,
-                    T, 1;
+                block << std::pow(T, 4) / 4, std::pow(T, 3) / 2, T * T / 2, std::pow(T, 3) / 2, T * T, T,
+                    T * T / 2, T, 1;
         } else {
             block = MatrixXd(2, 2);
             if (cont)
@@ -154,8 +154,8 @@ private:
         const L sinOverW = w == 0 ? L(T) : S / w, oneMinusCosOverW = w == 0 ? L(0) : 2 * h * h / w;
         VectorXd out(5);
         out << double(s(0) + vx * sinOverW - vy * oneMinusCosOverW),
-            double(s(1) + vx * oneMinusCosOverW + vy * sinOverW), double(vx * C - vy * S), double(vx * S + vy * C),
-            s(4);
+            double(s(1) + vx * oneMinusCosOverW + vy * sinOverW), double(vx * C - vy * S),
+            double(vx * S + vy * C), s(4);
         return out;
     }
 
@@ -168,10 +168,7 @@ private:
 };
 
 // Common-layout index of component i of the model's own state.
-int commonIndex(MotionModel model, int i)
-{
-    return model == MotionModel::CT && i == 4 ? kOmega : i;
-}
+int commonIndex(MotionModel model, int i) { return model == MotionModel::CT && i == 4 ? kOmega : i; }
 
 // A wandering target observed with noise at irregular times, with a few duplicate timestamps.
 std::vector<Measurement> randomMeasurements(std::mt19937_64 &rng, int n, double turnRate)
@@ -195,10 +192,7 @@ std::vector<Measurement> randomMeasurements(std::mt19937_64 &rng, int n, double 
     return out;
 }
 
-bool close(double a, double b, double tol)
-{
-    return std::abs(a - b) <= tol * std::max(1.0, std::abs(b));
-}
+bool close(double a, double b, double tol) { return std::abs(a - b) <= tol * std::max(1.0, std::abs(b)); }
 
 template<typename Model>
 bool covarianceIsSpd(const typename Model::Matrix &P)
@@ -298,14 +292,20 @@ private slots:
             if (k == 0)
                 QVERIFY(std::isnan(p.nis));
             else
-                QVERIFY2(close(p.nis, nis, tolerance), qPrintable(QStringLiteral("k=%1 nis %2 vs %3").arg(k).arg(p.nis).arg(nis)));
+                QVERIFY2(close(p.nis, nis, tolerance),
+                    qPrintable(QStringLiteral("k=%1 nis %2 vs %3").arg(k).arg(p.nis).arg(nis)));
             for (int i = 0; i < n; ++i) {
                 const int ci = commonIndex(model, i);
                 QVERIFY2(close(p.state(ci), ref.state()(i), tolerance),
-                         qPrintable(QStringLiteral("k=%1 s[%2]: %3 vs %4").arg(k).arg(i).arg(p.state(ci), 0, 'g', 17).arg(ref.state()(i), 0, 'g', 17)));
+                    qPrintable(QStringLiteral("k=%1 s[%2]: %3 vs %4")
+                                   .arg(k)
+                                   .arg(i)
+                                   .arg(p.state(ci), 0, 'g', 17)
+                                   .arg(ref.state()(i), 0, 'g', 17)));
                 for (int j = 0; j < n; ++j) {
-                    QVERIFY2(close(p.covariance(ci, commonIndex(model, j)), ref.covariance()(i, j), tolerance),
-                             qPrintable(QStringLiteral("k=%1 P[%2,%3]").arg(k).arg(i).arg(j)));
+                    QVERIFY2(
+                        close(p.covariance(ci, commonIndex(model, j)), ref.covariance()(i, j), tolerance),
+                        qPrintable(QStringLiteral("k=%1 P[%2,%3]").arg(k).arg(i).arg(j)));
                 }
             }
             // Components the model does not have are reported as exact zeros.
@@ -349,7 +349,8 @@ private slots:
     // same prior — equivalent to one update with the two measurements averaged and R halved.
     void duplicateTimeSkipsPredict()
     {
-        tracking::Ekf<tracking::CvModel> a(ProcessNoise {}, NoiseConvention::Continuous, { 20, 20 }, FilterInit {});
+        tracking::Ekf<tracking::CvModel> a(
+            ProcessNoise {}, NoiseConvention::Continuous, { 20, 20 }, FilterInit {});
         a.initialize(Eigen::Vector2d(0, 0));
         a.predict(1.0);
         const Eigen::Vector2d z1(10, 3), z2(14, -1);
@@ -358,9 +359,10 @@ private slots:
         QCOMPARE(a.transition(), tracking::CvModel::Matrix(tracking::CvModel::Matrix::Identity()));
         a.update(a.innovation(z2));
 
-        tracking::Ekf<tracking::CvModel> b(ProcessNoise {}, NoiseConvention::Continuous, { 10, 10 }, FilterInit {});
+        tracking::Ekf<tracking::CvModel> b(
+            ProcessNoise {}, NoiseConvention::Continuous, { 10, 10 }, FilterInit {});
         b.setEstimate(tracking::CvModel::State::Zero(),
-                      tracking::CvModel::initialVariances({ 20, 20 }, FilterInit {}).asDiagonal());
+            tracking::CvModel::initialVariances({ 20, 20 }, FilterInit {}).asDiagonal());
         b.predict(1.0);
         b.update(b.innovation(0.5 * (z1 + z2)));
         QVERIFY(a.state().isApprox(b.state(), 1e-12));
@@ -373,7 +375,8 @@ private slots:
         QTest::addColumn<NoiseConvention>("convention");
         for (MotionModel m : { MotionModel::CV, MotionModel::CA, MotionModel::CT }) {
             for (NoiseConvention c : { NoiseConvention::Continuous, NoiseConvention::Discrete })
-                QTest::addRow("%s %s", qPrintable(motionModelName(m)), qPrintable(noiseConventionName(c))) << m << c;
+                QTest::addRow("%s %s", qPrintable(motionModelName(m)), qPrintable(noiseConventionName(c)))
+                    << m << c;
         }
     }
 

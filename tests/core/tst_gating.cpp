@@ -63,7 +63,7 @@ private slots:
         }
         QVERIFY(gated[20].nis > chiSquareQuantile(2, 0.99));
         QVERIFY(std::abs(gated[20].position().y()) < 1.0); // prediction of the straight line
-        QVERIFY(plain[20].position().y() > 50.0);          // what the ungated filter did
+        QVERIFY(plain[20].position().y() > 50.0); // what the ungated filter did
         // Before the outlier both runs are identical.
         QCOMPARE(gated[19].state, plain[19].state);
     }
@@ -153,7 +153,7 @@ private slots:
         const double detection = double(detected) / glitches, falseRejection = double(rejected) / good;
         qInfo("gating p=0.99: %d glitches, detected %d (%.1f %%); %d good points, rejected %d (%.2f %%); "
               "%d re-initialisations",
-              glitches, detected, 100 * detection, good, rejected, 100 * falseRejection, reinits);
+            glitches, detected, 100 * detection, good, rejected, 100 * falseRejection, reinits);
         QVERIFY(glitches > 400);
         QVERIFY(detection >= 0.90);
         QVERIFY(falseRejection < 0.05);

@@ -22,7 +22,7 @@ namespace {
 struct Point
 {
     double lat, lon, alt;
-    int second;     // 2021-09-06T02:47:<second>
+    int second; // 2021-09-06T02:47:<second>
     int millisecond;
     const char *name;
 };
@@ -38,11 +38,15 @@ qint64 expectedNs(const Point &p)
     return (qint64(1630896420) + p.second) * kNsPerSecond + p.millisecond * kNsPerMs; // 02:47:00 + s
 }
 
-enum class TimeKind { DateTime, String };
+enum class TimeKind
+{
+    DateTime,
+    String
+};
 
 // Writes kPoints as a point layer; the CRS is EPSG:epsg (coordinates transformed from WGS84).
 void writePoints(const QString &path, const char *driverName, int epsg, TimeKind kind, const char *timeField,
-                 bool withName = false)
+    bool withName = false)
 {
     GDALAllRegister();
     GDALDriverH driver = GDALGetDriverByName(driverName);
@@ -162,11 +166,13 @@ private slots:
 
     void explicitTimeField()
     {
-        const QString path = m_dir.filePath(QStringLiteral("when.geojson"));
-        writePoints(path, "GeoJSON", 4326, TimeKind::String, "when");
+        // A Shapefile has no DateTime type: a string field with another name is not guessed.
+        const QString path = m_dir.filePath(QStringLiteral("when.shp"));
+        writePoints(path, "ESRI Shapefile", 4326, TimeKind::String, "when");
         auto missing = readTrack(path, InputRole::Truth);
         QVERIFY(!missing);
-        QVERIFY2(missing.error().message.contains(QLatin1String("no time field")), qPrintable(missing.error().message));
+        QVERIFY2(missing.error().message.contains(QLatin1String("no time field")),
+            qPrintable(missing.error().message));
         QVERIFY(missing.error().message.contains(QLatin1String("when, alt")));
         ReadOptions options;
         options.columns.insert(QStringLiteral("time"), QStringLiteral("when"));
@@ -181,7 +187,8 @@ private slots:
         QByteArray gpx = "<?xml version=\"1.0\"?>\n<gpx version=\"1.1\" creator=\"test\" "
                          "xmlns=\"http://www.topografix.com/GPX/1/1\"><trk><trkseg>\n";
         for (const Point &p : kPoints)
-            gpx += QStringLiteral("<trkpt lat=\"%1\" lon=\"%2\"><ele>%3</ele><time>2021-09-06T02:47:%4.%5Z</time></trkpt>\n")
+            gpx += QStringLiteral(
+                "<trkpt lat=\"%1\" lon=\"%2\"><ele>%3</ele><time>2021-09-06T02:47:%4.%5Z</time></trkpt>\n")
                        .arg(p.lat, 0, 'f', 7)
                        .arg(p.lon, 0, 'f', 7)
                        .arg(p.alt)
@@ -220,7 +227,7 @@ private slots:
         auto track = readTrack(path, InputRole::Truth);
         QVERIFY(!track);
         QVERIFY2(track.error().toString().contains(QLatin1String("not a point (LINESTRING)")),
-                 qPrintable(track.error().toString()));
+            qPrintable(track.error().toString()));
     }
 
     void garbageIsAnErrorWithGdalsMessage()
@@ -232,8 +239,9 @@ private slots:
         f.close();
         auto track = readTrack(path, InputRole::Truth);
         QVERIFY(!track);
-        QVERIFY2(track.error().toString().startsWith(path + QStringLiteral(": cannot open as GPKG vector data")),
-                 qPrintable(track.error().toString()));
+        QVERIFY2(
+            track.error().toString().startsWith(path + QStringLiteral(": cannot open as GPKG vector data")),
+            qPrintable(track.error().toString()));
     }
 };
 

@@ -57,6 +57,30 @@ CtModel::State exactCt(const CtModel::State &s, double T)
 
 } // namespace
 
+template<typename Model>
+void checkPredictCovariance(std::mt19937_64 &rng)
+{
+    std::normal_distribution<double> g(0, 1);
+    for (int trial = 0; trial < 50; ++trial) {
+        typename Model::Matrix L;
+        for (int i = 0; i < Model::N; ++i)
+            for (int j = 0; j < Model::N; ++j)
+                L(i, j) = 3 * g(rng);
+        const typename Model::Matrix P0 = L * L.transpose();
+        typename Model::State s;
+        for (int i = 0; i < Model::N; ++i)
+            s(i) = 10 * g(rng);
+        if constexpr (Model::N == 5)
+            s(4) = 0.2 * g(rng);
+        const double T = 0.1 + std::abs(2 * g(rng));
+        const typename Model::Matrix F = Model::F(s, T);
+        typename Model::Matrix P = P0;
+        Model::predictCovariance(P, F, T);
+        const typename Model::Matrix dense = F * P0 * F.transpose();
+        QVERIFY((P - dense).cwiseAbs().maxCoeff() <= 1e-12 * dense.cwiseAbs().maxCoeff());
+    }
+}
+
 class TestMotionModels : public QObject
 {
     Q_OBJECT
@@ -99,7 +123,8 @@ private slots:
         VERIFY_NEAR(CtModel::Q(T, q, convention), ct, 1e-15);
 
         // CA, state [x y vx vy ax ay]: per axis i the 3×3 block on (i, i+2, i+4).
-        const double cblock[3][3] = { { T5 / 20, T4 / 8, T3 / 6 }, { T4 / 8, T3 / 3, T2 / 2 }, { T3 / 6, T2 / 2, T } };
+        const double cblock[3][3]
+            = { { T5 / 20, T4 / 8, T3 / 6 }, { T4 / 8, T3 / 3, T2 / 2 }, { T3 / 6, T2 / 2, T } };
         const double dblock[3][3] = { { T4 / 4, T3 / 2, T2 / 2 }, { T3 / 2, T2, T }, { T2 / 2, T, 1 } };
         Eigen::Matrix<double, 6, 6> ca = Eigen::Matrix<double, 6, 6>::Zero();
         for (int r = 0; r < 3; ++r) {
@@ -123,8 +148,8 @@ private slots:
         CaModel::State ca;
         ca << 10, -4, 3, -2, 0.5, -1.5;
         CaModel::State caExpected;
-        caExpected << 10 + 3 * T + 0.5 * T * T / 2, -4 - 2 * T - 1.5 * T * T / 2, 3 + 0.5 * T, -2 - 1.5 * T, 0.5,
-            -1.5;
+        caExpected << 10 + 3 * T + 0.5 * T * T / 2, -4 - 2 * T - 1.5 * T * T / 2, 3 + 0.5 * T, -2 - 1.5 * T,
+            0.5, -1.5;
         VERIFY_NEAR(CaModel::f(ca, T), caExpected, 1e-15);
         VERIFY_NEAR(CaModel::F(ca, T) * ca, caExpected, 1e-15);
     }
@@ -213,6 +238,15 @@ private slots:
                 VERIFY_NEAR(Q4, CvModel::Q(T, q, c), 1e-15);
             }
         }
+    }
+
+    // The structured F P Fᵀ of each model against the dense product with its own F.
+    void predictCovarianceIsFPFt()
+    {
+        std::mt19937_64 rng(3);
+        checkPredictCovariance<CvModel>(rng);
+        checkPredictCovariance<CaModel>(rng);
+        checkPredictCovariance<CtModel>(rng);
     }
 
     void initialVariances()

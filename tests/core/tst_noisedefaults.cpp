@@ -102,8 +102,10 @@ private slots:
         QCOMPARE(noiseConventionName(NoiseConvention::Continuous), QStringLiteral("continuous"));
         QCOMPARE(parseNoiseConvention(QStringLiteral("Discrete")), NoiseConvention::Discrete);
         QVERIFY(!parseNoiseConvention(QStringLiteral("white")));
-        QCOMPARE(measurementNoisePresetName(MeasurementNoisePreset::PaperLiteral), QStringLiteral("paper-literal"));
-        QCOMPARE(parseMeasurementNoisePreset(QStringLiteral("mean-square")), MeasurementNoisePreset::MeanSquare);
+        QCOMPARE(measurementNoisePresetName(MeasurementNoisePreset::PaperLiteral),
+            QStringLiteral("paper-literal"));
+        QCOMPARE(
+            parseMeasurementNoisePreset(QStringLiteral("mean-square")), MeasurementNoisePreset::MeanSquare);
         QVERIFY(!parseMeasurementNoisePreset(QStringLiteral("paper")));
     }
 
@@ -115,20 +117,32 @@ private slots:
         QTest::addColumn<QString>("message"); // empty = valid
         const int cv = int(MotionModel::CV), ca = int(MotionModel::CA), ct = int(MotionModel::CT);
         QTest::newRow("defaults") << -1 << 0.0 << cv << QString();
-        QTest::newRow("q.x zero") << 0 << 0.0 << cv << QStringLiteral("q.x must be a positive finite number, got 0");
-        QTest::newRow("q.y negative") << 1 << -2.0 << cv << QStringLiteral("q.y must be a positive finite number, got -2");
-        QTest::newRow("q.omega NaN, CT") << 2 << kNaN << ct << QStringLiteral("q.omega must be a positive finite number, got nan");
+        QTest::newRow("q.x zero") << 0 << 0.0 << cv
+                                  << QStringLiteral("q.x must be a positive finite number, got 0");
+        QTest::newRow("q.y negative")
+            << 1 << -2.0 << cv << QStringLiteral("q.y must be a positive finite number, got -2");
+        QTest::newRow("q.omega NaN, CT")
+            << 2 << kNaN << ct << QStringLiteral("q.omega must be a positive finite number, got nan");
         QTest::newRow("q.omega NaN, CV: unused") << 2 << kNaN << cv << QString();
         QTest::newRow("r.x inf") << 3 << std::numeric_limits<double>::infinity() << ca
                                  << QStringLiteral("r.x must be a positive finite number, got inf");
-        QTest::newRow("r.y zero") << 4 << 0.0 << ct << QStringLiteral("r.y must be a positive finite number, got 0");
-        QTest::newRow("sigma_v zero") << 5 << 0.0 << cv << QStringLiteral("init.sigma_v must be a positive finite number, got 0");
-        QTest::newRow("sigma_a negative, CA") << 6 << -1.0 << ca << QStringLiteral("init.sigma_a must be a positive finite number, got -1");
+        QTest::newRow("r.y zero") << 4 << 0.0 << ct
+                                  << QStringLiteral("r.y must be a positive finite number, got 0");
+        QTest::newRow("sigma_v zero")
+            << 5 << 0.0 << cv << QStringLiteral("init.sigma_v must be a positive finite number, got 0");
+        QTest::newRow("sigma_a negative, CA")
+            << 6 << -1.0 << ca << QStringLiteral("init.sigma_a must be a positive finite number, got -1");
         QTest::newRow("sigma_a negative, CT: unused") << 6 << -1.0 << ct << QString();
-        QTest::newRow("sigma_omega zero, CT") << 7 << 0.0 << ct << QStringLiteral("init.sigma_omega must be a positive finite number, got 0");
-        QTest::newRow("gating probability 1") << 8 << 1.0 << cv << QStringLiteral("gating.probability must lie strictly between 0 and 1, got 1");
-        QTest::newRow("gating probability NaN") << 8 << kNaN << cv << QStringLiteral("gating.probability must lie strictly between 0 and 1, got nan");
-        QTest::newRow("max_consecutive -1") << 9 << -1.0 << cv << QStringLiteral("gating.max_consecutive must be 0 or more, got -1");
+        QTest::newRow("sigma_omega zero, CT")
+            << 7 << 0.0 << ct << QStringLiteral("init.sigma_omega must be a positive finite number, got 0");
+        QTest::newRow("gating probability 1")
+            << 8 << 1.0 << cv
+            << QStringLiteral("gating.probability must lie strictly between 0 and 1, got 1");
+        QTest::newRow("gating probability NaN")
+            << 8 << kNaN << cv
+            << QStringLiteral("gating.probability must lie strictly between 0 and 1, got nan");
+        QTest::newRow("max_consecutive -1")
+            << 9 << -1.0 << cv << QStringLiteral("gating.max_consecutive must be 0 or more, got -1");
     }
 
     void validation()
@@ -140,7 +154,7 @@ private slots:
         FilterSettings s;
         s.model = MotionModel(model);
         double *fields[] = { &s.q.qx, &s.q.qy, &s.q.qOmega, &s.r.rx, &s.r.ry, &s.init.sigmaV, &s.init.sigmaA,
-                             &s.init.sigmaOmega, &s.gating.probability };
+            &s.init.sigmaOmega, &s.gating.probability };
         if (field >= 0 && field < 9) {
             *fields[field] = value;
             s.gating.enabled = true;

@@ -36,11 +36,12 @@ PairingResult pairByTime(const Track &a, const Track &b, TimeNs offsetNs, TimeNs
     std::vector<double> distances;
     for (const GeoFix &fa : a.fixes) {
         const TimeNs t = fa.t + offsetNs;
-        const auto it = std::lower_bound(b.fixes.begin(), b.fixes.end(), t,
-                                         [](const GeoFix &f, TimeNs value) { return f.t < value; });
+        const auto it = std::lower_bound(
+            b.fixes.begin(), b.fixes.end(), t, [](const GeoFix &f, TimeNs value) { return f.t < value; });
         const GeoFix *best = nullptr;
         for (auto c = it == b.fixes.begin() ? it : it - 1; c != b.fixes.end() && c <= it; ++c)
-            if (std::llabs(c->t - t) <= toleranceNs && (!best || std::llabs(c->t - t) < std::llabs(best->t - t)))
+            if (std::llabs(c->t - t) <= toleranceNs
+                && (!best || std::llabs(c->t - t) < std::llabs(best->t - t)))
                 best = &*c;
         if (!best)
             continue;
@@ -79,7 +80,7 @@ private slots:
         QCOMPARE(m_csvReport.preset, QStringLiteral("dji-airdata"));
         QCOMPARE(m_csvReport.rowsRead, 11614);
         QCOMPARE(m_csvReport.noFixDropped, 116); // lat = lon = 0 before the GPS fix
-        QCOMPARE(m_csvReport.rowsSkipped, 0);    // ... and they are not invalid rows
+        QCOMPARE(m_csvReport.rowsSkipped, 0); // ... and they are not invalid rows
         QCOMPARE(m_csvReport.duplicatesDropped, 0);
         QCOMPARE(m_csvReport.rowsKept, 11614 - 116);
         QCOMPARE(qint64(m_csv.fixes.size()), m_csvReport.rowsKept);
@@ -110,7 +111,8 @@ private slots:
     void csvAndGpxAgree()
     {
         const PairingResult r = pairByTime(m_csv, m_gpx, 0, 50 * kNsPerMs);
-        qInfo("CSV vs GPX, nearest within 0.05 s: %zu pairs, median %.4f m, max %.3f m", r.pairs, r.median, r.max);
+        qInfo("CSV vs GPX, nearest within 0.05 s: %zu pairs, median %.4f m, max %.3f m", r.pairs, r.median,
+            r.max);
         QVERIFY(r.pairs > 10000);
         QVERIFY(r.median < 0.5);
     }
@@ -137,8 +139,9 @@ private slots:
         auto track = readTrack(flightFile("dji-air2s-airdata.kml"), InputRole::Truth);
         QVERIFY(!track);
         QCOMPARE(track.error().toString(),
-                 flightFile("dji-air2s-airdata.kml")
-                     + QStringLiteral(":38: KML has no timestamps (LineString); export a gx:Track or use CSV/GPX"));
+            flightFile("dji-air2s-airdata.kml")
+                + QStringLiteral(
+                    ":38: KML has no timestamps (LineString); export a gx:Track or use CSV/GPX"));
     }
 
 private:

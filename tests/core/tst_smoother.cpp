@@ -115,10 +115,10 @@ private slots:
             const Eigen::Vector4d mean = x.segment(4 * k, 4);
             const Eigen::Matrix4d P = cov.block(4 * k, 4 * k, 4, 4);
             QVERIFY2((smoothed[k].state.head<4>() - mean).cwiseAbs().maxCoeff() < 1e-7,
-                     qPrintable(QStringLiteral("mean at k=%1").arg(k)));
+                qPrintable(QStringLiteral("mean at k=%1").arg(k)));
             const Eigen::Matrix4d Ps = smoothed[k].covariance.topLeftCorner<4, 4>();
             QVERIFY2((Ps - P).cwiseAbs().maxCoeff() < 1e-7 * P.cwiseAbs().maxCoeff(),
-                     qPrintable(QStringLiteral("covariance at k=%1").arg(k)));
+                qPrintable(QStringLiteral("covariance at k=%1").arg(k)));
         }
     }
 
@@ -152,8 +152,8 @@ private slots:
             QCOMPARE(smoothed.back().covariance, filtered.back().covariance);
         }
         const double rmseF = std::sqrt(sseFiltered / points), rmseS = std::sqrt(sseSmoothed / points);
-        qInfo("position RMSE over %d CV runs: filter %.3f m, smoother %.3f m; smoother better in %d runs", runs,
-              rmseF, rmseS, better);
+        qInfo("position RMSE over %d CV runs: filter %.3f m, smoother %.3f m; smoother better in %d runs",
+            runs, rmseF, rmseS, better);
         QVERIFY(rmseS < 0.9 * rmseF);
         QVERIFY(better > runs * 3 / 4);
     }

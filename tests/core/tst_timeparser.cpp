@@ -43,7 +43,7 @@ private slots:
         // Against Qt's independent Julian day arithmetic over a wide range.
         for (QDate d(1900, 1, 1); d < QDate(2101, 1, 1); d = d.addDays(37))
             QCOMPARE(TimeParser::daysFromCivil(d.year(), unsigned(d.month()), unsigned(d.day())),
-                     d.toJulianDay() - 2440588);
+                d.toJulianDay() - 2440588);
     }
 
     void parse_data()
@@ -57,50 +57,61 @@ private slots:
         const qint64 s = kFlightS * kNsPerSecond;
         QTest::newRow("iso Z ms") << TimeFormat::Iso << utc << QDate() << "2021-09-06T02:47:58.123Z"
                                   << qint64(1630896478123000000);
-        QTest::newRow("iso epoch") << TimeFormat::Iso << utc << QDate() << "1970-01-01T00:00:00Z" << qint64(0);
+        QTest::newRow("iso epoch") << TimeFormat::Iso << utc << QDate() << "1970-01-01T00:00:00Z"
+                                   << qint64(0);
         QTest::newRow("iso leap day") << TimeFormat::Iso << utc << QDate() << "2000-02-29T12:00:00Z"
                                       << qint64(951825600) * kNsPerSecond;
         QTest::newRow("iso +02:00") << TimeFormat::Iso << utc << QDate() << "2021-09-06T04:47:58.123+02:00"
                                     << s + 123000000;
         QTest::newRow("iso -0500") << TimeFormat::Iso << utc << QDate() << "2021-09-05T21:47:58.123-0500"
                                    << s + 123000000;
-        QTest::newRow("iso -04:30 day wrap") << TimeFormat::Iso << utc << QDate() << "2021-09-05T22:17:58-04:30" << s;
+        QTest::newRow("iso -04:30 day wrap")
+            << TimeFormat::Iso << utc << QDate() << "2021-09-05T22:17:58-04:30" << s;
         QTest::newRow("iso +05") << TimeFormat::Iso << utc << QDate() << "2021-09-06T07:47:58+05" << s;
-        QTest::newRow("iso no zone = configured") << TimeFormat::Iso << QStringLiteral("+01:00") << QDate()
-                                                  << "2021-09-06T03:47:58" << s;
-        QTest::newRow("iso zone beats configured") << TimeFormat::Iso << QStringLiteral("+01:00") << QDate()
-                                                   << "2021-09-06T02:47:58Z" << s;
-        QTest::newRow("iso date only") << TimeFormat::Iso << utc << QDate() << "2021-09-06" << qint64(18876) * 86400 * kNsPerSecond;
-        const char *fractions[] = { "1", "12", "123", "1234", "12345", "123456", "1234567", "12345678", "123456789" };
-        const qint64 nanos[] = { 100000000, 120000000, 123000000, 123400000, 123450000,
-                                 123456000, 123456700, 123456780, 123456789 };
+        QTest::newRow("iso no zone = configured")
+            << TimeFormat::Iso << QStringLiteral("+01:00") << QDate() << "2021-09-06T03:47:58" << s;
+        QTest::newRow("iso zone beats configured")
+            << TimeFormat::Iso << QStringLiteral("+01:00") << QDate() << "2021-09-06T02:47:58Z" << s;
+        QTest::newRow("iso date only")
+            << TimeFormat::Iso << utc << QDate() << "2021-09-06" << qint64(18876) * 86400 * kNsPerSecond;
+        const char *fractions[]
+            = { "1", "12", "123", "1234", "12345", "123456", "1234567", "12345678", "123456789" };
+        const qint64 nanos[] = { 100000000, 120000000, 123000000, 123400000, 123450000, 123456000, 123456700,
+            123456780, 123456789 };
         for (int i = 0; i < 9; ++i)
             QTest::addRow("fraction %d digits", i + 1)
-                << TimeFormat::Iso << utc << QDate() << QStringLiteral("2021-09-06T02:47:58.%1Z").arg(QLatin1String(fractions[i]))
-                << s + nanos[i];
-        QTest::newRow("fraction 12 digits truncated") << TimeFormat::Iso << utc << QDate() << "2021-09-06T02:47:58.123456789999Z"
-                                                      << s + 123456789;
-        QTest::newRow("datetime") << TimeFormat::DateTime << utc << QDate() << "2021-09-06 02:47:58.5" << s + 500000000;
-        QTest::newRow("datetime Berlin summer") << TimeFormat::DateTime << QStringLiteral("Europe/Berlin") << QDate()
-                                                << "2021-09-06 04:47:58" << s;
-        QTest::newRow("datetime Berlin winter") << TimeFormat::DateTime << QStringLiteral("Europe/Berlin") << QDate()
-                                                << "2021-01-15 13:00:00" << qint64(1610712000) * kNsPerSecond;
-        QTest::newRow("datetime fixed +05:30") << TimeFormat::DateTime << QStringLiteral("+05:30") << QDate()
-                                               << "2021-09-06 08:17:58" << s;
-        QTest::newRow("datetime UTC-5") << TimeFormat::DateTime << QStringLiteral("UTC-5") << QDate()
-                                        << "2021-09-05 21:47:58" << s;
-        QTest::newRow("epoch s") << TimeFormat::EpochSeconds << utc << QDate() << "1630896478.123" << s + 123000000;
-        QTest::newRow("epoch s 9 digits") << TimeFormat::EpochSeconds << utc << QDate() << "1630896478.123456789"
-                                          << s + 123456789;
-        QTest::newRow("epoch ms") << TimeFormat::EpochMillis << utc << QDate() << "1630896478123" << s + 123000000;
-        QTest::newRow("epoch ms fraction") << TimeFormat::EpochMillis << utc << QDate() << "1630896478123.5"
-                                           << s + 123500000;
-        QTest::newRow("hms on date") << TimeFormat::Hms << utc << QDate(2021, 9, 6) << "02:47:58.123" << s + 123000000;
-        QTest::newRow("hms on date Berlin") << TimeFormat::Hms << QStringLiteral("Europe/Berlin") << QDate(2021, 9, 6)
-                                            << "04:47:58" << s;
-        QTest::newRow("hms single-digit hour") << TimeFormat::Hms << utc << QDate(2021, 9, 6) << "2:47:58" << s;
+                << TimeFormat::Iso << utc << QDate()
+                << QStringLiteral("2021-09-06T02:47:58.%1Z").arg(QLatin1String(fractions[i])) << s + nanos[i];
+        QTest::newRow("fraction 12 digits truncated")
+            << TimeFormat::Iso << utc << QDate() << "2021-09-06T02:47:58.123456789999Z" << s + 123456789;
+        QTest::newRow("datetime") << TimeFormat::DateTime << utc << QDate() << "2021-09-06 02:47:58.5"
+                                  << s + 500000000;
+        QTest::newRow("datetime Berlin summer") << TimeFormat::DateTime << QStringLiteral("Europe/Berlin")
+                                                << QDate() << "2021-09-06 04:47:58" << s;
+        QTest::newRow("datetime Berlin winter")
+            << TimeFormat::DateTime << QStringLiteral("Europe/Berlin") << QDate() << "2021-01-15 13:00:00"
+            << qint64(1610712000) * kNsPerSecond;
+        QTest::newRow("datetime fixed +05:30")
+            << TimeFormat::DateTime << QStringLiteral("+05:30") << QDate() << "2021-09-06 08:17:58" << s;
+        QTest::newRow("datetime UTC-5")
+            << TimeFormat::DateTime << QStringLiteral("UTC-5") << QDate() << "2021-09-05 21:47:58" << s;
+        QTest::newRow("epoch s") << TimeFormat::EpochSeconds << utc << QDate() << "1630896478.123"
+                                 << s + 123000000;
+        QTest::newRow("epoch s 9 digits")
+            << TimeFormat::EpochSeconds << utc << QDate() << "1630896478.123456789" << s + 123456789;
+        QTest::newRow("epoch ms") << TimeFormat::EpochMillis << utc << QDate() << "1630896478123"
+                                  << s + 123000000;
+        QTest::newRow("epoch ms fraction")
+            << TimeFormat::EpochMillis << utc << QDate() << "1630896478123.5" << s + 123500000;
+        QTest::newRow("hms on date") << TimeFormat::Hms << utc << QDate(2021, 9, 6) << "02:47:58.123"
+                                     << s + 123000000;
+        QTest::newRow("hms on date Berlin")
+            << TimeFormat::Hms << QStringLiteral("Europe/Berlin") << QDate(2021, 9, 6) << "04:47:58" << s;
+        QTest::newRow("hms single-digit hour")
+            << TimeFormat::Hms << utc << QDate(2021, 9, 6) << "2:47:58" << s;
         QTest::newRow("relative") << TimeFormat::Relative << utc << QDate() << "12.5" << qint64(12500000000);
-        QTest::newRow("relative negative") << TimeFormat::Relative << utc << QDate() << "-0.25" << qint64(-250000000);
+        QTest::newRow("relative negative")
+            << TimeFormat::Relative << utc << QDate() << "-0.25" << qint64(-250000000);
         QTest::newRow("relative on date") << TimeFormat::Relative << utc << QDate(2021, 9, 6) << "10078"
                                           << s; // 2*3600 + 47*60 + 58 s after 00:00
     }
@@ -158,7 +169,8 @@ private slots:
             const qint64 expected = kFlightS * kNsPerSecond + qint64(ms) * kNsPerMs;
             TimeNs a = 0, b = 0;
             QVERIFY(s.parse((QString::number(kFlightS) + QLatin1Char('.') + frac).toStdString(), a));
-            QVERIFY(iso.parse((QStringLiteral("2021-09-06T02:47:58.") + frac + QLatin1Char('Z')).toStdString(), b));
+            QVERIFY(iso.parse(
+                (QStringLiteral("2021-09-06T02:47:58.") + frac + QLatin1Char('Z')).toStdString(), b));
             QCOMPARE(a, expected);
             QCOMPARE(b, expected);
         }
@@ -174,8 +186,8 @@ private slots:
         QTest::newRow("epoch ms") << "1630896478100|1630896478200" << int(TimeFormat::EpochMillis);
         QTest::newRow("relative") << "0|0.1|0.2" << int(TimeFormat::Relative);
         QTest::newRow("hms") << "02:47:58.1|02:47:58.2" << int(TimeFormat::Hms);
-        QTest::newRow("one bad of three") << "x|2021-09-06T02:47:58Z|2021-09-06T02:47:59Z"
-                                          << int(TimeFormat::Iso);
+        QTest::newRow("one bad of three")
+            << "x|2021-09-06T02:47:58Z|2021-09-06T02:47:59Z" << int(TimeFormat::Iso);
         QTest::newRow("garbage") << "abc|def" << -1;
         QTest::newRow("empty") << "" << -1;
     }
@@ -200,7 +212,8 @@ private slots:
         s.timezone = QStringLiteral("UTC");
         s.format = TimeFormat::Hms; // no date
         QVERIFY(!TimeParser::create(s));
-        QCOMPARE(TimeParser::formatFromName(QStringLiteral("epoch_ms")), std::optional(TimeFormat::EpochMillis));
+        QCOMPARE(
+            TimeParser::formatFromName(QStringLiteral("epoch_ms")), std::optional(TimeFormat::EpochMillis));
         QVERIFY(!TimeParser::formatFromName(QStringLiteral("julian")));
     }
 

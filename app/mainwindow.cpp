@@ -1,0 +1,310 @@
+#include "mainwindow.h"
+
+#include "actions.h"
+#include "demolocator.h"
+#include "dialogs/importdialog.h"
+#include "document/autosaver.h"
+#include "document/document.h"
+#include "panels/glitchespanel.h"
+#include "panels/inspectorpanel.h"
+#include "panels/parameterspanel.h"
+#include "panels/segmentspanel.h"
+#include "panels/statisticspanel.h"
+#include "panels/statussummary.h"
+#include "views/cdfview.h"
+#include "views/timelineview.h"
+#include "views/trajectoryview.h"
+
+#include <QCloseEvent>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QSplitter>
+#include <QStatusBar>
+#include <QUndoStack>
+
+namespace skytrace {
+
+namespace {
+
+const QString kProjectFilter = QStringLiteral("Skytrace projects (*.skytrace.json *.json)");
+
+bool isProjectFile(const QString &path)
+{
+    return path.endsWith(QStringLiteral(".skytrace.json"), Qt::CaseInsensitive)
+        || path.endsWith(QStringLiteral(".json"), Qt::CaseInsensitive);
+}
+
+} // namespace
+
+MainWindow::MainWindow(QWidget *parent)
+    : QMainWindow(parent)
+    , m_document(new Document(this))
+    , m_actions(new Actions(m_document->undoStack(), this))
+    , m_autosaver(new Autosaver(m_document, this))
+    , m_trajectory(new TrajectoryView(m_document, this))
+    , m_timeline(new TimelineView(m_document, this))
+    , m_cdf(new CdfView(m_document, this))
+{
+    setObjectName(QStringLiteral("mainWindow"));
+    setAcceptDrops(true);
+    auto *right = new QSplitter(Qt::Vertical);
+    right->addWidget(m_timeline);
+    right->addWidget(m_cdf);
+    auto *central = new QSplitter(Qt::Horizontal);
+    central->addWidget(m_trajectory);
+    central->addWidget(right);
+    central->setStretchFactor(0, 5);
+    central->setStretchFactor(1, 6);
+    setCentralWidget(central);
+
+    createDocks();
+    createMenus();
+    statusBar()->addPermanentWidget(new StatusSummary(m_document, this));
+
+    connect(m_document, &Document::filePathChanged, this, &MainWindow::updateTitle);
+    connect(m_document, &Document::modifiedChanged, this, &MainWindow::updateTitle);
+    connect(m_actions, &Actions::recentFileTriggered, this, [this](const QString &path) {
+        if (maybeSave())
+            openProject(path);
+    });
+    updateTitle();
+    resize(1600, 1000);
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::createDocks()
+{
+    auto addDock
+        = [this](QWidget *widget, const QString &title, const QString &name, Qt::DockWidgetArea area) {
+              auto *dock = new QDockWidget(title, this);
+              dock->setObjectName(name);
+              dock->setWidget(widget);
+              addDockWidget(area, dock);
+              return dock;
+          };
+    m_segments = new SegmentsPanel(m_document, this);
+    m_statistics = new StatisticsPanel(m_document, this);
+    m_parameters = new ParametersPanel(m_document, this);
+    m_glitches = new GlitchesPanel(m_document, this);
+    m_inspector = new InspectorPanel(m_document, this);
+    QDockWidget *segments
+        = addDock(m_segments, tr("Segments"), QStringLiteral("segmentsDock"), Qt::BottomDockWidgetArea);
+    QDockWidget *statistics
+        = addDock(m_statistics, tr("Statistics"), QStringLiteral("statisticsDock"), Qt::BottomDockWidgetArea);
+    splitDockWidget(segments, statistics, Qt::Horizontal);
+    QDockWidget *parameters
+        = addDock(m_parameters, tr("Parameters"), QStringLiteral("parametersDock"), Qt::RightDockWidgetArea);
+    QDockWidget *inspector
+        = addDock(m_inspector, tr("Point"), QStringLiteral("inspectorDock"), Qt::RightDockWidgetArea);
+    QDockWidget *glitches
+        = addDock(m_glitches, tr("Glitches"), QStringLiteral("glitchesDock"), Qt::RightDockWidgetArea);
+    splitDockWidget(parameters, inspector, Qt::Vertical);
+    tabifyDockWidget(inspector, glitches);
+    inspector->raise();
+    resizeDocks({ segments, statistics }, { 640, 760 }, Qt::Horizontal);
+    resizeDocks({ segments }, { 290 }, Qt::Vertical);
+    resizeDocks({ parameters }, { 300 }, Qt::Horizontal);
+}
+
+void MainWindow::createMenus()
+{
+    QMenu *file = menuBar()->addMenu(tr("&File"));
+    file->addAction(m_actions->importData);
+    file->addAction(m_actions->open);
+    file->addMenu(m_actions->recentMenu);
+    file->addAction(m_actions->openDemo);
+    file->addSeparator();
+    file->addAction(m_actions->save);
+    file->addAction(m_actions->saveAs);
+    file->addSeparator();
+    file->addAction(m_actions->quit);
+    QMenu *edit = menuBar()->addMenu(tr("&Edit"));
+    edit->addAction(m_actions->undo);
+    edit->addAction(m_actions->redo);
+    QMenu *view = menuBar()->addMenu(tr("&View"));
+    view->addActions(m_trajectory->viewActions());
+    view->addAction(m_cdf->logScaleAction());
+    view->addSeparator();
+    for (QDockWidget *dock : findChildren<QDockWidget *>())
+        view->addAction(dock->toggleViewAction());
+
+    connect(m_actions->importData, &QAction::triggered, this, [this] { importFiles(); });
+    connect(m_actions->open, &QAction::triggered, this, &MainWindow::openDialog);
+    connect(m_actions->openDemo, &QAction::triggered, this, [this] {
+        const QString demo = findDemoProject();
+        if (demo.isEmpty())
+            showError(tr("Demo"), tr("The demo experiment is not installed."));
+        else if (maybeSave())
+            openProject(demo);
+    });
+    connect(m_actions->save, &QAction::triggered, this, &MainWindow::save);
+    connect(m_actions->saveAs, &QAction::triggered, this, &MainWindow::saveAs);
+    connect(m_actions->quit, &QAction::triggered, this, &QWidget::close);
+}
+
+void MainWindow::updateTitle()
+{
+    setWindowTitle(QStringLiteral("%1[*] — Skytrace").arg(m_document->displayName()));
+    setWindowModified(m_document->isModified());
+    m_actions->save->setEnabled(m_document->hasProject());
+    m_actions->saveAs->setEnabled(m_document->hasProject());
+}
+
+void MainWindow::showError(const QString &title, const QString &message)
+{
+    m_lastError = message;
+    statusBar()->showMessage(message, 10000);
+    if (!qEnvironmentVariableIsSet("SKYTRACE_NO_DIALOGS"))
+        QMessageBox::warning(this, title, message);
+}
+
+bool MainWindow::openProject(const QString &path, bool quiet)
+{
+    const Status status = m_document->open(path);
+    if (!status) {
+        if (!quiet)
+            showError(tr("Cannot open project"), status.error().toString());
+        else
+            m_lastError = status.error().toString();
+        return false;
+    }
+    m_actions->addRecentFile(path);
+    statusBar()->showMessage(tr("Opened %1").arg(QFileInfo(path).fileName()), 5000);
+    return true;
+}
+
+void MainWindow::openDialog()
+{
+    if (!maybeSave())
+        return;
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open Project"), QString(), kProjectFilter);
+    if (!path.isEmpty())
+        openProject(path);
+}
+
+bool MainWindow::save()
+{
+    if (m_document->filePath().isEmpty())
+        return saveAs();
+    const Status status = m_document->save();
+    if (!status) {
+        showError(tr("Cannot save"), status.error().toString());
+        return false;
+    }
+    statusBar()->showMessage(tr("Saved %1").arg(m_document->filePath()), 5000);
+    return true;
+}
+
+bool MainWindow::saveAs()
+{
+    QString path
+        = QFileDialog::getSaveFileName(this, tr("Save Project As"), m_document->filePath(), kProjectFilter);
+    if (path.isEmpty())
+        return false;
+    if (!path.endsWith(QStringLiteral(".json"), Qt::CaseInsensitive))
+        path += QStringLiteral(".skytrace.json");
+    const Status status = m_document->saveAs(path);
+    if (!status) {
+        showError(tr("Cannot save"), status.error().toString());
+        return false;
+    }
+    m_actions->addRecentFile(path);
+    return true;
+}
+
+bool MainWindow::maybeSave()
+{
+    if (!m_document->isModified())
+        return true;
+    const auto answer = QMessageBox::question(this, tr("Unsaved changes"),
+        tr("Save the changes to %1?").arg(m_document->displayName()),
+        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+    if (answer == QMessageBox::Save)
+        return save();
+    return answer == QMessageBox::Discard;
+}
+
+void MainWindow::importFiles(const QStringList &files)
+{
+    if (!maybeSave())
+        return;
+    ImportDialog dialog(this);
+    dialog.setFiles(files);
+    if (dialog.exec() != QDialog::Accepted)
+        return;
+    const Status status = m_document->load(dialog.project(), true);
+    if (!status) {
+        showError(tr("Cannot import"), status.error().toString());
+        return;
+    }
+    // A new experiment starts as one CV segment over the whole flight, ready to be split.
+    if (m_document->project().segments.empty() && m_document->preparedData()
+        && !m_document->preparedData()->truthT.empty()) {
+        Segment whole;
+        whole.name = QStringLiteral("S1");
+        whole.startS = 0.0;
+        whole.endS = m_document->preparedData()->truthT.back();
+        m_document->insertSegment(0, whole);
+    }
+}
+
+void MainWindow::offerRecovery()
+{
+    auto recovered = Autosaver::pendingRecovery();
+    if (!recovered)
+        return;
+    if (!*recovered) {
+        Autosaver::discardRecovery();
+        return;
+    }
+    const auto answer = QMessageBox::question(this, tr("Recover unsaved work"),
+        tr("Skytrace did not exit cleanly last time. Restore the unsaved changes of %1?")
+            .arg((*recovered)->displayName()));
+    if (answer == QMessageBox::Yes) {
+        const Status status = m_document->load(std::move(**recovered), true);
+        if (!status)
+            showError(tr("Cannot recover"), status.error().toString());
+    }
+    if (answer != QMessageBox::Yes)
+        Autosaver::discardRecovery();
+}
+
+void MainWindow::closeEvent(QCloseEvent *event)
+{
+    if (!maybeSave()) {
+        event->ignore();
+        return;
+    }
+    Autosaver::discardRecovery();
+    event->accept();
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent *event)
+{
+    if (event->mimeData()->hasUrls())
+        event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent *event)
+{
+    QStringList files;
+    for (const QUrl &url : event->mimeData()->urls())
+        if (url.isLocalFile())
+            files << url.toLocalFile();
+    if (files.isEmpty())
+        return;
+    event->acceptProposedAction();
+    if (files.size() == 1 && isProjectFile(files.first())) {
+        if (maybeSave())
+            openProject(files.first());
+        return;
+    }
+    importFiles(files);
+}
+
+} // namespace skytrace

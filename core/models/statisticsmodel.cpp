@@ -1,0 +1,193 @@
+#include "models/statisticsmodel.h"
+
+#include <cmath>
+#include <limits>
+
+namespace skytrace {
+
+namespace {
+
+constexpr double kNoValue = std::numeric_limits<double>::quiet_NaN();
+
+// Which statistic a column shows and whether it is the RF (true) or EKF (false) half of a pair.
+struct ColumnInfo
+{
+    double ErrorStatistics::*member = nullptr;
+    bool rf = true;
+};
+
+ColumnInfo columnInfo(int column)
+{
+    switch (column) {
+    case StatisticsModel::RfMinColumn:
+        return { &ErrorStatistics::min, true };
+    case StatisticsModel::EkfMinColumn:
+        return { &ErrorStatistics::min, false };
+    case StatisticsModel::RfMaxColumn:
+        return { &ErrorStatistics::max, true };
+    case StatisticsModel::EkfMaxColumn:
+        return { &ErrorStatistics::max, false };
+    case StatisticsModel::RfMeanColumn:
+        return { &ErrorStatistics::mean, true };
+    case StatisticsModel::EkfMeanColumn:
+        return { &ErrorStatistics::mean, false };
+    case StatisticsModel::RfStdColumn:
+        return { &ErrorStatistics::std, true };
+    case StatisticsModel::EkfStdColumn:
+        return { &ErrorStatistics::std, false };
+    case StatisticsModel::RfRmseColumn:
+        return { &ErrorStatistics::rmse, true };
+    case StatisticsModel::EkfRmseColumn:
+        return { &ErrorStatistics::rmse, false };
+    default:
+        return {};
+    }
+}
+
+double statValue(const ErrorStatistics &s, double ErrorStatistics::*member)
+{
+    return s.n > 0 ? s.*member : kNoValue;
+}
+
+} // namespace
+
+StatisticsModel::StatisticsModel(QObject *parent)
+    : QAbstractTableModel(parent)
+{ }
+
+void StatisticsModel::setResult(std::shared_ptr<const AnalysisResult> result)
+{
+    m_result = std::move(result);
+    std::vector<Row> rows = buildRows();
+    bool sameShape = rows.size() == m_rows.size();
+    for (std::size_t i = 0; i < rows.size() && sameShape; ++i)
+        sameShape = rows[i].name == m_rows[i].name;
+    if (sameShape) {
+        // Update in place: a live rerun keeps the view's selection and scroll position.
+        m_rows = std::move(rows);
+        if (!m_rows.empty())
+            emit dataChanged(index(0, 0), index(rowCount() - 1, ColumnCount - 1));
+        return;
+    }
+    beginResetModel();
+    m_rows = std::move(rows);
+    endResetModel();
+}
+
+std::vector<StatisticsModel::Row> StatisticsModel::buildRows() const
+{
+    std::vector<Row> rows;
+    if (!m_result)
+        return rows;
+    for (std::size_t i = 0; i < m_result->segments.size(); ++i) {
+        const SegmentResult &sr = m_result->segments[i];
+        if (sr.model == SegmentModel::Excluded || sr.n == 0)
+            continue;
+        rows.push_back({ sr.segment.name, segmentModelName(sr.model), int(i), sr.rfClean, sr.ekfClean });
+    }
+    rows.push_back({ tr("Overall (clean)"), QString(), -1, m_result->rfClean, m_result->ekfClean });
+    rows.push_back({ tr("Overall (raw)"), QString(), -1, m_result->rfRaw, m_result->ekfRaw });
+    return rows;
+}
+
+int StatisticsModel::rowCount(const QModelIndex &parent) const
+{
+    return parent.isValid() ? 0 : int(m_rows.size());
+}
+
+int StatisticsModel::columnCount(const QModelIndex &parent) const
+{
+    return parent.isValid() ? 0 : ColumnCount;
+}
+
+double StatisticsModel::value(int row, int column) const
+{
+    if (row < 0 || std::size_t(row) >= m_rows.size())
+        return kNoValue;
+    const Row &r = m_rows[std::size_t(row)];
+    if (column == NColumn)
+        return r.ekf.n > 0 ? r.ekf.n : r.rf.n;
+    const ColumnInfo info = columnInfo(column);
+    if (!info.member)
+        return kNoValue;
+    return statValue(info.rf ? r.rf : r.ekf, info.member);
+}
+
+QVariant StatisticsModel::data(const QModelIndex &index, int role) const
+{
+    if (!checkIndex(index, CheckIndexOption::IndexIsValid | CheckIndexOption::ParentIsInvalid))
+        return {};
+    const Row &r = m_rows[std::size_t(index.row())];
+    const int column = index.column();
+    switch (role) {
+    case SegmentIndexRole:
+        return r.segmentIndex;
+    case OverallRowRole:
+        return r.segmentIndex < 0;
+    case Qt::TextAlignmentRole:
+        return column >= NColumn ? QVariant(int(Qt::AlignRight | Qt::AlignVCenter)) : QVariant();
+    case BetterRole: {
+        const ColumnInfo info = columnInfo(column);
+        if (!info.member)
+            return false;
+        const double rf = statValue(r.rf, info.member);
+        const double ekf = statValue(r.ekf, info.member);
+        if (std::isnan(rf) || std::isnan(ekf))
+            return false;
+        return info.rf ? rf < ekf : ekf < rf;
+    }
+    case Qt::DisplayRole:
+        if (column == SegmentColumn)
+            return r.name;
+        if (column == ModelColumn)
+            return r.model;
+        if (column == NColumn)
+            return int(value(index.row(), column));
+        {
+            const double v = value(index.row(), column);
+            return std::isnan(v) ? QStringLiteral("–") : QString::number(v, 'f', 2);
+        }
+    default:
+        return {};
+    }
+}
+
+QVariant StatisticsModel::headerData(int section, Qt::Orientation orientation, int role) const
+{
+    if (role != Qt::DisplayRole)
+        return {};
+    if (orientation == Qt::Vertical)
+        return section + 1;
+    switch (section) {
+    case SegmentColumn:
+        return tr("Segment");
+    case ModelColumn:
+        return tr("Model");
+    case NColumn:
+        return tr("n");
+    case RfMinColumn:
+        return tr("RF min");
+    case EkfMinColumn:
+        return tr("EKF min");
+    case RfMaxColumn:
+        return tr("RF max");
+    case EkfMaxColumn:
+        return tr("EKF max");
+    case RfMeanColumn:
+        return tr("RF mean");
+    case EkfMeanColumn:
+        return tr("EKF mean");
+    case RfStdColumn:
+        return tr("RF std");
+    case EkfStdColumn:
+        return tr("EKF std");
+    case RfRmseColumn:
+        return tr("RF RMSE");
+    case EkfRmseColumn:
+        return tr("EKF RMSE");
+    default:
+        return {};
+    }
+}
+
+} // namespace skytrace

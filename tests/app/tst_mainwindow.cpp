@@ -1,0 +1,485 @@
+// Widget tests of the workbench on the demo experiment, driving the real widgets under the offscreen
+// platform: boundary drags with synthesised mouse events, model edits through the table's combo box,
+// q spin-box edits (merged into one undo step), exact undo/redo, save and reopen, linked selection,
+// and bad input (an invalid project, a broken file in the import dialog) that leaves the work intact.
+
+#include "dialogs/importdialog.h"
+#include "document/autosaver.h"
+#include "document/document.h"
+#include "guiapp.h"
+#include "mainwindow.h"
+#include "models/segmentsmodel.h"
+#include "models/statisticsmodel.h"
+#include "panels/glitchespanel.h"
+#include "panels/inspectorpanel.h"
+#include "panels/parameterspanel.h"
+#include "panels/segmentspanel.h"
+#include "panels/statisticspanel.h"
+#include "views/cdfview.h"
+#include "views/timelineview.h"
+#include "views/trajectoryview.h"
+
+#include "views/customplot.h"
+#include <QAbstractItemModelTester>
+#include <QComboBox>
+#include <QTableView>
+#include <QTableWidget>
+#include <QUndoStack>
+#include <QtTest>
+
+#include <cmath>
+#include <memory>
+
+using namespace skytrace;
+
+namespace {
+
+QString demoProject() { return QStringLiteral(SKYTRACE_SOURCE_DIR "/resources/demo/demo.skytrace.json"); }
+
+int segmentIndex(const Document &document, const QString &name)
+{
+    const auto &segments = document.project().segments;
+    for (std::size_t i = 0; i < segments.size(); ++i)
+        if (segments[i].name == name)
+            return int(i);
+    return -1;
+}
+
+// Every number of the statistics table, row by row (exact values, compared with ==).
+std::vector<double> statisticsNumbers(const StatisticsModel &model)
+{
+    std::vector<double> values;
+    for (int row = 0; row < model.rowCount(); ++row)
+        for (int column = StatisticsModel::NColumn; column < StatisticsModel::ColumnCount; ++column)
+            values.push_back(model.value(row, column));
+    return values;
+}
+
+bool sameNumbers(const std::vector<double> &a, const std::vector<double> &b)
+{
+    if (a.size() != b.size())
+        return false;
+    for (std::size_t i = 0; i < a.size(); ++i)
+        if (!(a[i] == b[i] || (std::isnan(a[i]) && std::isnan(b[i]))))
+            return false;
+    return true;
+}
+
+int statisticsRow(const StatisticsModel &model, const QString &name)
+{
+    for (int row = 0; row < model.rowCount(); ++row)
+        if (model.data(model.index(row, StatisticsModel::SegmentColumn)).toString() == name)
+            return row;
+    return -1;
+}
+
+QCPAbstractPlottable *plottableNamed(QCustomPlot *plot, const QString &name)
+{
+    for (int i = 0; i < plot->plottableCount(); ++i)
+        if (plot->plottable(i)->objectName() == name)
+            return plot->plottable(i);
+    return nullptr;
+}
+
+int dataCount(QCPAbstractPlottable *p)
+{
+    if (auto *g = qobject_cast<QCPGraph *>(p))
+        return g->dataCount();
+    if (auto *c = qobject_cast<QCPCurve *>(p))
+        return c->dataCount();
+    return p ? p->interface1D() ? p->interface1D()->dataCount() : 0 : 0;
+}
+
+bool saneRange(const QCPRange &range)
+{
+    return std::isfinite(range.lower) && std::isfinite(range.upper) && range.size() > 0 && range.size() < 1e7;
+}
+
+// Points of the run inside [start, end] — counted directly, independently of the analysis.
+int pointsInside(const AnalysisRun &run, double start, double end)
+{
+    int n = 0;
+    for (const PointResult &p : run.result.points)
+        n += p.tS >= start && p.tS <= end;
+    return n;
+}
+
+} // namespace
+
+class TestMainWindow : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void initTestCase()
+    {
+        QStandardPaths::setTestModeEnabled(true);
+        qputenv("SKYTRACE_NO_DIALOGS", "1");
+        setApplicationNames();
+        Autosaver::discardRecovery();
+        QVERIFY2(QFileInfo::exists(demoProject()), "the demo experiment is missing");
+    }
+
+    void init()
+    {
+        m_window = std::make_unique<MainWindow>();
+        m_window->show();
+        QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
+        QVERIFY2(m_window->openProject(demoProject(), true), qPrintable(m_window->lastError()));
+        m_document = m_window->document();
+        m_document->setSyncBudgetMs(1e9); // deterministic: every rerun on this thread
+        QCoreApplication::processEvents();
+        m_segmentsTester = std::make_unique<QAbstractItemModelTester>(
+            m_window->segmentsPanel()->model(), QAbstractItemModelTester::FailureReportingMode::QtTest);
+        m_statisticsTester = std::make_unique<QAbstractItemModelTester>(
+            m_window->statisticsPanel()->model(), QAbstractItemModelTester::FailureReportingMode::QtTest);
+    }
+
+    void cleanup()
+    {
+        m_segmentsTester.reset();
+        m_statisticsTester.reset();
+        m_document->undoStack()->setClean();
+        m_window.reset();
+    }
+
+    void demoOpensWithDataInEveryView()
+    {
+        QCOMPARE(m_window->windowTitle(), QStringLiteral("demo[*] — Skytrace"));
+        QVERIFY(!m_window->isWindowModified());
+        const auto run = m_document->run();
+        QVERIFY(run);
+        QVERIFY(run->result.paired > 200);
+
+        QCustomPlot *trajectory = m_window->trajectoryView()->plot();
+        for (const char *name : { "truth", "rfClean", "rfGlitch", "ekfClean", "sensors" })
+            QVERIFY2(dataCount(plottableNamed(trajectory, QString::fromLatin1(name))) > 0, name);
+        QCOMPARE(dataCount(plottableNamed(trajectory, QStringLiteral("sensors"))), 4);
+        QVERIFY(saneRange(trajectory->xAxis->range()) && saneRange(trajectory->yAxis->range()));
+        // Equal scale: metres per pixel the same on both axes (within 2 %).
+        const QRect rect = trajectory->axisRect()->rect();
+        const double mx = trajectory->xAxis->range().size() / rect.width();
+        const double my = trajectory->yAxis->range().size() / rect.height();
+        QVERIFY2(std::abs(mx / my - 1.0) < 0.02, qPrintable(QStringLiteral("%1 vs %2").arg(mx).arg(my)));
+        // The whole truth path is in view.
+        const auto [xMin, xMax] = std::minmax_element(run->data.truthX.begin(), run->data.truthX.end());
+        QVERIFY(trajectory->xAxis->range().contains(*xMin) && trajectory->xAxis->range().contains(*xMax));
+
+        QCustomPlot *timeline = m_window->timelineView()->plot();
+        QVERIFY(dataCount(plottableNamed(timeline, QStringLiteral("speed"))) > 1000);
+        QVERIFY(saneRange(timeline->xAxis->range()) && saneRange(timeline->yAxis->range()));
+        QVERIFY(timeline->xAxis->range().contains(run->data.truthT.back() - 1.0));
+        int bands = 0;
+        for (int i = 0; i < timeline->itemCount(); ++i)
+            bands += timeline->item(i)->objectName().startsWith(QStringLiteral("band:"));
+        QCOMPARE(bands, int(m_document->project().segments.size()));
+
+        QCustomPlot *cdf = m_window->cdfView()->plot();
+        for (const char *name : { "rfRaw", "rfClean", "ekfRaw", "ekfClean" })
+            QVERIFY2(dataCount(plottableNamed(cdf, QString::fromLatin1(name))) > 10, name);
+        QVERIFY(saneRange(cdf->xAxis->range()));
+        QVERIFY(cdf->yAxis->range().lower <= 0.0 && cdf->yAxis->range().upper >= 1.0);
+        QVERIFY(cdf->yAxis->range().upper < 1.2);
+
+        QVERIFY(m_window->segmentsPanel()->model()->rowCount() == int(m_document->project().segments.size()));
+        QVERIFY(m_window->statisticsPanel()->model()->rowCount() >= 3);
+        QVERIFY(m_window->glitchesPanel()->table()->rowCount() > 0);
+    }
+
+    void draggingABoundaryMovesTheSegmentStart()
+    {
+        const int s2 = segmentIndex(*m_document, QStringLiteral("S2"));
+        QVERIFY(s2 > 0);
+        const double oldStart = m_document->project().segments[std::size_t(s2)].startS;
+        StatisticsModel *stats = m_window->statisticsPanel()->model();
+        const int s1Row = statisticsRow(*stats, QStringLiteral("S1"));
+        const int s2Row = statisticsRow(*stats, QStringLiteral("S2"));
+        const double s1N = stats->value(s1Row, StatisticsModel::NColumn);
+        const double s2N = stats->value(s2Row, StatisticsModel::NColumn);
+        const double s2Mean = stats->value(s2Row, StatisticsModel::RfMeanColumn);
+        const auto before = statisticsNumbers(*stats);
+
+        QCustomPlot *plot = m_window->timelineView()->plot();
+        const int y = plot->axisRect()->center().y();
+        const QPoint from(int(std::lround(plot->xAxis->coordToPixel(oldStart))), y);
+        const QPoint to(int(std::lround(plot->xAxis->coordToPixel(oldStart + 7.0))), y);
+        const QPoint mid((from.x() + to.x()) / 2, y);
+        QTest::mousePress(plot, Qt::LeftButton, {}, from);
+        QTest::mouseMove(plot, mid);
+        QTest::mouseMove(plot, to);
+        QTest::mouseRelease(plot, Qt::LeftButton, {}, to);
+
+        const double expected = plot->xAxis->pixelToCoord(to.x());
+        const Segment &moved = m_document->project().segments[std::size_t(s2)];
+        QVERIFY2(std::abs(moved.startS - expected) < 1e-9, qPrintable(QString::number(moved.startS)));
+        QVERIFY(moved.startS > oldStart + 6.0);
+        // The previous segment's end followed (adjacent segments keep their 1 ms gap).
+        QVERIFY(std::abs(m_document->project().segments[std::size_t(s2 - 1)].endS - (moved.startS - 0.001))
+            < 1e-6);
+        // One drag = one undo step.
+        QCOMPARE(m_document->undoStack()->count(), 1);
+        QVERIFY(m_window->isWindowModified());
+
+        // The statistics table follows: S1 gained the points S2 lost, counted independently.
+        const auto run = m_document->run();
+        const Segment &s1 = m_document->project().segments[std::size_t(s2 - 1)];
+        QVERIFY(stats->value(s1Row, StatisticsModel::NColumn) > s1N);
+        QVERIFY(stats->value(s2Row, StatisticsModel::NColumn) < s2N);
+        QCOMPARE(int(stats->value(s2Row, StatisticsModel::NColumn)),
+            pointsInside(*run, moved.startS, moved.endS)
+                - int(std::count_if(
+                    run->result.points.begin(), run->result.points.end(), [&](const PointResult &p) {
+                        return p.tS >= moved.startS && p.tS <= moved.endS && !p.clean;
+                    })));
+        QCOMPARE(run->result.segments[std::size_t(s2 - 1)].n, pointsInside(*run, s1.startS, s1.endS));
+        QVERIFY(stats->value(s2Row, StatisticsModel::RfMeanColumn) != s2Mean);
+
+        m_document->undoStack()->undo();
+        QCOMPARE(m_document->project().segments[std::size_t(s2)].startS, oldStart);
+        QVERIFY(sameNumbers(statisticsNumbers(*stats), before));
+    }
+
+    void doubleClickSplitsAndContextCommandsMerge()
+    {
+        const int s3 = segmentIndex(*m_document, QStringLiteral("S3"));
+        const Segment original = m_document->project().segments[std::size_t(s3)];
+        const std::size_t count = m_document->project().segments.size();
+        QCustomPlot *plot = m_window->timelineView()->plot();
+        const double t = (original.startS + original.endS) / 2;
+        const QPoint at(int(std::lround(plot->xAxis->coordToPixel(t))), plot->axisRect()->center().y());
+        QTest::mouseDClick(plot, Qt::LeftButton, {}, at);
+        QCOMPARE(m_document->project().segments.size(), count + 1);
+        QCOMPARE(
+            m_document->project().segments[std::size_t(s3 + 1)].name, original.name + QStringLiteral("b"));
+        QCOMPARE(m_window->segmentsPanel()->model()->rowCount(), int(count + 1));
+        QCOMPARE(m_document->run()->result.segments.size(), count + 1);
+        m_document->undoStack()->undo();
+        QCOMPARE(m_document->project().segments.size(), count);
+        QVERIFY(m_document->project().segments[std::size_t(s3)] == original);
+    }
+
+    void changingTheModelInTheTableRerunsTheFilter()
+    {
+        const int s3 = segmentIndex(*m_document, QStringLiteral("S3"));
+        const ErrorStatistics before = m_document->run()->result.segments[std::size_t(s3)].ekfClean;
+        QTableView *view = m_window->segmentsPanel()->view();
+        const QModelIndex index = view->model()->index(s3, SegmentsModel::ModelColumn);
+        view->setCurrentIndex(index);
+        view->edit(index);
+        auto *combo = view->findChild<QComboBox *>();
+        QVERIFY(combo);
+        const int ca = combo->findText(QStringLiteral("CA"));
+        combo->setCurrentIndex(ca);
+        emit combo->activated(ca);
+        QCoreApplication::processEvents();
+        const SegmentResult &after = m_document->run()->result.segments[std::size_t(s3)];
+        QCOMPARE(m_document->project().segments[std::size_t(s3)].model, SegmentModel::CA);
+        QCOMPARE(after.model, SegmentModel::CA);
+        QVERIFY(after.filtered());
+        QVERIFY(after.ekfClean.mean != before.mean);
+        QCOMPARE(view->model()->data(index).toString(), QStringLiteral("CA"));
+        m_document->undoStack()->undo();
+        QCOMPARE(m_document->run()->result.segments[std::size_t(s3)].ekfClean.mean, before.mean);
+    }
+
+    void qSpinBoxEditsChangeTheEkfAndUndoExactly()
+    {
+        const int s3 = segmentIndex(*m_document, QStringLiteral("S3"));
+        m_document->selection()->setSegment(s3);
+        StatisticsModel *stats = m_window->statisticsPanel()->model();
+        const auto before = statisticsNumbers(*stats);
+        const int row = statisticsRow(*stats, QStringLiteral("S3"));
+        const double ekfMean = stats->value(row, StatisticsModel::EkfMeanColumn);
+        const double rfMean = stats->value(row, StatisticsModel::RfMeanColumn);
+
+        QDoubleSpinBox *qx = m_window->parametersPanel()->spinBox(ParametersPanel::Qx);
+        QVERIFY(qx->isEnabled());
+        const double q0 = qx->value();
+        for (int i = 0; i < 5; ++i)
+            qx->stepBy(4); // ×10^0.4 each: 100× in total
+        QVERIFY(std::abs(qx->value() / q0 - 100.0) < 1e-6 * 100.0 || qx->value() == qx->maximum());
+        QCOMPARE(m_document->undoStack()->count(), 1); // consecutive spins merged
+        QVERIFY(m_document->project().segments[std::size_t(s3)].q.has_value());
+        QCOMPARE(m_document->project().segments[std::size_t(s3)].q->qx, qx->value());
+        const auto after = statisticsNumbers(*stats);
+        QVERIFY(stats->value(row, StatisticsModel::EkfMeanColumn) != ekfMean);
+        QCOMPARE(stats->value(row, StatisticsModel::RfMeanColumn), rfMean); // RF does not depend on q
+
+        m_document->undoStack()->undo();
+        QVERIFY(sameNumbers(statisticsNumbers(*stats), before));
+        QVERIFY(!m_document->project().segments[std::size_t(s3)].q.has_value());
+        QCOMPARE(qx->value(), q0);
+        m_document->undoStack()->redo();
+        QVERIFY(sameNumbers(statisticsNumbers(*stats), after));
+    }
+
+    void estimateFromTruthSetsExplicitDefaults()
+    {
+        const int s4 = segmentIndex(*m_document, QStringLiteral("S4"));
+        m_document->selection()->setSegment(s4);
+        const auto before = statisticsNumbers(*m_window->statisticsPanel()->model());
+        const SegmentResult used = m_document->run()->result.segments[std::size_t(s4)];
+        m_window->parametersPanel()->estimateButton()->click();
+        const Segment &seg = m_document->project().segments[std::size_t(s4)];
+        QVERIFY(seg.q && seg.r);
+        // Explicit values equal to the data defaults: same numbers as before.
+        QCOMPARE(seg.q->qx, used.q.qx);
+        QCOMPARE(seg.r->ry, used.r.ry);
+        QVERIFY(sameNumbers(statisticsNumbers(*m_window->statisticsPanel()->model()), before));
+    }
+
+    void thresholdEditsMergeAndUndo()
+    {
+        const int cleanedBefore = m_document->run()->result.cleanedAway;
+        QDoubleSpinBox *threshold = m_window->parametersPanel()->thresholdSpinBox();
+        threshold->setValue(100.0);
+        threshold->setValue(150.0);
+        QCOMPARE(m_document->undoStack()->count(), 1);
+        QCOMPARE(m_document->project().maxErrorM, 150.0);
+        QVERIFY(m_document->run()->result.cleanedAway < cleanedBefore);
+        m_document->undoStack()->undo();
+        QCOMPARE(m_document->run()->result.cleanedAway, cleanedBefore);
+        QCOMPARE(threshold->value(), 60.0);
+    }
+
+    void savingAndReopeningGivesTheSameStatistics()
+    {
+        const int s3 = segmentIndex(*m_document, QStringLiteral("S3"));
+        m_document->selection()->setSegment(s3);
+        m_window->parametersPanel()->spinBox(ParametersPanel::Rx)->setValue(123.0);
+        QVERIFY(m_window->isWindowModified());
+        const auto numbers = statisticsNumbers(*m_window->statisticsPanel()->model());
+
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("edited.skytrace.json"));
+        QVERIFY(m_document->saveAs(path));
+        QVERIFY(!m_window->isWindowModified());
+        QCOMPARE(m_window->windowTitle(), QStringLiteral("edited[*] — Skytrace"));
+
+        Document reopened;
+        const Status status = reopened.open(path);
+        QVERIFY2(status, status ? "" : qPrintable(status.error().toString()));
+        StatisticsModel model;
+        model.setResult(std::shared_ptr<const AnalysisResult>(reopened.run(), &reopened.run()->result));
+        QVERIFY(sameNumbers(statisticsNumbers(model), numbers));
+        QCOMPARE(reopened.project().segments[std::size_t(s3)].r->rx, 123.0);
+    }
+
+    void invalidProjectKeepsTheOpenWork()
+    {
+        const auto numbers = statisticsNumbers(*m_window->statisticsPanel()->model());
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("broken.skytrace.json"));
+        QFile file(path);
+        QVERIFY(file.open(QIODevice::WriteOnly));
+        file.write("{\n  \"skytrace\": 1,\n  \"segments\": [ oops ]\n}\n");
+        file.close();
+        QVERIFY(!m_window->openProject(path));
+        QVERIFY2(m_window->lastError().contains(QStringLiteral("broken.skytrace.json")),
+            qPrintable(m_window->lastError()));
+        QVERIFY2(m_window->lastError().contains(QStringLiteral(":3")), qPrintable(m_window->lastError()));
+        QCOMPARE(m_window->windowTitle(), QStringLiteral("demo[*] — Skytrace"));
+        QVERIFY(sameNumbers(statisticsNumbers(*m_window->statisticsPanel()->model()), numbers));
+        QCOMPARE(m_document->project().segments.size(), std::size_t(18));
+    }
+
+    void importDialogShowsProblemsInline()
+    {
+        QTemporaryDir dir;
+        const QString broken = dir.filePath(QStringLiteral("truth.csv"));
+        QFile file(broken);
+        QVERIFY(file.open(QIODevice::WriteOnly));
+        file.write("foo,bar\n1,2\n");
+        file.close();
+        ImportDialog dialog;
+        dialog.setFile(InputRole::Truth, broken);
+        QVERIFY2(dialog.problem(InputRole::Truth).contains(QStringLiteral("truth.csv")),
+            qPrintable(dialog.problem(InputRole::Truth)));
+        QVERIFY(!dialog.isAcceptable());
+        const QString demoDir = QStringLiteral(SKYTRACE_SOURCE_DIR "/resources/demo/");
+        dialog.setFiles({ demoDir + QStringLiteral("truth.csv"), demoDir + QStringLiteral("estimates.csv"),
+            demoDir + QStringLiteral("sensors.csv") });
+        QVERIFY2(dialog.isAcceptable(),
+            qPrintable(dialog.problem(InputRole::Truth) + dialog.problem(InputRole::Estimates)
+                + dialog.problem(InputRole::Sensors)));
+        const Project project = dialog.project();
+        QVERIFY(project.truth.path.endsWith(QStringLiteral("resources/demo/truth.csv")));
+        Document document;
+        QVERIFY(document.load(project, true));
+        QCOMPARE(document.run()->result.paired, m_document->run()->result.paired);
+    }
+
+    void glitchSelectionIsLinkedEverywhere()
+    {
+        QTableWidget *glitches = m_window->glitchesPanel()->table();
+        QVERIFY(glitches->rowCount() > 0);
+        glitches->selectRow(0);
+        const int point = glitches->item(0, 0)->data(Qt::UserRole).toInt();
+        QCOMPARE(m_document->selection()->point(), point);
+        const PointResult &p = m_document->run()->result.points[std::size_t(point)];
+        QVERIFY(!p.clean);
+        QVERIFY(m_window->inspectorPanel()->text().contains(QString::number(p.k)));
+        // The trajectory is centred on it.
+        QCustomPlot *trajectory = m_window->trajectoryView()->plot();
+        QVERIFY(std::abs(trajectory->xAxis->range().center() - p.rf.x()) < 1e-6);
+        QVERIFY(std::abs(m_window->timelineView()->plot()->xAxis->range().center() - p.tS) < 1e-6);
+    }
+
+    void backgroundRerunKeepsOnlyTheNewestEdit()
+    {
+        m_document->setSyncBudgetMs(-1.0); // force the worker
+        const int s3 = segmentIndex(*m_document, QStringLiteral("S3"));
+        Segment seg = m_document->project().segments[std::size_t(s3)];
+        QSignalSpy updates(m_document, &Document::analysisUpdated);
+        for (int i = 1; i <= 20; ++i) {
+            seg.q = ProcessNoise { double(i), double(i), 0.01 };
+            m_document->setSegment(s3, seg);
+        }
+        QVERIFY(m_document->isRerunPending());
+        QVERIFY(m_document->waitForRerun());
+        QVERIFY(updates.size() < 20); // stale runs were dropped or never started
+        QCOMPARE(m_document->run()->project.segments[std::size_t(s3)].q->qx, 20.0);
+        QVERIFY(m_document->run()->result.segments[std::size_t(s3)].segment == seg);
+    }
+
+    void autosaveWritesARecoverableCopy()
+    {
+        const int s3 = segmentIndex(*m_document, QStringLiteral("S3"));
+        m_document->selection()->setSegment(s3);
+        m_window->parametersPanel()->spinBox(ParametersPanel::Ry)->setValue(77.0);
+        m_window->autosaver()->saveNow();
+        auto recovered = Autosaver::pendingRecovery();
+        QVERIFY(recovered && *recovered);
+        QCOMPARE((*recovered)->segments[std::size_t(s3)].r->ry, 77.0);
+        QCOMPARE((*recovered)->filePath, m_document->filePath());
+        Document document;
+        QVERIFY(document.load(std::move(**recovered), true));
+        QVERIFY(document.isModified());
+        m_document->undoStack()->setClean(); // as if saved: the copy goes away
+        QVERIFY(!Autosaver::pendingRecovery());
+    }
+
+    // Not a check: writes the README screenshot when SKYTRACE_SCREENSHOT names a PNG file.
+    void screenshot()
+    {
+        const QString out = qEnvironmentVariable("SKYTRACE_SCREENSHOT");
+        if (out.isEmpty())
+            QSKIP("set SKYTRACE_SCREENSHOT=<file.png> to write a screenshot of the demo");
+        m_window->resize(1600, 1000);
+        m_document->selection()->setSegment(segmentIndex(*m_document, QStringLiteral("S4")));
+        QTableWidget *glitches = m_window->glitchesPanel()->table();
+        if (glitches->rowCount() > 3)
+            m_document->selection()->setPoint(glitches->item(3, 0)->data(Qt::UserRole).toInt());
+        QTest::qWait(200);
+        QVERIFY(m_window->grab().save(out));
+    }
+
+private:
+    std::unique_ptr<MainWindow> m_window;
+    Document *m_document = nullptr;
+    std::unique_ptr<QAbstractItemModelTester> m_segmentsTester;
+    std::unique_ptr<QAbstractItemModelTester> m_statisticsTester;
+};
+
+QTEST_MAIN(TestMainWindow)
+#include "tst_mainwindow.moc"

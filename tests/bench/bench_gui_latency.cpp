@@ -1,0 +1,129 @@
+// Latency of the live rerun (DESIGN §10: within one 60 Hz frame for the demo): from a parameter edit
+// (an EditSegmentCommand pushed on the undo stack, as the q spin box does) to every view and table
+// rebuilt and replotted — trajectory, timeline, CDF, segments and statistics — on the demo and on a
+// simulated one-hour flight (3,600 RF estimates, 36,000 truth samples, ~170 segments). The views are
+// shown on the offscreen platform at the sizes they have in a 1600×1000 window.
+
+#include "document/document.h"
+#include "document/editsegmentcommand.h"
+#include "panels/segmentspanel.h"
+#include "panels/statisticspanel.h"
+#include "sim/demoscenario.h"
+#include "sim/experimentsimulator.h"
+#include "sim/simulationwriter.h"
+#include "views/cdfview.h"
+#include "views/timelineview.h"
+#include "views/trajectoryview.h"
+
+#include <QApplication>
+#include <QHBoxLayout>
+#include <QTemporaryDir>
+#include <QUndoStack>
+#include <QVBoxLayout>
+#include <benchmark/benchmark.h>
+
+#include <memory>
+
+using namespace skytrace;
+
+namespace {
+
+// The views and tables of the main window, laid out at about their size in the real window.
+struct Workbench
+{
+    Document document;
+    QWidget window;
+    Workbench()
+    {
+        auto *layout = new QHBoxLayout(&window);
+        auto *right = new QVBoxLayout;
+        layout->addWidget(new TrajectoryView(&document), 5);
+        right->addWidget(new TimelineView(&document));
+        right->addWidget(new CdfView(&document));
+        layout->addLayout(right, 6);
+        layout->addWidget(new SegmentsPanel(&document));
+        layout->addWidget(new StatisticsPanel(&document));
+        window.resize(1600, 700);
+        window.show();
+    }
+};
+
+// A one-hour racetrack over the demo field: straight legs and 180° turns, each its own segment.
+QString writeOneHourFlight(const QString &dir)
+{
+    sim::Scenario s = sim::demoScenario();
+    s.legs.clear();
+    s.legs.push_back(sim::Leg::hover(10.0, 2.0).excluded(QStringLiteral("take-off")));
+    int n = 0;
+    double t = 10.0;
+    while (t < 3600.0) {
+        const QString id = QString::number(++n);
+        s.legs.push_back(sim::Leg::cv(30.0, 10.0, n % 2 ? 90.0 : 270.0).inSegment(QStringLiteral("L") + id));
+        s.legs.push_back(sim::Leg::ct(12.0, 15.0).inSegment(QStringLiteral("T") + id));
+        t += 42.0;
+    }
+    Expected<sim::SimulationResult> result = sim::ExperimentSimulator::run(s);
+    if (!result)
+        qFatal("simulation failed: %s", qPrintable(result.error().toString()));
+    sim::SimulationFileNames names;
+    names.project = QStringLiteral("onehour.skytrace.json");
+    if (!sim::SimulationWriter::writeAll(*result, dir, names))
+        qFatal("cannot write the simulated flight");
+    return dir + QLatin1Char('/') + names.project;
+}
+
+void runEdits(benchmark::State &state, const QString &projectPath)
+{
+    Workbench bench;
+    const Status opened = bench.document.open(projectPath);
+    if (!opened) {
+        state.SkipWithError(qPrintable(opened.error().toString()));
+        return;
+    }
+    QCoreApplication::processEvents();
+    // The first segment that is filtered.
+    int index = 0;
+    while (bench.document.project().segments[std::size_t(index)].model == SegmentModel::Excluded)
+        ++index;
+    Segment segment = bench.document.project().segments[std::size_t(index)];
+    double q = 0.5;
+    for (auto _ : state) {
+        q = q == 0.5 ? 2.0 : 0.5;
+        segment.q = ProcessNoise { q, q, 0.01 };
+        bench.document.undoStack()->push(
+            new EditSegmentCommand(&bench.document, index, segment, QStringLiteral("q"), 0));
+        bench.document.waitForRerun();
+        QCoreApplication::processEvents(); // the widgets' paint events
+    }
+    state.counters["points"] = double(bench.document.run()->result.points.size());
+    state.counters["segments"] = double(bench.document.project().segments.size());
+    state.counters["rerun_ms"] = bench.document.lastRerunMs();
+}
+
+void BM_EditToReplot_Demo(benchmark::State &state)
+{
+    runEdits(state, QStringLiteral(SKYTRACE_SOURCE_DIR "/resources/demo/demo.skytrace.json"));
+}
+
+void BM_EditToReplot_OneHour(benchmark::State &state)
+{
+    static QTemporaryDir dir;
+    static const QString path = writeOneHourFlight(dir.path());
+    runEdits(state, path);
+}
+
+} // namespace
+
+BENCHMARK(BM_EditToReplot_Demo)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_EditToReplot_OneHour)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+
+int main(int argc, char **argv)
+{
+    if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
+        qputenv("QT_QPA_PLATFORM", "offscreen");
+    QApplication app(argc, argv);
+    benchmark::Initialize(&argc, argv);
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}

@@ -1,0 +1,149 @@
+// Tests of StatisticsModel: one row per filtered segment plus the overall rows, the numbers of each
+// cell against the ErrorStatistics they come from, the "lower value" flag against a direct
+// comparison, and the model contract through resets and in-place updates.
+
+#include "models/statisticsmodel.h"
+
+#include <QAbstractItemModelTester>
+#include <QtTest>
+
+#include <cmath>
+
+using namespace skytrace;
+
+namespace {
+
+ErrorStatistics stats(int n, double min, double max, double mean, double std, double rmse)
+{
+    ErrorStatistics s;
+    s.n = n;
+    s.min = min;
+    s.max = max;
+    s.mean = mean;
+    s.std = std;
+    s.rmse = rmse;
+    return s;
+}
+
+SegmentResult segment(const QString &name, SegmentModel model, int n, ErrorStatistics rf, ErrorStatistics ekf)
+{
+    SegmentResult sr;
+    sr.segment.name = name;
+    sr.segment.model = model;
+    sr.model = model;
+    sr.n = n;
+    sr.rfClean = rf;
+    sr.ekfClean = ekf;
+    return sr;
+}
+
+std::shared_ptr<AnalysisResult> sampleResult()
+{
+    auto r = std::make_shared<AnalysisResult>();
+    r->segments.push_back(segment(QStringLiteral("take-off"), SegmentModel::Excluded, 12, {}, {}));
+    r->segments.push_back(segment(
+        QStringLiteral("S1"), SegmentModel::CT, 20, stats(20, 1, 30, 9, 5, 10), stats(20, 2, 20, 7, 6, 8)));
+    r->segments.push_back(segment(QStringLiteral("S2"), SegmentModel::CV, 15, stats(15, 0.5, 25, 8, 4, 9),
+        stats(15, 0.4, 28, 8.5, 3, 9.5)));
+    r->segments.push_back(segment(QStringLiteral("empty"), SegmentModel::CV, 0, {}, {}));
+    r->rfClean = stats(35, 0.5, 30, 8.6, 4.6, 9.6);
+    r->ekfClean = stats(35, 0.4, 28, 7.6, 4.8, 8.6);
+    r->rfRaw = stats(40, 0.5, 150, 20, 30, 35);
+    r->ekfRaw = stats(40, 0.4, 90, 15, 20, 25);
+    return r;
+}
+
+} // namespace
+
+class TestStatisticsModel : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void rowsAreFilteredSegmentsThenOverall()
+    {
+        StatisticsModel model;
+        QAbstractItemModelTester tester(&model, QAbstractItemModelTester::FailureReportingMode::QtTest);
+        model.setResult(sampleResult());
+        QCOMPARE(model.rowCount(), 4); // S1, S2, overall clean, overall raw
+        QCOMPARE(model.data(model.index(0, StatisticsModel::SegmentColumn)).toString(), QStringLiteral("S1"));
+        QCOMPARE(model.data(model.index(1, StatisticsModel::ModelColumn)).toString(), QStringLiteral("CV"));
+        QCOMPARE(model.data(model.index(0, 0), StatisticsModel::SegmentIndexRole).toInt(), 1);
+        QVERIFY(model.data(model.index(2, 0), StatisticsModel::OverallRowRole).toBool());
+        QVERIFY(!model.data(model.index(1, 0), StatisticsModel::OverallRowRole).toBool());
+        QCOMPARE(model.value(3, StatisticsModel::RfMaxColumn), 150.0);
+        QCOMPARE(model.value(3, StatisticsModel::EkfMeanColumn), 15.0);
+        QCOMPARE(
+            model.data(model.index(0, StatisticsModel::RfMeanColumn)).toString(), QStringLiteral("9.00"));
+    }
+
+    void lowerValueIsFlagged()
+    {
+        StatisticsModel model;
+        const auto result = sampleResult();
+        model.setResult(result);
+        const struct
+        {
+            int rfColumn;
+            double ErrorStatistics::*member;
+        } pairs[] = { { StatisticsModel::RfMinColumn, &ErrorStatistics::min },
+            { StatisticsModel::RfMaxColumn, &ErrorStatistics::max },
+            { StatisticsModel::RfMeanColumn, &ErrorStatistics::mean },
+            { StatisticsModel::RfStdColumn, &ErrorStatistics::std },
+            { StatisticsModel::RfRmseColumn, &ErrorStatistics::rmse } };
+        const SegmentResult *rows[] = { &result->segments[1], &result->segments[2] };
+        for (int row = 0; row < 2; ++row) {
+            for (const auto &pair : pairs) {
+                const double rf = rows[row]->rfClean.*pair.member;
+                const double ekf = rows[row]->ekfClean.*pair.member;
+                QCOMPARE(model.value(row, pair.rfColumn), rf);
+                QCOMPARE(model.value(row, pair.rfColumn + 1), ekf);
+                QCOMPARE(model.data(model.index(row, pair.rfColumn), StatisticsModel::BetterRole).toBool(),
+                    rf < ekf);
+                QCOMPARE(
+                    model.data(model.index(row, pair.rfColumn + 1), StatisticsModel::BetterRole).toBool(),
+                    ekf < rf);
+            }
+        }
+        QVERIFY(!model.data(model.index(0, StatisticsModel::SegmentColumn), StatisticsModel::BetterRole)
+                     .toBool());
+    }
+
+    void updatesInPlaceOrResets()
+    {
+        StatisticsModel model;
+        QAbstractItemModelTester tester(&model, QAbstractItemModelTester::FailureReportingMode::QtTest);
+        auto result = sampleResult();
+        model.setResult(result);
+        QSignalSpy reset(&model, &QAbstractItemModel::modelReset);
+        QSignalSpy changed(&model, &QAbstractItemModel::dataChanged);
+        auto changedResult = std::make_shared<AnalysisResult>(*result);
+        changedResult->segments[1].ekfClean.mean = 1.0;
+        model.setResult(changedResult);
+        QCOMPARE(reset.size(), 0);
+        QCOMPARE(changed.size(), 1);
+        QCOMPARE(model.value(0, StatisticsModel::EkfMeanColumn), 1.0);
+        changedResult = std::make_shared<AnalysisResult>(*changedResult);
+        changedResult->segments.erase(changedResult->segments.begin() + 2);
+        model.setResult(changedResult);
+        QCOMPARE(reset.size(), 1);
+        QCOMPARE(model.rowCount(), 3);
+        model.setResult(nullptr);
+        QCOMPARE(model.rowCount(), 0);
+        QVERIFY(std::isnan(model.value(0, StatisticsModel::RfMinColumn)));
+    }
+
+    void missingStatisticsShowADash()
+    {
+        StatisticsModel model;
+        auto result = sampleResult();
+        result->segments[2].ekfClean = {}; // not filtered
+        model.setResult(result);
+        QCOMPARE(model.data(model.index(1, StatisticsModel::EkfMeanColumn)).toString(), QStringLiteral("–"));
+        QVERIFY(
+            !model.data(model.index(1, StatisticsModel::RfMeanColumn), StatisticsModel::BetterRole).toBool());
+    }
+};
+
+QTEST_GUILESS_MAIN(TestStatisticsModel)
+#include "tst_statisticsmodel.moc"

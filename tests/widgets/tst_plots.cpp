@@ -1,0 +1,289 @@
+// The plot builders shared by the GUI views and the exported figures: what they put into the
+// QCustomPlot (named plottables, bands, panels), that rebuilding replaces instead of accumulating
+// and keeps the axis rect, equal scale, and the truth speed against a closed form.
+
+#include "plots/cdfplot.h"
+#include "plots/qcpinclude.h"
+#include "plots/segmentcolors.h"
+#include "plots/segmentgridplot.h"
+#include "plots/speedplot.h"
+#include "plots/trajectoryplot.h"
+
+#include <QElapsedTimer>
+#include <QtTest>
+
+#include <cmath>
+#include <memory>
+
+using namespace skytrace;
+
+namespace {
+
+template<typename T>
+T *findPlottable(QCustomPlot &plot, const QString &name)
+{
+    for (int i = 0; i < plot.plottableCount(); ++i)
+        if (plot.plottable(i)->objectName() == name)
+            return qobject_cast<T *>(plot.plottable(i));
+    return nullptr;
+}
+
+int itemsNamed(QCustomPlot &plot, const QString &prefix)
+{
+    int n = 0;
+    for (int i = 0; i < plot.itemCount(); ++i)
+        n += plot.item(i)->objectName().startsWith(prefix) ? 1 : 0;
+    return n;
+}
+
+void layOut(QCustomPlot &plot)
+{
+    plot.setViewport(QRect(0, 0, plot.width(), plot.height()));
+    plot.replot(QCustomPlot::rpImmediateRefresh);
+}
+
+} // namespace
+
+class TestPlots : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void initTestCase();
+    void segmentColours();
+    void truthSpeedOfUniformCircle();
+    void trajectoryHasNamedSeries();
+    void trajectoryEqualScale();
+    void rebuildReplacesAndKeepsAxisRect();
+    void speedHasBandsAndAnnotations();
+    void cdfCurvesEndAtOne();
+    void segmentGridHasOnePanelPerSegment();
+    void switchingBuildersOnOnePlot();
+    void buildCost();
+
+private:
+    std::unique_ptr<AnalysisRun> m_run;
+};
+
+void TestPlots::initTestCase()
+{
+    auto project = loadProject(QStringLiteral(SKYTRACE_SOURCE_DIR "/resources/demo/demo.skytrace.json"));
+    QVERIFY2(project, project ? "" : qPrintable(project.error().toString()));
+    auto run = runAnalysis(*project);
+    QVERIFY2(run, run ? "" : qPrintable(run.error().toString()));
+    m_run = std::make_unique<AnalysisRun>(std::move(*run));
+}
+
+void TestPlots::segmentColours()
+{
+    QCOMPARE(segmentModelColor(SegmentModel::CT), QColor(0xFD, 0x68, 0x64));
+    QCOMPARE(segmentModelColor(SegmentModel::CA), QColor(0x67, 0xFD, 0x9A));
+    QCOMPARE(segmentModelColor(SegmentModel::CV), QColor(0xFF, 0xFE, 0x65));
+    QCOMPARE(segmentModelColor(SegmentModel::Excluded), QColor(Qt::white));
+    QVERIFY(segmentBandColor(SegmentModel::CV).alpha() < 255);
+}
+
+void TestPlots::truthSpeedOfUniformCircle()
+{
+    // r = 50 m, ω = 0.3 rad/s at 10 Hz: |v| = 15 m/s; the central difference of a chord gives
+    // 2 r sin(ω h) / (2 h) exactly.
+    PreparedData d;
+    const double r = 50, w = 0.3, h = 0.1;
+    for (int i = 0; i < 200; ++i) {
+        if (i >= 100 && i < 120)
+            continue; // a 2 s dropout
+        d.truthT.push_back(i * h);
+        d.truthX.push_back(r * std::cos(w * i * h));
+        d.truthY.push_back(r * std::sin(w * i * h));
+    }
+    const std::vector<double> v = truthSpeed(d);
+    QCOMPARE(v.size(), d.truthT.size());
+    const double chord = 2 * r * std::sin(w * h) / (2 * h);
+    for (std::size_t i = 1; i + 1 < v.size(); ++i) {
+        const bool edge = std::abs(d.truthT[i] - 9.9) < 1e-9 || std::abs(d.truthT[i] - 12.0) < 1e-9;
+        const double expected = edge ? 2 * r * std::sin(w * h / 2) / h : chord; // one-sided at the dropout
+        QVERIFY2(std::abs(v[i] - expected) < 1e-9,
+            qPrintable(QStringLiteral("%1: %2 vs %3").arg(i).arg(v[i]).arg(expected)));
+    }
+    QVERIFY(std::abs(chord - 15.0) < 0.01);
+}
+
+void TestPlots::trajectoryHasNamedSeries()
+{
+    QCustomPlot plot;
+    plot.resize(700, 500);
+    TrajectoryPlotOptions o;
+    o.showEkfRaw = true;
+    buildTrajectoryPlot(&plot, *m_run, PlotStyle::screen(), o);
+    for (const char *name :
+        { "truth", "rfClean", "rfGlitch", "ekfRaw", "ekfClean", "sensors", "start", "end" })
+        QVERIFY2(findPlottable<QCPCurve>(plot, QLatin1String(name)), name);
+    const auto *truth = findPlottable<QCPCurve>(plot, QStringLiteral("truth"));
+    QVERIFY(truth->dataCount() >= m_run->data.truthCount());
+    const auto *sensors = findPlottable<QCPCurve>(plot, QStringLiteral("sensors"));
+    QCOMPARE(sensors->dataCount(), int(m_run->data.sensorsLocal.size()));
+    QCOMPARE(sensors->scatterStyle().shape(), QCPScatterStyle::ssSquare);
+    // Glitches are the points over the threshold, the rest are clean.
+    int over = 0;
+    for (const PointResult &p : m_run->result.points)
+        over += p.rfError > m_run->result.maxErrorM ? 1 : 0;
+    QVERIFY(over > 0);
+    QCOMPARE(findPlottable<QCPCurve>(plot, QStringLiteral("rfGlitch"))->dataCount(), over);
+    QCOMPARE(findPlottable<QCPCurve>(plot, QStringLiteral("rfClean"))->dataCount(),
+        int(m_run->result.points.size()) - over);
+}
+
+void TestPlots::trajectoryEqualScale()
+{
+    QCustomPlot plot;
+    plot.resize(900, 400);
+    buildTrajectoryPlot(&plot, *m_run, PlotStyle::screen());
+    layOut(plot);
+    applyEqualScale(plot.axisRect());
+    layOut(plot);
+    applyEqualScale(plot.axisRect());
+    const QCPAxisRect *rect = plot.axisRect();
+    const double mx = plot.xAxis->range().size() / rect->width();
+    const double my = plot.yAxis->range().size() / rect->height();
+    QVERIFY2(std::abs(mx / my - 1.0) < 0.01, qPrintable(QStringLiteral("%1 vs %2").arg(mx).arg(my)));
+    // The truth still fits.
+    for (int i = 0; i < m_run->data.truthCount(); i += 50) {
+        QVERIFY(plot.xAxis->range().contains(m_run->data.truthX[std::size_t(i)]));
+        QVERIFY(plot.yAxis->range().contains(m_run->data.truthY[std::size_t(i)]));
+    }
+}
+
+void TestPlots::rebuildReplacesAndKeepsAxisRect()
+{
+    QCustomPlot plot;
+    plot.resize(600, 400);
+    buildTrajectoryPlot(&plot, *m_run, PlotStyle::screen());
+    const int plottables = plot.plottableCount();
+    const int legendItems = plot.legend->itemCount();
+    QCPAxisRect *rect = plot.axisRect();
+    QCPAxis *x = plot.xAxis;
+    TrajectoryPlotOptions keep;
+    keep.rescale = false;
+    plot.xAxis->setRange(-10, 10);
+    buildTrajectoryPlot(&plot, *m_run, PlotStyle::screen(), keep);
+    QCOMPARE(plot.plottableCount(), plottables);
+    QCOMPARE(plot.legend->itemCount(), legendItems);
+    QCOMPARE(plot.axisRect(), rect);
+    QCOMPARE(plot.xAxis, x);
+    QCOMPARE(plot.xAxis->range(), QCPRange(-10, 10)); // the zoom survives a live rerun
+}
+
+void TestPlots::speedHasBandsAndAnnotations()
+{
+    QCustomPlot plot;
+    plot.resize(1000, 400);
+    buildSpeedPlot(&plot, *m_run, PlotStyle::screen());
+    const auto &segs = m_run->result.segments;
+    QCOMPARE(itemsNamed(plot, QStringLiteral("band:")), int(segs.size()));
+    int annotated = 0;
+    for (const SegmentResult &s : segs)
+        annotated += s.model != SegmentModel::Excluded ? 1 : 0;
+    QCOMPARE(itemsNamed(plot, QStringLiteral("label:")), annotated);
+    for (int i = 0; i < plot.itemCount(); ++i) {
+        auto *band = qobject_cast<QCPItemRect *>(plot.item(i));
+        if (!band)
+            continue;
+        const int index = band->objectName().mid(5).toInt();
+        QCOMPARE(band->brush().color().rgb(), segmentModelColor(segs[std::size_t(index)].model).rgb());
+        QCOMPARE(band->topLeft->coords().x(), segs[std::size_t(index)].segment.startS);
+    }
+    // The labels carry the segment's mean ± std.
+    for (int i = 0; i < plot.itemCount(); ++i)
+        if (auto *label = qobject_cast<QCPItemText *>(plot.item(i))) {
+            const SegmentResult &s = segs[std::size_t(label->objectName().mid(6).toInt())];
+            QVERIFY(label->text().startsWith(s.segment.name));
+            QVERIFY2(label->text().contains(
+                         QStringLiteral("%1 ± %2").arg(s.meanSpeed, 0, 'f', 1).arg(s.stdSpeed, 0, 'f', 1)),
+                qPrintable(label->text()));
+        }
+    auto *graph = findPlottable<QCPGraph>(plot, QStringLiteral("speed"));
+    QVERIFY(graph);
+    QCOMPARE(graph->dataCount(), m_run->data.truthCount());
+    QVERIFY(plot.yAxis->range().upper > 10);
+}
+
+void TestPlots::cdfCurvesEndAtOne()
+{
+    QCustomPlot plot;
+    buildCdfPlot(&plot, *m_run, PlotStyle::screen());
+    for (const char *name : { "rfRaw", "rfClean", "ekfRaw", "ekfClean" }) {
+        auto *g = findPlottable<QCPGraph>(plot, QLatin1String(name));
+        QVERIFY2(g, name);
+        QVERIFY(g->dataCount() > 10);
+        QCOMPARE(g->data()->at(0)->value, 0.0);
+        QCOMPARE((g->data()->end() - 1)->value, 1.0);
+        QCOMPARE(g->lineStyle(), QCPGraph::lsStepLeft);
+        const bool ekf = QByteArray(name).startsWith("ekf");
+        QCOMPARE(g->pen().style(), ekf ? Qt::CustomDashLine : Qt::SolidLine);
+    }
+    // RF raw has the glitches: its largest error is beyond the clean threshold.
+    QVERIFY(plot.xAxis->range().upper > m_run->result.maxErrorM);
+}
+
+void TestPlots::segmentGridHasOnePanelPerSegment()
+{
+    QCustomPlot plot;
+    plot.resize(900, 700);
+    buildSegmentGridPlot(&plot, *m_run, PlotStyle::screen());
+    int filtered = 0;
+    for (const SegmentResult &s : m_run->result.segments)
+        filtered += s.model != SegmentModel::Excluded ? 1 : 0;
+    QCOMPARE(plot.axisRectCount(), filtered);
+    QCOMPARE(segmentGridColumns(11), 4);
+    QCOMPARE(segmentGridColumns(3), 3);
+    QCOMPARE(segmentGridColumns(11, 3), 3);
+    SegmentResult s;
+    s.segment.name = QStringLiteral("S4");
+    s.model = SegmentModel::CA;
+    s.firstPoint = 40;
+    s.lastPoint = 51;
+    QCOMPARE(segmentPanelTitle(s), QStringLiteral("S4 · CA · k 41–52"));
+    layOut(plot); // draws without crashing
+}
+
+void TestPlots::switchingBuildersOnOnePlot()
+{
+    QCustomPlot plot;
+    plot.resize(800, 500);
+    buildSegmentGridPlot(&plot, *m_run, PlotStyle::screen());
+    buildTrajectoryPlot(&plot, *m_run, PlotStyle::screen());
+    QCOMPARE(plot.axisRectCount(), 1);
+    QVERIFY(plot.legend);
+    QVERIFY(plot.xAxis && plot.yAxis);
+    buildSpeedPlot(&plot, *m_run, PlotStyle::screen());
+    QCOMPARE(plot.axisRectCount(), 1);
+    QCOMPARE(plot.xAxis->label(), QStringLiteral("Time (s)"));
+    buildCdfPlot(&plot, *m_run, PlotStyle::printStyle(3.5));
+    QCOMPARE(plot.plottableCount(), 4);
+    QCOMPARE(plot.itemCount(), 0);
+    layOut(plot);
+}
+
+void TestPlots::buildCost()
+{
+    // Not a timed assertion (benchmarks measure), a record of the cost per live rerun.
+    QCustomPlot plot;
+    plot.resize(800, 500);
+    QElapsedTimer t;
+    const auto measure = [&](const char *what, auto &&build) {
+        build();
+        t.start();
+        for (int i = 0; i < 20; ++i)
+            build();
+        qInfo("%s: %.2f ms per build (%d truth samples, %zu points)", what, t.nsecsElapsed() / 20e6,
+            m_run->data.truthCount(), m_run->result.points.size());
+    };
+    measure("trajectory", [&] { buildTrajectoryPlot(&plot, *m_run, PlotStyle::screen()); });
+    measure("speed", [&] { buildSpeedPlot(&plot, *m_run, PlotStyle::screen()); });
+    measure("cdf", [&] { buildCdfPlot(&plot, *m_run, PlotStyle::screen()); });
+    measure("segments", [&] { buildSegmentGridPlot(&plot, *m_run, PlotStyle::screen()); });
+    QVERIFY(plot.axisRectCount() > 1);
+}
+
+QTEST_MAIN(TestPlots)
+#include "tst_plots.moc"

@@ -1,0 +1,99 @@
+#pragma once
+
+// Document: one open experiment — the Project being edited, the latest AnalysisRun of it and the
+// QUndoStack of every edit (CONVENTIONS: one document, one undo stack). Views and panels read
+// project() and run() and listen to analysisUpdated(); they never change the project directly but
+// push undo commands, whose redo()/undo() call the mutators below. Every mutation reruns the cheap
+// analysis stage (analyze()) — synchronously when the last run fitted in a frame, otherwise in a
+// RerunWorker where the newest edit wins. Changes of the alignment also redo prepareData(); only
+// open()/load() read files. A failed open()/load() leaves the document exactly as it was.
+
+#include "analysis/analysisrun.h"
+#include "document/linkedselection.h"
+#include "util/expected.h"
+
+#include <QObject>
+
+#include <memory>
+
+class QUndoStack;
+
+namespace skytrace {
+
+class RerunWorker;
+
+class Document : public QObject
+{
+    Q_OBJECT
+
+public:
+    explicit Document(QObject *parent = nullptr);
+    ~Document() override;
+
+    // Reads the project file and its inputs and analyses them; on error nothing changes.
+    Status open(const QString &path);
+    // Replaces the project (import dialog, crash recovery): reads its inputs; on error nothing changes.
+    // markModified: the document starts dirty (it has not been saved as it is).
+    Status load(Project project, bool markModified = false);
+    Status save();
+    Status saveAs(const QString &path);
+
+    bool hasProject() const { return m_run != nullptr; }
+    const Project &project() const { return m_project; }
+    // The latest finished analysis; lags project() while a background rerun is pending.
+    std::shared_ptr<const AnalysisRun> run() const { return m_run; }
+    QUndoStack *undoStack() const { return m_undoStack; }
+    LinkedSelection *selection() const { return m_selection; }
+    QString filePath() const { return m_project.filePath; }
+    QString displayName() const { return m_project.displayName(); }
+    bool isModified() const;
+
+    // Mutators for the undo commands (each reruns the analysis).
+    void setSegment(int index, const Segment &segment);
+    // Several segments at once, with one rerun (a boundary between two segments moves both).
+    void setSegments(const std::vector<std::pair<int, Segment>> &changes);
+    void insertSegment(int index, const Segment &segment);
+    // Replaces segments [first, first + count) by `replacement` (split, merge), with one rerun.
+    void spliceSegments(int first, int count, const std::vector<Segment> &replacement);
+    void removeSegment(int index);
+    void setMaxError(double maxErrorM);
+    void setAlignment(const AlignmentSettings &alignment);
+    void setFilterConfig(const FilterConfig &filter);
+
+    // Reruns above this many milliseconds go to the worker (default: half a 60 Hz frame).
+    void setSyncBudgetMs(double ms) { m_syncBudgetMs = ms; }
+    double lastRerunMs() const { return m_lastRerunMs; }
+    bool isRerunPending() const { return m_requested != m_published; }
+    // Blocks (spinning the event loop) until no rerun is pending; for tests and the benchmark.
+    bool waitForRerun(int timeoutMs = 10000);
+    // The data of the current inputs (for "estimate from truth").
+    std::shared_ptr<const PreparedData> preparedData() const { return m_data; }
+
+signals:
+    void projectChanged(); // any edit of the project (before its rerun finishes)
+    void segmentsChanged(); // segments inserted, removed or edited
+    void analysisUpdated(); // run() is new
+    void projectReplaced(); // open()/load(): a different experiment (views rescale, selection cleared)
+    void filePathChanged();
+    void modifiedChanged(bool modified);
+    void rerunFinished(double ms);
+
+private:
+    void edited(bool reprepare = false);
+    void publish(std::shared_ptr<const AnalysisRun> run, double ms);
+
+    Project m_project;
+    std::shared_ptr<const Experiment> m_experiment;
+    std::shared_ptr<const PreparedData> m_data;
+    std::shared_ptr<const AnalysisRun> m_run;
+    QUndoStack *m_undoStack = nullptr;
+    LinkedSelection *m_selection = nullptr;
+    RerunWorker *m_worker = nullptr;
+    bool m_forcedModified = false;
+    double m_syncBudgetMs = 8.0;
+    double m_lastRerunMs = 0.0;
+    quint64 m_requested = 0;
+    quint64 m_published = 0;
+};
+
+} // namespace skytrace

@@ -1,0 +1,34 @@
+#include "document/editsegmentcommand.h"
+
+#include "document/commandids.h"
+#include "document/document.h"
+
+namespace skytrace {
+
+EditSegmentCommand::EditSegmentCommand(
+    Document *document, int index, Segment after, const QString &text, int mergeKey, QUndoCommand *parent)
+    : QUndoCommand(text, parent)
+    , m_document(document)
+    , m_index(index)
+    , m_before(document->project().segments.at(std::size_t(index)))
+    , m_after(std::move(after))
+    , m_mergeKey(mergeKey)
+{ }
+
+void EditSegmentCommand::undo() { m_document->setSegment(m_index, m_before); }
+
+void EditSegmentCommand::redo() { m_document->setSegment(m_index, m_after); }
+
+int EditSegmentCommand::id() const { return m_mergeKey >= 0 ? EditSegmentCommandId : -1; }
+
+bool EditSegmentCommand::mergeWith(const QUndoCommand *other)
+{
+    const auto *next = static_cast<const EditSegmentCommand *>(other);
+    if (next->m_index != m_index || next->m_mergeKey != m_mergeKey)
+        return false;
+    m_after = next->m_after;
+    setObsolete(m_after == m_before);
+    return true;
+}
+
+} // namespace skytrace

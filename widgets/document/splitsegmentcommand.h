@@ -1,0 +1,36 @@
+#pragma once
+
+// SplitSegmentCommand: cuts segment `index` at time t into two (the timeline's click-to-split). The
+// first part keeps the name, model and parameters and ends 1 ms before t; the second starts at t,
+// is named "<name>b" and takes the same model; its q/r are left to the data defaults.
+
+#include "project/project.h"
+
+#include <QUndoCommand>
+
+namespace skytrace {
+
+class Document;
+
+class SplitSegmentCommand : public QUndoCommand
+{
+public:
+    static constexpr double kGapS = 0.001;
+
+    SplitSegmentCommand(Document *document, int index, double atS, QUndoCommand *parent = nullptr);
+
+    void undo() override;
+    void redo() override;
+
+    // Whether a split at t leaves two parts of at least minLengthS each.
+    static bool canSplit(const Segment &segment, double atS, double minLengthS = 0.5);
+
+private:
+    Document *m_document;
+    int m_index;
+    Segment m_original;
+    Segment m_first;
+    Segment m_second;
+};
+
+} // namespace skytrace

@@ -1,0 +1,260 @@
+#include "figures/figureexporter.h"
+
+#include "export/atomicwrite.h"
+#include "plots/cdfplot.h"
+#include "plots/segmentgridplot.h"
+#include "plots/speedplot.h"
+#include "plots/trajectoryplot.h"
+
+#include "plots/qcpinclude.h"
+#include <QBuffer>
+#include <QDir>
+#include <QImage>
+#include <QPageLayout>
+#include <QPageSize>
+#include <QPdfWriter>
+#include <QSvgGenerator>
+
+#include <cmath>
+
+namespace skytrace {
+
+namespace {
+
+constexpr double kLogicalDpi = 96.0; // the plot is laid out in 1/96 in units, fonts in points
+constexpr qint64 kMaxPixels = 200'000'000;
+
+void layOut(QCustomPlot *plot, const QSize &size)
+{
+    plot->setViewport(QRect(QPoint(0, 0), size));
+    QCPLayoutGrid *layout = plot->plotLayout();
+    layout->update(QCPLayoutElement::upPreparation);
+    layout->update(QCPLayoutElement::upMargins);
+    layout->update(QCPLayoutElement::upLayout);
+}
+
+int segmentGridColumnsFor(double widthInches) { return widthInches < 5.0 ? 3 : 4; }
+
+int countGridSegments(const AnalysisRun &run)
+{
+    int n = 0;
+    for (const SegmentResult &s : run.result.segments)
+        n += s.model != SegmentModel::Excluded ? 1 : 0;
+    return n;
+}
+
+// Builds the figure at its final logical size and settles what depends on pixel sizes (equal scale,
+// which speed labels fit across their bands).
+void buildForExport(QCustomPlot *plot, FigureKind kind, const AnalysisRun &run, QSizeF inches)
+{
+    const QSize logical(std::max(1, int(std::lround(inches.width() * kLogicalDpi))),
+        std::max(1, int(std::lround(inches.height() * kLogicalDpi))));
+    plot->resize(logical);
+    const PlotStyle style = PlotStyle::printStyle(inches.width());
+    FigureExporter::renderFigure(kind, run, plot, style);
+    layOut(plot, logical);
+    if (kind == FigureKind::Speed) {
+        FigureExporter::renderFigure(kind, run, plot, style); // now with the axis rect's real width
+        layOut(plot, logical);
+    }
+    if (kind == FigureKind::Trajectory || kind == FigureKind::Segments) {
+        // Twice: the new ranges can change the tick labels and so the margins.
+        for (int pass = 0; pass < 2; ++pass) {
+            for (QCPAxisRect *rect : plot->axisRects())
+                applyEqualScale(rect);
+            layOut(plot, logical);
+        }
+    }
+}
+
+Expected<QByteArray> renderPng(QCustomPlot *plot, QSizeF inches, int dpi)
+{
+    const QSize logical = plot->viewport().size();
+    const qint64 w = std::llround(inches.width() * dpi);
+    const qint64 h = std::llround(inches.height() * dpi);
+    if (w * h > kMaxPixels)
+        return makeError(
+            QStringLiteral("the figure would be %1 × %2 pixels; lower the DPI or the size").arg(w).arg(h));
+    QImage image(int(w), int(h), QImage::Format_ARGB32_Premultiplied);
+    if (image.isNull())
+        return makeError(QStringLiteral("not enough memory for a %1 × %2 pixel image").arg(w).arg(h));
+    const int dpm96 = int(std::lround(kLogicalDpi / 0.0254));
+    image.setDotsPerMeterX(dpm96); // fonts resolve at 96 dpi; the painter scale does the rest
+    image.setDotsPerMeterY(dpm96);
+    image.fill(Qt::white);
+    {
+        QCPPainter painter(&image);
+        if (!painter.isActive())
+            return makeError(QStringLiteral("cannot paint the PNG image"));
+        painter.setMode(QCPPainter::pmNonCosmetic);
+        painter.scale(double(w) / logical.width(), double(h) / logical.height());
+        plot->toPainter(&painter, logical.width(), logical.height());
+    }
+    const int dpm = int(std::lround(dpi / 0.0254));
+    image.setDotsPerMeterX(dpm);
+    image.setDotsPerMeterY(dpm);
+    QByteArray bytes;
+    QBuffer buffer(&bytes);
+    buffer.open(QIODevice::WriteOnly);
+    if (!image.convertToFormat(QImage::Format_RGB32).save(&buffer, "PNG"))
+        return makeError(QStringLiteral("PNG encoding failed"));
+    return bytes;
+}
+
+Expected<QByteArray> renderPdf(QCustomPlot *plot, QSizeF inches, const QString &title)
+{
+    const QSize logical = plot->viewport().size();
+    QByteArray bytes;
+    QBuffer buffer(&bytes);
+    buffer.open(QIODevice::WriteOnly);
+    {
+        QPdfWriter writer(&buffer);
+        writer.setResolution(int(kLogicalDpi));
+        writer.setCreator(QStringLiteral("Skytrace"));
+        writer.setTitle(title);
+        const QPageSize page(inches, QPageSize::Inch, QString(), QPageSize::ExactMatch);
+        if (!writer.setPageLayout(QPageLayout(page, QPageLayout::Portrait, QMarginsF(0, 0, 0, 0))))
+            return makeError(QStringLiteral("invalid PDF page size"));
+        QCPPainter painter(&writer);
+        if (!painter.isActive())
+            return makeError(QStringLiteral("cannot start the PDF"));
+        painter.setMode(QCPPainter::pmVectorized);
+        painter.setMode(QCPPainter::pmNoCaching);
+        painter.setMode(QCPPainter::pmNonCosmetic);
+        painter.scale(double(writer.width()) / logical.width(), double(writer.height()) / logical.height());
+        plot->toPainter(&painter, logical.width(), logical.height());
+        if (!painter.end())
+            return makeError(QStringLiteral("the PDF could not be finished"));
+    }
+    if (!bytes.startsWith("%PDF-"))
+        return makeError(QStringLiteral("the PDF writer produced no document"));
+    return bytes;
+}
+
+Expected<QByteArray> renderSvg(QCustomPlot *plot, const QString &title)
+{
+    const QSize logical = plot->viewport().size();
+    QByteArray bytes;
+    QBuffer buffer(&bytes);
+    buffer.open(QIODevice::WriteOnly);
+    {
+        QSvgGenerator generator;
+        generator.setOutputDevice(&buffer);
+        generator.setResolution(int(kLogicalDpi)); // width/height attributes in physical units
+        generator.setSize(logical);
+        generator.setViewBox(QRect(QPoint(0, 0), logical));
+        generator.setTitle(title);
+        generator.setDescription(QStringLiteral("Generated by Skytrace"));
+        QCPPainter painter(&generator);
+        if (!painter.isActive())
+            return makeError(QStringLiteral("cannot start the SVG"));
+        painter.setMode(QCPPainter::pmVectorized);
+        painter.setMode(QCPPainter::pmNoCaching);
+        painter.setMode(QCPPainter::pmNonCosmetic);
+        plot->toPainter(&painter, logical.width(), logical.height());
+        if (!painter.end())
+            return makeError(QStringLiteral("the SVG could not be finished"));
+    }
+    if (!bytes.contains("</svg>"))
+        return makeError(QStringLiteral("the SVG generator produced no document"));
+    return bytes;
+}
+
+} // namespace
+
+void FigureExporter::renderFigure(
+    FigureKind kind, const AnalysisRun &run, QCustomPlot *plot, const PlotStyle &style)
+{
+    plot->setBackground(Qt::white);
+    switch (kind) {
+    case FigureKind::Trajectory:
+        buildTrajectoryPlot(plot, run, style);
+        break;
+    case FigureKind::Speed:
+        buildSpeedPlot(plot, run, style);
+        break;
+    case FigureKind::Cdf:
+        buildCdfPlot(plot, run, style);
+        break;
+    case FigureKind::Segments: {
+        SegmentGridPlotOptions options;
+        options.columns = segmentGridColumnsFor(plot->width() / kLogicalDpi);
+        buildSegmentGridPlot(plot, run, style, options);
+        break;
+    }
+    }
+}
+
+Expected<QByteArray> FigureExporter::renderFigureData(
+    FigureKind kind, const AnalysisRun &run, FigureFormat format, QSizeF sizeInches, int dpi)
+{
+    if (!(sizeInches.width() >= 0.5 && sizeInches.height() >= 0.5 && sizeInches.width() <= 50
+            && sizeInches.height() <= 50))
+        return makeError(QStringLiteral("figure size %1 × %2 in is outside 0.5…50 in")
+                             .arg(sizeInches.width())
+                             .arg(sizeInches.height()));
+    if (format == FigureFormat::Png && (dpi < 36 || dpi > 2400))
+        return makeError(QStringLiteral("%1 dpi is outside 36…2400").arg(dpi));
+    QCustomPlot plot;
+    buildForExport(&plot, kind, run, sizeInches);
+    const QString title = QStringLiteral("%1 — %2").arg(figureKindTitle(kind), run.project.displayName());
+    switch (format) {
+    case FigureFormat::Png:
+        return renderPng(&plot, sizeInches, dpi);
+    case FigureFormat::Pdf:
+        return renderPdf(&plot, sizeInches, title);
+    case FigureFormat::Svg:
+        return renderSvg(&plot, title);
+    }
+    return makeError(QStringLiteral("unknown figure format"));
+}
+
+Status FigureExporter::exportFigure(FigureKind kind, const AnalysisRun &run, const QString &path,
+    FigureFormat format, QSizeF sizeInches, int dpi)
+{
+    const Expected<QByteArray> data = renderFigureData(kind, run, format, sizeInches, dpi);
+    if (!data)
+        return makeError(
+            QStringLiteral("cannot render the %1 figure: %2").arg(figureKindName(kind), data.error().message),
+            path);
+    return writeFileAtomically(path, *data);
+}
+
+QSizeF FigureExporter::figureSize(FigureKind kind, const AnalysisRun &run, QSizeF requested)
+{
+    if (kind != FigureKind::Segments)
+        return requested;
+    const double width = requested.width();
+    const int columns = segmentGridColumnsFor(width);
+    const int rows = std::max(1, (countGridSegments(run) + columns - 1) / columns);
+    // Square-ish panels plus a title line each.
+    return { width, std::clamp(rows * (width / columns * 0.92 + 0.16), 1.0, 20.0) };
+}
+
+Status FigureExporter::exportAllFigures(const AnalysisRun &run, const QString &dir,
+    const QStringList &formats, QSizeF sizeInches, int dpi, QStringList *written)
+{
+    QList<FigureFormat> parsed;
+    for (const QString &name : formats) {
+        const auto f = parseFigureFormat(name);
+        if (!f)
+            return makeError(QStringLiteral("unknown figure format \"%1\" (png, pdf, svg)").arg(name));
+        if (!parsed.contains(*f))
+            parsed << *f;
+    }
+    const QDir out(dir);
+    for (FigureKind kind : allFigureKinds()) {
+        const QSizeF size = figureSize(kind, run, sizeInches);
+        for (FigureFormat format : parsed) {
+            const QString name = figureKindName(kind) + QLatin1Char('.') + figureFormatSuffix(format);
+            const Status s = exportFigure(kind, run, out.absoluteFilePath(name), format, size, dpi);
+            if (!s)
+                return s;
+            if (written)
+                *written << name;
+        }
+    }
+    return Ok {};
+}
+
+} // namespace skytrace

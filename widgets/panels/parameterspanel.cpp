@@ -1,0 +1,273 @@
+#include "panels/parameterspanel.h"
+
+#include "analysis/analysis.h"
+#include "document/document.h"
+#include "document/editsegmentcommand.h"
+#include "document/setalignmentcommand.h"
+#include "document/setfilterconfigcommand.h"
+#include "document/setthresholdcommand.h"
+#include "panels/logspinbox.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QLabel>
+#include <QPushButton>
+#include <QSignalBlocker>
+#include <QUndoStack>
+#include <QVBoxLayout>
+
+namespace skytrace {
+
+namespace {
+
+// Merge keys of the project-wide settings (per command type).
+enum SettingKey
+{
+    OffsetKey = 1
+};
+
+QString processNoiseUnit(SegmentModel model, NoiseConvention noise, bool omega)
+{
+    const bool continuous = noise == NoiseConvention::Continuous;
+    if (omega)
+        return continuous ? QStringLiteral(" rad²/s³") : QStringLiteral(" rad²/s⁴");
+    if (model == SegmentModel::CA)
+        return continuous ? QStringLiteral(" m²/s⁵") : QStringLiteral(" m²/s⁶");
+    return continuous ? QStringLiteral(" m²/s³") : QStringLiteral(" m²/s⁴");
+}
+
+} // namespace
+
+ParametersPanel::ParametersPanel(Document *document, QWidget *parent)
+    : QWidget(parent)
+    , m_document(document)
+    , m_segmentBox(new QGroupBox(tr("Segment"), this))
+    , m_qOmegaLabel(new QLabel(tr("q ω"), this))
+    , m_qFromData(new QCheckBox(tr("q from truth (default)"), this))
+    , m_rFromData(new QCheckBox(tr("r from clean errors (default)"), this))
+    , m_estimate(new QPushButton(tr("Estimate from truth"), this))
+    , m_threshold(new QDoubleSpinBox(this))
+    , m_offset(new QDoubleSpinBox(this))
+    , m_alignmentMode(new QComboBox(this))
+    , m_gating(new QCheckBox(tr("NIS gating (χ², p = 0.99)"), this))
+    , m_smoother(new QCheckBox(tr("RTS smoother"), this))
+    , m_noise(new QComboBox(this))
+{
+    const char *names[] = { "qx", "qy", "qOmega", "rx", "ry" };
+    for (int i = 0; i < 5; ++i) {
+        m_spins[i] = new LogSpinBox(this);
+        m_spins[i]->setObjectName(QString::fromLatin1(names[i]));
+        m_spins[i]->setRange(i >= Rx ? 1e-2 : 1e-6, i >= Rx ? 1e6 : 1e4);
+        connect(m_spins[i], &QDoubleSpinBox::valueChanged, this,
+            [this, i](double value) { editField(Field(i), value); });
+    }
+    m_spins[Rx]->setSuffix(QStringLiteral(" m²"));
+    m_spins[Ry]->setSuffix(QStringLiteral(" m²"));
+
+    auto *segmentForm = new QFormLayout(m_segmentBox);
+    segmentForm->addRow(tr("q x"), m_spins[Qx]);
+    segmentForm->addRow(tr("q y"), m_spins[Qy]);
+    segmentForm->addRow(m_qOmegaLabel, m_spins[QOmega]);
+    segmentForm->addRow(m_qFromData);
+    segmentForm->addRow(tr("r x"), m_spins[Rx]);
+    segmentForm->addRow(tr("r y"), m_spins[Ry]);
+    segmentForm->addRow(m_rFromData);
+    segmentForm->addRow(m_estimate);
+    m_estimate->setToolTip(tr("Set q from the truth inside the segment and r from its clean RF errors "
+                              "(DESIGN §6) as explicit values"));
+
+    auto *analysisBox = new QGroupBox(tr("Analysis"), this);
+    auto *analysisForm = new QFormLayout(analysisBox);
+    m_threshold->setObjectName(QStringLiteral("threshold"));
+    m_threshold->setRange(1.0, 10000.0);
+    m_threshold->setDecimals(1);
+    m_threshold->setSuffix(QStringLiteral(" m"));
+    m_threshold->setKeyboardTracking(false);
+    m_threshold->setToolTip(tr("RF errors above this are glitches: not in the clean set"));
+    m_offset->setRange(-3600.0, 3600.0);
+    m_offset->setDecimals(3);
+    m_offset->setSingleStep(0.1);
+    m_offset->setSuffix(QStringLiteral(" s"));
+    m_offset->setKeyboardTracking(false);
+    m_offset->setToolTip(tr("Added to every estimate time before pairing with the truth"));
+    for (AlignmentMode mode : { AlignmentMode::Exact, AlignmentMode::Nearest, AlignmentMode::Interpolate })
+        m_alignmentMode->addItem(alignmentModeName(mode), int(mode));
+    for (NoiseConvention n : { NoiseConvention::Continuous, NoiseConvention::Discrete })
+        m_noise->addItem(noiseConventionName(n), int(n));
+    analysisForm->addRow(tr("Glitch threshold"), m_threshold);
+    analysisForm->addRow(tr("Time offset"), m_offset);
+    analysisForm->addRow(tr("Pairing"), m_alignmentMode);
+    analysisForm->addRow(tr("Process noise"), m_noise);
+    analysisForm->addRow(m_gating);
+    analysisForm->addRow(m_smoother);
+
+    auto *layout = new QVBoxLayout(this);
+    layout->addWidget(m_segmentBox);
+    layout->addWidget(analysisBox);
+    layout->addStretch(1);
+
+    connect(m_qFromData, &QCheckBox::toggled, this, [this](bool on) { setFromData(true, on); });
+    connect(m_rFromData, &QCheckBox::toggled, this, [this](bool on) { setFromData(false, on); });
+    connect(m_estimate, &QPushButton::clicked, this, &ParametersPanel::estimateFromTruth);
+    connect(m_threshold, &QDoubleSpinBox::valueChanged, this, [this](double value) {
+        if (value != m_document->project().maxErrorM)
+            m_document->undoStack()->push(new SetThresholdCommand(m_document, value));
+    });
+    connect(m_offset, &QDoubleSpinBox::valueChanged, this, [this](double value) {
+        AlignmentSettings alignment = m_document->project().alignment;
+        alignment.offsetS = value;
+        m_document->undoStack()->push(new SetAlignmentCommand(m_document, alignment, OffsetKey));
+    });
+    connect(m_alignmentMode, &QComboBox::activated, this, [this] {
+        AlignmentSettings alignment = m_document->project().alignment;
+        alignment.mode = AlignmentMode(m_alignmentMode->currentData().toInt());
+        m_document->undoStack()->push(new SetAlignmentCommand(m_document, alignment));
+    });
+    connect(m_noise, &QComboBox::activated, this, [this] {
+        FilterConfig filter = m_document->project().filter;
+        filter.noise = NoiseConvention(m_noise->currentData().toInt());
+        m_document->undoStack()->push(
+            new SetFilterConfigCommand(m_document, filter, tr("Change noise convention")));
+    });
+    connect(m_gating, &QCheckBox::toggled, this, [this](bool on) {
+        FilterConfig filter = m_document->project().filter;
+        filter.gating.enabled = on;
+        m_document->undoStack()->push(
+            new SetFilterConfigCommand(m_document, filter, on ? tr("Enable gating") : tr("Disable gating")));
+    });
+    connect(m_smoother, &QCheckBox::toggled, this, [this](bool on) {
+        FilterConfig filter = m_document->project().filter;
+        filter.smoother = on;
+        m_document->undoStack()->push(new SetFilterConfigCommand(
+            m_document, filter, on ? tr("Enable smoother") : tr("Disable smoother")));
+    });
+    connect(document, &Document::analysisUpdated, this, &ParametersPanel::syncFromDocument);
+    connect(document, &Document::projectChanged, this, &ParametersPanel::syncFromDocument);
+    connect(
+        document->selection(), &LinkedSelection::segmentChanged, this, &ParametersPanel::syncFromDocument);
+    syncFromDocument();
+}
+
+QDoubleSpinBox *ParametersPanel::spinBox(Field field) const { return m_spins[field]; }
+
+int ParametersPanel::currentSegment() const
+{
+    const int index = m_document->selection()->segment();
+    return index >= 0 && std::size_t(index) < m_document->project().segments.size() ? index : -1;
+}
+
+void ParametersPanel::syncFromDocument()
+{
+    std::vector<QSignalBlocker> blockers;
+    for (QWidget *w :
+        std::initializer_list<QWidget *> { m_spins[0], m_spins[1], m_spins[2], m_spins[3], m_spins[4],
+            m_qFromData, m_rFromData, m_threshold, m_offset, m_alignmentMode, m_gating, m_smoother, m_noise })
+        blockers.emplace_back(w);
+    const Project &project = m_document->project();
+    m_threshold->setValue(project.maxErrorM);
+    m_offset->setValue(project.alignment.offsetS);
+    m_alignmentMode->setCurrentIndex(m_alignmentMode->findData(int(project.alignment.mode)));
+    m_noise->setCurrentIndex(m_noise->findData(int(project.filter.noise)));
+    m_gating->setChecked(project.filter.gating.enabled);
+    m_smoother->setChecked(project.filter.smoother);
+
+    const int index = currentSegment();
+    const bool enabled = index >= 0 && project.segments[std::size_t(index)].model != SegmentModel::Excluded;
+    m_segmentBox->setEnabled(enabled);
+    if (index < 0) {
+        m_segmentBox->setTitle(tr("Segment (select one)"));
+        return;
+    }
+    const Segment &seg = project.segments[std::size_t(index)];
+    m_segmentBox->setTitle(tr("Segment %1 · %2").arg(seg.name, segmentModelName(seg.model)));
+    const auto run = m_document->run();
+    const SegmentResult *sr = nullptr;
+    if (run && std::size_t(index) < run->result.segments.size()
+        && run->result.segments[std::size_t(index)].segment == seg)
+        sr = &run->result.segments[std::size_t(index)];
+    const ProcessNoise q = seg.q ? *seg.q : (sr ? sr->q : ProcessNoise {});
+    const MeasurementNoise r = seg.r ? *seg.r : (sr ? sr->r : MeasurementNoise {});
+    m_spins[Qx]->setValue(q.qx);
+    m_spins[Qy]->setValue(q.qy);
+    m_spins[QOmega]->setValue(q.qOmega);
+    m_spins[Rx]->setValue(r.rx);
+    m_spins[Ry]->setValue(r.ry);
+    for (Field f : { Qx, Qy })
+        m_spins[f]->setSuffix(processNoiseUnit(seg.model, project.filter.noise, false));
+    m_spins[QOmega]->setSuffix(processNoiseUnit(seg.model, project.filter.noise, true));
+    const bool ct = seg.model == SegmentModel::CT;
+    m_spins[QOmega]->setVisible(ct);
+    m_qOmegaLabel->setVisible(ct);
+    m_qFromData->setChecked(!seg.q);
+    m_rFromData->setChecked(!seg.r);
+}
+
+void ParametersPanel::editField(Field field, double value)
+{
+    const int index = currentSegment();
+    if (index < 0)
+        return;
+    Segment seg = m_document->project().segments[std::size_t(index)];
+    // The box shows the effective value: an edit turns the defaults into explicit numbers.
+    ProcessNoise q { m_spins[Qx]->value(), m_spins[Qy]->value(), m_spins[QOmega]->value() };
+    MeasurementNoise r { m_spins[Rx]->value(), m_spins[Ry]->value() };
+    static const char *const labels[] = { "q x", "q y", "q ω", "r x", "r y" };
+    switch (field) {
+    case Qx:
+        q.qx = value;
+        seg.q = q;
+        break;
+    case Qy:
+        q.qy = value;
+        seg.q = q;
+        break;
+    case QOmega:
+        q.qOmega = value;
+        seg.q = q;
+        break;
+    case Rx:
+        r.rx = value;
+        seg.r = r;
+        break;
+    case Ry:
+        r.ry = value;
+        seg.r = r;
+        break;
+    }
+    m_document->undoStack()->push(new EditSegmentCommand(m_document, index, seg,
+        tr("Change %1 of %2").arg(QString::fromUtf8(labels[field]), seg.name), int(field)));
+}
+
+void ParametersPanel::setFromData(bool q, bool fromData)
+{
+    const int index = currentSegment();
+    if (index < 0)
+        return;
+    Segment seg = m_document->project().segments[std::size_t(index)];
+    if (q)
+        seg.q = fromData ? std::nullopt
+                         : std::optional<ProcessNoise>(
+                             { m_spins[Qx]->value(), m_spins[Qy]->value(), m_spins[QOmega]->value() });
+    else
+        seg.r = fromData ? std::nullopt
+                         : std::optional<MeasurementNoise>({ m_spins[Rx]->value(), m_spins[Ry]->value() });
+    m_document->undoStack()->push(new EditSegmentCommand(m_document, index, seg,
+        q ? tr("q of %1 from data").arg(seg.name) : tr("r of %1 from data").arg(seg.name)));
+}
+
+void ParametersPanel::estimateFromTruth()
+{
+    const int index = currentSegment();
+    const auto data = m_document->preparedData();
+    if (index < 0 || !data)
+        return;
+    Segment seg = m_document->project().segments[std::size_t(index)];
+    seg.q = defaultProcessNoiseFor(*data, seg);
+    seg.r = defaultMeasurementNoiseFor(*data, m_document->project(), seg);
+    m_document->undoStack()->push(
+        new EditSegmentCommand(m_document, index, seg, tr("Estimate %1 from truth").arg(seg.name)));
+}
+
+} // namespace skytrace

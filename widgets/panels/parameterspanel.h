@@ -1,0 +1,65 @@
+#pragma once
+
+// ParametersPanel: the filter parameters of the current segment (q_x, q_y, q_ω, r_x, r_y with units,
+// log-scale spin boxes; "from data" switches; "Estimate from truth") and the project-wide analysis
+// settings (glitch threshold, time offset, alignment mode, NIS gating, RTS smoother). Every change is
+// an undo command; consecutive spins of one box merge into one step. The boxes are refreshed from the
+// document after every rerun with their signals blocked, so showing a value never creates an edit.
+
+#include <QWidget>
+
+class QCheckBox;
+class QComboBox;
+class QDoubleSpinBox;
+class QGroupBox;
+class QLabel;
+class QPushButton;
+
+namespace skytrace {
+
+class Document;
+class LogSpinBox;
+
+class ParametersPanel : public QWidget
+{
+    Q_OBJECT
+
+public:
+    enum Field
+    {
+        Qx,
+        Qy,
+        QOmega,
+        Rx,
+        Ry
+    };
+
+    explicit ParametersPanel(Document *document, QWidget *parent = nullptr);
+
+    QDoubleSpinBox *spinBox(Field field) const;
+    QDoubleSpinBox *thresholdSpinBox() const { return m_threshold; }
+    QPushButton *estimateButton() const { return m_estimate; }
+
+private:
+    void syncFromDocument();
+    void editField(Field field, double value);
+    void setFromData(bool q, bool fromData);
+    void estimateFromTruth();
+    int currentSegment() const;
+
+    Document *m_document;
+    QGroupBox *m_segmentBox;
+    LogSpinBox *m_spins[5];
+    QLabel *m_qOmegaLabel;
+    QCheckBox *m_qFromData;
+    QCheckBox *m_rFromData;
+    QPushButton *m_estimate;
+    QDoubleSpinBox *m_threshold;
+    QDoubleSpinBox *m_offset;
+    QComboBox *m_alignmentMode;
+    QCheckBox *m_gating;
+    QCheckBox *m_smoother;
+    QComboBox *m_noise;
+};
+
+} // namespace skytrace

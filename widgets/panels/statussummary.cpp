@@ -1,0 +1,42 @@
+#include "panels/statussummary.h"
+
+#include "document/document.h"
+
+namespace skytrace {
+
+StatusSummary::StatusSummary(Document *document, QWidget *parent)
+    : QLabel(parent)
+    , m_document(document)
+{
+    setObjectName(QStringLiteral("statusSummary"));
+    connect(document, &Document::analysisUpdated, this, &StatusSummary::update);
+    connect(document, &Document::projectChanged, this, &StatusSummary::update);
+    update();
+}
+
+void StatusSummary::update()
+{
+    const auto run = m_document->run();
+    if (!run) {
+        setText(tr("No experiment open"));
+        return;
+    }
+    const AnalysisResult &r = run->result;
+    QString text = tr("K = %1 paired · %2 cleaned away (> %3 m) · %4 unpaired")
+                       .arg(r.paired)
+                       .arg(r.cleanedAway)
+                       .arg(r.maxErrorM)
+                       .arg(r.unpaired);
+    if (run->project.filter.gating.enabled)
+        text += tr(" · %1 gated").arg(r.gatedCount);
+    text += tr(" · last rerun %1 ms").arg(m_document->lastRerunMs(), 0, 'f', 1);
+    if (m_document->isRerunPending())
+        text += tr(" · rerunning…");
+    if (!r.warnings.isEmpty())
+        setToolTip(r.warnings.join(QLatin1Char('\n')));
+    else
+        setToolTip(QString());
+    setText(text);
+}
+
+} // namespace skytrace

@@ -1,0 +1,49 @@
+#pragma once
+
+// How a plot looks, independent of what it shows: fonts, line widths and marker sizes for the screen
+// (the GUI views) or for print (exported figures, sized for a column width in inches). The plot
+// builders read it; they never keep it. Colours of the series and of the segment bands are fixed
+// here so the GUI and the paper figures use the same ones.
+
+#include <QColor>
+#include <QFont>
+#include <QString>
+
+namespace skytrace {
+
+struct PlotStyle
+{
+    QString fontFamily = QStringLiteral("DejaVu Sans");
+    double fontPt = 9.0; // tick labels, legend
+    double labelPt = 9.0; // axis labels
+    double titlePt = 9.0; // panel titles (segment grid)
+    double smallPt = 7.0; // annotations (speed mean ± std)
+    double lineWidth = 1.5; // main series, in pixels of the target device at 96 dpi
+    double thinWidth = 1.0; // truth, grid, bands
+    double markerSize = 5.0; // scatter markers
+    bool print = false; // white background, no antialias-hostile effects, tighter margins
+
+    QColor truthColor { 0x1f, 0x1f, 0x1f };
+    QColor rfColor { 0x1f, 0x77, 0xb4 }; // RF estimates (clean)
+    QColor glitchColor { 0xd6, 0x27, 0x28 }; // RF estimates over the error threshold
+    QColor ekfRawColor { 0xff, 0x7f, 0x0e }; // EKF on the raw data
+    QColor ekfCleanColor { 0x2c, 0xa0, 0x2c }; // EKF on the clean data
+    QColor sensorColor { Qt::black };
+    QColor cdfRawColor { 0xd6, 0x27, 0x28 }; // error CDF: raw data (RF solid, EKF dashed)
+    QColor cdfCleanColor { 0x1f, 0x77, 0xb4 }; // error CDF: clean data
+
+    QFont font(double pt) const;
+    QFont tickFont() const { return font(fontPt); }
+    QFont labelFont() const { return font(labelPt); }
+    QFont titleFont() const { return font(titlePt); }
+    QFont smallFont() const { return font(smallPt); }
+
+    // The GUI views: 9 pt text, 1.5 px lines.
+    static PlotStyle screen();
+    // Exported figures: 8 pt text at 3.5 in (IEEE single column) growing gently with the width,
+    // lines ~0.75 pt. The figure is drawn at 96 logical dpi and scaled to the output DPI, so point
+    // sizes here are the printed sizes.
+    static PlotStyle printStyle(double widthInches);
+};
+
+} // namespace skytrace

@@ -1,0 +1,159 @@
+#include "plots/speedplot.h"
+
+#include "plots/plotlayout.h"
+#include "plots/segmentcolors.h"
+
+#include "data/track.h"
+
+#include "plots/qcpinclude.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace skytrace {
+
+namespace {
+
+constexpr double kMaxStepS = 1.0; // a longer step between GPS fixes is a dropout: no speed across it
+
+} // namespace
+
+std::vector<double> truthSpeed(const PreparedData &data)
+{
+    const std::size_t n = data.truthT.size();
+    std::vector<double> v(n, kNaN);
+    const auto &t = data.truthT;
+    const auto &x = data.truthX;
+    const auto &y = data.truthY;
+    for (std::size_t i = 0; i < n; ++i) {
+        const bool back = i > 0 && t[i] - t[i - 1] > 0 && t[i] - t[i - 1] <= kMaxStepS;
+        const bool fwd = i + 1 < n && t[i + 1] - t[i] > 0 && t[i + 1] - t[i] <= kMaxStepS;
+        const std::size_t a = back ? i - 1 : i;
+        const std::size_t b = fwd ? i + 1 : i;
+        if (a == b)
+            continue;
+        v[i] = std::hypot(x[b] - x[a], y[b] - y[a]) / (t[b] - t[a]);
+    }
+    return v;
+}
+
+void buildSpeedPlot(
+    QCustomPlot *plot, const AnalysisRun &run, const PlotStyle &style, const SpeedPlotOptions &options)
+{
+    QCPAxisRect *rect = prepareSingleAxisRect(plot, LegendPlacement::Inset, Qt::AlignRight | Qt::AlignBottom);
+    styleAxisRect(rect, style);
+    styleLegend(plot->legend, style);
+    QCPAxis *xa = rect->axis(QCPAxis::atBottom);
+    QCPAxis *ya = rect->axis(QCPAxis::atLeft);
+    xa->setLabel(QStringLiteral("Time (s)"));
+    ya->setLabel(QStringLiteral("Speed (m/s)"));
+    plot->legend->setVisible(false);
+
+    const PreparedData &data = run.data;
+    const std::vector<double> speed = truthSpeed(data);
+    QVector<double> t(qsizetype(speed.size())), v(qsizetype(speed.size()));
+    double vmax = 0;
+    for (std::size_t i = 0; i < speed.size(); ++i) {
+        t[qsizetype(i)] = data.truthT[i];
+        v[qsizetype(i)] = speed[i];
+        if (std::isfinite(speed[i]))
+            vmax = std::max(vmax, speed[i]);
+    }
+    QCPGraph *graph = plot->addGraph(xa, ya);
+    graph->setObjectName(QStringLiteral("speed"));
+    graph->setName(QStringLiteral("GPS speed"));
+    graph->setPen(QPen(style.truthColor, style.lineWidth * 0.8));
+    graph->setData(t, v, true);
+    graph->setAntialiased(true);
+
+    const double t0 = data.truthT.empty() ? 0.0 : data.truthT.front();
+    const double t1 = data.truthT.empty() ? 1.0 : data.truthT.back();
+    if (options.rescale)
+        xa->setRange(t0, std::max(t1, t0 + 1.0));
+
+    if (!plot->layer(QStringLiteral("bands")))
+        plot->addLayer(QStringLiteral("bands"), plot->layer(QStringLiteral("grid")), QCustomPlot::limBelow);
+
+    // Space per second, to decide whether a label fits across its band or must be turned; before the
+    // first layout the axis rect has no size, so estimate it from the widget.
+    const double rectW = rect->width() > 10 ? rect->width() : std::max(100, plot->width() - 60);
+    const double rectH = rect->height() > 10 ? rect->height() : std::max(80, plot->height() - 40);
+    const double pxPerS = rectW / xa->range().size();
+    const QFontMetricsF fm(style.smallFont());
+    const auto labelStats = [](const SegmentResult &s) {
+        return std::isfinite(s.meanSpeed)
+            ? QStringLiteral("%1 ± %2").arg(s.meanSpeed, 0, 'f', 1).arg(s.stdSpeed, 0, 'f', 1)
+            : QString();
+    };
+    const auto fitsAcross = [&](const SegmentResult &s) {
+        return fm.horizontalAdvance(labelStats(s)) + 2 <= (s.segment.endS - s.segment.startS) * pxPerS;
+    };
+
+    // Head room above the curve for the labels: two lines across, or the length of a turned label.
+    const auto &segments = run.result.segments;
+    double labelPx = 0;
+    if (options.showAnnotations)
+        for (const SegmentResult &s : segments) {
+            if (s.model == SegmentModel::Excluded)
+                continue;
+            labelPx = std::max(labelPx,
+                fitsAcross(s) ? 2.2 * fm.height()
+                              : fm.horizontalAdvance(s.segment.name + QLatin1Char(' ') + labelStats(s)));
+        }
+    const double headroom = std::clamp((labelPx + 0.03 * rectH + 4) / rectH, 0.05, 0.6);
+    if (options.rescale)
+        ya->setRange(0, std::max(1.0, vmax) * 1.03 / (1.0 - headroom));
+    rect->axis(QCPAxis::atTop)->setRange(xa->range());
+    rect->axis(QCPAxis::atRight)->setRange(ya->range());
+
+    for (std::size_t i = 0; i < segments.size(); ++i) {
+        const SegmentResult &s = segments[i];
+        if (options.showBands) {
+            auto *band = new QCPItemRect(plot);
+            band->setObjectName(QStringLiteral("band:%1").arg(i));
+            band->setLayer(QStringLiteral("bands"));
+            band->setClipAxisRect(rect);
+            for (QCPItemPosition *p : { band->topLeft, band->bottomRight }) {
+                p->setAxes(xa, ya);
+                p->setAxisRect(rect);
+                p->setTypeX(QCPItemPosition::ptPlotCoords);
+                p->setTypeY(QCPItemPosition::ptAxisRectRatio);
+            }
+            band->topLeft->setCoords(s.segment.startS, 0);
+            band->bottomRight->setCoords(s.segment.endS, 1);
+            band->setBrush(segmentBandColor(s.model));
+            band->setPen(s.model == SegmentModel::Excluded ? Qt::NoPen : QPen(QColor(0, 0, 0, 60), 0.5));
+            band->setSelectable(false);
+        }
+        if (options.showAnnotations && s.model != SegmentModel::Excluded) {
+            const QString name = s.segment.name;
+            const QString stats = labelStats(s);
+            const bool across = fitsAcross(s);
+            auto *label = new QCPItemText(plot);
+            label->setObjectName(QStringLiteral("label:%1").arg(i));
+            label->setClipToAxisRect(true);
+            label->setClipAxisRect(rect);
+            label->position->setAxes(xa, ya);
+            label->position->setAxisRect(rect);
+            label->position->setTypeX(QCPItemPosition::ptPlotCoords);
+            label->position->setTypeY(QCPItemPosition::ptAxisRectRatio);
+            label->position->setCoords(0.5 * (s.segment.startS + s.segment.endS), 0.015);
+            label->setFont(style.smallFont());
+            label->setColor(Qt::black);
+            label->setPadding(QMargins(0, 0, 0, 0));
+            label->setSelectable(false);
+            if (across) {
+                label->setText(stats.isEmpty() ? name : name + QLatin1Char('\n') + stats);
+                label->setTextAlignment(Qt::AlignHCenter);
+                label->setPositionAlignment(Qt::AlignHCenter | Qt::AlignTop);
+            } else {
+                // Narrow band: the label runs down the band (rotated text reads top to bottom).
+                label->setText(stats.isEmpty() ? name : name + QLatin1Char(' ') + stats);
+                label->setRotation(90);
+                label->setPositionAlignment(Qt::AlignLeft | Qt::AlignVCenter);
+            }
+        }
+    }
+}
+
+} // namespace skytrace

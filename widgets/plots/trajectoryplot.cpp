@@ -1,0 +1,244 @@
+#include "plots/trajectoryplot.h"
+
+#include "plots/plotlayout.h"
+
+#include "data/track.h"
+
+#include "plots/qcpinclude.h"
+
+#include <cmath>
+#include <limits>
+
+namespace skytrace {
+
+namespace {
+
+QCPCurve *addCurve(QCPAxisRect *rect, const QString &name, const QString &legendName)
+{
+    auto *curve = new QCPCurve(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
+    curve->setObjectName(name);
+    curve->setName(legendName);
+    curve->setAntialiased(true);
+    return curve;
+}
+
+QCPScatterStyle scatter(
+    QCPScatterStyle::ScatterShape shape, const QColor &pen, const QColor &fill, double size, double width)
+{
+    QCPScatterStyle s(shape, size);
+    s.setPen(QPen(pen, width));
+    s.setBrush(fill.isValid() ? QBrush(fill) : QBrush(Qt::NoBrush));
+    return s;
+}
+
+// Points of the curve; NaN pairs break the line (QCPCurve draws gaps there).
+struct XY
+{
+    QVector<double> x, y;
+    void add(double a, double b)
+    {
+        x.push_back(a);
+        y.push_back(b);
+    }
+    void gap()
+    {
+        if (!x.isEmpty() && !std::isnan(x.back()))
+            add(kNaN, kNaN);
+    }
+};
+
+void setCurveData(QCPCurve *curve, const XY &xy)
+{
+    // setData with sorted t (the index) avoids the curve's sort; the data is already in time order.
+    QVector<double> t(xy.x.size());
+    for (int i = 0; i < t.size(); ++i)
+        t[i] = i;
+    curve->setData(t, xy.x, xy.y, true);
+}
+
+} // namespace
+
+void applyEqualScale(QCPAxisRect *rect)
+{
+    QCPAxis *xa = rect->axis(QCPAxis::atBottom);
+    QCPAxis *ya = rect->axis(QCPAxis::atLeft);
+    const double w = rect->width();
+    const double h = rect->height();
+    if (w <= 1 || h <= 1)
+        return;
+    const double mx = xa->range().size() / w; // metres per pixel
+    const double my = ya->range().size() / h;
+    if (mx <= 0 || my <= 0)
+        return;
+    if (mx > my)
+        ya->setRange(ya->range().center(), mx * h, Qt::AlignCenter);
+    else
+        xa->setRange(xa->range().center(), my * w, Qt::AlignCenter);
+    rect->axis(QCPAxis::atTop)->setRange(xa->range());
+    rect->axis(QCPAxis::atRight)->setRange(ya->range());
+}
+
+void fillTrajectoryAxisRect(QCustomPlot *plot, QCPAxisRect *rect, const AnalysisRun &run,
+    const PlotStyle &style, const TrajectoryPlotOptions &options)
+{
+    Q_UNUSED(plot);
+    const PreparedData &data = run.data;
+    const AnalysisResult &result = run.result;
+    const double threshold = options.glitchThresholdM >= 0 ? options.glitchThresholdM : result.maxErrorM;
+    const SegmentResult *segment = options.segment >= 0 && options.segment < int(result.segments.size())
+        ? &result.segments[std::size_t(options.segment)]
+        : nullptr;
+    const auto inTime = [&](double t) { return !segment || segment->segment.contains(t); };
+    const auto inSegment = [&](const PointResult &p) { return !segment || p.segment == options.segment; };
+
+    double minX = std::numeric_limits<double>::infinity(), maxX = -minX, minY = minX, maxY = -minX;
+    const auto grow = [&](double x, double y) {
+        minX = std::min(minX, x);
+        maxX = std::max(maxX, x);
+        minY = std::min(minY, y);
+        maxY = std::max(maxY, y);
+    };
+
+    if (options.showTruth) {
+        XY xy;
+        xy.x.reserve(data.truthCount());
+        xy.y.reserve(data.truthCount());
+        for (int i = 0; i < data.truthCount(); ++i) {
+            if (!inTime(data.truthT[std::size_t(i)]))
+                continue;
+            // A dropout of more than 2 s in the GPS log is a gap, not a straight flight.
+            if (i > 0 && data.truthT[std::size_t(i)] - data.truthT[std::size_t(i - 1)] > 2.0)
+                xy.gap();
+            xy.add(data.truthX[std::size_t(i)], data.truthY[std::size_t(i)]);
+            grow(xy.x.back(), xy.y.back());
+        }
+        QCPCurve *truth = addCurve(rect, QStringLiteral("truth"), QStringLiteral("GPS truth"));
+        truth->setPen(QPen(style.truthColor, style.thinWidth));
+        setCurveData(truth, xy);
+    }
+
+    if (options.showRf) {
+        XY clean, glitch;
+        for (const PointResult &p : result.points) {
+            if (!inSegment(p))
+                continue;
+            if (options.markGlitches && p.rfError > threshold)
+                glitch.add(p.rf.x(), p.rf.y());
+            else
+                clean.add(p.rf.x(), p.rf.y());
+        }
+        for (int i = 0; i < clean.x.size(); ++i)
+            grow(clean.x[i], clean.y[i]);
+        QCPCurve *rf = addCurve(rect, QStringLiteral("rfClean"), QStringLiteral("RF estimates"));
+        rf->setLineStyle(QCPCurve::lsNone);
+        rf->setScatterStyle(
+            scatter(QCPScatterStyle::ssDisc, style.rfColor, style.rfColor, style.markerSize * 0.8, 0));
+        setCurveData(rf, clean);
+        if (options.markGlitches) {
+            QCPCurve *g = addCurve(
+                rect, QStringLiteral("rfGlitch"), QStringLiteral("RF > %1 m").arg(threshold, 0, 'g', 4));
+            g->setLineStyle(QCPCurve::lsNone);
+            g->setScatterStyle(scatter(
+                QCPScatterStyle::ssCross, style.glitchColor, QColor(), style.markerSize, style.thinWidth));
+            setCurveData(g, glitch);
+            // Glitches may be far away; they widen the view only when nothing else is shown.
+            if (!std::isfinite(minX))
+                for (int i = 0; i < glitch.x.size(); ++i)
+                    grow(glitch.x[i], glitch.y[i]);
+            if (glitch.x.isEmpty())
+                g->removeFromLegend();
+        }
+    }
+
+    const auto ekfCurve = [&](bool raw) {
+        XY xy;
+        int lastSegment = -2;
+        for (const PointResult &p : result.points) {
+            const auto &est = raw ? p.ekfRaw : p.ekfClean;
+            if (!inSegment(p))
+                continue;
+            if (!est || p.segment != lastSegment)
+                xy.gap(); // segments are filtered independently: no line between them
+            lastSegment = p.segment;
+            if (est) {
+                xy.add(est->x(), est->y());
+                grow(est->x(), est->y());
+            }
+        }
+        QCPCurve *c = addCurve(rect, raw ? QStringLiteral("ekfRaw") : QStringLiteral("ekfClean"),
+            raw ? QStringLiteral("EKF raw") : QStringLiteral("EKF"));
+        c->setPen(QPen(raw ? style.ekfRawColor : style.ekfCleanColor, style.lineWidth));
+        setCurveData(c, xy);
+    };
+    if (options.showEkfRaw)
+        ekfCurve(true);
+    if (options.showEkfClean)
+        ekfCurve(false);
+
+    if (options.showSensors && !data.sensorsLocal.empty()) {
+        XY xy;
+        for (const Eigen::Vector2d &s : data.sensorsLocal) {
+            xy.add(s.x(), s.y());
+            grow(s.x(), s.y());
+        }
+        QCPCurve *sensors = addCurve(rect, QStringLiteral("sensors"), QStringLiteral("Sensors"));
+        sensors->setLineStyle(QCPCurve::lsNone);
+        sensors->setScatterStyle(scatter(
+            QCPScatterStyle::ssSquare, style.sensorColor, style.sensorColor, style.markerSize * 1.4, 0));
+        setCurveData(sensors, xy);
+    }
+
+    if (options.showStartEnd) {
+        int first = -1, last = -1;
+        for (int i = 0; i < data.truthCount(); ++i)
+            if (inTime(data.truthT[std::size_t(i)])) {
+                if (first < 0)
+                    first = i;
+                last = i;
+            }
+        if (first >= 0) {
+            const auto marker = [&](int i, const QString &name, const QString &label,
+                                    QCPScatterStyle::ScatterShape shape, const QColor &c) {
+                XY xy;
+                xy.add(data.truthX[std::size_t(i)], data.truthY[std::size_t(i)]);
+                QCPCurve *m = addCurve(rect, name, label);
+                m->setLineStyle(QCPCurve::lsNone);
+                m->setScatterStyle(
+                    scatter(shape, Qt::black, c, style.markerSize * 1.6, style.thinWidth * 0.8));
+                setCurveData(m, xy);
+            };
+            marker(first, QStringLiteral("start"), QStringLiteral("Start"), QCPScatterStyle::ssTriangle,
+                QColor(0x2c, 0xa0, 0x2c));
+            marker(last, QStringLiteral("end"), QStringLiteral("End"), QCPScatterStyle::ssDiamond,
+                QColor(0xd6, 0x27, 0x28));
+        }
+    }
+
+    QCPAxis *xa = rect->axis(QCPAxis::atBottom);
+    QCPAxis *ya = rect->axis(QCPAxis::atLeft);
+    if (options.rescale && std::isfinite(minX)) {
+        const double pad = 0.05 * std::max({ maxX - minX, maxY - minY, 1.0 });
+        xa->setRange(minX - pad, maxX + pad);
+        ya->setRange(minY - pad, maxY + pad);
+        applyEqualScale(rect);
+    }
+    rect->axis(QCPAxis::atTop)->setRange(xa->range());
+    rect->axis(QCPAxis::atRight)->setRange(ya->range());
+}
+
+void buildTrajectoryPlot(
+    QCustomPlot *plot, const AnalysisRun &run, const PlotStyle &style, const TrajectoryPlotOptions &options)
+{
+    QCPAxisRect *rect = prepareSingleAxisRect(plot, LegendPlacement::Top, Qt::AlignRight | Qt::AlignTop);
+    styleAxisRect(rect, style);
+    styleLegend(plot->legend, style);
+    plot->legend->setBorderPen(Qt::NoPen);
+    plot->legend->setBrush(Qt::NoBrush);
+    plot->legend->setWrap(plot->width() < 560 ? 4 : 8); // short labels: 4 fit in 3.5 in
+    rect->axis(QCPAxis::atBottom)->setLabel(QStringLiteral("x east (m)"));
+    rect->axis(QCPAxis::atLeft)->setLabel(QStringLiteral("y north (m)"));
+    fillTrajectoryAxisRect(plot, rect, run, style, options);
+    plot->legend->setVisible(options.showLegend);
+}
+
+} // namespace skytrace

@@ -1,0 +1,45 @@
+#pragma once
+
+// Builds the trajectory figure (paper Fig. 1c / DESIGN §10 Trajectory) into a given QCustomPlot:
+// truth path, RF estimates (glitches over the threshold marked distinctly), EKF track(s), sensors as
+// black squares, start/end markers, equal scale. Pure: clears the plot's plottables and items and
+// refills them from the run; no state is kept. Plottables carry objectNames ("truth", "rfClean",
+// "rfGlitch", "ekfRaw", "ekfClean", "sensors", "start", "end") so a view can find and restyle them.
+// Cost: ~1 ms for the demo (3,000 truth samples + 300 points), without the replot.
+
+#include "analysis/analysisrun.h"
+#include "plots/plotstyle.h"
+
+class QCustomPlot;
+class QCPAxisRect;
+
+namespace skytrace {
+
+struct TrajectoryPlotOptions
+{
+    bool showTruth = true;
+    bool showRf = true;
+    bool markGlitches = true; // RF with rfError > glitchThresholdM drawn as red crosses
+    bool showEkfRaw = false;
+    bool showEkfClean = true;
+    bool showSensors = true;
+    bool showStartEnd = true;
+    bool showLegend = true;
+    bool rescale = true; // false keeps the current axis ranges (live reruns keep the zoom)
+    double glitchThresholdM = -1; // < 0: the run's max_error_m
+    int segment = -1; // >= 0: only this segment's time span (the grid panels)
+};
+
+void buildTrajectoryPlot(QCustomPlot *plot, const AnalysisRun &run, const PlotStyle &style,
+    const TrajectoryPlotOptions &options = {});
+
+// Fills one axis rect (used by buildTrajectoryPlot and the segment grid). Returns nothing; the
+// plottables are added to the rect's axes.
+void fillTrajectoryAxisRect(QCustomPlot *plot, QCPAxisRect *rect, const AnalysisRun &run,
+    const PlotStyle &style, const TrajectoryPlotOptions &options);
+
+// Equal scale: widens the x or y range so one metre is as long on both axes for the rect's current
+// pixel size. Call after the layout has a size (the builders do it; views call it on resize).
+void applyEqualScale(QCPAxisRect *rect);
+
+} // namespace skytrace

@@ -1,0 +1,109 @@
+#include "views/cdfview.h"
+
+#include "document/document.h"
+#include "plots/cdfplot.h"
+
+#include "views/customplot.h"
+#include <QAction>
+#include <QContextMenuEvent>
+#include <QMenu>
+#include <QVBoxLayout>
+
+#include <algorithm>
+#include <cmath>
+
+namespace skytrace {
+
+namespace {
+
+const QString kPointItem = QStringLiteral("selection:point");
+
+} // namespace
+
+CdfView::CdfView(Document *document, QWidget *parent)
+    : QWidget(parent)
+    , m_document(document)
+    , m_plot(new QCustomPlot(this))
+    , m_logScale(new QAction(tr("Logarithmic error axis"), this))
+{
+    auto *layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->addWidget(m_plot);
+    m_plot->setObjectName(QStringLiteral("cdfPlot"));
+    m_plot->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
+    m_plot->axisRect()->setRangeZoom(Qt::Horizontal);
+    m_plot->axisRect()->setRangeDrag(Qt::Horizontal);
+    m_plot->installEventFilter(this);
+    m_logScale->setCheckable(true);
+    connect(m_logScale, &QAction::toggled, this, &CdfView::rebuild);
+    connect(document, &Document::analysisUpdated, this, &CdfView::refresh);
+    connect(document->selection(), &LinkedSelection::pointChanged, this, [this] { updateHighlights(); });
+}
+
+void CdfView::refresh() { rebuild(); }
+
+void CdfView::rebuild()
+{
+    const auto run = m_document->run();
+    if (!run)
+        return;
+    CdfPlotOptions options;
+    options.showSmoother = run->project.filter.smoother;
+    buildCdfPlot(m_plot, *run, PlotStyle::screen(), options);
+    if (m_logScale->isChecked()) {
+        m_plot->xAxis->setScaleType(QCPAxis::stLogarithmic);
+        m_plot->xAxis->setTicker(QSharedPointer<QCPAxisTickerLog>::create());
+        double lo = 1e9;
+        for (double x : run->result.cdfRfRaw.x)
+            if (x > 0)
+                lo = std::min(lo, x);
+        if (!run->result.cdfEkfClean.x.empty() && run->result.cdfEkfClean.x.front() > 0)
+            lo = std::min(lo, run->result.cdfEkfClean.x.front());
+        m_plot->xAxis->setRange(std::max(0.1, lo * 0.8), std::max(1.0, m_plot->xAxis->range().upper));
+    } else {
+        m_plot->xAxis->setScaleType(QCPAxis::stLinear);
+    }
+    auto *line = new QCPItemStraightLine(m_plot);
+    line->setObjectName(kPointItem);
+    line->setPen(QPen(QColor(0x00, 0x60, 0xff), 1.5, Qt::DashLine));
+    line->setSelectable(false);
+    updateHighlights(false);
+    m_plot->replot();
+}
+
+void CdfView::updateHighlights(bool replot)
+{
+    const auto run = m_document->run();
+    if (!run)
+        return;
+    QCPItemStraightLine *line = nullptr;
+    for (int i = 0; i < m_plot->itemCount(); ++i)
+        if (m_plot->item(i)->objectName() == kPointItem)
+            line = qobject_cast<QCPItemStraightLine *>(m_plot->item(i));
+    if (!line)
+        return;
+    const int p = m_document->selection()->point();
+    if (p >= 0 && std::size_t(p) < run->result.points.size()) {
+        const double e = run->result.points[std::size_t(p)].rfError;
+        line->setVisible(true);
+        line->point1->setCoords(e, 0.0);
+        line->point2->setCoords(e, 1.0);
+    } else {
+        line->setVisible(false);
+    }
+    if (replot)
+        m_plot->replot(QCustomPlot::rpQueuedReplot);
+}
+
+bool CdfView::eventFilter(QObject *watched, QEvent *event)
+{
+    if (watched == m_plot && event->type() == QEvent::ContextMenu) {
+        QMenu menu(this);
+        menu.addAction(m_logScale);
+        menu.exec(static_cast<QContextMenuEvent *>(event)->globalPos());
+        return true;
+    }
+    return QWidget::eventFilter(watched, event);
+}
+
+} // namespace skytrace

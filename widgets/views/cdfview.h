@@ -1,0 +1,39 @@
+#pragma once
+
+// CdfView: the empirical error CDFs (raw RF, clean RF, EKF on raw, EKF on clean, plus the smoother
+// curves when the project enables the smoother), drawn by buildCdfPlot() like the exported figure,
+// with a legend, an optional logarithmic error axis and a marker at the selected point's errors.
+
+#include <QWidget>
+
+class QAction;
+class QCustomPlot;
+
+namespace skytrace {
+
+class Document;
+
+class CdfView : public QWidget
+{
+    Q_OBJECT
+
+public:
+    explicit CdfView(Document *document, QWidget *parent = nullptr);
+
+    QCustomPlot *plot() const { return m_plot; }
+    QAction *logScaleAction() const { return m_logScale; }
+    void refresh();
+
+protected:
+    bool eventFilter(QObject *watched, QEvent *event) override;
+
+private:
+    void rebuild();
+    void updateHighlights(bool replot = true);
+
+    Document *m_document;
+    QCustomPlot *m_plot;
+    QAction *m_logScale;
+};
+
+} // namespace skytrace

@@ -1,0 +1,346 @@
+#include "views/timelineview.h"
+
+#include "document/document.h"
+#include "document/editsegmentcommand.h"
+#include "document/mergesegmentscommand.h"
+#include "document/moveboundarycommand.h"
+#include "document/removesegmentcommand.h"
+#include "document/splitsegmentcommand.h"
+#include "plots/speedplot.h"
+
+#include "views/customplot.h"
+#include <QContextMenuEvent>
+#include <QMenu>
+#include <QMouseEvent>
+#include <QUndoStack>
+#include <QVBoxLayout>
+
+#include <cmath>
+
+namespace skytrace {
+
+namespace {
+
+const QString kSpanItem = QStringLiteral("selection:span");
+const QString kPointItem = QStringLiteral("selection:point");
+constexpr int kEndDragMergeKey = 100;
+
+} // namespace
+
+TimelineView::TimelineView(Document *document, QWidget *parent)
+    : QWidget(parent)
+    , m_document(document)
+    , m_plot(new QCustomPlot(this))
+{
+    auto *layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->addWidget(m_plot);
+    m_plot->setObjectName(QStringLiteral("timelinePlot"));
+    m_plot->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
+    m_plot->axisRect()->setRangeZoom(Qt::Horizontal);
+    m_plot->axisRect()->setRangeDrag(Qt::Horizontal);
+    m_plot->setMouseTracking(true);
+    m_plot->installEventFilter(this);
+
+    connect(document, &Document::analysisUpdated, this, &TimelineView::refresh);
+    connect(document, &Document::projectReplaced, this, [this] { m_firstBuild = true; });
+    connect(document->selection(), &LinkedSelection::pointChanged, this, [this] { updateHighlights(); });
+    connect(document->selection(), &LinkedSelection::spanChanged, this, [this] { updateHighlights(); });
+    connect(document->selection(), &LinkedSelection::centreRequested, this, &TimelineView::centreOn);
+}
+
+void TimelineView::refresh() { rebuild(m_firstBuild); }
+
+void TimelineView::rebuild(bool rescale)
+{
+    const auto run = m_document->run();
+    if (!run)
+        return;
+    SpeedPlotOptions options;
+    options.rescale = rescale;
+    buildSpeedPlot(m_plot, *run, PlotStyle::screen(), options);
+    addHighlights();
+    m_firstBuild = false;
+    m_plot->replot();
+}
+
+void TimelineView::addHighlights()
+{
+    auto *span = new QCPItemRect(m_plot);
+    span->setObjectName(kSpanItem);
+    span->setPen(QPen(QColor(0x00, 0x60, 0xff, 180), 1.0));
+    span->setBrush(QColor(0x00, 0x60, 0xff, 40));
+    span->topLeft->setTypeY(QCPItemPosition::ptAxisRectRatio);
+    span->bottomRight->setTypeY(QCPItemPosition::ptAxisRectRatio);
+    span->setSelectable(false);
+    auto *line = new QCPItemStraightLine(m_plot);
+    line->setObjectName(kPointItem);
+    line->setPen(QPen(QColor(0x00, 0x60, 0xff), 1.5, Qt::DashLine));
+    line->setSelectable(false);
+    updateHighlights(false);
+}
+
+void TimelineView::updateHighlights(bool replot)
+{
+    const auto run = m_document->run();
+    if (!run)
+        return;
+    QCPItemRect *span = nullptr;
+    QCPItemStraightLine *line = nullptr;
+    for (int i = 0; i < m_plot->itemCount(); ++i) {
+        QCPAbstractItem *item = m_plot->item(i);
+        if (item->objectName() == kSpanItem)
+            span = qobject_cast<QCPItemRect *>(item);
+        else if (item->objectName() == kPointItem)
+            line = qobject_cast<QCPItemStraightLine *>(item);
+    }
+    if (!span || !line)
+        return;
+    const LinkedSelection *selection = m_document->selection();
+    if (const auto s = selection->span()) {
+        span->setVisible(true);
+        span->topLeft->setCoords(s->first, 0.0);
+        span->bottomRight->setCoords(s->second, 1.0);
+    } else {
+        span->setVisible(false);
+    }
+    const int p = selection->point();
+    if (p >= 0 && std::size_t(p) < run->result.points.size()) {
+        const double t = run->result.points[std::size_t(p)].tS;
+        line->setVisible(true);
+        line->point1->setCoords(t, 0.0);
+        line->point2->setCoords(t, 1.0);
+    } else {
+        line->setVisible(false);
+    }
+    if (replot)
+        m_plot->replot(QCustomPlot::rpQueuedReplot);
+}
+
+TimelineView::Grab TimelineView::boundaryAt(double pixelX) const
+{
+    const auto &segments = m_document->project().segments;
+    Grab best;
+    double bestDistance = kGrabPixels + 0.5;
+    for (std::size_t i = 0; i < segments.size(); ++i) {
+        const double start = std::abs(m_plot->xAxis->coordToPixel(segments[i].startS) - pixelX);
+        if (start < bestDistance) {
+            bestDistance = start;
+            best = { int(i), Edge::Start };
+        }
+        // An end that touches the next start is the same boundary (grabbed as that start).
+        const bool touchesNext = i + 1 < segments.size()
+            && segments[i + 1].startS - segments[i].endS <= MoveBoundaryCommand::kAdjacentS;
+        if (touchesNext)
+            continue;
+        const double end = std::abs(m_plot->xAxis->coordToPixel(segments[i].endS) - pixelX);
+        if (end < bestDistance) {
+            bestDistance = end;
+            best = { int(i), Edge::End };
+        }
+    }
+    return best;
+}
+
+int TimelineView::segmentAt(double timeS) const
+{
+    const auto &segments = m_document->project().segments;
+    for (std::size_t i = 0; i < segments.size(); ++i)
+        if (segments[i].contains(timeS))
+            return int(i);
+    return -1;
+}
+
+int TimelineView::nearestPointAt(double timeS) const
+{
+    const auto run = m_document->run();
+    if (!run || run->result.points.empty())
+        return -1;
+    const auto &points = run->result.points;
+    auto it = std::lower_bound(
+        points.begin(), points.end(), timeS, [](const PointResult &p, double t) { return p.tS < t; });
+    int index = int(it - points.begin());
+    if (index >= int(points.size()))
+        index = int(points.size()) - 1;
+    if (index > 0
+        && std::abs(points[std::size_t(index - 1)].tS - timeS)
+            < std::abs(points[std::size_t(index)].tS - timeS))
+        --index;
+    return index;
+}
+
+void TimelineView::dragTo(double timeS)
+{
+    const Project &project = m_document->project();
+    if (m_drag.segment < 0 || std::size_t(m_drag.segment) >= project.segments.size())
+        return;
+    if (m_drag.edge == Edge::Start) {
+        const double clamped = MoveBoundaryCommand::clampedStart(project, m_drag.segment, timeS);
+        if (clamped == project.segments[std::size_t(m_drag.segment)].startS)
+            return;
+        m_document->undoStack()->push(new MoveBoundaryCommand(m_document, m_drag.segment, timeS, m_dragId));
+    } else {
+        Segment seg = project.segments[std::size_t(m_drag.segment)];
+        double hi = 1e12;
+        if (std::size_t(m_drag.segment) + 1 < project.segments.size())
+            hi = project.segments[std::size_t(m_drag.segment) + 1].startS - 0.001;
+        const double end
+            = std::clamp(timeS, seg.startS + MoveBoundaryCommand::kMinLengthS, std::max(hi, seg.startS));
+        if (end == seg.endS)
+            return;
+        seg.endS = end;
+        m_document->undoStack()->push(new EditSegmentCommand(m_document, m_drag.segment, seg,
+            tr("Move end of %1").arg(seg.name), kEndDragMergeKey + m_dragId));
+    }
+}
+
+void TimelineView::splitAt(double timeS)
+{
+    const int index = segmentAt(timeS);
+    if (index < 0
+        || !SplitSegmentCommand::canSplit(m_document->project().segments[std::size_t(index)], timeS))
+        return;
+    m_document->undoStack()->push(new SplitSegmentCommand(m_document, index, timeS));
+}
+
+void TimelineView::setModel(int segment, int model)
+{
+    Segment seg = m_document->project().segments.at(std::size_t(segment));
+    seg.model = SegmentModel(model);
+    m_document->undoStack()->push(new EditSegmentCommand(
+        m_document, segment, seg, tr("Set %1 to %2").arg(seg.name, segmentModelName(seg.model))));
+}
+
+void TimelineView::showContextMenu(const QPoint &pos, const QPoint &globalPos)
+{
+    const double t = m_plot->xAxis->pixelToCoord(pos.x());
+    const int index = segmentAt(t);
+    QMenu menu(this);
+    if (index >= 0) {
+        const Segment &seg = m_document->project().segments[std::size_t(index)];
+        menu.addSection(seg.name);
+        const struct
+        {
+            SegmentModel model;
+            QString text;
+        } models[] = { { SegmentModel::CV, tr("Constant velocity (CV)") },
+            { SegmentModel::CA, tr("Constant acceleration (CA)") },
+            { SegmentModel::CT, tr("Coordinated turn (CT)") }, { SegmentModel::Excluded, tr("Exclude") } };
+        for (const auto &m : models) {
+            QAction *action = menu.addAction(m.text);
+            action->setCheckable(true);
+            action->setChecked(seg.model == m.model);
+            connect(action, &QAction::triggered, this,
+                [this, index, model = int(m.model)] { setModel(index, model); });
+        }
+        menu.addSeparator();
+        QAction *split = menu.addAction(tr("Split here"));
+        split->setEnabled(SplitSegmentCommand::canSplit(seg, t));
+        connect(split, &QAction::triggered, this, [this, t] { splitAt(t); });
+        QAction *merge = menu.addAction(tr("Merge with next"));
+        merge->setEnabled(std::size_t(index) + 1 < m_document->project().segments.size());
+        connect(merge, &QAction::triggered, this,
+            [this, index] { m_document->undoStack()->push(new MergeSegmentsCommand(m_document, index)); });
+        QAction *remove = menu.addAction(tr("Delete segment"));
+        connect(remove, &QAction::triggered, this,
+            [this, index] { m_document->undoStack()->push(new RemoveSegmentCommand(m_document, index)); });
+    } else {
+        menu.addSection(tr("No segment here"));
+    }
+    menu.addSeparator();
+    QAction *fit = menu.addAction(tr("Show whole flight"));
+    connect(fit, &QAction::triggered, this, [this] { rebuild(true); });
+    menu.exec(globalPos);
+}
+
+void TimelineView::centreOn(int pointIndex)
+{
+    const auto run = m_document->run();
+    if (!run || pointIndex < 0 || std::size_t(pointIndex) >= run->result.points.size())
+        return;
+    const double t = run->result.points[std::size_t(pointIndex)].tS;
+    m_plot->xAxis->setRange(t, m_plot->xAxis->range().size(), Qt::AlignCenter);
+    m_plot->replot(QCustomPlot::rpQueuedReplot);
+}
+
+bool TimelineView::handleMouse(QEvent *event)
+{
+    auto *mouse = static_cast<QMouseEvent *>(event);
+    const QPoint pos = mouse->position().toPoint();
+    const double t = m_plot->xAxis->pixelToCoord(pos.x());
+    switch (event->type()) {
+    case QEvent::MouseButtonPress:
+        if (mouse->button() != Qt::LeftButton || (mouse->modifiers() & Qt::ShiftModifier))
+            return false; // Shift+drag pans (QCustomPlot's range drag)
+        m_pressPos = pos;
+        m_drag = boundaryAt(pos.x());
+        if (m_drag.segment >= 0) {
+            ++m_dragId;
+        } else {
+            m_selectingSpan = true;
+            m_spanStartS = t;
+        }
+        return true;
+    case QEvent::MouseMove:
+        if (m_drag.segment >= 0) {
+            dragTo(t);
+            return true;
+        }
+        if (m_selectingSpan) {
+            if ((pos - m_pressPos).manhattanLength() >= 4)
+                m_document->selection()->setSpan(m_spanStartS, t);
+            return true;
+        }
+        m_plot->setCursor(boundaryAt(pos.x()).segment >= 0 ? Qt::SizeHorCursor : Qt::ArrowCursor);
+        return false;
+    case QEvent::MouseButtonRelease:
+        if (m_drag.segment >= 0) {
+            dragTo(t);
+            m_drag = {};
+            return true;
+        }
+        if (m_selectingSpan) {
+            m_selectingSpan = false;
+            if ((pos - m_pressPos).manhattanLength() < 4) {
+                m_document->selection()->clearSpan();
+                m_document->selection()->setPoint(nearestPointAt(t));
+                m_document->selection()->setSegment(segmentAt(t));
+            }
+            return true;
+        }
+        return false;
+    case QEvent::MouseButtonDblClick:
+        if (mouse->button() == Qt::LeftButton) {
+            splitAt(t);
+            return true;
+        }
+        return false;
+    default:
+        return false;
+    }
+}
+
+bool TimelineView::eventFilter(QObject *watched, QEvent *event)
+{
+    if (watched == m_plot && m_document->run()) {
+        switch (event->type()) {
+        case QEvent::MouseButtonPress:
+        case QEvent::MouseMove:
+        case QEvent::MouseButtonRelease:
+        case QEvent::MouseButtonDblClick:
+            if (handleMouse(event))
+                return true;
+            break;
+        case QEvent::ContextMenu: {
+            auto *menuEvent = static_cast<QContextMenuEvent *>(event);
+            showContextMenu(menuEvent->pos(), menuEvent->globalPos());
+            return true;
+        }
+        default:
+            break;
+        }
+    }
+    return QWidget::eventFilter(watched, event);
+}
+
+} // namespace skytrace

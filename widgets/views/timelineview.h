@@ -1,0 +1,73 @@
+#pragma once
+
+// TimelineView: truth speed over time with the coloured segment bands (drawn by buildSpeedPlot(),
+// as in the exported figure) and the segmentation tools on top of it:
+//   - drag a segment boundary (cursor turns into ↔ within a few pixels) to move it; each move is a
+//     MoveBoundaryCommand that merges for the whole drag, and the analysis reruns while dragging;
+//   - double-click inside a segment to split it there (also "Split here" in the context menu);
+//   - context menu: model CV/CA/CT, exclude, merge with next, delete;
+//   - click selects the nearest point in time, drag on empty space selects a time span (linked);
+//   - wheel zooms the time axis, Shift+drag pans.
+// Owns its QCustomPlot; every edit goes through the document's undo stack.
+
+#include <QWidget>
+
+class QCustomPlot;
+class QMouseEvent;
+
+namespace skytrace {
+
+class Document;
+
+class TimelineView : public QWidget
+{
+    Q_OBJECT
+
+public:
+    explicit TimelineView(Document *document, QWidget *parent = nullptr);
+
+    QCustomPlot *plot() const { return m_plot; }
+    void refresh();
+    // Pixels within which a press grabs a boundary.
+    static constexpr int kGrabPixels = 5;
+
+protected:
+    bool eventFilter(QObject *watched, QEvent *event) override;
+
+private:
+    enum class Edge
+    {
+        None,
+        Start,
+        End
+    };
+    struct Grab
+    {
+        int segment = -1;
+        Edge edge = Edge::None;
+    };
+
+    void rebuild(bool rescale);
+    void addHighlights();
+    void updateHighlights(bool replot = true);
+    Grab boundaryAt(double pixelX) const;
+    int segmentAt(double timeS) const;
+    int nearestPointAt(double timeS) const;
+    void dragTo(double timeS);
+    void showContextMenu(const QPoint &pos, const QPoint &globalPos);
+    void splitAt(double timeS);
+    void setModel(int segment, int model);
+    void centreOn(int pointIndex);
+    bool handleMouse(QEvent *event);
+
+    Document *m_document;
+    QCustomPlot *m_plot;
+    bool m_firstBuild = true;
+    Grab m_drag;
+    int m_dragId = 0;
+    bool m_selectingSpan = false;
+    double m_spanStartS = 0.0;
+    QPoint m_pressPos;
+};
+
+} // namespace skytrace

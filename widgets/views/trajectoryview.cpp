@@ -1,0 +1,249 @@
+#include "views/trajectoryview.h"
+
+#include "document/document.h"
+#include "plots/segmentcolors.h"
+#include "plots/trajectoryplot.h"
+
+#include "views/customplot.h"
+#include <QAction>
+#include <QContextMenuEvent>
+#include <QMenu>
+#include <QMouseEvent>
+#include <QVBoxLayout>
+
+#include <limits>
+
+namespace skytrace {
+
+namespace {
+
+const QString kSelectedPoint = QStringLiteral("selection:point");
+const QString kSelectedSpan = QStringLiteral("selection:span");
+constexpr int kColourStride = 5;
+
+} // namespace
+
+TrajectoryView::TrajectoryView(Document *document, QWidget *parent)
+    : QWidget(parent)
+    , m_document(document)
+    , m_plot(new QCustomPlot(this))
+{
+    auto *layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->addWidget(m_plot);
+    m_plot->setObjectName(QStringLiteral("trajectoryPlot"));
+    m_plot->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
+    m_plot->installEventFilter(this);
+    // Equal scale for whatever size the layout gives the axis rect (resizes, docks moving): once
+    // laid out, widen one range if needed and draw again with the corrected ticks.
+    connect(m_plot, &QCustomPlot::afterLayout, this, [this] {
+        if (!m_document->run())
+            return;
+        const QCPRange x = m_plot->xAxis->range();
+        const QCPRange y = m_plot->yAxis->range();
+        applyEqualScale(m_plot->axisRect());
+        if (x != m_plot->xAxis->range() || y != m_plot->yAxis->range())
+            m_plot->replot(QCustomPlot::rpQueuedReplot);
+    });
+    m_plot->setContextMenuPolicy(Qt::DefaultContextMenu);
+    // The segment colouring goes under everything the builder draws on "main".
+    m_plot->addLayer(
+        QStringLiteral("segments"), m_plot->layer(QStringLiteral("main")), QCustomPlot::limBelow);
+
+    auto makeToggle = [this](const QString &text, bool checked) {
+        auto *action = new QAction(text, this);
+        action->setCheckable(true);
+        action->setChecked(checked);
+        connect(action, &QAction::toggled, this, [this] { rebuild(false); });
+        return action;
+    };
+    m_showEkfRaw = makeToggle(tr("EKF on raw data"), false);
+    m_showEkfClean = makeToggle(tr("EKF on clean data"), true);
+    m_colourBySegment = makeToggle(tr("Colour truth by segment"), true);
+    m_fit = new QAction(tr("Fit trajectory"), this);
+    connect(m_fit, &QAction::triggered, this, &TrajectoryView::fitAll);
+
+    connect(document, &Document::analysisUpdated, this, &TrajectoryView::refresh);
+    connect(document, &Document::projectReplaced, this, [this] { m_firstBuild = true; });
+    connect(document->selection(), &LinkedSelection::pointChanged, this, [this] { updateHighlights(); });
+    connect(document->selection(), &LinkedSelection::spanChanged, this, [this] { updateHighlights(); });
+    connect(document->selection(), &LinkedSelection::centreRequested, this, &TrajectoryView::centreOn);
+}
+
+QList<QAction *> TrajectoryView::viewActions() const
+{
+    return { m_showEkfRaw, m_showEkfClean, m_colourBySegment, m_fit };
+}
+
+void TrajectoryView::refresh() { rebuild(m_firstBuild); }
+
+void TrajectoryView::fitAll() { rebuild(true); }
+
+void TrajectoryView::rebuild(bool rescale)
+{
+    const auto run = m_document->run();
+    if (!run)
+        return;
+    TrajectoryPlotOptions options;
+    options.showEkfRaw = m_showEkfRaw->isChecked();
+    options.showEkfClean = m_showEkfClean->isChecked();
+    options.rescale = rescale;
+    buildTrajectoryPlot(m_plot, *run, PlotStyle::screen(), options);
+    if (m_colourBySegment->isChecked())
+        addSegmentColouring(*run);
+    addHighlights(*run);
+    if (rescale)
+        applyEqualScale(m_plot->axisRect());
+    m_firstBuild = false;
+    m_plot->replot();
+}
+
+void TrajectoryView::addSegmentColouring(const AnalysisRun &run)
+{
+    // The truth inside each filtered segment, in the segment's model colour, under the other series.
+    const PreparedData &data = run.data;
+    for (const SegmentResult &sr : run.result.segments) {
+        if (sr.model == SegmentModel::Excluded)
+            continue;
+        const auto [first, last] = truthRange(data, sr.segment.startS, sr.segment.endS);
+        if (last - first < 2)
+            continue;
+        auto *curve = new QCPCurve(m_plot->xAxis, m_plot->yAxis);
+        curve->setObjectName(QStringLiteral("segmentTruth"));
+        curve->removeFromLegend();
+        QVector<double> t, x, y;
+        t.reserve(last - first);
+        x.reserve(last - first);
+        y.reserve(last - first);
+        // Every kColourStride-th truth sample (and the last): a wide translucent stroke is the costly
+        // part of a replot, and 2 Hz is finer than a pixel at any useful zoom.
+        for (int i = first; i < last; i += kColourStride) {
+            t << data.truthT[std::size_t(i)];
+            x << data.truthX[std::size_t(i)];
+            y << data.truthY[std::size_t(i)];
+        }
+        t << data.truthT[std::size_t(last - 1)];
+        x << data.truthX[std::size_t(last - 1)];
+        y << data.truthY[std::size_t(last - 1)];
+        curve->setData(t, x, y, true);
+        QColor colour = segmentModelColor(sr.model);
+        colour.setAlpha(150);
+        curve->setPen(QPen(colour, 5.0));
+        curve->setSelectable(QCP::stNone);
+        curve->setLayer(QStringLiteral("segments"));
+    }
+}
+
+void TrajectoryView::addHighlights(const AnalysisRun &run)
+{
+    Q_UNUSED(run);
+    auto *span = new QCPCurve(m_plot->xAxis, m_plot->yAxis);
+    span->setObjectName(kSelectedSpan);
+    span->removeFromLegend();
+    span->setPen(QPen(QColor(0x00, 0x60, 0xff, 170), 4.0));
+    span->setSelectable(QCP::stNone);
+
+    auto *point = new QCPGraph(m_plot->xAxis, m_plot->yAxis);
+    point->setObjectName(kSelectedPoint);
+    point->removeFromLegend();
+    point->setLineStyle(QCPGraph::lsNone);
+    point->setScatterStyle(
+        QCPScatterStyle(QCPScatterStyle::ssCircle, QPen(QColor(0x00, 0x60, 0xff), 2.0), Qt::NoBrush, 14));
+    point->setSelectable(QCP::stNone);
+    updateHighlights(false);
+}
+
+void TrajectoryView::updateHighlights(bool replot)
+{
+    const auto run = m_document->run();
+    if (!run)
+        return;
+    QCPCurve *span = nullptr;
+    QCPGraph *point = nullptr;
+    for (int i = 0; i < m_plot->plottableCount(); ++i) {
+        QCPAbstractPlottable *p = m_plot->plottable(i);
+        if (p->objectName() == kSelectedSpan)
+            span = qobject_cast<QCPCurve *>(p);
+        else if (p->objectName() == kSelectedPoint)
+            point = qobject_cast<QCPGraph *>(p);
+    }
+    if (!span || !point)
+        return;
+    const LinkedSelection *selection = m_document->selection();
+    QVector<double> t, x, y;
+    if (const auto s = selection->span()) {
+        const auto [first, last] = truthRange(run->data, s->first, s->second);
+        for (int i = first; i < last; ++i) {
+            t << run->data.truthT[std::size_t(i)];
+            x << run->data.truthX[std::size_t(i)];
+            y << run->data.truthY[std::size_t(i)];
+        }
+    }
+    span->setData(t, x, y, true);
+    const int p = selection->point();
+    if (p >= 0 && std::size_t(p) < run->result.points.size()) {
+        const PointResult &pr = run->result.points[std::size_t(p)];
+        point->setData({ pr.rf.x(), pr.truth.x() }, { pr.rf.y(), pr.truth.y() });
+    } else {
+        point->data()->clear();
+    }
+    if (replot)
+        m_plot->replot(QCustomPlot::rpQueuedReplot);
+}
+
+int TrajectoryView::nearestPoint(const QPoint &pixel) const
+{
+    const auto run = m_document->run();
+    if (!run)
+        return -1;
+    int best = -1;
+    double bestD2 = 12.0 * 12.0; // pick radius in pixels
+    for (std::size_t i = 0; i < run->result.points.size(); ++i) {
+        const PointResult &pr = run->result.points[i];
+        const double px = m_plot->xAxis->coordToPixel(pr.rf.x()) - pixel.x();
+        const double py = m_plot->yAxis->coordToPixel(pr.rf.y()) - pixel.y();
+        const double d2 = px * px + py * py;
+        if (d2 < bestD2) {
+            bestD2 = d2;
+            best = int(i);
+        }
+    }
+    return best;
+}
+
+void TrajectoryView::centreOn(int pointIndex)
+{
+    const auto run = m_document->run();
+    if (!run || pointIndex < 0 || std::size_t(pointIndex) >= run->result.points.size())
+        return;
+    const PointResult &pr = run->result.points[std::size_t(pointIndex)];
+    m_plot->xAxis->setRange(pr.rf.x(), m_plot->xAxis->range().size(), Qt::AlignCenter);
+    m_plot->yAxis->setRange(pr.rf.y(), m_plot->yAxis->range().size(), Qt::AlignCenter);
+    m_plot->replot(QCustomPlot::rpQueuedReplot);
+}
+
+bool TrajectoryView::eventFilter(QObject *watched, QEvent *event)
+{
+    if (watched == m_plot) {
+        if (event->type() == QEvent::MouseButtonPress) {
+            m_pressPos = static_cast<QMouseEvent *>(event)->position().toPoint();
+        } else if (event->type() == QEvent::MouseButtonRelease) {
+            const auto *mouse = static_cast<QMouseEvent *>(event);
+            // A click (not a pan) picks the nearest RF estimate.
+            if (mouse->button() == Qt::LeftButton
+                && (mouse->position().toPoint() - m_pressPos).manhattanLength() < 4) {
+                const int p = nearestPoint(mouse->position().toPoint());
+                if (p >= 0)
+                    m_document->selection()->setPoint(p);
+            }
+        } else if (event->type() == QEvent::ContextMenu) {
+            QMenu menu(this);
+            menu.addActions(viewActions());
+            menu.exec(static_cast<QContextMenuEvent *>(event)->globalPos());
+            return true;
+        }
+    }
+    return QWidget::eventFilter(watched, event);
+}
+
+} // namespace skytrace

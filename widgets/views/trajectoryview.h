@@ -1,0 +1,56 @@
+#pragma once
+
+// TrajectoryView: the trajectory plot of the current analysis (truth, RF estimates with glitches
+// marked, EKF tracks, sensors, start/end), drawn by buildTrajectoryPlot() so that it looks like the
+// exported figure, plus the interactive layer: zoom/pan with equal scale kept on resize, the truth
+// coloured by segment, a click picks the nearest point, and the linked selection (point, time span)
+// is highlighted. Owns its QCustomPlot and its actions (toggles shown in the view's context menu).
+
+#include <QWidget>
+
+#include <memory>
+
+class QCustomPlot;
+class QAction;
+
+namespace skytrace {
+
+class Document;
+struct AnalysisRun;
+
+class TrajectoryView : public QWidget
+{
+    Q_OBJECT
+
+public:
+    explicit TrajectoryView(Document *document, QWidget *parent = nullptr);
+
+    QCustomPlot *plot() const { return m_plot; }
+    QList<QAction *> viewActions() const;
+
+    // Rebuilds from the document's current run and replots now (the live rerun path).
+    void refresh();
+    void fitAll();
+
+protected:
+    bool eventFilter(QObject *watched, QEvent *event) override;
+
+private:
+    void rebuild(bool rescale);
+    void addSegmentColouring(const AnalysisRun &run);
+    void addHighlights(const AnalysisRun &run);
+    void updateHighlights(bool replot = true);
+    int nearestPoint(const QPoint &pixel) const;
+    void centreOn(int pointIndex);
+
+    Document *m_document;
+    QCustomPlot *m_plot;
+    QAction *m_showEkfRaw;
+    QAction *m_showEkfClean;
+    QAction *m_colourBySegment;
+    QAction *m_fit;
+    bool m_firstBuild = true;
+    QPoint m_pressPos;
+};
+
+} // namespace skytrace
