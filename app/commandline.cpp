@@ -12,29 +12,29 @@ CommandLine parseCommandLine(const QStringList &arguments)
     parser.setApplicationDescription(QStringLiteral(
         "Skytrace — workbench for passive-RF UAV localization experiments.\n"
         "Without --headless, opens the GUI. Exit codes: 0 ok, 1 usage, 2 bad input, 3 cannot write output."));
-    const QCommandLineOption helpOption({ QStringLiteral("h"), QStringLiteral("help") },
-                                        QStringLiteral("Show this help and exit."));
-    const QCommandLineOption versionOption({ QStringLiteral("v"), QStringLiteral("version") },
-                                           QStringLiteral("Show the version and exit."));
+    const QCommandLineOption helpOption(
+        { QStringLiteral("h"), QStringLiteral("help") }, QStringLiteral("Show this help and exit."));
+    const QCommandLineOption versionOption(
+        { QStringLiteral("v"), QStringLiteral("version") }, QStringLiteral("Show the version and exit."));
     const QCommandLineOption headless(QStringLiteral("headless"),
-                                      QStringLiteral("Run the analysis without a window and write the report."));
+        QStringLiteral("Run the analysis without a window and write the report."));
     const QCommandLineOption demo(QStringLiteral("demo"), QStringLiteral("Use the shipped demo experiment."));
     const QCommandLineOption project({ QStringLiteral("p"), QStringLiteral("project") },
-                                     QStringLiteral("The project file (*.skytrace.json)."), QStringLiteral("FILE"));
+        QStringLiteral("The project file (*.skytrace.json)."), QStringLiteral("FILE"));
     const QCommandLineOption out({ QStringLiteral("o"), QStringLiteral("out") },
-                                 QStringLiteral("Output folder of the headless run."), QStringLiteral("DIR"));
+        QStringLiteral("Output folder of the headless run."), QStringLiteral("DIR"));
     const QCommandLineOption formats(QStringLiteral("formats"),
-                                     QStringLiteral("Figure formats, comma separated: png,pdf,svg (default all)."),
-                                     QStringLiteral("LIST"));
+        QStringLiteral("Figure formats, comma separated: png,pdf,svg (default all)."),
+        QStringLiteral("LIST"));
     const QCommandLineOption size(QStringLiteral("size"),
-                                  QStringLiteral("Figure size WxH in inches (default 7.16x4, IEEE double column); "
-                                                 "or the presets 'single' (3.5 in) and 'double' (7.16 in)."),
-                                  QStringLiteral("WxH"));
-    const QCommandLineOption dpi(QStringLiteral("dpi"), QStringLiteral("PNG resolution (default 300)."),
-                                 QStringLiteral("N"));
+        QStringLiteral("Figure size WxH in inches (default 7.16x4, IEEE double column); "
+                       "or the presets 'single' (3.5 in) and 'double' (7.16 in)."),
+        QStringLiteral("WxH"));
+    const QCommandLineOption dpi(
+        QStringLiteral("dpi"), QStringLiteral("PNG resolution (default 300)."), QStringLiteral("N"));
     parser.addOptions({ helpOption, versionOption, headless, demo, project, out, formats, size, dpi });
     parser.addPositionalArgument(QStringLiteral("file"), QStringLiteral("A project file to open in the GUI."),
-                                 QStringLiteral("[file]"));
+        QStringLiteral("[file]"));
     cl.helpText = parser.helpText();
 
     if (!parser.parse(arguments)) {
@@ -69,7 +69,8 @@ CommandLine parseCommandLine(const QStringList &arguments)
         cl.formats.clear();
         for (const QString &f : parser.value(formats).split(QLatin1Char(','), Qt::SkipEmptyParts)) {
             const QString format = f.trimmed().toLower();
-            if (format != QLatin1String("png") && format != QLatin1String("pdf") && format != QLatin1String("svg")) {
+            if (format != QLatin1String("png") && format != QLatin1String("pdf")
+                && format != QLatin1String("svg")) {
                 cl.error = QStringLiteral("unknown figure format \"%1\" (png, pdf, svg)").arg(f);
                 return cl;
             }
@@ -89,7 +90,8 @@ CommandLine parseCommandLine(const QStringList &arguments)
             const double w = m.hasMatch() ? m.captured(1).toDouble() : 0;
             const double h = m.hasMatch() ? m.captured(2).toDouble() : 0;
             if (!m.hasMatch() || w < 1 || h < 1 || w > 40 || h > 40) {
-                cl.error = QStringLiteral("--size must be WxH in inches between 1 and 40, e.g. 7.16x4, or single/double");
+                cl.error = QStringLiteral(
+                    "--size must be WxH in inches between 1 and 40, e.g. 7.16x4, or single/double");
                 return cl;
             }
             cl.sizeInches = { w, h };

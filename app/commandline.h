@@ -12,7 +12,13 @@
 
 namespace skytrace {
 
-enum ExitCode { ExitOk = 0, ExitUsage = 1, ExitBadInput = 2, ExitCannotWrite = 3 };
+enum ExitCode
+{
+    ExitOk = 0,
+    ExitUsage = 1,
+    ExitBadInput = 2,
+    ExitCannotWrite = 3
+};
 
 struct CommandLine
 {

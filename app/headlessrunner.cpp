@@ -71,8 +71,8 @@ int runHeadless(const CommandLine &options, QTextStream &out, QTextStream &err)
         return ExitCannotWrite;
     }
 #ifdef SKYTRACE_WITH_GUI
-    if (const Status s
-        = FigureExporter::exportAllFigures(r, dir.absolutePath(), options.formats, options.sizeInches, options.dpi, &written);
+    if (const Status s = FigureExporter::exportAllFigures(
+            r, dir.absolutePath(), options.formats, options.sizeInches, options.dpi, &written);
         !s) {
         err << s.error().toString() << '\n';
         return ExitCannotWrite;

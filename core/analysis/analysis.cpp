@@ -20,12 +20,15 @@ ProcessNoise defaultProcessNoiseFor(const PreparedData &data, const Segment &seg
 {
     const auto [first, last] = truthRange(data, segment.startS, segment.endS);
     const std::size_t n = std::size_t(std::max(0, last - first));
-    const auto slice = [&](const std::vector<double> &v) { return std::span<const double>(v).subspan(std::size_t(first), n); };
+    const auto slice = [&](const std::vector<double> &v) {
+        return std::span<const double>(v).subspan(std::size_t(first), n);
+    };
     const MotionModel model = toMotionModel(segment.model).value_or(MotionModel::CV);
     return defaultProcessNoise(model, slice(data.truthT), slice(data.truthX), slice(data.truthY));
 }
 
-MeasurementNoise defaultMeasurementNoiseFor(const PreparedData &data, const Project &project, const Segment &segment)
+MeasurementNoise defaultMeasurementNoiseFor(
+    const PreparedData &data, const Project &project, const Segment &segment)
 {
     std::vector<double> ex, ey;
     for (const PairedPoint &p : data.alignment.pairs) {
@@ -114,9 +117,9 @@ AnalysisResult analyze(const PreparedData &data, const Project &project)
 
         // Points inside [start, end] (points are sorted by time).
         const auto firstIt = std::lower_bound(result.points.begin(), result.points.end(), seg.startS,
-                                              [](const PointResult &p, double t) { return p.tS < t; });
-        const auto lastIt = std::upper_bound(firstIt, result.points.end(), seg.endS,
-                                             [](double t, const PointResult &p) { return t < p.tS; });
+            [](const PointResult &p, double t) { return p.tS < t; });
+        const auto lastIt = std::upper_bound(
+            firstIt, result.points.end(), seg.endS, [](double t, const PointResult &p) { return t < p.tS; });
         if (firstIt != lastIt && segmentsValid) {
             sr.firstPoint = int(firstIt - result.points.begin());
             sr.lastPoint = int(lastIt - result.points.begin()) - 1;

@@ -19,7 +19,7 @@ std::pair<int, int> truthRange(const PreparedData &data, double startS, double e
 // The defaults of DESIGN §6 for one segment (used when q or r is omitted, and by the GUI's
 // "estimate from truth"): q from the truth inside, r from the clean errors of the points inside.
 ProcessNoise defaultProcessNoiseFor(const PreparedData &data, const Segment &segment);
-MeasurementNoise defaultMeasurementNoiseFor(const PreparedData &data, const Project &project,
-                                            const Segment &segment);
+MeasurementNoise defaultMeasurementNoiseFor(
+    const PreparedData &data, const Project &project, const Segment &segment);
 
 } // namespace skytrace

@@ -20,15 +20,15 @@ namespace skytrace {
 
 struct PointResult
 {
-    int k = 0;            // 1-based index among paired points
+    int k = 0; // 1-based index among paired points
     int estimateIndex = 0;
-    TimeNs t = 0;         // UTC ns
-    double tS = 0.0;      // seconds from t0
+    TimeNs t = 0; // UTC ns
+    double tS = 0.0; // seconds from t0
     Eigen::Vector2d truth = Eigen::Vector2d::Zero();
     Eigen::Vector2d rf = Eigen::Vector2d::Zero();
     double rfError = 0.0;
     bool clean = false; // rfError <= max_error_m
-    int segment = -1;   // index into AnalysisResult::segments, -1 = in no segment
+    int segment = -1; // index into AnalysisResult::segments, -1 = in no segment
 
     // Filter outputs; absent outside segments, in excluded ones, and (clean run) for glitches.
     std::optional<Eigen::Vector2d> ekfRaw;
@@ -47,13 +47,13 @@ struct PointResult
 
 struct SegmentResult
 {
-    Segment segment;            // as configured
+    Segment segment; // as configured
     SegmentModel model = SegmentModel::CV;
-    int firstPoint = -1;        // index into points of the first point inside, -1 if none
+    int firstPoint = -1; // index into points of the first point inside, -1 if none
     int lastPoint = -1;
-    int n = 0;                  // paired points inside
+    int n = 0; // paired points inside
     int nClean = 0;
-    ProcessNoise q;             // used (configured or default from truth)
+    ProcessNoise q; // used (configured or default from truth)
     MeasurementNoise r;
     bool qFromData = false;
     bool rFromData = false;
@@ -63,7 +63,7 @@ struct SegmentResult
     ErrorStatistics smoothClean;
     double meanSpeed = 0, stdSpeed = 0; // truth speed inside (m/s)
     double meanAccel = 0, stdAccel = 0; // truth |a| inside (m/s²)
-    QString warning;                    // why the segment was not filtered, or other notes
+    QString warning; // why the segment was not filtered, or other notes
     bool filtered() const { return warning.isEmpty() && model != SegmentModel::Excluded; }
 };
 

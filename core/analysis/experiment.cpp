@@ -19,19 +19,21 @@ ReadOptions readOptionsFor(const InputSpec &input)
 Expected<Experiment> loadExperiment(const Project &project)
 {
     Experiment e;
-    auto truth = readTrack(project.truth.path, InputRole::Truth, readOptionsFor(project.truth), &e.truthReport);
+    auto truth
+        = readTrack(project.truth.path, InputRole::Truth, readOptionsFor(project.truth), &e.truthReport);
     if (!truth)
         return truth.error();
     e.truth = std::move(truth).value();
-    auto estimates = readTrack(project.estimates.path, InputRole::Estimates, readOptionsFor(project.estimates),
-                               &e.estimatesReport);
+    auto estimates = readTrack(
+        project.estimates.path, InputRole::Estimates, readOptionsFor(project.estimates), &e.estimatesReport);
     if (!estimates)
         return estimates.error();
     e.estimates = std::move(estimates).value();
     if (project.sensorsInline) {
         e.sensors = project.inlineSensors;
     } else if (!project.sensorsFile.path.isEmpty()) {
-        auto sensors = readSensors(project.sensorsFile.path, readOptionsFor(project.sensorsFile), &e.sensorsReport);
+        auto sensors
+            = readSensors(project.sensorsFile.path, readOptionsFor(project.sensorsFile), &e.sensorsReport);
         if (!sensors)
             return sensors.error();
         e.sensors = std::move(sensors).value();

@@ -1,6 +1,5 @@
 #include "analysis/prepareddata.h"
 
-
 #include <cmath>
 
 namespace skytrace {
@@ -50,7 +49,8 @@ Expected<PreparedData> prepareData(const Experiment &experiment, const Project &
         data.frame->toLocal(a.data(), b.data(), n);
         out.resize(std::size_t(n));
         for (int i = 0; i < n; ++i)
-            out[std::size_t(i)] = { track.fixes[std::size_t(i)].t, Eigen::Vector2d(a[std::size_t(i)], b[std::size_t(i)]) };
+            out[std::size_t(i)]
+                = { track.fixes[std::size_t(i)].t, Eigen::Vector2d(a[std::size_t(i)], b[std::size_t(i)]) };
     };
     convert(experiment.truth, data.truthLocal);
     convert(experiment.estimates, data.estimatesLocal);
@@ -76,17 +76,19 @@ Expected<PreparedData> prepareData(const Experiment &experiment, const Project &
         const TimeNs offset = secondsToNs(project.alignment.offsetS);
         const bool disjoint = data.estimatesLocal.back().t + offset < data.truthLocal.front().t
             || data.estimatesLocal.front().t + offset > data.truthLocal.back().t;
-        const QString span = QStringLiteral("estimates span %1 – %2 UTC, truth spans %3 – %4 UTC")
-                                 .arg(formatUtcMs(data.estimatesLocal.front().t + offset),
-                                      formatUtcMs(data.estimatesLocal.back().t + offset),
-                                      formatUtcMs(data.truthLocal.front().t), formatUtcMs(data.truthLocal.back().t));
-        return makeError(disjoint ? QStringLiteral("the estimates do not overlap the truth in time (%1); check the "
-                                                   "time zone or alignment.offset_s")
-                                        .arg(span)
-                                  : QStringLiteral("no estimate could be paired with a truth sample (%1, mode %2); "
-                                                   "try alignment mode \"interpolate\" or a larger tolerance")
-                                        .arg(span, alignmentModeName(project.alignment.mode)),
-                         experiment.estimates.sourcePath);
+        const QString span
+            = QStringLiteral("estimates span %1 – %2 UTC, truth spans %3 – %4 UTC")
+                  .arg(formatUtcMs(data.estimatesLocal.front().t + offset),
+                      formatUtcMs(data.estimatesLocal.back().t + offset),
+                      formatUtcMs(data.truthLocal.front().t), formatUtcMs(data.truthLocal.back().t));
+        return makeError(disjoint
+                ? QStringLiteral("the estimates do not overlap the truth in time (%1); check the "
+                                 "time zone or alignment.offset_s")
+                      .arg(span)
+                : QStringLiteral("no estimate could be paired with a truth sample (%1, mode %2); "
+                                 "try alignment mode \"interpolate\" or a larger tolerance")
+                      .arg(span, alignmentModeName(project.alignment.mode)),
+            experiment.estimates.sourcePath);
     }
     if (data.estimatesLocal.empty())
         return makeError(QStringLiteral("no usable estimates"), experiment.estimates.sourcePath);

@@ -16,7 +16,7 @@ namespace skytrace {
 struct PreparedData
 {
     std::shared_ptr<const LocalFrame> frame; // shared: results keep it for exporting back to WGS84
-    TimeNs t0 = 0;                           // first kept truth sample
+    TimeNs t0 = 0; // first kept truth sample
 
     // Truth in the frame, structure of arrays (seconds from t0, metres) for cheap per-segment slices.
     std::vector<double> truthT, truthX, truthY, truthAlt;

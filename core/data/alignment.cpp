@@ -31,8 +31,7 @@ std::optional<AlignmentMode> parseAlignmentMode(const QString &name)
 }
 
 AlignmentResult alignEstimatesToTruth(const std::vector<LocalSample> &truth,
-                                      const std::vector<LocalSample> &estimates,
-                                      const AlignmentSettings &settings)
+    const std::vector<LocalSample> &estimates, const AlignmentSettings &settings)
 {
     AlignmentResult result;
     result.pairs.reserve(estimates.size());
@@ -75,7 +74,8 @@ AlignmentResult alignEstimatesToTruth(const std::vector<LocalSample> &truth,
                     bestDt = dt;
                 }
             }
-            const bool within = settings.mode == AlignmentMode::Exact ? bestDt < tolerance : bestDt <= tolerance;
+            const bool within
+                = settings.mode == AlignmentMode::Exact ? bestDt < tolerance : bestDt <= tolerance;
             if (best && within)
                 partner = best->p;
         }

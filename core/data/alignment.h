@@ -13,7 +13,12 @@
 
 namespace skytrace {
 
-enum class AlignmentMode { Exact, Nearest, Interpolate };
+enum class AlignmentMode
+{
+    Exact,
+    Nearest,
+    Interpolate
+};
 
 QString alignmentModeName(AlignmentMode mode);
 std::optional<AlignmentMode> parseAlignmentMode(const QString &name);
@@ -22,8 +27,8 @@ struct AlignmentSettings
 {
     AlignmentMode mode = AlignmentMode::Interpolate;
     double toleranceS = 0.05; // nearest: max |Δt|
-    double maxGapS = 0.5;     // interpolate: max spacing of the bracketing truth samples
-    double offsetS = 0.0;     // added to every estimate time before pairing
+    double maxGapS = 0.5; // interpolate: max spacing of the bracketing truth samples
+    double offsetS = 0.0; // added to every estimate time before pairing
 };
 
 // A local-frame sample: time and east/north position in metres.
@@ -36,21 +41,20 @@ struct LocalSample
 struct PairedPoint
 {
     int estimateIndex = -1; // index into the estimate series
-    TimeNs t = 0;           // estimate time after the offset
-    Eigen::Vector2d truth;  // truth position at t
+    TimeNs t = 0; // estimate time after the offset
+    Eigen::Vector2d truth; // truth position at t
     Eigen::Vector2d estimate;
 };
 
 struct AlignmentResult
 {
     std::vector<PairedPoint> pairs;
-    int unpaired = 0;         // estimates that found no truth partner
+    int unpaired = 0; // estimates that found no truth partner
     int outsideTruthSpan = 0; // of those, how many lie before the first or after the last truth sample
 };
 
 // Truth and estimates must each be sorted by time (the readers guarantee it).
 AlignmentResult alignEstimatesToTruth(const std::vector<LocalSample> &truth,
-                                      const std::vector<LocalSample> &estimates,
-                                      const AlignmentSettings &settings);
+    const std::vector<LocalSample> &estimates, const AlignmentSettings &settings);
 
 } // namespace skytrace

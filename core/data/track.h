@@ -16,10 +16,10 @@ inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // One timed WGS84 fix (truth GPS sample or RF estimate).
 struct GeoFix
 {
-    TimeNs t = 0;       // UTC nanoseconds
-    double lat = kNaN;  // degrees
-    double lon = kNaN;  // degrees
-    double alt = kNaN;  // metres, when the file has it (kept as an attribute, not used in the frame)
+    TimeNs t = 0; // UTC nanoseconds
+    double lat = kNaN; // degrees
+    double lon = kNaN; // degrees
+    double alt = kNaN; // metres, when the file has it (kept as an attribute, not used in the frame)
     double sigma = kNaN; // metres, per-point uncertainty of an estimate (sigma_m / cep_m), when given
     qint64 sourceLine = 0; // line in the source file, for messages
 };

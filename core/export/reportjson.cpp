@@ -9,22 +9,17 @@
 namespace skytrace {
 
 namespace {
-QJsonValue number(double v)
-{
-    return std::isfinite(v) ? QJsonValue(v) : QJsonValue(QJsonValue::Null);
-}
+QJsonValue number(double v) { return std::isfinite(v) ? QJsonValue(v) : QJsonValue(QJsonValue::Null); }
 
 QJsonObject readReportJson(const QString &path, const ReadReport &r)
 {
-    QJsonObject o { { QStringLiteral("path"), path },
-                    { QStringLiteral("preset"), r.preset },
-                    { QStringLiteral("time_format"), r.timeFormat },
-                    { QStringLiteral("rows_read"), double(r.rowsRead) },
-                    { QStringLiteral("rows_kept"), double(r.rowsKept) },
-                    { QStringLiteral("rows_skipped"), double(r.rowsSkipped) },
-                    { QStringLiteral("no_fix_dropped"), double(r.noFixDropped) },
-                    { QStringLiteral("duplicates_dropped"), double(r.duplicatesDropped) },
-                    { QStringLiteral("sorted"), r.wasSorted } };
+    QJsonObject o { { QStringLiteral("path"), path }, { QStringLiteral("preset"), r.preset },
+        { QStringLiteral("time_format"), r.timeFormat }, { QStringLiteral("rows_read"), double(r.rowsRead) },
+        { QStringLiteral("rows_kept"), double(r.rowsKept) },
+        { QStringLiteral("rows_skipped"), double(r.rowsSkipped) },
+        { QStringLiteral("no_fix_dropped"), double(r.noFixDropped) },
+        { QStringLiteral("duplicates_dropped"), double(r.duplicatesDropped) },
+        { QStringLiteral("sorted"), r.wasSorted } };
     QJsonObject reasons;
     for (auto it = r.skippedByReason.begin(); it != r.skippedByReason.end(); ++it)
         reasons.insert(it.key(), double(it.value()));
@@ -36,71 +31,69 @@ QJsonObject readReportJson(const QString &path, const ReadReport &r)
 
 QJsonObject statisticsToJson(const ErrorStatistics &s)
 {
-    return { { QStringLiteral("n"), s.n },
-             { QStringLiteral("min"), number(s.min) },
-             { QStringLiteral("max"), number(s.max) },
-             { QStringLiteral("mean"), number(s.mean) },
-             { QStringLiteral("std"), number(s.std) },
-             { QStringLiteral("median"), number(s.median) },
-             { QStringLiteral("p90"), number(s.p90) },
-             { QStringLiteral("rmse"), number(s.rmse) } };
+    return { { QStringLiteral("n"), s.n }, { QStringLiteral("min"), number(s.min) },
+        { QStringLiteral("max"), number(s.max) }, { QStringLiteral("mean"), number(s.mean) },
+        { QStringLiteral("std"), number(s.std) }, { QStringLiteral("median"), number(s.median) },
+        { QStringLiteral("p90"), number(s.p90) }, { QStringLiteral("rmse"), number(s.rmse) } };
 }
 
 QJsonObject buildReportJson(const Project &project, const Experiment &experiment, const PreparedData &data,
-                            const AnalysisResult &result)
+    const AnalysisResult &result)
 {
     QJsonObject root;
     root.insert(QStringLiteral("skytrace_version"), QStringLiteral(SKYTRACE_VERSION));
     root.insert(QStringLiteral("project"), project.filePath);
 
     QJsonObject inputs;
-    inputs.insert(QStringLiteral("truth"), readReportJson(experiment.truth.sourcePath, experiment.truthReport));
-    inputs.insert(QStringLiteral("estimates"), readReportJson(experiment.estimates.sourcePath, experiment.estimatesReport));
+    inputs.insert(
+        QStringLiteral("truth"), readReportJson(experiment.truth.sourcePath, experiment.truthReport));
+    inputs.insert(QStringLiteral("estimates"),
+        readReportJson(experiment.estimates.sourcePath, experiment.estimatesReport));
     QJsonObject sensors = project.sensorsInline
         ? QJsonObject { { QStringLiteral("inline"), true } }
         : readReportJson(project.sensorsFile.path, experiment.sensorsReport);
     QJsonArray sensorList;
     for (std::size_t i = 0; i < data.sensorsLocal.size(); ++i)
         sensorList.append(QJsonObject { { QStringLiteral("name"), data.sensorNames[i] },
-                                        { QStringLiteral("lat"), experiment.sensors[i].lat },
-                                        { QStringLiteral("lon"), experiment.sensors[i].lon },
-                                        { QStringLiteral("x_m"), data.sensorsLocal[i].x() },
-                                        { QStringLiteral("y_m"), data.sensorsLocal[i].y() } });
+            { QStringLiteral("lat"), experiment.sensors[i].lat },
+            { QStringLiteral("lon"), experiment.sensors[i].lon },
+            { QStringLiteral("x_m"), data.sensorsLocal[i].x() },
+            { QStringLiteral("y_m"), data.sensorsLocal[i].y() } });
     sensors.insert(QStringLiteral("sensors"), sensorList);
     inputs.insert(QStringLiteral("sensors"), sensors);
     root.insert(QStringLiteral("inputs"), inputs);
 
     root.insert(QStringLiteral("counts"),
-                QJsonObject { { QStringLiteral("truth_samples"), result.truthSamples },
-                              { QStringLiteral("estimates"), result.estimates },
-                              { QStringLiteral("paired"), result.paired },
-                              { QStringLiteral("unpaired"), result.unpaired },
-                              { QStringLiteral("unpaired_outside_truth"), data.alignment.outsideTruthSpan },
-                              { QStringLiteral("cleaned_away"), result.cleanedAway },
-                              { QStringLiteral("gated"), result.gatedCount },
-                              { QStringLiteral("sensors"), int(data.sensorsLocal.size()) } });
+        QJsonObject { { QStringLiteral("truth_samples"), result.truthSamples },
+            { QStringLiteral("estimates"), result.estimates }, { QStringLiteral("paired"), result.paired },
+            { QStringLiteral("unpaired"), result.unpaired },
+            { QStringLiteral("unpaired_outside_truth"), data.alignment.outsideTruthSpan },
+            { QStringLiteral("cleaned_away"), result.cleanedAway },
+            { QStringLiteral("gated"), result.gatedCount },
+            { QStringLiteral("sensors"), int(data.sensorsLocal.size()) } });
     root.insert(QStringLiteral("frame"),
-                QJsonObject { { QStringLiteral("description"), data.frame->description() },
-                              { QStringLiteral("definition"), data.frame->definition() },
-                              { QStringLiteral("origin_lat"), data.frame->origin().lat },
-                              { QStringLiteral("origin_lon"), data.frame->origin().lon },
-                              { QStringLiteral("t0_utc"), formatUtcMs(data.t0) } });
+        QJsonObject { { QStringLiteral("description"), data.frame->description() },
+            { QStringLiteral("definition"), data.frame->definition() },
+            { QStringLiteral("origin_lat"), data.frame->origin().lat },
+            { QStringLiteral("origin_lon"), data.frame->origin().lon },
+            { QStringLiteral("t0_utc"), formatUtcMs(data.t0) } });
     root.insert(QStringLiteral("alignment"),
-                QJsonObject { { QStringLiteral("mode"), alignmentModeName(project.alignment.mode) },
-                              { QStringLiteral("tolerance_s"), project.alignment.toleranceS },
-                              { QStringLiteral("max_gap_s"), project.alignment.maxGapS },
-                              { QStringLiteral("offset_s"), project.alignment.offsetS } });
-    root.insert(QStringLiteral("cleaning"), QJsonObject { { QStringLiteral("max_error_m"), project.maxErrorM } });
+        QJsonObject { { QStringLiteral("mode"), alignmentModeName(project.alignment.mode) },
+            { QStringLiteral("tolerance_s"), project.alignment.toleranceS },
+            { QStringLiteral("max_gap_s"), project.alignment.maxGapS },
+            { QStringLiteral("offset_s"), project.alignment.offsetS } });
+    root.insert(
+        QStringLiteral("cleaning"), QJsonObject { { QStringLiteral("max_error_m"), project.maxErrorM } });
     root.insert(QStringLiteral("filter"),
-                QJsonObject { { QStringLiteral("noise"), noiseConventionName(project.filter.noise) },
-                              { QStringLiteral("gating"), project.filter.gating.enabled },
-                              { QStringLiteral("smoother"), project.filter.smoother },
-                              { QStringLiteral("r_default"), measurementNoisePresetName(project.filter.rDefault) } });
+        QJsonObject { { QStringLiteral("noise"), noiseConventionName(project.filter.noise) },
+            { QStringLiteral("gating"), project.filter.gating.enabled },
+            { QStringLiteral("smoother"), project.filter.smoother },
+            { QStringLiteral("r_default"), measurementNoisePresetName(project.filter.rDefault) } });
 
     QJsonObject overall { { QStringLiteral("rf_raw"), statisticsToJson(result.rfRaw) },
-                          { QStringLiteral("rf_clean"), statisticsToJson(result.rfClean) },
-                          { QStringLiteral("ekf_raw"), statisticsToJson(result.ekfRaw) },
-                          { QStringLiteral("ekf_clean"), statisticsToJson(result.ekfClean) } };
+        { QStringLiteral("rf_clean"), statisticsToJson(result.rfClean) },
+        { QStringLiteral("ekf_raw"), statisticsToJson(result.ekfRaw) },
+        { QStringLiteral("ekf_clean"), statisticsToJson(result.ekfClean) } };
     if (project.filter.smoother) {
         overall.insert(QStringLiteral("smoother_raw"), statisticsToJson(result.smoothRaw));
         overall.insert(QStringLiteral("smoother_clean"), statisticsToJson(result.smoothClean));
@@ -110,28 +103,26 @@ QJsonObject buildReportJson(const Project &project, const Experiment &experiment
     QJsonArray segments;
     for (const SegmentResult &s : result.segments) {
         QJsonObject o { { QStringLiteral("name"), s.segment.name },
-                        { QStringLiteral("model"), segmentModelName(s.model) },
-                        { QStringLiteral("start_s"), s.segment.startS },
-                        { QStringLiteral("end_s"), s.segment.endS },
-                        { QStringLiteral("k_first"), s.firstPoint >= 0 ? QJsonValue(s.firstPoint + 1) : QJsonValue() },
-                        { QStringLiteral("k_last"), s.lastPoint >= 0 ? QJsonValue(s.lastPoint + 1) : QJsonValue() },
-                        { QStringLiteral("n"), s.n },
-                        { QStringLiteral("n_clean"), s.nClean },
-                        { QStringLiteral("rf"), statisticsToJson(s.rfClean) },
-                        { QStringLiteral("ekf"), statisticsToJson(s.ekfClean) },
-                        { QStringLiteral("rf_raw"), statisticsToJson(s.rfRaw) },
-                        { QStringLiteral("ekf_raw"), statisticsToJson(s.ekfRaw) },
-                        { QStringLiteral("speed_mean_mps"), s.meanSpeed },
-                        { QStringLiteral("speed_std_mps"), s.stdSpeed } };
+            { QStringLiteral("model"), segmentModelName(s.model) },
+            { QStringLiteral("start_s"), s.segment.startS }, { QStringLiteral("end_s"), s.segment.endS },
+            { QStringLiteral("k_first"), s.firstPoint >= 0 ? QJsonValue(s.firstPoint + 1) : QJsonValue() },
+            { QStringLiteral("k_last"), s.lastPoint >= 0 ? QJsonValue(s.lastPoint + 1) : QJsonValue() },
+            { QStringLiteral("n"), s.n }, { QStringLiteral("n_clean"), s.nClean },
+            { QStringLiteral("rf"), statisticsToJson(s.rfClean) },
+            { QStringLiteral("ekf"), statisticsToJson(s.ekfClean) },
+            { QStringLiteral("rf_raw"), statisticsToJson(s.rfRaw) },
+            { QStringLiteral("ekf_raw"), statisticsToJson(s.ekfRaw) },
+            { QStringLiteral("speed_mean_mps"), s.meanSpeed },
+            { QStringLiteral("speed_std_mps"), s.stdSpeed } };
         if (s.model != SegmentModel::Excluded) {
             QJsonObject q { { QStringLiteral("x"), s.q.qx }, { QStringLiteral("y"), s.q.qy } };
             if (s.model == SegmentModel::CT)
                 q.insert(QStringLiteral("omega"), s.q.qOmega);
             q.insert(QStringLiteral("from_data"), s.qFromData);
             o.insert(QStringLiteral("q"), q);
-            o.insert(QStringLiteral("r"), QJsonObject { { QStringLiteral("x"), s.r.rx },
-                                                        { QStringLiteral("y"), s.r.ry },
-                                                        { QStringLiteral("from_data"), s.rFromData } });
+            o.insert(QStringLiteral("r"),
+                QJsonObject { { QStringLiteral("x"), s.r.rx }, { QStringLiteral("y"), s.r.ry },
+                    { QStringLiteral("from_data"), s.rFromData } });
         }
         if (project.filter.smoother)
             o.insert(QStringLiteral("smoother"), statisticsToJson(s.smoothClean));

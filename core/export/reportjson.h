@@ -12,6 +12,6 @@ namespace skytrace {
 QJsonObject statisticsToJson(const ErrorStatistics &s);
 
 QJsonObject buildReportJson(const Project &project, const Experiment &experiment, const PreparedData &data,
-                            const AnalysisResult &result);
+    const AnalysisResult &result);
 
 } // namespace skytrace

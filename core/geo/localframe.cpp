@@ -37,8 +37,7 @@ struct LocalFrame::Impl
 
 LocalFrame::LocalFrame()
     : m_impl(std::make_unique<Impl>())
-{
-}
+{ }
 
 LocalFrame::LocalFrame(LocalFrame &&) noexcept = default;
 LocalFrame &LocalFrame::operator=(LocalFrame &&) noexcept = default;
@@ -114,15 +113,17 @@ Expected<LocalFrame> LocalFrame::create(const FrameSpec &spec, double originLat,
             const QString detail = QString::fromUtf8(CPLGetLastErrorMsg());
             CPLPopErrorHandler();
             if (err != OGRERR_NONE)
-                return makeError(QStringLiteral("unknown coordinate reference system \"%1\"%2")
-                                     .arg(spec.crs, detail.isEmpty() ? QString() : QStringLiteral(" (%1)").arg(detail)));
-            if (target.IsGeographic())
                 return makeError(
-                    QStringLiteral("coordinate reference system \"%1\" is geographic; a projected CRS in metres is "
-                                   "needed")
-                        .arg(spec.crs));
+                    QStringLiteral("unknown coordinate reference system \"%1\"%2")
+                        .arg(spec.crs, detail.isEmpty() ? QString() : QStringLiteral(" (%1)").arg(detail)));
+            if (target.IsGeographic())
+                return makeError(QStringLiteral(
+                    "coordinate reference system \"%1\" is geographic; a projected CRS in metres is "
+                    "needed")
+                                     .arg(spec.crs));
             if (target.IsProjected() && std::abs(target.GetLinearUnits() - 1.0) > 1e-12)
-                return makeError(QStringLiteral("coordinate reference system \"%1\" is not in metres").arg(spec.crs));
+                return makeError(
+                    QStringLiteral("coordinate reference system \"%1\" is not in metres").arg(spec.crs));
         }
         target.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
         frame.m_impl->forward.reset(OGRCreateCoordinateTransformation(&source, &target));
@@ -134,8 +135,8 @@ Expected<LocalFrame> LocalFrame::create(const FrameSpec &spec, double originLat,
     }
 
     if (!frame.m_impl->forward || !frame.m_impl->inverse)
-        return makeError(QStringLiteral("PROJ could not create the transformation for frame %1")
-                             .arg(frame.description()));
+        return makeError(
+            QStringLiteral("PROJ could not create the transformation for frame %1").arg(frame.description()));
     return frame;
 }
 
@@ -199,7 +200,9 @@ QString LocalFrame::description() const
     case FrameSpec::Kind::Enu:
         return QStringLiteral("enu origin %1,%2").arg(m_origin.lat, 0, 'f', 7).arg(m_origin.lon, 0, 'f', 7);
     case FrameSpec::Kind::Utm:
-        return QStringLiteral("utm %1%2").arg(m_utmZone).arg(m_utmNorth ? QLatin1Char('N') : QLatin1Char('S'));
+        return QStringLiteral("utm %1%2")
+            .arg(m_utmZone)
+            .arg(m_utmNorth ? QLatin1Char('N') : QLatin1Char('S'));
     case FrameSpec::Kind::Crs:
         return QStringLiteral("crs %1").arg(m_spec.crs);
     }

@@ -19,11 +19,16 @@ namespace skytrace {
 
 struct FrameSpec
 {
-    enum class Kind { Enu, Utm, Crs };
+    enum class Kind
+    {
+        Enu,
+        Utm,
+        Crs
+    };
     Kind kind = Kind::Enu;
-    int utmZone = 0;      // 0 = from the origin; for Utm
+    int utmZone = 0; // 0 = from the origin; for Utm
     bool utmNorth = true; // used when utmZone != 0
-    QString crs;          // "EPSG:32617" or a PROJ string; for Crs
+    QString crs; // "EPSG:32617" or a PROJ string; for Crs
 };
 
 struct GeoPoint

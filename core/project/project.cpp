@@ -1,11 +1,11 @@
 #include "project/project.h"
 
+#include "export/atomicwrite.h"
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
-#include "export/atomicwrite.h"
 
 #include <algorithm>
 #include <cmath>
@@ -84,8 +84,9 @@ std::optional<QString> Project::validateSegments() const
         if (s.endS < s.startS)
             return QStringLiteral("%1: end_s %2 is before start_s %3").arg(who).arg(s.endS).arg(s.startS);
         if (i > 0 && s.startS <= segments[i - 1].endS)
-            return QStringLiteral("%1 (%2–%3 s) overlaps segments[%4] \"%5\" (%6–%7 s); segments must be sorted and "
-                                  "must not overlap")
+            return QStringLiteral(
+                "%1 (%2–%3 s) overlaps segments[%4] \"%5\" (%6–%7 s); segments must be sorted and "
+                "must not overlap")
                 .arg(who)
                 .arg(s.startS)
                 .arg(s.endS)
@@ -94,7 +95,9 @@ std::optional<QString> Project::validateSegments() const
                 .arg(segments[i - 1].startS)
                 .arg(segments[i - 1].endS);
         const auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
-        if (s.q && (!positive(s.q->qx) || !positive(s.q->qy) || (s.model == SegmentModel::CT && !positive(s.q->qOmega))))
+        if (s.q
+            && (!positive(s.q->qx) || !positive(s.q->qy)
+                || (s.model == SegmentModel::CT && !positive(s.q->qOmega))))
             return QStringLiteral("%1: q values must be positive finite numbers").arg(who);
         if (s.r && (!positive(s.r->rx) || !positive(s.r->ry)))
             return QStringLiteral("%1: r values must be positive finite numbers").arg(who);
@@ -110,8 +113,7 @@ class Reader
 public:
     explicit Reader(QString file)
         : m_file(std::move(file))
-    {
-    }
+    { }
     const std::optional<Error> &error() const { return m_error; }
     void fail(const QString &message)
     {
@@ -158,7 +160,8 @@ public:
         if (v.isUndefined() || v.isNull())
             return {};
         if (!v.isObject()) {
-            fail(QStringLiteral("\"%1%2\" must be an object").arg(path.isEmpty() ? QString() : path + QLatin1Char('.'), key));
+            fail(QStringLiteral("\"%1%2\" must be an object")
+                     .arg(path.isEmpty() ? QString() : path + QLatin1Char('.'), key));
             return {};
         }
         return v.toObject();
@@ -224,7 +227,8 @@ InputSpec readInput(Reader &r, const QJsonObject &root, const QString &key, cons
         else
             in.columns.insert(it.key(), it.value().toString());
     }
-    in.extra = withoutKeys(o, { "path", "format", "time_format", "timezone", "date", "max_bad_rows", "columns" });
+    in.extra
+        = withoutKeys(o, { "path", "format", "time_format", "timezone", "date", "max_bad_rows", "columns" });
     return in;
 }
 
@@ -259,21 +263,23 @@ Expected<Project> parseProject(const QByteArray &json, const QString &path)
     const QJsonDocument doc = QJsonDocument::fromJson(json, &parseError);
     if (parseError.error != QJsonParseError::NoError)
         return makeError(QStringLiteral("not valid JSON: %1").arg(parseError.errorString()), path,
-                         lineOfOffset(json, parseError.offset));
+            lineOfOffset(json, parseError.offset));
     if (!doc.isObject())
         return makeError(QStringLiteral("a project file must hold a JSON object"), path, 1);
     const QJsonObject root = doc.object();
     const QJsonValue version = root.value(QStringLiteral("skytrace"));
     if (version.isUndefined())
-        return makeError(QStringLiteral("not a Skytrace project: the \"skytrace\" version key is missing"), path);
+        return makeError(
+            QStringLiteral("not a Skytrace project: the \"skytrace\" version key is missing"), path);
     if (!version.isDouble() || version.toDouble() != std::floor(version.toDouble()) || version.toDouble() < 1)
         return makeError(QStringLiteral("\"skytrace\" must be the integer file version, e.g. 1"), path);
     if (version.toInt() > Project::kVersion)
-        return makeError(QStringLiteral("project file version %1 is newer than this Skytrace reads (version %2); "
-                                        "update Skytrace to open it")
-                             .arg(version.toInt())
-                             .arg(Project::kVersion),
-                         path);
+        return makeError(
+            QStringLiteral("project file version %1 is newer than this Skytrace reads (version %2); "
+                           "update Skytrace to open it")
+                .arg(version.toInt())
+                .arg(Project::kVersion),
+            path);
 
     Reader r(path);
     const QDir base = QFileInfo(path).absoluteDir();
@@ -295,7 +301,8 @@ Expected<Project> parseProject(const QByteArray &json, const QString &path)
             sensor.lon = r.number(s, QStringLiteral("lon"), where, kNaN);
             sensor.alt = r.number(s, QStringLiteral("alt"), where, kNaN);
             if (!(std::abs(sensor.lat) <= 90.0) || !(std::abs(sensor.lon) <= 180.0))
-                r.fail(QStringLiteral("\"%1\" needs \"lat\" in [-90, 90] and \"lon\" in [-180, 180]").arg(where));
+                r.fail(QStringLiteral("\"%1\" needs \"lat\" in [-90, 90] and \"lon\" in [-180, 180]")
+                           .arg(where));
             p.inlineSensors.push_back(sensor);
         }
     } else {
@@ -303,7 +310,8 @@ Expected<Project> parseProject(const QByteArray &json, const QString &path)
     }
 
     const QJsonObject frame = r.object(root, QStringLiteral("frame"), {});
-    const QString type = r.string(frame, QStringLiteral("type"), QStringLiteral("frame"), QStringLiteral("enu")).toLower();
+    const QString type
+        = r.string(frame, QStringLiteral("type"), QStringLiteral("frame"), QStringLiteral("enu")).toLower();
     if (type == QLatin1String("enu"))
         p.frame.spec.kind = FrameSpec::Kind::Enu;
     else if (type == QLatin1String("utm"))
@@ -313,8 +321,9 @@ Expected<Project> parseProject(const QByteArray &json, const QString &path)
     else
         r.fail(QStringLiteral("\"frame.type\" must be \"enu\", \"utm\" or \"crs\", got \"%1\"").arg(type));
     p.frame.spec.utmZone = int(r.number(frame, QStringLiteral("zone"), QStringLiteral("frame"), 0));
-    p.frame.spec.utmNorth = r.string(frame, QStringLiteral("hemisphere"), QStringLiteral("frame"), QStringLiteral("N"))
-                                .toUpper()
+    p.frame.spec.utmNorth
+        = r.string(frame, QStringLiteral("hemisphere"), QStringLiteral("frame"), QStringLiteral("N"))
+              .toUpper()
         != QLatin1String("S");
     p.frame.spec.crs = r.string(frame, QStringLiteral("crs"), QStringLiteral("frame"), {});
     if (p.frame.spec.kind == FrameSpec::Kind::Crs && p.frame.spec.crs.isEmpty())
@@ -322,22 +331,29 @@ Expected<Project> parseProject(const QByteArray &json, const QString &path)
     const QJsonValue origin = frame.value(QStringLiteral("origin"));
     if (origin.isObject()) {
         p.frame.origin = FrameOrigin::Explicit;
-        p.frame.originLat = r.number(origin.toObject(), QStringLiteral("lat"), QStringLiteral("frame.origin"), kNaN);
-        p.frame.originLon = r.number(origin.toObject(), QStringLiteral("lon"), QStringLiteral("frame.origin"), kNaN);
+        p.frame.originLat
+            = r.number(origin.toObject(), QStringLiteral("lat"), QStringLiteral("frame.origin"), kNaN);
+        p.frame.originLon
+            = r.number(origin.toObject(), QStringLiteral("lon"), QStringLiteral("frame.origin"), kNaN);
     } else if (origin.isString() && origin.toString() == QLatin1String("truth")) {
         p.frame.origin = FrameOrigin::Truth;
-    } else if (!origin.isUndefined() && !(origin.isString() && origin.toString() == QLatin1String("sensors"))) {
+    } else if (!origin.isUndefined()
+        && !(origin.isString() && origin.toString() == QLatin1String("sensors"))) {
         r.fail(QStringLiteral("\"frame.origin\" must be \"sensors\", \"truth\" or {\"lat\", \"lon\"}"));
     }
     p.frame.extra = withoutKeys(frame, { "type", "zone", "hemisphere", "crs", "origin" });
 
     const QJsonObject alignment = r.object(root, QStringLiteral("alignment"), {});
-    const QString mode = r.string(alignment, QStringLiteral("mode"), QStringLiteral("alignment"), QStringLiteral("interpolate"));
+    const QString mode = r.string(
+        alignment, QStringLiteral("mode"), QStringLiteral("alignment"), QStringLiteral("interpolate"));
     if (const auto m = parseAlignmentMode(mode))
         p.alignment.mode = *m;
     else
-        r.fail(QStringLiteral("\"alignment.mode\" must be \"exact\", \"nearest\" or \"interpolate\", got \"%1\"").arg(mode));
-    p.alignment.toleranceS = r.number(alignment, QStringLiteral("tolerance_s"), QStringLiteral("alignment"), 0.05);
+        r.fail(
+            QStringLiteral("\"alignment.mode\" must be \"exact\", \"nearest\" or \"interpolate\", got \"%1\"")
+                .arg(mode));
+    p.alignment.toleranceS
+        = r.number(alignment, QStringLiteral("tolerance_s"), QStringLiteral("alignment"), 0.05);
     p.alignment.maxGapS = r.number(alignment, QStringLiteral("max_gap_s"), QStringLiteral("alignment"), 0.5);
     p.alignment.offsetS = r.number(alignment, QStringLiteral("offset_s"), QStringLiteral("alignment"), 0.0);
     if (!(p.alignment.toleranceS >= 0) || !(p.alignment.maxGapS > 0) || !std::isfinite(p.alignment.offsetS))
@@ -349,26 +365,33 @@ Expected<Project> parseProject(const QByteArray &json, const QString &path)
         r.fail(QStringLiteral("\"cleaning.max_error_m\" must be a positive number of metres"));
 
     const QJsonObject filter = r.object(root, QStringLiteral("filter"), {});
-    const QString noise = r.string(filter, QStringLiteral("noise"), QStringLiteral("filter"), QStringLiteral("continuous"));
+    const QString noise
+        = r.string(filter, QStringLiteral("noise"), QStringLiteral("filter"), QStringLiteral("continuous"));
     if (const auto n = parseNoiseConvention(noise))
         p.filter.noise = *n;
     else
-        r.fail(QStringLiteral("\"filter.noise\" must be \"continuous\" or \"discrete\", got \"%1\"").arg(noise));
+        r.fail(
+            QStringLiteral("\"filter.noise\" must be \"continuous\" or \"discrete\", got \"%1\"").arg(noise));
     const QJsonObject init = r.object(filter, QStringLiteral("init"), QStringLiteral("filter"));
     p.filter.init.sigmaV = r.number(init, QStringLiteral("sigma_v"), QStringLiteral("filter.init"), 10.0);
     p.filter.init.sigmaA = r.number(init, QStringLiteral("sigma_a"), QStringLiteral("filter.init"), 3.0);
-    p.filter.init.sigmaOmega = r.number(init, QStringLiteral("sigma_omega"), QStringLiteral("filter.init"), 0.3);
+    p.filter.init.sigmaOmega
+        = r.number(init, QStringLiteral("sigma_omega"), QStringLiteral("filter.init"), 0.3);
     const QJsonObject gating = r.object(filter, QStringLiteral("gating"), QStringLiteral("filter"));
-    p.filter.gating.enabled = r.boolean(gating, QStringLiteral("enabled"), QStringLiteral("filter.gating"), false);
-    p.filter.gating.probability = r.number(gating, QStringLiteral("probability"), QStringLiteral("filter.gating"), 0.99);
-    p.filter.gating.maxConsecutive = int(r.number(gating, QStringLiteral("max_consecutive"), QStringLiteral("filter.gating"), 3));
+    p.filter.gating.enabled
+        = r.boolean(gating, QStringLiteral("enabled"), QStringLiteral("filter.gating"), false);
+    p.filter.gating.probability
+        = r.number(gating, QStringLiteral("probability"), QStringLiteral("filter.gating"), 0.99);
+    p.filter.gating.maxConsecutive
+        = int(r.number(gating, QStringLiteral("max_consecutive"), QStringLiteral("filter.gating"), 3));
     p.filter.smoother = r.boolean(filter, QStringLiteral("smoother"), QStringLiteral("filter"), false);
     const QString rDefault = r.string(filter, QStringLiteral("r_default"), QStringLiteral("filter"),
-                                      measurementNoisePresetName(MeasurementNoisePreset::MeanSquare));
+        measurementNoisePresetName(MeasurementNoisePreset::MeanSquare));
     if (const auto preset = parseMeasurementNoisePreset(rDefault))
         p.filter.rDefault = *preset;
     else
-        r.fail(QStringLiteral("\"filter.r_default\" must be \"mean-square\" or \"paper-literal\", got \"%1\"").arg(rDefault));
+        r.fail(QStringLiteral("\"filter.r_default\" must be \"mean-square\" or \"paper-literal\", got \"%1\"")
+                   .arg(rDefault));
     p.filter.extra = withoutKeys(filter, { "noise", "init", "gating", "smoother", "r_default" });
     {
         FilterSettings check;
@@ -400,7 +423,8 @@ Expected<Project> parseProject(const QByteArray &json, const QString &path)
         if (const auto m = parseSegmentModel(model))
             s.model = *m;
         else
-            r.fail(QStringLiteral("\"%1.model\" must be CV, CA, CT or excluded, got \"%2\"").arg(where, model));
+            r.fail(
+                QStringLiteral("\"%1.model\" must be CV, CA, CT or excluded, got \"%2\"").arg(where, model));
         if (so.contains(QStringLiteral("q"))) {
             const QJsonObject q = r.object(so, QStringLiteral("q"), where);
             ProcessNoise pn;
@@ -423,8 +447,9 @@ Expected<Project> parseProject(const QByteArray &json, const QString &path)
         if (const auto message = p.validateSegments())
             r.fail(*message);
     }
-    p.extra = withoutKeys(root, { "skytrace", "truth", "estimates", "sensors", "frame", "alignment", "cleaning",
-                                  "filter", "segments" });
+    p.extra = withoutKeys(root,
+        { "skytrace", "truth", "estimates", "sensors", "frame", "alignment", "cleaning", "filter",
+            "segments" });
     p.alignmentExtra = withoutKeys(alignment, { "mode", "tolerance_s", "max_gap_s", "offset_s" });
     p.cleaningExtra = withoutKeys(cleaning, { "max_error_m" });
 
@@ -444,7 +469,8 @@ Expected<Project> loadProject(const QString &path)
     if (!file.open(QIODevice::ReadOnly))
         return makeError(QStringLiteral("cannot read: %1").arg(file.errorString()), path);
     if (file.size() > 64 * 1024 * 1024)
-        return makeError(QStringLiteral("too large for a project file (%1 MiB)").arg(file.size() >> 20), path);
+        return makeError(
+            QStringLiteral("too large for a project file (%1 MiB)").arg(file.size() >> 20), path);
     return parseProject(file.readAll(), path);
 }
 
@@ -458,7 +484,8 @@ QByteArray serializeProject(const Project &p, const QString &path)
     if (p.sensorsInline) {
         QJsonArray arr;
         for (const Sensor &s : p.inlineSensors) {
-            QJsonObject o { { QStringLiteral("name"), s.name }, { QStringLiteral("lat"), s.lat }, { QStringLiteral("lon"), s.lon } };
+            QJsonObject o { { QStringLiteral("name"), s.name }, { QStringLiteral("lat"), s.lat },
+                { QStringLiteral("lon"), s.lon } };
             if (std::isfinite(s.alt))
                 o.insert(QStringLiteral("alt"), s.alt);
             arr.append(o);
@@ -477,7 +504,8 @@ QByteArray serializeProject(const Project &p, const QString &path)
         frame.insert(QStringLiteral("type"), QStringLiteral("utm"));
         if (p.frame.spec.utmZone != 0) {
             frame.insert(QStringLiteral("zone"), p.frame.spec.utmZone);
-            frame.insert(QStringLiteral("hemisphere"), p.frame.spec.utmNorth ? QStringLiteral("N") : QStringLiteral("S"));
+            frame.insert(QStringLiteral("hemisphere"),
+                p.frame.spec.utmNorth ? QStringLiteral("N") : QStringLiteral("S"));
         }
         break;
     case FrameSpec::Kind::Crs:
@@ -494,7 +522,8 @@ QByteArray serializeProject(const Project &p, const QString &path)
         break;
     case FrameOrigin::Explicit:
         frame.insert(QStringLiteral("origin"),
-                     QJsonObject { { QStringLiteral("lat"), p.frame.originLat }, { QStringLiteral("lon"), p.frame.originLon } });
+            QJsonObject {
+                { QStringLiteral("lat"), p.frame.originLat }, { QStringLiteral("lon"), p.frame.originLon } });
         break;
     }
     root.insert(QStringLiteral("frame"), frame);
@@ -512,13 +541,13 @@ QByteArray serializeProject(const Project &p, const QString &path)
     QJsonObject filter = p.filter.extra;
     filter.insert(QStringLiteral("noise"), noiseConventionName(p.filter.noise));
     filter.insert(QStringLiteral("init"),
-                  QJsonObject { { QStringLiteral("sigma_v"), p.filter.init.sigmaV },
-                                { QStringLiteral("sigma_a"), p.filter.init.sigmaA },
-                                { QStringLiteral("sigma_omega"), p.filter.init.sigmaOmega } });
+        QJsonObject { { QStringLiteral("sigma_v"), p.filter.init.sigmaV },
+            { QStringLiteral("sigma_a"), p.filter.init.sigmaA },
+            { QStringLiteral("sigma_omega"), p.filter.init.sigmaOmega } });
     filter.insert(QStringLiteral("gating"),
-                  QJsonObject { { QStringLiteral("enabled"), p.filter.gating.enabled },
-                                { QStringLiteral("probability"), p.filter.gating.probability },
-                                { QStringLiteral("max_consecutive"), p.filter.gating.maxConsecutive } });
+        QJsonObject { { QStringLiteral("enabled"), p.filter.gating.enabled },
+            { QStringLiteral("probability"), p.filter.gating.probability },
+            { QStringLiteral("max_consecutive"), p.filter.gating.maxConsecutive } });
     filter.insert(QStringLiteral("smoother"), p.filter.smoother);
     filter.insert(QStringLiteral("r_default"), measurementNoisePresetName(p.filter.rDefault));
     root.insert(QStringLiteral("filter"), filter);
@@ -537,7 +566,8 @@ QByteArray serializeProject(const Project &p, const QString &path)
             o.insert(QStringLiteral("q"), q);
         }
         if (s.r)
-            o.insert(QStringLiteral("r"), QJsonObject { { QStringLiteral("x"), s.r->rx }, { QStringLiteral("y"), s.r->ry } });
+            o.insert(QStringLiteral("r"),
+                QJsonObject { { QStringLiteral("x"), s.r->rx }, { QStringLiteral("y"), s.r->ry } });
         segments.append(o);
     }
     root.insert(QStringLiteral("segments"), segments);

@@ -26,17 +26,23 @@ namespace skytrace {
 // One input file and how to read it.
 struct InputSpec
 {
-    QString path;                   // absolute (resolved against the project file's folder)
+    QString path; // absolute (resolved against the project file's folder)
     QString format = QStringLiteral("auto");
     QHash<QString, QString> columns; // role ("time", "lat", ...) -> column name
     QString timeFormat = QStringLiteral("auto");
     QString timezone = QStringLiteral("UTC");
-    QDate date;                     // for hh:mm:ss times
-    double maxBadRows = 0.05;       // fraction of invalid rows that makes the file an error
-    QJsonObject extra;              // unknown keys, kept on save
+    QDate date; // for hh:mm:ss times
+    double maxBadRows = 0.05; // fraction of invalid rows that makes the file an error
+    QJsonObject extra; // unknown keys, kept on save
 };
 
-enum class SegmentModel { CV, CA, CT, Excluded };
+enum class SegmentModel
+{
+    CV,
+    CA,
+    CT,
+    Excluded
+};
 QString segmentModelName(SegmentModel model);
 std::optional<SegmentModel> parseSegmentModel(const QString &text);
 std::optional<MotionModel> toMotionModel(SegmentModel model);
@@ -45,9 +51,9 @@ struct Segment
 {
     QString name;
     double startS = 0.0; // seconds from t0, inclusive
-    double endS = 0.0;   // inclusive
+    double endS = 0.0; // inclusive
     SegmentModel model = SegmentModel::CV;
-    std::optional<ProcessNoise> q;     // nullopt: default from the truth in the segment (§6)
+    std::optional<ProcessNoise> q; // nullopt: default from the truth in the segment (§6)
     std::optional<MeasurementNoise> r; // nullopt: default from the segment's clean errors (§6)
     QJsonObject extra;
 
@@ -66,7 +72,12 @@ struct Segment
     }
 };
 
-enum class FrameOrigin { Sensors, Truth, Explicit };
+enum class FrameOrigin
+{
+    Sensors,
+    Truth,
+    Explicit
+};
 
 struct FrameSettings
 {
@@ -95,8 +106,8 @@ struct Project
 
     InputSpec truth;
     InputSpec estimates;
-    InputSpec sensorsFile;               // used when inlineSensors is empty
-    std::vector<Sensor> inlineSensors;   // "sensors": [ {name, lat, lon}, ... ]
+    InputSpec sensorsFile; // used when inlineSensors is empty
+    std::vector<Sensor> inlineSensors; // "sensors": [ {name, lat, lon}, ... ]
     bool sensorsInline = false;
 
     FrameSettings frame;
@@ -105,9 +116,9 @@ struct Project
     FilterConfig filter;
     std::vector<Segment> segments;
 
-    QJsonObject extra;          // unknown top-level keys
+    QJsonObject extra; // unknown top-level keys
     QJsonObject alignmentExtra; // unknown keys of "alignment"
-    QJsonObject cleaningExtra;  // unknown keys of "cleaning"
+    QJsonObject cleaningExtra; // unknown keys of "cleaning"
 
     // Display name: the file name without ".skytrace.json", or "Untitled".
     QString displayName() const;

@@ -15,7 +15,7 @@ namespace skytrace {
 
 struct Error
 {
-    QString file;    // path as the user gave it; empty when not about a file
+    QString file; // path as the user gave it; empty when not about a file
     qint64 line = 0; // 1-based line number, 0 = not about one line
     QString message; // what is wrong, in words a user understands
 
@@ -46,20 +46,16 @@ class Expected
 public:
     Expected(const T &value)
         : m_state(value)
-    {
-    }
+    { }
     Expected(T &&value)
         : m_state(std::move(value))
-    {
-    }
+    { }
     Expected(const Error &error)
         : m_state(error)
-    {
-    }
+    { }
     Expected(Error &&error)
         : m_state(std::move(error))
-    {
-    }
+    { }
 
     bool hasValue() const noexcept { return m_state.index() == 0; }
     explicit operator bool() const noexcept { return hasValue(); }
@@ -96,8 +92,7 @@ private:
 
 // For functions that return nothing on success.
 struct Ok
-{
-};
+{ };
 using Status = Expected<Ok>;
 
 } // namespace skytrace

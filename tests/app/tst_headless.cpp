@@ -32,8 +32,8 @@ Run runSkytrace(const QStringList &args)
     p.start(kBinary, args);
     if (!p.waitForFinished(120000))
         return {};
-    return { p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -2, QString::fromUtf8(p.readAllStandardOutput()),
-             QString::fromUtf8(p.readAllStandardError()) };
+    return { p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -2,
+        QString::fromUtf8(p.readAllStandardOutput()), QString::fromUtf8(p.readAllStandardError()) };
 }
 
 void writeFile(const QString &path, const QByteArray &data)
@@ -99,10 +99,11 @@ private slots:
         QVERIFY(version.out.startsWith(QStringLiteral("skytrace ")));
         QCOMPARE(runSkytrace({ QStringLiteral("--headless") }).exitCode, 1);
         QCOMPARE(runSkytrace({ QStringLiteral("--bogus") }).exitCode, 1);
-        QCOMPARE(runSkytrace({ QStringLiteral("--headless"), QStringLiteral("--demo"), QStringLiteral("--out"),
-                               QStringLiteral("/tmp/x"), QStringLiteral("--formats"), QStringLiteral("bmp") })
-                     .exitCode,
-                 1);
+        QCOMPARE(
+            runSkytrace({ QStringLiteral("--headless"), QStringLiteral("--demo"), QStringLiteral("--out"),
+                            QStringLiteral("/tmp/x"), QStringLiteral("--formats"), QStringLiteral("bmp") })
+                .exitCode,
+            1);
     }
 
     void analysisOfAKnownExperiment()
@@ -111,12 +112,13 @@ private slots:
         writeFile(dir.filePath(QStringLiteral("gps.csv")), truthCsv());
         writeFile(dir.filePath(QStringLiteral("rf.csv")), estimatesCsv(0.0001, true)); // ≈ 11.09 m north
         writeFile(dir.filePath(QStringLiteral("p.skytrace.json")),
-                  projectJson(QStringLiteral("gps.csv"), QStringLiteral("rf.csv"),
-                              QStringLiteral(R"(, "segments": [{"name": "S1", "start_s": 0, "end_s": 59.5, "model": "CV"}])")));
+            projectJson(QStringLiteral("gps.csv"), QStringLiteral("rf.csv"),
+                QStringLiteral(
+                    R"(, "segments": [{"name": "S1", "start_s": 0, "end_s": 59.5, "model": "CV"}])")));
         const QString out = dir.filePath(QStringLiteral("out"));
         const Run r = runSkytrace({ QStringLiteral("--headless"), QStringLiteral("--project"),
-                                    dir.filePath(QStringLiteral("p.skytrace.json")), QStringLiteral("--out"), out,
-                                    QStringLiteral("--formats"), QStringLiteral("png") });
+            dir.filePath(QStringLiteral("p.skytrace.json")), QStringLiteral("--out"), out,
+            QStringLiteral("--formats"), QStringLiteral("png") });
         QVERIFY2(r.exitCode == 0, qPrintable(r.err));
 
         QFile reportFile(out + QStringLiteral("/report.json"));
@@ -135,20 +137,23 @@ private slots:
         const double s = std::sin(35.77 * M_PI / 180);
         const double meridian = a * (1 - e2) / std::pow(1 - e2 * s * s, 1.5);
         const double expected = meridian * 0.0001 * M_PI / 180;
-        const QJsonObject clean = report.value(QStringLiteral("overall")).toObject().value(QStringLiteral("rf_clean")).toObject();
+        const QJsonObject clean
+            = report.value(QStringLiteral("overall")).toObject().value(QStringLiteral("rf_clean")).toObject();
         QCOMPARE(clean.value(QStringLiteral("n")).toInt(), 58);
         QVERIFY2(std::abs(clean.value(QStringLiteral("mean")).toDouble() - expected) < 0.02,
-                 qPrintable(QString::number(clean.value(QStringLiteral("mean")).toDouble())));
+            qPrintable(QString::number(clean.value(QStringLiteral("mean")).toDouble())));
         QVERIFY(clean.value(QStringLiteral("std")).toDouble() < 0.02);
-        const QJsonObject raw = report.value(QStringLiteral("overall")).toObject().value(QStringLiteral("rf_raw")).toObject();
+        const QJsonObject raw
+            = report.value(QStringLiteral("overall")).toObject().value(QStringLiteral("rf_raw")).toObject();
         QVERIFY(std::abs(raw.value(QStringLiteral("max")).toDouble() - meridian * 0.0016 * M_PI / 180) < 0.1);
 
         QFile points(out + QStringLiteral("/points.csv"));
         QVERIFY(points.open(QIODevice::ReadOnly));
         const QList<QByteArray> lines = points.readAll().split('\n');
-        QCOMPARE(lines.front(), QByteArray("k,t_s,time_utc,segment,model,gps_x_m,gps_y_m,rf_x_m,rf_y_m,rf_err_m,clean,"
-                                           "ekf_raw_x_m,ekf_raw_y_m,ekf_raw_err_m,ekf_clean_x_m,ekf_clean_y_m,"
-                                           "ekf_clean_err_m,gated"));
+        QCOMPARE(lines.front(),
+            QByteArray("k,t_s,time_utc,segment,model,gps_x_m,gps_y_m,rf_x_m,rf_y_m,rf_err_m,clean,"
+                       "ekf_raw_x_m,ekf_raw_y_m,ekf_raw_err_m,ekf_clean_x_m,ekf_clean_y_m,"
+                       "ekf_clean_err_m,gated"));
         QCOMPARE(lines.size(), 59 + 2); // header, 59 rows, trailing empty
         const QList<QByteArray> first = lines[1].split(',');
         QCOMPARE(first.size(), 18);
@@ -166,37 +171,59 @@ private slots:
         QTest::addColumn<QByteArray>("truth");
         QTest::addColumn<QByteArray>("estimates");
         QTest::addColumn<QString>("extra");
-        QTest::addColumn<QString>("file");    // the file the message must name
+        QTest::addColumn<QString>("file"); // the file the message must name
         QTest::addColumn<QString>("problem"); // a word of the problem
-        QTest::addColumn<QString>("line");    // ":N" when a line applies
+        QTest::addColumn<QString>("line"); // ":N" when a line applies
 
         const QByteArray truth = truthCsv();
         const QByteArray est = estimatesCsv(0.0001, false);
-        QTest::newRow("empty truth") << QByteArray() << est << QString() << "gps.csv" << "empty" << QString();
-        QTest::newRow("header only") << QByteArray("time,lat,lon\n") << est << QString() << "gps.csv" << "row" << QString();
-        QTest::newRow("missing lat") << QByteArray("time,lon\n2024-05-14T14:00:00Z,-78.6\n") << est << QString()
-                                     << "gps.csv" << "lat" << ":1";
-        QTest::newRow("missing lon") << truth << QByteArray("time,lat\n2024-05-14T14:00:01Z,35.77\n") << QString()
-                                     << "rf.csv" << "lon" << ":1";
-        QTest::newRow("missing time") << QByteArray("lat,lon\n35.77,-78.66\n") << est << QString() << "gps.csv"
-                                      << "time" << ":1";
-        QTest::newRow("unparseable time") << QByteArray("time,lat,lon\nyesterday,35.77,-78.66\nlater,35.77,-78.66\n")
-                                          << est << QString() << "gps.csv" << "time" << ":2";
+        QTest::newRow("empty truth") << QByteArray() << est << QString() << "gps.csv"
+                                     << "empty" << QString();
+        QTest::newRow("header only") << QByteArray("time,lat,lon\n") << est << QString() << "gps.csv"
+                                     << "row" << QString();
+        QTest::newRow("missing lat") << QByteArray("time,lon\n2024-05-14T14:00:00Z,-78.6\n") << est
+                                     << QString() << "gps.csv"
+                                     << "lat"
+                                     << ":1";
+        QTest::newRow("missing lon") << truth << QByteArray("time,lat\n2024-05-14T14:00:01Z,35.77\n")
+                                     << QString() << "rf.csv"
+                                     << "lon"
+                                     << ":1";
+        QTest::newRow("missing time")
+            << QByteArray("lat,lon\n35.77,-78.66\n") << est << QString() << "gps.csv"
+            << "time"
+            << ":1";
+        QTest::newRow("unparseable time")
+            << QByteArray("time,lat,lon\nyesterday,35.77,-78.66\nlater,35.77,-78.66\n") << est << QString()
+            << "gps.csv"
+            << "time"
+            << ":2";
         QByteArray outOfRange = "time,lat,lon\n";
         for (int i = 0; i < 10; ++i)
-            outOfRange += QStringLiteral("2024-05-14T14:00:0%1Z,%2,-78.66\n").arg(i).arg(i < 5 ? 95.0 : 35.77).toUtf8();
-        QTest::newRow("lat out of range") << outOfRange << est << QString() << "gps.csv" << "lat" << ":2";
+            outOfRange += QStringLiteral("2024-05-14T14:00:0%1Z,%2,-78.66\n")
+                              .arg(i)
+                              .arg(i < 5 ? 95.0 : 35.77)
+                              .toUtf8();
+        QTest::newRow("lat out of range") << outOfRange << est << QString() << "gps.csv"
+                                          << "lat"
+                                          << ":2";
         QByteArray lonOut = "time,lat,lon\n";
         for (int i = 0; i < 10; ++i)
-            lonOut += QStringLiteral("2024-05-14T14:00:0%1Z,35.77,%2\n").arg(i).arg(i < 5 ? 200.0 : -78.66).toUtf8();
-        QTest::newRow("lon out of range") << truth << lonOut << QString() << "rf.csv" << "lon" << ":2";
+            lonOut += QStringLiteral("2024-05-14T14:00:0%1Z,35.77,%2\n")
+                          .arg(i)
+                          .arg(i < 5 ? 200.0 : -78.66)
+                          .toUtf8();
+        QTest::newRow("lon out of range") << truth << lonOut << QString() << "rf.csv"
+                                          << "lon"
+                                          << ":2";
         QByteArray later = estimatesCsv(0.0001, false);
         later.replace("2024-05-14", "2024-05-15");
-        QTest::newRow("no overlap") << truth << later << QString() << "rf.csv" << "overlap" << QString();
-        QTest::newRow("unknown version") << truth << est << QStringLiteral("VERSION") << "p.skytrace.json" << "newer"
-                                         << QString();
-        QTest::newRow("missing file") << truth << est << QStringLiteral("MISSING") << "nothere.csv" << "not found"
-                                      << QString();
+        QTest::newRow("no overlap") << truth << later << QString() << "rf.csv"
+                                    << "overlap" << QString();
+        QTest::newRow("unknown version") << truth << est << QStringLiteral("VERSION") << "p.skytrace.json"
+                                         << "newer" << QString();
+        QTest::newRow("missing file") << truth << est << QStringLiteral("MISSING") << "nothere.csv"
+                                      << "not found" << QString();
     }
     void badInput()
     {
@@ -210,13 +237,13 @@ private slots:
         writeFile(dir.filePath(QStringLiteral("gps.csv")), truth);
         writeFile(dir.filePath(QStringLiteral("rf.csv")), estimates);
         QByteArray project = projectJson(QStringLiteral("gps.csv"),
-                                         extra == QLatin1String("MISSING") ? QStringLiteral("nothere.csv") : QStringLiteral("rf.csv"));
+            extra == QLatin1String("MISSING") ? QStringLiteral("nothere.csv") : QStringLiteral("rf.csv"));
         if (extra == QLatin1String("VERSION"))
             project.replace("\"skytrace\": 1", "\"skytrace\": 7");
         writeFile(dir.filePath(QStringLiteral("p.skytrace.json")), project);
         const Run r = runSkytrace({ QStringLiteral("--headless"), QStringLiteral("--project"),
-                                    dir.filePath(QStringLiteral("p.skytrace.json")), QStringLiteral("--out"),
-                                    dir.filePath(QStringLiteral("out")) });
+            dir.filePath(QStringLiteral("p.skytrace.json")), QStringLiteral("--out"),
+            dir.filePath(QStringLiteral("out")) });
         QCOMPARE(r.exitCode, 2);
         const QStringList errLines = r.err.trimmed().split(QLatin1Char('\n'));
         QCOMPARE(errLines.size(), 1);
@@ -232,34 +259,41 @@ private slots:
     {
         QTemporaryDir dir;
         const QString out = dir.filePath(QStringLiteral("demo"));
-        const Run r = runSkytrace({ QStringLiteral("--headless"), QStringLiteral("--demo"), QStringLiteral("--out"), out,
-                                    QStringLiteral("--formats"), QStringLiteral("png") });
+        const Run r = runSkytrace({ QStringLiteral("--headless"), QStringLiteral("--demo"),
+            QStringLiteral("--out"), out, QStringLiteral("--formats"), QStringLiteral("png") });
         QVERIFY2(r.exitCode == 0, qPrintable(r.err));
         QFile reportFile(out + QStringLiteral("/report.json"));
         QVERIFY(reportFile.open(QIODevice::ReadOnly));
         const QJsonObject report = QJsonDocument::fromJson(reportFile.readAll()).object();
-        const int paired = report.value(QStringLiteral("counts")).toObject().value(QStringLiteral("paired")).toInt();
+        const int paired
+            = report.value(QStringLiteral("counts")).toObject().value(QStringLiteral("paired")).toInt();
         QVERIFY2(paired > 150 && paired < 400, qPrintable(QString::number(paired)));
         // DESIGN §11 shape: ~10 % glitches, clean mean and p90 of the paper's order, raw max ~200 m.
         const QJsonObject overall = report.value(QStringLiteral("overall")).toObject();
-        const int cleanedAway = report.value(QStringLiteral("counts")).toObject().value(QStringLiteral("cleaned_away")).toInt();
+        const int cleanedAway
+            = report.value(QStringLiteral("counts")).toObject().value(QStringLiteral("cleaned_away")).toInt();
         QVERIFY(cleanedAway > paired * 0.05 && cleanedAway < paired * 0.15);
         const QJsonObject clean = overall.value(QStringLiteral("rf_clean")).toObject();
-        QVERIFY(clean.value(QStringLiteral("mean")).toDouble() > 5 && clean.value(QStringLiteral("mean")).toDouble() < 11);
-        QVERIFY(clean.value(QStringLiteral("p90")).toDouble() > 10 && clean.value(QStringLiteral("p90")).toDouble() < 18);
-        const double rawMax = overall.value(QStringLiteral("rf_raw")).toObject().value(QStringLiteral("max")).toDouble();
+        QVERIFY(clean.value(QStringLiteral("mean")).toDouble() > 5
+            && clean.value(QStringLiteral("mean")).toDouble() < 11);
+        QVERIFY(clean.value(QStringLiteral("p90")).toDouble() > 10
+            && clean.value(QStringLiteral("p90")).toDouble() < 18);
+        const double rawMax
+            = overall.value(QStringLiteral("rf_raw")).toObject().value(QStringLiteral("max")).toDouble();
         QVERIFY(rawMax > 150 && rawMax < 260);
         // Eleven filtered segments S1..S11 with the paper's models.
         QStringList models;
         for (const QJsonValue &v : report.value(QStringLiteral("segments")).toArray()) {
             const QJsonObject s = v.toObject();
             if (s.value(QStringLiteral("model")).toString() != QLatin1String("excluded"))
-                models << s.value(QStringLiteral("name")).toString() + QLatin1Char(':') + s.value(QStringLiteral("model")).toString();
+                models << s.value(QStringLiteral("name")).toString() + QLatin1Char(':')
+                        + s.value(QStringLiteral("model")).toString();
         }
-        QCOMPARE(models, QStringList({ QStringLiteral("S1:CT"), QStringLiteral("S2:CT"), QStringLiteral("S3:CV"),
-                                       QStringLiteral("S4:CA"), QStringLiteral("S5:CA"), QStringLiteral("S6:CV"),
-                                       QStringLiteral("S7:CA"), QStringLiteral("S8:CV"), QStringLiteral("S9:CV"),
-                                       QStringLiteral("S10:CV"), QStringLiteral("S11:CV") }));
+        QCOMPARE(models,
+            QStringList({ QStringLiteral("S1:CT"), QStringLiteral("S2:CT"), QStringLiteral("S3:CV"),
+                QStringLiteral("S4:CA"), QStringLiteral("S5:CA"), QStringLiteral("S6:CV"),
+                QStringLiteral("S7:CA"), QStringLiteral("S8:CV"), QStringLiteral("S9:CV"),
+                QStringLiteral("S10:CV"), QStringLiteral("S11:CV") }));
         // points.csv: one row per paired point.
         QFile points(out + QStringLiteral("/points.csv"));
         QVERIFY(points.open(QIODevice::ReadOnly));
@@ -271,11 +305,12 @@ private slots:
         QTemporaryDir dir;
         writeFile(dir.filePath(QStringLiteral("gps.csv")), truthCsv());
         writeFile(dir.filePath(QStringLiteral("rf.csv")), estimatesCsv(0.0001, false));
-        writeFile(dir.filePath(QStringLiteral("p.skytrace.json")), projectJson(QStringLiteral("gps.csv"), QStringLiteral("rf.csv")));
+        writeFile(dir.filePath(QStringLiteral("p.skytrace.json")),
+            projectJson(QStringLiteral("gps.csv"), QStringLiteral("rf.csv")));
         writeFile(dir.filePath(QStringLiteral("blocker")), "a file, not a folder");
         const Run r = runSkytrace({ QStringLiteral("--headless"), QStringLiteral("--project"),
-                                    dir.filePath(QStringLiteral("p.skytrace.json")), QStringLiteral("--out"),
-                                    dir.filePath(QStringLiteral("blocker/out")) });
+            dir.filePath(QStringLiteral("p.skytrace.json")), QStringLiteral("--out"),
+            dir.filePath(QStringLiteral("blocker/out")) });
         QCOMPARE(r.exitCode, 3);
         QVERIFY(r.err.contains(QStringLiteral("blocker")));
     }

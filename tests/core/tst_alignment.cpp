@@ -53,10 +53,11 @@ private slots:
         AlignmentSettings s;
         s.mode = AlignmentMode::Nearest;
         s.toleranceS = 0.05;
-        // 1240 -> 1200 (40 ms); 1260 -> 1300 (40 ms); 1350 is 50 ms from both: within (inclusive), first wins;
-        // 1460 is 40 ms from 1500; 1470 -> 30 ms; 1425 -> 25 ms from 1400; 3400 in the gap: 400 ms, unpaired.
-        const AlignmentResult r = alignEstimatesToTruth(linearTruth(),
-                                                        estimatesAt({ 1240, 1260, 1350, 1425, 3400 }), s);
+        // 1240 -> 1200 (40 ms); 1260 -> 1300 (40 ms); 1350 is 50 ms from both: within (inclusive), first
+        // wins; 1460 is 40 ms from 1500; 1470 -> 30 ms; 1425 -> 25 ms from 1400; 3400 in the gap: 400 ms,
+        // unpaired.
+        const AlignmentResult r
+            = alignEstimatesToTruth(linearTruth(), estimatesAt({ 1240, 1260, 1350, 1425, 3400 }), s);
         QCOMPARE(int(r.pairs.size()), 4);
         QCOMPARE(r.pairs[0].truth.x(), 12.0);
         QCOMPARE(r.pairs[1].truth.x(), 13.0);
@@ -69,8 +70,8 @@ private slots:
     void interpolateMode()
     {
         AlignmentSettings s; // interpolate, max gap 0.5 s
-        const AlignmentResult r = alignEstimatesToTruth(linearTruth(),
-                                                        estimatesAt({ 1234, 2999, 3000, 3500, 3850 }), s);
+        const AlignmentResult r
+            = alignEstimatesToTruth(linearTruth(), estimatesAt({ 1234, 2999, 3000, 3500, 3850 }), s);
         QCOMPARE(int(r.pairs.size()), 4);
         QVERIFY(qFuzzyCompare(r.pairs[0].truth.x(), 12.34));
         QVERIFY(qFuzzyCompare(r.pairs[0].truth.y(), -1.234));

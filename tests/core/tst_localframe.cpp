@@ -30,8 +30,8 @@ private slots:
         // 0.001° east at 47°N: 76.06 m (issue #2), ±0.01 m.
         QVERIFY2(std::abs(p.x() - 76.06) < 0.01, qPrintable(QString::number(p.x(), 'f', 4)));
         QVERIFY(std::abs(p.y()) < 0.01); // topocentric: the point drops slightly below the tangent plane
-        const double expectedEast
-            = primeVerticalRadius(47.0) * std::cos(47.0 * std::numbers::pi / 180.0) * 0.001 * std::numbers::pi / 180.0;
+        const double expectedEast = primeVerticalRadius(47.0) * std::cos(47.0 * std::numbers::pi / 180.0)
+            * 0.001 * std::numbers::pi / 180.0;
         QVERIFY(std::abs(p.x() - expectedEast) < 0.001);
         const Eigen::Vector2d o = frame->toLocal(47.0, 8.0);
         QVERIFY(o.norm() < 1e-6);
@@ -55,8 +55,9 @@ private slots:
         QFETCH(double, lon);
         FrameSpec spec;
         spec.kind = FrameSpec::Kind(std::min(kind, 2));
-        spec.crs = kind == 2 ? QStringLiteral("EPSG:32632")
-                             : QStringLiteral("+proj=tmerc +lat_0=47 +lon_0=8 +k=1 +x_0=0 +y_0=0 +ellps=WGS84 +units=m");
+        spec.crs = kind == 2
+            ? QStringLiteral("EPSG:32632")
+            : QStringLiteral("+proj=tmerc +lat_0=47 +lon_0=8 +k=1 +x_0=0 +y_0=0 +ellps=WGS84 +units=m");
         auto frame = LocalFrame::create(spec, 47.0, 8.0);
         QVERIFY2(frame, qPrintable(frame ? QString() : frame.error().toString()));
         const Eigen::Vector2d p = frame->toLocal(lat, lon);

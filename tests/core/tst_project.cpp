@@ -71,12 +71,18 @@ private slots:
         QVERIFY(f.open(QIODevice::ReadOnly));
         const QJsonObject root = QJsonDocument::fromJson(f.readAll()).object();
         QCOMPARE(root.value(QStringLiteral("truth")).toObject().value(QStringLiteral("path")).toString(),
-                 QStringLiteral("../gps.csv"));
+            QStringLiteral("../gps.csv"));
         QCOMPARE(root.value(QStringLiteral("truth")).toObject().value(QStringLiteral("note")).toString(),
-                 QStringLiteral("kept"));
-        QCOMPARE(root.value(QStringLiteral("future_section")).toObject().value(QStringLiteral("a")).toInt(), 1);
-        QCOMPARE(root.value(QStringLiteral("segments")).toArray().at(0).toObject().value(QStringLiteral("colour")).toString(),
-                 QStringLiteral("red"));
+            QStringLiteral("kept"));
+        QCOMPARE(
+            root.value(QStringLiteral("future_section")).toObject().value(QStringLiteral("a")).toInt(), 1);
+        QCOMPARE(root.value(QStringLiteral("segments"))
+                     .toArray()
+                     .at(0)
+                     .toObject()
+                     .value(QStringLiteral("colour"))
+                     .toString(),
+            QStringLiteral("red"));
         // Reloading gives the same project (paths resolve to the same absolute files).
         auto again = loadProject(target);
         QVERIFY2(again, qPrintable(again ? QString() : again.error().toString()));
@@ -94,28 +100,39 @@ private slots:
         QTest::addColumn<QByteArray>("json");
         QTest::addColumn<QString>("expected");
         QTest::addColumn<int>("line");
-        QTest::newRow("syntax") << QByteArray("{\n \"skytrace\": 1,\n \"truth\": ,\n}") << QStringLiteral("not valid JSON") << 3;
+        QTest::newRow("syntax") << QByteArray("{\n \"skytrace\": 1,\n \"truth\": ,\n}")
+                                << QStringLiteral("not valid JSON") << 3;
         QTest::newRow("not object") << QByteArray("[1]") << QStringLiteral("JSON object") << 1;
-        QTest::newRow("no version") << QByteArray(R"({"truth": "a.csv"})") << QStringLiteral("version key is missing") << 0;
+        QTest::newRow("no version") << QByteArray(R"({"truth": "a.csv"})")
+                                    << QStringLiteral("version key is missing") << 0;
         QTest::newRow("newer") << QByteArray(R"({"skytrace": 2, "truth": "a", "estimates": "b"})")
                                << QStringLiteral("version 2 is newer") << 0;
-        QTest::newRow("no truth") << QByteArray(R"({"skytrace": 1, "estimates": "b"})") << QStringLiteral("no \"truth\"") << 0;
-        QTest::newRow("bad mode") << QByteArray(R"({"skytrace":1,"truth":"a","estimates":"b","alignment":{"mode":"x"}})")
+        QTest::newRow("no truth") << QByteArray(R"({"skytrace": 1, "estimates": "b"})")
+                                  << QStringLiteral("no \"truth\"") << 0;
+        QTest::newRow("bad mode") << QByteArray(
+            R"({"skytrace":1,"truth":"a","estimates":"b","alignment":{"mode":"x"}})")
                                   << QStringLiteral("alignment.mode") << 0;
-        QTest::newRow("bad model") << QByteArray(R"({"skytrace":1,"truth":"a","estimates":"b","segments":[{"name":"A","start_s":0,"end_s":1,"model":"jerk"}]})")
+        QTest::newRow("bad model") << QByteArray(
+            R"({"skytrace":1,"truth":"a","estimates":"b","segments":[{"name":"A","start_s":0,"end_s":1,"model":"jerk"}]})")
                                    << QStringLiteral("segments[0].model") << 0;
-        QTest::newRow("end before start") << QByteArray(R"({"skytrace":1,"truth":"a","estimates":"b","segments":[{"name":"A","start_s":5,"end_s":1}]})")
+        QTest::newRow("end before start") << QByteArray(
+            R"({"skytrace":1,"truth":"a","estimates":"b","segments":[{"name":"A","start_s":5,"end_s":1}]})")
                                           << QStringLiteral("before start_s") << 0;
-        QTest::newRow("overlap") << QByteArray(R"({"skytrace":1,"truth":"a","estimates":"b","segments":[{"name":"A","start_s":0,"end_s":10},{"name":"B","start_s":5,"end_s":20}]})")
+        QTest::newRow("overlap") << QByteArray(
+            R"({"skytrace":1,"truth":"a","estimates":"b","segments":[{"name":"A","start_s":0,"end_s":10},{"name":"B","start_s":5,"end_s":20}]})")
                                  << QStringLiteral("overlaps") << 0;
-        QTest::newRow("negative q") << QByteArray(R"({"skytrace":1,"truth":"a","estimates":"b","segments":[{"name":"A","start_s":0,"end_s":10,"q":{"x":-1,"y":1}}]})")
+        QTest::newRow("negative q") << QByteArray(
+            R"({"skytrace":1,"truth":"a","estimates":"b","segments":[{"name":"A","start_s":0,"end_s":10,"q":{"x":-1,"y":1}}]})")
                                     << QStringLiteral("q values must be positive") << 0;
-        QTest::newRow("zero r") << QByteArray(R"({"skytrace":1,"truth":"a","estimates":"b","segments":[{"name":"A","start_s":0,"end_s":10,"r":{"x":0,"y":1}}]})")
+        QTest::newRow("zero r") << QByteArray(
+            R"({"skytrace":1,"truth":"a","estimates":"b","segments":[{"name":"A","start_s":0,"end_s":10,"r":{"x":0,"y":1}}]})")
                                 << QStringLiteral("r values must be positive") << 0;
-        QTest::newRow("bad sigma") << QByteArray(R"({"skytrace":1,"truth":"a","estimates":"b","filter":{"init":{"sigma_v":0}}})")
+        QTest::newRow("bad sigma") << QByteArray(
+            R"({"skytrace":1,"truth":"a","estimates":"b","filter":{"init":{"sigma_v":0}}})")
                                    << QStringLiteral("sigma_v") << 0;
-        QTest::newRow("bad threshold") << QByteArray(R"({"skytrace":1,"truth":"a","estimates":"b","cleaning":{"max_error_m":-3}})")
-                                       << QStringLiteral("max_error_m") << 0;
+        QTest::newRow("bad threshold")
+            << QByteArray(R"({"skytrace":1,"truth":"a","estimates":"b","cleaning":{"max_error_m":-3}})")
+            << QStringLiteral("max_error_m") << 0;
     }
     void errors()
     {
@@ -138,8 +155,9 @@ private slots:
 
     void inlineSensors()
     {
-        auto p = parseProject(R"({"skytrace":1,"truth":"a","estimates":"b","sensors":[{"name":"N1","lat":35.77,"lon":-78.66},{"name":"N2","lat":35.771,"lon":-78.659,"alt":90}]})",
-                              QStringLiteral("/tmp/x.json"));
+        auto p = parseProject(
+            R"({"skytrace":1,"truth":"a","estimates":"b","sensors":[{"name":"N1","lat":35.77,"lon":-78.66},{"name":"N2","lat":35.771,"lon":-78.659,"alt":90}]})",
+            QStringLiteral("/tmp/x.json"));
         QVERIFY(p);
         QVERIFY(p->sensorsInline);
         QCOMPARE(int(p->inlineSensors.size()), 2);
