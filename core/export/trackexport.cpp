@@ -6,7 +6,9 @@
 #include <QDateTime>
 #include <QDir>
 
+#include "util/gdalhandles.h"
 #include <cpl_vsi.h>
+
 #include <gdal.h>
 #include <ogr_api.h>
 #include <ogr_srs_api.h>
@@ -17,33 +19,14 @@ namespace skytrace {
 
 namespace {
 
-struct DatasetCloser
-{
-    void operator()(GDALDatasetH h) const { GDALClose(h); }
-};
-struct FeatureDestroyer
-{
-    void operator()(OGRFeatureH h) const { OGR_F_Destroy(h); }
-};
-struct SrsReleaser
-{
-    void operator()(OGRSpatialReferenceH h) const { OSRRelease(h); }
-};
-struct GeometryDestroyer
-{
-    void operator()(OGRGeometryH h) const { OGR_G_DestroyGeometry(h); }
-};
-using DatasetPtr = std::unique_ptr<std::remove_pointer_t<GDALDatasetH>, DatasetCloser>;
-using FeaturePtr = std::unique_ptr<std::remove_pointer_t<OGRFeatureH>, FeatureDestroyer>;
-using SrsPtr = std::unique_ptr<std::remove_pointer_t<OGRSpatialReferenceH>, SrsReleaser>;
-using GeometryPtr = std::unique_ptr<std::remove_pointer_t<OGRGeometryH>, GeometryDestroyer>;
+using namespace gdal;
 
 constexpr double kTruthGapS = 2.0; // a longer GPS dropout splits the truth line
 
 QString lastGdalError()
 {
-    const char *msg = CPLGetLastErrorMsg();
-    return msg && *msg ? QString::fromUtf8(msg) : QStringLiteral("unknown GDAL error");
+    const QString msg = lastGdalMessage();
+    return msg.isEmpty() ? QStringLiteral("unknown GDAL error") : msg;
 }
 
 // One feature to write: a point or a (multi) line in lon/lat, with a name, a kind and a time.
@@ -324,7 +307,7 @@ Status exportTracks(const AnalysisRun &run, const QString &path, TrackFormat for
 {
     if (!run.data.frame)
         return makeError(QStringLiteral("no local frame to convert the tracks back to WGS84"), path);
-    GDALAllRegister();
+    ensureGdalRegistered();
     static QAtomicInt counter;
     const QString vsiPath = QStringLiteral("/vsimem/skytrace-track-%1.%2")
                                 .arg(counter.fetchAndAddRelaxed(1))

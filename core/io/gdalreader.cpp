@@ -5,8 +5,10 @@
 #include "io/fixcollector.h"
 #include "io/inputfile.h"
 
+#include "util/gdalhandles.h"
 #include <cpl_error.h>
 #include <gdal.h>
+
 #include <ogr_api.h>
 #include <ogr_srs_api.h>
 
@@ -21,47 +23,7 @@ namespace skytrace {
 
 namespace {
 
-struct DatasetCloser
-{
-    void operator()(GDALDatasetH h) const { GDALClose(h); }
-};
-struct FeatureDestroyer
-{
-    void operator()(OGRFeatureH h) const { OGR_F_Destroy(h); }
-};
-struct SrsReleaser
-{
-    void operator()(OGRSpatialReferenceH h) const { OSRRelease(h); }
-};
-struct TransformDestroyer
-{
-    void operator()(OGRCoordinateTransformationH h) const { OCTDestroyCoordinateTransformation(h); }
-};
-using DatasetPtr = std::unique_ptr<std::remove_pointer_t<GDALDatasetH>, DatasetCloser>;
-using FeaturePtr = std::unique_ptr<std::remove_pointer_t<OGRFeatureH>, FeatureDestroyer>;
-using SrsPtr = std::unique_ptr<std::remove_pointer_t<OGRSpatialReferenceH>, SrsReleaser>;
-using TransformPtr = std::unique_ptr<std::remove_pointer_t<OGRCoordinateTransformationH>, TransformDestroyer>;
-
-// GDAL prints to stderr by default; keep it quiet for the duration of a read and collect the
-// last message for our Error instead.
-class QuietGdalErrors
-{
-public:
-    QuietGdalErrors()
-    {
-        CPLPushErrorHandler(CPLQuietErrorHandler);
-        CPLErrorReset();
-    }
-    ~QuietGdalErrors() { CPLPopErrorHandler(); }
-    QuietGdalErrors(const QuietGdalErrors &) = delete;
-    QuietGdalErrors &operator=(const QuietGdalErrors &) = delete;
-};
-
-QString lastGdalMessage()
-{
-    const char *msg = CPLGetLastErrorMsg();
-    return msg && *msg ? QString::fromUtf8(msg) : QString();
-}
+using namespace gdal;
 
 QString withGdalMessage(const QString &text)
 {
@@ -243,11 +205,7 @@ constexpr std::initializer_list<const char *> kAltFields
 
 } // namespace
 
-void GdalReader::ensureRegistered()
-{
-    static std::once_flag once;
-    std::call_once(once, [] { GDALAllRegister(); });
-}
+void GdalReader::ensureRegistered() { ensureGdalRegistered(); }
 
 Expected<Track> GdalReader::readTrack(
     const QString &path, InputRole role, const ReadOptions &options, ReadReport *report)
