@@ -30,12 +30,14 @@ ProcessNoise defaultProcessNoiseFor(const PreparedData &data, const Segment &seg
 MeasurementNoise defaultMeasurementNoiseFor(
     const PreparedData &data, const Project &project, const Segment &segment)
 {
+    // Pairs are sorted by time: find the segment's first pair by bisection instead of scanning the
+    // flight once per segment (a one-hour flight has hundreds of segments).
+    const auto &pairs = data.alignment.pairs;
+    auto it = std::lower_bound(pairs.begin(), pairs.end(), segment.startS,
+        [&](const PairedPoint &p, double t) { return data.toSeconds(p.t) < t; });
     std::vector<double> ex, ey;
-    for (const PairedPoint &p : data.alignment.pairs) {
-        const double t = data.toSeconds(p.t);
-        if (!segment.contains(t))
-            continue;
-        const Eigen::Vector2d e = p.estimate - p.truth;
+    for (; it != pairs.end() && data.toSeconds(it->t) <= segment.endS; ++it) {
+        const Eigen::Vector2d e = it->estimate - it->truth;
         if (e.norm() <= project.maxErrorM) {
             ex.push_back(e.x());
             ey.push_back(e.y());

@@ -56,6 +56,51 @@ void setCurveData(QCPCurve *curve, const XY &xy)
     curve->setData(t, xy.x, xy.y, true);
 }
 
+// As fillTrajectoryAxisRect reads options.segment: an index out of range shows the whole flight.
+bool outsideShownSegment(
+    const AnalysisResult &result, const TrajectoryPlotOptions &options, const PointResult &p)
+{
+    return options.segment >= 0 && options.segment < int(result.segments.size())
+        && p.segment != options.segment;
+}
+
+double glitchThreshold(const AnalysisResult &result, const TrajectoryPlotOptions &options)
+{
+    return options.glitchThresholdM >= 0 ? options.glitchThresholdM : result.maxErrorM;
+}
+
+// The RF estimates of the shown span, split into clean ones and glitches (when marked).
+void collectRf(const AnalysisResult &result, const TrajectoryPlotOptions &options, XY &clean, XY &glitch)
+{
+    const double threshold = glitchThreshold(result, options);
+    for (const PointResult &p : result.points) {
+        if (outsideShownSegment(result, options, p))
+            continue;
+        if (options.markGlitches && p.rfError > threshold)
+            glitch.add(p.rf.x(), p.rf.y());
+        else
+            clean.add(p.rf.x(), p.rf.y());
+    }
+}
+
+// The EKF track of the shown span, broken between segments and where there is no estimate.
+XY collectEkf(const AnalysisResult &result, const TrajectoryPlotOptions &options, bool raw)
+{
+    XY xy;
+    int lastSegment = -2;
+    for (const PointResult &p : result.points) {
+        const auto &est = raw ? p.ekfRaw : p.ekfClean;
+        if (outsideShownSegment(result, options, p))
+            continue;
+        if (!est || p.segment != lastSegment)
+            xy.gap(); // segments are filtered independently: no line between them
+        lastSegment = p.segment;
+        if (est)
+            xy.add(est->x(), est->y());
+    }
+    return xy;
+}
+
 } // namespace
 
 void applyEqualScale(QCPAxisRect *rect)
@@ -84,12 +129,11 @@ void fillTrajectoryAxisRect(QCustomPlot *plot, QCPAxisRect *rect, const Analysis
     Q_UNUSED(plot);
     const PreparedData &data = run.data;
     const AnalysisResult &result = run.result;
-    const double threshold = options.glitchThresholdM >= 0 ? options.glitchThresholdM : result.maxErrorM;
+    const double threshold = glitchThreshold(result, options);
     const SegmentResult *segment = options.segment >= 0 && options.segment < int(result.segments.size())
         ? &result.segments[std::size_t(options.segment)]
         : nullptr;
     const auto inTime = [&](double t) { return !segment || segment->segment.contains(t); };
-    const auto inSegment = [&](const PointResult &p) { return !segment || p.segment == options.segment; };
 
     double minX = std::numeric_limits<double>::infinity(), maxX = -minX, minY = minX, maxY = -minX;
     const auto grow = [&](double x, double y) {
@@ -119,14 +163,7 @@ void fillTrajectoryAxisRect(QCustomPlot *plot, QCPAxisRect *rect, const Analysis
 
     if (options.showRf) {
         XY clean, glitch;
-        for (const PointResult &p : result.points) {
-            if (!inSegment(p))
-                continue;
-            if (options.markGlitches && p.rfError > threshold)
-                glitch.add(p.rf.x(), p.rf.y());
-            else
-                clean.add(p.rf.x(), p.rf.y());
-        }
+        collectRf(result, options, clean, glitch);
         for (int i = 0; i < clean.x.size(); ++i)
             grow(clean.x[i], clean.y[i]);
         QCPCurve *rf = addCurve(rect, QStringLiteral("rfClean"), QStringLiteral("RF estimates"));
@@ -151,20 +188,10 @@ void fillTrajectoryAxisRect(QCustomPlot *plot, QCPAxisRect *rect, const Analysis
     }
 
     const auto ekfCurve = [&](bool raw) {
-        XY xy;
-        int lastSegment = -2;
-        for (const PointResult &p : result.points) {
-            const auto &est = raw ? p.ekfRaw : p.ekfClean;
-            if (!inSegment(p))
-                continue;
-            if (!est || p.segment != lastSegment)
-                xy.gap(); // segments are filtered independently: no line between them
-            lastSegment = p.segment;
-            if (est) {
-                xy.add(est->x(), est->y());
-                grow(est->x(), est->y());
-            }
-        }
+        const XY xy = collectEkf(result, options, raw);
+        for (int i = 0; i < xy.x.size(); ++i)
+            if (!std::isnan(xy.x[i]))
+                grow(xy.x[i], xy.y[i]);
         QCPCurve *c = addCurve(rect, raw ? QStringLiteral("ekfRaw") : QStringLiteral("ekfClean"),
             raw ? QStringLiteral("EKF raw") : QStringLiteral("EKF"));
         c->setPen(QPen(raw ? style.ekfRawColor : style.ekfCleanColor, style.lineWidth));
@@ -224,6 +251,39 @@ void fillTrajectoryAxisRect(QCustomPlot *plot, QCPAxisRect *rect, const Analysis
     }
     rect->axis(QCPAxis::atTop)->setRange(xa->range());
     rect->axis(QCPAxis::atRight)->setRange(ya->range());
+}
+
+bool refillTrajectoryEstimates(
+    QCustomPlot *plot, const AnalysisRun &run, const TrajectoryPlotOptions &options)
+{
+    const auto find = [plot](const QString &name) -> QCPCurve * {
+        for (int i = 0; i < plot->plottableCount(); ++i)
+            if (plot->plottable(i)->objectName() == name)
+                return qobject_cast<QCPCurve *>(plot->plottable(i));
+        return nullptr;
+    };
+    QCPCurve *rf = find(QStringLiteral("rfClean"));
+    QCPCurve *glitch = find(QStringLiteral("rfGlitch"));
+    QCPCurve *ekfRaw = find(QStringLiteral("ekfRaw"));
+    QCPCurve *ekfClean = find(QStringLiteral("ekfClean"));
+    if (options.showRf != bool(rf) || (options.showRf && options.markGlitches) != bool(glitch)
+        || options.showEkfRaw != bool(ekfRaw) || options.showEkfClean != bool(ekfClean))
+        return false;
+    XY clean, glitches;
+    if (rf) {
+        collectRf(run.result, options, clean, glitches);
+        // The glitch legend entry is there only when there are glitches.
+        if (glitch && glitches.x.isEmpty() != glitch->data()->isEmpty())
+            return false;
+        setCurveData(rf, clean);
+        if (glitch)
+            setCurveData(glitch, glitches);
+    }
+    if (ekfRaw)
+        setCurveData(ekfRaw, collectEkf(run.result, options, true));
+    if (ekfClean)
+        setCurveData(ekfClean, collectEkf(run.result, options, false));
+    return true;
 }
 
 void buildTrajectoryPlot(

@@ -42,4 +42,11 @@ void fillTrajectoryAxisRect(QCustomPlot *plot, QCPAxisRect *rect, const Analysis
 // pixel size. Call after the layout has a size (the builders do it; views call it on resize).
 void applyEqualScale(QCPAxisRect *rect);
 
+// Replaces the data of the RF and EKF curves of a plot built by buildTrajectoryPlot with those of run,
+// leaving every other series, the legend and the ranges as they are (a rerun that changed only the
+// filter). False, with nothing changed, when the plot does not have exactly the curves options ask for
+// or the legend would change (glitches appearing or disappearing): then build the plot again.
+bool refillTrajectoryEstimates(
+    QCustomPlot *plot, const AnalysisRun &run, const TrajectoryPlotOptions &options);
+
 } // namespace skytrace

@@ -15,6 +15,8 @@
 #include <QUndoStack>
 #include <QVBoxLayout>
 
+#include "analysis/analysisrun.h"
+
 #include <cmath>
 
 namespace skytrace {
@@ -49,7 +51,50 @@ TimelineView::TimelineView(Document *document, QWidget *parent)
     connect(document->selection(), &LinkedSelection::centreRequested, this, &TimelineView::centreOn);
 }
 
-void TimelineView::refresh() { rebuild(m_firstBuild); }
+void TimelineView::refresh()
+{
+    const auto run = m_document->run();
+    if (run && !m_firstBuild && showsSameAs(*run)) {
+        m_shownRun = run; // what the highlights read from now on
+        return;
+    }
+    rebuild(m_firstBuild);
+}
+
+bool TimelineView::showsSameAs(const AnalysisRun &run) const
+{
+    // Everything buildSpeedPlot and the highlights read: the truth, the segments' bounds, models and
+    // label texts, the point times, and the geometry the labels were fitted to.
+    if (!m_shownRun || m_plot->axisRect()->rect() != m_shownRect
+        || m_plot->xAxis->range().lower != m_shownRangeLower
+        || m_plot->xAxis->range().upper != m_shownRangeUpper)
+        return false;
+    const AnalysisRun &shown = *m_shownRun;
+    if (&shown == &run)
+        return true;
+    if (shown.data.truthT != run.data.truthT || shown.data.truthX != run.data.truthX
+        || shown.data.truthY != run.data.truthY)
+        return false;
+    const auto &a = shown.result.segments;
+    const auto &b = run.result.segments;
+    if (a.size() != b.size())
+        return false;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        const bool same = a[i].segment.startS == b[i].segment.startS && a[i].segment.endS == b[i].segment.endS
+            && a[i].segment.name == b[i].segment.name && a[i].model == b[i].model
+            && a[i].meanSpeed == b[i].meanSpeed && a[i].stdSpeed == b[i].stdSpeed;
+        if (!same)
+            return false;
+    }
+    const auto &p = shown.result.points;
+    const auto &q = run.result.points;
+    if (p.size() != q.size())
+        return false;
+    for (std::size_t i = 0; i < p.size(); ++i)
+        if (p[i].tS != q[i].tS)
+            return false;
+    return true;
+}
 
 void TimelineView::rebuild(bool rescale)
 {
@@ -61,6 +106,10 @@ void TimelineView::rebuild(bool rescale)
     buildSpeedPlot(m_plot, *run, PlotStyle::screen(), options);
     addHighlights();
     m_firstBuild = false;
+    m_shownRun = run;
+    m_shownRect = m_plot->axisRect()->rect();
+    m_shownRangeLower = m_plot->xAxis->range().lower;
+    m_shownRangeUpper = m_plot->xAxis->range().upper;
     m_plot->replot();
 }
 

@@ -10,7 +10,10 @@
 //   - wheel zooms the time axis, Shift+drag pans.
 // Owns its QCustomPlot; every edit goes through the document's undo stack.
 
+#include <QRect>
 #include <QWidget>
+
+#include <memory>
 
 class QCustomPlot;
 class QMouseEvent;
@@ -18,6 +21,7 @@ class QMouseEvent;
 namespace skytrace {
 
 class Document;
+struct AnalysisRun;
 
 class TimelineView : public QWidget
 {
@@ -48,6 +52,7 @@ private:
     };
 
     void rebuild(bool rescale);
+    bool showsSameAs(const AnalysisRun &run) const;
     void addHighlights();
     void updateHighlights(bool replot = true);
     Grab boundaryAt(double pixelX) const;
@@ -63,6 +68,11 @@ private:
     Document *m_document;
     QCustomPlot *m_plot;
     bool m_firstBuild = true;
+    // The run the plot was last built from and the geometry the labels were laid out for: a rerun
+    // that changes neither (a q, r or model-noise edit) leaves the plot as it is.
+    std::shared_ptr<const AnalysisRun> m_shownRun;
+    QRect m_shownRect;
+    double m_shownRangeLower = 0.0, m_shownRangeUpper = 0.0;
     Grab m_drag;
     int m_dragId = 0;
     bool m_selectingSpan = false;

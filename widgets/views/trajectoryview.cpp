@@ -19,6 +19,8 @@ namespace {
 
 const QString kSelectedPoint = QStringLiteral("selection:point");
 const QString kSelectedSpan = QStringLiteral("selection:span");
+const QString kEstimatesLayer = QStringLiteral("estimates");
+const QString kTopLayer = QStringLiteral("top");
 constexpr int kColourStride = 5;
 
 } // namespace
@@ -49,6 +51,11 @@ TrajectoryView::TrajectoryView(Document *document, QWidget *parent)
     // The segment colouring goes under everything the builder draws on "main".
     m_plot->addLayer(
         QStringLiteral("segments"), m_plot->layer(QStringLiteral("main")), QCustomPlot::limBelow);
+    // The RF and EKF curves, the only series a filter edit changes, on a buffered layer of their own;
+    // what the builder draws after them (sensors, markers) and the highlights go on a layer above.
+    m_plot->addLayer(kEstimatesLayer, m_plot->layer(QStringLiteral("main")), QCustomPlot::limAbove);
+    m_plot->layer(kEstimatesLayer)->setMode(QCPLayer::lmBuffered);
+    m_plot->addLayer(kTopLayer, m_plot->layer(kEstimatesLayer), QCustomPlot::limAbove);
 
     auto makeToggle = [this](const QString &text, bool checked) {
         auto *action = new QAction(text, this);
@@ -75,7 +82,52 @@ QList<QAction *> TrajectoryView::viewActions() const
     return { m_showEkfRaw, m_showEkfClean, m_colourBySegment, m_fit };
 }
 
-void TrajectoryView::refresh() { rebuild(m_firstBuild); }
+void TrajectoryView::refresh()
+{
+    const auto run = m_document->run();
+    if (run && !m_firstBuild && sameStaticContent(*run)) {
+        TrajectoryPlotOptions options;
+        options.showEkfRaw = m_showEkfRaw->isChecked();
+        options.showEkfClean = m_showEkfClean->isChecked();
+        if (refillTrajectoryEstimates(m_plot, *run, options)) {
+            m_shownRun = run;
+            m_plot->layer(kEstimatesLayer)->replot(); // a full replot if other buffers are stale
+            return;
+        }
+    }
+    rebuild(m_firstBuild);
+}
+
+bool TrajectoryView::sameStaticContent(const AnalysisRun &run) const
+{
+    if (!m_shownRun)
+        return false;
+    const AnalysisRun &shown = *m_shownRun;
+    if (&shown == &run)
+        return true;
+    const PreparedData &a = shown.data;
+    const PreparedData &b = run.data;
+    if (a.truthT != b.truthT || a.truthX != b.truthX || a.truthY != b.truthY
+        || a.sensorsLocal != b.sensorsLocal || shown.result.maxErrorM != run.result.maxErrorM)
+        return false;
+    const auto &sa = shown.result.segments;
+    const auto &sb = run.result.segments;
+    if (sa.size() != sb.size())
+        return false;
+    for (std::size_t i = 0; i < sa.size(); ++i)
+        if (sa[i].segment.startS != sb[i].segment.startS || sa[i].segment.endS != sb[i].segment.endS
+            || sa[i].model != sb[i].model)
+            return false;
+    // The point highlight sits on an RF estimate and its truth.
+    const auto &pa = shown.result.points;
+    const auto &pb = run.result.points;
+    if (pa.size() != pb.size())
+        return false;
+    for (std::size_t i = 0; i < pa.size(); ++i)
+        if (pa[i].rf != pb[i].rf || pa[i].truth != pb[i].truth)
+            return false;
+    return true;
+}
 
 void TrajectoryView::fitAll() { rebuild(true); }
 
@@ -92,6 +144,16 @@ void TrajectoryView::rebuild(bool rescale)
     if (m_colourBySegment->isChecked())
         addSegmentColouring(*run);
     addHighlights(*run);
+    for (int i = 0; i < m_plot->plottableCount(); ++i) {
+        QCPAbstractPlottable *p = m_plot->plottable(i);
+        if (p->layer() != m_plot->layer(QStringLiteral("main")) || p->objectName() == QLatin1String("truth"))
+            continue;
+        const QString name = p->objectName();
+        const bool estimate = name == QLatin1String("rfClean") || name == QLatin1String("rfGlitch")
+            || name == QLatin1String("ekfRaw") || name == QLatin1String("ekfClean");
+        p->setLayer(estimate ? kEstimatesLayer : kTopLayer);
+    }
+    m_shownRun = run;
     if (rescale)
         applyEqualScale(m_plot->axisRect());
     m_firstBuild = false;

@@ -37,6 +37,7 @@ protected:
 
 private:
     void rebuild(bool rescale);
+    bool sameStaticContent(const AnalysisRun &run) const;
     void addSegmentColouring(const AnalysisRun &run);
     void addHighlights(const AnalysisRun &run);
     void updateHighlights(bool replot = true);
@@ -50,6 +51,9 @@ private:
     QAction *m_colourBySegment;
     QAction *m_fit;
     bool m_firstBuild = true;
+    // The run the static series (truth, segment colours, sensors, markers, highlights) were drawn
+    // from: a rerun that leaves them alone redraws only the buffered layer of the RF and EKF curves.
+    std::shared_ptr<const AnalysisRun> m_shownRun;
     QPoint m_pressPos;
 };
 

@@ -1,0 +1,98 @@
+// The live-rerun cost of the analysis itself (issue: demo re-analysis ≤ 1 ms, one-hour flight ≤ 10 ms):
+// analyze() over prepared data — cleaning, per-segment EKF on raw and clean points, statistics and
+// CDFs — without files or PROJ, exactly what a parameter edit reruns. Also the prepare stage (frame
+// conversion + alignment) that frame/alignment edits rerun.
+
+#include "analysis/analysisrun.h"
+#include "sim/demoscenario.h"
+#include "sim/experimentsimulator.h"
+#include "sim/simulationwriter.h"
+
+#include <QTemporaryDir>
+
+#include <benchmark/benchmark.h>
+
+using namespace skytrace;
+
+namespace {
+
+AnalysisRun loadRun(const QString &projectPath)
+{
+    auto project = loadProject(projectPath);
+    if (!project)
+        qFatal("%s", qPrintable(project.error().toString()));
+    auto run = runAnalysis(*project);
+    if (!run)
+        qFatal("%s", qPrintable(run.error().toString()));
+    return std::move(run).value();
+}
+
+// One hour: straight 30 s legs and 12 s turns over the demo field, each its own segment.
+const AnalysisRun &oneHourRun()
+{
+    static QTemporaryDir dir;
+    static AnalysisRun run = [] {
+        sim::Scenario s = sim::demoScenario();
+        s.legs.clear();
+        s.legs.push_back(sim::Leg::hover(10.0, 2.0).excluded(QStringLiteral("take-off")));
+        int n = 0;
+        for (double t = 10.0; t < 3600.0; t += 42.0) {
+            const QString id = QString::number(++n);
+            s.legs.push_back(
+                sim::Leg::cv(30.0, 10.0, n % 2 ? 90.0 : 270.0).inSegment(QStringLiteral("L") + id));
+            s.legs.push_back(sim::Leg::ct(12.0, 15.0).inSegment(QStringLiteral("T") + id));
+        }
+        auto result = sim::ExperimentSimulator::run(s);
+        if (!result)
+            qFatal("%s", qPrintable(result.error().toString()));
+        sim::SimulationFileNames names;
+        names.project = QStringLiteral("onehour.skytrace.json");
+        if (!sim::SimulationWriter::writeAll(*result, dir.path(), names))
+            qFatal("cannot write the one-hour flight");
+        return loadRun(dir.path() + QLatin1Char('/') + names.project);
+    }();
+    return run;
+}
+
+const AnalysisRun &demoRun()
+{
+    static AnalysisRun run
+        = loadRun(QStringLiteral(SKYTRACE_SOURCE_DIR "/resources/demo/demo.skytrace.json"));
+    return run;
+}
+
+void reanalyze(benchmark::State &state, const AnalysisRun &run, bool gatingAndSmoother)
+{
+    Project project = run.project;
+    project.filter.gating.enabled = gatingAndSmoother;
+    project.filter.smoother = gatingAndSmoother;
+    for (auto _ : state) {
+        AnalysisResult result = analyze(run.data, project);
+        benchmark::DoNotOptimize(result.ekfClean.mean);
+    }
+    state.counters["points"] = double(run.result.points.size());
+    state.counters["segments"] = double(run.project.segments.size());
+}
+
+void BM_Reanalyze_Demo(benchmark::State &state) { reanalyze(state, demoRun(), false); }
+void BM_Reanalyze_Demo_GatingSmoother(benchmark::State &state) { reanalyze(state, demoRun(), true); }
+void BM_Reanalyze_OneHour(benchmark::State &state) { reanalyze(state, oneHourRun(), false); }
+void BM_Reanalyze_OneHour_GatingSmoother(benchmark::State &state) { reanalyze(state, oneHourRun(), true); }
+
+void BM_Prepare_Demo(benchmark::State &state)
+{
+    const AnalysisRun &run = demoRun();
+    for (auto _ : state) {
+        auto data = prepareData(run.experiment, run.project);
+        benchmark::DoNotOptimize(data.hasValue());
+    }
+}
+
+} // namespace
+
+BENCHMARK(BM_Reanalyze_Demo)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Reanalyze_Demo_GatingSmoother)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Reanalyze_OneHour)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Reanalyze_OneHour_GatingSmoother)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Prepare_Demo)->Unit(benchmark::kMillisecond);
+BENCHMARK_MAIN();
