@@ -22,6 +22,7 @@ Actions::Actions(QUndoStack *undoStack, QWidget *parent)
     , openDemo(new QAction(tr("Open &Demo"), this))
     , save(new QAction(tr("&Save"), this))
     , saveAs(new QAction(tr("Save &As…"), this))
+    , exportFiles(new QAction(tr("&Export Figures and Tables…"), this))
     , quit(new QAction(tr("&Quit"), this))
     , undo(undoStack->createUndoAction(this, tr("&Undo")))
     , redo(undoStack->createRedoAction(this, tr("&Redo")))
@@ -31,11 +32,12 @@ Actions::Actions(QUndoStack *undoStack, QWidget *parent)
     open->setShortcut(QKeySequence::Open);
     save->setShortcut(QKeySequence::Save);
     saveAs->setShortcut(QKeySequence::SaveAs);
+    exportFiles->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
     quit->setShortcut(QKeySequence::Quit);
     undo->setShortcut(QKeySequence::Undo);
     redo->setShortcut(QKeySequence::Redo);
     // Shortcuts must work wherever the focus is (a table or a plot), so the actions live on the window.
-    for (QAction *a : { importData, open, save, saveAs, quit, undo, redo })
+    for (QAction *a : { importData, open, save, saveAs, exportFiles, quit, undo, redo })
         parent->addAction(a);
     rebuildRecentMenu();
 }

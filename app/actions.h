@@ -29,6 +29,7 @@ public:
     QAction *openDemo;
     QAction *save;
     QAction *saveAs;
+    QAction *exportFiles;
     QAction *quit;
     QAction *undo;
     QAction *redo;

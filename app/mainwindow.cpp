@@ -2,6 +2,7 @@
 
 #include "actions.h"
 #include "demolocator.h"
+#include "dialogs/exportdialog.h"
 #include "dialogs/importdialog.h"
 #include "document/autosaver.h"
 #include "document/document.h"
@@ -121,6 +122,7 @@ void MainWindow::createMenus()
     file->addSeparator();
     file->addAction(m_actions->save);
     file->addAction(m_actions->saveAs);
+    file->addAction(m_actions->exportFiles);
     file->addSeparator();
     file->addAction(m_actions->quit);
     QMenu *edit = menuBar()->addMenu(tr("&Edit"));
@@ -144,6 +146,10 @@ void MainWindow::createMenus()
     });
     connect(m_actions->save, &QAction::triggered, this, &MainWindow::save);
     connect(m_actions->saveAs, &QAction::triggered, this, &MainWindow::saveAs);
+    connect(m_actions->exportFiles, &QAction::triggered, this, [this] {
+        ExportDialog dialog(m_document->run(), this);
+        dialog.exec();
+    });
     connect(m_actions->quit, &QAction::triggered, this, &QWidget::close);
 }
 
