@@ -12,6 +12,7 @@ function(skytrace_add_tests dir)
         set(_target ${dir}_${_name})
         add_executable(${_target} ${_src})
         target_link_libraries(${_target} PRIVATE ${ARG_LIBS} Qt6::Test)
+        target_include_directories(${_target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)
         target_compile_definitions(${_target} PRIVATE
             SKYTRACE_TEST_DATA_DIR="${SKYTRACE_TEST_DATA_DIR}"
             SKYTRACE_SOURCE_DIR="${SKYTRACE_SOURCE_DIR}"

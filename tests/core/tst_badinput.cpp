@@ -3,10 +3,12 @@
 
 #include "io/trackreader.h"
 
+#include "testfiles.h"
 #include <QDir>
 #include <QFile>
 #include <QRandomGenerator>
 #include <QTemporaryDir>
+
 #include <QTest>
 
 using namespace skytrace;
@@ -31,11 +33,7 @@ class TestBadInput : public QObject
 
     QString write(const QString &name, const QByteArray &content)
     {
-        const QString path = m_dir.filePath(name);
-        QFile f(path);
-        if (!f.open(QIODevice::WriteOnly) || f.write(content) != content.size())
-            qFatal("cannot write %s", qPrintable(path));
-        return path;
+        return test::writeTestFile(m_dir, name, content);
     }
 
 private slots:

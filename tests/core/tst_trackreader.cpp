@@ -4,8 +4,10 @@
 #include "io/columnmatcher.h"
 #include "io/trackreader.h"
 
+#include "testfiles.h"
 #include <QFile>
 #include <QTemporaryDir>
+
 #include <QTest>
 
 #include <cmath>
@@ -20,11 +22,7 @@ class TestTrackReader : public QObject
 
     QString write(const QString &name, const QByteArray &content)
     {
-        const QString path = m_dir.filePath(name);
-        QFile f(path);
-        if (!f.open(QIODevice::WriteOnly) || f.write(content) != content.size())
-            qFatal("cannot write %s", qPrintable(path));
-        return path;
+        return test::writeTestFile(m_dir, name, content);
     }
 
 private slots:
