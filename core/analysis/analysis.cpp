@@ -48,30 +48,49 @@ MeasurementNoise defaultMeasurementNoiseFor(
 
 namespace {
 
+// Running mean and sample variance (Welford): the per-segment kinematics need neither a copy nor
+// the sort that computeErrorStatistics does for its quantiles.
+struct RunningMoments
+{
+    int n = 0;
+    double mean = 0, m2 = 0;
+    void add(double x)
+    {
+        ++n;
+        const double d = x - mean;
+        mean += d / n;
+        m2 += d * (x - mean);
+    }
+    double std() const { return n > 1 ? std::sqrt(m2 / (n - 1)) : 0.0; }
+};
+
 // Mean and sample std of the truth speed and acceleration magnitude inside a truth index range.
 void truthKinematics(const PreparedData &data, int first, int last, SegmentResult &out)
 {
-    std::vector<double> speed, accel, tau;
+    RunningMoments speed, accel;
+    bool havePrevious = false;
+    double previousSpeed = 0, previousTau = 0;
     for (int i = first; i + 1 < last; ++i) {
         const double dt = data.truthT[std::size_t(i + 1)] - data.truthT[std::size_t(i)];
         if (dt <= 0)
             continue;
         const double vx = (data.truthX[std::size_t(i + 1)] - data.truthX[std::size_t(i)]) / dt;
         const double vy = (data.truthY[std::size_t(i + 1)] - data.truthY[std::size_t(i)]) / dt;
-        speed.push_back(std::hypot(vx, vy));
-        tau.push_back(0.5 * (data.truthT[std::size_t(i + 1)] + data.truthT[std::size_t(i)]));
+        const double v = std::hypot(vx, vy);
+        const double tau = 0.5 * (data.truthT[std::size_t(i + 1)] + data.truthT[std::size_t(i)]);
+        if (!std::isfinite(v))
+            continue;
+        speed.add(v);
+        if (havePrevious && tau > previousTau)
+            accel.add(std::abs(v - previousSpeed) / (tau - previousTau));
+        havePrevious = true;
+        previousSpeed = v;
+        previousTau = tau;
     }
-    for (std::size_t i = 0; i + 1 < speed.size(); ++i) {
-        const double dt = tau[i + 1] - tau[i];
-        if (dt > 0)
-            accel.push_back(std::abs(speed[i + 1] - speed[i]) / dt);
-    }
-    const ErrorStatistics s = computeErrorStatistics(speed);
-    const ErrorStatistics a = computeErrorStatistics(accel);
-    out.meanSpeed = s.n ? s.mean : 0;
-    out.stdSpeed = s.n ? s.std : 0;
-    out.meanAccel = a.n ? a.mean : 0;
-    out.stdAccel = a.n ? a.std : 0;
+    out.meanSpeed = speed.n ? speed.mean : 0;
+    out.stdSpeed = speed.std();
+    out.meanAccel = accel.n ? accel.mean : 0;
+    out.stdAccel = accel.std();
 }
 
 } // namespace
@@ -107,7 +126,7 @@ AnalysisResult analyze(const PreparedData &data, const Project &project)
     std::vector<Measurement> rawIn, cleanIn;
     std::vector<int> rawIdx, cleanIdx;
     std::vector<FilterPoint> filtered, smoothed;
-    std::vector<double> ekfRawAll, ekfCleanAll, smoothRawAll, smoothCleanAll;
+    std::vector<double> ekfRawAll, ekfCleanAll, smoothRawAll, smoothCleanAll, ekfGatedAll;
 
     const bool segmentsValid = !project.validateSegments();
     result.segments.reserve(project.segments.size());
@@ -176,6 +195,7 @@ AnalysisResult analyze(const PreparedData &data, const Project &project)
         settings.r = sr.r;
         settings.init = project.filter.init;
         settings.gating = project.filter.gating;
+        settings.gating.enabled = false; // the paper's runs; the gated run is separate (below)
         settings.smoother = project.filter.smoother;
         if (model && sr.warning.isEmpty()) {
             if (const auto problem = validate(settings))
@@ -193,9 +213,6 @@ AnalysisResult analyze(const PreparedData &data, const Project &project)
                 p.ekfRaw = filtered[j].position();
                 p.ekfRawError = (*p.ekfRaw - p.truth).norm();
                 p.nisRaw = filtered[j].nis;
-                p.gated = filtered[j].gated;
-                if (p.gated)
-                    ++result.gatedCount;
                 ekfRawErr.push_back(p.ekfRawError);
                 ekfRawAll.push_back(p.ekfRawError);
                 if (settings.smoother && j < smoothed.size()) {
@@ -203,6 +220,27 @@ AnalysisResult analyze(const PreparedData &data, const Project &project)
                     p.smoothRawError = (*p.smoothRaw - p.truth).norm();
                     smoothRawAll.push_back(p.smoothRawError);
                 }
+            }
+            // Gated run: every point again, the NIS gate rejecting what it finds inconsistent.
+            if (project.filter.gating.enabled) {
+                FilterSettings gatedSettings = settings;
+                gatedSettings.gating.enabled = true;
+                gatedSettings.smoother = false;
+                std::vector<double> ekfGatedErr;
+                runSegmentFilter(rawIn, gatedSettings, filtered, nullptr);
+                for (std::size_t j = 0; j < rawIdx.size(); ++j) {
+                    PointResult &p = result.points[std::size_t(rawIdx[j])];
+                    p.ekfGated = filtered[j].position();
+                    p.ekfGatedError = (*p.ekfGated - p.truth).norm();
+                    p.gated = filtered[j].gated;
+                    if (p.gated)
+                        ++result.gatedCount;
+                    ekfGatedErr.push_back(p.ekfGatedError);
+                    ekfGatedAll.push_back(p.ekfGatedError);
+                }
+                sr.ekfGated = computeErrorStatistics(ekfGatedErr);
+            } else {
+                sr.ekfGated = computeErrorStatistics({});
             }
             // Clean run: the segment's clean points only (a separate filter, DESIGN §5).
             if (cleanIn.size() >= 2) {
@@ -233,6 +271,7 @@ AnalysisResult analyze(const PreparedData &data, const Project &project)
             sr.ekfRaw = computeErrorStatistics({});
             sr.ekfClean = computeErrorStatistics({});
             sr.smoothClean = computeErrorStatistics({});
+            sr.ekfGated = computeErrorStatistics({});
         }
         result.segments.push_back(std::move(sr));
     }
@@ -250,12 +289,14 @@ AnalysisResult analyze(const PreparedData &data, const Project &project)
     result.ekfClean = computeErrorStatistics(ekfCleanAll);
     result.smoothRaw = computeErrorStatistics(smoothRawAll);
     result.smoothClean = computeErrorStatistics(smoothCleanAll);
+    result.ekfGated = computeErrorStatistics(ekfGatedAll);
     result.cdfRfRaw = empiricalCdf(rfRawAll);
     result.cdfRfClean = empiricalCdf(rfCleanAll);
     result.cdfEkfRaw = empiricalCdf(ekfRawAll);
     result.cdfEkfClean = empiricalCdf(ekfCleanAll);
     result.cdfSmoothRaw = empiricalCdf(smoothRawAll);
     result.cdfSmoothClean = empiricalCdf(smoothCleanAll);
+    result.cdfEkfGated = empiricalCdf(ekfGatedAll);
     return result;
 }
 

@@ -35,14 +35,16 @@ struct PointResult
     std::optional<Eigen::Vector2d> ekfClean;
     std::optional<Eigen::Vector2d> smoothRaw;
     std::optional<Eigen::Vector2d> smoothClean;
+    std::optional<Eigen::Vector2d> ekfGated; // the NIS-gated run on the raw data (gating enabled)
     double ekfRawError = std::numeric_limits<double>::quiet_NaN();
     double ekfCleanError = std::numeric_limits<double>::quiet_NaN();
     double smoothRawError = std::numeric_limits<double>::quiet_NaN();
     double smoothCleanError = std::numeric_limits<double>::quiet_NaN();
+    double ekfGatedError = std::numeric_limits<double>::quiet_NaN();
     double nisRaw = std::numeric_limits<double>::quiet_NaN();
     double nisClean = std::numeric_limits<double>::quiet_NaN();
     double neesClean = std::numeric_limits<double>::quiet_NaN(); // position NEES against truth
-    bool gated = false; // rejected by the NIS gate in the raw run (where the glitches are)
+    bool gated = false; // rejected by the NIS gate of the gated run (on the raw data, where the glitches are)
 };
 
 struct SegmentResult
@@ -61,6 +63,7 @@ struct SegmentResult
     ErrorStatistics rfClean, ekfClean;
     ErrorStatistics rfRaw, ekfRaw;
     ErrorStatistics smoothClean;
+    ErrorStatistics ekfGated; // over all the segment's points (the gated run needs no ground truth)
     double meanSpeed = 0, stdSpeed = 0; // truth speed inside (m/s)
     double meanAccel = 0, stdAccel = 0; // truth |a| inside (m/s²)
     QString warning; // why the segment was not filtered, or other notes
@@ -73,8 +76,10 @@ struct AnalysisResult
     std::vector<SegmentResult> segments;
 
     // Overall: RF over all paired points (raw) and their clean subset; EKF over the filtered points.
-    ErrorStatistics rfRaw, rfClean, ekfRaw, ekfClean, smoothRaw, smoothClean;
-    EmpiricalCdf cdfRfRaw, cdfRfClean, cdfEkfRaw, cdfEkfClean, cdfSmoothRaw, cdfSmoothClean;
+    // The paper's runs (EKF raw, EKF clean) never gate; with gating enabled a third run over the raw
+    // data gates by NIS (ekfGated): glitch rejection without ground truth, to compare with cleaning.
+    ErrorStatistics rfRaw, rfClean, ekfRaw, ekfClean, smoothRaw, smoothClean, ekfGated;
+    EmpiricalCdf cdfRfRaw, cdfRfClean, cdfEkfRaw, cdfEkfClean, cdfSmoothRaw, cdfSmoothClean, cdfEkfGated;
 
     int truthSamples = 0;
     int estimates = 0;

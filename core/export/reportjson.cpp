@@ -98,6 +98,8 @@ QJsonObject buildReportJson(const Project &project, const Experiment &experiment
         overall.insert(QStringLiteral("smoother_raw"), statisticsToJson(result.smoothRaw));
         overall.insert(QStringLiteral("smoother_clean"), statisticsToJson(result.smoothClean));
     }
+    if (project.filter.gating.enabled)
+        overall.insert(QStringLiteral("ekf_gated"), statisticsToJson(result.ekfGated));
     root.insert(QStringLiteral("overall"), overall);
 
     QJsonArray segments;
@@ -126,6 +128,8 @@ QJsonObject buildReportJson(const Project &project, const Experiment &experiment
         }
         if (project.filter.smoother)
             o.insert(QStringLiteral("smoother"), statisticsToJson(s.smoothClean));
+        if (project.filter.gating.enabled)
+            o.insert(QStringLiteral("ekf_gated"), statisticsToJson(s.ekfGated));
         if (!s.warning.isEmpty())
             o.insert(QStringLiteral("warning"), s.warning);
         segments.append(o);

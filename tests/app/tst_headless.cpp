@@ -166,6 +166,61 @@ private slots:
         QVERIFY(QFile::exists(out + QStringLiteral("/segments.md")));
     }
 
+    void gatedRunInTheReport()
+    {
+        // The same flight with NIS gating on: report.json gets overall and per-segment ekf_gated, the
+        // paper's ekf_raw is the ungated run, and points.csv flags the 177 m glitch (row k = 30).
+        QTemporaryDir dir;
+        writeFile(dir.filePath(QStringLiteral("gps.csv")), truthCsv());
+        writeFile(dir.filePath(QStringLiteral("rf.csv")), estimatesCsv(0.0001, true));
+        const auto runWith = [&](bool gating) {
+            const QString name = gating ? QStringLiteral("gated") : QStringLiteral("plain");
+            writeFile(dir.filePath(name + QStringLiteral(".skytrace.json")),
+                projectJson(QStringLiteral("gps.csv"), QStringLiteral("rf.csv"),
+                    QStringLiteral(
+                        R"(, "segments": [{"name": "S1", "start_s": 0, "end_s": 59.5, "model": "CV"}],
+                        "filter": {"gating": {"enabled": %1}})")
+                        .arg(gating ? QStringLiteral("true") : QStringLiteral("false"))));
+            const QString out = dir.filePath(name);
+            const Run r = runSkytrace({ QStringLiteral("--headless"), QStringLiteral("--project"),
+                dir.filePath(name + QStringLiteral(".skytrace.json")), QStringLiteral("--out"), out,
+                QStringLiteral("--formats"), QStringLiteral("svg") });
+            if (r.exitCode != 0)
+                qWarning("%s", qPrintable(r.err));
+            return out;
+        };
+        const QString plain = runWith(false);
+        const QString gated = runWith(true);
+        const auto report = [](const QString &out) {
+            QFile f(out + QStringLiteral("/report.json"));
+            return f.open(QIODevice::ReadOnly) ? QJsonDocument::fromJson(f.readAll()).object()
+                                               : QJsonObject();
+        };
+        const QJsonObject a = report(plain).value(QStringLiteral("overall")).toObject();
+        const QJsonObject b = report(gated).value(QStringLiteral("overall")).toObject();
+        QVERIFY(!a.contains(QStringLiteral("ekf_gated")));
+        QVERIFY(b.contains(QStringLiteral("ekf_gated")));
+        QCOMPARE(b.value(QStringLiteral("ekf_raw")), a.value(QStringLiteral("ekf_raw")));
+        const QJsonObject g = b.value(QStringLiteral("ekf_gated")).toObject();
+        QCOMPARE(g.value(QStringLiteral("n")).toInt(), 59);
+        QVERIFY(g.value(QStringLiteral("max")).toDouble()
+            < b.value(QStringLiteral("ekf_raw")).toObject().value(QStringLiteral("max")).toDouble());
+        QCOMPARE(
+            report(gated).value(QStringLiteral("counts")).toObject().value(QStringLiteral("gated")).toInt(),
+            1);
+        QVERIFY(report(gated)
+                    .value(QStringLiteral("segments"))
+                    .toArray()
+                    .at(0)
+                    .toObject()
+                    .contains(QStringLiteral("ekf_gated")));
+        QFile points(gated + QStringLiteral("/points.csv"));
+        QVERIFY(points.open(QIODevice::ReadOnly));
+        const QList<QByteArray> lines = points.readAll().split('\n');
+        for (int k = 1; k <= 59; ++k)
+            QCOMPARE(lines[k].split(',').last(), QByteArray(k == 30 ? "1" : "0"));
+    }
+
     void badInput_data()
     {
         QTest::addColumn<QByteArray>("truth");

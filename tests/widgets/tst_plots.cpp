@@ -57,6 +57,7 @@ private slots:
     void rebuildReplacesAndKeepsAxisRect();
     void speedHasBandsAndAnnotations();
     void cdfCurvesEndAtOne();
+    void cdfVariantsFollowTheProject();
     void segmentGridHasOnePanelPerSegment();
     void switchingBuildersOnOnePlot();
     void buildCost();
@@ -223,6 +224,33 @@ void TestPlots::cdfCurvesEndAtOne()
     }
     // RF raw has the glitches: its largest error is beyond the clean threshold.
     QVERIFY(plot.xAxis->range().upper > m_run->result.maxErrorM);
+}
+
+void TestPlots::cdfVariantsFollowTheProject()
+{
+    Project project = m_run->project;
+    QVERIFY(!cdfOptionsFor(project).showGated && !cdfOptionsFor(project).showSmoother);
+    project.filter.gating.enabled = true;
+    project.filter.smoother = true;
+    const CdfPlotOptions options = cdfOptionsFor(project);
+    QVERIFY(options.showGated && options.showSmoother);
+    auto run = runAnalysis(project);
+    QVERIFY2(run, run ? "" : qPrintable(run.error().toString()));
+    QCustomPlot plot;
+    buildCdfPlot(&plot, *run, PlotStyle::screen(), options);
+    for (const char *name : { "smoothRaw", "smoothClean", "ekfGated" }) {
+        auto *g = findPlottable<QCPGraph>(plot, QLatin1String(name));
+        QVERIFY2(g, name);
+        QVERIFY(g->dataCount() > 10);
+        QCOMPARE((g->data()->end() - 1)->value, 1.0);
+        QCOMPARE(g->pen().style(), Qt::CustomDashLine);
+    }
+    auto *gated = findPlottable<QCPGraph>(plot, QStringLiteral("ekfGated"));
+    QVERIFY(gated->name().startsWith(QStringLiteral("EKF gated (n = %1)").arg(run->result.ekfGated.n)));
+    // Without the options the plot has the paper's four curves only.
+    buildCdfPlot(&plot, *run, PlotStyle::screen());
+    QCOMPARE(plot.graphCount(), 4);
+    QVERIFY(!findPlottable<QCPGraph>(plot, QStringLiteral("ekfGated")));
 }
 
 void TestPlots::segmentGridHasOnePanelPerSegment()

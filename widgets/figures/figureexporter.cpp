@@ -174,7 +174,7 @@ void FigureExporter::renderFigure(
         buildSpeedPlot(plot, run, style);
         break;
     case FigureKind::Cdf:
-        buildCdfPlot(plot, run, style);
+        buildCdfPlot(plot, run, style, cdfOptionsFor(run.project));
         break;
     case FigureKind::Segments: {
         SegmentGridPlotOptions options;

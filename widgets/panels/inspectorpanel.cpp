@@ -78,7 +78,10 @@ void InspectorPanel::update()
             + QStringLiteral(" / ")
             + (std::isnan(p.nisClean) ? QStringLiteral("–") : QString::number(p.nisClean, 'f', 2)));
     row(tr("NEES"), std::isnan(p.neesClean) ? QStringLiteral("–") : QString::number(p.neesClean, 'f', 2));
-    row(tr("gated"), p.gated ? tr("yes") : tr("no"));
+    if (p.ekfGated) {
+        row(tr("EKF gated error"), metres(p.ekfGatedError));
+        row(tr("gated"), p.gated ? tr("yes: the gate rejected it") : tr("no"));
+    }
     html += QStringLiteral("</table>");
     m_label->setText(html);
 }

@@ -34,6 +34,14 @@ void setCdfData(QCPGraph *graph, const EmpiricalCdf &cdf, double xEnd)
 
 } // namespace
 
+CdfPlotOptions cdfOptionsFor(const Project &project)
+{
+    CdfPlotOptions options;
+    options.showSmoother = project.filter.smoother;
+    options.showGated = project.filter.gating.enabled;
+    return options;
+}
+
 void buildCdfPlot(
     QCustomPlot *plot, const AnalysisRun &run, const PlotStyle &style, const CdfPlotOptions &options)
 {
@@ -75,13 +83,20 @@ void buildCdfPlot(
         curves.push_back({ "smoothClean", QStringLiteral("RTS clean"), &r.cdfSmoothClean, style.cdfCleanColor,
             Qt::DotLine });
     }
+    if (options.showGated)
+        curves.push_back({ "ekfGated", QStringLiteral("EKF gated"), &r.cdfEkfGated, style.cdfGatedColor,
+            Qt::DashDotLine });
     for (const Curve &c : curves) {
         QCPGraph *g = plot->addGraph(xa, ya);
         g->setObjectName(QLatin1String(c.name));
         g->setName(QStringLiteral("%1 (n = %2)").arg(c.label).arg(c.cdf->x.size()));
         QPen pen(c.color, style.lineWidth, c.pen);
-        if (c.pen != Qt::SolidLine)
-            pen.setDashPattern(c.pen == Qt::DashLine ? QVector<qreal> { 4, 2.5 } : QVector<qreal> { 1, 2 });
+        if (c.pen == Qt::DashLine)
+            pen.setDashPattern({ 4, 2.5 });
+        else if (c.pen == Qt::DotLine)
+            pen.setDashPattern({ 1, 2 });
+        else if (c.pen == Qt::DashDotLine)
+            pen.setDashPattern({ 5, 2, 1, 2 });
         g->setPen(pen);
         g->setLineStyle(QCPGraph::lsStepLeft);
         g->setAntialiased(true);

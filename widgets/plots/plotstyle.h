@@ -31,6 +31,7 @@ struct PlotStyle
     QColor sensorColor { Qt::black };
     QColor cdfRawColor { 0xd6, 0x27, 0x28 }; // error CDF: raw data (RF solid, EKF dashed)
     QColor cdfCleanColor { 0x1f, 0x77, 0xb4 }; // error CDF: clean data
+    QColor cdfGatedColor { 0x94, 0x67, 0xbd }; // error CDF: the NIS-gated run on the raw data
 
     QFont font(double pt) const;
     QFont tickFont() const { return font(fontPt); }

@@ -254,7 +254,7 @@ void fillTrajectoryAxisRect(QCustomPlot *plot, QCPAxisRect *rect, const Analysis
 }
 
 bool refillTrajectoryEstimates(
-    QCustomPlot *plot, const AnalysisRun &run, const TrajectoryPlotOptions &options)
+    QCustomPlot *plot, const AnalysisRun &run, const TrajectoryPlotOptions &options, bool refillRf)
 {
     const auto find = [plot](const QString &name) -> QCPCurve * {
         for (int i = 0; i < plot->plottableCount(); ++i)
@@ -270,7 +270,7 @@ bool refillTrajectoryEstimates(
         || options.showEkfRaw != bool(ekfRaw) || options.showEkfClean != bool(ekfClean))
         return false;
     XY clean, glitches;
-    if (rf) {
+    if (rf && refillRf) {
         collectRf(run.result, options, clean, glitches);
         // The glitch legend entry is there only when there are glitches.
         if (glitch && glitches.x.isEmpty() != glitch->data()->isEmpty())

@@ -46,7 +46,8 @@ void applyEqualScale(QCPAxisRect *rect);
 // leaving every other series, the legend and the ranges as they are (a rerun that changed only the
 // filter). False, with nothing changed, when the plot does not have exactly the curves options ask for
 // or the legend would change (glitches appearing or disappearing): then build the plot again.
+// With refillRf false only the EKF curves are refilled (the caller knows the RF points are the same).
 bool refillTrajectoryEstimates(
-    QCustomPlot *plot, const AnalysisRun &run, const TrajectoryPlotOptions &options);
+    QCustomPlot *plot, const AnalysisRun &run, const TrajectoryPlotOptions &options, bool refillRf = true);
 
 } // namespace skytrace

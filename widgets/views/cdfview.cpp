@@ -47,8 +47,7 @@ void CdfView::rebuild()
     const auto run = m_document->run();
     if (!run)
         return;
-    CdfPlotOptions options;
-    options.showSmoother = run->project.filter.smoother;
+    const CdfPlotOptions options = cdfOptionsFor(run->project);
     buildCdfPlot(m_plot, *run, PlotStyle::screen(), options);
     if (m_logScale->isChecked()) {
         m_plot->xAxis->setScaleType(QCPAxis::stLogarithmic);

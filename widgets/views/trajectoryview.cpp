@@ -19,6 +19,7 @@ namespace {
 
 const QString kSelectedPoint = QStringLiteral("selection:point");
 const QString kSelectedSpan = QStringLiteral("selection:span");
+const QString kRfLayer = QStringLiteral("rf");
 const QString kEstimatesLayer = QStringLiteral("estimates");
 const QString kTopLayer = QStringLiteral("top");
 constexpr int kColourStride = 5;
@@ -51,9 +52,13 @@ TrajectoryView::TrajectoryView(Document *document, QWidget *parent)
     // The segment colouring goes under everything the builder draws on "main".
     m_plot->addLayer(
         QStringLiteral("segments"), m_plot->layer(QStringLiteral("main")), QCustomPlot::limBelow);
-    // The RF and EKF curves, the only series a filter edit changes, on a buffered layer of their own;
-    // what the builder draws after them (sensors, markers) and the highlights go on a layer above.
-    m_plot->addLayer(kEstimatesLayer, m_plot->layer(QStringLiteral("main")), QCustomPlot::limAbove);
+    // The RF points (thousands of markers, the costliest series to draw) and the EKF curves (the only
+    // series a filter edit changes) on buffered layers of their own, so that a filter edit redraws
+    // only the EKF; what the builder draws after them (sensors, markers) and the highlights go on a
+    // layer above.
+    m_plot->addLayer(kRfLayer, m_plot->layer(QStringLiteral("main")), QCustomPlot::limAbove);
+    m_plot->layer(kRfLayer)->setMode(QCPLayer::lmBuffered);
+    m_plot->addLayer(kEstimatesLayer, m_plot->layer(kRfLayer), QCustomPlot::limAbove);
     m_plot->layer(kEstimatesLayer)->setMode(QCPLayer::lmBuffered);
     m_plot->addLayer(kTopLayer, m_plot->layer(kEstimatesLayer), QCustomPlot::limAbove);
 
@@ -89,7 +94,8 @@ void TrajectoryView::refresh()
         TrajectoryPlotOptions options;
         options.showEkfRaw = m_showEkfRaw->isChecked();
         options.showEkfClean = m_showEkfClean->isChecked();
-        if (refillTrajectoryEstimates(m_plot, *run, options)) {
+        // Same static content means the same RF points and threshold: only the EKF changed.
+        if (refillTrajectoryEstimates(m_plot, *run, options, false)) {
             m_shownRun = run;
             m_plot->layer(kEstimatesLayer)->replot(); // a full replot if other buffers are stale
             return;
@@ -149,9 +155,9 @@ void TrajectoryView::rebuild(bool rescale)
         if (p->layer() != m_plot->layer(QStringLiteral("main")) || p->objectName() == QLatin1String("truth"))
             continue;
         const QString name = p->objectName();
-        const bool estimate = name == QLatin1String("rfClean") || name == QLatin1String("rfGlitch")
-            || name == QLatin1String("ekfRaw") || name == QLatin1String("ekfClean");
-        p->setLayer(estimate ? kEstimatesLayer : kTopLayer);
+        const bool rf = name == QLatin1String("rfClean") || name == QLatin1String("rfGlitch");
+        const bool ekf = name == QLatin1String("ekfRaw") || name == QLatin1String("ekfClean");
+        p->setLayer(rf ? kRfLayer : ekf ? kEstimatesLayer : kTopLayer);
     }
     m_shownRun = run;
     if (rescale)

@@ -1,0 +1,153 @@
+// analyze(): the per-segment truth kinematics against closed forms, and the runs it makes — the
+// paper's EKF raw / EKF clean never gate, and enabling gating adds a third, NIS-gated run on the raw
+// data without changing the paper's numbers.
+
+#include "analysis/analysis.h"
+#include "analysis/analysisrun.h"
+#include "project/project.h"
+
+#include <QtTest>
+
+#include <cmath>
+
+using namespace skytrace;
+
+namespace {
+
+const QString kDemoProject = QStringLiteral(SKYTRACE_SOURCE_DIR "/resources/demo/demo.skytrace.json");
+
+// Truth along x at 10 Hz with x(t) = v0 t + a t²/2, no RF estimates.
+PreparedData constantAccelerationTruth(double v0, double a, double duration)
+{
+    PreparedData data;
+    for (int i = 0; i * 0.1 <= duration + 1e-9; ++i) {
+        const double t = i * 0.1;
+        data.truthT.push_back(t);
+        data.truthX.push_back(v0 * t + 0.5 * a * t * t);
+        data.truthY.push_back(0.0);
+        data.truthAlt.push_back(0.0);
+    }
+    return data;
+}
+
+AnalysisRun demoRun(bool gating)
+{
+    Expected<Project> project = loadProject(kDemoProject);
+    if (!project)
+        qFatal("%s", qPrintable(project.error().toString()));
+    project->filter.gating.enabled = gating;
+    Expected<AnalysisRun> run = runAnalysis(*project);
+    if (!run)
+        qFatal("%s", qPrintable(run.error().toString()));
+    return std::move(*run);
+}
+
+} // namespace
+
+class TestAnalysis : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void truthKinematicsOfConstantAcceleration();
+    void gatingOffMakesNoGatedRun();
+    void gatingAddsARunAndKeepsThePapersRuns();
+};
+
+void TestAnalysis::truthKinematicsOfConstantAcceleration()
+{
+    // Finite differences of a quadratic are exact at the midpoints: speed v0 + a τ at τ = t + 0.05,
+    // and the differences of consecutive speeds give exactly a.
+    const double v0 = 2.0, a = 0.5;
+    const PreparedData data = constantAccelerationTruth(v0, a, 20.0);
+    Project project;
+    Segment s;
+    s.name = QStringLiteral("S1");
+    s.startS = 4.0;
+    s.endS = 14.0;
+    s.model = SegmentModel::CA;
+    project.segments.push_back(s);
+    const AnalysisResult r = analyze(data, project);
+    QCOMPARE(r.segments.size(), std::size_t(1));
+    const SegmentResult &sr = r.segments.front();
+    // Samples 4.0 … 14.0 s: 100 intervals, midpoints τ = 4.05 … 13.95, speeds v0 + a τ.
+    double sum = 0, sumSq = 0;
+    const int n = 100;
+    for (int i = 0; i < n; ++i) {
+        const double v = v0 + a * (4.05 + 0.1 * i);
+        sum += v;
+        sumSq += v * v;
+    }
+    const double mean = sum / n;
+    const double std = std::sqrt((sumSq - n * mean * mean) / (n - 1));
+    QVERIFY(std::abs(sr.meanSpeed - mean) < 1e-9);
+    QVERIFY(std::abs(sr.stdSpeed - std) < 1e-9);
+    QVERIFY(std::abs(sr.meanAccel - a) < 1e-9);
+    QVERIFY(sr.stdAccel < 1e-9);
+    // No RF point inside: nothing filtered, a warning, no NaN statistics count.
+    QCOMPARE(sr.n, 0);
+    QVERIFY(!sr.warning.isEmpty());
+}
+
+void TestAnalysis::gatingOffMakesNoGatedRun()
+{
+    const AnalysisRun run = demoRun(false);
+    const AnalysisResult &r = run.result;
+    QCOMPARE(r.gatedCount, 0);
+    QCOMPARE(r.ekfGated.n, 0);
+    QVERIFY(r.cdfEkfGated.x.empty());
+    for (const PointResult &p : r.points) {
+        QVERIFY(!p.ekfGated);
+        QVERIFY(!p.gated);
+    }
+}
+
+void TestAnalysis::gatingAddsARunAndKeepsThePapersRuns()
+{
+    const AnalysisRun off = demoRun(false);
+    const AnalysisRun on = demoRun(true);
+    const AnalysisResult &a = off.result;
+    const AnalysisResult &b = on.result;
+    QCOMPARE(b.points.size(), a.points.size());
+    // The paper's runs are the same numbers with and without the gated run.
+    for (std::size_t i = 0; i < a.points.size(); ++i) {
+        QCOMPARE(bool(b.points[i].ekfRaw), bool(a.points[i].ekfRaw));
+        if (a.points[i].ekfRaw) {
+            QCOMPARE(*b.points[i].ekfRaw, *a.points[i].ekfRaw);
+            QCOMPARE(b.points[i].nisRaw, a.points[i].nisRaw);
+        }
+        if (a.points[i].ekfClean)
+            QCOMPARE(*b.points[i].ekfClean, *a.points[i].ekfClean);
+    }
+    QCOMPARE(b.ekfRaw.mean, a.ekfRaw.mean);
+    QCOMPARE(b.ekfClean.mean, a.ekfClean.mean);
+
+    // The gated run covers exactly the points the raw run covers.
+    int filtered = 0, gated = 0, glitchesGated = 0, glitches = 0;
+    for (const PointResult &p : b.points) {
+        QCOMPARE(bool(p.ekfGated), bool(p.ekfRaw));
+        filtered += p.ekfGated ? 1 : 0;
+        gated += p.gated ? 1 : 0;
+        if (p.ekfGated && !p.clean) {
+            ++glitches;
+            glitchesGated += p.gated ? 1 : 0;
+        }
+    }
+    QCOMPARE(b.gatedCount, gated);
+    QCOMPARE(b.ekfGated.n, filtered);
+    QCOMPARE(int(b.cdfEkfGated.x.size()), filtered);
+    QVERIFY(glitches > 10);
+    // The demo's glitches are 60–200 m away: the gate finds most of them and the gated EKF beats the
+    // ungated one on the raw data (it does not know the truth; the clean run does).
+    QVERIFY2(glitchesGated * 10 >= glitches * 7,
+        qPrintable(QStringLiteral("%1 of %2").arg(glitchesGated).arg(glitches)));
+    QVERIFY2(b.ekfGated.mean < b.ekfRaw.mean,
+        qPrintable(QStringLiteral("gated %1 raw %2").arg(b.ekfGated.mean).arg(b.ekfRaw.mean)));
+    // Per segment, the gated statistics cover the segment's filtered points.
+    for (const SegmentResult &s : b.segments)
+        if (s.filtered())
+            QCOMPARE(s.ekfGated.n, s.n);
+}
+
+QTEST_GUILESS_MAIN(TestAnalysis)
+#include "tst_analysis.moc"
