@@ -239,7 +239,7 @@ private slots:
         QVERIFY(sameNumbers(statisticsNumbers(*stats), before));
     }
 
-    void doubleClickSplitsAndContextCommandsMerge()
+    void clickSplitsCtrlClickSelects()
     {
         const int s3 = segmentIndex(*m_document, QStringLiteral("S3"));
         const Segment original = m_document->project().segments[std::size_t(s3)];
@@ -247,12 +247,39 @@ private slots:
         QCustomPlot *plot = m_window->timelineView()->plot();
         const double t = (original.startS + original.endS) / 2;
         const QPoint at(int(std::lround(plot->xAxis->coordToPixel(t))), plot->axisRect()->center().y());
-        QTest::mouseDClick(plot, Qt::LeftButton, {}, at);
+        const double tClick = plot->xAxis->pixelToCoord(at.x());
+
+        // Ctrl+click selects the nearest point and leaves the segments alone.
+        QTest::mouseClick(plot, Qt::LeftButton, Qt::ControlModifier, at);
+        QCOMPARE(m_document->project().segments.size(), count);
+        QCOMPARE(m_document->undoStack()->count(), 0);
+        const int selected = m_document->selection()->point();
+        QVERIFY(selected >= 0);
+        const auto &points = m_document->run()->result.points;
+        for (const PointResult &p : points)
+            QVERIFY(std::abs(p.tS - tClick) >= std::abs(points[std::size_t(selected)].tS - tClick) - 1e-9);
+
+        // A plain click splits S3 at the clicked time, one undo step.
+        QTest::mouseClick(plot, Qt::LeftButton, {}, at);
         QCOMPARE(m_document->project().segments.size(), count + 1);
-        QCOMPARE(
-            m_document->project().segments[std::size_t(s3 + 1)].name, original.name + QStringLiteral("b"));
+        QCOMPARE(m_document->undoStack()->count(), 1);
+        const Segment &first = m_document->project().segments[std::size_t(s3)];
+        const Segment &second = m_document->project().segments[std::size_t(s3 + 1)];
+        QCOMPARE(second.name, original.name + QStringLiteral("b"));
+        QVERIFY(std::abs(first.endS - tClick) < 0.01 || std::abs(second.startS - tClick) < 0.01);
+        QCOMPARE(first.startS, original.startS);
+        QCOMPARE(second.endS, original.endS);
         QCOMPARE(m_window->segmentsPanel()->model()->rowCount(), int(count + 1));
         QCOMPARE(m_document->run()->result.segments.size(), count + 1);
+        m_document->undoStack()->undo();
+        QCOMPARE(m_document->project().segments.size(), count);
+        QVERIFY(m_document->project().segments[std::size_t(s3)] == original);
+
+        // A double-click is one split, not two. A real one arrives as press, release, double-click,
+        // release; QTest::mouseDClick sends only the double-click event.
+        QTest::mouseClick(plot, Qt::LeftButton, {}, at);
+        QTest::mouseDClick(plot, Qt::LeftButton, {}, at);
+        QCOMPARE(m_document->project().segments.size(), count + 1);
         m_document->undoStack()->undo();
         QCOMPARE(m_document->project().segments.size(), count);
         QVERIFY(m_document->project().segments[std::size_t(s3)] == original);

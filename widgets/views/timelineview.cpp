@@ -42,6 +42,9 @@ TimelineView::TimelineView(Document *document, QWidget *parent)
     m_plot->axisRect()->setRangeZoom(Qt::Horizontal);
     m_plot->axisRect()->setRangeDrag(Qt::Horizontal);
     m_plot->setMouseTracking(true);
+    m_plot->setStatusTip(tr("Click: split the segment · Ctrl+click: select the nearest point · drag a "
+                            "boundary: move it · drag: select a time span · right-click: model, merge, "
+                            "delete · wheel: zoom · Shift+drag: pan"));
     m_plot->installEventFilter(this);
 
     connect(document, &Document::analysisUpdated, this, &TimelineView::refresh);
@@ -351,7 +354,10 @@ bool TimelineView::handleMouse(QEvent *event)
         if (m_selectingSpan) {
             m_selectingSpan = false;
             if ((pos - m_pressPos).manhattanLength() < 4) {
+                // A click: split the segment there (Ctrl+click only selects), select the nearest point.
                 m_document->selection()->clearSpan();
+                if (!(mouse->modifiers() & Qt::ControlModifier))
+                    splitAt(t);
                 m_document->selection()->setPoint(nearestPointAt(t));
                 m_document->selection()->setSegment(segmentAt(t));
             }
@@ -359,11 +365,8 @@ bool TimelineView::handleMouse(QEvent *event)
         }
         return false;
     case QEvent::MouseButtonDblClick:
-        if (mouse->button() == Qt::LeftButton) {
-            splitAt(t);
-            return true;
-        }
-        return false;
+        // The double-click's first click has split already; the second one must not split again.
+        return mouse->button() == Qt::LeftButton;
     default:
         return false;
     }

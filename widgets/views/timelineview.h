@@ -4,9 +4,10 @@
 // as in the exported figure) and the segmentation tools on top of it:
 //   - drag a segment boundary (cursor turns into ↔ within a few pixels) to move it; each move is a
 //     MoveBoundaryCommand that merges for the whole drag, and the analysis reruns while dragging;
-//   - double-click inside a segment to split it there (also "Split here" in the context menu);
+//   - click inside a segment to split it there (also "Split here" in the context menu); a click
+//     also selects the nearest point in time, Ctrl+click only selects (linked selection);
 //   - context menu: model CV/CA/CT, exclude, merge with next, delete;
-//   - click selects the nearest point in time, drag on empty space selects a time span (linked);
+//   - drag on empty space selects a time span (linked);
 //   - wheel zooms the time axis, Shift+drag pans.
 // Owns its QCustomPlot; every edit goes through the document's undo stack.
 
