@@ -54,6 +54,8 @@ private slots:
     void truthSpeedOfUniformCircle();
     void trajectoryHasNamedSeries();
     void trajectoryEqualScale();
+    void trajectoryLegendEntriesNeverOverlap_data();
+    void trajectoryLegendEntriesNeverOverlap();
     void rebuildReplacesAndKeepsAxisRect();
     void speedHasBandsAndAnnotations();
     void cdfCurvesEndAtOne();
@@ -132,6 +134,53 @@ void TestPlots::trajectoryHasNamedSeries()
     QCOMPARE(findPlottable<QCPCurve>(plot, QStringLiteral("rfGlitch"))->dataCount(), over);
     QCOMPARE(findPlottable<QCPCurve>(plot, QStringLiteral("rfClean"))->dataCount(),
         int(m_run->result.points.size()) - over);
+}
+
+void TestPlots::trajectoryLegendEntriesNeverOverlap_data()
+{
+    QTest::addColumn<int>("width");
+    QTest::addColumn<bool>("oneRow");
+    QTest::newRow("narrow view") << 420 << false;
+    QTest::newRow("view at 1600x1000") << 586 << false;
+    QTest::newRow("wide") << 1600 << true;
+}
+
+void TestPlots::trajectoryLegendEntriesNeverOverlap()
+{
+    // Each entry gets at least its own width (icon and text) and stays inside the plot; the legend
+    // takes as many columns as fit.
+    QFETCH(int, width);
+    QFETCH(bool, oneRow);
+    QCustomPlot plot;
+    plot.resize(width, 600);
+    TrajectoryPlotOptions o;
+    o.showEkfRaw = true;
+    buildTrajectoryPlot(&plot, *m_run, PlotStyle::screen(), o);
+    layOut(plot);
+    QCPLegend *legend = plot.legend;
+    int items = 0;
+    for (int row = 0; row < legend->rowCount(); ++row) {
+        int right = -1;
+        for (int column = 0; column < legend->columnCount(); ++column) {
+            if (!legend->hasElement(row, column))
+                continue;
+            auto *item = qobject_cast<QCPAbstractLegendItem *>(legend->element(row, column));
+            QVERIFY(item);
+            ++items;
+            const QRect r = item->outerRect();
+            QVERIFY2(
+                r.width() >= item->minimumOuterSizeHint().width(), qPrintable(QString::number(r.width())));
+            QVERIFY(r.left() >= right);
+            QVERIFY2(r.right() <= width, qPrintable(QString::number(r.right())));
+            right = r.right();
+        }
+    }
+    int entries = 0; // truth, RF, glitches, EKF raw, EKF, sensors, start, end: none lost in the layout
+    for (int i = 0; i < plot.plottableCount(); ++i)
+        entries += legend->itemWithPlottable(plot.plottable(i)) ? 1 : 0;
+    QCOMPARE(entries, 8);
+    QCOMPARE(items, entries);
+    QCOMPARE(legend->rowCount() == 1, oneRow);
 }
 
 void TestPlots::trajectoryEqualScale()

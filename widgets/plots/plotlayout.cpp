@@ -1,5 +1,8 @@
 #include "plots/plotlayout.h"
 
+#include <algorithm>
+#include <vector>
+
 #include "plots/qcpinclude.h"
 
 namespace skytrace {
@@ -100,6 +103,41 @@ void styleLegend(QCPLegend *legend, const PlotStyle &style)
     legend->setRowSpacing(style.print ? -2 : 0);
     legend->setColumnSpacing(style.print ? 6 : 8);
     legend->setMargins(style.print ? QMargins(4, 2, 4, 2) : QMargins(7, 5, 7, 4));
+}
+
+bool fitLegendColumns(QCPLegend *legend, int width)
+{
+    if (!legend)
+        return false;
+    std::vector<int> widths;
+    for (int i = 0; i < legend->itemCount(); ++i)
+        if (const QCPAbstractLegendItem *item = legend->item(i)) // cells of a wrapped grid may be empty
+            widths.push_back(item->minimumOuterSizeHint().width());
+    const int n = int(widths.size());
+    if (n == 0)
+        return false;
+    const QMargins m = legend->margins();
+    const int available = width - m.left() - m.right();
+    int columns = 1;
+    for (int c = n; c > 1; --c) {
+        int total = (c - 1) * legend->columnSpacing();
+        for (int j = 0; j < c; ++j) {
+            int column = 0;
+            for (int i = j; i < n; i += c)
+                column = std::max(column, widths[std::size_t(i)]);
+            total += column;
+        }
+        if (total <= available) {
+            columns = c;
+            break;
+        }
+    }
+    if (legend->wrap() == columns && legend->columnCount() == std::min(columns, n)
+        && legend->rowCount() == (n + columns - 1) / columns)
+        return false;
+    legend->setWrap(columns);
+    legend->setFillOrder(QCPLayoutGrid::foColumnsFirst, true);
+    return true;
 }
 
 } // namespace skytrace

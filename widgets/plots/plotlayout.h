@@ -27,4 +27,9 @@ QCPAxisRect *prepareSingleAxisRect(
 void styleAxisRect(QCPAxisRect *rect, const PlotStyle &style);
 void styleLegend(QCPLegend *legend, const PlotStyle &style);
 
+// Lays a legend out in rows (items in columns first) with as many columns as fit in `width` pixels,
+// measured from the items' own size hints (text and icon), so no entry is squeezed into its
+// neighbour. Returns true if the number of columns changed.
+bool fitLegendColumns(QCPLegend *legend, int width);
+
 } // namespace skytrace

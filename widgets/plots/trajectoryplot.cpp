@@ -294,10 +294,10 @@ void buildTrajectoryPlot(
     styleLegend(plot->legend, style);
     plot->legend->setBorderPen(Qt::NoPen);
     plot->legend->setBrush(Qt::NoBrush);
-    plot->legend->setWrap(plot->width() < 560 ? 4 : 8); // short labels: 4 fit in 3.5 in
     rect->axis(QCPAxis::atBottom)->setLabel(QStringLiteral("x east (m)"));
     rect->axis(QCPAxis::atLeft)->setLabel(QStringLiteral("y north (m)"));
     fillTrajectoryAxisRect(plot, rect, run, style, options);
+    fitLegendColumns(plot->legend, plot->width());
     plot->legend->setVisible(options.showLegend);
 }
 

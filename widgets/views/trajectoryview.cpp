@@ -1,6 +1,7 @@
 #include "views/trajectoryview.h"
 
 #include "document/document.h"
+#include "plots/plotlayout.h"
 #include "plots/segmentcolors.h"
 #include "plots/trajectoryplot.h"
 
@@ -42,6 +43,9 @@ TrajectoryView::TrajectoryView(Document *document, QWidget *parent)
     connect(m_plot, &QCustomPlot::afterLayout, this, [this] {
         if (!m_document->run())
             return;
+        // The legend row takes as many columns as the new width holds.
+        if (fitLegendColumns(m_plot->legend, m_plot->width()))
+            m_plot->replot(QCustomPlot::rpQueuedReplot);
         const QCPRange x = m_plot->xAxis->range();
         const QCPRange y = m_plot->yAxis->range();
         applyEqualScale(m_plot->axisRect());
