@@ -1,6 +1,7 @@
 #include "analysis/analysis.h"
 
 #include "tracking/consistency.h"
+#include "tracking/immfilter.h"
 #include "tracking/noisedefaults.h"
 #include "tracking/segmentfilter.h"
 
@@ -91,6 +92,56 @@ void truthKinematics(const PreparedData &data, int first, int last, SegmentResul
     out.stdSpeed = speed.std();
     out.meanAccel = accel.n ? accel.mean : 0;
     out.stdAccel = accel.std();
+}
+
+// The IMM over the whole flight, once on every paired point and once on the clean ones; its r is the
+// flight's default from the clean errors, its q per mode the ImmSettings defaults.
+void runImmOverFlight(const Project &project, AnalysisResult &result)
+{
+    ImmSettings settings;
+    settings.noise = project.filter.noise;
+    settings.init = project.filter.init;
+    settings.pStay = project.filter.imm.pStay;
+    std::vector<double> ex, ey;
+    std::vector<Measurement> rawIn, cleanIn;
+    std::vector<int> cleanIdx;
+    for (std::size_t i = 0; i < result.points.size(); ++i) {
+        const PointResult &p = result.points[i];
+        rawIn.push_back({ p.tS, p.rf });
+        if (p.clean) {
+            ex.push_back(p.rf.x() - p.truth.x());
+            ey.push_back(p.rf.y() - p.truth.y());
+            cleanIn.push_back({ p.tS, p.rf });
+            cleanIdx.push_back(int(i));
+        }
+    }
+    settings.r = defaultMeasurementNoise(ex, ey, project.filter.rDefault);
+    result.immQ = settings.q;
+    result.immR = settings.r;
+    if (const auto problem = validate(settings)) {
+        result.warnings << QStringLiteral("IMM: %1").arg(*problem);
+        return;
+    }
+    if (rawIn.size() < 2) {
+        result.warnings << QStringLiteral("IMM: fewer than 2 paired points; not run");
+        return;
+    }
+    std::vector<ImmPoint> out;
+    runImm(rawIn, settings, out);
+    for (std::size_t i = 0; i < out.size(); ++i) {
+        PointResult &p = result.points[i];
+        p.immRaw = out[i].position();
+        p.immRawError = (*p.immRaw - p.truth).norm();
+    }
+    if (cleanIn.size() < 2)
+        return;
+    runImm(cleanIn, settings, out);
+    for (std::size_t j = 0; j < out.size(); ++j) {
+        PointResult &p = result.points[std::size_t(cleanIdx[j])];
+        p.immClean = out[j].position();
+        p.immCleanError = (*p.immClean - p.truth).norm();
+        p.immProbability = out[j].modeProbability;
+    }
 }
 
 } // namespace
@@ -276,6 +327,9 @@ AnalysisResult analyze(const PreparedData &data, const Project &project)
         result.segments.push_back(std::move(sr));
     }
 
+    if (project.filter.imm.enabled)
+        runImmOverFlight(project, result);
+
     std::vector<double> rfRawAll, rfCleanAll;
     rfRawAll.reserve(result.points.size());
     for (const PointResult &p : result.points) {
@@ -297,6 +351,21 @@ AnalysisResult analyze(const PreparedData &data, const Project &project)
     result.cdfSmoothRaw = empiricalCdf(smoothRawAll);
     result.cdfSmoothClean = empiricalCdf(smoothCleanAll);
     result.cdfEkfGated = empiricalCdf(ekfGatedAll);
+    if (project.filter.imm.enabled) {
+        std::vector<double> immRawAll, immCleanAll;
+        for (const PointResult &p : result.points) {
+            if (p.immRaw)
+                immRawAll.push_back(p.immRawError);
+            if (p.immClean)
+                immCleanAll.push_back(p.immCleanError);
+        }
+        result.immRaw = computeErrorStatistics(immRawAll);
+        result.immClean = computeErrorStatistics(immCleanAll);
+        result.cdfImmRaw = empiricalCdf(immRawAll);
+        result.cdfImmClean = empiricalCdf(immCleanAll);
+    } else {
+        result.immRaw = result.immClean = computeErrorStatistics({});
+    }
     return result;
 }
 

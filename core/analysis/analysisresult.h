@@ -12,6 +12,7 @@
 #include <QString>
 #include <QStringList>
 
+#include <array>
 #include <limits>
 #include <optional>
 #include <vector>
@@ -36,6 +37,14 @@ struct PointResult
     std::optional<Eigen::Vector2d> smoothRaw;
     std::optional<Eigen::Vector2d> smoothClean;
     std::optional<Eigen::Vector2d> ekfGated; // the NIS-gated run on the raw data (gating enabled)
+    // The IMM over the whole flight (filter.imm enabled): on all points and on the clean ones.
+    std::optional<Eigen::Vector2d> immRaw;
+    std::optional<Eigen::Vector2d> immClean;
+    double immRawError = std::numeric_limits<double>::quiet_NaN();
+    double immCleanError = std::numeric_limits<double>::quiet_NaN();
+    // Mode probabilities CV, CA, CT of the clean IMM run after this point (NaN for glitches).
+    std::array<double, 3> immProbability { std::numeric_limits<double>::quiet_NaN(),
+        std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN() };
     double ekfRawError = std::numeric_limits<double>::quiet_NaN();
     double ekfCleanError = std::numeric_limits<double>::quiet_NaN();
     double smoothRawError = std::numeric_limits<double>::quiet_NaN();
@@ -80,6 +89,11 @@ struct AnalysisResult
     // data gates by NIS (ekfGated): glitch rejection without ground truth, to compare with cleaning.
     ErrorStatistics rfRaw, rfClean, ekfRaw, ekfClean, smoothRaw, smoothClean, ekfGated;
     EmpiricalCdf cdfRfRaw, cdfRfClean, cdfEkfRaw, cdfEkfClean, cdfSmoothRaw, cdfSmoothClean, cdfEkfGated;
+    // The IMM (filter.imm): no segmentation, q per mode and r from the whole flight's data.
+    ErrorStatistics immRaw, immClean;
+    EmpiricalCdf cdfImmRaw, cdfImmClean;
+    std::array<ProcessNoise, 3> immQ {}; // indexed by MotionModel CV, CA, CT
+    MeasurementNoise immR;
 
     int truthSamples = 0;
     int estimates = 0;

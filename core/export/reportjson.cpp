@@ -88,6 +88,7 @@ QJsonObject buildReportJson(const Project &project, const Experiment &experiment
         QJsonObject { { QStringLiteral("noise"), noiseConventionName(project.filter.noise) },
             { QStringLiteral("gating"), project.filter.gating.enabled },
             { QStringLiteral("smoother"), project.filter.smoother },
+            { QStringLiteral("imm"), project.filter.imm.enabled },
             { QStringLiteral("r_default"), measurementNoisePresetName(project.filter.rDefault) } });
 
     QJsonObject overall { { QStringLiteral("rf_raw"), statisticsToJson(result.rfRaw) },
@@ -100,6 +101,23 @@ QJsonObject buildReportJson(const Project &project, const Experiment &experiment
     }
     if (project.filter.gating.enabled)
         overall.insert(QStringLiteral("ekf_gated"), statisticsToJson(result.ekfGated));
+    if (project.filter.imm.enabled) {
+        overall.insert(QStringLiteral("imm_raw"), statisticsToJson(result.immRaw));
+        overall.insert(QStringLiteral("imm_clean"), statisticsToJson(result.immClean));
+        QJsonObject q;
+        for (const MotionModel m : { MotionModel::CV, MotionModel::CA, MotionModel::CT }) {
+            const ProcessNoise &n = result.immQ[std::size_t(m)];
+            QJsonObject o { { QStringLiteral("x"), n.qx }, { QStringLiteral("y"), n.qy } };
+            if (m == MotionModel::CT)
+                o.insert(QStringLiteral("omega"), n.qOmega);
+            q.insert(motionModelName(m), o);
+        }
+        root.insert(QStringLiteral("imm"),
+            QJsonObject { { QStringLiteral("p_stay"), project.filter.imm.pStay }, { QStringLiteral("q"), q },
+                { QStringLiteral("r"),
+                    QJsonObject { { QStringLiteral("x"), result.immR.rx },
+                        { QStringLiteral("y"), result.immR.ry } } } });
+    }
     root.insert(QStringLiteral("overall"), overall);
 
     QJsonArray segments;

@@ -385,6 +385,11 @@ Expected<Project> parseProject(const QByteArray &json, const QString &path)
     p.filter.gating.maxConsecutive
         = int(r.number(gating, QStringLiteral("max_consecutive"), QStringLiteral("filter.gating"), 3));
     p.filter.smoother = r.boolean(filter, QStringLiteral("smoother"), QStringLiteral("filter"), false);
+    const QJsonObject imm = r.object(filter, QStringLiteral("imm"), QStringLiteral("filter"));
+    p.filter.imm.enabled = r.boolean(imm, QStringLiteral("enabled"), QStringLiteral("filter.imm"), false);
+    p.filter.imm.pStay = r.number(imm, QStringLiteral("p_stay"), QStringLiteral("filter.imm"), 0.95);
+    if (!(p.filter.imm.pStay > 0.0 && p.filter.imm.pStay < 1.0))
+        r.fail(QStringLiteral("\"filter.imm.p_stay\" must be in (0, 1), got %1").arg(p.filter.imm.pStay));
     const QString rDefault = r.string(filter, QStringLiteral("r_default"), QStringLiteral("filter"),
         measurementNoisePresetName(MeasurementNoisePreset::MeanSquare));
     if (const auto preset = parseMeasurementNoisePreset(rDefault))
@@ -392,7 +397,7 @@ Expected<Project> parseProject(const QByteArray &json, const QString &path)
     else
         r.fail(QStringLiteral("\"filter.r_default\" must be \"mean-square\" or \"paper-literal\", got \"%1\"")
                    .arg(rDefault));
-    p.filter.extra = withoutKeys(filter, { "noise", "init", "gating", "smoother", "r_default" });
+    p.filter.extra = withoutKeys(filter, { "noise", "init", "gating", "smoother", "imm", "r_default" });
     {
         FilterSettings check;
         check.init = p.filter.init;
@@ -549,6 +554,9 @@ QByteArray serializeProject(const Project &p, const QString &path)
             { QStringLiteral("probability"), p.filter.gating.probability },
             { QStringLiteral("max_consecutive"), p.filter.gating.maxConsecutive } });
     filter.insert(QStringLiteral("smoother"), p.filter.smoother);
+    filter.insert(QStringLiteral("imm"),
+        QJsonObject { { QStringLiteral("enabled"), p.filter.imm.enabled },
+            { QStringLiteral("p_stay"), p.filter.imm.pStay } });
     filter.insert(QStringLiteral("r_default"), measurementNoisePresetName(p.filter.rDefault));
     root.insert(QStringLiteral("filter"), filter);
 

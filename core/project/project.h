@@ -88,12 +88,22 @@ struct FrameSettings
     QJsonObject extra;
 };
 
+// "filter.imm": an IMM over {CV, CA, CT} on the whole flight, beside the segmented EKF (DESIGN §7).
+// Its q per mode and its r come from the data over the whole flight (as a segment's do).
+struct ImmOptions
+{
+    bool enabled = false;
+    double pStay = 0.95;
+    friend bool operator==(const ImmOptions &, const ImmOptions &) = default;
+};
+
 struct FilterConfig
 {
     NoiseConvention noise = NoiseConvention::Continuous;
     FilterInit init;
     GatingOptions gating;
     bool smoother = false;
+    ImmOptions imm;
     MeasurementNoisePreset rDefault = MeasurementNoisePreset::MeanSquare;
     QJsonObject extra;
 };

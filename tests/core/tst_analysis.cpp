@@ -30,12 +30,13 @@ PreparedData constantAccelerationTruth(double v0, double a, double duration)
     return data;
 }
 
-AnalysisRun demoRun(bool gating)
+AnalysisRun demoRun(bool gating, bool imm = false)
 {
     Expected<Project> project = loadProject(kDemoProject);
     if (!project)
         qFatal("%s", qPrintable(project.error().toString()));
     project->filter.gating.enabled = gating;
+    project->filter.imm.enabled = imm;
     Expected<AnalysisRun> run = runAnalysis(*project);
     if (!run)
         qFatal("%s", qPrintable(run.error().toString()));
@@ -52,6 +53,7 @@ private slots:
     void truthKinematicsOfConstantAcceleration();
     void gatingOffMakesNoGatedRun();
     void gatingAddsARunAndKeepsThePapersRuns();
+    void immRunsOverTheWholeFlight();
 };
 
 void TestAnalysis::truthKinematicsOfConstantAcceleration()
@@ -147,6 +149,64 @@ void TestAnalysis::gatingAddsARunAndKeepsThePapersRuns()
     for (const SegmentResult &s : b.segments)
         if (s.filtered())
             QCOMPARE(s.ekfGated.n, s.n);
+}
+
+void TestAnalysis::immRunsOverTheWholeFlight()
+{
+    const AnalysisRun off = demoRun(false);
+    const AnalysisRun on = demoRun(false, true);
+    const AnalysisResult &a = off.result;
+    const AnalysisResult &b = on.result;
+    QCOMPARE(a.immClean.n, 0);
+    for (const PointResult &p : a.points)
+        QVERIFY(!p.immRaw && !p.immClean && std::isnan(p.immProbability[0]));
+    // The segmented runs do not change.
+    QCOMPARE(b.ekfClean.mean, a.ekfClean.mean);
+    QCOMPARE(b.ekfRaw.mean, a.ekfRaw.mean);
+
+    // Every paired point in the raw IMM run (no segmentation), every clean one in the clean run.
+    QCOMPARE(b.immRaw.n, b.paired);
+    QCOMPARE(b.immClean.n, b.paired - b.cleanedAway);
+    QCOMPARE(int(b.cdfImmClean.x.size()), b.immClean.n);
+    // r from the whole flight's clean errors, as a segment's default: mean of e² per axis.
+    double sx = 0, sy = 0;
+    int n = 0;
+    for (const PointResult &p : b.points)
+        if (p.clean) {
+            sx += (p.rf.x() - p.truth.x()) * (p.rf.x() - p.truth.x());
+            sy += (p.rf.y() - p.truth.y()) * (p.rf.y() - p.truth.y());
+            ++n;
+        }
+    QVERIFY(std::abs(b.immR.rx - sx / n) < 1e-9 * sx / n);
+    QVERIFY(std::abs(b.immR.ry - sy / n) < 1e-9 * sy / n);
+
+    // Mode probabilities sum to one; on the demo's turns (the CT segments) P(CT) is higher on average
+    // than on its straight legs (CV segments).
+    double ctOnTurns = 0, ctOnLegs = 0;
+    int turns = 0, legs = 0;
+    for (const PointResult &p : b.points) {
+        if (!p.clean) {
+            QVERIFY(std::isnan(p.immProbability[0]));
+            continue;
+        }
+        QVERIFY(std::abs(p.immProbability[0] + p.immProbability[1] + p.immProbability[2] - 1.0) < 1e-9);
+        if (p.segment < 0)
+            continue;
+        const SegmentModel model = b.segments[std::size_t(p.segment)].model;
+        if (model == SegmentModel::CT) {
+            ctOnTurns += p.immProbability[2];
+            ++turns;
+        } else if (model == SegmentModel::CV) {
+            ctOnLegs += p.immProbability[2];
+            ++legs;
+        }
+    }
+    QVERIFY(turns > 10 && legs > 10);
+    QVERIFY2(ctOnTurns / turns > ctOnLegs / legs,
+        qPrintable(QStringLiteral("P(CT) turns %1 legs %2").arg(ctOnTurns / turns).arg(ctOnLegs / legs)));
+    // Smoothing through a motion model beats the raw RF positions on the clean data.
+    QVERIFY2(b.immClean.mean < b.rfClean.mean,
+        qPrintable(QStringLiteral("IMM %1 RF %2").arg(b.immClean.mean).arg(b.rfClean.mean)));
 }
 
 QTEST_GUILESS_MAIN(TestAnalysis)

@@ -21,7 +21,7 @@ const char *kExample = R"({
   "cleaning":  {"max_error_m": 55},
   "filter":    {"noise": "discrete", "init": {"sigma_v": 8, "sigma_a": 2, "sigma_omega": 0.2},
                 "gating": {"enabled": true, "probability": 0.95, "max_consecutive": 4},
-                "smoother": true},
+                "smoother": true, "imm": {"enabled": true, "p_stay": 0.9}},
   "segments":  [{"name": "S1", "start_s": 12.0, "end_s": 40.5, "model": "CT",
                  "q": {"x": 0.5, "y": 0.5, "omega": 0.01}, "r": {"x": 60, "y": 60}, "colour": "red"},
                 {"name": "S2", "start_s": 41, "end_s": 60, "model": "excluded"}],
@@ -49,6 +49,8 @@ private slots:
         QVERIFY(p->filter.gating.enabled);
         QCOMPARE(p->filter.gating.maxConsecutive, 4);
         QVERIFY(p->filter.smoother);
+        QVERIFY(p->filter.imm.enabled);
+        QCOMPARE(p->filter.imm.pStay, 0.9);
         QCOMPARE(int(p->segments.size()), 2);
         QCOMPARE(p->segments[0].model, SegmentModel::CT);
         QVERIFY(p->segments[0].q);
@@ -92,6 +94,7 @@ private slots:
         for (std::size_t i = 0; i < p->segments.size(); ++i)
             QVERIFY(again->segments[i] == p->segments[i]);
         QCOMPARE(again->filter.gating.probability, 0.95);
+        QVERIFY(again->filter.imm == p->filter.imm);
         QCOMPARE(serializeProject(*again, target), serializeProject(*p, target));
     }
 
@@ -130,6 +133,9 @@ private slots:
         QTest::newRow("bad sigma") << QByteArray(
             R"({"skytrace":1,"truth":"a","estimates":"b","filter":{"init":{"sigma_v":0}}})")
                                    << QStringLiteral("sigma_v") << 0;
+        QTest::newRow("bad p_stay") << QByteArray(
+            R"({"skytrace":1,"truth":"a","estimates":"b","filter":{"imm":{"enabled":true,"p_stay":1.0}}})")
+                                    << QStringLiteral("filter.imm.p_stay") << 0;
         QTest::newRow("bad threshold")
             << QByteArray(R"({"skytrace":1,"truth":"a","estimates":"b","cleaning":{"max_error_m":-3}})")
             << QStringLiteral("max_error_m") << 0;

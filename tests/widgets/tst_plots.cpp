@@ -60,6 +60,7 @@ private slots:
     void speedHasBandsAndAnnotations();
     void cdfCurvesEndAtOne();
     void cdfVariantsFollowTheProject();
+    void immProbabilitiesOnTheSpeedPlot();
     void segmentGridHasOnePanelPerSegment();
     void switchingBuildersOnOnePlot();
     void buildCost();
@@ -300,6 +301,40 @@ void TestPlots::cdfVariantsFollowTheProject()
     buildCdfPlot(&plot, *run, PlotStyle::screen());
     QCOMPARE(plot.graphCount(), 4);
     QVERIFY(!findPlottable<QCPGraph>(plot, QStringLiteral("ekfGated")));
+}
+
+void TestPlots::immProbabilitiesOnTheSpeedPlot()
+{
+    QCustomPlot plot;
+    plot.resize(900, 400);
+    buildSpeedPlot(&plot, *m_run, PlotStyle::screen());
+    QVERIFY(!findPlottable<QCPGraph>(plot, QStringLiteral("immCT"))); // IMM off in the demo
+    QVERIFY(!plot.yAxis2->tickLabels());
+
+    Project project = m_run->project;
+    project.filter.imm.enabled = true;
+    auto run = runAnalysis(project);
+    QVERIFY2(run, run ? "" : qPrintable(run.error().toString()));
+    buildSpeedPlot(&plot, *run, PlotStyle::screen());
+    const int clean = run->result.paired - run->result.cleanedAway;
+    for (const char *name : { "immCV", "immCA", "immCT" }) {
+        auto *g = findPlottable<QCPGraph>(plot, QLatin1String(name));
+        QVERIFY2(g, name);
+        QCOMPARE(g->dataCount(), clean);
+        QCOMPARE(g->valueAxis(), plot.yAxis2);
+        for (auto it = g->data()->constBegin(); it != g->data()->constEnd(); ++it)
+            QVERIFY(it->value >= 0.0 && it->value <= 1.0);
+    }
+    QVERIFY(plot.yAxis2->tickLabels());
+    QVERIFY(plot.yAxis2->range().contains(1.0));
+    // The CDF gets the IMM curves too.
+    buildCdfPlot(&plot, *run, PlotStyle::screen(), cdfOptionsFor(project));
+    QVERIFY(findPlottable<QCPGraph>(plot, QStringLiteral("immRaw")));
+    QVERIFY(findPlottable<QCPGraph>(plot, QStringLiteral("immClean"))->dataCount() >= clean + 1); // + (0, 0)
+    // Rebuilt without the IMM, the right axis is a plain box side again.
+    buildSpeedPlot(&plot, *m_run, PlotStyle::screen());
+    QVERIFY(!plot.yAxis2->tickLabels());
+    QVERIFY(!findPlottable<QCPGraph>(plot, QStringLiteral("immCV")));
 }
 
 void TestPlots::segmentGridHasOnePanelPerSegment()

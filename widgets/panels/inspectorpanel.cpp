@@ -78,6 +78,16 @@ void InspectorPanel::update()
             + QStringLiteral(" / ")
             + (std::isnan(p.nisClean) ? QStringLiteral("–") : QString::number(p.nisClean, 'f', 2)));
     row(tr("NEES"), std::isnan(p.neesClean) ? QStringLiteral("–") : QString::number(p.neesClean, 'f', 2));
+    if (p.immRaw)
+        row(tr("IMM raw / clean error"),
+            metres(p.immRawError) + QStringLiteral(" / ")
+                + (p.immClean ? metres(p.immCleanError) : QStringLiteral("–")));
+    if (std::isfinite(p.immProbability[0]))
+        row(tr("IMM P(CV / CA / CT)"),
+            QStringLiteral("%1 / %2 / %3")
+                .arg(p.immProbability[0], 0, 'f', 2)
+                .arg(p.immProbability[1], 0, 'f', 2)
+                .arg(p.immProbability[2], 0, 'f', 2));
     if (p.ekfGated) {
         row(tr("EKF gated error"), metres(p.ekfGatedError));
         row(tr("gated"), p.gated ? tr("yes: the gate rejected it") : tr("no"));

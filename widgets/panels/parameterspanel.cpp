@@ -53,6 +53,7 @@ ParametersPanel::ParametersPanel(Document *document, QWidget *parent)
     , m_alignmentMode(new QComboBox(this))
     , m_gating(new QCheckBox(tr("NIS gating (χ², p = 0.99)"), this))
     , m_smoother(new QCheckBox(tr("RTS smoother"), this))
+    , m_imm(new QCheckBox(tr("IMM over CV/CA/CT (whole flight)"), this))
     , m_noise(new QComboBox(this))
 {
     const char *names[] = { "qx", "qy", "qOmega", "rx", "ry" };
@@ -102,6 +103,9 @@ ParametersPanel::ParametersPanel(Document *document, QWidget *parent)
     analysisForm->addRow(tr("Process noise"), m_noise);
     analysisForm->addRow(m_gating);
     analysisForm->addRow(m_smoother);
+    m_imm->setToolTip(tr("An interacting multiple model filter over the whole flight, without "
+                         "segmentation: its CDF curves and mode probabilities on the timeline"));
+    analysisForm->addRow(m_imm);
 
     auto *layout = new QVBoxLayout(this);
     layout->addWidget(m_segmentBox);
@@ -143,6 +147,12 @@ ParametersPanel::ParametersPanel(Document *document, QWidget *parent)
         m_document->undoStack()->push(new SetFilterConfigCommand(
             m_document, filter, on ? tr("Enable smoother") : tr("Disable smoother")));
     });
+    connect(m_imm, &QCheckBox::toggled, this, [this](bool on) {
+        FilterConfig filter = m_document->project().filter;
+        filter.imm.enabled = on;
+        m_document->undoStack()->push(
+            new SetFilterConfigCommand(m_document, filter, on ? tr("Enable IMM") : tr("Disable IMM")));
+    });
     connect(document, &Document::analysisUpdated, this, &ParametersPanel::syncFromDocument);
     connect(document, &Document::projectChanged, this, &ParametersPanel::syncFromDocument);
     connect(
@@ -161,9 +171,9 @@ int ParametersPanel::currentSegment() const
 void ParametersPanel::syncFromDocument()
 {
     std::vector<QSignalBlocker> blockers;
-    for (QWidget *w :
-        std::initializer_list<QWidget *> { m_spins[0], m_spins[1], m_spins[2], m_spins[3], m_spins[4],
-            m_qFromData, m_rFromData, m_threshold, m_offset, m_alignmentMode, m_gating, m_smoother, m_noise })
+    for (QWidget *w : std::initializer_list<QWidget *> { m_spins[0], m_spins[1], m_spins[2], m_spins[3],
+             m_spins[4], m_qFromData, m_rFromData, m_threshold, m_offset, m_alignmentMode, m_gating,
+             m_smoother, m_imm, m_noise })
         blockers.emplace_back(w);
     const Project &project = m_document->project();
     m_threshold->setValue(project.maxErrorM);
@@ -172,6 +182,7 @@ void ParametersPanel::syncFromDocument()
     m_noise->setCurrentIndex(m_noise->findData(int(project.filter.noise)));
     m_gating->setChecked(project.filter.gating.enabled);
     m_smoother->setChecked(project.filter.smoother);
+    m_imm->setChecked(project.filter.imm.enabled);
 
     const int index = currentSegment();
     const bool enabled = index >= 0 && project.segments[std::size_t(index)].model != SegmentModel::Excluded;

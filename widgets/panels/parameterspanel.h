@@ -2,7 +2,7 @@
 
 // ParametersPanel: the filter parameters of the current segment (q_x, q_y, q_ω, r_x, r_y with units,
 // log-scale spin boxes; "from data" switches; "Estimate from truth") and the project-wide analysis
-// settings (glitch threshold, time offset, alignment mode, NIS gating, RTS smoother). Every change is
+// settings (glitch threshold, time offset, alignment mode, NIS gating, RTS smoother, IMM). Every change is
 // an undo command; consecutive spins of one box merge into one step. The boxes are refreshed from the
 // document after every rerun with their signals blocked, so showing a value never creates an edit.
 
@@ -59,6 +59,7 @@ private:
     QComboBox *m_alignmentMode;
     QCheckBox *m_gating;
     QCheckBox *m_smoother;
+    QCheckBox *m_imm;
     QComboBox *m_noise;
 };
 

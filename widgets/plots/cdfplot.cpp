@@ -39,6 +39,7 @@ CdfPlotOptions cdfOptionsFor(const Project &project)
     CdfPlotOptions options;
     options.showSmoother = project.filter.smoother;
     options.showGated = project.filter.gating.enabled;
+    options.showImm = project.filter.imm.enabled;
     return options;
 }
 
@@ -86,6 +87,12 @@ void buildCdfPlot(
     if (options.showGated)
         curves.push_back({ "ekfGated", QStringLiteral("EKF gated"), &r.cdfEkfGated, style.cdfGatedColor,
             Qt::DashDotLine });
+    if (options.showImm) {
+        curves.push_back(
+            { "immRaw", QStringLiteral("IMM raw"), &r.cdfImmRaw, style.cdfRawColor, Qt::DashDotDotLine });
+        curves.push_back({ "immClean", QStringLiteral("IMM clean"), &r.cdfImmClean, style.cdfCleanColor,
+            Qt::DashDotDotLine });
+    }
     for (const Curve &c : curves) {
         QCPGraph *g = plot->addGraph(xa, ya);
         g->setObjectName(QLatin1String(c.name));
@@ -97,6 +104,8 @@ void buildCdfPlot(
             pen.setDashPattern({ 1, 2 });
         else if (c.pen == Qt::DashDotLine)
             pen.setDashPattern({ 5, 2, 1, 2 });
+        else if (c.pen == Qt::DashDotDotLine)
+            pen.setDashPattern({ 6, 2, 1, 2, 1, 2 });
         g->setPen(pen);
         g->setLineStyle(QCPGraph::lsStepLeft);
         g->setAntialiased(true);

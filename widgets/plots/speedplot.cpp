@@ -37,6 +37,55 @@ std::vector<double> truthSpeed(const PreparedData &data)
     return v;
 }
 
+namespace {
+
+// The IMM's mode probabilities against the right axis: probability 1 at the top of the plot.
+void addImmProbabilities(
+    QCustomPlot *plot, QCPAxisRect *rect, const AnalysisResult &result, const PlotStyle &style)
+{
+    QCPAxis *xa = rect->axis(QCPAxis::atBottom);
+    QCPAxis *pa = rect->axis(QCPAxis::atRight);
+    pa->setTicks(true);
+    pa->setTickLabels(true);
+    pa->setLabel(QStringLiteral("IMM mode probability"));
+    pa->setRange(0, 1.0 / 0.97);
+    const struct
+    {
+        SegmentModel model;
+        const char *name;
+        const char *label;
+    } modes[] = { { SegmentModel::CV, "immCV", "P(CV)" }, { SegmentModel::CA, "immCA", "P(CA)" },
+        { SegmentModel::CT, "immCT", "P(CT)" } };
+    for (std::size_t m = 0; m < 3; ++m) {
+        QVector<double> t, p;
+        for (const PointResult &point : result.points)
+            if (std::isfinite(point.immProbability[m])) {
+                t.push_back(point.tS);
+                p.push_back(point.immProbability[m]);
+            }
+        QCPGraph *graph = plot->addGraph(xa, pa);
+        graph->setObjectName(QLatin1String(modes[m].name));
+        graph->setName(QLatin1String(modes[m].label));
+        // The model's band colour, darkened to read as a line on its own band.
+        graph->setPen(QPen(segmentModelColor(modes[m].model).darker(170), style.lineWidth * 0.9));
+        graph->setData(t, p, true);
+        graph->setAntialiased(true);
+    }
+    // A one-row legend for the three modes only, low on the left (over the take-off).
+    for (int i = 0; i < plot->graphCount(); ++i)
+        if (plot->graph(i)->objectName() == QLatin1String("speed"))
+            plot->graph(i)->removeFromLegend();
+    plot->legend->setFillOrder(QCPLayoutGrid::foColumnsFirst);
+    plot->legend->setWrap(3);
+    plot->legend->setFillOrder(QCPLayoutGrid::foColumnsFirst, true);
+    const int index = rect->insetLayout()->elements(false).indexOf(plot->legend);
+    if (index >= 0)
+        rect->insetLayout()->setInsetAlignment(index, Qt::AlignLeft | Qt::AlignBottom);
+    plot->legend->setVisible(true);
+}
+
+} // namespace
+
 void buildSpeedPlot(
     QCustomPlot *plot, const AnalysisRun &run, const PlotStyle &style, const SpeedPlotOptions &options)
 {
@@ -105,6 +154,8 @@ void buildSpeedPlot(
         ya->setRange(0, std::max(1.0, vmax) * 1.03 / (1.0 - headroom));
     rect->axis(QCPAxis::atTop)->setRange(xa->range());
     rect->axis(QCPAxis::atRight)->setRange(ya->range());
+    if (options.showImm && run.project.filter.imm.enabled)
+        addImmProbabilities(plot, rect, run.result, style);
 
     for (std::size_t i = 0; i < segments.size(); ++i) {
         const SegmentResult &s = segments[i];

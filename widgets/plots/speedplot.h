@@ -5,6 +5,7 @@
 // segment names and per-segment "mean ± std m/s" annotations. Pure: clears and refills the plot.
 // Bands are QCPItemRect with objectName "band:<segment index>", annotations QCPItemText
 // "label:<segment index>"; the curve is the graph "speed". A view can make the bands draggable.
+// With the IMM enabled, its mode probabilities are drawn against a right axis (0–1).
 // Cost: ~1 ms for 3,000 truth samples and eleven segments, without the replot.
 
 #include "analysis/analysisrun.h"
@@ -20,6 +21,9 @@ struct SpeedPlotOptions
 {
     bool showBands = true;
     bool showAnnotations = true; // segment name + mean ± std
+    // The IMM's mode probabilities CV / CA / CT (clean run) on the right axis, 0–1: graphs "immCV",
+    // "immCA", "immCT". Drawn only if the run has them (filter.imm enabled).
+    bool showImm = true;
     bool rescale = true;
 };
 

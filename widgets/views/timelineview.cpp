@@ -96,6 +96,16 @@ bool TimelineView::showsSameAs(const AnalysisRun &run) const
     for (std::size_t i = 0; i < p.size(); ++i)
         if (p[i].tS != q[i].tS)
             return false;
+    // The IMM's mode probabilities (NaN where a point has none).
+    if (!(shown.project.filter.imm == run.project.filter.imm))
+        return false;
+    if (run.project.filter.imm.enabled)
+        for (std::size_t i = 0; i < p.size(); ++i)
+            for (std::size_t m = 0; m < 3; ++m) {
+                const double x = p[i].immProbability[m], y = q[i].immProbability[m];
+                if (x != y && !(std::isnan(x) && std::isnan(y)))
+                    return false;
+            }
     return true;
 }
 
