@@ -16,6 +16,30 @@ if(TARGET skytrace_widgets)
         target_compile_definitions(skytrace_app PUBLIC SKYTRACE_WITH_GUI=1)
     endif()
 endif()
+# Translations (DESIGN §1 translations/): lupdate scans the widgets and the app, lrelease compiles the
+# .ts files at build time into :/i18n. `cmake --build build --target update_translations` refreshes
+# the .ts files after strings change.
+if(TARGET skytrace_widgets AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/guiapp.cpp)
+    file(GLOB SKYTRACE_TS_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/translations/skytrace_*.ts)
+    if(SKYTRACE_TS_FILES)
+        get_target_property(_widgets_sources skytrace_widgets SOURCES)
+        get_target_property(_widgets_dir skytrace_widgets SOURCE_DIR)
+        set(_lupdate_sources ${SKYTRACE_APP_SOURCES})
+        foreach(_source ${_widgets_sources})
+            if(IS_ABSOLUTE ${_source})
+                list(APPEND _lupdate_sources ${_source})
+            else()
+                list(APPEND _lupdate_sources ${_widgets_dir}/${_source})
+            endif()
+        endforeach()
+        qt_add_lupdate(skytrace_app TS_FILES ${SKYTRACE_TS_FILES} SOURCES ${_lupdate_sources}
+            OPTIONS -no-obsolete -locations none)
+        qt_add_lrelease(skytrace_app TS_FILES ${SKYTRACE_TS_FILES} QM_FILES_OUTPUT_VARIABLE SKYTRACE_QM_FILES)
+        qt_add_resources(skytrace_app skytrace_translations PREFIX /i18n BASE ${CMAKE_CURRENT_BINARY_DIR}
+            FILES ${SKYTRACE_QM_FILES})
+    endif()
+endif()
+
 target_compile_definitions(skytrace_app PRIVATE
     SKYTRACE_SOURCE_DEMO_DIR="${PROJECT_SOURCE_DIR}/resources/demo")
 skytrace_set_warnings(skytrace_app)

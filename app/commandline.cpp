@@ -32,7 +32,11 @@ CommandLine parseCommandLine(const QStringList &arguments)
         QStringLiteral("WxH"));
     const QCommandLineOption dpi(
         QStringLiteral("dpi"), QStringLiteral("PNG resolution (default 300)."), QStringLiteral("N"));
-    parser.addOptions({ helpOption, versionOption, headless, demo, project, out, formats, size, dpi });
+    const QCommandLineOption language(QStringLiteral("lang"),
+        QStringLiteral("User interface language (de, zh_CN, en; default: the system's or $SKYTRACE_LANG)."),
+        QStringLiteral("LANG"));
+    parser.addOptions(
+        { helpOption, versionOption, headless, demo, project, out, formats, size, dpi, language });
     parser.addPositionalArgument(QStringLiteral("file"), QStringLiteral("A project file to open in the GUI."),
         QStringLiteral("[file]"));
     cl.helpText = parser.helpText();
@@ -45,6 +49,7 @@ CommandLine parseCommandLine(const QStringList &arguments)
     cl.version = parser.isSet(versionOption);
     cl.headless = parser.isSet(headless);
     cl.demo = parser.isSet(demo);
+    cl.language = parser.value(language);
     cl.project = parser.value(project);
     cl.outDir = parser.value(out);
     const QStringList positional = parser.positionalArguments();

@@ -1,7 +1,7 @@
 #pragma once
 
 // The command line of DESIGN §9: parsed into a plain struct, errors as text (exit code 1).
-//   skytrace [--demo | --project FILE | FILE]                     GUI
+//   skytrace [--demo | --project FILE | FILE] [--lang de]         GUI
 //   skytrace --headless (--project FILE | --demo) --out DIR [--formats png,pdf,svg] [--size WxH] [--dpi N]
 
 #include <QSize>
@@ -24,6 +24,7 @@ struct CommandLine
 {
     bool headless = false;
     bool demo = false;
+    QString language; // --lang; empty: $SKYTRACE_LANG, else the system locale
     bool help = false;
     bool version = false;
     QString project;

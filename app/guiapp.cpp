@@ -4,6 +4,7 @@
 #include "headlessrunner.h"
 #include "mainwindow.h"
 #include "skytrace_version.h"
+#include "translations.h"
 
 #include <QApplication>
 #include <QMessageBox>
@@ -31,6 +32,10 @@ int runGuiApplication(int argc, char *argv[], const CommandLine &cl)
         return runHeadless(cl, out, err);
     }
     QApplication::setDesktopFileName(QStringLiteral("io.github.skytrace.Skytrace"));
+    QString language = cl.language;
+    if (language.isEmpty())
+        language = qEnvironmentVariable("SKYTRACE_LANG");
+    installTranslations(&app, language.isEmpty() ? QLocale::system() : QLocale(language));
 
     MainWindow window;
     window.show();

@@ -1,0 +1,738 @@
+<?xml version='1.0' encoding='utf-8'?>
+<!DOCTYPE TS>
+<TS version="2.1" language="de">
+<context>
+    <name>MergeSegmentsCommand</name>
+    <message>
+        <source>Merge %1 with %2</source>
+        <translation>%1 mit %2 zusammenführen</translation>
+    </message>
+</context>
+<context>
+    <name>MoveBoundaryCommand</name>
+    <message>
+        <source>Move start of %1</source>
+        <translation>Anfang von %1 verschieben</translation>
+    </message>
+</context>
+<context>
+    <name>QObject</name>
+    <message>
+        <source>Demo</source>
+        <translation>Demo</translation>
+    </message>
+    <message>
+        <source>The demo experiment is not installed.</source>
+        <translation>Das Demo-Experiment ist nicht installiert.</translation>
+    </message>
+    <message>
+        <source>Truth (UAV GPS)</source>
+        <translation>Referenz (UAV-GPS)</translation>
+    </message>
+    <message>
+        <source>RF estimates</source>
+        <translation>RF-Schätzungen</translation>
+    </message>
+    <message>
+        <source>Sensors</source>
+        <translation>Sensoren</translation>
+    </message>
+</context>
+<context>
+    <name>RemoveSegmentCommand</name>
+    <message>
+        <source>Delete %1</source>
+        <translation>%1 löschen</translation>
+    </message>
+</context>
+<context>
+    <name>SetAlignmentCommand</name>
+    <message>
+        <source>Change alignment</source>
+        <translation>Zeitzuordnung ändern</translation>
+    </message>
+</context>
+<context>
+    <name>SetThresholdCommand</name>
+    <message>
+        <source>Change glitch threshold</source>
+        <translation>Ausreißerschwelle ändern</translation>
+    </message>
+</context>
+<context>
+    <name>SplitSegmentCommand</name>
+    <message>
+        <source>Split %1 at %2 s</source>
+        <translation>%1 bei %2 s teilen</translation>
+    </message>
+</context>
+<context>
+    <name>skytrace::Actions</name>
+    <message>
+        <source>&amp;Import Data…</source>
+        <translation>Daten &amp;importieren…</translation>
+    </message>
+    <message>
+        <source>&amp;Open…</source>
+        <translation>Ö&amp;ffnen…</translation>
+    </message>
+    <message>
+        <source>Open &amp;Demo</source>
+        <translation>&amp;Demo öffnen</translation>
+    </message>
+    <message>
+        <source>&amp;Save</source>
+        <translation>&amp;Speichern</translation>
+    </message>
+    <message>
+        <source>Save &amp;As…</source>
+        <translation>Speichern &amp;unter…</translation>
+    </message>
+    <message>
+        <source>&amp;Export Figures and Tables…</source>
+        <translation>Abbildungen und Tabellen &amp;exportieren…</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>&amp;Beenden</translation>
+    </message>
+    <message>
+        <source>&amp;Undo</source>
+        <translation>&amp;Rückgängig</translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation>&amp;Wiederholen</translation>
+    </message>
+    <message>
+        <source>Open &amp;Recent</source>
+        <translation>&amp;Zuletzt geöffnet</translation>
+    </message>
+</context>
+<context>
+    <name>skytrace::CdfView</name>
+    <message>
+        <source>Logarithmic error axis</source>
+        <translation>Logarithmische Fehlerachse</translation>
+    </message>
+</context>
+<context>
+    <name>skytrace::Document</name>
+    <message>
+        <source>the project has no file name yet; use Save As</source>
+        <translation>das Projekt hat noch keinen Dateinamen; bitte „Speichern unter“ verwenden</translation>
+    </message>
+</context>
+<context>
+    <name>skytrace::ExportDialog</name>
+    <message>
+        <source>Export Figures and Tables</source>
+        <translation>Abbildungen und Tabellen exportieren</translation>
+    </message>
+    <message>
+        <source>Figures</source>
+        <translation>Abbildungen</translation>
+    </message>
+    <message>
+        <source>Formats</source>
+        <translation>Formate</translation>
+    </message>
+    <message>
+        <source>Custom</source>
+        <translation>Benutzerdefiniert</translation>
+    </message>
+    <message>
+        <source>Size</source>
+        <translation>Größe</translation>
+    </message>
+    <message>
+        <source> in</source>
+        <translation> in</translation>
+    </message>
+    <message>
+        <source>Width × height</source>
+        <translation>Breite × Höhe</translation>
+    </message>
+    <message>
+        <source> dpi</source>
+        <translation> dpi</translation>
+    </message>
+    <message>
+        <source>PNG resolution</source>
+        <translation>PNG-Auflösung</translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation>Durchsuchen…</translation>
+    </message>
+    <message>
+        <source>Export to</source>
+        <translation>Exportieren nach</translation>
+    </message>
+    <message>
+        <source>Folder</source>
+        <translation>Ordner</translation>
+    </message>
+    <message>
+        <source>Also tables (CSV, Markdown, LaTeX), points.csv and tracks (GPX, KML, GeoJSON)</source>
+        <translation>Auch Tabellen (CSV, Markdown, LaTeX), points.csv und Tracks (GPX, KML, GeoJSON)</translation>
+    </message>
+    <message>
+        <source>&amp;Export</source>
+        <translation>&amp;Exportieren</translation>
+    </message>
+    <message>
+        <source>Nothing to export: open a project or the demo first.</source>
+        <translation>Nichts zu exportieren: zuerst ein Projekt oder die Demo öffnen.</translation>
+    </message>
+    <message>
+        <source>Export failed: %1</source>
+        <translation>Export fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <source>nothing to export</source>
+        <translation>nichts zu exportieren</translation>
+    </message>
+    <message>
+        <source>cannot create the folder</source>
+        <translation>der Ordner kann nicht angelegt werden</translation>
+    </message>
+    <message numerus="yes">
+        <source>Wrote %n file(s) to %1: %2</source>
+        <translation><numerusform>%n Datei nach %1 geschrieben: %2</numerusform><numerusform>%n Dateien nach %1 geschrieben: %2</numerusform></translation>
+    </message>
+</context>
+<context>
+    <name>skytrace::GlitchesPanel</name>
+    <message>
+        <source>k</source>
+        <translation>k</translation>
+    </message>
+    <message>
+        <source>t [s]</source>
+        <translation>t [s]</translation>
+    </message>
+    <message>
+        <source>RF error [m]</source>
+        <translation>RF-Fehler [m]</translation>
+    </message>
+    <message>
+        <source>NIS</source>
+        <translation>NIS</translation>
+    </message>
+    <message>
+        <source>Why</source>
+        <translation>Grund</translation>
+    </message>
+    <message>
+        <source>over %1 m</source>
+        <translation>über %1 m</translation>
+    </message>
+    <message>
+        <source>gated</source>
+        <translation>verworfen</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n point(s) over the threshold or gated</source>
+        <translation><numerusform>%n Punkt über der Schwelle oder verworfen</numerusform><numerusform>%n Punkte über der Schwelle oder verworfen</numerusform></translation>
+    </message>
+</context>
+<context>
+    <name>skytrace::ImportDialog</name>
+    <message>
+        <source>Import Experiment</source>
+        <translation>Experiment importieren</translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation>Durchsuchen…</translation>
+    </message>
+    <message>
+        <source>Columns:</source>
+        <translation>Spalten:</translation>
+    </message>
+    <message>
+        <source>Tracks (*.csv *.tsv *.txt *.gpx *.kml *.geojson *.json *.gpkg *.shp);;All files (*)</source>
+        <translation>Tracks (*.csv *.tsv *.txt *.gpx *.kml *.geojson *.json *.gpkg *.shp);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>Choose a file.</source>
+        <translation>Eine Datei wählen.</translation>
+    </message>
+    <message>
+        <source>%1: no such file</source>
+        <translation>%1: Datei nicht gefunden</translation>
+    </message>
+    <message>
+        <source>Format: %1 (read on import)</source>
+        <translation>Format: %1 (wird beim Import gelesen)</translation>
+    </message>
+    <message>
+        <source>Detected preset: %1 · time format: %2 · delimiter: %3</source>
+        <translation>Erkannte Vorlage: %1 · Zeitformat: %2 · Trennzeichen: %3</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>keine</translation>
+    </message>
+    <message>
+        <source>unknown</source>
+        <translation>unbekannt</translation>
+    </message>
+    <message>
+        <source>auto: %1</source>
+        <translation>automatisch: %1</translation>
+    </message>
+</context>
+<context>
+    <name>skytrace::InspectorPanel</name>
+    <message>
+        <source>Click a point in the trajectory or the timeline.</source>
+        <translation>Einen Punkt in der Trajektorie oder der Zeitleiste anklicken.</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>keine</translation>
+    </message>
+    <message>
+        <source>k</source>
+        <translation>k</translation>
+    </message>
+    <message>
+        <source>time</source>
+        <translation>Zeit</translation>
+    </message>
+    <message>
+        <source>UTC</source>
+        <translation>UTC</translation>
+    </message>
+    <message>
+        <source>segment</source>
+        <translation>Segment</translation>
+    </message>
+    <message>
+        <source>truth</source>
+        <translation>Referenz</translation>
+    </message>
+    <message>
+        <source>RF</source>
+        <translation>RF</translation>
+    </message>
+    <message>
+        <source>RF error</source>
+        <translation>RF-Fehler</translation>
+    </message>
+    <message>
+        <source> (glitch)</source>
+        <translation> (Ausreißer)</translation>
+    </message>
+    <message>
+        <source>EKF raw error</source>
+        <translation>EKF-Fehler (Rohdaten)</translation>
+    </message>
+    <message>
+        <source>EKF clean error</source>
+        <translation>EKF-Fehler (bereinigt)</translation>
+    </message>
+    <message>
+        <source>NIS raw / clean</source>
+        <translation>NIS roh / bereinigt</translation>
+    </message>
+    <message>
+        <source>NEES</source>
+        <translation>NEES</translation>
+    </message>
+    <message>
+        <source>IMM raw / clean error</source>
+        <translation>IMM-Fehler roh / bereinigt</translation>
+    </message>
+    <message>
+        <source>IMM P(CV / CA / CT)</source>
+        <translation>IMM P(CV / CA / CT)</translation>
+    </message>
+    <message>
+        <source>EKF gated error</source>
+        <translation>EKF-Fehler (mit Gating)</translation>
+    </message>
+    <message>
+        <source>gated</source>
+        <translation>verworfen</translation>
+    </message>
+    <message>
+        <source>yes: the gate rejected it</source>
+        <translation>ja: vom Gate verworfen</translation>
+    </message>
+    <message>
+        <source>no</source>
+        <translation>nein</translation>
+    </message>
+</context>
+<context>
+    <name>skytrace::LoadProgress</name>
+    <message>
+        <source>Loading</source>
+        <translation>Laden</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <source>Loading %1…</source>
+        <translation>%1 wird geladen…</translation>
+    </message>
+</context>
+<context>
+    <name>skytrace::MainWindow</name>
+    <message>
+        <source>Segments</source>
+        <translation>Segmente</translation>
+    </message>
+    <message>
+        <source>Statistics</source>
+        <translation>Statistik</translation>
+    </message>
+    <message>
+        <source>Parameters</source>
+        <translation>Parameter</translation>
+    </message>
+    <message>
+        <source>Point</source>
+        <translation>Punkt</translation>
+    </message>
+    <message>
+        <source>Glitches</source>
+        <translation>Ausreißer</translation>
+    </message>
+    <message>
+        <source>&amp;File</source>
+        <translation>&amp;Datei</translation>
+    </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation>&amp;Bearbeiten</translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation>&amp;Ansicht</translation>
+    </message>
+    <message>
+        <source>Demo</source>
+        <translation>Demo</translation>
+    </message>
+    <message>
+        <source>The demo experiment is not installed.</source>
+        <translation>Das Demo-Experiment ist nicht installiert.</translation>
+    </message>
+    <message>
+        <source>Cannot open project</source>
+        <translation>Projekt kann nicht geöffnet werden</translation>
+    </message>
+    <message>
+        <source>Opened %1</source>
+        <translation>%1 geöffnet</translation>
+    </message>
+    <message>
+        <source>Open Project</source>
+        <translation>Projekt öffnen</translation>
+    </message>
+    <message>
+        <source>Cannot save</source>
+        <translation>Speichern nicht möglich</translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation>%1 gespeichert</translation>
+    </message>
+    <message>
+        <source>Save Project As</source>
+        <translation>Projekt speichern unter</translation>
+    </message>
+    <message>
+        <source>Unsaved changes</source>
+        <translation>Ungespeicherte Änderungen</translation>
+    </message>
+    <message>
+        <source>Save the changes to %1?</source>
+        <translation>Änderungen an %1 speichern?</translation>
+    </message>
+    <message>
+        <source>Cannot import</source>
+        <translation>Import nicht möglich</translation>
+    </message>
+    <message>
+        <source>Recover unsaved work</source>
+        <translation>Ungespeicherte Arbeit wiederherstellen</translation>
+    </message>
+    <message>
+        <source>Skytrace did not exit cleanly last time. Restore the unsaved changes of %1?</source>
+        <translation>Skytrace wurde zuletzt nicht ordnungsgemäß beendet. Die ungespeicherten Änderungen an %1 wiederherstellen?</translation>
+    </message>
+    <message>
+        <source>Cannot recover</source>
+        <translation>Wiederherstellung nicht möglich</translation>
+    </message>
+</context>
+<context>
+    <name>skytrace::ParametersPanel</name>
+    <message>
+        <source>Segment</source>
+        <translation>Segment</translation>
+    </message>
+    <message>
+        <source>q ω</source>
+        <translation>q ω</translation>
+    </message>
+    <message>
+        <source>q from truth (default)</source>
+        <translation>q aus der Referenz (Standard)</translation>
+    </message>
+    <message>
+        <source>r from clean errors (default)</source>
+        <translation>r aus bereinigten Fehlern (Standard)</translation>
+    </message>
+    <message>
+        <source>Estimate from truth</source>
+        <translation>Aus der Referenz schätzen</translation>
+    </message>
+    <message>
+        <source>NIS gating (χ², p = 0.99)</source>
+        <translation>NIS-Gating (χ², p = 0,99)</translation>
+    </message>
+    <message>
+        <source>RTS smoother</source>
+        <translation>RTS-Glätter</translation>
+    </message>
+    <message>
+        <source>IMM over CV/CA/CT (whole flight)</source>
+        <translation>IMM über CV/CA/CT (ganzer Flug)</translation>
+    </message>
+    <message>
+        <source>q x</source>
+        <translation>q x</translation>
+    </message>
+    <message>
+        <source>q y</source>
+        <translation>q y</translation>
+    </message>
+    <message>
+        <source>r x</source>
+        <translation>r x</translation>
+    </message>
+    <message>
+        <source>r y</source>
+        <translation>r y</translation>
+    </message>
+    <message>
+        <source>Set q from the truth inside the segment and r from its clean RF errors (DESIGN §6) as explicit values</source>
+        <translation>q aus der Referenz im Segment und r aus dessen bereinigten RF-Fehlern (DESIGN §6) als feste Werte setzen</translation>
+    </message>
+    <message>
+        <source>Analysis</source>
+        <translation>Analyse</translation>
+    </message>
+    <message>
+        <source>RF errors above this are glitches: not in the clean set</source>
+        <translation>RF-Fehler darüber sind Ausreißer: nicht in den bereinigten Daten</translation>
+    </message>
+    <message>
+        <source>Added to every estimate time before pairing with the truth</source>
+        <translation>Wird vor der Zuordnung zur Referenz zu jeder Schätzzeit addiert</translation>
+    </message>
+    <message>
+        <source>Glitch threshold</source>
+        <translation>Ausreißerschwelle</translation>
+    </message>
+    <message>
+        <source>Time offset</source>
+        <translation>Zeitversatz</translation>
+    </message>
+    <message>
+        <source>Pairing</source>
+        <translation>Zuordnung</translation>
+    </message>
+    <message>
+        <source>Process noise</source>
+        <translation>Prozessrauschen</translation>
+    </message>
+    <message>
+        <source>An interacting multiple model filter over the whole flight, without segmentation: its CDF curves and mode probabilities on the timeline</source>
+        <translation>Ein Interacting-Multiple-Model-Filter über den ganzen Flug, ohne Segmentierung: seine Verteilungskurven und Modus-Wahrscheinlichkeiten in der Zeitleiste</translation>
+    </message>
+    <message>
+        <source>Change noise convention</source>
+        <translation>Rauschkonvention ändern</translation>
+    </message>
+    <message>
+        <source>Enable gating</source>
+        <translation>Gating einschalten</translation>
+    </message>
+    <message>
+        <source>Disable gating</source>
+        <translation>Gating ausschalten</translation>
+    </message>
+    <message>
+        <source>Enable smoother</source>
+        <translation>Glätter einschalten</translation>
+    </message>
+    <message>
+        <source>Disable smoother</source>
+        <translation>Glätter ausschalten</translation>
+    </message>
+    <message>
+        <source>Enable IMM</source>
+        <translation>IMM einschalten</translation>
+    </message>
+    <message>
+        <source>Disable IMM</source>
+        <translation>IMM ausschalten</translation>
+    </message>
+    <message>
+        <source>Segment (select one)</source>
+        <translation>Segment (eines auswählen)</translation>
+    </message>
+    <message>
+        <source>Segment %1 · %2</source>
+        <translation>Segment %1 · %2</translation>
+    </message>
+    <message>
+        <source>Change %1 of %2</source>
+        <translation>%1 von %2 ändern</translation>
+    </message>
+    <message>
+        <source>q of %1 from data</source>
+        <translation>q von %1 aus den Daten</translation>
+    </message>
+    <message>
+        <source>r of %1 from data</source>
+        <translation>r von %1 aus den Daten</translation>
+    </message>
+    <message>
+        <source>Estimate %1 from truth</source>
+        <translation>%1 aus der Referenz schätzen</translation>
+    </message>
+</context>
+<context>
+    <name>skytrace::SegmentsPanel</name>
+    <message>
+        <source>Delete</source>
+        <translation>Löschen</translation>
+    </message>
+    <message>
+        <source>Delete the selected segment (its points are no longer filtered)</source>
+        <translation>Das gewählte Segment löschen (seine Punkte werden nicht mehr gefiltert)</translation>
+    </message>
+    <message>
+        <source>Merge with next</source>
+        <translation>Mit nächstem zusammenführen</translation>
+    </message>
+    <message>
+        <source>Edit segment %1</source>
+        <translation>Segment %1 bearbeiten</translation>
+    </message>
+</context>
+<context>
+    <name>skytrace::StatisticsPanel</name>
+    <message>
+        <source>Copy as LaTeX</source>
+        <translation>Als LaTeX kopieren</translation>
+    </message>
+    <message>
+        <source>Copy as Markdown</source>
+        <translation>Als Markdown kopieren</translation>
+    </message>
+</context>
+<context>
+    <name>skytrace::StatusSummary</name>
+    <message>
+        <source>No experiment open</source>
+        <translation>Kein Experiment geöffnet</translation>
+    </message>
+    <message>
+        <source>K = %1 paired · %2 cleaned away (&gt; %3 m) · %4 unpaired</source>
+        <translation>K = %1 zugeordnet · %2 entfernt (&gt; %3 m) · %4 ohne Partner</translation>
+    </message>
+    <message>
+        <source> · %1 gated</source>
+        <translation> · %1 verworfen</translation>
+    </message>
+    <message>
+        <source> · last rerun %1 ms</source>
+        <translation> · letzter Lauf %1 ms</translation>
+    </message>
+    <message>
+        <source> · rerunning…</source>
+        <translation> · rechnet…</translation>
+    </message>
+</context>
+<context>
+    <name>skytrace::TimelineView</name>
+    <message>
+        <source>Click: split the segment · Ctrl+click: select the nearest point · drag a boundary: move it · drag: select a time span · right-click: model, merge, delete · wheel: zoom · Shift+drag: pan</source>
+        <translation>Klick: Segment teilen · Strg+Klick: nächsten Punkt wählen · Grenze ziehen: verschieben · Ziehen: Zeitspanne wählen · Rechtsklick: Modell, zusammenführen, löschen · Mausrad: zoomen · Umschalt+Ziehen: verschieben</translation>
+    </message>
+    <message>
+        <source>Move end of %1</source>
+        <translation>Ende von %1 verschieben</translation>
+    </message>
+    <message>
+        <source>Set %1 to %2</source>
+        <translation>%1 auf %2 setzen</translation>
+    </message>
+    <message>
+        <source>Constant velocity (CV)</source>
+        <translation>Konstante Geschwindigkeit (CV)</translation>
+    </message>
+    <message>
+        <source>Constant acceleration (CA)</source>
+        <translation>Konstante Beschleunigung (CA)</translation>
+    </message>
+    <message>
+        <source>Coordinated turn (CT)</source>
+        <translation>Koordinierte Kurve (CT)</translation>
+    </message>
+    <message>
+        <source>Exclude</source>
+        <translation>Ausschließen</translation>
+    </message>
+    <message>
+        <source>Split here</source>
+        <translation>Hier teilen</translation>
+    </message>
+    <message>
+        <source>Merge with next</source>
+        <translation>Mit nächstem zusammenführen</translation>
+    </message>
+    <message>
+        <source>Delete segment</source>
+        <translation>Segment löschen</translation>
+    </message>
+    <message>
+        <source>No segment here</source>
+        <translation>Hier ist kein Segment</translation>
+    </message>
+    <message>
+        <source>Show whole flight</source>
+        <translation>Ganzen Flug zeigen</translation>
+    </message>
+</context>
+<context>
+    <name>skytrace::TrajectoryView</name>
+    <message>
+        <source>EKF on raw data</source>
+        <translation>EKF auf Rohdaten</translation>
+    </message>
+    <message>
+        <source>EKF on clean data</source>
+        <translation>EKF auf bereinigten Daten</translation>
+    </message>
+    <message>
+        <source>Colour truth by segment</source>
+        <translation>Referenz nach Segment einfärben</translation>
+    </message>
+    <message>
+        <source>Fit trajectory</source>
+        <translation>Trajektorie einpassen</translation>
+    </message>
+</context>
+</TS>

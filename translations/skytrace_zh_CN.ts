@@ -1,0 +1,742 @@
+<?xml version='1.0' encoding='utf-8'?>
+<!DOCTYPE TS>
+<TS version="2.1" language="zh_CN">
+<context>
+    <name>MergeSegmentsCommand</name>
+    <message>
+        <source>Merge %1 with %2</source>
+        <translation type="unfinished" />
+    </message>
+</context>
+<context>
+    <name>MoveBoundaryCommand</name>
+    <message>
+        <source>Move start of %1</source>
+        <translation type="unfinished" />
+    </message>
+</context>
+<context>
+    <name>QObject</name>
+    <message>
+        <source>Demo</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>The demo experiment is not installed.</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Truth (UAV GPS)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>RF estimates</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Sensors</source>
+        <translation type="unfinished" />
+    </message>
+</context>
+<context>
+    <name>RemoveSegmentCommand</name>
+    <message>
+        <source>Delete %1</source>
+        <translation type="unfinished" />
+    </message>
+</context>
+<context>
+    <name>SetAlignmentCommand</name>
+    <message>
+        <source>Change alignment</source>
+        <translation type="unfinished" />
+    </message>
+</context>
+<context>
+    <name>SetThresholdCommand</name>
+    <message>
+        <source>Change glitch threshold</source>
+        <translation type="unfinished" />
+    </message>
+</context>
+<context>
+    <name>SplitSegmentCommand</name>
+    <message>
+        <source>Split %1 at %2 s</source>
+        <translation type="unfinished" />
+    </message>
+</context>
+<context>
+    <name>skytrace::Actions</name>
+    <message>
+        <source>&amp;Import Data…</source>
+        <translation>导入数据(&amp;I)…</translation>
+    </message>
+    <message>
+        <source>&amp;Open…</source>
+        <translation>打开(&amp;O)…</translation>
+    </message>
+    <message>
+        <source>Open &amp;Demo</source>
+        <translation>打开演示(&amp;D)</translation>
+    </message>
+    <message>
+        <source>&amp;Save</source>
+        <translation>保存(&amp;S)</translation>
+    </message>
+    <message>
+        <source>Save &amp;As…</source>
+        <translation>另存为(&amp;A)…</translation>
+    </message>
+    <message>
+        <source>&amp;Export Figures and Tables…</source>
+        <translation>导出图表(&amp;E)…</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>退出(&amp;Q)</translation>
+    </message>
+    <message>
+        <source>&amp;Undo</source>
+        <translation>撤销(&amp;U)</translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation>重做(&amp;R)</translation>
+    </message>
+    <message>
+        <source>Open &amp;Recent</source>
+        <translation>最近打开(&amp;R)</translation>
+    </message>
+</context>
+<context>
+    <name>skytrace::CdfView</name>
+    <message>
+        <source>Logarithmic error axis</source>
+        <translation type="unfinished" />
+    </message>
+</context>
+<context>
+    <name>skytrace::Document</name>
+    <message>
+        <source>the project has no file name yet; use Save As</source>
+        <translation type="unfinished" />
+    </message>
+</context>
+<context>
+    <name>skytrace::ExportDialog</name>
+    <message>
+        <source>Export Figures and Tables</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Figures</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Formats</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Custom</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Size</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source> in</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Width × height</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source> dpi</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>PNG resolution</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Export to</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Folder</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Also tables (CSV, Markdown, LaTeX), points.csv and tracks (GPX, KML, GeoJSON)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>&amp;Export</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Nothing to export: open a project or the demo first.</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Export failed: %1</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>nothing to export</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>cannot create the folder</source>
+        <translation type="unfinished" />
+    </message>
+    <message numerus="yes">
+        <source>Wrote %n file(s) to %1: %2</source>
+        <translation type="unfinished">
+            <numerusform />
+        </translation>
+    </message>
+</context>
+<context>
+    <name>skytrace::GlitchesPanel</name>
+    <message>
+        <source>k</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>t [s]</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>RF error [m]</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>NIS</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Why</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>over %1 m</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>gated</source>
+        <translation type="unfinished" />
+    </message>
+    <message numerus="yes">
+        <source>%n point(s) over the threshold or gated</source>
+        <translation type="unfinished">
+            <numerusform />
+        </translation>
+    </message>
+</context>
+<context>
+    <name>skytrace::ImportDialog</name>
+    <message>
+        <source>Import Experiment</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Columns:</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Tracks (*.csv *.tsv *.txt *.gpx *.kml *.geojson *.json *.gpkg *.shp);;All files (*)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Choose a file.</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>%1: no such file</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Format: %1 (read on import)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Detected preset: %1 · time format: %2 · delimiter: %3</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>none</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>unknown</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>auto: %1</source>
+        <translation type="unfinished" />
+    </message>
+</context>
+<context>
+    <name>skytrace::InspectorPanel</name>
+    <message>
+        <source>Click a point in the trajectory or the timeline.</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>none</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>k</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>time</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>UTC</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>segment</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>truth</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>RF</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>RF error</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source> (glitch)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>EKF raw error</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>EKF clean error</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>NIS raw / clean</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>NEES</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>IMM raw / clean error</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>IMM P(CV / CA / CT)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>EKF gated error</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>gated</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>yes: the gate rejected it</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>no</source>
+        <translation type="unfinished" />
+    </message>
+</context>
+<context>
+    <name>skytrace::LoadProgress</name>
+    <message>
+        <source>Loading</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>取消</translation>
+    </message>
+    <message>
+        <source>Loading %1…</source>
+        <translation type="unfinished" />
+    </message>
+</context>
+<context>
+    <name>skytrace::MainWindow</name>
+    <message>
+        <source>Segments</source>
+        <translation>航段</translation>
+    </message>
+    <message>
+        <source>Statistics</source>
+        <translation>统计</translation>
+    </message>
+    <message>
+        <source>Parameters</source>
+        <translation>参数</translation>
+    </message>
+    <message>
+        <source>Point</source>
+        <translation>点</translation>
+    </message>
+    <message>
+        <source>Glitches</source>
+        <translation>异常点</translation>
+    </message>
+    <message>
+        <source>&amp;File</source>
+        <translation>文件(&amp;F)</translation>
+    </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation>编辑(&amp;E)</translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation>视图(&amp;V)</translation>
+    </message>
+    <message>
+        <source>Demo</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>The demo experiment is not installed.</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Cannot open project</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Opened %1</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Open Project</source>
+        <translation>打开项目</translation>
+    </message>
+    <message>
+        <source>Cannot save</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Save Project As</source>
+        <translation>项目另存为</translation>
+    </message>
+    <message>
+        <source>Unsaved changes</source>
+        <translation>未保存的更改</translation>
+    </message>
+    <message>
+        <source>Save the changes to %1?</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Cannot import</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Recover unsaved work</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Skytrace did not exit cleanly last time. Restore the unsaved changes of %1?</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Cannot recover</source>
+        <translation type="unfinished" />
+    </message>
+</context>
+<context>
+    <name>skytrace::ParametersPanel</name>
+    <message>
+        <source>Segment</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>q ω</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>q from truth (default)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>r from clean errors (default)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Estimate from truth</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>NIS gating (χ², p = 0.99)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>RTS smoother</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>IMM over CV/CA/CT (whole flight)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>q x</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>q y</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>r x</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>r y</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Set q from the truth inside the segment and r from its clean RF errors (DESIGN §6) as explicit values</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Analysis</source>
+        <translation>分析</translation>
+    </message>
+    <message>
+        <source>RF errors above this are glitches: not in the clean set</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Added to every estimate time before pairing with the truth</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Glitch threshold</source>
+        <translation>异常阈值</translation>
+    </message>
+    <message>
+        <source>Time offset</source>
+        <translation>时间偏移</translation>
+    </message>
+    <message>
+        <source>Pairing</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Process noise</source>
+        <translation>过程噪声</translation>
+    </message>
+    <message>
+        <source>An interacting multiple model filter over the whole flight, without segmentation: its CDF curves and mode probabilities on the timeline</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Change noise convention</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Enable gating</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Disable gating</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Enable smoother</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Disable smoother</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Enable IMM</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Disable IMM</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Segment (select one)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Segment %1 · %2</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Change %1 of %2</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>q of %1 from data</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>r of %1 from data</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Estimate %1 from truth</source>
+        <translation type="unfinished" />
+    </message>
+</context>
+<context>
+    <name>skytrace::SegmentsPanel</name>
+    <message>
+        <source>Delete</source>
+        <translation>删除</translation>
+    </message>
+    <message>
+        <source>Delete the selected segment (its points are no longer filtered)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Merge with next</source>
+        <translation>与下一段合并</translation>
+    </message>
+    <message>
+        <source>Edit segment %1</source>
+        <translation type="unfinished" />
+    </message>
+</context>
+<context>
+    <name>skytrace::StatisticsPanel</name>
+    <message>
+        <source>Copy as LaTeX</source>
+        <translation>复制为 LaTeX</translation>
+    </message>
+    <message>
+        <source>Copy as Markdown</source>
+        <translation>复制为 Markdown</translation>
+    </message>
+</context>
+<context>
+    <name>skytrace::StatusSummary</name>
+    <message>
+        <source>No experiment open</source>
+        <translation>未打开实验</translation>
+    </message>
+    <message>
+        <source>K = %1 paired · %2 cleaned away (&gt; %3 m) · %4 unpaired</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source> · %1 gated</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source> · last rerun %1 ms</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source> · rerunning…</source>
+        <translation type="unfinished" />
+    </message>
+</context>
+<context>
+    <name>skytrace::TimelineView</name>
+    <message>
+        <source>Click: split the segment · Ctrl+click: select the nearest point · drag a boundary: move it · drag: select a time span · right-click: model, merge, delete · wheel: zoom · Shift+drag: pan</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Move end of %1</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Set %1 to %2</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Constant velocity (CV)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Constant acceleration (CA)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Coordinated turn (CT)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Exclude</source>
+        <translation>排除</translation>
+    </message>
+    <message>
+        <source>Split here</source>
+        <translation>在此拆分</translation>
+    </message>
+    <message>
+        <source>Merge with next</source>
+        <translation>与下一段合并</translation>
+    </message>
+    <message>
+        <source>Delete segment</source>
+        <translation>删除航段</translation>
+    </message>
+    <message>
+        <source>No segment here</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Show whole flight</source>
+        <translation type="unfinished" />
+    </message>
+</context>
+<context>
+    <name>skytrace::TrajectoryView</name>
+    <message>
+        <source>EKF on raw data</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>EKF on clean data</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Colour truth by segment</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Fit trajectory</source>
+        <translation type="unfinished" />
+    </message>
+</context>
+</TS>
