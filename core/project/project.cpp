@@ -452,9 +452,21 @@ Expected<Project> parseProject(const QByteArray &json, const QString &path)
         if (const auto message = p.validateSegments())
             r.fail(*message);
     }
+    if (root.contains(QStringLiteral("basemap"))) {
+        const QJsonObject bm = r.object(root, QStringLiteral("basemap"), QString());
+        const QString rel = r.string(bm, QStringLiteral("path"), QStringLiteral("basemap"), QString());
+        if (rel.isEmpty())
+            r.fail(QStringLiteral("\"basemap.path\" is missing"));
+        BasemapSpec spec;
+        spec.path = resolve(base, rel);
+        spec.opacity = r.number(bm, QStringLiteral("opacity"), QStringLiteral("basemap"), 0.8);
+        if (!(spec.opacity >= 0.0 && spec.opacity <= 1.0))
+            r.fail(QStringLiteral("\"basemap.opacity\" must be in [0, 1], got %1").arg(spec.opacity));
+        p.basemap = spec;
+    }
     p.extra = withoutKeys(root,
-        { "skytrace", "truth", "estimates", "sensors", "frame", "alignment", "cleaning", "filter",
-            "segments" });
+        { "skytrace", "truth", "estimates", "sensors", "frame", "alignment", "cleaning", "filter", "segments",
+            "basemap" });
     p.alignmentExtra = withoutKeys(alignment, { "mode", "tolerance_s", "max_gap_s", "offset_s" });
     p.cleaningExtra = withoutKeys(cleaning, { "max_error_m" });
 
@@ -542,6 +554,10 @@ QByteArray serializeProject(const Project &p, const QString &path)
     QJsonObject cleaning = p.cleaningExtra;
     cleaning.insert(QStringLiteral("max_error_m"), p.maxErrorM);
     root.insert(QStringLiteral("cleaning"), cleaning);
+    if (p.basemap)
+        root.insert(QStringLiteral("basemap"),
+            QJsonObject { { QStringLiteral("path"), base.relativeFilePath(p.basemap->path) },
+                { QStringLiteral("opacity"), p.basemap->opacity } });
 
     QJsonObject filter = p.filter.extra;
     filter.insert(QStringLiteral("noise"), noiseConventionName(p.filter.noise));

@@ -108,6 +108,14 @@ struct FilterConfig
     QJsonObject extra;
 };
 
+// "basemap": a georeferenced raster drawn under the trajectory (path relative to the project file).
+struct BasemapSpec
+{
+    QString path; // absolute once loaded
+    double opacity = 0.8; // 0…1
+    friend bool operator==(const BasemapSpec &, const BasemapSpec &) = default;
+};
+
 struct Project
 {
     static constexpr int kVersion = 1;
@@ -123,6 +131,7 @@ struct Project
     FrameSettings frame;
     AlignmentSettings alignment;
     double maxErrorM = 60.0; // cleaning threshold
+    std::optional<BasemapSpec> basemap;
     FilterConfig filter;
     std::vector<Segment> segments;
 

@@ -2,6 +2,7 @@
 // QCustomPlot (named plottables, bands, panels), that rebuilding replaces instead of accumulating
 // and keeps the axis rect, equal scale, and the truth speed against a closed form.
 
+#include "geotiff.h"
 #include "plots/cdfplot.h"
 #include "plots/qcpinclude.h"
 #include "plots/segmentcolors.h"
@@ -10,6 +11,7 @@
 #include "plots/trajectoryplot.h"
 
 #include <QElapsedTimer>
+#include <QTemporaryDir>
 #include <QtTest>
 
 #include <cmath>
@@ -61,6 +63,7 @@ private slots:
     void cdfCurvesEndAtOne();
     void cdfVariantsFollowTheProject();
     void immProbabilitiesOnTheSpeedPlot();
+    void basemapUnderTheTrajectory();
     void segmentGridHasOnePanelPerSegment();
     void switchingBuildersOnOnePlot();
     void buildCost();
@@ -335,6 +338,53 @@ void TestPlots::immProbabilitiesOnTheSpeedPlot()
     buildSpeedPlot(&plot, *m_run, PlotStyle::screen());
     QVERIFY(!plot.yAxis2->tickLabels());
     QVERIFY(!findPlottable<QCPGraph>(plot, QStringLiteral("immCV")));
+}
+
+void TestPlots::basemapUnderTheTrajectory()
+{
+    // A 1e-5° WGS84 raster around the demo's frame origin.
+    QTemporaryDir dir;
+    const GeoPoint origin = m_run->data.frame->origin();
+    skytrace::test::TestRaster raster;
+    raster.width = 800;
+    raster.height = 600;
+    raster.crs = QStringLiteral("EPSG:4326");
+    raster.geoTransform = { origin.lon - 0.004, 1e-5, 0.0, origin.lat + 0.003, 0.0, -1e-5 };
+    const QString path = dir.filePath(QStringLiteral("ortho.tif"));
+    QVERIFY(skytrace::test::writeGeoTiff(path, raster));
+
+    AnalysisRun run = *m_run;
+    run.project.basemap = BasemapSpec { path, 0.5 };
+    QCustomPlot plot;
+    plot.resize(700, 500);
+    buildTrajectoryPlot(&plot, run, PlotStyle::screen());
+    QCPItemPixmap *map = nullptr;
+    for (int i = 0; i < plot.itemCount(); ++i)
+        if (plot.item(i)->objectName() == QLatin1String("basemap"))
+            map = qobject_cast<QCPItemPixmap *>(plot.item(i));
+    QVERIFY(map);
+    QCOMPARE(map->layer()->name(), QStringLiteral("basemap"));
+    QVERIFY(map->layer()->index() < plot.layer(QStringLiteral("grid"))->index());
+    // The north-west corner of the raster is where the frame puts it (within a pixel).
+    const Eigen::Vector2d nw = run.data.frame->toLocal(origin.lat + 0.003, origin.lon - 0.004);
+    QVERIFY(std::abs(map->topLeft->coords().x() - nw.x()) < 1.5);
+    QVERIFY(std::abs(map->topLeft->coords().y() - nw.y()) < 1.5);
+    // Opacity 0.5 on an opaque raster.
+    const QImage image = map->pixmap().toImage();
+    QVERIFY(std::abs(qAlpha(image.pixel(image.width() / 2, image.height() / 2)) - 128) <= 1);
+    // The trajectory's series are all still there, above it.
+    QVERIFY(findPlottable<QCPCurve>(plot, QStringLiteral("truth")));
+
+    // A broken basemap is a message in the plot, not a failed figure.
+    run.project.basemap = BasemapSpec { dir.filePath(QStringLiteral("missing.tif")), 0.8 };
+    buildTrajectoryPlot(&plot, run, PlotStyle::screen());
+    QCPItemText *error = nullptr;
+    for (int i = 0; i < plot.itemCount(); ++i)
+        if (plot.item(i)->objectName() == QLatin1String("basemap:error"))
+            error = qobject_cast<QCPItemText *>(plot.item(i));
+    QVERIFY(error);
+    QVERIFY(error->text().contains(QStringLiteral("missing.tif")));
+    QVERIFY(findPlottable<QCPCurve>(plot, QStringLiteral("truth")));
 }
 
 void TestPlots::segmentGridHasOnePanelPerSegment()

@@ -1,5 +1,6 @@
 #include "plots/trajectoryplot.h"
 
+#include "plots/basemaplayer.h"
 #include "plots/plotlayout.h"
 
 #include "data/track.h"
@@ -297,6 +298,8 @@ void buildTrajectoryPlot(
     rect->axis(QCPAxis::atBottom)->setLabel(QStringLiteral("x east (m)"));
     rect->axis(QCPAxis::atLeft)->setLabel(QStringLiteral("y north (m)"));
     fillTrajectoryAxisRect(plot, rect, run, style, options);
+    if (options.showBasemap)
+        addBasemap(plot, rect, run);
     fitLegendColumns(plot->legend, plot->width());
     plot->legend->setVisible(options.showLegend);
 }

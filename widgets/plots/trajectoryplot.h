@@ -25,6 +25,7 @@ struct TrajectoryPlotOptions
     bool showSensors = true;
     bool showStartEnd = true;
     bool showLegend = true;
+    bool showBasemap = true; // the project's basemap raster, if it has one (buildTrajectoryPlot only)
     bool rescale = true; // false keeps the current axis ranges (live reruns keep the zoom)
     double glitchThresholdM = -1; // < 0: the run's max_error_m
     int segment = -1; // >= 0: only this segment's time span (the grid panels)

@@ -1,0 +1,19 @@
+#pragma once
+
+// The project's basemap (core/geo/basemap.h) under the trajectory: loaded once per (file, its
+// modification time, frame) and kept as a pixmap with the project's opacity applied, then placed as a
+// QCPItemPixmap (objectName "basemap") on a layer "basemap" between the axis background and the
+// grid. A basemap that cannot be loaded puts a one-line message (item "basemap:error") in the corner
+// instead of failing the plot.
+
+#include "analysis/analysisrun.h"
+
+class QCustomPlot;
+class QCPAxisRect;
+
+namespace skytrace {
+
+// Adds the basemap of run.project (if any) to rect; returns true if one was drawn.
+bool addBasemap(QCustomPlot *plot, QCPAxisRect *rect, const AnalysisRun &run);
+
+} // namespace skytrace
