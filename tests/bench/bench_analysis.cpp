@@ -61,11 +61,12 @@ const AnalysisRun &demoRun()
     return run;
 }
 
-void reanalyze(benchmark::State &state, const AnalysisRun &run, bool gatingAndSmoother)
+void reanalyze(benchmark::State &state, const AnalysisRun &run, bool gatingAndSmoother, bool imm = false)
 {
     Project project = run.project;
     project.filter.gating.enabled = gatingAndSmoother;
     project.filter.smoother = gatingAndSmoother;
+    project.filter.imm.enabled = imm;
     for (auto _ : state) {
         AnalysisResult result = analyze(run.data, project);
         benchmark::DoNotOptimize(result.ekfClean.mean);
@@ -78,6 +79,10 @@ void BM_Reanalyze_Demo(benchmark::State &state) { reanalyze(state, demoRun(), fa
 void BM_Reanalyze_Demo_GatingSmoother(benchmark::State &state) { reanalyze(state, demoRun(), true); }
 void BM_Reanalyze_OneHour(benchmark::State &state) { reanalyze(state, oneHourRun(), false); }
 void BM_Reanalyze_OneHour_GatingSmoother(benchmark::State &state) { reanalyze(state, oneHourRun(), true); }
+
+// Everything on: the gated run, the smoother and the IMM over the whole flight (raw and clean).
+void BM_Reanalyze_Demo_All(benchmark::State &state) { reanalyze(state, demoRun(), true, true); }
+void BM_Reanalyze_OneHour_All(benchmark::State &state) { reanalyze(state, oneHourRun(), true, true); }
 
 void BM_Prepare_Demo(benchmark::State &state)
 {
@@ -94,5 +99,7 @@ BENCHMARK(BM_Reanalyze_Demo)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Reanalyze_Demo_GatingSmoother)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Reanalyze_OneHour)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Reanalyze_OneHour_GatingSmoother)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Reanalyze_Demo_All)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Reanalyze_OneHour_All)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Prepare_Demo)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();
