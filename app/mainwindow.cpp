@@ -4,6 +4,7 @@
 #include "demolocator.h"
 #include "dialogs/exportdialog.h"
 #include "dialogs/importdialog.h"
+#include "dialogs/loadprogress.h"
 #include "document/autosaver.h"
 #include "document/document.h"
 #include "panels/glitchespanel.h"
@@ -65,12 +66,13 @@ MainWindow::MainWindow(QWidget *parent)
     createDocks();
     createMenus();
     statusBar()->addPermanentWidget(new StatusSummary(m_document, this));
+    new LoadProgress(m_document, this);
 
     connect(m_document, &Document::filePathChanged, this, &MainWindow::updateTitle);
     connect(m_document, &Document::modifiedChanged, this, &MainWindow::updateTitle);
     connect(m_actions, &Actions::recentFileTriggered, this, [this](const QString &path) {
         if (maybeSave())
-            openProject(path);
+            openInBackground(path);
     });
     updateTitle();
     resize(1600, 1000);
@@ -142,7 +144,7 @@ void MainWindow::createMenus()
         if (demo.isEmpty())
             showError(tr("Demo"), tr("The demo experiment is not installed."));
         else if (maybeSave())
-            openProject(demo);
+            openInBackground(demo);
     });
     connect(m_actions->save, &QAction::triggered, this, &MainWindow::save);
     connect(m_actions->saveAs, &QAction::triggered, this, &MainWindow::saveAs);
@@ -179,9 +181,22 @@ bool MainWindow::openProject(const QString &path, bool quiet)
             m_lastError = status.error().toString();
         return false;
     }
+    projectOpened(path);
+    return true;
+}
+
+void MainWindow::openInBackground(const QString &path)
+{
+    LoadTask *task = m_document->openAsync(path);
+    connect(task, &LoadTask::succeeded, this, [this, path] { projectOpened(path); });
+    connect(task, &LoadTask::failed, this,
+        [this](const Error &error) { showError(tr("Cannot open project"), error.toString()); });
+}
+
+void MainWindow::projectOpened(const QString &path)
+{
     m_actions->addRecentFile(path);
     statusBar()->showMessage(tr("Opened %1").arg(QFileInfo(path).fileName()), 5000);
-    return true;
 }
 
 void MainWindow::openDialog()
@@ -190,7 +205,7 @@ void MainWindow::openDialog()
         return;
     const QString path = QFileDialog::getOpenFileName(this, tr("Open Project"), QString(), kProjectFilter);
     if (!path.isEmpty())
-        openProject(path);
+        openInBackground(path);
 }
 
 bool MainWindow::save()
@@ -243,20 +258,20 @@ void MainWindow::importFiles(const QStringList &files)
     dialog.setFiles(files);
     if (dialog.exec() != QDialog::Accepted)
         return;
-    const Status status = m_document->load(dialog.project(), true);
-    if (!status) {
-        showError(tr("Cannot import"), status.error().toString());
-        return;
-    }
-    // A new experiment starts as one CV segment over the whole flight, ready to be split.
-    if (m_document->project().segments.empty() && m_document->preparedData()
-        && !m_document->preparedData()->truthT.empty()) {
-        Segment whole;
-        whole.name = QStringLiteral("S1");
-        whole.startS = 0.0;
-        whole.endS = m_document->preparedData()->truthT.back();
-        m_document->insertSegment(0, whole);
-    }
+    LoadTask *task = m_document->loadAsync(dialog.project(), true);
+    connect(task, &LoadTask::failed, this,
+        [this](const Error &error) { showError(tr("Cannot import"), error.toString()); });
+    connect(task, &LoadTask::succeeded, this, [this] {
+        // A new experiment starts as one CV segment over the whole flight, ready to be split.
+        if (m_document->project().segments.empty() && m_document->preparedData()
+            && !m_document->preparedData()->truthT.empty()) {
+            Segment whole;
+            whole.name = QStringLiteral("S1");
+            whole.startS = 0.0;
+            whole.endS = m_document->preparedData()->truthT.back();
+            m_document->insertSegment(0, whole);
+        }
+    });
 }
 
 void MainWindow::offerRecovery()
@@ -307,7 +322,7 @@ void MainWindow::dropEvent(QDropEvent *event)
     event->acceptProposedAction();
     if (files.size() == 1 && isProjectFile(files.first())) {
         if (maybeSave())
-            openProject(files.first());
+            openInBackground(files.first());
         return;
     }
     importFiles(files);

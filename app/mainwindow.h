@@ -5,6 +5,8 @@
 // inspector) in docks, and handles the file life cycle — open, save, save as, recent files, import,
 // drag-and-drop, dirty marker, autosave and recovery. Everything else lives in the views and panels.
 // A file that cannot be opened shows a message naming file, line and problem; the open work stays.
+// What the user opens (menu, recent files, demo, import, drop) loads in the background with a
+// progress dialog (LoadProgress); openProject() and the recovery load synchronously.
 
 #include <QMainWindow>
 
@@ -62,6 +64,9 @@ private:
     bool save();
     bool saveAs();
     void openDialog();
+    // The user's ways to open a project: in the background, with progress and Cancel.
+    void openInBackground(const QString &path);
+    void projectOpened(const QString &path);
     void importFiles(const QStringList &files = {});
     void showError(const QString &title, const QString &message);
 

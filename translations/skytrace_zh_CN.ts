@@ -378,10 +378,6 @@
         <translation type="unfinished" />
     </message>
     <message>
-        <source>Cancel</source>
-        <translation>取消</translation>
-    </message>
-    <message>
         <source>Loading %1…</source>
         <translation type="unfinished" />
     </message>

@@ -1,6 +1,12 @@
 #include "analysis/experiment.h"
 
 #include "io/trackreader.h"
+#include "util/progress.h"
+
+#include <QFileInfo>
+
+#include <algorithm>
+#include <array>
 
 namespace skytrace {
 
@@ -16,28 +22,76 @@ ReadOptions readOptionsFor(const InputSpec &input)
     return o;
 }
 
-Expected<Experiment> loadExperiment(const Project &project)
+namespace {
+
+// The part of the overall progress each input gets: its share of the bytes to read.
+struct ProgressPlan
 {
+    std::array<double, 4> bounds { 0.0, 0.0, 0.0, 1.0 }; // truth [0]–[1], estimates [1]–[2], sensors [2]–[3]
+
+    explicit ProgressPlan(const Project &project)
+    {
+        const bool sensorsFile = !project.sensorsInline && !project.sensorsFile.path.isEmpty();
+        // At least one byte each, so that an empty or missing file still has a range.
+        const std::array<double, 3> sizes = { double(
+                                                  std::max<qint64>(QFileInfo(project.truth.path).size(), 1)),
+            double(std::max<qint64>(QFileInfo(project.estimates.path).size(), 1)),
+            sensorsFile ? double(std::max<qint64>(QFileInfo(project.sensorsFile.path).size(), 1)) : 0.0 };
+        const double total = sizes[0] + sizes[1] + sizes[2];
+        bounds[1] = sizes[0] / total;
+        bounds[2] = (sizes[0] + sizes[1]) / total;
+    }
+};
+
+QString readingStage(const QString &path)
+{
+    return QStringLiteral("Reading %1").arg(QFileInfo(path).fileName());
+}
+
+} // namespace
+
+Expected<Experiment> loadExperiment(const Project &project, ProgressReporter *progress)
+{
+    const ProgressPlan plan(project);
     Experiment e;
-    auto truth
-        = readTrack(project.truth.path, InputRole::Truth, readOptionsFor(project.truth), &e.truthReport);
-    if (!truth)
-        return truth.error();
-    e.truth = std::move(truth).value();
-    auto estimates = readTrack(
-        project.estimates.path, InputRole::Estimates, readOptionsFor(project.estimates), &e.estimatesReport);
-    if (!estimates)
-        return estimates.error();
-    e.estimates = std::move(estimates).value();
+    {
+        ProgressReporter::Range range(
+            progress, plan.bounds[0], plan.bounds[1], readingStage(project.truth.path));
+        ReadOptions options = readOptionsFor(project.truth);
+        options.progress = progress;
+        auto truth = readTrack(project.truth.path, InputRole::Truth, options, &e.truthReport);
+        if (!truth)
+            return truth.error();
+        e.truth = std::move(truth).value();
+    }
+    if (ProgressReporter::isCancelled(progress))
+        return cancelledError(project.truth.path);
+    {
+        ProgressReporter::Range range(
+            progress, plan.bounds[1], plan.bounds[2], readingStage(project.estimates.path));
+        ReadOptions options = readOptionsFor(project.estimates);
+        options.progress = progress;
+        auto estimates = readTrack(project.estimates.path, InputRole::Estimates, options, &e.estimatesReport);
+        if (!estimates)
+            return estimates.error();
+        e.estimates = std::move(estimates).value();
+    }
+    if (ProgressReporter::isCancelled(progress))
+        return cancelledError(project.estimates.path);
     if (project.sensorsInline) {
         e.sensors = project.inlineSensors;
     } else if (!project.sensorsFile.path.isEmpty()) {
-        auto sensors
-            = readSensors(project.sensorsFile.path, readOptionsFor(project.sensorsFile), &e.sensorsReport);
+        ProgressReporter::Range range(
+            progress, plan.bounds[2], plan.bounds[3], readingStage(project.sensorsFile.path));
+        ReadOptions options = readOptionsFor(project.sensorsFile);
+        options.progress = progress;
+        auto sensors = readSensors(project.sensorsFile.path, options, &e.sensorsReport);
         if (!sensors)
             return sensors.error();
         e.sensors = std::move(sensors).value();
     }
+    if (progress)
+        progress->finish();
     return e;
 }
 

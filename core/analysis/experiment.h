@@ -3,6 +3,8 @@
 // The raw inputs of one experiment as read from the project's files, with what the readers reported.
 // loadExperiment() is the only place that touches the input files; everything after it is pure
 // computation. On failure the Error names the file, the line and the problem (exit code 2 headless).
+// With a ProgressReporter, each file gets its share of the range by size ("Reading truth.csv", then
+// the estimates, then the sensors); after a cancel the Error is cancelledError().
 
 #include "data/track.h"
 #include "io/readoptions.h"
@@ -12,6 +14,8 @@
 #include <vector>
 
 namespace skytrace {
+
+class ProgressReporter;
 
 struct Experiment
 {
@@ -25,6 +29,6 @@ struct Experiment
 
 ReadOptions readOptionsFor(const InputSpec &input);
 
-Expected<Experiment> loadExperiment(const Project &project);
+Expected<Experiment> loadExperiment(const Project &project, ProgressReporter *progress = nullptr);
 
 } // namespace skytrace

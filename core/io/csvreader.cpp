@@ -10,6 +10,12 @@ CsvReader::CsvReader(QIODevice *device, qsizetype blockSize)
     , m_blockSize(std::max<qsizetype>(blockSize, 4))
 { }
 
+void CsvReader::setProgress(ProgressReporter *progress)
+{
+    m_progress = progress;
+    m_deviceSize = progress && !m_device->isSequential() ? m_device->size() : 0;
+}
+
 bool CsvReader::fill()
 {
     if (m_eof)
@@ -19,6 +25,15 @@ bool CsvReader::fill()
         m_consumedBefore += m_pos;
         m_end -= m_pos;
         m_pos = 0;
+    }
+    if (m_progress) { // once per block: nothing in the per-record path
+        if (m_deviceSize > 0)
+            m_progress->report(double(m_consumedBefore) / double(m_deviceSize));
+        if (m_progress->isCancelled()) {
+            m_error = cancelledError();
+            m_eof = true;
+            return false;
+        }
     }
     if (m_buffer.empty())
         m_buffer.resize(size_t(m_blockSize));
@@ -32,6 +47,8 @@ bool CsvReader::fill()
     }
     if (n == 0) {
         m_eof = true;
+        if (m_progress)
+            m_progress->finish();
         return false;
     }
     m_end += qsizetype(n);

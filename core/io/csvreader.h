@@ -7,9 +7,12 @@
 // ends, blank lines and '#' comment lines (skipped).
 // The device is not owned and must stay open while reading. Field views are valid until the next
 // call to next(). Failures (I/O error, binary data, UTF-16, an unterminated quote) end the
-// iteration; error() then says what and where.
+// iteration; error() then says what and where. With a ProgressReporter (not owned) it reports the
+// bytes consumed / device size before reading each block and 1 at the end, and a cancel ends the
+// iteration with cancelledError() at the next block.
 
 #include "util/expected.h"
+#include "util/progress.h"
 
 #include <QIODevice>
 
@@ -24,6 +27,9 @@ class CsvReader
 {
 public:
     explicit CsvReader(QIODevice *device, qsizetype blockSize = qsizetype(4) << 20);
+
+    // Before start(); null = no reporting. Sequential devices (no size) only report the end.
+    void setProgress(ProgressReporter *progress);
 
     // Reads the first block, skips a BOM, rejects binary data and detects the delimiter
     // (delimiter 0 = detect). Fails on an I/O error or when the data is not text.
@@ -69,6 +75,8 @@ private:
 
     QIODevice *m_device;
     qsizetype m_blockSize;
+    ProgressReporter *m_progress = nullptr;
+    qint64 m_deviceSize = 0; // for progress; 0 = unknown
     std::vector<char> m_buffer;
     qsizetype m_pos = 0; // first unconsumed byte
     qsizetype m_end = 0; // end of valid data

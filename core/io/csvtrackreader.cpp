@@ -72,6 +72,7 @@ struct CsvSession
     Status open(QIODevice *device, const ReadOptions &options)
     {
         csv = std::make_unique<CsvReader>(device);
+        csv->setProgress(options.progress);
         if (Status s = csv->start(delimiterFromOption(options.delimiter)); !s) {
             Error e = s.error();
             e.file = path;

@@ -6,6 +6,7 @@
 #include "io/inputfile.h"
 
 #include "util/gdalhandles.h"
+#include "util/progress.h"
 #include <cpl_error.h>
 #include <gdal.h>
 
@@ -97,15 +98,19 @@ bool isPointLayer(OGRLayerH layer)
     return t == wkbPoint || t == wkbUnknown;
 }
 
-// GPX: the named layers in order of preference; others: the first point layer.
-OGRLayerH chooseLayer(GDALDatasetH ds, bool gpx, bool forSensors)
+// GPX: the named layers in order of preference; others: the first point layer. `count` = the
+// chosen GPX layer's feature count (GPX must be counted to know that a layer is not empty).
+OGRLayerH chooseLayer(GDALDatasetH ds, bool gpx, bool forSensors, GIntBig &count)
 {
     if (gpx) {
         static constexpr const char *kForSensors[] = { "waypoints", "track_points", "route_points" };
         static constexpr const char *kForTracks[] = { "track_points", "route_points", "waypoints" };
         for (const char *name : forSensors ? kForSensors : kForTracks) {
             OGRLayerH layer = GDALDatasetGetLayerByName(ds, name);
-            if (layer && OGR_L_GetFeatureCount(layer, TRUE) > 0)
+            if (!layer)
+                continue;
+            count = OGR_L_GetFeatureCount(layer, TRUE);
+            if (count > 0)
                 return layer;
         }
         return nullptr;
@@ -125,7 +130,20 @@ struct OpenedLayer
     OGRLayerH layer = nullptr;
     TransformPtr toWgs84; // null when the layer is WGS84 (or has no CRS) already
     bool gpx = false;
+    GIntBig featureCount = -1; // -1 = unknown without a scan (then no fraction is reported)
 };
+
+// Every kProgressEvery features: the fraction of the layer read; false when the read must stop.
+constexpr qint64 kProgressEvery = 4096;
+
+bool continueReading(ProgressReporter *progress, qint64 featureNumber, GIntBig count)
+{
+    if (!progress || featureNumber % kProgressEvery != 0)
+        return true;
+    if (count > 0)
+        progress->report(double(featureNumber) / double(count));
+    return !progress->isCancelled();
+}
 
 Expected<OpenedLayer> openLayer(const QString &path, const ReadOptions &options, bool forSensors)
 {
@@ -144,11 +162,13 @@ Expected<OpenedLayer> openLayer(const QString &path, const ReadOptions &options,
             path);
     GDALDriverH used = GDALGetDatasetDriver(out.dataset.get());
     out.gpx = used && QLatin1String(GDALGetDriverShortName(used)) == QLatin1String("GPX");
-    out.layer = chooseLayer(out.dataset.get(), out.gpx, forSensors);
+    out.layer = chooseLayer(out.dataset.get(), out.gpx, forSensors, out.featureCount);
     if (!out.layer)
         return makeError(out.gpx ? QStringLiteral("GPX has no track points, route points or waypoints")
                                  : QStringLiteral("no layer with point features"),
             path);
+    if (!out.gpx)
+        out.featureCount = OGR_L_GetFeatureCount(out.layer, FALSE);
     if (OGRSpatialReferenceH src = OGR_L_GetSpatialRef(out.layer)) {
         SrsPtr wgs84(OSRNewSpatialReference(nullptr));
         OSRImportFromEPSG(wgs84.get(), 4326);
@@ -211,6 +231,8 @@ Expected<Track> GdalReader::readTrack(
     const QString &path, InputRole role, const ReadOptions &options, ReadReport *report)
 {
     QuietGdalErrors quiet;
+    if (ProgressReporter::isCancelled(options.progress))
+        return cancelledError(path);
     auto opened = openLayer(path, options, false);
     if (!opened)
         return opened.error();
@@ -286,7 +308,7 @@ Expected<Track> GdalReader::readTrack(
     rep.preset = opened->gpx ? QStringLiteral("gpx") : QStringLiteral("ogr");
     rep.timeFormat = ogrDateTime ? QStringLiteral("ogr datetime") : TimeParser::formatName(parser.format());
     Q_UNUSED(role);
-    const GIntBig count = OGR_L_GetFeatureCount(layer, FALSE);
+    const GIntBig count = opened->featureCount;
     if (count > 0)
         collector.reserve(size_t(count));
 
@@ -297,6 +319,8 @@ Expected<Track> GdalReader::readTrack(
         if (!feature)
             break;
         ++featureNumber;
+        if (!continueReading(options.progress, featureNumber, count))
+            return cancelledError(path);
         collector.countRow();
         const QString where = QStringLiteral("feature %1").arg(featureNumber);
         GeoFix fix;
@@ -363,6 +387,8 @@ Expected<Track> GdalReader::readTrack(
         return makeError(
             QStringLiteral("the layer \"%1\" has no features").arg(QString::fromUtf8(OGR_L_GetName(layer))),
             path);
+    if (options.progress)
+        options.progress->finish();
     return collector.finishTrack();
 }
 
@@ -370,6 +396,8 @@ Expected<std::vector<Sensor>> GdalReader::readSensors(
     const QString &path, const ReadOptions &options, ReadReport *report)
 {
     QuietGdalErrors quiet;
+    if (ProgressReporter::isCancelled(options.progress))
+        return cancelledError(path);
     auto opened = openLayer(path, options, true);
     if (!opened)
         return opened.error();
@@ -390,6 +418,8 @@ Expected<std::vector<Sensor>> GdalReader::readSensors(
         if (!feature)
             break;
         ++featureNumber;
+        if (!continueReading(options.progress, featureNumber, opened->featureCount))
+            return cancelledError(path);
         collector.countRow();
         const QString where = QStringLiteral("feature %1").arg(featureNumber);
         Sensor sensor;
@@ -419,6 +449,8 @@ Expected<std::vector<Sensor>> GdalReader::readSensors(
     if (Status s = collector.checkRows(qint64(sensors.size())); !s)
         return s.error();
     collector.report().rowsKept = qint64(sensors.size());
+    if (options.progress)
+        options.progress->finish();
     return sensors;
 }
 

@@ -8,6 +8,8 @@
 // features with a name field. Non-WGS84 layers are reprojected to EPSG:4326 (lon/lat order).
 // GDAL handles live in unique_ptrs with deleters; GDAL's own messages are silenced and the last
 // one goes into the Error. Stateless and safe to call from any thread (one dataset per call).
+// ReadOptions::progress hears the features read / the layer's count every 4096 features (GDAL's own
+// parse at open and the GPX feature count are not reported) and can stop the read there.
 
 #include "data/track.h"
 #include "io/readoptions.h"

@@ -4,6 +4,7 @@
 #include "io/fixcollector.h"
 #include "io/inputfile.h"
 #include "io/numberparser.h"
+#include "util/progress.h"
 
 #include <QFile>
 #include <QXmlStreamReader>
@@ -68,7 +69,12 @@ KmlPoint parseTuple(const QString &text, QChar separator)
     return p;
 }
 
-Expected<KmlContent> parseKml(const QString &path)
+// Progress and cancel every kProgressEvery XML tokens or points.
+constexpr qint64 kProgressEvery = 4096;
+// The share of the XML parse in a track read (the conversion of the points is the rest).
+constexpr double kParseShare = 0.7;
+
+Expected<KmlContent> parseKml(const QString &path, ProgressReporter *progress)
 {
     if (Status s = checkInputFile(path); !s)
         return s.error();
@@ -82,7 +88,15 @@ Expected<KmlContent> parseKml(const QString &path)
     bool sawKml = false;
     size_t trackStart = 0, coordIndex = 0;
     qint64 trackLine = 0;
+    const qint64 fileSize = file.size();
+    qint64 tokens = 0;
     while (!xml.atEnd()) {
+        if (progress && ++tokens % kProgressEvery == 0) {
+            if (fileSize > 0)
+                progress->report(double(file.pos()) / double(fileSize));
+            if (progress->isCancelled())
+                return cancelledError(path);
+        }
         const QXmlStreamReader::TokenType token = xml.readNext();
         if (token == QXmlStreamReader::StartElement) {
             const QString name = xml.name().toString();
@@ -159,7 +173,11 @@ Expected<Track> KmlReader::readTrack(
     const QString &path, InputRole role, const ReadOptions &options, ReadReport *report)
 {
     Q_UNUSED(role);
-    auto content = parseKml(path);
+    ProgressReporter *const progress = options.progress;
+    Expected<KmlContent> content = [&] {
+        ProgressReporter::Range parsing(progress, 0.0, kParseShare);
+        return parseKml(path, progress);
+    }();
     if (!content)
         return content.error();
     std::vector<TimedText> timed = content->trackPoints;
@@ -204,7 +222,13 @@ Expected<Track> KmlReader::readTrack(
     collector.report().preset = QStringLiteral("kml");
     collector.report().timeFormat = TimeParser::formatName(parser.format());
     collector.reserve(timed.size());
+    ProgressReporter::Range converting(progress, kParseShare, 1.0);
     for (size_t i = 0; i < timed.size(); ++i) {
+        if (progress && i % kProgressEvery == 0 && i > 0) {
+            progress->report(double(i) / double(timed.size()));
+            if (progress->isCancelled())
+                return cancelledError(path);
+        }
         const TimedText &t = timed[i];
         collector.countRow();
         const bool isTrack = i < content->trackPoints.size();
@@ -229,13 +253,15 @@ Expected<Track> KmlReader::readTrack(
         }
         collector.add(fix);
     }
+    if (progress)
+        progress->finish();
     return collector.finishTrack();
 }
 
 Expected<std::vector<Sensor>> KmlReader::readSensors(
     const QString &path, const ReadOptions &options, ReadReport *report)
 {
-    auto content = parseKml(path);
+    auto content = parseKml(path, options.progress);
     if (!content)
         return content.error();
     FixCollector collector(path, options.maxBadRowFraction, report);
@@ -266,6 +292,8 @@ Expected<std::vector<Sensor>> KmlReader::readSensors(
     if (Status s = collector.checkRows(qint64(sensors.size())); !s)
         return s.error();
     collector.report().rowsKept = qint64(sensors.size());
+    if (options.progress)
+        options.progress->finish();
     return sensors;
 }
 

@@ -4,7 +4,9 @@
 // Placemark Points with <name> as sensors, and gx:Track (<when> + <gx:coord> "lon lat alt") — or
 // Points with a <TimeStamp><when> — as timed tracks. A KML that holds only LineStrings has no
 // times: reading a track from it is an Error saying so, with the line of the first LineString.
-// Stateless; XML errors become an Error with the reader's line number.
+// Stateless; XML errors become an Error with the reader's line number. ReadOptions::progress hears
+// the bytes parsed (the first 70 % of a track read) and the points converted, every 4096 XML tokens
+// or points, and can stop the read there.
 
 #include "data/track.h"
 #include "io/readoptions.h"

@@ -1,7 +1,8 @@
 #pragma once
 
 // Options and report of the input readers (DESIGN §2, project keys of §8). Plain values: the
-// caller owns them; readers fill a ReadReport when given one and never keep pointers to either.
+// caller owns them; readers fill a ReadReport when given one and never keep pointers to either
+// (nor to ReadOptions::progress, which must outlive the read).
 
 #include <QDate>
 #include <QDateTime>
@@ -11,6 +12,8 @@
 #include <QStringList>
 
 namespace skytrace {
+
+class ProgressReporter;
 
 enum class InputRole
 {
@@ -32,6 +35,9 @@ struct ReadOptions
     QDateTime timeBase; // base of relative times (overrides `date`)
     QString delimiter; // CSV: empty = detect among , ; TAB |
     double maxBadRowFraction = 0.05; // more invalid rows than this is a file error
+    // Optional, caller-owned: told the fraction of the file read (per CSV block, per few thousand
+    // features or KML elements); when cancelled the read ends with cancelledError().
+    ProgressReporter *progress = nullptr;
 };
 
 // What a reader did. `messages` holds the first kMaxMessages row problems as "file:line: problem";

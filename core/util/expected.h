@@ -18,6 +18,7 @@ struct Error
     QString file; // path as the user gave it; empty when not about a file
     qint64 line = 0; // 1-based line number, 0 = not about one line
     QString message; // what is wrong, in words a user understands
+    bool cancelled = false; // the user stopped the work (message "cancelled"): not a problem to show
 
     // "file:line: message" (parts omitted when unknown): the one line the headless run prints.
     QString toString() const
@@ -37,6 +38,16 @@ inline Error makeError(QString message, QString file = {}, qint64 line = 0)
 {
     return Error { std::move(file), line, std::move(message) };
 }
+
+// What a read stopped through ProgressReporter::cancel() returns.
+inline Error cancelledError(QString file = {})
+{
+    Error e { std::move(file), 0, QStringLiteral("cancelled") };
+    e.cancelled = true;
+    return e;
+}
+
+inline bool isCancelled(const Error &error) noexcept { return error.cancelled; }
 
 // A value or an Error. Minimal on purpose: C++20 has no std::expected and clang 14 (fuzzers) cannot
 // compile libstdc++'s C++23 one.

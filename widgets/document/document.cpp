@@ -41,27 +41,72 @@ Status Document::open(const QString &path)
 
 Status Document::load(Project project, bool markModified)
 {
-    if (auto problem = project.validateSegments())
-        return makeError(*problem, project.filePath);
-    Expected<Experiment> experiment = loadExperiment(project);
-    if (!experiment)
-        return experiment.error();
-    Expected<PreparedData> data = prepareData(*experiment, project);
-    if (!data)
-        return data.error();
+    ProgressReporter noProgress;
+    Expected<LoadTask::Result> result = LoadTask::run({}, std::move(project), markModified, noProgress);
+    if (!result)
+        return result.error();
+    cancelLoad(); // this is newer than a background load still running
+    install(std::move(*result));
+    return Ok {};
+}
 
-    QElapsedTimer timer;
-    timer.start();
-    m_project = std::move(project);
-    m_experiment = std::make_shared<const Experiment>(std::move(*experiment));
-    m_data = std::make_shared<const PreparedData>(std::move(*data));
-    auto run = makeAnalysisRun(*m_experiment, *m_data, m_project);
+LoadTask *Document::openAsync(const QString &path)
+{
+    return startLoad(new LoadTask(
+        path, [this](LoadTask::Result &&result) { install(std::move(result)); }, this));
+}
+
+LoadTask *Document::loadAsync(Project project, bool markModified)
+{
+    return startLoad(new LoadTask(
+        std::move(project), markModified, [this](LoadTask::Result &&result) { install(std::move(result)); },
+        this));
+}
+
+LoadTask *Document::startLoad(LoadTask *task)
+{
+    cancelLoad();
+    m_loading = task;
+    const auto finished = [this, task] {
+        if (m_loading == task)
+            m_loading = nullptr;
+    };
+    connect(task, &LoadTask::progress, this, &Document::loadProgress);
+    connect(task, &LoadTask::succeeded, this, [this, finished] {
+        finished();
+        emit loadSucceeded();
+    });
+    connect(task, &LoadTask::failed, this, [this, finished](const Error &error) {
+        finished();
+        emit loadFailed(error);
+    });
+    connect(task, &LoadTask::cancelled, this, [this, finished] {
+        finished();
+        emit loadCancelled();
+    });
+    emit loadStarted(task->name());
+    task->start();
+    return task;
+}
+
+void Document::cancelLoad()
+{
+    if (m_loading)
+        m_loading->cancel();
+}
+
+void Document::install(LoadTask::Result &&result)
+{
+    m_loading = nullptr; // a background load that installs is over; any other was cancelled before
+    m_project = std::move(result.project);
+    m_experiment = std::move(result.experiment);
+    m_data = std::move(result.data);
     m_requested = m_published = m_requested + 1;
-    m_forcedModified = markModified;
+    m_forcedModified = result.markModified;
     m_undoStack->clear();
     m_selection->clear();
-    m_run = std::move(run);
-    m_lastRerunMs = double(timer.nsecsElapsed()) / 1e6;
+    m_run = std::move(result.run);
+    m_lastRerunMs = result.analysisMs;
     emit projectReplaced();
     emit filePathChanged();
     emit projectChanged();
@@ -69,7 +114,6 @@ Status Document::load(Project project, bool markModified)
     emit analysisUpdated();
     emit modifiedChanged(isModified());
     emit rerunFinished(m_lastRerunMs);
-    return Ok {};
 }
 
 Status Document::save()

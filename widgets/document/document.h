@@ -6,13 +6,19 @@
 // push undo commands, whose redo()/undo() call the mutators below. Every mutation reruns the cheap
 // analysis stage (analyze()) — synchronously when the last run fitted in a frame, otherwise in a
 // RerunWorker where the newest edit wins. Changes of the alignment also redo prepareData(); only
-// open()/load() read files. A failed open()/load() leaves the document exactly as it was.
+// open()/load() and their background versions read files. A failed open()/load() leaves the document
+// exactly as it was. openAsync()/loadAsync() do the reading, preparing and first analysis in a
+// LoadTask on a worker thread while the open project stays usable; a successful one installs its
+// result exactly as load() does (same signals), a failed or cancelled one changes nothing. One
+// background load at a time: a new one — or a successful open()/load() — cancels the running one.
 
 #include "analysis/analysisrun.h"
 #include "document/linkedselection.h"
+#include "document/loadtask.h"
 #include "util/expected.h"
 
 #include <QObject>
+#include <QPointer>
 
 #include <memory>
 
@@ -35,6 +41,13 @@ public:
     // Replaces the project (import dialog, crash recovery): reads its inputs; on error nothing changes.
     // markModified: the document starts dirty (it has not been saved as it is).
     Status load(Project project, bool markModified = false);
+    // The same in the background (see the class comment). The returned task (owned by the document,
+    // gone after its outcome) emits the outcome of this load only; connect to it right away.
+    LoadTask *openAsync(const QString &path);
+    LoadTask *loadAsync(Project project, bool markModified = false);
+    // Stops the running background load (loadCancelled() at once); nothing changes.
+    void cancelLoad();
+    bool isLoading() const { return m_loading != nullptr; }
     Status save();
     Status saveAs(const QString &path);
 
@@ -77,8 +90,17 @@ signals:
     void filePathChanged();
     void modifiedChanged(bool modified);
     void rerunFinished(double ms);
+    // Background loads: started (name = the file asked for), progress (overall fraction in [0, 1],
+    // never decreasing; the stage, e.g. "Reading truth.csv"), then exactly one of the outcomes.
+    void loadStarted(const QString &name);
+    void loadProgress(double fraction, const QString &stage);
+    void loadSucceeded(); // after the signals of the installation (those of load())
+    void loadFailed(const skytrace::Error &error);
+    void loadCancelled();
 
 private:
+    LoadTask *startLoad(LoadTask *task);
+    void install(LoadTask::Result &&result);
     void edited(bool reprepare = false);
     void publish(std::shared_ptr<const AnalysisRun> run, double ms);
 
@@ -89,6 +111,7 @@ private:
     QUndoStack *m_undoStack = nullptr;
     LinkedSelection *m_selection = nullptr;
     RerunWorker *m_worker = nullptr;
+    QPointer<LoadTask> m_loading; // the running background load, if any
     bool m_forcedModified = false;
     double m_syncBudgetMs = 8.0;
     double m_lastRerunMs = 0.0;

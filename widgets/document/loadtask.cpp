@@ -1,0 +1,150 @@
+#include "document/loadtask.h"
+
+#include "document/rerunworker.h"
+
+#include <QElapsedTimer>
+#include <QFileInfo>
+#include <QMetaObject>
+#include <QThread>
+
+namespace skytrace {
+
+namespace {
+
+// Shares of the overall progress. Reading dominates; prepareData() and the first analysis report
+// no progress of their own, the cancel flag is checked after each.
+constexpr double kProjectEnd = 0.01;
+constexpr double kReadEnd = 0.85;
+constexpr double kPrepareEnd = 0.93;
+
+} // namespace
+
+Expected<LoadTask::Result> LoadTask::run(
+    const QString &path, std::optional<Project> given, bool markModified, ProgressReporter &progress)
+{
+    Project project;
+    if (given) {
+        project = std::move(*given);
+    } else {
+        ProgressReporter::Range range(
+            &progress, 0.0, kProjectEnd, QStringLiteral("Reading %1").arg(QFileInfo(path).fileName()));
+        Expected<Project> loaded = loadProject(path);
+        if (!loaded)
+            return loaded.error();
+        project = std::move(*loaded);
+    }
+    if (auto problem = project.validateSegments())
+        return makeError(*problem, project.filePath);
+    Expected<Experiment> experiment = [&] {
+        ProgressReporter::Range range(&progress, kProjectEnd, kReadEnd);
+        return loadExperiment(project, &progress);
+    }();
+    if (!experiment)
+        return experiment.error();
+    if (progress.isCancelled())
+        return cancelledError(project.filePath);
+    Expected<PreparedData> data = [&] {
+        ProgressReporter::Range range(
+            &progress, kReadEnd, kPrepareEnd, QStringLiteral("Pairing the estimates with the truth"));
+        return prepareData(*experiment, project);
+    }();
+    if (!data)
+        return data.error();
+    if (progress.isCancelled())
+        return cancelledError(project.filePath);
+
+    ProgressReporter::Range range(&progress, kPrepareEnd, 1.0, QStringLiteral("Running the filter"));
+    LoadTask::Result result;
+    QElapsedTimer timer;
+    timer.start();
+    result.experiment = std::make_shared<const Experiment>(std::move(*experiment));
+    result.data = std::make_shared<const PreparedData>(std::move(*data));
+    result.run = makeAnalysisRun(*result.experiment, *result.data, project);
+    result.analysisMs = double(timer.nsecsElapsed()) / 1e6;
+    result.project = std::move(project);
+    result.markModified = markModified;
+    if (progress.isCancelled())
+        return cancelledError(result.project.filePath);
+    progress.finish();
+    return result;
+}
+
+LoadTask::LoadTask(const QString &path, Installer install, QObject *parent)
+    : QObject(parent)
+    , m_path(path)
+    , m_install(std::move(install))
+    , m_name(QFileInfo(path).fileName())
+    , m_progress([this](double fraction, const QString &stage) { post(fraction, stage); })
+{ }
+
+LoadTask::LoadTask(Project project, bool markModified, Installer install, QObject *parent)
+    : QObject(parent)
+    , m_markModified(markModified)
+    , m_install(std::move(install))
+    , m_name(QFileInfo(project.filePath.isEmpty() ? project.truth.path : project.filePath).fileName())
+    , m_progress([this](double fraction, const QString &stage) { post(fraction, stage); })
+{
+    m_project = std::move(project);
+}
+
+LoadTask::~LoadTask()
+{
+    m_progress.cancel();
+    if (m_thread)
+        m_thread->wait();
+}
+
+void LoadTask::post(double fraction, const QString &stage)
+{
+    // On the worker: hand the report to the task's thread. Nothing goes out after the outcome.
+    QMetaObject::invokeMethod(
+        this,
+        [this, fraction, stage] {
+            if (!m_done)
+                emit progress(fraction, stage);
+        },
+        Qt::QueuedConnection);
+}
+
+void LoadTask::start()
+{
+    if (m_thread || m_done)
+        return;
+    m_thread.reset(QThread::create([this] { work(); }));
+    m_thread->setObjectName(QStringLiteral("skytrace-load"));
+    connect(m_thread.get(), &QThread::finished, this, &LoadTask::workerDone, Qt::QueuedConnection);
+    m_thread->start();
+}
+
+void LoadTask::work() { m_result.emplace(run(m_path, std::move(m_project), m_markModified, m_progress)); }
+
+void LoadTask::cancel()
+{
+    m_progress.cancel();
+    if (m_done)
+        return;
+    m_done = true;
+    emit cancelled();
+    if (!m_thread) // never started: nothing will call workerDone()
+        deleteLater();
+}
+
+void LoadTask::workerDone()
+{
+    m_thread->wait();
+    if (!m_done) {
+        m_done = true;
+        Expected<Result> &result = *m_result;
+        if (result) {
+            m_install(std::move(result).value());
+            emit succeeded();
+        } else if (result.error().cancelled) {
+            emit cancelled();
+        } else {
+            emit failed(result.error());
+        }
+    }
+    deleteLater();
+}
+
+} // namespace skytrace
