@@ -173,6 +173,15 @@ DE = {
     'EKF on clean data': 'EKF auf bereinigten Daten',
     'Colour truth by segment': 'Referenz nach Segment einfärben',
     'Fit trajectory': 'Trajektorie einpassen',
+    'Basemap…': 'Hintergrundkarte…',
+    'Basemap': 'Hintergrundkarte',
+    'Remove Basemap': 'Hintergrundkarte entfernen',
+    'Set basemap': 'Hintergrundkarte setzen',
+    'Remove basemap': 'Hintergrundkarte entfernen',
+    'Draw a georeferenced raster (GeoTIFF, any CRS) under the trajectory':
+        'Ein georeferenziertes Rasterbild (GeoTIFF, beliebiges KBS) unter der Trajektorie zeichnen',
+    'Georeferenced rasters (*.tif *.tiff *.jp2 *.png *.jpg *.vrt *.img);;All files (*)':
+        'Georeferenzierte Rasterbilder (*.tif *.tiff *.jp2 *.png *.jpg *.vrt *.img);;Alle Dateien (*)',
 }
 
 # Simplified Chinese: the menus, actions and panel titles (the rest shows in English).

@@ -53,6 +53,17 @@
     </message>
 </context>
 <context>
+    <name>SetBasemapCommand</name>
+    <message>
+        <source>Set basemap</source>
+        <translation>Hintergrundkarte setzen</translation>
+    </message>
+    <message>
+        <source>Remove basemap</source>
+        <translation>Hintergrundkarte entfernen</translation>
+    </message>
+</context>
+<context>
     <name>SetThresholdCommand</name>
     <message>
         <source>Change glitch threshold</source>
@@ -729,6 +740,26 @@
     <message>
         <source>Fit trajectory</source>
         <translation>Trajektorie einpassen</translation>
+    </message>
+    <message>
+        <source>Basemap…</source>
+        <translation>Hintergrundkarte…</translation>
+    </message>
+    <message>
+        <source>Draw a georeferenced raster (GeoTIFF, any CRS) under the trajectory</source>
+        <translation>Ein georeferenziertes Rasterbild (GeoTIFF, beliebiges KBS) unter der Trajektorie zeichnen</translation>
+    </message>
+    <message>
+        <source>Basemap</source>
+        <translation>Hintergrundkarte</translation>
+    </message>
+    <message>
+        <source>Georeferenced rasters (*.tif *.tiff *.jp2 *.png *.jpg *.vrt *.img);;All files (*)</source>
+        <translation>Georeferenzierte Rasterbilder (*.tif *.tiff *.jp2 *.png *.jpg *.vrt *.img);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>Remove Basemap</source>
+        <translation>Hintergrundkarte entfernen</translation>
     </message>
 </context>
 </TS>

@@ -53,6 +53,17 @@
     </message>
 </context>
 <context>
+    <name>SetBasemapCommand</name>
+    <message>
+        <source>Set basemap</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Remove basemap</source>
+        <translation type="unfinished" />
+    </message>
+</context>
+<context>
     <name>SetThresholdCommand</name>
     <message>
         <source>Change glitch threshold</source>
@@ -732,6 +743,26 @@
     </message>
     <message>
         <source>Fit trajectory</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Basemap…</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Draw a georeferenced raster (GeoTIFF, any CRS) under the trajectory</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Basemap</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Georeferenced rasters (*.tif *.tiff *.jp2 *.png *.jpg *.vrt *.img);;All files (*)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Remove Basemap</source>
         <translation type="unfinished" />
     </message>
 </context>

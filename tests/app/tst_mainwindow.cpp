@@ -19,6 +19,7 @@
 #include "views/timelineview.h"
 #include "views/trajectoryview.h"
 
+#include "geotiff.h"
 #include "views/customplot.h"
 #include <QAbstractItemModelTester>
 #include <QComboBox>
@@ -467,6 +468,54 @@ private slots:
         QVERIFY(updates.size() < 20); // stale runs were dropped or never started
         QCOMPARE(m_document->run()->project.segments[std::size_t(s3)].q->qx, 20.0);
         QVERIFY(m_document->run()->result.segments[std::size_t(s3)].segment == seg);
+    }
+
+    void basemapIsOneUndoStepAndSaved()
+    {
+        const auto basemapItem = [this]() -> QCPItemPixmap * {
+            QCustomPlot *plot = m_window->trajectoryView()->plot();
+            for (int i = 0; i < plot->itemCount(); ++i)
+                if (plot->item(i)->objectName() == QLatin1String("basemap"))
+                    return qobject_cast<QCPItemPixmap *>(plot->item(i));
+            return nullptr;
+        };
+        QTemporaryDir dir;
+        const GeoPoint origin = m_document->run()->data.frame->origin();
+        skytrace::test::TestRaster raster;
+        raster.crs = QStringLiteral("EPSG:4326");
+        raster.geoTransform = { origin.lon - 0.004, 4e-5, 0.0, origin.lat + 0.003, 0.0, -4e-5 };
+        const QString tif = dir.filePath(QStringLiteral("ortho.tif"));
+        QVERIFY(skytrace::test::writeGeoTiff(tif, raster));
+        const auto before = statisticsNumbers(*m_window->statisticsPanel()->model());
+
+        QVERIFY(!basemapItem());
+        m_window->trajectoryView()->setBasemapFile(tif);
+        QCoreApplication::processEvents();
+        QVERIFY(m_document->project().basemap);
+        QCOMPARE(m_document->project().basemap->path, tif);
+        QVERIFY(basemapItem());
+        QCOMPARE(m_document->undoStack()->count(), 1);
+        QVERIFY(m_window->isWindowModified());
+        // The numbers do not depend on the picture.
+        QVERIFY(sameNumbers(statisticsNumbers(*m_window->statisticsPanel()->model()), before));
+
+        // Saved with the project (relative path) and back on reopening.
+        const QString saved = dir.filePath(QStringLiteral("with-basemap.skytrace.json"));
+        QVERIFY(m_document->saveAs(saved));
+        Expected<Project> reread = loadProject(saved);
+        QVERIFY(reread && reread->basemap && reread->basemap->path == tif);
+
+        m_document->undoStack()->undo();
+        QCoreApplication::processEvents();
+        QVERIFY(!m_document->project().basemap);
+        QVERIFY(!basemapItem());
+        m_document->undoStack()->redo();
+        QCoreApplication::processEvents();
+        QVERIFY(basemapItem());
+        m_window->trajectoryView()->setBasemapFile(QString()); // "Remove Basemap"
+        QCoreApplication::processEvents();
+        QVERIFY(!basemapItem());
+        QCOMPARE(m_document->undoStack()->count(), 2);
     }
 
     void autosaveWritesARecoverableCopy()

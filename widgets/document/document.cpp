@@ -195,6 +195,12 @@ void Document::setFilterConfig(const FilterConfig &filter)
     edited();
 }
 
+void Document::setBasemap(const std::optional<BasemapSpec> &basemap)
+{
+    m_project.basemap = basemap;
+    edited();
+}
+
 void Document::edited(bool reprepare)
 {
     emit projectChanged();

@@ -72,6 +72,7 @@ public:
     void setMaxError(double maxErrorM);
     void setAlignment(const AlignmentSettings &alignment);
     void setFilterConfig(const FilterConfig &filter);
+    void setBasemap(const std::optional<BasemapSpec> &basemap);
 
     // Reruns above this many milliseconds go to the worker (default: half a 60 Hz frame).
     void setSyncBudgetMs(double ms) { m_syncBudgetMs = ms; }

@@ -1,6 +1,7 @@
 #include "views/trajectoryview.h"
 
 #include "document/document.h"
+#include "document/setbasemapcommand.h"
 #include "plots/plotlayout.h"
 #include "plots/segmentcolors.h"
 #include "plots/trajectoryplot.h"
@@ -8,8 +9,11 @@
 #include "views/customplot.h"
 #include <QAction>
 #include <QContextMenuEvent>
+#include <QFileDialog>
+#include <QFileInfo>
 #include <QMenu>
 #include <QMouseEvent>
+#include <QUndoStack>
 #include <QVBoxLayout>
 
 #include <limits>
@@ -78,6 +82,19 @@ TrajectoryView::TrajectoryView(Document *document, QWidget *parent)
     m_colourBySegment = makeToggle(tr("Colour truth by segment"), true);
     m_fit = new QAction(tr("Fit trajectory"), this);
     connect(m_fit, &QAction::triggered, this, &TrajectoryView::fitAll);
+    m_chooseBasemap = new QAction(tr("Basemap…"), this);
+    m_chooseBasemap->setStatusTip(tr("Draw a georeferenced raster (GeoTIFF, any CRS) under the trajectory"));
+    connect(m_chooseBasemap, &QAction::triggered, this, [this] {
+        const QString path = QFileDialog::getOpenFileName(this, tr("Basemap"), QString(),
+            tr("Georeferenced rasters (*.tif *.tiff *.jp2 *.png *.jpg *.vrt *.img);;All files (*)"));
+        if (!path.isEmpty())
+            setBasemapFile(path);
+    });
+    m_removeBasemap = new QAction(tr("Remove Basemap"), this);
+    m_removeBasemap->setEnabled(false);
+    connect(m_removeBasemap, &QAction::triggered, this, [this] { setBasemapFile(QString()); });
+    connect(document, &Document::projectChanged, this,
+        [this] { m_removeBasemap->setEnabled(m_document->project().basemap.has_value()); });
 
     connect(document, &Document::analysisUpdated, this, &TrajectoryView::refresh);
     connect(document, &Document::projectReplaced, this, [this] { m_firstBuild = true; });
@@ -88,7 +105,18 @@ TrajectoryView::TrajectoryView(Document *document, QWidget *parent)
 
 QList<QAction *> TrajectoryView::viewActions() const
 {
-    return { m_showEkfRaw, m_showEkfClean, m_colourBySegment, m_fit };
+    return { m_showEkfRaw, m_showEkfClean, m_colourBySegment, m_fit, m_chooseBasemap, m_removeBasemap };
+}
+
+void TrajectoryView::setBasemapFile(const QString &path)
+{
+    std::optional<BasemapSpec> spec;
+    if (!path.isEmpty()) {
+        spec = m_document->project().basemap.value_or(BasemapSpec {});
+        spec->path = QFileInfo(path).absoluteFilePath();
+    }
+    if (spec != m_document->project().basemap)
+        m_document->undoStack()->push(new SetBasemapCommand(m_document, spec));
 }
 
 void TrajectoryView::refresh()
@@ -118,7 +146,8 @@ bool TrajectoryView::sameStaticContent(const AnalysisRun &run) const
     const PreparedData &a = shown.data;
     const PreparedData &b = run.data;
     if (a.truthT != b.truthT || a.truthX != b.truthX || a.truthY != b.truthY
-        || a.sensorsLocal != b.sensorsLocal || shown.result.maxErrorM != run.result.maxErrorM)
+        || a.sensorsLocal != b.sensorsLocal || shown.result.maxErrorM != run.result.maxErrorM
+        || shown.project.basemap != run.project.basemap)
         return false;
     const auto &sa = shown.result.segments;
     const auto &sb = run.result.segments;

@@ -31,6 +31,9 @@ public:
     // Rebuilds from the document's current run and replots now (the live rerun path).
     void refresh();
     void fitAll();
+    // Sets the project's basemap to a raster file (one undo step); empty removes it. "Basemap…" in
+    // the view's menu asks for the file.
+    void setBasemapFile(const QString &path);
 
 protected:
     bool eventFilter(QObject *watched, QEvent *event) override;
@@ -50,6 +53,8 @@ private:
     QAction *m_showEkfClean;
     QAction *m_colourBySegment;
     QAction *m_fit;
+    QAction *m_chooseBasemap;
+    QAction *m_removeBasemap;
     bool m_firstBuild = true;
     // The run the static series (truth, segment colours, sensors, markers, highlights) were drawn
     // from: a rerun that leaves them alone redraws only the buffered layer of the RF and EKF curves.
