@@ -13,6 +13,7 @@
 #include "mainwindow.h"
 #include "models/statisticsmodel.h"
 
+#include "statisticsnumbers.h"
 #include "testfiles.h"
 
 #include <QJsonArray>
@@ -35,6 +36,7 @@
 #include <unistd.h>
 
 using namespace skytrace;
+using skytrace::test::sameNumbers;
 using skytrace::test::writeTestFile;
 
 namespace {
@@ -47,21 +49,7 @@ std::vector<double> statisticsNumbers(const std::shared_ptr<const AnalysisRun> &
 {
     StatisticsModel model;
     model.setResult(std::shared_ptr<const AnalysisResult>(run, &run->result));
-    std::vector<double> values;
-    for (int row = 0; row < model.rowCount(); ++row)
-        for (int column = StatisticsModel::NColumn; column < StatisticsModel::ColumnCount; ++column)
-            values.push_back(model.value(row, column));
-    return values;
-}
-
-bool sameNumbers(const std::vector<double> &a, const std::vector<double> &b)
-{
-    if (a.size() != b.size())
-        return false;
-    for (std::size_t i = 0; i < a.size(); ++i)
-        if (!(a[i] == b[i] || (std::isnan(a[i]) && std::isnan(b[i]))))
-            return false;
-    return true;
+    return skytrace::test::statisticsNumbers(model);
 }
 
 // The demo's project file with its inputs at `truth` (and the demo's estimates and sensors) and

@@ -20,6 +20,7 @@
 #include "views/trajectoryview.h"
 
 #include "geotiff.h"
+#include "statisticsnumbers.h"
 #include "views/customplot.h"
 #include <QAbstractItemModelTester>
 #include <QComboBox>
@@ -32,6 +33,8 @@
 #include <memory>
 
 using namespace skytrace;
+using skytrace::test::sameNumbers;
+using skytrace::test::statisticsNumbers;
 
 namespace {
 
@@ -44,26 +47,6 @@ int segmentIndex(const Document &document, const QString &name)
         if (segments[i].name == name)
             return int(i);
     return -1;
-}
-
-// Every number of the statistics table, row by row (exact values, compared with ==).
-std::vector<double> statisticsNumbers(const StatisticsModel &model)
-{
-    std::vector<double> values;
-    for (int row = 0; row < model.rowCount(); ++row)
-        for (int column = StatisticsModel::NColumn; column < StatisticsModel::ColumnCount; ++column)
-            values.push_back(model.value(row, column));
-    return values;
-}
-
-bool sameNumbers(const std::vector<double> &a, const std::vector<double> &b)
-{
-    if (a.size() != b.size())
-        return false;
-    for (std::size_t i = 0; i < a.size(); ++i)
-        if (!(a[i] == b[i] || (std::isnan(a[i]) && std::isnan(b[i]))))
-            return false;
-    return true;
 }
 
 int statisticsRow(const StatisticsModel &model, const QString &name)
