@@ -144,6 +144,99 @@ void runImmOverFlight(const Project &project, AnalysisResult &result)
     }
 }
 
+// One run of a segment's filter with its consistency summary. With criteria.reinitialize the run
+// restarts (s = [z, 0, …], P = P₀) at every point where it is found diverged and goes on from there;
+// the summary keeps the first divergence and counts the restarts.
+struct CheckedRunBuffers
+{
+    std::vector<FilterPoint> filtered, smoothed;
+};
+
+RunConsistency runChecked(std::span<const Measurement> in, const FilterSettings &settings,
+    const DivergenceCriteria &criteria, std::vector<FilterPoint> &filtered,
+    std::vector<FilterPoint> *smoothed, CheckedRunBuffers &scratch)
+{
+    runSegmentFilter(in, settings, filtered, smoothed);
+    RunConsistency first = assessConsistency(filtered, settings.model, criteria);
+    if (!criteria.reinitialize || !first.diverged())
+        return first;
+    const int n = int(in.size());
+    int at = first.firstIndex;
+    int restarts = 0;
+    while (at >= 0 && at < n) {
+        at = std::max(at, 1); // a restart at the first point would not progress
+        if (at >= n)
+            break;
+        const auto tail = in.subspan(std::size_t(at));
+        runSegmentFilter(tail, settings, scratch.filtered, smoothed ? &scratch.smoothed : nullptr);
+        std::copy(scratch.filtered.begin(), scratch.filtered.end(), filtered.begin() + at);
+        filtered[std::size_t(at)].reinitialized = true;
+        if (smoothed && !scratch.smoothed.empty()) {
+            std::copy(scratch.smoothed.begin(), scratch.smoothed.end(), smoothed->begin() + at);
+            (*smoothed)[std::size_t(at)].reinitialized = true;
+        }
+        ++restarts;
+        const int next = firstDivergence(scratch.filtered, settings.model, criteria);
+        at = next < 0 ? -1 : at + std::max(next, 1);
+    }
+    RunConsistency c = assessConsistency(filtered, settings.model, criteria);
+    c.reason = first.reason;
+    c.firstIndex = first.firstIndex;
+    c.value = first.value;
+    c.bound = first.bound;
+    c.reinitializations = restarts;
+    return c;
+}
+
+// RF vs an estimator over the points where `error` (the estimator's error) is finite.
+Comparison compare(const std::vector<PointResult> &points, QString key, QString estimatorKey, QString label,
+    QString pointsKey, double PointResult::*error)
+{
+    std::vector<double> rf, est;
+    for (const PointResult &p : points) {
+        const double e = p.*error;
+        if (!std::isfinite(e))
+            continue;
+        rf.push_back(p.rfError);
+        est.push_back(e);
+    }
+    Comparison c;
+    c.key = std::move(key);
+    c.estimatorKey = std::move(estimatorKey);
+    c.label = std::move(label);
+    c.pointsKey = std::move(pointsKey);
+    c.rf = computeErrorStatistics(rf);
+    c.estimator = computeErrorStatistics(est);
+    c.cdfRf = empiricalCdf(rf);
+    c.cdfEstimator = empiricalCdf(est);
+    return c;
+}
+
+void buildComparisons(const Project &project, AnalysisResult &result)
+{
+    const auto &pts = result.points;
+    auto &out = result.compared;
+    out.push_back(compare(pts, QStringLiteral("raw"), QStringLiteral("ekf"), QStringLiteral("EKF raw"),
+        QStringLiteral("filtered_raw"), &PointResult::ekfRawError));
+    out.push_back(compare(pts, QStringLiteral("clean"), QStringLiteral("ekf"), QStringLiteral("EKF clean"),
+        QStringLiteral("filtered_clean"), &PointResult::ekfCleanError));
+    if (project.filter.gating.enabled)
+        out.push_back(compare(pts, QStringLiteral("gated"), QStringLiteral("ekf"),
+            QStringLiteral("EKF gated"), QStringLiteral("filtered_raw"), &PointResult::ekfGatedError));
+    if (project.filter.smoother) {
+        out.push_back(compare(pts, QStringLiteral("smoother_raw"), QStringLiteral("smoother"),
+            QStringLiteral("RTS raw"), QStringLiteral("filtered_raw"), &PointResult::smoothRawError));
+        out.push_back(compare(pts, QStringLiteral("smoother_clean"), QStringLiteral("smoother"),
+            QStringLiteral("RTS clean"), QStringLiteral("filtered_clean"), &PointResult::smoothCleanError));
+    }
+    if (project.filter.imm.enabled) {
+        out.push_back(compare(pts, QStringLiteral("imm_raw"), QStringLiteral("imm"),
+            QStringLiteral("IMM raw"), QStringLiteral("all_raw"), &PointResult::immRawError));
+        out.push_back(compare(pts, QStringLiteral("imm_clean"), QStringLiteral("imm"),
+            QStringLiteral("IMM clean"), QStringLiteral("all_clean"), &PointResult::immCleanError));
+    }
+}
+
 } // namespace
 
 AnalysisResult analyze(const PreparedData &data, const Project &project)
@@ -177,6 +270,8 @@ AnalysisResult analyze(const PreparedData &data, const Project &project)
     std::vector<Measurement> rawIn, cleanIn;
     std::vector<int> rawIdx, cleanIdx;
     std::vector<FilterPoint> filtered, smoothed;
+    CheckedRunBuffers scratch;
+    const DivergenceCriteria &criteria = project.filter.divergence;
     std::vector<double> ekfRawAll, ekfCleanAll, smoothRawAll, smoothCleanAll, ekfGatedAll;
 
     const bool segmentsValid = !project.validateSegments();
@@ -258,7 +353,11 @@ AnalysisResult analyze(const PreparedData &data, const Project &project)
         if (model && sr.warning.isEmpty()) {
             std::vector<double> ekfRawErr, ekfCleanErr, smoothCleanErr;
             // Raw run: every point of the segment, glitches included.
-            runSegmentFilter(rawIn, settings, filtered, settings.smoother ? &smoothed : nullptr);
+            sr.consistencyRaw = runChecked(
+                rawIn, settings, criteria, filtered, settings.smoother ? &smoothed : nullptr, scratch);
+            if (sr.consistencyRaw.firstIndex >= 0)
+                sr.consistencyRaw.firstK
+                    = result.points[std::size_t(rawIdx[std::size_t(sr.consistencyRaw.firstIndex)])].k;
             for (std::size_t j = 0; j < rawIdx.size(); ++j) {
                 PointResult &p = result.points[std::size_t(rawIdx[j])];
                 p.ekfRaw = filtered[j].position();
@@ -276,6 +375,8 @@ AnalysisResult analyze(const PreparedData &data, const Project &project)
             if (project.filter.gating.enabled) {
                 FilterSettings gatedSettings = settings;
                 gatedSettings.gating.enabled = true;
+                gatedSettings.gating.maxSpeedMps = criteria.maxSpeedMps;
+                gatedSettings.gating.maxTurnRateRadps = criteria.maxTurnRateRadps;
                 gatedSettings.smoother = false;
                 std::vector<double> ekfGatedErr;
                 runSegmentFilter(rawIn, gatedSettings, filtered, nullptr);
@@ -295,7 +396,11 @@ AnalysisResult analyze(const PreparedData &data, const Project &project)
             }
             // Clean run: the segment's clean points only (a separate filter, DESIGN §5).
             if (cleanIn.size() >= 2) {
-                runSegmentFilter(cleanIn, settings, filtered, settings.smoother ? &smoothed : nullptr);
+                sr.consistencyClean = runChecked(
+                    cleanIn, settings, criteria, filtered, settings.smoother ? &smoothed : nullptr, scratch);
+                if (sr.consistencyClean.firstIndex >= 0)
+                    sr.consistencyClean.firstK
+                        = result.points[std::size_t(cleanIdx[std::size_t(sr.consistencyClean.firstIndex)])].k;
                 for (std::size_t j = 0; j < cleanIdx.size(); ++j) {
                     PointResult &p = result.points[std::size_t(cleanIdx[j])];
                     p.ekfClean = filtered[j].position();
@@ -324,6 +429,10 @@ AnalysisResult analyze(const PreparedData &data, const Project &project)
             sr.smoothClean = computeErrorStatistics({});
             sr.ekfGated = computeErrorStatistics({});
         }
+        if (sr.consistencyRaw.diverged())
+            ++result.divergedRaw;
+        if (sr.consistencyClean.diverged())
+            ++result.divergedClean;
         result.segments.push_back(std::move(sr));
     }
 
@@ -366,6 +475,7 @@ AnalysisResult analyze(const PreparedData &data, const Project &project)
     } else {
         result.immRaw = result.immClean = computeErrorStatistics({});
     }
+    buildComparisons(project, result);
     return result;
 }
 

@@ -6,6 +6,7 @@
 
 #include "analysis/errorstatistics.h"
 #include "project/project.h"
+#include "tracking/consistency.h"
 #include "tracking/filtersettings.h"
 
 #include <Eigen/Core>
@@ -75,8 +76,29 @@ struct SegmentResult
     ErrorStatistics ekfGated; // over all the segment's points (the gated run needs no ground truth)
     double meanSpeed = 0, stdSpeed = 0; // truth speed inside (m/s)
     double meanAccel = 0, stdAccel = 0; // truth |a| inside (m/s²)
+    // Consistency and divergence of the raw and the clean run (ran = false where a run does not exist).
+    RunConsistency consistencyRaw, consistencyClean;
     QString warning; // why the segment was not filtered, or other notes
     bool filtered() const { return warning.isEmpty() && model != SegmentModel::Excluded; }
+    bool diverged() const { return consistencyRaw.diverged() || consistencyClean.diverged(); }
+};
+
+// One RF-vs-estimator comparison over exactly the same points: the RF errors and the estimator's
+// errors of every point the estimator produced an output for (EKF raw: the points of the filtered
+// segments; EKF clean: their clean points; IMM: every paired point, …). Every RF-vs-filter number the
+// tables, reports and CDFs show comes from one of these, so that both sides always have the same n.
+struct Comparison
+{
+    QString key; // report.json overall.compared key: raw, clean, gated, smoother_raw, smoother_clean,
+                 // imm_raw, imm_clean
+    QString estimatorKey; // the estimator side's key in report.json: ekf, smoother, imm
+    QString label; // "EKF raw", "RTS clean", …
+    // Which points, as a key shared by comparisons over the same set: filtered_raw, filtered_clean,
+    // all_raw, all_clean (all_*: every paired point, like the paper's RF-only figures).
+    QString pointsKey;
+    ErrorStatistics rf, estimator;
+    EmpiricalCdf cdfRf, cdfEstimator;
+    int n() const { return estimator.n; }
 };
 
 struct AnalysisResult
@@ -84,7 +106,9 @@ struct AnalysisResult
     std::vector<PointResult> points;
     std::vector<SegmentResult> segments;
 
-    // Overall: RF over all paired points (raw) and their clean subset; EKF over the filtered points.
+    // Overall: RF over all paired points (raw) and their clean subset (the paper's RF-only figures);
+    // each estimator over the points it filtered. These two families are over DIFFERENT points: compare
+    // RF with an estimator only through `compared` below.
     // The paper's runs (EKF raw, EKF clean) never gate; with gating enabled a third run over the raw
     // data gates by NIS (ekfGated): glitch rejection without ground truth, to compare with cleaning.
     ErrorStatistics rfRaw, rfClean, ekfRaw, ekfClean, smoothRaw, smoothClean, ekfGated;
@@ -94,6 +118,18 @@ struct AnalysisResult
     EmpiricalCdf cdfImmRaw, cdfImmClean;
     std::array<ProcessNoise, 3> immQ {}; // indexed by MotionModel CV, CA, CT
     MeasurementNoise immR;
+
+    // RF vs each estimator over the same points: raw, clean, then gated / smoother / IMM when enabled.
+    std::vector<Comparison> compared;
+    const Comparison *comparison(const QString &key) const
+    {
+        for (const Comparison &c : compared)
+            if (c.key == key)
+                return &c;
+        return nullptr;
+    }
+    int divergedRaw = 0; // segments whose raw run diverged
+    int divergedClean = 0;
 
     int truthSamples = 0;
     int estimates = 0;

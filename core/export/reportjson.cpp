@@ -14,7 +14,8 @@ QJsonValue number(double v) { return std::isfinite(v) ? QJsonValue(v) : QJsonVal
 QJsonObject readReportJson(const QString &path, const ReadReport &r)
 {
     QJsonObject o { { QStringLiteral("path"), path }, { QStringLiteral("preset"), r.preset },
-        { QStringLiteral("time_format"), r.timeFormat }, { QStringLiteral("rows_read"), double(r.rowsRead) },
+        { QStringLiteral("time_format"), r.timeFormat }, { QStringLiteral("time_anchor"), r.timeAnchor },
+        { QStringLiteral("rows_read"), double(r.rowsRead) },
         { QStringLiteral("rows_kept"), double(r.rowsKept) },
         { QStringLiteral("rows_skipped"), double(r.rowsSkipped) },
         { QStringLiteral("no_fix_dropped"), double(r.noFixDropped) },
@@ -26,6 +27,21 @@ QJsonObject readReportJson(const QString &path, const ReadReport &r)
     o.insert(QStringLiteral("skipped_by_reason"), reasons);
     o.insert(QStringLiteral("warnings"), QJsonArray::fromStringList(r.warnings + r.messages));
     return o;
+}
+
+// segments[i].consistency.raw / .clean: null fields where the run does not exist.
+QJsonObject consistencyToJson(const RunConsistency &c)
+{
+    const auto orNull = [&](QJsonValue v) { return c.ran ? v : QJsonValue(QJsonValue::Null); };
+    return { { QStringLiteral("nis_mean"), orNull(number(c.nisMean)) },
+        { QStringLiteral("nis_outside_95"), orNull(number(c.nisOutside95)) },
+        { QStringLiteral("diverged"), orNull(c.diverged()) },
+        { QStringLiteral("reason"),
+            c.diverged() ? QJsonValue(divergenceReasonKey(c.reason)) : QJsonValue(QJsonValue::Null) },
+        { QStringLiteral("first_k"), c.firstK > 0 ? QJsonValue(c.firstK) : QJsonValue(QJsonValue::Null) },
+        { QStringLiteral("detail"),
+            c.diverged() ? QJsonValue(c.description()) : QJsonValue(QJsonValue::Null) },
+        { QStringLiteral("reinitializations"), orNull(c.reinitializations) } };
 }
 } // namespace
 
@@ -89,7 +105,14 @@ QJsonObject buildReportJson(const Project &project, const Experiment &experiment
             { QStringLiteral("gating"), project.filter.gating.enabled },
             { QStringLiteral("smoother"), project.filter.smoother },
             { QStringLiteral("imm"), project.filter.imm.enabled },
-            { QStringLiteral("r_default"), measurementNoisePresetName(project.filter.rDefault) } });
+            { QStringLiteral("r_default"), measurementNoisePresetName(project.filter.rDefault) },
+            { QStringLiteral("bounds"),
+                QJsonObject { { QStringLiteral("max_speed_mps"), project.filter.divergence.maxSpeedMps },
+                    { QStringLiteral("max_turn_rate_radps"), project.filter.divergence.maxTurnRateRadps } } },
+            { QStringLiteral("divergence"),
+                QJsonObject { { QStringLiteral("nis_window"), project.filter.divergence.nisWindow },
+                    { QStringLiteral("nis_probability"), project.filter.divergence.nisProbability },
+                    { QStringLiteral("reinitialize"), project.filter.divergence.reinitialize } } } });
 
     QJsonObject overall { { QStringLiteral("rf_raw"), statisticsToJson(result.rfRaw) },
         { QStringLiteral("rf_clean"), statisticsToJson(result.rfClean) },
@@ -118,6 +141,18 @@ QJsonObject buildReportJson(const Project &project, const Experiment &experiment
                     QJsonObject { { QStringLiteral("x"), result.immR.rx },
                         { QStringLiteral("y"), result.immR.ry } } } });
     }
+    // RF vs each estimator over exactly the same points (rf_raw / rf_clean above are over every
+    // paired point, the paper's RF-only figures, and are not comparable with the estimators' rows).
+    QJsonObject compared;
+    for (const Comparison &c : result.compared)
+        compared.insert(c.key,
+            QJsonObject { { QStringLiteral("n"), c.n() }, { QStringLiteral("points"), c.pointsKey },
+                { QStringLiteral("rf"), statisticsToJson(c.rf) },
+                { c.estimatorKey, statisticsToJson(c.estimator) } });
+    overall.insert(QStringLiteral("compared"), compared);
+    overall.insert(QStringLiteral("diverged_segments"),
+        QJsonObject { { QStringLiteral("raw"), result.divergedRaw },
+            { QStringLiteral("clean"), result.divergedClean } });
     root.insert(QStringLiteral("overall"), overall);
 
     QJsonArray segments;
@@ -148,6 +183,10 @@ QJsonObject buildReportJson(const Project &project, const Experiment &experiment
             o.insert(QStringLiteral("smoother"), statisticsToJson(s.smoothClean));
         if (project.filter.gating.enabled)
             o.insert(QStringLiteral("ekf_gated"), statisticsToJson(s.ekfGated));
+        if (s.model != SegmentModel::Excluded)
+            o.insert(QStringLiteral("consistency"),
+                QJsonObject { { QStringLiteral("raw"), consistencyToJson(s.consistencyRaw) },
+                    { QStringLiteral("clean"), consistencyToJson(s.consistencyClean) } });
         if (!s.warning.isEmpty())
             o.insert(QStringLiteral("warning"), s.warning);
         segments.append(o);

@@ -5,6 +5,7 @@
 #include <QStringList>
 
 #include <cmath>
+#include <tuple>
 
 namespace skytrace {
 
@@ -29,6 +30,33 @@ std::vector<const SegmentResult *> tableSegments(const AnalysisResult &result)
 }
 
 QString fmt(double v) { return std::isfinite(v) ? QString::number(v, 'f', 2) : QString(); }
+
+// Divergence marks of a segment in the tables: † its clean run (the numbers shown) diverged, ‡ its raw
+// run (not shown here) did. The notes under the table give each verdict.
+struct DivergenceMarks
+{
+    bool clean = false;
+    bool raw = false;
+    bool any() const { return clean || raw; }
+};
+DivergenceMarks marksOf(const SegmentResult &s)
+{
+    return { s.consistencyClean.diverged(), s.consistencyRaw.diverged() };
+}
+
+// One line per diverged run: "S2 (clean run): windowed mean NIS … at k = 57".
+QStringList divergenceNotes(const std::vector<const SegmentResult *> &segs)
+{
+    QStringList notes;
+    for (const SegmentResult *s : segs) {
+        if (s->consistencyClean.diverged())
+            notes << QStringLiteral("%1 (clean run): %2")
+                         .arg(s->segment.name, s->consistencyClean.description());
+        if (s->consistencyRaw.diverged())
+            notes << QStringLiteral("%1 (raw run): %2").arg(s->segment.name, s->consistencyRaw.description());
+    }
+    return notes;
+}
 
 // Bold the lower of the pair, compared at the printed precision (ties: neither).
 std::pair<bool, bool> lowerOfPair(double rf, double ekf)
@@ -154,11 +182,19 @@ QByteArray segmentsCsv(const AnalysisResult &result)
 
 QByteArray overallCsv(const AnalysisResult &result)
 {
-    QStringList lines { QStringLiteral("set,n,min_m,max_m,mean_m,std_m,median_m,p90_m,rmse_m") };
-    const std::pair<const char *, const ErrorStatistics *> sets[] = { { "rf_raw", &result.rfRaw },
-        { "rf_clean", &result.rfClean }, { "ekf_raw", &result.ekfRaw }, { "ekf_clean", &result.ekfClean } };
-    for (const auto &[name, s] : sets)
-        lines << QStringList { QLatin1String(name), QString::number(s->n), csvNumber(s->min, 3),
+    // rf_raw / rf_clean: every paired point (the paper's RF-only figures); then each comparison as a
+    // pair of rows over the same points ("raw.rf", "raw.ekf", …), the only RF-vs-filter comparison.
+    QStringList lines { QStringLiteral("set,points,n,min_m,max_m,mean_m,std_m,median_m,p90_m,rmse_m") };
+    std::vector<std::tuple<QString, QString, const ErrorStatistics *>> sets {
+        { QStringLiteral("rf_raw"), QStringLiteral("all_raw"), &result.rfRaw },
+        { QStringLiteral("rf_clean"), QStringLiteral("all_clean"), &result.rfClean }
+    };
+    for (const Comparison &c : result.compared) {
+        sets.emplace_back(c.key + QStringLiteral(".rf"), c.pointsKey, &c.rf);
+        sets.emplace_back(c.key + QLatin1Char('.') + c.estimatorKey, c.pointsKey, &c.estimator);
+    }
+    for (const auto &[name, points, s] : sets)
+        lines << QStringList { name, points, QString::number(s->n), csvNumber(s->min, 3),
             csvNumber(s->max, 3), csvNumber(s->mean, 3), csvNumber(s->std, 3), csvNumber(s->median, 3),
             csvNumber(s->p90, 3), csvNumber(s->rmse, 3) }
                      .join(QLatin1Char(','));
@@ -174,8 +210,10 @@ QByteArray segmentsMarkdown(const AnalysisResult &result)
     QStringList header { QStringLiteral("Err. stats.") };
     QStringList align { QStringLiteral(":--") };
     for (const SegmentResult *s : segs) {
-        const QString name = markdownEscape(s->segment.name);
-        header << QStringLiteral("%1 (%2) RF").arg(name, segmentModelName(s->model))
+        const DivergenceMarks marks = marksOf(*s);
+        const QString name = markdownEscape(s->segment.name) + (marks.clean ? QStringLiteral("†") : QString())
+            + (marks.raw ? QStringLiteral("‡") : QString());
+        header << QStringLiteral("%1 (%2, n = %3) RF").arg(name, segmentModelName(s->model)).arg(s->nClean)
                << QStringLiteral("%1 EKF").arg(name);
         align << QStringLiteral("--:") << QStringLiteral("--:");
     }
@@ -191,6 +229,12 @@ QByteArray segmentsMarkdown(const AnalysisResult &result)
                   << (boldB ? QStringLiteral("**%1**").arg(fmt(b)) : fmt(b));
         }
         md += QLatin1String("| ") + cells.join(QLatin1String(" | ")) + QLatin1String(" |\n");
+    }
+    const QStringList notes = divergenceNotes(segs);
+    if (!notes.isEmpty()) {
+        md += QStringLiteral("\n† the EKF diverged on the clean run shown; ‡ on the raw run:\n\n");
+        for (const QString &note : notes)
+            md += QStringLiteral("- %1\n").arg(markdownEscape(note));
     }
     return md.toUtf8();
 }
@@ -220,9 +264,16 @@ QByteArray segmentsLatex(const AnalysisResult &result, int segmentsPerTable)
         QString sub = QStringLiteral("\\textbf{Err. stats.}");
         for (std::size_t i = from; i < to; ++i) {
             const SegmentResult *s = segs[i];
+            const DivergenceMarks marks = marksOf(*s);
+            const QString mark = marks.any() ? QStringLiteral("\\textsuperscript{%1%2}")
+                                                   .arg(marks.clean ? QStringLiteral("\\dag") : QString(),
+                                                       marks.raw ? QStringLiteral("\\ddag") : QString())
+                                             : QString();
             names
-                += QStringLiteral(" & \\multicolumn{2}{c}{\\cellcolor[HTML]{%1}\\textbf{%2} (%3)}")
-                       .arg(modelColour(s->model), latexEscape(s->segment.name), segmentModelName(s->model));
+                += QStringLiteral(" & \\multicolumn{2}{c}{\\cellcolor[HTML]{%1}\\textbf{%2}%3 (%4, $n=%5$)}")
+                       .arg(modelColour(s->model), latexEscape(s->segment.name), mark,
+                           segmentModelName(s->model))
+                       .arg(s->nClean);
             const int col = 2 + 2 * int(i - from);
             rules += QStringLiteral("\\cmidrule(lr){%1-%2}").arg(col).arg(col + 1);
             sub += QStringLiteral(" & \\textbf{RF} & \\textbf{EKF}");
@@ -240,7 +291,17 @@ QByteArray segmentsLatex(const AnalysisResult &result, int segmentsPerTable)
             }
             tex += line + QStringLiteral(" \\\\\n");
         }
-        tex += QStringLiteral("\\bottomrule\n\\end{tabular}\n\\end{table}\n");
+        tex += QStringLiteral("\\bottomrule\n\\end{tabular}\n");
+        const QStringList notes = divergenceNotes(std::vector<const SegmentResult *>(
+            segs.begin() + std::ptrdiff_t(from), segs.begin() + std::ptrdiff_t(to)));
+        if (!notes.isEmpty()) {
+            tex += QStringLiteral("\\par\\smallskip{\\footnotesize \\dag{} the EKF diverged on the clean run "
+                                  "shown; \\ddag{} on the raw run.");
+            for (const QString &note : notes)
+                tex += QStringLiteral(" %1.").arg(latexEscape(note));
+            tex += QStringLiteral("\\par}\n");
+        }
+        tex += QStringLiteral("\\end{table}\n");
     }
     return tex.toUtf8();
 }

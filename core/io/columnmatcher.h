@@ -25,7 +25,7 @@ struct ColumnLayout
     int alt = -1;
     int sigma = -1;
     int name = -1;
-    int djiDateTime = -1; // DJI: datetime(utc), read from the first row only
+    int djiDateTime = -1; // DJI: datetime(utc), read from the first row with a GPS fix only
     bool djiTime = false; // time = first row's datetime(utc) + time(millisecond)
     bool djiNoFixRows = false; // rows at lat = lon = 0 are "no fix yet", dropped and counted
     double altScale = 1.0; // to metres (feet columns: 0.3048)

@@ -10,6 +10,7 @@
 #include <QFile>
 
 #include <memory>
+#include <optional>
 #include <string>
 
 namespace skytrace {
@@ -252,26 +253,21 @@ Expected<Track> CsvTrackReader::readTrack(
     if (!parserOr)
         return parserOr.error();
     TimeParser parser = std::move(parserOr).value();
-    TimeNs djiBase = 0;
+    // DJI AirData (DESIGN §2): absolute time = datetime(utc) of the first row WITH a GPS fix +
+    // (time(millisecond) − that row's time(millisecond)). datetime(utc) is truncated to the second
+    // and, before the first fix, runs on another clock: anchoring on the log's first row put the
+    // shared air-2s log 0.6 s behind AirData's own GPX of the same flight. The anchor is found while
+    // streaming (the first fix may be thousands of rows in), so rows are timed relative to it.
+    struct DjiAnchor
+    {
+        bool set = false;
+        TimeNs utc = 0; // datetime(utc) of the anchor row
+        TimeNs ms = 0; // its time(millisecond), in ns
+        std::optional<Error> error;
+    } dji;
     if (layout.djiTime) {
-        // DJI AirData: absolute time = the first row's datetime(utc) (1 s resolution) + time(millisecond).
-        const StashRow &first = session.stash.front();
-        const std::string_view cell = int(first.fields.size()) > layout.djiDateTime
-            ? std::string_view(first.fields[size_t(layout.djiDateTime)])
-            : std::string_view();
-        TimeParser::CivilTime civil;
-        TimeNs firstMs = 0;
-        if (!TimeParser::parseIsoLike(cell, civil)
-            || !TimeParser::parseDecimal(
-                first.fields.size() > size_t(layout.time) ? first.fields[size_t(layout.time)] : std::string(),
-                kNsPerMs, firstMs))
-            return makeError(
-                QStringLiteral("DJI AirData: the first row needs datetime(utc) and time(millisecond) "
-                               "(got \"%1\"); the absolute time is taken from it")
-                    .arg(cellText(cell)),
-                path, first.line);
-        djiBase = (civil.localSeconds - (civil.hasZone ? civil.zoneOffsetS : 0)) * kNsPerSecond + civil.nanos;
-        rep.timeFormat = QStringLiteral("dji: datetime(utc) of the first row + time(millisecond)");
+        rep.timeFormat
+            = QStringLiteral("dji: datetime(utc) of the first row with a GPS fix + time(millisecond)");
     } else {
         std::vector<std::string_view> samples;
         for (const StashRow &r : session.stash)
@@ -307,7 +303,29 @@ Expected<Track> CsvTrackReader::readTrack(
         if (layout.djiTime) {
             TimeNs ms = 0;
             timeOk = TimeParser::parseDecimal(timeCell, kNsPerMs, ms);
-            fix.t = djiBase + ms;
+            if (timeOk && !dji.set) {
+                if (dji.error)
+                    return;
+                const std::string_view cell = fieldAt(layout.djiDateTime);
+                TimeParser::CivilTime civil;
+                if (!TimeParser::parseIsoLike(cell, civil)) {
+                    dji.error = makeError(
+                        QStringLiteral("DJI AirData: the first row with a GPS fix needs datetime(utc) "
+                                       "(got \"%1\"); the absolute time is anchored on it")
+                            .arg(cellText(cell)),
+                        path, line);
+                    return;
+                }
+                dji.set = true;
+                dji.utc = (civil.localSeconds - (civil.hasZone ? civil.zoneOffsetS : 0)) * kNsPerSecond
+                    + civil.nanos;
+                dji.ms = ms;
+                rep.timeAnchor = QStringLiteral("line %1: datetime(utc) %2 at time(millisecond) %3")
+                                     .arg(line)
+                                     .arg(cellText(cell))
+                                     .arg(double(ms) / double(kNsPerMs), 0, 'f', 0);
+            }
+            fix.t = dji.utc + (ms - dji.ms);
         } else {
             timeOk = parser.parse(timeCell, fix.t);
         }
@@ -334,6 +352,8 @@ Expected<Track> CsvTrackReader::readTrack(
     });
     if (!streamed)
         return streamed.error();
+    if (dji.error)
+        return *dji.error;
     return collector.finishTrack();
 }
 

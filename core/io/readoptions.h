@@ -48,6 +48,7 @@ struct ReadReport
 
     QString preset; // generic | dji-airdata | estimates | sensors | gpx | ogr | kml
     QString timeFormat; // the format used (detected or given)
+    QString timeAnchor; // what absolute time was anchored on, where a format needs one (DJI AirData)
     QChar delimiter; // CSV only
     qint64 rowsRead = 0; // data rows (or features / track points) seen
     qint64 rowsKept = 0; // fixes (or sensors) returned

@@ -74,6 +74,24 @@ void StatisticsModel::setResult(std::shared_ptr<const AnalysisResult> result)
     endResetModel();
 }
 
+namespace {
+
+QString runVerdict(const QString &run, const RunConsistency &c)
+{
+    if (!c.ran)
+        return StatisticsModel::tr("%1 run: not filtered").arg(run);
+    const QString nis = std::isfinite(c.nisMean)
+        ? StatisticsModel::tr("mean NIS %1, %2 % outside the 95 % bounds")
+              .arg(c.nisMean, 0, 'f', 2)
+              .arg(100.0 * c.nisOutside95, 0, 'f', 0)
+        : StatisticsModel::tr("no NIS");
+    if (!c.diverged())
+        return StatisticsModel::tr("%1 run: consistent (%2)").arg(run, nis);
+    return StatisticsModel::tr("%1 run: DIVERGED — %2 (%3)").arg(run, c.description(), nis);
+}
+
+} // namespace
+
 std::vector<StatisticsModel::Row> StatisticsModel::buildRows() const
 {
     std::vector<Row> rows;
@@ -83,10 +101,32 @@ std::vector<StatisticsModel::Row> StatisticsModel::buildRows() const
         const SegmentResult &sr = m_result->segments[i];
         if (sr.model == SegmentModel::Excluded || sr.n == 0)
             continue;
-        rows.push_back({ sr.segment.name, segmentModelName(sr.model), int(i), sr.rfClean, sr.ekfClean });
+        Row row { sr.segment.name, segmentModelName(sr.model), int(i), sr.rfClean, sr.ekfClean, sr.diverged(),
+            runVerdict(tr("Raw"), sr.consistencyRaw) + QLatin1Char('\n')
+                + runVerdict(tr("Clean"), sr.consistencyClean) };
+        rows.push_back(std::move(row));
     }
-    rows.push_back({ tr("Overall (clean)"), QString(), -1, m_result->rfClean, m_result->ekfClean });
-    rows.push_back({ tr("Overall (raw)"), QString(), -1, m_result->rfRaw, m_result->ekfRaw });
+    const auto overall = [&](const QString &key, const QString &name, int diverged) {
+        const Comparison *c = m_result->comparison(key);
+        if (!c)
+            return;
+        Row row { name, QString(), -1, c->rf, c->estimator, diverged > 0,
+            tr("RF and EKF over the same %n point(s)", nullptr, c->n()) };
+        if (diverged > 0) {
+            row.toolTip += QLatin1Char('\n') + tr("%n segment(s) diverged in this run", nullptr, diverged);
+        }
+        rows.push_back(std::move(row));
+    };
+    overall(QStringLiteral("clean"), tr("Overall (clean)"), m_result->divergedClean);
+    overall(QStringLiteral("raw"), tr("Overall (raw)"), m_result->divergedRaw);
+    overall(QStringLiteral("gated"), tr("Overall (gated)"), 0);
+    rows.push_back({ tr("RF only, all paired (clean)"), QString(), -1, m_result->rfClean, {}, false,
+        tr("The paper's RF-only figure: every paired point with error ≤ %1 m, inside segments or not; "
+           "not comparable with an EKF row")
+            .arg(m_result->maxErrorM) });
+    rows.push_back({ tr("RF only, all paired (raw)"), QString(), -1, m_result->rfRaw, {}, false,
+        tr("The paper's RF-only figure: every paired point, inside segments or not; not comparable with an "
+           "EKF row") });
     return rows;
 }
 
@@ -124,6 +164,10 @@ QVariant StatisticsModel::data(const QModelIndex &index, int role) const
         return r.segmentIndex;
     case OverallRowRole:
         return r.segmentIndex < 0;
+    case DivergedRole:
+        return r.diverged;
+    case Qt::ToolTipRole:
+        return r.toolTip.isEmpty() ? QVariant() : QVariant(r.toolTip);
     case Qt::TextAlignmentRole:
         return column >= NColumn ? QVariant(int(Qt::AlignRight | Qt::AlignVCenter)) : QVariant();
     case BetterRole: {

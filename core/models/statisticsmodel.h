@@ -2,8 +2,11 @@
 
 // StatisticsModel: the paper's per-segment table (Tables III/IV) as a Qt model — one row per filtered
 // segment, RF vs EKF min/max/mean/std/RMSE over the segment's clean points, then the overall rows
-// (raw and clean). Read-only; it shares the analysis result it shows. BetterRole tells which of an
-// RF/EKF pair is the lower (the view draws it bold; core has no fonts).
+// (clean, raw, gated when enabled), each RF vs EKF over exactly the same points (AnalysisResult::
+// compared), and last the paper's RF-only rows over every paired point (no EKF side: they are not
+// comparable with it). Read-only; it shares the analysis result it shows. BetterRole tells which of an
+// RF/EKF pair is the lower (the view draws it bold; core has no fonts). A segment whose raw or clean
+// run diverged has DivergedRole true (the view marks it "⚠") and the verdicts in its tooltip.
 
 #include "analysis/analysisresult.h"
 
@@ -39,7 +42,8 @@ public:
     {
         BetterRole = Qt::UserRole + 1,
         SegmentIndexRole,
-        OverallRowRole
+        OverallRowRole,
+        DivergedRole
     };
 
     explicit StatisticsModel(QObject *parent = nullptr);
@@ -61,6 +65,8 @@ private:
         QString model;
         int segmentIndex = -1; // -1 for the overall rows
         ErrorStatistics rf, ekf;
+        bool diverged = false;
+        QString toolTip;
     };
     std::vector<Row> buildRows() const;
 

@@ -390,6 +390,21 @@ Expected<Project> parseProject(const QByteArray &json, const QString &path)
     p.filter.imm.pStay = r.number(imm, QStringLiteral("p_stay"), QStringLiteral("filter.imm"), 0.95);
     if (!(p.filter.imm.pStay > 0.0 && p.filter.imm.pStay < 1.0))
         r.fail(QStringLiteral("\"filter.imm.p_stay\" must be in (0, 1), got %1").arg(p.filter.imm.pStay));
+    const QJsonObject bounds = r.object(filter, QStringLiteral("bounds"), QStringLiteral("filter"));
+    p.filter.divergence.maxSpeedMps
+        = r.number(bounds, QStringLiteral("max_speed_mps"), QStringLiteral("filter.bounds"), 40.0);
+    p.filter.divergence.maxTurnRateRadps
+        = r.number(bounds, QStringLiteral("max_turn_rate_radps"), QStringLiteral("filter.bounds"), 1.5);
+    const QJsonObject divergence = r.object(filter, QStringLiteral("divergence"), QStringLiteral("filter"));
+    const double nisWindow
+        = r.number(divergence, QStringLiteral("nis_window"), QStringLiteral("filter.divergence"), 10);
+    p.filter.divergence.nisWindow = nisWindow >= 1 && nisWindow <= kMaxNisWindow ? int(nisWindow) : -1;
+    p.filter.divergence.nisProbability
+        = r.number(divergence, QStringLiteral("nis_probability"), QStringLiteral("filter.divergence"), 0.999);
+    p.filter.divergence.reinitialize
+        = r.boolean(divergence, QStringLiteral("reinitialize"), QStringLiteral("filter.divergence"), false);
+    if (const auto problem = validate(p.filter.divergence))
+        r.fail(QStringLiteral("\"filter\": %1").arg(*problem));
     const QString rDefault = r.string(filter, QStringLiteral("r_default"), QStringLiteral("filter"),
         measurementNoisePresetName(MeasurementNoisePreset::MeanSquare));
     if (const auto preset = parseMeasurementNoisePreset(rDefault))
@@ -397,7 +412,8 @@ Expected<Project> parseProject(const QByteArray &json, const QString &path)
     else
         r.fail(QStringLiteral("\"filter.r_default\" must be \"mean-square\" or \"paper-literal\", got \"%1\"")
                    .arg(rDefault));
-    p.filter.extra = withoutKeys(filter, { "noise", "init", "gating", "smoother", "imm", "r_default" });
+    p.filter.extra = withoutKeys(
+        filter, { "noise", "init", "gating", "smoother", "imm", "bounds", "divergence", "r_default" });
     {
         FilterSettings check;
         check.init = p.filter.init;
@@ -573,6 +589,13 @@ QByteArray serializeProject(const Project &p, const QString &path)
     filter.insert(QStringLiteral("imm"),
         QJsonObject { { QStringLiteral("enabled"), p.filter.imm.enabled },
             { QStringLiteral("p_stay"), p.filter.imm.pStay } });
+    filter.insert(QStringLiteral("bounds"),
+        QJsonObject { { QStringLiteral("max_speed_mps"), p.filter.divergence.maxSpeedMps },
+            { QStringLiteral("max_turn_rate_radps"), p.filter.divergence.maxTurnRateRadps } });
+    filter.insert(QStringLiteral("divergence"),
+        QJsonObject { { QStringLiteral("nis_window"), p.filter.divergence.nisWindow },
+            { QStringLiteral("nis_probability"), p.filter.divergence.nisProbability },
+            { QStringLiteral("reinitialize"), p.filter.divergence.reinitialize } });
     filter.insert(QStringLiteral("r_default"), measurementNoisePresetName(p.filter.rDefault));
     root.insert(QStringLiteral("filter"), filter);
 

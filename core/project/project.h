@@ -104,6 +104,8 @@ struct FilterConfig
     GatingOptions gating;
     bool smoother = false;
     ImmOptions imm;
+    // "filter.bounds" (physical bounds) and "filter.divergence" (NIS window, re-initialisation).
+    DivergenceCriteria divergence;
     MeasurementNoisePreset rDefault = MeasurementNoisePreset::MeanSquare;
     QJsonObject extra;
 };

@@ -1,11 +1,14 @@
 #include "tracking/consistency.h"
 
 #include "tracking/camodel.h"
+#include "tracking/chisquare.h"
 #include "tracking/ctmodel.h"
 #include "tracking/cvmodel.h"
 
 #include <Eigen/Cholesky>
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace skytrace {
@@ -70,6 +73,122 @@ double stateNees(const CommonState &truth, const FilterPoint &estimate, MotionMo
         return modelNees<tracking::CtModel>(truth, estimate);
     }
     return std::numeric_limits<double>::quiet_NaN();
+}
+
+QString divergenceReasonKey(DivergenceReason reason)
+{
+    switch (reason) {
+    case DivergenceReason::None:
+        return {};
+    case DivergenceReason::Nis:
+        return QStringLiteral("nis");
+    case DivergenceReason::Speed:
+        return QStringLiteral("speed");
+    case DivergenceReason::TurnRate:
+        return QStringLiteral("turn_rate");
+    }
+    return {};
+}
+
+QString RunConsistency::description() const
+{
+    // Plain ASCII: it goes into LaTeX tables as it is (after escaping).
+    switch (reason) {
+    case DivergenceReason::None:
+        return {};
+    case DivergenceReason::Nis:
+        return QStringLiteral("windowed mean NIS %1 > %2 (chi-square bound) at k = %3")
+            .arg(value, 0, 'f', 1)
+            .arg(bound, 0, 'f', 2)
+            .arg(firstK);
+    case DivergenceReason::Speed:
+        return QStringLiteral("speed %1 m/s > %2 m/s at k = %3").arg(value, 0, 'f', 1).arg(bound).arg(firstK);
+    case DivergenceReason::TurnRate:
+        return QStringLiteral("turn rate %1 rad/s > %2 rad/s at k = %3")
+            .arg(value, 0, 'f', 2)
+            .arg(bound)
+            .arg(firstK);
+    }
+    return {};
+}
+
+int firstDivergence(std::span<const FilterPoint> run, MotionModel model, const DivergenceCriteria &criteria,
+    RunConsistency *out) noexcept
+{
+    // The sum of w NIS values of a consistent filter is χ² with 2w degrees of freedom.
+    const int w = std::clamp(criteria.nisWindow, 1, kMaxNisWindow);
+    const double nisBound = chiSquareQuantile(2 * w, criteria.nisProbability) / w;
+    // Running sum over the last w finite NIS values (a ring of their values).
+    double ring[kMaxNisWindow];
+    int filled = 0, head = 0;
+    double sum = 0;
+    const auto report = [&](int index, DivergenceReason reason, double value, double bound) {
+        if (out) {
+            out->reason = reason;
+            out->firstIndex = index;
+            out->value = value;
+            out->bound = bound;
+        }
+        return index;
+    };
+    for (int k = 0; k < int(run.size()); ++k) {
+        const FilterPoint &p = run[std::size_t(k)];
+        const double speed = p.velocity().norm();
+        if (!(speed <= criteria.maxSpeedMps))
+            return report(k, DivergenceReason::Speed, speed, criteria.maxSpeedMps);
+        if (model == MotionModel::CT) {
+            const double omega = std::abs(p.state(kOmega));
+            if (!(omega <= criteria.maxTurnRateRadps))
+                return report(k, DivergenceReason::TurnRate, omega, criteria.maxTurnRateRadps);
+        }
+        if (p.reinitialized) {
+            filled = head = 0;
+            sum = 0;
+            continue;
+        }
+        if (!std::isfinite(p.nis) || p.gated) // a gated point's NIS is the value the gate refused
+            continue;
+        if (filled == w) {
+            sum -= ring[head];
+        } else {
+            ++filled;
+        }
+        ring[head] = p.nis;
+        sum += p.nis;
+        head = (head + 1) % w;
+        const double bound = chiSquareQuantile(2 * filled, criteria.nisProbability) / filled;
+        // A full window is the criterion; a run shorter than one window is judged as one window.
+        const bool judged = filled == w || k + 1 == int(run.size());
+        if (judged && sum / filled > (filled == w ? nisBound : bound))
+            return report(k, DivergenceReason::Nis, sum / filled, filled == w ? nisBound : bound);
+    }
+    return -1;
+}
+
+RunConsistency assessConsistency(
+    std::span<const FilterPoint> run, MotionModel model, const DivergenceCriteria &criteria) noexcept
+{
+    RunConsistency c;
+    c.ran = !run.empty();
+    // Two-sided 95 % interval of one χ²₂ value: −2 ln(1 − p) at p = 0.025 and 0.975.
+    const double lower = chiSquareQuantile(2, 0.025);
+    const double upper = chiSquareQuantile(2, 0.975);
+    double sum = 0;
+    int outside = 0;
+    for (const FilterPoint &p : run) {
+        if (!std::isfinite(p.nis) || p.reinitialized || p.gated)
+            continue;
+        ++c.nisCount;
+        sum += p.nis;
+        if (p.nis < lower || p.nis > upper)
+            ++outside;
+    }
+    if (c.nisCount > 0) {
+        c.nisMean = sum / c.nisCount;
+        c.nisOutside95 = double(outside) / c.nisCount;
+    }
+    firstDivergence(run, model, criteria, &c);
+    return c;
 }
 
 } // namespace skytrace

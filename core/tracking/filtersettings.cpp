@@ -96,4 +96,20 @@ std::optional<QString> validate(const FilterSettings &s)
     return std::nullopt;
 }
 
+std::optional<QString> validate(const DivergenceCriteria &c)
+{
+    if (auto message = checkPositive("bounds.max_speed_mps", c.maxSpeedMps))
+        return message;
+    if (auto message = checkPositive("bounds.max_turn_rate_radps", c.maxTurnRateRadps))
+        return message;
+    if (c.nisWindow < 1 || c.nisWindow > kMaxNisWindow)
+        return QStringLiteral("divergence.nis_window must be an integer from 1 to %1, got %2")
+            .arg(kMaxNisWindow)
+            .arg(c.nisWindow);
+    if (!(c.nisProbability > 0.0 && c.nisProbability < 1.0))
+        return QStringLiteral("divergence.nis_probability must lie strictly between 0 and 1, got %1")
+            .arg(QString::number(c.nisProbability));
+    return std::nullopt;
+}
+
 } // namespace skytrace

@@ -54,12 +54,33 @@ struct FilterInit
 
 // NIS gate (§7 "gating"). A point whose NIS exceeds χ²₂(probability) is not used for the update; after
 // maxConsecutive such points in a row, the next point that fails the gate re-initialises the filter
-// there (so at most maxConsecutive consecutive outputs are predictions).
+// at the component-wise median of the refused points and itself (so at most maxConsecutive consecutive
+// outputs are predictions, and one glitch cannot become the new start).
+// Two rules keep a gated run from coasting on a wrong start: a point that fails the gate right after a
+// (re)initialisation restarts the filter there (one unconfirmed point is no track), and a predicted
+// state outside the physical bounds (speed, |ω| for CT: "filter.bounds") restarts it at once.
 struct GatingOptions
 {
     bool enabled = false;
     double probability = 0.99;
     int maxConsecutive = 3;
+    double maxSpeedMps = 40.0; // the analysis copies filter.bounds here
+    double maxTurnRateRadps = 1.5;
+};
+
+// Divergence criteria of one filter run ("filter.bounds" and "filter.divergence" in the project file). A run
+// has diverged where the mean NIS over `nisWindow` consecutive points exceeds its χ² bound at
+// `nisProbability` (the sum of w NIS values of a consistent filter is χ²_{2w}), or where its state leaves the
+// physical bounds: speed above maxSpeedMps, |ω| above maxTurnRateRadps (CT).
+inline constexpr int kMaxNisWindow = 64;
+struct DivergenceCriteria
+{
+    double maxSpeedMps = 40.0;
+    double maxTurnRateRadps = 1.5;
+    int nisWindow = 10; // 1…kMaxNisWindow
+    double nisProbability = 0.999;
+    bool reinitialize = false; // restart the run at the point where it diverged (off: the paper's runs)
+    friend bool operator==(const DivergenceCriteria &, const DivergenceCriteria &) = default;
 };
 
 struct FilterSettings
@@ -87,5 +108,7 @@ std::optional<NoiseConvention> parseNoiseConvention(const QString &text);
 // project-file key (e.g. "q.x must be a positive finite number, got 0"). Only the parameters the model
 // uses are checked (q.omega for CT, init.sigma_a for CA, init.sigma_omega for CT).
 std::optional<QString> validate(const FilterSettings &settings);
+// The same for the divergence criteria, with the project-file keys ("bounds.max_speed_mps", …).
+std::optional<QString> validate(const DivergenceCriteria &criteria);
 
 } // namespace skytrace

@@ -38,7 +38,8 @@ struct FilterPoint
     // the filter was (re)initialised. For a gated point it is the value that failed the gate.
     double nis = std::numeric_limits<double>::quiet_NaN();
     bool gated = false; // measurement rejected by the gate: the output is the prediction
-    bool reinitialized = false; // filter restarted here (s = [z, 0, …], P = P₀): output is z
+    bool reinitialized = false; // filter restarted here (s = [z, 0, …], P = P₀; gated runs: z = median of the
+                                // refused points)
 
     Eigen::Vector2d position() const { return state.head<2>(); }
     Eigen::Matrix2d positionCovariance() const { return covariance.topLeftCorner<2, 2>(); }

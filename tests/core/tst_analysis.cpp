@@ -54,7 +54,21 @@ private slots:
     void gatingOffMakesNoGatedRun();
     void gatingAddsARunAndKeepsThePapersRuns();
     void immRunsOverTheWholeFlight();
+    void gatedRunIsNoWorseThanRawAtItsWorst();
 };
+
+// The NIS-gated run restarted at the point that failed the gate, which could be a glitch itself: on
+// the demo its max error was 222.6 m against the ungated raw run's 195.3 m. Restarting at the median
+// of the refused points, it must not be worse than the raw run at its worst.
+void TestAnalysis::gatedRunIsNoWorseThanRawAtItsWorst()
+{
+    const AnalysisRun run = demoRun(true);
+    const AnalysisResult &r = run.result;
+    qInfo("demo max error: EKF raw %.1f m, EKF gated %.1f m (mean %.2f / %.2f m)", r.ekfRaw.max,
+        r.ekfGated.max, r.ekfRaw.mean, r.ekfGated.mean);
+    QCOMPARE(r.ekfGated.n, r.ekfRaw.n);
+    QVERIFY(r.ekfGated.max <= r.ekfRaw.max);
+}
 
 void TestAnalysis::truthKinematicsOfConstantAcceleration()
 {

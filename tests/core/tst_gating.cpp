@@ -7,6 +7,7 @@
 
 #include <QTest>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -77,27 +78,96 @@ private slots:
         QTest::newRow("5") << 5;
     }
 
-    // A permanent 500 m jump at k = 20: exactly maxConsecutive points are gated (predictions), the next
-    // one re-initialises the filter at the measurement, and the track then follows the new position.
+    // From k = 20 the target hovers 500 m away, its points scattered ±15 m (no two in a row agree),
+    // until k = 20 + maxConsecutive: exactly maxConsecutive points are gated
+    // (predictions), the next one re-initialises the filter at the component-wise median of the refused
+    // points and itself, and the track then follows the new position.
     void maxConsecutive()
     {
         QFETCH(int, maxConsecutive);
         std::vector<Measurement> m = straightLine(40);
-        for (int k = 20; k < 40; ++k)
-            m[k].z.y() += 500;
+        const int restart = 20 + maxConsecutive;
+        for (int k = 20; k < 40; ++k) {
+            // Hovering at (200, 500); before the restart ±15 m apart, 30 m from one point to the next:
+            // more than the 10 m/s · 1 s + 3σ = 18.5 m within which two refusals agree.
+            m[k].z = Eigen::Vector2d(200.0 + (k < restart ? ((k % 2) ? 15.0 : -15.0) : 0.0), 500.0);
+        }
         FilterSettings s = gatedCv(0.1, 4);
         s.gating.maxConsecutive = maxConsecutive;
         QVERIFY(!validate(s));
         std::vector<FilterPoint> out;
         runSegmentFilter(m, s, out, nullptr);
-        const int restart = 20 + maxConsecutive;
         for (int k = 0; k < 40; ++k) {
             QCOMPARE(out[k].gated, k >= 20 && k < restart);
             QCOMPARE(out[k].reinitialized, k == restart);
         }
-        QCOMPARE(out[restart].position(), m[restart].z);
+        // The median, computed independently: sort each coordinate of m[20..restart].
+        std::vector<double> xs, ys;
+        for (int k = 20; k <= restart; ++k) {
+            xs.push_back(m[k].z.x());
+            ys.push_back(m[k].z.y());
+        }
+        const auto median = [](std::vector<double> v) {
+            std::sort(v.begin(), v.end());
+            const std::size_t n = v.size();
+            return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+        };
+        QCOMPARE(out[restart].position(), Eigen::Vector2d(median(xs), median(ys)));
         QVERIFY(std::isfinite(out[restart].nis));
         QVERIFY((out[39].position() - m[39].z).norm() < 5.0);
+    }
+
+    // A permanent 500 m jump at k = 20 (the target is elsewhere): the second refused point agrees with
+    // the first (they are as far apart as the track moves), so the filter restarts there, after one
+    // prediction, whatever maxConsecutive allows.
+    void twoAgreeingRefusalsRestart()
+    {
+        std::vector<Measurement> m = straightLine(40);
+        for (int k = 20; k < 40; ++k)
+            m[k].z.y() += 500;
+        FilterSettings s = gatedCv(0.1, 4);
+        std::vector<FilterPoint> out;
+        runSegmentFilter(m, s, out, nullptr);
+        QVERIFY(out[20].gated);
+        QVERIFY(out[21].reinitialized);
+        QCOMPARE(out[21].position(), 0.5 * (m[20].z + m[21].z));
+        for (int k = 22; k < 40; ++k)
+            QVERIFY(!out[k].gated && !out[k].reinitialized);
+        QVERIFY((out[39].position() - m[39].z).norm() < 5.0);
+    }
+
+    // A hovering target whose points scatter ±20 m around (0, 500) after k = 20 (too far apart to agree
+    // at σ = 2 m), and the point that triggers the restart is a glitch at (300, 800): the filter restarts
+    // at the median of the refused points and that point, (0, 500), not at the glitch.
+    void restartIsNotAtAGlitch()
+    {
+        std::vector<Measurement> m;
+        for (int k = 0; k < 30; ++k)
+            m.push_back({ double(k), Eigen::Vector2d(0, k < 20 ? 0.0 : 500.0) });
+        m[20].z.x() = -20;
+        m[21].z.x() = 20;
+        m[22].z.x() = -20;
+        m[23].z = Eigen::Vector2d(300, 800);
+        FilterSettings s = gatedCv(0.01, 4);
+        std::vector<FilterPoint> out;
+        runSegmentFilter(m, s, out, nullptr);
+        QVERIFY(out[20].gated && out[21].gated && out[22].gated);
+        QVERIFY(out[23].reinitialized);
+        QCOMPARE(out[23].position(), Eigen::Vector2d(0, 500));
+    }
+
+    // A restart on a glitch is refuted by the next point, which restarts the filter there: one
+    // unconfirmed point is no track.
+    void unconfirmedStartIsReplaced()
+    {
+        std::vector<Measurement> m = straightLine(30);
+        m[0].z.y() += 200; // the segment starts on a glitch
+        FilterSettings s = gatedCv(0.1, 4);
+        std::vector<FilterPoint> out;
+        runSegmentFilter(m, s, out, nullptr);
+        QVERIFY(out[1].reinitialized);
+        QCOMPARE(out[1].position(), m[1].z);
+        QVERIFY((out[29].position() - m[29].z).norm() < 5.0);
     }
 
     // Simulated flights (CV with white-acceleration noise, 1 Hz, σ = 7 m RF noise) where 10 % of the

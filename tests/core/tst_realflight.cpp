@@ -22,6 +22,7 @@ struct PairingResult
 {
     size_t pairs = 0;
     double median = kNaN;
+    double p99 = kNaN;
     double max = kNaN;
 };
 
@@ -53,6 +54,7 @@ PairingResult pairByTime(const Track &a, const Track &b, TimeNs offsetNs, TimeNs
     std::sort(distances.begin(), distances.end());
     const size_t n = distances.size();
     out.median = n % 2 ? distances[n / 2] : 0.5 * (distances[n / 2 - 1] + distances[n / 2]);
+    out.p99 = distances[std::min(n - 1, size_t(std::ceil(0.99 * double(n))) - 1)];
     out.max = distances.back();
     return out;
 }
@@ -85,15 +87,21 @@ private slots:
         QCOMPARE(m_csvReport.rowsKept, 11614 - 116);
         QCOMPARE(qint64(m_csv.fixes.size()), m_csvReport.rowsKept);
         QVERIFY(!m_csvReport.warnings.filter(QStringLiteral("116 rows without GPS fix")).isEmpty());
-        // First fix: line 118, time(millisecond) 11600 after the first row's 2021-09-06 02:47:58 UTC.
+        // First fix: line 118, time(millisecond) 11600, datetime(utc) 2021-09-06 02:48:09 — the anchor of
+        // the absolute time (DESIGN §2: the first row WITH a fix; the first row's 02:47:58 runs on
+        // another clock and put the log 0.6 s late).
         const GeoFix &first = m_csv.fixes.front();
         QCOMPARE(first.sourceLine, 118);
-        QCOMPARE(first.t, qint64(1630896478) * kNsPerSecond + 11600 * kNsPerMs);
+        QCOMPARE(first.t, qint64(1630896489) * kNsPerSecond);
         QCOMPARE(first.lat, 47.5726823268315);
         QCOMPARE(first.lon, -122.626668724063);
         QVERIFY(std::fabs(first.alt - 28.537283721592 * 0.3048) < 1e-9); // altitude_above_seaLevel(feet) → m
-        // Last row: time(millisecond) 1184600.
-        QCOMPARE(m_csv.fixes.back().t, qint64(1630896478) * kNsPerSecond + 1184600 * kNsPerMs);
+        // Last row: time(millisecond) 1184600, 1173 s after the anchor.
+        QCOMPARE(m_csv.fixes.back().t, qint64(1630896489 + 1173) * kNsPerSecond);
+        QVERIFY2(m_csvReport.timeAnchor.contains(QStringLiteral("line 118"))
+                && m_csvReport.timeAnchor.contains(QStringLiteral("2021-09-06 02:48:09")),
+            qPrintable(m_csvReport.timeAnchor));
+        QVERIFY(m_csvReport.timeFormat.contains(QStringLiteral("first row with a GPS fix")));
     }
 
     void gpxLoads()
@@ -110,19 +118,22 @@ private slots:
 
     void csvAndGpxAgree()
     {
+        // Every CSV fix paired with the nearest GPX fix within 0.05 s is the same point: p99 and max
+        // below 5 cm (with the old first-row anchor the p99 was 8.9 m; the median hid it because the
+        // drone hovers most of the flight).
         const PairingResult r = pairByTime(m_csv, m_gpx, 0, 50 * kNsPerMs);
-        qInfo("CSV vs GPX, nearest within 0.05 s: %zu pairs, median %.4f m, max %.3f m", r.pairs, r.median,
-            r.max);
+        qInfo("CSV vs GPX, nearest within 0.05 s: %zu pairs, median %.4f m, p99 %.4f m, max %.4f m", r.pairs,
+            r.median, r.p99, r.max);
         QVERIFY(r.pairs > 10000);
-        QVERIFY(r.median < 0.5);
+        QVERIFY2(r.p99 < 0.05, qPrintable(QString::number(r.p99)));
+        QVERIFY2(r.max < 0.05, qPrintable(QString::number(r.max)));
     }
 
-    void csvTimesRunAheadOfGpxBySixTenths()
+    void csvAndGpxCoincideToTheMillisecond()
     {
-        // The AirData CSV rule (first row's 1 s datetime + time(millisecond)) puts every position
-        // 0.6 s later than the GPX does: shifted back by 0.6 s every pair is the identical point.
-        const PairingResult r = pairByTime(m_csv, m_gpx, -600 * kNsPerMs, 1 * kNsPerMs);
-        qInfo("CSV - 0.6 s vs GPX: %zu pairs, median %.6f m, max %.6f m", r.pairs, r.median, r.max);
+        // Within 1 ms every GPX point has its CSV twin at distance 0: the two logs share one clock.
+        const PairingResult r = pairByTime(m_csv, m_gpx, 0, 1 * kNsPerMs);
+        qInfo("CSV vs GPX within 1 ms: %zu pairs, max %.6f m", r.pairs, r.max);
         QCOMPARE(r.pairs, size_t(10817));
         QVERIFY(r.max < 1e-6);
     }

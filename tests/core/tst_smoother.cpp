@@ -181,7 +181,9 @@ private slots:
             if (filtered[k].reinitialized && reinit < 0)
                 reinit = k;
         }
-        QCOMPARE(reinit, 18); // 15, 16, 17 gated, 18 starts over
+        // 15 is refused; 16 is refused too and agrees with 15 (the emitter is elsewhere, not a glitch):
+        // the filter starts over at 16.
+        QCOMPARE(reinit, 16);
         QCOMPARE(smoothed[reinit - 1].state, filtered[reinit - 1].state);
         QCOMPARE(smoothed[reinit - 1].covariance, filtered[reinit - 1].covariance);
         // ... while earlier points of the first chain are smoothed.

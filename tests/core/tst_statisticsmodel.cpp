@@ -48,8 +48,19 @@ std::shared_ptr<AnalysisResult> sampleResult()
     r->segments.push_back(segment(QStringLiteral("empty"), SegmentModel::CV, 0, {}, {}));
     r->rfClean = stats(35, 0.5, 30, 8.6, 4.6, 9.6);
     r->ekfClean = stats(35, 0.4, 28, 7.6, 4.8, 8.6);
-    r->rfRaw = stats(40, 0.5, 150, 20, 30, 35);
+    r->rfRaw = stats(48, 0.5, 170, 22, 32, 37); // every paired point: take-off included
     r->ekfRaw = stats(40, 0.4, 90, 15, 20, 25);
+    // The comparisons over the same points as the EKF.
+    Comparison clean;
+    clean.key = QStringLiteral("clean");
+    clean.rf = r->rfClean;
+    clean.estimator = r->ekfClean;
+    Comparison raw;
+    raw.key = QStringLiteral("raw");
+    raw.rf = stats(40, 0.5, 150, 20, 30, 35);
+    raw.estimator = r->ekfRaw;
+    r->compared = { clean, raw };
+    r->rfClean = stats(44, 0.5, 31, 8.8, 4.7, 9.7); // every clean paired point
     return r;
 }
 
@@ -65,7 +76,9 @@ private slots:
         StatisticsModel model;
         QAbstractItemModelTester tester(&model, QAbstractItemModelTester::FailureReportingMode::QtTest);
         model.setResult(sampleResult());
-        QCOMPARE(model.rowCount(), 4); // S1, S2, overall clean, overall raw
+        // S1, S2, overall clean, overall raw (RF and EKF over the same points), then the paper's
+        // RF-only rows over every paired point, with no EKF side.
+        QCOMPARE(model.rowCount(), 6);
         QCOMPARE(model.data(model.index(0, StatisticsModel::SegmentColumn)).toString(), QStringLiteral("S1"));
         QCOMPARE(model.data(model.index(1, StatisticsModel::ModelColumn)).toString(), QStringLiteral("CV"));
         QCOMPARE(model.data(model.index(0, 0), StatisticsModel::SegmentIndexRole).toInt(), 1);
@@ -73,6 +86,14 @@ private slots:
         QVERIFY(!model.data(model.index(1, 0), StatisticsModel::OverallRowRole).toBool());
         QCOMPARE(model.value(3, StatisticsModel::RfMaxColumn), 150.0);
         QCOMPARE(model.value(3, StatisticsModel::EkfMeanColumn), 15.0);
+        QCOMPARE(model.value(3, StatisticsModel::NColumn), 40.0);
+        QCOMPARE(model.value(5, StatisticsModel::RfMaxColumn), 170.0);
+        QCOMPARE(model.value(5, StatisticsModel::NColumn), 48.0);
+        QVERIFY(std::isnan(model.value(5, StatisticsModel::EkfMeanColumn)));
+        QVERIFY(
+            !model.data(model.index(5, StatisticsModel::RfMeanColumn), StatisticsModel::BetterRole).toBool());
+        QCOMPARE(model.value(4, StatisticsModel::NColumn), 44.0);
+        QVERIFY(model.data(model.index(4, 0)).toString().contains(QStringLiteral("all paired")));
         QCOMPARE(
             model.data(model.index(0, StatisticsModel::RfMeanColumn)).toString(), QStringLiteral("9.00"));
     }
@@ -127,7 +148,7 @@ private slots:
         changedResult->segments.erase(changedResult->segments.begin() + 2);
         model.setResult(changedResult);
         QCOMPARE(reset.size(), 1);
-        QCOMPARE(model.rowCount(), 3);
+        QCOMPARE(model.rowCount(), 5);
         model.setResult(nullptr);
         QCOMPARE(model.rowCount(), 0);
         QVERIFY(std::isnan(model.value(0, StatisticsModel::RfMinColumn)));

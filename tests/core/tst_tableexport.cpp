@@ -236,7 +236,7 @@ void TestTableExport::headersCarryUnits()
             QVERIFY2(h.endsWith(QLatin1String("_m")), qPrintable(h));
     QVERIFY(seg.contains(QStringLiteral("start_s")));
     const QStringList overall = splitCsv(csvLines(overallCsv(r))[0]);
-    QCOMPARE(overall.mid(2),
+    QCOMPARE(overall.mid(3),
         QStringList({ QStringLiteral("min_m"), QStringLiteral("max_m"), QStringLiteral("mean_m"),
             QStringLiteral("std_m"), QStringLiteral("median_m"), QStringLiteral("p90_m"),
             QStringLiteral("rmse_m") }));

@@ -14,6 +14,7 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -62,6 +63,7 @@ private slots:
     void speedHasBandsAndAnnotations();
     void cdfCurvesEndAtOne();
     void cdfVariantsFollowTheProject();
+    void cdfComparesLikeWithLike();
     void immProbabilitiesOnTheSpeedPlot();
     void basemapUnderTheTrajectory();
     void segmentGridHasOnePanelPerSegment();
@@ -238,14 +240,28 @@ void TestPlots::speedHasBandsAndAnnotations()
     for (const SegmentResult &s : segs)
         annotated += s.model != SegmentModel::Excluded ? 1 : 0;
     QCOMPARE(itemsNamed(plot, QStringLiteral("label:")), annotated);
+    int hatched = 0;
     for (int i = 0; i < plot.itemCount(); ++i) {
         auto *band = qobject_cast<QCPItemRect *>(plot.item(i));
+        if (band && band->objectName().startsWith(QLatin1String("diverged:"))) {
+            // A hatch over the band of a segment whose filter run diverged.
+            const int index = band->objectName().mid(9).toInt();
+            QVERIFY(segs[std::size_t(index)].diverged());
+            QCOMPARE(band->brush().style(), Qt::BDiagPattern);
+            ++hatched;
+            continue;
+        }
         if (!band)
             continue;
         const int index = band->objectName().mid(5).toInt();
         QCOMPARE(band->brush().color().rgb(), segmentModelColor(segs[std::size_t(index)].model).rgb());
         QCOMPARE(band->topLeft->coords().x(), segs[std::size_t(index)].segment.startS);
     }
+    int diverged = 0;
+    for (const SegmentResult &s : segs)
+        diverged += s.diverged() ? 1 : 0;
+    QCOMPARE(hatched, diverged);
+    QVERIFY(diverged > 0); // the demo's raw runs see its glitches
     // The labels carry the segment's mean ± std.
     for (int i = 0; i < plot.itemCount(); ++i)
         if (auto *label = qobject_cast<QCPItemText *>(plot.item(i))) {
@@ -300,10 +316,55 @@ void TestPlots::cdfVariantsFollowTheProject()
     }
     auto *gated = findPlottable<QCPGraph>(plot, QStringLiteral("ekfGated"));
     QVERIFY(gated->name().startsWith(QStringLiteral("EKF gated (n = %1)").arg(run->result.ekfGated.n)));
-    // Without the options the plot has the paper's four curves only.
+    // Without the options the plot has the paper's curves only: RF raw / clean over the filtered
+    // points beside EKF raw / clean, and the RF-only curves over every paired point.
     buildCdfPlot(&plot, *run, PlotStyle::screen());
-    QCOMPARE(plot.graphCount(), 4);
+    QCOMPARE(plot.graphCount(), 6);
     QVERIFY(!findPlottable<QCPGraph>(plot, QStringLiteral("ekfGated")));
+}
+
+void TestPlots::cdfComparesLikeWithLike()
+{
+    // Every estimator curve is paired with the RF curve over the same points: equal n, in the curve
+    // list and in the legend text of the graphs built from it (demo, then everything enabled).
+    Project project = m_run->project;
+    for (int pass = 0; pass < 2; ++pass) {
+        if (pass == 1) {
+            project.filter.gating.enabled = true;
+            project.filter.smoother = true;
+            project.filter.imm.enabled = true;
+        }
+        auto run = runAnalysis(project);
+        QVERIFY2(run, run ? "" : qPrintable(run.error().toString()));
+        const CdfPlotOptions options = cdfOptionsFor(project);
+        const std::vector<CdfCurve> curves = cdfCurves(run->result, options);
+        QCustomPlot plot;
+        buildCdfPlot(&plot, *run, PlotStyle::screen(), options);
+        QCOMPARE(plot.graphCount(), int(curves.size()));
+        int pairs = 0;
+        for (const CdfCurve &c : curves) {
+            if (c.rf)
+                continue;
+            const auto rf = std::find_if(
+                curves.begin(), curves.end(), [&](const CdfCurve &o) { return o.name == c.pairedWith; });
+            QVERIFY2(rf != curves.end() && rf->rf, qPrintable(c.name));
+            QCOMPARE(rf->pointsKey, c.pointsKey);
+            QVERIFY2(rf->cdf->x.size() == c.cdf->x.size(), qPrintable(c.name));
+            auto *g = findPlottable<QCPGraph>(plot, c.name);
+            auto *gRf = findPlottable<QCPGraph>(plot, rf->name);
+            QVERIFY(g && gRf);
+            const QString n = QStringLiteral("(n = %1)").arg(c.cdf->x.size());
+            QVERIFY2(g->name().endsWith(n) && gRf->name().endsWith(n),
+                qPrintable(g->name() + QStringLiteral(" / ") + gRf->name()));
+            ++pairs;
+        }
+        QCOMPARE(pairs, pass == 0 ? 2 : 7);
+        // The paper's RF-only curves, over every paired point, are there and labelled as such.
+        auto *all = findPlottable<QCPGraph>(plot, QStringLiteral("rfAllRaw"));
+        QVERIFY(all);
+        QVERIFY(
+            all->name().startsWith(QStringLiteral("RF raw, all paired (n = %1)").arg(run->result.paired)));
+    }
 }
 
 void TestPlots::immProbabilitiesOnTheSpeedPlot()
@@ -421,7 +482,7 @@ void TestPlots::switchingBuildersOnOnePlot()
     QCOMPARE(plot.axisRectCount(), 1);
     QCOMPARE(plot.xAxis->label(), QStringLiteral("Time (s)"));
     buildCdfPlot(&plot, *m_run, PlotStyle::printStyle(3.5));
-    QCOMPARE(plot.plottableCount(), 4);
+    QCOMPARE(plot.plottableCount(), 6);
     QCOMPARE(plot.itemCount(), 0);
     layOut(plot);
 }

@@ -14,6 +14,13 @@ void LowerValueDelegate::initStyleOption(QStyleOptionViewItem *option, const QMo
         if (index.column() == StatisticsModel::SegmentColumn)
             option->font.setItalic(true);
     }
+    // A diverged filter run (StatisticsModel::DivergedRole): a warning mark after the name, in the
+    // warning colour; the tooltip gives the verdicts.
+    if (index.column() == StatisticsModel::SegmentColumn
+        && index.data(StatisticsModel::DivergedRole).toBool()) {
+        option->text += QStringLiteral(" \u26A0");
+        option->palette.setColor(QPalette::Text, QColor(0xb3, 0x3c, 0x00));
+    }
 }
 
 } // namespace skytrace

@@ -34,6 +34,62 @@ void setCdfData(QCPGraph *graph, const EmpiricalCdf &cdf, double xEnd)
 
 } // namespace
 
+std::vector<CdfCurve> cdfCurves(const AnalysisResult &r, const CdfPlotOptions &options)
+{
+    struct Shown
+    {
+        const char *key; // Comparison::key
+        const char *name;
+        bool shown;
+    };
+    const Shown estimators[] = { { "raw", "ekfRaw", true }, { "clean", "ekfClean", true },
+        { "smoother_raw", "smoothRaw", options.showSmoother },
+        { "smoother_clean", "smoothClean", options.showSmoother }, { "gated", "ekfGated", options.showGated },
+        { "imm_raw", "immRaw", options.showImm }, { "imm_clean", "immClean", options.showImm } };
+    // The RF curve of each point set, created when a shown comparison (or showAllPaired) needs it.
+    struct RfSet
+    {
+        const char *pointsKey;
+        const char *name;
+        const char *label;
+    };
+    const RfSet rfSets[] = { { "filtered_raw", "rfRaw", "RF raw" },
+        { "filtered_clean", "rfClean", "RF clean" }, { "all_raw", "rfAllRaw", "RF raw, all paired" },
+        { "all_clean", "rfAllClean", "RF clean, all paired" } };
+    const auto rfSetOf = [&](const QString &pointsKey) -> const RfSet * {
+        for (const RfSet &set : rfSets)
+            if (pointsKey == QLatin1String(set.pointsKey))
+                return &set;
+        return nullptr;
+    };
+
+    std::vector<CdfCurve> rfCurves, estimatorCurves;
+    const auto addRf = [&](const RfSet &set, const EmpiricalCdf *cdf) {
+        for (const CdfCurve &c : rfCurves)
+            if (c.name == QLatin1String(set.name))
+                return;
+        rfCurves.push_back({ QLatin1String(set.name), QLatin1String(set.label), cdf, true,
+            QLatin1String(set.pointsKey), QString() });
+    };
+    for (const Shown &e : estimators) {
+        const Comparison *c = e.shown ? r.comparison(QLatin1String(e.key)) : nullptr;
+        const RfSet *set = c ? rfSetOf(c->pointsKey) : nullptr;
+        if (!set)
+            continue;
+        addRf(*set, &c->cdfRf);
+        estimatorCurves.push_back({ QLatin1String(e.name), c->label, &c->cdfEstimator, false, c->pointsKey,
+            QLatin1String(set->name) });
+    }
+    if (options.showAllPaired) {
+        addRf(rfSets[2], &r.cdfRfRaw);
+        addRf(rfSets[3], &r.cdfRfClean);
+    }
+    // RF first (solid), then the estimators in the order above: the legend reads pairs top-down.
+    std::vector<CdfCurve> curves = std::move(rfCurves);
+    curves.insert(curves.end(), estimatorCurves.begin(), estimatorCurves.end());
+    return curves;
+}
+
 CdfPlotOptions cdfOptionsFor(const Project &project)
 {
     CdfPlotOptions options;
@@ -64,48 +120,29 @@ void buildCdfPlot(
         xMax *= 1.03;
     }
 
-    struct Curve
-    {
-        const char *name;
-        QString label;
-        const EmpiricalCdf *cdf;
-        QColor color;
-        Qt::PenStyle pen;
-    };
-    std::vector<Curve> curves {
-        { "rfRaw", QStringLiteral("RF raw"), &r.cdfRfRaw, style.cdfRawColor, Qt::SolidLine },
-        { "rfClean", QStringLiteral("RF clean"), &r.cdfRfClean, style.cdfCleanColor, Qt::SolidLine },
-        { "ekfRaw", QStringLiteral("EKF raw"), &r.cdfEkfRaw, style.cdfRawColor, Qt::DashLine },
-        { "ekfClean", QStringLiteral("EKF clean"), &r.cdfEkfClean, style.cdfCleanColor, Qt::DashLine },
-    };
-    if (options.showSmoother) {
-        curves.push_back(
-            { "smoothRaw", QStringLiteral("RTS raw"), &r.cdfSmoothRaw, style.cdfRawColor, Qt::DotLine });
-        curves.push_back({ "smoothClean", QStringLiteral("RTS clean"), &r.cdfSmoothClean, style.cdfCleanColor,
-            Qt::DotLine });
-    }
-    if (options.showGated)
-        curves.push_back({ "ekfGated", QStringLiteral("EKF gated"), &r.cdfEkfGated, style.cdfGatedColor,
-            Qt::DashDotLine });
-    if (options.showImm) {
-        curves.push_back(
-            { "immRaw", QStringLiteral("IMM raw"), &r.cdfImmRaw, style.cdfRawColor, Qt::DashDotDotLine });
-        curves.push_back({ "immClean", QStringLiteral("IMM clean"), &r.cdfImmClean, style.cdfCleanColor,
-            Qt::DashDotDotLine });
-    }
-    for (const Curve &c : curves) {
+    for (const CdfCurve &c : cdfCurves(r, options)) {
         QCPGraph *g = plot->addGraph(xa, ya);
-        g->setObjectName(QLatin1String(c.name));
+        g->setObjectName(c.name);
         g->setName(QStringLiteral("%1 (n = %2)").arg(c.label).arg(c.cdf->x.size()));
-        QPen pen(c.color, style.lineWidth, c.pen);
-        if (c.pen == Qt::DashLine)
+        const bool clean = c.pointsKey.endsWith(QLatin1String("clean"));
+        const bool allPaired = c.pointsKey.startsWith(QLatin1String("all"));
+        QColor color = c.name == QLatin1String("ekfGated")
+            ? style.cdfGatedColor
+            : (clean ? style.cdfCleanColor : style.cdfRawColor);
+        QPen pen(color, style.lineWidth, Qt::SolidLine);
+        if (c.rf && allPaired) {
+            color.setAlphaF(0.55);
+            pen.setColor(color);
+            pen.setWidthF(std::max(0.5, 0.6 * style.lineWidth));
+        } else if (c.name.startsWith(QLatin1String("ekf")) && c.name != QLatin1String("ekfGated")) {
             pen.setDashPattern({ 4, 2.5 });
-        else if (c.pen == Qt::DotLine)
+        } else if (c.name.startsWith(QLatin1String("smooth"))) {
             pen.setDashPattern({ 1, 2 });
-        else if (c.pen == Qt::DashDotLine)
+        } else if (c.name == QLatin1String("ekfGated")) {
             pen.setDashPattern({ 5, 2, 1, 2 });
-        else if (c.pen == Qt::DashDotDotLine)
+        } else if (c.name.startsWith(QLatin1String("imm"))) {
             pen.setDashPattern({ 6, 2, 1, 2, 1, 2 });
+        }
         g->setPen(pen);
         g->setLineStyle(QCPGraph::lsStepLeft);
         g->setAntialiased(true);

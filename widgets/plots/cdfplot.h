@@ -1,8 +1,11 @@
 #pragma once
 
-// Builds the error-CDF figure (paper's Fig. "Error CDF"): RF raw and RF clean solid, EKF on raw and
-// EKF on clean dashed, F(x) against error (m), optional smoother (dotted), NIS-gated (dash-dot) and
-// IMM (dash-dot-dot) curves. Pure: clears and refills. Graphs have objectNames "rfRaw", "rfClean",
+// Builds the error-CDF figure (paper's Fig. "Error CDF"), F(x) against error (m). Every estimator curve
+// (EKF raw / clean dashed, optional smoother dotted, NIS-gated dash-dot, IMM dash-dot-dot) is drawn
+// beside the RF curve over exactly the same points (AnalysisResult::compared), and each legend entry
+// shows its n: "RF raw" / "RF clean" are the RF errors of the filtered segments' points, and the paper's
+// RF-only curves over every paired point are "RF raw, all paired" / "RF clean, all paired" (thin).
+// Pure: clears and refills. Graphs have objectNames "rfRaw", "rfClean", "rfAllRaw", "rfAllClean",
 // "ekfRaw", "ekfClean" (+ "smoothRaw", "smoothClean", "ekfGated", "immRaw", "immClean").
 
 #include "analysis/analysisrun.h"
@@ -17,6 +20,7 @@ struct CdfPlotOptions
     bool showSmoother = false;
     bool showGated = false;
     bool showImm = false;
+    bool showAllPaired = true; // the paper's RF-only curves over every paired point
     bool showLegend = true;
     double maxErrorM = -1; // x range upper bound; < 0: automatic (covers the raw RF p99)
     bool rescale = true;
@@ -25,6 +29,19 @@ struct CdfPlotOptions
 // The variants the project enables: the smoother's curves with the smoother, the gated run with
 // gating, the IMM's with the IMM.
 CdfPlotOptions cdfOptionsFor(const Project &project);
+
+// One curve of the figure. An estimator curve names the RF curve over the same points (`pairedWith`);
+// an RF curve has pairedWith empty. Exposed so that tests can walk every comparison the figure makes.
+struct CdfCurve
+{
+    QString name; // objectName of the graph
+    QString label; // legend text without the n
+    const EmpiricalCdf *cdf = nullptr;
+    bool rf = false;
+    QString pointsKey; // Comparison::pointsKey
+    QString pairedWith; // estimator curves: the RF curve over the same points
+};
+std::vector<CdfCurve> cdfCurves(const AnalysisResult &result, const CdfPlotOptions &options);
 
 void buildCdfPlot(
     QCustomPlot *plot, const AnalysisRun &run, const PlotStyle &style, const CdfPlotOptions &options = {});

@@ -157,24 +157,36 @@ void buildSpeedPlot(
     if (options.showImm && run.project.filter.imm.enabled)
         addImmProbabilities(plot, rect, run.result, style);
 
+    // A full-height rectangle over a segment's time span on the bands layer.
+    const auto bandRect = [&](const QString &name, const SegmentResult &s) {
+        auto *item = new QCPItemRect(plot);
+        item->setObjectName(name);
+        item->setLayer(QStringLiteral("bands"));
+        item->setClipAxisRect(rect);
+        for (QCPItemPosition *p : { item->topLeft, item->bottomRight }) {
+            p->setAxes(xa, ya);
+            p->setAxisRect(rect);
+            p->setTypeX(QCPItemPosition::ptPlotCoords);
+            p->setTypeY(QCPItemPosition::ptAxisRectRatio);
+        }
+        item->topLeft->setCoords(s.segment.startS, 0);
+        item->bottomRight->setCoords(s.segment.endS, 1);
+        return item;
+    };
     for (std::size_t i = 0; i < segments.size(); ++i) {
         const SegmentResult &s = segments[i];
         if (options.showBands) {
-            auto *band = new QCPItemRect(plot);
-            band->setObjectName(QStringLiteral("band:%1").arg(i));
-            band->setLayer(QStringLiteral("bands"));
-            band->setClipAxisRect(rect);
-            for (QCPItemPosition *p : { band->topLeft, band->bottomRight }) {
-                p->setAxes(xa, ya);
-                p->setAxisRect(rect);
-                p->setTypeX(QCPItemPosition::ptPlotCoords);
-                p->setTypeY(QCPItemPosition::ptAxisRectRatio);
-            }
-            band->topLeft->setCoords(s.segment.startS, 0);
-            band->bottomRight->setCoords(s.segment.endS, 1);
+            QCPItemRect *band = bandRect(QStringLiteral("band:%1").arg(i), s);
             band->setBrush(segmentBandColor(s.model));
             band->setPen(s.model == SegmentModel::Excluded ? Qt::NoPen : QPen(QColor(0, 0, 0, 60), 0.5));
             band->setSelectable(false);
+            if (s.diverged()) {
+                // A run of this segment lost track (RunConsistency): hatch the band over its colour.
+                QCPItemRect *hatch = bandRect(QStringLiteral("diverged:%1").arg(i), s);
+                hatch->setBrush(QBrush(QColor(60, 60, 60, 110), Qt::BDiagPattern));
+                hatch->setPen(Qt::NoPen);
+                hatch->setSelectable(false);
+            }
         }
         if (options.showAnnotations && s.model != SegmentModel::Excluded) {
             const QString name = s.segment.name;
