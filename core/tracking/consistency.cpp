@@ -8,6 +8,7 @@
 #include <Eigen/Cholesky>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -112,12 +113,33 @@ QString RunConsistency::description() const
     return {};
 }
 
+namespace {
+
+// bounds[m] = χ²_{2m}(p)/m, the bound of the mean of m NIS values, for m = 1…kMaxNisWindow.
+const std::array<double, kMaxNisWindow + 1> &meanNisBounds(double p) noexcept
+{
+    thread_local double cachedP = std::numeric_limits<double>::quiet_NaN();
+    thread_local std::array<double, kMaxNisWindow + 1> bounds {};
+    if (!(p == cachedP)) {
+        bounds[0] = std::numeric_limits<double>::quiet_NaN();
+        for (int m = 1; m <= kMaxNisWindow; ++m)
+            bounds[std::size_t(m)] = chiSquareQuantile(2 * m, p) / m;
+        cachedP = p;
+    }
+    return bounds;
+}
+
+} // namespace
+
 int firstDivergence(std::span<const FilterPoint> run, MotionModel model, const DivergenceCriteria &criteria,
     RunConsistency *out) noexcept
 {
-    // The sum of w NIS values of a consistent filter is χ² with 2w degrees of freedom.
+    // The sum of w NIS values of a consistent filter is χ² with 2w degrees of freedom. The quantiles
+    // are iterative: computed once per thread and probability, not per run (live reruns call this for
+    // every segment and run).
     const int w = std::clamp(criteria.nisWindow, 1, kMaxNisWindow);
-    const double nisBound = chiSquareQuantile(2 * w, criteria.nisProbability) / w;
+    const auto &bounds = meanNisBounds(criteria.nisProbability);
+    const double nisBound = bounds[std::size_t(w)];
     // Running sum over the last w finite NIS values (a ring of their values).
     double ring[kMaxNisWindow];
     int filled = 0, head = 0;
@@ -156,11 +178,11 @@ int firstDivergence(std::span<const FilterPoint> run, MotionModel model, const D
         ring[head] = p.nis;
         sum += p.nis;
         head = (head + 1) % w;
-        const double bound = chiSquareQuantile(2 * filled, criteria.nisProbability) / filled;
         // A full window is the criterion; a run shorter than one window is judged as one window.
         const bool judged = filled == w || k + 1 == int(run.size());
-        if (judged && sum / filled > (filled == w ? nisBound : bound))
-            return report(k, DivergenceReason::Nis, sum / filled, filled == w ? nisBound : bound);
+        const double bound = filled == w ? nisBound : bounds[std::size_t(filled)];
+        if (judged && sum / filled > bound)
+            return report(k, DivergenceReason::Nis, sum / filled, bound);
     }
     return -1;
 }
