@@ -101,7 +101,11 @@ std::vector<StatisticsModel::Row> StatisticsModel::buildRows() const
         const SegmentResult &sr = m_result->segments[i];
         if (sr.model == SegmentModel::Excluded || sr.n == 0)
             continue;
-        Row row { sr.segment.name, segmentModelName(sr.model), int(i), sr.rfClean, sr.ekfClean, sr.diverged(),
+        // The row shows the clean run: its divergence is the one that qualifies these numbers.
+        const Divergence mark = sr.consistencyClean.diverged() ? Divergence::ShownRun
+            : sr.consistencyRaw.diverged()                     ? Divergence::OtherRun
+                                                               : Divergence::None;
+        Row row { sr.segment.name, segmentModelName(sr.model), int(i), sr.rfClean, sr.ekfClean, mark,
             runVerdict(tr("Raw"), sr.consistencyRaw) + QLatin1Char('\n')
                 + runVerdict(tr("Clean"), sr.consistencyClean) };
         rows.push_back(std::move(row));
@@ -110,7 +114,8 @@ std::vector<StatisticsModel::Row> StatisticsModel::buildRows() const
         const Comparison *c = m_result->comparison(key);
         if (!c)
             return;
-        Row row { name, QString(), -1, c->rf, c->estimator, diverged > 0,
+        Row row { name, QString(), -1, c->rf, c->estimator,
+            diverged > 0 ? Divergence::ShownRun : Divergence::None,
             tr("RF and EKF over the same %n point(s)", nullptr, c->n()) };
         if (diverged > 0) {
             row.toolTip += QLatin1Char('\n') + tr("%n segment(s) diverged in this run", nullptr, diverged);
@@ -120,11 +125,12 @@ std::vector<StatisticsModel::Row> StatisticsModel::buildRows() const
     overall(QStringLiteral("clean"), tr("Overall (clean)"), m_result->divergedClean);
     overall(QStringLiteral("raw"), tr("Overall (raw)"), m_result->divergedRaw);
     overall(QStringLiteral("gated"), tr("Overall (gated)"), 0);
-    rows.push_back({ tr("RF only, all paired (clean)"), QString(), -1, m_result->rfClean, {}, false,
-        tr("The paper's RF-only figure: every paired point with error ≤ %1 m, inside segments or not; "
-           "not comparable with an EKF row")
-            .arg(m_result->maxErrorM) });
-    rows.push_back({ tr("RF only, all paired (raw)"), QString(), -1, m_result->rfRaw, {}, false,
+    rows.push_back(
+        { tr("RF only, all paired (clean)"), QString(), -1, m_result->rfClean, {}, Divergence::None,
+            tr("The paper's RF-only figure: every paired point with error ≤ %1 m, inside segments or not; "
+               "not comparable with an EKF row")
+                .arg(m_result->maxErrorM) });
+    rows.push_back({ tr("RF only, all paired (raw)"), QString(), -1, m_result->rfRaw, {}, Divergence::None,
         tr("The paper's RF-only figure: every paired point, inside segments or not; not comparable with an "
            "EKF row") });
     return rows;
@@ -165,7 +171,7 @@ QVariant StatisticsModel::data(const QModelIndex &index, int role) const
     case OverallRowRole:
         return r.segmentIndex < 0;
     case DivergedRole:
-        return r.diverged;
+        return int(r.diverged);
     case Qt::ToolTipRole:
         return r.toolTip.isEmpty() ? QVariant() : QVariant(r.toolTip);
     case Qt::TextAlignmentRole:

@@ -6,7 +6,8 @@
 // compared), and last the paper's RF-only rows over every paired point (no EKF side: they are not
 // comparable with it). Read-only; it shares the analysis result it shows. BetterRole tells which of an
 // RF/EKF pair is the lower (the view draws it bold; core has no fonts). A segment whose raw or clean
-// run diverged has DivergedRole true (the view marks it "⚠") and the verdicts in its tooltip.
+// run diverged has DivergedRole ≠ None (ShownRun: the run whose numbers the row shows — a segment row
+// shows the clean run —, OtherRun: only the raw run) and the verdicts in its tooltip.
 
 #include "analysis/analysisresult.h"
 
@@ -46,6 +47,14 @@ public:
         DivergedRole
     };
 
+    // DivergedRole: which of the row's runs diverged.
+    enum class Divergence
+    {
+        None = 0,
+        OtherRun = 1, // the raw run of a segment row (its numbers are not in the row)
+        ShownRun = 2 // the run the row's EKF numbers come from
+    };
+
     explicit StatisticsModel(QObject *parent = nullptr);
 
     void setResult(std::shared_ptr<const AnalysisResult> result);
@@ -65,7 +74,7 @@ private:
         QString model;
         int segmentIndex = -1; // -1 for the overall rows
         ErrorStatistics rf, ekf;
-        bool diverged = false;
+        Divergence diverged = Divergence::None;
         QString toolTip;
     };
     std::vector<Row> buildRows() const;

@@ -98,6 +98,42 @@ private slots:
             model.data(model.index(0, StatisticsModel::RfMeanColumn)).toString(), QStringLiteral("9.00"));
     }
 
+    void divergedRunsAreMarked()
+    {
+        auto result = sampleResult();
+        RunConsistency diverged;
+        diverged.ran = true;
+        diverged.reason = DivergenceReason::Speed;
+        diverged.value = 46.2;
+        diverged.bound = 40;
+        diverged.firstK = 34;
+        RunConsistency fine;
+        fine.ran = true;
+        fine.nisMean = 1.5;
+        fine.nisOutside95 = 0.1;
+        result->segments[1].consistencyClean = diverged; // S1: the run its row shows
+        result->segments[1].consistencyRaw = fine;
+        result->segments[2].consistencyRaw = diverged; // S2: only the raw run
+        result->segments[2].consistencyClean = fine;
+        result->divergedClean = 1;
+        result->divergedRaw = 1;
+        StatisticsModel model;
+        model.setResult(result);
+        using D = StatisticsModel::Divergence;
+        const auto mark = [&](int row) {
+            return D(model.data(model.index(row, 0), StatisticsModel::DivergedRole).toInt());
+        };
+        QCOMPARE(mark(0), D::ShownRun);
+        QCOMPARE(mark(1), D::OtherRun);
+        QCOMPARE(mark(2), D::ShownRun); // overall clean: one segment's clean run diverged
+        QCOMPARE(mark(4), D::None); // RF only
+        const QString tip = model.data(model.index(0, 3), Qt::ToolTipRole).toString();
+        QVERIFY2(tip.contains(QStringLiteral("speed 46.2 m/s > 40 m/s at k = 34")), qPrintable(tip));
+        QVERIFY(tip.contains(QStringLiteral("mean NIS 1.50")));
+        // The name stays the name: selection and lookups by name keep working.
+        QCOMPARE(model.data(model.index(0, 0)).toString(), QStringLiteral("S1"));
+    }
+
     void lowerValueIsFlagged()
     {
         StatisticsModel model;

@@ -15,11 +15,16 @@ void LowerValueDelegate::initStyleOption(QStyleOptionViewItem *option, const QMo
             option->font.setItalic(true);
     }
     // A diverged filter run (StatisticsModel::DivergedRole): a warning mark after the name, in the
-    // warning colour; the tooltip gives the verdicts.
-    if (index.column() == StatisticsModel::SegmentColumn
-        && index.data(StatisticsModel::DivergedRole).toBool()) {
-        option->text += QStringLiteral(" \u26A0");
-        option->palette.setColor(QPalette::Text, QColor(0xb3, 0x3c, 0x00));
+    // warning colour when the row's own numbers come from that run, grey "⚠ raw" when only the
+    // segment's raw run (not shown in the row) did; the tooltip gives the verdicts.
+    if (index.column() == StatisticsModel::SegmentColumn) {
+        const auto mark = StatisticsModel::Divergence(index.data(StatisticsModel::DivergedRole).toInt());
+        if (mark == StatisticsModel::Divergence::ShownRun) {
+            option->text += QStringLiteral(" \u26A0");
+            option->palette.setColor(QPalette::Text, QColor(0xb3, 0x3c, 0x00));
+        } else if (mark == StatisticsModel::Divergence::OtherRun) {
+            option->text += tr(" \u26A0 raw");
+        }
     }
 }
 
