@@ -1,17 +1,27 @@
 // skytrace-sim: generate a simulated passive-RF experiment (truth, estimates, sensors, project).
 //   skytrace-sim --demo --out DIR [--seed N] [--quiet]
-// Prints the error statistics of the estimates against the simulated truth, so that the demo can be
-// checked against the paper's numbers (DESIGN §11). Exit codes: 0 ok, 1 usage, 3 cannot write.
+//   skytrace-sim --truth FILE [--sensors FILE | --sensor-layout square:300] --out DIR [--seed N]
+//                [--timing-sigma-ns 15] [--glitch-rate 0.1] [--rate-hz 1]
+// The first simulates the demo scenario; the second simulates an RF network's estimates for a real
+// flight log (read by the normal readers) and writes <stem>-rf-estimates.csv, <stem>-rf-sensors.csv
+// and <stem>-rf.skytrace.json, a project that opens directly. Prints the error statistics of the
+// estimates against the truth, so that the demo can be checked against the paper's numbers
+// (DESIGN §11). Exit codes: 0 ok, 1 usage, 2 bad input, 3 cannot write.
 
+#include "analysis/experiment.h"
 #include "geo/localframe.h"
+#include "io/trackreader.h"
 #include "rf/tdoacrlb.h"
 #include "sim/demoscenario.h"
 #include "sim/experimentsimulator.h"
 #include "sim/simulationwriter.h"
+#include "sim/truthrfsimulation.h"
 
 #include <QCommandLineParser>
 #include <QCoreApplication>
+#include <QDir>
 #include <QFile>
+#include <QFileInfo>
 #include <QTextStream>
 
 #include <algorithm>
@@ -99,6 +109,45 @@ void printSummary(const sim::SimulationResult &result, QTextStream &out)
     }
 }
 
+// --truth: reads the flight and the sensors (or makes the layout), simulates, writes the estimates,
+// the sensors and a project next to each other. Returns the exit code.
+int simulateForTruth(const QString &truthPath, const QString &sensorsPath, const QString &layout,
+    const sim::TruthRfSettings &settings, const QString &outDir, Expected<sim::SimulationResult> &result,
+    QTextStream &err)
+{
+    InputSpec truthSpec;
+    truthSpec.path = QFileInfo(truthPath).absoluteFilePath();
+    auto truth = readTrack(truthSpec.path, InputRole::Truth, readOptionsFor(truthSpec));
+    if (!truth) {
+        err << "skytrace-sim: " << truth.error().toString() << "\n";
+        return 2;
+    }
+    Expected<std::vector<Sensor>> sensors = sensorsPath.isEmpty()
+        ? sim::sensorLayout(layout, *truth)
+        : readSensors(QFileInfo(sensorsPath).absoluteFilePath(), ReadOptions {});
+    if (!sensors) {
+        err << "skytrace-sim: " << sensors.error().toString() << "\n";
+        return sensorsPath.isEmpty() ? 1 : 2;
+    }
+    result = sim::simulateRfForTruth(*truth, *sensors, settings);
+    if (!result) {
+        err << "skytrace-sim: " << result.error().toString() << "\n";
+        return 2;
+    }
+    const QString stem = QFileInfo(truthPath).completeBaseName();
+    const sim::RfSimulationFiles files = sim::rfSimulationFiles(outDir, stem, false);
+    const QString projectPath = QDir(outDir).absoluteFilePath(stem + QStringLiteral("-rf.skytrace.json"));
+    Status written = sim::writeRfSimulation(*result, files);
+    if (written)
+        written = saveProject(sim::projectForRfSimulation(truthSpec, *truth, files), projectPath);
+    if (!written) {
+        err << "skytrace-sim: " << written.error().toString() << "\n";
+        return 3;
+    }
+    QTextStream(stdout) << "project         " << projectPath << "\n";
+    return 0;
+}
+
 } // namespace
 
 int main(int argc, char *argv[])
@@ -119,15 +168,33 @@ int main(int argc, char *argv[])
         QStringLiteral("Also write per-estimate diagnostics (error, glitch, "
                        "multipath, GDOP) to FILE."),
         QStringLiteral("FILE"));
-    parser.addOptions({ demo, outDir, seed, quiet, diagnostics });
+    const QCommandLineOption truthFile(QStringLiteral("truth"),
+        QStringLiteral("Simulate RF estimates for this flight log (any truth format)."),
+        QStringLiteral("FILE"));
+    const QCommandLineOption sensorsFile(QStringLiteral("sensors"),
+        QStringLiteral("Sensor positions (any sensors format)."), QStringLiteral("FILE"));
+    const QCommandLineOption layout(QStringLiteral("sensor-layout"),
+        QStringLiteral("Sensor layout around the flight: square:SIDE_M (default square:300)."),
+        QStringLiteral("LAYOUT"));
+    const QCommandLineOption timingSigma(QStringLiteral("timing-sigma-ns"),
+        QStringLiteral("Arrival-time noise per sensor in ns (default 15)."), QStringLiteral("NS"));
+    const QCommandLineOption glitchRate(QStringLiteral("glitch-rate"),
+        QStringLiteral("Share of detections from another emitter (default 0.1)."), QStringLiteral("P"));
+    const QCommandLineOption rateHz(QStringLiteral("rate-hz"),
+        QStringLiteral("Mean estimate rate in Hz (default 1)."), QStringLiteral("HZ"));
+    parser.addOptions({ demo, truthFile, sensorsFile, layout, timingSigma, glitchRate, rateHz, outDir, seed,
+        quiet, diagnostics });
     parser.process(app);
 
     QTextStream err(stderr);
-    if (!parser.isSet(demo) || !parser.isSet(outDir)) {
-        err << "usage: skytrace-sim --demo --out DIR [--seed N]\n";
+    if (parser.isSet(demo) == parser.isSet(truthFile) || !parser.isSet(outDir)
+        || (parser.isSet(sensorsFile) && parser.isSet(layout))) {
+        err << "usage: skytrace-sim --demo --out DIR [--seed N]\n"
+               "       skytrace-sim --truth FILE [--sensors FILE | --sensor-layout square:300] --out DIR\n"
+               "                    [--seed N] [--timing-sigma-ns 15] [--glitch-rate 0.1] [--rate-hz 1]\n";
         return 1;
     }
-    quint64 seedValue = sim::kDemoSeed;
+    quint64 seedValue = parser.isSet(demo) ? sim::kDemoSeed : 1;
     if (parser.isSet(seed)) {
         bool ok = false;
         seedValue = parser.value(seed).toULongLong(&ok);
@@ -136,15 +203,39 @@ int main(int argc, char *argv[])
             return 1;
         }
     }
-    const auto result = sim::ExperimentSimulator::run(sim::demoScenario(seedValue));
-    if (!result) {
-        err << "skytrace-sim: " << result.error().toString() << "\n";
-        return 1;
-    }
-    const Status written = sim::SimulationWriter::writeAll(*result, parser.value(outDir));
-    if (!written) {
-        err << "skytrace-sim: " << written.error().toString() << "\n";
-        return 3;
+    Expected<sim::SimulationResult> result = makeError(QString());
+    if (parser.isSet(demo)) {
+        result = sim::ExperimentSimulator::run(sim::demoScenario(seedValue));
+        if (!result) {
+            err << "skytrace-sim: " << result.error().toString() << "\n";
+            return 1;
+        }
+        const Status written = sim::SimulationWriter::writeAll(*result, parser.value(outDir));
+        if (!written) {
+            err << "skytrace-sim: " << written.error().toString() << "\n";
+            return 3;
+        }
+    } else {
+        sim::TruthRfSettings settings;
+        settings.seed = seedValue;
+        const std::pair<const QCommandLineOption *, double *> numbers[]
+            = { { &timingSigma, &settings.timingSigmaNs }, { &glitchRate, &settings.glitchRate },
+                  { &rateHz, &settings.rateHz } };
+        for (const auto &[option, value] : numbers) {
+            if (!parser.isSet(*option))
+                continue;
+            bool ok = false;
+            *value = parser.value(*option).toDouble(&ok);
+            if (!ok) {
+                err << "skytrace-sim: --" << option->names().constFirst() << " needs a number\n";
+                return 1;
+            }
+        }
+        const int exit = simulateForTruth(parser.value(truthFile), parser.value(sensorsFile),
+            parser.isSet(layout) ? parser.value(layout) : QStringLiteral("square:300"), settings,
+            parser.value(outDir), result, err);
+        if (exit != 0)
+            return exit;
     }
     if (parser.isSet(diagnostics)) {
         QFile file(parser.value(diagnostics));

@@ -35,7 +35,8 @@ struct ProgressPlan
         // At least one byte each, so that an empty or missing file still has a range.
         const std::array<double, 3> sizes = { double(
                                                   std::max<qint64>(QFileInfo(project.truth.path).size(), 1)),
-            double(std::max<qint64>(QFileInfo(project.estimates.path).size(), 1)),
+            project.hasEstimates() ? double(std::max<qint64>(QFileInfo(project.estimates.path).size(), 1))
+                                   : 0.0,
             sensorsFile ? double(std::max<qint64>(QFileInfo(project.sensorsFile.path).size(), 1)) : 0.0 };
         const double total = sizes[0] + sizes[1] + sizes[2];
         bounds[1] = sizes[0] / total;
@@ -66,7 +67,7 @@ Expected<Experiment> loadExperiment(const Project &project, ProgressReporter *pr
     }
     if (ProgressReporter::isCancelled(progress))
         return cancelledError(project.truth.path);
-    {
+    if (project.hasEstimates()) {
         ProgressReporter::Range range(
             progress, plan.bounds[1], plan.bounds[2], readingStage(project.estimates.path));
         ReadOptions options = readOptionsFor(project.estimates);

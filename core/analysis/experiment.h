@@ -20,7 +20,7 @@ class ProgressReporter;
 struct Experiment
 {
     Track truth;
-    Track estimates;
+    Track estimates; // empty (and no sourcePath) for a truth-only project
     std::vector<Sensor> sensors;
     ReadReport truthReport;
     ReadReport estimatesReport;

@@ -90,7 +90,8 @@ Expected<PreparedData> prepareData(const Experiment &experiment, const Project &
                       .arg(span, alignmentModeName(project.alignment.mode)),
             experiment.estimates.sourcePath);
     }
-    if (data.estimatesLocal.empty())
+    // A truth-only project has no estimates file: nothing to pair, and that is not an error.
+    if (data.estimatesLocal.empty() && project.hasEstimates())
         return makeError(QStringLiteral("no usable estimates"), experiment.estimates.sourcePath);
     return data;
 }

@@ -33,7 +33,8 @@ struct PreparedData
 };
 
 // Frame origin (sensors' mean lat/lon, else first truth fix, or explicit), conversion, alignment.
-// Errors: invalid frame, no truth, estimates that do not overlap the truth in time.
+// Errors: invalid frame, no truth, estimates that do not overlap the truth in time. A project
+// without estimates (truth only) prepares the truth and pairs nothing.
 Expected<PreparedData> prepareData(const Experiment &experiment, const Project &project);
 
 } // namespace skytrace

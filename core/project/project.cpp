@@ -286,7 +286,8 @@ Expected<Project> parseProject(const QByteArray &json, const QString &path)
     Project p;
     p.filePath = path.isEmpty() ? QString() : QFileInfo(path).absoluteFilePath();
     p.truth = readInput(r, root, QStringLiteral("truth"), base, true);
-    p.estimates = readInput(r, root, QStringLiteral("estimates"), base, true);
+    // Optional: a truth-only experiment (a flight without RF data yet) has no "estimates".
+    p.estimates = readInput(r, root, QStringLiteral("estimates"), base, false);
 
     const QJsonValue sensors = root.value(QStringLiteral("sensors"));
     if (sensors.isArray()) {
@@ -497,7 +498,8 @@ QByteArray serializeProject(const Project &p, const QString &path)
     QJsonObject root = p.extra;
     root.insert(QStringLiteral("skytrace"), Project::kVersion);
     root.insert(QStringLiteral("truth"), writeInput(p.truth, base));
-    root.insert(QStringLiteral("estimates"), writeInput(p.estimates, base));
+    if (p.hasEstimates())
+        root.insert(QStringLiteral("estimates"), writeInput(p.estimates, base));
     if (p.sensorsInline) {
         QJsonArray arr;
         for (const Sensor &s : p.inlineSensors) {

@@ -123,7 +123,7 @@ struct Project
     QString filePath; // where it was loaded from / last saved to; empty for a new project
 
     InputSpec truth;
-    InputSpec estimates;
+    InputSpec estimates; // path empty: a truth-only experiment (no RF estimates yet)
     InputSpec sensorsFile; // used when inlineSensors is empty
     std::vector<Sensor> inlineSensors; // "sensors": [ {name, lat, lon}, ... ]
     bool sensorsInline = false;
@@ -138,6 +138,8 @@ struct Project
     QJsonObject extra; // unknown top-level keys
     QJsonObject alignmentExtra; // unknown keys of "alignment"
     QJsonObject cleaningExtra; // unknown keys of "cleaning"
+
+    bool hasEstimates() const { return !estimates.path.isEmpty(); }
 
     // Display name: the file name without ".skytrace.json", or "Untitled".
     QString displayName() const;

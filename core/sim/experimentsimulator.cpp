@@ -1,14 +1,13 @@
 #include "sim/experimentsimulator.h"
 
 #include "geo/localframe.h"
-#include "rf/multilaterationsolver.h"
 #include "rf/tdoamodel.h"
 #include "sim/random.h"
+#include "sim/rfdetectionsimulator.h"
 #include "sim/trajectory.h"
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 namespace skytrace::sim {
 
@@ -144,12 +143,8 @@ Expected<SimulationResult> ExperimentSimulator::run(const Scenario &scenario)
     Random gpsNoise = root.split(GpsNoise);
     Random gpsDrops = root.split(GpsDrops);
     const Disturbance disturbance(scenario.truth, std::max(samples, 2), dt, root.split(Jitter));
-    Random schedule = root.split(Schedule);
-    Random sync = root.split(Sync);
-    Random dropout = root.split(Dropout);
-    Random glitch = root.split(Glitch);
-    Random timing = root.split(Timing);
-    Random multipath = root.split(Multipath);
+    RfStreams streams { root.split(Schedule), root.split(Sync), root.split(Dropout), root.split(Glitch),
+        root.split(Timing), root.split(Multipath) };
 
     SimulationResult result;
     result.sensors = scenario.sensors;
@@ -188,78 +183,20 @@ Expected<SimulationResult> ExperimentSimulator::run(const Scenario &scenario)
     }
 
     // RF estimates.
-    const RfOptions &rfo = scenario.rf;
-    rf::MultilaterationOptions solverOptions;
-    solverOptions.timingSigmaNs = rfo.timingSigmaNs;
-    double dropoutUntil = -1.0;
-    for (double t = schedule.uniform(0.0, rfo.meanIntervalS); t <= duration;
-         t += rfo.meanIntervalS + schedule.uniform(-rfo.intervalJitterS, rfo.intervalJitterS)) {
-        // The reported time: whole milliseconds, or the truth grid when the logs are synchronised.
-        double tr = roundMs(t);
-        if (sync.bernoulli(rfo.syncProbability))
-            tr = std::round(t * truth.rateHz) / truth.rateHz;
-        tr = std::clamp(tr, 0.0, duration);
-        ++result.detections;
-
-        // Draw everything for this detection first, so that each stream advances the same way whatever
-        // happens to the detection.
-        const bool startDropout = dropout.bernoulli(rfo.dropoutProbability);
-        const double dropoutLength = dropout.uniform(rfo.dropoutMinS, rfo.dropoutMaxS);
-        const bool isGlitch = glitch.bernoulli(rfo.glitchProbability);
-        const double glitchDistance = glitch.uniform(rfo.glitchMinM, rfo.glitchMaxM);
-        const double glitchBearing = glitch.uniform(0.0, 2.0 * std::numbers::pi);
-        rf::MeasurementVector arrivalNoise(sensorCount);
-        for (int s = 0; s < sensorCount; ++s)
-            arrivalNoise[s] = timing.normal() * rfo.timingSigmaNs;
-        const bool isMultipath = multipath.bernoulli(rfo.multipathProbability);
-        const int multipathSensor = multipath.uniformInt(sensorCount);
-        const double multipathDelay = multipath.uniform(rfo.multipathMinNs, rfo.multipathMaxNs);
-
-        const int leg = trajectory.legAt(tr);
-        if (tr < dropoutUntil || (leg >= 0 && trajectory.leg(leg).rfDropout)) {
-            ++result.droppedDetections;
-            continue;
-        }
-        if (startDropout) {
-            dropoutUntil = tr + dropoutLength;
-            ++result.droppedDetections;
-            continue;
-        }
-
-        const TrajectoryState state = trajectory.stateAt(tr);
-        const Eigen::Vector2d uav = state.position + disturbance.at(tr);
-        Eigen::Vector3d emitter(uav.x(), uav.y(), state.altitude);
-        if (isGlitch)
-            emitter.head<2>()
-                += glitchDistance * Eigen::Vector2d(std::cos(glitchBearing), std::sin(glitchBearing));
-
-        rf::MeasurementVector arrivals(sensorCount);
-        for (int s = 0; s < sensorCount; ++s)
-            arrivals[s] = rf::metresToNs((emitter - sensorsLocal[size_t(s)]).norm()) + arrivalNoise[s];
-        if (isMultipath)
-            arrivals[multipathSensor] += multipathDelay;
-
-        solverOptions.altitude = emitter.z();
-        const rf::MultilaterationResult solved
-            = rf::MultilaterationSolver(solverOptions).solve(*model, model->tdoasFromArrivals(arrivals));
-        if (!solved.converged || !solved.position.allFinite()) {
-            ++result.unsolved;
-            continue;
-        }
-
-        SimulatedEstimate estimate;
-        estimate.local = solved.position.head<2>();
-        estimate.truthLocal = uav;
-        estimate.errorM = (estimate.local - uav).norm();
-        estimate.glitch = isGlitch;
-        estimate.multipath = isMultipath;
-        const GeoPoint geo = frame->toGeo(estimate.local.x(), estimate.local.y());
-        estimate.fix.t = scenario.startTime + std::llround(tr * 1000.0) * kNsPerMs;
-        estimate.fix.lat = geo.lat;
-        estimate.fix.lon = geo.lon;
-        estimate.fix.sigma = std::sqrt(solved.covariance.trace());
-        result.estimates.push_back(estimate);
-    }
+    EmitterPath path;
+    path.durationS = duration;
+    path.startTime = scenario.startTime;
+    path.truthRateHz = truth.rateHz;
+    path.positionAt = [&](double t) -> std::optional<Eigen::Vector3d> {
+        const TrajectoryState state = trajectory.stateAt(t);
+        const Eigen::Vector2d uav = state.position + disturbance.at(t);
+        return Eigen::Vector3d(uav.x(), uav.y(), state.altitude);
+    };
+    path.blocked = [&](double t) {
+        const int leg = trajectory.legAt(t);
+        return leg >= 0 && trajectory.leg(leg).rfDropout;
+    };
+    simulateRfDetections(path, *frame, *model, scenario.rf, streams, result);
 
     result.segments = segmentsOf(trajectory);
     return result;
