@@ -47,7 +47,11 @@ void LoadProgress::started(const QString &name)
     // loop; otherwise the timer of the constructor (4 s) would stay.
     dialog->setValue(0);
     // Cancel, Escape or closing the dialog: the dialog hides itself and emits canceled().
-    connect(dialog, &QProgressDialog::canceled, m_document, &Document::cancelLoad);
+    connect(dialog, &QProgressDialog::canceled, this, [this] {
+        m_inCancel = true;
+        m_document->cancelLoad();
+        m_inCancel = false;
+    });
     m_dialog = dialog;
 }
 
@@ -72,7 +76,15 @@ void LoadProgress::ended()
     dialog->disconnect(this);
     dialog->disconnect(m_document);
     dialog->hide();
-    dialog->deleteLater(); // may be inside its own canceled() signal
+    if (m_inCancel) {
+        // Inside its own canceled() signal: cancel() has set the flag that keeps it from showing.
+        dialog->deleteLater();
+    } else {
+        // Gone now, not later: the caller may open a message box at once, and a dialog that was
+        // only hidden would still show itself from that box's event loop when its 400 ms are up
+        // (deleteLater() does not run in a nested loop).
+        delete dialog;
+    }
 }
 
 QString LoadProgress::labelText(const QString &stage) const

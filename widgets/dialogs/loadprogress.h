@@ -3,7 +3,8 @@
 // LoadProgress: the progress dialog of the document's background loads (DESIGN §10). For every
 // load it shows a window-modal QProgressDialog over `parent` — "Loading <file>…", the stage
 // ("Reading truth.csv") and a Cancel button that cancels the load — after 400 ms, so short loads
-// never flash it. The dialog is made when a load starts and goes away with its outcome; the
+// never flash it. The dialog is made when a load starts and is gone (deleted, not merely hidden)
+// when its outcome is emitted, before any handler of the outcome can open a message box; the
 // outcome itself (an error message, recent files) is the caller's business.
 
 #include <QObject>
@@ -44,6 +45,7 @@ private:
     QProgressBar *m_bar = nullptr; // m_dialog's
     QString m_name;
     QString m_stage;
+    bool m_inCancel = false; // inside the dialog's canceled() signal
 };
 
 } // namespace skytrace
