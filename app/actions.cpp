@@ -23,11 +23,13 @@ Actions::Actions(QUndoStack *undoStack, QWidget *parent)
     , save(new QAction(tr("&Save"), this))
     , saveAs(new QAction(tr("Save &As…"), this))
     , exportFiles(new QAction(tr("&Export Figures and Tables…"), this))
+    , simulateRf(new QAction(tr("Simulate RF &Estimates…"), this))
     , quit(new QAction(tr("&Quit"), this))
     , undo(undoStack->createUndoAction(this, tr("&Undo")))
     , redo(undoStack->createRedoAction(this, tr("&Redo")))
     , recentMenu(new QMenu(tr("Open &Recent"), parent))
 {
+    simulateRf->setObjectName(QStringLiteral("simulateRfAction"));
     importData->setShortcut(QKeySequence::New);
     open->setShortcut(QKeySequence::Open);
     save->setShortcut(QKeySequence::Save);

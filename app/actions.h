@@ -30,6 +30,7 @@ public:
     QAction *save;
     QAction *saveAs;
     QAction *exportFiles;
+    QAction *simulateRf; // Tools ▸ Simulate RF estimates… (SimulateRfDialog)
     QAction *quit;
     QAction *undo;
     QAction *redo;

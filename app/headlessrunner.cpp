@@ -84,6 +84,11 @@ int runHeadless(const CommandLine &options, QTextStream &out, QTextStream &err)
     out << "Skytrace: " << r.project.displayName() << ": K = " << r.result.paired << " paired points ("
         << r.result.unpaired << " unpaired, " << r.result.cleanedAway << " over " << r.project.maxErrorM
         << " m), " << r.result.segments.size() << " segments\n";
+    if (!r.project.hasEstimates()) { // truth only: no errors to print
+        out << "  truth only: no RF estimates (trajectory, speed and segment figures)\n";
+        out << "  wrote " << written.join(QStringLiteral(", ")) << " to " << dir.absolutePath() << '\n';
+        return ExitOk;
+    }
     out << QStringLiteral("  RF raw   mean %1 m, p90 %2 m, max %3 m\n")
                .arg(r.result.rfRaw.mean, 0, 'f', 2)
                .arg(r.result.rfRaw.p90, 0, 'f', 2)

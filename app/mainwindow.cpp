@@ -5,6 +5,7 @@
 #include "dialogs/exportdialog.h"
 #include "dialogs/importdialog.h"
 #include "dialogs/loadprogress.h"
+#include "dialogs/simulaterfdialog.h"
 #include "document/autosaver.h"
 #include "document/document.h"
 #include "panels/glitchespanel.h"
@@ -26,6 +27,7 @@
 #include <QMimeData>
 #include <QSplitter>
 #include <QStatusBar>
+#include <QTimer>
 #include <QUndoStack>
 
 namespace skytrace {
@@ -130,6 +132,8 @@ void MainWindow::createMenus()
     QMenu *edit = menuBar()->addMenu(tr("&Edit"));
     edit->addAction(m_actions->undo);
     edit->addAction(m_actions->redo);
+    QMenu *tools = menuBar()->addMenu(tr("&Tools"));
+    tools->addAction(m_actions->simulateRf);
     QMenu *view = menuBar()->addMenu(tr("&View"));
     view->addActions(m_trajectory->viewActions());
     view->addAction(m_cdf->logScaleAction());
@@ -151,6 +155,17 @@ void MainWindow::createMenus()
     connect(m_actions->exportFiles, &QAction::triggered, this, [this] {
         ExportDialog dialog(m_document->run(), this);
         dialog.exec();
+    });
+    connect(m_actions->simulateRf, &QAction::triggered, this, [this] {
+        if (!m_document->hasProject()) {
+            showError(tr("Simulate RF estimates"), tr("Open or import a flight first."));
+            return;
+        }
+        SimulateRfDialog dialog(m_document, this);
+        if (dialog.exec() != QDialog::Accepted)
+            return;
+        if (const Status status = dialog.apply(); !status)
+            showError(tr("Cannot simulate RF estimates"), status.error().toString());
     });
     connect(m_actions->quit, &QAction::triggered, this, &QWidget::close);
 }
@@ -250,17 +265,24 @@ bool MainWindow::maybeSave()
     return answer == QMessageBox::Discard;
 }
 
-void MainWindow::importFiles(const QStringList &files)
+void MainWindow::importFiles(const QStringList &files, const Project *previous)
 {
-    if (!maybeSave())
+    if (!previous && !maybeSave())
         return;
     ImportDialog dialog(this);
-    dialog.setFiles(files);
+    if (previous)
+        dialog.setInputs(*previous);
+    else
+        dialog.setFiles(files);
     if (dialog.exec() != QDialog::Accepted)
         return;
-    LoadTask *task = m_document->loadAsync(dialog.project(), true);
-    connect(task, &LoadTask::failed, this,
-        [this](const Error &error) { showError(tr("Cannot import"), error.toString()); });
+    const Project project = dialog.project();
+    LoadTask *task = m_document->loadAsync(project, true);
+    connect(task, &LoadTask::failed, this, [this, project](const Error &error) {
+        showError(tr("Cannot import"), error.toString());
+        // Back to the dialog with the inputs as they were, to fix what the message names.
+        QTimer::singleShot(0, this, [this, project] { importFiles({}, &project); });
+    });
     connect(task, &LoadTask::succeeded, this, [this] {
         // A new experiment starts as one CV segment over the whole flight, ready to be split.
         if (m_document->project().segments.empty() && m_document->preparedData()

@@ -67,7 +67,8 @@ private:
     // The user's ways to open a project: in the background, with progress and Cancel.
     void openInBackground(const QString &path);
     void projectOpened(const QString &path);
-    void importFiles(const QStringList &files = {});
+    // previous: the inputs of a failed import, to show again (no unsaved-changes question then).
+    void importFiles(const QStringList &files = {}, const Project *previous = nullptr);
     void showError(const QString &title, const QString &message);
 
     Document *m_document;

@@ -4,6 +4,7 @@
 
 #include <QComboBox>
 #include <QDialogButtonBox>
+#include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFormLayout>
@@ -37,6 +38,13 @@ QString roleTitle(InputRole role)
     return {};
 }
 
+// The tab title says whether the input is needed.
+QString tabTitle(InputRole role)
+{
+    return role == InputRole::Truth ? QObject::tr("%1 — required").arg(roleTitle(role))
+                                    : QObject::tr("%1 — optional").arg(roleTitle(role));
+}
+
 bool isCsvLike(const QString &path)
 {
     const QString suffix = QFileInfo(path).suffix().toLower();
@@ -49,18 +57,26 @@ bool isCsvLike(const QString &path)
 ImportDialog::ImportDialog(QWidget *parent)
     : QDialog(parent)
     , m_tabs(new QTabWidget(this))
+    , m_summary(new QLabel(this))
     , m_buttons(new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this))
 {
     setWindowTitle(tr("Import Experiment"));
     for (InputRole role : kRoles)
-        m_tabs->addTab(createRolePage(role), roleTitle(role));
+        m_tabs->addTab(createRolePage(role), tabTitle(role));
+    m_summary->setObjectName(QStringLiteral("importSummary"));
+    m_summary->setWordWrap(true);
+    m_summary->setTextInteractionFlags(Qt::TextSelectableByMouse);
     auto *layout = new QVBoxLayout(this);
     layout->addWidget(m_tabs);
-    layout->addWidget(m_buttons);
+    auto *bottom = new QHBoxLayout;
+    bottom->addWidget(m_summary, 1);
+    bottom->addWidget(m_buttons);
+    layout->addLayout(bottom);
     connect(m_buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
     connect(m_buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
     resize(900, 560);
-    updateButtons();
+    for (InputRole role : kRoles)
+        refreshPreview(role); // empty: "choose a file" for the truth, fine for the optional ones
 }
 
 QStringList ImportDialog::columnRoles(InputRole role)
@@ -95,10 +111,26 @@ QWidget *ImportDialog::createRolePage(InputRole role)
     ui.problem->setStyleSheet(QStringLiteral("color: #b00020;"));
     ui.problem->setWordWrap(true);
     ui.problem->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    ui.quality = new QLabel(page);
+    ui.quality->setObjectName(inputRoleName(role) + QStringLiteral("Quality"));
+    ui.quality->setWordWrap(true);
+    ui.quality->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    ui.maxBadRows = new QDoubleSpinBox(page);
+    ui.maxBadRows->setObjectName(inputRoleName(role) + QStringLiteral("MaxBadRows"));
+    ui.maxBadRows->setRange(0.0, 100.0);
+    ui.maxBadRows->setDecimals(1);
+    ui.maxBadRows->setSuffix(QStringLiteral(" %"));
+    ui.maxBadRows->setValue(100.0 * InputSpec().maxBadRows);
+    ui.maxBadRows->setToolTip(tr("max_bad_rows: the share of invalid rows that makes the file unusable"));
+    ui.path->setPlaceholderText(isRequired(role)
+            ? tr("required")
+            : tr("optional — leave empty for an experiment without %1").arg(roleTitle(role).toLower()));
 
     auto *fileRow = new QHBoxLayout;
     fileRow->addWidget(ui.path, 1);
     fileRow->addWidget(browse);
+    fileRow->addWidget(new QLabel(tr("Max. invalid rows:"), page));
+    fileRow->addWidget(ui.maxBadRows);
     auto *mapping = new QHBoxLayout;
     mapping->addWidget(new QLabel(tr("Columns:"), page));
     for (const QString &column : columnRoles(role)) {
@@ -117,6 +149,7 @@ QWidget *ImportDialog::createRolePage(InputRole role)
     layout->addLayout(mapping);
     layout->addWidget(ui.detected);
     layout->addWidget(ui.preview, 1);
+    layout->addWidget(ui.quality);
     layout->addWidget(ui.problem);
 
     connect(browse, &QPushButton::clicked, this, [this, role] {
@@ -126,6 +159,7 @@ QWidget *ImportDialog::createRolePage(InputRole role)
             setFile(role, path);
     });
     connect(ui.path, &QLineEdit::editingFinished, this, [this, role] { refreshPreview(role); });
+    connect(ui.maxBadRows, &QDoubleSpinBox::valueChanged, this, [this, role] { refreshPreview(role); });
     m_ui.insert(int(role), ui);
     return page;
 }
@@ -160,6 +194,45 @@ void ImportDialog::setFile(InputRole role, const QString &path)
     refreshPreview(role);
 }
 
+void ImportDialog::setInputs(const Project &project)
+{
+    const InputSpec *specs[] = { &project.truth, &project.estimates, &project.sensorsFile };
+    int i = 0;
+    for (InputRole role : kRoles) {
+        const InputSpec &spec = *specs[i++];
+        RoleUi &ui = m_ui[int(role)];
+        {
+            const QSignalBlocker blocker(ui.maxBadRows);
+            ui.maxBadRows->setValue(100.0 * spec.maxBadRows);
+        }
+        setFile(role, spec.path);
+        // The mapping the user chose: the combos hold the header after the first preview.
+        bool mapped = false;
+        for (auto it = spec.columns.cbegin(); it != spec.columns.cend(); ++it) {
+            if (QComboBox *combo = ui.columns.value(it.key())) {
+                const int index = combo->findText(it.value());
+                if (index > 0) {
+                    combo->setCurrentIndex(index);
+                    mapped = true;
+                }
+            }
+        }
+        if (mapped)
+            refreshPreview(role);
+    }
+}
+
+ReadOptions ImportDialog::readOptions(InputRole role) const
+{
+    const RoleUi ui = m_ui.value(int(role));
+    ReadOptions options;
+    for (auto it = ui.columns.cbegin(); it != ui.columns.cend(); ++it)
+        if (it.value()->currentIndex() > 0)
+            options.columns.insert(it.key(), it.value()->currentText());
+    options.maxBadRowFraction = ui.maxBadRows->value() / 100.0;
+    return options;
+}
+
 void ImportDialog::refreshPreview(InputRole role)
 {
     RoleUi &ui = m_ui[int(role)];
@@ -169,9 +242,17 @@ void ImportDialog::refreshPreview(InputRole role)
     ui.preview->setColumnCount(0);
     ui.detected->clear();
     ui.problem->clear();
+    ui.quality->clear();
+    ui.check.reset();
     ui.ok = false;
     if (path.isEmpty()) {
-        ui.problem->setText(tr("Choose a file."));
+        ui.ok = !isRequired(role);
+        if (ui.ok)
+            ui.quality->setText(role == InputRole::Estimates
+                    ? tr("No file: a truth-only experiment (simulate or add RF estimates later).")
+                    : tr("No file: the frame origin is the first truth fix."));
+        else
+            ui.problem->setText(tr("Choose a file."));
         updateButtons();
         return;
     }
@@ -188,13 +269,12 @@ void ImportDialog::refreshPreview(InputRole role)
         else
             ui.detected->setText(tr("Format: %1 (read on import)").arg(*format));
         ui.ok = format.hasValue();
+        if (ui.ok)
+            checkWholeFile(role, path, readOptions(role));
         updateButtons();
         return;
     }
-    ReadOptions options;
-    for (auto it = ui.columns.cbegin(); it != ui.columns.cend(); ++it)
-        if (it.value()->currentIndex() > 0)
-            options.columns.insert(it.key(), it.value()->currentText());
+    const ReadOptions options = readOptions(role);
     Expected<CsvPreview> preview = previewCsv(path, kPreviewRows, role, options);
     if (!preview) {
         ui.problem->setText(preview.error().toString());
@@ -231,18 +311,93 @@ void ImportDialog::refreshPreview(InputRole role)
     if (!preview->problem.isEmpty())
         ui.problem->setText(QStringLiteral("%1: %2").arg(path, preview->problem));
     ui.ok = preview->problem.isEmpty();
+    if (ui.ok)
+        checkWholeFile(role, path, options);
     updateButtons();
 }
 
-void ImportDialog::updateButtons() { m_buttons->button(QDialogButtonBox::Ok)->setEnabled(isAcceptable()); }
-
-bool ImportDialog::isAcceptable() const
+void ImportDialog::checkWholeFile(InputRole role, const QString &path, const ReadOptions &options)
 {
-    for (InputRole role : kRoles)
-        if (!m_ui.value(int(role)).ok)
-            return false;
-    return true;
+    // The whole file, with the mapping: what the import will keep and drop.
+    RoleUi &ui = m_ui[int(role)];
+    Expected<InputCheck> check = checkInputFile(path, role, options);
+    if (!check) {
+        ui.problem->setText(check.error().toString());
+        ui.ok = false;
+        return;
+    }
+    ui.check = *check;
+    ui.quality->setText(check->summary());
+    if (check->tooManyBad) {
+        ui.problem->setText(QStringLiteral("%1: %2").arg(path, check->badRowsProblem()));
+        ui.ok = false;
+    }
 }
+
+void ImportDialog::crossCheck()
+{
+    m_crossProblem.clear();
+    QStringList notes;
+    const RoleUi truth = m_ui.value(int(InputRole::Truth));
+    const RoleUi estimates = m_ui.value(int(InputRole::Estimates));
+    if (estimates.check) {
+        if (truth.path && estimates.path
+            && QFileInfo(truth.path->text().trimmed()) == QFileInfo(estimates.path->text().trimmed()))
+            m_crossProblem = tr("the estimates are the truth file itself");
+        else if (truth.check)
+            m_crossProblem = timeSpanProblem(*truth.check, *estimates.check).value_or(QString());
+        if (estimates.check->gpsLike)
+            notes << tr("The RF estimates look like a GPS track (%1 Hz, sub-metre smooth): is this the "
+                        "flight log? RF estimates come at ~1 Hz with errors of metres.")
+                         .arg(1.0 / estimates.check->medianIntervalS, 0, 'g', 3);
+    }
+    m_warnings = notes.join(QLatin1Char('\n'));
+}
+
+void ImportDialog::updateButtons()
+{
+    crossCheck();
+    const QString missing = blockers();
+    QPushButton *ok = m_buttons->button(QDialogButtonBox::Ok);
+    ok->setEnabled(missing.isEmpty());
+    ok->setToolTip(missing);
+    if (!missing.isEmpty()) {
+        m_summary->setStyleSheet(QStringLiteral("color: #b00020;"));
+        m_summary->setText(tr("Cannot import yet — %1").arg(missing));
+    } else if (!m_warnings.isEmpty()) {
+        m_summary->setStyleSheet(QStringLiteral("color: #a05a00;"));
+        m_summary->setText(m_warnings);
+    } else {
+        m_summary->setStyleSheet(QString());
+        const bool truthOnly = m_ui.value(int(InputRole::Estimates)).path->text().trimmed().isEmpty();
+        m_summary->setText(truthOnly ? tr("Ready: a truth-only experiment.") : tr("Ready to import."));
+    }
+}
+
+QString ImportDialog::blockers() const
+{
+    QStringList list;
+    for (InputRole role : kRoles) {
+        const RoleUi ui = m_ui.value(int(role));
+        if (ui.ok)
+            continue;
+        const QString text = ui.problem ? ui.problem->text() : QString();
+        list << QStringLiteral("%1: %2").arg(roleTitle(role), text.isEmpty() ? tr("not readable") : text);
+    }
+    if (!m_crossProblem.isEmpty())
+        list << QStringLiteral("%1: %2").arg(roleTitle(InputRole::Estimates), m_crossProblem);
+    return list.join(QStringLiteral("; "));
+}
+
+bool ImportDialog::isAcceptable() const { return blockers().isEmpty(); }
+
+QString ImportDialog::quality(InputRole role) const
+{
+    const RoleUi ui = m_ui.value(int(role));
+    return ui.quality ? ui.quality->text() : QString();
+}
+
+QString ImportDialog::warnings() const { return m_warnings; }
 
 QString ImportDialog::problem(InputRole role) const
 {
@@ -258,7 +413,9 @@ Project ImportDialog::project() const
     for (InputRole role : kRoles) {
         const RoleUi ui = m_ui.value(int(role));
         InputSpec &spec = *specs[i++];
-        spec.path = QFileInfo(ui.path->text().trimmed()).absoluteFilePath();
+        const QString path = ui.path->text().trimmed();
+        spec.path = path.isEmpty() ? QString() : QFileInfo(path).absoluteFilePath();
+        spec.maxBadRows = ui.maxBadRows->value() / 100.0;
         for (auto it = ui.columns.cbegin(); it != ui.columns.cend(); ++it)
             if (it.value()->currentIndex() > 0)
                 spec.columns.insert(it.key(), it.value()->currentText());

@@ -1,19 +1,28 @@
 #pragma once
 
-// ImportDialog: starts a new project from three input files (truth, estimates, sensors). For each
-// file it shows the first rows, the detected preset, time format and delimiter, and a column mapping
-// (one combo per role, "auto" = detected) that overrides the detection. Problems — a missing file, a
-// file the reader rejects, a column detection could not resolve — are shown inline under the preview
-// as "file:line: problem"; OK stays disabled until all three files preview cleanly. The dialog only
-// builds the Project; reading the whole files is the caller's job (Document::load).
+// ImportDialog: starts a new project from its input files — the truth (UAV GPS, required), the RF
+// estimates (optional: without them the experiment is truth only) and the sensors (optional; the
+// frame origin is then the first truth fix). For each file it shows the first rows, the detected
+// preset, time format and delimiter, and a column mapping (one combo per role, "auto" = detected)
+// that overrides the detection. Before OK it checks the data (checkInputFile): the share of
+// invalid rows against that input's max_bad_rows (editable), rows without GPS fix dropped, the
+// resolved start time (UTC) and time base/format, the time-span overlap of truth and estimates, and
+// an estimates file that looks like a GPS track. Problems are shown inline under the preview as
+// "file:line: problem" and summed up beside the buttons: OK is disabled while there is one, and
+// the summary says what is missing or wrong. The dialog only builds the Project; reading the whole
+// files into the document is the caller's job (Document::load).
 
+#include "io/inputquality.h"
 #include "io/readoptions.h"
 #include "project/project.h"
 
 #include <QDialog>
 #include <QHash>
 
+#include <optional>
+
 class QComboBox;
+class QDoubleSpinBox;
 class QDialogButtonBox;
 class QLabel;
 class QLineEdit;
@@ -32,11 +41,20 @@ public:
     // Puts files into the rows, guessing the role from the name (gps/truth, rf/estimate, sensor).
     void setFiles(const QStringList &files);
     void setFile(InputRole role, const QString &path);
+    // The inputs of an earlier attempt (paths, column mapping, max_bad_rows): after a failed import
+    // the dialog comes back as the user left it.
+    void setInputs(const Project &project);
     // The new project: inputs with the chosen column mapping, default settings, no file name.
     Project project() const;
     // The inline problem shown for a role, empty if none (for tests).
     QString problem(InputRole role) const;
     bool isAcceptable() const;
+    // What OK is waiting for ("Truth (UAV GPS): choose a file", ...), empty when it is enabled.
+    QString blockers() const;
+    // The data-quality line of a role (rows, invalid share, start time, time format, ...).
+    QString quality(InputRole role) const;
+    // Notes that do not block (an estimates file that looks like a GPS track, a partial overlap).
+    QString warnings() const;
 
 private:
     struct RoleUi
@@ -45,18 +63,28 @@ private:
         QTableWidget *preview = nullptr;
         QLabel *detected = nullptr;
         QLabel *problem = nullptr;
+        QLabel *quality = nullptr;
+        QDoubleSpinBox *maxBadRows = nullptr; // percent
         QHash<QString, QComboBox *> columns; // role column ("time", "lat", ...) → combo
         bool ok = false;
+        std::optional<InputCheck> check; // the last successful data check
     };
 
     QWidget *createRolePage(InputRole role);
     void refreshPreview(InputRole role);
     void updateButtons();
+    void crossCheck();
+    void checkWholeFile(InputRole role, const QString &path, const ReadOptions &options);
+    ReadOptions readOptions(InputRole role) const;
+    static bool isRequired(InputRole role) { return role == InputRole::Truth; }
     static QStringList columnRoles(InputRole role);
 
     QHash<int, RoleUi> m_ui;
     QTabWidget *m_tabs;
+    QLabel *m_summary;
     QDialogButtonBox *m_buttons;
+    QString m_crossProblem; // truth and estimates do not overlap in time
+    QString m_warnings;
 };
 
 } // namespace skytrace

@@ -201,6 +201,41 @@ void Document::setBasemap(const std::optional<BasemapSpec> &basemap)
     edited();
 }
 
+RfInputs Document::rfInputs() const
+{
+    RfInputs inputs;
+    inputs.estimates = m_project.estimates;
+    inputs.sensorsFile = m_project.sensorsFile;
+    inputs.inlineSensors = m_project.inlineSensors;
+    inputs.sensorsInline = m_project.sensorsInline;
+    if (m_experiment) {
+        inputs.estimatesTrack = m_experiment->estimates;
+        inputs.sensors = m_experiment->sensors;
+        inputs.estimatesReport = m_experiment->estimatesReport;
+        inputs.sensorsReport = m_experiment->sensorsReport;
+    }
+    return inputs;
+}
+
+void Document::setRfInputs(const RfInputs &inputs)
+{
+    m_project.estimates = inputs.estimates;
+    m_project.sensorsFile = inputs.sensorsFile;
+    m_project.inlineSensors = inputs.inlineSensors;
+    m_project.sensorsInline = inputs.sensorsInline;
+    if (m_experiment) {
+        auto experiment = std::make_shared<Experiment>(*m_experiment);
+        experiment->estimates = inputs.estimatesTrack;
+        experiment->sensors = inputs.sensors;
+        experiment->estimatesReport = inputs.estimatesReport;
+        experiment->sensorsReport = inputs.sensorsReport;
+        m_experiment = std::move(experiment);
+    }
+    m_selection->clear();
+    emit projectReplaced();
+    edited(true);
+}
+
 void Document::edited(bool reprepare)
 {
     emit projectChanged();

@@ -28,6 +28,20 @@ namespace skytrace {
 
 class RerunWorker;
 
+// The RF side of an experiment — the estimates and sensors inputs of the project and what was read
+// from them — so that it can be swapped as one edit (simulated estimates, and undoing them).
+struct RfInputs
+{
+    InputSpec estimates; // path empty: none (truth only)
+    InputSpec sensorsFile;
+    std::vector<Sensor> inlineSensors;
+    bool sensorsInline = false;
+    Track estimatesTrack;
+    std::vector<Sensor> sensors;
+    ReadReport estimatesReport;
+    ReadReport sensorsReport;
+};
+
 class Document : public QObject
 {
     Q_OBJECT
@@ -73,6 +87,10 @@ public:
     void setAlignment(const AlignmentSettings &alignment);
     void setFilterConfig(const FilterConfig &filter);
     void setBasemap(const std::optional<BasemapSpec> &basemap);
+    // The estimates and sensors now, and replacing them (re-prepares: the frame origin follows the
+    // sensors; views refit and the selection is cleared as for a new experiment).
+    RfInputs rfInputs() const;
+    void setRfInputs(const RfInputs &inputs);
 
     // Reruns above this many milliseconds go to the worker (default: half a 60 Hz frame).
     void setSyncBudgetMs(double ms) { m_syncBudgetMs = ms; }

@@ -244,6 +244,9 @@ Status FigureExporter::exportAllFigures(const AnalysisRun &run, const QString &d
     }
     const QDir out(dir);
     for (FigureKind kind : allFigureKinds()) {
+        // A truth-only experiment has no errors: no CDF figure rather than empty axes.
+        if (kind == FigureKind::Cdf && run.result.paired == 0)
+            continue;
         const QSizeF size = figureSize(kind, run, sizeInches);
         for (FigureFormat format : parsed) {
             const QString name = figureKindName(kind) + QLatin1Char('.') + figureFormatSuffix(format);

@@ -40,9 +40,10 @@ public:
     // keeps the width and takes the height its rows need.
     static QSizeF figureSize(FigureKind kind, const AnalysisRun &run, QSizeF requested);
 
-    // All four figures in every format into dir as <kind>.<suffix>; formats as on the command line
-    // ("png", "pdf", "svg"). The height of sizeInches is used for all but the segment grid, which
-    // keeps the width and takes its own height. Appends the written file names to *written.
+    // All four figures (no cdf without paired estimates) in every format into dir as <kind>.<suffix>;
+    // formats as on the command line ("png", "pdf", "svg"). The height of sizeInches is used for all but the
+    // segment grid, which keeps the width and takes its own height. Appends the written file names to
+    // *written.
     static Status exportAllFigures(const AnalysisRun &run, const QString &dir, const QStringList &formats,
         QSizeF sizeInches, int dpi, QStringList *written = nullptr);
 };

@@ -47,6 +47,25 @@ void CdfView::rebuild()
     const auto run = m_document->run();
     if (!run)
         return;
+    m_emptyText.clear();
+    if (run->result.paired == 0) {
+        // Nothing to draw: say why instead of showing empty axes.
+        m_emptyText = run->project.hasEstimates()
+            ? tr("No RF estimate could be paired with the truth: no error CDF.")
+            : tr("No RF estimates in this experiment (truth only).\nImport estimates, or use Tools ▸ "
+                 "Simulate RF Estimates…, to see the error CDFs.");
+        m_plot->clearPlottables();
+        m_plot->clearItems();
+        m_plot->legend->setVisible(false);
+        auto *text = new QCPItemText(m_plot);
+        text->setObjectName(QStringLiteral("emptyState"));
+        text->position->setType(QCPItemPosition::ptAxisRectRatio);
+        text->position->setCoords(0.5, 0.5);
+        text->setText(m_emptyText);
+        text->setColor(QColor(0x60, 0x60, 0x60));
+        m_plot->replot();
+        return;
+    }
     const CdfPlotOptions options = cdfOptionsFor(run->project);
     buildCdfPlot(m_plot, *run, PlotStyle::screen(), options);
     if (m_logScale->isChecked()) {

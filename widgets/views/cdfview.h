@@ -3,6 +3,7 @@
 // CdfView: the empirical error CDFs (raw RF, clean RF, EKF on raw, EKF on clean, plus the smoother
 // curves when the project enables the smoother), drawn by buildCdfPlot() like the exported figure,
 // with a legend, an optional logarithmic error axis and a marker at the selected point's errors.
+// Without paired estimates (a truth-only experiment) it says so in the plot instead.
 
 #include <QWidget>
 
@@ -23,6 +24,9 @@ public:
     QCustomPlot *plot() const { return m_plot; }
     QAction *logScaleAction() const { return m_logScale; }
     void refresh();
+    // The message shown instead of the curves when there is nothing to compare (no paired
+    // estimates), empty while curves are drawn.
+    QString emptyText() const { return m_emptyText; }
 
 protected:
     bool eventFilter(QObject *watched, QEvent *event) override;
@@ -34,6 +38,7 @@ private:
     Document *m_document;
     QCustomPlot *m_plot;
     QAction *m_logScale;
+    QString m_emptyText;
 };
 
 } // namespace skytrace
