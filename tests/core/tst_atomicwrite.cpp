@@ -1,0 +1,208 @@
+// writeFileAtomically on a disk that runs out of space: the write fails with the system's reason, the
+// previous file keeps its bytes and no temporary is left behind. Two ways to run out of space: a
+// per-process file size limit (RLIMIT_FSIZE: write() fails with EFBIG; needs no privileges) and a
+// real, full 64 KiB tmpfs (needs root to mount; skipped otherwise).
+
+#include "export/atomicwrite.h"
+#include "project/project.h"
+
+#include <QDir>
+#include <QFile>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <csignal>
+
+#include <sys/mount.h>
+#include <sys/resource.h>
+#include <sys/stat.h>
+
+using namespace skytrace;
+
+namespace {
+
+QByteArray readAll(const QString &path)
+{
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray("<unreadable>");
+}
+
+QStringList entries(const QString &folder)
+{
+    return QDir(folder).entryList(QDir::Files | QDir::Hidden | QDir::NoDotAndDotDot, QDir::Name);
+}
+
+// Limits the size of every file this process writes for as long as it lives; SIGXFSZ is ignored so
+// that write() fails with EFBIG instead of the process being killed.
+class FileSizeLimit
+{
+public:
+    explicit FileSizeLimit(rlim_t bytes)
+    {
+        getrlimit(RLIMIT_FSIZE, &m_old);
+        m_oldHandler = std::signal(SIGXFSZ, SIG_IGN);
+        rlimit limit = m_old;
+        limit.rlim_cur = bytes;
+        m_ok = setrlimit(RLIMIT_FSIZE, &limit) == 0;
+    }
+    ~FileSizeLimit()
+    {
+        setrlimit(RLIMIT_FSIZE, &m_old);
+        std::signal(SIGXFSZ, m_oldHandler);
+    }
+    bool ok() const { return m_ok; }
+
+private:
+    rlimit m_old {};
+    void (*m_oldHandler)(int) = nullptr;
+    bool m_ok = false;
+};
+
+// A 64 KiB tmpfs mounted on a temporary folder for the lifetime of the object (root only).
+class SmallTmpfs
+{
+public:
+    SmallTmpfs()
+    {
+        if (!m_dir.isValid())
+            return;
+        m_mounted
+            = ::mount("tmpfs", QFile::encodeName(m_dir.path()).constData(), "tmpfs", 0, "size=64k") == 0;
+    }
+    ~SmallTmpfs()
+    {
+        if (m_mounted)
+            ::umount2(QFile::encodeName(m_dir.path()).constData(), MNT_DETACH);
+    }
+    bool mounted() const { return m_mounted; }
+    QString path() const { return m_dir.path(); }
+    // Writes a filler file until the file system is full.
+    void fill() const
+    {
+        QFile filler(m_dir.filePath(QStringLiteral("filler")));
+        if (!filler.open(QIODevice::WriteOnly | QIODevice::Unbuffered))
+            return;
+        const QByteArray block(512, 'x');
+        while (filler.write(block) == block.size()) { }
+    }
+
+private:
+    QTemporaryDir m_dir;
+    bool m_mounted = false;
+};
+
+} // namespace
+
+class TestAtomicWrite : public QObject
+{
+    Q_OBJECT
+private slots:
+    void writesNewAndReplacesOld()
+    {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("out.txt"));
+        QVERIFY(writeFileAtomically(path, "first"));
+        QCOMPARE(readAll(path), QByteArray("first"));
+        QVERIFY(QFile::setPermissions(path, QFile::ReadOwner | QFile::WriteOwner | QFile::ReadGroup));
+        QVERIFY(writeFileAtomically(path, "second, longer"));
+        QCOMPARE(readAll(path), QByteArray("second, longer"));
+        struct stat st;
+        QCOMPARE(::stat(QFile::encodeName(path).constData(), &st), 0);
+        QCOMPARE(st.st_mode & 0777, mode_t(0640));
+        QVERIFY(writeFileAtomically(path, QByteArray()));
+        QCOMPARE(readAll(path), QByteArray());
+        QCOMPARE(entries(dir.path()), QStringList { QStringLiteral("out.txt") });
+    }
+
+    void refusesAFolderAsTarget()
+    {
+        QTemporaryDir dir;
+        const Status s = writeFileAtomically(dir.path(), "x");
+        QVERIFY(!s);
+        QVERIFY(s.error().toString().contains(dir.path()));
+    }
+
+    void missingFolderIsAnError()
+    {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("no/such/folder/out.txt"));
+        const Status s = writeFileAtomically(path, "x");
+        QVERIFY(!s);
+        QVERIFY2(s.error().toString().startsWith(path), qPrintable(s.error().toString()));
+    }
+
+    // Below 16 KiB QSaveFile only buffered the bytes and its commit() missed the failing flush.
+    void fileSizeLimitKeepsTheOldFile_data()
+    {
+        QTest::addColumn<int>("size");
+        QTest::newRow("2 KiB (buffered by QSaveFile)") << 2048;
+        QTest::newRow("15 KiB (buffered by QSaveFile)") << 15 * 1024;
+        QTest::newRow("200 KiB") << 200 * 1024;
+    }
+    void fileSizeLimitKeepsTheOldFile()
+    {
+        QFETCH(int, size);
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("project.skytrace.json"));
+        QVERIFY(writeFileAtomically(path, "the good old file"));
+        Status s = Ok {};
+        {
+            FileSizeLimit limit(1024);
+            QVERIFY(limit.ok());
+            s = writeFileAtomically(path, QByteArray(size, 'n'));
+        }
+        QVERIFY2(!s, "a write beyond the file size limit was reported as done");
+        const QString message = s.error().toString();
+        QVERIFY2(message.startsWith(path + QStringLiteral(": cannot write: ")), qPrintable(message));
+        QVERIFY2(message.contains(QString::fromLocal8Bit(strerror(EFBIG))), qPrintable(message));
+        QCOMPARE(readAll(path), QByteArray("the good old file"));
+        QCOMPARE(entries(dir.path()), QStringList { QStringLiteral("project.skytrace.json") });
+    }
+
+    void fullTmpfsKeepsTheOldFile_data()
+    {
+        QTest::addColumn<int>("size");
+        QTest::newRow("300 B") << 300;
+        QTest::newRow("10 KiB") << 10 * 1024;
+        QTest::newRow("100 KiB") << 100 * 1024;
+    }
+    void fullTmpfsKeepsTheOldFile()
+    {
+        QFETCH(int, size);
+        SmallTmpfs fs;
+        if (!fs.mounted())
+            QSKIP("cannot mount a tmpfs here (needs root); the RLIMIT_FSIZE test covers the same path");
+        const QString path = fs.path() + QStringLiteral("/out.csv");
+        QVERIFY(writeFileAtomically(path, "good"));
+        fs.fill();
+        const Status s = writeFileAtomically(path, QByteArray(size, 'n'));
+        QVERIFY2(!s, "a write onto a full disk was reported as done");
+        QVERIFY2(s.error().toString().contains(QString::fromLocal8Bit(strerror(ENOSPC))),
+            qPrintable(s.error().toString()));
+        QCOMPARE(readAll(path), QByteArray("good"));
+        QCOMPARE(entries(fs.path()), QStringList({ QStringLiteral("filler"), QStringLiteral("out.csv") }));
+    }
+
+    void projectSaveOnAFullDiskKeepsTheProject()
+    {
+        SmallTmpfs fs;
+        if (!fs.mounted())
+            QSKIP("cannot mount a tmpfs here (needs root)");
+        const QString path = fs.path() + QStringLiteral("/p.skytrace.json");
+        Project p;
+        p.truth.path = fs.path() + QStringLiteral("/gps.csv");
+        p.estimates.path = fs.path() + QStringLiteral("/rf.csv");
+        QVERIFY(saveProject(p, path));
+        const QByteArray saved = readAll(path);
+        QVERIFY(loadProject(path));
+        fs.fill();
+        p.segments.push_back({ QStringLiteral("S1"), 0, 10, SegmentModel::CV, {}, {}, {} });
+        const Status s = saveProject(p, path);
+        QVERIFY2(!s, "Save onto a full disk reported success");
+        QCOMPARE(readAll(path), saved);
+        QVERIFY(loadProject(path));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestAtomicWrite)
+#include "tst_atomicwrite.moc"
