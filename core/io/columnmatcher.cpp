@@ -1,5 +1,7 @@
 #include "io/columnmatcher.h"
 
+#include "util/oneline.h"
+
 #include <algorithm>
 #include <initializer_list>
 
@@ -50,13 +52,7 @@ QString aliasList(std::initializer_list<const char *> aliases)
     return out.join(QStringLiteral(", "));
 }
 
-QString headerList(const QStringList &header)
-{
-    QStringList quoted;
-    for (const QString &h : header)
-        quoted << h.trimmed();
-    return quoted.join(QStringLiteral(", "));
-}
+QString headerList(const QStringList &header) { return excerptList(header); }
 
 constexpr std::initializer_list<const char *> kTimeAliases = { "time", "timestamp", "datetime", "t" };
 constexpr std::initializer_list<const char *> kLatAliases = { "lat", "latitude" };
@@ -150,7 +146,7 @@ Expected<ColumnLayout> ColumnMatcher::match(
         }
         if (index < 0)
             return makeError(QStringLiteral("column \"%1\" given for %2 is not in the header (columns: %3)")
-                                 .arg(wanted, roleName, headerList(header)));
+                                 .arg(excerpt(wanted), roleName, headerList(header)));
         if (roleName == QLatin1String("time")) {
             layout.time = index;
             layout.djiTime = false;
@@ -167,7 +163,7 @@ Expected<ColumnLayout> ColumnMatcher::match(
             layout.name = index;
         } else {
             return makeError(QStringLiteral("unknown column role \"%1\" (use %2)")
-                                 .arg(it.key(), roleNames().join(QStringLiteral(", "))));
+                                 .arg(excerpt(it.key()), roleNames().join(QStringLiteral(", "))));
         }
     }
     if (layout.alt >= 0)

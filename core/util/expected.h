@@ -4,6 +4,8 @@
 // boundaries (CONVENTIONS.md): a function that can fail on input returns Expected<T>, and the Error
 // names the file, the line (1-based, 0 = the file as a whole) and what is wrong.
 
+#include "util/oneline.h"
+
 #include <QString>
 
 #include <cassert>
@@ -21,16 +23,18 @@ struct Error
     bool cancelled = false; // the user stopped the work (message "cancelled"): not a problem to show
 
     // "file:line: message" (parts omitted when unknown): the one line the headless run prints.
+    // Always one line of at most kMaxMessageChars characters: control characters escaped, a long
+    // path shortened in the middle, a long message cut (util/oneline.h), whatever the file held.
     QString toString() const
     {
         QString out;
         if (!file.isEmpty()) {
-            out += file;
+            out += oneLineKeepEnd(file, kMaxMessageChars / 2);
             if (line > 0)
                 out += QLatin1Char(':') + QString::number(line);
             out += QStringLiteral(": ");
         }
-        return out + message;
+        return out + oneLine(message, kMaxMessageChars - out.size());
     }
 };
 
