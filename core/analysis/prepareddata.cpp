@@ -74,13 +74,13 @@ Expected<PreparedData> prepareData(const Experiment &experiment, const Project &
     data.alignment = alignEstimatesToTruth(data.truthLocal, data.estimatesLocal, project.alignment);
     if (data.alignment.pairs.empty() && !data.estimatesLocal.empty()) {
         const TimeNs offset = secondsToNs(project.alignment.offsetS);
-        const bool disjoint = data.estimatesLocal.back().t + offset < data.truthLocal.front().t
-            || data.estimatesLocal.front().t + offset > data.truthLocal.back().t;
+        const TimeNs first = saturatingAdd(data.estimatesLocal.front().t, offset);
+        const TimeNs last = saturatingAdd(data.estimatesLocal.back().t, offset);
+        const bool disjoint = last < data.truthLocal.front().t || first > data.truthLocal.back().t;
         const QString span
             = QStringLiteral("estimates span %1 – %2 UTC, truth spans %3 – %4 UTC")
-                  .arg(formatUtcMs(data.estimatesLocal.front().t + offset),
-                      formatUtcMs(data.estimatesLocal.back().t + offset),
-                      formatUtcMs(data.truthLocal.front().t), formatUtcMs(data.truthLocal.back().t));
+                  .arg(formatUtcMs(first), formatUtcMs(last), formatUtcMs(data.truthLocal.front().t),
+                      formatUtcMs(data.truthLocal.back().t));
         return makeError(disjoint
                 ? QStringLiteral("the estimates do not overlap the truth in time (%1); check the "
                                  "time zone or alignment.offset_s")

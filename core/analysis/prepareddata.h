@@ -29,7 +29,7 @@ struct PreparedData
 
     int truthCount() const { return int(truthT.size()); }
     int estimateCount() const { return int(estimatesLocal.size()); }
-    double toSeconds(TimeNs t) const { return nsToSeconds(t - t0); }
+    double toSeconds(TimeNs t) const { return secondsBetween(t0, t); } // no int64 overflow
 };
 
 // Frame origin (sensors' mean lat/lon, else first truth fix, or explicit), conversion, alignment.

@@ -44,9 +44,18 @@ AlignmentResult alignEstimatesToTruth(const std::vector<LocalSample> &truth,
     // Estimates are sorted: walk the truth with a moving lower bound instead of a fresh search each time.
     auto cursor = truth.begin();
     for (int i = 0; i < int(estimates.size()); ++i) {
-        const TimeNs t = estimates[std::size_t(i)].t + offset;
-        cursor = std::lower_bound(cursor, truth.end(), t, byTime);
+        // Saturating: an offset that would carry the time beyond int64 leaves it unpaired (outside).
+        const TimeNs t = saturatingAdd(estimates[std::size_t(i)].t, offset);
         const bool outside = truth.empty() || t < truth.front().t || t > truth.back().t;
+        if (!isTimeInRange(t)) {
+            // Truth times are in range, so such an estimate has no partner; stopping here also
+            // keeps every difference below within int64.
+            ++result.unpaired;
+            if (outside)
+                ++result.outsideTruthSpan;
+            continue;
+        }
+        cursor = std::lower_bound(cursor, truth.end(), t, byTime);
 
         std::optional<Eigen::Vector2d> partner;
         if (settings.mode == AlignmentMode::Interpolate) {

@@ -1,5 +1,7 @@
 #include "data/timeparser.h"
 
+#include "util/oneline.h"
+
 #include <charconv>
 #include <cmath>
 #include <limits>
@@ -332,7 +334,7 @@ Expected<TimeParser> TimeParser::create(const Settings &settings)
         if (!zone.isValid())
             return makeError(QStringLiteral("unknown time zone \"%1\" (use UTC, an offset like +02:00 or an "
                                             "IANA name like Europe/Berlin)")
-                                 .arg(settings.timezone));
+                                 .arg(excerpt(settings.timezone)));
         parser.m_fixedZone = false;
         parser.m_zone = zone;
     }
@@ -344,9 +346,8 @@ Expected<TimeParser> TimeParser::create(const Settings &settings)
     if (settings.relativeBase) {
         parser.m_relativeBase = *settings.relativeBase;
     } else if (settings.date.isValid()) {
-        parser.m_relativeBase
-            = (parser.m_dateLocalSeconds - parser.zoneOffsetForLocal(parser.m_dateLocalSeconds))
-            * kNsPerSecond;
+        parser.m_relativeBase = saturatingMul(
+            parser.m_dateLocalSeconds - parser.zoneOffsetForLocal(parser.m_dateLocalSeconds), kNsPerSecond);
     }
     if (settings.format == TimeFormat::Hms && !settings.date.isValid())
         return makeError(QStringLiteral("time format hms (time of day) needs a date; set the date option"));
@@ -436,7 +437,8 @@ TimeNs TimeParser::toUtc(const CivilTime &civil) const noexcept
 {
     const qint64 local = civil.hasDate ? civil.localSeconds : m_dateLocalSeconds + civil.localSeconds;
     const qint64 utc = local - (civil.hasZone ? civil.zoneOffsetS : zoneOffsetForLocal(local));
-    return utc * kNsPerSecond + civil.nanos;
+    // Years beyond 1677–2262 do not fit: saturate, so the reader refuses the row as out of range.
+    return saturatingAdd(saturatingMul(utc, kNsPerSecond), civil.nanos);
 }
 
 bool TimeParser::parse(std::string_view text, TimeNs &out) const noexcept
@@ -462,7 +464,7 @@ bool TimeParser::parse(std::string_view text, TimeNs &out) const noexcept
         TimeNs rel = 0;
         if (!parseDecimal(text, kNsPerSecond, rel))
             return false;
-        out = m_relativeBase + rel;
+        out = saturatingAdd(m_relativeBase, rel);
         return true;
     }
     case TimeFormat::Auto:

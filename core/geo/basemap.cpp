@@ -1,5 +1,6 @@
 #include "geo/basemap.h"
 
+#include "io/inputfile.h"
 #include "util/gdalhandles.h"
 
 #include <Eigen/Dense>
@@ -109,6 +110,8 @@ Expected<SourceImage> readRgba(GDALDatasetH ds, int width, int height, const QSt
 
 Expected<Basemap> loadBasemap(const QString &path, const LocalFrame &frame, int maxPixels)
 {
+    if (Status s = checkInputFile(path); !s)
+        return s.error();
     gdal::ensureGdalRegistered();
     gdal::QuietGdalErrors quiet;
     gdal::DatasetPtr ds(

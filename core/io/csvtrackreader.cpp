@@ -6,6 +6,7 @@
 #include "io/fixcollector.h"
 #include "io/inputfile.h"
 #include "io/numberparser.h"
+#include "util/oneline.h"
 
 #include <QFile>
 
@@ -27,10 +28,8 @@ struct StashRow
 
 QString cellText(std::string_view cell)
 {
-    QString s = QString::fromUtf8(cell.data(), qsizetype(cell.size())).trimmed();
-    if (s.size() > 40)
-        s = s.left(37) + QStringLiteral("...");
-    return s;
+    // Only the start of a huge cell is decoded: the message quotes 40 characters of it.
+    return excerpt(QString::fromUtf8(cell.data(), qsizetype(std::min<size_t>(cell.size(), 400))));
 }
 
 bool isBlankRecord(const CsvReader &csv)
@@ -200,7 +199,7 @@ Expected<TimeParser> makeTimeParser(const ReadOptions &options, const QString &p
     settings.timezone = options.timezone;
     settings.date = options.date;
     if (options.timeBase.isValid())
-        settings.relativeBase = TimeNs(options.timeBase.toMSecsSinceEpoch()) * kNsPerMs;
+        settings.relativeBase = saturatingMul(options.timeBase.toMSecsSinceEpoch(), kNsPerMs);
     auto parser = TimeParser::create(settings);
     if (!parser) {
         Error e = parser.error();
@@ -270,7 +269,9 @@ Expected<Track> CsvTrackReader::readTrack(
                                "(got \"%1\"); the absolute time is taken from it")
                     .arg(cellText(cell)),
                 path, first.line);
-        djiBase = (civil.localSeconds - (civil.hasZone ? civil.zoneOffsetS : 0)) * kNsPerSecond + civil.nanos;
+        djiBase = saturatingAdd(
+            saturatingMul(civil.localSeconds - (civil.hasZone ? civil.zoneOffsetS : 0), kNsPerSecond),
+            civil.nanos);
         rep.timeFormat = QStringLiteral("dji: datetime(utc) of the first row + time(millisecond)");
     } else {
         std::vector<std::string_view> samples;
@@ -307,7 +308,7 @@ Expected<Track> CsvTrackReader::readTrack(
         if (layout.djiTime) {
             TimeNs ms = 0;
             timeOk = TimeParser::parseDecimal(timeCell, kNsPerMs, ms);
-            fix.t = djiBase + ms;
+            fix.t = saturatingAdd(djiBase, ms);
         } else {
             timeOk = parser.parse(timeCell, fix.t);
         }
@@ -318,6 +319,8 @@ Expected<Track> CsvTrackReader::readTrack(
                         layout.djiTime ? QStringLiteral("millisecond") : timeFormatName));
             return;
         }
+        if (!collector.checkTime(line, fix.t))
+            return;
         if (layout.alt >= 0) {
             if (!numberCell(
                     collector, session.header, line, layout.alt, false, decimalComma, fieldAt, fix.alt))

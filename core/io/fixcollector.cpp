@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <new>
 
 #ifdef __linux__
 #include <sys/mman.h>
@@ -17,7 +18,13 @@ FixCollector::FixCollector(QString path, double maxBadFraction, ReadReport *repo
 
 void FixCollector::reserve(size_t n)
 {
-    m_fixes.reserve(n);
+    // A hint from the reader's estimate: bounded, and never a reason to fail (the vector grows on
+    // demand when a file really holds more).
+    try {
+        m_fixes.reserve(std::min(n, kMaxReservedFixes));
+    } catch (const std::bad_alloc &) {
+        return;
+    }
 #ifdef __linux__
     // A million fixes are ~48 MB of fresh memory: with 4 KiB pages the first-touch page faults cost
     // more than the parsing. Ask for transparent huge pages (a hint; harmless when unavailable).
@@ -66,6 +73,16 @@ bool FixCollector::checkPosition(qint64 line, double lat, double lon)
         return false;
     }
     return true;
+}
+
+bool FixCollector::checkTime(qint64 line, TimeNs t, const QString &where)
+{
+    if (isTimeInRange(t))
+        return true;
+    const QString detail = QStringLiteral("the time is not between 1900-01-01 and 2099-12-31 UTC");
+    skipRow(line, QStringLiteral("time out of range"),
+        where.isEmpty() ? detail : where + QStringLiteral(": ") + detail);
+    return false;
 }
 
 Status FixCollector::checkRows(qint64 kept) const

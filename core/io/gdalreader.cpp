@@ -6,7 +6,10 @@
 #include "io/inputfile.h"
 
 #include "util/gdalhandles.h"
+#include "util/oneline.h"
 #include "util/progress.h"
+#include <QFileInfo>
+
 #include <cpl_error.h>
 #include <gdal.h>
 
@@ -69,7 +72,7 @@ QString fieldList(const std::vector<FieldInfo> &fields)
     QStringList names;
     for (const FieldInfo &f : fields)
         names << f.name;
-    return names.isEmpty() ? QStringLiteral("(none)") : names.join(QStringLiteral(", "));
+    return names.isEmpty() ? QStringLiteral("(none)") : excerptList(names);
 }
 
 // -1 = none; an explicit mapping must exist (error otherwise).
@@ -276,7 +279,7 @@ Expected<Track> GdalReader::readTrack(
     settings.timezone = options.timezone;
     settings.date = options.date;
     if (options.timeBase.isValid())
-        settings.relativeBase = TimeNs(options.timeBase.toMSecsSinceEpoch()) * kNsPerMs;
+        settings.relativeBase = saturatingMul(options.timeBase.toMSecsSinceEpoch(), kNsPerMs);
     auto parserOr = TimeParser::create(settings);
     if (!parserOr)
         return makeError(parserOr.error().message, path);
@@ -297,9 +300,10 @@ Expected<Track> GdalReader::readTrack(
         }
         std::vector<std::string_view> samples(texts.begin(), texts.end());
         if (Status s = parser.resolve(samples); !s)
-            return makeError(QStringLiteral("time field \"%1\": %2 (first value \"%3\")")
-                                 .arg(timeName, s.error().message,
-                                     texts.empty() ? QString() : QString::fromStdString(texts.front())),
+            return makeError(
+                QStringLiteral("time field \"%1\": %2 (first value \"%3\")")
+                    .arg(timeName, s.error().message,
+                        texts.empty() ? QString() : excerpt(QString::fromStdString(texts.front()))),
                 path);
     }
 
@@ -309,8 +313,10 @@ Expected<Track> GdalReader::readTrack(
     rep.timeFormat = ogrDateTime ? QStringLiteral("ogr datetime") : TimeParser::formatName(parser.format());
     Q_UNUSED(role);
     const GIntBig count = opened->featureCount;
+    // The count is the file's own claim (a GeoPackage stores it): never reserve more features than
+    // the file's bytes can hold (no format stores a timed point in under 16 bytes).
     if (count > 0)
-        collector.reserve(size_t(count));
+        collector.reserve(size_t(std::min<qint64>(count, QFileInfo(path).size() / 16)));
 
     OGR_L_ResetReading(layer);
     qint64 featureNumber = 0;
@@ -369,10 +375,12 @@ Expected<Track> GdalReader::readTrack(
             collector.skipRow(0, QStringLiteral("bad time"),
                 where
                     + QStringLiteral(": %1 \"%2\" is not a time")
-                          .arg(
-                              timeName, QString::fromUtf8(OGR_F_GetFieldAsString(feature.get(), timeIndex))));
+                          .arg(timeName,
+                              excerpt(QString::fromUtf8(OGR_F_GetFieldAsString(feature.get(), timeIndex)))));
             continue;
         }
+        if (!collector.checkTime(0, fix.t, where))
+            continue;
         double alt = 0;
         if (numberField(feature.get(), altIndex, alt))
             fix.alt = alt * altScale;

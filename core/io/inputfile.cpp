@@ -13,6 +13,10 @@ Status checkInputFile(const QString &path)
         return makeError(QStringLiteral("file not found"), path);
     if (info.isDir())
         return makeError(QStringLiteral("is a directory, not a file"), path);
+    // A FIFO blocks the reader forever and a device (/dev/zero) never ends: only regular files
+    // (or links to them) are read.
+    if (!info.isFile())
+        return makeError(QStringLiteral("is not a regular file (a device, pipe or socket)"), path);
     if (!info.isReadable())
         return makeError(QStringLiteral("cannot be read (permission denied)"), path);
     return Ok {};

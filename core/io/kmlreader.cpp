@@ -4,6 +4,7 @@
 #include "io/fixcollector.h"
 #include "io/inputfile.h"
 #include "io/numberparser.h"
+#include "util/oneline.h"
 #include "util/progress.h"
 
 #include <QFile>
@@ -214,8 +215,8 @@ Expected<Track> KmlReader::readTrack(
     for (size_t i = 0; i < whenBytes.size() && i < 20; ++i)
         samples.emplace_back(whenBytes[i].constData(), size_t(whenBytes[i].size()));
     if (Status s = parser.resolve(samples); !s)
-        return makeError(
-            QStringLiteral("<when>: %1 (first value \"%2\")").arg(s.error().message, timed.front().when),
+        return makeError(QStringLiteral("<when>: %1 (first value \"%2\")")
+                             .arg(s.error().message, excerpt(timed.front().when)),
             path, timed.front().whenLine);
 
     FixCollector collector(path, options.maxBadRowFraction, report);
@@ -235,7 +236,8 @@ Expected<Track> KmlReader::readTrack(
         const KmlPoint p = parseTuple(t.coord, isTrack ? QLatin1Char(' ') : QLatin1Char(','));
         if (!p.valid) {
             collector.skipRow(t.whenLine, QStringLiteral("bad number"),
-                QStringLiteral("coordinates \"%1\" are not lon lat [alt]").arg(t.coord.simplified()));
+                QStringLiteral("coordinates \"%1\" are not lon lat [alt]")
+                    .arg(excerpt(t.coord.simplified())));
             continue;
         }
         if (!collector.checkPosition(t.whenLine, p.lat, p.lon))
@@ -248,9 +250,11 @@ Expected<Track> KmlReader::readTrack(
         const QByteArray &w = whenBytes[i];
         if (!parser.parse(std::string_view(w.constData(), size_t(w.size())), fix.t)) {
             collector.skipRow(t.whenLine, QStringLiteral("bad time"),
-                QStringLiteral("<when> \"%1\" is not a time").arg(t.when));
+                QStringLiteral("<when> \"%1\" is not a time").arg(excerpt(t.when)));
             continue;
         }
+        if (!collector.checkTime(t.whenLine, fix.t))
+            continue;
         collector.add(fix);
     }
     if (progress)
@@ -275,7 +279,7 @@ Expected<std::vector<Sensor>> KmlReader::readSensors(
         if (!p.valid) {
             collector.skipRow(pm.pointLine, QStringLiteral("bad number"),
                 QStringLiteral("coordinates \"%1\" are not lon,lat[,alt]")
-                    .arg(pm.pointCoordinates.simplified()));
+                    .arg(excerpt(pm.pointCoordinates.simplified())));
             continue;
         }
         if (!collector.checkPosition(pm.pointLine, p.lat, p.lon))

@@ -48,6 +48,29 @@ private slots:
         QCOMPARE(r.outsideTruthSpan, 2);
     }
 
+    // Huge settings saturate instead of wrapping: llround(1e300 * 1e9) returned INT64_MIN, so a
+    // tolerance of 1e300 s paired nothing and max_gap_s 1e11 dropped every interpolated pair.
+    void hugeSettingsSaturate()
+    {
+        const std::vector<LocalSample> est = estimatesAt({ 1240, 1260, 3400 });
+        AlignmentSettings nearest;
+        nearest.mode = AlignmentMode::Nearest;
+        nearest.toleranceS = 1e300;
+        QCOMPARE(int(alignEstimatesToTruth(linearTruth(), est, nearest).pairs.size()), 3);
+        AlignmentSettings interpolate;
+        interpolate.maxGapS = 1e11;
+        QCOMPARE(int(alignEstimatesToTruth(linearTruth(), est, interpolate).pairs.size()), 3);
+        // An offset beyond int64 nanoseconds leaves everything unpaired (and outside the truth span).
+        for (const double offset : { 9e9, 1e300, -1e300 }) {
+            AlignmentSettings shifted;
+            shifted.offsetS = offset;
+            const AlignmentResult r = alignEstimatesToTruth(linearTruth(), est, shifted);
+            QVERIFY(r.pairs.empty());
+            QCOMPARE(r.unpaired, 3);
+            QCOMPARE(r.outsideTruthSpan, 3);
+        }
+    }
+
     void nearestMode()
     {
         AlignmentSettings s;

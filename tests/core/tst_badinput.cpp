@@ -3,6 +3,7 @@
 
 #include "io/trackreader.h"
 
+#include "specialfiles.h"
 #include "testfiles.h"
 #include <QDir>
 #include <QFile>
@@ -149,6 +150,46 @@ private slots:
         QCOMPARE(rejected.error().line, 62);
     }
 
+    // int64 nanoseconds overflow beyond 1677–2262: such a time must be a row problem, never a
+    // wrapped value (year 2600 wrapped to 2015 and the row was kept).
+    void timesOutOfRangeAreSkipped_data()
+    {
+        QTest::addColumn<QByteArray>("name");
+        QTest::addColumn<QByteArray>("rows"); // 3 bad rows after 100 good ones
+        QTest::newRow("iso year 1000")
+            << QByteArray("iso.csv") << QByteArray("1000-01-01T00:00:00Z,1,2\n").repeated(3);
+        QTest::newRow("iso year 2600 (wraps into range)")
+            << QByteArray("iso2.csv") << QByteArray("2600-01-01T00:00:00Z,1,2\n").repeated(3);
+        QTest::newRow("iso year 1899")
+            << QByteArray("iso3.csv") << QByteArray("1899-12-31T23:59:59Z,1,2\n").repeated(3);
+        QTest::newRow("iso year 2100")
+            << QByteArray("iso4.csv") << QByteArray("2100-01-01T00:00:00Z,1,2\n").repeated(3);
+        QTest::newRow("epoch -9e9 s") << QByteArray("epoch.csv") << QByteArray("-9e9,1,2\n").repeated(3);
+    }
+    void timesOutOfRangeAreSkipped()
+    {
+        QFETCH(QByteArray, name);
+        QFETCH(QByteArray, rows);
+        const bool epoch = name.startsWith("epoch");
+        QByteArray good;
+        for (int i = 0; i < 100; ++i)
+            good += epoch ? QByteArray::number(1630896478 + i) + ",47.5,-122.5\n" : goodRows(1, i);
+        const QString path = write(QString::fromLatin1(name), "time,lat,lon\n" + good + rows);
+        ReadReport report;
+        ReadOptions options;
+        options.timeFormat = epoch ? QStringLiteral("epoch_s") : QStringLiteral("iso");
+        const auto track = readTrack(path, InputRole::Truth, options, &report);
+        QVERIFY2(track, qPrintable(track ? QString() : track.error().toString()));
+        QCOMPARE(track->fixes.size(), size_t(100));
+        QCOMPARE(report.skippedByReason.value(QStringLiteral("time out of range")), 3);
+        QCOMPARE(report.messages.value(0),
+            path
+                + QStringLiteral(
+                    ":102: time out of range: the time is not between 1900-01-01 and 2099-12-31 UTC"));
+        for (const GeoFix &f : track->fixes)
+            QVERIFY(isTimeInRange(f.t));
+    }
+
     void messagesAreCapped()
     {
         QByteArray content = "time,lat,lon\n" + goodRows(2000);
@@ -177,6 +218,41 @@ private slots:
         QVERIFY(!d);
         QVERIFY(d.error().toString().endsWith(QLatin1String(": file not found")));
         QVERIFY(!previewCsv(missing));
+    }
+
+    // A FIFO blocked the reader forever; a device never ends. Both are refused before opening.
+    void specialFilesAreRefused_data()
+    {
+        QTest::addColumn<QString>("name");
+        QTest::newRow("fifo csv") << "pipe.csv";
+        QTest::newRow("fifo kml") << "pipe.kml";
+        QTest::newRow("fifo gpx") << "pipe.gpx";
+        QTest::newRow("fifo geojson") << "pipe.geojson";
+    }
+    void specialFilesAreRefused()
+    {
+        QFETCH(QString, name);
+        const QString fifo = m_dir.filePath(name);
+        QVERIFY(test::makeFifo(fifo));
+        Expected<Track> track = makeError(QStringLiteral("not run"));
+        QVERIFY2(test::finishesWithin([&] { track = readTrack(fifo, InputRole::Truth); }, 10, fifo),
+            "the reader blocked on a FIFO");
+        QVERIFY(!track);
+        QCOMPARE(track.error().toString(),
+            fifo + QStringLiteral(": is not a regular file (a device, pipe or socket)"));
+        Expected<std::vector<Sensor>> sensors = makeError(QStringLiteral("not run"));
+        QVERIFY(test::finishesWithin([&] { sensors = readSensors(fifo); }, 10, fifo));
+        QVERIFY(!sensors);
+        QVERIFY(!previewCsv(fifo));
+    }
+    void deviceIsRefused()
+    {
+        ReadOptions csv;
+        csv.format = QStringLiteral("csv");
+        const auto track = readTrack(QStringLiteral("/dev/zero"), InputRole::Truth, csv);
+        QVERIFY(!track);
+        QCOMPARE(track.error().toString(),
+            QStringLiteral("/dev/zero: is not a regular file (a device, pipe or socket)"));
     }
 
     void sensorsErrors()

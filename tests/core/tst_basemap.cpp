@@ -6,6 +6,7 @@
 #include "geo/localframe.h"
 
 #include "geotiff.h"
+#include "specialfiles.h"
 
 #include <QFile>
 #include <QTemporaryDir>
@@ -180,6 +181,16 @@ private slots:
         Expected<Basemap> c = loadBasemap(twoBands, frame);
         QVERIFY(!c);
         QVERIFY(c.error().toString().contains(QStringLiteral("bands")));
+
+        // A FIFO blocked GDAL's open forever.
+        const QString fifo = dir.filePath(QStringLiteral("pipe.tif"));
+        QVERIFY(skytrace::test::makeFifo(fifo));
+        Expected<Basemap> e = makeError(QStringLiteral("not run"));
+        QVERIFY2(skytrace::test::finishesWithin([&] { e = loadBasemap(fifo, frame); }, 10, fifo),
+            "loadBasemap blocked on a FIFO");
+        QVERIFY(!e);
+        QCOMPARE(e.error().toString(),
+            fifo + QStringLiteral(": is not a regular file (a device, pipe or socket)"));
 
         Expected<Basemap> d = loadBasemap(dir.filePath(QStringLiteral("missing.tif")), frame);
         QVERIFY(!d);

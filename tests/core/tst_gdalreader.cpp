@@ -230,6 +230,27 @@ private slots:
             qPrintable(track.error().toString()));
     }
 
+    // A GeoPackage stores its own feature count; a forged one (2^62) made the reader reserve that
+    // many fixes: std::length_error / bad_alloc, a SIGABRT in Release.
+    void forgedFeatureCountIsNotTrusted()
+    {
+        const QString path = m_dir.filePath(QStringLiteral("forged.gpkg"));
+        writePoints(path, "GPKG", 4326, TimeKind::DateTime, "recorded");
+        GDALDatasetH ds = GDALOpenEx(
+            path.toUtf8().constData(), GDAL_OF_VECTOR | GDAL_OF_UPDATE, nullptr, nullptr, nullptr);
+        QVERIFY(ds);
+        GDALDatasetExecuteSQL(
+            ds, "UPDATE gpkg_ogr_contents SET feature_count = 4611686018427387904", nullptr, nullptr);
+        GDALClose(ds);
+        ds = GDALOpenEx(path.toUtf8().constData(), GDAL_OF_VECTOR, nullptr, nullptr, nullptr);
+        QVERIFY(ds);
+        const GIntBig claimed = OGR_L_GetFeatureCount(GDALDatasetGetLayer(ds, 0), FALSE);
+        GDALClose(ds);
+        if (claimed != (GIntBig(1) << 62))
+            QSKIP("this GDAL does not report the stored feature_count");
+        checkTrack(readTrack(path, InputRole::Truth), 1e-9);
+    }
+
     void garbageIsAnErrorWithGdalsMessage()
     {
         const QString path = m_dir.filePath(QStringLiteral("garbage.gpkg"));

@@ -5,6 +5,7 @@
 
 #include <QTest>
 
+#include <limits>
 #include <string>
 
 using namespace skytrace;
@@ -158,6 +159,74 @@ private slots:
         const TimeParser parser = makeParser(format, QStringLiteral("UTC"), QDate(2021, 9, 6));
         TimeNs t = 0;
         QVERIFY(!parser.parse(text.toStdString(), t));
+    }
+
+    // Beyond 1677–2262 int64 nanoseconds overflow (undefined behaviour); the parser saturates so the
+    // value lands outside the accepted window instead of wrapping to a plausible time.
+    void outOfRange_data()
+    {
+        QTest::addColumn<TimeFormat>("format");
+        QTest::addColumn<QDate>("date");
+        QTest::addColumn<QString>("text");
+        QTest::addColumn<qint64>("saturated"); // 0: in int64 but outside 1900–2099
+        const qint64 max = std::numeric_limits<qint64>::max();
+        const qint64 min = std::numeric_limits<qint64>::min();
+        QTest::newRow("iso year 1000") << TimeFormat::Iso << QDate() << "1000-01-01T00:00:00Z" << min;
+        QTest::newRow("iso year 1400 (wraps to 1985)")
+            << TimeFormat::Iso << QDate() << "1400-06-01T00:00:00Z" << min;
+        QTest::newRow("iso year 2600 (wraps to 2015)")
+            << TimeFormat::Iso << QDate() << "2600-01-01T00:00:00Z" << max;
+        QTest::newRow("iso year 9999") << TimeFormat::Iso << QDate() << "9999-12-31T23:59:59.999Z" << max;
+        QTest::newRow("datetime year 2600 +14:00")
+            << TimeFormat::DateTime << QDate() << "2600-01-01 00:00:00+14:00" << max;
+        QTest::newRow("iso year 1899") << TimeFormat::Iso << QDate() << "1899-12-31T23:59:59Z" << qint64(0);
+        QTest::newRow("iso year 2100") << TimeFormat::Iso << QDate() << "2100-01-01T00:00:00Z" << qint64(0);
+        QTest::newRow("relative 9e9 s on a date")
+            << TimeFormat::Relative << QDate(2021, 9, 6) << "9000000000" << max;
+        QTest::newRow("relative -9.2e9 s on a date")
+            << TimeFormat::Relative << QDate(2021, 9, 6) << "-9200000000" << qint64(0);
+        QTest::newRow("hms on year 9000") << TimeFormat::Hms << QDate(9000, 1, 1) << "12:00:00" << max;
+    }
+    void outOfRange()
+    {
+        QFETCH(TimeFormat, format);
+        QFETCH(QDate, date);
+        QFETCH(QString, text);
+        QFETCH(qint64, saturated);
+        const TimeParser parser = makeParser(format, QStringLiteral("UTC"), date);
+        TimeNs t = 0;
+        QVERIFY(parser.parse(text.toStdString(), t));
+        QVERIFY2(!isTimeInRange(t), qPrintable(QString::number(t)));
+        if (saturated != 0)
+            QCOMPARE(t, saturated);
+    }
+
+    void windowEdgesAreInRange()
+    {
+        const TimeParser parser = makeParser(TimeFormat::Iso);
+        TimeNs first = 0, last = 0;
+        QVERIFY(parser.parse("1900-01-01T00:00:00Z", first));
+        QVERIFY(parser.parse("2099-12-31T23:59:59.999999999Z", last));
+        QCOMPARE(first, kEarliestTimeNs);
+        QCOMPARE(last, kLatestTimeNs - 1);
+        QVERIFY(isTimeInRange(first) && isTimeInRange(last));
+        // The widest difference inside the window and the largest offset still fit in int64.
+        QVERIFY(double(kLatestTimeNs) - double(kEarliestTimeNs) + kMaxOffsetSeconds * 1e9 < 9.2e18);
+    }
+
+    void secondsToNsSaturates()
+    {
+        QCOMPARE(secondsToNs(1.5), qint64(1500000000));
+        QCOMPARE(secondsToNs(-0.25), qint64(-250000000));
+        QCOMPARE(secondsToNs(1e300), std::numeric_limits<qint64>::max());
+        QCOMPARE(secondsToNs(1e11), std::numeric_limits<qint64>::max());
+        QCOMPARE(secondsToNs(-1e300), std::numeric_limits<qint64>::min());
+        QCOMPARE(secondsToNs(std::numeric_limits<double>::quiet_NaN()), qint64(0));
+        QCOMPARE(secondsBetween(0, 1500000000), 1.5);
+        const qint64 max = std::numeric_limits<qint64>::max();
+        QCOMPARE(secondsBetween(-max, max), 2.0 * double(max) * 1e-9);
+        QCOMPARE(saturatingAdd(max, 1), max);
+        QCOMPARE(saturatingAdd(-max, -2), std::numeric_limits<qint64>::min());
     }
 
     void noFloatDriftAt1e9Seconds()
