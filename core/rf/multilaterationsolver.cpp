@@ -158,7 +158,10 @@ int MultilaterationSolver::closedFormGuesses(
     if (m < dims || !rd.allFinite())
         return 0;
 
-    using Design = Eigen::Matrix<double, Eigen::Dynamic, 4, Eigen::ColMajor, kMaxSensors, 4>;
+    // dims + 1 columns (3 in KnownAltitude, 4 in Full3D): the column count is dynamic with a fixed
+    // maximum, so there is no allocation and no resize of a fixed 4-column type to 3 (an Eigen
+    // assertion in Debug).
+    using Design = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kMaxSensors, 4>;
     Design a(m, dims + 1);
     MeasurementVector b(m);
     for (int j = 0; j < m; ++j) {
