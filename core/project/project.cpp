@@ -1,6 +1,7 @@
 #include "project/project.h"
 
 #include "export/atomicwrite.h"
+#include "util/oneline.h"
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
@@ -9,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace skytrace {
 
@@ -78,7 +80,7 @@ std::optional<QString> Project::validateSegments() const
 {
     for (std::size_t i = 0; i < segments.size(); ++i) {
         const Segment &s = segments[i];
-        const QString who = QStringLiteral("segments[%1] \"%2\"").arg(i).arg(s.name);
+        const QString who = QStringLiteral("segments[%1] \"%2\"").arg(i).arg(excerpt(s.name));
         if (!std::isfinite(s.startS) || !std::isfinite(s.endS))
             return QStringLiteral("%1: start_s and end_s must be finite numbers").arg(who);
         if (s.endS < s.startS)
@@ -91,16 +93,20 @@ std::optional<QString> Project::validateSegments() const
                 .arg(s.startS)
                 .arg(s.endS)
                 .arg(i - 1)
-                .arg(segments[i - 1].name)
+                .arg(excerpt(segments[i - 1].name))
                 .arg(segments[i - 1].startS)
                 .arg(segments[i - 1].endS);
-        const auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
+        // Bounded as well as positive: a q or r of 1e308 overflows the covariances to inf and the
+        // filter's output to NaN.
+        const auto inRange = [](double v) { return v > 0.0 && v <= kMaxNoiseValue; };
         if (s.q
-            && (!positive(s.q->qx) || !positive(s.q->qy)
-                || (s.model == SegmentModel::CT && !positive(s.q->qOmega))))
-            return QStringLiteral("%1: q values must be positive finite numbers").arg(who);
-        if (s.r && (!positive(s.r->rx) || !positive(s.r->ry)))
-            return QStringLiteral("%1: r values must be positive finite numbers").arg(who);
+            && (!inRange(s.q->qx) || !inRange(s.q->qy)
+                || (s.model == SegmentModel::CT && !inRange(s.q->qOmega))))
+            return QStringLiteral("%1: q values must be positive numbers of at most %2")
+                .arg(who, QString::number(kMaxNoiseValue));
+        if (s.r && (!inRange(s.r->rx) || !inRange(s.r->ry)))
+            return QStringLiteral("%1: r values must be positive numbers of at most %2")
+                .arg(who, QString::number(kMaxNoiseValue));
     }
     return std::nullopt;
 }
@@ -131,6 +137,29 @@ public:
             return fallback;
         }
         return v.toDouble();
+    }
+    // A number within [lo, hi] (NaN and ±inf are never within); else a failure naming the key.
+    double bounded(const QJsonObject &o, const QString &key, const QString &path, double fallback, double lo,
+        double hi, const QString &what)
+    {
+        const double v = number(o, key, path, fallback);
+        if (!(v >= lo && v <= hi))
+            fail(QStringLiteral("\"%1.%2\" must be %3, got %4").arg(path, key, what, QString::number(v)));
+        return v;
+    }
+    // An integer within [lo, hi]: never casts a fraction or a huge value to int (undefined behaviour).
+    int integer(const QJsonObject &o, const QString &key, const QString &path, int fallback, int lo, int hi)
+    {
+        const double v = number(o, key, path, fallback);
+        if (!(v >= lo && v <= hi && v == std::floor(v))) {
+            fail(QStringLiteral("\"%1.%2\" must be a whole number from %3 to %4, got %5")
+                     .arg(path, key)
+                     .arg(lo)
+                     .arg(hi)
+                     .arg(QString::number(v)));
+            return fallback;
+        }
+        return int(v);
     }
     QString string(const QJsonObject &o, const QString &key, const QString &path, const QString &fallback)
     {
@@ -215,7 +244,8 @@ InputSpec readInput(Reader &r, const QJsonObject &root, const QString &key, cons
     if (!date.isEmpty()) {
         in.date = QDate::fromString(date, Qt::ISODate);
         if (!in.date.isValid())
-            r.fail(QStringLiteral("\"%1.date\" must be a date YYYY-MM-DD, got \"%2\"").arg(key, date));
+            r.fail(
+                QStringLiteral("\"%1.date\" must be a date YYYY-MM-DD, got \"%2\"").arg(key, excerpt(date)));
     }
     in.maxBadRows = r.number(o, QStringLiteral("max_bad_rows"), key, in.maxBadRows);
     if (!(in.maxBadRows >= 0.0 && in.maxBadRows <= 1.0))
@@ -273,11 +303,12 @@ Expected<Project> parseProject(const QByteArray &json, const QString &path)
             QStringLiteral("not a Skytrace project: the \"skytrace\" version key is missing"), path);
     if (!version.isDouble() || version.toDouble() != std::floor(version.toDouble()) || version.toDouble() < 1)
         return makeError(QStringLiteral("\"skytrace\" must be the integer file version, e.g. 1"), path);
-    if (version.toInt() > Project::kVersion)
+    // Compared as a double: toInt() of 1e10 is 0, which would have been accepted as an old version.
+    if (version.toDouble() > Project::kVersion)
         return makeError(
             QStringLiteral("project file version %1 is newer than this Skytrace reads (version %2); "
                            "update Skytrace to open it")
-                .arg(version.toInt())
+                .arg(QString::number(version.toDouble(), 'g', 17))
                 .arg(Project::kVersion),
             path);
 
@@ -300,6 +331,9 @@ Expected<Project> parseProject(const QByteArray &json, const QString &path)
             sensor.lat = r.number(s, QStringLiteral("lat"), where, kNaN);
             sensor.lon = r.number(s, QStringLiteral("lon"), where, kNaN);
             sensor.alt = r.number(s, QStringLiteral("alt"), where, kNaN);
+            if (!std::isnan(sensor.alt) && !(std::abs(sensor.alt) <= kMaxAltitudeM))
+                r.fail(QStringLiteral("\"%1.alt\" must be a height within ±%2 m, got %3")
+                           .arg(where, QString::number(kMaxAltitudeM), QString::number(sensor.alt)));
             if (!(std::abs(sensor.lat) <= 90.0) || !(std::abs(sensor.lon) <= 180.0))
                 r.fail(QStringLiteral("\"%1\" needs \"lat\" in [-90, 90] and \"lon\" in [-180, 180]")
                            .arg(where));
@@ -319,8 +353,9 @@ Expected<Project> parseProject(const QByteArray &json, const QString &path)
     else if (type == QLatin1String("crs"))
         p.frame.spec.kind = FrameSpec::Kind::Crs;
     else
-        r.fail(QStringLiteral("\"frame.type\" must be \"enu\", \"utm\" or \"crs\", got \"%1\"").arg(type));
-    p.frame.spec.utmZone = int(r.number(frame, QStringLiteral("zone"), QStringLiteral("frame"), 0));
+        r.fail(QStringLiteral("\"frame.type\" must be \"enu\", \"utm\" or \"crs\", got \"%1\"")
+                   .arg(excerpt(type)));
+    p.frame.spec.utmZone = r.integer(frame, QStringLiteral("zone"), QStringLiteral("frame"), 0, 0, 60);
     p.frame.spec.utmNorth
         = r.string(frame, QStringLiteral("hemisphere"), QStringLiteral("frame"), QStringLiteral("N"))
               .toUpper()
@@ -335,6 +370,8 @@ Expected<Project> parseProject(const QByteArray &json, const QString &path)
             = r.number(origin.toObject(), QStringLiteral("lat"), QStringLiteral("frame.origin"), kNaN);
         p.frame.originLon
             = r.number(origin.toObject(), QStringLiteral("lon"), QStringLiteral("frame.origin"), kNaN);
+        if (!(std::abs(p.frame.originLat) <= 90.0) || !(std::abs(p.frame.originLon) <= 180.0))
+            r.fail(QStringLiteral("\"frame.origin\" needs \"lat\" in [-90, 90] and \"lon\" in [-180, 180]"));
     } else if (origin.isString() && origin.toString() == QLatin1String("truth")) {
         p.frame.origin = FrameOrigin::Truth;
     } else if (!origin.isUndefined()
@@ -351,13 +388,17 @@ Expected<Project> parseProject(const QByteArray &json, const QString &path)
     else
         r.fail(
             QStringLiteral("\"alignment.mode\" must be \"exact\", \"nearest\" or \"interpolate\", got \"%1\"")
-                .arg(mode));
-    p.alignment.toleranceS
-        = r.number(alignment, QStringLiteral("tolerance_s"), QStringLiteral("alignment"), 0.05);
-    p.alignment.maxGapS = r.number(alignment, QStringLiteral("max_gap_s"), QStringLiteral("alignment"), 0.5);
-    p.alignment.offsetS = r.number(alignment, QStringLiteral("offset_s"), QStringLiteral("alignment"), 0.0);
-    if (!(p.alignment.toleranceS >= 0) || !(p.alignment.maxGapS > 0) || !std::isfinite(p.alignment.offsetS))
-        r.fail(QStringLiteral("\"alignment\": tolerance_s must be ≥ 0, max_gap_s > 0 and offset_s finite"));
+                .arg(excerpt(mode)));
+    // Bounded so that times plus the offset, and the tolerances in ns, stay within int64 (timestamp.h):
+    // beyond about 31 years these are mistakes, and they used to wrap silently.
+    const QString seconds = QStringLiteral("a number of seconds from %1 to %2 (about 31 years)");
+    const QString maxS = QString::number(kMaxOffsetSeconds);
+    p.alignment.toleranceS = r.bounded(alignment, QStringLiteral("tolerance_s"), QStringLiteral("alignment"),
+        0.05, 0.0, kMaxOffsetSeconds, seconds.arg(QStringLiteral("0"), maxS));
+    p.alignment.maxGapS = r.bounded(alignment, QStringLiteral("max_gap_s"), QStringLiteral("alignment"), 0.5,
+        std::numeric_limits<double>::min(), kMaxOffsetSeconds, seconds.arg(QStringLiteral("above 0"), maxS));
+    p.alignment.offsetS = r.bounded(alignment, QStringLiteral("offset_s"), QStringLiteral("alignment"), 0.0,
+        -kMaxOffsetSeconds, kMaxOffsetSeconds, seconds.arg(QStringLiteral("-") + maxS, maxS));
 
     const QJsonObject cleaning = r.object(root, QStringLiteral("cleaning"), {});
     p.maxErrorM = r.number(cleaning, QStringLiteral("max_error_m"), QStringLiteral("cleaning"), 60.0);
@@ -370,20 +411,30 @@ Expected<Project> parseProject(const QByteArray &json, const QString &path)
     if (const auto n = parseNoiseConvention(noise))
         p.filter.noise = *n;
     else
-        r.fail(
-            QStringLiteral("\"filter.noise\" must be \"continuous\" or \"discrete\", got \"%1\"").arg(noise));
+        r.fail(QStringLiteral("\"filter.noise\" must be \"continuous\" or \"discrete\", got \"%1\"")
+                   .arg(excerpt(noise)));
     const QJsonObject init = r.object(filter, QStringLiteral("init"), QStringLiteral("filter"));
-    p.filter.init.sigmaV = r.number(init, QStringLiteral("sigma_v"), QStringLiteral("filter.init"), 10.0);
-    p.filter.init.sigmaA = r.number(init, QStringLiteral("sigma_a"), QStringLiteral("filter.init"), 3.0);
-    p.filter.init.sigmaOmega
-        = r.number(init, QStringLiteral("sigma_omega"), QStringLiteral("filter.init"), 0.3);
+    // Every initial σ is checked whatever the segments' models are (σ_a ≤ 0 used to pass and then
+    // skip the CA segments); bounded because a σ of 1e308 squares to inf in the covariance.
+    const QString sigma
+        = QStringLiteral("a positive number of at most %1").arg(QString::number(kMaxInitSigma));
+    const auto initSigma = [&](const char *key, double fallback) {
+        const double v = r.bounded(
+            init, QLatin1String(key), QStringLiteral("filter.init"), fallback, 0.0, kMaxInitSigma, sigma);
+        if (v == 0.0)
+            r.fail(QStringLiteral("\"filter.init.%1\" must be %2, got 0").arg(QLatin1String(key), sigma));
+        return v;
+    };
+    p.filter.init.sigmaV = initSigma("sigma_v", 10.0);
+    p.filter.init.sigmaA = initSigma("sigma_a", 3.0);
+    p.filter.init.sigmaOmega = initSigma("sigma_omega", 0.3);
     const QJsonObject gating = r.object(filter, QStringLiteral("gating"), QStringLiteral("filter"));
     p.filter.gating.enabled
         = r.boolean(gating, QStringLiteral("enabled"), QStringLiteral("filter.gating"), false);
     p.filter.gating.probability
         = r.number(gating, QStringLiteral("probability"), QStringLiteral("filter.gating"), 0.99);
-    p.filter.gating.maxConsecutive
-        = int(r.number(gating, QStringLiteral("max_consecutive"), QStringLiteral("filter.gating"), 3));
+    p.filter.gating.maxConsecutive = r.integer(
+        gating, QStringLiteral("max_consecutive"), QStringLiteral("filter.gating"), 3, 0, 1000000);
     p.filter.smoother = r.boolean(filter, QStringLiteral("smoother"), QStringLiteral("filter"), false);
     const QJsonObject imm = r.object(filter, QStringLiteral("imm"), QStringLiteral("filter"));
     p.filter.imm.enabled = r.boolean(imm, QStringLiteral("enabled"), QStringLiteral("filter.imm"), false);
@@ -396,7 +447,7 @@ Expected<Project> parseProject(const QByteArray &json, const QString &path)
         p.filter.rDefault = *preset;
     else
         r.fail(QStringLiteral("\"filter.r_default\" must be \"mean-square\" or \"paper-literal\", got \"%1\"")
-                   .arg(rDefault));
+                   .arg(excerpt(rDefault)));
     p.filter.extra = withoutKeys(filter, { "noise", "init", "gating", "smoother", "imm", "r_default" });
     {
         FilterSettings check;
@@ -428,8 +479,8 @@ Expected<Project> parseProject(const QByteArray &json, const QString &path)
         if (const auto m = parseSegmentModel(model))
             s.model = *m;
         else
-            r.fail(
-                QStringLiteral("\"%1.model\" must be CV, CA, CT or excluded, got \"%2\"").arg(where, model));
+            r.fail(QStringLiteral("\"%1.model\" must be CV, CA, CT or excluded, got \"%2\"")
+                       .arg(where, excerpt(model)));
         if (so.contains(QStringLiteral("q"))) {
             const QJsonObject q = r.object(so, QStringLiteral("q"), where);
             ProcessNoise pn;
@@ -482,13 +533,20 @@ Expected<Project> loadProject(const QString &path)
         return makeError(QStringLiteral("project file does not exist"), path);
     if (info.isDir())
         return makeError(QStringLiteral("is a folder, not a project file"), path);
+    if (!info.isFile()) // a FIFO would block, /dev/zero never ends (and size() is 0 for both)
+        return makeError(QStringLiteral("is not a regular file (a device, pipe or socket)"), path);
     QFile file(path);
     if (!file.open(QIODevice::ReadOnly))
         return makeError(QStringLiteral("cannot read: %1").arg(file.errorString()), path);
-    if (file.size() > 64 * 1024 * 1024)
+    // Bounded by what is read, not by size(): the file may grow while it is read.
+    constexpr qint64 kMaxProjectBytes = 64 * 1024 * 1024;
+    const QByteArray json = file.read(kMaxProjectBytes + 1);
+    if (json.size() > kMaxProjectBytes)
         return makeError(
-            QStringLiteral("too large for a project file (%1 MiB)").arg(file.size() >> 20), path);
-    return parseProject(file.readAll(), path);
+            QStringLiteral("too large for a project file (over %1 MiB)").arg(kMaxProjectBytes >> 20), path);
+    if (file.error() != QFileDevice::NoError)
+        return makeError(QStringLiteral("cannot read: %1").arg(file.errorString()), path);
+    return parseProject(json, path);
 }
 
 QByteArray serializeProject(const Project &p, const QString &path)

@@ -23,6 +23,12 @@
 
 namespace skytrace {
 
+// Largest values the project accepts (larger ones are refused with the key named): beyond them the
+// filter's covariances overflow to inf and its output turns to NaN.
+inline constexpr double kMaxNoiseValue = 1e12; // a segment's q (per axis, and q_omega) and r (m²)
+inline constexpr double kMaxInitSigma = 1e6; // filter.init sigma_v (m/s), sigma_a (m/s²), sigma_omega (rad/s)
+inline constexpr double kMaxAltitudeM = 1e5; // |alt| of an inline sensor (m)
+
 // One input file and how to read it.
 struct InputSpec
 {

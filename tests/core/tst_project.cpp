@@ -1,5 +1,7 @@
 #include "project/project.h"
 
+#include "specialfiles.h"
+
 #include <QDir>
 #include <QFile>
 #include <QJsonArray>
@@ -140,6 +142,81 @@ private slots:
             << QByteArray(R"({"skytrace":1,"truth":"a","estimates":"b","cleaning":{"max_error_m":-3}})")
             << QStringLiteral("max_error_m") << 0;
     }
+    // Values that were silently accepted (or cast to int with undefined behaviour): each is refused
+    // with a message naming its key path.
+    void absurdValues_data()
+    {
+        QTest::addColumn<QString>("json"); // inserted after "estimates"
+        QTest::addColumn<QString>("expected");
+        QTest::newRow("version 1e10") << R"("skytrace": 1e10)"
+                                      << "version 10000000000 is newer";
+        QTest::newRow("offset_s 9e9") << R"("alignment": {"offset_s": 9e9})"
+                                      << "\"alignment.offset_s\"";
+        QTest::newRow("offset_s -1e300") << R"("alignment": {"offset_s": -1e300})"
+                                         << "\"alignment.offset_s\"";
+        QTest::newRow("tolerance_s 1e300") << R"("alignment": {"tolerance_s": 1e300})"
+                                           << "\"alignment.tolerance_s\"";
+        QTest::newRow("tolerance_s negative") << R"("alignment": {"tolerance_s": -1})"
+                                              << "\"alignment.tolerance_s\"";
+        QTest::newRow("max_gap_s 1e11") << R"("alignment": {"max_gap_s": 1e11})"
+                                        << "\"alignment.max_gap_s\"";
+        QTest::newRow("max_gap_s 0") << R"("alignment": {"max_gap_s": 0})"
+                                     << "\"alignment.max_gap_s\"";
+        QTest::newRow("sigma_v 1e308") << R"("filter": {"init": {"sigma_v": 1e308}})"
+                                       << "\"filter.init.sigma_v\"";
+        QTest::newRow("sigma_a 0") << R"("filter": {"init": {"sigma_a": 0}})"
+                                   << "\"filter.init.sigma_a\"";
+        QTest::newRow("sigma_a -2") << R"("filter": {"init": {"sigma_a": -2}})"
+                                    << "\"filter.init.sigma_a\"";
+        QTest::newRow("sigma_omega 1e308") << R"("filter": {"init": {"sigma_omega": 1e308}})"
+                                           << "\"filter.init.sigma_omega\"";
+        QTest::newRow("q 1e308")
+            << R"("segments": [{"name": "A", "start_s": 0, "end_s": 9, "q": {"x": 1e308, "y": 1}}])"
+            << "segments[0] \"A\": q values must be positive numbers of at most";
+        QTest::newRow("r 1e308")
+            << R"("segments": [{"name": "A", "start_s": 0, "end_s": 9, "r": {"x": 1, "y": 1e308}}])"
+            << "segments[0] \"A\": r values must be positive";
+        QTest::newRow("max_consecutive 1e300") << R"("filter": {"gating": {"max_consecutive": 1e300}})"
+                                               << "\"filter.gating.max_consecutive\" must be a whole number";
+        QTest::newRow("max_consecutive 2.5") << R"("filter": {"gating": {"max_consecutive": 2.5}})"
+                                             << "\"filter.gating.max_consecutive\"";
+        QTest::newRow("zone 1e20") << R"("frame": {"type": "utm", "zone": 1e20})"
+                                   << "\"frame.zone\"";
+        QTest::newRow("zone -3") << R"("frame": {"type": "utm", "zone": -3})"
+                                 << "\"frame.zone\"";
+        QTest::newRow("origin lat 1e300") << R"("frame": {"origin": {"lat": 1e300, "lon": 0}})"
+                                          << "\"frame.origin\"";
+        QTest::newRow("sensor alt 1e308") << R"("sensors": [{"name": "A", "lat": 1, "lon": 2, "alt": 1e308}])"
+                                          << "\"sensors[0].alt\"";
+    }
+    void absurdValues()
+    {
+        QFETCH(QString, json);
+        QFETCH(QString, expected);
+        QString text = QStringLiteral(R"({"skytrace": 1, "truth": "a", "estimates": "b", %1})").arg(json);
+        if (json.startsWith(QLatin1String("\"skytrace\"")))
+            text = QStringLiteral(R"({%1, "truth": "a", "estimates": "b"})").arg(json);
+        auto p = parseProject(text.toUtf8(), QStringLiteral("x.skytrace.json"));
+        QVERIFY2(!p, qPrintable(text));
+        QVERIFY2(p.error().message.contains(expected), qPrintable(p.error().toString()));
+        QCOMPARE(p.error().file, QStringLiteral("x.skytrace.json"));
+    }
+
+    void largestAcceptedValues()
+    {
+        auto p = parseProject(
+            R"({"skytrace": 1, "truth": "a", "estimates": "b",
+                "alignment": {"offset_s": -1e9, "tolerance_s": 1e9, "max_gap_s": 1e9},
+                "filter": {"init": {"sigma_v": 1e6, "sigma_a": 1e6, "sigma_omega": 1e6},
+                           "gating": {"max_consecutive": 1000000}},
+                "frame": {"type": "utm", "zone": 60}})",
+            QStringLiteral("x.skytrace.json"));
+        QVERIFY2(p, qPrintable(p ? QString() : p.error().toString()));
+        QCOMPARE(p->alignment.offsetS, -1e9);
+        QCOMPARE(p->filter.gating.maxConsecutive, 1000000);
+        QCOMPARE(p->frame.spec.utmZone, 60);
+    }
+
     void errors()
     {
         QFETCH(QByteArray, json);
@@ -150,6 +227,23 @@ private slots:
         QVERIFY2(p.error().message.contains(expected), qPrintable(p.error().toString()));
         QCOMPARE(p.error().file, QStringLiteral("x.skytrace.json"));
         QCOMPARE(int(p.error().line), line);
+    }
+
+    // A FIFO as the project blocked forever; /dev/zero (size() 0) was read without end.
+    void specialFilesAreRefused()
+    {
+        QTemporaryDir dir;
+        const QString fifo = dir.filePath(QStringLiteral("p.skytrace.json"));
+        QVERIFY(test::makeFifo(fifo));
+        Expected<Project> p = makeError(QStringLiteral("not run"));
+        QVERIFY2(
+            test::finishesWithin([&] { p = loadProject(fifo); }, 10, fifo), "loadProject blocked on a FIFO");
+        QVERIFY(!p);
+        QCOMPARE(p.error().toString(),
+            fifo + QStringLiteral(": is not a regular file (a device, pipe or socket)"));
+        const auto zero = loadProject(QStringLiteral("/dev/zero"));
+        QVERIFY(!zero);
+        QVERIFY(zero.error().toString().startsWith(QStringLiteral("/dev/zero: is not a regular file")));
     }
 
     void missingFile()
