@@ -8,6 +8,8 @@ Status checkInputFile(const QString &path)
 {
     if (path.isEmpty())
         return makeError(QStringLiteral("no input file given"));
+    if (path.contains(QChar(0)))
+        return makeError(QStringLiteral("the path contains a NUL character"), path);
     const QFileInfo info(path);
     if (!info.exists())
         return makeError(QStringLiteral("file not found"), path);

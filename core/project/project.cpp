@@ -210,7 +210,7 @@ QJsonObject withoutKeys(QJsonObject o, std::initializer_list<const char *> keys)
 
 QString resolve(const QDir &base, const QString &path)
 {
-    if (path.isEmpty())
+    if (path.isEmpty() || path.contains(QChar(0))) // refused by the caller
         return {};
     return QDir::cleanPath(base.absoluteFilePath(path));
 }
@@ -236,6 +236,8 @@ InputSpec readInput(Reader &r, const QJsonObject &root, const QString &key, cons
     const QString rel = r.string(o, QStringLiteral("path"), key, {});
     if (rel.isEmpty() && required)
         r.fail(QStringLiteral("\"%1.path\" is missing").arg(key));
+    if (rel.contains(QChar(0))) // no file system path has one; Qt would warn on stderr about it
+        r.fail(QStringLiteral("\"%1.path\" contains a NUL character").arg(key));
     in.path = resolve(base, rel);
     in.format = r.string(o, QStringLiteral("format"), key, in.format);
     in.timeFormat = r.string(o, QStringLiteral("time_format"), key, in.timeFormat);
@@ -508,6 +510,8 @@ Expected<Project> parseProject(const QByteArray &json, const QString &path)
         const QString rel = r.string(bm, QStringLiteral("path"), QStringLiteral("basemap"), QString());
         if (rel.isEmpty())
             r.fail(QStringLiteral("\"basemap.path\" is missing"));
+        if (rel.contains(QChar(0)))
+            r.fail(QStringLiteral("\"basemap.path\" contains a NUL character"));
         BasemapSpec spec;
         spec.path = resolve(base, rel);
         spec.opacity = r.number(bm, QStringLiteral("opacity"), QStringLiteral("basemap"), 0.8);

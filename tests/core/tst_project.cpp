@@ -186,6 +186,10 @@ private slots:
                                  << "\"frame.zone\"";
         QTest::newRow("origin lat 1e300") << R"("frame": {"origin": {"lat": 1e300, "lon": 0}})"
                                           << "\"frame.origin\"";
+        QTest::newRow("NUL in a path") << R"("sensors": {"path": "s\u0000.csv"})"
+                                       << "\"sensors.path\" contains a NUL character";
+        QTest::newRow("NUL in the basemap path") << R"("basemap": {"path": "m\u0000.tif"})"
+                                                 << "\"basemap.path\" contains a NUL character";
         QTest::newRow("sensor alt 1e308") << R"("sensors": [{"name": "A", "lat": 1, "lon": 2, "alt": 1e308}])"
                                           << "\"sensors[0].alt\"";
     }
