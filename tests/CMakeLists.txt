@@ -30,6 +30,8 @@ if(TARGET skytrace_widgets)
 endif()
 if(TARGET skytrace_app)
     skytrace_add_tests(app LIBS skytrace_app)
+    # Hostile input against the built skytrace binary; core only for GDAL (forged GeoPackages).
+    skytrace_add_tests(hostile LIBS skytrace_core)
 endif()
 
 if(SKYTRACE_BUILD_BENCHMARKS)

@@ -7,6 +7,9 @@
 #include <QMetaObject>
 #include <QThread>
 
+#include <new>
+#include <stdexcept>
+
 namespace skytrace {
 
 namespace {
@@ -19,7 +22,9 @@ constexpr double kPrepareEnd = 0.93;
 
 } // namespace
 
-Expected<LoadTask::Result> LoadTask::run(
+namespace {
+
+Expected<LoadTask::Result> loadUnguarded(
     const QString &path, std::optional<Project> given, bool markModified, ProgressReporter &progress)
 {
     Project project;
@@ -67,6 +72,23 @@ Expected<LoadTask::Result> LoadTask::run(
         return cancelledError(result.project.filePath);
     progress.finish();
     return result;
+}
+
+} // namespace
+
+Expected<LoadTask::Result> LoadTask::run(
+    const QString &path, std::optional<Project> given, bool markModified, ProgressReporter &progress)
+{
+    // The load's edge (it runs on a worker thread, where an exception would terminate the app): a file
+    // too large for this machine's memory is reported like any other unreadable input.
+    const QString name = given ? given->filePath : path;
+    try {
+        return loadUnguarded(path, std::move(given), markModified, progress);
+    } catch (const std::bad_alloc &) {
+    } catch (const std::length_error &) { }
+    return makeError(QStringLiteral("not enough memory to load this experiment (are the input files far "
+                                    "larger than expected?)"),
+        name);
 }
 
 LoadTask::LoadTask(const QString &path, Installer install, QObject *parent)

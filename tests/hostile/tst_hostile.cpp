@@ -1,0 +1,411 @@
+// Hostile input against the real `skytrace --headless` binary (issue #14): every case is generated
+// here at test time (no large files in the repository). Each asserts the exit code and the stderr
+// contract of DESIGN §9 for bad input: exactly one line, at most ~300 characters, no control
+// characters, naming the right file and key; no output folder left behind; no hang (a FIFO or a
+// device must be refused, never read).
+
+#include "specialfiles.h"
+
+#include <QDir>
+#include <QElapsedTimer>
+#include <QFile>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <gdal.h>
+#include <ogr_api.h>
+#include <ogr_srs_api.h>
+
+#include <sys/mount.h>
+
+namespace {
+
+const QString kBinary = QStringLiteral(SKYTRACE_BINARY_DIR "/app/skytrace");
+
+struct Run
+{
+    int exitCode = -1; // -1: did not finish within the time limit (killed), -2: crashed
+    QString err;
+    qint64 ms = 0;
+};
+
+Run runSkytrace(const QStringList &args, int timeoutMs = 60000)
+{
+    QProcess p;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
+    p.setProcessEnvironment(env);
+    QElapsedTimer timer;
+    timer.start();
+    p.start(kBinary, args);
+    Run r;
+    if (!p.waitForFinished(timeoutMs)) {
+        p.kill();
+        p.waitForFinished();
+        r.err = QString::fromUtf8(p.readAllStandardError());
+        return r;
+    }
+    r.ms = timer.elapsed();
+    r.exitCode = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -2;
+    r.err = QString::fromUtf8(p.readAllStandardError());
+    return r;
+}
+
+void writeFile(const QString &path, const QByteArray &data)
+{
+    QFile f(path);
+    if (!f.open(QIODevice::WriteOnly) || f.write(data) != data.size())
+        qFatal("cannot write %s", qPrintable(path));
+}
+
+// A straight 60 s flight near Raleigh, truth at 10 Hz, estimates at 1 Hz (as tst_headless).
+QByteArray truthCsv(int badRows = 0, const QByteArray &badTime = {})
+{
+    QByteArray csv = "time,lat,lon,alt\n";
+    for (int i = 0; i <= 600; ++i) {
+        const double t = i * 0.1;
+        const QByteArray time = i >= 300 && i < 300 + badRows
+            ? badTime
+            : QStringLiteral("2024-05-14T14:00:%1Z").arg(t, 6, 'f', 3, QLatin1Char('0')).toUtf8();
+        csv += time + ",35.77," + QByteArray::number(-78.66 + t * 10.0 / 90000.0, 'f', 9) + ",100\n";
+    }
+    return csv;
+}
+
+QByteArray estimatesCsv()
+{
+    QByteArray csv = "time,lat,lon\n";
+    for (int i = 1; i < 60; ++i) {
+        const double t = i + 0.05;
+        csv += QStringLiteral("2024-05-14T14:00:%1Z,35.7701,%2\n")
+                   .arg(t, 6, 'f', 3, QLatin1Char('0'))
+                   .arg(-78.66 + t * 10.0 / 90000.0, 0, 'f', 9)
+                   .toUtf8();
+    }
+    return csv;
+}
+
+// `truth` is a path, or a whole JSON object when it starts with '{'.
+QByteArray projectJson(const QString &truth, const QString &extra = {})
+{
+    const QString truthJson
+        = truth.startsWith(QLatin1Char('{')) ? truth : QStringLiteral(R"({"path": "%1"})").arg(truth);
+    return QStringLiteral(R"({"skytrace": 1, "truth": %1, "estimates": {"path": "rf.csv"},
+        "sensors": [{"name": "A", "lat": 35.769, "lon": -78.661}, {"name": "B", "lat": 35.771, "lon": -78.659}]%2})")
+        .arg(truthJson, extra)
+        .toUtf8();
+}
+
+// A GeoPackage point track (the test flight at 1 Hz) whose stored feature_count is forged to 2^62.
+bool writeForgedGeoPackage(const QString &path)
+{
+    GDALAllRegister();
+    GDALDriverH driver = GDALGetDriverByName("GPKG");
+    if (!driver)
+        return false;
+    GDALDatasetH ds = GDALCreate(driver, path.toUtf8().constData(), 0, 0, 0, GDT_Unknown, nullptr);
+    if (!ds)
+        return false;
+    OGRSpatialReferenceH wgs84 = OSRNewSpatialReference(nullptr);
+    OSRImportFromEPSG(wgs84, 4326);
+    OSRSetAxisMappingStrategy(wgs84, OAMS_TRADITIONAL_GIS_ORDER);
+    OGRLayerH layer = GDALDatasetCreateLayer(ds, "track", wgs84, wkbPoint, nullptr);
+    OGRFieldDefnH timeDefn = OGR_Fld_Create("time", OFTString);
+    OGR_L_CreateField(layer, timeDefn, TRUE);
+    OGR_Fld_Destroy(timeDefn);
+    for (int i = 0; i <= 60; ++i) {
+        OGRFeatureH f = OGR_F_Create(OGR_L_GetLayerDefn(layer));
+        OGR_F_SetFieldString(
+            f, 0, QStringLiteral("2024-05-14T14:00:%1Z").arg(i, 2, 10, QLatin1Char('0')).toUtf8());
+        OGRGeometryH g = OGR_G_CreateGeometry(wkbPoint);
+        OGR_G_SetPoint_2D(g, 0, -78.66 + i * 10.0 / 90000.0, 35.77);
+        OGR_F_SetGeometryDirectly(f, g);
+        const OGRErr created = OGR_L_CreateFeature(layer, f);
+        OGR_F_Destroy(f);
+        if (created != OGRERR_NONE)
+            return false;
+    }
+    OSRRelease(wgs84);
+    GDALClose(ds);
+    ds = GDALOpenEx(path.toUtf8().constData(), GDAL_OF_VECTOR | GDAL_OF_UPDATE, nullptr, nullptr, nullptr);
+    if (!ds)
+        return false;
+    GDALDatasetExecuteSQL(
+        ds, "UPDATE gpkg_ogr_contents SET feature_count = 4611686018427387904", nullptr, nullptr);
+    GDALClose(ds);
+    return true;
+}
+
+// Checks the bad-input contract on one run's stderr.
+void checkOneLine(const Run &r, const QString &file, const QString &problem)
+{
+    const QStringList lines = r.err.split(QLatin1Char('\n'), Qt::SkipEmptyParts);
+    QVERIFY2(
+        lines.size() == 1, qPrintable(QStringLiteral("%1 lines: %2").arg(lines.size()).arg(r.err.left(600))));
+    const QString &line = lines.front();
+    QVERIFY2(r.err.endsWith(QLatin1Char('\n')) && r.err.count(QLatin1Char('\n')) == 1,
+        qPrintable(r.err.left(600)));
+    QVERIFY2(line.size() <= 300,
+        qPrintable(QStringLiteral("%1 characters: %2").arg(line.size()).arg(line.left(400))));
+    for (const QChar c : line)
+        QVERIFY2(c.unicode() >= 0x20 && c.unicode() != 0x7f, qPrintable(line));
+    QVERIFY2(line.contains(file), qPrintable(QStringLiteral("does not name %1: %2").arg(file, line)));
+    QVERIFY2(line.contains(problem, Qt::CaseInsensitive),
+        qPrintable(QStringLiteral("does not say %1: %2").arg(problem, line)));
+}
+
+} // namespace
+
+class TestHostile : public QObject
+{
+    Q_OBJECT
+    QTemporaryDir m_root;
+    int m_case = 0;
+
+    // A fresh folder with a good truth and estimates file.
+    QString caseDir()
+    {
+        const QString dir = m_root.filePath(QString::number(++m_case));
+        QDir().mkpath(dir);
+        writeFile(dir + QStringLiteral("/gps.csv"), truthCsv());
+        writeFile(dir + QStringLiteral("/rf.csv"), estimatesCsv());
+        return dir;
+    }
+
+private slots:
+    void initTestCase()
+    {
+        QVERIFY(m_root.isValid());
+        QVERIFY2(QFile::exists(kBinary), qPrintable(kBinary));
+    }
+
+    void badInput_data()
+    {
+        QTest::addColumn<QString>("project"); // path given to --project
+        QTest::addColumn<QString>("file"); // the line must name it
+        QTest::addColumn<QString>("problem"); // and say this
+
+        // Regular files only: a FIFO blocked forever, /dev/zero grew to gigabytes.
+        {
+            const QString d = caseDir();
+            QVERIFY(skytrace::test::makeFifo(d + QStringLiteral("/fifo.csv")));
+            writeFile(d + QStringLiteral("/p.skytrace.json"), projectJson(QStringLiteral("fifo.csv")));
+            QTest::newRow("fifo as truth") << d + QStringLiteral("/p.skytrace.json") << "fifo.csv"
+                                           << "not a regular file";
+        }
+        {
+            const QString d = caseDir();
+            QVERIFY(skytrace::test::makeFifo(d + QStringLiteral("/p.skytrace.json")));
+            QTest::newRow("fifo as project") << d + QStringLiteral("/p.skytrace.json") << "p.skytrace.json"
+                                             << "not a regular file";
+        }
+        QTest::newRow("/dev/zero as project") << "/dev/zero"
+                                              << "/dev/zero"
+                                              << "not a regular file";
+        {
+            const QString d = caseDir();
+            writeFile(d + QStringLiteral("/p.skytrace.json"), projectJson(QStringLiteral("/dev/zero")));
+            QTest::newRow("/dev/zero as truth") << d + QStringLiteral("/p.skytrace.json") << "/dev/zero"
+                                                << "not a regular file";
+        }
+        {
+            const QString d = caseDir();
+            QVERIFY(skytrace::test::makeFifo(d + QStringLiteral("/map.tif")));
+            writeFile(d + QStringLiteral("/p.skytrace.json"),
+                projectJson(
+                    QStringLiteral("gps.csv"), QStringLiteral(R"(, "basemap": {"path": "map.tif"})")));
+            QTest::newRow("fifo as basemap") << d + QStringLiteral("/p.skytrace.json") << "map.tif"
+                                             << "basemap: is not a regular file";
+        }
+        {
+            const QString d = caseDir();
+            writeFile(d + QStringLiteral("/map.tif"), "not a raster\n");
+            writeFile(d + QStringLiteral("/p.skytrace.json"),
+                projectJson(
+                    QStringLiteral("gps.csv"), QStringLiteral(R"(, "basemap": {"path": "map.tif"})")));
+            QTest::newRow("corrupt basemap") << d + QStringLiteral("/p.skytrace.json") << "map.tif"
+                                             << "basemap: ";
+        }
+
+        // Times beyond int64 nanoseconds: a row problem; when most rows have one, a file error.
+        {
+            const QString d = caseDir();
+            writeFile(d + QStringLiteral("/gps.csv"), truthCsv(400, "1000-01-01T00:00:00Z"));
+            writeFile(d + QStringLiteral("/p.skytrace.json"), projectJson(QStringLiteral("gps.csv")));
+            QTest::newRow("year 1000 in most rows") << d + QStringLiteral("/p.skytrace.json") << "gps.csv:"
+                                                    << "time out of range";
+        }
+
+        // Settings out of range: a project error naming the key.
+        const struct
+        {
+            const char *name;
+            const char *json;
+            const char *key;
+        } settings[] = {
+            { "offset_s 9e9", R"(, "alignment": {"offset_s": 9e9})", "alignment.offset_s" },
+            { "tolerance_s 1e300", R"(, "alignment": {"mode": "nearest", "tolerance_s": 1e300})",
+                "alignment.tolerance_s" },
+            { "max_gap_s 1e11", R"(, "alignment": {"max_gap_s": 1e11})", "alignment.max_gap_s" },
+            { "sigma_a 0", R"(, "filter": {"init": {"sigma_a": 0}})", "filter.init.sigma_a" },
+            { "sigma_v 1e308", R"(, "filter": {"init": {"sigma_v": 1e308}})", "filter.init.sigma_v" },
+            { "q 1e308",
+                R"(, "segments": [{"name": "S1", "start_s": 0, "end_s": 59, "q": {"x": 1e308, "y": 1}}])",
+                "q values" },
+            { "r 1e308",
+                R"(, "segments": [{"name": "S1", "start_s": 0, "end_s": 59, "r": {"x": 1e308, "y": 1}}])",
+                "r values" },
+            { "max_consecutive 1e300",
+                R"(, "filter": {"gating": {"enabled": true, "max_consecutive": 1e300}})",
+                "filter.gating.max_consecutive" },
+            { "utm zone 1e20", R"(, "frame": {"type": "utm", "zone": 1e20})", "frame.zone" },
+        };
+        for (const auto &s : settings) {
+            const QString d = caseDir();
+            writeFile(d + QStringLiteral("/p.skytrace.json"),
+                projectJson(QStringLiteral("gps.csv"), QString::fromUtf8(s.json)));
+            QTest::newRow(s.name) << d + QStringLiteral("/p.skytrace.json") << "p.skytrace.json"
+                                  << QString::fromUtf8(s.key);
+        }
+        {
+            const QString d = caseDir();
+            QByteArray json = projectJson(QStringLiteral("gps.csv"));
+            json.replace("\"skytrace\": 1", "\"skytrace\": 1e10");
+            writeFile(d + QStringLiteral("/p.skytrace.json"), json);
+            QTest::newRow("version 1e10") << d + QStringLiteral("/p.skytrace.json") << "p.skytrace.json"
+                                          << "version 10000000000 is newer";
+        }
+
+        // The stderr contract: content with newlines, huge values, NULs.
+        {
+            const QString d = caseDir();
+            writeFile(d + QStringLiteral("/gps.csv"), "\"ti\nme\",lat,lon\n\"12:00\n13:00\",35.77,-78.66\n");
+            writeFile(d + QStringLiteral("/p.skytrace.json"), projectJson(QStringLiteral("gps.csv")));
+            QTest::newRow("quoted newline in header") << d + QStringLiteral("/p.skytrace.json") << "gps.csv:1"
+                                                      << "time";
+        }
+        {
+            const QString d = caseDir();
+            QByteArray header = "time";
+            for (int i = 0; i < 200000; ++i)
+                header += ",c" + QByteArray::number(i);
+            writeFile(d + QStringLiteral("/gps.csv"), header + "\n1,2,3\n");
+            writeFile(d + QStringLiteral("/p.skytrace.json"), projectJson(QStringLiteral("gps.csv")));
+            QTest::newRow("1.5 MB header without lat")
+                << d + QStringLiteral("/p.skytrace.json") << "gps.csv:1"
+                << "no latitude column";
+        }
+        {
+            const QString d = caseDir();
+            const QString name = QString(1 << 20, QLatin1Char('n')) + QStringLiteral("\nsecond line");
+            writeFile(d + QStringLiteral("/p.skytrace.json"),
+                projectJson(QStringLiteral("gps.csv"),
+                    QStringLiteral(R"(, "segments": [{"name": "%1", "start_s": 5, "end_s": 1}])")
+                        .arg(QString(name).replace(QLatin1Char('\n'), QStringLiteral("\\n")))));
+            QTest::newRow("1 MB segment name") << d + QStringLiteral("/p.skytrace.json") << "p.skytrace.json"
+                                               << "segments[0]";
+        }
+        {
+            const QString d = caseDir();
+            writeFile(d + QStringLiteral("/p.skytrace.json"),
+                projectJson(QStringLiteral(R"({"path": "gps.csv", "timezone": "Europe/Berlin\nINJECTED"})")));
+            QTest::newRow("newline in a time zone") << d + QStringLiteral("/p.skytrace.json") << "gps.csv"
+                                                    << "unknown time zone";
+        }
+        {
+            const QString d = caseDir();
+            writeFile(
+                d + QStringLiteral("/p.skytrace.json"), projectJson(QStringLiteral(R"(gps\u0000\n.csv)")));
+            QTest::newRow("NUL and newline in a path")
+                << d + QStringLiteral("/p.skytrace.json") << "p.skytrace.json"
+                << "\"truth.path\" contains a NUL character";
+        }
+    }
+
+    void badInput()
+    {
+        QFETCH(QString, project);
+        QFETCH(QString, file);
+        QFETCH(QString, problem);
+        const QString out = m_root.filePath(QStringLiteral("out-%1").arg(
+            QString::fromUtf8(QTest::currentDataTag()).replace(QLatin1Char('/'), QLatin1Char('_'))));
+        const Run r = runSkytrace({ QStringLiteral("--headless"), QStringLiteral("--project"), project,
+                                      QStringLiteral("--out"), out },
+            30000);
+        QVERIFY2(r.exitCode != -1, "hung (killed after 30 s)");
+        QVERIFY2(
+            r.exitCode == 2, qPrintable(QStringLiteral("exit %1: %2").arg(r.exitCode).arg(r.err.left(600))));
+        checkOneLine(r, file, problem);
+        QVERIFY2(!QFileInfo::exists(out), "an output folder was left behind");
+        QVERIFY2(r.ms < 20000, qPrintable(QStringLiteral("%1 ms").arg(r.ms)));
+    }
+
+    // Legal but suspicious input: the run succeeds and says, in one line per file, what it left out.
+    void skippedRowsAreWarnedAbout()
+    {
+        const QString d = caseDir();
+        writeFile(
+            d + QStringLiteral("/gps.csv"), truthCsv(3, "2600-01-01T00:00:00Z")); // wrapped to 2015 before
+        writeFile(d + QStringLiteral("/p.skytrace.json"), projectJson(QStringLiteral("gps.csv")));
+        const QString out = d + QStringLiteral("/out");
+        const Run r = runSkytrace({ QStringLiteral("--headless"), QStringLiteral("--project"),
+            d + QStringLiteral("/p.skytrace.json"), QStringLiteral("--out"), out, QStringLiteral("--formats"),
+            QStringLiteral("svg") });
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        QVERIFY2(r.err.contains(QStringLiteral("warning: ") + d
+                     + QStringLiteral("/gps.csv: 3 of 601 rows skipped (time out of range: 3); the first: ")),
+            qPrintable(r.err));
+        QVERIFY(QFile::exists(out + QStringLiteral("/report.json")));
+    }
+
+    // A forged stored feature count made the reader reserve 2^62 fixes: SIGABRT.
+    void forgedGeoPackageFeatureCount()
+    {
+        const QString d = caseDir();
+        QVERIFY(writeForgedGeoPackage(d + QStringLiteral("/gps.gpkg")));
+        writeFile(d + QStringLiteral("/p.skytrace.json"),
+            projectJson(QStringLiteral("gps.gpkg"), QStringLiteral(R"(, "alignment": {"max_gap_s": 2})")));
+        const QString out = d + QStringLiteral("/out");
+        const Run r = runSkytrace({ QStringLiteral("--headless"), QStringLiteral("--project"),
+            d + QStringLiteral("/p.skytrace.json"), QStringLiteral("--out"), out, QStringLiteral("--formats"),
+            QStringLiteral("svg") });
+        QVERIFY2(r.exitCode == 0, qPrintable(QStringLiteral("exit %1: %2").arg(r.exitCode).arg(r.err)));
+    }
+
+    // A full disk: exit 3, one line naming the file that could not be written, and the previous
+    // report is still the previous report (it used to be replaced by an empty file).
+    void fullDisk()
+    {
+        QTemporaryDir mountPoint;
+        if (::mount("tmpfs", QFile::encodeName(mountPoint.path()).constData(), "tmpfs", 0, "size=64k") != 0)
+            QSKIP("cannot mount a tmpfs here (needs root)");
+        struct Unmount
+        {
+            QString path;
+            ~Unmount() { ::umount2(QFile::encodeName(path).constData(), MNT_DETACH); }
+        } unmount { mountPoint.path() };
+        const QString d = caseDir();
+        writeFile(d + QStringLiteral("/p.skytrace.json"), projectJson(QStringLiteral("gps.csv")));
+        const QString out = mountPoint.path() + QStringLiteral("/out");
+        QVERIFY(QDir().mkpath(out));
+        writeFile(out + QStringLiteral("/report.json"), "{\"previous\": true}\n");
+        {
+            QFile filler(mountPoint.path() + QStringLiteral("/filler"));
+            QVERIFY(filler.open(QIODevice::WriteOnly | QIODevice::Unbuffered));
+            const QByteArray block(512, 'x');
+            while (filler.write(block) == block.size()) { }
+        }
+        const Run r = runSkytrace({ QStringLiteral("--headless"), QStringLiteral("--project"),
+            d + QStringLiteral("/p.skytrace.json"), QStringLiteral("--out"), out, QStringLiteral("--formats"),
+            QStringLiteral("svg") });
+        QCOMPARE(r.exitCode, 3);
+        checkOneLine(r, out + QStringLiteral("/report.json"), QString::fromLocal8Bit(strerror(ENOSPC)));
+        QFile report(out + QStringLiteral("/report.json"));
+        QVERIFY(report.open(QIODevice::ReadOnly));
+        QCOMPARE(report.readAll(), QByteArray("{\"previous\": true}\n"));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestHostile)
+#include "tst_hostile.moc"
