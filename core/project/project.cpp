@@ -1,5 +1,6 @@
 #include "project/project.h"
 
+#include "data/timeparser.h"
 #include "export/atomicwrite.h"
 #include "util/oneline.h"
 #include <QDir>
@@ -252,6 +253,18 @@ InputSpec readInput(Reader &r, const QJsonObject &root, const QString &key, cons
     in.maxBadRows = r.number(o, QStringLiteral("max_bad_rows"), key, in.maxBadRows);
     if (!(in.maxBadRows >= 0.0 && in.maxBadRows <= 1.0))
         r.fail(QStringLiteral("\"%1.max_bad_rows\" must be a fraction between 0 and 1").arg(key));
+    // The time settings are project values: an unknown zone or format is the project's error, named
+    // by its key (the readers used to report it against the data file).
+    const auto timeFormat = TimeParser::formatFromName(in.timeFormat);
+    if (!timeFormat)
+        r.fail(QStringLiteral("\"%1.time_format\" must be one of %2, got \"%3\"")
+                   .arg(key, TimeParser::formatNames(), excerpt(in.timeFormat)));
+    TimeParser::Settings zoneOnly;
+    zoneOnly.timezone = in.timezone;
+    if (const auto parser = TimeParser::create(zoneOnly); !parser)
+        r.fail(QStringLiteral("\"%1.timezone\": %2").arg(key, parser.error().message));
+    if (timeFormat == TimeFormat::Hms && !in.date.isValid())
+        r.fail(QStringLiteral("\"%1.date\" is needed when \"%1.time_format\" is \"hms\"").arg(key));
     const QJsonObject columns = r.object(o, QStringLiteral("columns"), key);
     for (auto it = columns.begin(); it != columns.end(); ++it) {
         if (!it.value().isString())

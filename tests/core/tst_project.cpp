@@ -190,6 +190,13 @@ private slots:
                                        << "\"sensors.path\" contains a NUL character";
         QTest::newRow("NUL in the basemap path") << R"("basemap": {"path": "m\u0000.tif"})"
                                                  << "\"basemap.path\" contains a NUL character";
+        QTest::newRow("unknown time zone")
+            << R"("sensors": {"path": "s.csv", "timezone": "Mars/Olympus\nMons"})"
+            << "\"sensors.timezone\": unknown time zone \"Mars/Olympus\\nMons\"";
+        QTest::newRow("unknown time format") << R"("sensors": {"path": "s.csv", "time_format": "julian"})"
+                                             << "\"sensors.time_format\" must be one of";
+        QTest::newRow("hms without a date") << R"("sensors": {"path": "s.csv", "time_format": "hms"})"
+                                            << "\"sensors.date\" is needed";
         QTest::newRow("sensor alt 1e308") << R"("sensors": [{"name": "A", "lat": 1, "lon": 2, "alt": 1e308}])"
                                           << "\"sensors[0].alt\"";
     }

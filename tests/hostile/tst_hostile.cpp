@@ -310,8 +310,9 @@ private slots:
             const QString d = caseDir();
             writeFile(d + QStringLiteral("/p.skytrace.json"),
                 projectJson(QStringLiteral(R"({"path": "gps.csv", "timezone": "Europe/Berlin\nINJECTED"})")));
-            QTest::newRow("newline in a time zone") << d + QStringLiteral("/p.skytrace.json") << "gps.csv"
-                                                    << "unknown time zone";
+            QTest::newRow("newline in a time zone")
+                << d + QStringLiteral("/p.skytrace.json") << "p.skytrace.json"
+                << "\"truth.timezone\": unknown time zone";
         }
         {
             const QString d = caseDir();
@@ -373,8 +374,54 @@ private slots:
         QVERIFY2(r.exitCode == 0, qPrintable(QStringLiteral("exit %1: %2").arg(r.exitCode).arg(r.err)));
     }
 
-    // A full disk: exit 3, one line naming the file that could not be written, and the previous
-    // report is still the previous report (it used to be replaced by an empty file).
+    // Outputs are staged beside a new --out and renamed in at the end: a run that cannot finish
+    // leaves neither a partial --out nor its staging folder.
+    void noPartialOutputFolder()
+    {
+        QTemporaryDir mountPoint;
+        if (::mount("tmpfs", QFile::encodeName(mountPoint.path()).constData(), "tmpfs", 0, "size=128k") != 0)
+            QSKIP("cannot mount a tmpfs here (needs root)");
+        struct Unmount
+        {
+            QString path;
+            ~Unmount() { ::umount2(QFile::encodeName(path).constData(), MNT_DETACH); }
+        } unmount { mountPoint.path() };
+        const QString d = caseDir();
+        writeFile(d + QStringLiteral("/p.skytrace.json"), projectJson(QStringLiteral("gps.csv")));
+        const QString out = mountPoint.path() + QStringLiteral("/new/out");
+        const Run r = runSkytrace({ QStringLiteral("--headless"), QStringLiteral("--project"),
+            d + QStringLiteral("/p.skytrace.json"), QStringLiteral("--out"), out, QStringLiteral("--formats"),
+            QStringLiteral("png,pdf,svg") });
+        QCOMPARE(r.exitCode, 3);
+        checkOneLine(r, out + QLatin1Char('/'), QString::fromLocal8Bit(strerror(ENOSPC)));
+        QVERIFY2(!QFileInfo::exists(out), "a partial output folder was left");
+        QCOMPARE(QDir(mountPoint.path() + QStringLiteral("/new"))
+                     .entryList(QDir::AllEntries | QDir::Hidden | QDir::NoDotAndDotDot),
+            QStringList());
+
+        // With room, the same run creates --out complete, with the permissions of a new folder.
+        const QString roomy = m_root.filePath(QStringLiteral("roomy/out"));
+        const QStringList args { QStringLiteral("--headless"), QStringLiteral("--project"),
+            d + QStringLiteral("/p.skytrace.json"), QStringLiteral("--out"), roomy,
+            QStringLiteral("--formats"), QStringLiteral("svg") };
+        const Run ok = runSkytrace(args);
+        QVERIFY2(ok.exitCode == 0, qPrintable(ok.err));
+        QVERIFY(QFile::exists(roomy + QStringLiteral("/report.json")));
+        QVERIFY(QFile::exists(roomy + QStringLiteral("/tracks.gpx")));
+        const auto entries = [](const QString &folder) {
+            return QDir(folder).entryList(QDir::AllEntries | QDir::Hidden | QDir::NoDotAndDotDot);
+        };
+        QCOMPARE(entries(m_root.filePath(QStringLiteral("roomy"))), QStringList { QStringLiteral("out") });
+        QVERIFY(QFileInfo(roomy).permissions() & QFile::ExeOther);
+        // A second run over it replaces the files and leaves no staging folder inside.
+        const QStringList first = entries(roomy);
+        const Run again = runSkytrace(args);
+        QVERIFY2(again.exitCode == 0, qPrintable(again.err));
+        QCOMPARE(entries(roomy), first);
+    }
+
+    // A full disk: exit 3, one line naming what could not be written, and the previous report is
+    // still the previous report (it used to be replaced by an empty file).
     void fullDisk()
     {
         QTemporaryDir mountPoint;
@@ -400,7 +447,8 @@ private slots:
             d + QStringLiteral("/p.skytrace.json"), QStringLiteral("--out"), out, QStringLiteral("--formats"),
             QStringLiteral("svg") });
         QCOMPARE(r.exitCode, 3);
-        checkOneLine(r, out + QStringLiteral("/report.json"), QString::fromLocal8Bit(strerror(ENOSPC)));
+        // report.json, or the staging folder inside --out, whichever the full disk refuses first.
+        checkOneLine(r, out, QString::fromLocal8Bit(strerror(ENOSPC)));
         QFile report(out + QStringLiteral("/report.json"));
         QVERIFY(report.open(QIODevice::ReadOnly));
         QCOMPARE(report.readAll(), QByteArray("{\"previous\": true}\n"));
