@@ -137,6 +137,28 @@ bool writeForgedGeoPackage(const QString &path)
     return true;
 }
 
+// A small tmpfs on a temporary folder for the lifetime of the object (root only).
+class SmallTmpfs
+{
+public:
+    explicit SmallTmpfs(const char *options)
+    {
+        m_mounted = m_dir.isValid()
+            && ::mount("tmpfs", QFile::encodeName(m_dir.path()).constData(), "tmpfs", 0, options) == 0;
+    }
+    ~SmallTmpfs()
+    {
+        if (m_mounted)
+            ::umount2(QFile::encodeName(m_dir.path()).constData(), MNT_DETACH);
+    }
+    bool mounted() const { return m_mounted; }
+    QString path() const { return m_dir.path(); }
+
+private:
+    QTemporaryDir m_dir;
+    bool m_mounted = false;
+};
+
 // Checks the bad-input contract on one run's stderr.
 void checkOneLine(const Run &r, const QString &file, const QString &problem)
 {
@@ -378,14 +400,9 @@ private slots:
     // leaves neither a partial --out nor its staging folder.
     void noPartialOutputFolder()
     {
-        QTemporaryDir mountPoint;
-        if (::mount("tmpfs", QFile::encodeName(mountPoint.path()).constData(), "tmpfs", 0, "size=128k") != 0)
+        const SmallTmpfs mountPoint("size=128k");
+        if (!mountPoint.mounted())
             QSKIP("cannot mount a tmpfs here (needs root)");
-        struct Unmount
-        {
-            QString path;
-            ~Unmount() { ::umount2(QFile::encodeName(path).constData(), MNT_DETACH); }
-        } unmount { mountPoint.path() };
         const QString d = caseDir();
         writeFile(d + QStringLiteral("/p.skytrace.json"), projectJson(QStringLiteral("gps.csv")));
         const QString out = mountPoint.path() + QStringLiteral("/new/out");
@@ -424,14 +441,9 @@ private slots:
     // still the previous report (it used to be replaced by an empty file).
     void fullDisk()
     {
-        QTemporaryDir mountPoint;
-        if (::mount("tmpfs", QFile::encodeName(mountPoint.path()).constData(), "tmpfs", 0, "size=64k") != 0)
+        const SmallTmpfs mountPoint("size=64k");
+        if (!mountPoint.mounted())
             QSKIP("cannot mount a tmpfs here (needs root)");
-        struct Unmount
-        {
-            QString path;
-            ~Unmount() { ::umount2(QFile::encodeName(path).constData(), MNT_DETACH); }
-        } unmount { mountPoint.path() };
         const QString d = caseDir();
         writeFile(d + QStringLiteral("/p.skytrace.json"), projectJson(QStringLiteral("gps.csv")));
         const QString out = mountPoint.path() + QStringLiteral("/out");
