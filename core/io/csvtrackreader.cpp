@@ -6,9 +6,11 @@
 #include "io/fixcollector.h"
 #include "io/inputfile.h"
 #include "io/numberparser.h"
+#include "util/oneline.h"
 
 #include <QFile>
 
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -28,10 +30,8 @@ struct StashRow
 
 QString cellText(std::string_view cell)
 {
-    QString s = QString::fromUtf8(cell.data(), qsizetype(cell.size())).trimmed();
-    if (s.size() > 40)
-        s = s.left(37) + QStringLiteral("...");
-    return s;
+    // Only the start of a huge cell is decoded: the message quotes 40 characters of it.
+    return excerpt(QString::fromUtf8(cell.data(), qsizetype(std::min<size_t>(cell.size(), 400))));
 }
 
 bool isBlankRecord(const CsvReader &csv)
@@ -201,7 +201,7 @@ Expected<TimeParser> makeTimeParser(const ReadOptions &options, const QString &p
     settings.timezone = options.timezone;
     settings.date = options.date;
     if (options.timeBase.isValid())
-        settings.relativeBase = TimeNs(options.timeBase.toMSecsSinceEpoch()) * kNsPerMs;
+        settings.relativeBase = saturatingMul(options.timeBase.toMSecsSinceEpoch(), kNsPerMs);
     auto parser = TimeParser::create(settings);
     if (!parser) {
         Error e = parser.error();
@@ -317,15 +317,20 @@ Expected<Track> CsvTrackReader::readTrack(
                     return;
                 }
                 dji.set = true;
-                dji.utc = (civil.localSeconds - (civil.hasZone ? civil.zoneOffsetS : 0)) * kNsPerSecond
-                    + civil.nanos;
+                dji.utc = saturatingAdd(
+                    saturatingMul(civil.localSeconds - (civil.hasZone ? civil.zoneOffsetS : 0), kNsPerSecond),
+                    civil.nanos);
                 dji.ms = ms;
                 rep.timeAnchor = QStringLiteral("line %1: datetime(utc) %2 at time(millisecond) %3")
                                      .arg(line)
                                      .arg(cellText(cell))
                                      .arg(double(ms) / double(kNsPerMs), 0, 'f', 0);
             }
-            fix.t = dji.utc + (ms - dji.ms);
+            // Saturated: an absurd time(millisecond) becomes an out-of-range time, refused below.
+            TimeNs sinceAnchor = 0;
+            if (__builtin_sub_overflow(ms, dji.ms, &sinceAnchor))
+                sinceAnchor = ms > dji.ms ? std::numeric_limits<TimeNs>::max() : std::numeric_limits<TimeNs>::min();
+            fix.t = saturatingAdd(dji.utc, sinceAnchor);
         } else {
             timeOk = parser.parse(timeCell, fix.t);
         }
@@ -336,6 +341,8 @@ Expected<Track> CsvTrackReader::readTrack(
                         layout.djiTime ? QStringLiteral("millisecond") : timeFormatName));
             return;
         }
+        if (!collector.checkTime(line, fix.t))
+            return;
         if (layout.alt >= 0) {
             if (!numberCell(
                     collector, session.header, line, layout.alt, false, decimalComma, fieldAt, fix.alt))
