@@ -56,6 +56,9 @@ struct Segment
     std::optional<ProcessNoise> q; // nullopt: default from the truth in the segment (§6)
     std::optional<MeasurementNoise> r; // nullopt: default from the segment's clean errors (§6)
     QJsonObject extra;
+    // Identity within one open document (the GUI's selection follows it across splits, renames and
+    // undo); 0 = not assigned yet. Not saved and not part of operator==: it is not a setting.
+    quint64 id = 0;
 
     bool contains(double t) const { return t >= startS && t <= endS; }
     friend bool operator==(const Segment &a, const Segment &b)

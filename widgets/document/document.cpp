@@ -13,7 +13,7 @@ namespace skytrace {
 Document::Document(QObject *parent)
     : QObject(parent)
     , m_undoStack(new QUndoStack(this))
-    , m_selection(new LinkedSelection(this))
+    , m_selection(new LinkedSelection(&m_project.segments, this))
     , m_worker(new RerunWorker(this))
 {
     connect(m_undoStack, &QUndoStack::cleanChanged, this, [this] { emit modifiedChanged(isModified()); });
@@ -99,6 +99,8 @@ void Document::install(LoadTask::Result &&result)
 {
     m_loading = nullptr; // a background load that installs is over; any other was cancelled before
     m_project = std::move(result.project);
+    for (Segment &segment : m_project.segments)
+        segment.id = newSegmentId();
     m_experiment = std::move(result.experiment);
     m_data = std::move(result.data);
     m_requested = m_published = m_requested + 1;
@@ -142,7 +144,7 @@ Status Document::saveAs(const QString &path)
 void Document::setSegment(int index, const Segment &segment)
 {
     m_project.segments.at(std::size_t(index)) = segment;
-    emit segmentsChanged();
+    segmentsEdited();
     edited();
 }
 
@@ -150,14 +152,14 @@ void Document::setSegments(const std::vector<std::pair<int, Segment>> &changes)
 {
     for (const auto &[index, segment] : changes)
         m_project.segments.at(std::size_t(index)) = segment;
-    emit segmentsChanged();
+    segmentsEdited();
     edited();
 }
 
 void Document::insertSegment(int index, const Segment &segment)
 {
     m_project.segments.insert(m_project.segments.begin() + index, segment);
-    emit segmentsChanged();
+    segmentsEdited();
     edited();
 }
 
@@ -166,14 +168,14 @@ void Document::spliceSegments(int first, int count, const std::vector<Segment> &
     auto &segments = m_project.segments;
     segments.erase(segments.begin() + first, segments.begin() + first + count);
     segments.insert(segments.begin() + first, replacement.begin(), replacement.end());
-    emit segmentsChanged();
+    segmentsEdited();
     edited();
 }
 
 void Document::removeSegment(int index)
 {
     m_project.segments.erase(m_project.segments.begin() + index);
-    emit segmentsChanged();
+    segmentsEdited();
     edited();
 }
 
@@ -199,6 +201,15 @@ void Document::setBasemap(const std::optional<BasemapSpec> &basemap)
 {
     m_project.basemap = basemap;
     edited();
+}
+
+void Document::segmentsEdited()
+{
+    for (Segment &segment : m_project.segments)
+        if (segment.id == 0)
+            segment.id = newSegmentId();
+    m_selection->segmentsEdited(); // before the panels rebuild their rows
+    emit segmentsChanged();
 }
 
 void Document::edited(bool reprepare)

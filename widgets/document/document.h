@@ -61,6 +61,10 @@ public:
     QString displayName() const { return m_project.displayName(); }
     bool isModified() const;
 
+    // A fresh Segment::id for a segment an undo command creates (install() numbers the loaded ones;
+    // a segment handed to a mutator with id 0 gets one there).
+    quint64 newSegmentId() { return ++m_lastSegmentId; }
+
     // Mutators for the undo commands (each reruns the analysis).
     void setSegment(int index, const Segment &segment);
     // Several segments at once, with one rerun (a boundary between two segments moves both).
@@ -102,6 +106,7 @@ signals:
 private:
     LoadTask *startLoad(LoadTask *task);
     void install(LoadTask::Result &&result);
+    void segmentsEdited();
     void edited(bool reprepare = false);
     void publish(std::shared_ptr<const AnalysisRun> run, double ms);
 
@@ -118,6 +123,7 @@ private:
     double m_lastRerunMs = 0.0;
     quint64 m_requested = 0;
     quint64 m_published = 0;
+    quint64 m_lastSegmentId = 0;
 };
 
 } // namespace skytrace

@@ -3,12 +3,29 @@
 #include "document/document.h"
 
 #include <QCoreApplication>
+#include <QRegularExpression>
+
+#include <algorithm>
 
 namespace skytrace {
 
 bool SplitSegmentCommand::canSplit(const Segment &segment, double atS, double minLengthS)
 {
     return atS - kGapS - segment.startS >= minLengthS && segment.endS - atS >= minLengthS;
+}
+
+QString SplitSegmentCommand::nameForSecondPart(const QString &name, const std::vector<Segment> &segments)
+{
+    // "S2" -> "S2.1", "S2.1" -> "S2.2" (not "S2.1.1"): the first free number after the base name.
+    static const QRegularExpression numbered(QStringLiteral("^(.*)\\.(\\d+)$"));
+    const QRegularExpressionMatch match = numbered.match(name);
+    const QString base = match.hasMatch() ? match.captured(1) : name;
+    for (int n = 1;; ++n) {
+        const QString candidate = QStringLiteral("%1.%2").arg(base).arg(n);
+        if (std::none_of(
+                segments.begin(), segments.end(), [&](const Segment &s) { return s.name == candidate; }))
+            return candidate;
+    }
 }
 
 SplitSegmentCommand::SplitSegmentCommand(Document *document, int index, double atS, QUndoCommand *parent)
@@ -21,7 +38,8 @@ SplitSegmentCommand::SplitSegmentCommand(Document *document, int index, double a
     m_first.endS = atS - kGapS;
     m_second = m_original;
     m_second.startS = atS;
-    m_second.name = m_original.name + QStringLiteral("b");
+    m_second.name = nameForSecondPart(m_original.name, document->project().segments);
+    m_second.id = document->newSegmentId(); // the same new segment on every redo
     m_second.q.reset();
     m_second.r.reset();
     m_second.extra = {};
