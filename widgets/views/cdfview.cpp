@@ -2,11 +2,13 @@
 
 #include "document/document.h"
 #include "plots/cdfplot.h"
+#include "views/plotnavigation.h"
 
 #include "views/customplot.h"
 #include <QAction>
 #include <QContextMenuEvent>
 #include <QMenu>
+#include <QSignalBlocker>
 #include <QVBoxLayout>
 
 #include <algorithm>
@@ -31,25 +33,35 @@ CdfView::CdfView(Document *document, QWidget *parent)
     layout->addWidget(m_plot);
     m_plot->setObjectName(QStringLiteral("cdfPlot"));
     m_plot->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
-    m_plot->axisRect()->setRangeZoom(Qt::Horizontal);
-    m_plot->axisRect()->setRangeDrag(Qt::Horizontal);
+    m_plot->setStatusTip(tr("Wheel or Ctrl+drag: zoom the error axis · drag: pan · Home or double-click: "
+                            "whole range"));
     m_plot->installEventFilter(this);
+    m_navigation = new PlotNavigation(m_plot, Qt::Horizontal, [this] { rebuild(true); });
     m_logScale->setCheckable(true);
-    connect(m_logScale, &QAction::toggled, this, &CdfView::rebuild);
+    connect(m_logScale, &QAction::toggled, this, [this] { rebuild(true); });
     connect(document, &Document::analysisUpdated, this, &CdfView::refresh);
+    connect(document, &Document::projectReplaced, this, [this] {
+        // Another experiment: its own view, not the previous one's zoom and axis.
+        const QSignalBlocker blocker(m_logScale);
+        m_logScale->setChecked(false);
+        m_firstBuild = true;
+    });
     connect(document->selection(), &LinkedSelection::pointChanged, this, [this] { updateHighlights(); });
 }
 
-void CdfView::refresh() { rebuild(); }
+void CdfView::refresh() { rebuild(m_firstBuild); }
 
-void CdfView::rebuild()
+void CdfView::rebuild(bool rescale)
 {
     const auto run = m_document->run();
     if (!run)
         return;
-    const CdfPlotOptions options = cdfOptionsFor(run->project);
+    CdfPlotOptions options = cdfOptionsFor(run->project);
+    options.rescale = rescale; // a rerun keeps the user's zoom
     buildCdfPlot(m_plot, *run, PlotStyle::screen(), options);
-    if (m_logScale->isChecked()) {
+    m_navigation->apply();
+    m_firstBuild = false;
+    if (m_logScale->isChecked() && rescale) {
         m_plot->xAxis->setScaleType(QCPAxis::stLogarithmic);
         m_plot->xAxis->setTicker(QSharedPointer<QCPAxisTickerLog>::create());
         double lo = 1e9;
@@ -59,6 +71,9 @@ void CdfView::rebuild()
         if (!run->result.cdfEkfClean.x.empty() && run->result.cdfEkfClean.x.front() > 0)
             lo = std::min(lo, run->result.cdfEkfClean.x.front());
         m_plot->xAxis->setRange(std::max(0.1, lo * 0.8), std::max(1.0, m_plot->xAxis->range().upper));
+    } else if (m_logScale->isChecked()) {
+        m_plot->xAxis->setScaleType(QCPAxis::stLogarithmic);
+        m_plot->xAxis->setTicker(QSharedPointer<QCPAxisTickerLog>::create());
     } else {
         m_plot->xAxis->setScaleType(QCPAxis::stLinear);
     }

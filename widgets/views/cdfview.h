@@ -3,6 +3,8 @@
 // CdfView: the empirical error CDFs (raw RF, clean RF, EKF on raw, EKF on clean, plus the smoother
 // curves when the project enables the smoother), drawn by buildCdfPlot() like the exported figure,
 // with a legend, an optional logarithmic error axis and a marker at the selected point's errors.
+// Zoom along the error axis only (PlotNavigation); reruns keep it, a new experiment starts unzoomed
+// and linear.
 
 #include <QWidget>
 
@@ -12,6 +14,7 @@ class QCustomPlot;
 namespace skytrace {
 
 class Document;
+class PlotNavigation;
 
 class CdfView : public QWidget
 {
@@ -22,18 +25,21 @@ public:
 
     QCustomPlot *plot() const { return m_plot; }
     QAction *logScaleAction() const { return m_logScale; }
+    PlotNavigation *navigation() const { return m_navigation; }
     void refresh();
 
 protected:
     bool eventFilter(QObject *watched, QEvent *event) override;
 
 private:
-    void rebuild();
+    void rebuild(bool rescale);
     void updateHighlights(bool replot = true);
 
     Document *m_document;
     QCustomPlot *m_plot;
     QAction *m_logScale;
+    PlotNavigation *m_navigation;
+    bool m_firstBuild = true;
 };
 
 } // namespace skytrace

@@ -5,11 +5,14 @@
 #include "document/mergesegmentscommand.h"
 #include "document/moveboundarycommand.h"
 #include "document/removesegmentcommand.h"
+#include "document/renumbersegmentscommand.h"
 #include "document/splitsegmentcommand.h"
 #include "plots/speedplot.h"
+#include "views/plotnavigation.h"
 
 #include "views/customplot.h"
 #include <QContextMenuEvent>
+#include <QKeyEvent>
 #include <QMenu>
 #include <QMouseEvent>
 #include <QUndoStack>
@@ -33,19 +36,28 @@ TimelineView::TimelineView(Document *document, QWidget *parent)
     : QWidget(parent)
     , m_document(document)
     , m_plot(new QCustomPlot(this))
+    , m_navigation(nullptr)
 {
     auto *layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->addWidget(m_plot);
     m_plot->setObjectName(QStringLiteral("timelinePlot"));
     m_plot->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
-    m_plot->axisRect()->setRangeZoom(Qt::Horizontal);
-    m_plot->axisRect()->setRangeDrag(Qt::Horizontal);
     m_plot->setMouseTracking(true);
-    m_plot->setStatusTip(tr("Click: split the segment · Ctrl+click: select the nearest point · drag a "
-                            "boundary: move it · drag: select a time span · right-click: model, merge, "
-                            "delete · wheel: zoom · Shift+drag: pan"));
+    m_plot->setStatusTip(tr("Click: select the segment and the nearest point · double-click or S: split "
+                            "there · drag a boundary: move it · drag: select a time span · right-click: "
+                            "model, split, merge, delete · wheel or Ctrl+drag: zoom time · Shift+drag: pan "
+                            "· Home: whole flight"));
     m_plot->installEventFilter(this);
+    // Installed after this view's filter, so it sees the events first.
+    m_navigation = new PlotNavigation(m_plot, Qt::Horizontal, [this] {
+        if (m_document->run())
+            rebuild(true);
+    });
+    m_navigation->setOccupiedAt([this](const QPoint &pos) {
+        return m_plot->axisRect()->rect().contains(pos)
+            && segmentAt(m_plot->xAxis->pixelToCoord(pos.x())) >= 0;
+    });
 
     connect(document, &Document::analysisUpdated, this, &TimelineView::refresh);
     connect(document, &Document::projectReplaced, this, [this] { m_firstBuild = true; });
@@ -117,6 +129,7 @@ void TimelineView::rebuild(bool rescale)
     SpeedPlotOptions options;
     options.rescale = rescale;
     buildSpeedPlot(m_plot, *run, PlotStyle::screen(), options);
+    m_navigation->apply();
     addHighlights();
     m_firstBuild = false;
     m_shownRun = run;
@@ -256,13 +269,44 @@ void TimelineView::dragTo(double timeS)
     }
 }
 
-void TimelineView::splitAt(double timeS)
+bool TimelineView::splitAt(double timeS)
 {
     const int index = segmentAt(timeS);
-    if (index < 0
-        || !SplitSegmentCommand::canSplit(m_document->project().segments[std::size_t(index)], timeS))
+    if (index < 0) {
+        emit message(tr("No segment at %1 s to split").arg(timeS, 0, 'f', 1));
+        return false;
+    }
+    const Segment &segment = m_document->project().segments[std::size_t(index)];
+    if (!SplitSegmentCommand::canSplit(segment, timeS)) {
+        emit message(tr("Cannot split %1 at %2 s: both parts must be at least 0.5 s long")
+                         .arg(segment.name)
+                         .arg(timeS, 0, 'f', 1));
+        return false;
+    }
+    const QString name = segment.name;
+    auto *command = new SplitSegmentCommand(m_document, index, timeS);
+    const QString secondName = command->secondName();
+    m_document->undoStack()->push(command);
+    emit message(tr("Split %1 at %2 s: new segment %3 — Ctrl+Z to undo")
+                     .arg(name)
+                     .arg(timeS, 0, 'f', 1)
+                     .arg(secondName));
+    return true;
+}
+
+void TimelineView::splitAtCursor()
+{
+    // At the pointer if it is over the plot, else at the selected point (the dashed line).
+    if (m_hoverPos && m_plot->axisRect()->rect().contains(*m_hoverPos)) {
+        splitAt(m_plot->xAxis->pixelToCoord(m_hoverPos->x()));
         return;
-    m_document->undoStack()->push(new SplitSegmentCommand(m_document, index, timeS));
+    }
+    const auto run = m_document->run();
+    const int p = m_document->selection()->point();
+    if (run && p >= 0 && std::size_t(p) < run->result.points.size())
+        splitAt(run->result.points[std::size_t(p)].tS);
+    else
+        emit message(tr("Point at a segment (or select a point) to split there"));
 }
 
 void TimelineView::setModel(int segment, int model)
@@ -297,6 +341,7 @@ void TimelineView::showContextMenu(const QPoint &pos, const QPoint &globalPos)
         }
         menu.addSeparator();
         QAction *split = menu.addAction(tr("Split here"));
+        split->setShortcut(QKeySequence(Qt::Key_S));
         split->setEnabled(SplitSegmentCommand::canSplit(seg, t));
         connect(split, &QAction::triggered, this, [this, t] { splitAt(t); });
         QAction *merge = menu.addAction(tr("Merge with next"));
@@ -310,8 +355,13 @@ void TimelineView::showContextMenu(const QPoint &pos, const QPoint &globalPos)
         menu.addSection(tr("No segment here"));
     }
     menu.addSeparator();
+    QAction *renumber = menu.addAction(tr("Renumber segments"));
+    renumber->setEnabled(RenumberSegmentsCommand::changesAnything(m_document->project().segments));
+    connect(renumber, &QAction::triggered, this,
+        [this] { m_document->undoStack()->push(new RenumberSegmentsCommand(m_document)); });
     QAction *fit = menu.addAction(tr("Show whole flight"));
-    connect(fit, &QAction::triggered, this, [this] { rebuild(true); });
+    fit->setShortcut(QKeySequence(Qt::Key_Home));
+    connect(fit, &QAction::triggered, m_navigation, &PlotNavigation::resetView);
     menu.exec(globalPos);
 }
 
@@ -332,8 +382,10 @@ bool TimelineView::handleMouse(QEvent *event)
     const double t = m_plot->xAxis->pixelToCoord(pos.x());
     switch (event->type()) {
     case QEvent::MouseButtonPress:
-        if (mouse->button() != Qt::LeftButton || (mouse->modifiers() & Qt::ShiftModifier))
-            return false; // Shift+drag pans (QCustomPlot's range drag)
+        // Shift+drag pans (QCustomPlot's range drag), Ctrl+drag zooms to a box (PlotNavigation).
+        if (mouse->button() != Qt::LeftButton
+            || (mouse->modifiers() & (Qt::ShiftModifier | Qt::ControlModifier)))
+            return false;
         m_pressPos = pos;
         m_drag = boundaryAt(pos.x());
         if (m_drag.segment >= 0) {
@@ -344,6 +396,7 @@ bool TimelineView::handleMouse(QEvent *event)
         }
         return true;
     case QEvent::MouseMove:
+        m_hoverPos = pos;
         if (m_drag.segment >= 0) {
             dragTo(t);
             return true;
@@ -364,19 +417,28 @@ bool TimelineView::handleMouse(QEvent *event)
         if (m_selectingSpan) {
             m_selectingSpan = false;
             if ((pos - m_pressPos).manhattanLength() < 4) {
-                // A click: split the segment there (Ctrl+click only selects), select the nearest point.
-                m_document->selection()->clearSpan();
-                if (!(mouse->modifiers() & Qt::ControlModifier))
-                    splitAt(t);
-                m_document->selection()->setPoint(nearestPointAt(t));
-                m_document->selection()->setSegment(segmentAt(t));
+                // A click selects: the segment there (the panels select its span) and the nearest point.
+                LinkedSelection *selection = m_document->selection();
+                const int index = segmentAt(t);
+                selection->setPoint(nearestPointAt(t));
+                selection->setSegment(index);
+                if (index >= 0) {
+                    const Segment &seg = m_document->project().segments[std::size_t(index)];
+                    selection->setSpan(seg.startS, seg.endS);
+                } else {
+                    selection->clearSpan();
+                }
             }
             return true;
         }
         return false;
     case QEvent::MouseButtonDblClick:
-        // The double-click's first click has split already; the second one must not split again.
-        return mouse->button() == Qt::LeftButton;
+        // The first click has selected; the double-click splits (PlotNavigation has taken those
+        // outside the segments, which reset the zoom).
+        if (mouse->button() != Qt::LeftButton)
+            return false;
+        splitAt(t);
+        return true;
     default:
         return false;
     }
@@ -393,6 +455,17 @@ bool TimelineView::eventFilter(QObject *watched, QEvent *event)
             if (handleMouse(event))
                 return true;
             break;
+        case QEvent::Leave:
+            m_hoverPos.reset();
+            break;
+        case QEvent::KeyPress: {
+            const auto *key = static_cast<QKeyEvent *>(event);
+            if (key->key() == Qt::Key_S && key->modifiers() == Qt::NoModifier) {
+                splitAtCursor();
+                return true;
+            }
+            break;
+        }
         case QEvent::ContextMenu: {
             auto *menuEvent = static_cast<QContextMenuEvent *>(event);
             showContextMenu(menuEvent->pos(), menuEvent->globalPos());

@@ -4,17 +4,21 @@
 // as in the exported figure) and the segmentation tools on top of it:
 //   - drag a segment boundary (cursor turns into ↔ within a few pixels) to move it; each move is a
 //     MoveBoundaryCommand that merges for the whole drag, and the analysis reruns while dragging;
-//   - click inside a segment to split it there (also "Split here" in the context menu); a click
-//     also selects the nearest point in time, Ctrl+click only selects (linked selection);
-//   - context menu: model CV/CA/CT, exclude, merge with next, delete;
+//   - a click selects the segment under the pointer and the nearest point in time (linked
+//     selection); it never edits;
+//   - a double-click, the S key (at the pointer, else at the selected point) or "Split here" in the
+//     context menu splits the segment there; message() says what happened and how to undo it;
+//   - context menu: model CV/CA/CT, exclude, split, merge with next, delete, renumber;
 //   - drag on empty space selects a time span (linked);
-//   - wheel zooms the time axis, Shift+drag pans.
+//   - zoom along time only (PlotNavigation): wheel, Ctrl+drag box, Shift+drag pans, Home or a
+//     double-click outside the segments shows the whole flight; the zoom survives reruns.
 // Owns its QCustomPlot; every edit goes through the document's undo stack.
 
 #include <QRect>
 #include <QWidget>
 
 #include <memory>
+#include <optional>
 
 class QCustomPlot;
 class QMouseEvent;
@@ -22,6 +26,7 @@ class QMouseEvent;
 namespace skytrace {
 
 class Document;
+class PlotNavigation;
 struct AnalysisRun;
 
 class TimelineView : public QWidget
@@ -33,8 +38,16 @@ public:
 
     QCustomPlot *plot() const { return m_plot; }
     void refresh();
+    PlotNavigation *navigation() const { return m_navigation; }
+    // Splits the segment at t (one undo step) and reports it through message(); false if there is
+    // no segment at t or a part would be shorter than the minimum.
+    bool splitAt(double timeS);
     // Pixels within which a press grabs a boundary.
     static constexpr int kGrabPixels = 5;
+
+signals:
+    // A line for the status bar ("Split S2 at 59.7 s — Ctrl+Z to undo").
+    void message(const QString &text);
 
 protected:
     bool eventFilter(QObject *watched, QEvent *event) override;
@@ -61,13 +74,14 @@ private:
     int nearestPointAt(double timeS) const;
     void dragTo(double timeS);
     void showContextMenu(const QPoint &pos, const QPoint &globalPos);
-    void splitAt(double timeS);
+    void splitAtCursor();
     void setModel(int segment, int model);
     void centreOn(int pointIndex);
     bool handleMouse(QEvent *event);
 
     Document *m_document;
     QCustomPlot *m_plot;
+    PlotNavigation *m_navigation;
     bool m_firstBuild = true;
     // The run the plot was last built from and the geometry the labels were laid out for: a rerun
     // that changes neither (a q, r or model-noise edit) leaves the plot as it is.
@@ -79,6 +93,7 @@ private:
     bool m_selectingSpan = false;
     double m_spanStartS = 0.0;
     QPoint m_pressPos;
+    std::optional<QPoint> m_hoverPos; // the pointer over the plot, for the S key
 };
 
 } // namespace skytrace

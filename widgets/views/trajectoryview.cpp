@@ -5,6 +5,7 @@
 #include "plots/plotlayout.h"
 #include "plots/segmentcolors.h"
 #include "plots/trajectoryplot.h"
+#include "views/plotnavigation.h"
 
 #include "views/customplot.h"
 #include <QAction>
@@ -13,6 +14,7 @@
 #include <QFileInfo>
 #include <QMenu>
 #include <QMouseEvent>
+#include <QSignalBlocker>
 #include <QUndoStack>
 #include <QVBoxLayout>
 
@@ -28,6 +30,7 @@ const QString kRfLayer = QStringLiteral("rf");
 const QString kEstimatesLayer = QStringLiteral("estimates");
 const QString kTopLayer = QStringLiteral("top");
 constexpr int kColourStride = 5;
+const char kDefaultProperty[] = "skytraceDefault"; // a toggle's state for a newly opened experiment
 
 } // namespace
 
@@ -41,7 +44,14 @@ TrajectoryView::TrajectoryView(Document *document, QWidget *parent)
     layout->addWidget(m_plot);
     m_plot->setObjectName(QStringLiteral("trajectoryPlot"));
     m_plot->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
+    m_plot->setStatusTip(tr("Click: select the nearest RF estimate · wheel or Ctrl+drag: zoom · drag: pan · "
+                            "Home or double-click on empty space: fit the trajectory"));
     m_plot->installEventFilter(this);
+    m_navigation = new PlotNavigation(m_plot, Qt::Horizontal | Qt::Vertical, [this] {
+        if (m_document->run())
+            fitAll();
+    });
+    m_navigation->setOccupiedAt([this](const QPoint &pos) { return nearestPoint(pos) >= 0; });
     // Equal scale for whatever size the layout gives the axis rect (resizes, docks moving): once
     // laid out, widen one range if needed and draw again with the corrected ticks.
     connect(m_plot, &QCustomPlot::afterLayout, this, [this] {
@@ -74,6 +84,7 @@ TrajectoryView::TrajectoryView(Document *document, QWidget *parent)
         auto *action = new QAction(text, this);
         action->setCheckable(true);
         action->setChecked(checked);
+        action->setProperty(kDefaultProperty, checked);
         connect(action, &QAction::toggled, this, [this] { rebuild(false); });
         return action;
     };
@@ -97,7 +108,14 @@ TrajectoryView::TrajectoryView(Document *document, QWidget *parent)
         [this] { m_removeBasemap->setEnabled(m_document->project().basemap.has_value()); });
 
     connect(document, &Document::analysisUpdated, this, &TrajectoryView::refresh);
-    connect(document, &Document::projectReplaced, this, [this] { m_firstBuild = true; });
+    connect(document, &Document::projectReplaced, this, [this] {
+        // Another experiment starts from the view's defaults, not from the previous one's toggles.
+        for (QAction *toggle : { m_showEkfRaw, m_showEkfClean, m_colourBySegment }) {
+            const QSignalBlocker blocker(toggle);
+            toggle->setChecked(toggle->property(kDefaultProperty).toBool());
+        }
+        m_firstBuild = true;
+    });
     connect(document->selection(), &LinkedSelection::pointChanged, this, [this] { updateHighlights(); });
     connect(document->selection(), &LinkedSelection::spanChanged, this, [this] { updateHighlights(); });
     connect(document->selection(), &LinkedSelection::centreRequested, this, &TrajectoryView::centreOn);
@@ -180,6 +198,7 @@ void TrajectoryView::rebuild(bool rescale)
     options.showEkfClean = m_showEkfClean->isChecked();
     options.rescale = rescale;
     buildTrajectoryPlot(m_plot, *run, PlotStyle::screen(), options);
+    m_navigation->apply();
     if (m_colourBySegment->isChecked())
         addSegmentColouring(*run);
     addHighlights(*run);

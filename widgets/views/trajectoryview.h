@@ -4,7 +4,9 @@
 // marked, EKF tracks, sensors, start/end), drawn by buildTrajectoryPlot() so that it looks like the
 // exported figure, plus the interactive layer: zoom/pan with equal scale kept on resize, the truth
 // coloured by segment, a click picks the nearest point, and the linked selection (point, time span)
-// is highlighted. Owns its QCustomPlot and its actions (toggles shown in the view's context menu).
+// is highlighted. Owns its QCustomPlot and its actions (toggles shown in the view's context menu);
+// the toggles go back to their defaults when another experiment is opened. Zoom gestures as in
+// the other views (PlotNavigation): Home or a double-click away from the points fits the trajectory.
 
 #include <QWidget>
 
@@ -16,6 +18,7 @@ class QAction;
 namespace skytrace {
 
 class Document;
+class PlotNavigation;
 struct AnalysisRun;
 
 class TrajectoryView : public QWidget
@@ -27,6 +30,7 @@ public:
 
     QCustomPlot *plot() const { return m_plot; }
     QList<QAction *> viewActions() const;
+    PlotNavigation *navigation() const { return m_navigation; }
 
     // Rebuilds from the document's current run and replots now (the live rerun path).
     void refresh();
@@ -49,6 +53,7 @@ private:
 
     Document *m_document;
     QCustomPlot *m_plot;
+    PlotNavigation *m_navigation = nullptr;
     QAction *m_showEkfRaw;
     QAction *m_showEkfClean;
     QAction *m_colourBySegment;
