@@ -13,6 +13,7 @@
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QLabel>
+#include <QLineEdit>
 #include <QPushButton>
 #include <QSignalBlocker>
 #include <QUndoStack>
@@ -36,6 +37,22 @@ QString processNoiseUnit(SegmentModel model, NoiseConvention noise, bool omega)
     if (model == SegmentModel::CA)
         return continuous ? QStringLiteral(" m²/s⁵") : QStringLiteral(" m²/s⁶");
     return continuous ? QStringLiteral(" m²/s³") : QStringLiteral(" m²/s⁴");
+}
+
+// An empty field: no value at all (not the minimum, not "0"), and no unit either.
+// QAbstractSpinBox::clear() would keep the suffix, and so would the spin box's validator on the
+// line edit (it adds prefix and suffix back), so it is taken off while the text goes. The line
+// edit's signals are blocked so that the box does not think the user typed.
+void showNothing(QAbstractSpinBox *spin)
+{
+    if (auto *edit = spin->findChild<QLineEdit *>()) {
+        const QSignalBlocker blocker(edit);
+        const QValidator *validator = edit->validator();
+        edit->setValidator(nullptr);
+        edit->clear();
+        edit->setValidator(validator);
+        edit->setModified(false);
+    }
 }
 
 } // namespace
@@ -64,6 +81,11 @@ ParametersPanel::ParametersPanel(Document *document, QWidget *parent)
         connect(m_spins[i], &QDoubleSpinBox::valueChanged, this,
             [this, i](double value) { editField(Field(i), value); });
     }
+    // The wheel edits only a field the user has clicked or tabbed into (the main window's
+    // FieldKeyFilter ignores it over the others); scrolling the panel must not change parameters.
+    for (QWidget *w : std::initializer_list<QWidget *> { m_spins[0], m_spins[1], m_spins[2], m_spins[3],
+             m_spins[4], m_threshold, m_offset, m_alignmentMode, m_noise })
+        w->setFocusPolicy(Qt::StrongFocus);
     m_spins[Rx]->setSuffix(QStringLiteral(" m²"));
     m_spins[Ry]->setSuffix(QStringLiteral(" m²"));
 
@@ -87,12 +109,15 @@ ParametersPanel::ParametersPanel(Document *document, QWidget *parent)
     m_threshold->setSuffix(QStringLiteral(" m"));
     m_threshold->setKeyboardTracking(false);
     m_threshold->setToolTip(tr("RF errors above this are glitches: not in the clean set"));
+    m_offset->setObjectName(QStringLiteral("offset"));
     m_offset->setRange(-3600.0, 3600.0);
     m_offset->setDecimals(3);
     m_offset->setSingleStep(0.1);
     m_offset->setSuffix(QStringLiteral(" s"));
     m_offset->setKeyboardTracking(false);
     m_offset->setToolTip(tr("Added to every estimate time before pairing with the truth"));
+    m_alignmentMode->setObjectName(QStringLiteral("pairing"));
+    m_noise->setObjectName(QStringLiteral("noise"));
     for (AlignmentMode mode : { AlignmentMode::Exact, AlignmentMode::Nearest, AlignmentMode::Interpolate })
         m_alignmentMode->addItem(alignmentModeName(mode), int(mode));
     for (NoiseConvention n : { NoiseConvention::Continuous, NoiseConvention::Discrete })
@@ -160,6 +185,13 @@ ParametersPanel::ParametersPanel(Document *document, QWidget *parent)
     syncFromDocument();
 }
 
+void ParametersPanel::showEvent(QShowEvent *event)
+{
+    QWidget::showEvent(event);
+    // A spin box that is shown writes its value back into its text: empty fields must stay empty.
+    syncFromDocument();
+}
+
 QDoubleSpinBox *ParametersPanel::spinBox(Field field) const { return m_spins[field]; }
 
 int ParametersPanel::currentSegment() const
@@ -176,6 +208,19 @@ void ParametersPanel::syncFromDocument()
              m_smoother, m_imm, m_noise })
         blockers.emplace_back(w);
     const Project &project = m_document->project();
+    // Nothing to edit without an experiment; its fields show nothing rather than defaults.
+    setEnabled(m_document->hasProject());
+    if (!m_document->hasProject()) {
+        for (QAbstractSpinBox *spin : std::initializer_list<QAbstractSpinBox *> {
+                 m_spins[0], m_spins[1], m_spins[2], m_spins[3], m_spins[4], m_threshold, m_offset })
+            showNothing(spin);
+        m_alignmentMode->setCurrentIndex(-1);
+        m_noise->setCurrentIndex(-1);
+        for (QCheckBox *box : { m_qFromData, m_rFromData, m_gating, m_smoother, m_imm })
+            box->setChecked(false);
+        m_segmentBox->setTitle(tr("Segment"));
+        return;
+    }
     m_threshold->setValue(project.maxErrorM);
     m_offset->setValue(project.alignment.offsetS);
     m_alignmentMode->setCurrentIndex(m_alignmentMode->findData(int(project.alignment.mode)));
@@ -189,6 +234,10 @@ void ParametersPanel::syncFromDocument()
     m_segmentBox->setEnabled(enabled);
     if (index < 0) {
         m_segmentBox->setTitle(tr("Segment (select one)"));
+        for (LogSpinBox *spin : m_spins)
+            showNothing(spin);
+        m_qFromData->setChecked(false);
+        m_rFromData->setChecked(false);
         return;
     }
     const Segment &seg = project.segments[std::size_t(index)];
@@ -198,16 +247,32 @@ void ParametersPanel::syncFromDocument()
     if (run && std::size_t(index) < run->result.segments.size()
         && run->result.segments[std::size_t(index)].segment == seg)
         sr = &run->result.segments[std::size_t(index)];
-    const ProcessNoise q = seg.q ? *seg.q : (sr ? sr->q : ProcessNoise {});
-    const MeasurementNoise r = seg.r ? *seg.r : (sr ? sr->r : MeasurementNoise {});
-    m_spins[Qx]->setValue(q.qx);
-    m_spins[Qy]->setValue(q.qy);
-    m_spins[QOmega]->setValue(q.qOmega);
-    m_spins[Rx]->setValue(r.rx);
-    m_spins[Ry]->setValue(r.ry);
+    // The values the filter used: explicit ones, else the data defaults of the last run. An excluded
+    // segment has none, nor has a segment whose rerun is still pending: the fields show nothing.
+    const bool filtered = seg.model != SegmentModel::Excluded;
+    const bool fromRun = sr && filtered;
+    const ProcessNoise q = seg.q ? *seg.q : (fromRun ? sr->q : ProcessNoise {});
+    const MeasurementNoise r = seg.r ? *seg.r : (fromRun ? sr->r : MeasurementNoise {});
+    const bool hasQ = seg.q || fromRun;
+    const bool hasR = seg.r || fromRun;
     for (Field f : { Qx, Qy })
         m_spins[f]->setSuffix(processNoiseUnit(seg.model, project.filter.noise, false));
     m_spins[QOmega]->setSuffix(processNoiseUnit(seg.model, project.filter.noise, true));
+    if (hasQ) {
+        m_spins[Qx]->setValue(q.qx);
+        m_spins[Qy]->setValue(q.qy);
+        m_spins[QOmega]->setValue(q.qOmega);
+    } else {
+        for (Field f : { Qx, Qy, QOmega })
+            showNothing(m_spins[f]);
+    }
+    if (hasR) {
+        m_spins[Rx]->setValue(r.rx);
+        m_spins[Ry]->setValue(r.ry);
+    } else {
+        for (Field f : { Rx, Ry })
+            showNothing(m_spins[f]);
+    }
     const bool ct = seg.model == SegmentModel::CT;
     m_spins[QOmega]->setVisible(ct);
     m_qOmegaLabel->setVisible(ct);

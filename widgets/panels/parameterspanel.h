@@ -5,6 +5,8 @@
 // settings (glitch threshold, time offset, alignment mode, NIS gating, RTS smoother, IMM). Every change is
 // an undo command; consecutive spins of one box merge into one step. The boxes are refreshed from the
 // document after every rerun with their signals blocked, so showing a value never creates an edit.
+// A field without a value (no experiment, no segment selected, an excluded segment, a rerun still
+// pending) shows nothing; without an experiment the whole panel is disabled.
 
 #include <QWidget>
 
@@ -39,6 +41,9 @@ public:
     QDoubleSpinBox *spinBox(Field field) const;
     QDoubleSpinBox *thresholdSpinBox() const { return m_threshold; }
     QPushButton *estimateButton() const { return m_estimate; }
+
+protected:
+    void showEvent(QShowEvent *event) override;
 
 private:
     void syncFromDocument();
