@@ -26,6 +26,8 @@ Actions::Actions(QUndoStack *undoStack, QWidget *parent)
     , quit(new QAction(tr("&Quit"), this))
     , undo(undoStack->createUndoAction(this, tr("&Undo")))
     , redo(undoStack->createRedoAction(this, tr("&Redo")))
+    , keyboardShortcuts(new QAction(tr("&Keyboard Shortcuts"), this))
+    , about(new QAction(tr("&About Skytrace"), this))
     , recentMenu(new QMenu(tr("Open &Recent"), parent))
 {
     importData->setShortcut(QKeySequence::New);
@@ -36,8 +38,10 @@ Actions::Actions(QUndoStack *undoStack, QWidget *parent)
     quit->setShortcut(QKeySequence::Quit);
     undo->setShortcut(QKeySequence::Undo);
     redo->setShortcut(QKeySequence::Redo);
+    keyboardShortcuts->setShortcut(QKeySequence::HelpContents);
+    about->setMenuRole(QAction::AboutRole);
     // Shortcuts must work wherever the focus is (a table or a plot), so the actions live on the window.
-    for (QAction *a : { importData, open, save, saveAs, exportFiles, quit, undo, redo })
+    for (QAction *a : { importData, open, save, saveAs, exportFiles, quit, undo, redo, keyboardShortcuts })
         parent->addAction(a);
     rebuildRecentMenu();
 }

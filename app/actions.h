@@ -1,6 +1,6 @@
 #pragma once
 
-// Actions: the application-wide QActions of the main window (file handling, undo/redo, quit) with
+// Actions: the application-wide QActions of the main window (file handling, undo/redo, quit, help) with
 // their standard shortcuts, and the recent-files menu kept in QSettings. The window connects the
 // file actions to its handlers; undo/redo come from the document's QUndoStack. Views and panels
 // own their own actions (CONVENTIONS: thin MainWindow, LabPlot's ActionsManager).
@@ -33,6 +33,8 @@ public:
     QAction *quit;
     QAction *undo;
     QAction *redo;
+    QAction *keyboardShortcuts;
+    QAction *about;
     QMenu *recentMenu;
 
     void addRecentFile(const QString &path);

@@ -39,7 +39,9 @@ CommandLine parseCommandLine(const QStringList &arguments)
         { helpOption, versionOption, headless, demo, project, out, formats, size, dpi, language });
     parser.addPositionalArgument(QStringLiteral("file"), QStringLiteral("A project file to open in the GUI."),
         QStringLiteral("[file]"));
-    cl.helpText = parser.helpText();
+    // No QCoreApplication exists yet, so Qt cannot know the program's name and writes
+    // "<executable_name>" in the usage line.
+    cl.helpText = parser.helpText().replace(QStringLiteral("<executable_name>"), QStringLiteral("skytrace"));
 
     if (!parser.parse(arguments)) {
         cl.error = parser.errorText();

@@ -1,13 +1,11 @@
 #include "guiapp.h"
 
-#include "demolocator.h"
 #include "headlessrunner.h"
 #include "mainwindow.h"
 #include "skytrace_version.h"
 #include "translations.h"
 
 #include <QApplication>
-#include <QMessageBox>
 #include <QTextStream>
 
 #include <cstdio>
@@ -39,15 +37,10 @@ int runGuiApplication(int argc, char *argv[], const CommandLine &cl)
 
     MainWindow window;
     window.show();
-    QString project = cl.project;
-    if (cl.demo) {
-        project = findDemoProject();
-        if (project.isEmpty())
-            QMessageBox::warning(
-                &window, QObject::tr("Demo"), QObject::tr("The demo experiment is not installed."));
-    }
-    if (!project.isEmpty())
-        window.openProject(project);
+    if (cl.demo)
+        window.openDemo(); // an untitled copy: the shipped project is never saved over
+    else if (!cl.project.isEmpty())
+        window.openProject(cl.project);
     else
         window.offerRecovery();
     return app.exec();

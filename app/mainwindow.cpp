@@ -7,6 +7,8 @@
 #include "dialogs/loadprogress.h"
 #include "document/autosaver.h"
 #include "document/document.h"
+#include "fieldkeyfilter.h"
+#include "helpdialogs.h"
 #include "panels/glitchespanel.h"
 #include "panels/inspectorpanel.h"
 #include "panels/parameterspanel.h"
@@ -16,8 +18,10 @@
 #include "views/cdfview.h"
 #include "views/timelineview.h"
 #include "views/trajectoryview.h"
+#include "welcomepage.h"
 
 #include <QCloseEvent>
+#include <QDir>
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -25,6 +29,8 @@
 #include <QMessageBox>
 #include <QMimeData>
 #include <QSplitter>
+#include <QStackedWidget>
+#include <QStandardPaths>
 #include <QStatusBar>
 #include <QUndoStack>
 
@@ -61,7 +67,12 @@ MainWindow::MainWindow(QWidget *parent)
     central->addWidget(right);
     central->setStretchFactor(0, 5);
     central->setStretchFactor(1, 6);
-    setCentralWidget(central);
+    m_welcome = new WelcomePage(m_actions, this);
+    m_central = new QStackedWidget(this);
+    m_central->addWidget(m_welcome);
+    m_central->addWidget(central);
+    setCentralWidget(m_central);
+    new FieldKeyFilter(this);
 
     createDocks();
     createMenus();
@@ -70,12 +81,31 @@ MainWindow::MainWindow(QWidget *parent)
 
     connect(m_document, &Document::filePathChanged, this, &MainWindow::updateTitle);
     connect(m_document, &Document::modifiedChanged, this, &MainWindow::updateTitle);
+    connect(m_document, &Document::projectReplaced, this, &MainWindow::updateEmptyState);
+    connect(m_timeline, &TimelineView::message, this,
+        [this](const QString &text) { statusBar()->showMessage(text, 8000); });
     connect(m_actions, &Actions::recentFileTriggered, this, [this](const QString &path) {
         if (maybeSave())
             openInBackground(path);
     });
     updateTitle();
+    updateEmptyState();
     resize(1600, 1000);
+}
+
+void MainWindow::updateEmptyState()
+{
+    const bool open = m_document->hasProject();
+    m_central->setCurrentIndex(open ? 1 : 0);
+    m_actions->exportFiles->setEnabled(open);
+}
+
+QString MainWindow::startFolder() const
+{
+    if (!m_document->filePath().isEmpty())
+        return QFileInfo(m_document->filePath()).absolutePath();
+    const QString documents = QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation);
+    return documents.isEmpty() ? QDir::homePath() : documents;
 }
 
 MainWindow::~MainWindow() = default;
@@ -136,19 +166,23 @@ void MainWindow::createMenus()
     view->addSeparator();
     for (QDockWidget *dock : findChildren<QDockWidget *>())
         view->addAction(dock->toggleViewAction());
+    QMenu *help = menuBar()->addMenu(tr("&Help"));
+    help->addAction(m_actions->keyboardShortcuts);
+    help->addAction(m_actions->about);
+    connect(m_actions->keyboardShortcuts, &QAction::triggered, this, [this] { showKeyboardShortcuts(this); });
+    connect(m_actions->about, &QAction::triggered, this, [this] { showAbout(this); });
 
     connect(m_actions->importData, &QAction::triggered, this, [this] { importFiles(); });
     connect(m_actions->open, &QAction::triggered, this, &MainWindow::openDialog);
     connect(m_actions->openDemo, &QAction::triggered, this, [this] {
-        const QString demo = findDemoProject();
-        if (demo.isEmpty())
-            showError(tr("Demo"), tr("The demo experiment is not installed."));
-        else if (maybeSave())
-            openInBackground(demo);
+        if (maybeSave())
+            openDemo();
     });
     connect(m_actions->save, &QAction::triggered, this, &MainWindow::save);
     connect(m_actions->saveAs, &QAction::triggered, this, &MainWindow::saveAs);
     connect(m_actions->exportFiles, &QAction::triggered, this, [this] {
+        if (!m_document->run())
+            return;
         ExportDialog dialog(m_document->run(), this);
         dialog.exec();
     });
@@ -161,6 +195,7 @@ void MainWindow::updateTitle()
     setWindowModified(m_document->isModified());
     m_actions->save->setEnabled(m_document->hasProject());
     m_actions->saveAs->setEnabled(m_document->hasProject());
+    m_actions->exportFiles->setEnabled(m_document->hasProject());
 }
 
 void MainWindow::showError(const QString &title, const QString &message)
@@ -185,10 +220,39 @@ bool MainWindow::openProject(const QString &path, bool quiet)
     return true;
 }
 
-void MainWindow::openInBackground(const QString &path)
+void MainWindow::openDemo()
 {
-    LoadTask *task = m_document->openAsync(path);
-    connect(task, &LoadTask::succeeded, this, [this, path] { projectOpened(path); });
+    const QString demo = findDemoProject();
+    if (demo.isEmpty())
+        showError(tr("Demo"), tr("The demo experiment is not installed."));
+    else
+        openInBackground(demo, true);
+}
+
+void MainWindow::openInBackground(const QString &path, bool asUntitledCopy)
+{
+    LoadTask *task = nullptr;
+    if (asUntitledCopy) {
+        // Read the project file here (small), forget its name, load its inputs in the background:
+        // the document never knows the shipped file, so nothing can save over it.
+        Expected<Project> project = loadProject(path);
+        if (!project) {
+            showError(tr("Cannot open project"), project.error().toString());
+            return;
+        }
+        project->filePath.clear();
+        task = m_document->loadAsync(std::move(*project));
+    } else {
+        task = m_document->openAsync(path);
+    }
+    connect(task, &LoadTask::succeeded, this, [this, path, asUntitledCopy] {
+        if (asUntitledCopy)
+            statusBar()->showMessage(tr("Opened %1 as an untitled copy: Save asks where to keep it")
+                                         .arg(QFileInfo(path).fileName()),
+                8000);
+        else
+            projectOpened(path);
+    });
     connect(task, &LoadTask::failed, this,
         [this](const Error &error) { showError(tr("Cannot open project"), error.toString()); });
 }
@@ -203,7 +267,8 @@ void MainWindow::openDialog()
 {
     if (!maybeSave())
         return;
-    const QString path = QFileDialog::getOpenFileName(this, tr("Open Project"), QString(), kProjectFilter);
+    const QString path
+        = QFileDialog::getOpenFileName(this, tr("Open Project"), startFolder(), kProjectFilter);
     if (!path.isEmpty())
         openInBackground(path);
 }
@@ -223,8 +288,12 @@ bool MainWindow::save()
 
 bool MainWindow::saveAs()
 {
-    QString path
-        = QFileDialog::getSaveFileName(this, tr("Save Project As"), m_document->filePath(), kProjectFilter);
+    const QString suggested = m_document->filePath().isEmpty()
+        ? QDir(startFolder()).filePath(m_document->displayName() + QStringLiteral(".skytrace.json"))
+        : m_document->filePath();
+    QString path = m_savePathProvider
+        ? m_savePathProvider(suggested)
+        : QFileDialog::getSaveFileName(this, tr("Save Project As"), suggested, kProjectFilter);
     if (path.isEmpty())
         return false;
     if (!path.endsWith(QStringLiteral(".json"), Qt::CaseInsensitive))

@@ -6,14 +6,22 @@
 // drag-and-drop, dirty marker, autosave and recovery. Everything else lives in the views and panels.
 // A file that cannot be opened shows a message naming file, line and problem; the open work stays.
 // What the user opens (menu, recent files, demo, import, drop) loads in the background with a
-// progress dialog (LoadProgress); openProject() and the recovery load synchronously.
+// progress dialog (LoadProgress); openProject() and the recovery load synchronously. The demo opens
+// as an untitled copy (Save asks where to keep it; the shipped files are never written). File
+// dialogs start in the project's folder, else the user's documents folder. While nothing is open
+// the central area shows how to start (WelcomePage) and the edit and export actions are disabled.
 
 #include <QMainWindow>
+
+#include <functional>
+
+class QStackedWidget;
 
 namespace skytrace {
 
 class Actions;
 class Autosaver;
+class WelcomePage;
 class CdfView;
 class Document;
 class GlitchesPanel;
@@ -43,6 +51,19 @@ public:
     GlitchesPanel *glitchesPanel() const { return m_glitches; }
     InspectorPanel *inspectorPanel() const { return m_inspector; }
     Autosaver *autosaver() const { return m_autosaver; }
+    Actions *actions() const { return m_actions; }
+    WelcomePage *welcomePage() const { return m_welcome; }
+
+    // The folder file dialogs start in: the open project's, else the user's documents folder.
+    QString startFolder() const;
+    // Opens the shipped demo experiment as an untitled copy, in the background.
+    void openDemo();
+    // Replaces the Save As file dialog (tests): gets the suggested path, returns the chosen one or
+    // an empty string for Cancel.
+    void setSavePathProvider(std::function<QString(const QString &suggested)> provider)
+    {
+        m_savePathProvider = std::move(provider);
+    }
 
     // Opens a project file; on failure shows the error (unless quiet) and keeps the current work.
     bool openProject(const QString &path, bool quiet = false);
@@ -65,8 +86,10 @@ private:
     bool saveAs();
     void openDialog();
     // The user's ways to open a project: in the background, with progress and Cancel.
-    void openInBackground(const QString &path);
+    // asUntitledCopy: the project is installed without its file name (the demo).
+    void openInBackground(const QString &path, bool asUntitledCopy = false);
     void projectOpened(const QString &path);
+    void updateEmptyState();
     void importFiles(const QStringList &files = {});
     void showError(const QString &title, const QString &message);
 
@@ -81,6 +104,9 @@ private:
     ParametersPanel *m_parameters = nullptr;
     GlitchesPanel *m_glitches = nullptr;
     InspectorPanel *m_inspector = nullptr;
+    WelcomePage *m_welcome = nullptr;
+    QStackedWidget *m_central = nullptr;
+    std::function<QString(const QString &)> m_savePathProvider;
     QString m_lastError;
 };
 

@@ -182,6 +182,66 @@ DE = {
         'Ein georeferenziertes Rasterbild (GeoTIFF, beliebiges KBS) unter der Trajektorie zeichnen',
     'Georeferenced rasters (*.tif *.tiff *.jp2 *.png *.jpg *.vrt *.img);;All files (*)':
         'Georeferenzierte Rasterbilder (*.tif *.tiff *.jp2 *.png *.jpg *.vrt *.img);;Alle Dateien (*)',
+    # Workbench gestures (issue #11)
+    'Click: select the segment and the nearest point · double-click or S: split there · drag a boundary: move it · drag: select a time span · right-click: model, split, merge, delete · wheel or Ctrl+drag: zoom time · Shift+drag: pan · Home: whole flight':
+        'Klick: Segment und nächsten Punkt wählen · Doppelklick oder S: dort teilen · Grenze ziehen: verschieben · Ziehen: Zeitspanne wählen · Rechtsklick: Modell, teilen, zusammenführen, löschen · Mausrad oder Strg+Ziehen: Zeit zoomen · Umschalt+Ziehen: verschieben · Pos1: ganzer Flug',
+    'No segment at %1 s to split': 'Bei %1 s ist kein Segment zum Teilen',
+    'Cannot split %1 at %2 s: both parts must be at least 0.5 s long': '%1 kann bei %2 s nicht geteilt werden: beide Teile müssen mindestens 0,5 s lang sein',
+    'Split %1 at %2 s: new segment %3 — Ctrl+Z to undo': '%1 bei %2 s geteilt: neues Segment %3 — Strg+Z macht es rückgängig',
+    'Point at a segment (or select a point) to split there': 'Auf ein Segment zeigen (oder einen Punkt wählen), um dort zu teilen',
+    'Renumber segments': 'Segmente neu nummerieren',
+    'Renumber': 'Neu nummerieren',
+    'Rename S… segments to S1, S2, … in time order (named ones such as "take-off" stay as they are)':
+        'S…-Segmente in zeitlicher Reihenfolge in S1, S2, … umbenennen (benannte wie „take-off“ bleiben)',
+    'Delete the selected segment (its points are no longer filtered) · Delete key':
+        'Das gewählte Segment löschen (seine Punkte werden nicht mehr gefiltert) · Entf-Taste',
+    'Wheel or Ctrl+drag: zoom the error axis · drag: pan · Home or double-click: whole range':
+        'Mausrad oder Strg+Ziehen: Fehlerachse zoomen · Ziehen: verschieben · Pos1 oder Doppelklick: ganzer Bereich',
+    'Click: select the nearest RF estimate · wheel or Ctrl+drag: zoom · drag: pan · Home or double-click on empty space: fit the trajectory':
+        'Klick: nächste RF-Schätzung wählen · Mausrad oder Strg+Ziehen: zoomen · Ziehen: verschieben · Pos1 oder Doppelklick auf leere Fläche: Trajektorie einpassen',
+    '&Help': '&Hilfe',
+    '&Keyboard Shortcuts': '&Tastenkürzel',
+    '&About Skytrace': '&Über Skytrace',
+    'Opened %1 as an untitled copy: Save asks where to keep it': '%1 als unbenannte Kopie geöffnet: Speichern fragt nach dem Ablageort',
+    '<h2>No experiment open</h2>': '<h2>Kein Experiment geöffnet</h2>',
+    'Open a project, import a truth log, RF estimates and sensor positions, or look at the demo flight. Files can also be dropped on the window.':
+        'Ein Projekt öffnen, ein Referenz-Log, RF-Schätzungen und Sensorpositionen importieren oder den Demo-Flug ansehen. Dateien können auch auf das Fenster gezogen werden.',
+    '<b>Recent files</b>': '<b>Zuletzt geöffnet</b>',
+    'Keyboard Shortcuts': 'Tastenkürzel',
+    'About Skytrace': 'Über Skytrace',
+    '<h3>Application</h3>': '<h3>Programm</h3>',
+    '<h3>Timeline</h3>': '<h3>Zeitleiste</h3>',
+    '<h3>Plots (trajectory, timeline, CDF)</h3>': '<h3>Diagramme (Trajektorie, Zeitleiste, CDF)</h3>',
+    '<h3>Fields and tables</h3>': '<h3>Felder und Tabellen</h3>',
+    'Click': 'Klick',
+    'Select the segment and the nearest point': 'Segment und nächsten Punkt wählen',
+    'Double-click, S': 'Doppelklick, S',
+    'Split the segment at the pointer': 'Das Segment am Mauszeiger teilen',
+    'Drag a boundary': 'Grenze ziehen',
+    'Move it': 'Verschieben',
+    'Drag': 'Ziehen',
+    'Select a time span': 'Zeitspanne wählen',
+    'Right-click': 'Rechtsklick',
+    'Model, exclude, split, merge, delete, renumber': 'Modell, ausschließen, teilen, zusammenführen, löschen, neu nummerieren',
+    'Wheel': 'Mausrad',
+    'Zoom (the timeline along time, the CDF along the error)': 'Zoomen (die Zeitleiste entlang der Zeit, die CDF entlang des Fehlers)',
+    'Ctrl+drag': 'Strg+Ziehen',
+    'Zoom to a box': 'Auf ein Rechteck zoomen',
+    'Drag, Shift+drag on the timeline': 'Ziehen, Umschalt+Ziehen in der Zeitleiste',
+    'Pan': 'Verschieben',
+    'Home, double-click on empty space': 'Pos1, Doppelklick auf leere Fläche',
+    'Show everything': 'Alles zeigen',
+    'Enter, Tab': 'Eingabe, Tab',
+    'Commit the field (one undo step)': 'Feld übernehmen (ein Rückgängig-Schritt)',
+    'Escape': 'Esc',
+    'Discard the typing and leave the field': 'Eingabe verwerfen und Feld verlassen',
+    'F2, double-click': 'F2, Doppelklick',
+    "Edit a segment's cell": 'Eine Zelle des Segments bearbeiten',
+    'Delete the selected segment': 'Das gewählte Segment löschen',
+    'Escape (Segments table)': 'Esc (Segmenttabelle)',
+    'Clear the selection': 'Auswahl aufheben',
+    '<h3>Skytrace %1</h3><p>A workbench for passive-RF UAV localization experiments: truth against RF estimates in a local metric frame, cleaning, a per-segment EKF and the figures and tables of a paper.</p><p>If it helps your research, cite U. Bhattacherjee et al., <i>Experimental Study of Outdoor UAV Localization and Tracking using Passive RF Sensing</i>, and "Skytrace: a workbench for passive-RF UAV localization experiments, version %1".</p>':
+        '<h3>Skytrace %1</h3><p>Eine Werkbank für Experimente zur passiven RF-Ortung von UAVs: Referenz gegen RF-Schätzungen in einem lokalen metrischen System, Bereinigung, ein EKF je Segment und die Abbildungen und Tabellen einer Veröffentlichung.</p><p>Wenn es Ihrer Forschung hilft, zitieren Sie U. Bhattacherjee et al., <i>Experimental Study of Outdoor UAV Localization and Tracking using Passive RF Sensing</i>, und „Skytrace: a workbench for passive-RF UAV localization experiments, version %1“.</p>',
 }
 
 # Simplified Chinese: the menus, actions and panel titles (the rest shows in English).

@@ -94,6 +94,9 @@ private slots:
         const Run help = runSkytrace({ QStringLiteral("--help") });
         QCOMPARE(help.exitCode, 0);
         QVERIFY(help.out.contains(QStringLiteral("--headless")));
+        // The program's name, not Qt's placeholder for a parser used before the application exists.
+        QVERIFY2(help.out.startsWith(QStringLiteral("Usage: skytrace ")), qPrintable(help.out.left(80)));
+        QVERIFY(!help.out.contains(QStringLiteral("<executable_name>")));
         const Run version = runSkytrace({ QStringLiteral("--version") });
         QCOMPARE(version.exitCode, 0);
         QVERIFY(version.out.startsWith(QStringLiteral("skytrace ")));

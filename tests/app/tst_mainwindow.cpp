@@ -22,6 +22,7 @@
 #include "geotiff.h"
 #include "statisticsnumbers.h"
 #include "views/customplot.h"
+#include "workbenchhelpers.h"
 #include <QAbstractItemModelTester>
 #include <QComboBox>
 #include <QTableView>
@@ -33,21 +34,13 @@
 #include <memory>
 
 using namespace skytrace;
+using skytrace::test::demoProject;
+using skytrace::test::plottableNamed;
 using skytrace::test::sameNumbers;
+using skytrace::test::segmentIndex;
 using skytrace::test::statisticsNumbers;
 
 namespace {
-
-QString demoProject() { return QStringLiteral(SKYTRACE_SOURCE_DIR "/resources/demo/demo.skytrace.json"); }
-
-int segmentIndex(const Document &document, const QString &name)
-{
-    const auto &segments = document.project().segments;
-    for (std::size_t i = 0; i < segments.size(); ++i)
-        if (segments[i].name == name)
-            return int(i);
-    return -1;
-}
 
 int statisticsRow(const StatisticsModel &model, const QString &name)
 {
@@ -55,14 +48,6 @@ int statisticsRow(const StatisticsModel &model, const QString &name)
         if (model.data(model.index(row, StatisticsModel::SegmentColumn)).toString() == name)
             return row;
     return -1;
-}
-
-QCPAbstractPlottable *plottableNamed(QCustomPlot *plot, const QString &name)
-{
-    for (int i = 0; i < plot->plottableCount(); ++i)
-        if (plot->plottable(i)->objectName() == name)
-            return plot->plottable(i);
-    return nullptr;
 }
 
 int dataCount(QCPAbstractPlottable *p)
@@ -97,11 +82,7 @@ class TestMainWindow : public QObject
 private slots:
     void initTestCase()
     {
-        QStandardPaths::setTestModeEnabled(true);
-        qputenv("SKYTRACE_NO_DIALOGS", "1");
-        setApplicationNames();
-        Autosaver::discardRecovery();
-        QVERIFY2(QFileInfo::exists(demoProject()), "the demo experiment is missing");
+        QVERIFY2(skytrace::test::setUpMainWindowTests(), "the demo experiment is missing");
     }
 
     void init()
@@ -223,8 +204,9 @@ private slots:
         QVERIFY(sameNumbers(statisticsNumbers(*stats), before));
     }
 
-    void clickSplitsCtrlClickSelects()
+    void clickSelectsDoubleClickSplits()
     {
+        // Issue #11 item 1 reversed the earlier click-to-split: a click selects, a double-click splits.
         const int s3 = segmentIndex(*m_document, QStringLiteral("S3"));
         const Segment original = m_document->project().segments[std::size_t(s3)];
         const std::size_t count = m_document->project().segments.size();
@@ -233,37 +215,38 @@ private slots:
         const QPoint at(int(std::lround(plot->xAxis->coordToPixel(t))), plot->axisRect()->center().y());
         const double tClick = plot->xAxis->pixelToCoord(at.x());
 
-        // Ctrl+click selects the nearest point and leaves the segments alone.
-        QTest::mouseClick(plot, Qt::LeftButton, Qt::ControlModifier, at);
-        QCOMPARE(m_document->project().segments.size(), count);
-        QCOMPARE(m_document->undoStack()->count(), 0);
+        // A plain click (and a Ctrl+click) selects S3 and the nearest point and leaves the segments alone.
+        for (const Qt::KeyboardModifiers modifiers :
+            { Qt::KeyboardModifiers {}, Qt::KeyboardModifiers { Qt::ControlModifier } }) {
+            m_document->selection()->clear();
+            QTest::mouseClick(plot, Qt::LeftButton, modifiers, at);
+            QCOMPARE(m_document->project().segments.size(), count);
+            QCOMPARE(m_document->undoStack()->count(), 0);
+        }
+        QTest::mouseClick(plot, Qt::LeftButton, {}, at);
+        QCOMPARE(m_document->selection()->segment(), s3);
         const int selected = m_document->selection()->point();
         QVERIFY(selected >= 0);
         const auto &points = m_document->run()->result.points;
         for (const PointResult &p : points)
             QVERIFY(std::abs(p.tS - tClick) >= std::abs(points[std::size_t(selected)].tS - tClick) - 1e-9);
 
-        // A plain click splits S3 at the clicked time, one undo step.
+        // A double-click is one split at the clicked time. A real one arrives as press, release,
+        // double-click, release; QTest::mouseDClick sends only the double-click event.
         QTest::mouseClick(plot, Qt::LeftButton, {}, at);
+        QTest::mouseDClick(plot, Qt::LeftButton, {}, at);
+        QTest::mouseRelease(plot, Qt::LeftButton, {}, at);
         QCOMPARE(m_document->project().segments.size(), count + 1);
         QCOMPARE(m_document->undoStack()->count(), 1);
         const Segment &first = m_document->project().segments[std::size_t(s3)];
         const Segment &second = m_document->project().segments[std::size_t(s3 + 1)];
-        QCOMPARE(second.name, original.name + QStringLiteral("b"));
+        QCOMPARE(first.name, original.name);
+        QCOMPARE(second.name, original.name + QStringLiteral(".1"));
         QVERIFY(std::abs(first.endS - tClick) < 0.01 || std::abs(second.startS - tClick) < 0.01);
         QCOMPARE(first.startS, original.startS);
         QCOMPARE(second.endS, original.endS);
         QCOMPARE(m_window->segmentsPanel()->model()->rowCount(), int(count + 1));
         QCOMPARE(m_document->run()->result.segments.size(), count + 1);
-        m_document->undoStack()->undo();
-        QCOMPARE(m_document->project().segments.size(), count);
-        QVERIFY(m_document->project().segments[std::size_t(s3)] == original);
-
-        // A double-click is one split, not two. A real one arrives as press, release, double-click,
-        // release; QTest::mouseDClick sends only the double-click event.
-        QTest::mouseClick(plot, Qt::LeftButton, {}, at);
-        QTest::mouseDClick(plot, Qt::LeftButton, {}, at);
-        QCOMPARE(m_document->project().segments.size(), count + 1);
         m_document->undoStack()->undo();
         QCOMPARE(m_document->project().segments.size(), count);
         QVERIFY(m_document->project().segments[std::size_t(s3)] == original);

@@ -19,9 +19,23 @@
 #include <QLineEdit>
 #include <QPushButton>
 #include <QSpinBox>
+#include <QStandardPaths>
 #include <QVBoxLayout>
 
 namespace skytrace {
+
+namespace {
+
+// An untitled project (the demo copy, a fresh import) exports into the user's documents folder.
+QString defaultExportFolder()
+{
+    QString base = QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation);
+    if (base.isEmpty())
+        base = QDir::homePath();
+    return base + QStringLiteral("/skytrace-export");
+}
+
+} // namespace
 
 ExportDialog::ExportDialog(std::shared_ptr<const AnalysisRun> run, QWidget *parent)
     : QDialog(parent)
@@ -77,7 +91,7 @@ ExportDialog::ExportDialog(std::shared_ptr<const AnalysisRun> run, QWidget *pare
     m_folder = new QLineEdit(this);
     const QString projectDir = m_run && !m_run->project.filePath.isEmpty()
         ? QFileInfo(m_run->project.filePath).absolutePath() + QStringLiteral("/export")
-        : QDir::homePath() + QStringLiteral("/skytrace-export");
+        : defaultExportFolder();
     m_folder->setText(projectDir);
     auto *browse = new QPushButton(tr("Browse…"), this);
     connect(browse, &QPushButton::clicked, this, [this] {
@@ -130,6 +144,8 @@ void ExportDialog::updateSizeFields()
 }
 
 void ExportDialog::setOutputFolder(const QString &dir) { m_folder->setText(dir); }
+
+QString ExportDialog::outputFolder() const { return m_folder->text(); }
 
 void ExportDialog::setFormats(const QStringList &formats)
 {

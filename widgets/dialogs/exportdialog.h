@@ -30,6 +30,7 @@ public:
     ExportDialog(std::shared_ptr<const AnalysisRun> run, QWidget *parent = nullptr);
 
     void setOutputFolder(const QString &dir);
+    QString outputFolder() const;
     void setFormats(const QStringList &formats); // "png", "pdf", "svg"
     void setFigures(const QList<FigureKind> &kinds); // the others are unchecked
     void setSizeInches(QSizeF inches); // selects "custom" unless it is a preset

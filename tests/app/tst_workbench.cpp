@@ -1,0 +1,622 @@
+// Widget tests of the workbench gestures of issue #11 on the real main window, under the offscreen
+// platform, with synthesised events (QTest mouse and key events, QWheelEvent via sendEvent):
+// timeline click selects / double-click and S split (items 1, 14), the demo as an untitled copy and
+// where dialogs start (3), selection by segment identity (4), shortcuts and Escape in fields (5), the
+// wheel over unfocused fields and nothing editable without an experiment (6), zoom along one axis
+// that survives reruns, Home / double-click reset and box zoom (7), no state carried over from the
+// previous experiment (9), the empty state, Export disabled, the Help menu and the Segments table's
+// keys (13, 14).
+
+#include "actions.h"
+#include "dialogs/exportdialog.h"
+#include "document/autosaver.h"
+#include "document/document.h"
+#include "guiapp.h"
+#include "helpdialogs.h"
+#include "mainwindow.h"
+#include "models/segmentsmodel.h"
+#include "panels/parameterspanel.h"
+#include "panels/segmentspanel.h"
+#include "views/cdfview.h"
+#include "views/timelineview.h"
+#include "views/trajectoryview.h"
+#include "welcomepage.h"
+
+#include "workbenchhelpers.h"
+#include <QAction>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QGroupBox>
+#include <QLineEdit>
+#include <QMenuBar>
+#include <QStatusBar>
+#include <QTableView>
+#include <QUndoStack>
+#include <QtTest>
+
+#include <cmath>
+#include <memory>
+
+using namespace skytrace;
+using skytrace::test::demoProject;
+using skytrace::test::segmentIndex;
+
+namespace {
+
+// A wheel notch (120 eighths of a degree) over `widget` at `pos`, delivered like the platform's.
+bool sendWheel(QWidget *widget, QPoint pos, int notches = 1)
+{
+    QWheelEvent wheel(QPointF(pos), QPointF(widget->mapToGlobal(pos)), QPoint(), QPoint(0, 120 * notches),
+        Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+    QApplication::sendEvent(widget, &wheel);
+    return wheel.isAccepted();
+}
+
+QPoint pixelAt(QCustomPlot *plot, double t)
+{
+    return { int(std::lround(plot->xAxis->coordToPixel(t))), plot->axisRect()->center().y() };
+}
+
+QString parametersTitle(MainWindow &window)
+{
+    return window.parametersPanel()->findChild<QGroupBox *>()->title();
+}
+
+QAction *panelAction(QWidget *panel, const QString &text)
+{
+    for (QAction *action : panel->findChildren<QAction *>())
+        if (action->text() == text)
+            return action;
+    return nullptr;
+}
+
+} // namespace
+
+class TestWorkbench : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void initTestCase()
+    {
+        QVERIFY2(skytrace::test::setUpMainWindowTests(), "the demo experiment is missing");
+    }
+
+    void init()
+    {
+        m_window = std::make_unique<MainWindow>();
+        m_window->show();
+        QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
+        m_window->activateWindow();
+        QVERIFY(QTest::qWaitForWindowActive(m_window.get()));
+        m_document = m_window->document();
+        m_document->setSyncBudgetMs(1e9); // deterministic: every rerun on this thread
+    }
+
+    void cleanup()
+    {
+        m_document->undoStack()->setClean();
+        m_window.reset();
+    }
+
+    // ---- item 1: the timeline's click selects, double-click / S / menu split ----
+
+    void clickOnS2SelectsItAndSplitsNothing()
+    {
+        openDemo();
+        const int s2 = segmentIndex(*m_document, QStringLiteral("S2"));
+        const Segment seg = m_document->project().segments[std::size_t(s2)];
+        const std::size_t count = m_document->project().segments.size();
+        QCustomPlot *plot = m_window->timelineView()->plot();
+        QTest::mouseClick(plot, Qt::LeftButton, {}, pixelAt(plot, (seg.startS + seg.endS) / 2));
+        QCOMPARE(m_document->project().segments.size(), count);
+        QCOMPARE(m_document->undoStack()->count(), 0);
+        QCOMPARE(m_document->selection()->segment(), s2);
+        QCOMPARE(m_window->segmentsPanel()->view()->currentIndex().row(), s2);
+        QVERIFY(parametersTitle(*m_window).contains(QStringLiteral("S2")));
+        QVERIFY(m_document->selection()->point() >= 0);
+        QVERIFY(!m_window->isWindowModified());
+    }
+
+    void doubleClickSplitsAndSaysHowToUndo()
+    {
+        openDemo();
+        const int s2 = segmentIndex(*m_document, QStringLiteral("S2"));
+        const Segment seg = m_document->project().segments[std::size_t(s2)];
+        QCustomPlot *plot = m_window->timelineView()->plot();
+        const QPoint at = pixelAt(plot, seg.startS + 11.2);
+        const double t = plot->xAxis->pixelToCoord(at.x());
+        // A real double-click: press, release, double-click, release (QTest::mouseDClick sends only
+        // the double-click event).
+        QTest::mouseClick(plot, Qt::LeftButton, {}, at);
+        QTest::mouseDClick(plot, Qt::LeftButton, {}, at);
+        QTest::mouseRelease(plot, Qt::LeftButton, {}, at);
+        QCOMPARE(m_document->undoStack()->count(), 1);
+        QCOMPARE(m_document->project().segments[std::size_t(s2)].name, QStringLiteral("S2"));
+        QCOMPARE(m_document->project().segments[std::size_t(s2 + 1)].name, QStringLiteral("S2.1"));
+        QCOMPARE(m_document->project().segments[std::size_t(s2 + 1)].startS, t);
+        const QString message = m_window->statusBar()->currentMessage();
+        QVERIFY2(
+            message.startsWith(QStringLiteral("Split S2 at %1 s").arg(t, 0, 'f', 1)), qPrintable(message));
+        QVERIFY2(message.contains(QStringLiteral("Ctrl+Z to undo")), qPrintable(message));
+    }
+
+    void sKeySplitsAtThePointerWithReadableNames()
+    {
+        openDemo();
+        const int s2 = segmentIndex(*m_document, QStringLiteral("S2"));
+        const Segment seg = m_document->project().segments[std::size_t(s2)];
+        // No click: the pointer alone says where.
+        pressSAt(seg.startS + 8.0);
+        QVERIFY2(m_document->undoStack()->count() == 1, qPrintable(m_window->statusBar()->currentMessage()));
+        QCOMPARE(m_document->project().segments[std::size_t(s2 + 1)].name, QStringLiteral("S2.1"));
+        // Splitting the new part again: S2.2, not S2.1.1 or S2bb.
+        pressSAt(seg.startS + 16.0);
+        QCOMPARE(m_document->undoStack()->count(), 2);
+        QCOMPARE(m_document->project().segments[std::size_t(s2 + 2)].name, QStringLiteral("S2.2"));
+
+        // Renumber: S… names in time order, user-named segments untouched, one undo step.
+        QAction *renumber = panelAction(m_window->segmentsPanel(), QStringLiteral("Renumber"));
+        QVERIFY(renumber && renumber->isEnabled());
+        renumber->trigger();
+        QCOMPARE(m_document->undoStack()->count(), 3);
+        const auto &segments = m_document->project().segments;
+        QCOMPARE(segments[std::size_t(s2)].name, QStringLiteral("S2"));
+        QCOMPARE(segments[std::size_t(s2 + 1)].name, QStringLiteral("S3"));
+        QCOMPARE(segments[std::size_t(s2 + 2)].name, QStringLiteral("S4"));
+        QCOMPARE(segments.front().name, QStringLiteral("take-off"));
+        QCOMPARE(segments.back().name, QStringLiteral("landing"));
+        QCOMPARE(segmentIndex(*m_document, QStringLiteral("S13")), int(segments.size()) - 2);
+        QVERIFY(!renumber->isEnabled()); // nothing left to renumber
+        m_document->undoStack()->undo();
+        QCOMPARE(m_document->project().segments[std::size_t(s2 + 2)].name, QStringLiteral("S2.2"));
+    }
+
+    // ---- item 4: selection by identity ----
+
+    void undoOfASplitKeepsTheSelectedSegment()
+    {
+        openDemo();
+        const int s4 = segmentIndex(*m_document, QStringLiteral("S4"));
+        QTableView *table = m_window->segmentsPanel()->view();
+        QTest::mouseClick(table->viewport(), Qt::LeftButton, {},
+            table->visualRect(table->model()->index(s4, SegmentsModel::NameColumn)).center());
+        QCOMPARE(m_document->selection()->segment(), s4);
+
+        // Split S2 (before S4) with the S key: S4 moves down a row and stays selected.
+        const int s2 = segmentIndex(*m_document, QStringLiteral("S2"));
+        const Segment seg = m_document->project().segments[std::size_t(s2)];
+        pressSAt((seg.startS + seg.endS) / 2);
+        const auto selectedName = [this] {
+            const int index = m_document->selection()->segment();
+            return index < 0 ? QString() : m_document->project().segments[std::size_t(index)].name;
+        };
+        QCOMPARE(selectedName(), QStringLiteral("S4"));
+        QCOMPARE(table->currentIndex().row(), s4 + 1);
+        m_document->undoStack()->undo();
+        QCOMPARE(selectedName(), QStringLiteral("S4"));
+        QCOMPARE(table->currentIndex().row(), s4);
+        QVERIFY(parametersTitle(*m_window).contains(QStringLiteral("S4")));
+        m_document->undoStack()->redo();
+        QCOMPARE(selectedName(), QStringLiteral("S4"));
+
+        // A rename keeps it, and so does the rerun of a parameter edit.
+        const QModelIndex name
+            = table->model()->index(m_document->selection()->segment(), SegmentsModel::NameColumn);
+        QVERIFY(table->model()->setData(name, QStringLiteral("cruise")));
+        QCOMPARE(selectedName(), QStringLiteral("cruise"));
+        m_window->parametersPanel()->spinBox(ParametersPanel::Rx)->setValue(55.0);
+        QCOMPARE(selectedName(), QStringLiteral("cruise"));
+        QCOMPARE(m_document->project().segments[std::size_t(m_document->selection()->segment())].r->rx, 55.0);
+        // The edit went to the selected segment, not to the one now at its old row.
+        QVERIFY(!m_document->project().segments[std::size_t(s4)].r);
+    }
+
+    void undoingTheSplitThatMadeTheSelectionSelectsTheWhole()
+    {
+        openDemo();
+        const int s2 = segmentIndex(*m_document, QStringLiteral("S2"));
+        const Segment seg = m_document->project().segments[std::size_t(s2)];
+        QCustomPlot *plot = m_window->timelineView()->plot();
+        pressSAt(seg.startS + 10.0);
+        // Select the new second part, then undo the split that made it: S2 takes over.
+        QTest::mouseClick(plot, Qt::LeftButton, {}, pixelAt(plot, seg.startS + 15.0));
+        QCOMPARE(m_document->selection()->segment(), s2 + 1);
+        m_document->undoStack()->undo();
+        QCOMPARE(m_document->selection()->segment(), s2);
+        QCOMPARE(m_window->segmentsPanel()->view()->currentIndex().row(), s2);
+    }
+
+    // ---- item 3: the demo is an untitled copy; dialogs start in a sensible folder ----
+
+    void demoOpensAsAnUntitledCopy()
+    {
+        QFile demo(demoProject());
+        QVERIFY(demo.open(QIODevice::ReadOnly));
+        const QByteArray shipped = demo.readAll();
+        demo.close();
+
+        QSignalSpy loaded(m_document, &Document::loadSucceeded);
+        m_window->actions()->openDemo->trigger();
+        QVERIFY(loaded.wait(20000));
+        QVERIFY(m_document->hasProject());
+        QVERIFY(m_document->filePath().isEmpty());
+        QVERIFY2(m_window->windowTitle().startsWith(QStringLiteral("Untitled")),
+            qPrintable(m_window->windowTitle()));
+        const QString documents = QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation);
+        QCOMPARE(m_window->startFolder(), documents);
+        ExportDialog exportDialog(m_document->run(), m_window.get());
+        QVERIFY2(exportDialog.outputFolder().startsWith(documents), qPrintable(exportDialog.outputFolder()));
+
+        m_window->parametersPanel()->thresholdSpinBox()->setValue(80.0);
+        QVERIFY(m_window->isWindowModified());
+        QTemporaryDir dir;
+        QString suggested;
+        const QString chosen = dir.filePath(QStringLiteral("mine.skytrace.json"));
+        m_window->setSavePathProvider([&](const QString &path) {
+            suggested = path;
+            return chosen;
+        });
+        m_window->actions()->save->trigger(); // Save asks for a place
+        QVERIFY2(QFileInfo(suggested).absolutePath() == documents, qPrintable(suggested));
+        QVERIFY(QFileInfo::exists(chosen));
+        QCOMPARE(m_document->filePath(), chosen);
+        QVERIFY(!m_window->isWindowModified());
+        QCOMPARE(m_window->startFolder(), dir.path());
+        QVERIFY(demo.open(QIODevice::ReadOnly));
+        QCOMPARE(demo.readAll(), shipped); // the shipped project is untouched
+        Expected<Project> saved = loadProject(chosen);
+        QVERIFY(saved && saved->maxErrorM == 80.0);
+    }
+
+    // ---- item 5: shortcuts in fields, Escape, commits ----
+
+    void ctrlZInASpinBoxUndoesTheDocument()
+    {
+        openDemo();
+        QDoubleSpinBox *threshold = m_window->parametersPanel()->thresholdSpinBox();
+        threshold->setValue(100.0);
+        QCOMPARE(m_document->undoStack()->count(), 1);
+        threshold->setFocus();
+        QVERIFY(threshold->hasFocus());
+        QTest::keyClick(QApplication::focusWidget(), Qt::Key_Z, Qt::ControlModifier);
+        QCOMPARE(m_document->project().maxErrorM, 60.0);
+        QCOMPARE(m_document->undoStack()->index(), 0);
+        QCOMPARE(threshold->value(), 60.0);
+        QTest::keySequence(QApplication::focusWidget(), m_window->actions()->redo->shortcut());
+        QCOMPARE(m_document->project().maxErrorM, 100.0);
+    }
+
+    void ctrlEFromASpinBoxCommitsTheTypingAndExports()
+    {
+        openDemo();
+        QAction *exportFiles = m_window->actions()->exportFiles;
+        exportFiles->disconnect(m_window.get()); // the dialog itself is not what this checks
+        QSignalSpy exported(exportFiles, &QAction::triggered);
+        QDoubleSpinBox *threshold = m_window->parametersPanel()->thresholdSpinBox();
+        threshold->setFocus();
+        threshold->selectAll();
+        QTest::keyClicks(QApplication::focusWidget(), QStringLiteral("77"));
+        QCOMPARE(m_document->undoStack()->count(), 0); // typing is not an edit yet
+        QTest::keyClick(QApplication::focusWidget(), Qt::Key_E, Qt::ControlModifier);
+        QCOMPARE(exported.size(), 1);
+        QCOMPARE(m_document->project().maxErrorM, 77.0); // committed first, as one step
+        QCOMPARE(m_document->undoStack()->count(), 1);
+    }
+
+    void ctrlZOverTypingRevertsTheTypingFirst()
+    {
+        openDemo();
+        QDoubleSpinBox *threshold = m_window->parametersPanel()->thresholdSpinBox();
+        const QString shown = threshold->text();
+        threshold->setFocus();
+        threshold->selectAll();
+        QTest::keyClicks(QApplication::focusWidget(), QStringLiteral("5"));
+        QVERIFY(threshold->text() != shown);
+        QTest::keyClick(QApplication::focusWidget(), Qt::Key_Z, Qt::ControlModifier);
+        QCOMPARE(threshold->text(), shown);
+        QCOMPARE(m_document->undoStack()->count(), 0);
+        QCOMPARE(m_document->project().maxErrorM, 60.0);
+    }
+
+    void escapeLeavesAFieldWithoutEditing()
+    {
+        openDemo();
+        QDoubleSpinBox *threshold = m_window->parametersPanel()->thresholdSpinBox();
+        const QString shown = threshold->text();
+        threshold->setFocus();
+        threshold->selectAll();
+        QTest::keyClicks(QApplication::focusWidget(), QStringLiteral("123"));
+        QTest::keyClick(QApplication::focusWidget(), Qt::Key_Escape);
+        QVERIFY(!threshold->hasFocus());
+        QCOMPARE(threshold->text(), shown);
+        QCOMPARE(m_document->undoStack()->count(), 0);
+        QCOMPARE(m_document->project().maxErrorM, 60.0);
+    }
+
+    void enterAndFocusOutCommitOneStepEach()
+    {
+        openDemo();
+        QDoubleSpinBox *offset
+            = m_window->parametersPanel()->findChild<QDoubleSpinBox *>(QStringLiteral("offset"));
+        QVERIFY(offset);
+        offset->setFocus();
+        offset->selectAll();
+        QTest::keyClicks(QApplication::focusWidget(), QStringLiteral("0.5"));
+        QCOMPARE(m_document->undoStack()->count(), 0); // not per keystroke
+        QTest::keyClick(QApplication::focusWidget(), Qt::Key_Return);
+        QCOMPARE(m_document->project().alignment.offsetS, 0.5);
+        QCOMPARE(m_document->undoStack()->count(), 1);
+        QVERIFY(offset->hasFocus());
+
+        QDoubleSpinBox *threshold = m_window->parametersPanel()->thresholdSpinBox();
+        threshold->setFocus();
+        threshold->selectAll();
+        QTest::keyClicks(QApplication::focusWidget(), QStringLiteral("90"));
+        m_window->timelineView()->plot()->setFocus(); // focus-out commits
+        QCOMPARE(m_document->project().maxErrorM, 90.0);
+        QCOMPARE(m_document->undoStack()->count(), 2);
+        m_document->undoStack()->undo();
+        QCOMPARE(m_document->project().maxErrorM, 60.0);
+        QCOMPARE(m_document->project().alignment.offsetS, 0.5);
+    }
+
+    // ---- item 6: the wheel over unfocused fields; nothing editable without an experiment ----
+
+    void wheelOverAnUnfocusedSpinBoxChangesNothing()
+    {
+        openDemo();
+        m_document->selection()->setSegment(segmentIndex(*m_document, QStringLiteral("S3")));
+        ParametersPanel *panel = m_window->parametersPanel();
+        QDoubleSpinBox *qx = panel->spinBox(ParametersPanel::Qx);
+        QDoubleSpinBox *offset = panel->findChild<QDoubleSpinBox *>(QStringLiteral("offset"));
+        auto *pairing = panel->findChild<QComboBox *>(QStringLiteral("pairing"));
+        QVERIFY(qx && offset && pairing);
+        const double q = qx->value();
+        const int mode = pairing->currentIndex();
+        m_window->timelineView()->plot()->setFocus();
+        for (QWidget *field : std::initializer_list<QWidget *> { qx, offset, pairing }) {
+            QCOMPARE(field->focusPolicy(), Qt::StrongFocus);
+            sendWheel(field, field->rect().center(), -2);
+            QVERIFY(!field->hasFocus());
+        }
+        QCOMPARE(qx->value(), q);
+        QCOMPARE(offset->value(), 0.0);
+        QCOMPARE(pairing->currentIndex(), mode);
+        QCOMPARE(m_document->undoStack()->count(), 0);
+        QVERIFY(!m_window->isWindowModified());
+
+        // A focused field does take the wheel: the events above were real ones.
+        offset->setFocus();
+        sendWheel(offset, offset->rect().center());
+        QVERIFY(offset->value() != 0.0);
+        QCOMPARE(m_document->undoStack()->count(), 1);
+    }
+
+    void nothingIsEditableWithoutAnExperiment()
+    {
+        QVERIFY(!m_document->hasProject());
+        ParametersPanel *panel = m_window->parametersPanel();
+        QVERIFY(!panel->isEnabled());
+        QVERIFY(!m_window->segmentsPanel()->isEnabled());
+        QDoubleSpinBox *offset = panel->findChild<QDoubleSpinBox *>(QStringLiteral("offset"));
+        QVERIFY(offset->text().isEmpty());
+        QVERIFY(panel->thresholdSpinBox()->text().isEmpty());
+        sendWheel(offset, offset->rect().center());
+        QTest::keyClick(offset, Qt::Key_Up);
+        QCOMPARE(m_document->undoStack()->count(), 0);
+        QVERIFY(!m_window->isWindowModified());
+        QVERIFY(m_window->windowTitle().startsWith(QStringLiteral("Untitled[*]")));
+    }
+
+    // ---- item 7: zoom ----
+
+    void timelineWheelZoomsTimeOnly()
+    {
+        openDemo();
+        QCustomPlot *plot = m_window->timelineView()->plot();
+        const QCPRange x = plot->xAxis->range(), y = plot->yAxis->range();
+        sendWheel(plot, plot->axisRect()->center(), 2);
+        QVERIFY(plot->xAxis->range().size() < x.size() * 0.95);
+        QCOMPARE(plot->yAxis->range(), y);
+        QCOMPARE(m_document->undoStack()->count(), 0);
+    }
+
+    void cdfWheelZoomsErrorOnlyAndSurvivesReruns()
+    {
+        openDemo();
+        QCustomPlot *plot = m_window->cdfView()->plot();
+        const QCPRange x = plot->xAxis->range(), y = plot->yAxis->range();
+        sendWheel(plot, plot->axisRect()->center(), 2);
+        const QCPRange zoomed = plot->xAxis->range();
+        QVERIFY(zoomed.size() < x.size() * 0.95);
+        QCOMPARE(plot->yAxis->range(), y);
+        // An edit reruns the analysis and redraws the curves, inside the same window.
+        m_window->parametersPanel()->thresholdSpinBox()->setValue(100.0);
+        QCOMPARE(m_document->run()->project.maxErrorM, 100.0);
+        QCOMPARE(plot->xAxis->range(), zoomed);
+        QCOMPARE(plot->yAxis->range(), y);
+        // The same for the timeline.
+        QCustomPlot *timeline = m_window->timelineView()->plot();
+        sendWheel(timeline, timeline->axisRect()->center(), 2);
+        const QCPRange timeZoom = timeline->xAxis->range();
+        m_window->parametersPanel()->thresholdSpinBox()->setValue(120.0);
+        QCOMPARE(timeline->xAxis->range(), timeZoom);
+    }
+
+    void homeAndDoubleClickOnEmptySpaceReset()
+    {
+        openDemo();
+        // CDF: Home, and a double-click anywhere on the plot.
+        QCustomPlot *cdf = m_window->cdfView()->plot();
+        const QCPRange cdfFull = cdf->xAxis->range();
+        sendWheel(cdf, cdf->axisRect()->center(), 3);
+        QVERIFY(cdf->xAxis->range() != cdfFull);
+        QTest::keyClick(cdf, Qt::Key_Home);
+        QCOMPARE(cdf->xAxis->range(), cdfFull);
+        sendWheel(cdf, cdf->axisRect()->center(), 3);
+        QTest::mouseDClick(cdf, Qt::LeftButton, {}, cdf->axisRect()->center());
+        QTest::mouseRelease(cdf, Qt::LeftButton, {}, cdf->axisRect()->center());
+        QCOMPARE(cdf->xAxis->range(), cdfFull);
+
+        // Timeline: Home, and a double-click outside the segments (on the axis) — not a split.
+        QCustomPlot *timeline = m_window->timelineView()->plot();
+        const QCPRange timeFull = timeline->xAxis->range();
+        const std::size_t count = m_document->project().segments.size();
+        sendWheel(timeline, timeline->axisRect()->center(), 3);
+        QVERIFY(timeline->xAxis->range() != timeFull);
+        QTest::keyClick(timeline, Qt::Key_Home);
+        QCOMPARE(timeline->xAxis->range(), timeFull);
+        sendWheel(timeline, timeline->axisRect()->center(), 3);
+        const QPoint onAxis(timeline->axisRect()->left() / 2, timeline->height() / 2);
+        QTest::mouseDClick(timeline, Qt::LeftButton, {}, onAxis);
+        QTest::mouseRelease(timeline, Qt::LeftButton, {}, onAxis);
+        QCOMPARE(timeline->xAxis->range(), timeFull);
+        QCOMPARE(m_document->project().segments.size(), count);
+
+        // Trajectory: Home fits again.
+        QCustomPlot *trajectory = m_window->trajectoryView()->plot();
+        const QCPRange trajFull = trajectory->xAxis->range();
+        sendWheel(trajectory, trajectory->axisRect()->center(), 3);
+        QVERIFY(trajectory->xAxis->range().size() < trajFull.size() * 0.9);
+        QTest::keyClick(trajectory, Qt::Key_Home);
+        QVERIFY(std::abs(trajectory->xAxis->range().size() / trajFull.size() - 1.0) < 0.02);
+    }
+
+    void ctrlDragZoomsToABoxAlongTime()
+    {
+        openDemo();
+        QCustomPlot *plot = m_window->timelineView()->plot();
+        const QCPRange y = plot->yAxis->range();
+        const std::size_t count = m_document->project().segments.size();
+        const QPoint from = pixelAt(plot, 60.0), to = pixelAt(plot, 120.0) + QPoint(0, 30);
+        const double t0 = plot->xAxis->pixelToCoord(from.x()), t1 = plot->xAxis->pixelToCoord(to.x());
+        QTest::mousePress(plot, Qt::LeftButton, Qt::ControlModifier, from);
+        QTest::mouseMove(plot, (from + to) / 2);
+        QTest::mouseMove(plot, to);
+        QTest::mouseRelease(plot, Qt::LeftButton, Qt::ControlModifier, to);
+        QVERIFY2(std::abs(plot->xAxis->range().lower - t0) < 0.5
+                && std::abs(plot->xAxis->range().upper - t1) < 0.5,
+            qPrintable(
+                QStringLiteral("%1..%2").arg(plot->xAxis->range().lower).arg(plot->xAxis->range().upper)));
+        QCOMPARE(plot->yAxis->range(), y);
+        QCOMPARE(m_document->project().segments.size(), count);
+        QCOMPARE(m_document->undoStack()->count(), 0);
+        QVERIFY(!m_document->selection()->span());
+    }
+
+    // ---- item 9: nothing carried over from the previous experiment ----
+
+    void anotherExperimentStartsFromItsOwnState()
+    {
+        openDemo();
+        QList<QAction *> toggles = m_window->trajectoryView()->viewActions();
+        QAction *ekfRaw = toggles.at(0);
+        QVERIFY(!ekfRaw->isChecked());
+        ekfRaw->setChecked(true);
+        m_window->cdfView()->logScaleAction()->setChecked(true);
+        m_document->selection()->setSegment(segmentIndex(*m_document, QStringLiteral("S3")));
+        QDoubleSpinBox *qx = m_window->parametersPanel()->spinBox(ParametersPanel::Qx);
+        QVERIFY(!qx->text().isEmpty());
+
+        QVERIFY(m_window->openProject(demoProject(), true)); // another experiment (the same files)
+        QVERIFY(!ekfRaw->isChecked());
+        QVERIFY(!m_window->cdfView()->logScaleAction()->isChecked());
+        QCOMPARE(m_window->cdfView()->plot()->xAxis->scaleType(), QCPAxis::stLinear);
+        QCOMPARE(m_document->selection()->segment(), -1);
+        QVERIFY2(qx->text().isEmpty(), qPrintable(qx->text())); // not the previous segment's q
+        QVERIFY(m_window->parametersPanel()->spinBox(ParametersPanel::Rx)->text().isEmpty());
+    }
+
+    void anExcludedSegmentShowsNoNoiseValues()
+    {
+        openDemo();
+        m_document->selection()->setSegment(segmentIndex(*m_document, QStringLiteral("take-off")));
+        for (ParametersPanel::Field field : { ParametersPanel::Qx, ParametersPanel::Qy, ParametersPanel::Rx })
+            QVERIFY2(m_window->parametersPanel()->spinBox(field)->text().isEmpty(),
+                qPrintable(m_window->parametersPanel()->spinBox(field)->text())); // not "1e-06"
+        m_document->selection()->setSegment(segmentIndex(*m_document, QStringLiteral("S3")));
+        QVERIFY(!m_window->parametersPanel()->spinBox(ParametersPanel::Qx)->text().isEmpty());
+    }
+
+    // ---- items 13, 14 ----
+
+    void emptyStateSaysHowToStartAndExportIsDisabled()
+    {
+        QVERIFY(m_window->welcomePage()->isVisible());
+        QVERIFY(!m_window->timelineView()->isVisible());
+        QVERIFY(!m_window->actions()->exportFiles->isEnabled());
+        QStringList buttons;
+        for (QToolButton *button : m_window->welcomePage()->findChildren<QToolButton *>())
+            buttons << button->text()
+                           .remove(QLatin1Char('&'))
+                           .remove(QStringLiteral("…"))
+                           .remove(QStringLiteral("..."));
+        QVERIFY2(buttons.contains(QStringLiteral("Open")) && buttons.contains(QStringLiteral("Import Data"))
+                && buttons.contains(QStringLiteral("Open Demo")),
+            qPrintable(buttons.join(QStringLiteral(", "))));
+        openDemo();
+        QVERIFY(!m_window->welcomePage()->isVisible());
+        QVERIFY(m_window->timelineView()->isVisible());
+        QVERIFY(m_window->actions()->exportFiles->isEnabled());
+    }
+
+    void helpMenuListsAboutAndTheShortcuts()
+    {
+        QMenu *help = nullptr;
+        for (QAction *action : m_window->menuBar()->actions())
+            if (action->text().remove(QLatin1Char('&')) == QStringLiteral("Help"))
+                help = action->menu();
+        QVERIFY(help);
+        QVERIFY(help->actions().contains(m_window->actions()->about));
+        QVERIFY(help->actions().contains(m_window->actions()->keyboardShortcuts));
+        const QString text = keyboardShortcutsText(m_window.get());
+        for (const char *keys : { "Ctrl+Z", "Ctrl+E", "Ctrl+O", "Home", "Escape", "Delete" })
+            QVERIFY2(text.contains(QString::fromLatin1(keys)), keys);
+    }
+
+    void segmentsTableDeleteAndEscapeKeys()
+    {
+        openDemo();
+        const int s3 = segmentIndex(*m_document, QStringLiteral("S3"));
+        const std::size_t count = m_document->project().segments.size();
+        QTableView *table = m_window->segmentsPanel()->view();
+        table->setFocus();
+        table->selectRow(s3);
+        QCOMPARE(m_document->selection()->segment(), s3);
+        // A letter does not start a rename.
+        QTest::keyClick(table, Qt::Key_X);
+        QCOMPARE(QApplication::focusWidget(), table); // no editor took the key
+        QCOMPARE(m_document->project().segments[std::size_t(s3)].name, QStringLiteral("S3"));
+        QTest::keyClick(table, Qt::Key_Delete);
+        QCOMPARE(m_document->project().segments.size(), count - 1);
+        QCOMPARE(segmentIndex(*m_document, QStringLiteral("S3")), -1);
+        QCOMPARE(m_document->undoStack()->count(), 1);
+        table->selectRow(s3);
+        QVERIFY(m_document->selection()->segment() >= 0);
+        QTest::keyClick(table, Qt::Key_Escape);
+        QCOMPARE(m_document->selection()->segment(), -1);
+        QVERIFY(!m_document->selection()->span());
+    }
+
+private:
+    // The S key with the pointer over the timeline at time t (no click).
+    void pressSAt(double t)
+    {
+        QCustomPlot *plot = m_window->timelineView()->plot();
+        QTest::mouseMove(plot, pixelAt(plot, t));
+        QTest::keyClick(plot, Qt::Key_S);
+    }
+
+    void openDemo()
+    {
+        QVERIFY2(m_window->openProject(demoProject(), true), qPrintable(m_window->lastError()));
+        QCoreApplication::processEvents();
+    }
+
+    std::unique_ptr<MainWindow> m_window;
+    Document *m_document = nullptr;
+};
+
+QTEST_MAIN(TestWorkbench)
+#include "tst_workbench.moc"

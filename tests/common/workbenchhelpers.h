@@ -1,0 +1,52 @@
+#pragma once
+
+// Helpers of the main-window tests (tests/app): the common set-up, the demo project, finding a
+// segment by name and a plot's series by objectName, on the real document and views.
+
+#include "document/autosaver.h"
+#include "document/document.h"
+#include "guiapp.h"
+
+#include "views/customplot.h"
+
+#include <QFileInfo>
+#include <QStandardPaths>
+#include <QString>
+
+namespace skytrace::test {
+
+inline QString demoProject()
+{
+    return QStringLiteral(SKYTRACE_SOURCE_DIR "/resources/demo/demo.skytrace.json");
+}
+
+// For initTestCase(): QStandardPaths' test mode (the user's settings and autosave copies stay
+// untouched), no modal message boxes, the application's names (QSettings), no recovery copy left by
+// an earlier run. False if the demo experiment is missing.
+inline bool setUpMainWindowTests()
+{
+    QStandardPaths::setTestModeEnabled(true);
+    qputenv("SKYTRACE_NO_DIALOGS", "1");
+    setApplicationNames();
+    Autosaver::discardRecovery();
+    return QFileInfo::exists(demoProject());
+}
+
+inline int segmentIndex(const Document &document, const QString &name)
+{
+    const auto &segments = document.project().segments;
+    for (std::size_t i = 0; i < segments.size(); ++i)
+        if (segments[i].name == name)
+            return int(i);
+    return -1;
+}
+
+inline QCPAbstractPlottable *plottableNamed(QCustomPlot *plot, const QString &name)
+{
+    for (int i = 0; i < plot->plottableCount(); ++i)
+        if (plot->plottable(i)->objectName() == name)
+            return plot->plottable(i);
+    return nullptr;
+}
+
+} // namespace skytrace::test
