@@ -116,6 +116,15 @@ private slots:
         QVERIFY(parametersTitle(*m_window).contains(QStringLiteral("S2")));
         QVERIFY(m_document->selection()->point() >= 0);
         QVERIFY(!m_window->isWindowModified());
+
+        // A click within grabbing distance of the S3 boundary selects too; the boundary stays.
+        const int s3 = s2 + 1;
+        const double s3Start = m_document->project().segments[std::size_t(s3)].startS;
+        const QPoint nearBoundary = pixelAt(plot, s3Start) + QPoint(2, 0);
+        QTest::mouseClick(plot, Qt::LeftButton, {}, nearBoundary);
+        QCOMPARE(m_document->project().segments[std::size_t(s3)].startS, s3Start);
+        QCOMPARE(m_document->undoStack()->count(), 0);
+        QCOMPARE(m_document->selection()->segment(), s3);
     }
 
     void doubleClickSplitsAndSaysHowToUndo()

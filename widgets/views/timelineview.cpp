@@ -29,6 +29,7 @@ namespace {
 const QString kSpanItem = QStringLiteral("selection:span");
 const QString kPointItem = QStringLiteral("selection:point");
 constexpr int kEndDragMergeKey = 100;
+constexpr int kClickPixels = 4; // a press and release closer than this is a click, not a drag
 
 } // namespace
 
@@ -365,6 +366,21 @@ void TimelineView::showContextMenu(const QPoint &pos, const QPoint &globalPos)
     menu.exec(globalPos);
 }
 
+void TimelineView::selectAt(double timeS)
+{
+    // A click selects: the segment there (and its span) and the nearest point; it never edits.
+    LinkedSelection *selection = m_document->selection();
+    const int index = segmentAt(timeS);
+    selection->setPoint(nearestPointAt(timeS));
+    selection->setSegment(index);
+    if (index >= 0) {
+        const Segment &seg = m_document->project().segments[std::size_t(index)];
+        selection->setSpan(seg.startS, seg.endS);
+    } else {
+        selection->clearSpan();
+    }
+}
+
 void TimelineView::centreOn(int pointIndex)
 {
     const auto run = m_document->run();
@@ -398,11 +414,14 @@ bool TimelineView::handleMouse(QEvent *event)
     case QEvent::MouseMove:
         m_hoverPos = pos;
         if (m_drag.segment >= 0) {
-            dragTo(t);
+            // A boundary moves only once the pointer has really moved: a click near it is a click.
+            m_dragMoved = m_dragMoved || (pos - m_pressPos).manhattanLength() >= kClickPixels;
+            if (m_dragMoved)
+                dragTo(t);
             return true;
         }
         if (m_selectingSpan) {
-            if ((pos - m_pressPos).manhattanLength() >= 4)
+            if ((pos - m_pressPos).manhattanLength() >= kClickPixels)
                 m_document->selection()->setSpan(m_spanStartS, t);
             return true;
         }
@@ -410,25 +429,19 @@ bool TimelineView::handleMouse(QEvent *event)
         return false;
     case QEvent::MouseButtonRelease:
         if (m_drag.segment >= 0) {
-            dragTo(t);
+            const bool dragged = m_dragMoved || (pos - m_pressPos).manhattanLength() >= kClickPixels;
+            if (dragged)
+                dragTo(t);
+            else
+                selectAt(t);
             m_drag = {};
+            m_dragMoved = false;
             return true;
         }
         if (m_selectingSpan) {
             m_selectingSpan = false;
-            if ((pos - m_pressPos).manhattanLength() < 4) {
-                // A click selects: the segment there (the panels select its span) and the nearest point.
-                LinkedSelection *selection = m_document->selection();
-                const int index = segmentAt(t);
-                selection->setPoint(nearestPointAt(t));
-                selection->setSegment(index);
-                if (index >= 0) {
-                    const Segment &seg = m_document->project().segments[std::size_t(index)];
-                    selection->setSpan(seg.startS, seg.endS);
-                } else {
-                    selection->clearSpan();
-                }
-            }
+            if ((pos - m_pressPos).manhattanLength() < kClickPixels)
+                selectAt(t);
             return true;
         }
         return false;

@@ -4,6 +4,7 @@
 // as in the exported figure) and the segmentation tools on top of it:
 //   - drag a segment boundary (cursor turns into ↔ within a few pixels) to move it; each move is a
 //     MoveBoundaryCommand that merges for the whole drag, and the analysis reruns while dragging;
+//     a click near a boundary does not move it (it selects, like any click);
 //   - a click selects the segment under the pointer and the nearest point in time (linked
 //     selection); it never edits;
 //   - a double-click, the S key (at the pointer, else at the selected point) or "Split here" in the
@@ -75,6 +76,7 @@ private:
     void dragTo(double timeS);
     void showContextMenu(const QPoint &pos, const QPoint &globalPos);
     void splitAtCursor();
+    void selectAt(double timeS);
     void setModel(int segment, int model);
     void centreOn(int pointIndex);
     bool handleMouse(QEvent *event);
@@ -89,6 +91,7 @@ private:
     QRect m_shownRect;
     double m_shownRangeLower = 0.0, m_shownRangeUpper = 0.0;
     Grab m_drag;
+    bool m_dragMoved = false;
     int m_dragId = 0;
     bool m_selectingSpan = false;
     double m_spanStartS = 0.0;
