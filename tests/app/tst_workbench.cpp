@@ -144,6 +144,10 @@ private slots:
         QCOMPARE(m_document->project().segments[std::size_t(s2)].name, QStringLiteral("S2"));
         QCOMPARE(m_document->project().segments[std::size_t(s2 + 1)].name, QStringLiteral("S2.1"));
         QCOMPARE(m_document->project().segments[std::size_t(s2 + 1)].startS, t);
+        // S2 (the first part) stays selected, and the highlighted span shrinks to it.
+        QCOMPARE(m_document->selection()->segment(), s2);
+        QVERIFY(m_document->selection()->span()
+            == std::make_pair(seg.startS, m_document->project().segments[std::size_t(s2)].endS));
         const QString message = m_window->statusBar()->currentMessage();
         QVERIFY2(
             message.startsWith(QStringLiteral("Split S2 at %1 s").arg(t, 0, 'f', 1)), qPrintable(message));

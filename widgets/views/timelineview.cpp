@@ -285,9 +285,20 @@ bool TimelineView::splitAt(double timeS)
         return false;
     }
     const QString name = segment.name;
+    const std::pair<double, double> bounds { segment.startS, segment.endS };
     auto *command = new SplitSegmentCommand(m_document, index, timeS);
     const QString secondName = command->secondName();
     m_document->undoStack()->push(command);
+    // The highlighted span was the whole segment: it now shows the part that stays selected.
+    LinkedSelection *selection = m_document->selection();
+    if (selection->span() == bounds) {
+        if (const int selected = selection->segment(); selected >= 0) {
+            const Segment &part = m_document->project().segments[std::size_t(selected)];
+            selection->setSpan(part.startS, part.endS);
+        } else {
+            selection->clearSpan();
+        }
+    }
     emit message(tr("Split %1 at %2 s: new segment %3 — Ctrl+Z to undo")
                      .arg(name)
                      .arg(timeS, 0, 'f', 1)
