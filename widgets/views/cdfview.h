@@ -4,6 +4,8 @@
 // curves when the project enables the smoother), drawn by buildCdfPlot() like the exported figure,
 // with a legend, an optional logarithmic error axis and a marker at the selected point's errors.
 // Without paired estimates (a truth-only experiment) it says so in the plot instead.
+// Zoom along the error axis only (PlotNavigation); reruns keep it, a new experiment starts unzoomed
+// and linear.
 
 #include <QWidget>
 
@@ -13,6 +15,7 @@ class QCustomPlot;
 namespace skytrace {
 
 class Document;
+class PlotNavigation;
 
 class CdfView : public QWidget
 {
@@ -23,6 +26,7 @@ public:
 
     QCustomPlot *plot() const { return m_plot; }
     QAction *logScaleAction() const { return m_logScale; }
+    PlotNavigation *navigation() const { return m_navigation; }
     void refresh();
     // The message shown instead of the curves when there is nothing to compare (no paired
     // estimates), empty while curves are drawn.
@@ -32,13 +36,15 @@ protected:
     bool eventFilter(QObject *watched, QEvent *event) override;
 
 private:
-    void rebuild();
+    void rebuild(bool rescale);
     void updateHighlights(bool replot = true);
 
     Document *m_document;
     QCustomPlot *m_plot;
     QAction *m_logScale;
     QString m_emptyText;
+    PlotNavigation *m_navigation;
+    bool m_firstBuild = true;
 };
 
 } // namespace skytrace
