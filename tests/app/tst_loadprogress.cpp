@@ -2,12 +2,14 @@
 // (LoadProgress), starting from the demo: a cancelled load of a large project, a failing one and a
 // superseded one leave the demo exactly as it was; a successful one installs the same experiment,
 // with the same signals, as the synchronous open(); the dialog of the main window shows up for a
-// load that takes long (its truth "file" is a FIFO that gives nothing until the test lets it) and
-// its Cancel button cancels. Waits are QTRY_* on states, never on durations.
+// load that takes long (a test hook holds the worker at "Reading slow_truth.csv" until the test lets
+// it go; a FIFO can no longer stand in, readers refuse non-regular files) and its Cancel button
+// cancels. Waits are QTRY_* on states, never on durations.
 
 #include "dialogs/loadprogress.h"
 #include "document/autosaver.h"
 #include "document/document.h"
+#include "document/loadtask.h"
 #include "document/setthresholdcommand.h"
 #include "guiapp.h"
 #include "mainwindow.h"
@@ -26,14 +28,12 @@
 #include <QUndoStack>
 #include <QUrl>
 #include <QtTest>
+#include <condition_variable>
+#include <mutex>
 
 #include <cmath>
 #include <cstdio>
 #include <memory>
-
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 using namespace skytrace;
 using skytrace::test::sameNumbers;
@@ -85,16 +85,6 @@ QByteArray largeTruthCsv(int rows)
         csv.append(line, n);
     }
     return csv;
-}
-
-// Lets a reader blocked on the FIFO go on (it sees the end of the file); false when none waits.
-bool releaseFifo(const QString &path)
-{
-    const int fd = ::open(QFile::encodeName(path).constData(), O_WRONLY | O_NONBLOCK);
-    if (fd < 0)
-        return false;
-    ::close(fd);
-    return true;
 }
 
 // Drags `path` onto the window and drops it there (the drop goes to the widget that accepted the
@@ -352,29 +342,48 @@ private slots:
 
     void progressDialogShowsForASlowLoadAndCancels()
     {
-        // The truth "file" is a FIFO: the reader blocks on it until the test opens and closes it.
-        const QString fifo = m_dir.filePath(QStringLiteral("fifo_truth.csv"));
-        QVERIFY(::mkfifo(QFile::encodeName(fifo).constData(), 0600) == 0);
-        const QString slow = writeTestFile(m_dir, QStringLiteral("slow.skytrace.json"), projectJson(fifo));
-        // However the test ends, the reader must not stay blocked (the window's destructor joins it).
-        struct Release
+        // The worker is held at its "Reading slow_truth.csv" report until the test releases it.
+        const QString truth = m_dir.filePath(QStringLiteral("slow_truth.csv"));
+        QVERIFY(QFile::copy(QStringLiteral(SKYTRACE_SOURCE_DIR "/resources/demo/truth.csv"), truth));
+        const QString slow = writeTestFile(m_dir, QStringLiteral("slow.skytrace.json"), projectJson(truth));
+        struct Gate
         {
-            QString fifo;
-            bool done = false;
-            ~Release()
+            std::mutex mutex;
+            std::condition_variable cv;
+            bool open = false;
+            bool held = false;
+            void release()
             {
-                for (int i = 0; i < 200 && !done; ++i)
-                    done = releaseFifo(fifo) || (QTest::qWait(10), false);
+                std::lock_guard lock(mutex);
+                open = true;
+                cv.notify_all();
             }
         };
-
+        auto gate = std::make_shared<Gate>();
+        LoadTask::setStageHookForTesting([gate](const QString &stage) {
+            if (!stage.contains(QStringLiteral("slow_truth.csv")))
+                return;
+            std::unique_lock lock(gate->mutex);
+            gate->held = true;
+            gate->cv.wait_for(lock, std::chrono::seconds(30), [&] { return gate->open; });
+        });
+        // However the test ends, the worker must not stay held (the window's destructor joins it).
+        struct Release
+        {
+            std::shared_ptr<Gate> gate;
+            ~Release()
+            {
+                gate->release();
+                LoadTask::setStageHookForTesting({});
+            }
+        };
         MainWindow window;
         window.show();
         QVERIFY(QTest::qWaitForWindowExposed(&window));
         QVERIFY2(window.openProject(demoProject(), true), qPrintable(window.lastError()));
         Document *document = window.document();
         const Snapshot before(*document);
-        Release release { fifo };
+        Release release { gate };
 
         // Dropping a project file on the window opens it in the background.
         dropFile(&window, slow);
@@ -391,7 +400,7 @@ private slots:
         QTRY_VERIFY_WITH_TIMEOUT(dialog() && dialog()->isVisible(), 10000);
         QVERIFY(dialog()->windowModality() == Qt::WindowModal);
         QTRY_VERIFY_WITH_TIMEOUT(
-            dialog()->labelText().contains(QStringLiteral("Reading fifo_truth.csv")), 10000);
+            dialog()->labelText().contains(QStringLiteral("Reading slow_truth.csv")), 10000);
         QVERIFY2(dialog()->labelText().contains(QStringLiteral("Loading slow.skytrace.json")),
             qPrintable(dialog()->labelText()));
 
@@ -405,9 +414,9 @@ private slots:
         QVERIFY(window.lastError().isEmpty()); // a cancel is not an error
         QCOMPARE(window.windowTitle(), QStringLiteral("demo[*] — Skytrace"));
 
-        // Let the worker see the end of the FIFO; the task then ends without touching the document.
-        QTRY_VERIFY_WITH_TIMEOUT(releaseFifo(fifo) || document->findChildren<LoadTask *>().isEmpty(), 10000);
-        release.done = true;
+        // Let the worker go on; the task then ends without touching the document.
+        QVERIFY(gate->held);
+        gate->release();
         QTRY_VERIFY_WITH_TIMEOUT(document->findChildren<LoadTask *>().isEmpty(), 10000);
         QVERIFY(before.unchangedIn(*document));
 

@@ -116,6 +116,16 @@ LoadTask::~LoadTask()
         m_thread->wait();
 }
 
+namespace {
+LoadTask::StageHook &stageHook()
+{
+    static LoadTask::StageHook hook;
+    return hook;
+}
+} // namespace
+
+void LoadTask::setStageHookForTesting(StageHook hook) { stageHook() = std::move(hook); }
+
 void LoadTask::post(double fraction, const QString &stage)
 {
     // On the worker: hand the report to the task's thread. Nothing goes out after the outcome.
@@ -126,6 +136,8 @@ void LoadTask::post(double fraction, const QString &stage)
                 emit progress(fraction, stage);
         },
         Qt::QueuedConnection);
+    if (stageHook()) // after the report is on its way: the dialog shows the stage it is held at
+        stageHook()(stage);
 }
 
 void LoadTask::start()

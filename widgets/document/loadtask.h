@@ -62,6 +62,12 @@ public:
     void cancel();
     bool isFinished() const { return m_done; } // the outcome has been emitted
 
+    // Tests only: called on the worker thread after each progress report (it may block there to
+    // stand in for a slow read; a FIFO no longer can, since readers refuse non-regular files).
+    // Set it before a load starts and clear it after the load ended.
+    using StageHook = std::function<void(const QString &stage)>;
+    static void setStageHookForTesting(StageHook hook);
+
 signals:
     void progress(double fraction, const QString &stage);
     void succeeded();
