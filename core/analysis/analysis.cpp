@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 namespace skytrace {
 
@@ -188,27 +189,38 @@ RunConsistency runChecked(std::span<const Measurement> in, const FilterSettings 
     return c;
 }
 
-// RF vs an estimator over the points where `error` (the estimator's error) is finite.
-Comparison compare(const std::vector<PointResult> &points, QString key, QString estimatorKey, QString label,
-    QString pointsKey, double PointResult::*error)
+// RF vs an estimator over the points where `error` (the estimator's error) is finite. The estimator
+// side is the run's overall statistics and CDF, already computed over exactly those points; the RF
+// side is computed once per point set (raw and gated share theirs) — live reruns on long flights
+// should not sort the same errors twice.
+struct RfSide
 {
-    std::vector<double> rf, est;
-    for (const PointResult &p : points) {
-        const double e = p.*error;
-        if (!std::isfinite(e))
-            continue;
-        rf.push_back(p.rfError);
-        est.push_back(e);
+    ErrorStatistics stats;
+    EmpiricalCdf cdf;
+};
+
+Comparison compare(const std::vector<PointResult> &points, QString key, QString estimatorKey, QString label,
+    QString pointsKey, double PointResult::*error, const ErrorStatistics &estimator, const EmpiricalCdf &cdf,
+    std::map<QString, RfSide> &rfSides)
+{
+    auto it = rfSides.find(pointsKey);
+    if (it == rfSides.end()) {
+        std::vector<double> rf;
+        rf.reserve(points.size());
+        for (const PointResult &p : points)
+            if (std::isfinite(p.*error))
+                rf.push_back(p.rfError);
+        it = rfSides.emplace(pointsKey, RfSide { computeErrorStatistics(rf), empiricalCdf(rf) }).first;
     }
     Comparison c;
     c.key = std::move(key);
     c.estimatorKey = std::move(estimatorKey);
     c.label = std::move(label);
     c.pointsKey = std::move(pointsKey);
-    c.rf = computeErrorStatistics(rf);
-    c.estimator = computeErrorStatistics(est);
-    c.cdfRf = empiricalCdf(rf);
-    c.cdfEstimator = empiricalCdf(est);
+    c.rf = it->second.stats;
+    c.cdfRf = it->second.cdf;
+    c.estimator = estimator;
+    c.cdfEstimator = cdf;
     return c;
 }
 
@@ -216,24 +228,34 @@ void buildComparisons(const Project &project, AnalysisResult &result)
 {
     const auto &pts = result.points;
     auto &out = result.compared;
+    std::map<QString, RfSide> rf;
+    // Every paired point: the RF side is the paper's overall RF figures themselves.
+    rf.emplace(QStringLiteral("all_raw"), RfSide { result.rfRaw, result.cdfRfRaw });
+    rf.emplace(QStringLiteral("all_clean"), RfSide { result.rfClean, result.cdfRfClean });
     out.push_back(compare(pts, QStringLiteral("raw"), QStringLiteral("ekf"), QStringLiteral("EKF raw"),
-        QStringLiteral("filtered_raw"), &PointResult::ekfRawError));
+        QStringLiteral("filtered_raw"), &PointResult::ekfRawError, result.ekfRaw, result.cdfEkfRaw, rf));
     out.push_back(compare(pts, QStringLiteral("clean"), QStringLiteral("ekf"), QStringLiteral("EKF clean"),
-        QStringLiteral("filtered_clean"), &PointResult::ekfCleanError));
+        QStringLiteral("filtered_clean"), &PointResult::ekfCleanError, result.ekfClean, result.cdfEkfClean,
+        rf));
     if (project.filter.gating.enabled)
         out.push_back(compare(pts, QStringLiteral("gated"), QStringLiteral("ekf"),
-            QStringLiteral("EKF gated"), QStringLiteral("filtered_raw"), &PointResult::ekfGatedError));
+            QStringLiteral("EKF gated"), QStringLiteral("filtered_raw"), &PointResult::ekfGatedError,
+            result.ekfGated, result.cdfEkfGated, rf));
     if (project.filter.smoother) {
         out.push_back(compare(pts, QStringLiteral("smoother_raw"), QStringLiteral("smoother"),
-            QStringLiteral("RTS raw"), QStringLiteral("filtered_raw"), &PointResult::smoothRawError));
+            QStringLiteral("RTS raw"), QStringLiteral("filtered_raw"), &PointResult::smoothRawError,
+            result.smoothRaw, result.cdfSmoothRaw, rf));
         out.push_back(compare(pts, QStringLiteral("smoother_clean"), QStringLiteral("smoother"),
-            QStringLiteral("RTS clean"), QStringLiteral("filtered_clean"), &PointResult::smoothCleanError));
+            QStringLiteral("RTS clean"), QStringLiteral("filtered_clean"), &PointResult::smoothCleanError,
+            result.smoothClean, result.cdfSmoothClean, rf));
     }
     if (project.filter.imm.enabled) {
-        out.push_back(compare(pts, QStringLiteral("imm_raw"), QStringLiteral("imm"),
-            QStringLiteral("IMM raw"), QStringLiteral("all_raw"), &PointResult::immRawError));
+        out.push_back(
+            compare(pts, QStringLiteral("imm_raw"), QStringLiteral("imm"), QStringLiteral("IMM raw"),
+                QStringLiteral("all_raw"), &PointResult::immRawError, result.immRaw, result.cdfImmRaw, rf));
         out.push_back(compare(pts, QStringLiteral("imm_clean"), QStringLiteral("imm"),
-            QStringLiteral("IMM clean"), QStringLiteral("all_clean"), &PointResult::immCleanError));
+            QStringLiteral("IMM clean"), QStringLiteral("all_clean"), &PointResult::immCleanError,
+            result.immClean, result.cdfImmClean, rf));
     }
 }
 
