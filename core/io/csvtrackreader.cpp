@@ -329,7 +329,8 @@ Expected<Track> CsvTrackReader::readTrack(
             // Saturated: an absurd time(millisecond) becomes an out-of-range time, refused below.
             TimeNs sinceAnchor = 0;
             if (__builtin_sub_overflow(ms, dji.ms, &sinceAnchor))
-                sinceAnchor = ms > dji.ms ? std::numeric_limits<TimeNs>::max() : std::numeric_limits<TimeNs>::min();
+                sinceAnchor
+                    = ms > dji.ms ? std::numeric_limits<TimeNs>::max() : std::numeric_limits<TimeNs>::min();
             fix.t = saturatingAdd(dji.utc, sinceAnchor);
         } else {
             timeOk = parser.parse(timeCell, fix.t);

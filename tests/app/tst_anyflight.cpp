@@ -13,6 +13,7 @@
 #include "views/cdfview.h"
 
 #include "testfiles.h"
+#include "workbenchhelpers.h"
 
 #include <QAction>
 #include <QApplication>
@@ -113,10 +114,7 @@ class TestAnyFlight : public QObject
 private slots:
     void initTestCase()
     {
-        QStandardPaths::setTestModeEnabled(true);
-        qputenv("SKYTRACE_NO_DIALOGS", "1");
-        setApplicationNames();
-        Autosaver::discardRecovery();
+        QVERIFY2(skytrace::test::setUpMainWindowTests(), "the demo experiment is missing");
     }
 
     void truthOnlyImportOpensAndSegments()
