@@ -25,9 +25,15 @@ inline constexpr int kImmModes = 3; // indexed by int(MotionModel): CV, CA, CT
 struct ImmSettings
 {
     NoiseConvention noise = NoiseConvention::Continuous;
-    // Process noise per mode, indexed by int(MotionModel) (qOmega is used by CT only).
-    std::array<ProcessNoise, kImmModes> q { ProcessNoise { 0.5, 0.5, 0.0 }, ProcessNoise { 0.5, 0.5, 0.0 },
-        ProcessNoise { 0.5, 0.5, 0.001 } };
+    // Process noise per mode, indexed by int(MotionModel) (qOmega is used by CT only). The modes are
+    // nested (CA with a = 0 and CT with ω = 0 are CV), so they are told apart only if each is tight on
+    // its own motion and loose on the others': CV a nearly-constant velocity (0.01 m²/s³, ≈ 0.1 m/s
+    // of velocity change per second), CT a nearly-constant turn (0.001 on x, y; 0.001 rad²/s³ on ω),
+    // CA the manoeuvre mode with a large jerk density (10 m²/s⁵, ≈ 3 m/s² of change in a second).
+    // Chosen over a grid on simulated CV → CT → CA legs at 1 Hz, σ = 5 m (tst_imm::switching); the
+    // earlier uniform 0.5 switched ~2 s later and identified CV legs worse (docs/imm.md).
+    std::array<ProcessNoise, kImmModes> q { ProcessNoise { 0.01, 0.01, 0.0 },
+        ProcessNoise { 10.0, 10.0, 0.0 }, ProcessNoise { 0.001, 0.001, 0.001 } };
     MeasurementNoise r;
     FilterInit init;
     double pStay = 0.95; // Markov matrix diagonal; off-diagonal (1 − pStay)/2

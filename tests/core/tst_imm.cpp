@@ -58,6 +58,87 @@ double rmse(const std::vector<P> &est, const Flight &f)
     return std::sqrt(sse / double(est.size()));
 }
 
+
+// CV → CT → CA legs and back (30 s straight, 30 s turning at ±0.2 rad/s, 10 s accelerating at
+// ±1.5 m/s², …) sampled at 1 Hz with σ = 5 m, the RF system's rate and a clean RF error. Positions
+// integrated in 100 sub-steps per sample.
+struct Leg
+{
+    int mode;
+    double duration, omega, accel;
+};
+
+struct LegFlight
+{
+    std::vector<Measurement> meas;
+    std::vector<int> mode; // int(MotionModel) of the leg each measurement lies in
+};
+
+LegFlight simulateLegs(std::mt19937_64 &rng)
+{
+    std::normal_distribution<double> g(0, 1);
+    const Leg legs[] = { { 0, 30, 0, 0 }, { 2, 30, 0.2, 0 }, { 1, 10, 0, 1.5 }, { 0, 30, 0, 0 },
+        { 2, 30, -0.2, 0 }, { 1, 10, 0, -1.5 }, { 0, 20, 0, 0 } };
+    LegFlight f;
+    double t = 0, x = 0, y = 0, v = 8, heading = 0.3;
+    for (const Leg &leg : legs) {
+        for (int k = 0; k < int(leg.duration); ++k) {
+            f.meas.push_back({ t, Eigen::Vector2d(x + 5 * g(rng), y + 5 * g(rng)) });
+            f.mode.push_back(leg.mode);
+            for (int s = 0; s < 100; ++s) {
+                const double T = 0.01;
+                x += v * T * std::cos(heading);
+                y += v * T * std::sin(heading);
+                heading += leg.omega * T;
+                v += leg.accel * T;
+            }
+            t += 1.0;
+        }
+    }
+    return f;
+}
+
+struct Switching
+{
+    double meanDelay = 0; // s from a switch until the new mode's probability first exceeds 0.8
+    double delayInto[kImmModes] {};
+    double meanTrue[kImmModes] {}; // mean probability of the true mode, per true mode
+};
+
+// A switch the IMM never recognises counts as the whole leg.
+Switching measureSwitching(const ImmSettings &settings, int flights)
+{
+    std::mt19937_64 rng(4242);
+    Switching out;
+    int switches = 0, into[kImmModes] {}, points[kImmModes] {};
+    std::vector<ImmPoint> imm;
+    for (int run = 0; run < flights; ++run) {
+        const LegFlight f = simulateLegs(rng);
+        runImm(f.meas, settings, imm);
+        for (std::size_t k = 1; k < f.meas.size(); ++k) {
+            const int m = f.mode[k];
+            out.meanTrue[m] += imm[k].modeProbability[m];
+            ++points[m];
+            if (f.mode[k - 1] == m)
+                continue;
+            std::size_t j = k;
+            while (j + 1 < f.meas.size() && f.mode[j + 1] == m && imm[j].modeProbability[m] <= 0.8)
+                ++j;
+            const double delay = f.meas[j].t - f.meas[k].t + (imm[j].modeProbability[m] > 0.8 ? 0.0 : 1.0);
+            out.meanDelay += delay;
+            out.delayInto[m] += delay;
+            ++switches;
+            ++into[m];
+        }
+    }
+    out.meanDelay /= switches;
+    for (int m = 0; m < kImmModes; ++m) {
+        out.delayInto[m] /= into[m];
+        out.meanTrue[m] /= points[m];
+    }
+    return out;
+}
+
 } // namespace
 
 class TestImm : public QObject
@@ -125,6 +206,32 @@ private slots:
         QVERIFY(meanCt > 0.6);
         QVERIFY(ctLargest >= 0.8 * turnPoints);
         QVERIFY(immSse < worstSse);
+    }
+
+    // The default per-mode q (ImmSettings) against the earlier uniform q = 0.5: switches recognised
+    // sooner and every mode identified better. The issue asked for P(true mode) > 0.8 within 5 s of a
+    // switch on average; at 1 Hz and σ = 5 m no q on the grid of docs/imm.md gets there (best 8.0 s):
+    // after a manoeuvre the richer mode fits a straight leg as well as CV does, and only the Occam
+    // factor of its extra states moves the probability back. The bounds below are the measured values
+    // with a margin, so that a regression fails.
+    void switching()
+    {
+        ImmSettings tuned;
+        tuned.r = { 25, 25 };
+        ImmSettings uniform = tuned;
+        uniform.q = { ProcessNoise { 0.5, 0.5, 0.0 }, ProcessNoise { 0.5, 0.5, 0.0 },
+            ProcessNoise { 0.5, 0.5, 0.001 } };
+        const Switching a = measureSwitching(tuned, 50), b = measureSwitching(uniform, 50);
+        for (const auto &[name, s] : { std::pair { "default", a }, std::pair { "uniform 0.5", b } })
+            qInfo("%s q: mean delay to P(true) > 0.8: %.2f s (into CV %.1f, CA %.1f, CT %.1f); mean "
+                  "P(true) CV %.2f, CA %.2f, CT %.2f",
+                name, s.meanDelay, s.delayInto[0], s.delayInto[1], s.delayInto[2], s.meanTrue[0],
+                s.meanTrue[1], s.meanTrue[2]);
+        QVERIFY(a.meanDelay < b.meanDelay - 1.0);
+        QVERIFY(a.meanDelay < 9.0);
+        QVERIFY(a.meanTrue[0] > 0.7);
+        QVERIFY(a.meanTrue[2] > 0.65);
+        QVERIFY(a.meanTrue[0] > b.meanTrue[0] && a.meanTrue[2] > b.meanTrue[2]);
     }
 
     void validation()
