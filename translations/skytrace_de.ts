@@ -2,10 +2,176 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="de">
 <context>
+    <name>HelpDialogs</name>
+    <message>
+        <source>&lt;h3&gt;Application&lt;/h3&gt;</source>
+        <translation>&lt;h3&gt;Programm&lt;/h3&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;h3&gt;Timeline&lt;/h3&gt;</source>
+        <translation>&lt;h3&gt;Zeitleiste&lt;/h3&gt;</translation>
+    </message>
+    <message>
+        <source>Click</source>
+        <translation>Klick</translation>
+    </message>
+    <message>
+        <source>Select the segment and the nearest point</source>
+        <translation>Segment und nächsten Punkt wählen</translation>
+    </message>
+    <message>
+        <source>Double-click, S</source>
+        <translation>Doppelklick, S</translation>
+    </message>
+    <message>
+        <source>Split the segment at the pointer</source>
+        <translation>Das Segment am Mauszeiger teilen</translation>
+    </message>
+    <message>
+        <source>Drag a boundary</source>
+        <translation>Grenze ziehen</translation>
+    </message>
+    <message>
+        <source>Move it</source>
+        <translation>Verschieben</translation>
+    </message>
+    <message>
+        <source>Drag</source>
+        <translation>Ziehen</translation>
+    </message>
+    <message>
+        <source>Select a time span</source>
+        <translation>Zeitspanne wählen</translation>
+    </message>
+    <message>
+        <source>Right-click</source>
+        <translation>Rechtsklick</translation>
+    </message>
+    <message>
+        <source>Model, exclude, split, merge, delete, renumber</source>
+        <translation>Modell, ausschließen, teilen, zusammenführen, löschen, neu nummerieren</translation>
+    </message>
+    <message>
+        <source>&lt;h3&gt;Plots (trajectory, timeline, CDF)&lt;/h3&gt;</source>
+        <translation>&lt;h3&gt;Diagramme (Trajektorie, Zeitleiste, CDF)&lt;/h3&gt;</translation>
+    </message>
+    <message>
+        <source>Wheel</source>
+        <translation>Mausrad</translation>
+    </message>
+    <message>
+        <source>Zoom (the timeline along time, the CDF along the error)</source>
+        <translation>Zoomen (die Zeitleiste entlang der Zeit, die CDF entlang des Fehlers)</translation>
+    </message>
+    <message>
+        <source>Ctrl+drag</source>
+        <translation>Strg+Ziehen</translation>
+    </message>
+    <message>
+        <source>Zoom to a box</source>
+        <translation>Auf ein Rechteck zoomen</translation>
+    </message>
+    <message>
+        <source>Drag, Shift+drag on the timeline</source>
+        <translation>Ziehen, Umschalt+Ziehen in der Zeitleiste</translation>
+    </message>
+    <message>
+        <source>Pan</source>
+        <translation>Verschieben</translation>
+    </message>
+    <message>
+        <source>Home, double-click on empty space</source>
+        <translation>Pos1, Doppelklick auf leere Fläche</translation>
+    </message>
+    <message>
+        <source>Show everything</source>
+        <translation>Alles zeigen</translation>
+    </message>
+    <message>
+        <source>&lt;h3&gt;Fields and tables&lt;/h3&gt;</source>
+        <translation>&lt;h3&gt;Felder und Tabellen&lt;/h3&gt;</translation>
+    </message>
+    <message>
+        <source>Enter, Tab</source>
+        <translation>Eingabe, Tab</translation>
+    </message>
+    <message>
+        <source>Commit the field (one undo step)</source>
+        <translation>Feld übernehmen (ein Rückgängig-Schritt)</translation>
+    </message>
+    <message>
+        <source>Escape</source>
+        <translation>Esc</translation>
+    </message>
+    <message>
+        <source>Discard the typing and leave the field</source>
+        <translation>Eingabe verwerfen und Feld verlassen</translation>
+    </message>
+    <message>
+        <source>F2, double-click</source>
+        <translation>F2, Doppelklick</translation>
+    </message>
+    <message>
+        <source>Edit a segment's cell</source>
+        <translation>Eine Zelle des Segments bearbeiten</translation>
+    </message>
+    <message>
+        <source>Delete</source>
+        <translation>Löschen</translation>
+    </message>
+    <message>
+        <source>Delete the selected segment</source>
+        <translation>Das gewählte Segment löschen</translation>
+    </message>
+    <message>
+        <source>Escape (Segments table)</source>
+        <translation>Esc (Segmenttabelle)</translation>
+    </message>
+    <message>
+        <source>Clear the selection</source>
+        <translation>Auswahl aufheben</translation>
+    </message>
+    <message>
+        <source>Keyboard Shortcuts</source>
+        <translation>Tastenkürzel</translation>
+    </message>
+    <message>
+        <source>About Skytrace</source>
+        <translation>Über Skytrace</translation>
+    </message>
+    <message>
+        <source>&lt;h3&gt;Skytrace %1&lt;/h3&gt;&lt;p&gt;A workbench for passive-RF UAV localization experiments: truth against RF estimates in a local metric frame, cleaning, a per-segment EKF and the figures and tables of a paper.&lt;/p&gt;&lt;p&gt;If it helps your research, cite U. Bhattacherjee et al., &lt;i&gt;Experimental Study of Outdoor UAV Localization and Tracking using Passive RF Sensing&lt;/i&gt;, and "Skytrace: a workbench for passive-RF UAV localization experiments, version %1".&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;Skytrace %1&lt;/h3&gt;&lt;p&gt;Eine Werkbank für Experimente zur passiven RF-Ortung von UAVs: Referenz gegen RF-Schätzungen in einem lokalen metrischen System, Bereinigung, ein EKF je Segment und die Abbildungen und Tabellen einer Veröffentlichung.&lt;/p&gt;&lt;p&gt;Wenn es Ihrer Forschung hilft, zitieren Sie U. Bhattacherjee et al., &lt;i&gt;Experimental Study of Outdoor UAV Localization and Tracking using Passive RF Sensing&lt;/i&gt;, und „Skytrace: a workbench for passive-RF UAV localization experiments, version %1“.&lt;/p&gt;</translation>
+    </message>
+</context>
+<context>
     <name>MergeSegmentsCommand</name>
     <message>
         <source>Merge %1 with %2</source>
         <translation>%1 mit %2 zusammenführen</translation>
+    </message>
+</context>
+<context>
+    <name>MotionModel</name>
+    <message>
+        <source>Constant velocity (CV)</source>
+        <translation>Konstante Geschwindigkeit (CV)</translation>
+    </message>
+    <message>
+        <source>Constant acceleration (CA)</source>
+        <translation>Konstante Beschleunigung (CA)</translation>
+    </message>
+    <message>
+        <source>Coordinated turn (CT)</source>
+        <translation>Koordinierte Kurve (CT)</translation>
+    </message>
+    <message>
+        <source>q ω</source>
+        <translation>q ω</translation>
+    </message>
+    <message>
+        <source>Exclude</source>
+        <translation>Ausschließen</translation>
     </message>
 </context>
 <context>
@@ -18,14 +184,6 @@
 <context>
     <name>QObject</name>
     <message>
-        <source>Demo</source>
-        <translation>Demo</translation>
-    </message>
-    <message>
-        <source>The demo experiment is not installed.</source>
-        <translation>Das Demo-Experiment ist nicht installiert.</translation>
-    </message>
-    <message>
         <source>Truth (UAV GPS)</source>
         <translation>Referenz (UAV-GPS)</translation>
     </message>
@@ -37,12 +195,27 @@
         <source>Sensors</source>
         <translation>Sensoren</translation>
     </message>
+    <message>
+        <source>%1 — required</source>
+        <translation>%1 — erforderlich</translation>
+    </message>
+    <message>
+        <source>%1 — optional</source>
+        <translation>%1 — optional</translation>
+    </message>
 </context>
 <context>
     <name>RemoveSegmentCommand</name>
     <message>
         <source>Delete %1</source>
         <translation>%1 löschen</translation>
+    </message>
+</context>
+<context>
+    <name>RenumberSegmentsCommand</name>
+    <message>
+        <source>Renumber segments</source>
+        <translation>Segmente neu nummerieren</translation>
     </message>
 </context>
 <context>
@@ -119,12 +292,38 @@
         <source>Open &amp;Recent</source>
         <translation>&amp;Zuletzt geöffnet</translation>
     </message>
+    <message>
+        <source>Simulate RF &amp;Estimates…</source>
+        <translation>RF-Schätzungen &amp;simulieren…</translation>
+    </message>
+    <message>
+        <source>&amp;Keyboard Shortcuts</source>
+        <translation>&amp;Tastenkürzel</translation>
+    </message>
+    <message>
+        <source>&amp;About Skytrace</source>
+        <translation>&amp;Über Skytrace</translation>
+    </message>
 </context>
 <context>
     <name>skytrace::CdfView</name>
     <message>
         <source>Logarithmic error axis</source>
         <translation>Logarithmische Fehlerachse</translation>
+    </message>
+    <message>
+        <source>Wheel or Ctrl+drag: zoom the error axis · drag: pan · Home or double-click: whole range</source>
+        <translation>Mausrad oder Strg+Ziehen: Fehlerachse zoomen · Ziehen: verschieben · Pos1 oder Doppelklick: ganzer Bereich</translation>
+    </message>
+    <message>
+        <source>No RF estimate could be paired with the truth: no error CDF.</source>
+        <translation>Keine RF-Schätzung ließ sich der Referenz zuordnen: keine Fehler-CDF.</translation>
+    </message>
+    <message>
+        <source>No RF estimates in this experiment (truth only).
+Import estimates, or use Tools ▸ Simulate RF Estimates…, to see the error CDFs.</source>
+        <translation>Dieses Experiment enthält keine RF-Schätzungen (nur Referenz).
+Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen simulieren…, um die Fehler-CDFs zu sehen.</translation>
     </message>
 </context>
 <context>
@@ -294,6 +493,54 @@
         <source>auto: %1</source>
         <translation>automatisch: %1</translation>
     </message>
+    <message>
+        <source>max_bad_rows: the share of invalid rows that makes the file unusable</source>
+        <translation>max_bad_rows: der Anteil ungültiger Zeilen, ab dem die Datei unbrauchbar ist</translation>
+    </message>
+    <message>
+        <source>required</source>
+        <translation>erforderlich</translation>
+    </message>
+    <message>
+        <source>optional — leave empty for an experiment without %1</source>
+        <translation>optional — leer lassen für ein Experiment ohne %1</translation>
+    </message>
+    <message>
+        <source>Max. invalid rows:</source>
+        <translation>Max. ungültige Zeilen:</translation>
+    </message>
+    <message>
+        <source>No file: a truth-only experiment (simulate or add RF estimates later).</source>
+        <translation>Keine Datei: ein Experiment nur mit Referenz (RF-Schätzungen später simulieren oder hinzufügen).</translation>
+    </message>
+    <message>
+        <source>No file: the frame origin is the first truth fix.</source>
+        <translation>Keine Datei: der Ursprung des Bezugssystems ist der erste Referenz-Fix.</translation>
+    </message>
+    <message>
+        <source>the estimates are the truth file itself</source>
+        <translation>die Schätzungen sind die Referenzdatei selbst</translation>
+    </message>
+    <message>
+        <source>The RF estimates look like a GPS track (%1 Hz, sub-metre smooth): is this the flight log? RF estimates come at ~1 Hz with errors of metres.</source>
+        <translation>Die RF-Schätzungen sehen wie eine GPS-Spur aus (%1 Hz, glatt im Submeterbereich): ist das das Flugprotokoll? RF-Schätzungen kommen mit ~1 Hz und Fehlern von Metern.</translation>
+    </message>
+    <message>
+        <source>Cannot import yet — %1</source>
+        <translation>Import noch nicht möglich — %1</translation>
+    </message>
+    <message>
+        <source>Ready: a truth-only experiment.</source>
+        <translation>Bereit: ein Experiment nur mit Referenz.</translation>
+    </message>
+    <message>
+        <source>Ready to import.</source>
+        <translation>Bereit zum Import.</translation>
+    </message>
+    <message>
+        <source>not readable</source>
+        <translation>nicht lesbar</translation>
+    </message>
 </context>
 <context>
     <name>skytrace::InspectorPanel</name>
@@ -358,10 +605,6 @@
         <translation>IMM-Fehler roh / bereinigt</translation>
     </message>
     <message>
-        <source>IMM P(CV / CA / CT)</source>
-        <translation>IMM P(CV / CA / CT)</translation>
-    </message>
-    <message>
         <source>EKF gated error</source>
         <translation>EKF-Fehler (mit Gating)</translation>
     </message>
@@ -377,6 +620,10 @@
         <source>no</source>
         <translation>nein</translation>
     </message>
+    <message>
+        <source>IMM P(%1)</source>
+        <translation>IMM P(%1)</translation>
+    </message>
 </context>
 <context>
     <name>skytrace::LoadProgress</name>
@@ -387,6 +634,13 @@
     <message>
         <source>Loading %1…</source>
         <translation>%1 wird geladen…</translation>
+    </message>
+</context>
+<context>
+    <name>skytrace::LowerValueDelegate</name>
+    <message>
+        <source> ⚠ raw</source>
+        <translation> ⚠ roh</translation>
     </message>
 </context>
 <context>
@@ -479,16 +733,36 @@
         <source>Cannot recover</source>
         <translation>Wiederherstellung nicht möglich</translation>
     </message>
+    <message>
+        <source>&amp;Tools</source>
+        <translation>&amp;Werkzeuge</translation>
+    </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation>&amp;Hilfe</translation>
+    </message>
+    <message>
+        <source>Simulate RF estimates</source>
+        <translation>RF-Schätzungen simulieren</translation>
+    </message>
+    <message>
+        <source>Open or import a flight first.</source>
+        <translation>Öffnen oder importieren Sie zuerst einen Flug.</translation>
+    </message>
+    <message>
+        <source>Cannot simulate RF estimates</source>
+        <translation>RF-Schätzungen können nicht simuliert werden</translation>
+    </message>
+    <message>
+        <source>Opened %1 as an untitled copy: Save asks where to keep it</source>
+        <translation>%1 als unbenannte Kopie geöffnet: Speichern fragt nach dem Ablageort</translation>
+    </message>
 </context>
 <context>
     <name>skytrace::ParametersPanel</name>
     <message>
         <source>Segment</source>
         <translation>Segment</translation>
-    </message>
-    <message>
-        <source>q ω</source>
-        <translation>q ω</translation>
     </message>
     <message>
         <source>q from truth (default)</source>
@@ -626,16 +900,111 @@
         <translation>Löschen</translation>
     </message>
     <message>
-        <source>Delete the selected segment (its points are no longer filtered)</source>
-        <translation>Das gewählte Segment löschen (seine Punkte werden nicht mehr gefiltert)</translation>
-    </message>
-    <message>
         <source>Merge with next</source>
         <translation>Mit nächstem zusammenführen</translation>
     </message>
     <message>
         <source>Edit segment %1</source>
         <translation>Segment %1 bearbeiten</translation>
+    </message>
+    <message>
+        <source>Delete the selected segment (its points are no longer filtered) · Delete key</source>
+        <translation>Das gewählte Segment löschen (seine Punkte werden nicht mehr gefiltert) · Entf-Taste</translation>
+    </message>
+    <message>
+        <source>Renumber</source>
+        <translation>Neu nummerieren</translation>
+    </message>
+    <message>
+        <source>Rename S… segments to S1, S2, … in time order (named ones such as "take-off" stay as they are)</source>
+        <translation>S…-Segmente in zeitlicher Reihenfolge in S1, S2, … umbenennen (benannte wie „take-off“ bleiben)</translation>
+    </message>
+</context>
+<context>
+    <name>skytrace::SimulateRfDialog</name>
+    <message>
+        <source>Simulate RF Estimates</source>
+        <translation>RF-Schätzungen simulieren</translation>
+    </message>
+    <message>
+        <source>Square around the flight</source>
+        <translation>Quadrat um den Flug</translation>
+    </message>
+    <message>
+        <source>The project's sensors</source>
+        <translation>Die Sensoren des Projekts</translation>
+    </message>
+    <message>
+        <source> m</source>
+        <translation> m</translation>
+    </message>
+    <message>
+        <source> ns</source>
+        <translation> ns</translation>
+    </message>
+    <message>
+        <source> Hz</source>
+        <translation> Hz</translation>
+    </message>
+    <message>
+        <source>side</source>
+        <translation>Seitenlänge</translation>
+    </message>
+    <message>
+        <source>Sensor layout:</source>
+        <translation>Sensoranordnung:</translation>
+    </message>
+    <message>
+        <source>Seed:</source>
+        <translation>Startwert:</translation>
+    </message>
+    <message>
+        <source>Glitch rate:</source>
+        <translation>Ausreißerrate:</translation>
+    </message>
+    <message>
+        <source>Timing σ per sensor:</source>
+        <translation>Zeit-σ je Sensor:</translation>
+    </message>
+    <message>
+        <source>Estimate rate:</source>
+        <translation>Schätzrate:</translation>
+    </message>
+    <message>
+        <source>Sensor</source>
+        <translation>Sensor</translation>
+    </message>
+    <message>
+        <source>Latitude</source>
+        <translation>Breite</translation>
+    </message>
+    <message>
+        <source>Longitude</source>
+        <translation>Länge</translation>
+    </message>
+    <message>
+        <source>east (m)</source>
+        <translation>Ost (m)</translation>
+    </message>
+    <message>
+        <source>north (m)</source>
+        <translation>Nord (m)</translation>
+    </message>
+    <message>
+        <source>Files are written to %1</source>
+        <translation>Die Dateien werden nach %1 geschrieben</translation>
+    </message>
+    <message>
+        <source>Simulate</source>
+        <translation>Simulieren</translation>
+    </message>
+    <message>
+        <source>open or import a flight first</source>
+        <translation>zuerst einen Flug öffnen oder importieren</translation>
+    </message>
+    <message>
+        <source>Simulate RF estimates (seed %1, %2 sensors)</source>
+        <translation>RF-Schätzungen simulieren (Startwert %1, %2 Sensoren)</translation>
     </message>
 </context>
 <context>
@@ -675,32 +1044,12 @@
 <context>
     <name>skytrace::TimelineView</name>
     <message>
-        <source>Click: split the segment · Ctrl+click: select the nearest point · drag a boundary: move it · drag: select a time span · right-click: model, merge, delete · wheel: zoom · Shift+drag: pan</source>
-        <translation>Klick: Segment teilen · Strg+Klick: nächsten Punkt wählen · Grenze ziehen: verschieben · Ziehen: Zeitspanne wählen · Rechtsklick: Modell, zusammenführen, löschen · Mausrad: zoomen · Umschalt+Ziehen: verschieben</translation>
-    </message>
-    <message>
         <source>Move end of %1</source>
         <translation>Ende von %1 verschieben</translation>
     </message>
     <message>
         <source>Set %1 to %2</source>
         <translation>%1 auf %2 setzen</translation>
-    </message>
-    <message>
-        <source>Constant velocity (CV)</source>
-        <translation>Konstante Geschwindigkeit (CV)</translation>
-    </message>
-    <message>
-        <source>Constant acceleration (CA)</source>
-        <translation>Konstante Beschleunigung (CA)</translation>
-    </message>
-    <message>
-        <source>Coordinated turn (CT)</source>
-        <translation>Koordinierte Kurve (CT)</translation>
-    </message>
-    <message>
-        <source>Exclude</source>
-        <translation>Ausschließen</translation>
     </message>
     <message>
         <source>Split here</source>
@@ -721,6 +1070,30 @@
     <message>
         <source>Show whole flight</source>
         <translation>Ganzen Flug zeigen</translation>
+    </message>
+    <message>
+        <source>Click: select the segment and the nearest point · double-click or S: split there · drag a boundary: move it · drag: select a time span · right-click: model, split, merge, delete · wheel or Ctrl+drag: zoom time · Shift+drag: pan · Home: whole flight</source>
+        <translation>Klick: Segment und nächsten Punkt wählen · Doppelklick oder S: dort teilen · Grenze ziehen: verschieben · Ziehen: Zeitspanne wählen · Rechtsklick: Modell, teilen, zusammenführen, löschen · Mausrad oder Strg+Ziehen: Zeit zoomen · Umschalt+Ziehen: verschieben · Pos1: ganzer Flug</translation>
+    </message>
+    <message>
+        <source>No segment at %1 s to split</source>
+        <translation>Bei %1 s ist kein Segment zum Teilen</translation>
+    </message>
+    <message>
+        <source>Cannot split %1 at %2 s: both parts must be at least 0.5 s long</source>
+        <translation>%1 kann bei %2 s nicht geteilt werden: beide Teile müssen mindestens 0,5 s lang sein</translation>
+    </message>
+    <message>
+        <source>Split %1 at %2 s: new segment %3 — Ctrl+Z to undo</source>
+        <translation>%1 bei %2 s geteilt: neues Segment %3 — Strg+Z macht es rückgängig</translation>
+    </message>
+    <message>
+        <source>Point at a segment (or select a point) to split there</source>
+        <translation>Auf ein Segment zeigen (oder einen Punkt wählen), um dort zu teilen</translation>
+    </message>
+    <message>
+        <source>Renumber segments</source>
+        <translation>Segmente neu nummerieren</translation>
     </message>
 </context>
 <context>
@@ -760,6 +1133,25 @@
     <message>
         <source>Remove Basemap</source>
         <translation>Hintergrundkarte entfernen</translation>
+    </message>
+    <message>
+        <source>Click: select the nearest RF estimate · wheel or Ctrl+drag: zoom · drag: pan · Home or double-click on empty space: fit the trajectory</source>
+        <translation>Klick: nächste RF-Schätzung wählen · Mausrad oder Strg+Ziehen: zoomen · Ziehen: verschieben · Pos1 oder Doppelklick auf leere Fläche: Trajektorie einpassen</translation>
+    </message>
+</context>
+<context>
+    <name>skytrace::WelcomePage</name>
+    <message>
+        <source>&lt;h2&gt;No experiment open&lt;/h2&gt;</source>
+        <translation>&lt;h2&gt;Kein Experiment geöffnet&lt;/h2&gt;</translation>
+    </message>
+    <message>
+        <source>Open a project, import a truth log, RF estimates and sensor positions, or look at the demo flight. Files can also be dropped on the window.</source>
+        <translation>Ein Projekt öffnen, ein Referenz-Log, RF-Schätzungen und Sensorpositionen importieren oder den Demo-Flug ansehen. Dateien können auch auf das Fenster gezogen werden.</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Recent files&lt;/b&gt;</source>
+        <translation>&lt;b&gt;Zuletzt geöffnet&lt;/b&gt;</translation>
     </message>
 </context>
 </TS>

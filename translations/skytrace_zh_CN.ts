@@ -2,10 +2,176 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="zh_CN">
 <context>
+    <name>HelpDialogs</name>
+    <message>
+        <source>&lt;h3&gt;Application&lt;/h3&gt;</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>&lt;h3&gt;Timeline&lt;/h3&gt;</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Click</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Select the segment and the nearest point</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Double-click, S</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Split the segment at the pointer</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Drag a boundary</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Move it</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Drag</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Select a time span</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Right-click</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Model, exclude, split, merge, delete, renumber</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>&lt;h3&gt;Plots (trajectory, timeline, CDF)&lt;/h3&gt;</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Wheel</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Zoom (the timeline along time, the CDF along the error)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Ctrl+drag</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Zoom to a box</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Drag, Shift+drag on the timeline</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Pan</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Home, double-click on empty space</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Show everything</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>&lt;h3&gt;Fields and tables&lt;/h3&gt;</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Enter, Tab</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Commit the field (one undo step)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Escape</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Discard the typing and leave the field</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>F2, double-click</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Edit a segment's cell</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Delete</source>
+        <translation>删除</translation>
+    </message>
+    <message>
+        <source>Delete the selected segment</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Escape (Segments table)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Clear the selection</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Keyboard Shortcuts</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>About Skytrace</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>&lt;h3&gt;Skytrace %1&lt;/h3&gt;&lt;p&gt;A workbench for passive-RF UAV localization experiments: truth against RF estimates in a local metric frame, cleaning, a per-segment EKF and the figures and tables of a paper.&lt;/p&gt;&lt;p&gt;If it helps your research, cite U. Bhattacherjee et al., &lt;i&gt;Experimental Study of Outdoor UAV Localization and Tracking using Passive RF Sensing&lt;/i&gt;, and "Skytrace: a workbench for passive-RF UAV localization experiments, version %1".&lt;/p&gt;</source>
+        <translation type="unfinished" />
+    </message>
+</context>
+<context>
     <name>MergeSegmentsCommand</name>
     <message>
         <source>Merge %1 with %2</source>
         <translation type="unfinished" />
+    </message>
+</context>
+<context>
+    <name>MotionModel</name>
+    <message>
+        <source>Constant velocity (CV)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Constant acceleration (CA)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Coordinated turn (CT)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>q ω</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Exclude</source>
+        <translation>排除</translation>
     </message>
 </context>
 <context>
@@ -18,14 +184,6 @@
 <context>
     <name>QObject</name>
     <message>
-        <source>Demo</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>The demo experiment is not installed.</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
         <source>Truth (UAV GPS)</source>
         <translation type="unfinished" />
     </message>
@@ -37,11 +195,26 @@
         <source>Sensors</source>
         <translation type="unfinished" />
     </message>
+    <message>
+        <source>%1 — required</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>%1 — optional</source>
+        <translation type="unfinished" />
+    </message>
 </context>
 <context>
     <name>RemoveSegmentCommand</name>
     <message>
         <source>Delete %1</source>
+        <translation type="unfinished" />
+    </message>
+</context>
+<context>
+    <name>RenumberSegmentsCommand</name>
+    <message>
+        <source>Renumber segments</source>
         <translation type="unfinished" />
     </message>
 </context>
@@ -119,11 +292,36 @@
         <source>Open &amp;Recent</source>
         <translation>最近打开(&amp;R)</translation>
     </message>
+    <message>
+        <source>Simulate RF &amp;Estimates…</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>&amp;Keyboard Shortcuts</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>&amp;About Skytrace</source>
+        <translation type="unfinished" />
+    </message>
 </context>
 <context>
     <name>skytrace::CdfView</name>
     <message>
         <source>Logarithmic error axis</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Wheel or Ctrl+drag: zoom the error axis · drag: pan · Home or double-click: whole range</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>No RF estimate could be paired with the truth: no error CDF.</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>No RF estimates in this experiment (truth only).
+Import estimates, or use Tools ▸ Simulate RF Estimates…, to see the error CDFs.</source>
         <translation type="unfinished" />
     </message>
 </context>
@@ -298,6 +496,54 @@
         <source>auto: %1</source>
         <translation type="unfinished" />
     </message>
+    <message>
+        <source>max_bad_rows: the share of invalid rows that makes the file unusable</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>required</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>optional — leave empty for an experiment without %1</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Max. invalid rows:</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>No file: a truth-only experiment (simulate or add RF estimates later).</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>No file: the frame origin is the first truth fix.</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>the estimates are the truth file itself</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>The RF estimates look like a GPS track (%1 Hz, sub-metre smooth): is this the flight log? RF estimates come at ~1 Hz with errors of metres.</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Cannot import yet — %1</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Ready: a truth-only experiment.</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Ready to import.</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>not readable</source>
+        <translation type="unfinished" />
+    </message>
 </context>
 <context>
     <name>skytrace::InspectorPanel</name>
@@ -362,10 +608,6 @@
         <translation type="unfinished" />
     </message>
     <message>
-        <source>IMM P(CV / CA / CT)</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
         <source>EKF gated error</source>
         <translation type="unfinished" />
     </message>
@@ -381,6 +623,10 @@
         <source>no</source>
         <translation type="unfinished" />
     </message>
+    <message>
+        <source>IMM P(%1)</source>
+        <translation type="unfinished" />
+    </message>
 </context>
 <context>
     <name>skytrace::LoadProgress</name>
@@ -390,6 +636,13 @@
     </message>
     <message>
         <source>Loading %1…</source>
+        <translation type="unfinished" />
+    </message>
+</context>
+<context>
+    <name>skytrace::LowerValueDelegate</name>
+    <message>
+        <source> ⚠ raw</source>
         <translation type="unfinished" />
     </message>
 </context>
@@ -483,15 +736,35 @@
         <source>Cannot recover</source>
         <translation type="unfinished" />
     </message>
+    <message>
+        <source>&amp;Tools</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Simulate RF estimates</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Open or import a flight first.</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Cannot simulate RF estimates</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Opened %1 as an untitled copy: Save asks where to keep it</source>
+        <translation type="unfinished" />
+    </message>
 </context>
 <context>
     <name>skytrace::ParametersPanel</name>
     <message>
         <source>Segment</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>q ω</source>
         <translation type="unfinished" />
     </message>
     <message>
@@ -630,15 +903,110 @@
         <translation>删除</translation>
     </message>
     <message>
-        <source>Delete the selected segment (its points are no longer filtered)</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
         <source>Merge with next</source>
         <translation>与下一段合并</translation>
     </message>
     <message>
         <source>Edit segment %1</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Delete the selected segment (its points are no longer filtered) · Delete key</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Renumber</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Rename S… segments to S1, S2, … in time order (named ones such as "take-off" stay as they are)</source>
+        <translation type="unfinished" />
+    </message>
+</context>
+<context>
+    <name>skytrace::SimulateRfDialog</name>
+    <message>
+        <source>Simulate RF Estimates</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Square around the flight</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>The project's sensors</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source> m</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source> ns</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source> Hz</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>side</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Sensor layout:</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Seed:</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Glitch rate:</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Timing σ per sensor:</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Estimate rate:</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Sensor</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Latitude</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Longitude</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>east (m)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>north (m)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Files are written to %1</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Simulate</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>open or import a flight first</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Simulate RF estimates (seed %1, %2 sensors)</source>
         <translation type="unfinished" />
     </message>
 </context>
@@ -679,32 +1047,12 @@
 <context>
     <name>skytrace::TimelineView</name>
     <message>
-        <source>Click: split the segment · Ctrl+click: select the nearest point · drag a boundary: move it · drag: select a time span · right-click: model, merge, delete · wheel: zoom · Shift+drag: pan</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
         <source>Move end of %1</source>
         <translation type="unfinished" />
     </message>
     <message>
         <source>Set %1 to %2</source>
         <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Constant velocity (CV)</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Constant acceleration (CA)</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Coordinated turn (CT)</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Exclude</source>
-        <translation>排除</translation>
     </message>
     <message>
         <source>Split here</source>
@@ -724,6 +1072,30 @@
     </message>
     <message>
         <source>Show whole flight</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Click: select the segment and the nearest point · double-click or S: split there · drag a boundary: move it · drag: select a time span · right-click: model, split, merge, delete · wheel or Ctrl+drag: zoom time · Shift+drag: pan · Home: whole flight</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>No segment at %1 s to split</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Cannot split %1 at %2 s: both parts must be at least 0.5 s long</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Split %1 at %2 s: new segment %3 — Ctrl+Z to undo</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Point at a segment (or select a point) to split there</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Renumber segments</source>
         <translation type="unfinished" />
     </message>
 </context>
@@ -763,6 +1135,25 @@
     </message>
     <message>
         <source>Remove Basemap</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Click: select the nearest RF estimate · wheel or Ctrl+drag: zoom · drag: pan · Home or double-click on empty space: fit the trajectory</source>
+        <translation type="unfinished" />
+    </message>
+</context>
+<context>
+    <name>skytrace::WelcomePage</name>
+    <message>
+        <source>&lt;h2&gt;No experiment open&lt;/h2&gt;</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Open a project, import a truth log, RF estimates and sensor positions, or look at the demo flight. Files can also be dropped on the window.</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>&lt;b&gt;Recent files&lt;/b&gt;</source>
         <translation type="unfinished" />
     </message>
 </context>

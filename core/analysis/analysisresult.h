@@ -20,6 +20,13 @@
 
 namespace skytrace {
 
+inline std::array<double, kMotionModelCount> nanProbabilities() noexcept
+{
+    std::array<double, kMotionModelCount> p;
+    p.fill(std::numeric_limits<double>::quiet_NaN());
+    return p;
+}
+
 struct PointResult
 {
     int k = 0; // 1-based index among paired points
@@ -43,9 +50,9 @@ struct PointResult
     std::optional<Eigen::Vector2d> immClean;
     double immRawError = std::numeric_limits<double>::quiet_NaN();
     double immCleanError = std::numeric_limits<double>::quiet_NaN();
-    // Mode probabilities CV, CA, CT of the clean IMM run after this point (NaN for glitches).
-    std::array<double, 3> immProbability { std::numeric_limits<double>::quiet_NaN(),
-        std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN() };
+    // Mode probabilities of the clean IMM run after this point, indexed by int(MotionModel) (0 for
+    // models that are not IMM modes; NaN for glitches and without the IMM).
+    std::array<double, kMotionModelCount> immProbability = nanProbabilities();
     double ekfRawError = std::numeric_limits<double>::quiet_NaN();
     double ekfCleanError = std::numeric_limits<double>::quiet_NaN();
     double smoothRawError = std::numeric_limits<double>::quiet_NaN();
@@ -60,7 +67,7 @@ struct PointResult
 struct SegmentResult
 {
     Segment segment; // as configured
-    SegmentModel model = SegmentModel::CV;
+    SegmentModel model = MotionModel::CV;
     int firstPoint = -1; // index into points of the first point inside, -1 if none
     int lastPoint = -1;
     int n = 0; // paired points inside
@@ -116,7 +123,7 @@ struct AnalysisResult
     // The IMM (filter.imm): no segmentation, q per mode and r from the whole flight's data.
     ErrorStatistics immRaw, immClean;
     EmpiricalCdf cdfImmRaw, cdfImmClean;
-    std::array<ProcessNoise, 3> immQ {}; // indexed by MotionModel CV, CA, CT
+    std::array<ProcessNoise, kMotionModelCount> immQ {}; // indexed by int(MotionModel)
     MeasurementNoise immR;
 
     // RF vs each estimator over the same points: raw, clean, then gated / smoother / IMM when enabled.

@@ -1,6 +1,7 @@
 #include "export/reportjson.h"
 
 #include "skytrace_version.h"
+#include "tracking/modelregistry.h"
 
 #include <QJsonArray>
 
@@ -128,12 +129,14 @@ QJsonObject buildReportJson(const Project &project, const Experiment &experiment
         overall.insert(QStringLiteral("imm_raw"), statisticsToJson(result.immRaw));
         overall.insert(QStringLiteral("imm_clean"), statisticsToJson(result.immClean));
         QJsonObject q;
-        for (const MotionModel m : { MotionModel::CV, MotionModel::CA, MotionModel::CT }) {
-            const ProcessNoise &n = result.immQ[std::size_t(m)];
+        for (const ModelInfo &m : motionModels()) {
+            if (!m.inImm)
+                continue;
+            const ProcessNoise &n = result.immQ[std::size_t(m.id)];
             QJsonObject o { { QStringLiteral("x"), n.qx }, { QStringLiteral("y"), n.qy } };
-            if (m == MotionModel::CT)
-                o.insert(QStringLiteral("omega"), n.qOmega);
-            q.insert(motionModelName(m), o);
+            if (m.third)
+                o.insert(QLatin1String(m.third->key), n.third);
+            q.insert(QLatin1String(m.name), o);
         }
         root.insert(QStringLiteral("imm"),
             QJsonObject { { QStringLiteral("p_stay"), project.filter.imm.pStay }, { QStringLiteral("q"), q },
@@ -171,8 +174,8 @@ QJsonObject buildReportJson(const Project &project, const Experiment &experiment
             { QStringLiteral("speed_std_mps"), s.stdSpeed } };
         if (s.model != SegmentModel::Excluded) {
             QJsonObject q { { QStringLiteral("x"), s.q.qx }, { QStringLiteral("y"), s.q.qy } };
-            if (s.model == SegmentModel::CT)
-                q.insert(QStringLiteral("omega"), s.q.qOmega);
+            if (const ModelParameter *third = thirdParameter(s.model))
+                q.insert(QLatin1String(third->key), s.q.third);
             q.insert(QStringLiteral("from_data"), s.qFromData);
             o.insert(QStringLiteral("q"), q);
             o.insert(QStringLiteral("r"),

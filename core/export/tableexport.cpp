@@ -1,6 +1,7 @@
 #include "export/tableexport.h"
 
 #include "export/csvtext.h"
+#include "tracking/modelregistry.h"
 
 #include <QStringList>
 
@@ -68,19 +69,11 @@ std::pair<bool, bool> lowerOfPair(double rf, double ekf)
     return { a < b, b < a };
 }
 
+// The registry's colour of the model (white for excluded segments), as LaTeX's xcolor HTML model.
 QString modelColour(SegmentModel m)
 {
-    switch (m) {
-    case SegmentModel::CT:
-        return QStringLiteral("FD6864");
-    case SegmentModel::CA:
-        return QStringLiteral("67FD9A");
-    case SegmentModel::CV:
-        return QStringLiteral("FFFE65");
-    case SegmentModel::Excluded:
-        return QStringLiteral("FFFFFF");
-    }
-    return {};
+    const ModelInfo *info = modelInfo(m);
+    return QStringLiteral("%1").arg(info ? info->colour : 0xFFFFFFu, 6, 16, QLatin1Char('0')).toUpper();
 }
 
 // Segment names in a Markdown table cell: no line breaks, and the characters that would start
@@ -172,7 +165,7 @@ QByteArray segmentsCsv(const AnalysisResult &result)
                 row << csvNumber(st->*r.member, 3);
         const bool filtered = s.model != SegmentModel::Excluded;
         row << (filtered ? csvNumber(s.q.qx, 6) : QString()) << (filtered ? csvNumber(s.q.qy, 6) : QString())
-            << (s.model == SegmentModel::CT ? csvNumber(s.q.qOmega, 6) : QString())
+            << (thirdParameter(s.model) ? csvNumber(s.q.third, 6) : QString())
             << (filtered ? csvNumber(s.r.rx, 4) : QString()) << (filtered ? csvNumber(s.r.ry, 4) : QString())
             << csvText(s.warning);
         lines << row.join(QLatin1Char(','));

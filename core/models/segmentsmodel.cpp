@@ -1,5 +1,7 @@
 #include "models/segmentsmodel.h"
 
+#include "tracking/modelregistry.h"
+
 #include <QRegularExpression>
 
 #include <cmath>
@@ -53,8 +55,8 @@ const SegmentResult *SegmentsModel::resultFor(int row) const
 QString SegmentsModel::processNoiseText(const ProcessNoise &q, SegmentModel model)
 {
     QString text = number(q.qx) + QStringLiteral(", ") + number(q.qy);
-    if (model == SegmentModel::CT)
-        text += QStringLiteral(", ") + number(q.qOmega);
+    if (thirdParameter(model))
+        text += QStringLiteral(", ") + number(q.third);
     return text;
 }
 
@@ -219,7 +221,7 @@ bool SegmentsModel::setData(const QModelIndex &index, const QVariant &value, int
             q.qx = (*values)[0];
             q.qy = (*values)[1];
             if (values->size() == 3)
-                q.qOmega = (*values)[2];
+                q.third = (*values)[2];
             seg.q = q;
         }
         break;

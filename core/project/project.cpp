@@ -2,7 +2,9 @@
 
 #include "data/timeparser.h"
 #include "export/atomicwrite.h"
+#include "tracking/modelregistry.h"
 #include "util/oneline.h"
+
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
@@ -17,49 +19,17 @@ namespace skytrace {
 
 QString segmentModelName(SegmentModel model)
 {
-    switch (model) {
-    case SegmentModel::CV:
-        return QStringLiteral("CV");
-    case SegmentModel::CA:
-        return QStringLiteral("CA");
-    case SegmentModel::CT:
-        return QStringLiteral("CT");
-    case SegmentModel::Excluded:
-        return QStringLiteral("excluded");
-    }
-    return {};
+    if (const auto m = model.motion())
+        return motionModelName(*m);
+    return QStringLiteral("excluded");
 }
 
 std::optional<SegmentModel> parseSegmentModel(const QString &text)
 {
-    const QString t = text.trimmed().toLower();
-    if (t == QLatin1String("excluded"))
+    if (text.trimmed().compare(QLatin1String("excluded"), Qt::CaseInsensitive) == 0)
         return SegmentModel::Excluded;
-    if (const auto m = parseMotionModel(text)) {
-        switch (*m) {
-        case MotionModel::CV:
-            return SegmentModel::CV;
-        case MotionModel::CA:
-            return SegmentModel::CA;
-        case MotionModel::CT:
-            return SegmentModel::CT;
-        }
-    }
-    return std::nullopt;
-}
-
-std::optional<MotionModel> toMotionModel(SegmentModel model)
-{
-    switch (model) {
-    case SegmentModel::CV:
-        return MotionModel::CV;
-    case SegmentModel::CA:
-        return MotionModel::CA;
-    case SegmentModel::CT:
-        return MotionModel::CT;
-    case SegmentModel::Excluded:
-        return std::nullopt;
-    }
+    if (const auto m = parseMotionModel(text))
+        return SegmentModel(*m);
     return std::nullopt;
 }
 
@@ -101,8 +71,7 @@ std::optional<QString> Project::validateSegments() const
         // filter's output to NaN.
         const auto inRange = [](double v) { return v > 0.0 && v <= kMaxNoiseValue; };
         if (s.q
-            && (!inRange(s.q->qx) || !inRange(s.q->qy)
-                || (s.model == SegmentModel::CT && !inRange(s.q->qOmega))))
+            && (!inRange(s.q->qx) || !inRange(s.q->qy) || (thirdParameter(s.model) && !inRange(s.q->third))))
             return QStringLiteral("%1: q values must be positive numbers of at most %2")
                 .arg(who, QString::number(kMaxNoiseValue));
         if (s.r && (!inRange(s.r->rx) || !inRange(s.r->ry)))
@@ -481,13 +450,16 @@ Expected<Project> parseProject(const QByteArray &json, const QString &path)
                    .arg(excerpt(rDefault)));
     p.filter.extra = withoutKeys(
         filter, { "noise", "init", "gating", "smoother", "imm", "bounds", "divergence", "r_default" });
-    {
+    // Every model's checks, so that every init sigma a model uses is checked.
+    for (const ModelInfo &m : motionModels()) {
         FilterSettings check;
         check.init = p.filter.init;
         check.gating = p.filter.gating;
-        check.model = MotionModel::CT; // checks every init sigma
-        if (const auto message = validate(check))
+        check.model = m.id;
+        if (const auto message = validate(check)) {
             r.fail(QStringLiteral("\"filter\": %1").arg(*message));
+            break;
+        }
     }
 
     const QJsonValue segments = root.value(QStringLiteral("segments"));
@@ -511,14 +483,16 @@ Expected<Project> parseProject(const QByteArray &json, const QString &path)
         if (const auto m = parseSegmentModel(model))
             s.model = *m;
         else
-            r.fail(QStringLiteral("\"%1.model\" must be CV, CA, CT or excluded, got \"%2\"")
-                       .arg(where, excerpt(model)));
+            r.fail(QStringLiteral("\"%1.model\" must be %2 or excluded, got \"%3\"")
+                       .arg(where, motionModelNames(), excerpt(model)));
         if (so.contains(QStringLiteral("q"))) {
             const QJsonObject q = r.object(so, QStringLiteral("q"), where);
             ProcessNoise pn;
             pn.qx = r.number(q, QStringLiteral("x"), where + QStringLiteral(".q"), kNaN);
             pn.qy = r.number(q, QStringLiteral("y"), where + QStringLiteral(".q"), kNaN);
-            pn.qOmega = r.number(q, QStringLiteral("omega"), where + QStringLiteral(".q"), 0.01);
+            if (const ModelParameter *third = thirdParameter(s.model))
+                pn.third = r.number(
+                    q, QLatin1String(third->key), where + QStringLiteral(".q"), third->defaultValue);
             s.q = pn;
         }
         if (so.contains(QStringLiteral("r"))) {
@@ -685,8 +659,8 @@ QByteArray serializeProject(const Project &p, const QString &path)
         o.insert(QStringLiteral("model"), segmentModelName(s.model));
         if (s.q) {
             QJsonObject q { { QStringLiteral("x"), s.q->qx }, { QStringLiteral("y"), s.q->qy } };
-            if (s.model == SegmentModel::CT)
-                q.insert(QStringLiteral("omega"), s.q->qOmega);
+            if (const ModelParameter *third = thirdParameter(s.model))
+                q.insert(QLatin1String(third->key), s.q->third);
             o.insert(QStringLiteral("q"), q);
         }
         if (s.r)

@@ -42,23 +42,17 @@ struct InputSpec
     QJsonObject extra; // unknown keys, kept on save
 };
 
-enum class SegmentModel
-{
-    CV,
-    CA,
-    CT,
-    Excluded
-};
+// The registry's name ("CV", …) or "excluded".
 QString segmentModelName(SegmentModel model);
 std::optional<SegmentModel> parseSegmentModel(const QString &text);
-std::optional<MotionModel> toMotionModel(SegmentModel model);
+inline std::optional<MotionModel> toMotionModel(SegmentModel model) { return model.motion(); }
 
 struct Segment
 {
     QString name;
     double startS = 0.0; // seconds from t0, inclusive
     double endS = 0.0; // inclusive
-    SegmentModel model = SegmentModel::CV;
+    SegmentModel model = MotionModel::CV;
     std::optional<ProcessNoise> q; // nullopt: default from the truth in the segment (§6)
     std::optional<MeasurementNoise> r; // nullopt: default from the segment's clean errors (§6)
     QJsonObject extra;
@@ -71,7 +65,7 @@ struct Segment
     {
         auto sameQ = [](const std::optional<ProcessNoise> &x, const std::optional<ProcessNoise> &y) {
             return x.has_value() == y.has_value()
-                && (!x || (x->qx == y->qx && x->qy == y->qy && x->qOmega == y->qOmega));
+                && (!x || (x->qx == y->qx && x->qy == y->qy && x->third == y->third));
         };
         auto sameR = [](const std::optional<MeasurementNoise> &x, const std::optional<MeasurementNoise> &y) {
             return x.has_value() == y.has_value() && (!x || (x->rx == y->rx && x->ry == y->ry));

@@ -1,9 +1,7 @@
 #include "tracking/consistency.h"
 
-#include "tracking/camodel.h"
 #include "tracking/chisquare.h"
-#include "tracking/ctmodel.h"
-#include "tracking/cvmodel.h"
+#include "tracking/modelregistry.h"
 
 #include <Eigen/Cholesky>
 
@@ -27,34 +25,9 @@ double normalizedSquare(
     return llt.matrixL().solve(error).squaredNorm();
 }
 
-template<typename Model>
-double modelNees(const CommonState &truth, const FilterPoint &estimate) noexcept
-{
-    typename Model::State e;
-    typename Model::Matrix P;
-    for (int i = 0; i < Model::N; ++i) {
-        const int ci = Model::kCommonIndex[i];
-        e(i) = truth(ci) - estimate.state(ci);
-        for (int j = 0; j < Model::N; ++j)
-            P(i, j) = estimate.covariance(ci, Model::kCommonIndex[j]);
-    }
-    return normalizedSquare<Model::N>(e, P);
-}
-
 } // namespace
 
-int stateDimension(MotionModel model) noexcept
-{
-    switch (model) {
-    case MotionModel::CV:
-        return tracking::CvModel::N;
-    case MotionModel::CA:
-        return tracking::CaModel::N;
-    case MotionModel::CT:
-        return tracking::CtModel::N;
-    }
-    return 0;
-}
+int stateDimension(MotionModel model) noexcept { return modelInfo(model).stateSize(); }
 
 double positionNees(const Eigen::Vector2d &truthPosition, const FilterPoint &estimate) noexcept
 {
@@ -65,15 +38,25 @@ double positionNees(const Eigen::Vector2d &truthPosition, const FilterPoint &est
 
 double stateNees(const CommonState &truth, const FilterPoint &estimate, MotionModel model) noexcept
 {
-    switch (model) {
-    case MotionModel::CV:
-        return modelNees<tracking::CvModel>(truth, estimate);
-    case MotionModel::CA:
-        return modelNees<tracking::CaModel>(truth, estimate);
-    case MotionModel::CT:
-        return modelNees<tracking::CtModel>(truth, estimate);
+    // The model's components of the error and the covariance; at most the whole common state, on the
+    // stack (MaxRows: no heap allocation).
+    using Vector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kCommonStateSize, 1>;
+    using Matrix
+        = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kCommonStateSize, kCommonStateSize>;
+    const std::span<const int> index = modelInfo(model).commonIndex;
+    const int n = int(index.size());
+    Vector e(n);
+    Matrix P(n, n);
+    for (int i = 0; i < n; ++i) {
+        const int ci = index[std::size_t(i)];
+        e(i) = truth(ci) - estimate.state(ci);
+        for (int j = 0; j < n; ++j)
+            P(i, j) = estimate.covariance(ci, index[std::size_t(j)]);
     }
-    return std::numeric_limits<double>::quiet_NaN();
+    const Eigen::LLT<Matrix> llt(P);
+    if (llt.info() != Eigen::Success)
+        return std::numeric_limits<double>::quiet_NaN();
+    return llt.matrixL().solve(e).squaredNorm();
 }
 
 QString divergenceReasonKey(DivergenceReason reason)
@@ -138,6 +121,7 @@ int firstDivergence(std::span<const FilterPoint> run, MotionModel model, const D
     // are iterative: computed once per thread and probability, not per run (live reruns call this for
     // every segment and run).
     const int w = std::clamp(criteria.nisWindow, 1, kMaxNisWindow);
+    const bool hasTurnRate = modelInfo(model).has(kOmega);
     const auto &bounds = meanNisBounds(criteria.nisProbability);
     const double nisBound = bounds[std::size_t(w)];
     // Running sum over the last w finite NIS values (a ring of their values).
@@ -158,7 +142,7 @@ int firstDivergence(std::span<const FilterPoint> run, MotionModel model, const D
         const double speed = p.velocity().norm();
         if (!(speed <= criteria.maxSpeedMps))
             return report(k, DivergenceReason::Speed, speed, criteria.maxSpeedMps);
-        if (model == MotionModel::CT) {
+        if (hasTurnRate) {
             const double omega = std::abs(p.state(kOmega));
             if (!(omega <= criteria.maxTurnRateRadps))
                 return report(k, DivergenceReason::TurnRate, omega, criteria.maxTurnRateRadps);

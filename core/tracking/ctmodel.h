@@ -89,7 +89,7 @@ struct CtModel
             m(i, i + 2) = m(i + 2, i) = qi[i] * b(0, 1);
             m(i + 2, i + 2) = qi[i] * b(1, 1);
         }
-        m(4, 4) = turnRateNoise(T, q.qOmega, c);
+        m(4, 4) = turnRateNoise(T, q.third, c);
         return m;
     }
 

@@ -1,28 +1,19 @@
 #include "tracking/filtersettings.h"
 
+#include "tracking/modelregistry.h"
+
 #include <cmath>
 
 namespace skytrace {
 
-QString motionModelName(MotionModel model)
-{
-    switch (model) {
-    case MotionModel::CV:
-        return QStringLiteral("CV");
-    case MotionModel::CA:
-        return QStringLiteral("CA");
-    case MotionModel::CT:
-        return QStringLiteral("CT");
-    }
-    return {};
-}
+QString motionModelName(MotionModel model) { return QLatin1String(modelInfo(model).name); }
 
 std::optional<MotionModel> parseMotionModel(const QString &text)
 {
     const QString t = text.trimmed();
-    for (MotionModel m : { MotionModel::CV, MotionModel::CA, MotionModel::CT }) {
-        if (t.compare(motionModelName(m), Qt::CaseInsensitive) == 0)
-            return m;
+    for (const ModelInfo &m : motionModels()) {
+        if (t.compare(QLatin1String(m.name), Qt::CaseInsensitive) == 0)
+            return m.id;
     }
     return std::nullopt;
 }
@@ -63,6 +54,8 @@ std::optional<QString> checkPositive(const char *key, double value)
 
 std::optional<QString> validate(const FilterSettings &s)
 {
+    const ModelInfo &model = modelInfo(s.model);
+    const QByteArray thirdKey = model.third ? QByteArray("q.") + model.third->key : QByteArray();
     const struct
     {
         const char *key;
@@ -71,12 +64,12 @@ std::optional<QString> validate(const FilterSettings &s)
     } checks[] = {
         { "q.x", s.q.qx, true },
         { "q.y", s.q.qy, true },
-        { "q.omega", s.q.qOmega, s.model == MotionModel::CT },
+        { thirdKey.constData(), s.q.third, model.third.has_value() },
         { "r.x", s.r.rx, true },
         { "r.y", s.r.ry, true },
         { "init.sigma_v", s.init.sigmaV, true },
-        { "init.sigma_a", s.init.sigmaA, s.model == MotionModel::CA },
-        { "init.sigma_omega", s.init.sigmaOmega, s.model == MotionModel::CT },
+        { "init.sigma_a", s.init.sigmaA, model.usesSigmaA },
+        { "init.sigma_omega", s.init.sigmaOmega, model.usesSigmaOmega },
     };
     for (const auto &c : checks) {
         if (!c.used)

@@ -6,18 +6,13 @@
 // the messages and in the string conversions are the project file's (§8) so that a user can find the
 // offending key.
 
+#include "tracking/motionmodel.h"
+
 #include <QString>
 
 #include <optional>
 
 namespace skytrace {
-
-enum class MotionModel
-{
-    CV,
-    CA,
-    CT
-};
 
 // Process-noise discretisation (§6). Continuous = integrated white noise (L&J eq. 17, 22), the default;
 // Discrete = piecewise-constant white acceleration (CV, CT) or jerk-like increment (CA).
@@ -29,12 +24,13 @@ enum class NoiseConvention
 
 // Intensities per axis. Units depend on model and convention: CV continuous m²/s³ (white acceleration
 // PSD), CA continuous m²/s⁵ (white jerk PSD), discrete: variance of the per-step increment driver.
-// qOmega is used by CT only (rad²/s³ continuous, rad²/s⁴ discrete).
+// `third` is the model's own third parameter where it has one (its registry entry's `third`: CT's
+// q_ω in rad²/s³ continuous, rad²/s⁴ discrete, project key "omega"); models without one ignore it.
 struct ProcessNoise
 {
     double qx = 1.0;
     double qy = 1.0;
-    double qOmega = 0.01;
+    double third = 0.01;
 };
 
 // Measurement noise variances of the RF position estimate, m².
@@ -94,7 +90,7 @@ struct FilterSettings
     bool smoother = false; // also compute the RTS-smoothed run (see runSegmentFilter)
 };
 
-// "CV", "CA", "CT".
+// The registry's name ("CV", "CA", "CT", …).
 QString motionModelName(MotionModel model);
 // Case-insensitive, surrounding blanks ignored; nullopt for anything else (including "excluded",
 // which is a segment property, not a motion model).
@@ -106,7 +102,7 @@ std::optional<NoiseConvention> parseNoiseConvention(const QString &text);
 
 // nullopt if the settings can be run; otherwise one sentence naming the first offending field by its
 // project-file key (e.g. "q.x must be a positive finite number, got 0"). Only the parameters the model
-// uses are checked (q.omega for CT, init.sigma_a for CA, init.sigma_omega for CT).
+// uses are checked (its registry entry: the third q parameter, init.sigma_a, init.sigma_omega).
 std::optional<QString> validate(const FilterSettings &settings);
 // The same for the divergence criteria, with the project-file keys ("bounds.max_speed_mps", …).
 std::optional<QString> validate(const DivergenceCriteria &criteria);

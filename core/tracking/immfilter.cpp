@@ -1,102 +1,64 @@
 #include "tracking/immfilter.h"
 
-#include "tracking/camodel.h"
-#include "tracking/ctmodel.h"
-#include "tracking/cvmodel.h"
-#include "tracking/ekf.h"
+#include "tracking/immmode.h"
+#include "tracking/modelregistry.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numbers>
-#include <tuple>
+#include <memory>
 
 namespace skytrace {
 
 namespace {
 
-using namespace tracking;
+// At most every model is a mode; arrays are sized for that and the first `n` entries used.
+constexpr int kMaxModes = kMotionModelCount;
+template<typename T>
+using PerMode = std::array<T, kMaxModes>;
 
-// One mode: its EKF and its estimate in the common layout (padded).
-template<typename Model>
-struct Mode
-{
-    Ekf<Model> ekf;
-    CommonState x = CommonState::Zero();
-    CommonCovariance P = CommonCovariance::Zero();
-    double logLikelihood = 0.0;
-
-    // Pads with 0 and the prior variances for the components this model does not have.
-    void exportEstimate(const CommonState &padVariance) noexcept
-    {
-        x.setZero();
-        P = padVariance.asDiagonal();
-        for (int i = 0; i < Model::N; ++i) {
-            const int ci = Model::kCommonIndex[i];
-            P(ci, ci) = 0.0;
-        }
-        for (int i = 0; i < Model::N; ++i) {
-            const int ci = Model::kCommonIndex[i];
-            x(ci) = ekf.state()(i);
-            for (int j = 0; j < Model::N; ++j)
-                P(ci, Model::kCommonIndex[j]) = ekf.covariance()(i, j);
-        }
-    }
-
-    void importEstimate(const CommonState &mx, const CommonCovariance &mP) noexcept
-    {
-        typename Model::State s;
-        typename Model::Matrix S;
-        for (int i = 0; i < Model::N; ++i) {
-            s(i) = mx(Model::kCommonIndex[i]);
-            for (int j = 0; j < Model::N; ++j)
-                S(i, j) = mP(Model::kCommonIndex[i], Model::kCommonIndex[j]);
-        }
-        ekf.setEstimate(s, S);
-    }
-
-    // Predict and update; keeps log N(ν; 0, S) for the mode probabilities.
-    void step(double T, const Eigen::Vector2d &z) noexcept
-    {
-        ekf.predict(T);
-        const auto in = ekf.innovation(z);
-        logLikelihood = -0.5 * in.nis - std::log(2.0 * std::numbers::pi) - 0.5 * std::log(in.S.determinant());
-        ekf.update(in);
-    }
-};
-
-using Modes = std::tuple<Mode<CvModel>, Mode<CaModel>, Mode<CtModel>>;
-
-template<typename F>
-void forEachMode(Modes &modes, F &&f)
-{
-    std::apply([&](auto &...m) { (f(m), ...); }, modes);
-}
-
-// Σ w_i (P_i + (x_i − x̄)(x_i − x̄)ᵀ), x̄ = Σ w_i x_i: the moment-matched Gaussian of a mixture.
-void combine(const std::array<const CommonState *, kImmModes> &x,
-    const std::array<const CommonCovariance *, kImmModes> &P, const std::array<double, kImmModes> &w,
-    CommonState &mean, CommonCovariance &cov) noexcept
+// Σ w_i (P_i + (x_i − x̄)(x_i − x̄)ᵀ), x̄ = Σ w_i x_i over the first n modes: the moment-matched
+// Gaussian of a mixture.
+void combine(int n, const PerMode<CommonState> &x, const PerMode<CommonCovariance> &P,
+    const PerMode<double> &w, CommonState &mean, CommonCovariance &cov) noexcept
 {
     mean.setZero();
-    for (int i = 0; i < kImmModes; ++i)
-        mean += w[i] * *x[i];
+    for (int i = 0; i < n; ++i)
+        mean += w[i] * x[i];
     cov.setZero();
-    for (int i = 0; i < kImmModes; ++i) {
-        const CommonState d = *x[i] - mean;
-        cov += w[i] * (*P[i] + d * d.transpose());
+    for (int i = 0; i < n; ++i) {
+        const CommonState d = x[i] - mean;
+        cov += w[i] * (P[i] + d * d.transpose());
     }
+}
+
+// The registry's models that are modes of the IMM, in MotionModel order.
+std::vector<MotionModel> immModels()
+{
+    std::vector<MotionModel> out;
+    for (const ModelInfo &m : motionModels())
+        if (m.inImm)
+            out.push_back(m.id);
+    return out;
 }
 
 } // namespace
 
+std::array<ProcessNoise, kMotionModelCount> defaultImmProcessNoise()
+{
+    std::array<ProcessNoise, kMotionModelCount> q;
+    for (const ModelInfo &m : motionModels())
+        q[std::size_t(m.id)] = m.immQ;
+    return q;
+}
+
 std::optional<QString> validate(const ImmSettings &s)
 {
-    for (MotionModel m : { MotionModel::CV, MotionModel::CA, MotionModel::CT }) {
+    for (MotionModel m : immModels()) {
         FilterSettings single;
         single.model = m;
         single.noise = s.noise;
-        single.q = s.q[int(m)];
+        single.q = s.q[std::size_t(m)];
         single.r = s.r;
         single.init = s.init;
         if (auto problem = validate(single))
@@ -125,72 +87,69 @@ void runImm(std::span<const Measurement> in, const ImmSettings &s, std::vector<I
     padVariance(kAx) = padVariance(kAy) = s.init.sigmaA * s.init.sigmaA;
     padVariance(kOmega) = s.init.sigmaOmega * s.init.sigmaOmega;
 
-    Modes modes { Mode<CvModel> { Ekf<CvModel>(s.q[0], s.noise, s.r, s.init) },
-        Mode<CaModel> { Ekf<CaModel>(s.q[1], s.noise, s.r, s.init) },
-        Mode<CtModel> { Ekf<CtModel>(s.q[2], s.noise, s.r, s.init) } };
-    // Markov matrix, row = from, column = to.
-    std::array<std::array<double, kImmModes>, kImmModes> p;
-    for (int i = 0; i < kImmModes; ++i)
-        for (int j = 0; j < kImmModes; ++j)
-            p[i][j] = i == j ? s.pStay : (1.0 - s.pStay) / (kImmModes - 1);
-
-    std::array<double, kImmModes> mu;
-    mu.fill(1.0 / kImmModes);
-    std::array<const CommonState *, kImmModes> xs;
-    std::array<const CommonCovariance *, kImmModes> Ps;
-    {
-        int i = 0;
-        forEachMode(modes, [&](auto &m) {
-            xs[i] = &m.x;
-            Ps[i] = &m.P;
-            ++i;
-        });
+    // The modes: the registry's inImm models, a fixed list; three small allocations per run.
+    static const std::vector<MotionModel> models = immModels();
+    const int n = int(models.size());
+    PerMode<std::unique_ptr<ImmMode>> modes;
+    for (int i = 0; i < n; ++i) {
+        const MotionModel m = models[std::size_t(i)];
+        modes[std::size_t(i)] = modelInfo(m).makeImmMode(s.q[std::size_t(m)], s.noise, s.r, s.init);
     }
+    // Markov matrix, row = from, column = to.
+    PerMode<PerMode<double>> p {};
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j)
+            p[i][j] = i == j ? s.pStay : (1.0 - s.pStay) / (n - 1);
+
+    PerMode<double> mu {};
+    for (int i = 0; i < n; ++i)
+        mu[i] = 1.0 / n;
+    PerMode<CommonState> xs;
+    PerMode<CommonCovariance> Ps;
+    PerMode<double> logLikelihood {};
 
     for (std::size_t k = 0; k < in.size(); ++k) {
         if (k == 0) {
-            forEachMode(modes, [&](auto &m) {
-                m.ekf.initialize(in[0].z);
-                m.exportEstimate(padVariance);
-            });
+            for (int i = 0; i < n; ++i) {
+                modes[i]->initialize(in[0].z);
+                modes[i]->exportEstimate(padVariance, xs[i], Ps[i]);
+            }
         } else {
             // Mixing: c_j = Σ_i p_ij μ_i, μ_i|j = p_ij μ_i / c_j, each mode starts from the mixture.
-            std::array<double, kImmModes> c {};
-            for (int j = 0; j < kImmModes; ++j)
-                for (int i = 0; i < kImmModes; ++i)
+            PerMode<double> c {};
+            for (int j = 0; j < n; ++j)
+                for (int i = 0; i < n; ++i)
                     c[j] += p[i][j] * mu[i];
-            std::array<CommonState, kImmModes> mixedX;
-            std::array<CommonCovariance, kImmModes> mixedP;
-            for (int j = 0; j < kImmModes; ++j) {
-                std::array<double, kImmModes> w;
-                for (int i = 0; i < kImmModes; ++i)
+            PerMode<CommonState> mixedX;
+            PerMode<CommonCovariance> mixedP;
+            for (int j = 0; j < n; ++j) {
+                PerMode<double> w {};
+                for (int i = 0; i < n; ++i)
                     w[i] = p[i][j] * mu[i] / c[j];
-                combine(xs, Ps, w, mixedX[j], mixedP[j]);
+                combine(n, xs, Ps, w, mixedX[j], mixedP[j]);
             }
             const double T = in[k].t - in[k - 1].t;
-            int j = 0;
             double maxLog = -std::numeric_limits<double>::infinity();
-            forEachMode(modes, [&](auto &m) {
-                m.importEstimate(mixedX[j], mixedP[j]);
-                m.step(T, in[k].z);
-                m.exportEstimate(padVariance);
-                maxLog = std::max(maxLog, m.logLikelihood);
-                ++j;
-            });
+            for (int j = 0; j < n; ++j) {
+                modes[j]->importEstimate(mixedX[j], mixedP[j]);
+                logLikelihood[j] = modes[j]->step(T, in[k].z);
+                modes[j]->exportEstimate(padVariance, xs[j], Ps[j]);
+                maxLog = std::max(maxLog, logLikelihood[j]);
+            }
             // μ_j ∝ Λ_j c_j, in log space: a glitch makes every Λ underflow to 0 otherwise.
             double sum = 0.0;
-            j = 0;
-            forEachMode(modes, [&](auto &m) {
-                mu[j] = c[j] * std::exp(m.logLikelihood - maxLog);
+            for (int j = 0; j < n; ++j) {
+                mu[j] = c[j] * std::exp(logLikelihood[j] - maxLog);
                 sum += mu[j];
-                ++j;
-            });
-            for (double &v : mu)
-                v /= sum;
+            }
+            for (int j = 0; j < n; ++j)
+                mu[j] /= sum;
         }
         ImmPoint &o = out[k];
-        combine(xs, Ps, mu, o.state, o.covariance);
-        o.modeProbability = mu;
+        combine(n, xs, Ps, mu, o.state, o.covariance);
+        o.modeProbability.fill(0.0);
+        for (int i = 0; i < n; ++i)
+            o.modeProbability[std::size_t(models[std::size_t(i)])] = mu[i];
     }
 }
 

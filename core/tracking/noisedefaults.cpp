@@ -1,5 +1,7 @@
 #include "tracking/noisedefaults.h"
 
+#include "tracking/modelregistry.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -66,7 +68,8 @@ ProcessNoise defaultProcessNoise(
     const std::vector<Sample> velocities = differentiate(positions);
 
     RunningVariance qx, qy, qOmega;
-    if (model == MotionModel::CA) {
+    const ModelInfo &info = modelInfo(model);
+    if (info.truthNoise == TruthNoise::AccelerationVariance) {
         for (const Sample &a : differentiate(velocities)) {
             qx.add(a.x);
             qy.add(a.y);
@@ -91,8 +94,13 @@ ProcessNoise defaultProcessNoise(
             dTheta += 2.0 * std::numbers::pi;
         qOmega.add(dTheta / dt);
     }
+    // The third parameter: var ω where the model takes it from the truth (and, harmlessly, for models
+    // without one), its registry default otherwise.
+    const double third = !info.third || info.third->fromTruthTurnRate
+        ? floored(qOmega.variance(), kProcessNoiseFloor)
+        : info.third->defaultValue;
     return ProcessNoise { floored(qx.variance(), kProcessNoiseFloor),
-        floored(qy.variance(), kProcessNoiseFloor), floored(qOmega.variance(), kProcessNoiseFloor) };
+        floored(qy.variance(), kProcessNoiseFloor), third };
 }
 
 QString measurementNoisePresetName(MeasurementNoisePreset preset)

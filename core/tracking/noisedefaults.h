@@ -25,8 +25,10 @@ inline constexpr double kMinSpeedForHeading = 0.5;
 //   a_k = (v_k+1 − v_k)/(τ_k+1 − τ_k);
 //   ω_k = wrap(θ_k+1 − θ_k)/(τ_k+1 − τ_k), θ = atan2(vy, vx), wrap to (−π, π] (= unwrapping), only
 //         where both speeds are >= kMinSpeedForHeading.
-// Variances are sample variances (N−1, as the statistics of §4). CV: q = (var vx, var vy);
-// CA: (var ax, var ay); CT: (var vx, var vy). qOmega = var ω for every model (only CT uses it).
+// Variances are sample variances (N−1, as the statistics of §4). q = (var vx, var vy) for the models
+// whose registry entry says TruthNoise::VelocityVariance (CV, CT), (var ax, var ay) for
+// AccelerationVariance (CA). third = var ω, unless the model's third parameter is not a turn-rate
+// noise (then its registry default).
 // Each component is floored at kProcessNoiseFloor. t, x, y must have the same length (the shortest
 // is used otherwise).
 ProcessNoise defaultProcessNoise(

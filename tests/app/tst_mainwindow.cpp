@@ -267,8 +267,8 @@ private slots:
         emit combo->activated(ca);
         QCoreApplication::processEvents();
         const SegmentResult &after = m_document->run()->result.segments[std::size_t(s3)];
-        QCOMPARE(m_document->project().segments[std::size_t(s3)].model, SegmentModel::CA);
-        QCOMPARE(after.model, SegmentModel::CA);
+        QCOMPARE(m_document->project().segments[std::size_t(s3)].model, MotionModel::CA);
+        QCOMPARE(after.model, MotionModel::CA);
         QVERIFY(after.filtered());
         QVERIFY(after.ekfClean.mean != before.mean);
         QCOMPARE(view->model()->data(index).toString(), QStringLiteral("CA"));

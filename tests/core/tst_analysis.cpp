@@ -81,7 +81,7 @@ void TestAnalysis::truthKinematicsOfConstantAcceleration()
     s.name = QStringLiteral("S1");
     s.startS = 4.0;
     s.endS = 14.0;
-    s.model = SegmentModel::CA;
+    s.model = MotionModel::CA;
     project.segments.push_back(s);
     const AnalysisResult r = analyze(data, project);
     QCOMPARE(r.segments.size(), std::size_t(1));
@@ -207,10 +207,10 @@ void TestAnalysis::immRunsOverTheWholeFlight()
         if (p.segment < 0)
             continue;
         const SegmentModel model = b.segments[std::size_t(p.segment)].model;
-        if (model == SegmentModel::CT) {
+        if (model == MotionModel::CT) {
             ctOnTurns += p.immProbability[2];
             ++turns;
-        } else if (model == SegmentModel::CV) {
+        } else if (model == MotionModel::CV) {
             ctOnLegs += p.immProbability[2];
             ++legs;
         }

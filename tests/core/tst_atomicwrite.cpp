@@ -196,7 +196,7 @@ private slots:
         const QByteArray saved = readAll(path);
         QVERIFY(loadProject(path));
         fs.fill();
-        p.segments.push_back({ QStringLiteral("S1"), 0, 10, SegmentModel::CV, {}, {}, {} });
+        p.segments.push_back({ QStringLiteral("S1"), 0, 10, MotionModel::CV, {}, {}, {} });
         const Status s = saveProject(p, path);
         QVERIFY2(!s, "Save onto a full disk reported success");
         QCOMPARE(readAll(path), saved);

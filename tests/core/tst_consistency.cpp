@@ -94,7 +94,7 @@ private:
                 for (int c = 0; c < order; ++c)
                     Q(i + 2 * r, i + 2 * c) = qi[i] * block(r, c);
         if (m_model == MotionModel::CT)
-            Q(4, 4) = cont ? m_q.qOmega * T : m_q.qOmega * T * T;
+            Q(4, 4) = cont ? m_q.third * T : m_q.third * T * T;
         return Q;
     }
 
@@ -235,7 +235,7 @@ private slots:
         if (model == MotionModel::CT) {
             // See the file comment: the EKF is only consistent where its linearisation holds.
             settings.init.sigmaOmega = 0.05;
-            settings.q.qOmega = 1e-4;
+            settings.q.third = 1e-4;
         }
         QVERIFY(!validate(settings));
         const Simulator sim(model, convention, settings.q);

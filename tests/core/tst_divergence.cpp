@@ -263,7 +263,7 @@ private slots:
         QVERIFY(project);
         // Make every CT segment's q absurdly loose in ω so that the raw runs spin off.
         for (Segment &s : project->segments)
-            if (s.model == SegmentModel::CT)
+            if (s.model == MotionModel::CT)
                 s.q = ProcessNoise { 0.5, 0.5, 5.0 };
         Expected<AnalysisRun> plain = runAnalysis(*project);
         QVERIFY(plain);

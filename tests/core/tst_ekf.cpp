@@ -141,7 +141,7 @@ private:
                 for (int c = 0; c < block.cols(); ++c)
                     Q(i + 2 * r, i + 2 * c) = qi[i] * block(r, c);
         if (m_model == MotionModel::CT)
-            Q(4, 4) = cont ? m_q.qOmega * T : m_q.qOmega * T * T;
+            Q(4, 4) = cont ? m_q.third * T : m_q.third * T * T;
         return Q;
     }
 

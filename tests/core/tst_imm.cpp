@@ -58,7 +58,6 @@ double rmse(const std::vector<P> &est, const Flight &f)
     return std::sqrt(sse / double(est.size()));
 }
 
-
 // CV → CT → CA legs and back (30 s straight, 30 s turning at ±0.2 rad/s, 10 s accelerating at
 // ±1.5 m/s², …) sampled at 1 Hz with σ = 5 m, the RF system's rate and a clean RF error. Positions
 // integrated in 100 sub-steps per sample.
@@ -101,8 +100,8 @@ LegFlight simulateLegs(std::mt19937_64 &rng)
 struct Switching
 {
     double meanDelay = 0; // s from a switch until the new mode's probability first exceeds 0.8
-    double delayInto[kImmModes] {};
-    double meanTrue[kImmModes] {}; // mean probability of the true mode, per true mode
+    double delayInto[kMotionModelCount] {};
+    double meanTrue[kMotionModelCount] {}; // mean probability of the true mode, per true mode
 };
 
 // A switch the IMM never recognises counts as the whole leg.
@@ -110,7 +109,7 @@ Switching measureSwitching(const ImmSettings &settings, int flights)
 {
     std::mt19937_64 rng(4242);
     Switching out;
-    int switches = 0, into[kImmModes] {}, points[kImmModes] {};
+    int switches = 0, into[kMotionModelCount] {}, points[kMotionModelCount] {};
     std::vector<ImmPoint> imm;
     for (int run = 0; run < flights; ++run) {
         const LegFlight f = simulateLegs(rng);
@@ -132,7 +131,7 @@ Switching measureSwitching(const ImmSettings &settings, int flights)
         }
     }
     out.meanDelay /= switches;
-    for (int m = 0; m < kImmModes; ++m) {
+    for (int m = 0; m < kMotionModelCount; ++m) {
         out.delayInto[m] /= into[m];
         out.meanTrue[m] /= points[m];
     }
@@ -156,7 +155,7 @@ private slots:
         double sumCt = 0, sumCtStraight = 0;
         int turnPoints = 0, ctLargest = 0, straightPoints = 0;
         double immSse = 0, worstSse = 0;
-        std::array<double, kImmModes> singleSse {};
+        std::array<double, kMotionModelCount> singleSse {};
         std::vector<ImmPoint> imm;
         std::vector<FilterPoint> single;
         const int flights = 20;
@@ -238,7 +237,7 @@ private slots:
     {
         ImmSettings s;
         QVERIFY(!validate(s));
-        s.q[int(MotionModel::CT)].qOmega = 0;
+        s.q[int(MotionModel::CT)].third = 0;
         QCOMPARE(validate(s).value_or(QString()),
             QStringLiteral("imm (CT): q.omega must be a positive finite number, got 0"));
         s = ImmSettings {};

@@ -119,7 +119,7 @@ private slots:
         // CT = CV block plus q_ω·T (continuous) or q_ω·T² (discrete) on ω.
         Eigen::Matrix<double, 5, 5> ct = Eigen::Matrix<double, 5, 5>::Zero();
         ct.topLeftCorner<4, 4>() = cv;
-        ct(4, 4) = cont ? q.qOmega * T : q.qOmega * T2;
+        ct(4, 4) = cont ? q.third * T : q.third * T2;
         VERIFY_NEAR(CtModel::Q(T, q, convention), ct, 1e-15);
 
         // CA, state [x y vx vy ax ay]: per axis i the 3×3 block on (i, i+2, i+4).

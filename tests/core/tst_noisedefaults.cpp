@@ -39,7 +39,7 @@ private slots:
         const ProcessNoise cv = defaultProcessNoise(MotionModel::CV, t, x, y);
         QVERIFY(near(cv.qx, 100));
         QVERIFY(near(cv.qy, 100.0 / 3));
-        QVERIFY(near(cv.qOmega, varOmega));
+        QVERIFY(near(cv.third, varOmega));
 
         const ProcessNoise ca = defaultProcessNoise(MotionModel::CA, t, x, y);
         QCOMPARE(ca.qx, kProcessNoiseFloor);
@@ -48,7 +48,7 @@ private slots:
         const ProcessNoise ct = defaultProcessNoise(MotionModel::CT, t, x, y);
         QVERIFY(near(ct.qx, 100));
         QVERIFY(near(ct.qy, 100.0 / 3));
-        QVERIFY(near(ct.qOmega, varOmega));
+        QVERIFY(near(ct.third, varOmega));
     }
 
     // Flying west with a small north/south wiggle: headings ±(π − atan 0.1) straddle ±π. Unwrapped, the
@@ -57,7 +57,7 @@ private slots:
     {
         const double t[] = { 0, 1, 2, 3 }, x[] = { 0, -10, -20, -30 }, y[] = { 0, 1, 0, 1 };
         const ProcessNoise ct = defaultProcessNoise(MotionModel::CT, t, x, y);
-        QVERIFY(near(ct.qOmega, 2 * std::pow(2 * std::atan(0.1), 2)));
+        QVERIFY(near(ct.third, 2 * std::pow(2 * std::atan(0.1), 2)));
     }
 
     // Hovering (speed below kMinSpeedForHeading) gives no turn-rate samples; too little data gives the
@@ -65,11 +65,11 @@ private slots:
     void degenerateTracks()
     {
         const double t[] = { 0, 1, 2, 3 }, x[] = { 0, 0.1, 0.0, 0.1 }, y[] = { 0, 0.1, 0.2, 0.1 };
-        QCOMPARE(defaultProcessNoise(MotionModel::CT, t, x, y).qOmega, kProcessNoiseFloor);
+        QCOMPARE(defaultProcessNoise(MotionModel::CT, t, x, y).third, kProcessNoiseFloor);
         const ProcessNoise none = defaultProcessNoise(MotionModel::CV, {}, {}, {});
         QCOMPARE(none.qx, kProcessNoiseFloor);
         QCOMPARE(none.qy, kProcessNoiseFloor);
-        QCOMPARE(none.qOmega, kProcessNoiseFloor);
+        QCOMPARE(none.third, kProcessNoiseFloor);
         const double t1[] = { 5 }, x1[] = { 1 }, y1[] = { 2 };
         QCOMPARE(defaultProcessNoise(MotionModel::CA, t1, x1, y1).qy, kProcessNoiseFloor);
     }
@@ -153,7 +153,7 @@ private slots:
         QFETCH(QString, message);
         FilterSettings s;
         s.model = MotionModel(model);
-        double *fields[] = { &s.q.qx, &s.q.qy, &s.q.qOmega, &s.r.rx, &s.r.ry, &s.init.sigmaV, &s.init.sigmaA,
+        double *fields[] = { &s.q.qx, &s.q.qy, &s.q.third, &s.r.rx, &s.r.ry, &s.init.sigmaV, &s.init.sigmaA,
             &s.init.sigmaOmega, &s.gating.probability };
         if (field >= 0 && field < 9) {
             *fields[field] = value;

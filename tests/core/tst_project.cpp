@@ -54,9 +54,9 @@ private slots:
         QVERIFY(p->filter.imm.enabled);
         QCOMPARE(p->filter.imm.pStay, 0.9);
         QCOMPARE(int(p->segments.size()), 2);
-        QCOMPARE(p->segments[0].model, SegmentModel::CT);
+        QCOMPARE(p->segments[0].model, MotionModel::CT);
         QVERIFY(p->segments[0].q);
-        QCOMPARE(p->segments[0].q->qOmega, 0.01);
+        QCOMPARE(p->segments[0].q->third, 0.01);
         QCOMPARE(p->segments[0].r->ry, 60.0);
         QCOMPARE(p->segments[1].model, SegmentModel::Excluded);
         QVERIFY(!p->segments[1].q);

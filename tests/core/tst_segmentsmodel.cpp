@@ -24,8 +24,8 @@ Segment makeSegment(const QString &name, double start, double end, SegmentModel 
 std::vector<Segment> threeSegments()
 {
     return { makeSegment(QStringLiteral("take-off"), 0, 9.999, SegmentModel::Excluded),
-        makeSegment(QStringLiteral("S1"), 10, 19.999, SegmentModel::CT),
-        makeSegment(QStringLiteral("S2"), 20, 30, SegmentModel::CV) };
+        makeSegment(QStringLiteral("S1"), 10, 19.999, MotionModel::CT),
+        makeSegment(QStringLiteral("S2"), 20, 30, MotionModel::CV) };
 }
 
 // A result with 31 points at t = 0..30 s, matching the segments above.
@@ -119,7 +119,7 @@ private slots:
         QVERIFY(model.setData(model.index(2, SegmentsModel::ModelColumn), QStringLiteral("ca")));
         QCOMPARE(calls, 1);
         QCOMPARE(receivedRow, 2);
-        QCOMPARE(received.model, SegmentModel::CA);
+        QCOMPARE(received.model, MotionModel::CA);
         QVERIFY(model.setData(model.index(2, SegmentsModel::QColumn), QStringLiteral("1.5; 2")));
         QVERIFY(received.q.has_value());
         QCOMPARE(received.q->qx, 1.5);
@@ -128,7 +128,7 @@ private slots:
         QCOMPARE(received.r->rx, 30.0);
         QCOMPARE(received.r->ry, 35.0);
         // The model's own copy is untouched: the handler's owner updates it.
-        QCOMPARE(model.segments()[2].model, SegmentModel::CV);
+        QCOMPARE(model.segments()[2].model, MotionModel::CV);
     }
 
     void editsWithoutHandlerChangeTheCopy()

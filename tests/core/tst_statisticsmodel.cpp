@@ -42,10 +42,10 @@ std::shared_ptr<AnalysisResult> sampleResult()
     auto r = std::make_shared<AnalysisResult>();
     r->segments.push_back(segment(QStringLiteral("take-off"), SegmentModel::Excluded, 12, {}, {}));
     r->segments.push_back(segment(
-        QStringLiteral("S1"), SegmentModel::CT, 20, stats(20, 1, 30, 9, 5, 10), stats(20, 2, 20, 7, 6, 8)));
-    r->segments.push_back(segment(QStringLiteral("S2"), SegmentModel::CV, 15, stats(15, 0.5, 25, 8, 4, 9),
+        QStringLiteral("S1"), MotionModel::CT, 20, stats(20, 1, 30, 9, 5, 10), stats(20, 2, 20, 7, 6, 8)));
+    r->segments.push_back(segment(QStringLiteral("S2"), MotionModel::CV, 15, stats(15, 0.5, 25, 8, 4, 9),
         stats(15, 0.4, 28, 8.5, 3, 9.5)));
-    r->segments.push_back(segment(QStringLiteral("empty"), SegmentModel::CV, 0, {}, {}));
+    r->segments.push_back(segment(QStringLiteral("empty"), MotionModel::CV, 0, {}, {}));
     r->rfClean = stats(35, 0.5, 30, 8.6, 4.6, 9.6);
     r->ekfClean = stats(35, 0.4, 28, 7.6, 4.8, 8.6);
     r->rfRaw = stats(48, 0.5, 170, 22, 32, 37); // every paired point: take-off included

@@ -38,7 +38,7 @@ AnalysisResult syntheticResult()
     const QStringList names { QStringLiteral("S_1 & 50% $#{}"), QStringLiteral("=HYPERLINK(\"x\")"),
         QStringLiteral("-2+3"), QStringLiteral("@sum"), QStringLiteral("a\\b~c^d<e>|f") };
     const SegmentModel models[]
-        = { SegmentModel::CT, SegmentModel::CA, SegmentModel::CV, SegmentModel::CV, SegmentModel::CA };
+        = { MotionModel::CT, MotionModel::CA, MotionModel::CV, MotionModel::CV, MotionModel::CA };
     for (int i = 0; i < names.size(); ++i) {
         SegmentResult s;
         s.segment.name = names[i];

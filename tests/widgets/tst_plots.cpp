@@ -85,11 +85,11 @@ void TestPlots::initTestCase()
 
 void TestPlots::segmentColours()
 {
-    QCOMPARE(segmentModelColor(SegmentModel::CT), QColor(0xFD, 0x68, 0x64));
-    QCOMPARE(segmentModelColor(SegmentModel::CA), QColor(0x67, 0xFD, 0x9A));
-    QCOMPARE(segmentModelColor(SegmentModel::CV), QColor(0xFF, 0xFE, 0x65));
+    QCOMPARE(segmentModelColor(MotionModel::CT), QColor(0xFD, 0x68, 0x64));
+    QCOMPARE(segmentModelColor(MotionModel::CA), QColor(0x67, 0xFD, 0x9A));
+    QCOMPARE(segmentModelColor(MotionModel::CV), QColor(0xFF, 0xFE, 0x65));
     QCOMPARE(segmentModelColor(SegmentModel::Excluded), QColor(Qt::white));
-    QVERIFY(segmentBandColor(SegmentModel::CV).alpha() < 255);
+    QVERIFY(segmentBandColor(MotionModel::CV).alpha() < 255);
 }
 
 void TestPlots::truthSpeedOfUniformCircle()
@@ -462,7 +462,7 @@ void TestPlots::segmentGridHasOnePanelPerSegment()
     QCOMPARE(segmentGridColumns(11, 3), 3);
     SegmentResult s;
     s.segment.name = QStringLiteral("S4");
-    s.model = SegmentModel::CA;
+    s.model = MotionModel::CA;
     s.firstPoint = 40;
     s.lastPoint = 51;
     QCOMPARE(segmentPanelTitle(s), QStringLiteral("S4 · CA · k 41–52"));

@@ -1,6 +1,7 @@
 #include "panels/inspectorpanel.h"
 
 #include "document/document.h"
+#include "tracking/modelregistry.h"
 
 #include <QDateTime>
 #include <QLabel>
@@ -82,12 +83,16 @@ void InspectorPanel::update()
         row(tr("IMM raw / clean error"),
             metres(p.immRawError) + QStringLiteral(" / ")
                 + (p.immClean ? metres(p.immCleanError) : QStringLiteral("–")));
-    if (std::isfinite(p.immProbability[0]))
-        row(tr("IMM P(CV / CA / CT)"),
-            QStringLiteral("%1 / %2 / %3")
-                .arg(p.immProbability[0], 0, 'f', 2)
-                .arg(p.immProbability[1], 0, 'f', 2)
-                .arg(p.immProbability[2], 0, 'f', 2));
+    if (std::isfinite(p.immProbability[0])) {
+        QStringList names, values;
+        for (const ModelInfo &m : motionModels()) {
+            if (!m.inImm)
+                continue;
+            names << QLatin1String(m.name);
+            values << QString::number(p.immProbability[std::size_t(m.id)], 'f', 2);
+        }
+        row(tr("IMM P(%1)").arg(names.join(QStringLiteral(" / "))), values.join(QStringLiteral(" / ")));
+    }
     if (p.ekfGated) {
         row(tr("EKF gated error"), metres(p.ekfGatedError));
         row(tr("gated"), p.gated ? tr("yes: the gate rejected it") : tr("no"));

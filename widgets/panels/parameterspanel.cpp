@@ -7,9 +7,11 @@
 #include "document/setfilterconfigcommand.h"
 #include "document/setthresholdcommand.h"
 #include "panels/logspinbox.h"
+#include "tracking/modelregistry.h"
 
 #include <QCheckBox>
 #include <QComboBox>
+#include <QCoreApplication>
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QLabel>
@@ -29,14 +31,14 @@ enum SettingKey
     OffsetKey = 1
 };
 
-QString processNoiseUnit(SegmentModel model, NoiseConvention noise, bool omega)
+// The unit suffix of q.x / q.y (third = false) or of the model's third parameter, from the registry.
+QString processNoiseUnit(SegmentModel model, NoiseConvention noise, bool third)
 {
-    const bool continuous = noise == NoiseConvention::Continuous;
-    if (omega)
-        return continuous ? QStringLiteral(" rad²/s³") : QStringLiteral(" rad²/s⁴");
-    if (model == SegmentModel::CA)
-        return continuous ? QStringLiteral(" m²/s⁵") : QStringLiteral(" m²/s⁶");
-    return continuous ? QStringLiteral(" m²/s³") : QStringLiteral(" m²/s⁴");
+    const ModelInfo *info = modelInfo(model);
+    if (!info)
+        return {};
+    const QString unit = third ? info->thirdUnit(noise) : info->qUnit(noise);
+    return unit.isEmpty() ? QString() : QLatin1Char(' ') + unit;
 }
 
 // An empty field: no value at all (not the minimum, not "0"), and no unit either.
@@ -61,7 +63,7 @@ ParametersPanel::ParametersPanel(Document *document, QWidget *parent)
     : QWidget(parent)
     , m_document(document)
     , m_segmentBox(new QGroupBox(tr("Segment"), this))
-    , m_qOmegaLabel(new QLabel(tr("q ω"), this))
+    , m_thirdLabel(new QLabel(this))
     , m_qFromData(new QCheckBox(tr("q from truth (default)"), this))
     , m_rFromData(new QCheckBox(tr("r from clean errors (default)"), this))
     , m_estimate(new QPushButton(tr("Estimate from truth"), this))
@@ -73,7 +75,7 @@ ParametersPanel::ParametersPanel(Document *document, QWidget *parent)
     , m_imm(new QCheckBox(tr("IMM over CV/CA/CT (whole flight)"), this))
     , m_noise(new QComboBox(this))
 {
-    const char *names[] = { "qx", "qy", "qOmega", "rx", "ry" };
+    const char *names[] = { "qx", "qy", "qThird", "rx", "ry" };
     for (int i = 0; i < 5; ++i) {
         m_spins[i] = new LogSpinBox(this);
         m_spins[i]->setObjectName(QString::fromLatin1(names[i]));
@@ -92,7 +94,7 @@ ParametersPanel::ParametersPanel(Document *document, QWidget *parent)
     auto *segmentForm = new QFormLayout(m_segmentBox);
     segmentForm->addRow(tr("q x"), m_spins[Qx]);
     segmentForm->addRow(tr("q y"), m_spins[Qy]);
-    segmentForm->addRow(m_qOmegaLabel, m_spins[QOmega]);
+    segmentForm->addRow(m_thirdLabel, m_spins[Third]);
     segmentForm->addRow(m_qFromData);
     segmentForm->addRow(tr("r x"), m_spins[Rx]);
     segmentForm->addRow(tr("r y"), m_spins[Ry]);
@@ -257,13 +259,22 @@ void ParametersPanel::syncFromDocument()
     const bool hasR = seg.r || fromRun;
     for (Field f : { Qx, Qy })
         m_spins[f]->setSuffix(processNoiseUnit(seg.model, project.filter.noise, false));
-    m_spins[QOmega]->setSuffix(processNoiseUnit(seg.model, project.filter.noise, true));
+    m_spins[Third]->setSuffix(processNoiseUnit(seg.model, project.filter.noise, true));
+    // The model's third q parameter (CT's q ω, …), its label and range from the registry.
+    const ModelParameter *third = thirdParameter(seg.model);
+    m_spins[Third]->setVisible(third);
+    m_thirdLabel->setVisible(third);
+    if (third) {
+        m_thirdLabel->setText(QCoreApplication::translate("MotionModel", third->label));
+        QSignalBlocker block(m_spins[Third]);
+        m_spins[Third]->setRange(third->minimum > 0 ? third->minimum : 1e-6, third->maximum);
+    }
     if (hasQ) {
         m_spins[Qx]->setValue(q.qx);
         m_spins[Qy]->setValue(q.qy);
-        m_spins[QOmega]->setValue(q.qOmega);
+        m_spins[Third]->setValue(q.third);
     } else {
-        for (Field f : { Qx, Qy, QOmega })
+        for (Field f : { Qx, Qy, Third })
             showNothing(m_spins[f]);
     }
     if (hasR) {
@@ -273,9 +284,6 @@ void ParametersPanel::syncFromDocument()
         for (Field f : { Rx, Ry })
             showNothing(m_spins[f]);
     }
-    const bool ct = seg.model == SegmentModel::CT;
-    m_spins[QOmega]->setVisible(ct);
-    m_qOmegaLabel->setVisible(ct);
     m_qFromData->setChecked(!seg.q);
     m_rFromData->setChecked(!seg.r);
 }
@@ -287,9 +295,12 @@ void ParametersPanel::editField(Field field, double value)
         return;
     Segment seg = m_document->project().segments[std::size_t(index)];
     // The box shows the effective value: an edit turns the defaults into explicit numbers.
-    ProcessNoise q { m_spins[Qx]->value(), m_spins[Qy]->value(), m_spins[QOmega]->value() };
+    ProcessNoise q { m_spins[Qx]->value(), m_spins[Qy]->value(), m_spins[Third]->value() };
     MeasurementNoise r { m_spins[Rx]->value(), m_spins[Ry]->value() };
-    static const char *const labels[] = { "q x", "q y", "q ω", "r x", "r y" };
+    const ModelParameter *third = thirdParameter(seg.model);
+    const QString labels[] = { QStringLiteral("q x"), QStringLiteral("q y"),
+        third ? QCoreApplication::translate("MotionModel", third->label) : QString(), QStringLiteral("r x"),
+        QStringLiteral("r y") };
     switch (field) {
     case Qx:
         q.qx = value;
@@ -299,8 +310,8 @@ void ParametersPanel::editField(Field field, double value)
         q.qy = value;
         seg.q = q;
         break;
-    case QOmega:
-        q.qOmega = value;
+    case Third:
+        q.third = value;
         seg.q = q;
         break;
     case Rx:
@@ -312,8 +323,8 @@ void ParametersPanel::editField(Field field, double value)
         seg.r = r;
         break;
     }
-    m_document->undoStack()->push(new EditSegmentCommand(m_document, index, seg,
-        tr("Change %1 of %2").arg(QString::fromUtf8(labels[field]), seg.name), int(field)));
+    m_document->undoStack()->push(new EditSegmentCommand(
+        m_document, index, seg, tr("Change %1 of %2").arg(labels[field], seg.name), int(field)));
 }
 
 void ParametersPanel::setFromData(bool q, bool fromData)
@@ -325,7 +336,7 @@ void ParametersPanel::setFromData(bool q, bool fromData)
     if (q)
         seg.q = fromData ? std::nullopt
                          : std::optional<ProcessNoise>(
-                             { m_spins[Qx]->value(), m_spins[Qy]->value(), m_spins[QOmega]->value() });
+                             { m_spins[Qx]->value(), m_spins[Qy]->value(), m_spins[Third]->value() });
     else
         seg.r = fromData ? std::nullopt
                          : std::optional<MeasurementNoise>({ m_spins[Rx]->value(), m_spins[Ry]->value() });

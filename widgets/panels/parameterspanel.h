@@ -31,7 +31,7 @@ public:
     {
         Qx,
         Qy,
-        QOmega,
+        Third, // the model's third q parameter (registry), hidden for models without one
         Rx,
         Ry
     };
@@ -55,7 +55,7 @@ private:
     Document *m_document;
     QGroupBox *m_segmentBox;
     LogSpinBox *m_spins[5];
-    QLabel *m_qOmegaLabel;
+    QLabel *m_thirdLabel;
     QCheckBox *m_qFromData;
     QCheckBox *m_rFromData;
     QPushButton *m_estimate;

@@ -1,6 +1,7 @@
 #include "panels/segmentmodeldelegate.h"
 
 #include "project/project.h"
+#include "tracking/modelregistry.h"
 
 #include <QComboBox>
 
@@ -10,8 +11,7 @@ QWidget *SegmentModelDelegate::createEditor(
     QWidget *parent, const QStyleOptionViewItem &, const QModelIndex &) const
 {
     auto *combo = new QComboBox(parent);
-    for (SegmentModel model :
-        { SegmentModel::CV, SegmentModel::CA, SegmentModel::CT, SegmentModel::Excluded })
+    for (SegmentModel model : segmentModelChoices())
         combo->addItem(segmentModelName(model));
     connect(combo, &QComboBox::activated, this, [this, combo] {
         auto *self = const_cast<SegmentModelDelegate *>(this);

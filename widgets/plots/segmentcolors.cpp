@@ -1,21 +1,14 @@
 #include "plots/segmentcolors.h"
 
+#include "tracking/modelregistry.h"
+
 namespace skytrace {
 
-// The paper's table cell colours (FD6864, 67FD9A, FFFE65), also used by tableexport's LaTeX.
+// The registry's colour of the model (the paper's table cells), white for excluded segments.
 QColor segmentModelColor(SegmentModel model)
 {
-    switch (model) {
-    case SegmentModel::CT:
-        return QColor(0xFD, 0x68, 0x64);
-    case SegmentModel::CA:
-        return QColor(0x67, 0xFD, 0x9A);
-    case SegmentModel::CV:
-        return QColor(0xFF, 0xFE, 0x65);
-    case SegmentModel::Excluded:
-        break;
-    }
-    return QColor(Qt::white);
+    const ModelInfo *info = modelInfo(model);
+    return info ? QColor(QRgb(info->colour)) : QColor(Qt::white);
 }
 
 QColor segmentBandColor(SegmentModel model)

@@ -4,6 +4,7 @@
 #include "plots/segmentcolors.h"
 
 #include "data/track.h"
+#include "tracking/modelregistry.h"
 
 #include "plots/qcpinclude.h"
 
@@ -49,14 +50,10 @@ void addImmProbabilities(
     pa->setTickLabels(true);
     pa->setLabel(QStringLiteral("IMM mode probability"));
     pa->setRange(0, 1.0 / 0.97);
-    const struct
-    {
-        SegmentModel model;
-        const char *name;
-        const char *label;
-    } modes[] = { { SegmentModel::CV, "immCV", "P(CV)" }, { SegmentModel::CA, "immCA", "P(CA)" },
-        { SegmentModel::CT, "immCT", "P(CT)" } };
-    for (std::size_t m = 0; m < 3; ++m) {
+    for (const ModelInfo &mode : motionModels()) {
+        if (!mode.inImm)
+            continue;
+        const std::size_t m = std::size_t(mode.id);
         QVector<double> t, p;
         for (const PointResult &point : result.points)
             if (std::isfinite(point.immProbability[m])) {
@@ -64,10 +61,10 @@ void addImmProbabilities(
                 p.push_back(point.immProbability[m]);
             }
         QCPGraph *graph = plot->addGraph(xa, pa);
-        graph->setObjectName(QLatin1String(modes[m].name));
-        graph->setName(QLatin1String(modes[m].label));
+        graph->setObjectName(QStringLiteral("imm") + QLatin1String(mode.name));
+        graph->setName(QStringLiteral("P(%1)").arg(QLatin1String(mode.name)));
         // The model's band colour, darkened to read as a line on its own band.
-        graph->setPen(QPen(segmentModelColor(modes[m].model).darker(170), style.lineWidth * 0.9));
+        graph->setPen(QPen(segmentModelColor(mode.id).darker(170), style.lineWidth * 0.9));
         graph->setData(t, p, true);
         graph->setAntialiased(true);
     }

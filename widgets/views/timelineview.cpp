@@ -8,6 +8,7 @@
 #include "document/renumbersegmentscommand.h"
 #include "document/splitsegmentcommand.h"
 #include "plots/speedplot.h"
+#include "tracking/modelregistry.h"
 #include "views/plotnavigation.h"
 
 #include "views/customplot.h"
@@ -114,7 +115,7 @@ bool TimelineView::showsSameAs(const AnalysisRun &run) const
         return false;
     if (run.project.filter.imm.enabled)
         for (std::size_t i = 0; i < p.size(); ++i)
-            for (std::size_t m = 0; m < 3; ++m) {
+            for (std::size_t m = 0; m < p[i].immProbability.size(); ++m) {
                 const double x = p[i].immProbability[m], y = q[i].immProbability[m];
                 if (x != y && !(std::isnan(x) && std::isnan(y)))
                     return false;
@@ -324,7 +325,7 @@ void TimelineView::splitAtCursor()
 void TimelineView::setModel(int segment, int model)
 {
     Segment seg = m_document->project().segments.at(std::size_t(segment));
-    seg.model = SegmentModel(model);
+    seg.model = SegmentModel::fromIndex(model);
     m_document->undoStack()->push(new EditSegmentCommand(
         m_document, segment, seg, tr("Set %1 to %2").arg(seg.name, segmentModelName(seg.model))));
 }
@@ -337,19 +338,12 @@ void TimelineView::showContextMenu(const QPoint &pos, const QPoint &globalPos)
     if (index >= 0) {
         const Segment &seg = m_document->project().segments[std::size_t(index)];
         menu.addSection(seg.name);
-        const struct
-        {
-            SegmentModel model;
-            QString text;
-        } models[] = { { SegmentModel::CV, tr("Constant velocity (CV)") },
-            { SegmentModel::CA, tr("Constant acceleration (CA)") },
-            { SegmentModel::CT, tr("Coordinated turn (CT)") }, { SegmentModel::Excluded, tr("Exclude") } };
-        for (const auto &m : models) {
-            QAction *action = menu.addAction(m.text);
+        for (const SegmentModel m : segmentModelChoices()) {
+            QAction *action = menu.addAction(segmentModelTitle(m));
             action->setCheckable(true);
-            action->setChecked(seg.model == m.model);
+            action->setChecked(seg.model == m);
             connect(action, &QAction::triggered, this,
-                [this, index, model = int(m.model)] { setModel(index, model); });
+                [this, index, model = m.index()] { setModel(index, model); });
         }
         menu.addSeparator();
         QAction *split = menu.addAction(tr("Split here"));

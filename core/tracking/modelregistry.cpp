@@ -1,0 +1,128 @@
+#include "tracking/modelregistry.h"
+
+#include "tracking/camodel.h"
+#include "tracking/ctmodel.h"
+#include "tracking/cvmodel.h"
+#include "tracking/immmode.h"
+#include "tracking/segmentfilterimpl.h"
+
+#include <QCoreApplication>
+#include <QStringList>
+
+#include <algorithm>
+#include <array>
+
+namespace skytrace {
+
+namespace {
+
+template<typename Model>
+std::unique_ptr<ImmMode> makeMode(
+    const ProcessNoise &q, NoiseConvention noise, const MeasurementNoise &r, const FilterInit &init)
+{
+    return std::make_unique<ImmModeFor<Model>>(q, noise, r, init);
+}
+
+// The parts of an entry that come from the model's type.
+template<typename Model>
+constexpr std::span<const int> commonIndexOf() noexcept
+{
+    return { Model::kCommonIndex.data(), Model::kCommonIndex.size() };
+}
+
+// One entry per model, in MotionModel order (checked below). Colours: the paper's table cells.
+constexpr std::array<ModelInfo, kMotionModelCount> kModels { {
+    { MotionModel::CV, "CV", QT_TRANSLATE_NOOP("MotionModel", "Constant velocity (CV)"),
+        commonIndexOf<tracking::CvModel>(), "m²/s³", "m²/s⁴", std::nullopt, false, false,
+        TruthNoise::VelocityVariance, 0xFFFE65, ProcessNoise { 0.01, 0.01, 0.0 }, true,
+        &tracking::runModel<tracking::CvModel>, &makeMode<tracking::CvModel> },
+    { MotionModel::CA, "CA", QT_TRANSLATE_NOOP("MotionModel", "Constant acceleration (CA)"),
+        commonIndexOf<tracking::CaModel>(), "m²/s⁵", "m²/s⁶", std::nullopt, true, false,
+        TruthNoise::AccelerationVariance, 0x67FD9A, ProcessNoise { 10.0, 10.0, 0.0 }, true,
+        &tracking::runModel<tracking::CaModel>, &makeMode<tracking::CaModel> },
+    { MotionModel::CT, "CT", QT_TRANSLATE_NOOP("MotionModel", "Coordinated turn (CT)"),
+        commonIndexOf<tracking::CtModel>(), "m²/s³", "m²/s⁴",
+        ModelParameter { "omega", QT_TRANSLATE_NOOP("MotionModel", "q ω"), "rad²/s³", "rad²/s⁴", 0.01, 1e-6,
+            1e4, 6, true },
+        false, true, TruthNoise::VelocityVariance, 0xFD6864, ProcessNoise { 0.001, 0.001, 0.001 }, true,
+        &tracking::runModel<tracking::CtModel>, &makeMode<tracking::CtModel> },
+} };
+
+constexpr bool inOrder()
+{
+    for (int i = 0; i < kMotionModelCount; ++i)
+        if (int(kModels[std::size_t(i)].id) != i)
+            return false;
+    return true;
+}
+static_assert(inOrder(), "kModels must list the models in MotionModel order");
+
+} // namespace
+
+bool ModelInfo::has(CommonComponent component) const noexcept
+{
+    return std::find(commonIndex.begin(), commonIndex.end(), int(component)) != commonIndex.end();
+}
+
+QString ModelInfo::qUnit(NoiseConvention convention) const
+{
+    return QString::fromUtf8(convention == NoiseConvention::Continuous ? qUnitContinuous : qUnitDiscrete);
+}
+
+QString ModelInfo::thirdUnit(NoiseConvention convention) const
+{
+    if (!third)
+        return {};
+    return QString::fromUtf8(
+        convention == NoiseConvention::Continuous ? third->unitContinuous : third->unitDiscrete);
+}
+
+std::span<const ModelInfo> motionModels() noexcept
+{
+    static_assert(std::size(kModels) == std::size_t(kMotionModelCount));
+    return kModels;
+}
+
+const ModelInfo &modelInfo(MotionModel model) noexcept
+{
+    const int i = std::clamp(int(model), 0, kMotionModelCount - 1);
+    return kModels[std::size_t(i)];
+}
+
+const ModelInfo *modelInfo(SegmentModel model) noexcept
+{
+    const auto m = model.motion();
+    return m ? &modelInfo(*m) : nullptr;
+}
+
+const ModelParameter *thirdParameter(SegmentModel model) noexcept
+{
+    const ModelInfo *info = modelInfo(model);
+    return info && info->third ? &*info->third : nullptr;
+}
+
+QString motionModelNames()
+{
+    QStringList names;
+    for (const ModelInfo &m : kModels)
+        names << QLatin1String(m.name);
+    return names.join(QStringLiteral(", "));
+}
+
+std::vector<SegmentModel> segmentModelChoices()
+{
+    std::vector<SegmentModel> out;
+    for (const ModelInfo &m : kModels)
+        out.push_back(m.id);
+    out.push_back(SegmentModel::Excluded);
+    return out;
+}
+
+QString segmentModelTitle(SegmentModel model)
+{
+    const ModelInfo *info = modelInfo(model);
+    return QCoreApplication::translate(
+        "MotionModel", info ? info->title : QT_TRANSLATE_NOOP("MotionModel", "Exclude"));
+}
+
+} // namespace skytrace
