@@ -39,7 +39,7 @@ struct CaModel
         return m;
     }
 
-    static State propagate(const State &s, double T, Matrix &jacobian) noexcept
+    static State propagate(const State &s, double T, const ProcessNoise &, Matrix &jacobian) noexcept
     {
         jacobian = F(s, T);
         return f(s, T);

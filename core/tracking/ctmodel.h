@@ -58,7 +58,7 @@ struct CtModel
 
     static Matrix F(const State &s, double T) noexcept { return jacobian(s, T, turnTerms(s(4), T)); }
 
-    static State propagate(const State &s, double T, Matrix &jac) noexcept
+    static State propagate(const State &s, double T, const ProcessNoise &, Matrix &jac) noexcept
     {
         const TurnTerms t = turnTerms(s(4), T);
         jac = jacobian(s, T, t);

@@ -35,8 +35,9 @@ struct CvModel
         return m;
     }
 
-    // f and F together (one evaluation of the shared terms; the EKF's predict uses this).
-    static State propagate(const State &s, double T, Matrix &jacobian) noexcept
+    // f and F together (one evaluation of the shared terms; the EKF's predict uses this). The process
+    // noise is passed for models whose transition depends on their parameters (Singer's τ).
+    static State propagate(const State &s, double T, const ProcessNoise &, Matrix &jacobian) noexcept
     {
         jacobian = F(s, T);
         return f(s, T);

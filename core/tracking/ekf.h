@@ -62,7 +62,7 @@ public:
             m_F.setIdentity();
             return;
         }
-        m_s = Model::propagate(m_s, T, m_F);
+        m_s = Model::propagate(m_s, T, m_q, m_F);
         Model::predictCovariance(m_P, m_F, T); // F P Fᵀ, exploiting F's sparsity
         m_P += Model::Q(T, m_q, m_convention);
         symmetrize();

@@ -189,7 +189,7 @@ private slots:
             }
             VERIFY_NEAR(CtModel::F(s, T), fd, 1e-6);
             CtModel::Matrix jac;
-            const CtModel::State viaPropagate = CtModel::propagate(s, T, jac);
+            const CtModel::State viaPropagate = CtModel::propagate(s, T, ProcessNoise {}, jac);
             VERIFY_NEAR(viaPropagate, CtModel::f(s, T), 0.0);
             VERIFY_NEAR(jac, CtModel::F(s, T), 0.0);
         }
