@@ -7,6 +7,8 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 
 DE = {
+    'Singer acceleration (Singer)': 'Singer-Beschleunigung (Singer)',
+    'τ (manoeuvre time)': 'τ (Manöverzeit)',
     '%1 — required': '%1 — erforderlich',
     '%1 — optional': '%1 — optional',
     'Simulate RF &Estimates…': 'RF-Schätzungen &simulieren…',

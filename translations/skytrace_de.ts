@@ -173,6 +173,14 @@
         <source>Exclude</source>
         <translation>Ausschließen</translation>
     </message>
+    <message>
+        <source>Singer acceleration (Singer)</source>
+        <translation>Singer-Beschleunigung (Singer)</translation>
+    </message>
+    <message>
+        <source>τ (manoeuvre time)</source>
+        <translation>τ (Manöverzeit)</translation>
+    </message>
 </context>
 <context>
     <name>MoveBoundaryCommand</name>

@@ -173,6 +173,14 @@
         <source>Exclude</source>
         <translation>排除</translation>
     </message>
+    <message>
+        <source>Singer acceleration (Singer)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>τ (manoeuvre time)</source>
+        <translation type="unfinished" />
+    </message>
 </context>
 <context>
     <name>MoveBoundaryCommand</name>

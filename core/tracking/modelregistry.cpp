@@ -5,6 +5,7 @@
 #include "tracking/cvmodel.h"
 #include "tracking/immmode.h"
 #include "tracking/segmentfilterimpl.h"
+#include "tracking/singermodel.h"
 
 #include <QCoreApplication>
 #include <QStringList>
@@ -46,6 +47,14 @@ constexpr std::array<ModelInfo, kMotionModelCount> kModels { {
             1e4, 6, true },
         false, true, TruthNoise::VelocityVariance, 0xFD6864, ProcessNoise { 0.001, 0.001, 0.001 }, true,
         &tracking::runModel<tracking::CtModel>, &makeMode<tracking::CtModel> },
+    // q = σ_m² (the acceleration's variance, from the truth like CA's q), third = τ. Not an IMM mode
+    // by default: it nests CA and CV, and a fourth mode would change the IMM's published numbers.
+    { MotionModel::Singer, "Singer", QT_TRANSLATE_NOOP("MotionModel", "Singer acceleration (Singer)"),
+        commonIndexOf<tracking::SingerModel>(), "m²/s⁴", "m²/s⁴",
+        ModelParameter { "tau", QT_TRANSLATE_NOOP("MotionModel", "τ (manoeuvre time)"), "s", "s", 20.0, 0.1,
+            1e4, 2, false },
+        true, false, TruthNoise::AccelerationVariance, 0x9DC3E6, ProcessNoise { 1.0, 1.0, 20.0 }, false,
+        &tracking::runModel<tracking::SingerModel>, &makeMode<tracking::SingerModel> },
 } };
 
 constexpr bool inOrder()

@@ -14,8 +14,9 @@ enum class MotionModel
     CV,
     CA,
     CT,
+    Singer,
 };
-inline constexpr int kMotionModelCount = int(MotionModel::CT) + 1;
+inline constexpr int kMotionModelCount = int(MotionModel::Singer) + 1;
 
 // A segment's model: one of the registry's motion models (tracking/modelregistry.h), or Excluded (the
 // segment is not filtered). Converts implicitly from MotionModel, so `seg.model = MotionModel::CT`
