@@ -17,6 +17,7 @@
 #include "models/segmentsmodel.h"
 #include "panels/parameterspanel.h"
 #include "panels/segmentspanel.h"
+#include "tracking/modelregistry.h"
 #include "views/cdfview.h"
 #include "views/timelineview.h"
 #include "views/trajectoryview.h"
@@ -26,7 +27,9 @@
 #include <QAction>
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QFormLayout>
 #include <QGroupBox>
+#include <QLabel>
 #include <QLineEdit>
 #include <QMenuBar>
 #include <QStatusBar>
@@ -550,6 +553,48 @@ private slots:
                 qPrintable(m_window->parametersPanel()->spinBox(field)->text())); // not "1e-06"
         m_document->selection()->setSegment(segmentIndex(*m_document, QStringLiteral("S3")));
         QVERIFY(!m_window->parametersPanel()->spinBox(ParametersPanel::Qx)->text().isEmpty());
+    }
+
+    // ---- issue #12: the motion-model registry reaches the GUI ----
+
+    // Every model of the registry (and Excluded) is offered by the segment table's combo box; setting a
+    // segment to it filters the segment, and the Parameters panel shows exactly the model's third q
+    // parameter with the registry's label and unit. Iterates the registry, so a model added later is
+    // covered without editing this test.
+    void everyRegistryModelIsOfferedAndItsParametersShown()
+    {
+        openDemo();
+        const int s3 = segmentIndex(*m_document, QStringLiteral("S3"));
+        m_document->selection()->setSegment(s3);
+        QTableView *view = m_window->segmentsPanel()->view();
+        const QModelIndex cell = view->model()->index(s3, SegmentsModel::ModelColumn);
+        std::unique_ptr<QWidget> editor(
+            view->itemDelegateForColumn(SegmentsModel::ModelColumn)->createEditor(view, {}, cell));
+        auto *combo = qobject_cast<QComboBox *>(editor.get());
+        QVERIFY(combo);
+        QCOMPARE(combo->count(), int(segmentModelChoices().size()));
+        QDoubleSpinBox *third = m_window->parametersPanel()->spinBox(ParametersPanel::Third);
+        auto *form = qobject_cast<QFormLayout *>(third->parentWidget()->layout());
+        QVERIFY(form);
+        for (const SegmentModel model : segmentModelChoices()) {
+            const QString name = segmentModelName(model);
+            QVERIFY2(combo->findText(name) >= 0, qPrintable(name));
+            QVERIFY(view->model()->setData(cell, name, Qt::EditRole));
+            QCOMPARE(m_document->project().segments[std::size_t(s3)].model, model);
+            QVERIFY(m_document->run());
+            const SegmentResult &sr = m_document->run()->result.segments[std::size_t(s3)];
+            QCOMPARE(sr.filtered(), !model.isExcluded());
+            if (!model.isExcluded())
+                QVERIFY2(sr.ekfClean.n > 0 && std::isfinite(sr.ekfClean.mean), qPrintable(name));
+            const ModelParameter *parameter = thirdParameter(model);
+            QCOMPARE(third->isVisibleTo(m_window.get()), parameter != nullptr);
+            if (parameter) {
+                QCOMPARE(qobject_cast<QLabel *>(form->labelForField(third))->text(),
+                    QCoreApplication::translate("MotionModel", parameter->label));
+                QCOMPARE(third->suffix(),
+                    QLatin1Char(' ') + modelInfo(model)->thirdUnit(m_document->project().filter.noise));
+            }
+        }
     }
 
     // ---- items 13, 14 ----
