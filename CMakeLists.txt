@@ -37,7 +37,7 @@ add_subdirectory(core)
 get_target_property(_core_links skytrace_core LINK_LIBRARIES)
 foreach(_lib IN LISTS _core_links)
     if(_lib MATCHES "Widgets|QCustomPlot|PrintSupport")
-        message(FATAL_ERROR "skytrace_core must not link ${_lib} (core has no widgets; see DESIGN.md §1)")
+        message(FATAL_ERROR "skytrace_core must not link ${_lib} (core has no widgets; see docs/DESIGN.md §1)")
     endif()
 endforeach()
 

@@ -54,3 +54,12 @@ if(APPSTREAMCLI)
     add_test(NAME packaging_metainfo
              COMMAND ${APPSTREAMCLI} validate --no-net ${PROJECT_SOURCE_DIR}/packaging/io.github.skytrace.Skytrace.metainfo.xml)
 endif()
+
+# Every document and design section the sources cite exists in the repository (issue #12).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_FOUND)
+    add_test(NAME docs_references COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/check_doc_references.py
+        ${PROJECT_SOURCE_DIR})
+    add_test(NAME docs_references_selftest COMMAND Python3::Interpreter
+        ${PROJECT_SOURCE_DIR}/tools/check_doc_references.py --self-test)
+endif()

@@ -1,7 +1,7 @@
 #pragma once
 
 // Error values for everything that reads user input. Errors are values, never exceptions across Qt
-// boundaries (CONVENTIONS.md): a function that can fail on input returns Expected<T>, and the Error
+// boundaries (docs/CONVENTIONS.md): a function that can fail on input returns Expected<T>, and the Error
 // names the file, the line (1-based, 0 = the file as a whole) and what is wrong.
 
 #include "util/oneline.h"
