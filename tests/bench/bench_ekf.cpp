@@ -6,6 +6,7 @@
 #include "tracking/ctmodel.h"
 #include "tracking/cvmodel.h"
 #include "tracking/ekf.h"
+#include "tracking/immfilter.h"
 #include "tracking/segmentfilter.h"
 
 #include <benchmark/benchmark.h>
@@ -78,8 +79,23 @@ void BM_Segment3600(benchmark::State &state)
         + (s.smoother ? " smoothed" : ""));
 }
 
+// The IMM over {CV, CA, CT} on one hour at 1 Hz (its modes behind ImmMode since the registry).
+void BM_Imm3600(benchmark::State &state)
+{
+    const std::vector<Measurement> m = flight(3600);
+    ImmSettings s;
+    s.r = { 50, 50 };
+    std::vector<ImmPoint> out;
+    for (auto _ : state) {
+        runImm(m, s, out);
+        benchmark::DoNotOptimize(out.data());
+    }
+    state.SetItemsProcessed(state.iterations() * std::int64_t(m.size()));
+}
+
 } // namespace
 
+BENCHMARK(BM_Imm3600);
 BENCHMARK_TEMPLATE(BM_EkfStep, tracking::CvModel);
 BENCHMARK_TEMPLATE(BM_EkfStep, tracking::CaModel);
 BENCHMARK_TEMPLATE(BM_EkfStep, tracking::CtModel);
