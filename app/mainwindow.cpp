@@ -20,6 +20,7 @@
 #include "views/timelineview.h"
 #include "views/trajectoryview.h"
 #include "welcomepage.h"
+#include "windowlayout.h"
 
 #include <QCloseEvent>
 #include <QDir>
@@ -29,6 +30,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QScrollArea>
 #include <QSplitter>
 #include <QStackedWidget>
 #include <QStandardPaths>
@@ -92,7 +94,7 @@ MainWindow::MainWindow(QWidget *parent)
     });
     updateTitle();
     updateEmptyState();
-    resize(1600, 1000);
+    m_layout->restore();
 }
 
 void MainWindow::updateEmptyState()
@@ -114,14 +116,26 @@ MainWindow::~MainWindow() = default;
 
 void MainWindow::createDocks()
 {
-    auto addDock
-        = [this](QWidget *widget, const QString &title, const QString &name, Qt::DockWidgetArea area) {
-              auto *dock = new QDockWidget(title, this);
-              dock->setObjectName(name);
-              dock->setWidget(widget);
-              addDockWidget(area, dock);
-              return dock;
-          };
+    // Panels of a fixed form (Parameters, Point) scroll inside their dock rather than being squeezed
+    // until their rows overlap (1366×768).
+    auto addDock = [this](QWidget *widget, const QString &title, const QString &name, Qt::DockWidgetArea area,
+                       bool scroll = false) {
+        auto *dock = new QDockWidget(title, this);
+        dock->setObjectName(name);
+        if (scroll) {
+            auto *area = new QScrollArea(dock);
+            area->setObjectName(name + QStringLiteral("Scroll"));
+            area->setWidget(widget);
+            area->setWidgetResizable(true);
+            area->setFrameShape(QFrame::NoFrame);
+            area->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+            dock->setWidget(area);
+        } else {
+            dock->setWidget(widget);
+        }
+        addDockWidget(area, dock);
+        return dock;
+    };
     m_segments = new SegmentsPanel(m_document, this);
     m_statistics = new StatisticsPanel(m_document, this);
     m_parameters = new ParametersPanel(m_document, this);
@@ -132,18 +146,16 @@ void MainWindow::createDocks()
     QDockWidget *statistics
         = addDock(m_statistics, tr("Statistics"), QStringLiteral("statisticsDock"), Qt::BottomDockWidgetArea);
     splitDockWidget(segments, statistics, Qt::Horizontal);
-    QDockWidget *parameters
-        = addDock(m_parameters, tr("Parameters"), QStringLiteral("parametersDock"), Qt::RightDockWidgetArea);
+    QDockWidget *parameters = addDock(
+        m_parameters, tr("Parameters"), QStringLiteral("parametersDock"), Qt::RightDockWidgetArea, true);
     QDockWidget *inspector
-        = addDock(m_inspector, tr("Point"), QStringLiteral("inspectorDock"), Qt::RightDockWidgetArea);
+        = addDock(m_inspector, tr("Point"), QStringLiteral("inspectorDock"), Qt::RightDockWidgetArea, true);
     QDockWidget *glitches
         = addDock(m_glitches, tr("Glitches"), QStringLiteral("glitchesDock"), Qt::RightDockWidgetArea);
     splitDockWidget(parameters, inspector, Qt::Vertical);
     tabifyDockWidget(inspector, glitches);
     inspector->raise();
-    resizeDocks({ segments, statistics }, { 640, 760 }, Qt::Horizontal);
-    resizeDocks({ segments }, { 290 }, Qt::Vertical);
-    resizeDocks({ parameters }, { 300 }, Qt::Horizontal);
+    m_layout = new WindowLayout(this); // sizes the docks in proportion to the window
 }
 
 void MainWindow::createMenus()
@@ -170,6 +182,9 @@ void MainWindow::createMenus()
     view->addSeparator();
     for (QDockWidget *dock : findChildren<QDockWidget *>())
         view->addAction(dock->toggleViewAction());
+    view->addSeparator();
+    QAction *resetLayout = view->addAction(tr("Reset &Layout"), m_layout, &WindowLayout::reset);
+    resetLayout->setObjectName(QStringLiteral("resetLayout"));
     QMenu *help = menuBar()->addMenu(tr("&Help"));
     help->addAction(m_actions->keyboardShortcuts);
     help->addAction(m_actions->about);
@@ -393,6 +408,7 @@ void MainWindow::closeEvent(QCloseEvent *event)
         return;
     }
     Autosaver::discardRecovery();
+    m_layout->save();
     event->accept();
 }
 

@@ -22,6 +22,7 @@ namespace skytrace {
 class Actions;
 class Autosaver;
 class WelcomePage;
+class WindowLayout;
 class CdfView;
 class Document;
 class GlitchesPanel;
@@ -107,6 +108,7 @@ private:
     InspectorPanel *m_inspector = nullptr;
     WelcomePage *m_welcome = nullptr;
     QStackedWidget *m_central = nullptr;
+    WindowLayout *m_layout = nullptr;
     std::function<QString(const QString &)> m_savePathProvider;
     QString m_lastError;
 };

@@ -7,6 +7,7 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 
 DE = {
+    'Reset &Layout': '&Layout zurücksetzen',
     'Singer acceleration (Singer)': 'Singer-Beschleunigung (Singer)',
     'τ (manoeuvre time)': 'τ (Manöverzeit)',
     '%1 — required': '%1 — erforderlich',

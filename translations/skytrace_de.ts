@@ -765,6 +765,10 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
         <source>Opened %1 as an untitled copy: Save asks where to keep it</source>
         <translation>%1 als unbenannte Kopie geöffnet: Speichern fragt nach dem Ablageort</translation>
     </message>
+    <message>
+        <source>Reset &amp;Layout</source>
+        <translation>&amp;Layout zurücksetzen</translation>
+    </message>
 </context>
 <context>
     <name>skytrace::ParametersPanel</name>

@@ -768,6 +768,10 @@ Import estimates, or use Tools ▸ Simulate RF Estimates…, to see the error CD
         <source>Opened %1 as an untitled copy: Save asks where to keep it</source>
         <translation type="unfinished" />
     </message>
+    <message>
+        <source>Reset &amp;Layout</source>
+        <translation type="unfinished" />
+    </message>
 </context>
 <context>
     <name>skytrace::ParametersPanel</name>

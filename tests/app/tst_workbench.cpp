@@ -22,10 +22,14 @@
 #include "views/timelineview.h"
 #include "views/trajectoryview.h"
 #include "welcomepage.h"
+#include "windowlayout.h"
 
 #include "workbenchhelpers.h"
+#include <QAbstractButton>
+#include <QAbstractSpinBox>
 #include <QAction>
 #include <QComboBox>
+#include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QGroupBox>
@@ -88,6 +92,7 @@ private slots:
     void init()
     {
         m_window = std::make_unique<MainWindow>();
+        m_window->resize(1600, 1000); // a desktop size, whatever the offscreen screen is
         m_window->show();
         QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
         m_window->activateWindow();
@@ -595,6 +600,79 @@ private slots:
                     QLatin1Char(' ') + modelInfo(model)->thirdUnit(m_document->project().filter.noise));
             }
         }
+    }
+
+    // ---- item 8: a layout that fits laptop and desktop screens ----
+
+    // At 1366×768, 1600×1000 and 1920×1080 (and after going down to 1366×768 from 1920×1080): no two
+    // docks overlap each other or the plots, no dock is squeezed below its minimum size, and inside
+    // each dock no two visible fields overlap (the Parameters and Point panels scroll instead). The
+    // first size fits the screen.
+    void layoutHasNoOverlapAtLaptopAndDesktopSizes()
+    {
+        QCOMPARE(WindowLayout::initialSize(QSize(1366, 740)), QSize(1284, 695));
+        QCOMPARE(WindowLayout::initialSize(QSize(2560, 1400)), QSize(1600, 1000));
+        openDemo();
+        m_document->selection()->setSegment(segmentIndex(*m_document, QStringLiteral("S3")));
+        for (const QSize size :
+            { QSize(1366, 768), QSize(1600, 1000), QSize(1920, 1080), QSize(1366, 768) }) {
+            m_window->resize(size);
+            QTest::qWait(50);
+            QCoreApplication::processEvents();
+            const QString where = QStringLiteral("%1×%2").arg(size.width()).arg(size.height());
+            // The window takes the size: its docks' and plots' minimum sizes fit in it.
+            QVERIFY2(m_window->size() == size,
+                qPrintable(where + QStringLiteral(": the window's minimum size is %1×%2")
+                        .arg(m_window->minimumSizeHint().width())
+                        .arg(m_window->minimumSizeHint().height())));
+            QList<QDockWidget *> docks;
+            for (QDockWidget *dock : m_window->findChildren<QDockWidget *>())
+                if (dock->isVisible() && !dock->isFloating())
+                    docks << dock;
+            QVERIFY(docks.size() >= 4);
+            const QRect central = m_window->centralWidget()->geometry();
+            for (qsizetype i = 0; i < docks.size(); ++i) {
+                const QRect a = docks[i]->geometry();
+                QVERIFY2(
+                    !a.intersects(central), qPrintable(where + QLatin1Char(' ') + docks[i]->objectName()));
+                QVERIFY2(a.width() >= docks[i]->minimumSizeHint().width() - 1
+                        && a.height() >= docks[i]->minimumSizeHint().height() - 1,
+                    qPrintable(where + QStringLiteral(" squeezed: ") + docks[i]->objectName()));
+                for (qsizetype j = i + 1; j < docks.size(); ++j)
+                    QVERIFY2(!a.intersects(docks[j]->geometry())
+                            || m_window->tabifiedDockWidgets(docks[i]).contains(docks[j]),
+                        qPrintable(where + QLatin1Char(' ') + docks[i]->objectName() + QStringLiteral(" / ")
+                            + docks[j]->objectName()));
+                // Visible fields of one dock, in window coordinates, must not overlap.
+                QList<QPair<QWidget *, QRect>> fields;
+                for (QWidget *w : docks[i]->widget()->findChildren<QWidget *>()) {
+                    const bool field = qobject_cast<QLabel *>(w) || qobject_cast<QAbstractSpinBox *>(w)
+                        || qobject_cast<QAbstractButton *>(w) || qobject_cast<QComboBox *>(w);
+                    if (field && w->isVisibleTo(m_window.get()) && !w->visibleRegion().isEmpty())
+                        fields.append({ w, QRect(w->mapTo(m_window.get(), QPoint(0, 0)), w->size()) });
+                }
+                for (qsizetype f = 0; f < fields.size(); ++f)
+                    for (qsizetype g = f + 1; g < fields.size(); ++g) {
+                        if (fields[f].first->isAncestorOf(fields[g].first)
+                            || fields[g].first->isAncestorOf(fields[f].first))
+                            continue;
+                        QVERIFY2(!fields[f].second.intersects(fields[g].second),
+                            qPrintable(
+                                QStringLiteral("%1 %2: %3 overlaps %4")
+                                    .arg(where, docks[i]->objectName(),
+                                        fields[f].first->objectName() + QLatin1Char(':')
+                                            + QLatin1String(fields[f].first->metaObject()->className()),
+                                        fields[g].first->objectName() + QLatin1Char(':')
+                                            + QLatin1String(fields[g].first->metaObject()->className()))));
+                    }
+            }
+        }
+        // View ▸ Reset Layout is there and brings the window back to a size that fits its screen.
+        QAction *reset = m_window->findChild<QAction *>(QStringLiteral("resetLayout"));
+        QVERIFY(reset);
+        reset->trigger();
+        const QSize fit = WindowLayout::initialSize(m_window->screen()->availableGeometry().size());
+        QCOMPARE(m_window->size(), fit);
     }
 
     // ---- items 13, 14 ----

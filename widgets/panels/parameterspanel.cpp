@@ -240,6 +240,8 @@ void ParametersPanel::syncFromDocument()
             showNothing(spin);
         m_qFromData->setChecked(false);
         m_rFromData->setChecked(false);
+        m_spins[Third]->setVisible(false); // which parameter it is depends on the segment's model
+        m_thirdLabel->setVisible(false);
         return;
     }
     const Segment &seg = project.segments[std::size_t(index)];
