@@ -31,21 +31,23 @@ constexpr std::span<const int> commonIndexOf() noexcept
     return { Model::kCommonIndex.data(), Model::kCommonIndex.size() };
 }
 
-// One entry per model, in MotionModel order (checked below). Colours: the paper's table cells.
+// One entry per model, in MotionModel order (checked below). Colours: the paper's table cells for
+// the LaTeX tables; Okabe–Ito for plots (CV yellow, CA bluish green, CT blue: CIEDE2000 ΔE ≥ 20 between
+// each pair as bands, also under deuteranopia and protanopia; tests/widgets/tst_palette.cpp).
 constexpr std::array<ModelInfo, kMotionModelCount> kModels { {
     { MotionModel::CV, "CV", QT_TRANSLATE_NOOP("MotionModel", "Constant velocity (CV)"),
         commonIndexOf<tracking::CvModel>(), "m²/s³", "m²/s⁴", std::nullopt, false, false,
-        TruthNoise::VelocityVariance, 0xFFFE65, ProcessNoise { 0.01, 0.01, 0.0 }, true,
+        TruthNoise::VelocityVariance, 0xFFFE65, 0xF0E442, ProcessNoise { 0.01, 0.01, 0.0 }, true,
         &tracking::runModel<tracking::CvModel>, &makeMode<tracking::CvModel> },
     { MotionModel::CA, "CA", QT_TRANSLATE_NOOP("MotionModel", "Constant acceleration (CA)"),
         commonIndexOf<tracking::CaModel>(), "m²/s⁵", "m²/s⁶", std::nullopt, true, false,
-        TruthNoise::AccelerationVariance, 0x67FD9A, ProcessNoise { 10.0, 10.0, 0.0 }, true,
+        TruthNoise::AccelerationVariance, 0x67FD9A, 0x009E73, ProcessNoise { 10.0, 10.0, 0.0 }, true,
         &tracking::runModel<tracking::CaModel>, &makeMode<tracking::CaModel> },
     { MotionModel::CT, "CT", QT_TRANSLATE_NOOP("MotionModel", "Coordinated turn (CT)"),
         commonIndexOf<tracking::CtModel>(), "m²/s³", "m²/s⁴",
         ModelParameter { "omega", QT_TRANSLATE_NOOP("MotionModel", "q ω"), "rad²/s³", "rad²/s⁴", 0.01, 1e-6,
             1e4, 6, true },
-        false, true, TruthNoise::VelocityVariance, 0xFD6864, ProcessNoise { 0.001, 0.001, 0.001 }, true,
+        false, true, TruthNoise::VelocityVariance, 0xFD6864, 0x0072B2, ProcessNoise { 0.001, 0.001, 0.001 }, true,
         &tracking::runModel<tracking::CtModel>, &makeMode<tracking::CtModel> },
     // q = σ_m² (the acceleration's variance, from the truth like CA's q), third = τ. Not an IMM mode
     // by default: it nests CA and CV, and a fourth mode would change the IMM's published numbers.
@@ -53,7 +55,7 @@ constexpr std::array<ModelInfo, kMotionModelCount> kModels { {
         commonIndexOf<tracking::SingerModel>(), "m²/s⁴", "m²/s⁴",
         ModelParameter { "tau", QT_TRANSLATE_NOOP("MotionModel", "τ (manoeuvre time)"), "s", "s", 20.0, 0.1,
             1e4, 2, false },
-        true, false, TruthNoise::AccelerationVariance, 0x9DC3E6, ProcessNoise { 1.0, 1.0, 20.0 }, false,
+        true, false, TruthNoise::AccelerationVariance, 0x9DC3E6, 0xD55E00, ProcessNoise { 1.0, 1.0, 20.0 }, false,
         &tracking::runModel<tracking::SingerModel>, &makeMode<tracking::SingerModel> },
 } };
 

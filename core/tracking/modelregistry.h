@@ -56,7 +56,8 @@ struct ModelInfo
     bool usesSigmaA; // the initial covariance uses init.sigma_a / init.sigma_omega
     bool usesSigmaOmega;
     TruthNoise truthNoise;
-    std::uint32_t colour; // 0xRRGGBB: timeline bands, legends, the LaTeX table's colour column
+    std::uint32_t colour; // 0xRRGGBB: the LaTeX table's cell colour (the paper's for CV, CA, CT)
+    std::uint32_t plotColour; // 0xRRGGBB: timeline bands and legends (Okabe–Ito, colour-blind safe)
     ProcessNoise immQ; // the IMM's default q for this mode (docs/imm.md)
     bool inImm; // one of the modes of the IMM over the whole flight
 

@@ -6,6 +6,7 @@
 #include "plots/cdfplot.h"
 #include "plots/qcpinclude.h"
 #include "plots/segmentcolors.h"
+#include "tracking/modelregistry.h"
 #include "plots/segmentgridplot.h"
 #include "plots/speedplot.h"
 #include "plots/trajectoryplot.h"
@@ -85,9 +86,11 @@ void TestPlots::initTestCase()
 
 void TestPlots::segmentColours()
 {
-    QCOMPARE(segmentModelColor(MotionModel::CT), QColor(0xFD, 0x68, 0x64));
-    QCOMPARE(segmentModelColor(MotionModel::CA), QColor(0x67, 0xFD, 0x9A));
-    QCOMPARE(segmentModelColor(MotionModel::CV), QColor(0xFF, 0xFE, 0x65));
+    // Okabe–Ito in the plots (tst_palette checks they stay apart); the LaTeX tables keep the paper's.
+    QCOMPARE(segmentModelColor(MotionModel::CT), QColor(0x00, 0x72, 0xB2));
+    QCOMPARE(segmentModelColor(MotionModel::CA), QColor(0x00, 0x9E, 0x73));
+    QCOMPARE(segmentModelColor(MotionModel::CV), QColor(0xF0, 0xE4, 0x42));
+    QCOMPARE(modelInfo(MotionModel::CT).colour, 0xFD6864u);
     QCOMPARE(segmentModelColor(SegmentModel::Excluded), QColor(Qt::white));
     QVERIFY(segmentBandColor(MotionModel::CV).alpha() < 255);
 }

@@ -24,14 +24,16 @@ struct PlotStyle
     bool print = false; // white background, no antialias-hostile effects, tighter margins
 
     QColor truthColor { 0x1f, 0x1f, 0x1f };
-    QColor rfColor { 0x1f, 0x77, 0xb4 }; // RF estimates (clean)
-    QColor glitchColor { 0xd6, 0x27, 0x28 }; // RF estimates over the error threshold
-    QColor ekfRawColor { 0xff, 0x7f, 0x0e }; // EKF on the raw data
-    QColor ekfCleanColor { 0x2c, 0xa0, 0x2c }; // EKF on the clean data
+    // Okabe–Ito: glitch and EKF stay apart (CIEDE2000 ΔE ≥ 20) also under deuteranopia and protanopia
+    // (tests/widgets/tst_palette.cpp).
+    QColor rfColor { 0x56, 0xb4, 0xe9 }; // RF estimates (clean): sky blue
+    QColor glitchColor { 0xd5, 0x5e, 0x00 }; // RF estimates over the error threshold: vermillion
+    QColor ekfRawColor { 0xe6, 0x9f, 0x00 }; // EKF on the raw data (off by default): orange
+    QColor ekfCleanColor { 0xcc, 0x79, 0xa7 }; // EKF on the clean data: reddish purple (not the CT band's blue)
     QColor sensorColor { Qt::black };
-    QColor cdfRawColor { 0xd6, 0x27, 0x28 }; // error CDF: raw data (RF solid, EKF dashed)
-    QColor cdfCleanColor { 0x1f, 0x77, 0xb4 }; // error CDF: clean data
-    QColor cdfGatedColor { 0x94, 0x67, 0xbd }; // error CDF: the NIS-gated run on the raw data
+    QColor cdfRawColor { 0xd5, 0x5e, 0x00 }; // error CDF: raw data (RF solid, EKF dashed)
+    QColor cdfCleanColor { 0x00, 0x72, 0xb2 }; // error CDF: clean data
+    QColor cdfGatedColor { 0xcc, 0x79, 0xa7 }; // error CDF: the NIS-gated run on the raw data
 
     QFont font(double pt) const;
     QFont tickFont() const { return font(fontPt); }

@@ -4,17 +4,17 @@
 
 namespace skytrace {
 
-// The registry's colour of the model (the paper's table cells), white for excluded segments.
+// The registry's plot colour of the model (Okabe–Ito), white for excluded segments.
 QColor segmentModelColor(SegmentModel model)
 {
     const ModelInfo *info = modelInfo(model);
-    return info ? QColor(QRgb(info->colour)) : QColor(Qt::white);
+    return info ? QColor(QRgb(info->plotColour)) : QColor(Qt::white);
 }
 
 QColor segmentBandColor(SegmentModel model)
 {
     QColor c = segmentModelColor(model);
-    c.setAlpha(model == SegmentModel::Excluded ? 255 : 110);
+    c.setAlpha(model == SegmentModel::Excluded ? 255 : kSegmentBandAlpha);
     return c;
 }
 

@@ -1,14 +1,17 @@
 #pragma once
 
-// The segment colour table of the paper's velocity figure: CT red, CA green, CV yellow, excluded
-// white. bandColor() is the translucent fill for time bands behind a curve; modelColor() the solid
-// colour for lines and legend swatches.
+// The segment colours of the plots: the registry's plotColour (Okabe–Ito: CV yellow, CA bluish green,
+// CT blue), excluded white. bandColor() is the translucent fill for time bands behind a curve (alpha
+// kSegmentBandAlpha: opaque enough that the bands stay apart under colour-vision deficiencies);
+// modelColor() the solid colour for lines and legend swatches. The LaTeX tables keep the paper's.
 
 #include "project/project.h"
 
 #include <QColor>
 
 namespace skytrace {
+
+inline constexpr int kSegmentBandAlpha = 170;
 
 QColor segmentModelColor(SegmentModel model);
 QColor segmentBandColor(SegmentModel model); // modelColor with alpha for bands behind data
