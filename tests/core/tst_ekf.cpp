@@ -5,6 +5,7 @@
 
 #include "tracking/camodel.h"
 #include "tracking/ctmodel.h"
+#include "tracking/singermodel.h"
 #include "tracking/cvmodel.h"
 #include "tracking/ekf.h"
 #include "tracking/segmentfilter.h"
@@ -373,7 +374,7 @@ private slots:
     {
         QTest::addColumn<MotionModel>("model");
         QTest::addColumn<NoiseConvention>("convention");
-        for (MotionModel m : { MotionModel::CV, MotionModel::CA, MotionModel::CT }) {
+        for (MotionModel m : { MotionModel::CV, MotionModel::CA, MotionModel::CT, MotionModel::Singer }) {
             for (NoiseConvention c : { NoiseConvention::Continuous, NoiseConvention::Discrete })
                 QTest::addRow("%s %s", qPrintable(motionModelName(m)), qPrintable(noiseConventionName(c)))
                     << m << c;
@@ -398,6 +399,9 @@ private slots:
             break;
         case MotionModel::CT:
             ok = stressCovariance<tracking::CtModel>(convention, rng, why);
+            break;
+        case MotionModel::Singer: // third = τ here: 1e-4 … 0.05 s, the CV-like extreme of the model
+            ok = stressCovariance<tracking::SingerModel>(convention, rng, why);
             break;
         }
         QVERIFY2(ok, why.constData());
