@@ -9,6 +9,7 @@
 
 #include "views/customplot.h"
 
+#include <QCoreApplication>
 #include <QFileInfo>
 #include <QStandardPaths>
 #include <QString>
@@ -21,13 +22,18 @@ inline QString demoProject()
 }
 
 // For initTestCase(): QStandardPaths' test mode (the user's settings and autosave copies stay
-// untouched), no modal message boxes, the application's names (QSettings), no recovery copy left by
-// an earlier run. False if the demo experiment is missing.
+// untouched), no modal message boxes, the application's names (QSettings) with the test's own
+// suffix, no recovery copy left by an earlier run. False if the demo experiment is missing.
+// The suffix gives every test executable its own autosave folder: ctest runs them in parallel, and
+// one test's cleanup would otherwise discard the recovery copy another is checking (the autosave
+// file is per user, not per instance: issue #12).
 inline bool setUpMainWindowTests()
 {
     QStandardPaths::setTestModeEnabled(true);
     qputenv("SKYTRACE_NO_DIALOGS", "1");
     setApplicationNames();
+    QCoreApplication::setApplicationName(QCoreApplication::applicationName() + QStringLiteral("-")
+        + QFileInfo(QCoreApplication::applicationFilePath()).baseName());
     Autosaver::discardRecovery();
     return QFileInfo::exists(demoProject());
 }
