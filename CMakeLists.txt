@@ -31,6 +31,20 @@ endfunction()
 
 set(SKYTRACE_VERSION_STRING ${PROJECT_VERSION})
 
+# libFuzzer harnesses (tests/fuzz): clang only, in a tree of their own (see tests/fuzz/CMakeLists.txt).
+option(SKYTRACE_FUZZ "Build the libFuzzer harnesses (clang; instruments the whole tree)" OFF)
+set(_skytrace_fuzz OFF)
+if(SKYTRACE_FUZZ)
+    if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+        set(_skytrace_fuzz ON)
+        add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                            -fno-omit-frame-pointer)
+        add_link_options(-fsanitize=address,undefined)
+    else()
+        message(STATUS "SKYTRACE_FUZZ: the fuzz harnesses need clang (${CMAKE_CXX_COMPILER_ID} found): skipped")
+    endif()
+endif()
+
 add_subdirectory(core)
 
 # DESIGN §1: the core library must never depend on widgets or QCustomPlot.
@@ -56,6 +70,10 @@ endif()
 if(SKYTRACE_BUILD_TESTS)
     enable_testing()
     add_subdirectory(tests)
+endif()
+
+if(_skytrace_fuzz)
+    add_subdirectory(tests/fuzz)
 endif()
 
 # Developer tools (simulator front end) live in tools/.

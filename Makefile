@@ -5,8 +5,9 @@ BUILD_DIR ?= build
 JOBS      ?= $(shell nproc 2>/dev/null || echo 2)
 SKYTRACE  := $(BUILD_DIR)/app/skytrace
 DEMO_OUT  ?= demo-report
+FUZZ_SECONDS ?= 600
 
-.PHONY: all deps configure build test demo clean bench
+.PHONY: all deps configure build test demo clean bench fuzz
 
 all: build
 
@@ -33,6 +34,10 @@ demo: build
 
 bench: build
 	@for b in $(BUILD_DIR)/tests/bench/bench_*; do [ -x "$$b" ] && "$$b" --benchmark_min_time=0.2; done
+
+# libFuzzer harnesses (clang), FUZZ_SECONDS each, in build-fuzz/ (tests/fuzz/run.sh).
+fuzz: deps
+	@JOBS=$(JOBS) bash tests/fuzz/run.sh $(FUZZ_SECONDS)
 
 clean:
 	@rm -rf $(BUILD_DIR) $(DEMO_OUT)
