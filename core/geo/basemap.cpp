@@ -106,24 +106,54 @@ Expected<SourceImage> readRgba(GDALDatasetH ds, int width, int height, const QSt
     return img;
 }
 
+// The raster formats a basemap may be in: self-contained image files that GDAL decodes itself and
+// that can name no other file, folder or URL (unlike VRT, whose sources can be any path — /etc/passwd
+// as raw pixels — or /vsicurl/ URLs, and unlike WMS/WMTS/TileDB/…, which are network or folder
+// datasets). GeoTIFF is the usual basemap; PNG and JPEG carry their georeferencing in a world file
+// and .aux.xml beside them, which GDAL still finds by name with GDAL_DISABLE_READDIR_ON_OPEN.
+constexpr const char *kBasemapDrivers[] = { "GTiff", "PNG", "JPEG", nullptr };
+
 } // namespace
 
 Expected<Basemap> loadBasemap(const QString &path, const LocalFrame &frame, int maxPixels)
 {
+    // GDAL's virtual file systems (/vsicurl/ makes HTTP requests, /vsizip/ reads inside archives,
+    // /vsistdin/ blocks…) are refused before any check touches the path.
+    if (path.startsWith(QLatin1String("/vsi")))
+        return makeError(
+            QStringLiteral("GDAL virtual file systems (/vsi…) are not accepted: give a local file"), path);
     if (Status s = checkInputFile(path); !s)
         return s.error();
     gdal::ensureGdalRegistered();
     gdal::QuietGdalErrors quiet;
-    gdal::DatasetPtr ds(
-        GDALOpenEx(path.toUtf8().constData(), GDAL_OF_RASTER | GDAL_OF_READONLY, nullptr, nullptr, nullptr));
-    if (!ds)
-        return makeError(
-            QStringLiteral("not a raster GDAL can read%1")
-                .arg(gdal::lastGdalMessage().isEmpty() ? QString()
-                                                       : QStringLiteral(": ") + gdal::lastGdalMessage()),
+    const QByteArray nativePath = path.toUtf8();
+    gdal::DatasetPtr ds(GDALOpenEx(
+        nativePath.constData(), GDAL_OF_RASTER | GDAL_OF_READONLY, kBasemapDrivers, nullptr, nullptr));
+    if (!ds) {
+        const QString gdalMessage = gdal::lastGdalMessage();
+        if (GDALDriverH other
+            = GDALIdentifyDriverEx(nativePath.constData(), GDAL_OF_RASTER, nullptr, nullptr))
+            return makeError(
+                QStringLiteral("%1 rasters are not accepted as basemaps (only GeoTIFF, PNG, JPEG)")
+                    .arg(QString::fromUtf8(GDALGetDriverShortName(other))),
+                path);
+        return makeError(QStringLiteral("not a GeoTIFF, PNG or JPEG raster GDAL can read%1")
+                             .arg(gdalMessage.isEmpty() ? QString() : QStringLiteral(": ") + gdalMessage),
             path);
+    }
     const int rasterW = GDALGetRasterXSize(ds.get());
     const int rasterH = GDALGetRasterYSize(ds.get());
+    // A header can declare any size (2^31 × 2^31 in a few bytes): decoding it would take hours and
+    // gigabytes even when read reduced, so the declared size is bounded before any pixel is read.
+    if (rasterW < 1 || rasterH < 1 || rasterW > kMaxBasemapSide || rasterH > kMaxBasemapSide
+        || double(rasterW) * double(rasterH) > double(kMaxBasemapPixels))
+        return makeError(QStringLiteral("the raster declares %1 x %2 pixels; a basemap may have at most %3 "
+                                        "megapixels and %4 pixels on a side")
+                             .arg(rasterW)
+                             .arg(rasterH)
+                             .arg(kMaxBasemapPixels / 1000000)
+                             .arg(kMaxBasemapSide),
+            path);
     std::array<double, 6> gt {};
     const char *wkt = GDALGetProjectionRef(ds.get());
     if (GDALGetGeoTransform(ds.get(), gt.data()) != CE_None || !wkt || !*wkt)

@@ -33,6 +33,12 @@ struct Basemap
     }
 };
 
+// The largest raster a basemap may declare: a 20000 × 20000 orthophoto, 65536 pixels on a side.
+inline constexpr int kMaxBasemapSide = 65536;
+inline constexpr qint64 kMaxBasemapPixels = 400000000;
+
+// Only a regular local GeoTIFF, PNG or JPEG file is read (no /vsi… path, no VRT or other format that
+// can point at other files or URLs; GDAL's network access is off, see gdal::ensureGdalRegistered).
 // Reads the raster's first 1 (grey), 3 (RGB) or 4 (RGBA) bands (a palette band is expanded), at most
 // maxPixels on its long side, and resamples it (bilinear) into the frame. Errors name the file: not a
 // raster, no georeferencing, a CRS that cannot be transformed, an extent the frame cannot hold.

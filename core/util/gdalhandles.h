@@ -7,6 +7,7 @@
 
 #include <QString>
 
+#include <cpl_conv.h>
 #include <cpl_error.h>
 #include <gdal.h>
 #include <ogr_api.h>
@@ -64,11 +65,23 @@ inline QString lastGdalMessage()
     return msg && *msg ? QString::fromUtf8(msg) : QString();
 }
 
-// GDALAllRegister() once per process, thread-safe.
+// GDALAllRegister() once per process, thread-safe. Before it, GDAL is told to stay local whatever
+// an input names: no directory listing on open (a file in a big folder opened slowly, and siblings
+// are still found by name), and no network — /vsicurl/ may open no file extension, and an HTTP
+// request that still starts gets no retry and gives up after a second.
 inline void ensureGdalRegistered()
 {
     static std::once_flag once;
-    std::call_once(once, [] { GDALAllRegister(); });
+    std::call_once(once, [] {
+        CPLSetConfigOption("GDAL_DISABLE_READDIR_ON_OPEN", "TRUE");
+        CPLSetConfigOption("CPL_VSIL_CURL_ALLOWED_EXTENSIONS", ".skytrace-no-network");
+        CPLSetConfigOption("GDAL_HTTP_MAX_RETRY", "0");
+        CPLSetConfigOption("GDAL_HTTP_TIMEOUT", "1");
+        CPLSetConfigOption("GDAL_HTTP_CONNECTTIMEOUT", "1");
+        CPLSetConfigOption("CPL_VSIL_CURL_USE_HEAD", "NO");
+        CPLSetConfigOption("GDAL_HTTP_PROXY", "127.0.0.1:9"); // discard port on loopback: refused at once
+        GDALAllRegister();
+    });
 }
 
 } // namespace skytrace::gdal

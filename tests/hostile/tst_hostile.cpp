@@ -4,6 +4,7 @@
 // characters, naming the right file and key; no output folder left behind; no hang (a FIFO or a
 // device must be refused, never read).
 
+#include "geotiff.h"
 #include "specialfiles.h"
 
 #include <QDir>
@@ -13,6 +14,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <cpl_vsi.h>
 #include <gdal.h>
 #include <ogr_api.h>
 #include <ogr_srs_api.h>
@@ -137,6 +139,54 @@ bool writeForgedGeoPackage(const QString &path)
     return true;
 }
 
+// A good 3-band GeoTIFF in WGS84 under the test flight (Raleigh), 200 x 100 pixels.
+skytrace::test::TestRaster flightRaster()
+{
+    skytrace::test::TestRaster t;
+    t.geoTransform = { -78.665, 0.00005, 0, 35.7725, 0, -0.00005 };
+    t.crs = QStringLiteral("EPSG:4326");
+    return t;
+}
+
+// A GeoTIFF whose header declares side x side pixels and holds none of them (sparse, a few hundred
+// bytes): a basemap that would take hours to decode.
+bool writeHugeDeclaredGeoTiff(const QString &path, int side)
+{
+    GDALAllRegister();
+    GDALDriverH driver = GDALGetDriverByName("GTiff");
+    const char *options[] = { "SPARSE_OK=TRUE", "TILED=YES", "COMPRESS=DEFLATE", "BIGTIFF=YES", nullptr };
+    GDALDatasetH ds = driver
+        ? GDALCreate(driver, path.toUtf8().constData(), side, side, 3, GDT_Byte, const_cast<char **>(options))
+        : nullptr;
+    if (!ds)
+        return false;
+    double gt[6] = { -78.665, 0.01 / side, 0, 35.7725, 0, -0.005 / side };
+    GDALSetGeoTransform(ds, gt);
+    OGRSpatialReferenceH srs = OSRNewSpatialReference(nullptr);
+    OSRImportFromEPSG(srs, 4326);
+    char *wkt = nullptr;
+    OSRExportToWkt(srs, &wkt);
+    GDALSetProjection(ds, wkt);
+    CPLFree(wkt);
+    OSRRelease(srs);
+    GDALClose(ds);
+    return QFileInfo(path).size() < 1 << 20;
+}
+
+// A zip archive holding `member` with the bytes of `source`, written through GDAL's /vsizip/.
+bool zipFile(const QString &zip, const QString &member, const QString &source)
+{
+    QFile in(source);
+    if (!in.open(QIODevice::ReadOnly))
+        return false;
+    const QByteArray data = in.readAll();
+    VSILFILE *f = VSIFOpenL(QStringLiteral("/vsizip/%1/%2").arg(zip, member).toUtf8().constData(), "wb");
+    if (!f)
+        return false;
+    const bool ok = VSIFWriteL(data.constData(), 1, size_t(data.size()), f) == size_t(data.size());
+    return VSIFCloseL(f) == 0 && ok;
+}
+
 // A small tmpfs on a temporary folder for the lifetime of the object (root only).
 class SmallTmpfs
 {
@@ -248,6 +298,74 @@ private slots:
                     QStringLiteral("gps.csv"), QStringLiteral(R"(, "basemap": {"path": "map.tif"})")));
             QTest::newRow("corrupt basemap") << d + QStringLiteral("/p.skytrace.json") << "map.tif"
                                              << "basemap: ";
+        }
+
+        // The basemap goes to GDAL only as a regular local GeoTIFF, PNG or JPEG of bounded size.
+        const auto withBasemap = [this](const QString &basemapPath) {
+            const QString d = caseDir();
+            writeFile(d + QStringLiteral("/p.skytrace.json"),
+                projectJson(QStringLiteral("gps.csv"),
+                    QStringLiteral(R"(, "basemap": {"path": "%1"})").arg(basemapPath)));
+            return d;
+        };
+        {
+            // Before: the first bytes of /etc/passwd were drawn into trajectory.png as raw pixels.
+            const QString d = withBasemap(QStringLiteral("passwd.vrt"));
+            writeFile(d + QStringLiteral("/passwd.vrt"), R"(<VRTDataset rasterXSize="16" rasterYSize="16">
+  <SRS>EPSG:4326</SRS>
+  <GeoTransform>-78.665, 0.001, 0, 35.7725, 0, -0.0005</GeoTransform>
+  <VRTRasterBand dataType="Byte" band="1" subClass="VRTRawRasterBand">
+    <SourceFilename relativeToVRT="0">/etc/passwd</SourceFilename>
+    <ImageOffset>0</ImageOffset><PixelOffset>1</PixelOffset><LineOffset>16</LineOffset>
+  </VRTRasterBand>
+</VRTDataset>
+)");
+            QTest::newRow("VRT over /etc/passwd as basemap")
+                << d + QStringLiteral("/p.skytrace.json") << "passwd.vrt"
+                << "basemap: VRT rasters are not accepted";
+        }
+        {
+            // Before: GDAL made an HTTP request (here to the discard port on loopback).
+            const QString d = withBasemap(QStringLiteral("/vsicurl/http://127.0.0.1:9/map.tif"));
+            QTest::newRow("/vsicurl/ basemap") << d + QStringLiteral("/p.skytrace.json") << "/vsicurl/"
+                                               << "basemap: GDAL virtual file systems";
+        }
+        {
+            // Before: a good GeoTIFF inside a zip archive was read and drawn.
+            const QString d = caseDir();
+            QVERIFY(skytrace::test::writeGeoTiff(d + QStringLiteral("/inner.tif"), flightRaster()));
+            QVERIFY(zipFile(d + QStringLiteral("/maps.zip"), QStringLiteral("map.tif"),
+                d + QStringLiteral("/inner.tif")));
+            writeFile(d + QStringLiteral("/p.skytrace.json"),
+                projectJson(QStringLiteral("gps.csv"),
+                    QStringLiteral(R"(, "basemap": {"path": "/vsizip/%1/maps.zip/map.tif"})").arg(d)));
+            QTest::newRow("/vsizip/ basemap") << d + QStringLiteral("/p.skytrace.json") << "/vsizip/"
+                                              << "basemap: GDAL virtual file systems";
+        }
+        {
+            const QString d = withBasemap(QStringLiteral("maps"));
+            QDir().mkpath(d + QStringLiteral("/maps"));
+            QTest::newRow("directory as basemap") << d + QStringLiteral("/p.skytrace.json") << "maps"
+                                                  << "basemap: is a directory";
+        }
+        {
+            const QString d = withBasemap(QStringLiteral("map.tif"));
+            skytrace::test::TestRaster t = flightRaster();
+            t.width = 400;
+            t.height = 300;
+            QVERIFY(skytrace::test::writeGeoTiff(d + QStringLiteral("/map.tif"), t));
+            QFile f(d + QStringLiteral("/map.tif"));
+            QVERIFY(f.open(QIODevice::ReadWrite) && f.resize(f.size() / 2));
+            QTest::newRow("truncated GeoTIFF basemap") << d + QStringLiteral("/p.skytrace.json") << "map.tif"
+                                                       << "basemap: ";
+        }
+        {
+            // Before: decoded for hours (2^32 pixels, reduced on read but every tile visited).
+            const QString d = withBasemap(QStringLiteral("huge.tif"));
+            QVERIFY(writeHugeDeclaredGeoTiff(d + QStringLiteral("/huge.tif"), 65536));
+            QTest::newRow("basemap declaring 65536 x 65536 pixels")
+                << d + QStringLiteral("/p.skytrace.json") << "huge.tif"
+                << "basemap: the raster declares 65536 x 65536 pixels";
         }
 
         // Times beyond int64 nanoseconds: a row problem; when most rows have one, a file error.
@@ -379,6 +497,21 @@ private slots:
         QVERIFY2(r.err.contains(QStringLiteral("warning: ") + d
                      + QStringLiteral("/gps.csv: 3 of 601 rows skipped (time out of range: 3); the first: ")),
             qPrintable(r.err));
+        QVERIFY(QFile::exists(out + QStringLiteral("/report.json")));
+    }
+
+    // The control for the basemap cases above: a good local GeoTIFF is read and the run succeeds.
+    void goodBasemapIsAccepted()
+    {
+        const QString d = caseDir();
+        QVERIFY(skytrace::test::writeGeoTiff(d + QStringLiteral("/map.tif"), flightRaster()));
+        writeFile(d + QStringLiteral("/p.skytrace.json"),
+            projectJson(QStringLiteral("gps.csv"), QStringLiteral(R"(, "basemap": {"path": "map.tif"})")));
+        const QString out = d + QStringLiteral("/out");
+        const Run r = runSkytrace({ QStringLiteral("--headless"), QStringLiteral("--project"),
+            d + QStringLiteral("/p.skytrace.json"), QStringLiteral("--out"), out, QStringLiteral("--formats"),
+            QStringLiteral("png") });
+        QVERIFY2(r.exitCode == 0, qPrintable(QStringLiteral("exit %1: %2").arg(r.exitCode).arg(r.err)));
         QVERIFY(QFile::exists(out + QStringLiteral("/report.json")));
     }
 
