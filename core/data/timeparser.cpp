@@ -347,7 +347,8 @@ Expected<TimeParser> TimeParser::create(const Settings &settings)
         parser.m_relativeBase = *settings.relativeBase;
     } else if (settings.date.isValid()) {
         parser.m_relativeBase = saturatingMul(
-            parser.m_dateLocalSeconds - parser.zoneOffsetForLocal(parser.m_dateLocalSeconds), kNsPerSecond);
+            parser.m_dateLocalSeconds - parser.zoneOffsetForLocal(parser.m_dateLocalSeconds).offsetS,
+            kNsPerSecond);
     }
     if (settings.format == TimeFormat::Hms && !settings.date.isValid())
         return makeError(QStringLiteral("time format hms (time of day) needs a date; set the date option"));
@@ -414,31 +415,56 @@ Status TimeParser::resolve(const std::vector<std::string_view> &samples)
     return Ok {};
 }
 
-qint32 TimeParser::zoneOffsetForLocal(qint64 localSeconds) const noexcept
+TimeParser::LocalOffset TimeParser::zoneOffsetForLocal(qint64 localSeconds) const noexcept
 {
     if (m_fixedZone)
-        return m_fixedOffsetS;
-    const qint64 hour = floorDiv(localSeconds, 3600);
-    const auto it = m_offsetCache.find(hour);
+        return { m_fixedOffsetS, false };
+    constexpr qint64 kSlot = 900;
+    const qint64 slot = floorDiv(localSeconds, kSlot);
+    const auto it = m_offsetCache.find(slot);
     if (it != m_offsetCache.end())
         return it->second;
-    const qint64 start = hour * 3600;
+    const qint64 start = slot * kSlot;
     const qint64 day = floorDiv(start, kSecondsPerDay);
     const int secOfDay = int(start - day * kSecondsPerDay);
     const QDateTime local(QDate::fromJulianDay(day + 2440588), QTime(0, 0).addSecs(secOfDay), m_zone);
-    const qint32 offset = local.isValid() ? qint32(local.offsetFromUtc()) : 0;
+    // Qt 6.4 makes a local time in a gap invalid; its offset is then the one before the change.
+    const LocalOffset offset { qint32(local.offsetFromUtc()), !local.isValid() };
     if (m_offsetCache.size() > 100000)
         m_offsetCache.clear();
-    m_offsetCache.emplace(hour, offset);
+    m_offsetCache.emplace(slot, offset);
     return offset;
+}
+
+bool TimeParser::localToUtc(const CivilTime &civil, TimeNs &out) const noexcept
+{
+    const qint64 local = civil.hasDate ? civil.localSeconds : m_dateLocalSeconds + civil.localSeconds;
+    LocalOffset offset { civil.zoneOffsetS, false };
+    if (!civil.hasZone)
+        offset = zoneOffsetForLocal(local);
+    // Years beyond 1677–2262 do not fit: saturate, so the reader refuses the row as out of range.
+    out = saturatingAdd(saturatingMul(local - offset.offsetS, kNsPerSecond), civil.nanos);
+    return !offset.inGap;
 }
 
 TimeNs TimeParser::toUtc(const CivilTime &civil) const noexcept
 {
-    const qint64 local = civil.hasDate ? civil.localSeconds : m_dateLocalSeconds + civil.localSeconds;
-    const qint64 utc = local - (civil.hasZone ? civil.zoneOffsetS : zoneOffsetForLocal(local));
-    // Years beyond 1677–2262 do not fit: saturate, so the reader refuses the row as out of range.
-    return saturatingAdd(saturatingMul(utc, kNsPerSecond), civil.nanos);
+    TimeNs out = 0;
+    (void)localToUtc(civil, out);
+    return out;
+}
+
+bool TimeParser::isInDstGap(std::string_view text) const noexcept
+{
+    if (m_fixedZone)
+        return false;
+    CivilTime civil;
+    const bool parsed = m_settings.format == TimeFormat::Hms ? parseHms(text, civil)
+        : m_settings.format == TimeFormat::Iso || m_settings.format == TimeFormat::DateTime
+        ? parseIsoLike(text, civil)
+        : false;
+    TimeNs ignored = 0;
+    return parsed && !civil.hasZone && !localToUtc(civil, ignored);
 }
 
 bool TimeParser::parse(std::string_view text, TimeNs &out) const noexcept
@@ -447,15 +473,9 @@ bool TimeParser::parse(std::string_view text, TimeNs &out) const noexcept
     switch (m_settings.format) {
     case TimeFormat::Iso:
     case TimeFormat::DateTime:
-        if (!parseIsoLike(text, civil))
-            return false;
-        out = toUtc(civil);
-        return true;
+        return parseIsoLike(text, civil) && localToUtc(civil, out);
     case TimeFormat::Hms:
-        if (!parseHms(text, civil))
-            return false;
-        out = toUtc(civil);
-        return true;
+        return parseHms(text, civil) && localToUtc(civil, out);
     case TimeFormat::EpochSeconds:
         return parseDecimal(text, kNsPerSecond, out);
     case TimeFormat::EpochMillis:

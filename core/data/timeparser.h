@@ -5,7 +5,7 @@
 // digits, kept to the nanosecond), "YYYY-MM-DD hh:mm:ss[.fff]", epoch seconds or milliseconds,
 // "hh:mm:ss[.fff]" on a configured date, and plain relative seconds added to a base.
 // Times without a zone are in the configured zone: UTC, a fixed offset ("+02:00", "UTC-5") or an
-// IANA name ("Europe/Berlin", through QTimeZone; offsets are cached per hour, so a parser is not
+// IANA name ("Europe/Berlin", through QTimeZone; offsets are cached per quarter hour, so a parser is not
 // thread-safe — give each thread its own copy).
 // Digits are parsed by hand and days are computed from the civil date: no QDateTime per value, no
 // floating point anywhere on the way, so 1e9 s epochs keep every nanosecond.
@@ -67,8 +67,15 @@ public:
 
     TimeFormat format() const noexcept { return m_settings.format; }
 
-    // Parses one value (surrounding spaces allowed). False when it does not parse in the format.
+    // Parses one value (surrounding spaces allowed). False when it does not parse in the format,
+    // and for a local time that does not exist in the configured zone: one in the gap of a
+    // daylight-saving change (02:30 on the day Europe/Berlin's clocks go from 02:00 to 03:00) is
+    // refused, never moved silently by an hour or to UTC.
     bool parse(std::string_view text, TimeNs &out) const noexcept;
+
+    // Whether a value parse() refused is such a local time in a daylight-saving gap (for the
+    // reader's message); false for anything else.
+    bool isInDstGap(std::string_view text) const noexcept;
 
     // Building blocks, exposed for the readers and tests.
     // Exact decimal → integer multiples of unitNs ("1630896478.123" with kNsPerSecond), sign allowed.
@@ -88,12 +95,19 @@ public:
     static qint64 daysFromCivil(int y, unsigned m, unsigned d) noexcept;
 
     // A parsed civil time to UTC: its own zone when it has one, else the configured zone; a time
-    // of day (hasDate = false) is placed on the configured date.
+    // of day (hasDate = false) is placed on the configured date. A local time in a daylight-saving
+    // gap gets the offset from before the change (parse() refuses it instead).
     TimeNs toUtc(const CivilTime &civil) const noexcept;
 
 private:
+    struct LocalOffset
+    {
+        qint32 offsetS = 0; // east of UTC
+        bool inGap = false; // the local time does not exist (daylight-saving gap)
+    };
     TimeParser() = default;
-    qint32 zoneOffsetForLocal(qint64 localSeconds) const noexcept;
+    LocalOffset zoneOffsetForLocal(qint64 localSeconds) const noexcept;
+    bool localToUtc(const CivilTime &civil, TimeNs &out) const noexcept; // false in a gap
 
     Settings m_settings;
     bool m_fixedZone = true;
@@ -101,7 +115,8 @@ private:
     QTimeZone m_zone;
     TimeNs m_relativeBase = 0;
     qint64 m_dateLocalSeconds = 0; // the configured date at 00:00 as local seconds
-    mutable std::unordered_map<qint64, qint32> m_offsetCache; // local hour → offset east of UTC, s
+    // Local quarter hour → offset: zones change at whole quarter hours (Lord Howe by 30 minutes).
+    mutable std::unordered_map<qint64, LocalOffset> m_offsetCache;
 };
 
 } // namespace skytrace

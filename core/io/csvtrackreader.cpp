@@ -335,6 +335,13 @@ Expected<Track> CsvTrackReader::readTrack(
         } else {
             timeOk = parser.parse(timeCell, fix.t);
         }
+        if (!timeOk && !layout.djiTime && parser.isInDstGap(timeCell)) {
+            collector.skipRow(line, QStringLiteral("local time in a daylight-saving gap"),
+                QStringLiteral("%1 \"%2\" does not exist in %3 (the clocks skip it)")
+                    .arg(session.header.value(layout.time), cellText(timeCell),
+                        oneLine(options.timezone, 60)));
+            return;
+        }
         if (!timeOk) {
             collector.skipRow(line, QStringLiteral("bad time"),
                 QStringLiteral("%1 \"%2\" does not parse as a time (format %3)")

@@ -135,6 +135,12 @@ Expected<Track> FixCollector::finishTrack()
     const auto last = std::unique(
         m_fixes.begin(), m_fixes.end(), [](const GeoFix &a, const GeoFix &b) { return a.t == b.t; });
     const qint64 duplicates = qint64(m_fixes.end() - last);
+    // Every row at one instant is not a track (it left one sample, and the run went on with it).
+    if (duplicates > 0 && last - m_fixes.begin() == 1)
+        return makeError(QStringLiteral("all %1 rows have the same time; a track needs at least two "
+                                        "different times (is the time column the right one?)")
+                             .arg(duplicates + 1),
+            m_path, m_fixes.front().sourceLine);
     if (duplicates > 0) {
         m_fixes.erase(last, m_fixes.end());
         r.duplicatesDropped = duplicates;

@@ -248,7 +248,14 @@ Expected<Track> KmlReader::readTrack(
         fix.alt = p.alt;
         fix.sourceLine = t.whenLine;
         const QByteArray &w = whenBytes[i];
-        if (!parser.parse(std::string_view(w.constData(), size_t(w.size())), fix.t)) {
+        const std::string_view whenText(w.constData(), size_t(w.size()));
+        if (!parser.parse(whenText, fix.t)) {
+            if (parser.isInDstGap(whenText)) {
+                collector.skipRow(t.whenLine, QStringLiteral("local time in a daylight-saving gap"),
+                    QStringLiteral("<when> \"%1\" does not exist in %2 (the clocks skip it)")
+                        .arg(excerpt(t.when), oneLine(options.timezone, 60)));
+                continue;
+            }
             collector.skipRow(t.whenLine, QStringLiteral("bad time"),
                 QStringLiteral("<when> \"%1\" is not a time").arg(excerpt(t.when)));
             continue;

@@ -199,6 +199,45 @@ private slots:
         QVERIFY(report.messages.value(1).startsWith(QLatin1String("mem.csv:6: missing value")));
     }
 
+    // A row in a daylight-saving gap of the file's zone is skipped with a message saying so (and
+    // the headless run warns about skipped rows); the rows around it keep their exact times.
+    void daylightSavingGapRowIsSkipped()
+    {
+        ReadOptions options;
+        options.timezone = QStringLiteral("Europe/Berlin");
+        options.maxBadRowFraction = 0.5;
+        ReadReport report;
+        auto track = readCsv(QByteArray("time,lat,lon\n2024-03-31 01:59:00,47.5,-122.5\n"
+                                        "2024-03-31 02:30:00,47.5,-122.5\n2024-03-31 03:01:00,47.5,-122.5\n"),
+            &report, options);
+        QVERIFY2(track, qPrintable(track ? QString() : track.error().toString()));
+        QCOMPARE(track->fixes.size(), size_t(2));
+        QCOMPARE(track->fixes[0].t, qint64(1711846740) * kNsPerSecond); // 00:59 UTC
+        QCOMPARE(track->fixes[1].t, qint64(1711846860) * kNsPerSecond); // 01:01 UTC
+        QCOMPARE(report.skippedByReason.value(QStringLiteral("local time in a daylight-saving gap")), 1);
+        QVERIFY2(report.messages.value(0).startsWith(QLatin1String(
+                     "mem.csv:3: local time in a daylight-saving gap: time \"2024-03-31 02:30:00\" does not "
+                     "exist in Europe/Berlin")),
+            qPrintable(report.messages.value(0)));
+    }
+
+    // Every row at the same instant left one sample and the run went on: now a file error.
+    void allIdenticalTimestampsAreAnError()
+    {
+        QByteArray csv = "time,lat,lon\n";
+        for (int i = 0; i < 50; ++i)
+            csv += "2024-05-14T14:00:00Z,35.77," + QByteArray::number(-78.66 + i * 1e-5, 'f', 6) + "\n";
+        auto track = readCsv(csv);
+        QVERIFY(!track);
+        QCOMPARE(track.error().toString(),
+            QStringLiteral("mem.csv:2: all 50 rows have the same time; a track needs at least two different "
+                           "times (is the time column the right one?)"));
+        // Two different times are a (short) track; duplicates among them are dropped as before.
+        auto two = readCsv("time,lat,lon\n0,35.77,-78.66\n0,35.77,-78.66\n1,35.77,-78.66\n");
+        QVERIFY(two);
+        QCOMPARE(two->fixes.size(), size_t(2));
+    }
+
     void raggedRowReportedWithLine()
     {
         QByteArray data("time,lat,lon\n");

@@ -286,6 +286,72 @@ private slots:
         QVERIFY(!TimeParser::formatFromName(QStringLiteral("julian")));
     }
 
+    // A local time that the clocks skip (a daylight-saving gap) is refused, never shifted: before,
+    // 02:30 in Europe/Berlin on 2024-03-31 came out as 02:30 UTC (+0, an hour off) and 02:30 in
+    // America/New_York on 2024-03-10 five hours off. The minutes around the gap stay exact.
+    void daylightSavingGap_data()
+    {
+        QTest::addColumn<QString>("zone");
+        QTest::addColumn<TimeFormat>("format");
+        QTest::addColumn<QDate>("date");
+        QTest::addColumn<QString>("text");
+        QTest::addColumn<bool>("inGap");
+        QTest::addColumn<qint64>("utcSeconds"); // when not in the gap
+        const QString berlin = QStringLiteral("Europe/Berlin");
+        const QString newYork = QStringLiteral("America/New_York");
+        const QString lordHowe = QStringLiteral("Australia/Lord_Howe");
+        const qint64 b0 = 1711846800; // 2024-03-31T01:00:00Z, 02:00 CET = 03:00 CEST
+        QTest::newRow("Berlin 01:59:59")
+            << berlin << TimeFormat::Iso << QDate() << "2024-03-31T01:59:59" << false << b0 - 1;
+        QTest::newRow("Berlin 02:00")
+            << berlin << TimeFormat::Iso << QDate() << "2024-03-31T02:00:00" << true << qint64(0);
+        QTest::newRow("Berlin 02:30")
+            << berlin << TimeFormat::DateTime << QDate() << "2024-03-31 02:30:00.5" << true << qint64(0);
+        QTest::newRow("Berlin 02:59:59")
+            << berlin << TimeFormat::Iso << QDate() << "2024-03-31T02:59:59" << true << qint64(0);
+        QTest::newRow("Berlin 03:00")
+            << berlin << TimeFormat::Iso << QDate() << "2024-03-31T03:00:00" << false << b0;
+        QTest::newRow("Berlin hms 02:15")
+            << berlin << TimeFormat::Hms << QDate(2024, 3, 31) << "02:15:00" << true << qint64(0);
+        QTest::newRow("Berlin 02:30 with its own offset")
+            << berlin << TimeFormat::Iso << QDate() << "2024-03-31T02:30:00+01:00" << false << b0 + 1800;
+        QTest::newRow("New York 02:30")
+            << newYork << TimeFormat::Iso << QDate() << "2024-03-10T02:30:00" << true << qint64(0);
+        QTest::newRow("New York 03:00")
+            << newYork << TimeFormat::Iso << QDate() << "2024-03-10T03:00:00" << false << qint64(1710054000);
+        // Lord Howe moves its clocks by 30 minutes, 02:00 → 02:30 (UTC+10:30 → +11).
+        QTest::newRow("Lord Howe 02:15")
+            << lordHowe << TimeFormat::Iso << QDate() << "2024-10-06T02:15:00" << true << qint64(0);
+        QTest::newRow("Lord Howe 02:45")
+            << lordHowe << TimeFormat::Iso << QDate() << "2024-10-06T02:45:00" << false << qint64(1728143100);
+        QTest::newRow("fixed offset has no gap") << QStringLiteral("+01:00") << TimeFormat::Iso << QDate()
+                                                 << "2024-03-31T02:30:00" << false << b0 + 1800;
+    }
+
+    void daylightSavingGap()
+    {
+        QFETCH(QString, zone);
+        QFETCH(TimeFormat, format);
+        QFETCH(QDate, date);
+        QFETCH(QString, text);
+        QFETCH(bool, inGap);
+        QFETCH(qint64, utcSeconds);
+        TimeParser::Settings s;
+        s.format = format;
+        s.timezone = zone;
+        s.date = date;
+        auto p = TimeParser::create(s);
+        QVERIFY2(p, qPrintable(p ? QString() : p.error().toString()));
+        const std::string value = text.toStdString();
+        TimeNs t = 0;
+        for (int pass = 0; pass < 2; ++pass) { // the second from the offset cache
+            QCOMPARE(p->parse(value, t), !inGap);
+            QCOMPARE(p->isInDstGap(value), inGap);
+            if (!inGap)
+                QCOMPARE(t / kNsPerSecond, utcSeconds);
+        }
+    }
+
     void resolveAuto()
     {
         TimeParser::Settings s;

@@ -377,6 +377,20 @@ private slots:
                                                     << "time out of range";
         }
 
+        // Every truth row at one instant: one sample was kept and the run exited 0.
+        {
+            const QString d = caseDir();
+            QByteArray csv = "time,lat,lon,alt\n";
+            for (int i = 0; i <= 600; ++i)
+                csv += "2024-05-14T14:00:00Z,35.77," + QByteArray::number(-78.66 + i * 1e-5, 'f', 9)
+                    + ",100\n";
+            writeFile(d + QStringLiteral("/gps.csv"), csv);
+            writeFile(d + QStringLiteral("/p.skytrace.json"), projectJson(QStringLiteral("gps.csv")));
+            QTest::newRow("all-identical truth timestamps")
+                << d + QStringLiteral("/p.skytrace.json") << "gps.csv:2"
+                << "all 601 rows have the same time";
+        }
+
         // Settings out of range: a project error naming the key.
         const struct
         {
