@@ -1,5 +1,5 @@
 // CsvReader (the RFC 4180 tokenizer): the same records, quote flags, line numbers and error whatever
-// the block boundaries. The reference reads everything in one 4 MiB block; the other run gets the
+// the block boundaries. The reference reads everything in one 256 KiB block; the other run gets the
 // data from a device that returns 1–16 bytes per read. Header bytes of the input:
 //   [0] delimiter: 0 detect, else one of , ; TAB |     [1] chunk size 1–16
 //   [2] bit 0: put a 60–64 KiB '#' comment prefix in front, so that the data lies past the reader's
@@ -84,7 +84,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     QBuffer whole;
     whole.setData(text);
     whole.open(QIODevice::ReadOnly);
-    const Result reference = tokenize(&whole, qsizetype(4) << 20, delimiter);
+    const Result reference = tokenize(&whole, qsizetype(256) << 10, delimiter); // all of it in one block
 
     fuzz::ChunkedDevice pieces(text, prefix, chunk);
     const Result chunked = tokenize(&pieces, 4 + data[1] / 16, delimiter);
