@@ -1,4 +1,4 @@
-// The plot palette stays readable with colour-vision deficiencies (issue #11 item 12): the CV, CA and
+// The plot palette stays readable with colour-vision deficiencies (issue #11 item 11): the CV, CA and
 // CT band colours as drawn (translucent over the white plot) and the glitch / EKF pair of the
 // trajectory are at least CIEDE2000 ΔE 20 apart, for normal vision and after a deuteranopia and a
 // protanopia simulation (Machado, Oliveira and Fernandes 2009, severity 1.0, applied in linear RGB).
