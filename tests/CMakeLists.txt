@@ -4,6 +4,14 @@
 set(SKYTRACE_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set(SKYTRACE_SOURCE_DIR ${PROJECT_SOURCE_DIR})
 
+# Per test: 300 s; under sanitizers (the debug preset, -O0 + ASan/UBSan) tst_ekf's stress test alone
+# takes ~280 s on this 2-core machine, so those builds get 1200 s.
+if(CMAKE_CXX_FLAGS MATCHES "sanitize")
+    set(SKYTRACE_TEST_TIMEOUT 1200)
+else()
+    set(SKYTRACE_TEST_TIMEOUT 300)
+endif()
+
 function(skytrace_add_tests dir)
     cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
     file(GLOB _tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/tst_*.cpp)
@@ -20,7 +28,7 @@ function(skytrace_add_tests dir)
         skytrace_set_warnings(${_target})
         add_test(NAME ${_target} COMMAND ${_target})
         set_tests_properties(${_target} PROPERTIES
-            ENVIRONMENT "QT_QPA_PLATFORM=offscreen;LC_ALL=C.UTF-8" TIMEOUT 300)
+            ENVIRONMENT "QT_QPA_PLATFORM=offscreen;LC_ALL=C.UTF-8" TIMEOUT ${SKYTRACE_TEST_TIMEOUT})
     endforeach()
 endfunction()
 

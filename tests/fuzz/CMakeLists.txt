@@ -8,11 +8,11 @@
 # tests/fuzz/run.sh SECONDS runs each harness over a copy of its committed seed corpus.
 
 # The harnesses need the readers, the time parser and the project file only: they link a library of
-# those core folders, built here with the fuzz instrumentation (the analysis code is not needed,
+# those core folders (and the motion-model registry the project file reads), built here with the fuzz instrumentation (the analysis code is not needed,
 # and clang 14 cannot compile all of it: C++20 lambdas capturing structured bindings).
 file(GLOB_RECURSE _fuzz_core_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/*.cpp)
 list(FILTER _fuzz_core_sources INCLUDE REGEX
-    "/core/((data|io|project|util)/|export/atomicwrite|geo/localframe|tracking/(filtersettings|noisedefaults))")
+    "/core/((data|io|project|util)/|export/atomicwrite|geo/localframe|tracking/(filtersettings|noisedefaults|modelregistry|chisquare))")
 add_library(skytrace_fuzz_core STATIC ${_fuzz_core_sources})
 target_include_directories(skytrace_fuzz_core PUBLIC ${PROJECT_SOURCE_DIR}/core ${PROJECT_BINARY_DIR}/core)
 get_target_property(_eigen_inc Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
