@@ -47,16 +47,16 @@ constexpr std::array<ModelInfo, kMotionModelCount> kModels { {
         commonIndexOf<tracking::CtModel>(), "m²/s³", "m²/s⁴",
         ModelParameter { "omega", QT_TRANSLATE_NOOP("MotionModel", "q ω"), "rad²/s³", "rad²/s⁴", 0.01, 1e-6,
             1e4, 6, true },
-        false, true, TruthNoise::VelocityVariance, 0xFD6864, 0x0072B2, ProcessNoise { 0.001, 0.001, 0.001 }, true,
-        &tracking::runModel<tracking::CtModel>, &makeMode<tracking::CtModel> },
+        false, true, TruthNoise::VelocityVariance, 0xFD6864, 0x0072B2, ProcessNoise { 0.001, 0.001, 0.001 },
+        true, &tracking::runModel<tracking::CtModel>, &makeMode<tracking::CtModel> },
     // q = σ_m² (the acceleration's variance, from the truth like CA's q), third = τ. Not an IMM mode
     // by default: it nests CA and CV, and a fourth mode would change the IMM's published numbers.
     { MotionModel::Singer, "Singer", QT_TRANSLATE_NOOP("MotionModel", "Singer acceleration (Singer)"),
         commonIndexOf<tracking::SingerModel>(), "m²/s⁴", "m²/s⁴",
         ModelParameter { "tau", QT_TRANSLATE_NOOP("MotionModel", "τ (manoeuvre time)"), "s", "s", 20.0, 0.1,
             1e4, 2, false },
-        true, false, TruthNoise::AccelerationVariance, 0x9DC3E6, 0xD55E00, ProcessNoise { 1.0, 1.0, 20.0 }, false,
-        &tracking::runModel<tracking::SingerModel>, &makeMode<tracking::SingerModel> },
+        true, false, TruthNoise::AccelerationVariance, 0x9DC3E6, 0xD55E00, ProcessNoise { 1.0, 1.0, 20.0 },
+        false, &tracking::runModel<tracking::SingerModel>, &makeMode<tracking::SingerModel> },
 } };
 
 constexpr bool inOrder()

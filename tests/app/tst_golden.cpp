@@ -87,8 +87,8 @@ private slots:
         env.insert(QStringLiteral("SKYTRACE_LANG"), QStringLiteral("en"));
         p.setProcessEnvironment(env);
         p.start(kBinary,
-            { QStringLiteral("--headless"), QStringLiteral("--project"), project, QStringLiteral("--out"), out,
-                QStringLiteral("--formats"), QStringLiteral("png"), QStringLiteral("--dpi"),
+            { QStringLiteral("--headless"), QStringLiteral("--project"), project, QStringLiteral("--out"),
+                out, QStringLiteral("--formats"), QStringLiteral("png"), QStringLiteral("--dpi"),
                 QStringLiteral("50") });
         QVERIFY(p.waitForFinished(120000));
         QVERIFY2(p.exitCode() == 0, p.readAllStandardError().constData());

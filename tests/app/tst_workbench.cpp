@@ -622,9 +622,10 @@ private slots:
             const QString where = QStringLiteral("%1×%2").arg(size.width()).arg(size.height());
             // The window takes the size: its docks' and plots' minimum sizes fit in it.
             QVERIFY2(m_window->size() == size,
-                qPrintable(where + QStringLiteral(": the window's minimum size is %1×%2")
-                        .arg(m_window->minimumSizeHint().width())
-                        .arg(m_window->minimumSizeHint().height())));
+                qPrintable(where
+                    + QStringLiteral(": the window's minimum size is %1×%2")
+                          .arg(m_window->minimumSizeHint().width())
+                          .arg(m_window->minimumSizeHint().height())));
             QList<QDockWidget *> docks;
             for (QDockWidget *dock : m_window->findChildren<QDockWidget *>())
                 if (dock->isVisible() && !dock->isFloating())
