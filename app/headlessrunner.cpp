@@ -234,15 +234,19 @@ int runHeadlessUnguarded(const CommandLine &options, QTextStream &out, QTextStre
         out << "  wrote " << written.join(QStringLiteral(", ")) << " to " << dir.absolutePath() << '\n';
         return ExitOk;
     }
-    out << QStringLiteral("  RF raw   mean %1 m, p90 %2 m, max %3 m\n")
+    out << QStringLiteral("  RF raw   mean %1 m, p90 %2 m, max %3 m (all %4 paired points)\n")
                .arg(r.result.rfRaw.mean, 0, 'f', 2)
                .arg(r.result.rfRaw.p90, 0, 'f', 2)
-               .arg(r.result.rfRaw.max, 0, 'f', 2);
-    out << QStringLiteral("  RF clean mean %1 m, p90 %2 m; EKF clean mean %3 m, p90 %4 m\n")
-               .arg(r.result.rfClean.mean, 0, 'f', 2)
-               .arg(r.result.rfClean.p90, 0, 'f', 2)
-               .arg(r.result.ekfClean.mean, 0, 'f', 2)
-               .arg(r.result.ekfClean.p90, 0, 'f', 2);
+               .arg(r.result.rfRaw.max, 0, 'f', 2)
+               .arg(r.result.rfRaw.n);
+    // RF against the EKF only over the same points (the clean points of the filtered segments).
+    if (const Comparison *clean = r.result.comparison(QStringLiteral("clean")); clean && clean->n() > 0)
+        out << QStringLiteral("  clean, same %1 points: RF mean %2 m, p90 %3 m; EKF mean %4 m, p90 %5 m\n")
+                   .arg(clean->n())
+                   .arg(clean->rf.mean, 0, 'f', 2)
+                   .arg(clean->rf.p90, 0, 'f', 2)
+                   .arg(clean->estimator.mean, 0, 'f', 2)
+                   .arg(clean->estimator.p90, 0, 'f', 2);
     out << "  wrote " << written.join(QStringLiteral(", ")) << " to " << stage.outPath() << '\n';
     return ExitOk;
 }

@@ -320,6 +320,22 @@ private slots:
         const Run r = runSkytrace({ QStringLiteral("--headless"), QStringLiteral("--demo"),
             QStringLiteral("--out"), out, QStringLiteral("--formats"), QStringLiteral("png") });
         QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        // The console summary compares RF with the EKF over the same points, with their n (#10).
+        const int n = QJsonDocument::fromJson([&] {
+            QFile f(out + QStringLiteral("/report.json"));
+            return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+        }())
+                          .object()
+                          .value(QStringLiteral("overall"))
+                          .toObject()
+                          .value(QStringLiteral("compared"))
+                          .toObject()
+                          .value(QStringLiteral("clean"))
+                          .toObject()
+                          .value(QStringLiteral("n"))
+                          .toInt();
+        QVERIFY2(n > 0 && r.out.contains(QStringLiteral("clean, same %1 points: RF mean").arg(n)),
+            qPrintable(r.out));
         QFile reportFile(out + QStringLiteral("/report.json"));
         QVERIFY(reportFile.open(QIODevice::ReadOnly));
         const QJsonObject report = QJsonDocument::fromJson(reportFile.readAll()).object();
