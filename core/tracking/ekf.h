@@ -79,19 +79,26 @@ public:
     }
 
     // s = s⁻ + K ν, Joseph form P = (I−KH) P⁻ (I−KH)ᵀ + K R Kᵀ (stays symmetric positive definite
-    // for any gain, unlike (I−KH)P⁻). The products with I−KH are evaluated through the structure of
-    // H = [I₂ 0]: (I−KH)P = P − K·P[0:2,:] and M(I−KH)ᵀ = M − M[:,0:2]·Kᵀ.
+    // for any gain, unlike P⁻ − K S Kᵀ), written through the structure of H = [I₂ 0] and R = diag:
+    // with U = P⁻Hᵀ (P⁻'s first two columns), K = U S⁻¹ and L = (I−KH)P⁻Hᵀ = U − K·U[0:2,:],
+    //   P = P⁻ − K Uᵀ − L Kᵀ + K R Kᵀ = P⁻ − [K L]·[U − K R, K]ᵀ,
+    // one N×4 by 4×N product instead of three N×2 by 2×N products and two copies (bench_ekf:
+    // BM_EkfStep; tst_ekf::updateMatchesDenseJoseph checks it against the dense form to 1e-12).
     void update(const Innovation &in) noexcept
     {
-        Gain K;
-        K.noalias() = m_P.template leftCols<2>() * in.Sinv;
+        const Gain U = m_P.template leftCols<2>();
+        Eigen::Matrix<double, N, 4> left; // [K L]
+        auto K = left.template leftCols<2>();
+        K.noalias() = U * in.Sinv;
         m_s.noalias() += K * in.nu;
-        Matrix M = m_P;
-        M.noalias() -= K * m_P.template topRows<2>();
-        m_P = M;
-        m_P.noalias() -= M.template leftCols<2>() * K.transpose();
-        const Gain KR = K * m_R;
-        m_P.noalias() += KR * K.transpose();
+        auto L = left.template rightCols<2>();
+        L = U;
+        L.noalias() -= K * U.template topRows<2>();
+        Eigen::Matrix<double, N, 4> right; // [U − K R, K]
+        right.col(0) = U.col(0) - m_R(0, 0) * K.col(0);
+        right.col(1) = U.col(1) - m_R(1, 1) * K.col(1);
+        right.template rightCols<2>() = K;
+        m_P.noalias() -= left * right.transpose();
         symmetrize();
     }
 

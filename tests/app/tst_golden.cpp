@@ -1,7 +1,9 @@
 // Golden outputs: the headless run's tables and report of three experiments — the demo as shipped,
 // the demo with every option on (gating, smoother, IMM), and the real air-2s flight with simulated RF
-// estimates and a mix of CV/CT/CA/excluded segments — compared byte for byte against files committed
-// before the estimator/model refactor of issue #12. A refactor must not change a number.
+// estimates and a mix of CV/CT/CA/excluded segments — compared against files committed before the
+// estimator/model refactor of issue #12. A refactor must not change a number: the text is compared
+// exactly and every number to a relative 1e-9 (round-off of an equivalent formula or of another
+// optimisation level changes the last of 17 digits, a changed result changes far more).
 //
 // Normalised before comparing: absolute paths (source tree and output folder) and the version string in
 // report.json. points.csv is compared by column prefix: the DESIGN §9 columns come first and stay
@@ -16,6 +18,9 @@
 #include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QTest>
+
+#include <algorithm>
+#include <cmath>
 
 namespace {
 
@@ -40,6 +45,42 @@ QByteArray normalised(QByteArray text, const QString &outDir)
     return QString::fromUtf8(text).replace(version, QStringLiteral("\"skytrace_version\": \"@\"")).toUtf8();
 }
 
+// The same text with the same numbers, each to a relative kTolerance.
+constexpr double kTolerance = 1e-9;
+
+bool sameLine(const QByteArray &expected, const QByteArray &actual)
+{
+    if (expected == actual)
+        return true;
+    static const QRegularExpression number(QStringLiteral(R"([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)"));
+    const QString e = QString::fromUtf8(expected), a = QString::fromUtf8(actual);
+    auto ie = number.globalMatch(e), ia = number.globalMatch(a);
+    qsizetype pe = 0, pa = 0;
+    while (ie.hasNext() && ia.hasNext()) {
+        const QRegularExpressionMatch me = ie.next(), ma = ia.next();
+        if (QStringView(e).mid(pe, me.capturedStart() - pe) != QStringView(a).mid(pa, ma.capturedStart() - pa))
+            return false;
+        const double x = me.captured().toDouble(), y = ma.captured().toDouble();
+        if (!(std::abs(x - y) <= kTolerance * std::max(std::abs(x), std::abs(y)) + 1e-300))
+            return false;
+        pe = me.capturedEnd();
+        pa = ma.capturedEnd();
+    }
+    return !ie.hasNext() && !ia.hasNext() && QStringView(e).mid(pe) == QStringView(a).mid(pa);
+}
+
+// `actual` starts with the comma-separated fields of `expected` (columns added later may follow).
+bool samePrefixColumns(const QByteArray &expected, const QByteArray &actual)
+{
+    const QList<QByteArray> e = expected.split(','), a = actual.split(',');
+    if (a.size() < e.size())
+        return false;
+    for (qsizetype i = 0; i < e.size(); ++i)
+        if (!sameLine(e[i], a[i]))
+            return false;
+    return true;
+}
+
 // The first line where the two differ, for the failure message.
 QString firstDifference(const QByteArray &expected, const QByteArray &actual, bool columnPrefix)
 {
@@ -47,7 +88,7 @@ QString firstDifference(const QByteArray &expected, const QByteArray &actual, bo
     if (e.size() != a.size())
         return QStringLiteral("%1 lines expected, %2 written").arg(e.size()).arg(a.size());
     for (qsizetype i = 0; i < e.size(); ++i) {
-        const bool same = columnPrefix ? (a[i] == e[i] || a[i].startsWith(e[i] + ',')) : a[i] == e[i];
+        const bool same = columnPrefix ? samePrefixColumns(e[i], a[i]) : sameLine(e[i], a[i]);
         if (!same)
             return QStringLiteral("line %1: expected «%2», written «%3»")
                 .arg(i + 1)

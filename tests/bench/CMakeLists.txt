@@ -10,4 +10,6 @@ foreach(_src IN LISTS _benches)
     endif()
     target_compile_definitions(${_name} PRIVATE SKYTRACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     skytrace_set_warnings(${_name})
+    # Benchmarks instantiate the filter templates themselves: same optimisation as the core library.
+    target_compile_options(${_name} PRIVATE $<$<CONFIG:RelWithDebInfo>:-O3>)
 endforeach()

@@ -193,6 +193,45 @@ std::vector<Measurement> randomMeasurements(std::mt19937_64 &rng, int n, double 
     return out;
 }
 
+// One update of Ekf<Model> from a random symmetric positive definite P⁻ against the dense Joseph form
+// (I−KH)P⁻(I−KH)ᵀ + KRKᵀ with K = P⁻Hᵀ(HP⁻Hᵀ+R)⁻¹, written here on plain matrices; the largest
+// difference relative to the largest entry of the reference.
+template<typename Model>
+double denseJosephDifference(std::mt19937_64 &rng)
+{
+    using Matrix = typename Model::Matrix;
+    using State = typename Model::State;
+    constexpr int N = Model::N;
+    std::normal_distribution<double> g(0.0, 1.0);
+    Matrix A;
+    for (int i = 0; i < N; ++i)
+        for (int j = 0; j < N; ++j)
+            A(i, j) = g(rng) * (i < 2 ? 30.0 : 3.0);
+    const Matrix P0 = A * A.transpose() + Matrix::Identity();
+    State s0;
+    for (int i = 0; i < N; ++i)
+        s0(i) = g(rng) * 10.0;
+    const MeasurementNoise r { 25.0 + 10.0 * std::abs(g(rng)), 9.0 + 10.0 * std::abs(g(rng)) };
+    tracking::Ekf<Model> ekf(ProcessNoise {}, NoiseConvention::Continuous, r, FilterInit {});
+    ekf.setEstimate(s0, P0);
+    const Eigen::Vector2d z(g(rng) * 20.0, g(rng) * 20.0);
+    ekf.update(ekf.innovation(z));
+
+    Eigen::Matrix<double, 2, N> H = Eigen::Matrix<double, 2, N>::Zero();
+    H(0, 0) = H(1, 1) = 1.0;
+    Eigen::Matrix2d R = Eigen::Matrix2d::Zero();
+    R(0, 0) = r.rx;
+    R(1, 1) = r.ry;
+    const Eigen::Matrix2d S = H * P0 * H.transpose() + R;
+    const Eigen::Matrix<double, N, 2> K = P0 * H.transpose() * S.inverse();
+    const Matrix IKH = Matrix::Identity() - K * H;
+    const Matrix P = IKH * P0 * IKH.transpose() + K * R * K.transpose();
+    const State s = s0 + K * (z - H * s0);
+    const double scaleP = P.cwiseAbs().maxCoeff(), scaleS = s.cwiseAbs().maxCoeff();
+    return std::max((ekf.covariance() - P).cwiseAbs().maxCoeff() / scaleP,
+        (ekf.state() - s).cwiseAbs().maxCoeff() / scaleS);
+}
+
 bool close(double a, double b, double tol) { return std::abs(a - b) <= tol * std::max(1.0, std::abs(b)); }
 
 template<typename Model>
@@ -320,6 +359,20 @@ private slots:
                 }
             }
         }
+    }
+
+    // The structured update (Ekf::update) is the dense Joseph form to round-off, for every model.
+    void updateMatchesDenseJoseph()
+    {
+        std::mt19937_64 rng(20261216);
+        double worst = 0.0;
+        for (int k = 0; k < 200; ++k) {
+            worst = std::max(worst, denseJosephDifference<tracking::CvModel>(rng));
+            worst = std::max(worst, denseJosephDifference<tracking::CaModel>(rng));
+            worst = std::max(worst, denseJosephDifference<tracking::CtModel>(rng));
+            worst = std::max(worst, denseJosephDifference<tracking::SingerModel>(rng));
+        }
+        QVERIFY2(worst < 1e-12, qPrintable(QString::number(worst, 'g', 3)));
     }
 
     // §7: the output at the first point is z₀, with P₀ = diag(r_x, r_y, σ_v², σ_v², …).

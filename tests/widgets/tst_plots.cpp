@@ -384,22 +384,51 @@ void TestPlots::immProbabilitiesOnTheSpeedPlot()
     QVERIFY2(run, run ? "" : qPrintable(run.error().toString()));
     buildSpeedPlot(&plot, *run, PlotStyle::screen());
     const int clean = run->result.paired - run->result.cleanedAway;
+    // In a strip of their own under the speed plot (issue #11 item 12), not over the bands.
+    QCOMPARE(plot.axisRectCount(), 2);
+    QCPAxisRect *strip = plot.axisRect(1);
+    QCOMPARE(strip->objectName(), QStringLiteral("immStrip"));
     for (const char *name : { "immCV", "immCA", "immCT" }) {
         auto *g = findPlottable<QCPGraph>(plot, QLatin1String(name));
         QVERIFY2(g, name);
         QCOMPARE(g->dataCount(), clean);
-        QCOMPARE(g->valueAxis(), plot.yAxis2);
+        QCOMPARE(g->valueAxis(), strip->axis(QCPAxis::atLeft));
+        QCOMPARE(g->keyAxis(), strip->axis(QCPAxis::atBottom));
         for (auto it = g->data()->constBegin(); it != g->data()->constEnd(); ++it)
             QVERIFY(it->value >= 0.0 && it->value <= 1.0);
     }
-    QVERIFY(plot.yAxis2->tickLabels());
-    QVERIFY(plot.yAxis2->range().contains(1.0));
+    QVERIFY(!plot.yAxis2->tickLabels());
+    QVERIFY(strip->axis(QCPAxis::atLeft)->range().contains(1.0));
+    plot.replot();
+    QVERIFY(strip->rect().top() >= plot.axisRect(0)->rect().bottom());
+    QCOMPARE(strip->rect().left(), plot.axisRect(0)->rect().left()); // time axes line up
+    QCOMPARE(strip->rect().right(), plot.axisRect(0)->rect().right());
+    // The strip follows the timeline's zoom; the time labels are on the strip.
+    plot.xAxis->setRange(50, 80);
+    QCOMPARE(strip->axis(QCPAxis::atBottom)->range().lower, 50.0);
+    QCOMPARE(strip->axis(QCPAxis::atBottom)->range().upper, 80.0);
+    QVERIFY(!plot.xAxis->tickLabels());
+    // Rebuilt without a rescale (a rerun), the zoom is kept and there is still one strip.
+    SpeedPlotOptions keep;
+    keep.rescale = false;
+    buildSpeedPlot(&plot, *run, PlotStyle::screen(), keep);
+    QCOMPARE(plot.axisRectCount(), 2);
+    QCOMPARE(plot.xAxis->range().lower, 50.0);
+    QCOMPARE(plot.axisRect(1)->axis(QCPAxis::atBottom)->range().upper, 80.0);
     // The CDF gets the IMM curves too.
     buildCdfPlot(&plot, *run, PlotStyle::screen(), cdfOptionsFor(project));
     QVERIFY(findPlottable<QCPGraph>(plot, QStringLiteral("immRaw")));
     QVERIFY(findPlottable<QCPGraph>(plot, QStringLiteral("immClean"))->dataCount() >= clean + 1); // + (0, 0)
-    // Rebuilt without the IMM, the right axis is a plain box side again.
+    // Eight curves: the legend is above the plot, not over the curves (issue #11 item 12), and fits.
+    QVERIFY(plot.legend->itemCount() > kMaxInsetLegendEntries);
+    plot.replot();
+    QVERIFY(plot.legend->outerRect().bottom() <= plot.axisRect()->rect().top());
+    QVERIFY(plot.rect().contains(plot.legend->outerRect()));
+    QVERIFY(plot.legend->rowCount() < plot.legend->itemCount()); // in columns
+    // Rebuilt without the IMM, the strip is gone and the time labels are back.
     buildSpeedPlot(&plot, *m_run, PlotStyle::screen());
+    QCOMPARE(plot.axisRectCount(), 1);
+    QVERIFY(plot.xAxis->tickLabels());
     QVERIFY(!plot.yAxis2->tickLabels());
     QVERIFY(!findPlottable<QCPGraph>(plot, QStringLiteral("immCV")));
 }

@@ -102,7 +102,14 @@ CdfPlotOptions cdfOptionsFor(const Project &project)
 void buildCdfPlot(
     QCustomPlot *plot, const AnalysisRun &run, const PlotStyle &style, const CdfPlotOptions &options)
 {
-    QCPAxisRect *rect = prepareSingleAxisRect(plot, LegendPlacement::Inset, Qt::AlignRight | Qt::AlignBottom);
+    const AnalysisResult &r = run.result;
+    const std::vector<CdfCurve> curves = cdfCurves(r, options);
+    // Up to kMaxInsetEntries the legend sits in the lower right, where CDFs have reached 1; more
+    // (gating, smoother and IMM on: 11 curves) would cover the curves (issue #11 item 12), so the
+    // legend goes above the plot in as many columns as the width holds.
+    const bool top = qsizetype(curves.size()) > kMaxInsetLegendEntries;
+    QCPAxisRect *rect = prepareSingleAxisRect(
+        plot, top ? LegendPlacement::Top : LegendPlacement::Inset, Qt::AlignRight | Qt::AlignBottom);
     styleAxisRect(rect, style);
     styleLegend(plot->legend, style);
     QCPAxis *xa = rect->axis(QCPAxis::atBottom);
@@ -110,7 +117,6 @@ void buildCdfPlot(
     xa->setLabel(QStringLiteral("Error (m)"));
     ya->setLabel(QStringLiteral("Empirical CDF"));
 
-    const AnalysisResult &r = run.result;
     double xMax = options.maxErrorM;
     if (xMax <= 0) {
         xMax = 1.0;
@@ -120,7 +126,7 @@ void buildCdfPlot(
         xMax *= 1.03;
     }
 
-    for (const CdfCurve &c : cdfCurves(r, options)) {
+    for (const CdfCurve &c : curves) {
         QCPGraph *g = plot->addGraph(xa, ya);
         g->setObjectName(c.name);
         g->setName(QStringLiteral("%1 (n = %2)").arg(c.label).arg(c.cdf->x.size()));
@@ -157,6 +163,8 @@ void buildCdfPlot(
     rect->axis(QCPAxis::atTop)->setRange(xa->range());
     rect->axis(QCPAxis::atRight)->setRange(ya->range());
     plot->legend->setVisible(options.showLegend);
+    if (top)
+        fitLegendColumns(plot->legend, plot->width());
 }
 
 } // namespace skytrace

@@ -43,6 +43,10 @@ struct CdfCurve
 };
 std::vector<CdfCurve> cdfCurves(const AnalysisResult &result, const CdfPlotOptions &options);
 
+// More curves than this put the legend above the plot (LegendPlacement::Top) instead of in its lower
+// right corner, where it would cover them.
+inline constexpr qsizetype kMaxInsetLegendEntries = 6;
+
 void buildCdfPlot(
     QCustomPlot *plot, const AnalysisRun &run, const PlotStyle &style, const CdfPlotOptions &options = {});
 

@@ -40,16 +40,76 @@ std::vector<double> truthSpeed(const PreparedData &data)
 
 namespace {
 
-// The IMM's mode probabilities against the right axis: probability 1 at the top of the plot.
-void addImmProbabilities(
-    QCustomPlot *plot, QCPAxisRect *rect, const AnalysisResult &result, const PlotStyle &style)
+const char kStripName[] = "immStrip";
+
+// Removes the IMM strip a previous build added, so that prepareSingleAxisRect finds (and keeps, with
+// its zoom) the one main axis rect.
+void removeImmStrip(QCustomPlot *plot)
 {
-    QCPAxis *xa = rect->axis(QCPAxis::atBottom);
-    QCPAxis *pa = rect->axis(QCPAxis::atRight);
-    pa->setTicks(true);
-    pa->setTickLabels(true);
-    pa->setLabel(QStringLiteral("IMM mode probability"));
-    pa->setRange(0, 1.0 / 0.97);
+    for (int i = plot->axisRectCount() - 1; i >= 0; --i) {
+        QCPAxisRect *rect = plot->axisRect(i);
+        if (rect->objectName() == QLatin1String(kStripName)) {
+            // Its legend's items first, then the graphs on its axes, then the rect with its axes.
+            for (QCPLayoutElement *element : rect->insetLayout()->elements(false))
+                if (auto *legend = qobject_cast<QCPLegend *>(element))
+                    legend->clearItems();
+            for (QCPGraph *graph : rect->graphs())
+                plot->removeGraph(graph);
+            plot->plotLayout()->remove(rect);
+            plot->plotLayout()->simplify();
+        }
+    }
+}
+
+// The IMM's mode probabilities in a strip of their own under the speed plot (issue #11 item 12: drawn
+// over the bands and the speed trace they were unreadable), sharing its time axis: 0–1 against the
+// strip's left axis, the strip's bottom axis carries the time labels.
+void addImmStrip(QCustomPlot *plot, QCPAxisRect *main, const AnalysisResult &result, const PlotStyle &style)
+{
+    auto *strip = new QCPAxisRect(plot, true);
+    strip->setObjectName(QLatin1String(kStripName));
+    plot->plotLayout()->addElement(1, 0, strip);
+    plot->plotLayout()->setRowStretchFactor(0, 3.0);
+    plot->plotLayout()->setRowStretchFactor(1, 1.0);
+    plot->plotLayout()->setRowSpacing(0);
+    strip->setLayer(QStringLiteral("background"));
+    for (QCPAxis *axis : strip->axes()) {
+        axis->setLayer(QStringLiteral("axes"));
+        axis->grid()->setLayer(QStringLiteral("grid"));
+    }
+    styleAxisRect(strip, style);
+    // Left and right margins shared with the main rect so that the time axes line up.
+    auto *group = plot->findChild<QCPMarginGroup *>(QLatin1String(kStripName));
+    if (!group) {
+        group = new QCPMarginGroup(plot);
+        group->setObjectName(QLatin1String(kStripName));
+    }
+    main->setMarginGroup(QCP::msLeft | QCP::msRight, group);
+    strip->setMarginGroup(QCP::msLeft | QCP::msRight, group);
+    strip->setMargins(QMargins(0, 0, 0, 0));
+    strip->setAutoMargins(QCP::msLeft | QCP::msRight | QCP::msBottom);
+
+    QCPAxis *mainX = main->axis(QCPAxis::atBottom);
+    QCPAxis *xa = strip->axis(QCPAxis::atBottom);
+    QCPAxis *pa = strip->axis(QCPAxis::atLeft);
+    xa->setLabel(mainX->label());
+    mainX->setLabel(QString());
+    mainX->setTickLabels(false);
+    xa->setRange(mainX->range());
+    QObject::connect(mainX, qOverload<const QCPRange &>(&QCPAxis::rangeChanged), xa,
+        qOverload<const QCPRange &>(&QCPAxis::setRange));
+    strip->axis(QCPAxis::atTop)->setRange(mainX->range());
+    QObject::connect(mainX, qOverload<const QCPRange &>(&QCPAxis::rangeChanged), strip->axis(QCPAxis::atTop),
+        qOverload<const QCPRange &>(&QCPAxis::setRange));
+    pa->setLabel(QStringLiteral("IMM P"));
+    pa->setRange(-0.04, 1.04);
+    pa->ticker()->setTickCount(2);
+    strip->axis(QCPAxis::atRight)->setRange(pa->range());
+
+    auto *legend = new QCPLegend;
+    strip->insetLayout()->addElement(legend, Qt::AlignRight | Qt::AlignVCenter);
+    styleLegend(legend, style);
+    legend->setLayer(QStringLiteral("legend"));
     for (const ModelInfo &mode : motionModels()) {
         if (!mode.inImm)
             continue;
@@ -63,22 +123,16 @@ void addImmProbabilities(
         QCPGraph *graph = plot->addGraph(xa, pa);
         graph->setObjectName(QStringLiteral("imm") + QLatin1String(mode.name));
         graph->setName(QStringLiteral("P(%1)").arg(QLatin1String(mode.name)));
-        // The model's band colour, darkened to read as a line on its own band.
-        graph->setPen(QPen(segmentModelColor(mode.id).darker(170), style.lineWidth * 0.9));
+        // The model's band colour, darkened to read as a line on white (CV's yellow most of all).
+        graph->setPen(QPen(segmentModelColor(mode.id).darker(135), style.lineWidth));
         graph->setData(t, p, true);
         graph->setAntialiased(true);
+        graph->removeFromLegend();
+        graph->addToLegend(legend);
     }
-    // A one-row legend for the three modes only, low on the left (over the take-off).
-    for (int i = 0; i < plot->graphCount(); ++i)
-        if (plot->graph(i)->objectName() == QLatin1String("speed"))
-            plot->graph(i)->removeFromLegend();
-    plot->legend->setFillOrder(QCPLayoutGrid::foColumnsFirst);
-    plot->legend->setWrap(3);
-    plot->legend->setFillOrder(QCPLayoutGrid::foColumnsFirst, true);
-    const int index = rect->insetLayout()->elements(false).indexOf(plot->legend);
-    if (index >= 0)
-        rect->insetLayout()->setInsetAlignment(index, Qt::AlignLeft | Qt::AlignBottom);
-    plot->legend->setVisible(true);
+    legend->setFillOrder(QCPLayoutGrid::foColumnsFirst);
+    legend->setWrap(3);
+    legend->setFillOrder(QCPLayoutGrid::foColumnsFirst, true);
 }
 
 } // namespace
@@ -86,12 +140,15 @@ void addImmProbabilities(
 void buildSpeedPlot(
     QCustomPlot *plot, const AnalysisRun &run, const PlotStyle &style, const SpeedPlotOptions &options)
 {
+    removeImmStrip(plot);
     QCPAxisRect *rect = prepareSingleAxisRect(plot, LegendPlacement::Inset, Qt::AlignRight | Qt::AlignBottom);
+    rect->setMarginGroup(QCP::msLeft | QCP::msRight, nullptr);
     styleAxisRect(rect, style);
     styleLegend(plot->legend, style);
     QCPAxis *xa = rect->axis(QCPAxis::atBottom);
     QCPAxis *ya = rect->axis(QCPAxis::atLeft);
     xa->setLabel(QStringLiteral("Time (s)"));
+    xa->setTickLabels(true); // an IMM strip, if any, takes them (addImmStrip)
     ya->setLabel(QStringLiteral("Speed (m/s)"));
     plot->legend->setVisible(false);
 
@@ -152,7 +209,7 @@ void buildSpeedPlot(
     rect->axis(QCPAxis::atTop)->setRange(xa->range());
     rect->axis(QCPAxis::atRight)->setRange(ya->range());
     if (options.showImm && run.project.filter.imm.enabled)
-        addImmProbabilities(plot, rect, run.result, style);
+        addImmStrip(plot, rect, run.result, style);
 
     // A full-height rectangle over a segment's time span on the bands layer.
     const auto bandRect = [&](const QString &name, const SegmentResult &s) {

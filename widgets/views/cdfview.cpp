@@ -2,6 +2,7 @@
 
 #include "document/document.h"
 #include "plots/cdfplot.h"
+#include "plots/plotlayout.h"
 #include "views/plotnavigation.h"
 
 #include "views/customplot.h"
@@ -37,6 +38,12 @@ CdfView::CdfView(Document *document, QWidget *parent)
                             "whole range"));
     m_plot->installEventFilter(this);
     m_navigation = new PlotNavigation(m_plot, Qt::Horizontal, [this] { rebuild(true); });
+    // A legend above the plot (many curves) takes as many columns as the new width holds.
+    connect(m_plot, &QCustomPlot::afterLayout, this, [this] {
+        if (m_plot->axisRectCount() == 1 && m_plot->plotLayout()->rowCount() > 1
+            && fitLegendColumns(m_plot->legend, m_plot->width()))
+            m_plot->replot(QCustomPlot::rpQueuedReplot);
+    });
     m_logScale->setCheckable(true);
     connect(m_logScale, &QAction::toggled, this, [this] { rebuild(true); });
     connect(document, &Document::analysisUpdated, this, &CdfView::refresh);
