@@ -7,6 +7,19 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 
 DE = {
+    'no segment': 'kein Segment',
+    'RF error': 'RF-Fehler',
+    'RF error (glitch)': 'RF-Fehler (Ausreißer)',
+    'NIS gate': 'NIS-Tor',
+    'rejected': 'verworfen',
+    'points (clean)': 'Punkte (bereinigt)',
+    'speed': 'Geschwindigkeit',
+    'RF mean error (clean)': 'mittlerer RF-Fehler (bereinigt)',
+    'EKF mean error (clean)': 'mittlerer EKF-Fehler (bereinigt)',
+    'filter': 'Filter',
+    'lost track': 'Spur verloren',
+    'Wheel or Ctrl+drag: zoom the error axis · drag: pan · Home or double-click: the clean region up to 1.5 × the glitch threshold (zoom out for the rest)': 'Mausrad oder Strg+Ziehen: Fehlerachse zoomen · Ziehen: verschieben · Pos1 oder Doppelklick: der bereinigte Bereich bis 1,5 × Ausreißerschwelle (für den Rest herauszoomen)',
+    '<b>Error %1 m</b><table>': '<b>Fehler %1 m</b><table>',
     'Reset &Layout': '&Layout zurücksetzen',
     'Singer acceleration (Singer)': 'Singer-Beschleunigung (Singer)',
     'τ (manoeuvre time)': 'τ (Manöverzeit)',

@@ -190,6 +190,53 @@
     </message>
 </context>
 <context>
+    <name>PointToolTip</name>
+    <message>
+        <source>no segment</source>
+        <translation>kein Segment</translation>
+    </message>
+    <message>
+        <source>RF error</source>
+        <translation>RF-Fehler</translation>
+    </message>
+    <message>
+        <source>RF error (glitch)</source>
+        <translation>RF-Fehler (Ausreißer)</translation>
+    </message>
+    <message>
+        <source>NIS gate</source>
+        <translation>NIS-Tor</translation>
+    </message>
+    <message>
+        <source>rejected</source>
+        <translation>verworfen</translation>
+    </message>
+    <message>
+        <source>points (clean)</source>
+        <translation>Punkte (bereinigt)</translation>
+    </message>
+    <message>
+        <source>speed</source>
+        <translation>Geschwindigkeit</translation>
+    </message>
+    <message>
+        <source>RF mean error (clean)</source>
+        <translation>mittlerer RF-Fehler (bereinigt)</translation>
+    </message>
+    <message>
+        <source>EKF mean error (clean)</source>
+        <translation>mittlerer EKF-Fehler (bereinigt)</translation>
+    </message>
+    <message>
+        <source>filter</source>
+        <translation>Filter</translation>
+    </message>
+    <message>
+        <source>lost track</source>
+        <translation>Spur verloren</translation>
+    </message>
+</context>
+<context>
     <name>QObject</name>
     <message>
         <source>Truth (UAV GPS)</source>
@@ -320,10 +367,6 @@
         <translation>Logarithmische Fehlerachse</translation>
     </message>
     <message>
-        <source>Wheel or Ctrl+drag: zoom the error axis · drag: pan · Home or double-click: whole range</source>
-        <translation>Mausrad oder Strg+Ziehen: Fehlerachse zoomen · Ziehen: verschieben · Pos1 oder Doppelklick: ganzer Bereich</translation>
-    </message>
-    <message>
         <source>No RF estimate could be paired with the truth: no error CDF.</source>
         <translation>Keine RF-Schätzung ließ sich der Referenz zuordnen: keine Fehler-CDF.</translation>
     </message>
@@ -332,6 +375,14 @@
 Import estimates, or use Tools ▸ Simulate RF Estimates…, to see the error CDFs.</source>
         <translation>Dieses Experiment enthält keine RF-Schätzungen (nur Referenz).
 Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen simulieren…, um die Fehler-CDFs zu sehen.</translation>
+    </message>
+    <message>
+        <source>Wheel or Ctrl+drag: zoom the error axis · drag: pan · Home or double-click: the clean region up to 1.5 × the glitch threshold (zoom out for the rest)</source>
+        <translation>Mausrad oder Strg+Ziehen: Fehlerachse zoomen · Ziehen: verschieben · Pos1 oder Doppelklick: der bereinigte Bereich bis 1,5 × Ausreißerschwelle (für den Rest herauszoomen)</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Error %1 m&lt;/b&gt;&lt;table&gt;</source>
+        <translation>&lt;b&gt;Fehler %1 m&lt;/b&gt;&lt;table&gt;</translation>
     </message>
 </context>
 <context>

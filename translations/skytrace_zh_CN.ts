@@ -190,6 +190,53 @@
     </message>
 </context>
 <context>
+    <name>PointToolTip</name>
+    <message>
+        <source>no segment</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>RF error</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>RF error (glitch)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>NIS gate</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>rejected</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>points (clean)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>speed</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>RF mean error (clean)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>EKF mean error (clean)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>filter</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>lost track</source>
+        <translation type="unfinished" />
+    </message>
+</context>
+<context>
     <name>QObject</name>
     <message>
         <source>Truth (UAV GPS)</source>
@@ -320,16 +367,20 @@
         <translation type="unfinished" />
     </message>
     <message>
-        <source>Wheel or Ctrl+drag: zoom the error axis · drag: pan · Home or double-click: whole range</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
         <source>No RF estimate could be paired with the truth: no error CDF.</source>
         <translation type="unfinished" />
     </message>
     <message>
         <source>No RF estimates in this experiment (truth only).
 Import estimates, or use Tools ▸ Simulate RF Estimates…, to see the error CDFs.</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Wheel or Ctrl+drag: zoom the error axis · drag: pan · Home or double-click: the clean region up to 1.5 × the glitch threshold (zoom out for the rest)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>&lt;b&gt;Error %1 m&lt;/b&gt;&lt;table&gt;</source>
         <translation type="unfinished" />
     </message>
 </context>

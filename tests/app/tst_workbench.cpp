@@ -4,8 +4,8 @@
 // where dialogs start (3), selection by segment identity (4), shortcuts and Escape in fields (5), the
 // wheel over unfocused fields and nothing editable without an experiment (6), zoom along one axis
 // that survives reruns, Home / double-click reset and box zoom (7), no state carried over from the
-// previous experiment (9), the empty state, Export disabled, the Help menu and the Segments table's
-// keys (13, 14).
+// previous experiment (9), hover read-outs, legend toggling, the CDF threshold and the band legend
+// (10), the empty state, Export disabled, the Help menu and the Segments table's keys (13, 14).
 
 #include "actions.h"
 #include "dialogs/exportdialog.h"
@@ -19,6 +19,7 @@
 #include "panels/segmentspanel.h"
 #include "tracking/modelregistry.h"
 #include "views/cdfview.h"
+#include "views/legendtoggle.h"
 #include "views/timelineview.h"
 #include "views/trajectoryview.h"
 #include "welcomepage.h"
@@ -734,6 +735,105 @@ private slots:
         QTest::keyClick(table, Qt::Key_Escape);
         QCOMPARE(m_document->selection()->segment(), -1);
         QVERIFY(!m_document->selection()->span());
+    }
+
+    // ---- item 10: plots answer questions ----
+
+    void hoverReadOutsOnEveryView()
+    {
+        openDemo();
+        const auto run = m_document->run();
+        QVERIFY(run);
+        // A point well inside S2.
+        const int s2 = segmentIndex(*m_document, QStringLiteral("S2"));
+        const SegmentResult &seg = run->result.segments[std::size_t(s2)];
+        const int p = (seg.firstPoint + seg.lastPoint) / 2;
+        const PointResult &pr = run->result.points[std::size_t(p)];
+
+        // Timeline: the segment under the pointer, and the point when the pointer is on its time.
+        QCustomPlot *timeline = m_window->timelineView()->plot();
+        const QString overPoint = m_window->timelineView()->toolTipAt(pixelAt(timeline, pr.tS));
+        QVERIFY2(overPoint.contains(QStringLiteral("<b>S2</b>")), qPrintable(overPoint));
+        QVERIFY2(overPoint.contains(QStringLiteral("k = %1").arg(pr.k)), qPrintable(overPoint));
+        QVERIFY(overPoint.contains(QStringLiteral("%1 m").arg(pr.rfError, 0, 'f', 1)));
+        QVERIFY(overPoint.contains(QStringLiteral("%1 m").arg(pr.ekfCleanError, 0, 'f', 1)));
+        QVERIFY(m_window->timelineView()->toolTipAt(QPoint(1, 1)).isEmpty()); // outside the plot
+
+        // Trajectory: the RF estimate under the pointer.
+        QCustomPlot *trajectory = m_window->trajectoryView()->plot();
+        const QPoint atRf(int(std::lround(trajectory->xAxis->coordToPixel(pr.rf.x()))),
+            int(std::lround(trajectory->yAxis->coordToPixel(pr.rf.y()))));
+        const QString overRf = m_window->trajectoryView()->toolTipAt(atRf);
+        QVERIFY2(overRf.contains(QStringLiteral("t = ")), qPrintable(overRf));
+        QVERIFY(overRf.contains(QStringLiteral("RF error")));
+
+        // CDF: every curve's F at the pointer's error, checked against the data for RF clean.
+        QCustomPlot *cdf = m_window->cdfView()->plot();
+        const double x = 10.0;
+        const QPoint atX(int(std::lround(cdf->xAxis->coordToPixel(x))), cdf->axisRect()->center().y());
+        const double xShown = cdf->xAxis->pixelToCoord(atX.x());
+        const QString overCdf = m_window->cdfView()->toolTipAt(atX);
+        const auto &errors = run->result.cdfRfClean.x; // the all-paired clean RF errors, sorted
+        const double f = double(std::upper_bound(errors.begin(), errors.end(), xShown) - errors.begin())
+            / double(errors.size());
+        QVERIFY2(overCdf.contains(QStringLiteral("F = %1").arg(f, 0, 'f', 3)), qPrintable(overCdf));
+        QVERIFY(overCdf.contains(QStringLiteral("RF clean, all paired")));
+    }
+
+    void legendClickHidesACurveAcrossReruns()
+    {
+        openDemo();
+        QCustomPlot *cdf = m_window->cdfView()->plot();
+        cdf->replot();
+        auto *ekfClean
+            = qobject_cast<QCPGraph *>(skytrace::test::plottableNamed(cdf, QStringLiteral("ekfClean")));
+        QVERIFY(ekfClean && ekfClean->visible());
+        QCPPlottableLegendItem *entry = cdf->legend->itemWithPlottable(ekfClean);
+        QVERIFY(entry);
+        QTest::mouseClick(cdf, Qt::LeftButton, {}, entry->rect().center());
+        QVERIFY(!ekfClean->visible());
+        // A rerun rebuilds the curves: the hidden one stays hidden.
+        m_document->setMaxError(55.0);
+        QCoreApplication::processEvents();
+        ekfClean = qobject_cast<QCPGraph *>(skytrace::test::plottableNamed(cdf, QStringLiteral("ekfClean")));
+        QVERIFY(ekfClean && !ekfClean->visible());
+        QVERIFY(m_window->cdfView()->legendToggle()->isHidden(QStringLiteral("ekfClean")));
+        cdf->replot();
+        entry = cdf->legend->itemWithPlottable(ekfClean);
+        QTest::mouseClick(cdf, Qt::LeftButton, {}, entry->rect().center());
+        QVERIFY(ekfClean->visible());
+    }
+
+    void cdfShowsTheThresholdAndTheCleanRegion()
+    {
+        openDemo();
+        QCustomPlot *cdf = m_window->cdfView()->plot();
+        QCPItemStraightLine *threshold = nullptr;
+        for (int i = 0; i < cdf->itemCount(); ++i)
+            if (cdf->item(i)->objectName() == QLatin1String("threshold"))
+                threshold = qobject_cast<QCPItemStraightLine *>(cdf->item(i));
+        QVERIFY(threshold);
+        const double maxError = m_document->project().maxErrorM;
+        QCOMPARE(threshold->point1->coords().x(), maxError);
+        // The view opens on the clean region (the demo's raw errors reach ~200 m).
+        QCOMPARE(cdf->xAxis->range().upper, 1.5 * maxError);
+        QVERIFY(m_document->run()->result.cdfRfRaw.x.back() > 1.5 * maxError);
+    }
+
+    void timelineHasABandLegend()
+    {
+        openDemo();
+        QCustomPlot *timeline = m_window->timelineView()->plot();
+        for (const char *model : { "CV", "CA", "CT" }) {
+            QCPAbstractPlottable *swatch = skytrace::test::plottableNamed(
+                timeline, QStringLiteral("bandLegend:") + QLatin1String(model));
+            QVERIFY2(swatch, model);
+            QVERIFY(timeline->legend->itemWithPlottable(swatch));
+        }
+        QVERIFY(timeline->legend->visible());
+        timeline->replot();
+        // Above the plot, so that it covers neither the labels nor the curve.
+        QVERIFY(timeline->legend->outerRect().bottom() <= timeline->axisRect()->rect().top());
     }
 
 private:

@@ -6,10 +6,10 @@
 #include "plots/cdfplot.h"
 #include "plots/qcpinclude.h"
 #include "plots/segmentcolors.h"
-#include "tracking/modelregistry.h"
 #include "plots/segmentgridplot.h"
 #include "plots/speedplot.h"
 #include "plots/trajectoryplot.h"
+#include "tracking/modelregistry.h"
 
 #include <QElapsedTimer>
 #include <QTemporaryDir>
@@ -515,7 +515,9 @@ void TestPlots::switchingBuildersOnOnePlot()
     QCOMPARE(plot.xAxis->label(), QStringLiteral("Time (s)"));
     buildCdfPlot(&plot, *m_run, PlotStyle::printStyle(3.5));
     QCOMPARE(plot.plottableCount(), 6);
-    QCOMPARE(plot.itemCount(), 0);
+    QCOMPARE(plot.itemCount(), 2); // the threshold line and its label, nothing of the speed plot
+    for (int i = 0; i < plot.itemCount(); ++i)
+        QVERIFY(plot.item(i)->objectName().startsWith(QLatin1String("threshold")));
     layOut(plot);
 }
 

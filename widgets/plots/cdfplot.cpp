@@ -156,8 +156,36 @@ void buildCdfPlot(
         if (c.cdf->x.empty())
             g->removeFromLegend();
     }
+    if (options.showThreshold && std::isfinite(r.maxErrorM) && r.maxErrorM > 0) {
+        // The cleaning threshold (project max_error_m): errors beyond it are glitches.
+        auto *line = new QCPItemStraightLine(plot);
+        line->setObjectName(QStringLiteral("threshold"));
+        line->setClipAxisRect(rect);
+        line->setPen(QPen(QColor(0x55, 0x55, 0x55), std::max(0.5, 0.7 * style.lineWidth), Qt::DashDotLine));
+        line->point1->setAxes(xa, ya);
+        line->point2->setAxes(xa, ya);
+        line->point1->setCoords(r.maxErrorM, 0.0);
+        line->point2->setCoords(r.maxErrorM, 1.0);
+        line->setSelectable(false);
+        auto *label = new QCPItemText(plot);
+        label->setObjectName(QStringLiteral("thresholdLabel"));
+        label->setClipAxisRect(rect);
+        label->position->setAxes(xa, ya);
+        label->position->setCoords(r.maxErrorM, 0.7); // above the inset legend of the view
+        // Read bottom to top, just right of the line (the unrotated box's top edge on it).
+        label->setPositionAlignment(Qt::AlignHCenter | Qt::AlignTop);
+        label->setRotation(-90);
+        label->setPadding(QMargins(4, 2, 4, 2));
+        label->setFont(style.smallFont());
+        label->setColor(QColor(0x55, 0x55, 0x55));
+        label->setText(QStringLiteral("glitch threshold %1 m").arg(r.maxErrorM, 0, 'g', 4));
+        label->setSelectable(false);
+    }
     if (options.rescale) {
-        xa->setRange(0, xMax);
+        double upper = xMax;
+        if (options.focusOnClean && std::isfinite(r.maxErrorM) && r.maxErrorM > 0)
+            upper = std::min(xMax, 1.5 * r.maxErrorM);
+        xa->setRange(0, upper);
         ya->setRange(0, 1.02);
     }
     rect->axis(QCPAxis::atTop)->setRange(xa->range());

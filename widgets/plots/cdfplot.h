@@ -24,6 +24,11 @@ struct CdfPlotOptions
     bool showLegend = true;
     double maxErrorM = -1; // x range upper bound; < 0: automatic (covers the raw RF p99)
     bool rescale = true;
+    // The cleaning threshold as a labelled vertical line (items "threshold", "thresholdLabel").
+    bool showThreshold = true;
+    // On a rescale, the x range ends at 1.5 × the threshold (the clean region, where the curves
+    // differ) instead of the largest error; the curves still run to the largest error (zoom out).
+    bool focusOnClean = false;
 };
 
 // The variants the project enables: the smoother's curves with the smoother, the gated run with

@@ -68,10 +68,11 @@ void addImmStrip(QCustomPlot *plot, QCPAxisRect *main, const AnalysisResult &res
 {
     auto *strip = new QCPAxisRect(plot, true);
     strip->setObjectName(QLatin1String(kStripName));
-    plot->plotLayout()->addElement(1, 0, strip);
-    plot->plotLayout()->setRowStretchFactor(0, 3.0);
-    plot->plotLayout()->setRowStretchFactor(1, 1.0);
-    plot->plotLayout()->setRowSpacing(0);
+    // Under the main rect (row 0, or row 1 under a legend row).
+    const int row = plot->plotLayout()->rowCount();
+    plot->plotLayout()->addElement(row, 0, strip);
+    plot->plotLayout()->setRowStretchFactor(row - 1, 3.0);
+    plot->plotLayout()->setRowStretchFactor(row, 1.0);
     strip->setLayer(QStringLiteral("background"));
     for (QCPAxis *axis : strip->axes()) {
         axis->setLayer(QStringLiteral("axes"));
@@ -135,13 +136,45 @@ void addImmStrip(QCustomPlot *plot, QCPAxisRect *main, const AnalysisResult &res
     legend->setFillOrder(QCPLayoutGrid::foColumnsFirst, true);
 }
 
+// The legend of the band colours (issue #11 item 10): one entry per model the segments use, in the
+// registry's order, then excluded and diverged if present. Each entry is an empty QCPBars with the
+// band's brush (objectName "bandLegend:<model name>"), which QCustomPlot draws as a filled swatch.
+void addBandLegend(QCustomPlot *plot, QCPAxis *xa, QCPAxis *ya, const std::vector<SegmentResult> &segments)
+{
+    const auto uses = [&](SegmentModel model) {
+        return std::any_of(
+            segments.begin(), segments.end(), [&](const SegmentResult &s) { return s.model == model; });
+    };
+    const auto add = [&](const QString &key, const QString &name, const QBrush &brush, const QPen &pen) {
+        auto *swatch = new QCPBars(xa, ya);
+        swatch->setObjectName(QStringLiteral("bandLegend:") + key);
+        swatch->setName(name);
+        swatch->setBrush(brush);
+        swatch->setPen(pen);
+        swatch->setSelectable(QCP::stNone);
+    };
+    const QPen edge(QColor(0, 0, 0, 90), 0.5);
+    for (const ModelInfo &model : motionModels())
+        if (uses(model.id))
+            add(QLatin1String(model.name), QLatin1String(model.name), segmentBandColor(model.id), edge);
+    if (uses(SegmentModel::Excluded))
+        add(QStringLiteral("excluded"), QStringLiteral("excluded"), segmentBandColor(SegmentModel::Excluded),
+            edge);
+    if (std::any_of(segments.begin(), segments.end(), [](const SegmentResult &s) { return s.diverged(); }))
+        add(QStringLiteral("diverged"), QStringLiteral("filter lost track"),
+            QBrush(QColor(60, 60, 60, 140), Qt::BDiagPattern), edge);
+    fitLegendColumns(plot->legend, plot->width());
+}
+
 } // namespace
 
 void buildSpeedPlot(
     QCustomPlot *plot, const AnalysisRun &run, const PlotStyle &style, const SpeedPlotOptions &options)
 {
     removeImmStrip(plot);
-    QCPAxisRect *rect = prepareSingleAxisRect(plot, LegendPlacement::Inset, Qt::AlignRight | Qt::AlignBottom);
+    // The band legend in a row above the plot: inside, it would cover the labels or the curve.
+    QCPAxisRect *rect = prepareSingleAxisRect(plot,
+        options.showBands ? LegendPlacement::Top : LegendPlacement::Inset, Qt::AlignRight | Qt::AlignBottom);
     rect->setMarginGroup(QCP::msLeft | QCP::msRight, nullptr);
     styleAxisRect(rect, style);
     styleLegend(plot->legend, style);
@@ -150,7 +183,7 @@ void buildSpeedPlot(
     xa->setLabel(QStringLiteral("Time (s)"));
     xa->setTickLabels(true); // an IMM strip, if any, takes them (addImmStrip)
     ya->setLabel(QStringLiteral("Speed (m/s)"));
-    plot->legend->setVisible(false);
+    plot->legend->setVisible(options.showBands);
 
     const PreparedData &data = run.data;
     const std::vector<double> speed = truthSpeed(data);
@@ -168,6 +201,10 @@ void buildSpeedPlot(
     graph->setPen(QPen(style.truthColor, style.lineWidth * 0.8));
     graph->setData(t, v, true);
     graph->setAntialiased(true);
+    if (options.showBands)
+        addBandLegend(plot, xa, ya, run.result.segments);
+    else
+        graph->removeFromLegend();
 
     const double t0 = data.truthT.empty() ? 0.0 : data.truthT.front();
     const double t1 = data.truthT.empty() ? 1.0 : data.truthT.back();

@@ -3,7 +3,9 @@
 #include "document/document.h"
 #include "plots/cdfplot.h"
 #include "plots/plotlayout.h"
+#include "views/legendtoggle.h"
 #include "views/plotnavigation.h"
+#include "views/pointtooltip.h"
 
 #include "views/customplot.h"
 #include <QAction>
@@ -35,7 +37,7 @@ CdfView::CdfView(Document *document, QWidget *parent)
     m_plot->setObjectName(QStringLiteral("cdfPlot"));
     m_plot->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
     m_plot->setStatusTip(tr("Wheel or Ctrl+drag: zoom the error axis · drag: pan · Home or double-click: "
-                            "whole range"));
+                            "the clean region up to 1.5 × the glitch threshold (zoom out for the rest)"));
     m_plot->installEventFilter(this);
     m_navigation = new PlotNavigation(m_plot, Qt::Horizontal, [this] { rebuild(true); });
     // A legend above the plot (many curves) takes as many columns as the new width holds.
@@ -44,6 +46,7 @@ CdfView::CdfView(Document *document, QWidget *parent)
             && fitLegendColumns(m_plot->legend, m_plot->width()))
             m_plot->replot(QCustomPlot::rpQueuedReplot);
     });
+    m_legendToggle = new LegendToggle(m_plot);
     m_logScale->setCheckable(true);
     connect(m_logScale, &QAction::toggled, this, [this] { rebuild(true); });
     connect(document, &Document::analysisUpdated, this, &CdfView::refresh);
@@ -51,6 +54,7 @@ CdfView::CdfView(Document *document, QWidget *parent)
         // Another experiment: its own view, not the previous one's zoom and axis.
         const QSignalBlocker blocker(m_logScale);
         m_logScale->setChecked(false);
+        m_legendToggle->clear();
         m_firstBuild = true;
     });
     connect(document->selection(), &LinkedSelection::pointChanged, this, [this] { updateHighlights(); });
@@ -84,7 +88,9 @@ void CdfView::rebuild(bool rescale)
     }
     CdfPlotOptions options = cdfOptionsFor(run->project);
     options.rescale = rescale; // a rerun keeps the user's zoom
+    options.focusOnClean = !m_logScale->isChecked(); // log-x shows the whole range anyway
     buildCdfPlot(m_plot, *run, PlotStyle::screen(), options);
+    m_legendToggle->apply();
     m_navigation->apply();
     m_firstBuild = false;
     if (m_logScale->isChecked() && rescale) {
@@ -135,8 +141,33 @@ void CdfView::updateHighlights(bool replot)
         m_plot->replot(QCustomPlot::rpQueuedReplot);
 }
 
+QString CdfView::toolTipAt(const QPoint &pos) const
+{
+    if (!m_document->run() || !m_emptyText.isEmpty() || !m_plot->axisRect()->rect().contains(pos))
+        return {};
+    const double x = m_plot->xAxis->pixelToCoord(pos.x());
+    QString html = tr("<b>Error %1 m</b><table>").arg(x, 0, 'f', 1);
+    for (int i = 0; i < m_plot->graphCount(); ++i) {
+        const QCPGraph *graph = m_plot->graph(i);
+        if (!graph->visible() || graph->data()->isEmpty() || graph->name().isEmpty())
+            continue;
+        // The curves are left step functions: F at x is the value of the last sample at or before x.
+        const auto data = graph->data();
+        auto it = std::upper_bound(data->constBegin(), data->constEnd(), x,
+            [](double key, const QCPGraphData &d) { return key < d.key; });
+        const double f = it == data->constBegin() ? 0.0 : std::prev(it)->value;
+        html += QStringLiteral("<tr><td>%1</td><td align=\"right\">F = %2</td></tr>")
+                    .arg(graph->name().toHtmlEscaped())
+                    .arg(f, 0, 'f', 3);
+    }
+    return html + QStringLiteral("</table>");
+}
+
 bool CdfView::eventFilter(QObject *watched, QEvent *event)
 {
+    if (watched == m_plot
+        && handleToolTipEvent(m_plot, event, [this](const QPoint &pos) { return toolTipAt(pos); }))
+        return true;
     if (watched == m_plot && event->type() == QEvent::ContextMenu) {
         QMenu menu(this);
         menu.addAction(m_logScale);

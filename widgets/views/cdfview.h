@@ -2,7 +2,8 @@
 
 // CdfView: the empirical error CDFs (raw RF, clean RF, EKF on raw, EKF on clean, plus the smoother
 // curves when the project enables the smoother), drawn by buildCdfPlot() like the exported figure,
-// with a legend, an optional logarithmic error axis and a marker at the selected point's errors.
+// with a legend (a click on an entry hides or shows its curve), an optional logarithmic error axis,
+// a hover read-out of every curve's F at the pointer and a marker at the selected point's errors.
 // Without paired estimates (a truth-only experiment) it says so in the plot instead.
 // Zoom along the error axis only (PlotNavigation); reruns keep it, a new experiment starts unzoomed
 // and linear.
@@ -15,6 +16,7 @@ class QCustomPlot;
 namespace skytrace {
 
 class Document;
+class LegendToggle;
 class PlotNavigation;
 
 class CdfView : public QWidget
@@ -31,6 +33,10 @@ public:
     // The message shown instead of the curves when there is nothing to compare (no paired
     // estimates), empty while curves are drawn.
     QString emptyText() const { return m_emptyText; }
+    // The hover read-out at a pixel of the plot: the error there and each shown curve's F (empty
+    // outside the axis rect).
+    QString toolTipAt(const QPoint &pos) const;
+    LegendToggle *legendToggle() const { return m_legendToggle; }
 
 protected:
     bool eventFilter(QObject *watched, QEvent *event) override;
@@ -44,6 +50,7 @@ private:
     QAction *m_logScale;
     QString m_emptyText;
     PlotNavigation *m_navigation;
+    LegendToggle *m_legendToggle;
     bool m_firstBuild = true;
 };
 

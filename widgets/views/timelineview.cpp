@@ -7,9 +7,11 @@
 #include "document/removesegmentcommand.h"
 #include "document/renumbersegmentscommand.h"
 #include "document/splitsegmentcommand.h"
+#include "plots/plotlayout.h"
 #include "plots/speedplot.h"
 #include "tracking/modelregistry.h"
 #include "views/plotnavigation.h"
+#include "views/pointtooltip.h"
 
 #include "views/customplot.h"
 #include <QContextMenuEvent>
@@ -55,6 +57,11 @@ TimelineView::TimelineView(Document *document, QWidget *parent)
     m_navigation = new PlotNavigation(m_plot, Qt::Horizontal, [this] {
         if (m_document->run())
             rebuild(true);
+    });
+    // The band legend above the plot takes as many columns as the new width holds.
+    connect(m_plot, &QCustomPlot::afterLayout, this, [this] {
+        if (m_document->run() && fitLegendColumns(m_plot->legend, m_plot->width()))
+            m_plot->replot(QCustomPlot::rpQueuedReplot);
     });
     m_navigation->setOccupiedAt([this](const QPoint &pos) {
         return m_plot->axisRect()->rect().contains(pos)
@@ -226,6 +233,21 @@ int TimelineView::segmentAt(double timeS) const
         if (segments[i].contains(timeS))
             return int(i);
     return -1;
+}
+
+QString TimelineView::toolTipAt(const QPoint &pos) const
+{
+    const auto run = m_document->run();
+    if (!run || !m_plot->axisRect()->rect().contains(pos))
+        return {};
+    const double t = m_plot->xAxis->pixelToCoord(pos.x());
+    QString text = segmentToolTip(*run, segmentAt(t));
+    const int p = nearestPointAt(t);
+    if (p >= 0
+        && std::abs(m_plot->xAxis->coordToPixel(run->result.points[std::size_t(p)].tS) - pos.x())
+            <= kPointPixels)
+        text += (text.isEmpty() ? QString() : QStringLiteral("<hr>")) + pointToolTip(*run, p);
+    return text;
 }
 
 int TimelineView::nearestPointAt(double timeS) const
@@ -476,6 +498,8 @@ bool TimelineView::eventFilter(QObject *watched, QEvent *event)
         case QEvent::Leave:
             m_hoverPos.reset();
             break;
+        case QEvent::ToolTip:
+            return handleToolTipEvent(m_plot, event, [this](const QPoint &pos) { return toolTipAt(pos); });
         case QEvent::KeyPress: {
             const auto *key = static_cast<QKeyEvent *>(event);
             if (key->key() == Qt::Key_S && key->modifiers() == Qt::NoModifier) {

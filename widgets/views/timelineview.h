@@ -45,6 +45,10 @@ public:
     bool splitAt(double timeS);
     // Pixels within which a press grabs a boundary.
     static constexpr int kGrabPixels = 5;
+    // The hover read-out at a pixel: the segment under it and, within kPointPixels, the nearest
+    // point's errors (empty outside the plot or the segments).
+    QString toolTipAt(const QPoint &pos) const;
+    static constexpr int kPointPixels = 6;
 
 signals:
     // A line for the status bar ("Split S2 at 59.7 s — Ctrl+Z to undo").

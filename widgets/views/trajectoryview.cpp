@@ -5,7 +5,9 @@
 #include "plots/plotlayout.h"
 #include "plots/segmentcolors.h"
 #include "plots/trajectoryplot.h"
+#include "views/legendtoggle.h"
 #include "views/plotnavigation.h"
+#include "views/pointtooltip.h"
 
 #include "views/customplot.h"
 #include <QAction>
@@ -44,6 +46,7 @@ TrajectoryView::TrajectoryView(Document *document, QWidget *parent)
     layout->addWidget(m_plot);
     m_plot->setObjectName(QStringLiteral("trajectoryPlot"));
     m_plot->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
+    m_legendToggle = new LegendToggle(m_plot);
     m_plot->setStatusTip(tr("Click: select the nearest RF estimate · wheel or Ctrl+drag: zoom · drag: pan · "
                             "Home or double-click on empty space: fit the trajectory"));
     m_plot->installEventFilter(this);
@@ -114,6 +117,7 @@ TrajectoryView::TrajectoryView(Document *document, QWidget *parent)
             const QSignalBlocker blocker(toggle);
             toggle->setChecked(toggle->property(kDefaultProperty).toBool());
         }
+        m_legendToggle->clear();
         m_firstBuild = true;
     });
     connect(document->selection(), &LinkedSelection::pointChanged, this, [this] { updateHighlights(); });
@@ -202,6 +206,7 @@ void TrajectoryView::rebuild(bool rescale)
     if (m_colourBySegment->isChecked())
         addSegmentColouring(*run);
     addHighlights(*run);
+    m_legendToggle->apply();
     for (int i = 0; i < m_plot->plottableCount(); ++i) {
         QCPAbstractPlottable *p = m_plot->plottable(i);
         if (p->layer() != m_plot->layer(QStringLiteral("main")) || p->objectName() == QLatin1String("truth"))
@@ -311,6 +316,13 @@ void TrajectoryView::updateHighlights(bool replot)
         m_plot->replot(QCustomPlot::rpQueuedReplot);
 }
 
+QString TrajectoryView::toolTipAt(const QPoint &pos) const
+{
+    const auto run = m_document->run();
+    const int p = nearestPoint(pos);
+    return run && p >= 0 ? pointToolTip(*run, p) : QString();
+}
+
 int TrajectoryView::nearestPoint(const QPoint &pixel) const
 {
     const auto run = m_document->run();
@@ -345,6 +357,8 @@ void TrajectoryView::centreOn(int pointIndex)
 bool TrajectoryView::eventFilter(QObject *watched, QEvent *event)
 {
     if (watched == m_plot) {
+        if (handleToolTipEvent(m_plot, event, [this](const QPoint &pos) { return toolTipAt(pos); }))
+            return true;
         if (event->type() == QEvent::MouseButtonPress) {
             m_pressPos = static_cast<QMouseEvent *>(event)->position().toPoint();
         } else if (event->type() == QEvent::MouseButtonRelease) {

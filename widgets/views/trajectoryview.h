@@ -4,9 +4,10 @@
 // marked, EKF tracks, sensors, start/end), drawn by buildTrajectoryPlot() so that it looks like the
 // exported figure, plus the interactive layer: zoom/pan with equal scale kept on resize, the truth
 // coloured by segment, a click picks the nearest point, and the linked selection (point, time span)
-// is highlighted. Owns its QCustomPlot and its actions (toggles shown in the view's context menu);
-// the toggles go back to their defaults when another experiment is opened. Zoom gestures as in
-// the other views (PlotNavigation): Home or a double-click away from the points fits the trajectory.
+// is highlighted; hovering a point shows its errors, a click on a legend entry hides its layer. Owns its
+// QCustomPlot and its actions (toggles shown in the view's context menu); the toggles go back to their
+// defaults when another experiment is opened. Zoom gestures as in the other views (PlotNavigation): Home or a
+// double-click away from the points fits the trajectory.
 
 #include <QWidget>
 
@@ -18,6 +19,7 @@ class QAction;
 namespace skytrace {
 
 class Document;
+class LegendToggle;
 class PlotNavigation;
 struct AnalysisRun;
 
@@ -38,6 +40,9 @@ public:
     // Sets the project's basemap to a raster file (one undo step); empty removes it. "Basemap…" in
     // the view's menu asks for the file.
     void setBasemapFile(const QString &path);
+    // The hover read-out at a pixel: the nearest RF estimate's errors (empty if none within reach).
+    QString toolTipAt(const QPoint &pos) const;
+    LegendToggle *legendToggle() const { return m_legendToggle; }
 
 protected:
     bool eventFilter(QObject *watched, QEvent *event) override;
@@ -54,6 +59,7 @@ private:
     Document *m_document;
     QCustomPlot *m_plot;
     PlotNavigation *m_navigation = nullptr;
+    LegendToggle *m_legendToggle = nullptr;
     QAction *m_showEkfRaw;
     QAction *m_showEkfClean;
     QAction *m_colourBySegment;
