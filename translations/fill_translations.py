@@ -7,6 +7,7 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 
 DE = {
+    '%1 m': '%1 m',
     'no segment': 'kein Segment',
     'RF error': 'RF-Fehler',
     'RF error (glitch)': 'RF-Fehler (Ausreißer)',

@@ -1201,6 +1201,10 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
         <source>Click: select the nearest RF estimate · wheel or Ctrl+drag: zoom · drag: pan · Home or double-click on empty space: fit the trajectory</source>
         <translation>Klick: nächste RF-Schätzung wählen · Mausrad oder Strg+Ziehen: zoomen · Ziehen: verschieben · Pos1 oder Doppelklick auf leere Fläche: Trajektorie einpassen</translation>
     </message>
+    <message>
+        <source>%1 m</source>
+        <translation>%1 m</translation>
+    </message>
 </context>
 <context>
     <name>skytrace::WelcomePage</name>

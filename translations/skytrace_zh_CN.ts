@@ -1204,6 +1204,10 @@ Import estimates, or use Tools ▸ Simulate RF Estimates…, to see the error CD
         <source>Click: select the nearest RF estimate · wheel or Ctrl+drag: zoom · drag: pan · Home or double-click on empty space: fit the trajectory</source>
         <translation type="unfinished" />
     </message>
+    <message>
+        <source>%1 m</source>
+        <translation type="unfinished" />
+    </message>
 </context>
 <context>
     <name>skytrace::WelcomePage</name>

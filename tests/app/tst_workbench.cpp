@@ -780,6 +780,35 @@ private slots:
         QVERIFY(overCdf.contains(QStringLiteral("RF clean, all paired")));
     }
 
+    void errorVectorOfTheSelectedPoint()
+    {
+        openDemo();
+        QCustomPlot *plot = m_window->trajectoryView()->plot();
+        const auto item = [&](const char *name) -> QCPAbstractItem * {
+            for (int i = 0; i < plot->itemCount(); ++i)
+                if (plot->item(i)->objectName() == QLatin1String(name))
+                    return plot->item(i);
+            return nullptr;
+        };
+        auto *vector = qobject_cast<QCPItemLine *>(item("selection:errorVector"));
+        auto *label = qobject_cast<QCPItemText *>(item("selection:errorLabel"));
+        QVERIFY(vector && label);
+        QVERIFY(!vector->visible()); // nothing selected yet
+        const int p = 42;
+        m_document->selection()->setPoint(p);
+        QCoreApplication::processEvents();
+        const PointResult &pr = m_document->run()->result.points[std::size_t(p)];
+        QVERIFY(vector->visible() && label->visible());
+        QCOMPARE(vector->start->coords(), QPointF(pr.truth.x(), pr.truth.y()));
+        QCOMPARE(vector->end->coords(), QPointF(pr.rf.x(), pr.rf.y()));
+        // The label is the vector's length.
+        const double length = std::hypot(pr.rf.x() - pr.truth.x(), pr.rf.y() - pr.truth.y());
+        QCOMPARE(label->text(), QStringLiteral("%1 m").arg(length, 0, 'f', 1));
+        m_document->selection()->setPoint(-1);
+        QCoreApplication::processEvents();
+        QVERIFY(!vector->visible());
+    }
+
     void legendClickHidesACurveAcrossReruns()
     {
         openDemo();

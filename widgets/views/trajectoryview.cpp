@@ -31,6 +31,8 @@ const QString kSelectedSpan = QStringLiteral("selection:span");
 const QString kRfLayer = QStringLiteral("rf");
 const QString kEstimatesLayer = QStringLiteral("estimates");
 const QString kTopLayer = QStringLiteral("top");
+const QString kErrorVector = QStringLiteral("selection:errorVector");
+const QString kErrorLabel = QStringLiteral("selection:errorLabel");
 constexpr int kColourStride = 5;
 const char kDefaultProperty[] = "skytraceDefault"; // a toggle's state for a newly opened experiment
 
@@ -275,6 +277,23 @@ void TrajectoryView::addHighlights(const AnalysisRun &run)
     point->setScatterStyle(
         QCPScatterStyle(QCPScatterStyle::ssCircle, QPen(QColor(0x00, 0x60, 0xff), 2.0), Qt::NoBrush, 14));
     point->setSelectable(QCP::stNone);
+
+    // The error vector of the selected point: an arrow from the truth to the RF estimate, labelled
+    // with its length (issue #11 item 10).
+    auto *vector = new QCPItemLine(m_plot);
+    vector->setObjectName(kErrorVector);
+    vector->setPen(QPen(QColor(0x00, 0x60, 0xff), 1.5));
+    vector->setHead(QCPLineEnding(QCPLineEnding::esSpikeArrow, 10, 12));
+    vector->setSelectable(false);
+    vector->setLayer(kTopLayer);
+    auto *label = new QCPItemText(m_plot);
+    label->setObjectName(kErrorLabel);
+    label->setColor(QColor(0x00, 0x40, 0xc0));
+    label->setBrush(QColor(255, 255, 255, 210));
+    label->setPadding(QMargins(3, 1, 3, 1));
+    label->setPositionAlignment(Qt::AlignLeft | Qt::AlignBottom);
+    label->setSelectable(false);
+    label->setLayer(kTopLayer);
     updateHighlights(false);
 }
 
@@ -306,11 +325,30 @@ void TrajectoryView::updateHighlights(bool replot)
     }
     span->setData(t, x, y, true);
     const int p = selection->point();
-    if (p >= 0 && std::size_t(p) < run->result.points.size()) {
+    QCPItemLine *vector = nullptr;
+    QCPItemText *label = nullptr;
+    for (int i = 0; i < m_plot->itemCount(); ++i) {
+        if (m_plot->item(i)->objectName() == kErrorVector)
+            vector = qobject_cast<QCPItemLine *>(m_plot->item(i));
+        else if (m_plot->item(i)->objectName() == kErrorLabel)
+            label = qobject_cast<QCPItemText *>(m_plot->item(i));
+    }
+    const bool selected = p >= 0 && std::size_t(p) < run->result.points.size();
+    if (selected) {
         const PointResult &pr = run->result.points[std::size_t(p)];
         point->setData({ pr.rf.x(), pr.truth.x() }, { pr.rf.y(), pr.truth.y() });
+        if (vector && label) {
+            vector->start->setCoords(pr.truth.x(), pr.truth.y());
+            vector->end->setCoords(pr.rf.x(), pr.rf.y());
+            label->position->setCoords(0.5 * (pr.truth.x() + pr.rf.x()), 0.5 * (pr.truth.y() + pr.rf.y()));
+            label->setText(tr("%1 m").arg(pr.rfError, 0, 'f', 1));
+        }
     } else {
         point->data()->clear();
+    }
+    if (vector && label) {
+        vector->setVisible(selected);
+        label->setVisible(selected);
     }
     if (replot)
         m_plot->replot(QCustomPlot::rpQueuedReplot);
