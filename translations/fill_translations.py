@@ -7,6 +7,8 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 
 DE = {
+    'The basemap cannot be drawn: %1': 'Die Hintergrundkarte kann nicht gezeichnet werden: %1',
+    'Close': 'Schließen',
     '%1 m': '%1 m',
     'no segment': 'kein Segment',
     'RF error': 'RF-Fehler',

@@ -822,6 +822,13 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
     </message>
 </context>
 <context>
+    <name>skytrace::MessageBar</name>
+    <message>
+        <source>Close</source>
+        <translation>Schließen</translation>
+    </message>
+</context>
+<context>
     <name>skytrace::ParametersPanel</name>
     <message>
         <source>Segment</source>
@@ -1204,6 +1211,10 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
     <message>
         <source>%1 m</source>
         <translation>%1 m</translation>
+    </message>
+    <message>
+        <source>The basemap cannot be drawn: %1</source>
+        <translation>Die Hintergrundkarte kann nicht gezeichnet werden: %1</translation>
     </message>
 </context>
 <context>

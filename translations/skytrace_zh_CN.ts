@@ -825,6 +825,13 @@ Import estimates, or use Tools ▸ Simulate RF Estimates…, to see the error CD
     </message>
 </context>
 <context>
+    <name>skytrace::MessageBar</name>
+    <message>
+        <source>Close</source>
+        <translation type="unfinished" />
+    </message>
+</context>
+<context>
     <name>skytrace::ParametersPanel</name>
     <message>
         <source>Segment</source>
@@ -1206,6 +1213,10 @@ Import estimates, or use Tools ▸ Simulate RF Estimates…, to see the error CD
     </message>
     <message>
         <source>%1 m</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>The basemap cannot be drawn: %1</source>
         <translation type="unfinished" />
     </message>
 </context>

@@ -20,6 +20,7 @@
 #include "tracking/modelregistry.h"
 #include "views/cdfview.h"
 #include "views/legendtoggle.h"
+#include "views/messagebar.h"
 #include "views/timelineview.h"
 #include "views/trajectoryview.h"
 #include "welcomepage.h"
@@ -39,6 +40,8 @@
 #include <QMenuBar>
 #include <QStatusBar>
 #include <QTableView>
+#include <QTemporaryDir>
+#include <QToolButton>
 #include <QUndoStack>
 #include <QtTest>
 
@@ -807,6 +810,43 @@ private slots:
         m_document->selection()->setPoint(-1);
         QCoreApplication::processEvents();
         QVERIFY(!vector->visible());
+    }
+
+    // ---- item 13: a basemap error in a message bar, not painted into the plot ----
+
+    void basemapErrorInAMessageBar()
+    {
+        openDemo();
+        QTemporaryDir dir;
+        QVERIFY(dir.isValid());
+        const QString broken = dir.filePath(QStringLiteral("broken.tif"));
+        {
+            QFile f(broken);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write("this is not a GeoTIFF\n");
+        }
+        TrajectoryView *view = m_window->trajectoryView();
+        view->setBasemapFile(broken);
+        QCoreApplication::processEvents();
+        MessageBar *bar = view->messageBar();
+        QVERIFY(bar->isVisible());
+        QVERIFY2(bar->text().contains(QStringLiteral("broken.tif")), qPrintable(bar->text()));
+        for (int i = 0; i < view->plot()->itemCount(); ++i)
+            QVERIFY(view->plot()->item(i)->objectName() != QLatin1String("basemap:error"));
+        // The bar offers what to do; Remove Basemap (one undo step) clears it.
+        QToolButton *remove = nullptr;
+        for (QToolButton *button : bar->findChildren<QToolButton *>())
+            if (button->defaultAction()
+                && button->defaultAction()->text() == QStringLiteral("Remove Basemap"))
+                remove = button;
+        QVERIFY(remove);
+        remove->click();
+        QCoreApplication::processEvents();
+        QVERIFY(!m_document->project().basemap);
+        QVERIFY(!bar->isVisible());
+        m_document->undoStack()->undo(); // the broken basemap again: the bar again
+        QCoreApplication::processEvents();
+        QVERIFY(bar->isVisible());
     }
 
     void legendClickHidesACurveAcrossReruns()

@@ -56,6 +56,13 @@ CachedBasemap &cached(const BasemapSpec &spec, const LocalFrame &frame)
 
 } // namespace
 
+QString basemapError(const AnalysisRun &run)
+{
+    if (!run.project.basemap || !run.data.frame)
+        return {};
+    return cached(*run.project.basemap, *run.data.frame).error;
+}
+
 bool addBasemap(QCustomPlot *plot, QCPAxisRect *rect, const AnalysisRun &run)
 {
     if (!run.project.basemap || !run.data.frame)

@@ -16,4 +16,8 @@ namespace skytrace {
 // Adds the basemap of run.project (if any) to rect; returns true if one was drawn.
 bool addBasemap(QCustomPlot *plot, QCPAxisRect *rect, const AnalysisRun &run);
 
+// Why the project's basemap cannot be drawn ("file: problem"), empty if it can or there is none.
+// Views show it in a message bar instead of the in-plot item "basemap:error".
+QString basemapError(const AnalysisRun &run);
+
 } // namespace skytrace

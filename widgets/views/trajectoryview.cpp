@@ -2,10 +2,12 @@
 
 #include "document/document.h"
 #include "document/setbasemapcommand.h"
+#include "plots/basemaplayer.h"
 #include "plots/plotlayout.h"
 #include "plots/segmentcolors.h"
 #include "plots/trajectoryplot.h"
 #include "views/legendtoggle.h"
+#include "views/messagebar.h"
 #include "views/plotnavigation.h"
 #include "views/pointtooltip.h"
 
@@ -42,9 +44,12 @@ TrajectoryView::TrajectoryView(Document *document, QWidget *parent)
     : QWidget(parent)
     , m_document(document)
     , m_plot(new QCustomPlot(this))
+    , m_messageBar(new MessageBar(this))
 {
     auto *layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
+    layout->setSpacing(0);
+    layout->addWidget(m_messageBar);
     layout->addWidget(m_plot);
     m_plot->setObjectName(QStringLiteral("trajectoryPlot"));
     m_plot->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
@@ -204,6 +209,7 @@ void TrajectoryView::rebuild(bool rescale)
     options.showEkfClean = m_showEkfClean->isChecked();
     options.rescale = rescale;
     buildTrajectoryPlot(m_plot, *run, PlotStyle::screen(), options);
+    showBasemapProblem(*run);
     m_navigation->apply();
     if (m_colourBySegment->isChecked())
         addSegmentColouring(*run);
@@ -223,6 +229,21 @@ void TrajectoryView::rebuild(bool rescale)
         applyEqualScale(m_plot->axisRect());
     m_firstBuild = false;
     m_plot->replot();
+}
+
+void TrajectoryView::showBasemapProblem(const AnalysisRun &run)
+{
+    // A basemap that cannot be drawn: said in the message bar with what to do, not painted into the
+    // plot (the builder's "basemap:error" item is for exported figures).
+    const QString error = basemapError(run);
+    for (int i = m_plot->itemCount() - 1; i >= 0; --i)
+        if (m_plot->item(i)->objectName() == QLatin1String("basemap:error"))
+            m_plot->removeItem(i);
+    if (error.isEmpty())
+        m_messageBar->clear();
+    else
+        m_messageBar->showMessage(
+            tr("The basemap cannot be drawn: %1").arg(error), { m_chooseBasemap, m_removeBasemap });
 }
 
 void TrajectoryView::addSegmentColouring(const AnalysisRun &run)

@@ -20,6 +20,7 @@ namespace skytrace {
 
 class Document;
 class LegendToggle;
+class MessageBar;
 class PlotNavigation;
 struct AnalysisRun;
 
@@ -43,6 +44,8 @@ public:
     // The hover read-out at a pixel: the nearest RF estimate's errors (empty if none within reach).
     QString toolTipAt(const QPoint &pos) const;
     LegendToggle *legendToggle() const { return m_legendToggle; }
+    // The inline message strip above the plot (a basemap that cannot be read).
+    MessageBar *messageBar() const { return m_messageBar; }
 
 protected:
     bool eventFilter(QObject *watched, QEvent *event) override;
@@ -51,6 +54,7 @@ private:
     void rebuild(bool rescale);
     bool sameStaticContent(const AnalysisRun &run) const;
     void addSegmentColouring(const AnalysisRun &run);
+    void showBasemapProblem(const AnalysisRun &run);
     void addHighlights(const AnalysisRun &run);
     void updateHighlights(bool replot = true);
     int nearestPoint(const QPoint &pixel) const;
@@ -60,6 +64,7 @@ private:
     QCustomPlot *m_plot;
     PlotNavigation *m_navigation = nullptr;
     LegendToggle *m_legendToggle = nullptr;
+    MessageBar *m_messageBar;
     QAction *m_showEkfRaw;
     QAction *m_showEkfClean;
     QAction *m_colourBySegment;
