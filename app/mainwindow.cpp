@@ -2,6 +2,7 @@
 
 #include "actions.h"
 #include "demolocator.h"
+#include "dialogs/autosegmentdialog.h"
 #include "dialogs/exportdialog.h"
 #include "dialogs/importdialog.h"
 #include "dialogs/loadprogress.h"
@@ -88,6 +89,8 @@ MainWindow::MainWindow(QWidget *parent)
     connect(m_document, &Document::projectReplaced, this, &MainWindow::updateEmptyState);
     connect(m_timeline, &TimelineView::message, this,
         [this](const QString &text) { statusBar()->showMessage(text, 8000); });
+    connect(m_parameters, &ParametersPanel::message, this,
+        [this](const QString &text) { statusBar()->showMessage(text, 10000); });
     connect(m_actions, &Actions::recentFileTriggered, this, [this](const QString &path) {
         if (maybeSave())
             openInBackground(path);
@@ -174,6 +177,18 @@ void MainWindow::createMenus()
     QMenu *edit = menuBar()->addMenu(tr("&Edit"));
     edit->addAction(m_actions->undo);
     edit->addAction(m_actions->redo);
+    QMenu *segments = menuBar()->addMenu(tr("&Segments"));
+    segments->setObjectName(QStringLiteral("segmentsMenu"));
+    QAction *autoSegment = segments->addAction(tr("Segment &Automatically…"), this, [this] {
+        if (!m_document->run()) {
+            showError(tr("Segment automatically"), tr("Open or import a flight first."));
+            return;
+        }
+        AutoSegmentDialog dialog(m_document, this);
+        if (dialog.exec() == QDialog::Accepted)
+            dialog.apply();
+    });
+    autoSegment->setObjectName(QStringLiteral("segmentAutomatically"));
     QMenu *tools = menuBar()->addMenu(tr("&Tools"));
     tools->addAction(m_actions->simulateRf);
     QMenu *view = menuBar()->addMenu(tr("&View"));

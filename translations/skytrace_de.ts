@@ -314,6 +314,65 @@
     </message>
 </context>
 <context>
+    <name>skytrace::AutoSegmentDialog</name>
+    <message>
+        <source>Segment Automatically</source>
+        <translation>Automatisch segmentieren</translation>
+    </message>
+    <message>
+        <source>Multiplier of the BIC-like penalty per segment: larger values give fewer segments</source>
+        <translation>Faktor der BIC-artigen Strafe je Segment: größere Werte ergeben weniger Segmente</translation>
+    </message>
+    <message>
+        <source>No proposed segment is shorter (gaps in the truth excepted)</source>
+        <translation>Kein vorgeschlagenes Segment ist kürzer (Lücken der Referenz ausgenommen)</translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation>Name</translation>
+    </message>
+    <message>
+        <source>Start (s)</source>
+        <translation>Beginn (s)</translation>
+    </message>
+    <message>
+        <source>End (s)</source>
+        <translation>Ende (s)</translation>
+    </message>
+    <message>
+        <source>Duration (s)</source>
+        <translation>Dauer (s)</translation>
+    </message>
+    <message>
+        <source>Model</source>
+        <translation>Modell</translation>
+    </message>
+    <message>
+        <source>Penalty</source>
+        <translation>Strafe</translation>
+    </message>
+    <message>
+        <source>Minimum duration</source>
+        <translation>Mindestdauer</translation>
+    </message>
+    <message>
+        <source>Apply Segmentation</source>
+        <translation>Segmentierung übernehmen</translation>
+    </message>
+    <message>
+        <source>Open an experiment first.</source>
+        <translation>Öffnen Sie zuerst ein Experiment.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n segment(s), %1 of them excluded. EKF clean mean error: %2 m with this segmentation, %3 m with the current one.</source>
+        <translation><numerusform>%n Segment, davon %1 ausgeschlossen. Mittlerer EKF-Fehler (bereinigt): %2 m mit dieser Segmentierung, %3 m mit der aktuellen.</numerusform><numerusform>%n Segmente, davon %1 ausgeschlossen. Mittlerer EKF-Fehler (bereinigt): %2 m mit dieser Segmentierung, %3 m mit der aktuellen.</numerusform></translation>
+    </message>
+    <message numerus="yes">
+        <source>Segment automatically (%n segment(s))</source>
+        <translation><numerusform>Automatisch segmentieren (%n Segment)</numerusform><numerusform>Automatisch segmentieren (%n Segmente)</numerusform></translation>
+    </message>
+</context>
+<context>
     <name>skytrace::CdfView</name>
     <message>
         <source>Logarithmic error axis</source>
@@ -769,6 +828,18 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
         <source>Reset &amp;Layout</source>
         <translation>&amp;Layout zurücksetzen</translation>
     </message>
+    <message>
+        <source>&amp;Segments</source>
+        <translation>&amp;Segmente</translation>
+    </message>
+    <message>
+        <source>Segment &amp;Automatically…</source>
+        <translation>&amp;Automatisch segmentieren…</translation>
+    </message>
+    <message>
+        <source>Segment automatically</source>
+        <translation>Automatisch segmentieren</translation>
+    </message>
 </context>
 <context>
     <name>skytrace::ParametersPanel</name>
@@ -903,6 +974,22 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
     <message>
         <source>Estimate %1 from truth</source>
         <translation>%1 aus der Referenz schätzen</translation>
+    </message>
+    <message>
+        <source>Estimate</source>
+        <translation>Schätzen</translation>
+    </message>
+    <message>
+        <source>Find the offset within ±5 s that minimises the (glitch-robust) pairing error and apply it</source>
+        <translation>Den Versatz innerhalb von ±5 s suchen, der den Paarungsfehler minimiert, und übernehmen</translation>
+    </message>
+    <message>
+        <source>No clear clock offset: %1</source>
+        <translation>Kein eindeutiger Uhrenversatz: %1</translation>
+    </message>
+    <message>
+        <source>Clock offset %1 s ± %2 s (95 % bootstrap interval %3 … %4 s), median pairing error %5 m: applied</source>
+        <translation>Uhrenversatz %1 s ± %2 s (95-%-Bootstrap-Intervall %3 … %4 s), Median des Paarungsfehlers %5 m: übernommen</translation>
     </message>
 </context>
 <context>

@@ -314,6 +314,69 @@
     </message>
 </context>
 <context>
+    <name>skytrace::AutoSegmentDialog</name>
+    <message>
+        <source>Segment Automatically</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Multiplier of the BIC-like penalty per segment: larger values give fewer segments</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>No proposed segment is shorter (gaps in the truth excepted)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Name</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Start (s)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>End (s)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Duration (s)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Model</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Penalty</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Minimum duration</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Apply Segmentation</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Open an experiment first.</source>
+        <translation type="unfinished" />
+    </message>
+    <message numerus="yes">
+        <source>%n segment(s), %1 of them excluded. EKF clean mean error: %2 m with this segmentation, %3 m with the current one.</source>
+        <translation type="unfinished">
+            <numerusform />
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Segment automatically (%n segment(s))</source>
+        <translation type="unfinished">
+            <numerusform />
+        </translation>
+    </message>
+</context>
+<context>
     <name>skytrace::CdfView</name>
     <message>
         <source>Logarithmic error axis</source>
@@ -772,6 +835,18 @@ Import estimates, or use Tools ▸ Simulate RF Estimates…, to see the error CD
         <source>Reset &amp;Layout</source>
         <translation type="unfinished" />
     </message>
+    <message>
+        <source>&amp;Segments</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Segment &amp;Automatically…</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Segment automatically</source>
+        <translation type="unfinished" />
+    </message>
 </context>
 <context>
     <name>skytrace::ParametersPanel</name>
@@ -905,6 +980,22 @@ Import estimates, or use Tools ▸ Simulate RF Estimates…, to see the error CD
     </message>
     <message>
         <source>Estimate %1 from truth</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Estimate</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Find the offset within ±5 s that minimises the (glitch-robust) pairing error and apply it</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>No clear clock offset: %1</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Clock offset %1 s ± %2 s (95 % bootstrap interval %3 … %4 s), median pairing error %5 m: applied</source>
         <translation type="unfinished" />
     </message>
 </context>

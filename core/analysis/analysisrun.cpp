@@ -1,5 +1,7 @@
 #include "analysis/analysisrun.h"
 
+#include "analysis/autosegmenter.h"
+
 namespace skytrace {
 
 Expected<AnalysisRun> runAnalysis(const Project &project)
@@ -14,6 +16,7 @@ Expected<AnalysisRun> runAnalysis(const Project &project)
     run.project = project;
     run.experiment = std::move(experiment).value();
     run.data = std::move(data).value();
+    applyAutoSegmentation(run.project, run.data);
     run.result = analyze(run.data, run.project);
     return run;
 }

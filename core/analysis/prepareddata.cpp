@@ -71,9 +71,25 @@ Expected<PreparedData> prepareData(const Experiment &experiment, const Project &
         data.sensorNames.push_back(s.name);
     }
 
-    data.alignment = alignEstimatesToTruth(data.truthLocal, data.estimatesLocal, project.alignment);
+    AlignmentSettings alignment = project.alignment;
+    if (alignment.offsetAuto && !data.estimatesLocal.empty()) {
+        OffsetSearchSettings search;
+        search.searchS = alignment.searchS;
+        OffsetEstimate estimate
+            = estimateClockOffset(data.truthLocal, data.estimatesLocal, alignment, search);
+        if (!estimate.clear)
+            return makeError(
+                QStringLiteral("\"alignment.offset_s\" is \"auto\" but the clock offset has no clear "
+                               "optimum: %1; set a number instead")
+                    .arg(estimate.reason),
+                project.filePath);
+        alignment.offsetS = estimate.offsetS;
+        data.offsetEstimate = std::move(estimate);
+    }
+    data.offsetS = alignment.offsetS;
+    data.alignment = alignEstimatesToTruth(data.truthLocal, data.estimatesLocal, alignment);
     if (data.alignment.pairs.empty() && !data.estimatesLocal.empty()) {
-        const TimeNs offset = secondsToNs(project.alignment.offsetS);
+        const TimeNs offset = secondsToNs(alignment.offsetS);
         const TimeNs first = saturatingAdd(data.estimatesLocal.front().t, offset);
         const TimeNs last = saturatingAdd(data.estimatesLocal.back().t, offset);
         const bool disjoint = last < data.truthLocal.front().t || first > data.truthLocal.back().t;

@@ -5,10 +5,12 @@
 // here, so parameter edits never touch PROJ or the input files.
 
 #include "analysis/experiment.h"
+#include "analysis/offsetestimator.h"
 #include "data/alignment.h"
 #include "geo/localframe.h"
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace skytrace {
@@ -26,6 +28,8 @@ struct PreparedData
     std::vector<QString> sensorNames;
 
     AlignmentResult alignment;
+    double offsetS = 0.0; // the offset the pairs were made with (alignment.offset_s, or its estimate)
+    std::optional<OffsetEstimate> offsetEstimate; // set when alignment.offset_s is "auto"
 
     int truthCount() const { return int(truthT.size()); }
     int estimateCount() const { return int(estimatesLocal.size()); }
@@ -33,7 +37,9 @@ struct PreparedData
 };
 
 // Frame origin (sensors' mean lat/lon, else first truth fix, or explicit), conversion, alignment.
-// Errors: invalid frame, no truth, estimates that do not overlap the truth in time. A project
+// With "offset_s": "auto" the clock offset is estimated first (estimateClockOffset) and the pairs
+// are made with it. Errors: invalid frame, no truth, estimates that do not overlap the truth in time,
+// an automatic offset without a clear optimum. A project
 // without estimates (truth only) prepares the truth and pairs nothing.
 Expected<PreparedData> prepareData(const Experiment &experiment, const Project &project);
 

@@ -29,6 +29,10 @@ struct AlignmentSettings
     double toleranceS = 0.05; // nearest: max |Δt|
     double maxGapS = 0.5; // interpolate: max spacing of the bracketing truth samples
     double offsetS = 0.0; // added to every estimate time before pairing
+    // "offset_s": "auto" — prepareData estimates the offset (analysis/offsetestimator.h) within
+    // ±searchS and pairs with it; offsetS is then only the value shown before the estimate.
+    bool offsetAuto = false;
+    double searchS = 5.0;
 };
 
 // A local-frame sample: time and east/north position in metres.

@@ -94,11 +94,20 @@ QJsonObject buildReportJson(const Project &project, const Experiment &experiment
             { QStringLiteral("origin_lat"), data.frame->origin().lat },
             { QStringLiteral("origin_lon"), data.frame->origin().lon },
             { QStringLiteral("t0_utc"), formatUtcMs(data.t0) } });
-    root.insert(QStringLiteral("alignment"),
-        QJsonObject { { QStringLiteral("mode"), alignmentModeName(project.alignment.mode) },
-            { QStringLiteral("tolerance_s"), project.alignment.toleranceS },
-            { QStringLiteral("max_gap_s"), project.alignment.maxGapS },
-            { QStringLiteral("offset_s"), project.alignment.offsetS } });
+    QJsonObject alignment { { QStringLiteral("mode"), alignmentModeName(project.alignment.mode) },
+        { QStringLiteral("tolerance_s"), project.alignment.toleranceS },
+        { QStringLiteral("max_gap_s"), project.alignment.maxGapS },
+        { QStringLiteral("offset_s"), data.offsetS } };
+    if (const auto &estimate = data.offsetEstimate) {
+        // The applied (estimated) offset above; how well it is determined beside it.
+        alignment.insert(QStringLiteral("offset_auto"), true);
+        alignment.insert(QStringLiteral("search_s"), project.alignment.searchS);
+        alignment.insert(QStringLiteral("offset_confidence_s"), number(estimate->confidenceS));
+        alignment.insert(QStringLiteral("offset_interval_s"),
+            QJsonArray { number(estimate->lowS), number(estimate->highS) });
+        alignment.insert(QStringLiteral("offset_median_error_m"), number(estimate->medianErrorM));
+    }
+    root.insert(QStringLiteral("alignment"), alignment);
     root.insert(
         QStringLiteral("cleaning"), QJsonObject { { QStringLiteral("max_error_m"), project.maxErrorM } });
     root.insert(QStringLiteral("filter"),

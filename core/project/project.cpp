@@ -382,8 +382,20 @@ Expected<Project> parseProject(const QByteArray &json, const QString &path)
         0.05, 0.0, kMaxOffsetSeconds, seconds.arg(QStringLiteral("0"), maxS));
     p.alignment.maxGapS = r.bounded(alignment, QStringLiteral("max_gap_s"), QStringLiteral("alignment"), 0.5,
         std::numeric_limits<double>::min(), kMaxOffsetSeconds, seconds.arg(QStringLiteral("above 0"), maxS));
-    p.alignment.offsetS = r.bounded(alignment, QStringLiteral("offset_s"), QStringLiteral("alignment"), 0.0,
-        -kMaxOffsetSeconds, kMaxOffsetSeconds, seconds.arg(QStringLiteral("-") + maxS, maxS));
+    if (alignment.value(QStringLiteral("offset_s")).isString()) {
+        const QString offset = alignment.value(QStringLiteral("offset_s")).toString();
+        if (offset.trimmed().toLower() == QLatin1String("auto"))
+            p.alignment.offsetAuto = true;
+        else
+            r.fail(
+                QStringLiteral("\"alignment.offset_s\" must be a number of seconds or \"auto\", got \"%1\"")
+                    .arg(excerpt(offset)));
+    } else {
+        p.alignment.offsetS = r.bounded(alignment, QStringLiteral("offset_s"), QStringLiteral("alignment"),
+            0.0, -kMaxOffsetSeconds, kMaxOffsetSeconds, seconds.arg(QStringLiteral("-") + maxS, maxS));
+    }
+    p.alignment.searchS = r.bounded(alignment, QStringLiteral("search_s"), QStringLiteral("alignment"), 5.0,
+        0.1, 3600.0, QStringLiteral("a number of seconds from 0.1 to 3600"));
 
     const QJsonObject cleaning = r.object(root, QStringLiteral("cleaning"), {});
     p.maxErrorM = r.number(cleaning, QStringLiteral("max_error_m"), QStringLiteral("cleaning"), 60.0);
@@ -509,6 +521,24 @@ Expected<Project> parseProject(const QByteArray &json, const QString &path)
         if (const auto message = p.validateSegments())
             r.fail(*message);
     }
+    const QJsonObject segmentation = r.object(root, QStringLiteral("segmentation"), {});
+    const QString segMode = r.string(
+        segmentation, QStringLiteral("mode"), QStringLiteral("segmentation"), QStringLiteral("manual"));
+    if (segMode == QLatin1String("auto"))
+        p.segmentation.automatic = true;
+    else if (segMode != QLatin1String("manual"))
+        r.fail(QStringLiteral("\"segmentation.mode\" must be \"manual\" or \"auto\", got \"%1\"")
+                   .arg(excerpt(segMode)));
+    AutoSegmentSettings &autoSeg = p.segmentation.settings;
+    autoSeg.penalty = r.bounded(segmentation, QStringLiteral("penalty"), QStringLiteral("segmentation"),
+        autoSeg.penalty, 1e-3, 1e3, QStringLiteral("a number from 0.001 to 1000"));
+    autoSeg.minDurationS
+        = r.bounded(segmentation, QStringLiteral("min_duration_s"), QStringLiteral("segmentation"),
+            autoSeg.minDurationS, 0.5, 3600.0, QStringLiteral("a number of seconds from 0.5 to 3600"));
+    if (p.segmentation.automatic && !p.segments.empty())
+        r.fail(QStringLiteral("\"segmentation.mode\" is \"auto\": \"segments\" must be empty (they are "
+                              "computed from the truth)"));
+    p.segmentationExtra = withoutKeys(segmentation, { "mode", "penalty", "min_duration_s" });
     if (root.contains(QStringLiteral("basemap"))) {
         const QJsonObject bm = r.object(root, QStringLiteral("basemap"), QString());
         const QString rel = r.string(bm, QStringLiteral("path"), QStringLiteral("basemap"), QString());
@@ -525,8 +555,8 @@ Expected<Project> parseProject(const QByteArray &json, const QString &path)
     }
     p.extra = withoutKeys(root,
         { "skytrace", "truth", "estimates", "sensors", "frame", "alignment", "cleaning", "filter", "segments",
-            "basemap" });
-    p.alignmentExtra = withoutKeys(alignment, { "mode", "tolerance_s", "max_gap_s", "offset_s" });
+            "basemap", "segmentation" });
+    p.alignmentExtra = withoutKeys(alignment, { "mode", "tolerance_s", "max_gap_s", "offset_s", "search_s" });
     p.cleaningExtra = withoutKeys(cleaning, { "max_error_m" });
 
     if (r.error())
@@ -616,7 +646,12 @@ QByteArray serializeProject(const Project &p, const QString &path)
     alignment.insert(QStringLiteral("mode"), alignmentModeName(p.alignment.mode));
     alignment.insert(QStringLiteral("tolerance_s"), p.alignment.toleranceS);
     alignment.insert(QStringLiteral("max_gap_s"), p.alignment.maxGapS);
-    alignment.insert(QStringLiteral("offset_s"), p.alignment.offsetS);
+    if (p.alignment.offsetAuto)
+        alignment.insert(QStringLiteral("offset_s"), QStringLiteral("auto"));
+    else
+        alignment.insert(QStringLiteral("offset_s"), p.alignment.offsetS);
+    if (p.alignment.offsetAuto || p.alignment.searchS != 5.0)
+        alignment.insert(QStringLiteral("search_s"), p.alignment.searchS);
     root.insert(QStringLiteral("alignment"), alignment);
     QJsonObject cleaning = p.cleaningExtra;
     cleaning.insert(QStringLiteral("max_error_m"), p.maxErrorM);
@@ -651,7 +686,8 @@ QByteArray serializeProject(const Project &p, const QString &path)
     root.insert(QStringLiteral("filter"), filter);
 
     QJsonArray segments;
-    for (const Segment &s : p.segments) {
+    // Automatic segments are computed whenever the experiment is analysed: never written.
+    for (const Segment &s : p.segmentation.automatic ? std::vector<Segment> {} : p.segments) {
         QJsonObject o = s.extra;
         o.insert(QStringLiteral("name"), s.name);
         o.insert(QStringLiteral("start_s"), s.startS);
@@ -669,6 +705,14 @@ QByteArray serializeProject(const Project &p, const QString &path)
         segments.append(o);
     }
     root.insert(QStringLiteral("segments"), segments);
+    if (p.segmentation.automatic || !p.segmentationExtra.isEmpty()) {
+        QJsonObject segmentation = p.segmentationExtra;
+        segmentation.insert(QStringLiteral("mode"),
+            p.segmentation.automatic ? QStringLiteral("auto") : QStringLiteral("manual"));
+        segmentation.insert(QStringLiteral("penalty"), p.segmentation.settings.penalty);
+        segmentation.insert(QStringLiteral("min_duration_s"), p.segmentation.settings.minDurationS);
+        root.insert(QStringLiteral("segmentation"), segmentation);
+    }
     return QJsonDocument(root).toJson(QJsonDocument::Indented);
 }
 

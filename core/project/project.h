@@ -9,6 +9,7 @@
 #include "data/alignment.h"
 #include "data/track.h"
 #include "geo/localframe.h"
+#include "project/segmentationsettings.h"
 #include "tracking/filtersettings.h"
 #include "tracking/noisedefaults.h"
 #include "util/expected.h"
@@ -139,6 +140,8 @@ struct Project
     std::optional<BasemapSpec> basemap;
     FilterConfig filter;
     std::vector<Segment> segments;
+    SegmentationSettings segmentation; // "segmentation": manual, or auto (segments from the truth)
+    QJsonObject segmentationExtra;
 
     QJsonObject extra; // unknown top-level keys
     QJsonObject alignmentExtra; // unknown keys of "alignment"

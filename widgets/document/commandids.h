@@ -12,6 +12,7 @@ enum CommandId
     SetThresholdCommandId,
     SetAlignmentCommandId,
     SetFilterConfigCommandId,
+    ReplaceSegmentsCommandId, // does not merge: the id identifies the command type (tests, macros)
 };
 
 } // namespace skytrace

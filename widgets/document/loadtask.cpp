@@ -1,5 +1,7 @@
 #include "document/loadtask.h"
 
+#include "analysis/autosegmenter.h"
+
 #include "document/rerunworker.h"
 
 #include <QElapsedTimer>
@@ -57,6 +59,9 @@ Expected<LoadTask::Result> loadUnguarded(
         return data.error();
     if (progress.isCancelled())
         return cancelledError(project.filePath);
+    // Automatic segments become the document's own, editable ones (saved as manual from then on).
+    applyAutoSegmentation(project, *data);
+    project.segmentation.automatic = false;
 
     ProgressReporter::Range range(&progress, kPrepareEnd, 1.0, QStringLiteral("Running the filter"));
     LoadTask::Result result;

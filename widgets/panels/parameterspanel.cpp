@@ -1,6 +1,7 @@
 #include "panels/parameterspanel.h"
 
 #include "analysis/analysis.h"
+#include "analysis/offsetestimator.h"
 #include "document/document.h"
 #include "document/editsegmentcommand.h"
 #include "document/setalignmentcommand.h"
@@ -14,6 +15,7 @@
 #include <QCoreApplication>
 #include <QFormLayout>
 #include <QGroupBox>
+#include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
@@ -69,6 +71,7 @@ ParametersPanel::ParametersPanel(Document *document, QWidget *parent)
     , m_estimate(new QPushButton(tr("Estimate from truth"), this))
     , m_threshold(new QDoubleSpinBox(this))
     , m_offset(new QDoubleSpinBox(this))
+    , m_estimateOffset(new QPushButton(tr("Estimate"), this))
     , m_alignmentMode(new QComboBox(this))
     , m_gating(new QCheckBox(tr("NIS gating (χ², p = 0.99)"), this))
     , m_smoother(new QCheckBox(tr("RTS smoother"), this))
@@ -125,7 +128,13 @@ ParametersPanel::ParametersPanel(Document *document, QWidget *parent)
     for (NoiseConvention n : { NoiseConvention::Continuous, NoiseConvention::Discrete })
         m_noise->addItem(noiseConventionName(n), int(n));
     analysisForm->addRow(tr("Glitch threshold"), m_threshold);
-    analysisForm->addRow(tr("Time offset"), m_offset);
+    m_estimateOffset->setObjectName(QStringLiteral("estimateOffset"));
+    m_estimateOffset->setToolTip(tr("Find the offset within ±5 s that minimises the (glitch-robust) pairing "
+                                    "error and apply it"));
+    auto *offsetRow = new QHBoxLayout;
+    offsetRow->addWidget(m_offset, 1);
+    offsetRow->addWidget(m_estimateOffset);
+    analysisForm->addRow(tr("Time offset"), offsetRow);
     analysisForm->addRow(tr("Pairing"), m_alignmentMode);
     analysisForm->addRow(tr("Process noise"), m_noise);
     analysisForm->addRow(m_gating);
@@ -149,8 +158,10 @@ ParametersPanel::ParametersPanel(Document *document, QWidget *parent)
     connect(m_offset, &QDoubleSpinBox::valueChanged, this, [this](double value) {
         AlignmentSettings alignment = m_document->project().alignment;
         alignment.offsetS = value;
+        alignment.offsetAuto = false; // a typed offset replaces "auto"
         m_document->undoStack()->push(new SetAlignmentCommand(m_document, alignment, OffsetKey));
     });
+    connect(m_estimateOffset, &QPushButton::clicked, this, &ParametersPanel::estimateClockOffset);
     connect(m_alignmentMode, &QComboBox::activated, this, [this] {
         AlignmentSettings alignment = m_document->project().alignment;
         alignment.mode = AlignmentMode(m_alignmentMode->currentData().toInt());
@@ -224,7 +235,10 @@ void ParametersPanel::syncFromDocument()
         return;
     }
     m_threshold->setValue(project.maxErrorM);
-    m_offset->setValue(project.alignment.offsetS);
+    // With "offset_s": "auto" the offset in use is the run's estimate.
+    const auto run = m_document->run();
+    m_offset->setValue(project.alignment.offsetAuto && run ? run->data.offsetS : project.alignment.offsetS);
+    m_estimateOffset->setEnabled(run && !run->data.estimatesLocal.empty());
     m_alignmentMode->setCurrentIndex(m_alignmentMode->findData(int(project.alignment.mode)));
     m_noise->setCurrentIndex(m_noise->findData(int(project.filter.noise)));
     m_gating->setChecked(project.filter.gating.enabled);
@@ -246,7 +260,6 @@ void ParametersPanel::syncFromDocument()
     }
     const Segment &seg = project.segments[std::size_t(index)];
     m_segmentBox->setTitle(tr("Segment %1 · %2").arg(seg.name, segmentModelName(seg.model)));
-    const auto run = m_document->run();
     const SegmentResult *sr = nullptr;
     if (run && std::size_t(index) < run->result.segments.size()
         && run->result.segments[std::size_t(index)].segment == seg)
@@ -357,6 +370,33 @@ void ParametersPanel::estimateFromTruth()
     seg.r = defaultMeasurementNoiseFor(*data, m_document->project(), seg);
     m_document->undoStack()->push(
         new EditSegmentCommand(m_document, index, seg, tr("Estimate %1 from truth").arg(seg.name)));
+}
+
+void ParametersPanel::estimateClockOffset()
+{
+    const auto run = m_document->run();
+    if (!run)
+        return;
+    AlignmentSettings alignment = m_document->project().alignment;
+    OffsetSearchSettings search;
+    search.searchS = alignment.searchS;
+    const OffsetEstimate estimate
+        = skytrace::estimateClockOffset(run->data.truthLocal, run->data.estimatesLocal, alignment, search);
+    if (!estimate.clear) {
+        emit message(tr("No clear clock offset: %1").arg(estimate.reason));
+        return;
+    }
+    alignment.offsetS = std::round(estimate.offsetS * 1000.0) / 1000.0; // the box's 3 decimals
+    alignment.offsetAuto = false;
+    // Not merged with typed offsets (-1): the estimate is a step of its own.
+    m_document->undoStack()->push(new SetAlignmentCommand(m_document, alignment));
+    emit message(tr("Clock offset %1 s ± %2 s (95 % bootstrap interval %3 … %4 s), median pairing error "
+                    "%5 m: applied")
+                     .arg(estimate.offsetS, 0, 'f', 3)
+                     .arg(estimate.confidenceS, 0, 'f', 3)
+                     .arg(estimate.lowS, 0, 'f', 3)
+                     .arg(estimate.highS, 0, 'f', 3)
+                     .arg(estimate.medianErrorM, 0, 'f', 2));
 }
 
 } // namespace skytrace

@@ -2,7 +2,8 @@
 
 // ParametersPanel: the filter parameters of the current segment (q_x, q_y, q_ω, r_x, r_y with units,
 // log-scale spin boxes; "from data" switches; "Estimate from truth") and the project-wide analysis
-// settings (glitch threshold, time offset, alignment mode, NIS gating, RTS smoother, IMM). Every change is
+// settings (glitch threshold, time offset with "Estimate" — the clock offset from the data as one
+// undo step, analysis/offsetestimator.h —, alignment mode, NIS gating, RTS smoother, IMM). Every change is
 // an undo command; consecutive spins of one box merge into one step. The boxes are refreshed from the
 // document after every rerun with their signals blocked, so showing a value never creates an edit.
 // A field without a value (no experiment, no segment selected, an excluded segment, a rerun still
@@ -41,6 +42,12 @@ public:
     QDoubleSpinBox *spinBox(Field field) const;
     QDoubleSpinBox *thresholdSpinBox() const { return m_threshold; }
     QPushButton *estimateButton() const { return m_estimate; }
+    QPushButton *estimateOffsetButton() const { return m_estimateOffset; }
+    QDoubleSpinBox *offsetSpinBox() const { return m_offset; }
+
+signals:
+    // A line for the status bar (the clock-offset estimate: its value and confidence, or why none).
+    void message(const QString &text);
 
 protected:
     void showEvent(QShowEvent *event) override;
@@ -50,6 +57,7 @@ private:
     void editField(Field field, double value);
     void setFromData(bool q, bool fromData);
     void estimateFromTruth();
+    void estimateClockOffset();
     int currentSegment() const;
 
     Document *m_document;
@@ -61,6 +69,7 @@ private:
     QPushButton *m_estimate;
     QDoubleSpinBox *m_threshold;
     QDoubleSpinBox *m_offset;
+    QPushButton *m_estimateOffset;
     QComboBox *m_alignmentMode;
     QCheckBox *m_gating;
     QCheckBox *m_smoother;
