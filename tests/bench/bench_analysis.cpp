@@ -4,9 +4,7 @@
 // conversion + alignment) that frame/alignment edits rerun.
 
 #include "analysis/analysisrun.h"
-#include "sim/demoscenario.h"
-#include "sim/experimentsimulator.h"
-#include "sim/simulationwriter.h"
+#include "benchflight.h"
 
 #include <QTemporaryDir>
 
@@ -31,26 +29,8 @@ AnalysisRun loadRun(const QString &projectPath)
 const AnalysisRun &oneHourRun()
 {
     static QTemporaryDir dir;
-    static AnalysisRun run = [] {
-        sim::Scenario s = sim::demoScenario();
-        s.legs.clear();
-        s.legs.push_back(sim::Leg::hover(10.0, 2.0).excluded(QStringLiteral("take-off")));
-        int n = 0;
-        for (double t = 10.0; t < 3600.0; t += 42.0) {
-            const QString id = QString::number(++n);
-            s.legs.push_back(
-                sim::Leg::cv(30.0, 10.0, n % 2 ? 90.0 : 270.0).inSegment(QStringLiteral("L") + id));
-            s.legs.push_back(sim::Leg::ct(12.0, 15.0).inSegment(QStringLiteral("T") + id));
-        }
-        auto result = sim::ExperimentSimulator::run(s);
-        if (!result)
-            qFatal("%s", qPrintable(result.error().toString()));
-        sim::SimulationFileNames names;
-        names.project = QStringLiteral("onehour.skytrace.json");
-        if (!sim::SimulationWriter::writeAll(*result, dir.path(), names))
-            qFatal("cannot write the one-hour flight");
-        return loadRun(dir.path() + QLatin1Char('/') + names.project);
-    }();
+    static AnalysisRun run
+        = loadRun(bench::writeRacetrackFlight(dir.path(), 3600.0, QStringLiteral("onehour.skytrace.json")));
     return run;
 }
 

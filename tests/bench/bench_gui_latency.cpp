@@ -4,18 +4,16 @@
 // simulated one-hour flight (3,600 RF estimates, 36,000 truth samples, ~170 segments). The views are
 // shown on the offscreen platform at the sizes they have in a 1600×1000 window.
 
+#include "benchflight.h"
+#include "benchmain.h"
 #include "document/document.h"
 #include "document/editsegmentcommand.h"
 #include "panels/segmentspanel.h"
 #include "panels/statisticspanel.h"
-#include "sim/demoscenario.h"
-#include "sim/experimentsimulator.h"
-#include "sim/simulationwriter.h"
 #include "views/cdfview.h"
 #include "views/timelineview.h"
 #include "views/trajectoryview.h"
 
-#include <QApplication>
 #include <QHBoxLayout>
 #include <QTemporaryDir>
 #include <QUndoStack>
@@ -47,30 +45,6 @@ struct Workbench
         window.show();
     }
 };
-
-// A one-hour racetrack over the demo field: straight legs and 180° turns, each its own segment.
-QString writeOneHourFlight(const QString &dir)
-{
-    sim::Scenario s = sim::demoScenario();
-    s.legs.clear();
-    s.legs.push_back(sim::Leg::hover(10.0, 2.0).excluded(QStringLiteral("take-off")));
-    int n = 0;
-    double t = 10.0;
-    while (t < 3600.0) {
-        const QString id = QString::number(++n);
-        s.legs.push_back(sim::Leg::cv(30.0, 10.0, n % 2 ? 90.0 : 270.0).inSegment(QStringLiteral("L") + id));
-        s.legs.push_back(sim::Leg::ct(12.0, 15.0).inSegment(QStringLiteral("T") + id));
-        t += 42.0;
-    }
-    Expected<sim::SimulationResult> result = sim::ExperimentSimulator::run(s);
-    if (!result)
-        qFatal("simulation failed: %s", qPrintable(result.error().toString()));
-    sim::SimulationFileNames names;
-    names.project = QStringLiteral("onehour.skytrace.json");
-    if (!sim::SimulationWriter::writeAll(*result, dir, names))
-        qFatal("cannot write the simulated flight");
-    return dir + QLatin1Char('/') + names.project;
-}
 
 void runEdits(benchmark::State &state, const QString &projectPath)
 {
@@ -108,7 +82,8 @@ void BM_EditToReplot_Demo(benchmark::State &state)
 void BM_EditToReplot_OneHour(benchmark::State &state)
 {
     static QTemporaryDir dir;
-    static const QString path = writeOneHourFlight(dir.path());
+    static const QString path
+        = bench::writeRacetrackFlight(dir.path(), 3600.0, QStringLiteral("onehour.skytrace.json"));
     runEdits(state, path);
 }
 
@@ -117,13 +92,4 @@ void BM_EditToReplot_OneHour(benchmark::State &state)
 BENCHMARK(BM_EditToReplot_Demo)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_EditToReplot_OneHour)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 
-int main(int argc, char **argv)
-{
-    if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
-        qputenv("QT_QPA_PLATFORM", "offscreen");
-    QApplication app(argc, argv);
-    benchmark::Initialize(&argc, argv);
-    benchmark::RunSpecifiedBenchmarks();
-    benchmark::Shutdown();
-    return 0;
-}
+SKYTRACE_BENCHMARK_MAIN_WITH_APPLICATION()

@@ -1,0 +1,145 @@
+// The headless stages of issue #13 on one-hour and ten-hour simulated flights (benchflight.h):
+// the track export (GPX + KML + GeoJSON), each figure in PNG + PDF + SVG at the command line's
+// defaults (7.16 × 4 in, 300 dpi), and the whole `skytrace --headless` run with and without figures
+// (read + prepare + analyze + tables + tracks [+ figures], staged and moved into --out).
+// Arguments: hours (1 or 10); the whole run also takes figures (0/1). The ten-hour cases run one
+// iteration each (seconds per iteration before the rework).
+//   build/tests/bench/bench_headless --benchmark_filter=Tracks
+
+#include "benchflight.h"
+#include "benchmain.h"
+#include "commandline.h"
+#include "export/trackexport.h"
+#include "figures/figureexporter.h"
+#include "headlessrunner.h"
+
+#include <QDir>
+#include <QTemporaryDir>
+#include <QTextStream>
+#include <benchmark/benchmark.h>
+
+#include <map>
+
+using namespace skytrace;
+
+namespace {
+
+struct Flight
+{
+    QTemporaryDir dir;
+    QString project;
+    AnalysisRun run;
+};
+
+const Flight &flight(int hours)
+{
+    static std::map<int, std::unique_ptr<Flight>> flights;
+    std::unique_ptr<Flight> &f = flights[hours];
+    if (!f) {
+        f = std::make_unique<Flight>();
+        f->project = bench::writeRacetrackFlight(
+            f->dir.path(), hours * 3600.0, QStringLiteral("flight%1h.skytrace.json").arg(hours));
+        auto project = loadProject(f->project);
+        if (!project)
+            qFatal("%s", qPrintable(project.error().toString()));
+        auto run = runAnalysis(*project);
+        if (!run)
+            qFatal("%s", qPrintable(run.error().toString()));
+        f->run = std::move(run).value();
+    }
+    return *f;
+}
+
+void counters(benchmark::State &state, const AnalysisRun &run)
+{
+    state.counters["truth"] = double(run.data.truthCount());
+    state.counters["estimates"] = double(run.data.estimateCount());
+    state.counters["segments"] = double(run.project.segments.size());
+}
+
+void BM_Tracks(benchmark::State &state)
+{
+    const Flight &f = flight(int(state.range(0)));
+    QTemporaryDir out;
+    for (auto _ : state) {
+        if (const Status s = exportAllTracks(f.run, out.path()); !s)
+            state.SkipWithError(qPrintable(s.error().toString()));
+    }
+    counters(state, f.run);
+}
+
+void figure(benchmark::State &state, FigureKind kind)
+{
+    const Flight &f = flight(int(state.range(0)));
+    QTemporaryDir out;
+    const QSizeF size = FigureExporter::figureSize(kind, f.run, QSizeF(7.16, 4.0));
+    for (auto _ : state) {
+        for (FigureFormat format : { FigureFormat::Png, FigureFormat::Pdf, FigureFormat::Svg }) {
+            const QString path
+                = out.filePath(figureKindName(kind) + QLatin1Char('.') + figureFormatSuffix(format));
+            if (const Status s = FigureExporter::exportFigure(kind, f.run, path, format, size, 300); !s)
+                state.SkipWithError(qPrintable(s.error().toString()));
+        }
+    }
+    counters(state, f.run);
+}
+
+void BM_FigureTrajectory(benchmark::State &state) { figure(state, FigureKind::Trajectory); }
+void BM_FigureSpeed(benchmark::State &state) { figure(state, FigureKind::Speed); }
+void BM_FigureCdf(benchmark::State &state) { figure(state, FigureKind::Cdf); }
+void BM_FigureSegments(benchmark::State &state) { figure(state, FigureKind::Segments); }
+
+// All figures as the headless run writes them (exportAllFigures).
+void BM_Figures(benchmark::State &state)
+{
+    const Flight &f = flight(int(state.range(0)));
+    QTemporaryDir out;
+    const QStringList formats { QStringLiteral("png"), QStringLiteral("pdf"), QStringLiteral("svg") };
+    for (auto _ : state) {
+        if (const Status s = FigureExporter::exportAllFigures(f.run, out.path(), formats, { 7.16, 4.0 }, 300);
+            !s)
+            state.SkipWithError(qPrintable(s.error().toString()));
+    }
+    counters(state, f.run);
+}
+
+// The whole headless run from the project file, as `skytrace --headless --project F --out D`.
+void BM_Headless(benchmark::State &state)
+{
+    const Flight &f = flight(int(state.range(0)));
+    CommandLine options;
+    options.headless = true;
+    options.project = f.project;
+    if (state.range(1) == 0)
+        options.formats.clear(); // no figures
+    QTemporaryDir out;
+    int n = 0;
+    for (auto _ : state) {
+        options.outDir = out.filePath(QStringLiteral("run%1").arg(++n));
+        QString outText, errText;
+        QTextStream o(&outText), e(&errText);
+        if (runHeadless(options, o, e) != ExitOk)
+            state.SkipWithError(qPrintable(errText));
+        state.PauseTiming();
+        QDir(options.outDir).removeRecursively();
+        state.ResumeTiming();
+    }
+    counters(state, f.run);
+}
+
+void hours(benchmark::internal::Benchmark *b) { b->ArgName("hours")->Unit(benchmark::kMillisecond); }
+
+} // namespace
+
+BENCHMARK(BM_Tracks)->Apply(hours)->Arg(1)->Arg(10);
+BENCHMARK(BM_FigureTrajectory)->Apply(hours)->Arg(1)->Arg(10);
+BENCHMARK(BM_FigureSpeed)->Apply(hours)->Arg(1)->Arg(10);
+BENCHMARK(BM_FigureCdf)->Apply(hours)->Arg(1)->Arg(10);
+BENCHMARK(BM_FigureSegments)->Apply(hours)->Arg(1)->Arg(10);
+BENCHMARK(BM_Figures)->Apply(hours)->Arg(1)->Arg(10);
+BENCHMARK(BM_Headless)
+    ->ArgNames({ "hours", "figures" })
+    ->Unit(benchmark::kMillisecond)
+    ->ArgsProduct({ { 1, 10 }, { 0, 1 } });
+
+SKYTRACE_BENCHMARK_MAIN_WITH_APPLICATION()
