@@ -173,6 +173,12 @@ int runHeadlessUnguarded(const CommandLine &options, QTextStream &out, QTextStre
         }
     }
 
+    // So is an invalid track tolerance ("export" section of the project).
+    if (const Expected<TrackExportOptions> tracks = trackExportOptions(run->project); !tracks) {
+        err << tracks.error().toString() << '\n';
+        return ExitBadInput;
+    }
+
     OutputStage stage(options.outDir);
     if (const Status s = stage.open(); !s) {
         err << s.error().toString() << '\n';

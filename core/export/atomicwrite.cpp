@@ -7,6 +7,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <string>
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -92,42 +93,102 @@ int writeAll(int fd, const char *p, qint64 size) noexcept
     return 0;
 }
 
+constexpr qsizetype kBufferSize = qsizetype(1) << 20;
+
 } // namespace
 
-Status writeFileAtomically(const QString &path, const QByteArray &data)
+struct AtomicFile::Impl
 {
-    const QFileInfo info(path);
-    if (info.exists() && !info.isFile())
-        return writeError(path, QStringLiteral("not a regular file"));
-    const QByteArray target = QFile::encodeName(info.absoluteFilePath());
-    const QByteArray folder = QFile::encodeName(info.absolutePath());
-
+    QString path;
+    QByteArray target;
     TemporaryFile tmp;
-    if (const int e = tmp.create(target))
-        return writeError(path, systemReason(e));
+    std::string buffer;
+    qint64 appended = 0;
+    bool open = false;
+    int error = 0; // the first failing write's errno
+
+    void writeOut(const char *p, qsizetype n)
+    {
+        if (error == 0)
+            error = writeAll(tmp.fd(), p, n);
+    }
+    void flush()
+    {
+        writeOut(buffer.data(), qsizetype(buffer.size()));
+        buffer.clear();
+    }
+};
+
+AtomicFile::AtomicFile(const QString &path)
+    : m_impl(std::make_unique<Impl>())
+{
+    m_impl->path = path;
+}
+
+AtomicFile::~AtomicFile() = default;
+
+Status AtomicFile::open()
+{
+    Impl &d = *m_impl;
+    const QFileInfo info(d.path);
+    if (info.exists() && !info.isFile())
+        return writeError(d.path, QStringLiteral("not a regular file"));
+    d.target = QFile::encodeName(info.absoluteFilePath());
+    if (const int e = d.tmp.create(d.target))
+        return writeError(d.path, systemReason(e));
     // Keep the permissions of the file being replaced.
     struct stat old;
-    if (::stat(target.constData(), &old) == 0)
-        ::fchmod(tmp.fd(), old.st_mode & 07777);
-    if (const int e = writeAll(tmp.fd(), data.constData(), data.size()))
-        return writeError(path, systemReason(e));
-    if (::fsync(tmp.fd()) != 0)
+    if (::stat(d.target.constData(), &old) == 0)
+        ::fchmod(d.tmp.fd(), old.st_mode & 07777);
+    d.buffer.reserve(std::size_t(kBufferSize));
+    d.open = true;
+    return Ok {};
+}
+
+void AtomicFile::append(const char *data, qsizetype size)
+{
+    Impl &d = *m_impl;
+    if (!d.open || d.error != 0 || size <= 0)
+        return;
+    d.appended += size;
+    if (qsizetype(d.buffer.size()) + size > kBufferSize)
+        d.flush();
+    if (size >= kBufferSize)
+        d.writeOut(data, size); // a large block goes straight to the file
+    else
+        d.buffer.append(data, std::size_t(size));
+}
+
+qint64 AtomicFile::size() const noexcept { return m_impl->appended; }
+
+Status AtomicFile::commit()
+{
+    Impl &d = *m_impl;
+    const QString &path = d.path;
+    if (!d.open)
+        return writeError(path, QStringLiteral("the file was not opened"));
+    d.open = false;
+    d.flush();
+    if (d.error != 0)
+        return writeError(path, systemReason(d.error));
+    if (::fsync(d.tmp.fd()) != 0)
         return writeError(path, systemReason(errno));
     struct stat written;
-    if (::fstat(tmp.fd(), &written) != 0)
+    if (::fstat(d.tmp.fd(), &written) != 0)
         return writeError(path, systemReason(errno));
-    if (qint64(written.st_size) != qint64(data.size()))
+    if (qint64(written.st_size) != d.appended)
         return writeError(path,
             QStringLiteral("only %1 of %2 bytes reached the disk")
                 .arg(qint64(written.st_size))
-                .arg(data.size()));
-    if (const int e = tmp.close())
+                .arg(d.appended));
+    if (const int e = d.tmp.close())
         return writeError(path, systemReason(e));
-    if (::rename(tmp.name().constData(), target.constData()) != 0)
+    if (::rename(d.tmp.name().constData(), d.target.constData()) != 0)
         return writeError(path, systemReason(errno));
-    tmp.release();
+    d.tmp.release();
     // The rename is durable only once the folder is on disk too. Some file systems cannot sync a
     // folder (EINVAL); the file itself is complete either way.
+    const QByteArray folder = QFile::encodeName(QFileInfo(path).absolutePath());
     const int dirFd = ::open(folder.constData(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
     if (dirFd >= 0) {
         const int rc = ::fsync(dirFd);
@@ -142,21 +203,71 @@ Status writeFileAtomically(const QString &path, const QByteArray &data)
 
 #else
 
-Status writeFileAtomically(const QString &path, const QByteArray &data)
+// Elsewhere QSaveFile, every write and the final flush checked.
+struct AtomicFile::Impl
 {
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly))
-        return writeError(path, file.errorString());
-    if (file.write(data) != data.size() || !file.flush() || file.size() != data.size()) {
-        const QString why = file.errorString();
-        file.cancelWriting();
-        return writeError(path, why);
+    QString path;
+    std::unique_ptr<QSaveFile> file;
+    qint64 appended = 0;
+    bool failed = false;
+};
+
+AtomicFile::AtomicFile(const QString &path)
+    : m_impl(std::make_unique<Impl>())
+{
+    m_impl->path = path;
+}
+
+AtomicFile::~AtomicFile()
+{
+    if (m_impl->file)
+        m_impl->file->cancelWriting();
+}
+
+Status AtomicFile::open()
+{
+    m_impl->file = std::make_unique<QSaveFile>(m_impl->path);
+    if (!m_impl->file->open(QIODevice::WriteOnly))
+        return writeError(m_impl->path, m_impl->file->errorString());
+    return Ok {};
+}
+
+void AtomicFile::append(const char *data, qsizetype size)
+{
+    Impl &d = *m_impl;
+    if (!d.file || d.failed || size <= 0)
+        return;
+    d.appended += size;
+    d.failed = d.file->write(data, size) != size;
+}
+
+qint64 AtomicFile::size() const noexcept { return m_impl->appended; }
+
+Status AtomicFile::commit()
+{
+    Impl &d = *m_impl;
+    if (!d.file)
+        return writeError(d.path, QStringLiteral("the file was not opened"));
+    const std::unique_ptr<QSaveFile> file = std::move(d.file);
+    if (d.failed || !file->flush() || file->size() != d.appended) {
+        const QString why = file->errorString();
+        file->cancelWriting();
+        return writeError(d.path, why);
     }
-    if (!file.commit())
-        return writeError(path, file.errorString());
+    if (!file->commit())
+        return writeError(d.path, file->errorString());
     return Ok {};
 }
 
 #endif
+
+Status writeFileAtomically(const QString &path, const QByteArray &data)
+{
+    AtomicFile file(path);
+    if (Status s = file.open(); !s)
+        return s;
+    file.append(data.constData(), data.size());
+    return file.commit();
+}
 
 } // namespace skytrace

@@ -1,292 +1,590 @@
 #include "export/trackexport.h"
 
 #include "export/atomicwrite.h"
+#include "export/douglaspeucker.h"
 
-#include <QAtomicInt>
-#include <QDateTime>
 #include <QDir>
+#include <QJsonObject>
 
-#include "util/gdalhandles.h"
-#include <cpl_vsi.h>
-
-#include <gdal.h>
-#include <ogr_api.h>
-#include <ogr_srs_api.h>
-
-#include <memory>
+#include <charconv>
+#include <cmath>
+#include <string>
+#include <string_view>
 
 namespace skytrace {
 
 namespace {
 
-using namespace gdal;
-
 constexpr double kTruthGapS = 2.0; // a longer GPS dropout splits the truth line
+constexpr double kMaxTrackToleranceM = 1000.0;
 
-QString lastGdalError()
+enum class Layer
 {
-    const QString msg = lastGdalMessage();
-    return msg.isEmpty() ? QStringLiteral("unknown GDAL error") : msg;
-}
-
-// One feature to write: a point or a (multi) line in lon/lat, with a name, a kind and a time.
-struct TrackFeature
-{
-    QString layer; // KML folder / GeoJSON "layer": "sensors", "truth", "rf", "ekf"
-    QString name;
-    QString description;
-    QString kind; // "sensor", "rf", "rf_glitch", "truth", "ekf"
-    std::optional<TimeNs> time;
-    std::vector<std::vector<GeoPoint>> parts; // one part with one point = a point feature
-    QString style; // OGR style string (KML)
-    bool isPoint() const
-    {
-        return parts.size() == 1 && parts.front().size() == 1 && layer != QLatin1String("truth");
-    }
+    Sensors,
+    Rf,
+    Truth,
+    Ekf
 };
 
-std::vector<TrackFeature> collectFeatures(const AnalysisRun &run)
+// One feature to write: a point or a (multi) line in lat/lon, with a name, a kind and a time.
+struct TrackFeature
+{
+    Layer layer = Layer::Sensors;
+    std::string_view kind; // "sensor", "rf", "rf_glitch", "truth", "ekf" (also the KML style id)
+    std::string name;
+    std::string description;
+    std::optional<TimeNs> time;
+    std::vector<GeoPoint> points;
+    std::vector<std::size_t> partEnds; // end of each part in points
+    bool exact = false; // input coordinates: shortest round-trip form; else 1e-9°
+
+    bool isPoint() const { return layer == Layer::Sensors || layer == Layer::Rf; }
+};
+
+bool finite(const GeoPoint &p) { return std::isfinite(p.lat) && std::isfinite(p.lon); }
+
+std::string_view layerName(Layer layer)
+{
+    switch (layer) {
+    case Layer::Sensors:
+        return "sensors";
+    case Layer::Rf:
+        return "rf";
+    case Layer::Truth:
+        return "truth";
+    case Layer::Ekf:
+        return "ekf";
+    }
+    return {};
+}
+
+std::string fixed(double v, int decimals)
+{
+    char buf[64];
+    const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, decimals);
+    return std::string(buf, r.ptr);
+}
+
+std::vector<TrackFeature> collectFeatures(const AnalysisRun &run, const TrackExportOptions &options)
 {
     std::vector<TrackFeature> out;
     const PreparedData &data = run.data;
     const LocalFrame &frame = *data.frame;
+    const Experiment &experiment = run.experiment;
+
+    // The inputs' own lat/lon where the prepared data still lines up with them (it always does
+    // after prepareData; a hand-built run falls back to the inverse transform).
+    const bool sensorsKnown = experiment.sensors.size() == data.sensorsLocal.size();
+    const bool estimatesKnown = experiment.estimates.fixes.size() == data.estimatesLocal.size();
+    const bool truthKnown = experiment.truth.fixes.size() == std::size_t(data.truthCount());
 
     for (std::size_t i = 0; i < data.sensorsLocal.size(); ++i) {
         TrackFeature f;
-        f.layer = QStringLiteral("sensors");
-        f.kind = QStringLiteral("sensor");
+        f.layer = Layer::Sensors;
+        f.kind = "sensor";
         f.name = i < data.sensorNames.size() && !data.sensorNames[i].isEmpty()
-            ? data.sensorNames[i]
-            : QStringLiteral("Sensor %1").arg(i + 1);
-        f.description = QStringLiteral("RF sensor");
-        f.parts = { { frame.toGeo(data.sensorsLocal[i].x(), data.sensorsLocal[i].y()) } };
-        f.style = QStringLiteral("SYMBOL(c:#000000FF,s:1.2,id:\"http://maps.google.com/mapfiles/kml/shapes/"
-                                 "square.png\");LABEL(c:#FFFFFFFF)");
+            ? data.sensorNames[i].toStdString()
+            : "Sensor " + std::to_string(i + 1);
+        f.description = "RF sensor";
+        f.exact = sensorsKnown;
+        f.points = { sensorsKnown ? GeoPoint { experiment.sensors[i].lat, experiment.sensors[i].lon }
+                                  : frame.toGeo(data.sensorsLocal[i].x(), data.sensorsLocal[i].y()) };
         out.push_back(std::move(f));
     }
     for (const PointResult &p : run.result.points) {
         TrackFeature f;
-        f.layer = QStringLiteral("rf");
+        f.layer = Layer::Rf;
         const bool glitch = !p.clean;
-        f.kind = glitch ? QStringLiteral("rf_glitch") : QStringLiteral("rf");
-        f.name = QStringLiteral("k=%1").arg(p.k);
-        f.description = QStringLiteral("RF estimate, error %1 m%2")
-                            .arg(p.rfError, 0, 'f', 2)
-                            .arg(glitch ? QStringLiteral(" (over the cleaning threshold)") : QString());
+        f.kind = glitch ? "rf_glitch" : "rf";
+        f.name = "k=" + std::to_string(p.k);
+        f.description = "RF estimate, error " + fixed(p.rfError, 2) + " m"
+            + (glitch ? " (over the cleaning threshold)" : "");
         f.time = p.t;
-        f.parts = { { frame.toGeo(p.rf.x(), p.rf.y()) } };
-        f.style = glitch ? QStringLiteral("SYMBOL(c:#D62728FF,s:0.6,id:\"http://maps.google.com/mapfiles/kml/"
-                                          "shapes/placemark_circle.png\");LABEL(s:0)")
-                         : QStringLiteral("SYMBOL(c:#1F77B4FF,s:0.5,id:\"http://maps.google.com/mapfiles/kml/"
-                                          "shapes/placemark_circle.png\");LABEL(s:0)");
+        const bool known = estimatesKnown && p.estimateIndex >= 0
+            && std::size_t(p.estimateIndex) < experiment.estimates.fixes.size();
+        f.exact = known;
+        if (known) {
+            const GeoFix &fix = experiment.estimates.fixes[std::size_t(p.estimateIndex)];
+            f.points = { { fix.lat, fix.lon } };
+        } else {
+            f.points = { frame.toGeo(p.rf.x(), p.rf.y()) };
+        }
         out.push_back(std::move(f));
     }
     {
         TrackFeature f;
-        f.layer = QStringLiteral("truth");
-        f.kind = QStringLiteral("truth");
-        f.name = QStringLiteral("GPS truth");
-        f.description = QStringLiteral("UAV GPS log");
-        f.style = QStringLiteral("PEN(c:#1F1F1FFF,w:2px)");
-        std::vector<GeoPoint> part;
-        for (int i = 0; i < data.truthCount(); ++i) {
-            if (i > 0 && data.truthT[std::size_t(i)] - data.truthT[std::size_t(i - 1)] > kTruthGapS
-                && !part.empty())
-                f.parts.push_back(std::exchange(part, {}));
-            part.push_back(frame.toGeo(data.truthX[std::size_t(i)], data.truthY[std::size_t(i)]));
+        f.layer = Layer::Truth;
+        f.kind = "truth";
+        f.name = "GPS truth";
+        f.description = "UAV GPS log";
+        f.exact = truthKnown;
+        const int n = data.truthCount();
+        const auto addPart = [&](int first, int last) {
+            for (int i :
+                douglasPeucker(data.truthX.data(), data.truthY.data(), first, last, options.truthToleranceM))
+                f.points.push_back(truthKnown
+                        ? GeoPoint { experiment.truth.fixes[std::size_t(i)].lat,
+                            experiment.truth.fixes[std::size_t(i)].lon }
+                        : frame.toGeo(data.truthX[std::size_t(i)], data.truthY[std::size_t(i)]));
+            f.partEnds.push_back(f.points.size());
+        };
+        int first = 0;
+        for (int i = 1; i <= n; ++i) {
+            if (i == n || data.truthT[std::size_t(i)] - data.truthT[std::size_t(i - 1)] > kTruthGapS) {
+                addPart(first, i);
+                first = i;
+            }
         }
-        if (!part.empty())
-            f.parts.push_back(std::move(part));
-        if (!f.parts.empty())
+        if (!f.points.empty())
             out.push_back(std::move(f));
     }
     {
         TrackFeature f;
-        f.layer = QStringLiteral("ekf");
-        f.kind = QStringLiteral("ekf");
-        f.name = QStringLiteral("EKF");
-        f.description = QStringLiteral("EKF track on the clean RF estimates, one part per segment");
-        f.style = QStringLiteral("PEN(c:#2CA02CFF,w:3px)");
-        std::vector<GeoPoint> part;
+        f.layer = Layer::Ekf;
+        f.kind = "ekf";
+        f.name = "EKF";
+        f.description = "EKF track on the clean RF estimates, one part per segment";
+        std::size_t partStart = 0;
         int segment = -2;
+        const auto endPart = [&] {
+            if (f.points.size() - partStart >= 2)
+                f.partEnds.push_back(f.points.size());
+            else
+                f.points.resize(partStart); // a single point is no line
+            partStart = f.points.size();
+        };
         for (const PointResult &p : run.result.points) {
-            if (!p.ekfClean || p.segment != segment) {
-                if (part.size() >= 2)
-                    f.parts.push_back(std::move(part));
-                part.clear();
-            }
+            if (!p.ekfClean || p.segment != segment)
+                endPart();
             segment = p.segment;
             if (p.ekfClean)
-                part.push_back(frame.toGeo(p.ekfClean->x(), p.ekfClean->y()));
+                f.points.push_back(frame.toGeo(p.ekfClean->x(), p.ekfClean->y()));
         }
-        if (part.size() >= 2)
-            f.parts.push_back(std::move(part));
-        if (!f.parts.empty())
+        endPart();
+        if (!f.points.empty())
             out.push_back(std::move(f));
     }
     return out;
 }
 
-GeometryPtr makeGeometry(const TrackFeature &f, bool multiLine)
-{
-    if (f.isPoint()) {
-        GeometryPtr g(OGR_G_CreateGeometry(wkbPoint));
-        OGR_G_SetPoint_2D(g.get(), 0, f.parts[0][0].lon, f.parts[0][0].lat);
-        return g;
-    }
-    const auto line = [](const std::vector<GeoPoint> &pts) {
-        OGRGeometryH l = OGR_G_CreateGeometry(wkbLineString);
-        for (const GeoPoint &p : pts)
-            OGR_G_AddPoint_2D(l, p.lon, p.lat);
-        return l;
-    };
-    if (!multiLine && f.parts.size() == 1)
-        return GeometryPtr(line(f.parts[0]));
-    GeometryPtr g(OGR_G_CreateGeometry(wkbMultiLineString));
-    for (const auto &part : f.parts)
-        OGR_G_AddGeometryDirectly(g.get(), line(part));
-    return g;
-}
-
-void setTime(OGRFeatureH feature, int field, TimeNs t)
-{
-    const QDateTime dt = QDateTime::fromMSecsSinceEpoch(t / 1'000'000, Qt::UTC);
-    const QDate d = dt.date();
-    const QTime tm = dt.time();
-    OGR_F_SetFieldDateTimeEx(feature, field, d.year(), d.month(), d.day(), tm.hour(), tm.minute(),
-        float(tm.second() + tm.msec() / 1000.0), 100 /* UTC */);
-}
-
-class TrackWriter
+// Appends text, numbers and times to an AtomicFile in the forms the three formats need.
+class TrackText
 {
 public:
-    TrackWriter(TrackFormat format, const QString &vsiPath)
-        : m_format(format)
-        , m_path(vsiPath)
+    explicit TrackText(AtomicFile &file)
+        : m_file(file)
     { }
 
-    Status open()
+    TrackText &operator<<(std::string_view s)
     {
-        const char *driverName = m_format == TrackFormat::Gpx ? "GPX"
-            : m_format == TrackFormat::Kml                    ? "KML"
-                                                              : "GeoJSON";
-        GDALDriverH driver = GDALGetDriverByName(driverName);
-        if (!driver)
-            return makeError(QStringLiteral("GDAL has no %1 driver").arg(QLatin1String(driverName)));
-        CPLErrorReset();
-        m_ds.reset(GDALCreate(driver, m_path.toUtf8().constData(), 0, 0, 0, GDT_Unknown, nullptr));
-        if (!m_ds)
-            return makeError(lastGdalError());
-        m_srs.reset(OSRNewSpatialReference(nullptr));
-        OSRImportFromEPSG(m_srs.get(), 4326);
-        OSRSetAxisMappingStrategy(m_srs.get(), OAMS_TRADITIONAL_GIS_ORDER); // lon, lat
-        return Ok {};
+        m_file.append(s);
+        return *this;
+    }
+    TrackText &operator<<(char c)
+    {
+        m_file.append(c);
+        return *this;
     }
 
-    OGRLayerH layer(const QString &name, OGRwkbGeometryType type)
+    void number(double v, bool exact)
     {
-        OGRLayerH l = GDALDatasetGetLayerByName(m_ds.get(), name.toUtf8().constData());
-        if (l)
-            return l;
-        l = GDALDatasetCreateLayer(m_ds.get(), name.toUtf8().constData(), m_srs.get(), type, nullptr);
-        if (!l)
-            return nullptr;
-        const auto field = [&](const char *fieldName, OGRFieldType fieldType) {
-            OGRFieldDefnH fd = OGR_Fld_Create(fieldName, fieldType);
-            OGR_L_CreateField(l, fd, TRUE);
-            OGR_Fld_Destroy(fd);
-        };
-        if (m_format == TrackFormat::Kml) {
-            field("Name", OFTString);
-            field("Description", OFTString);
+        char buf[64];
+        char *end = nullptr;
+        if (exact) {
+            end = std::to_chars(buf, buf + sizeof buf, v).ptr;
         } else {
-            field("name", OFTString);
-            field("desc", OFTString);
-            field("type", OFTString);
-            if (m_format != TrackFormat::Gpx || type == wkbPoint) // GPX tracks have no <time>
-                field("time", OFTDateTime);
-            if (m_format == TrackFormat::GeoJson)
-                field("layer", OFTString);
+            end = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, 9).ptr;
+            while (end[-1] == '0')
+                --end;
+            if (end[-1] == '.')
+                --end;
         }
-        return l;
+        m_file.append(buf, end - buf);
     }
 
-    Status write(const TrackFeature &f)
+    // "2024-05-14T14:00:05.900Z" (UTC, milliseconds; days from the epoch after H. Hinnant's
+    // civil_from_days).
+    void time(TimeNs t)
     {
-        QString layerName;
-        OGRwkbGeometryType type = wkbUnknown;
-        switch (m_format) {
-        case TrackFormat::Gpx:
-            layerName = f.isPoint() ? QStringLiteral("waypoints") : QStringLiteral("tracks");
-            type = f.isPoint() ? wkbPoint : wkbMultiLineString;
-            break;
-        case TrackFormat::Kml:
-            // Folder names must be XML names (the driver would rename "RF sensors").
-            layerName = f.layer == QLatin1String("sensors") ? QStringLiteral("RF_sensors")
-                : f.layer == QLatin1String("rf")            ? QStringLiteral("RF_estimates")
-                : f.layer == QLatin1String("truth")         ? QStringLiteral("GPS_truth")
-                                                            : QStringLiteral("EKF_track");
-            break;
-        case TrackFormat::GeoJson:
-            layerName = QStringLiteral("skytrace");
-            break;
-        }
-        OGRLayerH l = layer(layerName, type);
-        if (!l)
-            return makeError(lastGdalError());
-        FeaturePtr feature(OGR_F_Create(OGR_L_GetLayerDefn(l)));
-        const auto setString = [&](const char *field, const QString &value) {
-            const int i = OGR_F_GetFieldIndex(feature.get(), field);
-            if (i >= 0)
-                OGR_F_SetFieldString(feature.get(), i, value.toUtf8().constData());
+        constexpr qint64 kMsPerDay = 86'400'000;
+        const qint64 ms = t >= 0 ? t / kNsPerMs : -((-t + kNsPerMs - 1) / kNsPerMs);
+        qint64 days = ms >= 0 ? ms / kMsPerDay : -((-ms + kMsPerDay - 1) / kMsPerDay);
+        const qint64 inDay = ms - days * kMsPerDay;
+        days += 719468;
+        const qint64 era = (days >= 0 ? days : days - 146096) / 146097;
+        const qint64 doe = days - era * 146097;
+        const qint64 yoe = (doe - doe / 1460 + doe / 36524 - doe / 146096) / 365;
+        const qint64 doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
+        const qint64 mp = (5 * doy + 2) / 153;
+        const qint64 day = doy - (153 * mp + 2) / 5 + 1;
+        const qint64 month = mp < 10 ? mp + 3 : mp - 9;
+        const qint64 year = yoe + era * 400 + (month <= 2 ? 1 : 0);
+        char buf[32];
+        char *p = buf;
+        const auto put = [&p](qint64 v, int width) {
+            for (int i = width - 1; i >= 0; --i) {
+                p[i] = char('0' + v % 10);
+                v /= 10;
+            }
+            p += width;
         };
-        if (m_format == TrackFormat::Kml) {
-            setString("Name", f.name);
-            setString("Description", f.description);
-            OGR_F_SetStyleString(feature.get(), f.style.toUtf8().constData());
-        } else {
-            setString("name", f.name);
-            setString("desc", f.description);
-            setString("type", f.kind);
-            setString("layer", f.layer);
-            const int ti = OGR_F_GetFieldIndex(feature.get(), "time");
-            if (f.time && ti >= 0)
-                setTime(feature.get(), ti, *f.time);
+        put(year, 4);
+        *p++ = '-';
+        put(month, 2);
+        *p++ = '-';
+        put(day, 2);
+        *p++ = 'T';
+        put(inDay / 3'600'000, 2);
+        *p++ = ':';
+        put(inDay / 60'000 % 60, 2);
+        *p++ = ':';
+        put(inDay / 1000 % 60, 2);
+        *p++ = '.';
+        put(inDay % 1000, 3);
+        *p++ = 'Z';
+        m_file.append(buf, p - buf);
+    }
+
+    // XML character data and attribute values: the five specials escaped, the control characters
+    // XML 1.0 forbids replaced by a space.
+    void xml(std::string_view s)
+    {
+        std::size_t run = 0;
+        for (std::size_t i = 0; i < s.size(); ++i) {
+            const unsigned char c = static_cast<unsigned char>(s[i]);
+            const char *replacement = nullptr;
+            switch (c) {
+            case '&':
+                replacement = "&amp;";
+                break;
+            case '<':
+                replacement = "&lt;";
+                break;
+            case '>':
+                replacement = "&gt;";
+                break;
+            case '"':
+                replacement = "&quot;";
+                break;
+            case '\'':
+                replacement = "&apos;";
+                break;
+            default:
+                if (c < 0x20 && c != '\t' && c != '\n' && c != '\r')
+                    replacement = " ";
+            }
+            if (replacement) {
+                m_file.append(s.substr(run, i - run));
+                m_file.append(replacement);
+                run = i + 1;
+            }
         }
-        GeometryPtr g = makeGeometry(f, m_format == TrackFormat::Gpx);
-        OGR_F_SetGeometry(feature.get(), g.get());
-        if (OGR_L_CreateFeature(l, feature.get()) != OGRERR_NONE)
-            return makeError(lastGdalError());
-        return Ok {};
+        m_file.append(s.substr(run));
     }
 
-    Expected<QByteArray> finish()
+    // A JSON string with its quotes.
+    void json(std::string_view s)
     {
-        CPLErrorReset();
-        m_ds.reset(); // GDALClose flushes into /vsimem
-        if (CPLGetLastErrorType() >= CE_Failure)
-            return makeError(lastGdalError());
-        vsi_l_offset length = 0;
-        GByte *buffer = VSIGetMemFileBuffer(m_path.toUtf8().constData(), &length, TRUE);
-        if (!buffer)
-            return makeError(QStringLiteral("GDAL wrote nothing"));
-        QByteArray bytes(reinterpret_cast<const char *>(buffer), qsizetype(length));
-        VSIFree(buffer);
-        return bytes;
-    }
-
-    ~TrackWriter()
-    {
-        m_ds.reset();
-        VSIUnlink(m_path.toUtf8().constData());
+        m_file.append('"');
+        std::size_t run = 0;
+        for (std::size_t i = 0; i < s.size(); ++i) {
+            const unsigned char c = static_cast<unsigned char>(s[i]);
+            if (c != '"' && c != '\\' && c >= 0x20)
+                continue;
+            m_file.append(s.substr(run, i - run));
+            char buf[8] = { '\\', char(c), 0 };
+            std::size_t n = 2;
+            if (c < 0x20) {
+                static constexpr char kHex[] = "0123456789abcdef";
+                const char u[] = { '\\', 'u', '0', '0', kHex[c >> 4], kHex[c & 15] };
+                std::copy(std::begin(u), std::end(u), buf);
+                n = 6;
+            }
+            m_file.append(buf, qsizetype(n));
+            run = i + 1;
+        }
+        m_file.append(s.substr(run));
+        m_file.append('"');
     }
 
 private:
-    TrackFormat m_format;
-    QString m_path;
-    DatasetPtr m_ds;
-    SrsPtr m_srs;
+    AtomicFile &m_file;
 };
+
+template<typename Part>
+void forEachPart(const TrackFeature &f, Part &&part)
+{
+    if (f.isPoint()) {
+        part(f.points.data(), f.points.data() + f.points.size());
+        return;
+    }
+    std::size_t start = 0;
+    for (std::size_t end : f.partEnds) {
+        part(f.points.data() + start, f.points.data() + end);
+        start = end;
+    }
+}
+
+bool writable(const TrackFeature &f) { return !f.points.empty() && (!f.isPoint() || finite(f.points[0])); }
+
+void writeGpx(TrackText &out, const std::vector<TrackFeature> &features, const QString &title)
+{
+    out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+           "<gpx version=\"1.1\" creator=\"Skytrace\" xmlns=\"http://www.topografix.com/GPX/1/1\" "
+           "xmlns:xsi=\"http://www.w3.org/2001/XMLSchema-instance\" "
+           "xsi:schemaLocation=\"http://www.topografix.com/"
+           "GPX/1/1 http://www.topografix.com/GPX/1/1/gpx.xsd\">\n<metadata><name>";
+    out.xml(title.toStdString());
+    out << "</name>";
+    double minLat = INFINITY, minLon = INFINITY, maxLat = -INFINITY, maxLon = -INFINITY;
+    for (const TrackFeature &f : features)
+        for (const GeoPoint &p : f.points)
+            if (finite(p)) {
+                minLat = std::min(minLat, p.lat);
+                maxLat = std::max(maxLat, p.lat);
+                minLon = std::min(minLon, p.lon);
+                maxLon = std::max(maxLon, p.lon);
+            }
+    if (minLat <= maxLat) {
+        out << "<bounds minlat=\"";
+        out.number(minLat, true);
+        out << "\" minlon=\"";
+        out.number(minLon, true);
+        out << "\" maxlat=\"";
+        out.number(maxLat, true);
+        out << "\" maxlon=\"";
+        out.number(maxLon, true);
+        out << "\"/>";
+    }
+    out << "</metadata>\n";
+    const auto position = [&](const GeoPoint &p, bool exact) {
+        out << " lat=\"";
+        out.number(p.lat, exact);
+        out << "\" lon=\"";
+        out.number(p.lon, exact);
+        out << '"';
+    };
+    const auto header = [&](const TrackFeature &f) {
+        out << "<name>";
+        out.xml(f.name);
+        out << "</name><desc>";
+        out.xml(f.description);
+        out << "</desc><type>" << f.kind << "</type>";
+    };
+    // GPX wants its waypoints before its tracks.
+    for (const TrackFeature &f : features) {
+        if (!f.isPoint() || !writable(f))
+            continue;
+        out << "<wpt";
+        position(f.points[0], f.exact);
+        out << '>';
+        if (f.time) {
+            out << "<time>";
+            out.time(*f.time);
+            out << "</time>";
+        }
+        header(f);
+        out << "</wpt>\n";
+    }
+    for (const TrackFeature &f : features) {
+        if (f.isPoint() || !writable(f))
+            continue;
+        out << "<trk>";
+        header(f);
+        out << '\n';
+        forEachPart(f, [&](const GeoPoint *begin, const GeoPoint *end) {
+            out << "<trkseg>\n";
+            for (const GeoPoint *p = begin; p != end; ++p) {
+                if (!finite(*p))
+                    continue;
+                out << "<trkpt";
+                position(*p, f.exact);
+                out << "/>\n";
+            }
+            out << "</trkseg>\n";
+        });
+        out << "</trk>\n";
+    }
+    out << "</gpx>\n";
+}
+
+void writeKml(TrackText &out, const std::vector<TrackFeature> &features, const QString &title)
+{
+    out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<kml xmlns=\"http://www.opengis.net/kml/2.2\">\n"
+           "<Document><name>";
+    out.xml(title.toStdString());
+    // KML colours are aabbggrr.
+    out << "</name>\n"
+           "<Style id=\"sensor\"><IconStyle><color>ff000000</color><scale>1.2</scale><Icon><href>http://"
+           "maps.google.com/mapfiles/kml/shapes/square.png</href></Icon></IconStyle>"
+           "<LabelStyle><color>ffffffff</color></LabelStyle></Style>\n"
+           "<Style id=\"rf\"><IconStyle><color>ffb4771f</color><scale>0.5</scale><Icon><href>http://"
+           "maps.google.com/mapfiles/kml/shapes/placemark_circle.png</href></Icon></IconStyle>"
+           "<LabelStyle><scale>0</scale></LabelStyle></Style>\n"
+           "<Style id=\"rf_glitch\"><IconStyle><color>ff2827d6</color><scale>0.6</scale><Icon><href>http://"
+           "maps.google.com/mapfiles/kml/shapes/placemark_circle.png</href></Icon></IconStyle>"
+           "<LabelStyle><scale>0</scale></LabelStyle></Style>\n"
+           "<Style id=\"truth\"><LineStyle><color>ff1f1f1f</color><width>2</width></LineStyle></Style>\n"
+           "<Style id=\"ekf\"><LineStyle><color>ff2ca02c</color><width>3</width></LineStyle></Style>\n";
+    const auto coordinates = [&](const GeoPoint *begin, const GeoPoint *end, bool exact) {
+        out << "<coordinates>";
+        bool first = true;
+        for (const GeoPoint *p = begin; p != end; ++p) {
+            if (!finite(*p))
+                continue;
+            if (!first)
+                out << ' ';
+            first = false;
+            out.number(p->lon, exact);
+            out << ',';
+            out.number(p->lat, exact);
+        }
+        out << "</coordinates>";
+    };
+    std::optional<Layer> folder;
+    for (const TrackFeature &f : features) {
+        if (!writable(f))
+            continue;
+        if (folder != f.layer) {
+            if (folder)
+                out << "</Folder>\n";
+            folder = f.layer;
+            // Folder names stay XML names, as GDAL's KML driver wrote them.
+            out << "<Folder><name>";
+            switch (f.layer) {
+            case Layer::Sensors:
+                out << "RF_sensors";
+                break;
+            case Layer::Rf:
+                out << "RF_estimates";
+                break;
+            case Layer::Truth:
+                out << "GPS_truth";
+                break;
+            case Layer::Ekf:
+                out << "EKF_track";
+                break;
+            }
+            out << "</name>\n";
+        }
+        out << "<Placemark><name>";
+        out.xml(f.name);
+        out << "</name><description>";
+        out.xml(f.description);
+        out << "</description>";
+        if (f.time) {
+            out << "<TimeStamp><when>";
+            out.time(*f.time);
+            out << "</when></TimeStamp>";
+        }
+        out << "<styleUrl>#" << f.kind << "</styleUrl>";
+        if (f.isPoint()) {
+            out << "<Point>";
+            coordinates(f.points.data(), f.points.data() + 1, f.exact);
+            out << "</Point>";
+        } else {
+            const bool multi = f.partEnds.size() > 1;
+            if (multi)
+                out << "<MultiGeometry>";
+            forEachPart(f, [&](const GeoPoint *begin, const GeoPoint *end) {
+                out << "<LineString><tessellate>1</tessellate>";
+                coordinates(begin, end, f.exact);
+                out << "</LineString>";
+            });
+            if (multi)
+                out << "</MultiGeometry>";
+        }
+        out << "</Placemark>\n";
+    }
+    if (folder)
+        out << "</Folder>\n";
+    out << "</Document></kml>\n";
+}
+
+void writeGeoJson(TrackText &out, const std::vector<TrackFeature> &features)
+{
+    // RFC 7946: WGS84 lon/lat is the only CRS, so no "crs" member.
+    out << "{\"type\":\"FeatureCollection\",\"name\":\"skytrace\",\"features\":[\n";
+    bool first = true;
+    const auto position = [&](const GeoPoint &p, bool exact) {
+        out << '[';
+        out.number(p.lon, exact);
+        out << ',';
+        out.number(p.lat, exact);
+        out << ']';
+    };
+    for (const TrackFeature &f : features) {
+        if (!writable(f))
+            continue;
+        out << (first ? "" : ",\n") << "{\"type\":\"Feature\",\"properties\":{\"name\":";
+        first = false;
+        out.json(f.name);
+        out << ",\"desc\":";
+        out.json(f.description);
+        out << ",\"type\":\"" << f.kind << '"';
+        if (f.time) {
+            out << ",\"time\":\"";
+            out.time(*f.time);
+            out << '"';
+        }
+        out << ",\"layer\":\"" << layerName(f.layer) << "\"},\"geometry\":";
+        if (f.isPoint()) {
+            out << "{\"type\":\"Point\",\"coordinates\":";
+            position(f.points[0], f.exact);
+            out << "}}"; // geometry, feature
+            continue;
+        }
+        const bool multi = f.partEnds.size() > 1;
+        out << (multi ? "{\"type\":\"MultiLineString\",\"coordinates\":["
+                      : "{\"type\":\"LineString\",\"coordinates\":");
+        bool firstPart = true;
+        forEachPart(f, [&](const GeoPoint *begin, const GeoPoint *end) {
+            out << (firstPart ? "[" : ",\n[");
+            firstPart = false;
+            bool firstPoint = true;
+            for (const GeoPoint *p = begin; p != end; ++p) {
+                if (!finite(*p))
+                    continue;
+                if (!firstPoint)
+                    out << ',';
+                firstPoint = false;
+                position(*p, f.exact);
+            }
+            out << ']';
+        });
+        out << (multi ? "]}}" : "}}");
+    }
+    out << "\n]}\n";
+}
+
+Status writeTracks(
+    const std::vector<TrackFeature> &features, const QString &title, const QString &path, TrackFormat format)
+{
+    AtomicFile file(path);
+    if (Status s = file.open(); !s)
+        return s;
+    TrackText out(file);
+    switch (format) {
+    case TrackFormat::Gpx:
+        writeGpx(out, features, title);
+        break;
+    case TrackFormat::Kml:
+        writeKml(out, features, title);
+        break;
+    case TrackFormat::GeoJson:
+        writeGeoJson(out, features);
+        break;
+    }
+    return file.commit();
+}
+
+Expected<std::vector<TrackFeature>> features(
+    const AnalysisRun &run, const TrackExportOptions &options, const QString &path)
+{
+    if (!run.data.frame)
+        return makeError(QStringLiteral("no local frame to convert the tracks back to WGS84"), path);
+    return collectFeatures(run, options);
+}
 
 } // namespace
 
@@ -303,37 +601,58 @@ QString trackFormatSuffix(TrackFormat format)
     return {};
 }
 
+Expected<TrackExportOptions> trackExportOptions(const Project &project)
+{
+    TrackExportOptions options;
+    const QJsonValue section = project.extra.value(QStringLiteral("export"));
+    if (section.isUndefined() || section.isNull())
+        return options;
+    const QString invalid = QStringLiteral(
+        "\"export.track_tolerance_m\" must be a number of metres from 0 (every truth sample) to %1, got %2");
+    if (!section.isObject())
+        return makeError(QStringLiteral("\"export\" must be an object"), project.filePath);
+    const QJsonValue v = section.toObject().value(QStringLiteral("track_tolerance_m"));
+    if (v.isUndefined() || v.isNull())
+        return options;
+    if (!v.isDouble())
+        return makeError(invalid.arg(kMaxTrackToleranceM).arg(v.toVariant().toString()), project.filePath);
+    options.truthToleranceM = v.toDouble();
+    if (!(options.truthToleranceM >= 0.0 && options.truthToleranceM <= kMaxTrackToleranceM))
+        return makeError(invalid.arg(kMaxTrackToleranceM).arg(options.truthToleranceM), project.filePath);
+    return options;
+}
+
+Status exportTracks(
+    const AnalysisRun &run, const QString &path, TrackFormat format, const TrackExportOptions &options)
+{
+    const auto collected = features(run, options, path);
+    if (!collected)
+        return collected.error();
+    return writeTracks(*collected, run.project.displayName(), path, format);
+}
+
 Status exportTracks(const AnalysisRun &run, const QString &path, TrackFormat format)
 {
-    if (!run.data.frame)
-        return makeError(QStringLiteral("no local frame to convert the tracks back to WGS84"), path);
-    ensureGdalRegistered();
-    static QAtomicInt counter;
-    const QString vsiPath = QStringLiteral("/vsimem/skytrace-track-%1.%2")
-                                .arg(counter.fetchAndAddRelaxed(1))
-                                .arg(trackFormatSuffix(format));
-    TrackWriter writer(format, vsiPath);
-    if (Status s = writer.open(); !s)
-        return makeError(s.error().message, path);
-    // GPX wants its waypoints before its tracks: points first in every format.
-    const std::vector<TrackFeature> features = collectFeatures(run);
-    for (bool points : { true, false })
-        for (const TrackFeature &f : features)
-            if (f.isPoint() == points)
-                if (Status s = writer.write(f); !s)
-                    return makeError(
-                        QStringLiteral("cannot write %1: %2").arg(f.name, s.error().message), path);
-    const Expected<QByteArray> bytes = writer.finish();
-    if (!bytes)
-        return makeError(bytes.error().message, path);
-    return writeFileAtomically(path, *bytes);
+    const Expected<TrackExportOptions> options = trackExportOptions(run.project);
+    if (!options)
+        return options.error();
+    return exportTracks(run, path, format, *options);
 }
 
 Status exportAllTracks(const AnalysisRun &run, const QString &dir, QStringList *written)
 {
+    const Expected<TrackExportOptions> options = trackExportOptions(run.project);
+    if (!options)
+        return options.error();
+    const QString first = QDir(dir).absoluteFilePath(QStringLiteral("tracks.gpx"));
+    const auto collected = features(run, *options, first);
+    if (!collected)
+        return collected.error();
     for (TrackFormat format : { TrackFormat::Gpx, TrackFormat::Kml, TrackFormat::GeoJson }) {
         const QString name = QStringLiteral("tracks.") + trackFormatSuffix(format);
-        if (Status s = exportTracks(run, QDir(dir).absoluteFilePath(name), format); !s)
+        if (Status s
+            = writeTracks(*collected, run.project.displayName(), QDir(dir).absoluteFilePath(name), format);
+            !s)
             return s;
         if (written)
             *written << name;

@@ -282,6 +282,8 @@ private slots:
                                          << "newer" << QString();
         QTest::newRow("missing file") << truth << est << QStringLiteral("MISSING") << "nothere.csv"
                                       << "not found" << QString();
+        QTest::newRow("bad track tolerance") << truth << est << QStringLiteral("EXPORT") << "p.skytrace.json"
+                                             << "export.track_tolerance_m" << QString();
     }
     void badInput()
     {
@@ -295,7 +297,9 @@ private slots:
         writeFile(dir.filePath(QStringLiteral("gps.csv")), truth);
         writeFile(dir.filePath(QStringLiteral("rf.csv")), estimates);
         QByteArray project = projectJson(QStringLiteral("gps.csv"),
-            extra == QLatin1String("MISSING") ? QStringLiteral("nothere.csv") : QStringLiteral("rf.csv"));
+            extra == QLatin1String("MISSING") ? QStringLiteral("nothere.csv") : QStringLiteral("rf.csv"),
+            extra == QLatin1String("EXPORT") ? QStringLiteral(R"(, "export": {"track_tolerance_m": -1})")
+                                             : QString());
         if (extra == QLatin1String("VERSION"))
             project.replace("\"skytrace\": 1", "\"skytrace\": 7");
         writeFile(dir.filePath(QStringLiteral("p.skytrace.json")), project);

@@ -1,7 +1,7 @@
-// writeFileAtomically on a disk that runs out of space: the write fails with the system's reason, the
-// previous file keeps its bytes and no temporary is left behind. Two ways to run out of space: a
-// per-process file size limit (RLIMIT_FSIZE: write() fails with EFBIG; needs no privileges) and a
-// real, full 64 KiB tmpfs (needs root to mount; skipped otherwise).
+// writeFileAtomically and the streaming AtomicFile on a disk that runs out of space: the write fails
+// with the system's reason, the previous file keeps its bytes and no temporary is left behind. Two ways to
+// run out of space: a per-process file size limit (RLIMIT_FSIZE: write() fails with EFBIG; needs no
+// privileges) and a real, full 64 KiB tmpfs (needs root to mount; skipped otherwise).
 
 #include "export/atomicwrite.h"
 #include "project/project.h"
@@ -157,6 +157,69 @@ private slots:
         QVERIFY2(message.contains(QString::fromLocal8Bit(strerror(EFBIG))), qPrintable(message));
         QCOMPARE(readAll(path), QByteArray("the good old file"));
         QCOMPARE(entries(dir.path()), QStringList { QStringLiteral("project.skytrace.json") });
+    }
+
+    // AtomicFile: many small appends (buffered) and large ones (written through) give the same bytes
+    // as one write; a failing flush in the middle or at the end is reported by commit().
+    void streamedWriteIsExact()
+    {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("tracks.gpx"));
+        QByteArray expected;
+        AtomicFile file(path);
+        QVERIFY(file.open());
+        for (int i = 0; i < 300'000; ++i) { // ~2.4 MiB in 8-byte pieces: the 1 MiB buffer fills twice
+            const QByteArray piece = QByteArray::number(i).rightJustified(7, '0') + '\n';
+            file.append(piece.constData(), piece.size());
+            expected += piece;
+        }
+        const QByteArray big(3 << 20, 'b'); // a block larger than the buffer
+        file.append(big.constData(), big.size());
+        expected += big;
+        file.append(std::string_view("end\n"));
+        expected += "end\n";
+        QCOMPARE(file.size(), qint64(expected.size()));
+        QCOMPARE(entries(dir.path()).size(), 1); // only the temporary so far
+        QVERIFY(!QFile::exists(path));
+        QVERIFY(file.commit());
+        QCOMPARE(readAll(path), expected);
+        QCOMPARE(entries(dir.path()), QStringList { QStringLiteral("tracks.gpx") });
+        QVERIFY(!file.commit()); // committed once
+    }
+
+    void streamedWriteOverTheLimitKeepsTheOldFile_data()
+    {
+        QTest::addColumn<int>("pieces");
+        QTest::newRow("under the limit: written") << 100; // 800 B, within the 1 KiB limit
+        QTest::newRow("fails at commit's flush") << 1000; // 8 KiB, all in the buffer until commit
+        QTest::newRow("fails in a flush midway") << 200'000; // 1.6 MiB: the first flush fails
+    }
+    void streamedWriteOverTheLimitKeepsTheOldFile()
+    {
+        QFETCH(int, pieces);
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("tracks.kml"));
+        QVERIFY(writeFileAtomically(path, "old"));
+        Status s = Ok {};
+        {
+            FileSizeLimit limit(1024);
+            QVERIFY(limit.ok());
+            AtomicFile file(path);
+            QVERIFY(file.open());
+            for (int i = 0; i < pieces; ++i)
+                file.append(std::string_view("12345678"));
+            s = file.commit();
+        }
+        if (pieces * 8 <= 1024) {
+            QVERIFY2(s, s ? "" : qPrintable(s.error().toString()));
+            QCOMPARE(readAll(path).size(), pieces * 8);
+            return;
+        }
+        QVERIFY2(!s, "a streamed write beyond the file size limit was reported as done");
+        QVERIFY2(s.error().toString().contains(QString::fromLocal8Bit(strerror(EFBIG))),
+            qPrintable(s.error().toString()));
+        QCOMPARE(readAll(path), QByteArray("old"));
+        QCOMPARE(entries(dir.path()), QStringList { QStringLiteral("tracks.kml") });
     }
 
     void fullTmpfsKeepsTheOldFile_data()

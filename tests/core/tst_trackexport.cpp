@@ -1,11 +1,19 @@
-// Track export through OGR: the GPX, KML and GeoJSON files are opened again with OGR and give back
-// the truth, RF and EKF points within 1e-7° of LocalFrame::toGeo, and — independently of that
-// function — toLocal() of what was read lands within 1 cm of the points in the frame.
+// Track export, read back through OGR: the GPX, KML and GeoJSON files are opened again with GDAL and
+// give back, in lossless mode (export.track_tolerance_m 0), exactly the lat/lon of the input files for
+// the sensors, the RF estimates and every truth sample, and the EKF points within the printed 1e-9° of
+// LocalFrame::toGeo — and, independently of that function, toLocal() of what was read lands within
+// 1 cm of the points in the frame. Thinned (the default 0.1 m and a coarse 2 m), the truth read back
+// is a subsequence of the samples and every sample lies within the tolerance of the segment between
+// the kept samples around it. The files are well-formed XML / JSON.
 
 #include "analysis/analysisrun.h"
 #include "export/trackexport.h"
 
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QTemporaryDir>
+#include <QXmlStreamReader>
 #include <QtTest>
 
 #include <gdal.h>
@@ -80,6 +88,20 @@ std::vector<ReadFeature> readAll(const QString &path)
     return out;
 }
 
+// Squared distance from p to the segment a–b in the plane (independent of the exporter's own).
+double distanceToSegment(const Eigen::Vector2d &p, const Eigen::Vector2d &a, const Eigen::Vector2d &b)
+{
+    const Eigen::Vector2d d = b - a;
+    const double t = d.squaredNorm() > 0 ? std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
+    return (p - (a + t * d)).norm();
+}
+
+QByteArray fileBytes(const QString &path)
+{
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
+
 std::vector<GeoPoint> flatten(const std::vector<std::vector<GeoPoint>> &parts)
 {
     std::vector<GeoPoint> all;
@@ -98,6 +120,11 @@ private slots:
     void initTestCase();
     void roundTrip_data();
     void roundTrip();
+    void thinnedTruth_data();
+    void thinnedTruth();
+    void wellFormed_data();
+    void wellFormed();
+    void toleranceFromTheProject();
     void kmlHasSensorPlacemarks();
     void unwritablePathIsAnError();
 
@@ -132,7 +159,7 @@ void TestTrackExport::roundTrip()
     QFETCH(int, format);
     const auto fmt = TrackFormat(format);
     const QString path = m_dir.filePath(QStringLiteral("tracks.") + trackFormatSuffix(fmt));
-    const Status s = exportTracks(*m_run, path, fmt);
+    const Status s = exportTracks(*m_run, path, fmt, TrackExportOptions { 0.0 }); // lossless
     QVERIFY2(s, s ? "" : qPrintable(s.error().toString()));
     const std::vector<ReadFeature> features = readAll(path);
     QVERIFY(!features.empty());
@@ -162,16 +189,23 @@ void TestTrackExport::roundTrip()
             sensorNames << key;
         }
     }
-    // Truth: every sample, in order.
+    // Truth: every sample, in order, exactly as read from the input.
+    const auto same
+        = [](const GeoPoint &read, const GeoFix &fix) { return read.lat == fix.lat && read.lon == fix.lon; };
     QCOMPARE(int(truth.size()), data.truthCount());
-    for (int i = 0; i < data.truthCount(); ++i)
+    for (int i = 0; i < data.truthCount(); ++i) {
         QVERIFY2(near(truth[std::size_t(i)], data.truthX[std::size_t(i)], data.truthY[std::size_t(i)]),
             qPrintable(QStringLiteral("truth %1").arg(i)));
-    // RF estimates: every paired point.
+        QVERIFY2(same(truth[std::size_t(i)], m_run->experiment.truth.fixes[std::size_t(i)]),
+            qPrintable(QStringLiteral("truth %1 not exact").arg(i)));
+    }
+    // RF estimates: every paired point, exactly the estimate's lat/lon.
     const auto &points = m_run->result.points;
     QCOMPARE(rf.size(), points.size());
-    for (std::size_t i = 0; i < points.size(); ++i)
+    for (std::size_t i = 0; i < points.size(); ++i) {
         QVERIFY2(near(rf[i], points[i].rf.x(), points[i].rf.y()), qPrintable(QStringLiteral("rf %1").arg(i)));
+        QVERIFY(same(rf[i], m_run->experiment.estimates.fixes[std::size_t(points[i].estimateIndex)]));
+    }
     // EKF: the clean run's estimates, in order.
     std::vector<Eigen::Vector2d> expectedEkf;
     for (const PointResult &p : points)
@@ -185,17 +219,153 @@ void TestTrackExport::roundTrip()
         while (j < expectedEkf.size() && !near(g, expectedEkf[j].x(), expectedEkf[j].y()))
             ++j;
         QVERIFY2(j < expectedEkf.size(), "EKF point not found in order");
+        // Computed positions are printed to 1e-9°.
+        const GeoPoint exact = frame.toGeo(expectedEkf[j].x(), expectedEkf[j].y());
+        QVERIFY(std::abs(g.lat - exact.lat) <= 5.01e-10 && std::abs(g.lon - exact.lon) <= 5.01e-10);
         ++j;
     }
-    // Sensors, with their names.
+    // Sensors, with their names, exactly as given.
     QCOMPARE(sensors.size(), data.sensorsLocal.size());
-    for (std::size_t i = 0; i < sensors.size(); ++i)
+    for (std::size_t i = 0; i < sensors.size(); ++i) {
         QVERIFY(near(sensors[i], data.sensorsLocal[i].x(), data.sensorsLocal[i].y()));
+        QCOMPARE(sensors[i].lat, m_run->experiment.sensors[i].lat);
+        QCOMPARE(sensors[i].lon, m_run->experiment.sensors[i].lon);
+    }
     QCOMPARE(sensorNames.first(), QStringLiteral("S1 <north> & \"co\""));
     // Atomic write: nothing but the file itself.
     QVERIFY(QDir(m_dir.path())
                 .entryList({ QStringLiteral("*.tmp*"), QStringLiteral("*~") }, QDir::Files)
                 .isEmpty());
+}
+
+void TestTrackExport::thinnedTruth_data()
+{
+    QTest::addColumn<int>("format");
+    QTest::addColumn<double>("tolerance");
+    for (const double tolerance : { kDefaultTrackToleranceM, 2.0 }) {
+        const QByteArray t = QByteArray::number(tolerance);
+        QTest::newRow("gpx " + t) << int(TrackFormat::Gpx) << tolerance;
+        QTest::newRow("kml " + t) << int(TrackFormat::Kml) << tolerance;
+        QTest::newRow("geojson " + t) << int(TrackFormat::GeoJson) << tolerance;
+    }
+}
+
+void TestTrackExport::thinnedTruth()
+{
+    QFETCH(int, format);
+    QFETCH(double, tolerance);
+    const auto fmt = TrackFormat(format);
+    const QString path = m_dir.filePath(QStringLiteral("thinned.") + trackFormatSuffix(fmt));
+    const Status s = exportTracks(*m_run, path, fmt, TrackExportOptions { tolerance });
+    QVERIFY2(s, s ? "" : qPrintable(s.error().toString()));
+    std::vector<std::vector<GeoPoint>> parts;
+    for (const ReadFeature &f : readAll(path))
+        if (f.name == QLatin1String("GPS truth"))
+            parts = f.parts;
+    QVERIFY(!parts.empty());
+    const PreparedData &data = m_run->data;
+    const std::vector<GeoFix> &fixes = m_run->experiment.truth.fixes;
+    // Each kept point is one of the samples (exact lat/lon), in order; map it back to its index.
+    std::size_t next = 0;
+    std::size_t kept = 0;
+    for (const auto &part : parts) {
+        std::vector<std::size_t> indices;
+        for (const GeoPoint &g : part) {
+            while (next < fixes.size() && !(fixes[next].lat == g.lat && fixes[next].lon == g.lon))
+                ++next;
+            QVERIFY2(next < fixes.size(), "a truth point written that is not a sample, or out of order");
+            indices.push_back(next++);
+        }
+        kept += indices.size();
+        // Every sample between two kept ones is within the tolerance of the segment joining them.
+        for (std::size_t k = 0; k + 1 < indices.size(); ++k) {
+            const Eigen::Vector2d a(data.truthX[indices[k]], data.truthY[indices[k]]);
+            const Eigen::Vector2d b(data.truthX[indices[k + 1]], data.truthY[indices[k + 1]]);
+            for (std::size_t i = indices[k] + 1; i < indices[k + 1]; ++i) {
+                const double d = distanceToSegment({ data.truthX[i], data.truthY[i] }, a, b);
+                QVERIFY2(
+                    d <= tolerance + 1e-9, qPrintable(QStringLiteral("sample %1 is %2 m off").arg(i).arg(d)));
+            }
+        }
+    }
+    // The parts start and end on the first and last samples and the line got shorter.
+    QCOMPARE(parts.front().front().lat, fixes.front().lat);
+    QCOMPARE(parts.back().back().lon, fixes.back().lon);
+    QVERIFY2(kept < fixes.size() * (tolerance > 1 ? 0.5 : 0.95),
+        qPrintable(QStringLiteral("%1 of %2 kept").arg(kept).arg(fixes.size())));
+}
+
+void TestTrackExport::wellFormed_data() { roundTrip_data(); }
+
+void TestTrackExport::wellFormed()
+{
+    QFETCH(int, format);
+    const auto fmt = TrackFormat(format);
+    const QString path = m_dir.filePath(QStringLiteral("valid.") + trackFormatSuffix(fmt));
+    QVERIFY(exportTracks(*m_run, path, fmt));
+    const QByteArray bytes = fileBytes(path);
+    if (fmt == TrackFormat::GeoJson) {
+        QJsonParseError error;
+        const QJsonDocument doc = QJsonDocument::fromJson(bytes, &error);
+        QVERIFY2(error.error == QJsonParseError::NoError, qPrintable(error.errorString()));
+        const QJsonObject root = doc.object();
+        QCOMPARE(root.value(QStringLiteral("type")).toString(), QStringLiteral("FeatureCollection"));
+        const QJsonArray features = root.value(QStringLiteral("features")).toArray();
+        QCOMPARE(qsizetype(features.size()),
+            qsizetype(m_run->data.sensorsLocal.size() + m_run->result.points.size() + 2));
+        QCOMPARE(features.at(0)
+                     .toObject()
+                     .value(QStringLiteral("properties"))
+                     .toObject()
+                     .value(QStringLiteral("name"))
+                     .toString(),
+            QStringLiteral("S1 <north> & \"co\""));
+        return;
+    }
+    QXmlStreamReader xml(bytes);
+    QStringList order; // top-level GPX elements / KML folders
+    while (!xml.atEnd()) {
+        xml.readNext();
+        if (xml.isStartElement()
+            && (xml.name() == QLatin1String("wpt") || xml.name() == QLatin1String("trk")))
+            if (order.isEmpty() || order.back() != xml.name())
+                order << xml.name().toString();
+    }
+    QVERIFY2(!xml.hasError(),
+        qPrintable(QStringLiteral("%1 at line %2").arg(xml.errorString()).arg(xml.lineNumber())));
+    if (fmt == TrackFormat::Gpx)
+        QCOMPARE(order, QStringList({ QStringLiteral("wpt"), QStringLiteral("trk") })); // waypoints first
+}
+
+void TestTrackExport::toleranceFromTheProject()
+{
+    Project project = m_run->project;
+    QCOMPARE(trackExportOptions(project)->truthToleranceM, kDefaultTrackToleranceM);
+    project.extra.insert(
+        QStringLiteral("export"), QJsonObject { { QStringLiteral("track_tolerance_m"), 0 } });
+    QCOMPARE(trackExportOptions(project)->truthToleranceM, 0.0);
+    for (const QJsonValue &bad : { QJsonValue(-0.5), QJsonValue(1e6), QJsonValue(QStringLiteral("fine")) }) {
+        project.extra.insert(
+            QStringLiteral("export"), QJsonObject { { QStringLiteral("track_tolerance_m"), bad } });
+        const auto options = trackExportOptions(project);
+        QVERIFY(!options);
+        QVERIFY2(options.error().toString().contains(QStringLiteral("export.track_tolerance_m")),
+            qPrintable(options.error().toString()));
+        QVERIFY(options.error().toString().contains(project.filePath));
+    }
+    project.extra.insert(QStringLiteral("export"), 3);
+    QVERIFY(!trackExportOptions(project));
+    // Lossless from the project: every sample written.
+    AnalysisRun run = *m_run;
+    run.project.extra.insert(
+        QStringLiteral("export"), QJsonObject { { QStringLiteral("track_tolerance_m"), 0 } });
+    const QString path = m_dir.filePath(QStringLiteral("lossless.geojson"));
+    QVERIFY(exportTracks(run, path, TrackFormat::GeoJson));
+    std::size_t truth = 0;
+    for (const ReadFeature &f : readAll(path))
+        if (f.name == QLatin1String("GPS truth"))
+            truth = flatten(f.parts).size();
+    QCOMPARE(int(truth), run.data.truthCount());
 }
 
 void TestTrackExport::kmlHasSensorPlacemarks()
