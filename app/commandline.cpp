@@ -32,11 +32,14 @@ CommandLine parseCommandLine(const QStringList &arguments)
         QStringLiteral("WxH"));
     const QCommandLineOption dpi(
         QStringLiteral("dpi"), QStringLiteral("PNG resolution (default 300)."), QStringLiteral("N"));
+    const QCommandLineOption timings(QStringLiteral("timings"),
+        QStringLiteral("Print how long each stage of the headless run took (read, prepare, analyze, tables, "
+                       "tracks, each figure) and add the times to report.json as \"timings\"."));
     const QCommandLineOption language(QStringLiteral("lang"),
         QStringLiteral("User interface language (de, zh_CN, en; default: the system's or $SKYTRACE_LANG)."),
         QStringLiteral("LANG"));
     parser.addOptions(
-        { helpOption, versionOption, headless, demo, project, out, formats, size, dpi, language });
+        { helpOption, versionOption, headless, demo, project, out, formats, size, dpi, timings, language });
     parser.addPositionalArgument(QStringLiteral("file"), QStringLiteral("A project file to open in the GUI."),
         QStringLiteral("[file]"));
     // No QCoreApplication exists yet, so Qt cannot know the program's name and writes
@@ -54,6 +57,7 @@ CommandLine parseCommandLine(const QStringList &arguments)
     cl.language = parser.value(language);
     cl.project = parser.value(project);
     cl.outDir = parser.value(out);
+    cl.timings = parser.isSet(timings);
     const QStringList positional = parser.positionalArguments();
     if (positional.size() > 1) {
         cl.error = QStringLiteral("only one project file can be given");

@@ -14,11 +14,13 @@
 #endif
 
 #include <QDir>
+#include <QElapsedTimer>
 #include <QFileInfo>
 #include <QJsonDocument>
 #include <QTemporaryDir>
 
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <new>
@@ -142,8 +144,54 @@ private:
     std::optional<QTemporaryDir> m_stage;
 };
 
+// Wall-clock time of each stage of the run (--timings), in order: on stdout as one line and in
+// report.json as "timings": {"read_ms": …, …, "total_ms": …}.
+class StageTimes
+{
+public:
+    StageTimes()
+    {
+        m_total.start();
+        m_lap.start();
+    }
+    // Ends the stage that started at the previous lap.
+    void lap(const QString &stage)
+    {
+        add(stage, double(m_lap.nsecsElapsed()) / 1e6);
+        m_lap.restart();
+    }
+    void add(const QString &stage, double ms) { m_stages.append({ stage, ms }); }
+    void restart() { m_lap.restart(); }
+
+    QJsonObject json() const
+    {
+        QJsonObject o;
+        for (const auto &[stage, ms] : m_stages)
+            o.insert(QString(stage).replace(QLatin1Char(' '), QLatin1Char('_')) + QStringLiteral("_ms"),
+                rounded(ms));
+        o.insert(QStringLiteral("total_ms"), rounded(totalMs()));
+        return o;
+    }
+    QString line() const
+    {
+        QStringList parts;
+        for (const auto &[stage, ms] : m_stages)
+            parts << QStringLiteral("%1 %2").arg(stage).arg(ms, 0, 'f', 1);
+        parts << QStringLiteral("total %1").arg(totalMs(), 0, 'f', 1);
+        return QStringLiteral("  timings (ms): ") + parts.join(QStringLiteral(", "));
+    }
+
+private:
+    double totalMs() const { return double(m_total.nsecsElapsed()) / 1e6; }
+    static double rounded(double ms) { return std::round(ms * 1000.0) / 1000.0; }
+
+    QElapsedTimer m_total, m_lap;
+    QList<std::pair<QString, double>> m_stages;
+};
+
 int runHeadlessUnguarded(const CommandLine &options, QTextStream &out, QTextStream &err)
 {
+    StageTimes times;
     QString projectPath = options.project;
     if (options.demo) {
         projectPath = findDemoProject();
@@ -157,11 +205,25 @@ int runHeadlessUnguarded(const CommandLine &options, QTextStream &out, QTextStre
         err << project.error().toString() << '\n';
         return ExitBadInput;
     }
-    auto run = runAnalysis(*project);
-    if (!run) {
-        err << run.error().toString() << '\n';
+    // runAnalysis, stage by stage.
+    auto experiment = loadExperiment(*project);
+    if (!experiment) {
+        err << experiment.error().toString() << '\n';
         return ExitBadInput;
     }
+    times.lap(QStringLiteral("read"));
+    auto data = prepareData(*experiment, *project);
+    if (!data) {
+        err << data.error().toString() << '\n';
+        return ExitBadInput;
+    }
+    times.lap(QStringLiteral("prepare"));
+    auto run = std::make_unique<AnalysisRun>();
+    run->project = std::move(project).value();
+    run->experiment = std::move(experiment).value();
+    run->data = std::move(data).value();
+    run->result = analyze(run->data, run->project);
+    times.lap(QStringLiteral("analyze"));
     // A basemap that cannot be read is bad input like any other file (the figures would only
     // show it as red text): checked before anything is written.
     if (run->project.basemap && run->data.frame) {
@@ -208,23 +270,42 @@ int runHeadlessUnguarded(const CommandLine &options, QTextStream &out, QTextStre
             return ExitCannotWrite;
         }
     }
+    times.lap(QStringLiteral("tables"));
     // Tracks back in WGS84 (GPX, KML, GeoJSON) and the figures in every requested format.
     if (const Status s = exportAllTracks(r, dir.absolutePath(), &written); !s) {
         err << stage.named(s.error()).toString() << '\n';
         return ExitCannotWrite;
     }
+    times.lap(QStringLiteral("tracks"));
 #ifdef SKYTRACE_WITH_GUI
+    QList<std::pair<FigureKind, double>> figureMs;
     if (const Status s = FigureExporter::exportAllFigures(
-            r, dir.absolutePath(), options.formats, options.sizeInches, options.dpi, &written);
+            r, dir.absolutePath(), options.formats, options.sizeInches, options.dpi, &written, &figureMs);
         !s) {
         err << stage.named(s.error()).toString() << '\n';
         return ExitCannotWrite;
     }
+    for (const auto &[kind, ms] : figureMs)
+        times.add(QStringLiteral("figure ") + figureKindName(kind), ms);
+    times.restart();
 #endif
+    // Asked for: report.json again, now with the times of every stage so far.
+    if (options.timings) {
+        QJsonObject timed = report;
+        timed.insert(QStringLiteral("timings"), times.json());
+        if (const Status s = writeFileAtomically(dir.absoluteFilePath(QStringLiteral("report.json")),
+                QJsonDocument(timed).toJson(QJsonDocument::Indented));
+            !s) {
+            err << stage.named(s.error()).toString() << '\n';
+            return ExitCannotWrite;
+        }
+        times.lap(QStringLiteral("timed report"));
+    }
     if (const Status s = stage.commit(written); !s) {
         err << s.error().toString() << '\n';
         return ExitCannotWrite;
     }
+    times.lap(QStringLiteral("commit"));
 
     printReadWarnings(r.experiment.truthReport, r.project.truth.path, err);
     printReadWarnings(r.experiment.estimatesReport, r.project.estimates.path, err);
@@ -237,7 +318,9 @@ int runHeadlessUnguarded(const CommandLine &options, QTextStream &out, QTextStre
         << " m), " << r.result.segments.size() << " segments\n";
     if (!r.project.hasEstimates()) { // truth only: no errors to print
         out << "  truth only: no RF estimates (trajectory, speed and segment figures)\n";
-        out << "  wrote " << written.join(QStringLiteral(", ")) << " to " << dir.absolutePath() << '\n';
+        out << "  wrote " << written.join(QStringLiteral(", ")) << " to " << stage.outPath() << '\n';
+        if (options.timings)
+            out << times.line() << '\n';
         return ExitOk;
     }
     out << QStringLiteral("  RF raw   mean %1 m, p90 %2 m, max %3 m (all %4 paired points)\n")
@@ -254,6 +337,8 @@ int runHeadlessUnguarded(const CommandLine &options, QTextStream &out, QTextStre
                    .arg(clean->estimator.mean, 0, 'f', 2)
                    .arg(clean->estimator.p90, 0, 'f', 2);
     out << "  wrote " << written.join(QStringLiteral(", ")) << " to " << stage.outPath() << '\n';
+    if (options.timings)
+        out << times.line() << '\n';
     return ExitOk;
 }
 

@@ -378,6 +378,63 @@ private slots:
         QCOMPARE(points.readAll().count('\n'), paired + 1);
     }
 
+    // --timings: one line of stage times on stdout and report.json "timings"; without it neither
+    // (the golden outputs stay as they are).
+    void timings()
+    {
+        QTemporaryDir dir;
+        writeFile(dir.filePath(QStringLiteral("gps.csv")), truthCsv());
+        writeFile(dir.filePath(QStringLiteral("rf.csv")), estimatesCsv(0.0001, false));
+        writeFile(dir.filePath(QStringLiteral("p.skytrace.json")),
+            projectJson(QStringLiteral("gps.csv"), QStringLiteral("rf.csv"),
+                QStringLiteral(
+                    R"(, "segments": [{"name": "S1", "start_s": 0, "end_s": 59.5, "model": "CV"}])")));
+        const auto report = [](const QString &path) {
+            QFile f(path);
+            return f.open(QIODevice::ReadOnly) ? QJsonDocument::fromJson(f.readAll()).object()
+                                               : QJsonObject();
+        };
+        const QStringList args { QStringLiteral("--headless"), QStringLiteral("--project"),
+            dir.filePath(QStringLiteral("p.skytrace.json")), QStringLiteral("--formats"),
+            QStringLiteral("png"), QStringLiteral("--dpi"), QStringLiteral("50"), QStringLiteral("--out") };
+
+        const Run plain = runSkytrace(args + QStringList { dir.filePath(QStringLiteral("plain")) });
+        QVERIFY2(plain.exitCode == 0, qPrintable(plain.err));
+        QVERIFY(!plain.out.contains(QStringLiteral("timings")));
+        const QJsonObject plainReport = report(dir.filePath(QStringLiteral("plain/report.json")));
+        QVERIFY(!plainReport.isEmpty());
+        QVERIFY(!plainReport.contains(QStringLiteral("timings")));
+
+        const Run timed = runSkytrace(
+            args + QStringList { dir.filePath(QStringLiteral("timed")), QStringLiteral("--timings") });
+        QVERIFY2(timed.exitCode == 0, qPrintable(timed.err));
+        const QString line = timed.out.trimmed().split(QLatin1Char('\n')).back().trimmed();
+        QVERIFY2(line.startsWith(QStringLiteral("timings (ms): read ")), qPrintable(timed.out));
+        const QStringList stages { QStringLiteral("read"), QStringLiteral("prepare"),
+            QStringLiteral("analyze"), QStringLiteral("tables"), QStringLiteral("tracks"),
+            QStringLiteral("figure_trajectory"), QStringLiteral("figure_speed"), QStringLiteral("figure_cdf"),
+            QStringLiteral("figure_segments") };
+        QJsonObject timedReport = report(dir.filePath(QStringLiteral("timed/report.json")));
+        const QJsonObject t = timedReport.take(QStringLiteral("timings")).toObject();
+        double sum = 0;
+        for (const QString &stage : stages) {
+            const QJsonValue v = t.value(stage + QStringLiteral("_ms"));
+            QVERIFY2(v.isDouble() && v.toDouble() >= 0, qPrintable(stage));
+            QVERIFY2(
+                line.contains(QString(stage).replace(QLatin1Char('_'), QLatin1Char(' ')) + QLatin1Char(' ')),
+                qPrintable(line));
+            sum += v.toDouble();
+        }
+        // The stages follow each other: together no longer than the whole run until the report.
+        QVERIFY2(
+            sum <= t.value(QStringLiteral("total_ms")).toDouble() + 0.01, qPrintable(QString::number(sum)));
+        QVERIFY(t.value(QStringLiteral("figure_segments_ms")).toDouble() > 0);
+        QVERIFY(line.contains(QStringLiteral(", commit ")) && line.contains(QStringLiteral(", total ")));
+        // Apart from the timings the reports are the same (but for the output folder's name).
+        QCOMPARE(QJsonDocument(timedReport).toJson().replace("timed", "plain"),
+            QJsonDocument(plainReport).toJson());
+    }
+
     void cannotWriteOutput()
     {
         QTemporaryDir dir;

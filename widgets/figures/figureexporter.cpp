@@ -9,6 +9,7 @@
 #include "plots/qcpinclude.h"
 #include <QBuffer>
 #include <QDir>
+#include <QElapsedTimer>
 #include <QImage>
 #include <QPageLayout>
 #include <QPageSize>
@@ -232,7 +233,8 @@ QSizeF FigureExporter::figureSize(FigureKind kind, const AnalysisRun &run, QSize
 }
 
 Status FigureExporter::exportAllFigures(const AnalysisRun &run, const QString &dir,
-    const QStringList &formats, QSizeF sizeInches, int dpi, QStringList *written)
+    const QStringList &formats, QSizeF sizeInches, int dpi, QStringList *written,
+    QList<std::pair<FigureKind, double>> *msPerFigure)
 {
     QList<FigureFormat> parsed;
     for (const QString &name : formats) {
@@ -247,6 +249,8 @@ Status FigureExporter::exportAllFigures(const AnalysisRun &run, const QString &d
         // A truth-only experiment has no errors: no CDF figure rather than empty axes.
         if (kind == FigureKind::Cdf && run.result.paired == 0)
             continue;
+        QElapsedTimer timer;
+        timer.start();
         const QSizeF size = figureSize(kind, run, sizeInches);
         for (FigureFormat format : parsed) {
             const QString name = figureKindName(kind) + QLatin1Char('.') + figureFormatSuffix(format);
@@ -256,6 +260,8 @@ Status FigureExporter::exportAllFigures(const AnalysisRun &run, const QString &d
             if (written)
                 *written << name;
         }
+        if (msPerFigure)
+            msPerFigure->append({ kind, double(timer.nsecsElapsed()) / 1e6 });
     }
     return Ok {};
 }

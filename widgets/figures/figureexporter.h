@@ -16,6 +16,8 @@
 #include <QSizeF>
 #include <QStringList>
 
+#include <utility>
+
 class QCustomPlot;
 
 namespace skytrace {
@@ -43,9 +45,10 @@ public:
     // All four figures (no cdf without paired estimates) in every format into dir as <kind>.<suffix>;
     // formats as on the command line ("png", "pdf", "svg"). The height of sizeInches is used for all but the
     // segment grid, which keeps the width and takes its own height. Appends the written file names to
-    // *written.
+    // *written and, when given, the milliseconds each figure took to *msPerFigure.
     static Status exportAllFigures(const AnalysisRun &run, const QString &dir, const QStringList &formats,
-        QSizeF sizeInches, int dpi, QStringList *written = nullptr);
+        QSizeF sizeInches, int dpi, QStringList *written = nullptr,
+        QList<std::pair<FigureKind, double>> *msPerFigure = nullptr);
 };
 
 } // namespace skytrace
