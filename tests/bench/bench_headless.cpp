@@ -3,7 +3,9 @@
 // defaults (7.16 × 4 in, 300 dpi), and the whole `skytrace --headless` run with and without figures
 // (read + prepare + analyze + tables + tracks [+ figures], staged and moved into --out).
 // Arguments: hours (1 or 10); the whole run also takes figures (0/1). The ten-hour cases run one
-// iteration each (seconds per iteration before the rework).
+// iteration each (seconds per iteration before the rework). Before the segment grid was paginated
+// (issue #13) BM_FigureSegments drew every panel on one page (at most 20 in tall); now it writes
+// every page of 24 panels.
 //   build/tests/bench/bench_headless --benchmark_filter=Tracks
 
 #include "benchflight.h"
@@ -68,20 +70,19 @@ void BM_Tracks(benchmark::State &state)
     counters(state, f.run);
 }
 
+// Every page of one figure in PNG + PDF + SVG, as exportAllFigures writes it.
 void figure(benchmark::State &state, FigureKind kind)
 {
     const Flight &f = flight(int(state.range(0)));
     QTemporaryDir out;
-    const QSizeF size = FigureExporter::figureSize(kind, f.run, QSizeF(7.16, 4.0));
     for (auto _ : state) {
-        for (FigureFormat format : { FigureFormat::Png, FigureFormat::Pdf, FigureFormat::Svg }) {
-            const QString path
-                = out.filePath(figureKindName(kind) + QLatin1Char('.') + figureFormatSuffix(format));
-            if (const Status s = FigureExporter::exportFigure(kind, f.run, path, format, size, 300); !s)
-                state.SkipWithError(qPrintable(s.error().toString()));
-        }
+        if (const Status s = FigureExporter::exportFigureFiles(kind, f.run, out.path(),
+                { FigureFormat::Png, FigureFormat::Pdf, FigureFormat::Svg }, QSizeF(7.16, 4.0), 300);
+            !s)
+            state.SkipWithError(qPrintable(s.error().toString()));
     }
     counters(state, f.run);
+    state.counters["pages"] = FigureExporter::pageCount(kind, f.run);
 }
 
 void BM_FigureTrajectory(benchmark::State &state) { figure(state, FigureKind::Trajectory); }

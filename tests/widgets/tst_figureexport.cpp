@@ -1,7 +1,12 @@
 // FigureExporter: what is written is opened again — PNG size = inches × DPI, PDF structure and a
-// pdftoppm render, SVG well-formed with vector paths — and failures leave no file behind.
+// pdftoppm render, SVG well-formed with vector paths — and failures leave no file behind. The segment
+// grid of a flight with 50 segments is three pages (24 + 24 + 2 panels) in three files per format,
+// each opened and measured; a figure built once and rendered to every format gives the same PNG as
+// one built for that format alone.
 
 #include "figures/figureexporter.h"
+#include "plots/qcpinclude.h"
+#include "plots/segmentgridplot.h"
 
 #include <QImage>
 #include <QProcess>
@@ -68,6 +73,8 @@ private slots:
     void existingFileSurvivesFailedRender();
     void exportAllWritesEveryKindAndFormat();
     void unknownFormatIsAnError();
+    void segmentGridIsPaginated();
+    void builtOnceRendersAsBuiltAlone();
 
 private:
     std::unique_ptr<AnalysisRun> m_run;
@@ -274,6 +281,91 @@ void TestFigureExport::unknownFormatIsAnError()
     QVERIFY(!s);
     QVERIFY(s.error().message.contains(QLatin1String("eps")));
     QVERIFY(QDir(dir.path()).entryList(QDir::Files).isEmpty());
+}
+
+// The demo split into 50 CV segments of equal length: 24 + 24 + 2 panels.
+void TestFigureExport::segmentGridIsPaginated()
+{
+    Project project = m_run->project;
+    const double start = project.segments.front().startS;
+    const double end = project.segments.back().endS;
+    project.segments.clear();
+    for (int i = 0; i < 50; ++i)
+        project.segments.push_back({ QStringLiteral("P%1").arg(i + 1), start + (end - start) * i / 50.0,
+            start + (end - start) * (i + 1) / 50.0 - 1e-3, MotionModel::CV, {}, {}, {} });
+    auto run = runAnalysis(project);
+    QVERIFY2(run, run ? "" : qPrintable(run.error().toString()));
+    QCOMPARE(segmentGridPanelCount(run->result), 50);
+    QCOMPARE(FigureExporter::pageCount(FigureKind::Segments, *run), 3);
+    QCOMPARE(FigureExporter::pageCount(FigureKind::Segments, *m_run), 1); // the demo's 11 panels
+    QCOMPARE(FigureExporter::pageCount(FigureKind::Trajectory, *run), 1);
+    QCOMPARE(
+        FigureExporter::fileName(FigureKind::Segments, FigureFormat::Png, 0), QStringLiteral("segments.png"));
+    QCOMPARE(FigureExporter::fileName(FigureKind::Segments, FigureFormat::Pdf, 2),
+        QStringLiteral("segments-3.pdf"));
+
+    QTemporaryDir dir;
+    QStringList written;
+    const QSizeF requested(7.16, 4.0);
+    const Status s = FigureExporter::exportFigureFiles(FigureKind::Segments, *run, dir.path(),
+        { FigureFormat::Png, FigureFormat::Pdf, FigureFormat::Svg }, requested, 50, &written);
+    QVERIFY2(s, s ? "" : qPrintable(s.error().toString()));
+    QCOMPARE(written,
+        QStringList(
+            { QStringLiteral("segments.png"), QStringLiteral("segments.pdf"), QStringLiteral("segments.svg"),
+                QStringLiteral("segments-2.png"), QStringLiteral("segments-2.pdf"),
+                QStringLiteral("segments-2.svg"), QStringLiteral("segments-3.png"),
+                QStringLiteral("segments-3.pdf"), QStringLiteral("segments-3.svg") }));
+    QCOMPARE(QDir(dir.path()).entryList(QDir::Files).size(), 9);
+    // 4 columns at 7.16 in: 6 rows on the full pages, 1 on the last; height = rows × (w/4 × 0.92 + 0.16).
+    const double rowHeight = 7.16 / 4 * 0.92 + 0.16;
+    const int rows[] = { 6, 6, 1 };
+    for (int page = 0; page < 3; ++page) {
+        const QSizeF inches = FigureExporter::figureSize(FigureKind::Segments, *run, requested, page);
+        QCOMPARE(inches.width(), 7.16);
+        QVERIFY(qAbs(inches.height() - std::max(1.0, rows[page] * rowHeight)) < 1e-9);
+        const QImage png(
+            dir.filePath(FigureExporter::fileName(FigureKind::Segments, FigureFormat::Png, page)));
+        QCOMPARE(png.width(), qRound(7.16 * 50));
+        QCOMPARE(png.height(), qRound(inches.height() * 50));
+        QVERIFY(inkFraction(png) > 0.01);
+        QFile pdf(dir.filePath(FigureExporter::fileName(FigureKind::Segments, FigureFormat::Pdf, page)));
+        QVERIFY(pdf.open(QIODevice::ReadOnly));
+        const QString text = QString::fromLatin1(pdf.readAll());
+        QCOMPARE(
+            text.count(QRegularExpression(QStringLiteral("/Type\\s*/Page[^s]"))), 1); // one page per file
+        const auto box = QRegularExpression(QStringLiteral("/MediaBox \\[\\s*0 0 ([0-9.]+) ([0-9.]+)\\s*\\]"))
+                             .match(text);
+        QVERIFY(box.hasMatch());
+        QVERIFY(qAbs(box.captured(2).toDouble() - inches.height() * 72) < 1.0);
+        // The panels of the page, in order: P1–P24, P25–P48, P49–P50.
+        QCustomPlot plot;
+        plot.resize(688, int(inches.height() * 96));
+        FigureExporter::renderFigure(FigureKind::Segments, *run, &plot, PlotStyle::printStyle(7.16), page);
+        QCOMPARE(plot.axisRectCount(), page < 2 ? 24 : 2);
+        QStringList titles;
+        for (QCPLayoutElement *e : plot.plotLayout()->elements(true))
+            if (auto *title = qobject_cast<QCPTextElement *>(e))
+                titles << title->text().section(QStringLiteral(" · "), 0, 0);
+        QCOMPARE(titles.front(), QStringLiteral("P%1").arg(page * 24 + 1));
+        QCOMPARE(titles.back(), QStringLiteral("P%1").arg(std::min(50, page * 24 + 24)));
+    }
+}
+
+void TestFigureExport::builtOnceRendersAsBuiltAlone()
+{
+    QTemporaryDir dir;
+    for (FigureKind kind : allFigureKinds()) {
+        const QSizeF size = FigureExporter::figureSize(kind, *m_run, QSizeF(3.5, 2.6));
+        QVERIFY(FigureExporter::exportFigureFiles(kind, *m_run, dir.path(),
+            { FigureFormat::Svg, FigureFormat::Pdf, FigureFormat::Png }, size, 100));
+        const auto alone = FigureExporter::renderFigureData(kind, *m_run, FigureFormat::Png, size, 100);
+        QVERIFY(alone);
+        const QImage once(dir.filePath(FigureExporter::fileName(kind, FigureFormat::Png)));
+        QVERIFY(!once.isNull());
+        QCOMPARE(once.convertToFormat(QImage::Format_RGB32),
+            QImage::fromData(*alone).convertToFormat(QImage::Format_RGB32));
+    }
 }
 
 QTEST_MAIN(TestFigureExport)

@@ -6,10 +6,10 @@
 #include "plots/cdfplot.h"
 #include "plots/qcpinclude.h"
 #include "plots/segmentcolors.h"
-#include "tracking/modelregistry.h"
 #include "plots/segmentgridplot.h"
 #include "plots/speedplot.h"
 #include "plots/trajectoryplot.h"
+#include "tracking/modelregistry.h"
 
 #include <QElapsedTimer>
 #include <QTemporaryDir>
@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <memory>
 
 using namespace skytrace;
@@ -460,6 +461,39 @@ void TestPlots::segmentGridHasOnePanelPerSegment()
     for (const SegmentResult &s : m_run->result.segments)
         filtered += s.model != SegmentModel::Excluded ? 1 : 0;
     QCOMPARE(plot.axisRectCount(), filtered);
+    // Each panel holds exactly its segment's truth samples, RF points and EKF points (sliced by
+    // bisection and index range; counted here by scanning everything).
+    std::map<QString, QCPAxisRect *> rectByTitle; // each panel's cell: its title above its rect
+    for (QCPAxisRect *rect : plot.axisRects()) {
+        auto *cell = qobject_cast<QCPLayoutGrid *>(rect->layout());
+        QVERIFY(cell);
+        rectByTitle[qobject_cast<QCPTextElement *>(cell->element(0, 0))->text()] = rect;
+    }
+    for (const SegmentResult &s : m_run->result.segments) {
+        if (s.model == SegmentModel::Excluded)
+            continue;
+        QCPAxisRect *rect = rectByTitle[segmentPanelTitle(s)];
+        QVERIFY(rect);
+        int truth = 0, rf = 0, ekf = 0;
+        for (std::size_t i = 0; i < m_run->data.truthT.size(); ++i)
+            truth += s.segment.contains(m_run->data.truthT[i]) ? 1 : 0;
+        for (const PointResult &p : m_run->result.points)
+            if (p.tS >= s.segment.startS && p.tS <= s.segment.endS) {
+                rf += 1;
+                ekf += p.ekfClean ? 1 : 0;
+            }
+        std::map<QString, int> shown; // finite points per curve of this panel
+        for (int i = 0; i < plot.plottableCount(); ++i) {
+            auto *curve = qobject_cast<QCPCurve *>(plot.plottable(i));
+            if (!curve || curve->keyAxis()->axisRect() != rect)
+                continue;
+            for (auto it = curve->data()->constBegin(); it != curve->data()->constEnd(); ++it)
+                shown[curve->objectName()] += std::isnan(it->key) ? 0 : 1;
+        }
+        QCOMPARE(shown[QStringLiteral("truth")], truth);
+        QCOMPARE(shown[QStringLiteral("rfClean")] + shown[QStringLiteral("rfGlitch")], rf);
+        QCOMPARE(shown[QStringLiteral("ekfClean")], ekf);
+    }
     QCOMPARE(segmentGridColumns(11), 4);
     QCOMPARE(segmentGridColumns(3), 3);
     QCOMPARE(segmentGridColumns(11, 3), 3);

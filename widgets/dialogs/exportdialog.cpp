@@ -190,17 +190,15 @@ Expected<QStringList> ExportDialog::exportSelected()
     for (const auto &[kind, box] : m_figureBoxes) {
         if (!box->isChecked())
             continue;
-        for (const auto &[formatName, formatBox] : m_formatBoxes) {
-            if (!formatBox->isChecked())
-                continue;
-            const FigureFormat format = *parseFigureFormat(formatName);
-            const QString name = figureKindName(kind) + QLatin1Char('.') + figureFormatSuffix(format);
-            const Status s = FigureExporter::exportFigure(kind, *m_run, dir.absoluteFilePath(name), format,
-                FigureExporter::figureSize(kind, *m_run, size), m_dpi->value());
-            if (!s)
-                return fail(s.error());
-            written << name;
-        }
+        QList<FigureFormat> formats;
+        for (const auto &[formatName, formatBox] : m_formatBoxes)
+            if (formatBox->isChecked())
+                formats << *parseFigureFormat(formatName);
+        // Every page (the segment grid has several on a long flight), each built once for all formats.
+        const Status s = FigureExporter::exportFigureFiles(
+            kind, *m_run, dir.absolutePath(), formats, size, m_dpi->value(), &written);
+        if (!s)
+            return fail(s.error());
     }
     if (m_tables->isChecked()) {
         const AnalysisResult &r = m_run->result;

@@ -36,23 +36,22 @@ void layOut(QCustomPlot *plot, const QSize &size)
 
 int segmentGridColumnsFor(double widthInches) { return widthInches < 5.0 ? 3 : 4; }
 
-int countGridSegments(const AnalysisRun &run)
+// The filtered segments on a page of the segment grid.
+int panelsOnPage(const AnalysisRun &run, int page)
 {
-    int n = 0;
-    for (const SegmentResult &s : run.result.segments)
-        n += s.model != SegmentModel::Excluded ? 1 : 0;
-    return n;
+    const int all = segmentGridPanelCount(run.result);
+    return std::clamp(all - page * kSegmentGridPanelsPerPage, 0, kSegmentGridPanelsPerPage);
 }
 
 // Builds the figure at its final logical size and settles what depends on pixel sizes (equal scale,
 // which speed labels fit across their bands).
-void buildForExport(QCustomPlot *plot, FigureKind kind, const AnalysisRun &run, QSizeF inches)
+void buildForExport(QCustomPlot *plot, FigureKind kind, const AnalysisRun &run, QSizeF inches, int page)
 {
     const QSize logical(std::max(1, int(std::lround(inches.width() * kLogicalDpi))),
         std::max(1, int(std::lround(inches.height() * kLogicalDpi))));
     plot->resize(logical);
     const PlotStyle style = PlotStyle::printStyle(inches.width());
-    FigureExporter::renderFigure(kind, run, plot, style);
+    FigureExporter::renderFigure(kind, run, plot, style, page);
     layOut(plot, logical);
     if (kind == FigureKind::Speed) {
         FigureExporter::renderFigure(kind, run, plot, style); // now with the axis rect's real width
@@ -161,10 +160,46 @@ Expected<QByteArray> renderSvg(QCustomPlot *plot, const QString &title)
     return bytes;
 }
 
+Expected<QByteArray> checkedRender(QCustomPlot *plot, FigureKind kind, const AnalysisRun &run,
+    FigureFormat format, QSizeF sizeInches, int dpi)
+{
+    const QString title = QStringLiteral("%1 — %2").arg(figureKindTitle(kind), run.project.displayName());
+    switch (format) {
+    case FigureFormat::Png:
+        return renderPng(plot, sizeInches, dpi);
+    case FigureFormat::Pdf:
+        return renderPdf(plot, sizeInches, title);
+    case FigureFormat::Svg:
+        return renderSvg(plot, title);
+    }
+    return makeError(QStringLiteral("unknown figure format"));
+}
+
+Status checkedSize(FigureFormat format, QSizeF sizeInches, int dpi)
+{
+    if (!(sizeInches.width() >= 0.5 && sizeInches.height() >= 0.5 && sizeInches.width() <= 50
+            && sizeInches.height() <= 50))
+        return makeError(QStringLiteral("figure size %1 × %2 in is outside 0.5…50 in")
+                             .arg(sizeInches.width())
+                             .arg(sizeInches.height()));
+    if (format == FigureFormat::Png && (dpi < 36 || dpi > 2400))
+        return makeError(QStringLiteral("%1 dpi is outside 36…2400").arg(dpi));
+    return Ok {};
+}
+
+Status writeRendered(const Expected<QByteArray> &data, FigureKind kind, const QString &path)
+{
+    if (!data)
+        return makeError(
+            QStringLiteral("cannot render the %1 figure: %2").arg(figureKindName(kind), data.error().message),
+            path);
+    return writeFileAtomically(path, *data);
+}
+
 } // namespace
 
 void FigureExporter::renderFigure(
-    FigureKind kind, const AnalysisRun &run, QCustomPlot *plot, const PlotStyle &style)
+    FigureKind kind, const AnalysisRun &run, QCustomPlot *plot, const PlotStyle &style, int page)
 {
     plot->setBackground(Qt::white);
     switch (kind) {
@@ -180,56 +215,81 @@ void FigureExporter::renderFigure(
     case FigureKind::Segments: {
         SegmentGridPlotOptions options;
         options.columns = segmentGridColumnsFor(plot->width() / kLogicalDpi);
+        options.firstPanel = page * kSegmentGridPanelsPerPage;
+        options.maxPanels = kSegmentGridPanelsPerPage;
         buildSegmentGridPlot(plot, run, style, options);
         break;
     }
     }
 }
 
-Expected<QByteArray> FigureExporter::renderFigureData(
-    FigureKind kind, const AnalysisRun &run, FigureFormat format, QSizeF sizeInches, int dpi)
+int FigureExporter::pageCount(FigureKind kind, const AnalysisRun &run)
 {
-    if (!(sizeInches.width() >= 0.5 && sizeInches.height() >= 0.5 && sizeInches.width() <= 50
-            && sizeInches.height() <= 50))
-        return makeError(QStringLiteral("figure size %1 × %2 in is outside 0.5…50 in")
-                             .arg(sizeInches.width())
-                             .arg(sizeInches.height()));
-    if (format == FigureFormat::Png && (dpi < 36 || dpi > 2400))
-        return makeError(QStringLiteral("%1 dpi is outside 36…2400").arg(dpi));
+    if (kind != FigureKind::Segments)
+        return 1;
+    const int panels = segmentGridPanelCount(run.result);
+    return std::max(1, (panels + kSegmentGridPanelsPerPage - 1) / kSegmentGridPanelsPerPage);
+}
+
+QString FigureExporter::fileName(FigureKind kind, FigureFormat format, int page)
+{
+    const QString stem
+        = page > 0 ? QStringLiteral("%1-%2").arg(figureKindName(kind)).arg(page + 1) : figureKindName(kind);
+    return stem + QLatin1Char('.') + figureFormatSuffix(format);
+}
+
+Expected<QByteArray> FigureExporter::renderFigureData(
+    FigureKind kind, const AnalysisRun &run, FigureFormat format, QSizeF sizeInches, int dpi, int page)
+{
+    if (Status s = checkedSize(format, sizeInches, dpi); !s)
+        return s.error();
     QCustomPlot plot;
-    buildForExport(&plot, kind, run, sizeInches);
-    const QString title = QStringLiteral("%1 — %2").arg(figureKindTitle(kind), run.project.displayName());
-    switch (format) {
-    case FigureFormat::Png:
-        return renderPng(&plot, sizeInches, dpi);
-    case FigureFormat::Pdf:
-        return renderPdf(&plot, sizeInches, title);
-    case FigureFormat::Svg:
-        return renderSvg(&plot, title);
-    }
-    return makeError(QStringLiteral("unknown figure format"));
+    buildForExport(&plot, kind, run, sizeInches, page);
+    return checkedRender(&plot, kind, run, format, sizeInches, dpi);
 }
 
 Status FigureExporter::exportFigure(FigureKind kind, const AnalysisRun &run, const QString &path,
-    FigureFormat format, QSizeF sizeInches, int dpi)
+    FigureFormat format, QSizeF sizeInches, int dpi, int page)
 {
-    const Expected<QByteArray> data = renderFigureData(kind, run, format, sizeInches, dpi);
-    if (!data)
-        return makeError(
-            QStringLiteral("cannot render the %1 figure: %2").arg(figureKindName(kind), data.error().message),
-            path);
-    return writeFileAtomically(path, *data);
+    return writeRendered(renderFigureData(kind, run, format, sizeInches, dpi, page), kind, path);
 }
 
-QSizeF FigureExporter::figureSize(FigureKind kind, const AnalysisRun &run, QSizeF requested)
+QSizeF FigureExporter::figureSize(FigureKind kind, const AnalysisRun &run, QSizeF requested, int page)
 {
     if (kind != FigureKind::Segments)
         return requested;
     const double width = requested.width();
     const int columns = segmentGridColumnsFor(width);
-    const int rows = std::max(1, (countGridSegments(run) + columns - 1) / columns);
+    const int rows = std::max(1, (panelsOnPage(run, page) + columns - 1) / columns);
     // Square-ish panels plus a title line each.
     return { width, std::clamp(rows * (width / columns * 0.92 + 0.16), 1.0, 20.0) };
+}
+
+Status FigureExporter::exportFigureFiles(FigureKind kind, const AnalysisRun &run, const QString &dir,
+    const QList<FigureFormat> &formats, QSizeF sizeInches, int dpi, QStringList *written)
+{
+    const QDir out(dir);
+    for (int page = 0; page < pageCount(kind, run); ++page) {
+        const QSizeF size = figureSize(kind, run, sizeInches, page);
+        for (FigureFormat format : formats)
+            if (Status s = checkedSize(format, size, dpi); !s)
+                return makeError(QStringLiteral("cannot render the %1 figure: %2")
+                                     .arg(figureKindName(kind), s.error().message),
+                    out.absoluteFilePath(fileName(kind, format, page)));
+        // Built once, rendered to every format.
+        QCustomPlot plot;
+        buildForExport(&plot, kind, run, size, page);
+        for (FigureFormat format : formats) {
+            const QString name = fileName(kind, format, page);
+            if (Status s = writeRendered(
+                    checkedRender(&plot, kind, run, format, size, dpi), kind, out.absoluteFilePath(name));
+                !s)
+                return s;
+            if (written)
+                *written << name;
+        }
+    }
+    return Ok {};
 }
 
 Status FigureExporter::exportAllFigures(const AnalysisRun &run, const QString &dir,
@@ -244,24 +304,18 @@ Status FigureExporter::exportAllFigures(const AnalysisRun &run, const QString &d
         if (!parsed.contains(*f))
             parsed << *f;
     }
-    const QDir out(dir);
+    if (parsed.isEmpty())
+        return Ok {};
     for (FigureKind kind : allFigureKinds()) {
         // A truth-only experiment has no errors: no CDF figure rather than empty axes.
         if (kind == FigureKind::Cdf && run.result.paired == 0)
             continue;
         QElapsedTimer timer;
         timer.start();
-        const QSizeF size = figureSize(kind, run, sizeInches);
-        for (FigureFormat format : parsed) {
-            const QString name = figureKindName(kind) + QLatin1Char('.') + figureFormatSuffix(format);
-            const Status s = exportFigure(kind, run, out.absoluteFilePath(name), format, size, dpi);
-            if (!s)
-                return s;
-            if (written)
-                *written << name;
-        }
+        if (Status s = exportFigureFiles(kind, run, dir, parsed, sizeInches, dpi, written); !s)
+            return s;
         if (msPerFigure)
-            msPerFigure->append({ kind, double(timer.nsecsElapsed()) / 1e6 });
+            msPerFigure->append({ kind, timer.nsecsElapsed() / 1e6 });
     }
     return Ok {};
 }

@@ -26,26 +26,37 @@ class FigureExporter
 {
 public:
     // Fills plot with figure `kind` (what the GUI preview shows; the views use the builders in
-    // plots/ directly). Does not replot.
+    // plots/ directly). Does not replot. page: for the segment grid, which panels
+    // (kSegmentGridPanelsPerPage a page); the other figures have one page.
     static void renderFigure(
-        FigureKind kind, const AnalysisRun &run, QCustomPlot *plot, const PlotStyle &style);
+        FigureKind kind, const AnalysisRun &run, QCustomPlot *plot, const PlotStyle &style, int page = 0);
+
+    // Pages of a figure: the segment grid has one per kSegmentGridPanelsPerPage filtered segments
+    // (at least one), the others one.
+    static int pageCount(FigureKind kind, const AnalysisRun &run);
+    // The file name of a page: "segments.png" for the first, "segments-2.png", "segments-3.png", …
+    static QString fileName(FigureKind kind, FigureFormat format, int page = 0);
 
     // The file's bytes, or an Error. sizeInches must be positive; dpi 36…2400 (PNG only).
-    static Expected<QByteArray> renderFigureData(
-        FigureKind kind, const AnalysisRun &run, FigureFormat format, QSizeF sizeInches, int dpi);
+    static Expected<QByteArray> renderFigureData(FigureKind kind, const AnalysisRun &run, FigureFormat format,
+        QSizeF sizeInches, int dpi, int page = 0);
 
     // Renders and writes path atomically.
     static Status exportFigure(FigureKind kind, const AnalysisRun &run, const QString &path,
-        FigureFormat format, QSizeF sizeInches, int dpi);
+        FigureFormat format, QSizeF sizeInches, int dpi, int page = 0);
 
     // The size exportAllFigures uses for a kind: `requested` for all but the segment grid, which
-    // keeps the width and takes the height its rows need.
-    static QSizeF figureSize(FigureKind kind, const AnalysisRun &run, QSizeF requested);
+    // keeps the width and takes the height the rows of that page need.
+    static QSizeF figureSize(FigureKind kind, const AnalysisRun &run, QSizeF requested, int page = 0);
 
-    // All four figures (no cdf without paired estimates) in every format into dir as <kind>.<suffix>;
-    // formats as on the command line ("png", "pdf", "svg"). The height of sizeInches is used for all but the
-    // segment grid, which keeps the width and takes its own height. Appends the written file names to
-    // *written and, when given, the milliseconds each figure took to *msPerFigure.
+    // Every page of one figure in every format into dir (fileName), each page built once and
+    // rendered to each format; sizes from figureSize. Appends the written file names to *written.
+    static Status exportFigureFiles(FigureKind kind, const AnalysisRun &run, const QString &dir,
+        const QList<FigureFormat> &formats, QSizeF sizeInches, int dpi, QStringList *written = nullptr);
+
+    // All four figures (no cdf without paired estimates) in every format into dir with
+    // exportFigureFiles; formats as on the command line ("png", "pdf", "svg"). Appends the written file
+    // names to *written and, when given, the milliseconds each figure took to *msPerFigure.
     static Status exportAllFigures(const AnalysisRun &run, const QString &dir, const QStringList &formats,
         QSizeF sizeInches, int dpi, QStringList *written = nullptr,
         QList<std::pair<FigureKind, double>> *msPerFigure = nullptr);

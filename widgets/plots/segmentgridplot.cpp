@@ -6,6 +6,7 @@
 
 #include "plots/qcpinclude.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace skytrace {
@@ -22,6 +23,8 @@ std::vector<int> gridSegments(const AnalysisResult &result)
 }
 
 } // namespace
+
+int segmentGridPanelCount(const AnalysisResult &result) { return int(gridSegments(result).size()); }
 
 int segmentGridColumns(int segmentCount, int requested)
 {
@@ -52,9 +55,21 @@ void buildSegmentGridPlot(
     plot->xAxis = plot->yAxis = plot->xAxis2 = plot->yAxis2 = nullptr;
     plot->setAutoAddPlottableToLegend(false);
 
-    const std::vector<int> segs = gridSegments(run.result);
+    std::vector<int> segs = gridSegments(run.result);
+    const std::size_t first = std::min(segs.size(), std::size_t(std::max(0, options.firstPanel)));
+    const std::size_t count = options.maxPanels > 0
+        ? std::min(segs.size() - first, std::size_t(options.maxPanels))
+        : segs.size() - first;
+    segs = std::vector<int>(
+        segs.begin() + std::ptrdiff_t(first), segs.begin() + std::ptrdiff_t(first + count));
     const int columns = segmentGridColumns(int(segs.size()), options.columns);
-    QCPLayoutGrid *grid = plot->plotLayout();
+    // The panels go into a grid that is in the plot's layout only for adopting the plot, then taken
+    // out while they are added and put back at the end: QCPAxisRect::addAxis asks the plot for its
+    // first axis rect, a walk over the whole layout, which made a grid of n panels cost O(n²).
+    auto *grid = new QCPLayoutGrid;
+    plot->plotLayout()->addElement(0, 0, grid);
+    plot->plotLayout()->take(grid);
+    plot->plotLayout()->simplify();
     grid->setColumnSpacing(style.print ? 2 : 6);
     grid->setRowSpacing(style.print ? 0 : 4);
 
@@ -96,6 +111,7 @@ void buildSegmentGridPlot(
         panel.segment = segs[n];
         fillTrajectoryAxisRect(plot, rect, run, style, panel);
     }
+    plot->plotLayout()->addElement(0, 0, grid);
     plot->setAutoAddPlottableToLegend(true);
 }
 

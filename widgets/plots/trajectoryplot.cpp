@@ -7,8 +7,10 @@
 
 #include "plots/qcpinclude.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace skytrace {
 
@@ -70,11 +72,37 @@ double glitchThreshold(const AnalysisResult &result, const TrajectoryPlotOptions
     return options.glitchThresholdM >= 0 ? options.glitchThresholdM : result.maxErrorM;
 }
 
+// The points a panel shows: a segment's own [firstPoint, lastPoint] (points are in time order and
+// segments do not overlap), else all of them; the panels of a long flight no longer scan every point.
+std::pair<std::size_t, std::size_t> shownPoints(
+    const AnalysisResult &result, const TrajectoryPlotOptions &options)
+{
+    if (options.segment < 0 || options.segment >= int(result.segments.size()))
+        return { 0, result.points.size() };
+    const SegmentResult &s = result.segments[std::size_t(options.segment)];
+    if (s.firstPoint < 0 || s.lastPoint < s.firstPoint)
+        return { 0, 0 };
+    return { std::size_t(s.firstPoint), std::min(result.points.size(), std::size_t(s.lastPoint) + 1) };
+}
+
+// The truth samples of the shown span by bisection of the sorted sample times (same set as testing
+// Segment::contains on each).
+std::pair<int, int> shownTruth(const PreparedData &data, const SegmentResult *segment)
+{
+    if (!segment)
+        return { 0, data.truthCount() };
+    const auto begin = std::lower_bound(data.truthT.begin(), data.truthT.end(), segment->segment.startS);
+    const auto end = std::upper_bound(begin, data.truthT.end(), segment->segment.endS);
+    return { int(begin - data.truthT.begin()), int(end - data.truthT.begin()) };
+}
+
 // The RF estimates of the shown span, split into clean ones and glitches (when marked).
 void collectRf(const AnalysisResult &result, const TrajectoryPlotOptions &options, XY &clean, XY &glitch)
 {
     const double threshold = glitchThreshold(result, options);
-    for (const PointResult &p : result.points) {
+    const auto [first, last] = shownPoints(result, options);
+    for (std::size_t i = first; i < last; ++i) {
+        const PointResult &p = result.points[i];
         if (outsideShownSegment(result, options, p))
             continue;
         if (options.markGlitches && p.rfError > threshold)
@@ -89,7 +117,9 @@ XY collectEkf(const AnalysisResult &result, const TrajectoryPlotOptions &options
 {
     XY xy;
     int lastSegment = -2;
-    for (const PointResult &p : result.points) {
+    const auto [first, last] = shownPoints(result, options);
+    for (std::size_t i = first; i < last; ++i) {
+        const PointResult &p = result.points[i];
         const auto &est = raw ? p.ekfRaw : p.ekfClean;
         if (outsideShownSegment(result, options, p))
             continue;
@@ -134,7 +164,7 @@ void fillTrajectoryAxisRect(QCustomPlot *plot, QCPAxisRect *rect, const Analysis
     const SegmentResult *segment = options.segment >= 0 && options.segment < int(result.segments.size())
         ? &result.segments[std::size_t(options.segment)]
         : nullptr;
-    const auto inTime = [&](double t) { return !segment || segment->segment.contains(t); };
+    const auto [truthBegin, truthEnd] = shownTruth(data, segment);
 
     double minX = std::numeric_limits<double>::infinity(), maxX = -minX, minY = minX, maxY = -minX;
     const auto grow = [&](double x, double y) {
@@ -146,11 +176,9 @@ void fillTrajectoryAxisRect(QCustomPlot *plot, QCPAxisRect *rect, const Analysis
 
     if (options.showTruth) {
         XY xy;
-        xy.x.reserve(data.truthCount());
-        xy.y.reserve(data.truthCount());
-        for (int i = 0; i < data.truthCount(); ++i) {
-            if (!inTime(data.truthT[std::size_t(i)]))
-                continue;
+        xy.x.reserve(truthEnd - truthBegin);
+        xy.y.reserve(truthEnd - truthBegin);
+        for (int i = truthBegin; i < truthEnd; ++i) {
             // A dropout of more than 2 s in the GPS log is a gap, not a straight flight.
             if (i > 0 && data.truthT[std::size_t(i)] - data.truthT[std::size_t(i - 1)] > 2.0)
                 xy.gap();
@@ -217,14 +245,9 @@ void fillTrajectoryAxisRect(QCustomPlot *plot, QCPAxisRect *rect, const Analysis
     }
 
     if (options.showStartEnd) {
-        int first = -1, last = -1;
-        for (int i = 0; i < data.truthCount(); ++i)
-            if (inTime(data.truthT[std::size_t(i)])) {
-                if (first < 0)
-                    first = i;
-                last = i;
-            }
-        if (first >= 0) {
+        const int first = truthBegin;
+        const int last = truthEnd - 1;
+        if (first <= last) {
             const auto marker = [&](int i, const QString &name, const QString &label,
                                     QCPScatterStyle::ScatterShape shape, const QColor &c) {
                 XY xy;
