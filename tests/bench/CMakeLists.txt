@@ -8,6 +8,9 @@ foreach(_src IN LISTS _benches)
     if(TARGET skytrace_widgets AND _name MATCHES "gui")
         target_link_libraries(${_name} PRIVATE skytrace_widgets)
     endif()
+    if(TARGET skytrace_app AND _name MATCHES "headless")
+        target_link_libraries(${_name} PRIVATE skytrace_app) # the headless runner and the figures
+    endif()
     target_compile_definitions(${_name} PRIVATE SKYTRACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     skytrace_set_warnings(${_name})
     # Benchmarks instantiate the filter templates themselves: same optimisation as the core library.
