@@ -24,6 +24,7 @@ Actions::Actions(QUndoStack *undoStack, QWidget *parent)
     , saveAs(new QAction(tr("Save &As…"), this))
     , exportFiles(new QAction(tr("&Export Figures and Tables…"), this))
     , simulateRf(new QAction(tr("Simulate RF &Estimates…"), this))
+    , segmentAutomatically(new QAction(tr("Segment &Automatically…"), this))
     , quit(new QAction(tr("&Quit"), this))
     , undo(undoStack->createUndoAction(this, tr("&Undo")))
     , redo(undoStack->createRedoAction(this, tr("&Redo")))
@@ -32,6 +33,7 @@ Actions::Actions(QUndoStack *undoStack, QWidget *parent)
     , recentMenu(new QMenu(tr("Open &Recent"), parent))
 {
     simulateRf->setObjectName(QStringLiteral("simulateRfAction"));
+    segmentAutomatically->setObjectName(QStringLiteral("segmentAutomatically"));
     importData->setShortcut(QKeySequence::New);
     open->setShortcut(QKeySequence::Open);
     save->setShortcut(QKeySequence::Save);

@@ -31,6 +31,7 @@ public:
     QAction *saveAs;
     QAction *exportFiles;
     QAction *simulateRf; // Tools ▸ Simulate RF estimates… (SimulateRfDialog)
+    QAction *segmentAutomatically; // Segments ▸ Segment Automatically… (AutoSegmentDialog)
     QAction *quit;
     QAction *undo;
     QAction *redo;

@@ -179,16 +179,7 @@ void MainWindow::createMenus()
     edit->addAction(m_actions->redo);
     QMenu *segments = menuBar()->addMenu(tr("&Segments"));
     segments->setObjectName(QStringLiteral("segmentsMenu"));
-    QAction *autoSegment = segments->addAction(tr("Segment &Automatically…"), this, [this] {
-        if (!m_document->run()) {
-            showError(tr("Segment automatically"), tr("Open or import a flight first."));
-            return;
-        }
-        AutoSegmentDialog dialog(m_document, this);
-        if (dialog.exec() == QDialog::Accepted)
-            dialog.apply();
-    });
-    autoSegment->setObjectName(QStringLiteral("segmentAutomatically"));
+    segments->addAction(m_actions->segmentAutomatically);
     QMenu *tools = menuBar()->addMenu(tr("&Tools"));
     tools->addAction(m_actions->simulateRf);
     QMenu *view = menuBar()->addMenu(tr("&View"));
@@ -219,6 +210,15 @@ void MainWindow::createMenus()
             return;
         ExportDialog dialog(m_document->run(), this);
         dialog.exec();
+    });
+    connect(m_actions->segmentAutomatically, &QAction::triggered, this, [this] {
+        if (!m_document->run()) {
+            showError(tr("Segment automatically"), tr("Open or import a flight first."));
+            return;
+        }
+        AutoSegmentDialog dialog(m_document, this);
+        if (dialog.exec() == QDialog::Accepted)
+            dialog.apply();
     });
     connect(m_actions->simulateRf, &QAction::triggered, this, [this] {
         if (!m_document->hasProject()) {

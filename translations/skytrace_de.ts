@@ -359,6 +359,10 @@
         <source>&amp;About Skytrace</source>
         <translation>&amp;Über Skytrace</translation>
     </message>
+    <message>
+        <source>Segment &amp;Automatically…</source>
+        <translation>&amp;Automatisch segmentieren…</translation>
+    </message>
 </context>
 <context>
     <name>skytrace::AutoSegmentDialog</name>
@@ -882,10 +886,6 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
     <message>
         <source>&amp;Segments</source>
         <translation>&amp;Segmente</translation>
-    </message>
-    <message>
-        <source>Segment &amp;Automatically…</source>
-        <translation>&amp;Automatisch segmentieren…</translation>
     </message>
     <message>
         <source>Segment automatically</source>

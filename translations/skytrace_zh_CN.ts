@@ -359,6 +359,10 @@
         <source>&amp;About Skytrace</source>
         <translation type="unfinished" />
     </message>
+    <message>
+        <source>Segment &amp;Automatically…</source>
+        <translation type="unfinished" />
+    </message>
 </context>
 <context>
     <name>skytrace::AutoSegmentDialog</name>
@@ -888,10 +892,6 @@ Import estimates, or use Tools ▸ Simulate RF Estimates…, to see the error CD
     </message>
     <message>
         <source>&amp;Segments</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Segment &amp;Automatically…</source>
         <translation type="unfinished" />
     </message>
     <message>

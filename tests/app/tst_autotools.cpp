@@ -82,7 +82,7 @@ private slots:
 
     void segmentAutomaticallyIsOneUndoStep()
     {
-        QAction *action = m_window->menuBar()->findChild<QAction *>(QStringLiteral("segmentAutomatically"));
+        QAction *action = m_window->findChild<QAction *>(QStringLiteral("segmentAutomatically"));
         QVERIFY(action);
         const std::vector<Segment> before = m_document->project().segments;
         AutoSegmentDialog dialog(m_document, m_window.get());
