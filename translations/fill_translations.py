@@ -7,6 +7,11 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 
 DE = {
+    '%1\nValid range: %2 to %3%4': '%1\nGültiger Bereich: %2 bis %3%4',
+    "Process-noise intensity along x (east) of the segment's model": 'Prozessrauschintensität entlang x (Ost) des Segmentmodells',
+    "Process-noise intensity along y (north) of the segment's model": 'Prozessrauschintensität entlang y (Nord) des Segmentmodells',
+    'Measurement-noise variance of the RF estimates along x': 'Messrauschvarianz der RF-Schätzungen entlang x',
+    'Measurement-noise variance of the RF estimates along y': 'Messrauschvarianz der RF-Schätzungen entlang y',
     'The basemap cannot be drawn: %1': 'Die Hintergrundkarte kann nicht gezeichnet werden: %1',
     'Close': 'Schließen',
     '%1 m': '%1 m',

@@ -190,6 +190,15 @@
     </message>
 </context>
 <context>
+    <name>ParametersPanel</name>
+    <message>
+        <source>%1
+Valid range: %2 to %3%4</source>
+        <translation>%1
+Gültiger Bereich: %2 bis %3%4</translation>
+    </message>
+</context>
+<context>
     <name>PointToolTip</name>
     <message>
         <source>no segment</source>
@@ -1048,6 +1057,22 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
     <message>
         <source>Clock offset %1 s ± %2 s (95 % bootstrap interval %3 … %4 s), median pairing error %5 m: applied</source>
         <translation>Uhrenversatz %1 s ± %2 s (95-%-Bootstrap-Intervall %3 … %4 s), Median des Paarungsfehlers %5 m: übernommen</translation>
+    </message>
+    <message>
+        <source>Process-noise intensity along x (east) of the segment's model</source>
+        <translation>Prozessrauschintensität entlang x (Ost) des Segmentmodells</translation>
+    </message>
+    <message>
+        <source>Process-noise intensity along y (north) of the segment's model</source>
+        <translation>Prozessrauschintensität entlang y (Nord) des Segmentmodells</translation>
+    </message>
+    <message>
+        <source>Measurement-noise variance of the RF estimates along x</source>
+        <translation>Messrauschvarianz der RF-Schätzungen entlang x</translation>
+    </message>
+    <message>
+        <source>Measurement-noise variance of the RF estimates along y</source>
+        <translation>Messrauschvarianz der RF-Schätzungen entlang y</translation>
     </message>
 </context>
 <context>

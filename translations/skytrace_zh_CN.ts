@@ -190,6 +190,14 @@
     </message>
 </context>
 <context>
+    <name>ParametersPanel</name>
+    <message>
+        <source>%1
+Valid range: %2 to %3%4</source>
+        <translation type="unfinished" />
+    </message>
+</context>
+<context>
     <name>PointToolTip</name>
     <message>
         <source>no segment</source>
@@ -1054,6 +1062,22 @@ Import estimates, or use Tools ▸ Simulate RF Estimates…, to see the error CD
     </message>
     <message>
         <source>Clock offset %1 s ± %2 s (95 % bootstrap interval %3 … %4 s), median pairing error %5 m: applied</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Process-noise intensity along x (east) of the segment's model</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Process-noise intensity along y (north) of the segment's model</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Measurement-noise variance of the RF estimates along x</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Measurement-noise variance of the RF estimates along y</source>
         <translation type="unfinished" />
     </message>
 </context>

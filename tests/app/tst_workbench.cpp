@@ -812,6 +812,24 @@ private slots:
         QVERIFY(!vector->visible());
     }
 
+    // ---- item 13: each field's valid range in its tooltip ----
+
+    void fieldTooltipsGiveTheValidRange()
+    {
+        openDemo();
+        m_document->selection()->setSegment(segmentIndex(*m_document, QStringLiteral("S2")));
+        QCoreApplication::processEvents();
+        for (const char *name : { "qx", "qy", "qThird", "rx", "ry", "threshold", "offset" }) {
+            auto *spin = m_window->parametersPanel()->findChild<QDoubleSpinBox *>(QLatin1String(name));
+            QVERIFY2(spin, name);
+            const QString expected = QStringLiteral("Valid range: %1 to %2%3")
+                                         .arg(QLocale().toString(spin->minimum(), 'g', 6),
+                                             QLocale().toString(spin->maximum(), 'g', 6), spin->suffix());
+            QVERIFY2(spin->toolTip().contains(expected),
+                qPrintable(spin->toolTip() + QStringLiteral(" / ") + expected));
+        }
+    }
+
     // ---- item 13: a basemap error in a message bar, not painted into the plot ----
 
     void basemapErrorInAMessageBar()

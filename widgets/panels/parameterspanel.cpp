@@ -18,6 +18,7 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
+#include <QLocale>
 #include <QPushButton>
 #include <QSignalBlocker>
 #include <QUndoStack>
@@ -57,6 +58,15 @@ void showNothing(QAbstractSpinBox *spin)
         edit->setValidator(validator);
         edit->setModified(false);
     }
+}
+
+// The field's tooltip: what it is, then its valid range with the unit (issue #11 item 13: typed
+// values outside it are not accepted, and the user must be able to see why).
+void describeField(QDoubleSpinBox *spin, const QString &what)
+{
+    const auto number = [](double v) { return QLocale().toString(v, 'g', 6); };
+    spin->setToolTip(QCoreApplication::translate("ParametersPanel", "%1\nValid range: %2 to %3%4")
+                         .arg(what, number(spin->minimum()), number(spin->maximum()), spin->suffix()));
 }
 
 } // namespace
@@ -113,14 +123,14 @@ ParametersPanel::ParametersPanel(Document *document, QWidget *parent)
     m_threshold->setDecimals(1);
     m_threshold->setSuffix(QStringLiteral(" m"));
     m_threshold->setKeyboardTracking(false);
-    m_threshold->setToolTip(tr("RF errors above this are glitches: not in the clean set"));
+    describeField(m_threshold, tr("RF errors above this are glitches: not in the clean set"));
     m_offset->setObjectName(QStringLiteral("offset"));
     m_offset->setRange(-3600.0, 3600.0);
     m_offset->setDecimals(3);
     m_offset->setSingleStep(0.1);
     m_offset->setSuffix(QStringLiteral(" s"));
     m_offset->setKeyboardTracking(false);
-    m_offset->setToolTip(tr("Added to every estimate time before pairing with the truth"));
+    describeField(m_offset, tr("Added to every estimate time before pairing with the truth"));
     m_alignmentMode->setObjectName(QStringLiteral("pairing"));
     m_noise->setObjectName(QStringLiteral("noise"));
     for (AlignmentMode mode : { AlignmentMode::Exact, AlignmentMode::Nearest, AlignmentMode::Interpolate })
@@ -284,6 +294,12 @@ void ParametersPanel::syncFromDocument()
         QSignalBlocker block(m_spins[Third]);
         m_spins[Third]->setRange(third->minimum > 0 ? third->minimum : 1e-6, third->maximum);
     }
+    describeField(m_spins[Qx], tr("Process-noise intensity along x (east) of the segment's model"));
+    describeField(m_spins[Qy], tr("Process-noise intensity along y (north) of the segment's model"));
+    if (third)
+        describeField(m_spins[Third], QCoreApplication::translate("MotionModel", third->label));
+    describeField(m_spins[Rx], tr("Measurement-noise variance of the RF estimates along x"));
+    describeField(m_spins[Ry], tr("Measurement-noise variance of the RF estimates along y"));
     if (hasQ) {
         m_spins[Qx]->setValue(q.qx);
         m_spins[Qy]->setValue(q.qy);
