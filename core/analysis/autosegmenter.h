@@ -8,8 +8,9 @@
 // 3. PELT finds the change points of a piecewise-linear model of the three features, with a
 //    BIC-like penalty (penalty × window × (2·3 + 1) · ln(n / window)) and a minimum segment duration;
 // 4. each segment is labelled excluded when its mean speed is below hoverSpeedMps (hover, take-off,
-//    landing; neighbouring hovers are one), else with the registry model (the IMM's modes: CV, CA, CT) whose filter, run on the
-//    truth within the segment, has the best predictive log-likelihood less ½·(state size)·ln(n).
+//    landing; neighbouring hovers are one), else with the registry model (the IMM's modes: CV, CA, CT) whose
+//    filter, run on the truth within the segment, has the best predictive log-likelihood less ½·(state
+//    size)·ln(n).
 // Pure computation; never fails (too little truth gives no segment at all).
 
 #include "project/project.h"

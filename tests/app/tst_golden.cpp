@@ -58,7 +58,8 @@ bool sameLine(const QByteArray &expected, const QByteArray &actual)
     qsizetype pe = 0, pa = 0;
     while (ie.hasNext() && ia.hasNext()) {
         const QRegularExpressionMatch me = ie.next(), ma = ia.next();
-        if (QStringView(e).mid(pe, me.capturedStart() - pe) != QStringView(a).mid(pa, ma.capturedStart() - pa))
+        if (QStringView(e).mid(pe, me.capturedStart() - pe)
+            != QStringView(a).mid(pa, ma.capturedStart() - pa))
             return false;
         const double x = me.captured().toDouble(), y = ma.captured().toDouble();
         if (!(std::abs(x - y) <= kTolerance * std::max(std::abs(x), std::abs(y)) + 1e-300))

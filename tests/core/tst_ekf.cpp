@@ -5,10 +5,10 @@
 
 #include "tracking/camodel.h"
 #include "tracking/ctmodel.h"
-#include "tracking/singermodel.h"
 #include "tracking/cvmodel.h"
 #include "tracking/ekf.h"
 #include "tracking/segmentfilter.h"
+#include "tracking/singermodel.h"
 
 #include <Eigen/Cholesky>
 #include <Eigen/Dense>

@@ -47,7 +47,8 @@ private slots:
         QTest::newRow("long path") << QStringLiteral("/d/%1/flight.csv").arg(QString(5000, QLatin1Char('x')))
                                    << "file not found" << QString();
         QTest::newRow("emoji at the cut")
-            << "a.csv" << QString(200, QLatin1Char('m')) + QString::fromUcs4(U"\U0001F6E9").repeated(200) << QString();
+            << "a.csv" << QString(200, QLatin1Char('m')) + QString::fromUcs4(U"\U0001F6E9").repeated(200)
+            << QString();
     }
     void toStringIsOneBoundedLine()
     {
