@@ -8,6 +8,7 @@
 #include "export/tableexport.h"
 #include "export/trackexport.h"
 #include "geo/basemap.h"
+#include "outputstage.h"
 #include "util/oneline.h"
 #ifdef SKYTRACE_WITH_GUI
 #include "figures/figureexporter.h"
@@ -15,21 +16,11 @@
 
 #include <QDir>
 #include <QElapsedTimer>
-#include <QFileInfo>
 #include <QJsonDocument>
-#include <QTemporaryDir>
 
-#include <cerrno>
 #include <cmath>
-#include <cstdio>
-#include <cstring>
 #include <new>
-#include <optional>
 #include <stdexcept>
-
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 namespace skytrace {
 
@@ -53,96 +44,6 @@ void printReadWarnings(const ReadReport &report, const QString &path, QTextStrea
     for (const QString &w : report.warnings)
         err << "warning: " << oneLine(w) << '\n';
 }
-
-// The outputs of one run are written into a hidden staging folder and moved into --out only when
-// all of them were written, so a full disk, a crash or a kill never leaves a partial or mixed set.
-// A new --out is the staging folder renamed (atomic: the folder appears complete or not at all);
-// an existing --out gets the staging folder inside it and each file renamed over its old version
-// at the end (each file atomic; a kill inside that last loop of renames can mix old and new files,
-// nothing else can). On failure the staging folder is removed and --out is untouched.
-class OutputStage
-{
-public:
-    explicit OutputStage(const QString &outDir)
-        : m_out(QDir::cleanPath(QFileInfo(outDir).absoluteFilePath()))
-    { }
-
-    // Creates the staging folder; an Error (exit 3) names --out.
-    Status open()
-    {
-        const QFileInfo out(m_out);
-        if (out.exists() && !out.isDir())
-            return makeError(
-                QStringLiteral("cannot create the output folder: a file of that name exists"), m_out);
-        m_fresh = !out.exists();
-        const QString parent = m_fresh ? out.absolutePath() : m_out;
-        if (!QDir().mkpath(parent))
-            return makeError(QStringLiteral("cannot create the output folder"), m_out);
-        m_stage.emplace(parent + QStringLiteral("/.") + (m_fresh ? out.fileName() : QString())
-            + QStringLiteral(".skytrace-staging-XXXXXX"));
-        if (!m_stage->isValid())
-            return makeError(
-                QStringLiteral("cannot create the output folder: %1").arg(m_stage->errorString()), m_out);
-        if (m_fresh) {
-            // QTemporaryDir makes it 0700; the folder it becomes gets what mkdir would give it.
-            const mode_t mask = ::umask(0);
-            ::umask(mask);
-            ::chmod(QFile::encodeName(path()).constData(), 0777 & ~mask);
-        }
-        return Ok {};
-    }
-    QString path() const { return m_stage->path(); }
-    const QString &outPath() const { return m_out; }
-
-    // An error about a staged file names the file as it would be in --out.
-    Error named(Error e) const
-    {
-        if (e.file.startsWith(path()))
-            e.file = m_out + e.file.mid(path().size());
-        return e;
-    }
-
-    // Moves the staged files into --out (see the class comment).
-    Status commit(const QStringList &names)
-    {
-        const QByteArray stage = QFile::encodeName(path());
-        const QByteArray out = QFile::encodeName(m_out);
-        if (m_fresh) {
-            if (::rename(stage.constData(), out.constData()) != 0)
-                return makeError(QStringLiteral("cannot move the outputs into place: %1")
-                                     .arg(QString::fromLocal8Bit(std::strerror(errno))),
-                    m_out);
-            m_stage->setAutoRemove(false);
-            syncFolder(QFileInfo(m_out).absolutePath());
-            return Ok {};
-        }
-        for (const QString &name : names) {
-            const QByteArray from = stage + '/' + QFile::encodeName(name);
-            const QByteArray to = out + '/' + QFile::encodeName(name);
-            if (::rename(from.constData(), to.constData()) != 0)
-                return makeError(QStringLiteral("cannot move into place: %1")
-                                     .arg(QString::fromLocal8Bit(std::strerror(errno))),
-                    m_out + QLatin1Char('/') + name);
-        }
-        syncFolder(m_out);
-        return Ok {}; // the emptied staging folder is removed with m_stage
-    }
-
-private:
-    // Best effort: makes the renames durable (the files themselves were fsync'ed when written).
-    static void syncFolder(const QString &folder)
-    {
-        const int fd = ::open(QFile::encodeName(folder).constData(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-        if (fd >= 0) {
-            ::fsync(fd);
-            ::close(fd);
-        }
-    }
-
-    QString m_out;
-    bool m_fresh = true;
-    std::optional<QTemporaryDir> m_stage;
-};
 
 // Wall-clock time of each stage of the run (--timings), in order: on stdout as one line and in
 // report.json as "timings": {"read_ms": …, …, "total_ms": …}.
@@ -301,10 +202,13 @@ int runHeadlessUnguarded(const CommandLine &options, QTextStream &out, QTextStre
         }
         times.lap(QStringLiteral("timed report"));
     }
-    if (const Status s = stage.commit(written); !s) {
+    QStringList commitWarnings;
+    if (const Status s = stage.commit(written, &commitWarnings); !s) {
         err << s.error().toString() << '\n';
         return ExitCannotWrite;
     }
+    for (const QString &w : commitWarnings)
+        err << "warning: " << oneLine(w) << '\n';
     times.lap(QStringLiteral("commit"));
 
     printReadWarnings(r.experiment.truthReport, r.project.truth.path, err);

@@ -10,6 +10,7 @@
 #endif
 
 #include <QCoreApplication>
+#include <QHashFunctions>
 #include <QTextStream>
 
 #include <cerrno>
@@ -22,6 +23,10 @@
 int main(int argc, char *argv[])
 {
     using namespace skytrace;
+    // Reproducible outputs: the same inputs give byte-identical figures. QCustomPlot keeps axes in
+    // QHashes, whose iteration order follows Qt's per-process random seed, and SVG and PDF files
+    // list the elements in that order (two runs of the demo differed in every .svg).
+    QHashSeed::setDeterministicGlobalSeed();
     // Decide the platform before any QGuiApplication exists: headless always renders offscreen.
     bool headless = false;
     for (int i = 1; i < argc; ++i)

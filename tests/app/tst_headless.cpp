@@ -1,6 +1,11 @@
 // End-to-end tests of `skytrace --headless`: the real binary, real files on disk, exit codes and the
 // one-line messages of DESIGN §9.
 
+#include "outputstage.h"
+#ifdef SKYTRACE_WITH_GUI
+#include "figures/figureexporter.h"
+#endif
+
 #include <QDir>
 #include <QFile>
 #include <QJsonArray>
@@ -11,6 +16,8 @@
 #include <QTest>
 
 #include <cmath>
+
+using namespace skytrace;
 
 namespace {
 
@@ -433,6 +440,28 @@ private slots:
         // Apart from the timings the reports are the same (but for the output folder's name).
         QCOMPARE(QJsonDocument(timedReport).toJson().replace("timed", "plain"),
             QJsonDocument(plainReport).toJson());
+    }
+
+    // The output stage drops an earlier run's outputs by name: every name the exporters write is one
+    // of them, and the user's own files are not.
+    void outputNamesAreKnown()
+    {
+        for (const QString &name : { QStringLiteral("report.json"), QStringLiteral("points.csv"),
+                 QStringLiteral("segments.csv"), QStringLiteral("overall.csv"), QStringLiteral("segments.md"),
+                 QStringLiteral("segments.tex"), QStringLiteral("tracks.gpx"), QStringLiteral("tracks.kml"),
+                 QStringLiteral("tracks.geojson") })
+            QVERIFY2(OutputStage::isRunOutputName(name), qPrintable(name));
+#ifdef SKYTRACE_WITH_GUI
+        for (const FigureKind kind : allFigureKinds())
+            for (const FigureFormat format : { FigureFormat::Png, FigureFormat::Pdf, FigureFormat::Svg })
+                for (const int page : { 0, 1, 11 })
+                    QVERIFY2(OutputStage::isRunOutputName(FigureExporter::fileName(kind, format, page)),
+                        qPrintable(FigureExporter::fileName(kind, format, page)));
+#endif
+        for (const QString &name : { QStringLiteral("notes.txt"), QStringLiteral("trajectory.jpg"),
+                 QStringLiteral("my-trajectory.png"), QStringLiteral("report.json.bak"),
+                 QStringLiteral("cdf-.png") })
+            QVERIFY2(!OutputStage::isRunOutputName(name), qPrintable(name));
     }
 
     void cannotWriteOutput()

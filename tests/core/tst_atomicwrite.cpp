@@ -6,6 +6,8 @@
 #include "export/atomicwrite.h"
 #include "project/project.h"
 
+#include "smalltmpfs.h"
+
 #include <QDir>
 #include <QFile>
 #include <QTemporaryDir>
@@ -13,11 +15,11 @@
 
 #include <csignal>
 
-#include <sys/mount.h>
 #include <sys/resource.h>
 #include <sys/stat.h>
 
 using namespace skytrace;
+using skytrace::test::SmallTmpfs;
 
 namespace {
 
@@ -56,39 +58,6 @@ private:
     rlimit m_old {};
     void (*m_oldHandler)(int) = nullptr;
     bool m_ok = false;
-};
-
-// A 64 KiB tmpfs mounted on a temporary folder for the lifetime of the object (root only).
-class SmallTmpfs
-{
-public:
-    SmallTmpfs()
-    {
-        if (!m_dir.isValid())
-            return;
-        m_mounted
-            = ::mount("tmpfs", QFile::encodeName(m_dir.path()).constData(), "tmpfs", 0, "size=64k") == 0;
-    }
-    ~SmallTmpfs()
-    {
-        if (m_mounted)
-            ::umount2(QFile::encodeName(m_dir.path()).constData(), MNT_DETACH);
-    }
-    bool mounted() const { return m_mounted; }
-    QString path() const { return m_dir.path(); }
-    // Writes a filler file until the file system is full.
-    void fill() const
-    {
-        QFile filler(m_dir.filePath(QStringLiteral("filler")));
-        if (!filler.open(QIODevice::WriteOnly | QIODevice::Unbuffered))
-            return;
-        const QByteArray block(512, 'x');
-        while (filler.write(block) == block.size()) { }
-    }
-
-private:
-    QTemporaryDir m_dir;
-    bool m_mounted = false;
 };
 
 } // namespace

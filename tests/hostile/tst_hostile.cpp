@@ -5,12 +5,15 @@
 // device must be refused, never read).
 
 #include "geotiff.h"
+#include "smalltmpfs.h"
 #include "specialfiles.h"
 
 #include <QDir>
 #include <QElapsedTimer>
 #include <QFile>
+#include <QMap>
 #include <QProcess>
+#include <QRandomGenerator>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -19,9 +22,9 @@
 #include <ogr_api.h>
 #include <ogr_srs_api.h>
 
-#include <sys/mount.h>
-
 namespace {
+
+using skytrace::test::SmallTmpfs;
 
 const QString kBinary = QStringLiteral(SKYTRACE_BINARY_DIR "/app/skytrace");
 
@@ -186,28 +189,6 @@ bool zipFile(const QString &zip, const QString &member, const QString &source)
     const bool ok = VSIFWriteL(data.constData(), 1, size_t(data.size()), f) == size_t(data.size());
     return VSIFCloseL(f) == 0 && ok;
 }
-
-// A small tmpfs on a temporary folder for the lifetime of the object (root only).
-class SmallTmpfs
-{
-public:
-    explicit SmallTmpfs(const char *options)
-    {
-        m_mounted = m_dir.isValid()
-            && ::mount("tmpfs", QFile::encodeName(m_dir.path()).constData(), "tmpfs", 0, options) == 0;
-    }
-    ~SmallTmpfs()
-    {
-        if (m_mounted)
-            ::umount2(QFile::encodeName(m_dir.path()).constData(), MNT_DETACH);
-    }
-    bool mounted() const { return m_mounted; }
-    QString path() const { return m_dir.path(); }
-
-private:
-    QTemporaryDir m_dir;
-    bool m_mounted = false;
-};
 
 // Checks the bad-input contract on one run's stderr.
 void checkOneLine(const Run &r, const QString &file, const QString &problem)
@@ -582,6 +563,109 @@ private slots:
         const Run again = runSkytrace(args);
         QVERIFY2(again.exitCode == 0, qPrintable(again.err));
         QCOMPARE(entries(roomy), first);
+    }
+
+    // kill -9 at 50 moments spread over a run into an existing --out (the folder of an earlier run
+    // with other settings and formats, plus a file and a folder of the user's): afterwards --out
+    // holds exactly the earlier run's outputs or exactly the new run's, never a mix, and the user's
+    // file and folder are still there (issue #14 item 7; the outputs are swapped in, OutputStage).
+    void killedRunNeverMixesOutputs()
+    {
+        const QString d = caseDir();
+        writeFile(d + QStringLiteral("/old.skytrace.json"), projectJson(QStringLiteral("gps.csv")));
+        writeFile(d + QStringLiteral("/new.skytrace.json"),
+            projectJson(QStringLiteral("gps.csv"), QStringLiteral(R"(, "alignment": {"offset_s": 0.2})")));
+        const auto args = [&](const QString &project, const QString &out, const QString &formats) {
+            return QStringList { QStringLiteral("--headless"), QStringLiteral("--project"), d + project,
+                QStringLiteral("--out"), out, QStringLiteral("--formats"), formats };
+        };
+        const QStringList oldArgs = args(
+            QStringLiteral("/old.skytrace.json"), d + QStringLiteral("/ref-old"), QStringLiteral("png"));
+        // Each run's files, name → bytes.
+        const auto snapshot = [](const QString &folder) {
+            QMap<QString, QByteArray> files;
+            for (const QString &name : QDir(folder).entryList(QDir::Files | QDir::NoDotAndDotDot)) {
+                QFile f(folder + QLatin1Char('/') + name);
+                if (f.open(QIODevice::ReadOnly))
+                    files.insert(name, f.readAll());
+            }
+            return files;
+        };
+        QVERIFY(runSkytrace(oldArgs).exitCode == 0);
+        const QString refNew = d + QStringLiteral("/ref-new");
+        const Run full
+            = runSkytrace(args(QStringLiteral("/new.skytrace.json"), refNew, QStringLiteral("svg")));
+        QVERIFY2(full.exitCode == 0, qPrintable(full.err));
+        QMap<QString, QByteArray> before = snapshot(d + QStringLiteral("/ref-old"));
+        QMap<QString, QByteArray> after = snapshot(refNew);
+        const QByteArray notes = "the user's own notes\n";
+        before.insert(QStringLiteral("notes.txt"), notes);
+        after.insert(QStringLiteral("notes.txt"), notes);
+        QVERIFY(before.size() > 10 && after.size() > 10);
+        QVERIFY(before.value(QStringLiteral("report.json")) != after.value(QStringLiteral("report.json")));
+
+#if defined(__SANITIZE_ADDRESS__)
+        const int trials = 12; // each run is ~5x slower under the sanitizers
+#else
+        const int trials = 50;
+#endif
+        QRandomGenerator random(14);
+        const QString parent = d + QStringLiteral("/trials");
+        const QString out = parent + QStringLiteral("/out");
+        int ended[2] = { 0, 0 };
+        for (int trial = 0; trial < trials; ++trial) {
+            QDir(parent).removeRecursively();
+            QVERIFY(QDir().mkpath(out + QStringLiteral("/mine")));
+            for (auto it = before.begin(); it != before.end(); ++it)
+                writeFile(out + QLatin1Char('/') + it.key(), it.value());
+            writeFile(out + QStringLiteral("/mine/data.txt"), notes);
+            // Moments from the start of the process to a little past the end of a whole run, every
+            // other one near the end, where the outputs are put in place.
+            const double span = double(full.ms);
+            const int delayMs
+                = trial % 2 ? int(span * (0.85 + random.bounded(0.2))) : int(random.bounded(span * 1.2));
+            QProcess p;
+            QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+            env.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
+            p.setProcessEnvironment(env);
+            p.start(kBinary, args(QStringLiteral("/new.skytrace.json"), out, QStringLiteral("svg")));
+            QVERIFY(p.waitForStarted());
+            if (!p.waitForFinished(delayMs)) {
+                p.kill(); // SIGKILL
+                p.waitForFinished();
+            }
+            const QMap<QString, QByteArray> now = snapshot(out);
+            const bool isOld = now == before;
+            const bool isNew = now == after;
+            if (!isOld && !isNew) {
+                QStringList differ;
+                for (auto it = now.begin(); it != now.end(); ++it)
+                    differ << QStringLiteral("%1 (%2)").arg(it.key(),
+                        before.value(it.key()) == it.value()      ? QStringLiteral("old")
+                            : after.value(it.key()) == it.value() ? QStringLiteral("new")
+                                                                  : QStringLiteral("neither"));
+                QFAIL(qPrintable(QStringLiteral("trial %1 (kill after %2 ms): a mix: %3")
+                                     .arg(trial)
+                                     .arg(delayMs)
+                                     .arg(differ.join(QStringLiteral(", ")))));
+            }
+            ++ended[isNew ? 1 : 0];
+            // The user's folder is in --out, or (a kill in the instant after the swap) in the
+            // previous folder, which keeps its hidden staging name.
+            const bool folderKept = QFile::exists(out + QStringLiteral("/mine/data.txt"))
+                || !QDir(parent)
+                        .entryList({ QStringLiteral(".out.skytrace-staging-*") }, QDir::Dirs | QDir::Hidden)
+                        .isEmpty();
+            QVERIFY2(
+                folderKept, qPrintable(QStringLiteral("trial %1: the user's folder was lost").arg(trial)));
+            for (const QString &name :
+                QDir(parent).entryList(QDir::AllEntries | QDir::Hidden | QDir::NoDotAndDotDot))
+                QVERIFY2(
+                    name == QLatin1String("out") || name.startsWith(QLatin1String(".out.skytrace-staging-")),
+                    qPrintable(name));
+        }
+        qInfo("%d killed runs: %d left the earlier outputs, %d the new ones", trials, ended[0], ended[1]);
+        QVERIFY(ended[0] > 0 && ended[1] > 0); // the kills did land before and after the swap
     }
 
     // A full disk: exit 3, one line naming what could not be written, and the previous report is
