@@ -91,6 +91,14 @@ MainWindow::MainWindow(QWidget *parent)
         [this](const QString &text) { statusBar()->showMessage(text, 8000); });
     connect(m_parameters, &ParametersPanel::message, this,
         [this](const QString &text) { statusBar()->showMessage(text, 10000); });
+    // A failed autosave is told once (the previous copy is kept); the status bar says when it works again.
+    connect(m_autosaver, &Autosaver::failed, this, [this](const QString &message) {
+        showError(tr("Autosave failed"),
+            tr("Your unsaved changes could not be backed up: %1. Save the project to another place.")
+                .arg(message));
+    });
+    connect(m_autosaver, &Autosaver::recovered, this,
+        [this] { statusBar()->showMessage(tr("Autosave works again"), 8000); });
     connect(m_actions, &Actions::recentFileTriggered, this, [this](const QString &path) {
         if (maybeSave())
             openInBackground(path);

@@ -7,6 +7,10 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 
 DE = {
+    'cannot create the autosave folder': 'der Ordner für automatische Sicherungen kann nicht angelegt werden',
+    'Autosave failed': 'Automatische Sicherung fehlgeschlagen',
+    'Your unsaved changes could not be backed up: %1. Save the project to another place.': 'Ihre ungespeicherten Änderungen konnten nicht gesichert werden: %1. Speichern Sie das Projekt an einem anderen Ort.',
+    'Autosave works again': 'Die automatische Sicherung funktioniert wieder',
     '%1\nValid range: %2 to %3%4': '%1\nGültiger Bereich: %2 bis %3%4',
     "Process-noise intensity along x (east) of the segment's model": 'Prozessrauschintensität entlang x (Ost) des Segmentmodells',
     "Process-noise intensity along y (north) of the segment's model": 'Prozessrauschintensität entlang y (Nord) des Segmentmodells',

@@ -433,6 +433,13 @@ Gültiger Bereich: %2 bis %3%4</translation>
     </message>
 </context>
 <context>
+    <name>skytrace::Autosaver</name>
+    <message>
+        <source>cannot create the autosave folder</source>
+        <translation>der Ordner für automatische Sicherungen kann nicht angelegt werden</translation>
+    </message>
+</context>
+<context>
     <name>skytrace::CdfView</name>
     <message>
         <source>Logarithmic error axis</source>
@@ -899,6 +906,18 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
     <message>
         <source>Segment automatically</source>
         <translation>Automatisch segmentieren</translation>
+    </message>
+    <message>
+        <source>Autosave failed</source>
+        <translation>Automatische Sicherung fehlgeschlagen</translation>
+    </message>
+    <message>
+        <source>Your unsaved changes could not be backed up: %1. Save the project to another place.</source>
+        <translation>Ihre ungespeicherten Änderungen konnten nicht gesichert werden: %1. Speichern Sie das Projekt an einem anderen Ort.</translation>
+    </message>
+    <message>
+        <source>Autosave works again</source>
+        <translation>Die automatische Sicherung funktioniert wieder</translation>
     </message>
 </context>
 <context>

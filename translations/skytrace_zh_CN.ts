@@ -436,6 +436,13 @@ Valid range: %2 to %3%4</source>
     </message>
 </context>
 <context>
+    <name>skytrace::Autosaver</name>
+    <message>
+        <source>cannot create the autosave folder</source>
+        <translation type="unfinished" />
+    </message>
+</context>
+<context>
     <name>skytrace::CdfView</name>
     <message>
         <source>Logarithmic error axis</source>
@@ -904,6 +911,18 @@ Import estimates, or use Tools ▸ Simulate RF Estimates…, to see the error CD
     </message>
     <message>
         <source>Segment automatically</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Autosave failed</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Your unsaved changes could not be backed up: %1. Save the project to another place.</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Autosave works again</source>
         <translation type="unfinished" />
     </message>
 </context>

@@ -3,6 +3,7 @@
 // q spin-box edits (merged into one undo step), exact undo/redo, save and reopen, linked selection,
 // and bad input (an invalid project, a broken file in the import dialog) that leaves the work intact.
 
+#include "actions.h"
 #include "dialogs/importdialog.h"
 #include "document/autosaver.h"
 #include "document/document.h"
@@ -20,6 +21,7 @@
 #include "views/trajectoryview.h"
 
 #include "geotiff.h"
+#include "smalltmpfs.h"
 #include "statisticsnumbers.h"
 #include "views/customplot.h"
 #include "workbenchhelpers.h"
@@ -38,6 +40,7 @@ using skytrace::test::demoProject;
 using skytrace::test::plottableNamed;
 using skytrace::test::sameNumbers;
 using skytrace::test::segmentIndex;
+using skytrace::test::SmallTmpfs;
 using skytrace::test::statisticsNumbers;
 
 namespace {
@@ -499,6 +502,72 @@ private slots:
         QVERIFY(document.isModified());
         m_document->undoStack()->setClean(); // as if saved: the copy goes away
         QVERIFY(!Autosaver::pendingRecovery());
+    }
+
+    // A full disk (a real 64 KiB tmpfs; root only) during Save and autosave: the previous project
+    // file and the previous autosave copy are intact, the user is told, and the document stays
+    // unsaved (issue #14 item 1).
+    void fullDiskKeepsThePreviousFiles()
+    {
+        const SmallTmpfs disk("size=64k");
+        if (!disk.mounted())
+            QSKIP("cannot mount a tmpfs here (needs root)");
+        const QString path = disk.path() + QStringLiteral("/experiment.skytrace.json");
+        QVERIFY(m_document->saveAs(path)); // the demo's inputs, now referred to by absolute paths
+        QFile saved(path);
+        QVERIFY(saved.open(QIODevice::ReadOnly));
+        const QByteArray previous = saved.readAll();
+        saved.close();
+        disk.fill();
+
+        const int s3 = segmentIndex(*m_document, QStringLiteral("S3"));
+        m_document->selection()->setSegment(s3);
+        m_window->parametersPanel()->spinBox(ParametersPanel::Ry)->setValue(77.0);
+        QVERIFY(m_document->isModified());
+        m_window->actions()->save->trigger(); // File ▸ Save
+        QVERIFY2(m_window->lastError().contains(QString::fromLocal8Bit(strerror(ENOSPC))),
+            qPrintable(m_window->lastError()));
+        QVERIFY2(m_window->lastError().contains(path), qPrintable(m_window->lastError()));
+        QVERIFY(m_document->isModified());
+        QVERIFY(m_window->windowTitle().contains(QLatin1Char('*')));
+        QVERIFY(saved.open(QIODevice::ReadOnly));
+        QCOMPARE(saved.readAll(), previous);
+        saved.close();
+
+        // Autosave into a full folder: the earlier copy stays, failed() is told once.
+        const SmallTmpfs autosaveDisk("size=64k", Autosaver::folder());
+        QVERIFY(autosaveDisk.mounted());
+        Autosaver *autosaver = m_window->autosaver();
+        QSignalSpy failed(autosaver, &Autosaver::failed);
+        QSignalSpy recovered(autosaver, &Autosaver::recovered);
+        autosaver->saveNow(); // the copy with ry = 77
+        QCOMPARE(failed.count(), 0);
+        const QString copy = Autosaver::folder() + QStringLiteral("/autosave.skytrace.json");
+        QFile copyFile(copy);
+        QVERIFY(copyFile.open(QIODevice::ReadOnly));
+        const QByteArray copyBefore = copyFile.readAll();
+        copyFile.close();
+        autosaveDisk.fill();
+        m_window->parametersPanel()->spinBox(ParametersPanel::Ry)->setValue(66.0);
+        autosaver->saveNow();
+        autosaver->saveNow();
+        QCOMPARE(failed.count(), 1); // told once, not every interval
+        QVERIFY2(autosaver->lastError().contains(QString::fromLocal8Bit(strerror(ENOSPC))),
+            qPrintable(autosaver->lastError()));
+        QVERIFY2(m_window->lastError().contains(QStringLiteral("could not be backed up")),
+            qPrintable(m_window->lastError()));
+        QVERIFY(copyFile.open(QIODevice::ReadOnly));
+        QCOMPARE(copyFile.readAll(), copyBefore);
+        copyFile.close();
+        auto recoveredProject = Autosaver::pendingRecovery();
+        QVERIFY(recoveredProject && *recoveredProject);
+        QCOMPARE((*recoveredProject)->segments[std::size_t(s3)].r->ry, 77.0);
+        // Room again: the next autosave succeeds and says so.
+        QVERIFY(QFile::remove(autosaveDisk.path() + QStringLiteral("/filler")));
+        autosaver->saveNow();
+        QCOMPARE(recovered.count(), 1);
+        QVERIFY(autosaver->lastError().isEmpty());
+        Autosaver::discardRecovery();
     }
 
     // Not a check: writes the README screenshot when SKYTRACE_SCREENSHOT names a PNG file.

@@ -43,11 +43,24 @@ void Autosaver::saveNow()
 {
     if (!m_document->hasProject() || !m_document->isModified())
         return;
-    QDir().mkpath(folder());
     const QString origin = m_document->filePath().isEmpty() ? copyPath() : m_document->filePath();
-    // Atomic writes: a crash while autosaving never leaves a half-written copy to recover.
-    if (writeFileAtomically(originPath(), origin.toUtf8()))
-        writeFileAtomically(copyPath(), serializeProject(m_document->project(), origin));
+    // Atomic writes: a crash or a full disk while autosaving never leaves a half-written copy, and
+    // a failed write keeps the previous one.
+    Status status = QDir().mkpath(folder())
+        ? writeFileAtomically(originPath(), origin.toUtf8())
+        : Status(makeError(tr("cannot create the autosave folder"), folder()));
+    if (status)
+        status = writeFileAtomically(copyPath(), serializeProject(m_document->project(), origin));
+    if (!status) {
+        const QString message = status.error().toString();
+        if (message != m_lastError) { // told once, not every interval
+            m_lastError = message;
+            emit failed(m_lastError);
+        }
+    } else if (!m_lastError.isEmpty()) {
+        m_lastError.clear();
+        emit recovered();
+    }
 }
 
 std::optional<Expected<Project>> Autosaver::pendingRecovery()

@@ -35,12 +35,22 @@ public:
     static void discardRecovery();
 
     void setIntervalMs(int ms);
-    // Writes the copy now if the document has unsaved changes; removes it otherwise.
+    // Writes the copy now if the document has unsaved changes; removes it otherwise. A write that
+    // fails (a full disk, a folder that cannot be written) leaves the previous copy as it was and
+    // emits failed() with the reason (once, until the reason changes); the next success emits
+    // recovered().
     void saveNow();
+    // The reason of the last failed autosave, empty after a success.
+    QString lastError() const { return m_lastError; }
+
+signals:
+    void failed(const QString &message);
+    void recovered();
 
 private:
     Document *m_document;
     QTimer *m_timer;
+    QString m_lastError;
 };
 
 } // namespace skytrace
