@@ -54,7 +54,7 @@ AlignmentSettings searchAlignment(const AlignmentSettings &alignment, double off
 }
 
 // Per estimate, its horizontal error at `offsetS` (NaN where it is unpaired).
-std::vector<double> errorsAt(const std::vector<LocalSample> &truth, const std::vector<LocalSample> &estimates,
+std::vector<double> errorsAt(const TruthSeries &truth, const std::vector<LocalSample> &estimates,
     const AlignmentSettings &alignment, double offsetS)
 {
     std::vector<double> errors(estimates.size(), OffsetEstimate::kNaN);
@@ -94,7 +94,7 @@ OffsetEstimate noOptimum(OffsetEstimate e, const QString &reason)
 
 } // namespace
 
-double pairingObjective(const std::vector<LocalSample> &truth, const std::vector<LocalSample> &estimates,
+double pairingObjective(const TruthSeries &truth, const std::vector<LocalSample> &estimates,
     const AlignmentSettings &alignment, double offsetS, OffsetObjective objective, int minPairs, int *pairs,
     double trimFactor)
 {
@@ -110,7 +110,7 @@ double pairingObjective(const std::vector<LocalSample> &truth, const std::vector
     return objectiveInPlace(errors, objective, trimFactor);
 }
 
-OffsetEstimate estimateClockOffset(const std::vector<LocalSample> &truth,
+OffsetEstimate estimateClockOffset(const TruthSeries &truth,
     const std::vector<LocalSample> &estimates, const AlignmentSettings &alignment,
     const OffsetSearchSettings &settings)
 {

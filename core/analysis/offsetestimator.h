@@ -65,11 +65,11 @@ struct OffsetEstimate
 
 // The objective over the horizontal errors of the pairs at `offsetS` (NaN with fewer than minPairs
 // pairs).
-double pairingObjective(const std::vector<LocalSample> &truth, const std::vector<LocalSample> &estimates,
+double pairingObjective(const TruthSeries &truth, const std::vector<LocalSample> &estimates,
     const AlignmentSettings &alignment, double offsetS, OffsetObjective objective, int minPairs,
     int *pairs = nullptr, double trimFactor = 3.0);
 
-OffsetEstimate estimateClockOffset(const std::vector<LocalSample> &truth,
+OffsetEstimate estimateClockOffset(const TruthSeries &truth,
     const std::vector<LocalSample> &estimates, const AlignmentSettings &alignment,
     const OffsetSearchSettings &settings = {});
 

@@ -38,33 +38,36 @@ Expected<PreparedData> prepareData(const Experiment &experiment, const Project &
     data.frame = std::make_shared<const LocalFrame>(std::move(frame).value());
     data.t0 = experiment.truth.fixes.front().t;
 
-    const auto convert = [&](const Track &track, std::vector<LocalSample> &out) {
-        const int n = int(track.fixes.size());
-        std::vector<double> a(static_cast<std::size_t>(n));
-        std::vector<double> b(static_cast<std::size_t>(n));
-        for (int i = 0; i < n; ++i) {
-            a[std::size_t(i)] = track.fixes[std::size_t(i)].lat;
-            b[std::size_t(i)] = track.fixes[std::size_t(i)].lon;
-        }
-        data.frame->toLocal(a.data(), b.data(), n);
-        out.resize(std::size_t(n));
-        for (int i = 0; i < n; ++i)
-            out[std::size_t(i)]
-                = { track.fixes[std::size_t(i)].t, Eigen::Vector2d(a[std::size_t(i)], b[std::size_t(i)]) };
-    };
-    convert(experiment.truth, data.truthLocal);
-    convert(experiment.estimates, data.estimatesLocal);
-
-    const std::size_t nTruth = data.truthLocal.size();
+    // The truth straight into its arrays, converted in place (no temporary copies: a long flight's
+    // truth is the largest thing in memory).
+    const std::vector<GeoFix> &truth = experiment.truth.fixes;
+    const std::size_t nTruth = truth.size();
     data.truthT.resize(nTruth);
     data.truthX.resize(nTruth);
     data.truthY.resize(nTruth);
     data.truthAlt.resize(nTruth);
+    data.truthTimes.resize(nTruth);
     for (std::size_t i = 0; i < nTruth; ++i) {
-        data.truthT[i] = data.toSeconds(data.truthLocal[i].t);
-        data.truthX[i] = data.truthLocal[i].p.x();
-        data.truthY[i] = data.truthLocal[i].p.y();
-        data.truthAlt[i] = experiment.truth.fixes[i].alt;
+        const GeoFix &f = truth[i];
+        data.truthTimes[i] = f.t;
+        data.truthT[i] = data.toSeconds(f.t);
+        data.truthX[i] = f.lat;
+        data.truthY[i] = f.lon;
+        data.truthAlt[i] = f.alt;
+    }
+    data.frame->toLocal(data.truthX.data(), data.truthY.data(), int(nTruth));
+
+    const std::vector<GeoFix> &estimates = experiment.estimates.fixes;
+    {
+        std::vector<double> a(estimates.size()), b(estimates.size());
+        for (std::size_t i = 0; i < estimates.size(); ++i) {
+            a[i] = estimates[i].lat;
+            b[i] = estimates[i].lon;
+        }
+        data.frame->toLocal(a.data(), b.data(), int(estimates.size()));
+        data.estimatesLocal.resize(estimates.size());
+        for (std::size_t i = 0; i < estimates.size(); ++i)
+            data.estimatesLocal[i] = { estimates[i].t, Eigen::Vector2d(a[i], b[i]) };
     }
     for (const Sensor &s : experiment.sensors) {
         data.sensorsLocal.push_back(data.frame->toLocal(s.lat, s.lon));
@@ -76,7 +79,7 @@ Expected<PreparedData> prepareData(const Experiment &experiment, const Project &
         OffsetSearchSettings search;
         search.searchS = alignment.searchS;
         OffsetEstimate estimate
-            = estimateClockOffset(data.truthLocal, data.estimatesLocal, alignment, search);
+            = estimateClockOffset(data.truthSeries(), data.estimatesLocal, alignment, search);
         if (!estimate.clear)
             return makeError(
                 QStringLiteral("\"alignment.offset_s\" is \"auto\" but the clock offset has no clear "
@@ -87,16 +90,16 @@ Expected<PreparedData> prepareData(const Experiment &experiment, const Project &
         data.offsetEstimate = std::move(estimate);
     }
     data.offsetS = alignment.offsetS;
-    data.alignment = alignEstimatesToTruth(data.truthLocal, data.estimatesLocal, alignment);
+    data.alignment = alignEstimatesToTruth(data.truthSeries(), data.estimatesLocal, alignment);
     if (data.alignment.pairs.empty() && !data.estimatesLocal.empty()) {
         const TimeNs offset = secondsToNs(alignment.offsetS);
         const TimeNs first = saturatingAdd(data.estimatesLocal.front().t, offset);
         const TimeNs last = saturatingAdd(data.estimatesLocal.back().t, offset);
-        const bool disjoint = last < data.truthLocal.front().t || first > data.truthLocal.back().t;
+        const bool disjoint = last < data.truthTimes.front() || first > data.truthTimes.back();
         const QString span
             = QStringLiteral("estimates span %1 – %2 UTC, truth spans %3 – %4 UTC")
-                  .arg(formatUtcMs(first), formatUtcMs(last), formatUtcMs(data.truthLocal.front().t),
-                      formatUtcMs(data.truthLocal.back().t));
+                  .arg(formatUtcMs(first), formatUtcMs(last), formatUtcMs(data.truthTimes.front()),
+                      formatUtcMs(data.truthTimes.back()));
         return makeError(disjoint
                 ? QStringLiteral("the estimates do not overlap the truth in time (%1); check the "
                                  "time zone or alignment.offset_s")

@@ -20,9 +20,10 @@ struct PreparedData
     std::shared_ptr<const LocalFrame> frame; // shared: results keep it for exporting back to WGS84
     TimeNs t0 = 0; // first kept truth sample
 
-    // Truth in the frame, structure of arrays (seconds from t0, metres) for cheap per-segment slices.
+    // Truth in the frame, structure of arrays (seconds from t0, metres) for cheap per-segment slices,
+    // and its exact UTC times for the pairing: 40 bytes a truth sample, the only copy in the frame.
     std::vector<double> truthT, truthX, truthY, truthAlt;
-    std::vector<LocalSample> truthLocal;
+    std::vector<TimeNs> truthTimes;
     std::vector<LocalSample> estimatesLocal;
     std::vector<Eigen::Vector2d> sensorsLocal;
     std::vector<QString> sensorNames;
@@ -32,6 +33,11 @@ struct PreparedData
     std::optional<OffsetEstimate> offsetEstimate; // set when alignment.offset_s is "auto"
 
     int truthCount() const { return int(truthT.size()); }
+    // The truth as the alignment and the offset estimator read it (a view of the vectors above).
+    TruthSeries truthSeries() const
+    {
+        return { truthTimes.data(), truthX.data(), truthY.data(), truthTimes.size() };
+    }
     int estimateCount() const { return int(estimatesLocal.size()); }
     double toSeconds(TimeNs t) const { return secondsBetween(t0, t); } // no int64 overflow
 };

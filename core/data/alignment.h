@@ -50,6 +50,39 @@ struct PairedPoint
     Eigen::Vector2d estimate;
 };
 
+// The truth as the alignment reads it: times (UTC ns) and local positions, structure of arrays.
+// PreparedData's own vectors are viewed without a copy (a long flight's truth is the largest thing
+// in memory: issue #14 asks for <= 100 bytes a truth row end to end); a vector of LocalSamples (tests,
+// simulations) is copied into the series.
+class TruthSeries
+{
+public:
+    TruthSeries() noexcept = default; // no truth
+    TruthSeries(const TimeNs *t, const double *x, const double *y, std::size_t n) noexcept
+        : m_t(t)
+        , m_x(x)
+        , m_y(y)
+        , m_n(n)
+    { }
+    TruthSeries(const std::vector<LocalSample> &samples); // NOLINT(google-explicit-constructor): a copy
+    TruthSeries(const TruthSeries &) = delete;
+    TruthSeries &operator=(const TruthSeries &) = delete;
+
+    std::size_t size() const noexcept { return m_n; }
+    bool empty() const noexcept { return m_n == 0; }
+    const TimeNs *times() const noexcept { return m_t; }
+    TimeNs t(std::size_t i) const noexcept { return m_t[i]; }
+    Eigen::Vector2d p(std::size_t i) const noexcept { return { m_x[i], m_y[i] }; }
+
+private:
+    std::vector<TimeNs> m_ownT;
+    std::vector<double> m_ownX, m_ownY;
+    const TimeNs *m_t = nullptr;
+    const double *m_x = nullptr;
+    const double *m_y = nullptr;
+    std::size_t m_n = 0;
+};
+
 struct AlignmentResult
 {
     std::vector<PairedPoint> pairs;
@@ -58,7 +91,7 @@ struct AlignmentResult
 };
 
 // Truth and estimates must each be sorted by time (the readers guarantee it).
-AlignmentResult alignEstimatesToTruth(const std::vector<LocalSample> &truth,
-    const std::vector<LocalSample> &estimates, const AlignmentSettings &settings);
+AlignmentResult alignEstimatesToTruth(
+    const TruthSeries &truth, const std::vector<LocalSample> &estimates, const AlignmentSettings &settings);
 
 } // namespace skytrace

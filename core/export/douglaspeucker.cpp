@@ -21,6 +21,8 @@ double squaredDistanceToSegment(double px, double py, double ax, double ay, doub
     return ex * ex + ey * ey;
 }
 
+constexpr int kMaxRun = 4096;
+
 } // namespace
 
 std::vector<int> douglasPeucker(const double *x, const double *y, int first, int last, double tolerance)
@@ -37,8 +39,15 @@ std::vector<int> douglasPeucker(const double *x, const double *y, int first, int
     }
     const double tolerance2 = tolerance * tolerance;
     std::vector<char> keep(std::size_t(n), 0);
-    keep.front() = keep.back() = 1;
-    std::vector<std::pair<int, int>> stack { { first, last - 1 } };
+    // Runs of at most kMaxRun points with shared, kept ends: a line that loops over itself (a
+    // racetrack flown for days) split far from balanced and made the plain algorithm quadratic (a
+    // 17.9 M-point truth did not finish in minutes); within runs the cost is bounded by the run length.
+    std::vector<std::pair<int, int>> stack;
+    for (int a = first; a < last - 1; a += kMaxRun - 1) {
+        const int b = std::min(a + kMaxRun - 1, last - 1);
+        keep[std::size_t(a - first)] = keep[std::size_t(b - first)] = 1;
+        stack.emplace_back(a, b);
+    }
     while (!stack.empty()) {
         const auto [a, b] = stack.back();
         stack.pop_back();

@@ -60,7 +60,7 @@ void BM_OffsetSearch_OneHour(benchmark::State &state)
     const AnalysisRun &run = racetrackHour();
     OffsetEstimate e;
     for (auto _ : state) {
-        e = estimateClockOffset(run.data.truthLocal, run.data.estimatesLocal, run.project.alignment);
+        e = estimateClockOffset(run.data.truthSeries(), run.data.estimatesLocal, run.project.alignment);
         benchmark::DoNotOptimize(e.offsetS);
     }
     state.counters["estimates"] = double(run.data.estimatesLocal.size());

@@ -397,7 +397,7 @@ void ParametersPanel::estimateClockOffset()
     OffsetSearchSettings search;
     search.searchS = alignment.searchS;
     const OffsetEstimate estimate
-        = skytrace::estimateClockOffset(run->data.truthLocal, run->data.estimatesLocal, alignment, search);
+        = skytrace::estimateClockOffset(run->data.truthSeries(), run->data.estimatesLocal, alignment, search);
     if (!estimate.clear) {
         emit message(tr("No clear clock offset: %1").arg(estimate.reason));
         return;
