@@ -8,10 +8,13 @@
 //     Jugel et al., VLDB 2014): with one column per pixel the rasterised line is the same as that of
 //     all samples, every extreme and every glitch included.
 //   - decimatePath: a planar path x(t), y(t) (the trajectory; monotonic in neither axis) on a grid of
-//     cells over the visible rectangle. A sample is kept when it leaves the cell of the last kept one;
-//     a stretch that only passes through cells the kept line already crossed (a racetrack flown for
-//     ten hours) is left out with a line break; outside the rectangle only the samples that enter or
-//     leave it are kept. Every sample lies within one cell diagonal of the line that is drawn.
+//     cells over the visible rectangle. Samples within half a cell of the line through their
+//     neighbours go first (Douglas–Peucker in cell units, in chunks of 2,048 samples); of the rest a
+//     sample is kept when it leaves the cell of the last kept one; a stretch that only passes through
+//     cells the kept line already crossed (a racetrack flown for ten hours) is left out with a line
+//     break; outside the rectangle only the samples that enter or leave it are kept. Every sample
+//     lies within half a cell plus one cell diagonal (≈ 1.9 cells; with half-pixel cells about one
+//     pixel) of the line that is drawn.
 // Both return indices into the input in input order, with kPolylineBreak where the line is broken
 // (a NaN sample, a time gap, or a left-out stretch); the caller writes NaN there. Pure functions of
 // their arguments (standard library only: the fuzz library globs core/util).

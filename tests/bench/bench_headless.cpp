@@ -5,7 +5,9 @@
 // Arguments: hours (1 or 10); the whole run also takes figures (0/1). The ten-hour cases run one
 // iteration each (seconds per iteration before the rework). Before the segment grid was paginated
 // (issue #13) BM_FigureSegments drew every panel on one page (at most 20 in tall); now it writes
-// every page of 24 panels.
+// every page of 24 panels. The figure benchmarks take a second argument, decimate (0/1): 0 hands
+// QCustomPlot every sample as before issue #13's decimation, 1 decimates to the output's resolution
+// (the default); BM_FigureTrajectory counts the truth points the plot holds.
 //   build/tests/bench/bench_headless --benchmark_filter=Tracks
 
 #include "benchflight.h"
@@ -14,6 +16,8 @@
 #include "export/trackexport.h"
 #include "figures/figureexporter.h"
 #include "headlessrunner.h"
+#include "plots/plotdecimation.h"
+#include "plots/qcpinclude.h"
 
 #include <QDir>
 #include <QTemporaryDir>
@@ -70,6 +74,11 @@ void BM_Tracks(benchmark::State &state)
     counters(state, f.run);
 }
 
+double resolution(const benchmark::State &state)
+{
+    return state.range(1) ? FigureExporter::kAutomaticResolution : 0.0;
+}
+
 // Every page of one figure in PNG + PDF + SVG, as exportAllFigures writes it.
 void figure(benchmark::State &state, FigureKind kind)
 {
@@ -77,12 +86,23 @@ void figure(benchmark::State &state, FigureKind kind)
     QTemporaryDir out;
     for (auto _ : state) {
         if (const Status s = FigureExporter::exportFigureFiles(kind, f.run, out.path(),
-                { FigureFormat::Png, FigureFormat::Pdf, FigureFormat::Svg }, QSizeF(7.16, 4.0), 300);
+                { FigureFormat::Png, FigureFormat::Pdf, FigureFormat::Svg }, QSizeF(7.16, 4.0), 300, nullptr,
+                resolution(state));
             !s)
             state.SkipWithError(qPrintable(s.error().toString()));
     }
     counters(state, f.run);
     state.counters["pages"] = FigureExporter::pageCount(kind, f.run);
+    if (kind == FigureKind::Trajectory) {
+        // The truth points the figure's plot holds (built at the figure's logical size).
+        QCustomPlot plot;
+        plot.resize(687, 384);
+        const double r = state.range(1) ? exportDecimationResolution(true, 300, true) : 0.0;
+        FigureExporter::renderFigure(kind, f.run, &plot, PlotStyle::printStyle(7.16), 0, r);
+        for (int i = 0; i < plot.plottableCount(); ++i)
+            if (plot.plottable(i)->objectName() == QLatin1String("truth"))
+                state.counters["truth_points"] = double(plot.plottable(i)->interface1D()->dataCount());
+    }
 }
 
 void BM_FigureTrajectory(benchmark::State &state) { figure(state, FigureKind::Trajectory); }
@@ -97,7 +117,8 @@ void BM_Figures(benchmark::State &state)
     QTemporaryDir out;
     const QStringList formats { QStringLiteral("png"), QStringLiteral("pdf"), QStringLiteral("svg") };
     for (auto _ : state) {
-        if (const Status s = FigureExporter::exportAllFigures(f.run, out.path(), formats, { 7.16, 4.0 }, 300);
+        if (const Status s = FigureExporter::exportAllFigures(
+                f.run, out.path(), formats, { 7.16, 4.0 }, 300, nullptr, nullptr, resolution(state));
             !s)
             state.SkipWithError(qPrintable(s.error().toString()));
     }
@@ -133,11 +154,16 @@ void hours(benchmark::internal::Benchmark *b) { b->ArgName("hours")->Unit(benchm
 } // namespace
 
 BENCHMARK(BM_Tracks)->Apply(hours)->Arg(1)->Arg(10);
-BENCHMARK(BM_FigureTrajectory)->Apply(hours)->Arg(1)->Arg(10);
-BENCHMARK(BM_FigureSpeed)->Apply(hours)->Arg(1)->Arg(10);
-BENCHMARK(BM_FigureCdf)->Apply(hours)->Arg(1)->Arg(10);
-BENCHMARK(BM_FigureSegments)->Apply(hours)->Arg(1)->Arg(10);
-BENCHMARK(BM_Figures)->Apply(hours)->Arg(1)->Arg(10);
+void hoursDecimate(benchmark::internal::Benchmark *b)
+{
+    b->ArgNames({ "hours", "decimate" })->Unit(benchmark::kMillisecond)->ArgsProduct({ { 1, 10 }, { 0, 1 } });
+}
+
+BENCHMARK(BM_FigureTrajectory)->Apply(hoursDecimate);
+BENCHMARK(BM_FigureSpeed)->Apply(hoursDecimate);
+BENCHMARK(BM_FigureCdf)->Apply(hoursDecimate);
+BENCHMARK(BM_FigureSegments)->Apply(hoursDecimate);
+BENCHMARK(BM_Figures)->Apply(hoursDecimate);
 BENCHMARK(BM_Headless)
     ->ArgNames({ "hours", "figures" })
     ->Unit(benchmark::kMillisecond)

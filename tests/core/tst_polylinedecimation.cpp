@@ -2,11 +2,11 @@
 // against brute force: decimateSeries keeps the first, last, lowest and highest sample of every
 // column (columns and extremes found here independently, per run between gaps), never joins across
 // a gap and stays within 4 samples a column; decimatePath leaves no sample inside the visible
-// rectangle farther than one cell diagonal from the line it draws, draws nothing farther than that
-// from the original path (the line is clipped right where the path leaves and re-enters), never
-// draws across a gap, keeps every vertex of a zig-zag coarser than a cell and collapses a racetrack
-// flown fifty times to about one lap; degenerate inputs (no, one or two samples, all NaN, constant,
-// an empty range or grid) give what is drawn without decimation.
+// rectangle farther than half a cell plus a cell diagonal from the line it draws, draws nothing farther than
+// that from the original path (the line is clipped right where the path leaves and re-enters), never draws
+// across a gap, keeps every vertex of a zig-zag coarser than a cell and collapses a racetrack flown fifty
+// times to about one lap; degenerate inputs (no, one or two samples, all NaN, constant, an empty range or
+// grid) give what is drawn without decimation.
 
 #include "util/polylinedecimation.h"
 
@@ -307,7 +307,8 @@ void TestPolylineDecimation::pathStaysWithinOneCell()
     checkWellFormed(kept, n);
     const auto segments = drawnSegments(kept);
     QVERIFY(!segments.empty());
-    const double tolerance = cell * std::sqrt(2.0) * (1 + 1e-9);
+    // Half a cell (the Douglas–Peucker step) plus a cell diagonal (the cell rule).
+    const double tolerance = cell * (0.5 + std::sqrt(2.0)) * (1 + 1e-9);
     const auto inside = [&](double a, double b) {
         return a >= grid.xLower && a <= grid.xUpper && b >= grid.yLower && b <= grid.yUpper;
     };
@@ -409,7 +410,7 @@ void TestPolylineDecimation::pathKeepsZigZagVertices()
 void TestPolylineDecimation::pathCollapsesRepeatedLaps()
 {
     // Fifty laps of a 2,000-sample circle of radius 100 cells, each exactly on the last: the covered
-    // cells leave about one lap (the first) and a few breaks.
+    // cells leave about one lap (the first, ~30 vertices after Douglas–Peucker) and a few breaks.
     std::vector<double> x, y;
     const int perLap = 2000;
     for (int i = 0; i < 50 * perLap; ++i) {
@@ -419,10 +420,12 @@ void TestPolylineDecimation::pathCollapsesRepeatedLaps()
     }
     PathGrid grid { -120, 120, -120, 120, 1.0, 1.0, true };
     const std::vector<std::size_t> kept = decimatePath(x, y, grid);
-    QVERIFY2(kept.size() < std::size_t(perLap), qPrintable(QString::number(kept.size())));
+    QVERIFY2(kept.size() < std::size_t(perLap / 10), qPrintable(QString::number(kept.size())));
     // Without skipping covered cells every lap is drawn again.
     grid.skipCoveredCells = false;
-    QVERIFY(decimatePath(x, y, grid).size() > std::size_t(40 * 600));
+    const std::size_t everyLap = decimatePath(x, y, grid).size();
+    QVERIFY2(
+        everyLap > 15 * kept.size(), qPrintable(QStringLiteral("%1 vs %2").arg(everyLap).arg(kept.size())));
 }
 
 void TestPolylineDecimation::pathDegenerateInputs()

@@ -2,6 +2,7 @@
 
 #include "export/atomicwrite.h"
 #include "plots/cdfplot.h"
+#include "plots/plotdecimation.h"
 #include "plots/segmentgridplot.h"
 #include "plots/speedplot.h"
 #include "plots/trajectoryplot.h"
@@ -43,18 +44,31 @@ int panelsOnPage(const AnalysisRun &run, int page)
     return std::clamp(all - page * kSegmentGridPanelsPerPage, 0, kSegmentGridPanelsPerPage);
 }
 
+// The decimation resolution for a set of formats (the figure is built once for all of them).
+double resolutionFor(const QList<FigureFormat> &formats, int dpi, double requested)
+{
+    if (requested >= 0)
+        return requested;
+    const bool png = formats.contains(FigureFormat::Png);
+    const bool vector = formats.contains(FigureFormat::Pdf) || formats.contains(FigureFormat::Svg);
+    return exportDecimationResolution(png, dpi, vector);
+}
+
 // Builds the figure at its final logical size and settles what depends on pixel sizes (equal scale,
-// which speed labels fit across their bands).
-void buildForExport(QCustomPlot *plot, FigureKind kind, const AnalysisRun &run, QSizeF inches, int page)
+// which speed labels fit across their bands), then decimates the long polylines for the final
+// ranges and axis rect sizes.
+void buildForExport(
+    QCustomPlot *plot, FigureKind kind, const AnalysisRun &run, QSizeF inches, int page, double resolution)
 {
     const QSize logical(std::max(1, int(std::lround(inches.width() * kLogicalDpi))),
         std::max(1, int(std::lround(inches.height() * kLogicalDpi))));
     plot->resize(logical);
     const PlotStyle style = PlotStyle::printStyle(inches.width());
-    FigureExporter::renderFigure(kind, run, plot, style, page);
+    FigureExporter::renderFigure(kind, run, plot, style, page, resolution);
     layOut(plot, logical);
     if (kind == FigureKind::Speed) {
-        FigureExporter::renderFigure(kind, run, plot, style); // now with the axis rect's real width
+        // Now with the axis rect's real width (labels and decimation).
+        FigureExporter::renderFigure(kind, run, plot, style, 0, resolution);
         layOut(plot, logical);
     }
     if (kind == FigureKind::Trajectory || kind == FigureKind::Segments) {
@@ -64,6 +78,21 @@ void buildForExport(QCustomPlot *plot, FigureKind kind, const AnalysisRun &run, 
                 applyEqualScale(rect);
             layOut(plot, logical);
         }
+    }
+    if (resolution <= 0)
+        return;
+    // The builders decimated for the ranges and sizes they knew (never coarser than the final ones);
+    // now for the final ones.
+    if (kind == FigureKind::Trajectory) {
+        TrajectoryPlotOptions options;
+        options.resolution = resolution;
+        decimateTrajectoryCurves(plot->axisRect(), run, options);
+    } else if (kind == FigureKind::Segments) {
+        decimateSegmentGridCurves(plot, run, resolution);
+    } else if (kind == FigureKind::Cdf) {
+        CdfPlotOptions options = cdfOptionsFor(run.project);
+        options.resolution = resolution;
+        decimateCdfCurves(plot, run, options);
     }
 }
 
@@ -198,22 +227,32 @@ Status writeRendered(const Expected<QByteArray> &data, FigureKind kind, const QS
 
 } // namespace
 
-void FigureExporter::renderFigure(
-    FigureKind kind, const AnalysisRun &run, QCustomPlot *plot, const PlotStyle &style, int page)
+void FigureExporter::renderFigure(FigureKind kind, const AnalysisRun &run, QCustomPlot *plot,
+    const PlotStyle &style, int page, double resolution)
 {
     plot->setBackground(Qt::white);
     switch (kind) {
-    case FigureKind::Trajectory:
-        buildTrajectoryPlot(plot, run, style);
+    case FigureKind::Trajectory: {
+        TrajectoryPlotOptions options;
+        options.resolution = resolution;
+        buildTrajectoryPlot(plot, run, style, options);
         break;
-    case FigureKind::Speed:
-        buildSpeedPlot(plot, run, style);
+    }
+    case FigureKind::Speed: {
+        SpeedPlotOptions options;
+        options.resolution = resolution;
+        buildSpeedPlot(plot, run, style, options);
         break;
-    case FigureKind::Cdf:
-        buildCdfPlot(plot, run, style, cdfOptionsFor(run.project));
+    }
+    case FigureKind::Cdf: {
+        CdfPlotOptions options = cdfOptionsFor(run.project);
+        options.resolution = resolution;
+        buildCdfPlot(plot, run, style, options);
         break;
+    }
     case FigureKind::Segments: {
         SegmentGridPlotOptions options;
+        options.resolution = resolution;
         options.columns = segmentGridColumnsFor(plot->width() / kLogicalDpi);
         options.firstPanel = page * kSegmentGridPanelsPerPage;
         options.maxPanels = kSegmentGridPanelsPerPage;
@@ -238,20 +277,20 @@ QString FigureExporter::fileName(FigureKind kind, FigureFormat format, int page)
     return stem + QLatin1Char('.') + figureFormatSuffix(format);
 }
 
-Expected<QByteArray> FigureExporter::renderFigureData(
-    FigureKind kind, const AnalysisRun &run, FigureFormat format, QSizeF sizeInches, int dpi, int page)
+Expected<QByteArray> FigureExporter::renderFigureData(FigureKind kind, const AnalysisRun &run,
+    FigureFormat format, QSizeF sizeInches, int dpi, int page, double resolution)
 {
     if (Status s = checkedSize(format, sizeInches, dpi); !s)
         return s.error();
     QCustomPlot plot;
-    buildForExport(&plot, kind, run, sizeInches, page);
+    buildForExport(&plot, kind, run, sizeInches, page, resolutionFor({ format }, dpi, resolution));
     return checkedRender(&plot, kind, run, format, sizeInches, dpi);
 }
 
 Status FigureExporter::exportFigure(FigureKind kind, const AnalysisRun &run, const QString &path,
-    FigureFormat format, QSizeF sizeInches, int dpi, int page)
+    FigureFormat format, QSizeF sizeInches, int dpi, int page, double resolution)
 {
-    return writeRendered(renderFigureData(kind, run, format, sizeInches, dpi, page), kind, path);
+    return writeRendered(renderFigureData(kind, run, format, sizeInches, dpi, page, resolution), kind, path);
 }
 
 QSizeF FigureExporter::figureSize(FigureKind kind, const AnalysisRun &run, QSizeF requested, int page)
@@ -266,7 +305,7 @@ QSizeF FigureExporter::figureSize(FigureKind kind, const AnalysisRun &run, QSize
 }
 
 Status FigureExporter::exportFigureFiles(FigureKind kind, const AnalysisRun &run, const QString &dir,
-    const QList<FigureFormat> &formats, QSizeF sizeInches, int dpi, QStringList *written)
+    const QList<FigureFormat> &formats, QSizeF sizeInches, int dpi, QStringList *written, double resolution)
 {
     const QDir out(dir);
     for (int page = 0; page < pageCount(kind, run); ++page) {
@@ -278,7 +317,7 @@ Status FigureExporter::exportFigureFiles(FigureKind kind, const AnalysisRun &run
                     out.absoluteFilePath(fileName(kind, format, page)));
         // Built once, rendered to every format.
         QCustomPlot plot;
-        buildForExport(&plot, kind, run, size, page);
+        buildForExport(&plot, kind, run, size, page, resolutionFor(formats, dpi, resolution));
         for (FigureFormat format : formats) {
             const QString name = fileName(kind, format, page);
             if (Status s = writeRendered(
@@ -294,7 +333,7 @@ Status FigureExporter::exportFigureFiles(FigureKind kind, const AnalysisRun &run
 
 Status FigureExporter::exportAllFigures(const AnalysisRun &run, const QString &dir,
     const QStringList &formats, QSizeF sizeInches, int dpi, QStringList *written,
-    QList<std::pair<FigureKind, double>> *msPerFigure)
+    QList<std::pair<FigureKind, double>> *msPerFigure, double resolution)
 {
     QList<FigureFormat> parsed;
     for (const QString &name : formats) {
@@ -312,7 +351,7 @@ Status FigureExporter::exportAllFigures(const AnalysisRun &run, const QString &d
             continue;
         QElapsedTimer timer;
         timer.start();
-        if (Status s = exportFigureFiles(kind, run, dir, parsed, sizeInches, dpi, written); !s)
+        if (Status s = exportFigureFiles(kind, run, dir, parsed, sizeInches, dpi, written, resolution); !s)
             return s;
         if (msPerFigure)
             msPerFigure->append({ kind, timer.nsecsElapsed() / 1e6 });

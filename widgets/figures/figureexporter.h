@@ -5,6 +5,8 @@
 // (PlotStyle::printStyle). Every file is written atomically: rendered into memory first, then
 // saved with writeFileAtomically, so a figure that fails to render leaves no file behind and the
 // call returns an Error naming the file. Used by the GUI export dialog and the headless run.
+// Long polylines are decimated to the finest resolution of the formats rendered (issue #13): half a
+// PNG pixel at its DPI, 4 samples a point for PDF and SVG (plots/plotdecimation.h).
 // Needs a QApplication (widgets); the headless run uses the offscreen platform.
 
 #include "analysis/analysisrun.h"
@@ -28,8 +30,10 @@ public:
     // Fills plot with figure `kind` (what the GUI preview shows; the views use the builders in
     // plots/ directly). Does not replot. page: for the segment grid, which panels
     // (kSegmentGridPanelsPerPage a page); the other figures have one page.
-    static void renderFigure(
-        FigureKind kind, const AnalysisRun &run, QCustomPlot *plot, const PlotStyle &style, int page = 0);
+    // resolution: decimation of the long polylines in samples per logical pixel
+    // (plots/plotdecimation.h), 0 = every sample.
+    static void renderFigure(FigureKind kind, const AnalysisRun &run, QCustomPlot *plot,
+        const PlotStyle &style, int page = 0, double resolution = 0);
 
     // Pages of a figure: the segment grid has one per kSegmentGridPanelsPerPage filtered segments
     // (at least one), the others one.
@@ -37,13 +41,18 @@ public:
     // The file name of a page: "segments.png" for the first, "segments-2.png", "segments-3.png", …
     static QString fileName(FigureKind kind, FigureFormat format, int page = 0);
 
+    // resolution (here and below): < 0 decimates the long polylines for the format(s) and DPI
+    // (automatic), 0 draws every sample, > 0 uses that many samples per logical pixel.
+    static constexpr double kAutomaticResolution = -1;
+
     // The file's bytes, or an Error. sizeInches must be positive; dpi 36…2400 (PNG only).
     static Expected<QByteArray> renderFigureData(FigureKind kind, const AnalysisRun &run, FigureFormat format,
-        QSizeF sizeInches, int dpi, int page = 0);
+        QSizeF sizeInches, int dpi, int page = 0, double resolution = kAutomaticResolution);
 
     // Renders and writes path atomically.
     static Status exportFigure(FigureKind kind, const AnalysisRun &run, const QString &path,
-        FigureFormat format, QSizeF sizeInches, int dpi, int page = 0);
+        FigureFormat format, QSizeF sizeInches, int dpi, int page = 0,
+        double resolution = kAutomaticResolution);
 
     // The size exportAllFigures uses for a kind: `requested` for all but the segment grid, which
     // keeps the width and takes the height the rows of that page need.
@@ -52,14 +61,16 @@ public:
     // Every page of one figure in every format into dir (fileName), each page built once and
     // rendered to each format; sizes from figureSize. Appends the written file names to *written.
     static Status exportFigureFiles(FigureKind kind, const AnalysisRun &run, const QString &dir,
-        const QList<FigureFormat> &formats, QSizeF sizeInches, int dpi, QStringList *written = nullptr);
+        const QList<FigureFormat> &formats, QSizeF sizeInches, int dpi, QStringList *written = nullptr,
+        double resolution = kAutomaticResolution);
 
     // All four figures (no cdf without paired estimates) in every format into dir with
     // exportFigureFiles; formats as on the command line ("png", "pdf", "svg"). Appends the written file
     // names to *written and, when given, the milliseconds each figure took to *msPerFigure.
     static Status exportAllFigures(const AnalysisRun &run, const QString &dir, const QStringList &formats,
         QSizeF sizeInches, int dpi, QStringList *written = nullptr,
-        QList<std::pair<FigureKind, double>> *msPerFigure = nullptr);
+        QList<std::pair<FigureKind, double>> *msPerFigure = nullptr,
+        double resolution = kAutomaticResolution);
 };
 
 } // namespace skytrace

@@ -1,5 +1,6 @@
 #include "plots/cdfplot.h"
 
+#include "plots/plotdecimation.h"
 #include "plots/plotlayout.h"
 
 #include "plots/qcpinclude.h"
@@ -11,25 +12,36 @@ namespace skytrace {
 
 namespace {
 
-// The empirical CDF as a left step function starting at (0, 0): F = f_i on [x_i, x_{i+1}).
-void setCdfData(QCPGraph *graph, const EmpiricalCdf &cdf, double xEnd)
+// The empirical CDF as a left step function starting at (0, 0): F = f_i on [x_i, x_{i+1}), decimated
+// to the graph's key range.
+int setCdfData(QCPGraph *graph, const EmpiricalCdf &cdf, double xEnd, const CdfPlotOptions &options)
 {
-    QVector<double> x, f;
-    x.reserve(qsizetype(cdf.x.size()) + 2);
-    f.reserve(qsizetype(cdf.x.size()) + 2);
+    std::vector<double> x, f;
+    x.reserve(cdf.x.size() + 2);
+    f.reserve(cdf.x.size() + 2);
     if (!cdf.x.empty()) {
         x.push_back(std::min(0.0, cdf.x.front()));
         f.push_back(0.0);
-        for (std::size_t i = 0; i < cdf.x.size(); ++i) {
-            x.push_back(cdf.x[i]);
-            f.push_back(cdf.f[i]);
-        }
+        x.insert(x.end(), cdf.x.begin(), cdf.x.end());
+        f.insert(f.end(), cdf.f.begin(), cdf.f.end());
         if (xEnd > x.back()) {
             x.push_back(xEnd);
             f.push_back(f.back());
         }
     }
-    graph->setData(x, f, true);
+    return setDecimatedSeries(graph, x, f, options.resolution, options.decimationMargin);
+}
+
+// Where the curves end on the right: the largest error of the four main CDFs (+3 %), or the option.
+double cdfXMax(const AnalysisResult &r, const CdfPlotOptions &options)
+{
+    if (options.maxErrorM > 0)
+        return options.maxErrorM;
+    double xMax = 1.0;
+    for (const EmpiricalCdf *c : { &r.cdfRfRaw, &r.cdfRfClean, &r.cdfEkfRaw, &r.cdfEkfClean })
+        if (!c->x.empty())
+            xMax = std::max(xMax, c->x.back());
+    return xMax * 1.03;
 }
 
 } // namespace
@@ -99,6 +111,17 @@ CdfPlotOptions cdfOptionsFor(const Project &project)
     return options;
 }
 
+int decimateCdfCurves(QCustomPlot *plot, const AnalysisRun &run, const CdfPlotOptions &options)
+{
+    const double xMax = cdfXMax(run.result, options);
+    int points = 0;
+    for (const CdfCurve &c : cdfCurves(run.result, options))
+        for (int i = 0; i < plot->graphCount(); ++i)
+            if (plot->graph(i)->objectName() == c.name)
+                points += setCdfData(plot->graph(i), *c.cdf, xMax, options);
+    return points;
+}
+
 void buildCdfPlot(
     QCustomPlot *plot, const AnalysisRun &run, const PlotStyle &style, const CdfPlotOptions &options)
 {
@@ -117,13 +140,14 @@ void buildCdfPlot(
     xa->setLabel(QStringLiteral("Error (m)"));
     ya->setLabel(QStringLiteral("Empirical CDF"));
 
-    double xMax = options.maxErrorM;
-    if (xMax <= 0) {
-        xMax = 1.0;
-        for (const EmpiricalCdf *c : { &r.cdfRfRaw, &r.cdfRfClean, &r.cdfEkfRaw, &r.cdfEkfClean })
-            if (!c->x.empty())
-                xMax = std::max(xMax, c->x.back());
-        xMax *= 1.03;
+    const double xMax = cdfXMax(r, options);
+    // The ranges first: the curves are decimated to them.
+    if (options.rescale) {
+        double upper = xMax;
+        if (options.focusOnClean && std::isfinite(r.maxErrorM) && r.maxErrorM > 0)
+            upper = std::min(xMax, 1.5 * r.maxErrorM);
+        xa->setRange(0, upper);
+        ya->setRange(0, 1.02);
     }
 
     for (const CdfCurve &c : curves) {
@@ -152,7 +176,7 @@ void buildCdfPlot(
         g->setPen(pen);
         g->setLineStyle(QCPGraph::lsStepLeft);
         g->setAntialiased(true);
-        setCdfData(g, *c.cdf, xMax);
+        setCdfData(g, *c.cdf, xMax, options);
         if (c.cdf->x.empty())
             g->removeFromLegend();
     }
@@ -180,13 +204,6 @@ void buildCdfPlot(
         label->setColor(QColor(0x55, 0x55, 0x55));
         label->setText(QStringLiteral("glitch threshold %1 m").arg(r.maxErrorM, 0, 'g', 4));
         label->setSelectable(false);
-    }
-    if (options.rescale) {
-        double upper = xMax;
-        if (options.focusOnClean && std::isfinite(r.maxErrorM) && r.maxErrorM > 0)
-            upper = std::min(xMax, 1.5 * r.maxErrorM);
-        xa->setRange(0, upper);
-        ya->setRange(0, 1.02);
     }
     rect->axis(QCPAxis::atTop)->setRange(xa->range());
     rect->axis(QCPAxis::atRight)->setRange(ya->range());

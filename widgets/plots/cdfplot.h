@@ -29,6 +29,10 @@ struct CdfPlotOptions
     // On a rescale, the x range ends at 1.5 × the threshold (the clean region, where the curves
     // differ) instead of the largest error; the curves still run to the largest error (zoom out).
     bool focusOnClean = false;
+    // The curves decimated (M4) to the error axis's resolution (plots/plotdecimation.h): samples per
+    // logical pixel, 0 = every point; margin: the range's size added on each side.
+    double resolution = 0;
+    double decimationMargin = 0;
 };
 
 // The variants the project enables: the smoother's curves with the smoother, the gated run with
@@ -51,6 +55,10 @@ std::vector<CdfCurve> cdfCurves(const AnalysisResult &result, const CdfPlotOptio
 // More curves than this put the legend above the plot (LegendPlacement::Top) instead of in its lower
 // right corner, where it would cover them.
 inline constexpr qsizetype kMaxInsetLegendEntries = 6;
+
+// Sets the curves of a plot built by buildCdfPlot with the same options again, decimated to the
+// error axis's current range (a view on each zoom). Returns the points set.
+int decimateCdfCurves(QCustomPlot *plot, const AnalysisRun &run, const CdfPlotOptions &options);
 
 void buildCdfPlot(
     QCustomPlot *plot, const AnalysisRun &run, const PlotStyle &style, const CdfPlotOptions &options = {});

@@ -13,6 +13,21 @@ namespace skytrace {
 
 namespace {
 
+const char kSegmentProperty[] = "skytraceSegment";
+
+// The options of a panel of the grid (what fillTrajectoryAxisRect and the re-decimation read).
+TrajectoryPlotOptions panelOptions(bool showEkf, bool showSensors, double resolution)
+{
+    TrajectoryPlotOptions panel;
+    panel.showEkfRaw = false;
+    panel.showEkfClean = showEkf;
+    panel.showSensors = showSensors;
+    panel.showStartEnd = false;
+    panel.showLegend = false;
+    panel.resolution = resolution;
+    return panel;
+}
+
 std::vector<int> gridSegments(const AnalysisResult &result)
 {
     std::vector<int> out;
@@ -23,6 +38,20 @@ std::vector<int> gridSegments(const AnalysisResult &result)
 }
 
 } // namespace
+
+int decimateSegmentGridCurves(QCustomPlot *plot, const AnalysisRun &run, double resolution)
+{
+    int points = 0;
+    TrajectoryPlotOptions panel = panelOptions(true, false, resolution);
+    for (QCPAxisRect *rect : plot->axisRects()) {
+        const QVariant segment = rect->property(kSegmentProperty);
+        if (!segment.isValid())
+            continue;
+        panel.segment = segment.toInt();
+        points += decimateTrajectoryCurves(rect, run, panel);
+    }
+    return points;
+}
 
 int segmentGridPanelCount(const AnalysisResult &result) { return int(gridSegments(result).size()); }
 
@@ -73,12 +102,7 @@ void buildSegmentGridPlot(
     grid->setColumnSpacing(style.print ? 2 : 6);
     grid->setRowSpacing(style.print ? 0 : 4);
 
-    TrajectoryPlotOptions panel;
-    panel.showEkfRaw = false;
-    panel.showEkfClean = options.showEkf;
-    panel.showSensors = options.showSensors;
-    panel.showStartEnd = false;
-    panel.showLegend = false;
+    TrajectoryPlotOptions panel = panelOptions(options.showEkf, options.showSensors, options.resolution);
     const QMargins margins = style.print ? QMargins(2, 1, 2, 1) : QMargins(4, 2, 4, 2);
 
     for (std::size_t n = 0; n < segs.size(); ++n) {
@@ -109,6 +133,7 @@ void buildSegmentGridPlot(
             axis->setTicker(ticker);
         }
         panel.segment = segs[n];
+        rect->setProperty(kSegmentProperty, segs[n]);
         fillTrajectoryAxisRect(plot, rect, run, style, panel);
     }
     plot->plotLayout()->addElement(0, 0, grid);

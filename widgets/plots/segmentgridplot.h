@@ -24,7 +24,12 @@ struct SegmentGridPlotOptions
     bool showSensors = false;
     int firstPanel = 0; // the first filtered segment shown
     int maxPanels = 0; // 0: all from firstPanel
+    double resolution = 0; // decimation of each panel's paths (TrajectoryPlotOptions::resolution)
 };
+
+// Decimates every panel's truth and EKF paths again for the panels' laid-out sizes (each panel's rect
+// carries its segment index in the property "skytraceSegment"). Returns the points set.
+int decimateSegmentGridCurves(QCustomPlot *plot, const AnalysisRun &run, double resolution);
 
 int segmentGridColumns(int segmentCount, int requested = 0);
 int segmentGridPanelCount(const AnalysisResult &result); // the filtered (not excluded) segments

@@ -1,5 +1,6 @@
 #include "plots/speedplot.h"
 
+#include "plots/plotdecimation.h"
 #include "plots/plotlayout.h"
 #include "plots/segmentcolors.h"
 
@@ -168,6 +169,15 @@ void addBandLegend(QCustomPlot *plot, QCPAxis *xa, QCPAxis *ya, const std::vecto
 
 } // namespace
 
+int decimateSpeedCurve(QCustomPlot *plot, const AnalysisRun &run, const SpeedPlotOptions &options)
+{
+    for (int i = 0; i < plot->graphCount(); ++i)
+        if (plot->graph(i)->objectName() == QLatin1String("speed"))
+            return setDecimatedSeries(plot->graph(i), run.data.truthT, truthSpeed(run.data),
+                options.resolution, options.decimationMargin);
+    return -1;
+}
+
 void buildSpeedPlot(
     QCustomPlot *plot, const AnalysisRun &run, const PlotStyle &style, const SpeedPlotOptions &options)
 {
@@ -187,19 +197,14 @@ void buildSpeedPlot(
 
     const PreparedData &data = run.data;
     const std::vector<double> speed = truthSpeed(data);
-    QVector<double> t(qsizetype(speed.size())), v(qsizetype(speed.size()));
     double vmax = 0;
-    for (std::size_t i = 0; i < speed.size(); ++i) {
-        t[qsizetype(i)] = data.truthT[i];
-        v[qsizetype(i)] = speed[i];
-        if (std::isfinite(speed[i]))
-            vmax = std::max(vmax, speed[i]);
-    }
+    for (const double v : speed)
+        if (std::isfinite(v))
+            vmax = std::max(vmax, v);
     QCPGraph *graph = plot->addGraph(xa, ya);
     graph->setObjectName(QStringLiteral("speed"));
     graph->setName(QStringLiteral("GPS speed"));
     graph->setPen(QPen(style.truthColor, style.lineWidth * 0.8));
-    graph->setData(t, v, true);
     graph->setAntialiased(true);
     if (options.showBands)
         addBandLegend(plot, xa, ya, run.result.segments);
@@ -210,6 +215,8 @@ void buildSpeedPlot(
     const double t1 = data.truthT.empty() ? 1.0 : data.truthT.back();
     if (options.rescale)
         xa->setRange(t0, std::max(t1, t0 + 1.0));
+    // The data once the time range is known: decimated to it.
+    setDecimatedSeries(graph, data.truthT, speed, options.resolution, options.decimationMargin);
 
     if (!plot->layer(QStringLiteral("bands")))
         plot->addLayer(QStringLiteral("bands"), plot->layer(QStringLiteral("grid")), QCustomPlot::limBelow);

@@ -25,10 +25,19 @@ struct SpeedPlotOptions
     // "immCA", "immCT". Drawn only if the run has them (filter.imm enabled).
     bool showImm = true;
     bool rescale = true;
+    // The speed curve decimated (M4) to the time axis's resolution (plots/plotdecimation.h): samples
+    // per logical pixel, 0 = every sample; margin: the range's size added on each side.
+    double resolution = 0;
+    double decimationMargin = 0;
 };
 
 // Truth speed per truth sample by central differences (m/s), same length as data.truthT.
 std::vector<double> truthSpeed(const PreparedData &data);
+
+// Sets the "speed" graph of a plot built by buildSpeedPlot again, decimated to the time axis's
+// current range and the axis rect's width (a view on each zoom). Returns the points set, -1 if the
+// plot has no speed graph.
+int decimateSpeedCurve(QCustomPlot *plot, const AnalysisRun &run, const SpeedPlotOptions &options);
 
 void buildSpeedPlot(
     QCustomPlot *plot, const AnalysisRun &run, const PlotStyle &style, const SpeedPlotOptions &options = {});

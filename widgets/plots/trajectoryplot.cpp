@@ -1,6 +1,7 @@
 #include "plots/trajectoryplot.h"
 
 #include "plots/basemaplayer.h"
+#include "plots/plotdecimation.h"
 #include "plots/plotlayout.h"
 
 #include "data/track.h"
@@ -10,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <span>
 #include <utility>
 
 namespace skytrace {
@@ -132,7 +134,80 @@ XY collectEkf(const AnalysisResult &result, const TrajectoryPlotOptions &options
     return xy;
 }
 
+constexpr double kTruthMaxStepS = 2.0; // a dropout of more than 2 s in the GPS log is a gap
+
+QCPCurve *findCurve(QCPAxisRect *rect, const QString &name)
+{
+    for (QCPAbstractPlottable *p : rect->plottables())
+        if (p->objectName() == name)
+            return qobject_cast<QCPCurve *>(p);
+    return nullptr;
+}
+
+// The clean RF markers inside the axes' ranges widened by the margin and by a marker's size.
+XY visibleMarkers(const XY &xy, QCPAxisRect *rect, double margin, double markerPx)
+{
+    const QCPRange xr = rect->axis(QCPAxis::atBottom)->range();
+    const QCPRange yr = rect->axis(QCPAxis::atLeft)->range();
+    const QSizeF px = decimationPixels(rect);
+    const double mx = margin * xr.size() + markerPx * xr.size() / px.width();
+    const double my = margin * yr.size() + markerPx * yr.size() / px.height();
+    XY out;
+    for (int i = 0; i < xy.x.size(); ++i)
+        if (xy.x[i] >= xr.lower - mx && xy.x[i] <= xr.upper + mx && xy.y[i] >= yr.lower - my
+            && xy.y[i] <= yr.upper + my)
+            out.add(xy.x[i], xy.y[i]);
+    return out;
+}
+
+// The RF and EKF curves of the rect, decimated to its ranges (options.resolution > 0). Returns the
+// points set.
+int decimateEstimates(
+    QCPAxisRect *rect, const AnalysisRun &run, const TrajectoryPlotOptions &options, bool rf)
+{
+    int points = 0;
+    for (const bool raw : { true, false }) {
+        if (QCPCurve *c = findCurve(rect, raw ? QStringLiteral("ekfRaw") : QStringLiteral("ekfClean"))) {
+            const XY xy = collectEkf(run.result, options, raw);
+            points += setDecimatedPath(c, std::span<const double>(xy.x.constData(), std::size_t(xy.x.size())),
+                std::span<const double>(xy.y.constData(), std::size_t(xy.y.size())), {}, 0.0,
+                options.resolution, options.decimationMargin);
+        }
+    }
+    if (QCPCurve *c = rf ? findCurve(rect, QStringLiteral("rfClean")) : nullptr) {
+        XY clean, glitch;
+        collectRf(run.result, options, clean, glitch);
+        const XY shown = options.resolution > 0
+            ? visibleMarkers(clean, rect, options.decimationMargin, c->scatterStyle().size())
+            : clean;
+        setCurveData(c, shown);
+        points += int(shown.x.size());
+    }
+    return points;
+}
+
 } // namespace
+
+int decimateTrajectoryCurves(QCPAxisRect *rect, const AnalysisRun &run, const TrajectoryPlotOptions &options)
+{
+    int points = 0;
+    if (QCPCurve *truth = findCurve(rect, QStringLiteral("truth"))) {
+        const PreparedData &data = run.data;
+        const SegmentResult *segment
+            = options.segment >= 0 && options.segment < int(run.result.segments.size())
+            ? &run.result.segments[std::size_t(options.segment)]
+            : nullptr;
+        const std::pair<int, int> shown = shownTruth(data, segment);
+        const auto part = [shown](const std::vector<double> &v) {
+            return std::span<const double>(
+                v.data() + shown.first, std::size_t(std::max(0, shown.second - shown.first)));
+        };
+        points += setDecimatedPath(truth, part(data.truthX), part(data.truthY), part(data.truthT),
+            kTruthMaxStepS, options.resolution, options.decimationMargin);
+    }
+    // Without decimation the estimates hold every point already (fillTrajectoryAxisRect).
+    return points + (options.resolution > 0 ? decimateEstimates(rect, run, options, true) : 0);
+}
 
 void applyEqualScale(QCPAxisRect *rect)
 {
@@ -175,19 +250,11 @@ void fillTrajectoryAxisRect(QCustomPlot *plot, QCPAxisRect *rect, const Analysis
     };
 
     if (options.showTruth) {
-        XY xy;
-        xy.x.reserve(truthEnd - truthBegin);
-        xy.y.reserve(truthEnd - truthBegin);
-        for (int i = truthBegin; i < truthEnd; ++i) {
-            // A dropout of more than 2 s in the GPS log is a gap, not a straight flight.
-            if (i > 0 && data.truthT[std::size_t(i)] - data.truthT[std::size_t(i - 1)] > 2.0)
-                xy.gap();
-            xy.add(data.truthX[std::size_t(i)], data.truthY[std::size_t(i)]);
-            grow(xy.x.back(), xy.y.back());
-        }
+        // Only the bounds here: the data is set, decimated, once the ranges are known (below).
+        for (int i = truthBegin; i < truthEnd; ++i)
+            grow(data.truthX[std::size_t(i)], data.truthY[std::size_t(i)]);
         QCPCurve *truth = addCurve(rect, QStringLiteral("truth"), QStringLiteral("GPS truth"));
         truth->setPen(QPen(style.truthColor, style.thinWidth));
-        setCurveData(truth, xy);
     }
 
     if (options.showRf) {
@@ -275,6 +342,7 @@ void fillTrajectoryAxisRect(QCustomPlot *plot, QCPAxisRect *rect, const Analysis
     }
     rect->axis(QCPAxis::atTop)->setRange(xa->range());
     rect->axis(QCPAxis::atRight)->setRange(ya->range());
+    decimateTrajectoryCurves(rect, run, options);
 }
 
 bool refillTrajectoryEstimates(
@@ -307,6 +375,8 @@ bool refillTrajectoryEstimates(
         setCurveData(ekfRaw, collectEkf(run.result, options, true));
     if (ekfClean)
         setCurveData(ekfClean, collectEkf(run.result, options, false));
+    if (options.resolution > 0)
+        decimateEstimates(plot->axisRect(), run, options, rf && refillRf);
     return true;
 }
 

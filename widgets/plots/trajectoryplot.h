@@ -29,6 +29,11 @@ struct TrajectoryPlotOptions
     bool rescale = true; // false keeps the current axis ranges (live reruns keep the zoom)
     double glitchThresholdM = -1; // < 0: the run's max_error_m
     int segment = -1; // >= 0: only this segment's time span (the grid panels)
+    // Decimation of the truth and EKF paths to the axis rect's resolution (plots/plotdecimation.h):
+    // samples per logical pixel, 0 = every sample. With decimation the clean RF markers outside the
+    // visible range (plus the margin) are left out too; glitch markers are always all drawn.
+    double resolution = 0;
+    double decimationMargin = 0; // the ranges' size added on each side (views pan into it)
 };
 
 void buildTrajectoryPlot(QCustomPlot *plot, const AnalysisRun &run, const PlotStyle &style,
@@ -42,6 +47,13 @@ void fillTrajectoryAxisRect(QCustomPlot *plot, QCPAxisRect *rect, const Analysis
 // Equal scale: widens the x or y range so one metre is as long on both axes for the rect's current
 // pixel size. Call after the layout has a size (the builders do it; views call it on resize).
 void applyEqualScale(QCPAxisRect *rect);
+
+// Sets the truth, EKF and clean RF curves of a rect filled by fillTrajectoryAxisRect (found by their
+// objectNames among the rect's plottables) again, decimated to the rect's current ranges and pixel
+// size at options.resolution: what an exported figure does once laid out and a view on each zoom.
+// Returns the number of points set (resolution 0: sets the whole truth only, the estimates hold
+// every point already).
+int decimateTrajectoryCurves(QCPAxisRect *rect, const AnalysisRun &run, const TrajectoryPlotOptions &options);
 
 // Replaces the data of the RF and EKF curves of a plot built by buildTrajectoryPlot with those of run,
 // leaving every other series, the legend and the ranges as they are (a rerun that changed only the

@@ -2,9 +2,11 @@
 
 #include "document/document.h"
 #include "plots/cdfplot.h"
+#include "plots/plotdecimation.h"
 #include "plots/plotlayout.h"
 #include "views/legendtoggle.h"
 #include "views/plotnavigation.h"
+#include "views/plotredecimation.h"
 #include "views/pointtooltip.h"
 
 #include "views/customplot.h"
@@ -40,6 +42,12 @@ CdfView::CdfView(Document *document, QWidget *parent)
                             "the clean region up to 1.5 × the glitch threshold (zoom out for the rest)"));
     m_plot->installEventFilter(this);
     m_navigation = new PlotNavigation(m_plot, Qt::Horizontal, [this] { rebuild(true); });
+    m_redecimation = new PlotRedecimation(m_plot, [this] {
+        if (const auto run = m_document->run(); run && run->result.paired > 0 && !m_firstBuild) {
+            decimateCdfCurves(m_plot, *run, plotOptions(*run, false));
+            m_plot->replot(QCustomPlot::rpQueuedReplot);
+        }
+    });
     // A legend above the plot (many curves) takes as many columns as the new width holds.
     connect(m_plot, &QCustomPlot::afterLayout, this, [this] {
         if (m_plot->axisRectCount() == 1 && m_plot->plotLayout()->rowCount() > 1
@@ -61,6 +69,16 @@ CdfView::CdfView(Document *document, QWidget *parent)
 }
 
 void CdfView::refresh() { rebuild(m_firstBuild); }
+
+CdfPlotOptions CdfView::plotOptions(const AnalysisRun &run, bool rescale) const
+{
+    CdfPlotOptions options = cdfOptionsFor(run.project);
+    options.rescale = rescale; // a rerun keeps the user's zoom
+    options.focusOnClean = !m_logScale->isChecked(); // log-x shows the whole range anyway
+    options.resolution = screenDecimationResolution(m_plot);
+    options.decimationMargin = 0.5; // a pan shows the curves at once, the re-decimation their detail
+    return options;
+}
 
 void CdfView::rebuild(bool rescale)
 {
@@ -86,9 +104,7 @@ void CdfView::rebuild(bool rescale)
         m_plot->replot();
         return;
     }
-    CdfPlotOptions options = cdfOptionsFor(run->project);
-    options.rescale = rescale; // a rerun keeps the user's zoom
-    options.focusOnClean = !m_logScale->isChecked(); // log-x shows the whole range anyway
+    const CdfPlotOptions options = plotOptions(*run, rescale);
     buildCdfPlot(m_plot, *run, PlotStyle::screen(), options);
     m_legendToggle->apply();
     m_navigation->apply();
@@ -109,6 +125,9 @@ void CdfView::rebuild(bool rescale)
     } else {
         m_plot->xAxis->setScaleType(QCPAxis::stLinear);
     }
+    // The scale may have changed since the build decimated the curves.
+    decimateCdfCurves(m_plot, *run, options);
+    m_redecimation->attach();
     auto *line = new QCPItemStraightLine(m_plot);
     line->setObjectName(kPointItem);
     line->setPen(QPen(QColor(0x00, 0x60, 0xff), 1.5, Qt::DashLine));
@@ -147,15 +166,27 @@ QString CdfView::toolTipAt(const QPoint &pos) const
         return {};
     const double x = m_plot->xAxis->pixelToCoord(pos.x());
     QString html = tr("<b>Error %1 m</b><table>").arg(x, 0, 'f', 1);
+    const std::vector<CdfCurve> curves
+        = cdfCurves(m_document->run()->result, plotOptions(*m_document->run(), false));
     for (int i = 0; i < m_plot->graphCount(); ++i) {
         const QCPGraph *graph = m_plot->graph(i);
         if (!graph->visible() || graph->data()->isEmpty() || graph->name().isEmpty())
             continue;
-        // The curves are left step functions: F at x is the value of the last sample at or before x.
-        const auto data = graph->data();
-        auto it = std::upper_bound(data->constBegin(), data->constEnd(), x,
-            [](double key, const QCPGraphData &d) { return key < d.key; });
-        const double f = it == data->constBegin() ? 0.0 : std::prev(it)->value;
+        // The curves are left step functions: F at x is the value of the last sample at or before x,
+        // read from the run's CDF (the graph holds it decimated to the pixels).
+        const auto curve = std::find_if(
+            curves.begin(), curves.end(), [&](const CdfCurve &c) { return c.name == graph->objectName(); });
+        double f = 0.0;
+        if (curve != curves.end()) {
+            const auto &cx = curve->cdf->x;
+            const auto it = std::upper_bound(cx.begin(), cx.end(), x);
+            f = it == cx.begin() ? 0.0 : curve->cdf->f[std::size_t(it - cx.begin()) - 1];
+        } else {
+            const auto data = graph->data();
+            auto it = std::upper_bound(data->constBegin(), data->constEnd(), x,
+                [](double key, const QCPGraphData &d) { return key < d.key; });
+            f = it == data->constBegin() ? 0.0 : std::prev(it)->value;
+        }
         html += QStringLiteral("<tr><td>%1</td><td align=\"right\">F = %2</td></tr>")
                     .arg(graph->name().toHtmlEscaped())
                     .arg(f, 0, 'f', 3);

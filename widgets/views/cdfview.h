@@ -18,6 +18,9 @@ namespace skytrace {
 class Document;
 class LegendToggle;
 class PlotNavigation;
+class PlotRedecimation;
+struct AnalysisRun;
+struct CdfPlotOptions;
 
 class CdfView : public QWidget
 {
@@ -29,6 +32,8 @@ public:
     QCustomPlot *plot() const { return m_plot; }
     QAction *logScaleAction() const { return m_logScale; }
     PlotNavigation *navigation() const { return m_navigation; }
+    // Re-decimates the curves for the visible error range after each zoom or resize (issue #13).
+    PlotRedecimation *redecimation() const { return m_redecimation; }
     void refresh();
     // The message shown instead of the curves when there is nothing to compare (no paired
     // estimates), empty while curves are drawn.
@@ -43,6 +48,7 @@ protected:
 
 private:
     void rebuild(bool rescale);
+    CdfPlotOptions plotOptions(const AnalysisRun &run, bool rescale) const;
     void updateHighlights(bool replot = true);
 
     Document *m_document;
@@ -50,6 +56,7 @@ private:
     QAction *m_logScale;
     QString m_emptyText;
     PlotNavigation *m_navigation;
+    PlotRedecimation *m_redecimation;
     LegendToggle *m_legendToggle;
     bool m_firstBuild = true;
 };

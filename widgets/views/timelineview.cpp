@@ -7,10 +7,12 @@
 #include "document/removesegmentcommand.h"
 #include "document/renumbersegmentscommand.h"
 #include "document/splitsegmentcommand.h"
+#include "plots/plotdecimation.h"
 #include "plots/plotlayout.h"
 #include "plots/speedplot.h"
 #include "tracking/modelregistry.h"
 #include "views/plotnavigation.h"
+#include "views/plotredecimation.h"
 #include "views/pointtooltip.h"
 
 #include "views/customplot.h"
@@ -41,6 +43,7 @@ TimelineView::TimelineView(Document *document, QWidget *parent)
     , m_document(document)
     , m_plot(new QCustomPlot(this))
     , m_navigation(nullptr)
+    , m_redecimation(nullptr)
 {
     auto *layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
@@ -57,6 +60,12 @@ TimelineView::TimelineView(Document *document, QWidget *parent)
     m_navigation = new PlotNavigation(m_plot, Qt::Horizontal, [this] {
         if (m_document->run())
             rebuild(true);
+    });
+    m_redecimation = new PlotRedecimation(m_plot, [this] {
+        if (const auto run = m_document->run(); run && !m_firstBuild) {
+            decimateSpeedCurve(m_plot, *run, plotOptions());
+            m_plot->replot(QCustomPlot::rpQueuedReplot);
+        }
     });
     // The band legend above the plot takes as many columns as the new width holds.
     connect(m_plot, &QCustomPlot::afterLayout, this, [this] {
@@ -135,10 +144,11 @@ void TimelineView::rebuild(bool rescale)
     const auto run = m_document->run();
     if (!run)
         return;
-    SpeedPlotOptions options;
+    SpeedPlotOptions options = plotOptions();
     options.rescale = rescale;
     buildSpeedPlot(m_plot, *run, PlotStyle::screen(), options);
     m_navigation->apply();
+    m_redecimation->attach();
     addHighlights();
     m_firstBuild = false;
     m_shownRun = run;
@@ -146,6 +156,14 @@ void TimelineView::rebuild(bool rescale)
     m_shownRangeLower = m_plot->xAxis->range().lower;
     m_shownRangeUpper = m_plot->xAxis->range().upper;
     m_plot->replot();
+}
+
+SpeedPlotOptions TimelineView::plotOptions() const
+{
+    SpeedPlotOptions options;
+    options.resolution = screenDecimationResolution(m_plot);
+    options.decimationMargin = 0.5; // a pan shows the curve at once, the re-decimation its detail
+    return options;
 }
 
 void TimelineView::addHighlights()

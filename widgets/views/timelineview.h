@@ -12,7 +12,8 @@
 //   - context menu: model CV/CA/CT, exclude, split, merge with next, delete, renumber;
 //   - drag on empty space selects a time span (linked);
 //   - zoom along time only (PlotNavigation): wheel, Ctrl+drag box, Shift+drag pans, Home or a
-//     double-click outside the segments shows the whole flight; the zoom survives reruns.
+//     double-click outside the segments shows the whole flight; the zoom survives reruns; the speed
+//     curve is decimated (M4) to the visible range again after each zoom (issue #13).
 // Owns its QCustomPlot; every edit goes through the document's undo stack.
 
 #include <QRect>
@@ -28,7 +29,9 @@ namespace skytrace {
 
 class Document;
 class PlotNavigation;
+class PlotRedecimation;
 struct AnalysisRun;
+struct SpeedPlotOptions;
 
 class TimelineView : public QWidget
 {
@@ -40,6 +43,8 @@ public:
     QCustomPlot *plot() const { return m_plot; }
     void refresh();
     PlotNavigation *navigation() const { return m_navigation; }
+    // Re-decimates the speed curve for the visible time range after each zoom or resize.
+    PlotRedecimation *redecimation() const { return m_redecimation; }
     // Splits the segment at t (one undo step) and reports it through message(); false if there is
     // no segment at t or a part would be shorter than the minimum.
     bool splitAt(double timeS);
@@ -71,6 +76,7 @@ private:
     };
 
     void rebuild(bool rescale);
+    SpeedPlotOptions plotOptions() const;
     bool showsSameAs(const AnalysisRun &run) const;
     void addHighlights();
     void updateHighlights(bool replot = true);
@@ -88,6 +94,7 @@ private:
     Document *m_document;
     QCustomPlot *m_plot;
     PlotNavigation *m_navigation;
+    PlotRedecimation *m_redecimation;
     bool m_firstBuild = true;
     // The run the plot was last built from and the geometry the labels were laid out for: a rerun
     // that changes neither (a q, r or model-noise edit) leaves the plot as it is.

@@ -3,12 +3,14 @@
 #include "document/document.h"
 #include "document/setbasemapcommand.h"
 #include "plots/basemaplayer.h"
+#include "plots/plotdecimation.h"
 #include "plots/plotlayout.h"
 #include "plots/segmentcolors.h"
 #include "plots/trajectoryplot.h"
 #include "views/legendtoggle.h"
 #include "views/messagebar.h"
 #include "views/plotnavigation.h"
+#include "views/plotredecimation.h"
 #include "views/pointtooltip.h"
 
 #include "views/customplot.h"
@@ -36,6 +38,9 @@ const QString kTopLayer = QStringLiteral("top");
 const QString kErrorVector = QStringLiteral("selection:errorVector");
 const QString kErrorLabel = QStringLiteral("selection:errorLabel");
 constexpr int kColourStride = 5;
+// The decimated paths reach half the visible ranges beyond each side: a pan shows them at once,
+// the re-decimation after it the detail.
+constexpr double kDecimationMargin = 0.5;
 const char kDefaultProperty[] = "skytraceDefault"; // a toggle's state for a newly opened experiment
 
 } // namespace
@@ -62,6 +67,7 @@ TrajectoryView::TrajectoryView(Document *document, QWidget *parent)
             fitAll();
     });
     m_navigation->setOccupiedAt([this](const QPoint &pos) { return nearestPoint(pos) >= 0; });
+    m_redecimation = new PlotRedecimation(m_plot, [this] { redecimate(); });
     // Equal scale for whatever size the layout gives the axis rect (resizes, docks moving): once
     // laid out, widen one range if needed and draw again with the corrected ticks.
     connect(m_plot, &QCustomPlot::afterLayout, this, [this] {
@@ -152,9 +158,7 @@ void TrajectoryView::refresh()
 {
     const auto run = m_document->run();
     if (run && !m_firstBuild && sameStaticContent(*run)) {
-        TrajectoryPlotOptions options;
-        options.showEkfRaw = m_showEkfRaw->isChecked();
-        options.showEkfClean = m_showEkfClean->isChecked();
+        const TrajectoryPlotOptions options = plotOptions();
         // Same static content means the same RF points and threshold: only the EKF changed.
         if (refillTrajectoryEstimates(m_plot, *run, options, false)) {
             m_shownRun = run;
@@ -199,14 +203,31 @@ bool TrajectoryView::sameStaticContent(const AnalysisRun &run) const
 
 void TrajectoryView::fitAll() { rebuild(true); }
 
+TrajectoryPlotOptions TrajectoryView::plotOptions() const
+{
+    TrajectoryPlotOptions options;
+    options.showEkfRaw = m_showEkfRaw->isChecked();
+    options.showEkfClean = m_showEkfClean->isChecked();
+    options.resolution = screenDecimationResolution(m_plot);
+    options.decimationMargin = kDecimationMargin;
+    return options;
+}
+
+void TrajectoryView::redecimate()
+{
+    const auto run = m_document->run();
+    if (!run || m_firstBuild || !m_plot->axisRect())
+        return;
+    decimateTrajectoryCurves(m_plot->axisRect(), *run, plotOptions());
+    m_plot->replot(QCustomPlot::rpQueuedReplot);
+}
+
 void TrajectoryView::rebuild(bool rescale)
 {
     const auto run = m_document->run();
     if (!run)
         return;
-    TrajectoryPlotOptions options;
-    options.showEkfRaw = m_showEkfRaw->isChecked();
-    options.showEkfClean = m_showEkfClean->isChecked();
+    TrajectoryPlotOptions options = plotOptions();
     options.rescale = rescale;
     buildTrajectoryPlot(m_plot, *run, PlotStyle::screen(), options);
     showBasemapProblem(*run);
@@ -228,6 +249,13 @@ void TrajectoryView::rebuild(bool rescale)
     if (rescale)
         applyEqualScale(m_plot->axisRect());
     m_firstBuild = false;
+    // Decimated for the ranges the build set; the equal scale (or the first layout) may widen them,
+    // and then the curves are decimated again.
+    m_redecimation->attach();
+    if (rescale) {
+        decimateTrajectoryCurves(m_plot->axisRect(), *run, options);
+        m_redecimation->markDecimated();
+    }
     m_plot->replot();
 }
 

@@ -6,8 +6,9 @@
 // coloured by segment, a click picks the nearest point, and the linked selection (point, time span)
 // is highlighted; hovering a point shows its errors, a click on a legend entry hides its layer. Owns its
 // QCustomPlot and its actions (toggles shown in the view's context menu); the toggles go back to their
-// defaults when another experiment is opened. Zoom gestures as in the other views (PlotNavigation): Home or a
-// double-click away from the points fits the trajectory.
+// defaults when another experiment is opened. The long paths are decimated to the view's pixels
+// (issue #13) and decimated again, for the visible ranges, after each zoom, pan or resize. Zoom gestures as
+// in the other views (PlotNavigation): Home or a double-click away from the points fits the trajectory.
 
 #include <QWidget>
 
@@ -22,7 +23,9 @@ class Document;
 class LegendToggle;
 class MessageBar;
 class PlotNavigation;
+class PlotRedecimation;
 struct AnalysisRun;
+struct TrajectoryPlotOptions;
 
 class TrajectoryView : public QWidget
 {
@@ -34,6 +37,8 @@ public:
     QCustomPlot *plot() const { return m_plot; }
     QList<QAction *> viewActions() const;
     PlotNavigation *navigation() const { return m_navigation; }
+    // Re-decimates the truth, EKF and RF curves for the visible ranges after each zoom or resize.
+    PlotRedecimation *redecimation() const { return m_redecimation; }
 
     // Rebuilds from the document's current run and replots now (the live rerun path).
     void refresh();
@@ -52,6 +57,8 @@ protected:
 
 private:
     void rebuild(bool rescale);
+    TrajectoryPlotOptions plotOptions() const;
+    void redecimate();
     bool sameStaticContent(const AnalysisRun &run) const;
     void addSegmentColouring(const AnalysisRun &run);
     void showBasemapProblem(const AnalysisRun &run);
@@ -63,6 +70,7 @@ private:
     Document *m_document;
     QCustomPlot *m_plot;
     PlotNavigation *m_navigation = nullptr;
+    PlotRedecimation *m_redecimation = nullptr;
     LegendToggle *m_legendToggle = nullptr;
     MessageBar *m_messageBar;
     QAction *m_showEkfRaw;
