@@ -44,14 +44,12 @@ int panelsOnPage(const AnalysisRun &run, int page)
     return std::clamp(all - page * kSegmentGridPanelsPerPage, 0, kSegmentGridPanelsPerPage);
 }
 
-// The decimation resolution for a set of formats (the figure is built once for all of them).
-double resolutionFor(const QList<FigureFormat> &formats, int dpi, double requested)
+// The decimation resolution: the finer of half a PNG pixel at dpi and 4 samples a point (PDF, SVG),
+// whatever formats are asked for, so that a file is the same whichever others are written with it
+// (the figure is built once for all of them).
+double resolutionFor(int dpi, double requested)
 {
-    if (requested >= 0)
-        return requested;
-    const bool png = formats.contains(FigureFormat::Png);
-    const bool vector = formats.contains(FigureFormat::Pdf) || formats.contains(FigureFormat::Svg);
-    return exportDecimationResolution(png, dpi, vector);
+    return requested >= 0 ? requested : exportDecimationResolution(true, dpi, true);
 }
 
 // Builds the figure at its final logical size and settles what depends on pixel sizes (equal scale,
@@ -283,7 +281,7 @@ Expected<QByteArray> FigureExporter::renderFigureData(FigureKind kind, const Ana
     if (Status s = checkedSize(format, sizeInches, dpi); !s)
         return s.error();
     QCustomPlot plot;
-    buildForExport(&plot, kind, run, sizeInches, page, resolutionFor({ format }, dpi, resolution));
+    buildForExport(&plot, kind, run, sizeInches, page, resolutionFor(dpi, resolution));
     return checkedRender(&plot, kind, run, format, sizeInches, dpi);
 }
 
@@ -317,7 +315,7 @@ Status FigureExporter::exportFigureFiles(FigureKind kind, const AnalysisRun &run
                     out.absoluteFilePath(fileName(kind, format, page)));
         // Built once, rendered to every format.
         QCustomPlot plot;
-        buildForExport(&plot, kind, run, size, page, resolutionFor(formats, dpi, resolution));
+        buildForExport(&plot, kind, run, size, page, resolutionFor(dpi, resolution));
         for (FigureFormat format : formats) {
             const QString name = fileName(kind, format, page);
             if (Status s = writeRendered(

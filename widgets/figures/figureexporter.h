@@ -5,8 +5,8 @@
 // (PlotStyle::printStyle). Every file is written atomically: rendered into memory first, then
 // saved with writeFileAtomically, so a figure that fails to render leaves no file behind and the
 // call returns an Error naming the file. Used by the GUI export dialog and the headless run.
-// Long polylines are decimated to the finest resolution of the formats rendered (issue #13): half a
-// PNG pixel at its DPI, 4 samples a point for PDF and SVG (plots/plotdecimation.h).
+// Long polylines are decimated (issue #13, plots/plotdecimation.h) to the finer of half a PNG pixel
+// at the DPI and 4 samples a point (PDF, SVG), whichever formats are written.
 // Needs a QApplication (widgets); the headless run uses the offscreen platform.
 
 #include "analysis/analysisrun.h"
