@@ -136,7 +136,10 @@ void TestDecimatedPlots::figuresLookTheSame()
         return QImage(path).convertToFormat(QImage::Format_RGB32);
     };
     const QString stem = QStringLiteral("%1-%2").arg(figureKindName(kind)).arg(dpi);
-    const QImage full = render(stem + QStringLiteral("-full.png"), 0);
+    // The reference draws every sample exactly: 1,000 samples a logical pixel keep every one (and
+    // turn off QCustomPlot's own adaptive sampling of the graphs, which resolution 0 leaves on, as
+    // before issue #13; it merges samples per 96-dpi logical pixel).
+    const QImage full = render(stem + QStringLiteral("-full.png"), 1000.0);
     const QImage decimated
         = render(stem + QStringLiteral("-decimated.png"), FigureExporter::kAutomaticResolution);
     QVERIFY(!full.isNull() && !decimated.isNull());
@@ -148,6 +151,14 @@ void TestDecimatedPlots::figuresLookTheSame()
     // At most 0.1 % (the dashed CDF curves' dash phase moves a little where the steps are merged).
     QVERIFY2(unmatched <= pixels / 1000, qPrintable(QString::number(unmatched)));
 
+    if (kind == FigureKind::Trajectory) {
+        // The paths had no adaptive sampling: resolution 0 is the figure as it was before, the same
+        // as the reference.
+        const QImage before = render(stem + QStringLiteral("-before.png"), 0);
+        const qint64 differ = differingPixels(full, before);
+        qInfo("%s: resolution 0 and 1,000 differ in %lld pixels", qPrintable(stem), differ);
+        QVERIFY(unmatchedPixels(full, before) <= pixels / 100000);
+    }
     if (kind == FigureKind::Trajectory || kind == FigureKind::Speed) {
         // Cells of eight logical pixels: visibly different, and the comparison says so.
         const QImage coarse = render(stem + QStringLiteral("-coarse.png"), 0.125);
@@ -168,6 +179,9 @@ void TestDecimatedPlots::decimatedTrajectoryHoldsFewerPoints()
         return truth ? truth->dataCount() : -1;
     };
     const int full = truthPoints(0);
+    const int fine = truthPoints(1000.0);
+    qInfo("at 1,000 samples a logical pixel: %d", fine);
+    QVERIFY(fine >= full * 97 / 100); // all but samples collinear to a thousandth of a pixel
     const int decimated = truthPoints(exportDecimationResolution(true, 300, true));
     qInfo("truth points handed to QCustomPlot: %d without, %d with decimation (300 dpi)", full, decimated);
     QVERIFY(full >= m_run->data.truthCount());

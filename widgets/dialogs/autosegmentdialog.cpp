@@ -3,6 +3,7 @@
 #include "analysis/autosegmenter.h"
 #include "document/document.h"
 #include "document/replacesegmentscommand.h"
+#include "plots/plotdecimation.h"
 #include "plots/qcpinclude.h"
 #include "plots/speedplot.h"
 
@@ -109,6 +110,8 @@ void AutoSegmentDialog::propose()
     SpeedPlotOptions options;
     options.showAnnotations = false;
     options.showImm = false;
+    // Not zoomable; twice the screen resolution, as the dialog may grow after this build.
+    options.resolution = 2 * screenDecimationResolution(m_preview);
     buildSpeedPlot(m_preview, preview, PlotStyle::screen(), options);
     m_preview->replot();
 

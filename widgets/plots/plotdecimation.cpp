@@ -115,8 +115,9 @@ int setDecimatedSeries(QCPGraph *graph, std::span<const double> keys, std::span<
         v = QVector<double>(values.begin(), values.begin() + std::ptrdiff_t(n));
     }
     // QCustomPlot's own adaptive sampling works per logical pixel, coarser than a 300 dpi PNG's
-    // pixels; the data here is already exact (every sample) or M4 at the output's resolution.
-    graph->setAdaptiveSampling(false);
+    // pixels: off when the data is M4 at the output's resolution already; without decimation
+    // (resolution 0) the graph draws as it always did.
+    graph->setAdaptiveSampling(resolution <= 0);
     graph->setData(k, v, true);
     return int(k.size());
 }

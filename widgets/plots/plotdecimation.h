@@ -39,8 +39,8 @@ int setDecimatedPath(QCPCurve *curve, std::span<const double> x, std::span<const
     bool skipCoveredCells = true);
 
 // Sets a QCPGraph to keys/values (keys sorted; NaN values break the line) with M4 decimation over
-// the key axis's current range extended by `margin` on each side; the graph's own adaptive sampling
-// (per logical pixel) is turned off. Returns the number of points set.
+// the key axis's current range extended by `margin` on each side; with decimation the graph's own
+// adaptive sampling (per logical pixel) is turned off. Returns the number of points set.
 int setDecimatedSeries(QCPGraph *graph, std::span<const double> keys, std::span<const double> values,
     double resolution, double margin = 0.0);
 
