@@ -19,6 +19,7 @@
 #include <QJsonDocument>
 
 #include <cmath>
+#include <functional>
 #include <new>
 #include <stdexcept>
 
@@ -123,6 +124,10 @@ int runHeadlessUnguarded(const CommandLine &options, QTextStream &out, QTextStre
     run->project = std::move(project).value();
     run->experiment = std::move(experiment).value();
     run->data = std::move(data).value();
+    // Once in the frame the truth's fixes are not read again (the prepared data holds its times,
+    // positions and altitudes): released, they are half of a long flight's memory. The track export
+    // then converts the thinned truth line back from the frame (to 1e-9°, DESIGN §9).
+    run->experiment.truth.fixes = {};
     run->result = analyze(run->data, run->project);
     times.lap(QStringLiteral("analyze"));
     // A basemap that cannot be read is bad input like any other file (the figures would only
@@ -149,27 +154,30 @@ int runHeadlessUnguarded(const CommandLine &options, QTextStream &out, QTextStre
     }
     const QDir dir(stage.path());
     QStringList written;
-    const auto write = [&](const QString &name, const QByteArray &data) {
-        const QString path = dir.absoluteFilePath(name);
-        const Status s = writeFileAtomically(path, data);
-        if (s)
-            written << name;
-        return s;
-    };
     const AnalysisRun &r = *run;
     const QJsonObject report = buildReportJson(r.project, r.experiment, r.data, r.result);
-    for (const auto &[name, data] : std::initializer_list<std::pair<QString, QByteArray>> {
-             { QStringLiteral("report.json"), QJsonDocument(report).toJson(QJsonDocument::Indented) },
-             { QStringLiteral("points.csv"), pointsCsv(r.result) },
-             { QStringLiteral("segments.csv"), segmentsCsv(r.result) },
-             { QStringLiteral("overall.csv"), overallCsv(r.result) },
-             { QStringLiteral("segments.md"), segmentsMarkdown(r.result) },
-             { QStringLiteral("segments.tex"), segmentsLatex(r.result) } }) {
-        const Status s = write(name, data);
+    // One file at a time, each made when it is written (points.csv streamed): a long flight's tables
+    // are never all in memory together.
+    using Writer = std::function<Status(const QString &path)>;
+    const auto bytes = [](auto make) -> Writer {
+        return [make](const QString &path) { return writeFileAtomically(path, make()); };
+    };
+    const std::pair<QString, Writer> tables[] = {
+        { QStringLiteral("report.json"),
+            bytes([&] { return QJsonDocument(report).toJson(QJsonDocument::Indented); }) },
+        { QStringLiteral("points.csv"), [&](const QString &path) { return writePointsCsv(r.result, path); } },
+        { QStringLiteral("segments.csv"), bytes([&] { return segmentsCsv(r.result); }) },
+        { QStringLiteral("overall.csv"), bytes([&] { return overallCsv(r.result); }) },
+        { QStringLiteral("segments.md"), bytes([&] { return segmentsMarkdown(r.result); }) },
+        { QStringLiteral("segments.tex"), bytes([&] { return segmentsLatex(r.result); }) },
+    };
+    for (const auto &[name, writeTo] : tables) {
+        const Status s = writeTo(dir.absoluteFilePath(name));
         if (!s) {
             err << stage.named(s.error()).toString() << '\n';
             return ExitCannotWrite;
         }
+        written << name;
     }
     times.lap(QStringLiteral("tables"));
     // Tracks back in WGS84 (GPX, KML, GeoJSON) and the figures in every requested format.

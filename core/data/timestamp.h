@@ -13,6 +13,7 @@
 #include <QtGlobal>
 
 #include <cmath>
+#include <cstddef>
 #include <limits>
 
 namespace skytrace {
@@ -80,4 +81,7 @@ inline TimeNs secondsToNs(double s) noexcept
 namespace skytrace {
 // "YYYY-MM-DDThh:mm:ss.sssZ" (milliseconds, truncated toward the past).
 QString formatUtcMs(TimeNs t);
+// The same 24 characters (YYYY-MM-DDThh:mm:ss.sssZ) into out, without QDateTime (the points table of
+// a long flight formats millions); returns 24, or 0 for a year outside 0–9999 (out untouched).
+std::size_t formatUtcMs(TimeNs t, char *out) noexcept;
 } // namespace skytrace

@@ -27,18 +27,35 @@ enum class Layer
 };
 
 // One feature to write: a point or a (multi) line in lat/lon, with a name, a kind and a time.
+std::string fixedDecimals(double v, int decimals)
+{
+    char buf[64];
+    const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, decimals);
+    return std::string(buf, r.ptr);
+}
+
 struct TrackFeature
 {
     Layer layer = Layer::Sensors;
     std::string_view kind; // "sensor", "rf", "rf_glitch", "truth", "ekf" (also the KML style id)
     std::string name;
-    std::string description;
+    std::string description; // empty for RF points: description() makes it from rfError when written
+    double rfError = 0.0; // RF points
     std::optional<TimeNs> time;
     std::vector<GeoPoint> points;
     std::vector<std::size_t> partEnds; // end of each part in points
     bool exact = false; // input coordinates: shortest round-trip form; else 1e-9°
 
     bool isPoint() const { return layer == Layer::Sensors || layer == Layer::Rf; }
+    // Made when written, not stored: a long flight has millions of RF points, and a stored string each
+    // was a third of the export's memory.
+    std::string describe() const
+    {
+        if (layer != Layer::Rf)
+            return description;
+        return "RF estimate, error " + fixedDecimals(rfError, 2) + " m"
+            + (kind == "rf_glitch" ? " (over the cleaning threshold)" : "");
+    }
 };
 
 bool finite(const GeoPoint &p) { return std::isfinite(p.lat) && std::isfinite(p.lon); }
@@ -56,13 +73,6 @@ std::string_view layerName(Layer layer)
         return "ekf";
     }
     return {};
-}
-
-std::string fixed(double v, int decimals)
-{
-    char buf[64];
-    const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, decimals);
-    return std::string(buf, r.ptr);
 }
 
 std::vector<TrackFeature> collectFeatures(const AnalysisRun &run, const TrackExportOptions &options)
@@ -97,8 +107,7 @@ std::vector<TrackFeature> collectFeatures(const AnalysisRun &run, const TrackExp
         const bool glitch = !p.clean;
         f.kind = glitch ? "rf_glitch" : "rf";
         f.name = "k=" + std::to_string(p.k);
-        f.description = "RF estimate, error " + fixed(p.rfError, 2) + " m"
-            + (glitch ? " (over the cleaning threshold)" : "");
+        f.rfError = p.rfError;
         f.time = p.t;
         const bool known = estimatesKnown && p.estimateIndex >= 0
             && std::size_t(p.estimateIndex) < experiment.estimates.fixes.size();
@@ -368,7 +377,7 @@ void writeGpx(TrackText &out, const std::vector<TrackFeature> &features, const Q
         out << "<name>";
         out.xml(f.name);
         out << "</name><desc>";
-        out.xml(f.description);
+        out.xml(f.describe());
         out << "</desc><type>" << f.kind << "</type>";
     };
     // GPX wants its waypoints before its tracks.
@@ -470,7 +479,7 @@ void writeKml(TrackText &out, const std::vector<TrackFeature> &features, const Q
         out << "<Placemark><name>";
         out.xml(f.name);
         out << "</name><description>";
-        out.xml(f.description);
+        out.xml(f.describe());
         out << "</description>";
         if (f.time) {
             out << "<TimeStamp><when>";
@@ -520,7 +529,7 @@ void writeGeoJson(TrackText &out, const std::vector<TrackFeature> &features)
         first = false;
         out.json(f.name);
         out << ",\"desc\":";
-        out.json(f.description);
+        out.json(f.describe());
         out << ",\"type\":\"" << f.kind << '"';
         if (f.time) {
             out << ",\"time\":\"";

@@ -7,7 +7,9 @@
 #include "export/pointscsv.h"
 #include "export/tableexport.h"
 
+#include <QDateTime>
 #include <QProcess>
+#include <QRandomGenerator>
 #include <QRegularExpression>
 #include <QStandardPaths>
 #include <QTemporaryDir>
@@ -153,6 +155,8 @@ private slots:
     void segmentsCsvNeutralisesNames();
     void pointsCsvColumnsAndNumbers();
     void headersCarryUnits();
+    void pointsCsvMatchesTheCellFormatters();
+    void fastUtcTimeMatchesQDateTime();
     void latexEscape_data();
     void latexEscape();
     void markdownEscapesNames();
@@ -225,6 +229,74 @@ void TestTableExport::pointsCsvColumnsAndNumbers()
         fourth[pointsCsvColumns().indexOf(QStringLiteral("segment"))], QStringLiteral("'=HYPERLINK(\"x\")"));
     QCOMPARE(fourth[pointsCsvColumns().indexOf(QStringLiteral("rf_x_m"))], QStringLiteral("-404.000"));
     QCOMPARE(first[pointsCsvColumns().indexOf(QStringLiteral("time_utc"))].size(), 24);
+}
+
+// points.csv is written with std::to_chars into bytes; every cell must be what the documented
+// formatters (csvNumber, formatUtcMs through QDateTime, csvText) give, on values chosen to hit the
+// edges: negative zero after rounding, halves, NaN, large values, absent filter outputs.
+void TestTableExport::pointsCsvMatchesTheCellFormatters()
+{
+    AnalysisResult r = syntheticResult();
+    const double values[] = { -0.0004, 0.0005, -0.0005, 1234567.8915, -1e-12, 0.0, -0.0, 2.5e9, NAN, 1.0005,
+        -99.9995, 123.4565 };
+    std::size_t n = 0;
+    for (PointResult &p : r.points) {
+        p.truth.x() = values[n++ % std::size(values)];
+        p.rf.y() = values[n++ % std::size(values)];
+        p.rfError = values[n++ % std::size(values)];
+        p.tS = values[n++ % std::size(values)];
+        if (p.ekfClean)
+            p.ekfCleanError = values[n++ % std::size(values)];
+    }
+    const auto cell = [](double v) { return csvNumber(v, 3); };
+    const QStringList lines = csvLines(pointsCsv(r));
+    QCOMPARE(lines.size(), 1 + int(r.points.size()));
+    for (std::size_t i = 0; i < r.points.size(); ++i) {
+        const PointResult &p = r.points[i];
+        const SegmentResult *seg = p.segment >= 0 ? &r.segments[std::size_t(p.segment)] : nullptr;
+        QStringList expected { QString::number(p.k), cell(p.tS),
+            QDateTime::fromMSecsSinceEpoch(p.t / 1'000'000, Qt::UTC)
+                .toString(QStringLiteral("yyyy-MM-ddTHH:mm:ss.zzzZ")),
+            seg ? csvText(seg->segment.name) : QString(), seg ? segmentModelName(seg->model) : QString(),
+            cell(p.truth.x()), cell(p.truth.y()), cell(p.rf.x()), cell(p.rf.y()), cell(p.rfError),
+            QString::number(p.clean ? 1 : 0) };
+        for (const auto &[position, error] :
+            { std::pair { &p.ekfRaw, p.ekfRawError }, std::pair { &p.ekfClean, p.ekfCleanError } })
+            expected << (*position ? cell((*position)->x()) : QString())
+                     << (*position ? cell((*position)->y()) : QString())
+                     << (*position ? cell(error) : QString());
+        expected << QString::number(p.gated ? 1 : 0);
+        QCOMPARE(lines[int(i) + 1], expected.join(QLatin1Char(',')));
+    }
+}
+
+void TestTableExport::fastUtcTimeMatchesQDateTime()
+{
+    // Every day boundary, leap years (1900 no, 2000 yes), and random instants 1900–2099.
+    const auto reference = [](TimeNs t) {
+        TimeNs ms = t / 1'000'000;
+        if (t % 1'000'000 < 0)
+            --ms;
+        return QDateTime::fromMSecsSinceEpoch(ms, Qt::UTC)
+            .toString(QStringLiteral("yyyy-MM-ddTHH:mm:ss.zzzZ"));
+    };
+    QRandomGenerator random(7);
+    const TimeNs lo = -2'208'988'800'000'000'000; // 1900-01-01
+    const TimeNs hi = 4'102'444'800'000'000'000; // 2100-01-01
+    for (int i = 0; i < 20000; ++i) {
+        const TimeNs t = lo + TimeNs(random.bounded(double(hi - lo)));
+        char buf[24];
+        QCOMPARE(formatUtcMs(t, buf), std::size_t(24));
+        QCOMPARE(QString::fromLatin1(buf, 24), reference(t));
+    }
+    for (const TimeNs t :
+        { lo, hi - 1, TimeNs(0), TimeNs(-1), TimeNs(951'782'400'000'000'000) /* 2000-02-29 */,
+            TimeNs(-2'203'891'200'000'000'000) /* 1900-03-01 */ }) {
+        char buf[24];
+        QCOMPARE(formatUtcMs(t, buf), std::size_t(24));
+        QCOMPARE(QString::fromLatin1(buf, 24), reference(t));
+        QCOMPARE(formatUtcMs(t), reference(t));
+    }
 }
 
 void TestTableExport::headersCarryUnits()

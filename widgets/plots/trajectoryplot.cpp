@@ -10,8 +10,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <span>
+#include <unordered_set>
 #include <utility>
 
 namespace skytrace {
@@ -144,19 +146,36 @@ QCPCurve *findCurve(QCPAxisRect *rect, const QString &name)
     return nullptr;
 }
 
-// The clean RF markers inside the axes' ranges widened by the margin and by a marker's size.
-XY visibleMarkers(const XY &xy, QCPAxisRect *rect, double margin, double markerPx)
+// The clean RF markers inside the axes' ranges widened by the margin and by a marker's size, at most
+// one per cell of the decimation grid (1/resolution logical pixels): a second disc of the same colour
+// within a fraction of a pixel of the first changes nothing a reader can see, and on a long flight
+// most of them are such repeats (1.79 M estimates of a racetrack flown for days fall in ~66 k cells of
+// a 300 dpi figure; every marker was a filled ellipse for the rasteriser). Glitches are never thinned.
+XY visibleMarkers(const XY &xy, QCPAxisRect *rect, double margin, double markerPx, double resolution)
 {
     const QCPRange xr = rect->axis(QCPAxis::atBottom)->range();
     const QCPRange yr = rect->axis(QCPAxis::atLeft)->range();
     const QSizeF px = decimationPixels(rect);
     const double mx = margin * xr.size() + markerPx * xr.size() / px.width();
     const double my = margin * yr.size() + markerPx * yr.size() / px.height();
+    const double cellX = xr.size() / (px.width() * resolution);
+    const double cellY = yr.size() / (px.height() * resolution);
+    const bool thin = cellX > 0 && cellY > 0 && std::isfinite(cellX) && std::isfinite(cellY);
+    std::unordered_set<std::uint64_t> cells;
     XY out;
-    for (int i = 0; i < xy.x.size(); ++i)
-        if (xy.x[i] >= xr.lower - mx && xy.x[i] <= xr.upper + mx && xy.y[i] >= yr.lower - my
-            && xy.y[i] <= yr.upper + my)
-            out.add(xy.x[i], xy.y[i]);
+    for (int i = 0; i < xy.x.size(); ++i) {
+        const double x = xy.x[i], y = xy.y[i];
+        if (!(x >= xr.lower - mx && x <= xr.upper + mx && y >= yr.lower - my && y <= yr.upper + my))
+            continue;
+        if (thin) {
+            // Inside the widened range the cell indices fit 32 bits (a few million cells a side).
+            const auto cx = std::uint32_t(std::int32_t(std::floor((x - xr.lower) / cellX)));
+            const auto cy = std::uint32_t(std::int32_t(std::floor((y - yr.lower) / cellY)));
+            if (!cells.insert((std::uint64_t(cx) << 32) | cy).second)
+                continue;
+        }
+        out.add(x, y);
+    }
     return out;
 }
 
@@ -177,9 +196,9 @@ int decimateEstimates(
     if (QCPCurve *c = rf ? findCurve(rect, QStringLiteral("rfClean")) : nullptr) {
         XY clean, glitch;
         collectRf(run.result, options, clean, glitch);
-        const XY shown = options.resolution > 0
-            ? visibleMarkers(clean, rect, options.decimationMargin, c->scatterStyle().size())
-            : clean;
+        const XY shown = options.resolution > 0 ? visibleMarkers(clean, rect, options.decimationMargin,
+                             c->scatterStyle().size(), options.resolution)
+                                                : clean;
         setCurveData(c, shown);
         points += int(shown.x.size());
     }
