@@ -127,7 +127,7 @@ int runHeadlessUnguarded(const CommandLine &options, QTextStream &out, QTextStre
     // Once in the frame the truth's fixes are not read again (the prepared data holds its times,
     // positions and altitudes): released, they are half of a long flight's memory. The track export
     // then converts the thinned truth line back from the frame (to 1e-9°, DESIGN §9).
-    run->experiment.truth.fixes = {};
+    std::vector<GeoFix>().swap(run->experiment.truth.fixes); // (= {} would keep the capacity)
     run->result = analyze(run->data, run->project);
     times.lap(QStringLiteral("analyze"));
     // A basemap that cannot be read is bad input like any other file (the figures would only

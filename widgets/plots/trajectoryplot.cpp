@@ -147,8 +147,8 @@ QCPCurve *findCurve(QCPAxisRect *rect, const QString &name)
 }
 
 // The clean RF markers inside the axes' ranges widened by the margin and by a marker's size, at most
-// one per cell of the decimation grid (1/resolution logical pixels): a second disc of the same colour
-// within a fraction of a pixel of the first changes nothing a reader can see, and on a long flight
+// one per cell of two decimation cells (2/resolution logical pixels, one output pixel): a second disc
+// of the same colour within a pixel of the first changes nothing a reader can see, and on a long flight
 // most of them are such repeats (1.79 M estimates of a racetrack flown for days fall in ~66 k cells of
 // a 300 dpi figure; every marker was a filled ellipse for the rasteriser). Glitches are never thinned.
 XY visibleMarkers(const XY &xy, QCPAxisRect *rect, double margin, double markerPx, double resolution)
@@ -158,8 +158,10 @@ XY visibleMarkers(const XY &xy, QCPAxisRect *rect, double margin, double markerP
     const QSizeF px = decimationPixels(rect);
     const double mx = margin * xr.size() + markerPx * xr.size() / px.width();
     const double my = margin * yr.size() + markerPx * yr.size() / px.height();
-    const double cellX = xr.size() / (px.width() * resolution);
-    const double cellY = yr.size() / (px.height() * resolution);
+    // Cells of one output pixel (the path's are half a pixel): discs drawn less than a pixel apart
+    // look like one, and each disc is a filled and stroked ellipse for the rasteriser (~30 µs).
+    const double cellX = 2.0 * xr.size() / (px.width() * resolution);
+    const double cellY = 2.0 * yr.size() / (px.height() * resolution);
     const bool thin = cellX > 0 && cellY > 0 && std::isfinite(cellX) && std::isfinite(cellY);
     std::unordered_set<std::uint64_t> cells;
     XY out;
