@@ -14,6 +14,7 @@
 #include <QStringList>
 
 #include <array>
+#include <cmath>
 #include <limits>
 #include <optional>
 #include <vector>
@@ -26,6 +27,32 @@ inline std::array<double, kMotionModelCount> nanProbabilities() noexcept
     p.fill(std::numeric_limits<double>::quiet_NaN());
     return p;
 }
+
+// An optional position in 16 bytes (NaN = absent) instead of std::optional's 24, used like
+// std::optional<Eigen::Vector2d>: a long flight has millions of PointResults with seven of them
+// (issue #14: memory per sample). A position with a NaN coordinate counts as absent.
+class OptionalPoint
+{
+public:
+    OptionalPoint() noexcept
+        : m_p(std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN())
+    { }
+    OptionalPoint(std::nullopt_t) noexcept // NOLINT(google-explicit-constructor): as std::optional
+        : OptionalPoint()
+    { }
+    OptionalPoint(const Eigen::Vector2d &p) noexcept // NOLINT(google-explicit-constructor)
+        : m_p(p)
+    { }
+    bool has_value() const noexcept { return !std::isnan(m_p.x()) && !std::isnan(m_p.y()); }
+    explicit operator bool() const noexcept { return has_value(); }
+    const Eigen::Vector2d &operator*() const noexcept { return m_p; }
+    const Eigen::Vector2d *operator->() const noexcept { return &m_p; }
+    const Eigen::Vector2d &value() const noexcept { return m_p; }
+    void reset() noexcept { *this = OptionalPoint(); }
+
+private:
+    Eigen::Vector2d m_p;
+};
 
 struct PointResult
 {
@@ -40,14 +67,14 @@ struct PointResult
     int segment = -1; // index into AnalysisResult::segments, -1 = in no segment
 
     // Filter outputs; absent outside segments, in excluded ones, and (clean run) for glitches.
-    std::optional<Eigen::Vector2d> ekfRaw;
-    std::optional<Eigen::Vector2d> ekfClean;
-    std::optional<Eigen::Vector2d> smoothRaw;
-    std::optional<Eigen::Vector2d> smoothClean;
-    std::optional<Eigen::Vector2d> ekfGated; // the NIS-gated run on the raw data (gating enabled)
+    OptionalPoint ekfRaw;
+    OptionalPoint ekfClean;
+    OptionalPoint smoothRaw;
+    OptionalPoint smoothClean;
+    OptionalPoint ekfGated; // the NIS-gated run on the raw data (gating enabled)
     // The IMM over the whole flight (filter.imm enabled): on all points and on the clean ones.
-    std::optional<Eigen::Vector2d> immRaw;
-    std::optional<Eigen::Vector2d> immClean;
+    OptionalPoint immRaw;
+    OptionalPoint immClean;
     double immRawError = std::numeric_limits<double>::quiet_NaN();
     double immCleanError = std::numeric_limits<double>::quiet_NaN();
     // Mode probabilities of the clean IMM run after this point, indexed by int(MotionModel) (0 for

@@ -39,10 +39,11 @@ struct TrackFeature
     Layer layer = Layer::Sensors;
     std::string_view kind; // "sensor", "rf", "rf_glitch", "truth", "ekf" (also the KML style id)
     std::string name;
-    std::string description; // empty for RF points: description() makes it from rfError when written
+    std::string_view description; // a literal; for RF points describe() makes it from rfError
     double rfError = 0.0; // RF points
     std::optional<TimeNs> time;
-    std::vector<GeoPoint> points;
+    GeoPoint point; // sensors and RF points (no vector each: a long flight has millions)
+    std::vector<GeoPoint> points; // truth and EKF lines
     std::vector<std::size_t> partEnds; // end of each part in points
     bool exact = false; // input coordinates: shortest round-trip form; else 1e-9°
 
@@ -52,7 +53,7 @@ struct TrackFeature
     std::string describe() const
     {
         if (layer != Layer::Rf)
-            return description;
+            return std::string(description);
         return "RF estimate, error " + fixedDecimals(rfError, 2) + " m"
             + (kind == "rf_glitch" ? " (over the cleaning threshold)" : "");
     }
@@ -78,6 +79,7 @@ std::string_view layerName(Layer layer)
 std::vector<TrackFeature> collectFeatures(const AnalysisRun &run, const TrackExportOptions &options)
 {
     std::vector<TrackFeature> out;
+    out.reserve(run.data.sensorsLocal.size() + run.result.points.size() + 2); // no growth slack
     const PreparedData &data = run.data;
     const LocalFrame &frame = *data.frame;
     const Experiment &experiment = run.experiment;
@@ -97,8 +99,8 @@ std::vector<TrackFeature> collectFeatures(const AnalysisRun &run, const TrackExp
             : "Sensor " + std::to_string(i + 1);
         f.description = "RF sensor";
         f.exact = sensorsKnown;
-        f.points = { sensorsKnown ? GeoPoint { experiment.sensors[i].lat, experiment.sensors[i].lon }
-                                  : frame.toGeo(data.sensorsLocal[i].x(), data.sensorsLocal[i].y()) };
+        f.point = { sensorsKnown ? GeoPoint { experiment.sensors[i].lat, experiment.sensors[i].lon }
+                                 : frame.toGeo(data.sensorsLocal[i].x(), data.sensorsLocal[i].y()) };
         out.push_back(std::move(f));
     }
     for (const PointResult &p : run.result.points) {
@@ -114,9 +116,9 @@ std::vector<TrackFeature> collectFeatures(const AnalysisRun &run, const TrackExp
         f.exact = known;
         if (known) {
             const GeoFix &fix = experiment.estimates.fixes[std::size_t(p.estimateIndex)];
-            f.points = { { fix.lat, fix.lon } };
+            f.point = { fix.lat, fix.lon };
         } else {
-            f.points = { frame.toGeo(p.rf.x(), p.rf.y()) };
+            f.point = frame.toGeo(p.rf.x(), p.rf.y());
         }
         out.push_back(std::move(f));
     }
@@ -324,7 +326,7 @@ template<typename Part>
 void forEachPart(const TrackFeature &f, Part &&part)
 {
     if (f.isPoint()) {
-        part(f.points.data(), f.points.data() + f.points.size());
+        part(&f.point, &f.point + 1);
         return;
     }
     std::size_t start = 0;
@@ -334,7 +336,7 @@ void forEachPart(const TrackFeature &f, Part &&part)
     }
 }
 
-bool writable(const TrackFeature &f) { return !f.points.empty() && (!f.isPoint() || finite(f.points[0])); }
+bool writable(const TrackFeature &f) { return f.isPoint() ? finite(f.point) : !f.points.empty(); }
 
 void writeGpx(TrackText &out, const std::vector<TrackFeature> &features, const QString &title)
 {
@@ -347,13 +349,17 @@ void writeGpx(TrackText &out, const std::vector<TrackFeature> &features, const Q
     out << "</name>";
     double minLat = INFINITY, minLon = INFINITY, maxLat = -INFINITY, maxLon = -INFINITY;
     for (const TrackFeature &f : features)
-        for (const GeoPoint &p : f.points)
-            if (finite(p)) {
+        forEachPart(f, [&](const GeoPoint *begin, const GeoPoint *end) {
+            for (const GeoPoint *q = begin; q != end; ++q) {
+                const GeoPoint &p = *q;
+                if (!finite(p))
+                    continue;
                 minLat = std::min(minLat, p.lat);
                 maxLat = std::max(maxLat, p.lat);
                 minLon = std::min(minLon, p.lon);
                 maxLon = std::max(maxLon, p.lon);
             }
+        });
     if (minLat <= maxLat) {
         out << "<bounds minlat=\"";
         out.number(minLat, true);
@@ -385,7 +391,7 @@ void writeGpx(TrackText &out, const std::vector<TrackFeature> &features, const Q
         if (!f.isPoint() || !writable(f))
             continue;
         out << "<wpt";
-        position(f.points[0], f.exact);
+        position(f.point, f.exact);
         out << '>';
         if (f.time) {
             out << "<time>";
@@ -489,7 +495,7 @@ void writeKml(TrackText &out, const std::vector<TrackFeature> &features, const Q
         out << "<styleUrl>#" << f.kind << "</styleUrl>";
         if (f.isPoint()) {
             out << "<Point>";
-            coordinates(f.points.data(), f.points.data() + 1, f.exact);
+            coordinates(&f.point, &f.point + 1, f.exact);
             out << "</Point>";
         } else {
             const bool multi = f.partEnds.size() > 1;
@@ -539,7 +545,7 @@ void writeGeoJson(TrackText &out, const std::vector<TrackFeature> &features)
         out << ",\"layer\":\"" << layerName(f.layer) << "\"},\"geometry\":";
         if (f.isPoint()) {
             out << "{\"type\":\"Point\",\"coordinates\":";
-            position(f.points[0], f.exact);
+            position(f.point, f.exact);
             out << "}}"; // geometry, feature
             continue;
         }
