@@ -129,6 +129,8 @@ int runHeadlessUnguarded(const CommandLine &options, QTextStream &out, QTextStre
     // then converts the thinned truth line back from the frame (to 1e-9°, DESIGN §9).
     std::vector<GeoFix>().swap(run->experiment.truth.fixes); // (= {} would keep the capacity)
     run->result = analyze(run->data, run->project);
+    // The pairs live on in result.points; nothing after analyze() reads them (a GUI rerun would).
+    std::vector<PairedPoint>().swap(run->data.alignment.pairs);
     times.lap(QStringLiteral("analyze"));
     // A basemap that cannot be read is bad input like any other file (the figures would only
     // show it as red text): checked before anything is written.

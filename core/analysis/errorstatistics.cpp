@@ -62,10 +62,6 @@ EmpiricalCdf empiricalCdf(std::span<const double> errors)
 {
     EmpiricalCdf cdf;
     cdf.x = finiteSorted(errors);
-    cdf.f.resize(cdf.x.size());
-    const double n = double(cdf.x.size());
-    for (std::size_t i = 0; i < cdf.x.size(); ++i)
-        cdf.f[i] = double(i + 1) / n;
     return cdf;
 }
 

@@ -24,8 +24,10 @@ double sortedQuantile(std::span<const double> sorted, double q);
 // The empirical CDF as a step function: x = the sorted errors, F(x_i) = (i+1)/n.
 struct EmpiricalCdf
 {
-    std::vector<double> x;
-    std::vector<double> f;
+    std::vector<double> x; // the finite errors, sorted
+    // F at x[i]: (i + 1) / n (computed, not stored: a long flight's result holds a dozen CDFs of
+    // millions of points).
+    double f(std::size_t i) const noexcept { return double(i + 1) / double(x.size()); }
 };
 EmpiricalCdf empiricalCdf(std::span<const double> errors);
 

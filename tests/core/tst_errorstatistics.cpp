@@ -77,7 +77,9 @@ private slots:
         std::vector<double> v { 3, 1, 2, 2 };
         const EmpiricalCdf c = empiricalCdf(v);
         QCOMPARE(c.x, (std::vector<double> { 1, 2, 2, 3 }));
-        QCOMPARE(c.f, (std::vector<double> { 0.25, 0.5, 0.75, 1.0 }));
+        const std::vector<double> expected { 0.25, 0.5, 0.75, 1.0 };
+        for (std::size_t i = 0; i < expected.size(); ++i)
+            QCOMPARE(c.f(i), expected[i]);
     }
 };
 

@@ -23,7 +23,8 @@ int setCdfData(QCPGraph *graph, const EmpiricalCdf &cdf, double xEnd, const CdfP
         x.push_back(std::min(0.0, cdf.x.front()));
         f.push_back(0.0);
         x.insert(x.end(), cdf.x.begin(), cdf.x.end());
-        f.insert(f.end(), cdf.f.begin(), cdf.f.end());
+        for (std::size_t i = 0; i < cdf.x.size(); ++i)
+            f.push_back(cdf.f(i));
         if (xEnd > x.back()) {
             x.push_back(xEnd);
             f.push_back(f.back());

@@ -180,7 +180,7 @@ QString CdfView::toolTipAt(const QPoint &pos) const
         if (curve != curves.end()) {
             const auto &cx = curve->cdf->x;
             const auto it = std::upper_bound(cx.begin(), cx.end(), x);
-            f = it == cx.begin() ? 0.0 : curve->cdf->f[std::size_t(it - cx.begin()) - 1];
+            f = it == cx.begin() ? 0.0 : curve->cdf->f(std::size_t(it - cx.begin()) - 1);
         } else {
             const auto data = graph->data();
             auto it = std::upper_bound(data->constBegin(), data->constEnd(), x,
