@@ -182,6 +182,11 @@ QString resolve(const QDir &base, const QString &path)
 {
     if (path.isEmpty() || path.contains(QChar(0))) // refused by the caller
         return {};
+    // Qt reads a path that starts with ':' as one of the program's own resources (and as absolute):
+    // in a project it is a file name like any other, relative to the project's folder (found by the
+    // fuzzer: ":truth.csv" became "/:truth.csv" after Save As to another folder).
+    if (path.startsWith(QLatin1Char(':')))
+        return QDir::cleanPath(base.absolutePath() + QLatin1Char('/') + path);
     return QDir::cleanPath(base.absoluteFilePath(path));
 }
 

@@ -100,6 +100,29 @@ private slots:
         QCOMPARE(serializeProject(*again, target), serializeProject(*p, target));
     }
 
+    // A path that starts with ':' is a file next to the project, not one of Qt's resources, and
+    // survives Save As to another folder (a fuzzer finding: ":truth.csv" came back as "/:truth.csv").
+    void colonPathsAreFiles()
+    {
+        const QByteArray json
+            = R"({"skytrace": 1, "truth": {"path": ":truth.csv"}, "estimates": {"path": "sub/:rf.csv"},
+            "sensors": [{"name": "A", "lat": 35.7, "lon": -78.6}], "basemap": {"path": ":map.tif"}})";
+        const Expected<Project> p = parseProject(json, QStringLiteral("/data/exp/p.skytrace.json"));
+        QVERIFY2(p, qPrintable(p ? QString() : p.error().toString()));
+        QCOMPARE(p->truth.path, QStringLiteral("/data/exp/:truth.csv"));
+        QCOMPARE(p->estimates.path, QStringLiteral("/data/exp/sub/:rf.csv"));
+        QVERIFY(p->basemap);
+        QCOMPARE(p->basemap->path, QStringLiteral("/data/exp/:map.tif"));
+        for (const QString &other : { QStringLiteral("/data/exp/p.skytrace.json"),
+                 QStringLiteral("/data/elsewhere/deep/q.skytrace.json") }) {
+            const Expected<Project> moved = parseProject(serializeProject(*p, other), other);
+            QVERIFY2(moved, qPrintable(moved ? QString() : moved.error().toString()));
+            QCOMPARE(moved->truth.path, p->truth.path);
+            QCOMPARE(moved->estimates.path, p->estimates.path);
+            QCOMPARE(moved->basemap->path, p->basemap->path);
+        }
+    }
+
     void errors_data()
     {
         QTest::addColumn<QByteArray>("json");
