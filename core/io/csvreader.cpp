@@ -1,5 +1,6 @@
 #include "io/csvreader.h"
 
+#include <algorithm>
 #include <array>
 #include <cstring>
 
@@ -35,8 +36,15 @@ bool CsvReader::fill()
             return false;
         }
     }
-    if (m_buffer.empty())
-        m_buffer.resize(size_t(m_blockSize));
+    if (m_buffer.empty()) {
+        // A small file needs no 4 MiB block (zeroed on allocation: most of reading a sensors file,
+        // and what kept the CSV fuzzers at ~100 inputs a second). A device that holds more than it
+        // said still reads right: the buffer grows.
+        qsizetype size = m_blockSize;
+        if (!m_device->isSequential() && m_device->size() >= 0)
+            size = std::min(size, std::max<qsizetype>(qsizetype(m_device->size() - m_device->pos()) + 1, 4));
+        m_buffer.resize(size_t(size));
+    }
     if (m_end == qsizetype(m_buffer.size())) // one record larger than the buffer: grow
         m_buffer.resize(m_buffer.size() * 2);
     const qint64 n = m_device->read(m_buffer.data() + m_end, qint64(m_buffer.size()) - m_end);
