@@ -70,8 +70,12 @@ Status OutputStage::open()
     { };
     struct stat parentStat
     { };
+    // Nor for the folder the user is in (or one above it): swapped away, it would leave their shell
+    // in a deleted folder.
+    const QString cwd = QDir::currentPath();
+    const bool holdsCwd = cwd == m_out || cwd.startsWith(m_out + QLatin1Char('/'));
     m_inside = !m_fresh
-        && (out.isSymLink() || !statPath(m_out, &outStat) || !statPath(parent, &parentStat)
+        && (out.isSymLink() || holdsCwd || !statPath(m_out, &outStat) || !statPath(parent, &parentStat)
             || outStat.st_dev != parentStat.st_dev);
     if (!m_inside) {
         m_stage.emplace(

@@ -12,8 +12,9 @@
 //   has) are dropped rather than left beside the new ones. A kill between the swap and the
 //   move-back leaves those sub-folders in the old folder, which then keeps the staging name.
 // Where the swap cannot be made (a file system without RENAME_EXCHANGE, a --out that is a mount
-// point, a parent folder that is not writable) the staging folder is made inside --out and the files
-// are renamed one by one: each file is atomic, the set is not (documented in DESIGN §8).
+// point or a symbolic link or holds the current folder, a parent folder that is not writable) the
+// staging folder is made inside --out and the files are renamed one by one: each file is atomic,
+// the set is not (documented in DESIGN §9).
 // On failure the staging folder is removed and --out is untouched.
 
 #include "util/expected.h"
