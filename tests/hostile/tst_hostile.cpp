@@ -22,6 +22,8 @@
 #include <ogr_api.h>
 #include <ogr_srs_api.h>
 
+#include <sys/stat.h>
+
 namespace {
 
 using skytrace::test::SmallTmpfs;
@@ -670,6 +672,38 @@ private slots:
         QVERIFY(ended[0] > 0);
         if (ended[1] == 0)
             qWarning("no kill landed after the swap: the runs were slower than the reference run");
+    }
+
+    // --out . (the folder the user is in) is filled, not swapped away: the folder is still the same
+    // one afterwards (its inode), with the user's file and the outputs in it.
+    void outputIntoTheCurrentFolder()
+    {
+        const QString d = caseDir();
+        writeFile(d + QStringLiteral("/p.skytrace.json"), projectJson(QStringLiteral("gps.csv")));
+        const QString out = d + QStringLiteral("/here");
+        QVERIFY(QDir().mkpath(out));
+        writeFile(out + QStringLiteral("/notes.txt"), "mine\n");
+        struct stat before
+        { };
+        QVERIFY(::stat(QFile::encodeName(out).constData(), &before) == 0);
+        QProcess p;
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        env.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
+        p.setProcessEnvironment(env);
+        p.setWorkingDirectory(out);
+        p.start(kBinary,
+            { QStringLiteral("--headless"), QStringLiteral("--project"),
+                d + QStringLiteral("/p.skytrace.json"), QStringLiteral("--out"), QStringLiteral("."),
+                QStringLiteral("--formats"), QStringLiteral("svg") });
+        QVERIFY(p.waitForFinished(120000));
+        QVERIFY2(p.exitCode() == 0, p.readAllStandardError().constData());
+        struct stat after
+        { };
+        QVERIFY(::stat(QFile::encodeName(out).constData(), &after) == 0);
+        QCOMPARE(after.st_ino, before.st_ino);
+        QVERIFY(QFile::exists(out + QStringLiteral("/notes.txt")));
+        QVERIFY(QFile::exists(out + QStringLiteral("/report.json")));
+        QVERIFY(QFile::exists(out + QStringLiteral("/trajectory.svg")));
     }
 
     // A full disk: exit 3, one line naming what could not be written, and the previous report is
