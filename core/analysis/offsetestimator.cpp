@@ -110,9 +110,8 @@ double pairingObjective(const TruthSeries &truth, const std::vector<LocalSample>
     return objectiveInPlace(errors, objective, trimFactor);
 }
 
-OffsetEstimate estimateClockOffset(const TruthSeries &truth,
-    const std::vector<LocalSample> &estimates, const AlignmentSettings &alignment,
-    const OffsetSearchSettings &settings)
+OffsetEstimate estimateClockOffset(const TruthSeries &truth, const std::vector<LocalSample> &estimates,
+    const AlignmentSettings &alignment, const OffsetSearchSettings &settings)
 {
     OffsetEstimate e;
     const auto objective = [&](double offsetS) {

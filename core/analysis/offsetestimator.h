@@ -69,8 +69,7 @@ double pairingObjective(const TruthSeries &truth, const std::vector<LocalSample>
     const AlignmentSettings &alignment, double offsetS, OffsetObjective objective, int minPairs,
     int *pairs = nullptr, double trimFactor = 3.0);
 
-OffsetEstimate estimateClockOffset(const TruthSeries &truth,
-    const std::vector<LocalSample> &estimates, const AlignmentSettings &alignment,
-    const OffsetSearchSettings &settings = {});
+OffsetEstimate estimateClockOffset(const TruthSeries &truth, const std::vector<LocalSample> &estimates,
+    const AlignmentSettings &alignment, const OffsetSearchSettings &settings = {});
 
 } // namespace skytrace

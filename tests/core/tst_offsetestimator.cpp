@@ -87,8 +87,8 @@ private slots:
                 ++clean;
             }
         const double rms = std::sqrt(sum / clean);
-        QVERIFY(std::abs(pairingObjective(run.data.truthSeries(), run.data.estimatesLocal, run.project.alignment,
-                             0.3, OffsetObjective::TrimmedRms, 20)
+        QVERIFY(std::abs(pairingObjective(run.data.truthSeries(), run.data.estimatesLocal,
+                             run.project.alignment, 0.3, OffsetObjective::TrimmedRms, 20)
                     - rms)
             < 1e-9 * rms);
         QVERIFY(std::isnan(pairingObjective(run.data.truthSeries(), run.data.estimatesLocal,
