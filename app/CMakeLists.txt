@@ -16,7 +16,7 @@ if(TARGET skytrace_widgets)
         target_compile_definitions(skytrace_app PUBLIC SKYTRACE_WITH_GUI=1)
     endif()
 endif()
-# Translations (DESIGN §1 translations/): lupdate scans the widgets, the app and the model registry, lrelease compiles the
+# Translations (DESIGN §1 translations/): lupdate scans the widgets, the app and the model and reader registries, lrelease compiles the
 # .ts files at build time into :/i18n. `cmake --build build --target update_translations` refreshes
 # the .ts files after strings change.
 if(TARGET skytrace_widgets AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/guiapp.cpp)
@@ -32,8 +32,9 @@ if(TARGET skytrace_widgets AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/guiapp.cpp)
                 list(APPEND _lupdate_sources ${_widgets_dir}/${_source})
             endif()
         endforeach()
-        # The motion-model registry's titles and labels (QT_TRANSLATE_NOOP, context "MotionModel").
-        list(APPEND _lupdate_sources ${PROJECT_SOURCE_DIR}/core/tracking/modelregistry.cpp)
+        # The registries' titles and labels (QT_TRANSLATE_NOOP, contexts "MotionModel", "Readers").
+        list(APPEND _lupdate_sources ${PROJECT_SOURCE_DIR}/core/tracking/modelregistry.cpp
+            ${PROJECT_SOURCE_DIR}/core/io/readerregistry.cpp)
         qt_add_lupdate(skytrace_app TS_FILES ${SKYTRACE_TS_FILES} SOURCES ${_lupdate_sources}
             OPTIONS -no-obsolete -locations none)
         qt_add_lrelease(skytrace_app TS_FILES ${SKYTRACE_TS_FILES} QM_FILES_OUTPUT_VARIABLE SKYTRACE_QM_FILES)

@@ -267,6 +267,41 @@ Gültiger Bereich: %2 bis %3%4</translation>
         <source>%1 — optional</source>
         <translation>%1 — optional</translation>
     </message>
+    <message>
+        <source>Tracks (%1)</source>
+        <translation>Tracks (%1)</translation>
+    </message>
+    <message>
+        <source>All files (*)</source>
+        <translation>Alle Dateien (*)</translation>
+    </message>
+</context>
+<context>
+    <name>Readers</name>
+    <message>
+        <source>CSV / TSV text</source>
+        <translation>CSV-/TSV-Text</translation>
+    </message>
+    <message>
+        <source>GPX</source>
+        <translation>GPX</translation>
+    </message>
+    <message>
+        <source>KML (gx:Track, timed placemarks)</source>
+        <translation>KML (gx:Track, Ortsmarken mit Zeit)</translation>
+    </message>
+    <message>
+        <source>GeoJSON</source>
+        <translation>GeoJSON</translation>
+    </message>
+    <message>
+        <source>GeoPackage</source>
+        <translation>GeoPackage</translation>
+    </message>
+    <message>
+        <source>Shapefile</source>
+        <translation>Shapefile</translation>
+    </message>
 </context>
 <context>
     <name>RemoveSegmentCommand</name>
@@ -598,10 +633,6 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
     <message>
         <source>Columns:</source>
         <translation>Spalten:</translation>
-    </message>
-    <message>
-        <source>Tracks (*.csv *.tsv *.txt *.gpx *.kml *.geojson *.json *.gpkg *.shp);;All files (*)</source>
-        <translation>Tracks (*.csv *.tsv *.txt *.gpx *.kml *.geojson *.json *.gpkg *.shp);;Alle Dateien (*)</translation>
     </message>
     <message>
         <source>Choose a file.</source>

@@ -266,6 +266,41 @@ Valid range: %2 to %3%4</source>
         <source>%1 — optional</source>
         <translation type="unfinished" />
     </message>
+    <message>
+        <source>Tracks (%1)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>All files (*)</source>
+        <translation type="unfinished" />
+    </message>
+</context>
+<context>
+    <name>Readers</name>
+    <message>
+        <source>CSV / TSV text</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>GPX</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>KML (gx:Track, timed placemarks)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>GeoJSON</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>GeoPackage</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Shapefile</source>
+        <translation type="unfinished" />
+    </message>
 </context>
 <context>
     <name>RemoveSegmentCommand</name>
@@ -603,10 +638,6 @@ Import estimates, or use Tools ▸ Simulate RF Estimates…, to see the error CD
     </message>
     <message>
         <source>Columns:</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Tracks (*.csv *.tsv *.txt *.gpx *.kml *.geojson *.json *.gpkg *.shp);;All files (*)</source>
         <translation type="unfinished" />
     </message>
     <message>

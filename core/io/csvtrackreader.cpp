@@ -6,6 +6,7 @@
 #include "io/fixcollector.h"
 #include "io/inputfile.h"
 #include "io/numberparser.h"
+#include "io/readersetup.h"
 #include "util/oneline.h"
 
 #include <QFile>
@@ -187,28 +188,6 @@ bool numberCell(FixCollector &collector, const QStringList &header, qint64 line,
     collector.skipRow(line, QStringLiteral("bad number"),
         QStringLiteral("%1 \"%2\" is not a number").arg(header.value(column), cellText(cell)));
     return false;
-}
-
-Expected<TimeParser> makeTimeParser(const ReadOptions &options, const QString &path)
-{
-    const auto format = TimeParser::formatFromName(options.timeFormat);
-    if (!format)
-        return makeError(QStringLiteral("unknown time_format \"%1\" (use %2)")
-                             .arg(options.timeFormat, TimeParser::formatNames()),
-            path);
-    TimeParser::Settings settings;
-    settings.format = *format;
-    settings.timezone = options.timezone;
-    settings.date = options.date;
-    if (options.timeBase.isValid())
-        settings.relativeBase = saturatingMul(options.timeBase.toMSecsSinceEpoch(), kNsPerMs);
-    auto parser = TimeParser::create(settings);
-    if (!parser) {
-        Error e = parser.error();
-        e.file = path;
-        return e;
-    }
-    return parser;
 }
 
 } // namespace

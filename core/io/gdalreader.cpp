@@ -4,6 +4,8 @@
 #include "io/columnmatcher.h"
 #include "io/fixcollector.h"
 #include "io/inputfile.h"
+#include "io/readerregistry.h"
+#include "io/readersetup.h"
 
 #include "util/gdalhandles.h"
 #include "util/oneline.h"
@@ -35,18 +37,11 @@ QString withGdalMessage(const QString &text)
     return gdal.isEmpty() ? text : text + QStringLiteral(" (GDAL: ") + gdal + QLatin1Char(')');
 }
 
+// The OGR driver of the format in the reader registry; nullptr (GDAL decides) for auto.
 const char *driverFor(const QString &format)
 {
-    const QString f = format.trimmed().toLower();
-    if (f == QLatin1String("gpx"))
-        return "GPX";
-    if (f == QLatin1String("geojson") || f == QLatin1String("json"))
-        return "GeoJSON";
-    if (f == QLatin1String("gpkg"))
-        return "GPKG";
-    if (f == QLatin1String("shp"))
-        return "ESRI Shapefile";
-    return nullptr;
+    const ReaderInfo *reader = readerForFormat(format);
+    return reader ? reader->gdalDriver : nullptr;
 }
 
 struct FieldInfo
@@ -269,20 +264,9 @@ Expected<Track> GdalReader::readTrack(
             altScale = 0.3048;
     }
 
-    const auto format = TimeParser::formatFromName(options.timeFormat);
-    if (!format)
-        return makeError(QStringLiteral("unknown time_format \"%1\" (use %2)")
-                             .arg(options.timeFormat, TimeParser::formatNames()),
-            path);
-    TimeParser::Settings settings;
-    settings.format = *format;
-    settings.timezone = options.timezone;
-    settings.date = options.date;
-    if (options.timeBase.isValid())
-        settings.relativeBase = saturatingMul(options.timeBase.toMSecsSinceEpoch(), kNsPerMs);
-    auto parserOr = TimeParser::create(settings);
+    auto parserOr = makeTimeParser(options, path);
     if (!parserOr)
-        return makeError(parserOr.error().message, path);
+        return parserOr.error();
     TimeParser parser = std::move(parserOr).value();
     const OGRFieldType timeType = fields[size_t(timeIndex)].type;
     const bool ogrDateTime = timeType == OFTDateTime || timeType == OFTDate;

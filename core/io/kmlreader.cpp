@@ -4,6 +4,7 @@
 #include "io/fixcollector.h"
 #include "io/inputfile.h"
 #include "io/numberparser.h"
+#include "io/readersetup.h"
 #include "util/oneline.h"
 #include "util/progress.h"
 
@@ -194,18 +195,9 @@ Expected<Track> KmlReader::readTrack(
             QStringLiteral("KML has no timed positions (no gx:Track, no Placemark with a TimeStamp)"), path);
     }
 
-    const auto format = TimeParser::formatFromName(options.timeFormat);
-    if (!format)
-        return makeError(QStringLiteral("unknown time_format \"%1\" (use %2)")
-                             .arg(options.timeFormat, TimeParser::formatNames()),
-            path);
-    TimeParser::Settings settings;
-    settings.format = *format;
-    settings.timezone = options.timezone;
-    settings.date = options.date;
-    auto parserOr = TimeParser::create(settings);
+    auto parserOr = makeTimeParser(options, path);
     if (!parserOr)
-        return makeError(parserOr.error().message, path);
+        return parserOr.error();
     TimeParser parser = std::move(parserOr).value();
     std::vector<QByteArray> whenBytes;
     whenBytes.reserve(timed.size());

@@ -1,8 +1,9 @@
 #pragma once
 
-// The front door of the input readers (DESIGN §2), used by the pipeline and the GUI: picks the
-// reader from ReadOptions::format or the file extension and returns the track / sensors or an
-// Error naming file, line and problem (the headless run prints Error::toString() and exits 2).
+// The front door of the input readers (DESIGN §2), used by the pipeline and the GUI: checks the
+// file (inputfile.h), picks the reader from ReadOptions::format or the file extension through the
+// reader registry (readerregistry.h) and returns the track / sensors or an Error naming file, line
+// and problem (the headless run prints Error::toString() and exits 2).
 //   .csv .tsv .txt → own CSV reader        .gpx .geojson .json .gpkg .shp → GDAL/OGR
 //   .kml → QXmlStreamReader (gx:Track, Placemark points)
 // Tracks come back sorted by time without duplicate timestamps; `report` (optional, caller-owned)
@@ -29,7 +30,7 @@ Expected<std::vector<Sensor>> readSensors(
 Expected<CsvPreview> previewCsv(const QString &path, int maxRows = 20, InputRole role = InputRole::Truth,
     const ReadOptions &options = {});
 
-// "csv", "gpx", "kml", "geojson", "gpkg", "shp" from options.format, or from the extension when
+// The registry's format name ("csv", "gpx", …) for options.format, or from the extension when
 // "auto"; an Error for an unknown format or extension.
 Expected<QString> resolveInputFormat(const QString &path, const QString &format);
 

@@ -1,8 +1,10 @@
 #include "dialogs/importdialog.h"
 
+#include "io/readerregistry.h"
 #include "io/trackreader.h"
 
 #include <QComboBox>
+#include <QCoreApplication>
 #include <QDialogButtonBox>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
@@ -45,11 +47,27 @@ QString tabTitle(InputRole role)
                                     : QObject::tr("%1 — optional").arg(roleTitle(role));
 }
 
-bool isCsvLike(const QString &path)
+// A format whose first rows the dialog can show as a table (CSV), by the reader registry.
+bool hasTextPreview(const QString &path)
 {
-    const QString suffix = QFileInfo(path).suffix().toLower();
-    return suffix == QStringLiteral("csv") || suffix == QStringLiteral("tsv")
-        || suffix == QStringLiteral("txt");
+    const ReaderInfo *reader = readerForPath(path);
+    return reader && reader->textPreview;
+}
+
+// "Tracks (*.csv *.tsv … *.shp);;CSV / TSV text (*.csv *.tsv *.txt);;…;;All files (*)", from the
+// reader registry.
+QString inputFileFilter()
+{
+    QStringList filters { QObject::tr("Tracks (%1)").arg(readerFilePatterns()) };
+    for (const ReaderInfo &reader : readerRegistry()) {
+        QStringList patterns;
+        for (const char *ext : reader.extensions)
+            patterns << QStringLiteral("*.") + QLatin1String(ext);
+        filters << QStringLiteral("%1 (%2)").arg(
+            QCoreApplication::translate("Readers", reader.title), patterns.join(QLatin1Char(' ')));
+    }
+    filters << QObject::tr("All files (*)");
+    return filters.join(QStringLiteral(";;"));
 }
 
 } // namespace
@@ -153,8 +171,8 @@ QWidget *ImportDialog::createRolePage(InputRole role)
     layout->addWidget(ui.problem);
 
     connect(browse, &QPushButton::clicked, this, [this, role] {
-        const QString path = QFileDialog::getOpenFileName(this, roleTitle(role), m_ui[int(role)].path->text(),
-            tr("Tracks (*.csv *.tsv *.txt *.gpx *.kml *.geojson *.json *.gpkg *.shp);;All files (*)"));
+        const QString path = QFileDialog::getOpenFileName(
+            this, roleTitle(role), m_ui[int(role)].path->text(), inputFileFilter());
         if (!path.isEmpty())
             setFile(role, path);
     });
@@ -261,7 +279,7 @@ void ImportDialog::refreshPreview(InputRole role)
         updateButtons();
         return;
     }
-    if (!isCsvLike(path)) {
+    if (!hasTextPreview(path)) {
         // GPX, KML, GeoJSON, ...: no text preview; the reader checks the file on import.
         Expected<QString> format = resolveInputFormat(path, QStringLiteral("auto"));
         if (!format)

@@ -1,0 +1,111 @@
+#include "io/readerregistry.h"
+
+#include "io/csvtrackreader.h"
+#include "io/gdalreader.h"
+#include "io/kmlreader.h"
+
+#include <QFileInfo>
+#include <QtGlobal>
+
+namespace skytrace {
+
+namespace {
+
+constexpr const char *kCsvExtensions[] = { "csv", "tsv", "txt" };
+constexpr const char *kCsvAliases[] = { "tsv", "txt" };
+constexpr const char *kGpxExtensions[] = { "gpx" };
+constexpr const char *kKmlExtensions[] = { "kml" };
+constexpr const char *kGeoJsonExtensions[] = { "geojson", "json" };
+constexpr const char *kGeoJsonAliases[] = { "json" };
+constexpr const char *kGpkgExtensions[] = { "gpkg" };
+constexpr const char *kShpExtensions[] = { "shp" };
+
+Expected<Track> readCsvTrack(const QString &path, InputRole role, const ReadOptions &o, ReadReport *r)
+{
+    return CsvTrackReader::readTrack(path, role, o, r);
+}
+Expected<std::vector<Sensor>> readCsvSensors(const QString &path, const ReadOptions &o, ReadReport *r)
+{
+    return CsvTrackReader::readSensors(path, o, r);
+}
+Expected<Track> readKmlTrack(const QString &path, InputRole role, const ReadOptions &o, ReadReport *r)
+{
+    return KmlReader::readTrack(path, role, o, r);
+}
+Expected<std::vector<Sensor>> readKmlSensors(const QString &path, const ReadOptions &o, ReadReport *r)
+{
+    return KmlReader::readSensors(path, o, r);
+}
+Expected<Track> readOgrTrack(const QString &path, InputRole role, const ReadOptions &o, ReadReport *r)
+{
+    return GdalReader::readTrack(path, role, o, r);
+}
+Expected<std::vector<Sensor>> readOgrSensors(const QString &path, const ReadOptions &o, ReadReport *r)
+{
+    return GdalReader::readSensors(path, o, r);
+}
+
+// The titles are translated where they are shown (the import dialog).
+const ReaderInfo kReaders[] = {
+    { "csv", QT_TRANSLATE_NOOP("Readers", "CSV / TSV text"), kCsvExtensions, kCsvAliases, nullptr, true,
+        readCsvTrack, readCsvSensors },
+    { "gpx", QT_TRANSLATE_NOOP("Readers", "GPX"), kGpxExtensions, {}, "GPX", false, readOgrTrack,
+        readOgrSensors },
+    { "kml", QT_TRANSLATE_NOOP("Readers", "KML (gx:Track, timed placemarks)"), kKmlExtensions, {}, nullptr,
+        false, readKmlTrack, readKmlSensors },
+    { "geojson", QT_TRANSLATE_NOOP("Readers", "GeoJSON"), kGeoJsonExtensions, kGeoJsonAliases, "GeoJSON",
+        false, readOgrTrack, readOgrSensors },
+    { "gpkg", QT_TRANSLATE_NOOP("Readers", "GeoPackage"), kGpkgExtensions, {}, "GPKG", false, readOgrTrack,
+        readOgrSensors },
+    { "shp", QT_TRANSLATE_NOOP("Readers", "Shapefile"), kShpExtensions, {}, "ESRI Shapefile", false,
+        readOgrTrack, readOgrSensors },
+};
+
+bool contains(std::span<const char *const> names, const QString &name)
+{
+    for (const char *n : names)
+        if (name == QLatin1String(n))
+            return true;
+    return false;
+}
+
+} // namespace
+
+std::span<const ReaderInfo> readerRegistry() { return kReaders; }
+
+const ReaderInfo *readerForFormat(const QString &format)
+{
+    const QString f = format.trimmed().toLower();
+    for (const ReaderInfo &r : kReaders)
+        if (f == QLatin1String(r.format) || contains(r.aliases, f))
+            return &r;
+    return nullptr;
+}
+
+const ReaderInfo *readerForPath(const QString &path)
+{
+    const QString ext = QFileInfo(path).suffix().toLower();
+    for (const ReaderInfo &r : kReaders)
+        if (contains(r.extensions, ext))
+            return &r;
+    return nullptr;
+}
+
+QString readerFormatNames()
+{
+    QStringList names;
+    for (const ReaderInfo &r : kReaders)
+        names << QLatin1String(r.format);
+    return names.join(QStringLiteral(", "));
+}
+
+QString readerFilePatterns()
+{
+    QStringList patterns;
+    for (const ReaderInfo &r : kReaders)
+        for (const char *ext : r.extensions)
+            patterns << QStringLiteral("*.") + QLatin1String(ext);
+    return patterns.join(QLatin1Char(' '));
+}
+
+} // namespace skytrace
