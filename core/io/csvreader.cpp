@@ -65,9 +65,9 @@ bool CsvReader::fill()
 
 Status CsvReader::start(char delimiter)
 {
-    // Detection looks at the first 64 KiB (or the whole data when shorter).
-    constexpr qsizetype kProbe = 65536;
-    while (!m_eof && m_end < kProbe)
+    // Detection looks at the probe's bytes (the first 64 KiB by default, or the whole data when
+    // shorter), whatever else the reads brought in.
+    while (!m_eof && m_end < m_probe)
         fill();
     if (m_error)
         return *m_error;
@@ -79,7 +79,7 @@ Status CsvReader::start(char delimiter)
     }
     if (m_end >= 3 && uchar(m_buffer[0]) == 0xEF && uchar(m_buffer[1]) == 0xBB && uchar(m_buffer[2]) == 0xBF)
         m_pos = 3;
-    const qsizetype probe = std::min<qsizetype>(m_end, kProbe);
+    const qsizetype probe = std::min<qsizetype>(m_end, m_probe);
     const void *nul = std::memchr(m_buffer.data(), 0, size_t(probe));
     if (nul) {
         const qsizetype at = static_cast<const char *>(nul) - m_buffer.data();
@@ -91,8 +91,8 @@ Status CsvReader::start(char delimiter)
         return *m_error;
     }
     m_delimiter = delimiter != 0 ? delimiter
-                                 : detectDelimiter(std::string_view(m_buffer.data() + m_pos,
-                                     size_t(std::min<qsizetype>(m_end - m_pos, kProbe))));
+                                 : detectDelimiter(std::string_view(
+                                     m_buffer.data() + m_pos, size_t(std::max<qsizetype>(probe - m_pos, 0))));
     return Ok {};
 }
 

@@ -16,6 +16,7 @@
 
 #include <QIODevice>
 
+#include <algorithm>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -31,8 +32,16 @@ public:
     // Before start(); null = no reporting. Sequential devices (no size) only report the end.
     void setProgress(ProgressReporter *progress);
 
-    // Reads the first block, skips a BOM, rejects binary data and detects the delimiter
-    // (delimiter 0 = detect). Fails on an I/O error or when the data is not text.
+    // Before start(): how many bytes start() reads first and looks at to reject binary data and
+    // detect the delimiter (kDefaultProbe; at least 4, so that a BOM or a UTF-16 mark is always seen whole).
+    // The fuzz harness makes it small so that short inputs also arrive in pieces after it.
+    static constexpr qsizetype kDefaultProbe = 65536;
+    void setProbeSize(qsizetype bytes) noexcept { m_probe = std::max<qsizetype>(bytes, 4); }
+
+    // Reads the probe (at least its first bytes, or all data when shorter), skips a BOM, rejects
+    // binary data in it and detects the delimiter from it (delimiter 0 = detect). Fails on an I/O
+    // error or when the data is not text. What it decides depends on the probe's bytes only, never
+    // on how many more bytes the device handed over with them.
     Status start(char delimiter = 0);
 
     // Advances to the next record; false at the end of the data or on an error (see error()).
@@ -75,6 +84,7 @@ private:
 
     QIODevice *m_device;
     qsizetype m_blockSize;
+    qsizetype m_probe = kDefaultProbe;
     ProgressReporter *m_progress = nullptr;
     qint64 m_deviceSize = 0; // for progress; 0 = unknown
     std::vector<char> m_buffer;

@@ -2,9 +2,12 @@
 // the block boundaries. The reference reads everything in one 256 KiB block; the other run gets the
 // data from a device that returns 1–16 bytes per read. Header bytes of the input:
 //   [0] delimiter: 0 detect, else one of , ; TAB |     [1] chunk size 1–16
-//   [2] bit 0: put a 60–64 KiB '#' comment prefix in front, so that the data lies past the reader's
-//       64 KiB detection probe (which is always read whole) and really arrives piece by piece;
-//       [3] fine-tunes the prefix length so that the 64 KiB mark falls at any offset of the data.
+//   [2] bits 0–1: 1 or 3 = a small detection probe (CsvReader::setProbeSize, 4 + [3] % 61 bytes,
+//       the same in both runs), so that the data past it really arrives piece by piece — the cheap
+//       way, half of all inputs; 2 with bits 2–3 clear (1 input in 16) = the real 64 KiB probe
+//       with a 60–64 KiB '#' comment prefix in front, [3] and bits 4–7 placing the 64 KiB mark at
+//       any offset of the data (the prefix costs ~50× more per input); else the whole data lies
+//       inside the default probe.
 
 #include "fuzzcommon.h"
 #include "io/csvreader.h"
@@ -33,10 +36,11 @@ struct Result
     std::optional<Error> error;
 };
 
-Result tokenize(QIODevice *device, qsizetype blockSize, char delimiter)
+Result tokenize(QIODevice *device, qsizetype blockSize, char delimiter, qsizetype probe)
 {
     Result r;
     CsvReader csv(device, blockSize);
+    csv.setProbeSize(probe);
     const Status s = csv.start(delimiter);
     if (!s) {
         r.error = s.error();
@@ -70,9 +74,13 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     const qint64 chunk = 1 + data[1] % 16;
     QByteArray text;
     qint64 prefix = 0;
-    if (data[2] & 1) {
+    qsizetype probe = CsvReader::kDefaultProbe;
+    const int mode = data[2] & 3;
+    if (mode == 1 || mode == 3) {
+        probe = 4 + data[3] % 61;
+    } else if (mode == 2 && (data[2] & 12) == 0) {
         // '#' comment lines of 64 bytes, then a shorter one to set the length exactly.
-        prefix = 65536 - 4096 + qint64(data[3]) * 16 + (data[2] >> 1) % 16;
+        prefix = 65536 - 4096 + qint64(data[3]) * 16 + (data[2] >> 4);
         text.reserve(prefix + qsizetype(size));
         while (text.size() + 64 <= prefix)
             text += QByteArray(63, '#') + '\n';
@@ -84,13 +92,14 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     QBuffer whole;
     whole.setData(text);
     whole.open(QIODevice::ReadOnly);
-    const Result reference = tokenize(&whole, qsizetype(256) << 10, delimiter); // all of it in one block
+    const Result reference = tokenize(&whole, qsizetype(256) << 10, delimiter, probe); // in one block
 
     fuzz::ChunkedDevice pieces(text, prefix, chunk);
-    const Result chunked = tokenize(&pieces, 4 + data[1] / 16, delimiter);
+    const Result chunked = tokenize(&pieces, 4 + data[1] / 16, delimiter, probe);
 
-    // The harness itself: past the prefix the data really came in pieces (unless a read failed early).
-    if (prefix > 0 && chunked.started && !chunked.error)
+    // The harness itself: past the prefix or the small probe the data really came in pieces
+    // (unless a read failed early).
+    if ((prefix > 0 || probe < CsvReader::kDefaultProbe) && chunked.started && !chunked.error)
         fuzz::check(pieces.reads() >= (qint64(size) - 4) / chunk, "the device was not read piece by piece",
             QString::number(pieces.reads()));
     fuzz::check(reference.started == chunked.started, "start() differs with the block size");

@@ -33,7 +33,9 @@ cmake --build "$BUILD_FUZZ" --target fuzzers --parallel "$JOBS"
 
 ARTIFACTS=${FUZZ_ARTIFACTS:-$BUILD_FUZZ/artifacts}
 mkdir -p "$ARTIFACTS"
-export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=0:allocator_may_return_null=1}
+# malloc_context_size=0: ASan records no allocation stacks (they were a quarter of the CSV
+# harness's time); a finding's input replays with full stacks when run without it.
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=0:allocator_may_return_null=1:malloc_context_size=0}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}
 export QT_QPA_PLATFORM=offscreen LC_ALL=C.UTF-8
 failed=0
