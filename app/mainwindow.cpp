@@ -405,23 +405,26 @@ void MainWindow::importFiles(const QStringList &files, const Project *previous)
 
 void MainWindow::offerRecovery()
 {
-    auto recovered = Autosaver::pendingRecovery();
-    if (!recovered)
+    const auto orphan = Autosaver::pendingRecovery();
+    if (!orphan)
         return;
-    if (!*recovered) {
-        Autosaver::discardRecovery();
+    if (!orphan->project) {
+        Autosaver::discardCopy(orphan->copyPath);
         return;
     }
+    Project project = orphan->project.value();
     const auto answer = QMessageBox::question(this, tr("Recover unsaved work"),
         tr("Skytrace did not exit cleanly last time. Restore the unsaved changes of %1?")
-            .arg((*recovered)->displayName()));
+            .arg(project.displayName()));
     if (answer == QMessageBox::Yes) {
-        const Status status = m_document->load(std::move(**recovered), true);
-        if (!status)
+        const Status status = m_document->load(std::move(project), true);
+        if (!status) {
             showError(tr("Cannot recover"), status.error().toString());
+            return; // the copy stays for another try
+        }
+        m_autosaver->saveNow(); // this instance's copy holds the work now
     }
-    if (answer != QMessageBox::Yes)
-        Autosaver::discardRecovery();
+    Autosaver::discardCopy(orphan->copyPath);
 }
 
 void MainWindow::closeEvent(QCloseEvent *event)
@@ -430,7 +433,7 @@ void MainWindow::closeEvent(QCloseEvent *event)
         event->ignore();
         return;
     }
-    Autosaver::discardRecovery();
+    m_autosaver->discard();
     m_layout->save();
     event->accept();
 }

@@ -163,7 +163,7 @@ private slots:
         QStandardPaths::setTestModeEnabled(true);
         qputenv("SKYTRACE_NO_DIALOGS", "1");
         setApplicationNames();
-        Autosaver::discardRecovery();
+        Autosaver::discardOrphans();
         QVERIFY(m_dir.isValid());
         const QString truth = writeTestFile(m_dir, QStringLiteral("large_truth.csv"), largeTruthCsv(300000));
         m_large = writeTestFile(m_dir, QStringLiteral("large.skytrace.json"),

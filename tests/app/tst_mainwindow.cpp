@@ -492,16 +492,18 @@ private slots:
         const int s3 = segmentIndex(*m_document, QStringLiteral("S3"));
         m_document->selection()->setSegment(s3);
         m_window->parametersPanel()->spinBox(ParametersPanel::Ry)->setValue(77.0);
-        m_window->autosaver()->saveNow();
-        auto recovered = Autosaver::pendingRecovery();
-        QVERIFY(recovered && *recovered);
-        QCOMPARE((*recovered)->segments[std::size_t(s3)].r->ry, 77.0);
-        QCOMPARE((*recovered)->filePath, m_document->filePath());
+        Autosaver *autosaver = m_window->autosaver();
+        autosaver->saveNow();
+        auto recovered = Autosaver::readCopy(autosaver->copyPath()); // what a crash now would leave
+        QVERIFY(recovered);
+        QCOMPARE(recovered->segments[std::size_t(s3)].r->ry, 77.0);
+        QCOMPARE(recovered->filePath, m_document->filePath());
+        QVERIFY(!Autosaver::pendingRecovery()); // this instance runs: its copy is not an orphan
         Document document;
-        QVERIFY(document.load(std::move(**recovered), true));
+        QVERIFY(document.load(std::move(recovered).value(), true));
         QVERIFY(document.isModified());
         m_document->undoStack()->setClean(); // as if saved: the copy goes away
-        QVERIFY(!Autosaver::pendingRecovery());
+        QVERIFY(!QFile::exists(autosaver->copyPath()));
     }
 
     // A full disk (a real 64 KiB tmpfs; root only) during Save and autosave: the previous project
@@ -542,7 +544,7 @@ private slots:
         QSignalSpy recovered(autosaver, &Autosaver::recovered);
         autosaver->saveNow(); // the copy with ry = 77
         QCOMPARE(failed.count(), 0);
-        const QString copy = Autosaver::folder() + QStringLiteral("/autosave.skytrace.json");
+        const QString copy = autosaver->copyPath();
         QFile copyFile(copy);
         QVERIFY(copyFile.open(QIODevice::ReadOnly));
         const QByteArray copyBefore = copyFile.readAll();
@@ -559,15 +561,15 @@ private slots:
         QVERIFY(copyFile.open(QIODevice::ReadOnly));
         QCOMPARE(copyFile.readAll(), copyBefore);
         copyFile.close();
-        auto recoveredProject = Autosaver::pendingRecovery();
-        QVERIFY(recoveredProject && *recoveredProject);
-        QCOMPARE((*recoveredProject)->segments[std::size_t(s3)].r->ry, 77.0);
+        auto recoveredProject = Autosaver::readCopy(copy);
+        QVERIFY(recoveredProject);
+        QCOMPARE(recoveredProject->segments[std::size_t(s3)].r->ry, 77.0);
         // Room again: the next autosave succeeds and says so.
         QVERIFY(QFile::remove(autosaveDisk.path() + QStringLiteral("/filler")));
         autosaver->saveNow();
         QCOMPARE(recovered.count(), 1);
         QVERIFY(autosaver->lastError().isEmpty());
-        Autosaver::discardRecovery();
+        autosaver->discard();
     }
 
     // Not a check: writes the README screenshot when SKYTRACE_SCREENSHOT names a PNG file.

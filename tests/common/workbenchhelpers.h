@@ -24,9 +24,8 @@ inline QString demoProject()
 // For initTestCase(): QStandardPaths' test mode (the user's settings and autosave copies stay
 // untouched), no modal message boxes, the application's names (QSettings) with the test's own
 // suffix, no recovery copy left by an earlier run. False if the demo experiment is missing.
-// The suffix gives every test executable its own autosave folder: ctest runs them in parallel, and
-// one test's cleanup would otherwise discard the recovery copy another is checking (the autosave
-// file is per user, not per instance: issue #12).
+// The suffix gives every test executable its own autosave folder and settings: ctest runs them in
+// parallel (autosave copies are per instance anyway, tests/widgets/tst_autosaver.cpp).
 inline bool setUpMainWindowTests()
 {
     QStandardPaths::setTestModeEnabled(true);
@@ -34,7 +33,7 @@ inline bool setUpMainWindowTests()
     setApplicationNames();
     QCoreApplication::setApplicationName(QCoreApplication::applicationName() + QStringLiteral("-")
         + QFileInfo(QCoreApplication::applicationFilePath()).baseName());
-    Autosaver::discardRecovery();
+    Autosaver::discardOrphans();
     return QFileInfo::exists(demoProject());
 }
 
