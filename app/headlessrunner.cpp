@@ -128,6 +128,7 @@ int runHeadlessUnguarded(const CommandLine &options, QTextStream &out, QTextStre
     // positions and altitudes): released, they are half of a long flight's memory. The track export
     // then converts the thinned truth line back from the frame (to 1e-9°, DESIGN §9).
     std::vector<GeoFix>().swap(run->experiment.truth.fixes); // (= {} would keep the capacity)
+    run->tuning = completeProject(run->project, run->data); // automatic segments, tuned noise
     run->result = analyze(run->data, run->project);
     // The pairs live on in result.points; nothing after analyze() reads them (a GUI rerun would).
     std::vector<PairedPoint>().swap(run->data.alignment.pairs);
@@ -157,7 +158,7 @@ int runHeadlessUnguarded(const CommandLine &options, QTextStream &out, QTextStre
     const QDir dir(stage.path());
     QStringList written;
     const AnalysisRun &r = *run;
-    const QJsonObject report = buildReportJson(r.project, r.experiment, r.data, r.result);
+    const QJsonObject report = buildReportJson(r.project, r.experiment, r.data, r.result, r.tuning);
     // One file at a time, each made when it is written (points.csv streamed): a long flight's tables
     // are never all in memory together.
     using Writer = std::function<Status(const QString &path)>;

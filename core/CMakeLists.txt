@@ -1,12 +1,12 @@
 # skytrace_core: parsing, frames, alignment, tracking, analysis, simulation, project file.
-# Qt6::Core, Eigen and GDAL only — never Widgets or QCustomPlot (checked in the top-level CMakeLists).
+# Qt6::Core, Eigen, GDAL and NLopt only — never Widgets or QCustomPlot (checked in the top-level CMakeLists).
 # Sources are collected per sub-directory so that adding a class needs no edit here.
 file(GLOB_RECURSE SKYTRACE_CORE_SOURCES CONFIGURE_DEPENDS
     ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
 
 add_library(skytrace_core STATIC ${SKYTRACE_CORE_SOURCES})
 target_include_directories(skytrace_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
-target_link_libraries(skytrace_core PUBLIC Qt6::Core Eigen3::Eigen GDAL::GDAL)
+target_link_libraries(skytrace_core PUBLIC Qt6::Core Eigen3::Eigen GDAL::GDAL PRIVATE NLopt::nlopt)
 configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/skytrace_version.h @ONLY)
 skytrace_set_warnings(skytrace_core)
 # The filters are fixed-size Eigen templates: at -O2 (the default preset, RelWithDebInfo) gcc 12

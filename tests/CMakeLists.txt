@@ -4,8 +4,8 @@
 set(SKYTRACE_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set(SKYTRACE_SOURCE_DIR ${PROJECT_SOURCE_DIR})
 
-# Per test: 300 s; under sanitizers (the debug preset, ASan/UBSan; at -O0 tst_ekf's stress test alone
-# took ~280 s on this 2-core machine, it is -O1 now), those builds get 1200 s.
+# Per test: 300 s; under sanitizers (the debug preset, -O0 + ASan/UBSan) tst_ekf's stress test alone
+# takes ~280 s on this 2-core machine, so those builds get 1200 s.
 if(CMAKE_CXX_FLAGS MATCHES "sanitize")
     set(SKYTRACE_TEST_TIMEOUT 1200)
 else()

@@ -48,6 +48,21 @@ MeasurementNoise defaultMeasurementNoiseFor(
     return defaultMeasurementNoise(ex, ey, project.filter.rDefault);
 }
 
+FilterSettings segmentFilterSettings(
+    const Project &project, MotionModel model, const ProcessNoise &q, const MeasurementNoise &r)
+{
+    FilterSettings settings;
+    settings.model = model;
+    settings.noise = project.filter.noise;
+    settings.q = q;
+    settings.r = r;
+    settings.init = project.filter.init;
+    settings.gating = project.filter.gating;
+    settings.gating.enabled = false; // the paper's runs; the gated run is separate
+    settings.smoother = project.filter.smoother;
+    return settings;
+}
+
 namespace {
 
 // Running mean and sample variance (Welford): the per-segment kinematics need neither a copy nor
@@ -356,15 +371,8 @@ AnalysisResult analyze(const PreparedData &data, const Project &project)
                              .arg(sr.n == 1 ? QString() : QStringLiteral("s"));
         }
 
-        FilterSettings settings;
-        settings.model = model.value_or(MotionModel::CV);
-        settings.noise = project.filter.noise;
-        settings.q = sr.q;
-        settings.r = sr.r;
-        settings.init = project.filter.init;
-        settings.gating = project.filter.gating;
-        settings.gating.enabled = false; // the paper's runs; the gated run is separate (below)
-        settings.smoother = project.filter.smoother;
+        const FilterSettings settings
+            = segmentFilterSettings(project, model.value_or(MotionModel::CV), sr.q, sr.r);
         if (model && sr.warning.isEmpty()) {
             if (const auto problem = validate(settings))
                 sr.warning = *problem;

@@ -22,4 +22,9 @@ ProcessNoise defaultProcessNoiseFor(const PreparedData &data, const Segment &seg
 MeasurementNoise defaultMeasurementNoiseFor(
     const PreparedData &data, const Project &project, const Segment &segment);
 
+// The settings of a segment's paper runs (raw and clean EKF): the project's convention, init and
+// smoother with the segment's model, q and r; gating off (the gated run is separate).
+FilterSettings segmentFilterSettings(
+    const Project &project, MotionModel model, const ProcessNoise &q, const MeasurementNoise &r);
+
 } // namespace skytrace

@@ -4,6 +4,19 @@
 
 namespace skytrace {
 
+std::vector<SegmentTuning> completeProject(Project &project, const PreparedData &data)
+{
+    applyAutoSegmentation(project, data);
+    if (!project.tuning)
+        return {};
+    std::vector<SegmentTuning> fits = tuneSegments(data, project, *project.tuning);
+    for (const SegmentTuning &fit : fits) {
+        Segment &segment = project.segments[std::size_t(fit.segment)];
+        segment = fit.apply(segment, project.tuning->tuneR);
+    }
+    return fits;
+}
+
 Expected<AnalysisRun> runAnalysis(const Project &project)
 {
     auto experiment = loadExperiment(project);
@@ -16,7 +29,7 @@ Expected<AnalysisRun> runAnalysis(const Project &project)
     run.project = project;
     run.experiment = std::move(experiment).value();
     run.data = std::move(data).value();
-    applyAutoSegmentation(run.project, run.data);
+    run.tuning = completeProject(run.project, run.data);
     run.result = analyze(run.data, run.project);
     return run;
 }

@@ -55,7 +55,7 @@ QJsonObject statisticsToJson(const ErrorStatistics &s)
 }
 
 QJsonObject buildReportJson(const Project &project, const Experiment &experiment, const PreparedData &data,
-    const AnalysisResult &result)
+    const AnalysisResult &result, std::span<const SegmentTuning> tuning)
 {
     QJsonObject root;
     root.insert(QStringLiteral("skytrace_version"), QStringLiteral(SKYTRACE_VERSION));
@@ -204,6 +204,36 @@ QJsonObject buildReportJson(const Project &project, const Experiment &experiment
         segments.append(o);
     }
     root.insert(QStringLiteral("segments"), segments);
+    if (project.tuning) {
+        // Per segment: the objective at the start values and at the fitted ones (metres for the
+        // oracle, nats for the likelihood) and the values the segment ran with (q, r), or why it
+        // was not tuned.
+        QJsonArray fits;
+        for (const SegmentTuning &fit : tuning) {
+            QJsonObject o { { QStringLiteral("name"), project.segments[std::size_t(fit.segment)].name },
+                { QStringLiteral("tuned"), fit.tuned() } };
+            if (fit.tuned()) {
+                o.insert(QStringLiteral("before"), number(fit.before));
+                o.insert(QStringLiteral("after"), number(fit.after));
+                o.insert(QStringLiteral("evaluations"), fit.evaluations);
+                QJsonObject q { { QStringLiteral("x"), fit.q.qx }, { QStringLiteral("y"), fit.q.qy } };
+                if (const ModelParameter *third
+                    = thirdParameter(project.segments[std::size_t(fit.segment)].model))
+                    q.insert(QLatin1String(third->key), fit.q.third);
+                o.insert(QStringLiteral("q"), q);
+                o.insert(QStringLiteral("r"),
+                    QJsonObject { { QStringLiteral("x"), fit.r.rx }, { QStringLiteral("y"), fit.r.ry } });
+            } else {
+                o.insert(QStringLiteral("problem"), fit.problem);
+            }
+            fits.append(o);
+        }
+        root.insert(QStringLiteral("tuning"),
+            QJsonObject { { QStringLiteral("objective"), tuningObjectiveName(project.tuning->objective) },
+                { QStringLiteral("r"), project.tuning->tuneR },
+                { QStringLiteral("range_decades"), project.tuning->rangeDecades },
+                { QStringLiteral("segments"), fits } });
+    }
     root.insert(QStringLiteral("warnings"), QJsonArray::fromStringList(result.warnings));
     return root;
 }

@@ -544,6 +544,22 @@ Expected<Project> parseProject(const QByteArray &json, const QString &path)
         r.fail(QStringLiteral("\"segmentation.mode\" is \"auto\": \"segments\" must be empty (they are "
                               "computed from the truth)"));
     p.segmentationExtra = withoutKeys(segmentation, { "mode", "penalty", "min_duration_s" });
+    if (root.contains(QStringLiteral("tuning"))) {
+        const QJsonObject tuning = r.object(root, QStringLiteral("tuning"), QString());
+        TuningOptions t;
+        const QString objective = r.string(
+            tuning, QStringLiteral("objective"), QStringLiteral("tuning"), tuningObjectiveName(t.objective));
+        if (const auto parsed = parseTuningObjective(objective))
+            t.objective = *parsed;
+        else
+            r.fail(QStringLiteral("\"tuning.objective\" must be \"oracle\" or \"likelihood\", got \"%1\"")
+                       .arg(excerpt(objective)));
+        t.tuneR = r.boolean(tuning, QStringLiteral("r"), QStringLiteral("tuning"), t.tuneR);
+        t.rangeDecades = r.bounded(tuning, QStringLiteral("range_decades"), QStringLiteral("tuning"),
+            t.rangeDecades, 0.1, 6.0, QStringLiteral("a number from 0.1 to 6"));
+        p.tuning = t;
+        p.tuningExtra = withoutKeys(tuning, { "objective", "r", "range_decades" });
+    }
     if (root.contains(QStringLiteral("basemap"))) {
         const QJsonObject bm = r.object(root, QStringLiteral("basemap"), QString());
         const QString rel = r.string(bm, QStringLiteral("path"), QStringLiteral("basemap"), QString());
@@ -560,7 +576,7 @@ Expected<Project> parseProject(const QByteArray &json, const QString &path)
     }
     p.extra = withoutKeys(root,
         { "skytrace", "truth", "estimates", "sensors", "frame", "alignment", "cleaning", "filter", "segments",
-            "basemap", "segmentation" });
+            "basemap", "segmentation", "tuning" });
     p.alignmentExtra = withoutKeys(alignment, { "mode", "tolerance_s", "max_gap_s", "offset_s", "search_s" });
     p.cleaningExtra = withoutKeys(cleaning, { "max_error_m" });
 
@@ -717,6 +733,13 @@ QByteArray serializeProject(const Project &p, const QString &path)
         segmentation.insert(QStringLiteral("penalty"), p.segmentation.settings.penalty);
         segmentation.insert(QStringLiteral("min_duration_s"), p.segmentation.settings.minDurationS);
         root.insert(QStringLiteral("segmentation"), segmentation);
+    }
+    if (p.tuning) {
+        QJsonObject tuning = p.tuningExtra;
+        tuning.insert(QStringLiteral("objective"), tuningObjectiveName(p.tuning->objective));
+        tuning.insert(QStringLiteral("r"), p.tuning->tuneR);
+        tuning.insert(QStringLiteral("range_decades"), p.tuning->rangeDecades);
+        root.insert(QStringLiteral("tuning"), tuning);
     }
     return QJsonDocument(root).toJson(QJsonDocument::Indented);
 }

@@ -10,6 +10,7 @@
 #include "data/track.h"
 #include "geo/localframe.h"
 #include "project/segmentationsettings.h"
+#include "project/tuningsettings.h"
 #include "tracking/filtersettings.h"
 #include "tracking/noisedefaults.h"
 #include "util/expected.h"
@@ -142,6 +143,8 @@ struct Project
     std::vector<Segment> segments;
     SegmentationSettings segmentation; // "segmentation": manual, or auto (segments from the truth)
     QJsonObject segmentationExtra;
+    std::optional<TuningOptions> tuning; // "tuning": fit each segment's q (and r) at analysis; absent = none
+    QJsonObject tuningExtra;
 
     QJsonObject extra; // unknown top-level keys
     QJsonObject alignmentExtra; // unknown keys of "alignment"

@@ -3,11 +3,13 @@
 
 #include "outputstage.h"
 #ifdef SKYTRACE_WITH_GUI
+#include "analysis/analysisrun.h"
 #include "figures/figureexporter.h"
 #endif
 
 #include <QDir>
 #include <QFile>
+#include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -88,6 +90,37 @@ QByteArray projectJson(const QString &truth, const QString &estimates, const QSt
         "sensors": [{"name": "A", "lat": 35.769, "lon": -78.661}, {"name": "B", "lat": 35.771, "lon": -78.659}]%3})")
         .arg(truth, estimates, extra)
         .toUtf8();
+}
+
+// The demo project with absolute input paths, its segments replaced by `segments` and `extra`
+// top-level keys merged in, written into dir as name.skytrace.json.
+QString demoVariant(const QTemporaryDir &dir, const QString &name, const QJsonObject &extra)
+{
+    const QString demo = QStringLiteral(SKYTRACE_SOURCE_DIR "/resources/demo/demo.skytrace.json");
+    QFile f(demo);
+    if (!f.open(QIODevice::ReadOnly))
+        return {};
+    QJsonObject root = QJsonDocument::fromJson(f.readAll()).object();
+    const QDir demoDir = QFileInfo(demo).absoluteDir();
+    for (const char *key : { "truth", "estimates", "sensors" }) {
+        QJsonObject input = root.value(QLatin1String(key)).toObject();
+        if (!input.contains(QStringLiteral("path")))
+            continue; // inline sensors
+        input.insert(
+            QStringLiteral("path"), demoDir.absoluteFilePath(input.value(QStringLiteral("path")).toString()));
+        root.insert(QLatin1String(key), input);
+    }
+    for (auto it = extra.begin(); it != extra.end(); ++it)
+        root.insert(it.key(), it.value());
+    const QString path = dir.filePath(name + QStringLiteral(".skytrace.json"));
+    writeFile(path, QJsonDocument(root).toJson());
+    return path;
+}
+
+QJsonObject readReport(const QString &out)
+{
+    QFile f(out + QStringLiteral("/report.json"));
+    return f.open(QIODevice::ReadOnly) ? QJsonDocument::fromJson(f.readAll()).object() : QJsonObject();
 }
 
 } // namespace
@@ -322,6 +355,75 @@ private slots:
         if (!line.isEmpty())
             QVERIFY2(message.contains(file + line), qPrintable(message));
         QVERIFY(!QFile::exists(dir.filePath(QStringLiteral("out/report.json"))));
+    }
+
+    // "segmentation": {"mode": "auto"} and "tuning" reach the headless binary (issue #15): the
+    // report's segments are the segmenter's (the same as runAnalysis in this process), and tuned
+    // segments lower the EKF clean mean over the same points.
+    void automaticSegmentsAndTuningInTheBinary()
+    {
+        QTemporaryDir dir;
+        const QStringList args { QStringLiteral("--headless"), QStringLiteral("--formats"),
+            QStringLiteral("svg"), QStringLiteral("--out") };
+        const QString autoProject = demoVariant(dir, QStringLiteral("auto"),
+            { { QStringLiteral("segments"), QJsonArray() },
+                { QStringLiteral("segmentation"),
+                    QJsonObject { { QStringLiteral("mode"), QStringLiteral("auto") } } } });
+        const Run autoRun
+            = runSkytrace(args + QStringList { dir.filePath(QStringLiteral("auto")), autoProject });
+        QVERIFY2(autoRun.exitCode == 0, qPrintable(autoRun.err));
+        const QJsonArray segments
+            = readReport(dir.filePath(QStringLiteral("auto"))).value(QStringLiteral("segments")).toArray();
+        auto project = loadProject(autoProject);
+        QVERIFY(project);
+        auto inProcess = runAnalysis(*project);
+        QVERIFY(inProcess);
+        QVERIFY(inProcess->project.segments.size() > 3);
+        QCOMPARE(std::size_t(segments.size()), inProcess->project.segments.size());
+        for (int i = 0; i < segments.size(); ++i)
+            QCOMPARE(segments.at(i).toObject().value(QStringLiteral("name")).toString(),
+                inProcess->project.segments[std::size_t(i)].name);
+
+        const QString plainProject = demoVariant(dir, QStringLiteral("plain"), {});
+        const QString tunedProject = demoVariant(dir, QStringLiteral("tuned"),
+            { { QStringLiteral("tuning"),
+                QJsonObject { { QStringLiteral("objective"), QStringLiteral("oracle") } } } });
+        const Run plain
+            = runSkytrace(args + QStringList { dir.filePath(QStringLiteral("plain")), plainProject });
+        const Run tuned
+            = runSkytrace(args + QStringList { dir.filePath(QStringLiteral("tuned")), tunedProject });
+        QVERIFY2(plain.exitCode == 0 && tuned.exitCode == 0, qPrintable(plain.err + tuned.err));
+        const QJsonObject plainReport = readReport(dir.filePath(QStringLiteral("plain")));
+        const QJsonObject tunedReport = readReport(dir.filePath(QStringLiteral("tuned")));
+        QVERIFY(!plainReport.contains(QStringLiteral("tuning")));
+        const QJsonObject tuning = tunedReport.value(QStringLiteral("tuning")).toObject();
+        QCOMPARE(tuning.value(QStringLiteral("objective")).toString(), QStringLiteral("oracle"));
+        const QJsonArray fits = tuning.value(QStringLiteral("segments")).toArray();
+        QCOMPARE(fits.size(), tunedReport.value(QStringLiteral("segments")).toArray().size());
+        int tunedCount = 0;
+        for (const QJsonValue &v : fits) {
+            const QJsonObject fit = v.toObject();
+            if (!fit.value(QStringLiteral("tuned")).toBool())
+                continue;
+            ++tunedCount;
+            QVERIFY(fit.value(QStringLiteral("after")).toDouble()
+                <= fit.value(QStringLiteral("before")).toDouble());
+            QVERIFY(fit.value(QStringLiteral("q")).toObject().value(QStringLiteral("x")).toDouble() > 0.0);
+        }
+        QVERIFY(tunedCount > 0);
+        const auto cleanMean = [](const QJsonObject &report, const char *what) {
+            return report.value(QStringLiteral("overall"))
+                .toObject()
+                .value(QLatin1String("ekf_clean"))
+                .toObject()
+                .value(QLatin1String(what))
+                .toDouble();
+        };
+        QCOMPARE(cleanMean(tunedReport, "n"), cleanMean(plainReport, "n"));
+        QVERIFY2(cleanMean(tunedReport, "mean") < cleanMean(plainReport, "mean"),
+            qPrintable(QStringLiteral("%1 vs %2")
+                           .arg(cleanMean(tunedReport, "mean"))
+                           .arg(cleanMean(plainReport, "mean"))));
     }
 
     void demoRun()

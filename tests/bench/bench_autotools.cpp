@@ -1,10 +1,11 @@
-// Issue #15's automatic tools on a one-hour flight (targets: clock-offset search ≤ 200 ms, automatic
-// segmentation ≤ 100 ms): a racetrack over the demo field of CV, CA and CT legs (36,000 truth samples
+// Issue #15's automatic tools (targets: clock-offset search ≤ 200 ms and automatic segmentation
+// ≤ 100 ms on a one-hour flight, tuning every segment of the demo ≤ 2 s). The one-hour flight: a racetrack over the demo field of CV, CA and CT legs (36,000 truth samples
 // at 10 Hz, ~3,600 RF estimates with the demo's glitches), the estimates 0.7 s late.
 
 #include "analysis/analysisrun.h"
 #include "analysis/autosegmenter.h"
 #include "analysis/offsetestimator.h"
+#include "analysis/tuning.h"
 #include "sim/demoscenario.h"
 #include "sim/experimentsimulator.h"
 #include "sim/simulationwriter.h"
@@ -81,8 +82,34 @@ void BM_AutoSegment_OneHour(benchmark::State &state)
     state.counters["segments"] = double(n);
 }
 
+void BM_TuneAll_Demo(benchmark::State &state)
+{
+    static const AnalysisRun run = [] {
+        auto project = loadProject(QStringLiteral(SKYTRACE_SOURCE_DIR "/resources/demo/demo.skytrace.json"));
+        if (!project)
+            qFatal("%s", qPrintable(project.error().toString()));
+        auto analysed = runAnalysis(*project);
+        if (!analysed)
+            qFatal("%s", qPrintable(analysed.error().toString()));
+        return std::move(analysed).value();
+    }();
+    TuningOptions options;
+    options.objective = state.range(0) ? TuningObjective::InnovationLikelihood : TuningObjective::Oracle;
+    options.tuneR = state.range(1) != 0;
+    int evaluations = 0;
+    for (auto _ : state) {
+        const auto fits = tuneSegments(run.data, run.project, options);
+        evaluations = 0;
+        for (const SegmentTuning &f : fits)
+            evaluations += f.evaluations;
+        benchmark::DoNotOptimize(evaluations);
+    }
+    state.counters["evaluations"] = evaluations;
+}
+
 } // namespace
 
+BENCHMARK(BM_TuneAll_Demo)->ArgNames({ "likelihood", "r" })->ArgsProduct({ { 0, 1 }, { 0, 1 } })->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_OffsetSearch_OneHour)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_AutoSegment_OneHour)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

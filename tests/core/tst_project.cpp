@@ -131,6 +131,14 @@ private slots:
         QTest::newRow("syntax") << QByteArray("{\n \"skytrace\": 1,\n \"truth\": ,\n}")
                                 << QStringLiteral("not valid JSON") << 3;
         QTest::newRow("not object") << QByteArray("[1]") << QStringLiteral("JSON object") << 1;
+        QTest::newRow("tuning objective")
+            << QByteArray(R"({"skytrace": 1, "truth": "a.csv", "tuning": {"objective": "guess"}})")
+            << QStringLiteral("\"tuning.objective\" must be \"oracle\" or \"likelihood\"") << 0;
+        QTest::newRow("tuning range")
+            << QByteArray(R"({"skytrace": 1, "truth": "a.csv", "tuning": {"range_decades": 60}})")
+            << QStringLiteral("\"tuning.range_decades\" must be a number from 0.1 to 6") << 0;
+        QTest::newRow("tuning r") << QByteArray(R"({"skytrace": 1, "truth": "a.csv", "tuning": {"r": 1}})")
+                                  << QStringLiteral("\"tuning.r\" must be true or false") << 0;
         QTest::newRow("no version") << QByteArray(R"({"truth": "a.csv"})")
                                     << QStringLiteral("version key is missing") << 0;
         QTest::newRow("newer") << QByteArray(R"({"skytrace": 2, "truth": "a", "estimates": "b"})")
@@ -285,6 +293,27 @@ private slots:
         auto p = loadProject(QStringLiteral("/nonexistent/p.skytrace.json"));
         QVERIFY(!p);
         QVERIFY(p.error().toString().startsWith(QStringLiteral("/nonexistent/p.skytrace.json: ")));
+    }
+
+    // "tuning": absent = none; read, written back, its unknown keys kept.
+    void tuningRoundTrip()
+    {
+        auto none = parseProject(R"({"skytrace": 1, "truth": "a.csv"})", QStringLiteral("x.skytrace.json"));
+        QVERIFY(none && !none->tuning);
+        QVERIFY(!serializeProject(*none, QStringLiteral("x.skytrace.json")).contains("tuning"));
+        auto p = parseProject(
+            R"({"skytrace": 1, "truth": "a.csv", "tuning": {"objective": "likelihood", "r": true, "range_decades": 2, "note": "kept"}})",
+            QStringLiteral("x.skytrace.json"));
+        QVERIFY2(p, qPrintable(p ? QString() : p.error().toString()));
+        QVERIFY(p->tuning);
+        QCOMPARE(p->tuning->objective, TuningObjective::InnovationLikelihood);
+        QVERIFY(p->tuning->tuneR);
+        QCOMPARE(p->tuning->rangeDecades, 2.0);
+        auto again = parseProject(
+            serializeProject(*p, QStringLiteral("x.skytrace.json")), QStringLiteral("x.skytrace.json"));
+        QVERIFY(again && again->tuning);
+        QVERIFY(*again->tuning == *p->tuning);
+        QCOMPARE(again->tuningExtra.value(QStringLiteral("note")).toString(), QStringLiteral("kept"));
     }
 
     void inlineSensors()

@@ -1,6 +1,6 @@
 #include "document/loadtask.h"
 
-#include "analysis/autosegmenter.h"
+#include "analysis/analysisrun.h"
 
 #include "document/rerunworker.h"
 
@@ -59,9 +59,11 @@ Expected<LoadTask::Result> loadUnguarded(
         return data.error();
     if (progress.isCancelled())
         return cancelledError(project.filePath);
-    // Automatic segments become the document's own, editable ones (saved as manual from then on).
-    applyAutoSegmentation(project, *data);
+    // Automatic segments and tuned q / r become the document's own, editable values (saved as manual
+    // segments with explicit noise from then on).
+    completeProject(project, *data);
     project.segmentation.automatic = false;
+    project.tuning.reset();
 
     ProgressReporter::Range range(&progress, kPrepareEnd, 1.0, QStringLiteral("Running the filter"));
     LoadTask::Result result;

@@ -1,0 +1,59 @@
+#pragma once
+
+// Covariance tuning per segment (issue #15, docs/tuning.md): the segment's process noise q (q.x,
+// q.y and the model's third parameter) and optionally its measurement noise r, fitted to the data
+// by NLopt's BOBYQA (bounded, derivative-free) in log-parameters, starting from the segment's
+// current values (explicit, or the DESIGN §6 defaults from the data) and bounded to a few decades
+// around them (and to the third parameter's range in the model registry). Two objectives:
+//   Oracle — the mean error of the filtered positions against the truth (the paper's figure of
+//            merit): what the truth says is best, for a report; needs the truth.
+//   InnovationLikelihood — the negative log-likelihood of the innovations ν_k ~ N(0, S_k) of the
+//            RF estimates: ½ Σ (νᵀS⁻¹ν + ln det S) over the updates after the first two; no truth.
+// The runs are the segment's clean run (its clean points, gating off), as the EKF clean statistics.
+// Pure computation; the project is not changed (apply() writes the result into a segment).
+
+#include "analysis/prepareddata.h"
+#include "project/project.h"
+#include "project/tuningsettings.h"
+#include "tracking/segmentfilter.h"
+
+#include <QString>
+
+#include <span>
+#include <vector>
+
+namespace skytrace {
+
+struct SegmentTuning
+{
+    int segment = -1; // index into Project::segments
+    ProcessNoise q; // the fitted values (the start values when nothing was fitted)
+    MeasurementNoise r;
+    double before = 0.0; // the objective at the start values (metres for Oracle, nats for the likelihood)
+    double after = 0.0; // and at the fitted ones (<= before)
+    int evaluations = 0;
+    QString problem; // why the segment was not tuned (excluded, too few points, …); empty when it was
+
+    bool tuned() const { return problem.isEmpty(); }
+    // The segment with the fitted q (and r when tuned): explicit values, as if typed in.
+    Segment apply(const Segment &segment, bool withR) const;
+};
+
+// The objective of one filter run on measurements z (and the truth at their times for Oracle);
+// +inf when the run is not usable (fewer than 2 points, a non-finite result).
+double tuningObjective(TuningObjective objective, std::span<const Measurement> z,
+    std::span<const Eigen::Vector2d> truth, const FilterSettings &settings);
+
+// Fits one filter: `start` gives the model, convention, init and the start values of q and r.
+SegmentTuning tuneFilter(std::span<const Measurement> z, std::span<const Eigen::Vector2d> truth,
+    const FilterSettings &start, const TuningOptions &options);
+
+// Tunes segment `index` of the project on its clean points.
+SegmentTuning tuneSegment(
+    const PreparedData &data, const Project &project, int index, const TuningOptions &options);
+
+// Every segment (excluded ones and those with too few points come back untuned, with the reason).
+std::vector<SegmentTuning> tuneSegments(
+    const PreparedData &data, const Project &project, const TuningOptions &options);
+
+} // namespace skytrace

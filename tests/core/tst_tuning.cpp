@@ -1,0 +1,219 @@
+// Covariance tuning (issue #15): the innovation likelihood recovers a simulated q (and r) within a
+// factor of 2 from a start 30× off; the likelihood of the filter equals an independent Kalman
+// filter's, computed here from P⁻ and R directly; the oracle lowers the demo's EKF clean mean error;
+// bounds, too few points and excluded segments are handled.
+
+#include "analysis/analysisrun.h"
+#include "analysis/tuning.h"
+
+#include <QTest>
+
+#include <Eigen/Dense>
+
+#include <cmath>
+#include <random>
+
+using namespace skytrace;
+
+namespace {
+
+// A CV flight at 1 Hz with continuous white-acceleration noise of PSD q per axis (L&J eq. 17:
+// Q = q [T³/3 T²/2; T²/2 T]), measured with variance r per axis.
+std::vector<Measurement> simulateCv(
+    double q, double r, int n, unsigned seed, std::vector<Eigen::Vector2d> *truth = nullptr)
+{
+    std::mt19937 rng(seed);
+    std::normal_distribution<double> unit(0.0, 1.0);
+    const double T = 1.0;
+    Eigen::Matrix2d Q;
+    Q << T * T * T / 3, T * T / 2, T * T / 2, T;
+    const Eigen::Matrix2d L = Eigen::Matrix2d(q * Q).llt().matrixL();
+    Eigen::Vector2d sx(0.0, 8.0), sy(0.0, -3.0); // (position, velocity) per axis
+    Eigen::Matrix2d F;
+    F << 1, T, 0, 1;
+    std::vector<Measurement> z;
+    for (int k = 0; k < n; ++k) {
+        if (k > 0) {
+            sx = F * sx + L * Eigen::Vector2d(unit(rng), unit(rng));
+            sy = F * sy + L * Eigen::Vector2d(unit(rng), unit(rng));
+        }
+        z.push_back(
+            { k * T, Eigen::Vector2d(sx(0) + std::sqrt(r) * unit(rng), sy(0) + std::sqrt(r) * unit(rng)) });
+        if (truth)
+            truth->push_back(Eigen::Vector2d(sx(0), sy(0)));
+    }
+    return z;
+}
+
+FilterSettings cvSettings(double q, double r)
+{
+    FilterSettings s;
+    s.model = MotionModel::CV;
+    s.q = { q, q, 0.01 };
+    s.r = { r, r };
+    return s;
+}
+
+// ½ Σ (νᵀS⁻¹ν + ln det S) of a plain linear CV Kalman filter written out here (x then y, 4 states),
+// skipping the first `burnIn` updates: the reference for the filter's reconstructed likelihood.
+double referenceNll(std::span<const Measurement> z, const FilterSettings &s, int burnIn)
+{
+    Eigen::Vector4d x(z[0].z.x(), z[0].z.y(), 0, 0);
+    const Eigen::Matrix2d R = Eigen::Vector2d(s.r.rx, s.r.ry).asDiagonal();
+    Eigen::Matrix4d P = Eigen::Matrix4d::Zero();
+    P(0, 0) = s.r.rx;
+    P(1, 1) = s.r.ry;
+    P(2, 2) = P(3, 3) = s.init.sigmaV * s.init.sigmaV;
+    double nll = 0.0;
+    for (std::size_t k = 1; k < z.size(); ++k) {
+        const double T = z[k].t - z[k - 1].t;
+        Eigen::Matrix4d F = Eigen::Matrix4d::Identity();
+        F(0, 2) = F(1, 3) = T;
+        Eigen::Matrix4d Q = Eigen::Matrix4d::Zero();
+        const double qs[2] = { s.q.qx, s.q.qy };
+        for (int a = 0; a < 2; ++a) {
+            Q(a, a) = qs[a] * T * T * T / 3;
+            Q(a, a + 2) = Q(a + 2, a) = qs[a] * T * T / 2;
+            Q(a + 2, a + 2) = qs[a] * T;
+        }
+        x = F * x;
+        P = F * P * F.transpose() + Q;
+        const Eigen::Vector2d nu = z[k].z - x.head<2>();
+        const Eigen::Matrix2d S = P.topLeftCorner<2, 2>() + R;
+        if (int(k) > burnIn)
+            nll += 0.5 * (nu.dot(S.ldlt().solve(nu)) + std::log(S.determinant()));
+        const Eigen::Matrix<double, 4, 2> K = P.leftCols<2>() * S.inverse();
+        x += K * nu;
+        P = P - K * P.topRows<2>();
+    }
+    return nll;
+}
+
+} // namespace
+
+class TestTuning : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void likelihoodMatchesAnIndependentFilter()
+    {
+        const auto z = simulateCv(0.5, 25.0, 300, 3);
+        for (double q : { 0.05, 0.5, 5.0 }) {
+            const FilterSettings s = cvSettings(q, 25.0);
+            const double ours = tuningObjective(TuningObjective::InnovationLikelihood, z, {}, s);
+            const double reference = referenceNll(z, s, 2);
+            QVERIFY2(std::abs(ours - reference) <= 1e-6 * std::abs(reference),
+                qPrintable(QStringLiteral("q %1: %2 vs %3")
+                               .arg(q)
+                               .arg(ours, 0, 'g', 12)
+                               .arg(reference, 0, 'g', 12)));
+        }
+    }
+
+    void likelihoodRecoversTheSimulatedQ_data()
+    {
+        QTest::addColumn<unsigned>("seed");
+        QTest::addColumn<double>("startFactor");
+        for (unsigned seed = 1; seed <= 6; ++seed)
+            QTest::addRow("seed %u, start 30x", seed) << seed << (seed % 2 ? 30.0 : 1.0 / 30.0);
+    }
+
+    void likelihoodRecoversTheSimulatedQ()
+    {
+        QFETCH(unsigned, seed);
+        QFETCH(double, startFactor);
+        const double q = 0.5, r = 25.0;
+        const auto z = simulateCv(q, r, 2000, seed);
+        TuningOptions options;
+        options.objective = TuningObjective::InnovationLikelihood;
+        const SegmentTuning fit = tuneFilter(z, {}, cvSettings(q * startFactor, r), options);
+        QVERIFY2(fit.tuned(), qPrintable(fit.problem));
+        QVERIFY(fit.after < fit.before);
+        for (double fitted : { fit.q.qx, fit.q.qy })
+            QVERIFY2(fitted > q / 2 && fitted < q * 2,
+                qPrintable(QStringLiteral("q %1 fitted, %2 simulated").arg(fitted).arg(q)));
+        QCOMPARE(fit.r.rx, r); // not tuned
+    }
+
+    void likelihoodRecoversQAndRTogether()
+    {
+        const double q = 2.0, r = 16.0;
+        const auto z = simulateCv(q, r, 3000, 11);
+        TuningOptions options;
+        options.objective = TuningObjective::InnovationLikelihood;
+        options.tuneR = true;
+        const SegmentTuning fit = tuneFilter(z, {}, cvSettings(q * 30, r / 4), options);
+        QVERIFY2(fit.tuned(), qPrintable(fit.problem));
+        for (double fitted : { fit.q.qx, fit.q.qy })
+            QVERIFY2(fitted > q / 2 && fitted < q * 2, qPrintable(QString::number(fitted)));
+        for (double fitted : { fit.r.rx, fit.r.ry })
+            QVERIFY2(fitted > r / 2 && fitted < r * 2, qPrintable(QString::number(fitted)));
+    }
+
+    void oracleBeatsAWrongStartAndStaysInBounds()
+    {
+        std::vector<Eigen::Vector2d> truth;
+        const auto z = simulateCv(0.5, 25.0, 400, 5, &truth);
+        TuningOptions options;
+        options.rangeDecades = 1.0;
+        const FilterSettings start = cvSettings(500.0, 25.0); // far too loose: follows the noise
+        const SegmentTuning fit = tuneFilter(z, truth, start, options);
+        QVERIFY2(fit.tuned(), qPrintable(fit.problem));
+        QVERIFY2(fit.after < 0.9 * fit.before,
+            qPrintable(QStringLiteral("%1 -> %2").arg(fit.before).arg(fit.after)));
+        FilterSettings fitted = start;
+        fitted.q = fit.q;
+        const double check
+            = tuningObjective(TuningObjective::Oracle, z, truth, fitted); // what "after" claims
+        QVERIFY(std::abs(check - fit.after) <= 1e-12 * fit.after);
+        for (double fitted : { fit.q.qx, fit.q.qy })
+            QVERIFY(fitted >= 50.0 * (1 - 1e-9) && fitted <= 5000.0 * (1 + 1e-9)); // one decade around 500
+    }
+
+    void tooFewPointsAndExcludedAreReported()
+    {
+        const auto z = simulateCv(0.5, 25.0, 3, 1);
+        const SegmentTuning fit
+            = tuneFilter(z, {}, cvSettings(0.5, 25.0), { TuningObjective::InnovationLikelihood });
+        QVERIFY(!fit.tuned());
+        QVERIFY(fit.problem.contains(QStringLiteral("at least 4")));
+        QCOMPARE(fit.q.qx, 0.5);
+    }
+
+    // On the demo: every filtered segment tuned by the oracle, applied, rerun. The EKF clean mean
+    // over the same points goes down; excluded segments stay untouched.
+    void oracleLowersTheDemoCleanMean()
+    {
+        auto project = loadProject(QStringLiteral(SKYTRACE_SOURCE_DIR "/resources/demo/demo.skytrace.json"));
+        QVERIFY(project);
+        auto run = runAnalysis(*project);
+        QVERIFY(run);
+        const auto fits = tuneSegments(run->data, *project, {});
+        QCOMPARE(fits.size(), project->segments.size());
+        Project tuned = *project;
+        int tunedCount = 0;
+        for (const SegmentTuning &fit : fits) {
+            const Segment &seg = project->segments[std::size_t(fit.segment)];
+            if (!toMotionModel(seg.model)) {
+                QVERIFY(!fit.tuned());
+                continue;
+            }
+            QVERIFY2(fit.tuned(), qPrintable(seg.name + QStringLiteral(": ") + fit.problem));
+            QVERIFY(fit.after <= fit.before);
+            tuned.segments[std::size_t(fit.segment)] = fit.apply(seg, false);
+            ++tunedCount;
+        }
+        QVERIFY(tunedCount > 0);
+        const AnalysisResult after = analyze(run->data, tuned);
+        const double meanBefore = run->result.ekfClean.mean;
+        const double meanAfter = after.ekfClean.mean;
+        QCOMPARE(after.ekfClean.n, run->result.ekfClean.n); // the same points
+        qInfo("demo EKF clean mean: %.3f m with the defaults, %.3f m tuned (%.1f %%), %d segments",
+            meanBefore, meanAfter, 100.0 * (meanAfter - meanBefore) / meanBefore, tunedCount);
+        QVERIFY(meanAfter < meanBefore);
+    }
+};
+
+QTEST_GUILESS_MAIN(TestTuning)
+#include "tst_tuning.moc"
