@@ -16,7 +16,7 @@ if(TARGET skytrace_widgets)
         target_compile_definitions(skytrace_app PUBLIC SKYTRACE_WITH_GUI=1)
     endif()
 endif()
-# Translations (DESIGN §1 translations/): lupdate scans the widgets, the app and the model registry, lrelease compiles the
+# Translations (DESIGN §1 translations/): lupdate scans the widgets, the app, the model registry and the table models, lrelease compiles the
 # .ts files at build time into :/i18n. `cmake --build build --target update_translations` refreshes
 # the .ts files after strings change.
 if(TARGET skytrace_widgets AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/guiapp.cpp)
@@ -34,6 +34,10 @@ if(TARGET skytrace_widgets AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/guiapp.cpp)
         endforeach()
         # The motion-model registry's titles and labels (QT_TRANSLATE_NOOP, context "MotionModel").
         list(APPEND _lupdate_sources ${PROJECT_SOURCE_DIR}/core/tracking/modelregistry.cpp)
+        # The table models' headers and tooltips (tr() in SegmentsModel and StatisticsModel): the
+        # German UI showed them in English (issue #11 item 14).
+        list(APPEND _lupdate_sources ${PROJECT_SOURCE_DIR}/core/models/segmentsmodel.cpp
+            ${PROJECT_SOURCE_DIR}/core/models/statisticsmodel.cpp)
         qt_add_lupdate(skytrace_app TS_FILES ${SKYTRACE_TS_FILES} SOURCES ${_lupdate_sources}
             OPTIONS -no-obsolete -locations none)
         qt_add_lrelease(skytrace_app TS_FILES ${SKYTRACE_TS_FILES} QM_FILES_OUTPUT_VARIABLE SKYTRACE_QM_FILES)

@@ -4,6 +4,7 @@
 #include "demolocator.h"
 #include "dialogs/autosegmentdialog.h"
 #include "dialogs/exportdialog.h"
+#include "dialogs/exportprogress.h"
 #include "dialogs/importdialog.h"
 #include "dialogs/loadprogress.h"
 #include "dialogs/simulaterfdialog.h"
@@ -82,6 +83,9 @@ MainWindow::MainWindow(QWidget *parent)
     createDocks();
     createMenus();
     statusBar()->addPermanentWidget(new StatusSummary(m_document, this));
+    m_exportProgress = new ExportProgress(statusBar());
+    connect(m_exportProgress, &ExportProgress::failed, this,
+        [this](const QString &message) { showError(tr("Export failed"), message); });
     new LoadProgress(m_document, this);
 
     connect(m_document, &Document::filePathChanged, this, &MainWindow::updateTitle);
@@ -217,7 +221,8 @@ void MainWindow::createMenus()
         if (!m_document->run())
             return;
         ExportDialog dialog(m_document->run(), this);
-        dialog.exec();
+        if (dialog.exec() == QDialog::Accepted)
+            m_exportProgress->start(dialog.run(), dialog.request());
     });
     connect(m_actions->segmentAutomatically, &QAction::triggered, this, [this] {
         if (!m_document->run()) {

@@ -24,6 +24,7 @@ class Autosaver;
 class WelcomePage;
 class WindowLayout;
 class CdfView;
+class ExportProgress;
 class Document;
 class GlitchesPanel;
 class InspectorPanel;
@@ -54,6 +55,7 @@ public:
     Autosaver *autosaver() const { return m_autosaver; }
     Actions *actions() const { return m_actions; }
     WelcomePage *welcomePage() const { return m_welcome; }
+    ExportProgress *exportProgress() const { return m_exportProgress; }
 
     // The folder file dialogs start in: the open project's, else the user's documents folder.
     QString startFolder() const;
@@ -107,6 +109,7 @@ private:
     GlitchesPanel *m_glitches = nullptr;
     InspectorPanel *m_inspector = nullptr;
     WelcomePage *m_welcome = nullptr;
+    ExportProgress *m_exportProgress = nullptr;
     QStackedWidget *m_central = nullptr;
     WindowLayout *m_layout = nullptr;
     std::function<QString(const QString &)> m_savePathProvider;

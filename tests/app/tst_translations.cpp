@@ -2,12 +2,21 @@
 // one changes the real main window's menus, English (the source language) needs none, and the
 // German translation file leaves no string unfinished.
 
+#include "dialogs/exportdialog.h"
 #include "mainwindow.h"
+#include "models/segmentsmodel.h"
+#include "panels/parameterspanel.h"
+#include "panels/segmentspanel.h"
+#include "panels/statisticspanel.h"
 #include "translations.h"
 
+#include <QComboBox>
 #include <QDockWidget>
 #include <QFile>
+#include <QLabel>
 #include <QMenuBar>
+#include <QStyledItemDelegate>
+#include <QTableView>
 #include <QXmlStreamReader>
 #include <QtTest>
 
@@ -57,6 +66,57 @@ private slots:
         QCOMPARE(QCoreApplication::translate(
                      "skytrace::GlitchesPanel", "%n point(s) over the threshold or gated", nullptr, 23),
             QStringLiteral("23 Punkte über der Schwelle oder verworfen"));
+    }
+
+    // Issue #11 item 14: the values of the pairing and noise settings, the models' "excluded" and the
+    // table headers were English in the German UI; the export dialog says the figures stay English.
+    void germanValuesAndTableHeaders()
+    {
+        QVERIFY(installTranslations(qApp, QLocale(QStringLiteral("de"))));
+        MainWindow window;
+        const auto items = [](const QComboBox *combo) {
+            QStringList texts;
+            for (int i = 0; i < combo->count(); ++i)
+                texts << combo->itemText(i);
+            return texts;
+        };
+        const QStringList pairing
+            = items(window.parametersPanel()->findChild<QComboBox *>(QStringLiteral("pairing")));
+        QCOMPARE(pairing.size(), 3);
+        for (const char *english : { "exact", "nearest", "interpolate" })
+            QVERIFY2(!pairing.contains(QLatin1String(english)), qPrintable(pairing.join(u',')));
+        QVERIFY2(pairing.contains(QStringLiteral("nächster")), qPrintable(pairing.join(u',')));
+        const QStringList noise
+            = items(window.parametersPanel()->findChild<QComboBox *>(QStringLiteral("noise")));
+        QVERIFY2(
+            noise.contains(QStringLiteral("kontinuierlich")) && noise.contains(QStringLiteral("diskret")),
+            qPrintable(noise.join(u',')));
+
+        QTableView *segments = window.segmentsPanel()->view();
+        QStringList headers;
+        for (int c = 0; c < segments->model()->columnCount(); ++c)
+            headers << segments->model()->headerData(c, Qt::Horizontal).toString();
+        QVERIFY2(headers.contains(QStringLiteral("Modell")) && headers.contains(QStringLiteral("Beginn [s]"))
+                && headers.contains(QStringLiteral("Ende [s]")),
+            qPrintable(headers.join(u',')));
+        QStringList statisticsHeaders;
+        QTableView *statistics = window.statisticsPanel()->findChild<QTableView *>();
+        for (int c = 0; c < statistics->model()->columnCount(); ++c)
+            statisticsHeaders << statistics->model()->headerData(c, Qt::Horizontal).toString();
+        QVERIFY2(
+            statisticsHeaders.contains(QStringLiteral("Modell")), qPrintable(statisticsHeaders.join(u',')));
+        QVERIFY(!statisticsHeaders.contains(QStringLiteral("Model")));
+        // The model column shows "excluded" in German; the project keeps the key.
+        auto *delegate = qobject_cast<QStyledItemDelegate *>(
+            segments->itemDelegateForColumn(SegmentsModel::ModelColumn));
+        QVERIFY(delegate);
+        const QString excluded = delegate->displayText(QStringLiteral("excluded"), QLocale());
+        QCOMPARE(excluded, QStringLiteral("ausgeschlossen"));
+
+        ExportDialog dialog(nullptr);
+        auto *note = dialog.findChild<QLabel *>(QStringLiteral("englishNote"));
+        QVERIFY(note);
+        QVERIFY2(note->text().contains(QStringLiteral("Englisch")), qPrintable(note->text()));
     }
 
     void chineseMenus()

@@ -2,10 +2,13 @@
 // open: PNG pixel size = inches × dpi, SVG is XML, tables and tracks are there.
 
 #include "dialogs/exportdialog.h"
+#include "figures/figureexporter.h"
+#include "plots/segmentcolors.h"
 
 #include <QApplication>
 #include <QFile>
 #include <QImage>
+#include <QJsonObject>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QXmlStreamReader>
@@ -76,7 +79,71 @@ private slots:
         QVERIFY(written.error().toString().contains(QStringLiteral("blocker")));
     }
 
+    // Issue #11 item 11: the paper's CT red / CA green / CV yellow stay available as a figure style;
+    // Okabe–Ito is the default. Counted in the PNG: pixels of each palette's CT band colour (the
+    // registry's colour at the band alpha over white, computed here).
+    void paperColoursAreAFigureStyleOption()
+    {
+        QTemporaryDir okabeDir, paperDir;
+        for (const auto &[dir, palette] : { std::pair { &okabeDir, SegmentPalette::OkabeIto },
+                 std::pair { &paperDir, SegmentPalette::Paper } }) {
+            ExportDialog dialog(m_run);
+            if (palette == SegmentPalette::OkabeIto)
+                QCOMPARE(dialog.request().palette, SegmentPalette::OkabeIto); // the default
+            dialog.setOutputFolder(dir->path());
+            dialog.setFigures({ FigureKind::Speed });
+            dialog.setFormats({ QStringLiteral("png") });
+            dialog.setDpi(100);
+            dialog.setIncludeTablesAndTracks(false);
+            dialog.setSegmentPalette(palette);
+            QVERIFY(dialog.exportSelected());
+        }
+        const QImage okabe(okabeDir.filePath(QStringLiteral("speed.png")));
+        const QImage paper(paperDir.filePath(QStringLiteral("speed.png")));
+        const QRgb okabeCt = bandOverWhite(0x0072B2), paperCt = bandOverWhite(0xFD6864);
+        QVERIFY(pixelsNear(okabe, okabeCt) > 500);
+        QCOMPARE(pixelsNear(okabe, paperCt), 0);
+        QVERIFY(pixelsNear(paper, paperCt) > 500);
+        QCOMPARE(pixelsNear(paper, okabeCt), 0);
+
+        // The project's "export": {"segment_colours": "paper"} is the dialog's default, and what the
+        // headless figures use.
+        auto run = std::make_shared<AnalysisRun>(*m_run);
+        QJsonObject section;
+        section.insert(QStringLiteral("segment_colours"), QStringLiteral("paper"));
+        run->project.extra.insert(QStringLiteral("export"), section);
+        ExportDialog dialog(run);
+        QCOMPARE(dialog.request().palette, SegmentPalette::Paper);
+        const auto png = FigureExporter::renderFigureData(
+            FigureKind::Speed, *run, FigureFormat::Png, QSizeF(7.16, 3.0), 100);
+        QVERIFY(png);
+        QImage headless;
+        QVERIFY(headless.loadFromData(*png, "PNG"));
+        QVERIFY(pixelsNear(headless, paperCt) > 500);
+    }
+
 private:
+    static QRgb bandOverWhite(QRgb colour)
+    {
+        const double a = kSegmentBandAlpha / 255.0;
+        const auto mix = [a](int c) { return int(std::lround(c * a + 255 * (1 - a))); };
+        return qRgb(mix(qRed(colour)), mix(qGreen(colour)), mix(qBlue(colour)));
+    }
+
+    static int pixelsNear(const QImage &image, QRgb colour)
+    {
+        int n = 0;
+        for (int y = 0; y < image.height(); ++y)
+            for (int x = 0; x < image.width(); ++x) {
+                const QRgb p = image.pixel(x, y);
+                n += std::abs(qRed(p) - qRed(colour)) <= 3 && std::abs(qGreen(p) - qGreen(colour)) <= 3
+                        && std::abs(qBlue(p) - qBlue(colour)) <= 3
+                    ? 1
+                    : 0;
+            }
+        return n;
+    }
+
     std::shared_ptr<const AnalysisRun> m_run;
 };
 

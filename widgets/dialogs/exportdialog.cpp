@@ -1,10 +1,6 @@
 #include "dialogs/exportdialog.h"
 
-#include "export/atomicwrite.h"
-#include "export/pointscsv.h"
-#include "export/tableexport.h"
-#include "export/trackexport.h"
-#include "figures/figureexporter.h"
+#include "plots/segmentcolors.h"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -12,11 +8,13 @@
 #include <QDir>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
+#include <QMessageBox>
 #include <QPushButton>
 #include <QSpinBox>
 #include <QStandardPaths>
@@ -86,6 +84,15 @@ ExportDialog::ExportDialog(std::shared_ptr<const AnalysisRun> run, QWidget *pare
     m_dpi->setValue(300);
     m_dpi->setSuffix(tr(" dpi"));
     form->addRow(tr("PNG resolution"), m_dpi);
+    m_palette = new QComboBox(this);
+    m_palette->setObjectName(QStringLiteral("segmentColours"));
+    m_palette->addItem(tr("Okabe–Ito (colour-blind safe)"), int(SegmentPalette::OkabeIto));
+    m_palette->addItem(tr("Paper (CT red, CA green, CV yellow)"), int(SegmentPalette::Paper));
+    m_palette->setToolTip(tr("The colours of the segment bands and panels in the figures. The paper's red "
+                             "and green look alike to many readers with a colour-vision deficiency."));
+    m_palette->setCurrentIndex(
+        m_palette->findData(int(m_run ? segmentPaletteFor(m_run->project) : SegmentPalette::OkabeIto)));
+    form->addRow(tr("Segment colours"), m_palette);
 
     auto *folderRow = new QHBoxLayout;
     m_folder = new QLineEdit(this);
@@ -108,6 +115,15 @@ ExportDialog::ExportDialog(std::shared_ptr<const AnalysisRun> run, QWidget *pare
     form->addRow(QString(), m_tables);
     layout->addLayout(form);
 
+    // The figures and tables are for papers: their labels stay English in every UI language.
+    auto *english = new QLabel(tr("Figures and tables are labelled in English, whatever the language of the "
+                                  "workbench."),
+        this);
+    english->setObjectName(QStringLiteral("englishNote"));
+    english->setWordWrap(true);
+    english->setEnabled(false); // a note, in the palette's muted text colour
+    layout->addWidget(english);
+
     m_status = new QLabel(this);
     m_status->setWordWrap(true);
     m_status->setTextInteractionFlags(Qt::TextSelectableByMouse);
@@ -117,10 +133,7 @@ ExportDialog::ExportDialog(std::shared_ptr<const AnalysisRun> run, QWidget *pare
     QPushButton *exportButton = buttons->addButton(tr("&Export"), QDialogButtonBox::AcceptRole);
     exportButton->setDefault(true);
     connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
-    connect(exportButton, &QPushButton::clicked, this, [this] {
-        if (exportSelected())
-            accept();
-    });
+    connect(exportButton, &QPushButton::clicked, this, &ExportDialog::confirmAndAccept);
     layout->addWidget(buttons);
 
     connect(m_sizePreset, &QComboBox::currentIndexChanged, this, [this] { updateSizeFields(); });
@@ -172,53 +185,94 @@ void ExportDialog::setSizeInches(QSizeF inches)
 
 void ExportDialog::setDpi(int dpi) { m_dpi->setValue(dpi); }
 
+void ExportDialog::setSegmentPalette(SegmentPalette palette)
+{
+    m_palette->setCurrentIndex(m_palette->findData(int(palette)));
+}
+
 void ExportDialog::setIncludeTablesAndTracks(bool include) { m_tables->setChecked(include); }
+
+ExportRequest ExportDialog::request() const
+{
+    ExportRequest r;
+    r.folder = QDir(m_folder->text().trimmed()).absolutePath();
+    if (m_folder->text().trimmed().isEmpty())
+        r.folder.clear();
+    for (const auto &[kind, box] : m_figureBoxes)
+        if (box->isChecked())
+            r.figures << kind;
+    for (const auto &[formatName, box] : m_formatBoxes)
+        if (box->isChecked())
+            r.formats << *parseFigureFormat(formatName);
+    r.sizeInches = QSizeF(m_width->value(), m_height->value());
+    r.dpi = m_dpi->value();
+    r.tablesAndTracks = m_tables->isChecked();
+    r.palette = SegmentPalette(m_palette->currentData().toInt());
+    return r;
+}
+
+QStringList ExportDialog::filesToReplace() const
+{
+    if (!m_run)
+        return {};
+    const ExportRequest r = request();
+    const QDir dir(r.folder);
+    QStringList existing;
+    if (r.folder.isEmpty() || !dir.exists())
+        return existing;
+    for (const QString &name : ExportJob::plannedFiles(*m_run, r))
+        if (QFileInfo::exists(dir.filePath(name)))
+            existing << name;
+    return existing;
+}
+
+void ExportDialog::confirmAndAccept()
+{
+    const ExportRequest r = request();
+    if (!m_run)
+        return;
+    if (r.folder.isEmpty() || !QDir(r.folder).mkpath(QStringLiteral("."))) {
+        m_status->setText(tr("Export failed: %1")
+                              .arg(makeError(tr("cannot create the folder"), m_folder->text()).toString()));
+        return;
+    }
+    if (ExportJob::plannedFiles(*m_run, r).isEmpty()) {
+        m_status->setText(tr("Nothing selected: choose at least one figure and format, or the tables."));
+        return;
+    }
+    const QStringList existing = filesToReplace();
+    if (!existing.isEmpty()) {
+        constexpr int kListed = 8;
+        QStringList listed = existing.mid(0, kListed);
+        if (existing.size() > kListed)
+            listed << tr("and %n more", nullptr, int(existing.size() - kListed));
+        QMessageBox box(QMessageBox::Question, tr("Replace files?"),
+            tr("%n file(s) in %1 would be replaced: %2.", nullptr, int(existing.size()))
+                .arg(QDir::toNativeSeparators(r.folder), listed.join(QStringLiteral(", "))),
+            QMessageBox::NoButton, this);
+        box.setObjectName(QStringLiteral("replaceFilesBox"));
+        QPushButton *replace = box.addButton(tr("&Replace"), QMessageBox::AcceptRole);
+        box.addButton(QMessageBox::Cancel);
+        box.setDefaultButton(QMessageBox::Cancel);
+        box.exec();
+        if (box.clickedButton() != replace) {
+            m_status->setText(tr("Nothing exported: choose another folder or replace the files."));
+            return;
+        }
+    }
+    accept();
+}
 
 Expected<QStringList> ExportDialog::exportSelected()
 {
-    const auto fail = [this](const Error &e) {
-        m_status->setText(tr("Export failed: %1").arg(e.toString()));
-        return e;
-    };
-    if (!m_run)
-        return fail(makeError(tr("nothing to export")));
-    QDir dir(m_folder->text().trimmed());
-    if (m_folder->text().trimmed().isEmpty() || !dir.mkpath(QStringLiteral(".")))
-        return fail(makeError(tr("cannot create the folder"), m_folder->text()));
-    const QSizeF size(m_width->value(), m_height->value());
-    QStringList written;
-    for (const auto &[kind, box] : m_figureBoxes) {
-        if (!box->isChecked())
-            continue;
-        QList<FigureFormat> formats;
-        for (const auto &[formatName, formatBox] : m_formatBoxes)
-            if (formatBox->isChecked())
-                formats << *parseFigureFormat(formatName);
-        // Every page (the segment grid has several on a long flight), each built once for all formats.
-        const Status s = FigureExporter::exportFigureFiles(
-            kind, *m_run, dir.absolutePath(), formats, size, m_dpi->value(), &written);
-        if (!s)
-            return fail(s.error());
+    ExportJob job(m_run, request());
+    const Expected<QStringList> written = job.runNow();
+    if (!written) {
+        m_status->setText(tr("Export failed: %1").arg(written.error().toString()));
+        return written;
     }
-    if (m_tables->isChecked()) {
-        const AnalysisResult &r = m_run->result;
-        for (const auto &[name, data] : std::initializer_list<std::pair<QString, QByteArray>> {
-                 { QStringLiteral("points.csv"), pointsCsv(r) },
-                 { QStringLiteral("segments.csv"), segmentsCsv(r) },
-                 { QStringLiteral("overall.csv"), overallCsv(r) },
-                 { QStringLiteral("segments.md"), segmentsMarkdown(r) },
-                 { QStringLiteral("segments.tex"), segmentsLatex(r) } }) {
-            const Status s = writeFileAtomically(dir.absoluteFilePath(name), data);
-            if (!s)
-                return fail(s.error());
-            written << name;
-        }
-        const Status tracks = exportAllTracks(*m_run, dir.absolutePath(), &written);
-        if (!tracks)
-            return fail(tracks.error());
-    }
-    m_status->setText(tr("Wrote %n file(s) to %1: %2", nullptr, int(written.size()))
-                          .arg(dir.absolutePath(), written.join(QStringLiteral(", "))));
+    m_status->setText(tr("Wrote %n file(s) to %1: %2", nullptr, int(written->size()))
+                          .arg(job.request().folder, written->join(QStringLiteral(", "))));
     return written;
 }
 

@@ -3,6 +3,7 @@
 #include "export/atomicwrite.h"
 #include "plots/cdfplot.h"
 #include "plots/plotdecimation.h"
+#include "plots/segmentcolors.h"
 #include "plots/segmentgridplot.h"
 #include "plots/speedplot.h"
 #include "plots/trajectoryplot.h"
@@ -55,13 +56,14 @@ double resolutionFor(int dpi, double requested)
 // Builds the figure at its final logical size and settles what depends on pixel sizes (equal scale,
 // which speed labels fit across their bands), then decimates the long polylines for the final
 // ranges and axis rect sizes.
-void buildForExport(
-    QCustomPlot *plot, FigureKind kind, const AnalysisRun &run, QSizeF inches, int page, double resolution)
+void buildForExport(QCustomPlot *plot, FigureKind kind, const AnalysisRun &run, QSizeF inches, int page,
+    double resolution, SegmentPalette palette)
 {
     const QSize logical(std::max(1, int(std::lround(inches.width() * kLogicalDpi))),
         std::max(1, int(std::lround(inches.height() * kLogicalDpi))));
     plot->resize(logical);
-    const PlotStyle style = PlotStyle::printStyle(inches.width());
+    PlotStyle style = PlotStyle::printStyle(inches.width());
+    style.segmentPalette = palette;
     FigureExporter::renderFigure(kind, run, plot, style, page, resolution);
     layOut(plot, logical);
     if (kind == FigureKind::Speed) {
@@ -281,7 +283,8 @@ Expected<QByteArray> FigureExporter::renderFigureData(FigureKind kind, const Ana
     if (Status s = checkedSize(format, sizeInches, dpi); !s)
         return s.error();
     QCustomPlot plot;
-    buildForExport(&plot, kind, run, sizeInches, page, resolutionFor(dpi, resolution));
+    buildForExport(
+        &plot, kind, run, sizeInches, page, resolutionFor(dpi, resolution), segmentPaletteFor(run.project));
     return checkedRender(&plot, kind, run, format, sizeInches, dpi);
 }
 
@@ -302,24 +305,43 @@ QSizeF FigureExporter::figureSize(FigureKind kind, const AnalysisRun &run, QSize
     return { width, std::clamp(rows * (width / columns * 0.92 + 0.16), 1.0, 20.0) };
 }
 
+Expected<std::unique_ptr<QCustomPlot>> FigureExporter::buildPage(FigureKind kind, const AnalysisRun &run,
+    QSizeF pageSize, int dpi, int page, const QList<FigureFormat> &formats, double resolution,
+    std::optional<SegmentPalette> palette)
+{
+    for (FigureFormat format : formats)
+        if (Status s = checkedSize(format, pageSize, dpi); !s)
+            return makeError(QStringLiteral("cannot render the %1 figure: %2")
+                                 .arg(figureKindName(kind), s.error().message),
+                fileName(kind, format, page));
+    auto plot = std::make_unique<QCustomPlot>();
+    buildForExport(plot.get(), kind, run, pageSize, page, resolutionFor(dpi, resolution),
+        palette.value_or(segmentPaletteFor(run.project)));
+    return plot;
+}
+
+Status FigureExporter::writePage(QCustomPlot *plot, FigureKind kind, const AnalysisRun &run,
+    FigureFormat format, QSizeF pageSize, int dpi, const QString &path)
+{
+    return writeRendered(checkedRender(plot, kind, run, format, pageSize, dpi), kind, path);
+}
+
 Status FigureExporter::exportFigureFiles(FigureKind kind, const AnalysisRun &run, const QString &dir,
     const QList<FigureFormat> &formats, QSizeF sizeInches, int dpi, QStringList *written, double resolution)
 {
     const QDir out(dir);
     for (int page = 0; page < pageCount(kind, run); ++page) {
         const QSizeF size = figureSize(kind, run, sizeInches, page);
-        for (FigureFormat format : formats)
-            if (Status s = checkedSize(format, size, dpi); !s)
-                return makeError(QStringLiteral("cannot render the %1 figure: %2")
-                                     .arg(figureKindName(kind), s.error().message),
-                    out.absoluteFilePath(fileName(kind, format, page)));
         // Built once, rendered to every format.
-        QCustomPlot plot;
-        buildForExport(&plot, kind, run, size, page, resolutionFor(dpi, resolution));
+        auto plot = buildPage(kind, run, size, dpi, page, formats, resolution);
+        if (!plot) {
+            Error e = plot.error();
+            e.file = out.absoluteFilePath(e.file);
+            return e;
+        }
         for (FigureFormat format : formats) {
             const QString name = fileName(kind, format, page);
-            if (Status s = writeRendered(
-                    checkedRender(&plot, kind, run, format, size, dpi), kind, out.absoluteFilePath(name));
+            if (Status s = writePage(plot->get(), kind, run, format, size, dpi, out.absoluteFilePath(name));
                 !s)
                 return s;
             if (written)

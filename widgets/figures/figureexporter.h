@@ -18,6 +18,8 @@
 #include <QSizeF>
 #include <QStringList>
 
+#include <memory>
+#include <optional>
 #include <utility>
 
 class QCustomPlot;
@@ -63,6 +65,17 @@ public:
     static Status exportFigureFiles(FigureKind kind, const AnalysisRun &run, const QString &dir,
         const QList<FigureFormat> &formats, QSizeF sizeInches, int dpi, QStringList *written = nullptr,
         double resolution = kAutomaticResolution);
+
+    // One page of a figure built for export at pageSize (figureSize of that page), ready to be written
+    // in each format with writePage; checks the size and DPI for every format first. Lets a caller
+    // (ExportJob) return to the event loop between pages and formats. palette: the segment colours
+    // (default: the project's "export.segment_colours", plots/segmentcolors.h), as everywhere here.
+    static Expected<std::unique_ptr<QCustomPlot>> buildPage(FigureKind kind, const AnalysisRun &run,
+        QSizeF pageSize, int dpi, int page, const QList<FigureFormat> &formats,
+        double resolution = kAutomaticResolution, std::optional<SegmentPalette> palette = std::nullopt);
+    // Renders a page built by buildPage in one format and writes path atomically.
+    static Status writePage(QCustomPlot *plot, FigureKind kind, const AnalysisRun &run, FigureFormat format,
+        QSizeF pageSize, int dpi, const QString &path);
 
     // All four figures (no cdf without paired estimates) in every format into dir with
     // exportFigureFiles; formats as on the command line ("png", "pdf", "svg"). Appends the written file

@@ -1,6 +1,7 @@
 #include "panels/inspectorpanel.h"
 
 #include "document/document.h"
+#include "panels/displaynames.h"
 #include "tracking/modelregistry.h"
 
 #include <QDateTime>
@@ -56,7 +57,7 @@ void InspectorPanel::update()
     QString segment = tr("none");
     if (p.segment >= 0 && std::size_t(p.segment) < run->result.segments.size()) {
         const SegmentResult &sr = run->result.segments[std::size_t(p.segment)];
-        segment = sr.segment.name + QStringLiteral(" (") + segmentModelName(sr.model) + QLatin1Char(')');
+        segment = sr.segment.name + QStringLiteral(" (") + segmentModelLabel(sr.model) + QLatin1Char(')');
     }
     const QString utc = QDateTime::fromMSecsSinceEpoch(p.t / 1000000, QTimeZone::utc())
                             .toString(QStringLiteral("yyyy-MM-dd hh:mm:ss.zzz 'UTC'"));

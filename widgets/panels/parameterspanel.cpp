@@ -7,7 +7,9 @@
 #include "document/setalignmentcommand.h"
 #include "document/setfilterconfigcommand.h"
 #include "document/setthresholdcommand.h"
+#include "panels/displaynames.h"
 #include "panels/logspinbox.h"
+#include "panels/rangenotice.h"
 #include "tracking/modelregistry.h"
 
 #include <QCheckBox>
@@ -104,13 +106,26 @@ ParametersPanel::ParametersPanel(Document *document, QWidget *parent)
     m_spins[Rx]->setSuffix(QStringLiteral(" m²"));
     m_spins[Ry]->setSuffix(QStringLiteral(" m²"));
 
+    // Each field with its inline message right under it (hidden until a typed value is refused).
+    const auto addNotice = [this](QFormLayout *form, QDoubleSpinBox *spin, std::function<QString()> name) {
+        auto *notice = new RangeNotice(spin, std::move(name), this);
+        form->addRow(notice);
+        connect(notice, &RangeNotice::refused, this, &ParametersPanel::message);
+        m_notices.push_back(notice);
+    };
+    const auto fixedName = [](const QString &name) { return [name] { return name; }; };
     auto *segmentForm = new QFormLayout(m_segmentBox);
     segmentForm->addRow(tr("q x"), m_spins[Qx]);
+    addNotice(segmentForm, m_spins[Qx], fixedName(tr("q x")));
     segmentForm->addRow(tr("q y"), m_spins[Qy]);
+    addNotice(segmentForm, m_spins[Qy], fixedName(tr("q y")));
     segmentForm->addRow(m_thirdLabel, m_spins[Third]);
+    addNotice(segmentForm, m_spins[Third], [this] { return m_thirdLabel->text(); });
     segmentForm->addRow(m_qFromData);
     segmentForm->addRow(tr("r x"), m_spins[Rx]);
+    addNotice(segmentForm, m_spins[Rx], fixedName(tr("r x")));
     segmentForm->addRow(tr("r y"), m_spins[Ry]);
+    addNotice(segmentForm, m_spins[Ry], fixedName(tr("r y")));
     segmentForm->addRow(m_rFromData);
     segmentForm->addRow(m_estimate);
     m_estimate->setToolTip(tr("Set q from the truth inside the segment and r from its clean RF errors "
@@ -134,10 +149,11 @@ ParametersPanel::ParametersPanel(Document *document, QWidget *parent)
     m_alignmentMode->setObjectName(QStringLiteral("pairing"));
     m_noise->setObjectName(QStringLiteral("noise"));
     for (AlignmentMode mode : { AlignmentMode::Exact, AlignmentMode::Nearest, AlignmentMode::Interpolate })
-        m_alignmentMode->addItem(alignmentModeName(mode), int(mode));
+        m_alignmentMode->addItem(alignmentModeTitle(mode), int(mode));
     for (NoiseConvention n : { NoiseConvention::Continuous, NoiseConvention::Discrete })
-        m_noise->addItem(noiseConventionName(n), int(n));
+        m_noise->addItem(noiseConventionTitle(n), int(n));
     analysisForm->addRow(tr("Glitch threshold"), m_threshold);
+    addNotice(analysisForm, m_threshold, fixedName(tr("Glitch threshold")));
     m_estimateOffset->setObjectName(QStringLiteral("estimateOffset"));
     m_estimateOffset->setToolTip(tr("Find the offset within ±5 s that minimises the (glitch-robust) pairing "
                                     "error and apply it"));
@@ -145,6 +161,7 @@ ParametersPanel::ParametersPanel(Document *document, QWidget *parent)
     offsetRow->addWidget(m_offset, 1);
     offsetRow->addWidget(m_estimateOffset);
     analysisForm->addRow(tr("Time offset"), offsetRow);
+    addNotice(analysisForm, m_offset, fixedName(tr("Time offset")));
     analysisForm->addRow(tr("Pairing"), m_alignmentMode);
     analysisForm->addRow(tr("Process noise"), m_noise);
     analysisForm->addRow(m_gating);
@@ -205,6 +222,16 @@ ParametersPanel::ParametersPanel(Document *document, QWidget *parent)
     connect(document, &Document::projectChanged, this, &ParametersPanel::syncFromDocument);
     connect(
         document->selection(), &LinkedSelection::segmentChanged, this, &ParametersPanel::syncFromDocument);
+    // A refusal is about the segment it was typed for.
+    connect(document->selection(), &LinkedSelection::segmentChanged, this, [this] {
+        for (RangeNotice *notice : m_notices)
+            if (notice->spinBox() != m_threshold && notice->spinBox() != m_offset)
+                notice->hide();
+    });
+    connect(document, &Document::projectReplaced, this, [this] {
+        for (RangeNotice *notice : m_notices)
+            notice->hide();
+    });
     syncFromDocument();
 }
 
@@ -269,7 +296,7 @@ void ParametersPanel::syncFromDocument()
         return;
     }
     const Segment &seg = project.segments[std::size_t(index)];
-    m_segmentBox->setTitle(tr("Segment %1 · %2").arg(seg.name, segmentModelName(seg.model)));
+    m_segmentBox->setTitle(tr("Segment %1 · %2").arg(seg.name, segmentModelLabel(seg.model)));
     const SegmentResult *sr = nullptr;
     if (run && std::size_t(index) < run->result.segments.size()
         && run->result.segments[std::size_t(index)].segment == seg)

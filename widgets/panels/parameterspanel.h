@@ -6,10 +6,13 @@
 // undo step, analysis/offsetestimator.h —, alignment mode, NIS gating, RTS smoother, IMM). Every change is
 // an undo command; consecutive spins of one box merge into one step. The boxes are refreshed from the
 // document after every rerun with their signals blocked, so showing a value never creates an edit.
-// A field without a value (no experiment, no segment selected, an excluded segment, a rerun still
-// pending) shows nothing; without an experiment the whole panel is disabled.
+// A typed value a field refuses (out of range, not a number) is told right under it and in message()
+// (RangeNotice) until the next valid edit. A field without a value (no experiment, no segment selected, an
+// excluded segment, a rerun still pending) shows nothing; without an experiment the whole panel is disabled.
 
 #include <QWidget>
+
+#include <vector>
 
 class QCheckBox;
 class QComboBox;
@@ -22,6 +25,7 @@ namespace skytrace {
 
 class Document;
 class LogSpinBox;
+class RangeNotice;
 
 class ParametersPanel : public QWidget
 {
@@ -75,6 +79,7 @@ private:
     QCheckBox *m_smoother;
     QCheckBox *m_imm;
     QComboBox *m_noise;
+    std::vector<RangeNotice *> m_notices; // one under each numeric field
 };
 
 } // namespace skytrace

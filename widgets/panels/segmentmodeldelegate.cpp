@@ -1,5 +1,6 @@
 #include "panels/segmentmodeldelegate.h"
 
+#include "panels/displaynames.h"
 #include "project/project.h"
 #include "tracking/modelregistry.h"
 
@@ -12,7 +13,7 @@ QWidget *SegmentModelDelegate::createEditor(
 {
     auto *combo = new QComboBox(parent);
     for (SegmentModel model : segmentModelChoices())
-        combo->addItem(segmentModelName(model));
+        combo->addItem(segmentModelLabel(model), segmentModelName(model)); // shown, stored
     connect(combo, &QComboBox::activated, this, [this, combo] {
         auto *self = const_cast<SegmentModelDelegate *>(this);
         emit self->commitData(combo);
@@ -24,13 +25,20 @@ QWidget *SegmentModelDelegate::createEditor(
 void SegmentModelDelegate::setEditorData(QWidget *editor, const QModelIndex &index) const
 {
     auto *combo = static_cast<QComboBox *>(editor);
-    combo->setCurrentIndex(std::max(0, combo->findText(index.data(Qt::EditRole).toString())));
+    combo->setCurrentIndex(std::max(0, combo->findData(index.data(Qt::EditRole).toString())));
 }
 
 void SegmentModelDelegate::setModelData(
     QWidget *editor, QAbstractItemModel *model, const QModelIndex &index) const
 {
-    model->setData(index, static_cast<QComboBox *>(editor)->currentText(), Qt::EditRole);
+    model->setData(index, static_cast<QComboBox *>(editor)->currentData(), Qt::EditRole);
+}
+
+QString SegmentModelDelegate::displayText(const QVariant &value, const QLocale &locale) const
+{
+    if (value.typeId() == QMetaType::QString)
+        return segmentModelLabel(value.toString());
+    return QStyledItemDelegate::displayText(value, locale);
 }
 
 } // namespace skytrace

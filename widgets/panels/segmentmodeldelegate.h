@@ -1,7 +1,8 @@
 #pragma once
 
 // SegmentModelDelegate: edits the Model column of the segment table with a combo box (CV, CA, CT,
-// excluded) instead of free text, committing as soon as a choice is made.
+// excluded) instead of free text, committing as soon as a choice is made; shows the model in the UI
+// language ("excluded" translated, displaynames.h) while the model keeps the key.
 
 #include <QStyledItemDelegate>
 
@@ -18,6 +19,7 @@ public:
         QWidget *parent, const QStyleOptionViewItem &option, const QModelIndex &index) const override;
     void setEditorData(QWidget *editor, const QModelIndex &index) const override;
     void setModelData(QWidget *editor, QAbstractItemModel *model, const QModelIndex &index) const override;
+    QString displayText(const QVariant &value, const QLocale &locale) const override;
 };
 
 } // namespace skytrace

@@ -128,8 +128,18 @@ void SegmentsPanel::syncFromDocument()
         = run ? std::shared_ptr<const AnalysisResult>(run, &run->result) : nullptr;
     const int rowsBefore = m_model->rowCount();
     m_model->setAnalysis(m_document->project().segments, std::move(result));
-    if (rowsBefore != m_model->rowCount())
+    if (rowsBefore != m_model->rowCount()) {
         m_view->resizeColumnsToContents();
+    } else {
+        // After an edit or a rerun a column whose contents grew (a longer name, more digits) widens
+        // to them instead of eliding to "…"; a column the user made wider stays as it is.
+        // (QTableView::sizeHintForColumn is protected; the base class's is the same virtual.)
+        const QAbstractItemView *view = m_view;
+        const int last = m_model->columnCount() - 1; // stretches to the table's edge
+        for (int c = 0; c < last; ++c)
+            if (!m_view->isColumnHidden(c) && view->sizeHintForColumn(c) > m_view->columnWidth(c))
+                m_view->resizeColumnToContents(c);
+    }
     m_renumber->setEnabled(RenumberSegmentsCommand::changesAnything(m_model->segments()));
     selectCurrentRow();
 }

@@ -11,6 +11,14 @@
 
 namespace skytrace {
 
+// The segment (model) colours of the figures: Okabe–Ito (colour-blind safe, the default) or the
+// paper's CT red / CA green / CV yellow (issue #11 item 11), for figures that must match it.
+enum class SegmentPalette
+{
+    OkabeIto,
+    Paper
+};
+
 struct PlotStyle
 {
     QString fontFamily = QStringLiteral("DejaVu Sans");
@@ -23,13 +31,15 @@ struct PlotStyle
     double markerSize = 5.0; // scatter markers
     bool print = false; // white background, no antialias-hostile effects, tighter margins
 
+    SegmentPalette segmentPalette = SegmentPalette::OkabeIto; // bands, grid panels, IMM curves
     QColor truthColor { 0x1f, 0x1f, 0x1f };
     // Okabe–Ito: glitch and EKF stay apart (CIEDE2000 ΔE ≥ 20) also under deuteranopia and protanopia
     // (tests/widgets/tst_palette.cpp).
     QColor rfColor { 0x56, 0xb4, 0xe9 }; // RF estimates (clean): sky blue
     QColor glitchColor { 0xd5, 0x5e, 0x00 }; // RF estimates over the error threshold: vermillion
     QColor ekfRawColor { 0xe6, 0x9f, 0x00 }; // EKF on the raw data (off by default): orange
-    QColor ekfCleanColor { 0xcc, 0x79, 0xa7 }; // EKF on the clean data: reddish purple (not the CT band's blue)
+    QColor ekfCleanColor { 0xcc, 0x79,
+        0xa7 }; // EKF on the clean data: reddish purple (not the CT band's blue)
     QColor sensorColor { Qt::black };
     QColor cdfRawColor { 0xd5, 0x5e, 0x00 }; // error CDF: raw data (RF solid, EKF dashed)
     QColor cdfCleanColor { 0x00, 0x72, 0xb2 }; // error CDF: clean data

@@ -2,20 +2,38 @@
 
 #include "tracking/modelregistry.h"
 
+#include <QJsonObject>
+#include <QJsonValue>
+
 namespace skytrace {
 
-// The registry's plot colour of the model (Okabe–Ito), white for excluded segments.
-QColor segmentModelColor(SegmentModel model)
+// The registry's plot colour of the model (Okabe–Ito) or its table colour (the paper's), white for
+// excluded segments.
+QColor segmentModelColor(SegmentModel model, SegmentPalette palette)
 {
     const ModelInfo *info = modelInfo(model);
-    return info ? QColor(QRgb(info->plotColour)) : QColor(Qt::white);
+    if (!info)
+        return QColor(Qt::white);
+    return QColor(QRgb(palette == SegmentPalette::Paper ? info->colour : info->plotColour));
 }
 
-QColor segmentBandColor(SegmentModel model)
+QColor segmentBandColor(SegmentModel model, SegmentPalette palette)
 {
-    QColor c = segmentModelColor(model);
+    QColor c = segmentModelColor(model, palette);
     c.setAlpha(model == SegmentModel::Excluded ? 255 : kSegmentBandAlpha);
     return c;
+}
+
+QString segmentPaletteKey(SegmentPalette palette)
+{
+    return palette == SegmentPalette::Paper ? QStringLiteral("paper") : QStringLiteral("okabe-ito");
+}
+
+SegmentPalette segmentPaletteFor(const Project &project)
+{
+    const QJsonValue section = project.extra.value(QStringLiteral("export"));
+    const QString key = section.toObject().value(QStringLiteral("segment_colours")).toString();
+    return key == segmentPaletteKey(SegmentPalette::Paper) ? SegmentPalette::Paper : SegmentPalette::OkabeIto;
 }
 
 } // namespace skytrace

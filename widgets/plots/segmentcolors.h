@@ -3,8 +3,12 @@
 // The segment colours of the plots: the registry's plotColour (Okabe–Ito: CV yellow, CA bluish green,
 // CT blue), excluded white. bandColor() is the translucent fill for time bands behind a curve (alpha
 // kSegmentBandAlpha: opaque enough that the bands stay apart under colour-vision deficiencies);
-// modelColor() the solid colour for lines and legend swatches. The LaTeX tables keep the paper's.
+// modelColor() the solid colour for lines and legend swatches. The LaTeX tables keep the paper's, and
+// so do figures drawn with SegmentPalette::Paper (the registry's table colour: CT red, CA green, CV
+// yellow). The project's "export": {"segment_colours": "paper"} picks it for the headless figures and
+// as the export dialog's default (segmentPaletteFor; anything else is Okabe–Ito).
 
+#include "plots/plotstyle.h"
 #include "project/project.h"
 
 #include <QColor>
@@ -13,7 +17,11 @@ namespace skytrace {
 
 inline constexpr int kSegmentBandAlpha = 170;
 
-QColor segmentModelColor(SegmentModel model);
-QColor segmentBandColor(SegmentModel model); // modelColor with alpha for bands behind data
+QColor segmentModelColor(SegmentModel model, SegmentPalette palette = SegmentPalette::OkabeIto);
+// modelColor with alpha for bands behind data
+QColor segmentBandColor(SegmentModel model, SegmentPalette palette = SegmentPalette::OkabeIto);
+
+SegmentPalette segmentPaletteFor(const Project &project);
+QString segmentPaletteKey(SegmentPalette palette); // "okabe-ito", "paper"
 
 } // namespace skytrace

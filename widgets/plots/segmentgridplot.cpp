@@ -123,7 +123,7 @@ void buildSegmentGridPlot(
         }
         styleAxisRect(rect, style);
         // A faint wash of the model's colour ties each panel to its band in the speed figure.
-        QColor wash = segmentModelColor(s.model);
+        QColor wash = segmentModelColor(s.model, style.segmentPalette);
         wash.setAlpha(45);
         rect->setBackground(wash);
         for (QCPAxis *axis : { rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft) }) {

@@ -11,6 +11,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <limits>
 
 namespace skytrace {
 
@@ -126,7 +128,7 @@ void addImmStrip(QCustomPlot *plot, QCPAxisRect *main, const AnalysisResult &res
         graph->setObjectName(QStringLiteral("imm") + QLatin1String(mode.name));
         graph->setName(QStringLiteral("P(%1)").arg(QLatin1String(mode.name)));
         // The model's band colour, darkened to read as a line on white (CV's yellow most of all).
-        graph->setPen(QPen(segmentModelColor(mode.id).darker(135), style.lineWidth));
+        graph->setPen(QPen(segmentModelColor(mode.id, style.segmentPalette).darker(135), style.lineWidth));
         graph->setData(t, p, true);
         graph->setAntialiased(true);
         graph->removeFromLegend();
@@ -140,7 +142,8 @@ void addImmStrip(QCustomPlot *plot, QCPAxisRect *main, const AnalysisResult &res
 // The legend of the band colours (issue #11 item 10): one entry per model the segments use, in the
 // registry's order, then excluded and diverged if present. Each entry is an empty QCPBars with the
 // band's brush (objectName "bandLegend:<model name>"), which QCustomPlot draws as a filled swatch.
-void addBandLegend(QCustomPlot *plot, QCPAxis *xa, QCPAxis *ya, const std::vector<SegmentResult> &segments)
+void addBandLegend(QCustomPlot *plot, QCPAxis *xa, QCPAxis *ya, const std::vector<SegmentResult> &segments,
+    SegmentPalette palette)
 {
     const auto uses = [&](SegmentModel model) {
         return std::any_of(
@@ -157,10 +160,11 @@ void addBandLegend(QCustomPlot *plot, QCPAxis *xa, QCPAxis *ya, const std::vecto
     const QPen edge(QColor(0, 0, 0, 90), 0.5);
     for (const ModelInfo &model : motionModels())
         if (uses(model.id))
-            add(QLatin1String(model.name), QLatin1String(model.name), segmentBandColor(model.id), edge);
+            add(QLatin1String(model.name), QLatin1String(model.name), segmentBandColor(model.id, palette),
+                edge);
     if (uses(SegmentModel::Excluded))
-        add(QStringLiteral("excluded"), QStringLiteral("excluded"), segmentBandColor(SegmentModel::Excluded),
-            edge);
+        add(QStringLiteral("excluded"), QStringLiteral("excluded"),
+            segmentBandColor(SegmentModel::Excluded, palette), edge);
     if (std::any_of(segments.begin(), segments.end(), [](const SegmentResult &s) { return s.diverged(); }))
         add(QStringLiteral("diverged"), QStringLiteral("filter lost track"),
             QBrush(QColor(60, 60, 60, 140), Qt::BDiagPattern), edge);
@@ -176,6 +180,59 @@ int decimateSpeedCurve(QCustomPlot *plot, const AnalysisRun &run, const SpeedPlo
             return setDecimatedSeries(plot->graph(i), run.data.truthT, truthSpeed(run.data),
                 options.resolution, options.decimationMargin);
     return -1;
+}
+
+namespace {
+
+// The horizontal pixel extent half-width of a segment label: half its widest line across a wide band,
+// half a line height when it runs down a narrow band (rotated).
+double labelHalfWidth(const QCPItemText *label)
+{
+    const QFontMetricsF fm(label->font());
+    if (label->rotation() != 0)
+        return 0.5 * fm.height();
+    double widest = 0;
+    for (const QString &line : label->text().split(QLatin1Char('\n')))
+        widest = std::max(widest, fm.horizontalAdvance(line));
+    return 0.5 * widest;
+}
+
+// Hides every segment label that would overlap the last one kept to its left (left to right), with
+// toPixel mapping a time to a pixel column. Returns whether any label changed visibility.
+bool hideOverlappingLabels(QCustomPlot *plot, const std::function<double(double)> &toPixel)
+{
+    std::vector<std::pair<double, QCPItemText *>> labels;
+    for (int i = 0; i < plot->itemCount(); ++i)
+        if (auto *label = qobject_cast<QCPItemText *>(plot->item(i));
+            label && label->objectName().startsWith(QLatin1String("label:")))
+            labels.emplace_back(label->position->coords().x(), label);
+    std::sort(labels.begin(), labels.end(), [](const auto &a, const auto &b) { return a.first < b.first; });
+    constexpr double kGapPx = 1.0;
+    double lastRight = -std::numeric_limits<double>::infinity();
+    bool changed = false;
+    for (const auto &[t, label] : labels) {
+        const double centre = toPixel(t);
+        const double half = labelHalfWidth(label);
+        const bool fits = centre - half >= lastRight + kGapPx;
+        if (fits)
+            lastRight = centre + half;
+        if (label->visible() != fits) {
+            label->setVisible(fits);
+            changed = true;
+        }
+    }
+    return changed;
+}
+
+} // namespace
+
+bool fitSpeedLabels(QCustomPlot *plot)
+{
+    QCPAxisRect *rect = plot->axisRect();
+    if (!rect || rect->width() <= 10)
+        return false;
+    QCPAxis *x = rect->axis(QCPAxis::atBottom);
+    return hideOverlappingLabels(plot, [x](double t) { return x->coordToPixel(t); });
 }
 
 void buildSpeedPlot(
@@ -207,7 +264,7 @@ void buildSpeedPlot(
     graph->setPen(QPen(style.truthColor, style.lineWidth * 0.8));
     graph->setAntialiased(true);
     if (options.showBands)
-        addBandLegend(plot, xa, ya, run.result.segments);
+        addBandLegend(plot, xa, ya, run.result.segments, style.segmentPalette);
     else
         graph->removeFromLegend();
 
@@ -275,7 +332,7 @@ void buildSpeedPlot(
         const SegmentResult &s = segments[i];
         if (options.showBands) {
             QCPItemRect *band = bandRect(QStringLiteral("band:%1").arg(i), s);
-            band->setBrush(segmentBandColor(s.model));
+            band->setBrush(segmentBandColor(s.model, style.segmentPalette));
             band->setPen(s.model == SegmentModel::Excluded ? Qt::NoPen : QPen(QColor(0, 0, 0, 60), 0.5));
             band->setSelectable(false);
             if (s.diverged()) {
@@ -314,6 +371,12 @@ void buildSpeedPlot(
                 label->setPositionAlignment(Qt::AlignLeft | Qt::AlignVCenter);
             }
         }
+    }
+    // Labels of neighbouring narrow bands must not overlap: the ones that do not fit are hidden, at
+    // the scale the plot has (or, before its first layout, the estimate the labels were turned by).
+    if (options.showAnnotations) {
+        const double lower = xa->range().lower;
+        hideOverlappingLabels(plot, [&](double t) { return rect->left() + (t - lower) * pxPerS; });
     }
 }
 

@@ -4,9 +4,9 @@
 // against time (s), coloured segment bands behind it (CT red, CA green, CV yellow, excluded white),
 // segment names and per-segment "mean ± std m/s" annotations. Pure: clears and refills the plot.
 // Bands are QCPItemRect with objectName "band:<segment index>", annotations QCPItemText
-// "label:<segment index>"; the curve is the graph "speed". A view can make the bands draggable.
-// With the IMM enabled, its mode probabilities are drawn against a right axis (0–1).
-// Cost: ~1 ms for 3,000 truth samples and eleven segments, without the replot.
+// "label:<segment index>" (hidden where it would overlap a neighbour's: fitSpeedLabels); the curve is the
+// graph "speed". A view can make the bands draggable. With the IMM enabled, its mode probabilities are drawn
+// against a right axis (0–1). Cost: ~1 ms for 3,000 truth samples and eleven segments, without the replot.
 
 #include "analysis/analysisrun.h"
 #include "plots/plotstyle.h"
@@ -38,6 +38,11 @@ std::vector<double> truthSpeed(const PreparedData &data);
 // current range and the axis rect's width (a view on each zoom). Returns the points set, -1 if the
 // plot has no speed graph.
 int decimateSpeedCurve(QCustomPlot *plot, const AnalysisRun &run, const SpeedPlotOptions &options);
+
+// Hides the segment labels ("label:<i>") that would overlap a neighbour's at the plot's current scale
+// (narrow adjacent bands), shows the others again; after a layout or zoom (buildSpeedPlot does it at
+// the scale it knows). Returns whether any label changed visibility (then replot).
+bool fitSpeedLabels(QCustomPlot *plot);
 
 void buildSpeedPlot(
     QCustomPlot *plot, const AnalysisRun &run, const PlotStyle &style, const SpeedPlotOptions &options = {});

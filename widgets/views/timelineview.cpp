@@ -64,12 +64,18 @@ TimelineView::TimelineView(Document *document, QWidget *parent)
     m_redecimation = new PlotRedecimation(m_plot, [this] {
         if (const auto run = m_document->run(); run && !m_firstBuild) {
             decimateSpeedCurve(m_plot, *run, plotOptions());
+            fitSpeedLabels(m_plot);
             m_plot->replot(QCustomPlot::rpQueuedReplot);
         }
     });
     // The band legend above the plot takes as many columns as the new width holds.
+    // The segment labels that would overlap at the new scale are hidden (issue #11 item 8).
     connect(m_plot, &QCustomPlot::afterLayout, this, [this] {
-        if (m_document->run() && fitLegendColumns(m_plot->legend, m_plot->width()))
+        if (!m_document->run())
+            return;
+        const bool legend = fitLegendColumns(m_plot->legend, m_plot->width());
+        const bool labels = fitSpeedLabels(m_plot);
+        if (legend || labels)
             m_plot->replot(QCustomPlot::rpQueuedReplot);
     });
     m_navigation->setOccupiedAt([this](const QPoint &pos) {
@@ -375,6 +381,8 @@ void TimelineView::showContextMenu(const QPoint &pos, const QPoint &globalPos)
     const double t = m_plot->xAxis->pixelToCoord(pos.x());
     const int index = segmentAt(t);
     QMenu menu(this);
+    if (const auto span = draggedSpan(); span && t >= span->first && t <= span->second)
+        addSpanActions(&menu, span->first, span->second);
     if (index >= 0) {
         const Segment &seg = m_document->project().segments[std::size_t(index)];
         menu.addSection(seg.name);
@@ -409,6 +417,133 @@ void TimelineView::showContextMenu(const QPoint &pos, const QPoint &globalPos)
     fit->setShortcut(QKeySequence(Qt::Key_Home));
     connect(fit, &QAction::triggered, m_navigation, &PlotNavigation::resetView);
     menu.exec(globalPos);
+}
+
+std::optional<std::pair<double, double>> TimelineView::draggedSpan() const
+{
+    if (m_draggedSpan && m_document->selection()->span() == m_draggedSpan)
+        return m_draggedSpan;
+    return std::nullopt;
+}
+
+void TimelineView::addSpanActions(QMenu *menu, double fromS, double toS)
+{
+    menu->addSection(tr("Span %1–%2 s").arg(fromS, 0, 'f', 1).arg(toS, 0, 'f', 1));
+    QAction *zoom = menu->addAction(tr("Zoom to span"));
+    zoom->setObjectName(QStringLiteral("zoomToSpan"));
+    connect(zoom, &QAction::triggered, this, [this, fromS, toS] { zoomToSpan(fromS, toS); });
+    QAction *split = menu->addAction(tr("Split at both ends"));
+    split->setObjectName(QStringLiteral("splitAtSpanEnds"));
+    connect(split, &QAction::triggered, this, [this, fromS, toS] { splitAtSpanEnds(fromS, toS); });
+    QMenu *models = menu->addMenu(tr("Set model for the span"));
+    models->setObjectName(QStringLiteral("setModelForSpan"));
+    for (const SegmentModel m : segmentModelChoices()) {
+        QAction *action = models->addAction(segmentModelTitle(m));
+        action->setObjectName(QStringLiteral("spanModel:") + segmentModelName(m));
+        connect(action, &QAction::triggered, this,
+            [this, fromS, toS, model = m.index()] { setModelForSpan(fromS, toS, model); });
+    }
+}
+
+bool TimelineView::zoomToSpan(double fromS, double toS)
+{
+    if (!(toS > fromS) || !m_document->run())
+        return false;
+    m_plot->xAxis->setRange(fromS, toS);
+    rebuild(false); // the labels are fitted to the new scale
+    return true;
+}
+
+int TimelineView::pushSpanSplits(double fromS, double toS)
+{
+    int pushed = 0;
+    // The later end first: splitting there leaves the segment holding the earlier end where it is.
+    for (const double t : { toS, fromS }) {
+        const int index = segmentAt(t);
+        if (index < 0
+            || !SplitSegmentCommand::canSplit(m_document->project().segments[std::size_t(index)], t))
+            continue;
+        m_document->undoStack()->push(new SplitSegmentCommand(m_document, index, t));
+        ++pushed;
+    }
+    return pushed;
+}
+
+namespace {
+
+// How many of the span's ends can be split: inside a segment, both parts long enough.
+int possibleSplits(const std::vector<Segment> &segments, double fromS, double toS)
+{
+    int n = 0;
+    for (const double t : { fromS, toS })
+        for (const Segment &seg : segments)
+            if (seg.contains(t) && SplitSegmentCommand::canSplit(seg, t))
+                ++n;
+    return n;
+}
+
+// A segment belongs to the span once it is split at the span's ends: its middle is inside. (An end
+// too close to a boundary to split there leaves that boundary as the span's end.)
+bool insideSpan(const Segment &seg, double fromS, double toS)
+{
+    const double middle = 0.5 * (seg.startS + seg.endS);
+    return middle >= fromS && middle <= toS;
+}
+
+} // namespace
+
+bool TimelineView::splitAtSpanEnds(double fromS, double toS)
+{
+    if (possibleSplits(m_document->project().segments, fromS, toS) == 0) {
+        emit message(tr("Nothing to split: the span's ends are not inside segments, or too close to their "
+                        "boundaries"));
+        return false;
+    }
+    QUndoStack *stack = m_document->undoStack();
+    stack->beginMacro(tr("Split at %1 s and %2 s").arg(fromS, 0, 'f', 1).arg(toS, 0, 'f', 1));
+    const int splits = pushSpanSplits(fromS, toS);
+    stack->endMacro();
+    emit message(tr("Split at %1 s and %2 s (%n split(s)) — Ctrl+Z to undo", nullptr, splits)
+                     .arg(fromS, 0, 'f', 1)
+                     .arg(toS, 0, 'f', 1));
+    return true;
+}
+
+bool TimelineView::setModelForSpan(double fromS, double toS, int model)
+{
+    const SegmentModel target = SegmentModel::fromIndex(model);
+    // Anything to change? A segment overlapping the span with another model.
+    bool any = false;
+    for (const Segment &seg : m_document->project().segments)
+        any = any || (seg.startS < toS && seg.endS > fromS && seg.model != target);
+    if (!any) {
+        emit message(tr("Nothing to change: no segment in %1–%2 s, or all are %3 already")
+                         .arg(fromS, 0, 'f', 1)
+                         .arg(toS, 0, 'f', 1)
+                         .arg(segmentModelName(target)));
+        return false;
+    }
+    QUndoStack *stack = m_document->undoStack();
+    stack->beginMacro(
+        tr("Set %1 to %2 s to %3").arg(fromS, 0, 'f', 1).arg(toS, 0, 'f', 1).arg(segmentModelName(target)));
+    pushSpanSplits(fromS, toS);
+    int changed = 0;
+    for (std::size_t i = 0; i < m_document->project().segments.size(); ++i) {
+        const Segment &seg = m_document->project().segments[i];
+        if (!insideSpan(seg, fromS, toS) || seg.model == target)
+            continue;
+        Segment edited = seg;
+        edited.model = target;
+        stack->push(new EditSegmentCommand(
+            m_document, int(i), edited, tr("Set %1 to %2").arg(seg.name, segmentModelName(target))));
+        ++changed;
+    }
+    stack->endMacro();
+    emit message(tr("%n segment(s) in %1–%2 s set to %3 — Ctrl+Z to undo", nullptr, changed)
+                     .arg(fromS, 0, 'f', 1)
+                     .arg(toS, 0, 'f', 1)
+                     .arg(segmentModelName(target)));
+    return true;
 }
 
 void TimelineView::selectAt(double timeS)
@@ -485,8 +620,18 @@ bool TimelineView::handleMouse(QEvent *event)
         }
         if (m_selectingSpan) {
             m_selectingSpan = false;
-            if ((pos - m_pressPos).manhattanLength() < kClickPixels)
+            if ((pos - m_pressPos).manhattanLength() < kClickPixels) {
                 selectAt(t);
+            } else {
+                m_document->selection()->setSpan(m_spanStartS, t);
+                m_draggedSpan = m_document->selection()->span();
+                if (m_draggedSpan)
+                    emit message(
+                        tr("Span %1–%2 s: right-click inside it to zoom to it, split at both ends or "
+                           "set a model for it")
+                            .arg(m_draggedSpan->first, 0, 'f', 1)
+                            .arg(m_draggedSpan->second, 0, 'f', 1));
+            }
             return true;
         }
         return false;

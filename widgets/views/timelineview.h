@@ -10,7 +10,9 @@
 //   - a double-click, the S key (at the pointer, else at the selected point) or "Split here" in the
 //     context menu splits the segment there; message() says what happened and how to undo it;
 //   - context menu: model CV/CA/CT, exclude, split, merge with next, delete, renumber;
-//   - drag on empty space selects a time span (linked);
+//   - a drag away from the boundaries selects a time span (linked); a right-click inside it offers
+//     the span actions: zoom to the span, split at both ends, set a model for the span (split at both
+//     ends, then every segment inside takes the model) — each one undo step (an undo macro);
 //   - zoom along time only (PlotNavigation): wheel, Ctrl+drag box, Shift+drag pans, Home or a
 //     double-click outside the segments shows the whole flight; the zoom survives reruns; the speed
 //     curve is decimated (M4) to the visible range again after each zoom (issue #13).
@@ -23,6 +25,7 @@
 #include <optional>
 
 class QCustomPlot;
+class QMenu;
 class QMouseEvent;
 
 namespace skytrace {
@@ -55,6 +58,14 @@ public:
     QString toolTipAt(const QPoint &pos) const;
     static constexpr int kPointPixels = 6;
 
+    // The span actions (issue #11 item 14) on [fromS, toS]; each edit is one undo step and says what
+    // it did through message(). False (and a message) if there was nothing to do.
+    bool zoomToSpan(double fromS, double toS);
+    bool splitAtSpanEnds(double fromS, double toS);
+    bool setModelForSpan(double fromS, double toS, int model);
+    // The span the last drag selected, while it is the linked selection's span.
+    std::optional<std::pair<double, double>> draggedSpan() const;
+
 signals:
     // A line for the status bar ("Split S2 at 59.7 s — Ctrl+Z to undo").
     void message(const QString &text);
@@ -85,6 +96,10 @@ private:
     int nearestPointAt(double timeS) const;
     void dragTo(double timeS);
     void showContextMenu(const QPoint &pos, const QPoint &globalPos);
+    void addSpanActions(QMenu *menu, double fromS, double toS);
+    // Pushes the splits at the span's ends that are possible (inside a segment, both parts long
+    // enough), for a macro in progress; returns how many.
+    int pushSpanSplits(double fromS, double toS);
     void splitAtCursor();
     void selectAt(double timeS);
     void setModel(int segment, int model);
@@ -106,6 +121,7 @@ private:
     int m_dragId = 0;
     bool m_selectingSpan = false;
     double m_spanStartS = 0.0;
+    std::optional<std::pair<double, double>> m_draggedSpan;
     QPoint m_pressPos;
     std::optional<QPoint> m_hoverPos; // the pointer over the plot, for the S key
 };

@@ -7,6 +7,7 @@
 #include "plots/plotlayout.h"
 #include "plots/segmentcolors.h"
 #include "plots/trajectoryplot.h"
+#include "views/distancemeasure.h"
 #include "views/legendtoggle.h"
 #include "views/messagebar.h"
 #include "views/plotnavigation.h"
@@ -60,7 +61,8 @@ TrajectoryView::TrajectoryView(Document *document, QWidget *parent)
     m_plot->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
     m_legendToggle = new LegendToggle(m_plot);
     m_plot->setStatusTip(tr("Click: select the nearest RF estimate · wheel or Ctrl+drag: zoom · drag: pan · "
-                            "Home or double-click on empty space: fit the trajectory"));
+                            "Shift+drag: measure a distance (Escape clears) · Home or double-click on empty "
+                            "space: fit the trajectory"));
     m_plot->installEventFilter(this);
     m_navigation = new PlotNavigation(m_plot, Qt::Horizontal | Qt::Vertical, [this] {
         if (m_document->run())
@@ -68,6 +70,7 @@ TrajectoryView::TrajectoryView(Document *document, QWidget *parent)
     });
     m_navigation->setOccupiedAt([this](const QPoint &pos) { return nearestPoint(pos) >= 0; });
     m_redecimation = new PlotRedecimation(m_plot, [this] { redecimate(); });
+    m_measure = new DistanceMeasure(m_plot); // last: it sees the Shift press before the pan
     // Equal scale for whatever size the layout gives the axis rect (resizes, docks moving): once
     // laid out, widen one range if needed and draw again with the corrected ticks.
     connect(m_plot, &QCustomPlot::afterLayout, this, [this] {
@@ -235,6 +238,7 @@ void TrajectoryView::rebuild(bool rescale)
     if (m_colourBySegment->isChecked())
         addSegmentColouring(*run);
     addHighlights(*run);
+    m_measure->restore();
     m_legendToggle->apply();
     for (int i = 0; i < m_plot->plottableCount(); ++i) {
         QCPAbstractPlottable *p = m_plot->plottable(i);

@@ -9,6 +9,7 @@
 // defaults when another experiment is opened. The long paths are decimated to the view's pixels
 // (issue #13) and decimated again, for the visible ranges, after each zoom, pan or resize. Zoom gestures as
 // in the other views (PlotNavigation): Home or a double-click away from the points fits the trajectory.
+// Shift+drag measures a distance in metres (DistanceMeasure); Escape or a click clears it.
 
 #include <QWidget>
 
@@ -19,6 +20,7 @@ class QAction;
 
 namespace skytrace {
 
+class DistanceMeasure;
 class Document;
 class LegendToggle;
 class MessageBar;
@@ -51,6 +53,7 @@ public:
     LegendToggle *legendToggle() const { return m_legendToggle; }
     // The inline message strip above the plot (a basemap that cannot be read).
     MessageBar *messageBar() const { return m_messageBar; }
+    DistanceMeasure *distanceMeasure() const { return m_measure; }
 
 protected:
     bool eventFilter(QObject *watched, QEvent *event) override;
@@ -73,6 +76,7 @@ private:
     PlotRedecimation *m_redecimation = nullptr;
     LegendToggle *m_legendToggle = nullptr;
     MessageBar *m_messageBar;
+    DistanceMeasure *m_measure = nullptr;
     QAction *m_showEkfRaw;
     QAction *m_showEkfClean;
     QAction *m_colourBySegment;

@@ -1,0 +1,240 @@
+#include "dialogs/exportjob.h"
+
+#include "export/atomicwrite.h"
+#include "export/pointscsv.h"
+#include "export/tableexport.h"
+#include "export/trackexport.h"
+#include "figures/figureexporter.h"
+
+#include "plots/qcpinclude.h"
+#include <QDir>
+#include <QMetaObject>
+#include <QTimer>
+
+namespace skytrace {
+
+namespace {
+
+const TrackFormat kTrackFormats[] = { TrackFormat::Gpx, TrackFormat::Kml, TrackFormat::GeoJson };
+
+QStringList tableFileNames()
+{
+    QStringList names { QStringLiteral("points.csv"), QStringLiteral("segments.csv"),
+        QStringLiteral("overall.csv"), QStringLiteral("segments.md"), QStringLiteral("segments.tex") };
+    for (TrackFormat format : kTrackFormats)
+        names << QStringLiteral("tracks.") + trackFormatSuffix(format);
+    return names;
+}
+
+} // namespace
+
+ExportJob::ExportJob(std::shared_ptr<const AnalysisRun> run, ExportRequest request, QObject *parent)
+    : QObject(parent)
+    , m_run(std::move(run))
+    , m_request(std::move(request))
+{
+    if (m_run) {
+        m_planned = plannedFiles(*m_run, m_request);
+        for (FigureKind kind : m_request.figures)
+            for (int page = 0; page < FigureExporter::pageCount(kind, *m_run); ++page)
+                m_pages.append({ kind, page });
+    }
+    if (m_request.formats.isEmpty())
+        m_pages.clear();
+}
+
+ExportJob::~ExportJob()
+{
+    m_cancel = true;
+    if (m_tableThread.joinable())
+        m_tableThread.join();
+}
+
+QStringList ExportJob::plannedFiles(const AnalysisRun &run, const ExportRequest &request)
+{
+    QStringList names;
+    for (FigureKind kind : request.figures)
+        for (int page = 0; page < FigureExporter::pageCount(kind, run); ++page)
+            for (FigureFormat format : request.formats)
+                names << FigureExporter::fileName(kind, format, page);
+    if (request.tablesAndTracks)
+        names << tableFileNames();
+    return names;
+}
+
+QStringList ExportJob::written() const { return m_figuresWritten + m_tablesWritten; }
+
+Status ExportJob::createFolder() const
+{
+    if (!m_run)
+        return makeError(tr("nothing to export"));
+    const QString folder = m_request.folder.trimmed();
+    if (folder.isEmpty() || !QDir(folder).mkpath(QStringLiteral(".")))
+        return makeError(tr("cannot create the folder"), m_request.folder);
+    return Ok {};
+}
+
+bool ExportJob::figureStep()
+{
+    if (m_cancel || m_error || m_nextPage >= m_pages.size())
+        return false;
+    const Page &page = m_pages[m_nextPage];
+    const QDir dir(m_request.folder.trimmed());
+    if (!m_pagePlot) {
+        m_pageSize = FigureExporter::figureSize(page.kind, *m_run, m_request.sizeInches, page.page);
+        auto plot = FigureExporter::buildPage(page.kind, *m_run, m_pageSize, m_request.dpi, page.page,
+            m_request.formats, FigureExporter::kAutomaticResolution, m_request.palette);
+        if (!plot) {
+            Error e = plot.error();
+            e.file = dir.absoluteFilePath(e.file);
+            m_error = e;
+            return false;
+        }
+        m_pagePlot = std::move(plot).value();
+        m_nextFormat = 0;
+        return true;
+    }
+    const FigureFormat format = m_request.formats[m_nextFormat];
+    const QString name = FigureExporter::fileName(page.kind, format, page.page);
+    if (Status s = FigureExporter::writePage(m_pagePlot.get(), page.kind, *m_run, format, m_pageSize,
+            m_request.dpi, dir.absoluteFilePath(name));
+        !s) {
+        m_error = s.error();
+        return false;
+    }
+    m_figuresWritten << name;
+    if (++m_nextFormat >= m_request.formats.size()) {
+        m_pagePlot.reset();
+        ++m_nextPage;
+    }
+    emit progress(int(written().size()), fileCount(), name);
+    return m_nextPage < m_pages.size();
+}
+
+Status ExportJob::writeTables(const AnalysisRun &run, const QString &dir, const std::atomic<bool> &cancel,
+    const std::function<void(const QString &)> &report)
+{
+    const QDir out(dir);
+    const AnalysisResult &r = run.result;
+    const std::pair<QString, QByteArray (*)(const AnalysisResult &)> tables[] = {
+        { QStringLiteral("points.csv"), &pointsCsv },
+        { QStringLiteral("segments.csv"), &segmentsCsv },
+        { QStringLiteral("overall.csv"), &overallCsv },
+        { QStringLiteral("segments.md"), &segmentsMarkdown },
+    };
+    for (const auto &[name, make] : tables) {
+        if (cancel)
+            return cancelledError();
+        if (Status s = writeFileAtomically(out.absoluteFilePath(name), make(r)); !s)
+            return s;
+        report(name);
+    }
+    if (cancel)
+        return cancelledError();
+    if (Status s
+        = writeFileAtomically(out.absoluteFilePath(QStringLiteral("segments.tex")), segmentsLatex(r));
+        !s)
+        return s;
+    report(QStringLiteral("segments.tex"));
+    if (cancel)
+        return cancelledError();
+    QStringList tracks;
+    const Status s = exportAllTracks(run, out.absolutePath(), &tracks);
+    for (const QString &name : tracks)
+        report(name);
+    return s;
+}
+
+void ExportJob::start()
+{
+    if (m_running)
+        return;
+    m_running = true;
+    if (Status s = createFolder(); !s) {
+        m_error = s.error();
+        m_figuresDone = m_tablesDone = true;
+        QTimer::singleShot(0, this, &ExportJob::finishIfDone);
+        return;
+    }
+    m_tablesDone = !m_request.tablesAndTracks;
+    if (m_request.tablesAndTracks) {
+        m_tableThread = std::thread([this, run = m_run, dir = m_request.folder.trimmed()] {
+            const Status status = writeTables(*run, dir, m_cancel, [this](const QString &name) {
+                QMetaObject::invokeMethod(
+                    this, [this, name] { tableFileWritten(name); }, Qt::QueuedConnection);
+            });
+            QMetaObject::invokeMethod(
+                this, [this, status] { tablesDone(status); }, Qt::QueuedConnection);
+        });
+    }
+    scheduleFigureStep();
+}
+
+void ExportJob::scheduleFigureStep()
+{
+    // A zero-timeout: the events that queued up during the step (paint, input, timers) run first.
+    QTimer::singleShot(0, this, [this] {
+        if (figureStep()) {
+            scheduleFigureStep();
+            return;
+        }
+        m_pagePlot.reset();
+        m_figuresDone = true;
+        if (m_error)
+            m_cancel = true; // the tables stop too
+        finishIfDone();
+    });
+}
+
+void ExportJob::tableFileWritten(const QString &name)
+{
+    m_tablesWritten << name;
+    emit progress(int(written().size()), fileCount(), name);
+}
+
+void ExportJob::tablesDone(const Status &status)
+{
+    if (m_tableThread.joinable())
+        m_tableThread.join();
+    m_tablesDone = true;
+    if (!status && !isCancelled(status.error()) && !m_error) {
+        m_error = status.error();
+        m_cancel = true; // the figures stop too
+    }
+    finishIfDone();
+}
+
+void ExportJob::finishIfDone()
+{
+    if (!m_running || !m_figuresDone || !m_tablesDone)
+        return;
+    m_running = false;
+    if (m_error)
+        emit failed(*m_error, written());
+    else if (written().size() < fileCount())
+        emit cancelled(written());
+    else
+        emit finished(written());
+}
+
+void ExportJob::cancel() { m_cancel = true; }
+
+Expected<QStringList> ExportJob::runNow()
+{
+    if (Status s = createFolder(); !s)
+        return s.error();
+    while (figureStep()) { }
+    m_pagePlot.reset();
+    if (m_error)
+        return *m_error;
+    if (m_request.tablesAndTracks) {
+        const std::atomic<bool> never { false };
+        if (Status s = writeTables(*m_run, m_request.folder.trimmed(), never,
+                [this](const QString &name) { m_tablesWritten << name; });
+            !s)
+            return s.error();
+    }
+    return written();
+}
+
+} // namespace skytrace
