@@ -2,6 +2,33 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="de">
 <context>
+    <name>DisplayNames</name>
+    <message>
+        <source>exact</source>
+        <translation>exakt</translation>
+    </message>
+    <message>
+        <source>nearest</source>
+        <translation>nächster</translation>
+    </message>
+    <message>
+        <source>interpolate</source>
+        <translation>interpoliert</translation>
+    </message>
+    <message>
+        <source>continuous</source>
+        <translation>kontinuierlich</translation>
+    </message>
+    <message>
+        <source>discrete</source>
+        <translation>diskret</translation>
+    </message>
+    <message>
+        <source>excluded</source>
+        <translation>ausgeschlossen</translation>
+    </message>
+</context>
+<context>
     <name>HelpDialogs</name>
     <message>
         <source>&lt;h3&gt;Application&lt;/h3&gt;</source>
@@ -465,6 +492,13 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
     </message>
 </context>
 <context>
+    <name>skytrace::DistanceMeasure</name>
+    <message>
+        <source>%1 m (Δx %2 m, Δy %3 m)</source>
+        <translation>%1 m (Δx %2 m, Δy %3 m)</translation>
+    </message>
+</context>
+<context>
     <name>skytrace::Document</name>
     <message>
         <source>the project has no file name yet; use Save As</source>
@@ -538,6 +572,61 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
         <translation>Export fehlgeschlagen: %1</translation>
     </message>
     <message>
+        <source>cannot create the folder</source>
+        <translation>der Ordner kann nicht angelegt werden</translation>
+    </message>
+    <message numerus="yes">
+        <source>Wrote %n file(s) to %1: %2</source>
+        <translation><numerusform>%n Datei nach %1 geschrieben: %2</numerusform><numerusform>%n Dateien nach %1 geschrieben: %2</numerusform></translation>
+    </message>
+    <message>
+        <source>Okabe–Ito (colour-blind safe)</source>
+        <translation>Okabe–Ito (farbenblind-sicher)</translation>
+    </message>
+    <message>
+        <source>Paper (CT red, CA green, CV yellow)</source>
+        <translation>Wie im Paper (CT rot, CA grün, CV gelb)</translation>
+    </message>
+    <message>
+        <source>The colours of the segment bands and panels in the figures. The paper's red and green look alike to many readers with a colour-vision deficiency.</source>
+        <translation>Die Farben der Segmentbänder und -felder in den Abbildungen. Rot und Grün des Papers sehen für viele Leser mit Farbsehschwäche gleich aus.</translation>
+    </message>
+    <message>
+        <source>Segment colours</source>
+        <translation>Segmentfarben</translation>
+    </message>
+    <message>
+        <source>Figures and tables are labelled in English, whatever the language of the workbench.</source>
+        <translation>Abbildungen und Tabellen werden auf Englisch beschriftet, unabhängig von der Sprache der Oberfläche.</translation>
+    </message>
+    <message>
+        <source>Nothing selected: choose at least one figure and format, or the tables.</source>
+        <translation>Nichts ausgewählt: mindestens eine Abbildung und ein Format oder die Tabellen wählen.</translation>
+    </message>
+    <message numerus="yes">
+        <source>and %n more</source>
+        <translation><numerusform>und %n weitere</numerusform><numerusform>und %n weitere</numerusform></translation>
+    </message>
+    <message>
+        <source>Replace files?</source>
+        <translation>Dateien ersetzen?</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n file(s) in %1 would be replaced: %2.</source>
+        <translation><numerusform>%n Datei in %1 würde ersetzt: %2.</numerusform><numerusform>%n Dateien in %1 würden ersetzt: %2.</numerusform></translation>
+    </message>
+    <message>
+        <source>&amp;Replace</source>
+        <translation>&amp;Ersetzen</translation>
+    </message>
+    <message>
+        <source>Nothing exported: choose another folder or replace the files.</source>
+        <translation>Nichts exportiert: einen anderen Ordner wählen oder die Dateien ersetzen.</translation>
+    </message>
+</context>
+<context>
+    <name>skytrace::ExportJob</name>
+    <message>
         <source>nothing to export</source>
         <translation>nichts zu exportieren</translation>
     </message>
@@ -545,9 +634,44 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
         <source>cannot create the folder</source>
         <translation>der Ordner kann nicht angelegt werden</translation>
     </message>
+</context>
+<context>
+    <name>skytrace::ExportProgress</name>
+    <message>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <source>Stop the export after the file being written; the files written stay</source>
+        <translation>Den Export nach der gerade geschriebenen Datei beenden; geschriebene Dateien bleiben erhalten</translation>
+    </message>
+    <message>
+        <source>Cancelling the export…</source>
+        <translation>Export wird abgebrochen…</translation>
+    </message>
+    <message>
+        <source>An export is still running: wait for it or cancel it</source>
+        <translation>Ein Export läuft noch: abwarten oder abbrechen</translation>
+    </message>
+    <message>
+        <source>Exporting to %1…</source>
+        <translation>Export nach %1…</translation>
+    </message>
+    <message>
+        <source>Exporting %1 of %2: %3</source>
+        <translation>Export %1 von %2: %3</translation>
+    </message>
     <message numerus="yes">
-        <source>Wrote %n file(s) to %1: %2</source>
-        <translation><numerusform>%n Datei nach %1 geschrieben: %2</numerusform><numerusform>%n Dateien nach %1 geschrieben: %2</numerusform></translation>
+        <source>Exported %n file(s) to %1</source>
+        <translation><numerusform>%n Datei nach %1 exportiert</numerusform><numerusform>%n Dateien nach %1 exportiert</numerusform></translation>
+    </message>
+    <message numerus="yes">
+        <source>Export cancelled: %n file(s) written to %1</source>
+        <translation><numerusform>Export abgebrochen: %n Datei nach %1 geschrieben</numerusform><numerusform>Export abgebrochen: %n Dateien nach %1 geschrieben</numerusform></translation>
+    </message>
+    <message>
+        <source>Export failed: %1</source>
+        <translation>Export fehlgeschlagen: %1</translation>
     </message>
 </context>
 <context>
@@ -919,6 +1043,10 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
         <source>Autosave works again</source>
         <translation>Die automatische Sicherung funktioniert wieder</translation>
     </message>
+    <message>
+        <source>Export failed</source>
+        <translation>Export fehlgeschlagen</translation>
+    </message>
 </context>
 <context>
     <name>skytrace::MessageBar</name>
@@ -1095,6 +1223,64 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
     </message>
 </context>
 <context>
+    <name>skytrace::RangeNotice</name>
+    <message>
+        <source>%1 to %2%3</source>
+        <translation>%1 bis %2%3</translation>
+    </message>
+    <message>
+        <source>%1: only values from %2 are accepted</source>
+        <translation>%1: nur Werte von %2 werden angenommen</translation>
+    </message>
+    <message>
+        <source>%1: a value is needed (valid range %2) — kept %3</source>
+        <translation>%1: ein Wert wird benötigt (gültiger Bereich %2) — %3 beibehalten</translation>
+    </message>
+    <message>
+        <source>%1: %2 is outside the valid range %3 — kept %4</source>
+        <translation>%1: %2 liegt außerhalb des gültigen Bereichs %3 — %4 beibehalten</translation>
+    </message>
+    <message>
+        <source>%1: “%2” is not a number (valid range %3) — kept %4</source>
+        <translation>%1: „%2“ ist keine Zahl (gültiger Bereich %3) — %4 beibehalten</translation>
+    </message>
+</context>
+<context>
+    <name>skytrace::SegmentsModel</name>
+    <message>
+        <source>Name</source>
+        <translation>Name</translation>
+    </message>
+    <message>
+        <source>Start [s]</source>
+        <translation>Beginn [s]</translation>
+    </message>
+    <message>
+        <source>End [s]</source>
+        <translation>Ende [s]</translation>
+    </message>
+    <message>
+        <source>k</source>
+        <translation>k</translation>
+    </message>
+    <message>
+        <source>Model</source>
+        <translation>Modell</translation>
+    </message>
+    <message>
+        <source>n</source>
+        <translation>n</translation>
+    </message>
+    <message>
+        <source>q</source>
+        <translation>q</translation>
+    </message>
+    <message>
+        <source>r [m²]</source>
+        <translation>r [m²]</translation>
+    </message>
+</context>
+<context>
     <name>skytrace::SegmentsPanel</name>
     <message>
         <source>Delete</source>
@@ -1209,6 +1395,125 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
     </message>
 </context>
 <context>
+    <name>skytrace::StatisticsModel</name>
+    <message>
+        <source>%1 run: not filtered</source>
+        <translation>%1-Lauf: nicht gefiltert</translation>
+    </message>
+    <message>
+        <source>mean NIS %1, %2 % outside the 95 % bounds</source>
+        <translation>mittlerer NIS %1, %2 % außerhalb der 95-%-Grenzen</translation>
+    </message>
+    <message>
+        <source>no NIS</source>
+        <translation>kein NIS</translation>
+    </message>
+    <message>
+        <source>%1 run: consistent (%2)</source>
+        <translation>%1-Lauf: konsistent (%2)</translation>
+    </message>
+    <message>
+        <source>%1 run: DIVERGED — %2 (%3)</source>
+        <translation>%1-Lauf: DIVERGIERT — %2 (%3)</translation>
+    </message>
+    <message>
+        <source>Raw</source>
+        <translation>Roh</translation>
+    </message>
+    <message>
+        <source>Clean</source>
+        <translation>Bereinigt</translation>
+    </message>
+    <message numerus="yes">
+        <source>RF and EKF over the same %n point(s)</source>
+        <translation><numerusform>RF und EKF über denselben %n Punkt</numerusform><numerusform>RF und EKF über dieselben %n Punkte</numerusform></translation>
+    </message>
+    <message numerus="yes">
+        <source>%n segment(s) diverged in this run</source>
+        <translation><numerusform>%n Segment ist in diesem Lauf divergiert</numerusform><numerusform>%n Segmente sind in diesem Lauf divergiert</numerusform></translation>
+    </message>
+    <message>
+        <source>Overall (clean)</source>
+        <translation>Gesamt (bereinigt)</translation>
+    </message>
+    <message>
+        <source>Overall (raw)</source>
+        <translation>Gesamt (roh)</translation>
+    </message>
+    <message>
+        <source>Overall (gated)</source>
+        <translation>Gesamt (NIS-Tor)</translation>
+    </message>
+    <message>
+        <source>RF only, all paired (clean)</source>
+        <translation>nur RF, alle gepaarten (bereinigt)</translation>
+    </message>
+    <message>
+        <source>The paper's RF-only figure: every paired point with error ≤ %1 m, inside segments or not; not comparable with an EKF row</source>
+        <translation>Die reine RF-Zahl des Papers: jeder gepaarte Punkt mit Fehler ≤ %1 m, in Segmenten oder nicht; nicht mit einer EKF-Zeile vergleichbar</translation>
+    </message>
+    <message>
+        <source>RF only, all paired (raw)</source>
+        <translation>nur RF, alle gepaarten (roh)</translation>
+    </message>
+    <message>
+        <source>The paper's RF-only figure: every paired point, inside segments or not; not comparable with an EKF row</source>
+        <translation>Die reine RF-Zahl des Papers: jeder gepaarte Punkt, in Segmenten oder nicht; nicht mit einer EKF-Zeile vergleichbar</translation>
+    </message>
+    <message>
+        <source>Segment</source>
+        <translation>Segment</translation>
+    </message>
+    <message>
+        <source>Model</source>
+        <translation>Modell</translation>
+    </message>
+    <message>
+        <source>n</source>
+        <translation>n</translation>
+    </message>
+    <message>
+        <source>RF min</source>
+        <translation>RF min</translation>
+    </message>
+    <message>
+        <source>EKF min</source>
+        <translation>EKF min</translation>
+    </message>
+    <message>
+        <source>RF max</source>
+        <translation>RF max</translation>
+    </message>
+    <message>
+        <source>EKF max</source>
+        <translation>EKF max</translation>
+    </message>
+    <message>
+        <source>RF mean</source>
+        <translation>RF Mittel</translation>
+    </message>
+    <message>
+        <source>EKF mean</source>
+        <translation>EKF Mittel</translation>
+    </message>
+    <message>
+        <source>RF std</source>
+        <translation>RF Std</translation>
+    </message>
+    <message>
+        <source>EKF std</source>
+        <translation>EKF Std</translation>
+    </message>
+    <message>
+        <source>RF RMSE</source>
+        <translation>RF RMSE</translation>
+    </message>
+    <message>
+        <source>EKF RMSE</source>
+        <translation>EKF RMSE</translation>
+    </message>
+</context>
+<context>
     <name>skytrace::StatisticsPanel</name>
     <message>
         <source>Copy as LaTeX</source>
@@ -1296,6 +1601,50 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
         <source>Renumber segments</source>
         <translation>Segmente neu nummerieren</translation>
     </message>
+    <message>
+        <source>Span %1–%2 s</source>
+        <translation>Bereich %1–%2 s</translation>
+    </message>
+    <message>
+        <source>Zoom to span</source>
+        <translation>Auf Bereich zoomen</translation>
+    </message>
+    <message>
+        <source>Split at both ends</source>
+        <translation>An beiden Enden teilen</translation>
+    </message>
+    <message>
+        <source>Set model for the span</source>
+        <translation>Modell für den Bereich setzen</translation>
+    </message>
+    <message>
+        <source>Nothing to split: the span's ends are not inside segments, or too close to their boundaries</source>
+        <translation>Nichts zu teilen: die Enden des Bereichs liegen nicht in Segmenten oder zu nah an deren Grenzen</translation>
+    </message>
+    <message>
+        <source>Split at %1 s and %2 s</source>
+        <translation>Teilen bei %1 s und %2 s</translation>
+    </message>
+    <message numerus="yes">
+        <source>Split at %1 s and %2 s (%n split(s)) — Ctrl+Z to undo</source>
+        <translation><numerusform>Geteilt bei %1 s und %2 s (%n Teilung) — Strg+Z macht es rückgängig</numerusform><numerusform>Geteilt bei %1 s und %2 s (%n Teilungen) — Strg+Z macht es rückgängig</numerusform></translation>
+    </message>
+    <message>
+        <source>Nothing to change: no segment in %1–%2 s, or all are %3 already</source>
+        <translation>Nichts zu ändern: kein Segment in %1–%2 s, oder alle sind schon %3</translation>
+    </message>
+    <message>
+        <source>Set %1 to %2 s to %3</source>
+        <translation>%1 bis %2 s auf %3 setzen</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n segment(s) in %1–%2 s set to %3 — Ctrl+Z to undo</source>
+        <translation><numerusform>%n Segment in %1–%2 s auf %3 gesetzt — Strg+Z macht es rückgängig</numerusform><numerusform>%n Segmente in %1–%2 s auf %3 gesetzt — Strg+Z macht es rückgängig</numerusform></translation>
+    </message>
+    <message>
+        <source>Span %1–%2 s: right-click inside it to zoom to it, split at both ends or set a model for it</source>
+        <translation>Bereich %1–%2 s: Rechtsklick darin, um ihn zu zoomen, an beiden Enden zu teilen oder ein Modell für ihn zu setzen</translation>
+    </message>
 </context>
 <context>
     <name>skytrace::TrajectoryView</name>
@@ -1336,16 +1685,16 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
         <translation>Hintergrundkarte entfernen</translation>
     </message>
     <message>
-        <source>Click: select the nearest RF estimate · wheel or Ctrl+drag: zoom · drag: pan · Home or double-click on empty space: fit the trajectory</source>
-        <translation>Klick: nächste RF-Schätzung wählen · Mausrad oder Strg+Ziehen: zoomen · Ziehen: verschieben · Pos1 oder Doppelklick auf leere Fläche: Trajektorie einpassen</translation>
-    </message>
-    <message>
         <source>%1 m</source>
         <translation>%1 m</translation>
     </message>
     <message>
         <source>The basemap cannot be drawn: %1</source>
         <translation>Die Hintergrundkarte kann nicht gezeichnet werden: %1</translation>
+    </message>
+    <message>
+        <source>Click: select the nearest RF estimate · wheel or Ctrl+drag: zoom · drag: pan · Shift+drag: measure a distance (Escape clears) · Home or double-click on empty space: fit the trajectory</source>
+        <translation>Klick: nächste RF-Schätzung auswählen · Mausrad oder Strg+Ziehen: zoomen · Ziehen: verschieben · Umschalt+Ziehen: Entfernung messen (Esc löscht) · Pos1 oder Doppelklick auf leere Fläche: Trajektorie einpassen</translation>
     </message>
 </context>
 <context>

@@ -2,6 +2,33 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="zh_CN">
 <context>
+    <name>DisplayNames</name>
+    <message>
+        <source>exact</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>nearest</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>interpolate</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>continuous</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>discrete</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>excluded</source>
+        <translation type="unfinished" />
+    </message>
+</context>
+<context>
     <name>HelpDialogs</name>
     <message>
         <source>&lt;h3&gt;Application&lt;/h3&gt;</source>
@@ -467,6 +494,13 @@ Import estimates, or use Tools ▸ Simulate RF Estimates…, to see the error CD
     </message>
 </context>
 <context>
+    <name>skytrace::DistanceMeasure</name>
+    <message>
+        <source>%1 m (Δx %2 m, Δy %3 m)</source>
+        <translation type="unfinished" />
+    </message>
+</context>
+<context>
     <name>skytrace::Document</name>
     <message>
         <source>the project has no file name yet; use Save As</source>
@@ -540,10 +574,6 @@ Import estimates, or use Tools ▸ Simulate RF Estimates…, to see the error CD
         <translation type="unfinished" />
     </message>
     <message>
-        <source>nothing to export</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
         <source>cannot create the folder</source>
         <translation type="unfinished" />
     </message>
@@ -552,6 +582,108 @@ Import estimates, or use Tools ▸ Simulate RF Estimates…, to see the error CD
         <translation type="unfinished">
             <numerusform />
         </translation>
+    </message>
+    <message>
+        <source>Okabe–Ito (colour-blind safe)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Paper (CT red, CA green, CV yellow)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>The colours of the segment bands and panels in the figures. The paper's red and green look alike to many readers with a colour-vision deficiency.</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Segment colours</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Figures and tables are labelled in English, whatever the language of the workbench.</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Nothing selected: choose at least one figure and format, or the tables.</source>
+        <translation type="unfinished" />
+    </message>
+    <message numerus="yes">
+        <source>and %n more</source>
+        <translation type="unfinished">
+            <numerusform />
+        </translation>
+    </message>
+    <message>
+        <source>Replace files?</source>
+        <translation type="unfinished" />
+    </message>
+    <message numerus="yes">
+        <source>%n file(s) in %1 would be replaced: %2.</source>
+        <translation type="unfinished">
+            <numerusform />
+        </translation>
+    </message>
+    <message>
+        <source>&amp;Replace</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Nothing exported: choose another folder or replace the files.</source>
+        <translation type="unfinished" />
+    </message>
+</context>
+<context>
+    <name>skytrace::ExportJob</name>
+    <message>
+        <source>nothing to export</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>cannot create the folder</source>
+        <translation type="unfinished" />
+    </message>
+</context>
+<context>
+    <name>skytrace::ExportProgress</name>
+    <message>
+        <source>Cancel</source>
+        <translation>取消</translation>
+    </message>
+    <message>
+        <source>Stop the export after the file being written; the files written stay</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Cancelling the export…</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>An export is still running: wait for it or cancel it</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Exporting to %1…</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Exporting %1 of %2: %3</source>
+        <translation type="unfinished" />
+    </message>
+    <message numerus="yes">
+        <source>Exported %n file(s) to %1</source>
+        <translation type="unfinished">
+            <numerusform />
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Export cancelled: %n file(s) written to %1</source>
+        <translation type="unfinished">
+            <numerusform />
+        </translation>
+    </message>
+    <message>
+        <source>Export failed: %1</source>
+        <translation type="unfinished" />
     </message>
 </context>
 <context>
@@ -925,6 +1057,10 @@ Import estimates, or use Tools ▸ Simulate RF Estimates…, to see the error CD
         <source>Autosave works again</source>
         <translation type="unfinished" />
     </message>
+    <message>
+        <source>Export failed</source>
+        <translation type="unfinished" />
+    </message>
 </context>
 <context>
     <name>skytrace::MessageBar</name>
@@ -1101,6 +1237,64 @@ Import estimates, or use Tools ▸ Simulate RF Estimates…, to see the error CD
     </message>
 </context>
 <context>
+    <name>skytrace::RangeNotice</name>
+    <message>
+        <source>%1 to %2%3</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>%1: only values from %2 are accepted</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>%1: a value is needed (valid range %2) — kept %3</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>%1: %2 is outside the valid range %3 — kept %4</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>%1: “%2” is not a number (valid range %3) — kept %4</source>
+        <translation type="unfinished" />
+    </message>
+</context>
+<context>
+    <name>skytrace::SegmentsModel</name>
+    <message>
+        <source>Name</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Start [s]</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>End [s]</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>k</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Model</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>n</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>q</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>r [m²]</source>
+        <translation type="unfinished" />
+    </message>
+</context>
+<context>
     <name>skytrace::SegmentsPanel</name>
     <message>
         <source>Delete</source>
@@ -1215,6 +1409,129 @@ Import estimates, or use Tools ▸ Simulate RF Estimates…, to see the error CD
     </message>
 </context>
 <context>
+    <name>skytrace::StatisticsModel</name>
+    <message>
+        <source>%1 run: not filtered</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>mean NIS %1, %2 % outside the 95 % bounds</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>no NIS</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>%1 run: consistent (%2)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>%1 run: DIVERGED — %2 (%3)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Raw</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Clean</source>
+        <translation type="unfinished" />
+    </message>
+    <message numerus="yes">
+        <source>RF and EKF over the same %n point(s)</source>
+        <translation type="unfinished">
+            <numerusform />
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n segment(s) diverged in this run</source>
+        <translation type="unfinished">
+            <numerusform />
+        </translation>
+    </message>
+    <message>
+        <source>Overall (clean)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Overall (raw)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Overall (gated)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>RF only, all paired (clean)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>The paper's RF-only figure: every paired point with error ≤ %1 m, inside segments or not; not comparable with an EKF row</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>RF only, all paired (raw)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>The paper's RF-only figure: every paired point, inside segments or not; not comparable with an EKF row</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Segment</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Model</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>n</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>RF min</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>EKF min</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>RF max</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>EKF max</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>RF mean</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>EKF mean</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>RF std</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>EKF std</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>RF RMSE</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>EKF RMSE</source>
+        <translation type="unfinished" />
+    </message>
+</context>
+<context>
     <name>skytrace::StatisticsPanel</name>
     <message>
         <source>Copy as LaTeX</source>
@@ -1302,6 +1619,54 @@ Import estimates, or use Tools ▸ Simulate RF Estimates…, to see the error CD
         <source>Renumber segments</source>
         <translation type="unfinished" />
     </message>
+    <message>
+        <source>Span %1–%2 s</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Zoom to span</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Split at both ends</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Set model for the span</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Nothing to split: the span's ends are not inside segments, or too close to their boundaries</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Split at %1 s and %2 s</source>
+        <translation type="unfinished" />
+    </message>
+    <message numerus="yes">
+        <source>Split at %1 s and %2 s (%n split(s)) — Ctrl+Z to undo</source>
+        <translation type="unfinished">
+            <numerusform />
+        </translation>
+    </message>
+    <message>
+        <source>Nothing to change: no segment in %1–%2 s, or all are %3 already</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Set %1 to %2 s to %3</source>
+        <translation type="unfinished" />
+    </message>
+    <message numerus="yes">
+        <source>%n segment(s) in %1–%2 s set to %3 — Ctrl+Z to undo</source>
+        <translation type="unfinished">
+            <numerusform />
+        </translation>
+    </message>
+    <message>
+        <source>Span %1–%2 s: right-click inside it to zoom to it, split at both ends or set a model for it</source>
+        <translation type="unfinished" />
+    </message>
 </context>
 <context>
     <name>skytrace::TrajectoryView</name>
@@ -1342,15 +1707,15 @@ Import estimates, or use Tools ▸ Simulate RF Estimates…, to see the error CD
         <translation type="unfinished" />
     </message>
     <message>
-        <source>Click: select the nearest RF estimate · wheel or Ctrl+drag: zoom · drag: pan · Home or double-click on empty space: fit the trajectory</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
         <source>%1 m</source>
         <translation type="unfinished" />
     </message>
     <message>
         <source>The basemap cannot be drawn: %1</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Click: select the nearest RF estimate · wheel or Ctrl+drag: zoom · drag: pan · Shift+drag: measure a distance (Escape clears) · Home or double-click on empty space: fit the trajectory</source>
         <translation type="unfinished" />
     </message>
 </context>
