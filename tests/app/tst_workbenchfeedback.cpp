@@ -411,8 +411,8 @@ private slots:
         QCOMPARE(m_document->project().segments[std::size_t(s3)].name, longName);
         QVERIFY2(table->columnWidth(0) >= view->sizeHintForColumn(0),
             qPrintable(QStringLiteral("%1 < %2").arg(table->columnWidth(0)).arg(view->sizeHintForColumn(0))));
-        // No column of the table elides after the rerun.
-        for (int c = 0; c + 1 < table->model()->columnCount(); ++c)
+        // No column of the table elides after the rerun, the last (stretching) one included.
+        for (int c = 0; c < table->model()->columnCount(); ++c)
             QVERIFY2(table->columnWidth(c) >= view->sizeHintForColumn(c), qPrintable(QString::number(c)));
     }
 

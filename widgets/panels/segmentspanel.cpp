@@ -128,17 +128,28 @@ void SegmentsPanel::syncFromDocument()
         = run ? std::shared_ptr<const AnalysisResult>(run, &run->result) : nullptr;
     const int rowsBefore = m_model->rowCount();
     m_model->setAnalysis(m_document->project().segments, std::move(result));
+    // (QTableView::sizeHintForColumn is protected; the base class's is the same virtual.)
+    const QAbstractItemView *view = m_view;
+    const int last = m_model->columnCount() - 1;
     if (rowsBefore != m_model->rowCount()) {
         m_view->resizeColumnsToContents();
     } else {
         // After an edit or a rerun a column whose contents grew (a longer name, more digits) widens
         // to them instead of eliding to "…"; a column the user made wider stays as it is.
-        // (QTableView::sizeHintForColumn is protected; the base class's is the same virtual.)
-        const QAbstractItemView *view = m_view;
-        const int last = m_model->columnCount() - 1; // stretches to the table's edge
         for (int c = 0; c < last; ++c)
             if (!m_view->isColumnHidden(c) && view->sizeHintForColumn(c) > m_view->columnWidth(c))
                 m_view->resizeColumnToContents(c);
+    }
+    // The last column (r) stretches to the table's edge while its contents fit there; when they do
+    // not, it takes their width and the table scrolls sideways rather than eliding the values.
+    if (last >= 0) {
+        int others = 0;
+        for (int c = 0; c < last; ++c)
+            others += m_view->isColumnHidden(c) ? 0 : m_view->columnWidth(c);
+        const bool fits = view->sizeHintForColumn(last) <= m_view->viewport()->width() - others;
+        m_view->horizontalHeader()->setStretchLastSection(fits);
+        if (!fits)
+            m_view->resizeColumnToContents(last);
     }
     m_renumber->setEnabled(RenumberSegmentsCommand::changesAnything(m_model->segments()));
     selectCurrentRow();
