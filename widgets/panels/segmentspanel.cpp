@@ -130,27 +130,33 @@ void SegmentsPanel::syncFromDocument()
     m_model->setAnalysis(m_document->project().segments, std::move(result));
     // (QTableView::sizeHintForColumn is protected; the base class's is the same virtual.)
     const QAbstractItemView *view = m_view;
+    QHeaderView *header = m_view->horizontalHeader();
     const int last = m_model->columnCount() - 1;
-    if (rowsBefore != m_model->rowCount()) {
-        m_view->resizeColumnsToContents();
-    } else {
-        // After an edit or a rerun a column whose contents grew (a longer name, more digits) widens
-        // to them instead of eliding to "…"; a column the user made wider stays as it is.
-        for (int c = 0; c < last; ++c)
-            if (!m_view->isColumnHidden(c) && view->sizeHintForColumn(c) > m_view->columnWidth(c))
-                m_view->resizeColumnToContents(c);
-    }
+    if (rowsBefore != m_model->rowCount())
+        m_view->resizeColumnsToContents(); // every row (the header's precision)
+    // After an edit or a rerun a column whose contents grew (a longer name, more digits) widens to
+    // them instead of eliding to "…"; columns never shrink here, so a column the user made wider
+    // stays. Only the rows in view are measured: over all of them this was ~10 ms a rerun on a
+    // one-hour flight (bench_gui_latency), and a row scrolled into view is checked on the next rerun.
+    const int precision = header->resizeContentsPrecision();
+    header->setResizeContentsPrecision(0);
+    for (int c = 0; c < last; ++c)
+        if (!m_view->isColumnHidden(c))
+            if (const int hint = view->sizeHintForColumn(c); hint > m_view->columnWidth(c))
+                m_view->setColumnWidth(c, hint);
     // The last column (r) stretches to the table's edge while its contents fit there; when they do
     // not, it takes their width and the table scrolls sideways rather than eliding the values.
     if (last >= 0) {
         int others = 0;
         for (int c = 0; c < last; ++c)
             others += m_view->isColumnHidden(c) ? 0 : m_view->columnWidth(c);
-        const bool fits = view->sizeHintForColumn(last) <= m_view->viewport()->width() - others;
-        m_view->horizontalHeader()->setStretchLastSection(fits);
-        if (!fits)
-            m_view->resizeColumnToContents(last);
+        const int hint = view->sizeHintForColumn(last);
+        const bool fits = hint <= m_view->viewport()->width() - others;
+        header->setStretchLastSection(fits);
+        if (!fits && hint > m_view->columnWidth(last))
+            m_view->setColumnWidth(last, hint);
     }
+    header->setResizeContentsPrecision(precision);
     m_renumber->setEnabled(RenumberSegmentsCommand::changesAnything(m_model->segments()));
     selectCurrentRow();
 }
