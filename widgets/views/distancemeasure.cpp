@@ -97,9 +97,13 @@ void DistanceMeasure::show(bool replot)
         label->setBrush(QColor(255, 255, 255, 220));
         label->setPen(QPen(QColor(0x20, 0x20, 0x20), 0.5));
         label->setPadding(QMargins(3, 1, 3, 1));
-        label->setPositionAlignment(Qt::AlignLeft | Qt::AlignBottom);
         label->setSelectable(false);
     }
+    // The label beside the end point, on the side that keeps it inside the plot.
+    const QPointF endPixel(m_plot->xAxis->coordToPixel(m_to->x()), m_plot->yAxis->coordToPixel(m_to->y()));
+    const QPointF centre = m_plot->axisRect()->rect().center();
+    label->setPositionAlignment((endPixel.x() > centre.x() ? Qt::AlignRight : Qt::AlignLeft)
+        | (endPixel.y() < centre.y() ? Qt::AlignTop : Qt::AlignBottom));
     line->start->setCoords(*m_from);
     line->end->setCoords(*m_to);
     label->position->setCoords(*m_to);
