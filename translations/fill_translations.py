@@ -7,6 +7,25 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 
 DE = {
+    'Tune this segment': 'Dieses Segment abstimmen',
+    'Tune all': 'Alle abstimmen',
+    'against the truth': 'gegen die Wahrheit',
+    'by RF innovations (no truth)': 'nach RF-Innovationen (ohne Wahrheit)',
+    "What tuning minimises: the EKF clean run's mean error against the truth, or the negative log-likelihood of its innovations (docs/tuning.md)":
+        'Was die Abstimmung minimiert: den mittleren Fehler des bereinigten EKF-Laufs gegen die Wahrheit oder die negative Log-Likelihood seiner Innovationen (docs/tuning.md)',
+    'Fit q and r of this segment (NLopt BOBYQA, within 3 decades of the current values) and set them as explicit values; one undo step':
+        'q und r dieses Segments anpassen (NLopt BOBYQA, innerhalb von 3 Dekaden um die aktuellen Werte) und als explizite Werte setzen; ein Rückgängig-Schritt',
+    'Fit q and r of every filtered segment; one undo step': 'q und r aller gefilterten Segmente anpassen; ein Rückgängig-Schritt',
+    'Tune': 'Abstimmen',
+    '%1 m': '%1 m',
+    '%1 was not tuned: %2': '%1 wurde nicht abgestimmt: %2',
+    'No segment could be tuned': 'Kein Segment konnte abgestimmt werden',
+    'mean error': 'mittlerer Fehler',
+    'innovation −log-likelihood': 'negative Log-Likelihood der Innovationen',
+    'Tune %1': '%1 abstimmen',
+    'Tuned %1: %2 %3 → %4 — Ctrl+Z to undo': '%1 abgestimmt: %2 %3 → %4 — Strg+Z macht es rückgängig',
+    'Tune all segments': 'Alle Segmente abstimmen',
+    'Tuned %n segment(s): %1 summed over them %2 → %3 — Ctrl+Z to undo': ['%n Segment abgestimmt: %1 %2 → %3 — Strg+Z macht es rückgängig', '%n Segmente abgestimmt: %1 summiert %2 → %3 — Strg+Z macht es rückgängig'],
     'cannot create the autosave folder': 'der Ordner für automatische Sicherungen kann nicht angelegt werden',
     'Autosave failed': 'Automatische Sicherung fehlgeschlagen',
     'Your unsaved changes could not be backed up: %1. Save the project to another place.': 'Ihre ungespeicherten Änderungen konnten nicht gesichert werden: %1. Speichern Sie das Projekt an einem anderen Ort.',

@@ -1252,6 +1252,74 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
         <source>Measurement-noise variance of the RF estimates along y</source>
         <translation>Messrauschvarianz der RF-Schätzungen entlang y</translation>
     </message>
+    <message>
+        <source>Tune this segment</source>
+        <translation>Dieses Segment abstimmen</translation>
+    </message>
+    <message>
+        <source>Tune all</source>
+        <translation>Alle abstimmen</translation>
+    </message>
+    <message>
+        <source>against the truth</source>
+        <translation>gegen die Wahrheit</translation>
+    </message>
+    <message>
+        <source>by RF innovations (no truth)</source>
+        <translation>nach RF-Innovationen (ohne Wahrheit)</translation>
+    </message>
+    <message>
+        <source>What tuning minimises: the EKF clean run's mean error against the truth, or the negative log-likelihood of its innovations (docs/tuning.md)</source>
+        <translation>Was die Abstimmung minimiert: den mittleren Fehler des bereinigten EKF-Laufs gegen die Wahrheit oder die negative Log-Likelihood seiner Innovationen (docs/tuning.md)</translation>
+    </message>
+    <message>
+        <source>Fit q and r of this segment (NLopt BOBYQA, within 3 decades of the current values) and set them as explicit values; one undo step</source>
+        <translation>q und r dieses Segments anpassen (NLopt BOBYQA, innerhalb von 3 Dekaden um die aktuellen Werte) und als explizite Werte setzen; ein Rückgängig-Schritt</translation>
+    </message>
+    <message>
+        <source>Fit q and r of every filtered segment; one undo step</source>
+        <translation>q und r aller gefilterten Segmente anpassen; ein Rückgängig-Schritt</translation>
+    </message>
+    <message>
+        <source>Tune</source>
+        <translation>Abstimmen</translation>
+    </message>
+    <message>
+        <source>%1 m</source>
+        <translation>%1 m</translation>
+    </message>
+    <message>
+        <source>%1 was not tuned: %2</source>
+        <translation>%1 wurde nicht abgestimmt: %2</translation>
+    </message>
+    <message>
+        <source>No segment could be tuned</source>
+        <translation>Kein Segment konnte abgestimmt werden</translation>
+    </message>
+    <message>
+        <source>mean error</source>
+        <translation>mittlerer Fehler</translation>
+    </message>
+    <message>
+        <source>innovation −log-likelihood</source>
+        <translation>negative Log-Likelihood der Innovationen</translation>
+    </message>
+    <message>
+        <source>Tune %1</source>
+        <translation>%1 abstimmen</translation>
+    </message>
+    <message>
+        <source>Tuned %1: %2 %3 → %4 — Ctrl+Z to undo</source>
+        <translation>%1 abgestimmt: %2 %3 → %4 — Strg+Z macht es rückgängig</translation>
+    </message>
+    <message>
+        <source>Tune all segments</source>
+        <translation>Alle Segmente abstimmen</translation>
+    </message>
+    <message numerus="yes">
+        <source>Tuned %n segment(s): %1 summed over them %2 → %3 — Ctrl+Z to undo</source>
+        <translation><numerusform>%n Segment abgestimmt: %1 %2 → %3 — Strg+Z macht es rückgängig</numerusform><numerusform>%n Segmente abgestimmt: %1 summiert %2 → %3 — Strg+Z macht es rückgängig</numerusform></translation>
+    </message>
 </context>
 <context>
     <name>skytrace::RangeNotice</name>

@@ -1266,6 +1266,76 @@ Import estimates, or use Tools ▸ Simulate RF Estimates…, to see the error CD
         <source>Measurement-noise variance of the RF estimates along y</source>
         <translation type="unfinished" />
     </message>
+    <message>
+        <source>Tune this segment</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Tune all</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>against the truth</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>by RF innovations (no truth)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>What tuning minimises: the EKF clean run's mean error against the truth, or the negative log-likelihood of its innovations (docs/tuning.md)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Fit q and r of this segment (NLopt BOBYQA, within 3 decades of the current values) and set them as explicit values; one undo step</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Fit q and r of every filtered segment; one undo step</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Tune</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>%1 m</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>%1 was not tuned: %2</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>No segment could be tuned</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>mean error</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>innovation −log-likelihood</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Tune %1</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Tuned %1: %2 %3 → %4 — Ctrl+Z to undo</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Tune all segments</source>
+        <translation type="unfinished" />
+    </message>
+    <message numerus="yes">
+        <source>Tuned %n segment(s): %1 summed over them %2 → %3 — Ctrl+Z to undo</source>
+        <translation type="unfinished">
+            <numerusform />
+        </translation>
+    </message>
 </context>
 <context>
     <name>skytrace::RangeNotice</name>

@@ -4,6 +4,7 @@
 // and bad input (an invalid project, a broken file in the import dialog) that leaves the work intact.
 
 #include "actions.h"
+#include "analysis/tuning.h"
 #include "dialogs/importdialog.h"
 #include "document/autosaver.h"
 #include "document/document.h"
@@ -323,6 +324,49 @@ private slots:
         QCOMPARE(seg.q->qx, used.q.qx);
         QCOMPARE(seg.r->ry, used.r.ry);
         QVERIFY(sameNumbers(statisticsNumbers(*m_window->statisticsPanel()->model()), before));
+    }
+
+    // Tune this segment / Tune all (issue #15): real clicks; one undo step each; the fitted values
+    // are explicit, lower the EKF clean mean against the truth, and undo restores the defaults.
+    void tuningFromTheParametersPanel()
+    {
+        ParametersPanel *panel = m_window->parametersPanel();
+        QComboBox *objective = panel->tuneObjectiveBox();
+        QCOMPARE(objective->currentData().toInt(), int(TuningObjective::Oracle));
+        const int s4 = segmentIndex(*m_document, QStringLiteral("S4"));
+        m_document->selection()->setSegment(s4);
+        const double meanBefore = m_document->run()->result.ekfClean.mean;
+        const double s4Before = m_document->run()->result.segments[std::size_t(s4)].ekfClean.mean;
+        QSignalSpy messages(panel, &ParametersPanel::message);
+        QTest::mouseClick(panel->tuneSegmentButton(), Qt::LeftButton);
+        QCOMPARE(m_document->undoStack()->count(), 1);
+        QVERIFY(m_document->project().segments[std::size_t(s4)].q
+            && m_document->project().segments[std::size_t(s4)].r);
+        QVERIFY(m_document->run()->result.segments[std::size_t(s4)].ekfClean.mean < s4Before);
+        QCOMPARE(messages.count(), 1);
+        QVERIFY2(messages.last().first().toString().startsWith(QStringLiteral("Tuned S4: mean error")),
+            qPrintable(messages.last().first().toString()));
+
+        QTest::mouseClick(panel->tuneAllButton(), Qt::LeftButton);
+        QCOMPARE(m_document->undoStack()->count(), 2);
+        for (const Segment &seg : m_document->project().segments)
+            QCOMPARE(seg.q.has_value(), toMotionModel(seg.model).has_value());
+        const double meanAfter = m_document->run()->result.ekfClean.mean;
+        QVERIFY2(
+            meanAfter < meanBefore, qPrintable(QStringLiteral("%1 vs %2").arg(meanAfter).arg(meanBefore)));
+        QCOMPARE(m_document->selection()->segment(), s4); // the selection stays on S4
+
+        // Without the truth: the likelihood objective, also one step.
+        objective->setCurrentIndex(objective->findData(int(TuningObjective::InnovationLikelihood)));
+        QTest::mouseClick(panel->tuneAllButton(), Qt::LeftButton);
+        QCOMPARE(m_document->undoStack()->count(), 3);
+        QVERIFY(messages.last().first().toString().contains(QStringLiteral("log-likelihood")));
+
+        for (int i = 0; i < 3; ++i)
+            m_document->undoStack()->undo();
+        for (const Segment &seg : m_document->project().segments)
+            QVERIFY(!seg.q && !seg.r);
+        QCOMPARE(m_document->run()->result.ekfClean.mean, meanBefore);
     }
 
     void thresholdEditsMergeAndUndo()

@@ -7,6 +7,7 @@
 
 #include "actions.h"
 #include "document/document.h"
+#include "document/setfilterconfigcommand.h"
 #include "mainwindow.h"
 #include "panels/parameterspanel.h"
 #include "panels/segmentspanel.h"
@@ -417,6 +418,63 @@ private slots:
     }
 
     // ---- item 10: a distance gesture on the trajectory ----
+
+    // ---- item 10: legend toggling on the timeline too ----
+
+    // A click on an IMM mode's entry in the strip's legend hides that curve (and greys the entry),
+    // survives a rerun, and is no gesture: no split, no new selection, nothing on the undo stack.
+    void timelineLegendClickTogglesACurve()
+    {
+        openDemo();
+        FilterConfig filter = m_document->project().filter;
+        filter.imm.enabled = true;
+        m_document->undoStack()->push(
+            new SetFilterConfigCommand(m_document, filter, QStringLiteral("IMM on")));
+        QCoreApplication::processEvents();
+        QCustomPlot *plot = m_window->timelineView()->plot();
+        plot->replot();
+        // The curve and its entry are looked up again after every action: a rebuild replaces them.
+        const auto curve = [plot]() -> QCPGraph * {
+            for (int i = 0; i < plot->graphCount(); ++i)
+                if (plot->graph(i)->objectName() == QStringLiteral("immCT"))
+                    return plot->graph(i);
+            return nullptr;
+        };
+        const auto entry = [plot, &curve]() -> QCPPlottableLegendItem * {
+            for (QCPLegend *legend : plot->findChildren<QCPLegend *>())
+                if (QCPPlottableLegendItem *item = curve() ? legend->itemWithPlottable(curve()) : nullptr)
+                    return item;
+            return nullptr;
+        };
+        QVERIFY(curve() && entry());
+        const QPoint at = entry()->rect().center();
+        const std::size_t segments = m_document->project().segments.size();
+        const int steps = m_document->undoStack()->count();
+        const int selected = m_document->selection()->segment();
+        const QCPRange range = plot->xAxis->range();
+        QVERIFY(curve()->visible());
+
+        QTest::mouseClick(plot, Qt::LeftButton, Qt::NoModifier, at);
+        QVERIFY(!curve()->visible());
+        QCOMPARE(entry()->textColor(), QColor(0x99, 0x99, 0x99));
+        // Not a gesture: no split, no selection, no zoom reset, nothing on the undo stack.
+        QTest::mouseDClick(plot, Qt::LeftButton, Qt::NoModifier, at);
+        QCOMPARE(m_document->project().segments.size(), segments);
+        QCOMPARE(m_document->undoStack()->count(), steps);
+        QCOMPARE(m_document->selection()->segment(), selected);
+        QCOMPARE(plot->xAxis->range(), range);
+        QVERIFY(!curve()->visible());
+
+        // A rerun rebuilds the plot: the curve stays hidden; a second click shows it again.
+        filter.imm.pStay = 0.9;
+        m_document->undoStack()->push(
+            new SetFilterConfigCommand(m_document, filter, QStringLiteral("p_stay")));
+        QCoreApplication::processEvents();
+        plot->replot();
+        QVERIFY(curve() && !curve()->visible());
+        QTest::mouseClick(plot, Qt::LeftButton, Qt::NoModifier, entry()->rect().center());
+        QVERIFY(curve()->visible());
+    }
 
     void shiftDragMeasuresADistanceInMetres()
     {

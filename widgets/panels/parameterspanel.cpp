@@ -2,8 +2,10 @@
 
 #include "analysis/analysis.h"
 #include "analysis/offsetestimator.h"
+#include "analysis/tuning.h"
 #include "document/document.h"
 #include "document/editsegmentcommand.h"
+#include "document/replacesegmentscommand.h"
 #include "document/setalignmentcommand.h"
 #include "document/setfilterconfigcommand.h"
 #include "document/setthresholdcommand.h"
@@ -12,6 +14,7 @@
 #include "panels/rangenotice.h"
 #include "tracking/modelregistry.h"
 
+#include <QApplication>
 #include <QCheckBox>
 #include <QComboBox>
 #include <QCoreApplication>
@@ -81,6 +84,9 @@ ParametersPanel::ParametersPanel(Document *document, QWidget *parent)
     , m_qFromData(new QCheckBox(tr("q from truth (default)"), this))
     , m_rFromData(new QCheckBox(tr("r from clean errors (default)"), this))
     , m_estimate(new QPushButton(tr("Estimate from truth"), this))
+    , m_tuneObjective(new QComboBox(this))
+    , m_tuneSegment(new QPushButton(tr("Tune this segment"), this))
+    , m_tuneAll(new QPushButton(tr("Tune all"), this))
     , m_threshold(new QDoubleSpinBox(this))
     , m_offset(new QDoubleSpinBox(this))
     , m_estimateOffset(new QPushButton(tr("Estimate"), this))
@@ -130,6 +136,21 @@ ParametersPanel::ParametersPanel(Document *document, QWidget *parent)
     segmentForm->addRow(m_estimate);
     m_estimate->setToolTip(tr("Set q from the truth inside the segment and r from its clean RF errors "
                               "(DESIGN §6) as explicit values"));
+    m_tuneObjective->setObjectName(QStringLiteral("tuneObjective"));
+    m_tuneObjective->addItem(tr("against the truth"), int(TuningObjective::Oracle));
+    m_tuneObjective->addItem(tr("by RF innovations (no truth)"), int(TuningObjective::InnovationLikelihood));
+    m_tuneObjective->setToolTip(tr("What tuning minimises: the EKF clean run's mean error against the truth, "
+                                   "or the negative log-likelihood of its innovations (docs/tuning.md)"));
+    m_tuneSegment->setObjectName(QStringLiteral("tuneSegment"));
+    m_tuneAll->setObjectName(QStringLiteral("tuneAll"));
+    m_tuneSegment->setToolTip(tr("Fit q and r of this segment (NLopt BOBYQA, within 3 decades of the "
+                                 "current values) and set them as explicit values; one undo step"));
+    m_tuneAll->setToolTip(tr("Fit q and r of every filtered segment; one undo step"));
+    auto *tuneRow = new QHBoxLayout;
+    tuneRow->addWidget(m_tuneSegment);
+    tuneRow->addWidget(m_tuneAll);
+    segmentForm->addRow(tr("Tune"), m_tuneObjective);
+    segmentForm->addRow(tuneRow);
 
     auto *analysisBox = new QGroupBox(tr("Analysis"), this);
     auto *analysisForm = new QFormLayout(analysisBox);
@@ -178,6 +199,8 @@ ParametersPanel::ParametersPanel(Document *document, QWidget *parent)
     connect(m_qFromData, &QCheckBox::toggled, this, [this](bool on) { setFromData(true, on); });
     connect(m_rFromData, &QCheckBox::toggled, this, [this](bool on) { setFromData(false, on); });
     connect(m_estimate, &QPushButton::clicked, this, &ParametersPanel::estimateFromTruth);
+    connect(m_tuneSegment, &QPushButton::clicked, this, [this] { tune(false); });
+    connect(m_tuneAll, &QPushButton::clicked, this, [this] { tune(true); });
     connect(m_threshold, &QDoubleSpinBox::valueChanged, this, [this](double value) {
         if (value != m_document->project().maxErrorM)
             m_document->undoStack()->push(new SetThresholdCommand(m_document, value));
@@ -413,6 +436,55 @@ void ParametersPanel::estimateFromTruth()
     seg.r = defaultMeasurementNoiseFor(*data, m_document->project(), seg);
     m_document->undoStack()->push(
         new EditSegmentCommand(m_document, index, seg, tr("Estimate %1 from truth").arg(seg.name)));
+}
+
+void ParametersPanel::tune(bool all)
+{
+    const auto data = m_document->preparedData();
+    const int index = currentSegment();
+    if (!data || (!all && index < 0))
+        return;
+    const Project &project = m_document->project();
+    TuningOptions options;
+    options.objective = TuningObjective(m_tuneObjective->currentData().toInt());
+    options.tuneR = true;
+    QApplication::setOverrideCursor(Qt::WaitCursor);
+    const std::vector<SegmentTuning> fits = all ? tuneSegments(*data, project, options)
+                                                : std::vector { tuneSegment(*data, project, index, options) };
+    QApplication::restoreOverrideCursor();
+    const bool oracle = options.objective == TuningObjective::Oracle;
+    const auto value
+        = [oracle](double v) { return oracle ? tr("%1 m").arg(v, 0, 'f', 2) : QString::number(v, 'f', 1); };
+    std::vector<Segment> segments = project.segments;
+    int tuned = 0;
+    double before = 0.0, after = 0.0;
+    for (const SegmentTuning &fit : fits) {
+        if (!fit.tuned())
+            continue;
+        Segment &seg = segments[std::size_t(fit.segment)];
+        seg = fit.apply(seg, true);
+        ++tuned;
+        before += fit.before;
+        after += fit.after;
+    }
+    if (tuned == 0) {
+        emit message(fits.size() == 1
+                ? tr("%1 was not tuned: %2")
+                      .arg(project.segments[std::size_t(index)].name, fits.front().problem)
+                : tr("No segment could be tuned"));
+        return;
+    }
+    const QString what = oracle ? tr("mean error") : tr("innovation −log-likelihood");
+    if (!all) {
+        m_document->undoStack()->push(new EditSegmentCommand(m_document, index, segments[std::size_t(index)],
+            tr("Tune %1").arg(segments[std::size_t(index)].name)));
+        emit message(tr("Tuned %1: %2 %3 → %4 — Ctrl+Z to undo")
+                         .arg(segments[std::size_t(index)].name, what, value(before), value(after)));
+        return;
+    }
+    m_document->undoStack()->push(new ReplaceSegmentsCommand(m_document, segments, tr("Tune all segments")));
+    emit message(tr("Tuned %n segment(s): %1 summed over them %2 → %3 — Ctrl+Z to undo", nullptr, tuned)
+                     .arg(what, value(before), value(after)));
 }
 
 void ParametersPanel::estimateClockOffset()

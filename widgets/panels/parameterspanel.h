@@ -47,6 +47,9 @@ public:
     QDoubleSpinBox *thresholdSpinBox() const { return m_threshold; }
     QPushButton *estimateButton() const { return m_estimate; }
     QPushButton *estimateOffsetButton() const { return m_estimateOffset; }
+    QPushButton *tuneSegmentButton() const { return m_tuneSegment; }
+    QPushButton *tuneAllButton() const { return m_tuneAll; }
+    QComboBox *tuneObjectiveBox() const { return m_tuneObjective; }
     QDoubleSpinBox *offsetSpinBox() const { return m_offset; }
 
 signals:
@@ -62,6 +65,9 @@ private:
     void setFromData(bool q, bool fromData);
     void estimateFromTruth();
     void estimateClockOffset();
+    // q and r of the selected segment / of every filtered segment fitted (analysis/tuning.h) by the
+    // chosen objective, as one undo step; the status bar says by how much the objective fell.
+    void tune(bool all);
     int currentSegment() const;
 
     Document *m_document;
@@ -71,6 +77,9 @@ private:
     QCheckBox *m_qFromData;
     QCheckBox *m_rFromData;
     QPushButton *m_estimate;
+    QComboBox *m_tuneObjective;
+    QPushButton *m_tuneSegment;
+    QPushButton *m_tuneAll;
     QDoubleSpinBox *m_threshold;
     QDoubleSpinBox *m_offset;
     QPushButton *m_estimateOffset;

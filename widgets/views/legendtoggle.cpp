@@ -45,8 +45,9 @@ void LegendToggle::apply()
             continue;
         const bool hidden = m_hidden.contains(plottable->objectName());
         plottable->setVisible(!hidden);
-        if (m_plot->legend)
-            if (QCPPlottableLegendItem *entry = m_plot->legend->itemWithPlottable(plottable))
+        // The plot's legend or another one (the timeline's IMM strip has its own).
+        for (QCPLegend *legend : m_plot->findChildren<QCPLegend *>())
+            if (QCPPlottableLegendItem *entry = legend->itemWithPlottable(plottable))
                 entry->setTextColor(hidden ? QColor(0x99, 0x99, 0x99) : QColor(Qt::black));
     }
 }

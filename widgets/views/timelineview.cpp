@@ -11,6 +11,7 @@
 #include "plots/plotlayout.h"
 #include "plots/speedplot.h"
 #include "tracking/modelregistry.h"
+#include "views/legendtoggle.h"
 #include "views/plotnavigation.h"
 #include "views/plotredecimation.h"
 #include "views/pointtooltip.h"
@@ -44,6 +45,7 @@ TimelineView::TimelineView(Document *document, QWidget *parent)
     , m_plot(new QCustomPlot(this))
     , m_navigation(nullptr)
     , m_redecimation(nullptr)
+    , m_legendToggle(new LegendToggle(m_plot))
 {
     auto *layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
@@ -78,13 +80,19 @@ TimelineView::TimelineView(Document *document, QWidget *parent)
         if (legend || labels)
             m_plot->replot(QCustomPlot::rpQueuedReplot);
     });
+    // A double-click on a segment splits it, on a legend entry it is a legend click: neither resets
+    // the view.
     m_navigation->setOccupiedAt([this](const QPoint &pos) {
-        return m_plot->axisRect()->rect().contains(pos)
-            && segmentAt(m_plot->xAxis->pixelToCoord(pos.x())) >= 0;
+        return onLegendItem(pos)
+            || (m_plot->axisRect()->rect().contains(pos)
+                && segmentAt(m_plot->xAxis->pixelToCoord(pos.x())) >= 0);
     });
 
     connect(document, &Document::analysisUpdated, this, &TimelineView::refresh);
-    connect(document, &Document::projectReplaced, this, [this] { m_firstBuild = true; });
+    connect(document, &Document::projectReplaced, this, [this] {
+        m_firstBuild = true;
+        m_legendToggle->clear();
+    });
     connect(document->selection(), &LinkedSelection::pointChanged, this, [this] { updateHighlights(); });
     connect(document->selection(), &LinkedSelection::spanChanged, this, [this] { updateHighlights(); });
     connect(document->selection(), &LinkedSelection::centreRequested, this, &TimelineView::centreOn);
@@ -153,6 +161,7 @@ void TimelineView::rebuild(bool rescale)
     SpeedPlotOptions options = plotOptions();
     options.rescale = rescale;
     buildSpeedPlot(m_plot, *run, PlotStyle::screen(), options);
+    m_legendToggle->apply(); // the IMM curves hidden by a legend click stay hidden
     m_navigation->apply();
     m_redecimation->attach();
     addHighlights();
@@ -580,7 +589,7 @@ bool TimelineView::handleMouse(QEvent *event)
     case QEvent::MouseButtonPress:
         // Shift+drag pans (QCustomPlot's range drag), Ctrl+drag zooms to a box (PlotNavigation).
         if (mouse->button() != Qt::LeftButton
-            || (mouse->modifiers() & (Qt::ShiftModifier | Qt::ControlModifier)))
+            || (mouse->modifiers() & (Qt::ShiftModifier | Qt::ControlModifier)) || onLegendItem(pos))
             return false;
         m_pressPos = pos;
         m_drag = boundaryAt(pos.x());
@@ -638,13 +647,18 @@ bool TimelineView::handleMouse(QEvent *event)
     case QEvent::MouseButtonDblClick:
         // The first click has selected; the double-click splits (PlotNavigation has taken those
         // outside the segments, which reset the zoom).
-        if (mouse->button() != Qt::LeftButton)
+        if (mouse->button() != Qt::LeftButton || onLegendItem(pos))
             return false;
         splitAt(t);
         return true;
     default:
         return false;
     }
+}
+
+bool TimelineView::onLegendItem(const QPoint &pos) const
+{
+    return qobject_cast<QCPAbstractLegendItem *>(m_plot->layoutElementAt(pos)) != nullptr;
 }
 
 bool TimelineView::eventFilter(QObject *watched, QEvent *event)

@@ -32,6 +32,7 @@ namespace skytrace {
 
 class Document;
 class PlotNavigation;
+class LegendToggle;
 class PlotRedecimation;
 struct AnalysisRun;
 struct SpeedPlotOptions;
@@ -105,11 +106,15 @@ private:
     void setModel(int segment, int model);
     void centreOn(int pointIndex);
     bool handleMouse(QEvent *event);
+    // A legend entry under the pointer (the band legend, the IMM strip's): its clicks are not
+    // gestures; QCustomPlot's legendClick goes to the LegendToggle.
+    bool onLegendItem(const QPoint &pos) const;
 
     Document *m_document;
     QCustomPlot *m_plot;
     PlotNavigation *m_navigation;
     PlotRedecimation *m_redecimation;
+    LegendToggle *m_legendToggle;
     bool m_firstBuild = true;
     // The run the plot was last built from and the geometry the labels were laid out for: a rerun
     // that changes neither (a q, r or model-noise edit) leaves the plot as it is.
