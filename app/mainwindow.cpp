@@ -33,6 +33,7 @@
 #include <QMessageBox>
 #include <QMimeData>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QSplitter>
 #include <QStackedWidget>
 #include <QStandardPaths>
@@ -144,6 +145,10 @@ void MainWindow::createDocks()
             area->setWidgetResizable(true);
             area->setFrameShape(QFrame::NoFrame);
             area->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+            // Never narrower than the form: without a horizontal scroll bar the fields' right
+            // edge would be cut off (seen at 1366×768).
+            area->setMinimumWidth(
+                widget->minimumSizeHint().width() + area->verticalScrollBar()->sizeHint().width());
             dock->setWidget(area);
         } else {
             dock->setWidget(widget);

@@ -38,6 +38,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QMenuBar>
+#include <QScrollArea>
 #include <QStatusBar>
 #include <QTableView>
 #include <QTemporaryDir>
@@ -648,6 +649,22 @@ private slots:
                             || m_window->tabifiedDockWidgets(docks[i]).contains(docks[j]),
                         qPrintable(where + QLatin1Char(' ') + docks[i]->objectName() + QStringLiteral(" / ")
                             + docks[j]->objectName()));
+                // A scrolling panel (no horizontal scroll bar) keeps its fields inside the
+                // viewport: their right edge must not be cut off.
+                if (auto *scroll = qobject_cast<QScrollArea *>(docks[i]->widget()))
+                    for (QWidget *w : scroll->widget()->findChildren<QWidget *>()) {
+                        const bool field = qobject_cast<QAbstractSpinBox *>(w) || qobject_cast<QComboBox *>(w)
+                            || qobject_cast<QAbstractButton *>(w);
+                        if (!field || !w->isVisibleTo(m_window.get()))
+                            continue;
+                        const int right = w->mapTo(scroll->viewport(), QPoint(w->width(), 0)).x();
+                        QVERIFY2(right <= scroll->viewport()->width(),
+                            qPrintable(where + QStringLiteral(" cut off: ") + w->objectName()
+                                + QLatin1Char(':') + QLatin1String(w->metaObject()->className())
+                                + QStringLiteral(" ends at %1 of %2")
+                                      .arg(right)
+                                      .arg(scroll->viewport()->width())));
+                    }
                 // Visible fields of one dock, in window coordinates, must not overlap.
                 QList<QPair<QWidget *, QRect>> fields;
                 for (QWidget *w : docks[i]->widget()->findChildren<QWidget *>()) {
