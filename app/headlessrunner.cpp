@@ -244,7 +244,7 @@ int runHeadlessUnguarded(const CommandLine &options, QTextStream &out, QTextStre
                .arg(r.result.rfRaw.max, 0, 'f', 2)
                .arg(r.result.rfRaw.n);
     // RF against the EKF only over the same points (the clean points of the filtered segments).
-    if (const Comparison *clean = r.result.comparison(QStringLiteral("clean")); clean && clean->n() > 0)
+    if (const Comparison *clean = r.result.comparison(Estimator::EkfClean); clean && clean->n() > 0)
         out << QStringLiteral("  clean, same %1 points: RF mean %2 m, p90 %3 m; EKF mean %4 m, p90 %5 m\n")
                    .arg(clean->n())
                    .arg(clean->rf.mean, 0, 'f', 2)

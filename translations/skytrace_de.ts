@@ -1,4 +1,4 @@
-<?xml version='1.0' encoding='utf-8'?>
+<?xml version="1.0" encoding="utf-8"?>
 <!DOCTYPE TS>
 <TS version="2.1" language="de">
 <context>
@@ -26,6 +26,37 @@
     <message>
         <source>excluded</source>
         <translation>ausgeschlossen</translation>
+    </message>
+</context>
+<context>
+    <name>Estimator</name>
+    <message>
+        <source>EKF raw</source>
+        <translation>EKF roh</translation>
+    </message>
+    <message>
+        <source>EKF clean</source>
+        <translation>EKF bereinigt</translation>
+    </message>
+    <message>
+        <source>EKF gated</source>
+        <translation>EKF mit Gating</translation>
+    </message>
+    <message>
+        <source>RTS raw</source>
+        <translation>RTS roh</translation>
+    </message>
+    <message>
+        <source>RTS clean</source>
+        <translation>RTS bereinigt</translation>
+    </message>
+    <message>
+        <source>IMM raw</source>
+        <translation>IMM roh</translation>
+    </message>
+    <message>
+        <source>IMM clean</source>
+        <translation>IMM bereinigt</translation>
     </message>
 </context>
 <context>
@@ -139,7 +170,7 @@
         <translation>F2, Doppelklick</translation>
     </message>
     <message>
-        <source>Edit a segment's cell</source>
+        <source>Edit a segment&apos;s cell</source>
         <translation>Eine Zelle des Segments bearbeiten</translation>
     </message>
     <message>
@@ -167,7 +198,7 @@
         <translation>Über Skytrace</translation>
     </message>
     <message>
-        <source>&lt;h3&gt;Skytrace %1&lt;/h3&gt;&lt;p&gt;A workbench for passive-RF UAV localization experiments: truth against RF estimates in a local metric frame, cleaning, a per-segment EKF and the figures and tables of a paper.&lt;/p&gt;&lt;p&gt;If it helps your research, cite U. Bhattacherjee et al., &lt;i&gt;Experimental Study of Outdoor UAV Localization and Tracking using Passive RF Sensing&lt;/i&gt;, and "Skytrace: a workbench for passive-RF UAV localization experiments, version %1".&lt;/p&gt;</source>
+        <source>&lt;h3&gt;Skytrace %1&lt;/h3&gt;&lt;p&gt;A workbench for passive-RF UAV localization experiments: truth against RF estimates in a local metric frame, cleaning, a per-segment EKF and the figures and tables of a paper.&lt;/p&gt;&lt;p&gt;If it helps your research, cite U. Bhattacherjee et al., &lt;i&gt;Experimental Study of Outdoor UAV Localization and Tracking using Passive RF Sensing&lt;/i&gt;, and &quot;Skytrace: a workbench for passive-RF UAV localization experiments, version %1&quot;.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Skytrace %1&lt;/h3&gt;&lt;p&gt;Eine Werkbank für Experimente zur passiven RF-Ortung von UAVs: Referenz gegen RF-Schätzungen in einem lokalen metrischen System, Bereinigung, ein EKF je Segment und die Abbildungen und Tabellen einer Veröffentlichung.&lt;/p&gt;&lt;p&gt;Wenn es Ihrer Forschung hilft, zitieren Sie U. Bhattacherjee et al., &lt;i&gt;Experimental Study of Outdoor UAV Localization and Tracking using Passive RF Sensing&lt;/i&gt;, und „Skytrace: a workbench for passive-RF UAV localization experiments, version %1“.&lt;/p&gt;</translation>
     </message>
 </context>
@@ -487,11 +518,17 @@ Gültiger Bereich: %2 bis %3%4</translation>
     </message>
     <message numerus="yes">
         <source>%n segment(s), %1 of them excluded. EKF clean mean error: %2 m with this segmentation, %3 m with the current one.</source>
-        <translation><numerusform>%n Segment, davon %1 ausgeschlossen. Mittlerer EKF-Fehler (bereinigt): %2 m mit dieser Segmentierung, %3 m mit der aktuellen.</numerusform><numerusform>%n Segmente, davon %1 ausgeschlossen. Mittlerer EKF-Fehler (bereinigt): %2 m mit dieser Segmentierung, %3 m mit der aktuellen.</numerusform></translation>
+        <translation>
+            <numerusform>%n Segment, davon %1 ausgeschlossen. Mittlerer EKF-Fehler (bereinigt): %2 m mit dieser Segmentierung, %3 m mit der aktuellen.</numerusform>
+            <numerusform>%n Segmente, davon %1 ausgeschlossen. Mittlerer EKF-Fehler (bereinigt): %2 m mit dieser Segmentierung, %3 m mit der aktuellen.</numerusform>
+        </translation>
     </message>
     <message numerus="yes">
         <source>Segment automatically (%n segment(s))</source>
-        <translation><numerusform>Automatisch segmentieren (%n Segment)</numerusform><numerusform>Automatisch segmentieren (%n Segmente)</numerusform></translation>
+        <translation>
+            <numerusform>Automatisch segmentieren (%n Segment)</numerusform>
+            <numerusform>Automatisch segmentieren (%n Segmente)</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -612,7 +649,10 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
     </message>
     <message numerus="yes">
         <source>Wrote %n file(s) to %1: %2</source>
-        <translation><numerusform>%n Datei nach %1 geschrieben: %2</numerusform><numerusform>%n Dateien nach %1 geschrieben: %2</numerusform></translation>
+        <translation>
+            <numerusform>%n Datei nach %1 geschrieben: %2</numerusform>
+            <numerusform>%n Dateien nach %1 geschrieben: %2</numerusform>
+        </translation>
     </message>
     <message>
         <source>Okabe–Ito (colour-blind safe)</source>
@@ -623,7 +663,7 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
         <translation>Wie im Paper (CT rot, CA grün, CV gelb)</translation>
     </message>
     <message>
-        <source>The colours of the segment bands and panels in the figures. The paper's red and green look alike to many readers with a colour-vision deficiency.</source>
+        <source>The colours of the segment bands and panels in the figures. The paper&apos;s red and green look alike to many readers with a colour-vision deficiency.</source>
         <translation>Die Farben der Segmentbänder und -felder in den Abbildungen. Rot und Grün des Papers sehen für viele Leser mit Farbsehschwäche gleich aus.</translation>
     </message>
     <message>
@@ -640,7 +680,10 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
     </message>
     <message numerus="yes">
         <source>and %n more</source>
-        <translation><numerusform>und %n weitere</numerusform><numerusform>und %n weitere</numerusform></translation>
+        <translation>
+            <numerusform>und %n weitere</numerusform>
+            <numerusform>und %n weitere</numerusform>
+        </translation>
     </message>
     <message>
         <source>Replace files?</source>
@@ -648,7 +691,10 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
     </message>
     <message numerus="yes">
         <source>%n file(s) in %1 would be replaced: %2.</source>
-        <translation><numerusform>%n Datei in %1 würde ersetzt: %2.</numerusform><numerusform>%n Dateien in %1 würden ersetzt: %2.</numerusform></translation>
+        <translation>
+            <numerusform>%n Datei in %1 würde ersetzt: %2.</numerusform>
+            <numerusform>%n Dateien in %1 würden ersetzt: %2.</numerusform>
+        </translation>
     </message>
     <message>
         <source>&amp;Replace</source>
@@ -698,11 +744,17 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
     </message>
     <message numerus="yes">
         <source>Exported %n file(s) to %1</source>
-        <translation><numerusform>%n Datei nach %1 exportiert</numerusform><numerusform>%n Dateien nach %1 exportiert</numerusform></translation>
+        <translation>
+            <numerusform>%n Datei nach %1 exportiert</numerusform>
+            <numerusform>%n Dateien nach %1 exportiert</numerusform>
+        </translation>
     </message>
     <message numerus="yes">
         <source>Export cancelled: %n file(s) written to %1</source>
-        <translation><numerusform>Export abgebrochen: %n Datei nach %1 geschrieben</numerusform><numerusform>Export abgebrochen: %n Dateien nach %1 geschrieben</numerusform></translation>
+        <translation>
+            <numerusform>Export abgebrochen: %n Datei nach %1 geschrieben</numerusform>
+            <numerusform>Export abgebrochen: %n Dateien nach %1 geschrieben</numerusform>
+        </translation>
     </message>
     <message>
         <source>Export failed: %1</source>
@@ -741,7 +793,10 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
     </message>
     <message numerus="yes">
         <source>%n point(s) over the threshold or gated</source>
-        <translation><numerusform>%n Punkt über der Schwelle oder verworfen</numerusform><numerusform>%n Punkte über der Schwelle oder verworfen</numerusform></translation>
+        <translation>
+            <numerusform>%n Punkt über der Schwelle oder verworfen</numerusform>
+            <numerusform>%n Punkte über der Schwelle oder verworfen</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -878,28 +933,12 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
         <translation> (Ausreißer)</translation>
     </message>
     <message>
-        <source>EKF raw error</source>
-        <translation>EKF-Fehler (Rohdaten)</translation>
-    </message>
-    <message>
-        <source>EKF clean error</source>
-        <translation>EKF-Fehler (bereinigt)</translation>
-    </message>
-    <message>
         <source>NIS raw / clean</source>
         <translation>NIS roh / bereinigt</translation>
     </message>
     <message>
         <source>NEES</source>
         <translation>NEES</translation>
-    </message>
-    <message>
-        <source>IMM raw / clean error</source>
-        <translation>IMM-Fehler roh / bereinigt</translation>
-    </message>
-    <message>
-        <source>EKF gated error</source>
-        <translation>EKF-Fehler (mit Gating)</translation>
     </message>
     <message>
         <source>gated</source>
@@ -916,6 +955,10 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
     <message>
         <source>IMM P(%1)</source>
         <translation>IMM P(%1)</translation>
+    </message>
+    <message>
+        <source>%1 error</source>
+        <translation>Fehler %1</translation>
     </message>
 </context>
 <context>
@@ -1237,11 +1280,11 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
         <translation>Uhrenversatz %1 s ± %2 s (95-%-Bootstrap-Intervall %3 … %4 s), Median des Paarungsfehlers %5 m: übernommen</translation>
     </message>
     <message>
-        <source>Process-noise intensity along x (east) of the segment's model</source>
+        <source>Process-noise intensity along x (east) of the segment&apos;s model</source>
         <translation>Prozessrauschintensität entlang x (Ost) des Segmentmodells</translation>
     </message>
     <message>
-        <source>Process-noise intensity along y (north) of the segment's model</source>
+        <source>Process-noise intensity along y (north) of the segment&apos;s model</source>
         <translation>Prozessrauschintensität entlang y (Nord) des Segmentmodells</translation>
     </message>
     <message>
@@ -1269,7 +1312,7 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
         <translation>nach RF-Innovationen (ohne Wahrheit)</translation>
     </message>
     <message>
-        <source>What tuning minimises: the EKF clean run's mean error against the truth, or the negative log-likelihood of its innovations (docs/tuning.md)</source>
+        <source>What tuning minimises: the EKF clean run&apos;s mean error against the truth, or the negative log-likelihood of its innovations (docs/tuning.md)</source>
         <translation>Was die Abstimmung minimiert: den mittleren Fehler des bereinigten EKF-Laufs gegen die Wahrheit oder die negative Log-Likelihood seiner Innovationen (docs/tuning.md)</translation>
     </message>
     <message>
@@ -1318,7 +1361,10 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
     </message>
     <message numerus="yes">
         <source>Tuned %n segment(s): %1 summed over them %2 → %3 — Ctrl+Z to undo</source>
-        <translation><numerusform>%n Segment abgestimmt: %1 %2 → %3 — Strg+Z macht es rückgängig</numerusform><numerusform>%n Segmente abgestimmt: %1 summiert %2 → %3 — Strg+Z macht es rückgängig</numerusform></translation>
+        <translation>
+            <numerusform>%n Segment abgestimmt: %1 %2 → %3 — Strg+Z macht es rückgängig</numerusform>
+            <numerusform>%n Segmente abgestimmt: %1 summiert %2 → %3 — Strg+Z macht es rückgängig</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -1402,7 +1448,7 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
         <translation>Neu nummerieren</translation>
     </message>
     <message>
-        <source>Rename S… segments to S1, S2, … in time order (named ones such as "take-off" stay as they are)</source>
+        <source>Rename S… segments to S1, S2, … in time order (named ones such as &quot;take-off&quot; stay as they are)</source>
         <translation>S…-Segmente in zeitlicher Reihenfolge in S1, S2, … umbenennen (benannte wie „take-off“ bleiben)</translation>
     </message>
 </context>
@@ -1417,7 +1463,7 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
         <translation>Quadrat um den Flug</translation>
     </message>
     <message>
-        <source>The project's sensors</source>
+        <source>The project&apos;s sensors</source>
         <translation>Die Sensoren des Projekts</translation>
     </message>
     <message>
@@ -1525,11 +1571,17 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
     </message>
     <message numerus="yes">
         <source>RF and EKF over the same %n point(s)</source>
-        <translation><numerusform>RF und EKF über denselben %n Punkt</numerusform><numerusform>RF und EKF über dieselben %n Punkte</numerusform></translation>
+        <translation>
+            <numerusform>RF und EKF über denselben %n Punkt</numerusform>
+            <numerusform>RF und EKF über dieselben %n Punkte</numerusform>
+        </translation>
     </message>
     <message numerus="yes">
         <source>%n segment(s) diverged in this run</source>
-        <translation><numerusform>%n Segment ist in diesem Lauf divergiert</numerusform><numerusform>%n Segmente sind in diesem Lauf divergiert</numerusform></translation>
+        <translation>
+            <numerusform>%n Segment ist in diesem Lauf divergiert</numerusform>
+            <numerusform>%n Segmente sind in diesem Lauf divergiert</numerusform>
+        </translation>
     </message>
     <message>
         <source>Overall (clean)</source>
@@ -1548,7 +1600,7 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
         <translation>nur RF, alle gepaarten (bereinigt)</translation>
     </message>
     <message>
-        <source>The paper's RF-only figure: every paired point with error ≤ %1 m, inside segments or not; not comparable with an EKF row</source>
+        <source>The paper&apos;s RF-only figure: every paired point with error ≤ %1 m, inside segments or not; not comparable with an EKF row</source>
         <translation>Die reine RF-Zahl des Papers: jeder gepaarte Punkt mit Fehler ≤ %1 m, in Segmenten oder nicht; nicht mit einer EKF-Zeile vergleichbar</translation>
     </message>
     <message>
@@ -1556,7 +1608,7 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
         <translation>nur RF, alle gepaarten (roh)</translation>
     </message>
     <message>
-        <source>The paper's RF-only figure: every paired point, inside segments or not; not comparable with an EKF row</source>
+        <source>The paper&apos;s RF-only figure: every paired point, inside segments or not; not comparable with an EKF row</source>
         <translation>Die reine RF-Zahl des Papers: jeder gepaarte Punkt, in Segmenten oder nicht; nicht mit einer EKF-Zeile vergleichbar</translation>
     </message>
     <message>
@@ -1717,7 +1769,7 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
         <translation>Modell für den Bereich setzen</translation>
     </message>
     <message>
-        <source>Nothing to split: the span's ends are not inside segments, or too close to their boundaries</source>
+        <source>Nothing to split: the span&apos;s ends are not inside segments, or too close to their boundaries</source>
         <translation>Nichts zu teilen: die Enden des Bereichs liegen nicht in Segmenten oder zu nah an deren Grenzen</translation>
     </message>
     <message>
@@ -1726,7 +1778,10 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
     </message>
     <message numerus="yes">
         <source>Split at %1 s and %2 s (%n split(s)) — Ctrl+Z to undo</source>
-        <translation><numerusform>Geteilt bei %1 s und %2 s (%n Teilung) — Strg+Z macht es rückgängig</numerusform><numerusform>Geteilt bei %1 s und %2 s (%n Teilungen) — Strg+Z macht es rückgängig</numerusform></translation>
+        <translation>
+            <numerusform>Geteilt bei %1 s und %2 s (%n Teilung) — Strg+Z macht es rückgängig</numerusform>
+            <numerusform>Geteilt bei %1 s und %2 s (%n Teilungen) — Strg+Z macht es rückgängig</numerusform>
+        </translation>
     </message>
     <message>
         <source>Nothing to change: no segment in %1–%2 s, or all are %3 already</source>
@@ -1738,7 +1793,10 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
     </message>
     <message numerus="yes">
         <source>%n segment(s) in %1–%2 s set to %3 — Ctrl+Z to undo</source>
-        <translation><numerusform>%n Segment in %1–%2 s auf %3 gesetzt — Strg+Z macht es rückgängig</numerusform><numerusform>%n Segmente in %1–%2 s auf %3 gesetzt — Strg+Z macht es rückgängig</numerusform></translation>
+        <translation>
+            <numerusform>%n Segment in %1–%2 s auf %3 gesetzt — Strg+Z macht es rückgängig</numerusform>
+            <numerusform>%n Segmente in %1–%2 s auf %3 gesetzt — Strg+Z macht es rückgängig</numerusform>
+        </translation>
     </message>
     <message>
         <source>Span %1–%2 s: right-click inside it to zoom to it, split at both ends or set a model for it</source>

@@ -110,6 +110,8 @@ void truthKinematics(const PreparedData &data, int first, int last, SegmentResul
     out.stdAccel = accel.std();
 }
 
+} // namespace
+
 // The IMM over the whole flight, once on every paired point and once on the clean ones; its r is the
 // flight's default from the clean errors, its q per mode the ImmSettings defaults.
 void runImmOverFlight(const Project &project, AnalysisResult &result)
@@ -144,21 +146,19 @@ void runImmOverFlight(const Project &project, AnalysisResult &result)
     }
     std::vector<ImmPoint> out;
     runImm(rawIn, settings, out);
-    for (std::size_t i = 0; i < out.size(); ++i) {
-        PointResult &p = result.points[i];
-        p.immRaw = out[i].position();
-        p.immRawError = (*p.immRaw - p.truth).norm();
-    }
+    for (std::size_t i = 0; i < out.size(); ++i)
+        result.points[i].setOutput(Estimator::ImmRaw, out[i].position());
     if (cleanIn.size() < 2)
         return;
     runImm(cleanIn, settings, out);
     for (std::size_t j = 0; j < out.size(); ++j) {
         PointResult &p = result.points[std::size_t(cleanIdx[j])];
-        p.immClean = out[j].position();
-        p.immCleanError = (*p.immClean - p.truth).norm();
+        p.setOutput(Estimator::ImmClean, out[j].position());
         p.immProbability = out[j].modeProbability;
     }
 }
+
+namespace {
 
 // One run of a segment's filter with its consistency summary. With criteria.reinitialize the run
 // restarts (s = [z, 0, …], P = P₀) at every point where it is found diverged and goes on from there;
@@ -204,90 +204,142 @@ RunConsistency runChecked(std::span<const Measurement> in, const FilterSettings 
     return c;
 }
 
-// RF vs an estimator over the points where `error` (the estimator's error) is finite. The estimator
-// side is the run's overall statistics and CDF, already computed over exactly those points; the RF
-// side is computed once per point set (raw and gated share theirs) — live reruns on long flights
-// should not sort the same errors twice.
+// RF vs an estimator over the points where it has an output. The estimator side is the run's
+// overall statistics and CDF, already computed over exactly those points; the RF side is computed
+// once per point set (raw and gated share theirs) — live reruns on long flights should not sort the
+// same errors twice.
 struct RfSide
 {
     ErrorStatistics stats;
     EmpiricalCdf cdf;
 };
 
-Comparison compare(const std::vector<PointResult> &points, QString key, QString estimatorKey, QString label,
-    QString pointsKey, double PointResult::*error, const ErrorStatistics &estimator, const EmpiricalCdf &cdf,
-    std::map<QString, RfSide> &rfSides)
+Comparison compare(
+    const std::vector<PointResult> &points, const RunOutput &run, std::map<QString, RfSide> &rfSides)
 {
+    const EstimatorInfo &info = estimatorInfo(run.estimator);
+    const QString pointsKey = QLatin1String(info.pointsKey);
     auto it = rfSides.find(pointsKey);
     if (it == rfSides.end()) {
         std::vector<double> rf;
         rf.reserve(points.size());
         for (const PointResult &p : points)
-            if (std::isfinite(p.*error))
+            if (std::isfinite(p.error(run.estimator)))
                 rf.push_back(p.rfError);
         it = rfSides.emplace(pointsKey, RfSide { computeErrorStatistics(rf), empiricalCdf(rf) }).first;
     }
     Comparison c;
-    c.key = std::move(key);
-    c.estimatorKey = std::move(estimatorKey);
-    c.label = std::move(label);
-    c.pointsKey = std::move(pointsKey);
+    c.id = run.estimator;
+    c.key = QLatin1String(info.comparisonKey);
+    c.estimatorKey = QLatin1String(info.methodKey);
+    c.label = QLatin1String(info.label);
+    c.pointsKey = pointsKey;
     c.rf = it->second.stats;
     c.cdfRf = it->second.cdf;
-    c.estimator = estimator;
-    c.cdfEstimator = cdf;
+    c.estimator = run.stats;
+    c.cdfEstimator = run.cdf;
     return c;
 }
 
-void buildComparisons(const Project &project, AnalysisResult &result)
+// The segment's points as filter input: all of them (raw) and the clean ones, with their indices.
+struct SegmentInput
 {
-    const auto &pts = result.points;
-    auto &out = result.compared;
-    std::map<QString, RfSide> rf;
-    // Every paired point: the RF side is the paper's overall RF figures themselves.
-    rf.emplace(QStringLiteral("all_raw"), RfSide { result.rfRaw, result.cdfRfRaw });
-    rf.emplace(QStringLiteral("all_clean"), RfSide { result.rfClean, result.cdfRfClean });
-    out.push_back(compare(pts, QStringLiteral("raw"), QStringLiteral("ekf"), QStringLiteral("EKF raw"),
-        QStringLiteral("filtered_raw"), &PointResult::ekfRawError, result.ekfRaw, result.cdfEkfRaw, rf));
-    out.push_back(compare(pts, QStringLiteral("clean"), QStringLiteral("ekf"), QStringLiteral("EKF clean"),
-        QStringLiteral("filtered_clean"), &PointResult::ekfCleanError, result.ekfClean, result.cdfEkfClean,
-        rf));
-    if (project.filter.gating.enabled)
-        out.push_back(compare(pts, QStringLiteral("gated"), QStringLiteral("ekf"),
-            QStringLiteral("EKF gated"), QStringLiteral("filtered_raw"), &PointResult::ekfGatedError,
-            result.ekfGated, result.cdfEkfGated, rf));
-    if (project.filter.smoother) {
-        out.push_back(compare(pts, QStringLiteral("smoother_raw"), QStringLiteral("smoother"),
-            QStringLiteral("RTS raw"), QStringLiteral("filtered_raw"), &PointResult::smoothRawError,
-            result.smoothRaw, result.cdfSmoothRaw, rf));
-        out.push_back(compare(pts, QStringLiteral("smoother_clean"), QStringLiteral("smoother"),
-            QStringLiteral("RTS clean"), QStringLiteral("filtered_clean"), &PointResult::smoothCleanError,
-            result.smoothClean, result.cdfSmoothClean, rf));
+    std::vector<Measurement> raw, clean;
+    std::vector<int> rawIdx, cleanIdx;
+    void clear()
+    {
+        raw.clear();
+        clean.clear();
+        rawIdx.clear();
+        cleanIdx.clear();
     }
-    if (project.filter.imm.enabled) {
-        out.push_back(
-            compare(pts, QStringLiteral("imm_raw"), QStringLiteral("imm"), QStringLiteral("IMM raw"),
-                QStringLiteral("all_raw"), &PointResult::immRawError, result.immRaw, result.cdfImmRaw, rf));
-        out.push_back(compare(pts, QStringLiteral("imm_clean"), QStringLiteral("imm"),
-            QStringLiteral("IMM clean"), QStringLiteral("all_clean"), &PointResult::immCleanError,
-            result.immClean, result.cdfImmClean, rf));
+};
+
+// The k of the point where a run first diverged, from the run's index into its input.
+void setFirstK(RunConsistency &c, const std::vector<int> &idx, const std::vector<PointResult> &points)
+{
+    if (c.firstIndex >= 0)
+        c.firstK = points[std::size_t(idx[std::size_t(c.firstIndex)])].k;
+}
+
+// What a segment's runs share: scratch buffers reused across segments.
+struct SegmentRunner
+{
+    const Project &project;
+    AnalysisResult &result;
+    std::vector<FilterPoint> filtered, smoothed;
+    CheckedRunBuffers scratch;
+
+    // EKF raw (and RTS raw): every point of the segment, glitches included.
+    void runRaw(const SegmentInput &in, const FilterSettings &settings, SegmentResult &sr)
+    {
+        sr.consistencyRaw = runChecked(in.raw, settings, project.filter.divergence, filtered,
+            settings.smoother ? &smoothed : nullptr, scratch);
+        setFirstK(sr.consistencyRaw, in.rawIdx, result.points);
+        for (std::size_t j = 0; j < in.rawIdx.size(); ++j) {
+            PointResult &p = result.points[std::size_t(in.rawIdx[j])];
+            p.setOutput(Estimator::EkfRaw, filtered[j].position());
+            p.nisRaw = filtered[j].nis;
+            if (settings.smoother && j < smoothed.size())
+                p.setOutput(Estimator::SmoothRaw, smoothed[j].position());
+        }
     }
+
+    // EKF gated: every point again, the NIS gate refusing what it finds inconsistent.
+    void runGated(const SegmentInput &in, const FilterSettings &settings)
+    {
+        const DivergenceCriteria &criteria = project.filter.divergence;
+        FilterSettings gatedSettings = settings;
+        gatedSettings.gating.enabled = true;
+        gatedSettings.gating.maxSpeedMps = criteria.maxSpeedMps;
+        gatedSettings.gating.maxTurnRateRadps = criteria.maxTurnRateRadps;
+        gatedSettings.smoother = false;
+        runSegmentFilter(in.raw, gatedSettings, filtered, nullptr);
+        for (std::size_t j = 0; j < in.rawIdx.size(); ++j) {
+            PointResult &p = result.points[std::size_t(in.rawIdx[j])];
+            p.setOutput(Estimator::EkfGated, filtered[j].position());
+            p.gated = filtered[j].gated;
+            if (p.gated)
+                ++result.gatedCount;
+        }
+    }
+
+    // EKF clean (and RTS clean): the segment's clean points only (a separate filter, DESIGN §5).
+    void runClean(const SegmentInput &in, const FilterSettings &settings, SegmentResult &sr)
+    {
+        sr.consistencyClean = runChecked(in.clean, settings, project.filter.divergence, filtered,
+            settings.smoother ? &smoothed : nullptr, scratch);
+        setFirstK(sr.consistencyClean, in.cleanIdx, result.points);
+        for (std::size_t j = 0; j < in.cleanIdx.size(); ++j) {
+            PointResult &p = result.points[std::size_t(in.cleanIdx[j])];
+            p.setOutput(Estimator::EkfClean, filtered[j].position());
+            p.nisClean = filtered[j].nis;
+            p.neesClean = positionNees(p.truth, filtered[j]);
+            if (settings.smoother && j < smoothed.size())
+                p.setOutput(Estimator::SmoothClean, smoothed[j].position());
+        }
+    }
+};
+
+// An estimator's errors over points [first, last] where it has an output.
+std::vector<double> errorsOf(
+    const std::vector<PointResult> &points, Estimator e, std::size_t first, std::size_t last)
+{
+    std::vector<double> out;
+    for (std::size_t i = first; i <= last && i < points.size(); ++i)
+        if (const OptionalPoint &o = points[i].output(e))
+            out.push_back((*o - points[i].truth).norm());
+    return out;
 }
 
 } // namespace
 
-AnalysisResult analyze(const PreparedData &data, const Project &project)
+std::vector<PointResult> buildPoints(const PreparedData &data, const Project &project)
 {
-    AnalysisResult result;
-    result.truthSamples = data.truthCount();
-    result.estimates = data.estimateCount();
-    result.unpaired = data.alignment.unpaired;
-    result.maxErrorM = project.maxErrorM;
-
     const auto &pairs = data.alignment.pairs;
-    result.points.resize(pairs.size());
+    std::vector<PointResult> points(pairs.size());
     for (std::size_t i = 0; i < pairs.size(); ++i) {
-        PointResult &p = result.points[i];
+        PointResult &p = points[i];
         p.k = int(i) + 1;
         p.estimateIndex = pairs[i].estimateIndex;
         p.t = pairs[i].t;
@@ -296,22 +348,15 @@ AnalysisResult analyze(const PreparedData &data, const Project &project)
         p.rf = pairs[i].estimate;
         p.rfError = (p.rf - p.truth).norm();
         p.clean = p.rfError <= project.maxErrorM;
-        if (!p.clean)
-            ++result.cleanedAway;
     }
-    result.paired = int(result.points.size());
+    return points;
+}
 
-    if (const auto problem = project.validateSegments())
-        result.warnings << *problem + QStringLiteral("; no segment was filtered");
-
-    std::vector<Measurement> rawIn, cleanIn;
-    std::vector<int> rawIdx, cleanIdx;
-    std::vector<FilterPoint> filtered, smoothed;
-    CheckedRunBuffers scratch;
-    const DivergenceCriteria &criteria = project.filter.divergence;
-    std::vector<double> ekfRawAll, ekfCleanAll, smoothRawAll, smoothCleanAll, ekfGatedAll;
-
+void filterSegments(const PreparedData &data, const Project &project, AnalysisResult &result)
+{
     const bool segmentsValid = !project.validateSegments();
+    SegmentRunner runner { project, result, {}, {}, {} };
+    SegmentInput in;
     result.segments.reserve(project.segments.size());
     for (std::size_t si = 0; si < project.segments.size(); ++si) {
         const Segment &seg = project.segments[si];
@@ -331,29 +376,21 @@ AnalysisResult analyze(const PreparedData &data, const Project &project)
         const auto [tFirst, tLast] = truthRange(data, seg.startS, seg.endS);
         truthKinematics(data, tFirst, tLast, sr);
 
-        rawIn.clear();
-        cleanIn.clear();
-        rawIdx.clear();
-        cleanIdx.clear();
-        std::vector<double> rfRawErr, rfCleanErr;
+        in.clear();
         if (sr.firstPoint >= 0) {
             for (int i = sr.firstPoint; i <= sr.lastPoint; ++i) {
                 PointResult &p = result.points[std::size_t(i)];
                 p.segment = int(si);
-                rawIn.push_back({ p.tS, p.rf });
-                rawIdx.push_back(i);
-                rfRawErr.push_back(p.rfError);
+                in.raw.push_back({ p.tS, p.rf });
+                in.rawIdx.push_back(i);
                 if (p.clean) {
-                    cleanIn.push_back({ p.tS, p.rf });
-                    cleanIdx.push_back(i);
-                    rfCleanErr.push_back(p.rfError);
+                    in.clean.push_back({ p.tS, p.rf });
+                    in.cleanIdx.push_back(i);
                 }
             }
         }
-        sr.n = int(rawIn.size());
-        sr.nClean = int(cleanIn.size());
-        sr.rfRaw = computeErrorStatistics(rfRawErr);
-        sr.rfClean = computeErrorStatistics(rfCleanErr);
+        sr.n = int(in.raw.size());
+        sr.nClean = int(in.clean.size());
 
         const std::optional<MotionModel> model = toMotionModel(seg.model);
         sr.qFromData = !seg.q.has_value();
@@ -381,83 +418,15 @@ AnalysisResult analyze(const PreparedData &data, const Project &project)
             result.warnings << QStringLiteral("segment \"%1\": %2").arg(seg.name, sr.warning);
 
         if (model && sr.warning.isEmpty()) {
-            std::vector<double> ekfRawErr, ekfCleanErr, smoothCleanErr;
-            // Raw run: every point of the segment, glitches included.
-            sr.consistencyRaw = runChecked(
-                rawIn, settings, criteria, filtered, settings.smoother ? &smoothed : nullptr, scratch);
-            if (sr.consistencyRaw.firstIndex >= 0)
-                sr.consistencyRaw.firstK
-                    = result.points[std::size_t(rawIdx[std::size_t(sr.consistencyRaw.firstIndex)])].k;
-            for (std::size_t j = 0; j < rawIdx.size(); ++j) {
-                PointResult &p = result.points[std::size_t(rawIdx[j])];
-                p.ekfRaw = filtered[j].position();
-                p.ekfRawError = (*p.ekfRaw - p.truth).norm();
-                p.nisRaw = filtered[j].nis;
-                ekfRawErr.push_back(p.ekfRawError);
-                ekfRawAll.push_back(p.ekfRawError);
-                if (settings.smoother && j < smoothed.size()) {
-                    p.smoothRaw = smoothed[j].position();
-                    p.smoothRawError = (*p.smoothRaw - p.truth).norm();
-                    smoothRawAll.push_back(p.smoothRawError);
-                }
-            }
-            // Gated run: every point again, the NIS gate rejecting what it finds inconsistent.
-            if (project.filter.gating.enabled) {
-                FilterSettings gatedSettings = settings;
-                gatedSettings.gating.enabled = true;
-                gatedSettings.gating.maxSpeedMps = criteria.maxSpeedMps;
-                gatedSettings.gating.maxTurnRateRadps = criteria.maxTurnRateRadps;
-                gatedSettings.smoother = false;
-                std::vector<double> ekfGatedErr;
-                runSegmentFilter(rawIn, gatedSettings, filtered, nullptr);
-                for (std::size_t j = 0; j < rawIdx.size(); ++j) {
-                    PointResult &p = result.points[std::size_t(rawIdx[j])];
-                    p.ekfGated = filtered[j].position();
-                    p.ekfGatedError = (*p.ekfGated - p.truth).norm();
-                    p.gated = filtered[j].gated;
-                    if (p.gated)
-                        ++result.gatedCount;
-                    ekfGatedErr.push_back(p.ekfGatedError);
-                    ekfGatedAll.push_back(p.ekfGatedError);
-                }
-                sr.ekfGated = computeErrorStatistics(ekfGatedErr);
-            } else {
-                sr.ekfGated = computeErrorStatistics({});
-            }
-            // Clean run: the segment's clean points only (a separate filter, DESIGN §5).
-            if (cleanIn.size() >= 2) {
-                sr.consistencyClean = runChecked(
-                    cleanIn, settings, criteria, filtered, settings.smoother ? &smoothed : nullptr, scratch);
-                if (sr.consistencyClean.firstIndex >= 0)
-                    sr.consistencyClean.firstK
-                        = result.points[std::size_t(cleanIdx[std::size_t(sr.consistencyClean.firstIndex)])].k;
-                for (std::size_t j = 0; j < cleanIdx.size(); ++j) {
-                    PointResult &p = result.points[std::size_t(cleanIdx[j])];
-                    p.ekfClean = filtered[j].position();
-                    p.ekfCleanError = (*p.ekfClean - p.truth).norm();
-                    p.nisClean = filtered[j].nis;
-                    p.neesClean = positionNees(p.truth, filtered[j]);
-                    ekfCleanErr.push_back(p.ekfCleanError);
-                    ekfCleanAll.push_back(p.ekfCleanError);
-                    if (settings.smoother && j < smoothed.size()) {
-                        p.smoothClean = smoothed[j].position();
-                        p.smoothCleanError = (*p.smoothClean - p.truth).norm();
-                        smoothCleanErr.push_back(p.smoothCleanError);
-                        smoothCleanAll.push_back(p.smoothCleanError);
-                    }
-                }
+            runner.runRaw(in, settings, sr);
+            if (estimatorEnabled(Estimator::EkfGated, project.filter))
+                runner.runGated(in, settings);
+            if (in.clean.size() >= 2) {
+                runner.runClean(in, settings, sr);
             } else {
                 sr.warning = QStringLiteral("fewer than 2 clean points: the clean run was not filtered");
                 result.warnings << QStringLiteral("segment \"%1\": %2").arg(seg.name, sr.warning);
             }
-            sr.ekfRaw = computeErrorStatistics(ekfRawErr);
-            sr.ekfClean = computeErrorStatistics(ekfCleanErr);
-            sr.smoothClean = computeErrorStatistics(smoothCleanErr);
-        } else {
-            sr.ekfRaw = computeErrorStatistics({});
-            sr.ekfClean = computeErrorStatistics({});
-            sr.smoothClean = computeErrorStatistics({});
-            sr.ekfGated = computeErrorStatistics({});
         }
         if (sr.consistencyRaw.diverged())
             ++result.divergedRaw;
@@ -465,47 +434,79 @@ AnalysisResult analyze(const PreparedData &data, const Project &project)
             ++result.divergedClean;
         result.segments.push_back(std::move(sr));
     }
+}
 
-    if (project.filter.imm.enabled)
-        runImmOverFlight(project, result);
+void summarize(const Project &project, AnalysisResult &result)
+{
+    const std::vector<PointResult> &points = result.points;
+    for (SegmentResult &sr : result.segments) {
+        std::vector<double> rfRaw, rfClean;
+        if (sr.firstPoint >= 0) {
+            for (int i = sr.firstPoint; i <= sr.lastPoint; ++i) {
+                const PointResult &p = points[std::size_t(i)];
+                rfRaw.push_back(p.rfError);
+                if (p.clean)
+                    rfClean.push_back(p.rfError);
+            }
+        }
+        sr.rfRaw = computeErrorStatistics(rfRaw);
+        sr.rfClean = computeErrorStatistics(rfClean);
+        for (const EstimatorInfo &e : estimators())
+            sr.estimatorStatistics[index(e.id)] = sr.firstPoint >= 0
+                ? computeErrorStatistics(
+                    errorsOf(points, e.id, std::size_t(sr.firstPoint), std::size_t(sr.lastPoint)))
+                : computeErrorStatistics({});
+    }
 
     std::vector<double> rfRawAll, rfCleanAll;
-    rfRawAll.reserve(result.points.size());
-    for (const PointResult &p : result.points) {
+    rfRawAll.reserve(points.size());
+    for (const PointResult &p : points) {
         rfRawAll.push_back(p.rfError);
         if (p.clean)
             rfCleanAll.push_back(p.rfError);
     }
     result.rfRaw = computeErrorStatistics(rfRawAll);
     result.rfClean = computeErrorStatistics(rfCleanAll);
-    result.ekfRaw = computeErrorStatistics(ekfRawAll);
-    result.ekfClean = computeErrorStatistics(ekfCleanAll);
-    result.smoothRaw = computeErrorStatistics(smoothRawAll);
-    result.smoothClean = computeErrorStatistics(smoothCleanAll);
-    result.ekfGated = computeErrorStatistics(ekfGatedAll);
     result.cdfRfRaw = empiricalCdf(rfRawAll);
     result.cdfRfClean = empiricalCdf(rfCleanAll);
-    result.cdfEkfRaw = empiricalCdf(ekfRawAll);
-    result.cdfEkfClean = empiricalCdf(ekfCleanAll);
-    result.cdfSmoothRaw = empiricalCdf(smoothRawAll);
-    result.cdfSmoothClean = empiricalCdf(smoothCleanAll);
-    result.cdfEkfGated = empiricalCdf(ekfGatedAll);
-    if (project.filter.imm.enabled) {
-        std::vector<double> immRawAll, immCleanAll;
-        for (const PointResult &p : result.points) {
-            if (p.immRaw)
-                immRawAll.push_back(p.immRawError);
-            if (p.immClean)
-                immCleanAll.push_back(p.immCleanError);
-        }
-        result.immRaw = computeErrorStatistics(immRawAll);
-        result.immClean = computeErrorStatistics(immCleanAll);
-        result.cdfImmRaw = empiricalCdf(immRawAll);
-        result.cdfImmClean = empiricalCdf(immCleanAll);
-    } else {
-        result.immRaw = result.immClean = computeErrorStatistics({});
+    for (const EstimatorInfo &e : estimators()) {
+        RunOutput &run = result.runs[index(e.id)];
+        run.estimator = e.id;
+        run.enabled = estimatorEnabled(e.id, project.filter);
+        const std::vector<double> errors
+            = points.empty() ? std::vector<double> {} : errorsOf(points, e.id, 0, points.size() - 1);
+        run.stats = computeErrorStatistics(errors);
+        run.cdf = empiricalCdf(errors);
     }
-    buildComparisons(project, result);
+
+    // Every paired point: the RF side is the paper's overall RF figures themselves.
+    std::map<QString, RfSide> rf;
+    rf.emplace(QStringLiteral("all_raw"), RfSide { result.rfRaw, result.cdfRfRaw });
+    rf.emplace(QStringLiteral("all_clean"), RfSide { result.rfClean, result.cdfRfClean });
+    result.compared.clear();
+    for (const RunOutput &run : result.runs)
+        if (run.enabled)
+            result.compared.push_back(compare(points, run, rf));
+}
+
+AnalysisResult analyze(const PreparedData &data, const Project &project)
+{
+    AnalysisResult result;
+    result.truthSamples = data.truthCount();
+    result.estimates = data.estimateCount();
+    result.unpaired = data.alignment.unpaired;
+    result.maxErrorM = project.maxErrorM;
+    result.points = buildPoints(data, project);
+    result.paired = int(result.points.size());
+    result.cleanedAway = int(std::count_if(
+        result.points.begin(), result.points.end(), [](const PointResult &p) { return !p.clean; }));
+
+    if (const auto problem = project.validateSegments())
+        result.warnings << *problem + QStringLiteral("; no segment was filtered");
+    filterSegments(data, project, result);
+    if (estimatorEnabled(Estimator::ImmRaw, project.filter))
+        runImmOverFlight(project, result);
+    summarize(project, result);
     return result;
 }
 

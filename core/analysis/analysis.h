@@ -13,6 +13,18 @@ namespace skytrace {
 
 AnalysisResult analyze(const PreparedData &data, const Project &project);
 
+// analyze()'s stages, in order, each callable on its own:
+// the paired points with their RF errors and clean flags (no estimator outputs yet);
+std::vector<PointResult> buildPoints(const PreparedData &data, const Project &project);
+// the segment results and the segmentwise estimators' outputs (EKF raw, clean, gated; RTS) on
+// result.points;
+void filterSegments(const PreparedData &data, const Project &project, AnalysisResult &result);
+// the IMM's outputs over the whole flight (filter.imm);
+void runImmOverFlight(const Project &project, AnalysisResult &result);
+// every estimator's statistics per segment and overall, the CDFs and the RF-vs-estimator
+// comparisons, from the outputs on result.points.
+void summarize(const Project &project, AnalysisResult &result);
+
 // Truth samples of [startS, endS] as index range [first, last) into PreparedData::truthT.
 std::pair<int, int> truthRange(const PreparedData &data, double startS, double endS);
 

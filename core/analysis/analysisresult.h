@@ -5,6 +5,7 @@
 // seconds from t0. Points are the paired estimates k = 1…K in time order.
 
 #include "analysis/errorstatistics.h"
+#include "analysis/estimator.h"
 #include "project/project.h"
 #include "tracking/consistency.h"
 #include "tracking/filtersettings.h"
@@ -66,25 +67,21 @@ struct PointResult
     bool clean = false; // rfError <= max_error_m
     int segment = -1; // index into AnalysisResult::segments, -1 = in no segment
 
-    // Filter outputs; absent outside segments, in excluded ones, and (clean run) for glitches.
-    OptionalPoint ekfRaw;
-    OptionalPoint ekfClean;
-    OptionalPoint smoothRaw;
-    OptionalPoint smoothClean;
-    OptionalPoint ekfGated; // the NIS-gated run on the raw data (gating enabled)
-    // The IMM over the whole flight (filter.imm enabled): on all points and on the clean ones.
-    OptionalPoint immRaw;
-    OptionalPoint immClean;
-    double immRawError = std::numeric_limits<double>::quiet_NaN();
-    double immCleanError = std::numeric_limits<double>::quiet_NaN();
+    // Each estimator's position (estimator.h); absent where it has none: outside segments and in
+    // excluded ones (the segmentwise runs), and for glitches (the clean runs).
+    std::array<OptionalPoint, kEstimatorCount> outputs {};
+    const OptionalPoint &output(Estimator e) const noexcept { return outputs[index(e)]; }
+    void setOutput(Estimator e, const Eigen::Vector2d &position) noexcept { outputs[index(e)] = position; }
+    // The estimator's error against the truth (m), NaN where it has no output. Computed, not stored:
+    // a long flight has millions of points.
+    double error(Estimator e) const noexcept
+    {
+        const OptionalPoint &o = outputs[index(e)];
+        return o ? (*o - truth).norm() : std::numeric_limits<double>::quiet_NaN();
+    }
     // Mode probabilities of the clean IMM run after this point, indexed by int(MotionModel) (0 for
     // models that are not IMM modes; NaN for glitches and without the IMM).
     std::array<double, kMotionModelCount> immProbability = nanProbabilities();
-    double ekfRawError = std::numeric_limits<double>::quiet_NaN();
-    double ekfCleanError = std::numeric_limits<double>::quiet_NaN();
-    double smoothRawError = std::numeric_limits<double>::quiet_NaN();
-    double smoothCleanError = std::numeric_limits<double>::quiet_NaN();
-    double ekfGatedError = std::numeric_limits<double>::quiet_NaN();
     double nisRaw = std::numeric_limits<double>::quiet_NaN();
     double nisClean = std::numeric_limits<double>::quiet_NaN();
     double neesClean = std::numeric_limits<double>::quiet_NaN(); // position NEES against truth
@@ -103,11 +100,12 @@ struct SegmentResult
     MeasurementNoise r;
     bool qFromData = false;
     bool rFromData = false;
-    // The paper's Tables III/IV: RF and EKF over the segment's clean points.
-    ErrorStatistics rfClean, ekfClean;
-    ErrorStatistics rfRaw, ekfRaw;
-    ErrorStatistics smoothClean;
-    ErrorStatistics ekfGated; // over all the segment's points (the gated run needs no ground truth)
+    // The paper's Tables III/IV: RF and EKF over the segment's clean points (RF: its raw points too).
+    ErrorStatistics rfClean, rfRaw;
+    // Each estimator over the segment's points where it has an output (n = 0 where it did not run).
+    std::array<ErrorStatistics, kEstimatorCount> estimatorStatistics {};
+    const ErrorStatistics &statistics(Estimator e) const noexcept { return estimatorStatistics[index(e)]; }
+    ErrorStatistics &statistics(Estimator e) noexcept { return estimatorStatistics[index(e)]; }
     double meanSpeed = 0, stdSpeed = 0; // truth speed inside (m/s)
     double meanAccel = 0, stdAccel = 0; // truth |a| inside (m/s²)
     // Consistency and divergence of the raw and the clean run (ran = false where a run does not exist).
@@ -123,6 +121,7 @@ struct SegmentResult
 // tables, reports and CDFs show comes from one of these, so that both sides always have the same n.
 struct Comparison
 {
+    Estimator id = Estimator::EkfRaw; // the estimator side
     QString key; // report.json overall.compared key: raw, clean, gated, smoother_raw, smoother_clean,
                  // imm_raw, imm_clean
     QString estimatorKey; // the estimator side's key in report.json: ekf, smoother, imm
@@ -135,21 +134,39 @@ struct Comparison
     int n() const { return estimator.n; }
 };
 
+// One estimator's run over the flight: its statistics and CDF over the points it has an output
+// for. enabled = false where the project does not run it (n = 0).
+struct RunOutput
+{
+    Estimator estimator = Estimator::EkfRaw;
+    bool enabled = false;
+    ErrorStatistics stats;
+    EmpiricalCdf cdf;
+};
+
 struct AnalysisResult
 {
     std::vector<PointResult> points;
     std::vector<SegmentResult> segments;
 
     // Overall: RF over all paired points (raw) and their clean subset (the paper's RF-only figures);
-    // each estimator over the points it filtered. These two families are over DIFFERENT points: compare
-    // RF with an estimator only through `compared` below.
-    // The paper's runs (EKF raw, EKF clean) never gate; with gating enabled a third run over the raw
-    // data gates by NIS (ekfGated): glitch rejection without ground truth, to compare with cleaning.
-    ErrorStatistics rfRaw, rfClean, ekfRaw, ekfClean, smoothRaw, smoothClean, ekfGated;
-    EmpiricalCdf cdfRfRaw, cdfRfClean, cdfEkfRaw, cdfEkfClean, cdfSmoothRaw, cdfSmoothClean, cdfEkfGated;
+    // each estimator over the points it has an output for (`runs`). These are over DIFFERENT points:
+    // compare RF with an estimator only through `compared` below.
+    ErrorStatistics rfRaw, rfClean;
+    EmpiricalCdf cdfRfRaw, cdfRfClean;
+    std::array<RunOutput, kEstimatorCount> runs {};
+    const RunOutput &run(Estimator e) const noexcept { return runs[index(e)]; }
+    RunOutput &run(Estimator e) noexcept { return runs[index(e)]; }
+    // The enabled estimators, in Estimator order.
+    std::vector<Estimator> enabledEstimators() const
+    {
+        std::vector<Estimator> out;
+        for (const RunOutput &r : runs)
+            if (r.enabled)
+                out.push_back(r.estimator);
+        return out;
+    }
     // The IMM (filter.imm): no segmentation, q per mode and r from the whole flight's data.
-    ErrorStatistics immRaw, immClean;
-    EmpiricalCdf cdfImmRaw, cdfImmClean;
     std::array<ProcessNoise, kMotionModelCount> immQ {}; // indexed by int(MotionModel)
     MeasurementNoise immR;
 
@@ -159,6 +176,13 @@ struct AnalysisResult
     {
         for (const Comparison &c : compared)
             if (c.key == key)
+                return &c;
+        return nullptr;
+    }
+    const Comparison *comparison(Estimator e) const
+    {
+        for (const Comparison &c : compared)
+            if (c.id == e)
                 return &c;
         return nullptr;
     }

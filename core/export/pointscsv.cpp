@@ -10,19 +10,54 @@
 
 namespace skytrace {
 
-QStringList pointsCsvColumns()
+namespace {
+
+// The estimators with the three columns of DESIGN §9, in that order; every other enabled estimator
+// follows after "gated" with the same three columns.
+constexpr Estimator kDesignColumns[] = { Estimator::EkfRaw, Estimator::EkfClean };
+
+bool isDesignColumn(Estimator e)
 {
-    return { QStringLiteral("k"), QStringLiteral("t_s"), QStringLiteral("time_utc"),
+    return std::find(std::begin(kDesignColumns), std::end(kDesignColumns), e) != std::end(kDesignColumns);
+}
+
+std::vector<Estimator> extraEstimators(const AnalysisResult &result)
+{
+    std::vector<Estimator> out;
+    for (const Estimator e : result.enabledEstimators())
+        if (!isDesignColumn(e))
+            out.push_back(e);
+    return out;
+}
+
+void addColumns(QStringList &columns, Estimator e)
+{
+    const QString key = QLatin1String(estimatorInfo(e).key);
+    columns << key + QStringLiteral("_x_m") << key + QStringLiteral("_y_m") << key + QStringLiteral("_err_m");
+}
+
+} // namespace
+
+QStringList pointsCsvColumns(const AnalysisResult &result)
+{
+    QStringList columns { QStringLiteral("k"), QStringLiteral("t_s"), QStringLiteral("time_utc"),
         QStringLiteral("segment"), QStringLiteral("model"), QStringLiteral("gps_x_m"),
         QStringLiteral("gps_y_m"), QStringLiteral("rf_x_m"), QStringLiteral("rf_y_m"),
-        QStringLiteral("rf_err_m"), QStringLiteral("clean"), QStringLiteral("ekf_raw_x_m"),
-        QStringLiteral("ekf_raw_y_m"), QStringLiteral("ekf_raw_err_m"), QStringLiteral("ekf_clean_x_m"),
-        QStringLiteral("ekf_clean_y_m"), QStringLiteral("ekf_clean_err_m"), QStringLiteral("gated") };
+        QStringLiteral("rf_err_m"), QStringLiteral("clean") };
+    for (const Estimator e : kDesignColumns)
+        addColumns(columns, e);
+    columns << QStringLiteral("gated");
+    for (const Estimator e : extraEstimators(result))
+        addColumns(columns, e);
+    return columns;
 }
 
 namespace {
 
-QByteArray header() { return pointsCsvColumns().join(QLatin1Char(',')).toUtf8() + '\n'; }
+QByteArray header(const AnalysisResult &result)
+{
+    return pointsCsvColumns(result).join(QLatin1Char(',')).toUtf8() + '\n';
+}
 
 // Rows written straight into bytes (std::to_chars, no QString per cell: a long flight has millions):
 // the same text as csvNumber / formatUtcMs / csvText give, which tst_tableexport checks.
@@ -30,6 +65,7 @@ class RowWriter
 {
 public:
     explicit RowWriter(const AnalysisResult &result)
+        : m_extra(extraEstimators(result))
     {
         for (const SegmentResult &s : result.segments)
             m_segments.push_back({ csvText(s.segment.name).toUtf8(), segmentModelName(s.model).toUtf8() });
@@ -61,19 +97,26 @@ public:
             number(v);
         }
         m_row += p.clean ? ",1" : ",0";
-        for (const auto &[position, error] :
-            { std::pair { &p.ekfRaw, p.ekfRawError }, std::pair { &p.ekfClean, p.ekfCleanError } }) {
-            for (int i = 0; i < 3; ++i) {
-                m_row += ',';
-                if (*position)
-                    number(i == 0 ? (*position)->x() : i == 1 ? (*position)->y() : error);
-            }
-        }
-        m_row += p.gated ? ",1\n" : ",0\n";
+        for (const Estimator e : kDesignColumns)
+            estimator(p, e);
+        m_row += p.gated ? ",1" : ",0";
+        for (const Estimator e : m_extra)
+            estimator(p, e);
+        m_row += '\n';
         return m_row;
     }
 
 private:
+    // x, y, error; three empty cells where the estimator has no output.
+    void estimator(const PointResult &p, Estimator e)
+    {
+        const OptionalPoint &position = p.output(e);
+        for (int i = 0; i < 3; ++i) {
+            m_row += ',';
+            if (position)
+                number(i == 0 ? position->x() : i == 1 ? position->y() : p.error(e));
+        }
+    }
     void integer(int v)
     {
         char buf[16];
@@ -93,6 +136,7 @@ private:
         m_row.append(begin, qsizetype(r.ptr - begin));
     }
 
+    std::vector<Estimator> m_extra;
     std::vector<std::pair<QByteArray, QByteArray>> m_segments;
     QByteArray m_row;
 };
@@ -101,7 +145,7 @@ private:
 
 QByteArray pointsCsv(const AnalysisResult &result)
 {
-    QByteArray out = header();
+    QByteArray out = header(result);
     out.reserve(out.size() + qsizetype(result.points.size()) * 200);
     RowWriter writer(result);
     for (const PointResult &p : result.points)
@@ -114,7 +158,7 @@ Status writePointsCsv(const AnalysisResult &result, const QString &path)
     AtomicFile file(path);
     if (Status s = file.open(); !s)
         return s;
-    const QByteArray head = header();
+    const QByteArray head = header(result);
     file.append(head.constData(), head.size());
     RowWriter writer(result);
     for (const PointResult &p : result.points) {

@@ -125,18 +125,11 @@ QJsonObject buildReportJson(const Project &project, const Experiment &experiment
                     { QStringLiteral("reinitialize"), project.filter.divergence.reinitialize } } } });
 
     QJsonObject overall { { QStringLiteral("rf_raw"), statisticsToJson(result.rfRaw) },
-        { QStringLiteral("rf_clean"), statisticsToJson(result.rfClean) },
-        { QStringLiteral("ekf_raw"), statisticsToJson(result.ekfRaw) },
-        { QStringLiteral("ekf_clean"), statisticsToJson(result.ekfClean) } };
-    if (project.filter.smoother) {
-        overall.insert(QStringLiteral("smoother_raw"), statisticsToJson(result.smoothRaw));
-        overall.insert(QStringLiteral("smoother_clean"), statisticsToJson(result.smoothClean));
-    }
-    if (project.filter.gating.enabled)
-        overall.insert(QStringLiteral("ekf_gated"), statisticsToJson(result.ekfGated));
+        { QStringLiteral("rf_clean"), statisticsToJson(result.rfClean) } };
+    for (const RunOutput &run : result.runs)
+        if (run.enabled)
+            overall.insert(QLatin1String(estimatorInfo(run.estimator).key), statisticsToJson(run.stats));
     if (project.filter.imm.enabled) {
-        overall.insert(QStringLiteral("imm_raw"), statisticsToJson(result.immRaw));
-        overall.insert(QStringLiteral("imm_clean"), statisticsToJson(result.immClean));
         QJsonObject q;
         for (const ModelInfo &m : motionModels()) {
             if (!m.inImm)
@@ -176,9 +169,7 @@ QJsonObject buildReportJson(const Project &project, const Experiment &experiment
             { QStringLiteral("k_last"), s.lastPoint >= 0 ? QJsonValue(s.lastPoint + 1) : QJsonValue() },
             { QStringLiteral("n"), s.n }, { QStringLiteral("n_clean"), s.nClean },
             { QStringLiteral("rf"), statisticsToJson(s.rfClean) },
-            { QStringLiteral("ekf"), statisticsToJson(s.ekfClean) },
             { QStringLiteral("rf_raw"), statisticsToJson(s.rfRaw) },
-            { QStringLiteral("ekf_raw"), statisticsToJson(s.ekfRaw) },
             { QStringLiteral("speed_mean_mps"), s.meanSpeed },
             { QStringLiteral("speed_std_mps"), s.stdSpeed } };
         if (s.model != SegmentModel::Excluded) {
@@ -191,10 +182,11 @@ QJsonObject buildReportJson(const Project &project, const Experiment &experiment
                 QJsonObject { { QStringLiteral("x"), s.r.rx }, { QStringLiteral("y"), s.r.ry },
                     { QStringLiteral("from_data"), s.rFromData } });
         }
-        if (project.filter.smoother)
-            o.insert(QStringLiteral("smoother"), statisticsToJson(s.smoothClean));
-        if (project.filter.gating.enabled)
-            o.insert(QStringLiteral("ekf_gated"), statisticsToJson(s.ekfGated));
+        // The enabled estimators that segments report, under their segment keys ("ekf": the EKF
+        // clean of the paper's Tables III/IV).
+        for (const RunOutput &run : result.runs)
+            if (const char *key = estimatorInfo(run.estimator).segmentKey; run.enabled && key)
+                o.insert(QLatin1String(key), statisticsToJson(s.statistics(run.estimator)));
         if (s.model != SegmentModel::Excluded)
             o.insert(QStringLiteral("consistency"),
                 QJsonObject { { QStringLiteral("raw"), consistencyToJson(s.consistencyRaw) },

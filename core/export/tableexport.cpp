@@ -160,7 +160,7 @@ QByteArray segmentsCsv(const AnalysisResult &result)
             csvNumber(s.segment.endS, 3), s.firstPoint >= 0 ? QString::number(s.firstPoint + 1) : QString(),
             s.lastPoint >= 0 ? QString::number(s.lastPoint + 1) : QString(), QString::number(s.n),
             QString::number(s.nClean) };
-        for (const ErrorStatistics *st : { &s.rfClean, &s.ekfClean })
+        for (const ErrorStatistics *st : { &s.rfClean, &s.statistics(Estimator::EkfClean) })
             for (const StatRow &r : kRows)
                 row << csvNumber(st->*r.member, 3);
         const bool filtered = s.model != SegmentModel::Excluded;
@@ -216,7 +216,7 @@ QByteArray segmentsMarkdown(const AnalysisResult &result)
         QStringList cells { QStringLiteral("%1 (m)").arg(QLatin1String(r.label)) };
         for (const SegmentResult *s : segs) {
             const double a = s->rfClean.*r.member;
-            const double b = s->ekfClean.*r.member;
+            const double b = s->statistics(Estimator::EkfClean).*r.member;
             const auto [boldA, boldB] = lowerOfPair(a, b);
             cells << (boldA ? QStringLiteral("**%1**").arg(fmt(a)) : fmt(a))
                   << (boldB ? QStringLiteral("**%1**").arg(fmt(b)) : fmt(b));
@@ -277,7 +277,7 @@ QByteArray segmentsLatex(const AnalysisResult &result, int segmentsPerTable)
             QString line = QStringLiteral("\\textbf{%1 (m)}").arg(QLatin1String(r.label));
             for (std::size_t i = from; i < to; ++i) {
                 const double a = segs[i]->rfClean.*r.member;
-                const double b = segs[i]->ekfClean.*r.member;
+                const double b = segs[i]->statistics(Estimator::EkfClean).*r.member;
                 const auto [boldA, boldB] = lowerOfPair(a, b);
                 line += QStringLiteral(" & ") + (boldA ? QStringLiteral("\\textbf{%1}").arg(fmt(a)) : fmt(a));
                 line += QStringLiteral(" & ") + (boldB ? QStringLiteral("\\textbf{%1}").arg(fmt(b)) : fmt(b));

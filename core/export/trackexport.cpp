@@ -165,11 +165,12 @@ std::vector<TrackFeature> collectFeatures(const AnalysisRun &run, const TrackExp
             partStart = f.points.size();
         };
         for (const PointResult &p : run.result.points) {
-            if (!p.ekfClean || p.segment != segment)
+            const OptionalPoint &ekf = p.output(Estimator::EkfClean);
+            if (!ekf || p.segment != segment)
                 endPart();
             segment = p.segment;
-            if (p.ekfClean)
-                f.points.push_back(frame.toGeo(p.ekfClean->x(), p.ekfClean->y()));
+            if (ekf)
+                f.points.push_back(frame.toGeo(ekf->x(), ekf->y()));
         }
         endPart();
         if (!f.points.empty())

@@ -105,13 +105,14 @@ std::vector<StatisticsModel::Row> StatisticsModel::buildRows() const
         const Divergence mark = sr.consistencyClean.diverged() ? Divergence::ShownRun
             : sr.consistencyRaw.diverged()                     ? Divergence::OtherRun
                                                                : Divergence::None;
-        Row row { sr.segment.name, segmentModelName(sr.model), int(i), sr.rfClean, sr.ekfClean, mark,
+        Row row { sr.segment.name, segmentModelName(sr.model), int(i), sr.rfClean,
+            sr.statistics(Estimator::EkfClean), mark,
             runVerdict(tr("Raw"), sr.consistencyRaw) + QLatin1Char('\n')
                 + runVerdict(tr("Clean"), sr.consistencyClean) };
         rows.push_back(std::move(row));
     }
-    const auto overall = [&](const QString &key, const QString &name, int diverged) {
-        const Comparison *c = m_result->comparison(key);
+    const auto overall = [&](Estimator e, const QString &name, int diverged) {
+        const Comparison *c = m_result->comparison(e);
         if (!c)
             return;
         Row row { name, QString(), -1, c->rf, c->estimator,
@@ -122,9 +123,9 @@ std::vector<StatisticsModel::Row> StatisticsModel::buildRows() const
         }
         rows.push_back(std::move(row));
     };
-    overall(QStringLiteral("clean"), tr("Overall (clean)"), m_result->divergedClean);
-    overall(QStringLiteral("raw"), tr("Overall (raw)"), m_result->divergedRaw);
-    overall(QStringLiteral("gated"), tr("Overall (gated)"), 0);
+    overall(Estimator::EkfClean, tr("Overall (clean)"), m_result->divergedClean);
+    overall(Estimator::EkfRaw, tr("Overall (raw)"), m_result->divergedRaw);
+    overall(Estimator::EkfGated, tr("Overall (gated)"), 0);
     rows.push_back(
         { tr("RF only, all paired (clean)"), QString(), -1, m_result->rfClean, {}, Divergence::None,
             tr("The paper's RF-only figure: every paired point with error ≤ %1 m, inside segments or not; "

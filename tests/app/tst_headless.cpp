@@ -260,8 +260,16 @@ private slots:
         QFile points(gated + QStringLiteral("/points.csv"));
         QVERIFY(points.open(QIODevice::ReadOnly));
         const QList<QByteArray> lines = points.readAll().split('\n');
-        for (int k = 1; k <= 59; ++k)
-            QCOMPARE(lines[k].split(',').last(), QByteArray(k == 30 ? "1" : "0"));
+        // The gated flag in DESIGN §9's column, the gated run's positions after the documented columns.
+        const QList<QByteArray> header = lines[0].split(',');
+        const qsizetype flag = header.indexOf("gated");
+        QCOMPARE(flag, 17);
+        QCOMPARE(header.mid(18), (QList<QByteArray> { "ekf_gated_x_m", "ekf_gated_y_m", "ekf_gated_err_m" }));
+        for (int k = 1; k <= 59; ++k) {
+            const QList<QByteArray> cells = lines[k].split(',');
+            QCOMPARE(cells[flag], QByteArray(k == 30 ? "1" : "0"));
+            QVERIFY(!cells[header.indexOf("ekf_gated_err_m")].isEmpty());
+        }
     }
 
     void badInput_data()

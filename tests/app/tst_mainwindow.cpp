@@ -259,7 +259,8 @@ private slots:
     void changingTheModelInTheTableRerunsTheFilter()
     {
         const int s3 = segmentIndex(*m_document, QStringLiteral("S3"));
-        const ErrorStatistics before = m_document->run()->result.segments[std::size_t(s3)].ekfClean;
+        const ErrorStatistics before
+            = m_document->run()->result.segments[std::size_t(s3)].statistics(Estimator::EkfClean);
         QTableView *view = m_window->segmentsPanel()->view();
         const QModelIndex index = view->model()->index(s3, SegmentsModel::ModelColumn);
         view->setCurrentIndex(index);
@@ -274,10 +275,11 @@ private slots:
         QCOMPARE(m_document->project().segments[std::size_t(s3)].model, MotionModel::CA);
         QCOMPARE(after.model, MotionModel::CA);
         QVERIFY(after.filtered());
-        QVERIFY(after.ekfClean.mean != before.mean);
+        QVERIFY(after.statistics(Estimator::EkfClean).mean != before.mean);
         QCOMPARE(view->model()->data(index).toString(), QStringLiteral("CA"));
         m_document->undoStack()->undo();
-        QCOMPARE(m_document->run()->result.segments[std::size_t(s3)].ekfClean.mean, before.mean);
+        QCOMPARE(m_document->run()->result.segments[std::size_t(s3)].statistics(Estimator::EkfClean).mean,
+            before.mean);
     }
 
     void qSpinBoxEditsChangeTheEkfAndUndoExactly()
@@ -335,14 +337,16 @@ private slots:
         QCOMPARE(objective->currentData().toInt(), int(TuningObjective::Oracle));
         const int s4 = segmentIndex(*m_document, QStringLiteral("S4"));
         m_document->selection()->setSegment(s4);
-        const double meanBefore = m_document->run()->result.ekfClean.mean;
-        const double s4Before = m_document->run()->result.segments[std::size_t(s4)].ekfClean.mean;
+        const double meanBefore = m_document->run()->result.run(Estimator::EkfClean).stats.mean;
+        const double s4Before
+            = m_document->run()->result.segments[std::size_t(s4)].statistics(Estimator::EkfClean).mean;
         QSignalSpy messages(panel, &ParametersPanel::message);
         QTest::mouseClick(panel->tuneSegmentButton(), Qt::LeftButton);
         QCOMPARE(m_document->undoStack()->count(), 1);
         QVERIFY(m_document->project().segments[std::size_t(s4)].q
             && m_document->project().segments[std::size_t(s4)].r);
-        QVERIFY(m_document->run()->result.segments[std::size_t(s4)].ekfClean.mean < s4Before);
+        QVERIFY(m_document->run()->result.segments[std::size_t(s4)].statistics(Estimator::EkfClean).mean
+            < s4Before);
         QCOMPARE(messages.count(), 1);
         QVERIFY2(messages.last().first().toString().startsWith(QStringLiteral("Tuned S4: mean error")),
             qPrintable(messages.last().first().toString()));
@@ -351,7 +355,7 @@ private slots:
         QCOMPARE(m_document->undoStack()->count(), 2);
         for (const Segment &seg : m_document->project().segments)
             QCOMPARE(seg.q.has_value(), toMotionModel(seg.model).has_value());
-        const double meanAfter = m_document->run()->result.ekfClean.mean;
+        const double meanAfter = m_document->run()->result.run(Estimator::EkfClean).stats.mean;
         QVERIFY2(
             meanAfter < meanBefore, qPrintable(QStringLiteral("%1 vs %2").arg(meanAfter).arg(meanBefore)));
         QCOMPARE(m_document->selection()->segment(), s4); // the selection stays on S4
@@ -366,7 +370,7 @@ private slots:
             m_document->undoStack()->undo();
         for (const Segment &seg : m_document->project().segments)
             QVERIFY(!seg.q && !seg.r);
-        QCOMPARE(m_document->run()->result.ekfClean.mean, meanBefore);
+        QCOMPARE(m_document->run()->result.run(Estimator::EkfClean).stats.mean, meanBefore);
     }
 
     void thresholdEditsMergeAndUndo()

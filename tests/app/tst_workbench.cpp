@@ -595,7 +595,9 @@ private slots:
             const SegmentResult &sr = m_document->run()->result.segments[std::size_t(s3)];
             QCOMPARE(sr.filtered(), !model.isExcluded());
             if (!model.isExcluded())
-                QVERIFY2(sr.ekfClean.n > 0 && std::isfinite(sr.ekfClean.mean), qPrintable(name));
+                QVERIFY2(sr.statistics(Estimator::EkfClean).n > 0
+                        && std::isfinite(sr.statistics(Estimator::EkfClean).mean),
+                    qPrintable(name));
             const ModelParameter *parameter = thirdParameter(model);
             QCOMPARE(third->isVisibleTo(m_window.get()), parameter != nullptr);
             if (parameter) {
@@ -776,7 +778,7 @@ private slots:
         QVERIFY2(overPoint.contains(QStringLiteral("<b>S2</b>")), qPrintable(overPoint));
         QVERIFY2(overPoint.contains(QStringLiteral("k = %1").arg(pr.k)), qPrintable(overPoint));
         QVERIFY(overPoint.contains(QStringLiteral("%1 m").arg(pr.rfError, 0, 'f', 1)));
-        QVERIFY(overPoint.contains(QStringLiteral("%1 m").arg(pr.ekfCleanError, 0, 'f', 1)));
+        QVERIFY(overPoint.contains(QStringLiteral("%1 m").arg(pr.error(Estimator::EkfClean), 0, 'f', 1)));
         QVERIFY(m_window->timelineView()->toolTipAt(QPoint(1, 1)).isEmpty()); // outside the plot
 
         // Trajectory: the RF estimate under the pointer.

@@ -49,7 +49,7 @@ void reanalyze(benchmark::State &state, const AnalysisRun &run, bool gatingAndSm
     project.filter.imm.enabled = imm;
     for (auto _ : state) {
         AnalysisResult result = analyze(run.data, project);
-        benchmark::DoNotOptimize(result.ekfClean.mean);
+        benchmark::DoNotOptimize(result.run(Estimator::EkfClean).stats.mean);
     }
     state.counters["points"] = double(run.result.points.size());
     state.counters["segments"] = double(run.project.segments.size());

@@ -64,10 +64,11 @@ void TestAnalysis::gatedRunIsNoWorseThanRawAtItsWorst()
 {
     const AnalysisRun run = demoRun(true);
     const AnalysisResult &r = run.result;
-    qInfo("demo max error: EKF raw %.1f m, EKF gated %.1f m (mean %.2f / %.2f m)", r.ekfRaw.max,
-        r.ekfGated.max, r.ekfRaw.mean, r.ekfGated.mean);
-    QCOMPARE(r.ekfGated.n, r.ekfRaw.n);
-    QVERIFY(r.ekfGated.max <= r.ekfRaw.max);
+    qInfo("demo max error: EKF raw %.1f m, EKF gated %.1f m (mean %.2f / %.2f m)",
+        r.run(Estimator::EkfRaw).stats.max, r.run(Estimator::EkfGated).stats.max,
+        r.run(Estimator::EkfRaw).stats.mean, r.run(Estimator::EkfGated).stats.mean);
+    QCOMPARE(r.run(Estimator::EkfGated).stats.n, r.run(Estimator::EkfRaw).stats.n);
+    QVERIFY(r.run(Estimator::EkfGated).stats.max <= r.run(Estimator::EkfRaw).stats.max);
 }
 
 void TestAnalysis::truthKinematicsOfConstantAcceleration()
@@ -110,10 +111,10 @@ void TestAnalysis::gatingOffMakesNoGatedRun()
     const AnalysisRun run = demoRun(false);
     const AnalysisResult &r = run.result;
     QCOMPARE(r.gatedCount, 0);
-    QCOMPARE(r.ekfGated.n, 0);
-    QVERIFY(r.cdfEkfGated.x.empty());
+    QCOMPARE(r.run(Estimator::EkfGated).stats.n, 0);
+    QVERIFY(r.run(Estimator::EkfGated).cdf.x.empty());
     for (const PointResult &p : r.points) {
-        QVERIFY(!p.ekfGated);
+        QVERIFY(!p.output(Estimator::EkfGated));
         QVERIFY(!p.gated);
     }
 }
@@ -127,42 +128,44 @@ void TestAnalysis::gatingAddsARunAndKeepsThePapersRuns()
     QCOMPARE(b.points.size(), a.points.size());
     // The paper's runs are the same numbers with and without the gated run.
     for (std::size_t i = 0; i < a.points.size(); ++i) {
-        QCOMPARE(bool(b.points[i].ekfRaw), bool(a.points[i].ekfRaw));
-        if (a.points[i].ekfRaw) {
-            QCOMPARE(*b.points[i].ekfRaw, *a.points[i].ekfRaw);
+        QCOMPARE(bool(b.points[i].output(Estimator::EkfRaw)), bool(a.points[i].output(Estimator::EkfRaw)));
+        if (a.points[i].output(Estimator::EkfRaw)) {
+            QCOMPARE(*b.points[i].output(Estimator::EkfRaw), *a.points[i].output(Estimator::EkfRaw));
             QCOMPARE(b.points[i].nisRaw, a.points[i].nisRaw);
         }
-        if (a.points[i].ekfClean)
-            QCOMPARE(*b.points[i].ekfClean, *a.points[i].ekfClean);
+        if (a.points[i].output(Estimator::EkfClean))
+            QCOMPARE(*b.points[i].output(Estimator::EkfClean), *a.points[i].output(Estimator::EkfClean));
     }
-    QCOMPARE(b.ekfRaw.mean, a.ekfRaw.mean);
-    QCOMPARE(b.ekfClean.mean, a.ekfClean.mean);
+    QCOMPARE(b.run(Estimator::EkfRaw).stats.mean, a.run(Estimator::EkfRaw).stats.mean);
+    QCOMPARE(b.run(Estimator::EkfClean).stats.mean, a.run(Estimator::EkfClean).stats.mean);
 
     // The gated run covers exactly the points the raw run covers.
     int filtered = 0, gated = 0, glitchesGated = 0, glitches = 0;
     for (const PointResult &p : b.points) {
-        QCOMPARE(bool(p.ekfGated), bool(p.ekfRaw));
-        filtered += p.ekfGated ? 1 : 0;
+        QCOMPARE(bool(p.output(Estimator::EkfGated)), bool(p.output(Estimator::EkfRaw)));
+        filtered += p.output(Estimator::EkfGated) ? 1 : 0;
         gated += p.gated ? 1 : 0;
-        if (p.ekfGated && !p.clean) {
+        if (p.output(Estimator::EkfGated) && !p.clean) {
             ++glitches;
             glitchesGated += p.gated ? 1 : 0;
         }
     }
     QCOMPARE(b.gatedCount, gated);
-    QCOMPARE(b.ekfGated.n, filtered);
-    QCOMPARE(int(b.cdfEkfGated.x.size()), filtered);
+    QCOMPARE(b.run(Estimator::EkfGated).stats.n, filtered);
+    QCOMPARE(int(b.run(Estimator::EkfGated).cdf.x.size()), filtered);
     QVERIFY(glitches > 10);
     // The demo's glitches are 60–200 m away: the gate finds most of them and the gated EKF beats the
     // ungated one on the raw data (it does not know the truth; the clean run does).
     QVERIFY2(glitchesGated * 10 >= glitches * 7,
         qPrintable(QStringLiteral("%1 of %2").arg(glitchesGated).arg(glitches)));
-    QVERIFY2(b.ekfGated.mean < b.ekfRaw.mean,
-        qPrintable(QStringLiteral("gated %1 raw %2").arg(b.ekfGated.mean).arg(b.ekfRaw.mean)));
+    QVERIFY2(b.run(Estimator::EkfGated).stats.mean < b.run(Estimator::EkfRaw).stats.mean,
+        qPrintable(QStringLiteral("gated %1 raw %2")
+                       .arg(b.run(Estimator::EkfGated).stats.mean)
+                       .arg(b.run(Estimator::EkfRaw).stats.mean)));
     // Per segment, the gated statistics cover the segment's filtered points.
     for (const SegmentResult &s : b.segments)
         if (s.filtered())
-            QCOMPARE(s.ekfGated.n, s.n);
+            QCOMPARE(s.statistics(Estimator::EkfGated).n, s.n);
 }
 
 void TestAnalysis::immRunsOverTheWholeFlight()
@@ -171,17 +174,18 @@ void TestAnalysis::immRunsOverTheWholeFlight()
     const AnalysisRun on = demoRun(false, true);
     const AnalysisResult &a = off.result;
     const AnalysisResult &b = on.result;
-    QCOMPARE(a.immClean.n, 0);
+    QCOMPARE(a.run(Estimator::ImmClean).stats.n, 0);
     for (const PointResult &p : a.points)
-        QVERIFY(!p.immRaw && !p.immClean && std::isnan(p.immProbability[0]));
+        QVERIFY(!p.output(Estimator::ImmRaw) && !p.output(Estimator::ImmClean)
+            && std::isnan(p.immProbability[0]));
     // The segmented runs do not change.
-    QCOMPARE(b.ekfClean.mean, a.ekfClean.mean);
-    QCOMPARE(b.ekfRaw.mean, a.ekfRaw.mean);
+    QCOMPARE(b.run(Estimator::EkfClean).stats.mean, a.run(Estimator::EkfClean).stats.mean);
+    QCOMPARE(b.run(Estimator::EkfRaw).stats.mean, a.run(Estimator::EkfRaw).stats.mean);
 
     // Every paired point in the raw IMM run (no segmentation), every clean one in the clean run.
-    QCOMPARE(b.immRaw.n, b.paired);
-    QCOMPARE(b.immClean.n, b.paired - b.cleanedAway);
-    QCOMPARE(int(b.cdfImmClean.x.size()), b.immClean.n);
+    QCOMPARE(b.run(Estimator::ImmRaw).stats.n, b.paired);
+    QCOMPARE(b.run(Estimator::ImmClean).stats.n, b.paired - b.cleanedAway);
+    QCOMPARE(int(b.run(Estimator::ImmClean).cdf.x.size()), b.run(Estimator::ImmClean).stats.n);
     // r from the whole flight's clean errors, as a segment's default: mean of e² per axis.
     double sx = 0, sy = 0;
     int n = 0;
@@ -219,8 +223,9 @@ void TestAnalysis::immRunsOverTheWholeFlight()
     QVERIFY2(ctOnTurns / turns > ctOnLegs / legs,
         qPrintable(QStringLiteral("P(CT) turns %1 legs %2").arg(ctOnTurns / turns).arg(ctOnLegs / legs)));
     // Smoothing through a motion model beats the raw RF positions on the clean data.
-    QVERIFY2(b.immClean.mean < b.rfClean.mean,
-        qPrintable(QStringLiteral("IMM %1 RF %2").arg(b.immClean.mean).arg(b.rfClean.mean)));
+    QVERIFY2(b.run(Estimator::ImmClean).stats.mean < b.rfClean.mean,
+        qPrintable(
+            QStringLiteral("IMM %1 RF %2").arg(b.run(Estimator::ImmClean).stats.mean).arg(b.rfClean.mean)));
 }
 
 QTEST_GUILESS_MAIN(TestAnalysis)

@@ -204,19 +204,22 @@ private slots:
                                 .arg(s.segment.endS, 0, 'f', 1)
                                 .arg(s.nClean)
                                 .arg(s.rfClean.mean, 0, 'f', 2)
-                                .arg(s.ekfClean.mean, 0, 'f', 2);
+                                .arg(s.statistics(Estimator::EkfClean).mean, 0, 'f', 2);
             return text;
         };
-        qInfo("hand-made, EKF clean mean %.2f m over %d points:\n%s", hand->result.ekfClean.mean,
-            hand->result.ekfClean.n, qPrintable(table(*hand)));
-        qInfo("automatic, EKF clean mean %.2f m over %d points:\n%s", found->result.ekfClean.mean,
-            found->result.ekfClean.n, qPrintable(table(*found)));
-        QVERIFY(found->result.ekfClean.n > 0);
+        qInfo("hand-made, EKF clean mean %.2f m over %d points:\n%s",
+            hand->result.run(Estimator::EkfClean).stats.mean, hand->result.run(Estimator::EkfClean).stats.n,
+            qPrintable(table(*hand)));
+        qInfo("automatic, EKF clean mean %.2f m over %d points:\n%s",
+            found->result.run(Estimator::EkfClean).stats.mean, found->result.run(Estimator::EkfClean).stats.n,
+            qPrintable(table(*found)));
+        QVERIFY(found->result.run(Estimator::EkfClean).stats.n > 0);
         // Over the points both segmentations filter: the automatic one within 10 % of the hand-made.
         double handSum = 0, autoSum = 0;
         int both = 0;
         for (std::size_t k = 0; k < hand->result.points.size(); ++k) {
-            const double a = hand->result.points[k].ekfCleanError, b = found->result.points[k].ekfCleanError;
+            const double a = hand->result.points[k].error(Estimator::EkfClean),
+                         b = found->result.points[k].error(Estimator::EkfClean);
             if (std::isfinite(a) && std::isfinite(b)) {
                 handSum += a;
                 autoSum += b;
@@ -282,12 +285,12 @@ private slots:
                         .arg(speed[i], 0, 'f', 1);
         }
         qInfo("real flight, %d segments, EKF clean mean %.2f m (RF %.2f m):\n%s",
-            int(run->project.segments.size()), run->result.ekfClean.mean, run->result.rfClean.mean,
-            qPrintable(text));
+            int(run->project.segments.size()), run->result.run(Estimator::EkfClean).stats.mean,
+            run->result.rfClean.mean, qPrintable(text));
         QVERIFY(run->project.segments.size() >= 3);
         // The log starts on the ground: the first segment is the take-off, excluded.
         QCOMPARE(run->project.segments.front().model, SegmentModel(SegmentModel::Excluded));
-        QVERIFY(run->result.ekfClean.n > 100);
+        QVERIFY(run->result.run(Estimator::EkfClean).stats.n > 100);
     }
 
     void headlessAutoModeFillsTheReport()

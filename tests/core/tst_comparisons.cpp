@@ -80,14 +80,14 @@ private slots:
         // Independent: RF and EKF means over the points that have an EKF-raw / EKF-clean output.
         std::vector<double> rfRaw, ekfRaw, rfClean, ekfClean;
         for (const PointResult &p : r.points) {
-            if (p.ekfRaw) {
+            if (p.output(Estimator::EkfRaw)) {
                 rfRaw.push_back(p.rfError);
-                ekfRaw.push_back(p.ekfRawError);
+                ekfRaw.push_back(p.error(Estimator::EkfRaw));
             }
-            if (p.ekfClean) {
+            if (p.output(Estimator::EkfClean)) {
                 QVERIFY(p.clean);
                 rfClean.push_back(p.rfError);
-                ekfClean.push_back(p.ekfCleanError);
+                ekfClean.push_back(p.error(Estimator::EkfClean));
             }
         }
         const Comparison *raw = r.comparison(QStringLiteral("raw"));
@@ -105,10 +105,10 @@ private slots:
         QVERIFY(r.rfClean.n > clean->n());
         // Per segment, RF and EKF of each run over the same points wherever the run exists.
         for (const SegmentResult &s : r.segments) {
-            if (s.ekfClean.n > 0)
-                QCOMPARE(s.rfClean.n, s.ekfClean.n);
-            if (s.ekfRaw.n > 0)
-                QCOMPARE(s.rfRaw.n, s.ekfRaw.n);
+            if (s.statistics(Estimator::EkfClean).n > 0)
+                QCOMPARE(s.rfClean.n, s.statistics(Estimator::EkfClean).n);
+            if (s.statistics(Estimator::EkfRaw).n > 0)
+                QCOMPARE(s.rfRaw.n, s.statistics(Estimator::EkfRaw).n);
         }
     }
 
@@ -201,7 +201,7 @@ private slots:
             if (segment >= 0) {
                 const SegmentResult &s = result->segments[std::size_t(segment)];
                 QCOMPARE(s.rfClean.n, n);
-                QCOMPARE(s.ekfClean.n, n);
+                QCOMPARE(s.statistics(Estimator::EkfClean).n, n);
             } else {
                 ++overall;
                 bool found = false;

@@ -278,7 +278,8 @@ private slots:
             QCOMPARE(b.consistencyRaw.firstK, a.consistencyRaw.firstK);
             restarts += b.consistencyRaw.reinitializations;
             if (!a.consistencyRaw.diverged())
-                QCOMPARE(b.ekfRaw.mean, a.ekfRaw.mean); // untouched where nothing diverged
+                QCOMPARE(b.statistics(Estimator::EkfRaw).mean,
+                    a.statistics(Estimator::EkfRaw).mean); // untouched where nothing diverged
         }
         qInfo("restarts: %d", restarts);
         QVERIFY(restarts > 0);

@@ -33,7 +33,7 @@ SegmentResult segment(const QString &name, SegmentModel model, int n, ErrorStati
     sr.model = model;
     sr.n = n;
     sr.rfClean = rf;
-    sr.ekfClean = ekf;
+    sr.statistics(Estimator::EkfClean) = ekf;
     return sr;
 }
 
@@ -47,18 +47,20 @@ std::shared_ptr<AnalysisResult> sampleResult()
         stats(15, 0.4, 28, 8.5, 3, 9.5)));
     r->segments.push_back(segment(QStringLiteral("empty"), MotionModel::CV, 0, {}, {}));
     r->rfClean = stats(35, 0.5, 30, 8.6, 4.6, 9.6);
-    r->ekfClean = stats(35, 0.4, 28, 7.6, 4.8, 8.6);
+    r->run(Estimator::EkfClean).stats = stats(35, 0.4, 28, 7.6, 4.8, 8.6);
     r->rfRaw = stats(48, 0.5, 170, 22, 32, 37); // every paired point: take-off included
-    r->ekfRaw = stats(40, 0.4, 90, 15, 20, 25);
+    r->run(Estimator::EkfRaw).stats = stats(40, 0.4, 90, 15, 20, 25);
     // The comparisons over the same points as the EKF.
     Comparison clean;
+    clean.id = Estimator::EkfClean;
     clean.key = QStringLiteral("clean");
     clean.rf = r->rfClean;
-    clean.estimator = r->ekfClean;
+    clean.estimator = r->run(Estimator::EkfClean).stats;
     Comparison raw;
+    raw.id = Estimator::EkfRaw;
     raw.key = QStringLiteral("raw");
     raw.rf = stats(40, 0.5, 150, 20, 30, 35);
-    raw.estimator = r->ekfRaw;
+    raw.estimator = r->run(Estimator::EkfRaw).stats;
     r->compared = { clean, raw };
     r->rfClean = stats(44, 0.5, 31, 8.8, 4.7, 9.7); // every clean paired point
     return r;
@@ -152,7 +154,7 @@ private slots:
         for (int row = 0; row < 2; ++row) {
             for (const auto &pair : pairs) {
                 const double rf = rows[row]->rfClean.*pair.member;
-                const double ekf = rows[row]->ekfClean.*pair.member;
+                const double ekf = rows[row]->statistics(Estimator::EkfClean).*pair.member;
                 QCOMPARE(model.value(row, pair.rfColumn), rf);
                 QCOMPARE(model.value(row, pair.rfColumn + 1), ekf);
                 QCOMPARE(model.data(model.index(row, pair.rfColumn), StatisticsModel::BetterRole).toBool(),
@@ -175,7 +177,7 @@ private slots:
         QSignalSpy reset(&model, &QAbstractItemModel::modelReset);
         QSignalSpy changed(&model, &QAbstractItemModel::dataChanged);
         auto changedResult = std::make_shared<AnalysisResult>(*result);
-        changedResult->segments[1].ekfClean.mean = 1.0;
+        changedResult->segments[1].statistics(Estimator::EkfClean).mean = 1.0;
         model.setResult(changedResult);
         QCOMPARE(reset.size(), 0);
         QCOMPARE(changed.size(), 1);
@@ -194,7 +196,7 @@ private slots:
     {
         StatisticsModel model;
         auto result = sampleResult();
-        result->segments[2].ekfClean = {}; // not filtered
+        result->segments[2].statistics(Estimator::EkfClean) = {}; // not filtered
         model.setResult(result);
         QCOMPARE(model.data(model.index(1, StatisticsModel::EkfMeanColumn)).toString(), QStringLiteral("–"));
         QVERIFY(

@@ -52,7 +52,7 @@ AnalysisResult syntheticResult()
         s.lastPoint = 3 * i + 2;
         s.n = s.nClean = 3;
         s.rfClean = stats(1.0 + i, 14.0, 7.7, 3.64);
-        s.ekfClean = stats(0.5 + 2 * i, 13.88, 8.0, 3.49);
+        s.statistics(Estimator::EkfClean) = stats(0.5 + 2 * i, 13.88, 8.0, 3.49);
         r.segments.push_back(s);
     }
     for (int k = 1; k <= 6; ++k) {
@@ -65,7 +65,21 @@ AnalysisResult syntheticResult()
         p.rfError = 3.5;
         p.clean = true;
         p.segment = (k - 1) / 3;
+        // EKF raw on every point, EKF clean on all but the second; RTS raw and IMM clean (enabled
+        // below) on some: the columns and empty cells of points.csv.
+        p.setOutput(Estimator::EkfRaw, p.truth + Eigen::Vector2d(1.0 * k, -2.0));
+        if (k != 2)
+            p.setOutput(Estimator::EkfClean, p.truth + Eigen::Vector2d(-0.5, 0.25 * k));
+        if (k % 2 == 1)
+            p.setOutput(Estimator::SmoothRaw, p.truth + Eigen::Vector2d(3.0, 4.0));
+        if (k > 3)
+            p.setOutput(Estimator::ImmClean, p.truth + Eigen::Vector2d(0.0, -1.5));
         r.points.push_back(p);
+    }
+    for (const Estimator e :
+        { Estimator::EkfRaw, Estimator::EkfClean, Estimator::SmoothRaw, Estimator::ImmClean }) {
+        r.run(e).estimator = e;
+        r.run(e).enabled = true;
     }
     return r;
 }
@@ -219,16 +233,30 @@ void TestTableExport::pointsCsvColumnsAndNumbers()
 {
     const AnalysisResult r = syntheticResult();
     const QStringList lines = csvLines(pointsCsv(r));
-    QCOMPARE(splitCsv(lines[0]), pointsCsvColumns());
+    const QStringList columns = pointsCsvColumns(r);
+    QCOMPARE(splitCsv(lines[0]), columns);
+    // DESIGN §9's columns first and unchanged, then every other enabled estimator in Estimator order.
+    const QStringList design = QStringLiteral("k,t_s,time_utc,segment,model,gps_x_m,gps_y_m,rf_x_m,rf_y_m,"
+                                              "rf_err_m,clean,ekf_raw_x_m,ekf_raw_y_m,ekf_raw_err_m,"
+                                              "ekf_clean_x_m,ekf_clean_y_m,ekf_clean_err_m,gated")
+                                   .split(QLatin1Char(','));
+    QCOMPARE(columns.mid(0, design.size()), design);
+    QCOMPARE(columns.mid(design.size()),
+        QStringLiteral("smoother_raw_x_m,smoother_raw_y_m,smoother_raw_err_m,imm_clean_x_m,imm_clean_y_m,"
+                       "imm_clean_err_m")
+            .split(QLatin1Char(',')));
     QCOMPARE(lines.size(), 1 + int(r.points.size()));
     const QStringList first = splitCsv(lines[1]);
-    QCOMPARE(first[pointsCsvColumns().indexOf(QStringLiteral("gps_x_m"))], QStringLiteral("-100.500"));
-    QCOMPARE(first[pointsCsvColumns().indexOf(QStringLiteral("segment"))], QStringLiteral("S_1 & 50% $#{}"));
+    QCOMPARE(first[columns.indexOf(QStringLiteral("gps_x_m"))], QStringLiteral("-100.500"));
+    QCOMPARE(first[columns.indexOf(QStringLiteral("segment"))], QStringLiteral("S_1 & 50% $#{}"));
     const QStringList fourth = splitCsv(lines[4]);
-    QCOMPARE(
-        fourth[pointsCsvColumns().indexOf(QStringLiteral("segment"))], QStringLiteral("'=HYPERLINK(\"x\")"));
-    QCOMPARE(fourth[pointsCsvColumns().indexOf(QStringLiteral("rf_x_m"))], QStringLiteral("-404.000"));
-    QCOMPARE(first[pointsCsvColumns().indexOf(QStringLiteral("time_utc"))].size(), 24);
+    QCOMPARE(fourth[columns.indexOf(QStringLiteral("segment"))], QStringLiteral("'=HYPERLINK(\"x\")"));
+    QCOMPARE(fourth[columns.indexOf(QStringLiteral("rf_x_m"))], QStringLiteral("-404.000"));
+    QCOMPARE(first[columns.indexOf(QStringLiteral("time_utc"))].size(), 24);
+    QCOMPARE(first[columns.indexOf(QStringLiteral("smoother_raw_err_m"))], QStringLiteral("5.000"));
+    QCOMPARE(first[columns.indexOf(QStringLiteral("imm_clean_y_m"))], QString()); // no output there
+    QCOMPARE(fourth[columns.indexOf(QStringLiteral("imm_clean_err_m"))], QStringLiteral("1.500"));
+    QCOMPARE(splitCsv(lines[2])[columns.indexOf(QStringLiteral("ekf_clean_x_m"))], QString());
 }
 
 // points.csv is written with std::to_chars into bytes; every cell must be what the documented
@@ -245,8 +273,9 @@ void TestTableExport::pointsCsvMatchesTheCellFormatters()
         p.rf.y() = values[n++ % std::size(values)];
         p.rfError = values[n++ % std::size(values)];
         p.tS = values[n++ % std::size(values)];
-        if (p.ekfClean)
-            p.ekfCleanError = values[n++ % std::size(values)];
+        for (const Estimator e : { Estimator::EkfClean, Estimator::SmoothRaw })
+            if (const OptionalPoint &o = p.output(e))
+                p.setOutput(e, Eigen::Vector2d(values[n++ % std::size(values)], o->y()));
     }
     const auto cell = [](double v) { return csvNumber(v, 3); };
     const QStringList lines = csvLines(pointsCsv(r));
@@ -260,12 +289,16 @@ void TestTableExport::pointsCsvMatchesTheCellFormatters()
             seg ? csvText(seg->segment.name) : QString(), seg ? segmentModelName(seg->model) : QString(),
             cell(p.truth.x()), cell(p.truth.y()), cell(p.rf.x()), cell(p.rf.y()), cell(p.rfError),
             QString::number(p.clean ? 1 : 0) };
-        for (const auto &[position, error] :
-            { std::pair { &p.ekfRaw, p.ekfRawError }, std::pair { &p.ekfClean, p.ekfCleanError } })
-            expected << (*position ? cell((*position)->x()) : QString())
-                     << (*position ? cell((*position)->y()) : QString())
-                     << (*position ? cell(error) : QString());
+        const auto estimator = [&](Estimator e) {
+            const OptionalPoint &o = p.output(e);
+            expected << (o ? cell(o->x()) : QString()) << (o ? cell(o->y()) : QString())
+                     << (o ? cell(p.error(e)) : QString());
+        };
+        estimator(Estimator::EkfRaw);
+        estimator(Estimator::EkfClean);
         expected << QString::number(p.gated ? 1 : 0);
+        estimator(Estimator::SmoothRaw);
+        estimator(Estimator::ImmClean);
         QCOMPARE(lines[int(i) + 1], expected.join(QLatin1Char(',')));
     }
 }
@@ -384,7 +417,7 @@ void TestTableExport::latexBoldIsLowerOfPair()
             for (std::size_t j = 0; j < inTable; ++j) {
                 const SegmentResult &s = *segs[seg + j];
                 const double rf = s.rfClean.*member;
-                const double ekf = s.ekfClean.*member;
+                const double ekf = s.statistics(Estimator::EkfClean).*member;
                 const TexCell &a = cells[2 * j];
                 const TexCell &b = cells[2 * j + 1];
                 if (!std::isfinite(rf) || !std::isfinite(ekf)) {

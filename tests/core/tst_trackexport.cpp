@@ -209,8 +209,8 @@ void TestTrackExport::roundTrip()
     // EKF: the clean run's estimates, in order.
     std::vector<Eigen::Vector2d> expectedEkf;
     for (const PointResult &p : points)
-        if (p.ekfClean)
-            expectedEkf.push_back(*p.ekfClean);
+        if (p.output(Estimator::EkfClean))
+            expectedEkf.push_back(*p.output(Estimator::EkfClean));
     QVERIFY(!ekf.empty());
     QVERIFY(ekf.size() <= expectedEkf.size());
     QVERIFY(ekf.size() + 2 * m_run->result.segments.size() >= expectedEkf.size()); // single points dropped

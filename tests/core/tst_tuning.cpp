@@ -206,9 +206,10 @@ private slots:
         }
         QVERIFY(tunedCount > 0);
         const AnalysisResult after = analyze(run->data, tuned);
-        const double meanBefore = run->result.ekfClean.mean;
-        const double meanAfter = after.ekfClean.mean;
-        QCOMPARE(after.ekfClean.n, run->result.ekfClean.n); // the same points
+        const double meanBefore = run->result.run(Estimator::EkfClean).stats.mean;
+        const double meanAfter = after.run(Estimator::EkfClean).stats.mean;
+        QCOMPARE(after.run(Estimator::EkfClean).stats.n,
+            run->result.run(Estimator::EkfClean).stats.n); // the same points
         qInfo("demo EKF clean mean: %.3f m with the defaults, %.3f m tuned (%.1f %%), %d segments",
             meanBefore, meanAfter, 100.0 * (meanAfter - meanBefore) / meanBefore, tunedCount);
         QVERIFY(meanAfter < meanBefore);

@@ -319,7 +319,8 @@ void TestPlots::cdfVariantsFollowTheProject()
         QCOMPARE(g->pen().style(), Qt::CustomDashLine);
     }
     auto *gated = findPlottable<QCPGraph>(plot, QStringLiteral("ekfGated"));
-    QVERIFY(gated->name().startsWith(QStringLiteral("EKF gated (n = %1)").arg(run->result.ekfGated.n)));
+    QVERIFY(gated->name().startsWith(
+        QStringLiteral("EKF gated (n = %1)").arg(run->result.run(Estimator::EkfGated).stats.n)));
     // Without the options the plot has the paper's curves only: RF raw / clean over the filtered
     // points beside EKF raw / clean, and the RF-only curves over every paired point.
     buildCdfPlot(&plot, *run, PlotStyle::screen());
@@ -509,7 +510,7 @@ void TestPlots::segmentGridHasOnePanelPerSegment()
         for (const PointResult &p : m_run->result.points)
             if (p.tS >= s.segment.startS && p.tS <= s.segment.endS) {
                 rf += 1;
-                ekf += p.ekfClean ? 1 : 0;
+                ekf += p.output(Estimator::EkfClean) ? 1 : 0;
             }
         std::map<QString, int> shown; // finite points per curve of this panel
         for (int i = 0; i < plot.plottableCount(); ++i) {

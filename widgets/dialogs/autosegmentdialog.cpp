@@ -122,7 +122,8 @@ void AutoSegmentDialog::propose()
                           "segmentation, %3 m with the current one.",
         nullptr, int(m_proposal.size()))
                            .arg(excluded)
-                           .arg(mean(preview.result.ekfClean), mean(current->result.ekfClean)));
+                           .arg(mean(preview.result.run(Estimator::EkfClean).stats),
+                               mean(current->result.run(Estimator::EkfClean).stats)));
 }
 
 bool AutoSegmentDialog::apply()

@@ -73,17 +73,14 @@ void InspectorPanel::update()
     row(tr("truth"), position(p.truth));
     row(tr("RF"), position(p.rf));
     row(tr("RF error"), metres(p.rfError) + (p.clean ? QString() : tr(" (glitch)")));
-    row(tr("EKF raw error"), metres(p.ekfRawError));
-    row(tr("EKF clean error"), metres(p.ekfCleanError));
+    // Every estimator the run has (estimator.h), in its order.
+    for (const Estimator e : run->result.enabledEstimators())
+        row(tr("%1 error").arg(estimatorLabel(e)), metres(p.error(e)));
     row(tr("NIS raw / clean"),
         (std::isnan(p.nisRaw) ? QStringLiteral("–") : QString::number(p.nisRaw, 'f', 2))
             + QStringLiteral(" / ")
             + (std::isnan(p.nisClean) ? QStringLiteral("–") : QString::number(p.nisClean, 'f', 2)));
     row(tr("NEES"), std::isnan(p.neesClean) ? QStringLiteral("–") : QString::number(p.neesClean, 'f', 2));
-    if (p.immRaw)
-        row(tr("IMM raw / clean error"),
-            metres(p.immRawError) + QStringLiteral(" / ")
-                + (p.immClean ? metres(p.immCleanError) : QStringLiteral("–")));
     if (std::isfinite(p.immProbability[0])) {
         QStringList names, values;
         for (const ModelInfo &m : motionModels()) {
@@ -94,10 +91,8 @@ void InspectorPanel::update()
         }
         row(tr("IMM P(%1)").arg(names.join(QStringLiteral(" / "))), values.join(QStringLiteral(" / ")));
     }
-    if (p.ekfGated) {
-        row(tr("EKF gated error"), metres(p.ekfGatedError));
+    if (p.output(Estimator::EkfGated))
         row(tr("gated"), p.gated ? tr("yes: the gate rejected it") : tr("no"));
-    }
     html += QStringLiteral("</table>");
     m_label->setText(html);
 }

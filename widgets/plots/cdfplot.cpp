@@ -39,7 +39,8 @@ double cdfXMax(const AnalysisResult &r, const CdfPlotOptions &options)
     if (options.maxErrorM > 0)
         return options.maxErrorM;
     double xMax = 1.0;
-    for (const EmpiricalCdf *c : { &r.cdfRfRaw, &r.cdfRfClean, &r.cdfEkfRaw, &r.cdfEkfClean })
+    for (const EmpiricalCdf *c :
+        { &r.cdfRfRaw, &r.cdfRfClean, &r.run(Estimator::EkfRaw).cdf, &r.run(Estimator::EkfClean).cdf })
         if (!c->x.empty())
             xMax = std::max(xMax, c->x.back());
     return xMax * 1.03;
@@ -49,16 +50,20 @@ double cdfXMax(const AnalysisResult &r, const CdfPlotOptions &options)
 
 std::vector<CdfCurve> cdfCurves(const AnalysisResult &r, const CdfPlotOptions &options)
 {
-    struct Shown
-    {
-        const char *key; // Comparison::key
-        const char *name;
-        bool shown;
+    // Which enabled estimators the options show (EKF raw and clean always).
+    const auto shown = [&](Estimator e) {
+        switch (estimatorInfo(e).method) {
+        case EstimatorMethod::Ekf:
+            return true;
+        case EstimatorMethod::GatedEkf:
+            return options.showGated;
+        case EstimatorMethod::Smoother:
+            return options.showSmoother;
+        case EstimatorMethod::Imm:
+            return options.showImm;
+        }
+        return false;
     };
-    const Shown estimators[] = { { "raw", "ekfRaw", true }, { "clean", "ekfClean", true },
-        { "smoother_raw", "smoothRaw", options.showSmoother },
-        { "smoother_clean", "smoothClean", options.showSmoother }, { "gated", "ekfGated", options.showGated },
-        { "imm_raw", "immRaw", options.showImm }, { "imm_clean", "immClean", options.showImm } };
     // The RF curve of each point set, created when a shown comparison (or showAllPaired) needs it.
     struct RfSet
     {
@@ -84,14 +89,13 @@ std::vector<CdfCurve> cdfCurves(const AnalysisResult &r, const CdfPlotOptions &o
         rfCurves.push_back({ QLatin1String(set.name), QLatin1String(set.label), cdf, true,
             QLatin1String(set.pointsKey), QString() });
     };
-    for (const Shown &e : estimators) {
-        const Comparison *c = e.shown ? r.comparison(QLatin1String(e.key)) : nullptr;
-        const RfSet *set = c ? rfSetOf(c->pointsKey) : nullptr;
+    for (const Comparison &c : r.compared) {
+        const RfSet *set = shown(c.id) ? rfSetOf(c.pointsKey) : nullptr;
         if (!set)
             continue;
-        addRf(*set, &c->cdfRf);
-        estimatorCurves.push_back({ QLatin1String(e.name), c->label, &c->cdfEstimator, false, c->pointsKey,
-            QLatin1String(set->name) });
+        addRf(*set, &c.cdfRf);
+        estimatorCurves.push_back({ QLatin1String(estimatorInfo(c.id).curveName), estimatorLabel(c.id),
+            &c.cdfEstimator, false, c.pointsKey, QLatin1String(set->name), c.id });
     }
     if (options.showAllPaired) {
         addRf(rfSets[2], &r.cdfRfRaw);
@@ -157,22 +161,16 @@ void buildCdfPlot(
         g->setName(QStringLiteral("%1 (n = %2)").arg(c.label).arg(c.cdf->x.size()));
         const bool clean = c.pointsKey.endsWith(QLatin1String("clean"));
         const bool allPaired = c.pointsKey.startsWith(QLatin1String("all"));
-        QColor color = c.name == QLatin1String("ekfGated")
-            ? style.cdfGatedColor
-            : (clean ? style.cdfCleanColor : style.cdfRawColor);
+        const bool gated = !c.rf && estimatorInfo(c.estimator).method == EstimatorMethod::GatedEkf;
+        QColor color = gated ? style.cdfGatedColor : (clean ? style.cdfCleanColor : style.cdfRawColor);
         QPen pen(color, style.lineWidth, Qt::SolidLine);
         if (c.rf && allPaired) {
             color.setAlphaF(0.55);
             pen.setColor(color);
             pen.setWidthF(std::max(0.5, 0.6 * style.lineWidth));
-        } else if (c.name.startsWith(QLatin1String("ekf")) && c.name != QLatin1String("ekfGated")) {
-            pen.setDashPattern({ 4, 2.5 });
-        } else if (c.name.startsWith(QLatin1String("smooth"))) {
-            pen.setDashPattern({ 1, 2 });
-        } else if (c.name == QLatin1String("ekfGated")) {
-            pen.setDashPattern({ 5, 2, 1, 2 });
-        } else if (c.name.startsWith(QLatin1String("imm"))) {
-            pen.setDashPattern({ 6, 2, 1, 2, 1, 2 });
+        } else if (!c.rf) {
+            const std::span<const double> dashes = estimatorDashPattern(c.estimator);
+            pen.setDashPattern(QList<qreal>(dashes.begin(), dashes.end()));
         }
         g->setPen(pen);
         g->setLineStyle(QCPGraph::lsStepLeft);

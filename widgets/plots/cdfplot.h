@@ -5,8 +5,9 @@
 // beside the RF curve over exactly the same points (AnalysisResult::compared), and each legend entry
 // shows its n: "RF raw" / "RF clean" are the RF errors of the filtered segments' points, and the paper's
 // RF-only curves over every paired point are "RF raw, all paired" / "RF clean, all paired" (thin).
-// Pure: clears and refills. Graphs have objectNames "rfRaw", "rfClean", "rfAllRaw", "rfAllClean",
-// "ekfRaw", "ekfClean" (+ "smoothRaw", "smoothClean", "ekfGated", "immRaw", "immClean").
+// Pure: clears and refills. Graphs have objectNames "rfRaw", "rfClean", "rfAllRaw", "rfAllClean" and
+// each shown estimator's EstimatorInfo::curveName ("ekfRaw", "ekfClean", "ekfGated", …), in
+// Estimator order.
 
 #include "analysis/analysisrun.h"
 #include "plots/plotstyle.h"
@@ -49,6 +50,7 @@ struct CdfCurve
     bool rf = false;
     QString pointsKey; // Comparison::pointsKey
     QString pairedWith; // estimator curves: the RF curve over the same points
+    Estimator estimator = Estimator::EkfRaw; // estimator curves: whose (its pen: estimatorDashPattern)
 };
 std::vector<CdfCurve> cdfCurves(const AnalysisResult &result, const CdfPlotOptions &options);
 

@@ -116,6 +116,12 @@ void collectRf(const AnalysisResult &result, const TrajectoryPlotOptions &option
     }
 }
 
+// The object name of the EKF track curve (the estimator's curve name, estimator.h).
+QString ekfCurveName(bool raw)
+{
+    return QLatin1String(estimatorInfo(raw ? Estimator::EkfRaw : Estimator::EkfClean).curveName);
+}
+
 // The EKF track of the shown span, broken between segments and where there is no estimate.
 XY collectEkf(const AnalysisResult &result, const TrajectoryPlotOptions &options, bool raw)
 {
@@ -124,7 +130,7 @@ XY collectEkf(const AnalysisResult &result, const TrajectoryPlotOptions &options
     const auto [first, last] = shownPoints(result, options);
     for (std::size_t i = first; i < last; ++i) {
         const PointResult &p = result.points[i];
-        const auto &est = raw ? p.ekfRaw : p.ekfClean;
+        const OptionalPoint &est = p.output(raw ? Estimator::EkfRaw : Estimator::EkfClean);
         if (outsideShownSegment(result, options, p))
             continue;
         if (!est || p.segment != lastSegment)
@@ -188,7 +194,7 @@ int decimateEstimates(
 {
     int points = 0;
     for (const bool raw : { true, false }) {
-        if (QCPCurve *c = findCurve(rect, raw ? QStringLiteral("ekfRaw") : QStringLiteral("ekfClean"))) {
+        if (QCPCurve *c = findCurve(rect, ekfCurveName(raw))) {
             const XY xy = collectEkf(run.result, options, raw);
             points += setDecimatedPath(c, std::span<const double>(xy.x.constData(), std::size_t(xy.x.size())),
                 std::span<const double>(xy.y.constData(), std::size_t(xy.y.size())), {}, 0.0,
@@ -309,8 +315,8 @@ void fillTrajectoryAxisRect(QCustomPlot *plot, QCPAxisRect *rect, const Analysis
         for (int i = 0; i < xy.x.size(); ++i)
             if (!std::isnan(xy.x[i]))
                 grow(xy.x[i], xy.y[i]);
-        QCPCurve *c = addCurve(rect, raw ? QStringLiteral("ekfRaw") : QStringLiteral("ekfClean"),
-            raw ? QStringLiteral("EKF raw") : QStringLiteral("EKF"));
+        QCPCurve *c
+            = addCurve(rect, ekfCurveName(raw), raw ? QStringLiteral("EKF raw") : QStringLiteral("EKF"));
         c->setPen(QPen(raw ? style.ekfRawColor : style.ekfCleanColor, style.lineWidth));
         setCurveData(c, xy);
     };
@@ -377,8 +383,8 @@ bool refillTrajectoryEstimates(
     };
     QCPCurve *rf = find(QStringLiteral("rfClean"));
     QCPCurve *glitch = find(QStringLiteral("rfGlitch"));
-    QCPCurve *ekfRaw = find(QStringLiteral("ekfRaw"));
-    QCPCurve *ekfClean = find(QStringLiteral("ekfClean"));
+    QCPCurve *ekfRaw = find(ekfCurveName(true));
+    QCPCurve *ekfClean = find(ekfCurveName(false));
     if (options.showRf != bool(rf) || (options.showRf && options.markGlitches) != bool(glitch)
         || options.showEkfRaw != bool(ekfRaw) || options.showEkfClean != bool(ekfClean))
         return false;

@@ -116,8 +116,9 @@ void CdfView::rebuild(bool rescale)
         for (double x : run->result.cdfRfRaw.x)
             if (x > 0)
                 lo = std::min(lo, x);
-        if (!run->result.cdfEkfClean.x.empty() && run->result.cdfEkfClean.x.front() > 0)
-            lo = std::min(lo, run->result.cdfEkfClean.x.front());
+        const EmpiricalCdf &ekf = run->result.run(Estimator::EkfClean).cdf;
+        if (!ekf.x.empty() && ekf.x.front() > 0)
+            lo = std::min(lo, ekf.x.front());
         m_plot->xAxis->setRange(std::max(0.1, lo * 0.8), std::max(1.0, m_plot->xAxis->range().upper));
     } else if (m_logScale->isChecked()) {
         m_plot->xAxis->setScaleType(QCPAxis::stLogarithmic);

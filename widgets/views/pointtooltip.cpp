@@ -43,12 +43,9 @@ QString pointToolTip(const AnalysisRun &run, int index)
     html += row(p.clean ? QCoreApplication::translate("PointToolTip", "RF error")
                         : QCoreApplication::translate("PointToolTip", "RF error (glitch)"),
         metres(p.rfError));
-    const std::pair<const char *, double> estimators[] = { { "EKF raw", p.ekfRawError },
-        { "EKF clean", p.ekfCleanError }, { "EKF gated", p.ekfGatedError }, { "RTS raw", p.smoothRawError },
-        { "RTS clean", p.smoothCleanError }, { "IMM raw", p.immRawError }, { "IMM clean", p.immCleanError } };
-    for (const auto &[label, error] : estimators)
-        if (std::isfinite(error))
-            html += row(QLatin1String(label), metres(error));
+    for (const EstimatorInfo &e : estimators())
+        if (const double error = p.error(e.id); std::isfinite(error))
+            html += row(estimatorLabel(e.id), metres(error));
     if (p.gated)
         html += row(QCoreApplication::translate("PointToolTip", "NIS gate"),
             QCoreApplication::translate("PointToolTip", "rejected"));
@@ -71,7 +68,8 @@ QString segmentToolTip(const AnalysisRun &run, int index)
         html += row(QCoreApplication::translate("PointToolTip", "speed"),
             QStringLiteral("%1 ± %2 m/s").arg(s.meanSpeed, 0, 'f', 1).arg(s.stdSpeed, 0, 'f', 1));
     html += row(QCoreApplication::translate("PointToolTip", "RF mean error (clean)"), meanOf(s.rfClean));
-    html += row(QCoreApplication::translate("PointToolTip", "EKF mean error (clean)"), meanOf(s.ekfClean));
+    html += row(QCoreApplication::translate("PointToolTip", "EKF mean error (clean)"),
+        meanOf(s.statistics(Estimator::EkfClean)));
     if (s.diverged())
         html += row(QCoreApplication::translate("PointToolTip", "filter"),
             QCoreApplication::translate("PointToolTip", "lost track"));
