@@ -122,21 +122,25 @@ int runHeadlessUnguarded(const CommandLine &options, QTextStream &out, QTextStre
     times.lap(QStringLiteral("prepare"));
     auto run = std::make_unique<AnalysisRun>();
     run->project = std::move(project).value();
-    run->experiment = std::move(experiment).value();
-    run->data = std::move(data).value();
+    // The run's inputs are const once shared; this run shares them with nobody, and releases parts
+    // of them through its own mutable handles.
+    const auto inputs = std::make_shared<Experiment>(std::move(experiment).value());
+    const auto prepared = std::make_shared<PreparedData>(std::move(data).value());
+    run->experiment = inputs;
+    run->data = prepared;
     // Once in the frame the truth's fixes are not read again (the prepared data holds its times,
     // positions and altitudes): released, they are half of a long flight's memory. The track export
     // then converts the thinned truth line back from the frame (to 1e-9°, DESIGN §9).
-    std::vector<GeoFix>().swap(run->experiment.truth.fixes); // (= {} would keep the capacity)
-    run->tuning = completeProject(run->project, run->data); // automatic segments, tuned noise
-    run->result = analyze(run->data, run->project);
+    std::vector<GeoFix>().swap(inputs->truth.fixes); // (= {} would keep the capacity)
+    run->tuning = completeProject(run->project, *prepared); // automatic segments, tuned noise
+    run->result = analyze(*prepared, run->project);
     // The pairs live on in result.points; nothing after analyze() reads them (a GUI rerun would).
-    std::vector<PairedPoint>().swap(run->data.alignment.pairs);
+    std::vector<PairedPoint>().swap(prepared->alignment.pairs);
     times.lap(QStringLiteral("analyze"));
     // A basemap that cannot be read is bad input like any other file (the figures would only
     // show it as red text): checked before anything is written.
-    if (run->project.basemap && run->data.frame) {
-        if (Expected<Basemap> map = loadBasemap(run->project.basemap->path, *run->data.frame); !map) {
+    if (run->project.basemap && run->data->frame) {
+        if (Expected<Basemap> map = loadBasemap(run->project.basemap->path, *run->data->frame); !map) {
             Error e = map.error();
             e.message = QStringLiteral("basemap: ") + e.message;
             err << e.toString() << '\n';
@@ -158,7 +162,7 @@ int runHeadlessUnguarded(const CommandLine &options, QTextStream &out, QTextStre
     const QDir dir(stage.path());
     QStringList written;
     const AnalysisRun &r = *run;
-    const QJsonObject report = buildReportJson(r.project, r.experiment, r.data, r.result, r.tuning);
+    const QJsonObject report = buildReportJson(r.project, *r.experiment, *r.data, r.result, r.tuning);
     // One file at a time, each made when it is written (points.csv streamed): a long flight's tables
     // are never all in memory together.
     using Writer = std::function<Status(const QString &path)>;
@@ -222,10 +226,10 @@ int runHeadlessUnguarded(const CommandLine &options, QTextStream &out, QTextStre
         err << "warning: " << oneLine(w) << '\n';
     times.lap(QStringLiteral("commit"));
 
-    printReadWarnings(r.experiment.truthReport, r.project.truth.path, err);
-    printReadWarnings(r.experiment.estimatesReport, r.project.estimates.path, err);
+    printReadWarnings(r.experiment->truthReport, r.project.truth.path, err);
+    printReadWarnings(r.experiment->estimatesReport, r.project.estimates.path, err);
     if (!r.project.sensorsInline)
-        printReadWarnings(r.experiment.sensorsReport, r.project.sensorsFile.path, err);
+        printReadWarnings(r.experiment->sensorsReport, r.project.sensorsFile.path, err);
     for (const QString &w : r.result.warnings)
         err << "warning: " << oneLine(w) << '\n';
     out << "Skytrace: " << r.project.displayName() << ": K = " << r.result.paired << " paired points ("

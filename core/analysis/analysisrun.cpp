@@ -27,10 +27,10 @@ Expected<AnalysisRun> runAnalysis(const Project &project)
         return data.error();
     AnalysisRun run;
     run.project = project;
-    run.experiment = std::move(experiment).value();
-    run.data = std::move(data).value();
-    run.tuning = completeProject(run.project, run.data);
-    run.result = analyze(run.data, run.project);
+    run.experiment = std::make_shared<const Experiment>(std::move(experiment).value());
+    run.data = std::make_shared<const PreparedData>(std::move(data).value());
+    run.tuning = completeProject(run.project, *run.data);
+    run.result = analyze(*run.data, run.project);
     return run;
 }
 

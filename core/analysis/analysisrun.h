@@ -6,13 +6,18 @@
 #include "analysis/analysis.h"
 #include "analysis/tuning.h"
 
+#include <memory>
+
 namespace skytrace {
 
 struct AnalysisRun
 {
     Project project;
-    Experiment experiment;
-    PreparedData data;
+    // The inputs as read and as prepared, immutable and shared: the reruns of one experiment (every
+    // edit in the GUI) point at the same ones instead of copying them (a long flight's truth is
+    // megabytes). Never null: an empty run holds empty ones.
+    std::shared_ptr<const Experiment> experiment = std::make_shared<const Experiment>();
+    std::shared_ptr<const PreparedData> data = std::make_shared<const PreparedData>();
     AnalysisResult result;
     std::vector<SegmentTuning> tuning; // one per segment when the project asks for "tuning"
 };

@@ -79,10 +79,10 @@ std::string_view layerName(Layer layer)
 std::vector<TrackFeature> collectFeatures(const AnalysisRun &run, const TrackExportOptions &options)
 {
     std::vector<TrackFeature> out;
-    out.reserve(run.data.sensorsLocal.size() + run.result.points.size() + 2); // no growth slack
-    const PreparedData &data = run.data;
+    out.reserve(run.data->sensorsLocal.size() + run.result.points.size() + 2); // no growth slack
+    const PreparedData &data = *run.data;
     const LocalFrame &frame = *data.frame;
-    const Experiment &experiment = run.experiment;
+    const Experiment &experiment = *run.experiment;
 
     // The inputs' own lat/lon where the prepared data still lines up with them (it always does
     // after prepareData; a hand-built run falls back to the inverse transform).
@@ -597,7 +597,7 @@ Status writeTracks(
 Expected<std::vector<TrackFeature>> features(
     const AnalysisRun &run, const TrackExportOptions &options, const QString &path)
 {
-    if (!run.data.frame)
+    if (!run.data->frame)
         return makeError(QStringLiteral("no local frame to convert the tracks back to WGS84"), path);
     return collectFeatures(run, options);
 }

@@ -212,7 +212,7 @@ private slots:
         // The project opens in the GUI's document as well, with its four sensors.
         Document document;
         QVERIFY(document.open(project));
-        QCOMPARE(int(document.run()->experiment.sensors.size()), 4);
+        QCOMPARE(int(document.run()->experiment->sensors.size()), 4);
         QVERIFY(document.run()->result.paired > 500);
         // Bad usage is refused.
         QCOMPARE(runProgram(QStringLiteral(SKYTRACE_BINARY_DIR "/tools/skytrace-sim"),
@@ -256,14 +256,14 @@ private slots:
         QVERIFY(QFileInfo::exists(document->project().estimates.path));
         const int paired = document->run()->result.paired;
         QVERIFY2(paired > 500, qPrintable(QString::number(paired)));
-        QCOMPARE(int(document->run()->experiment.sensors.size()), 4);
+        QCOMPARE(int(document->run()->experiment->sensors.size()), 4);
         QVERIFY(window.cdfView()->emptyText().isEmpty());
 
         document->undoStack()->undo();
         QVERIFY(document->waitForRerun());
         QVERIFY(!document->project().hasEstimates());
         QCOMPARE(document->run()->result.paired, 0);
-        QVERIFY(document->run()->experiment.sensors.empty());
+        QVERIFY(document->run()->experiment->sensors.empty());
         QVERIFY(!window.cdfView()->emptyText().isEmpty());
 
         document->undoStack()->redo();

@@ -90,7 +90,7 @@ private slots:
         const auto run = m_document->run();
         AutoSegmentSettings settings;
         QCOMPARE(dialog.proposal().size(),
-            autoSegment(run->data.truthT, run->data.truthX, run->data.truthY, settings).size());
+            autoSegment(run->data->truthT, run->data->truthX, run->data->truthY, settings).size());
         QCOMPARE(table->rowCount(), int(dialog.proposal().size()));
         QVERIFY(
             dialog.findChild<QLabel *>(QStringLiteral("summary"))->text().contains(QStringLiteral("EKF")));
@@ -101,7 +101,7 @@ private slots:
             table->rowCount() < rows, qPrintable(QStringLiteral("%1 → %2").arg(rows).arg(table->rowCount())));
         settings.penalty = 50.0;
         QCOMPARE(table->rowCount(),
-            int(autoSegment(run->data.truthT, run->data.truthX, run->data.truthY, settings).size()));
+            int(autoSegment(run->data->truthT, run->data->truthX, run->data->truthY, settings).size()));
         dialog.minDurationSpinBox()->setValue(20.0);
         for (const Segment &s : dialog.proposal())
             QVERIFY(s.endS - s.startS >= 19.0 || s.name.startsWith(QStringLiteral("gap")));

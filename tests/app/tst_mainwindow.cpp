@@ -131,13 +131,13 @@ private slots:
         const double my = trajectory->yAxis->range().size() / rect.height();
         QVERIFY2(std::abs(mx / my - 1.0) < 0.02, qPrintable(QStringLiteral("%1 vs %2").arg(mx).arg(my)));
         // The whole truth path is in view.
-        const auto [xMin, xMax] = std::minmax_element(run->data.truthX.begin(), run->data.truthX.end());
+        const auto [xMin, xMax] = std::minmax_element(run->data->truthX.begin(), run->data->truthX.end());
         QVERIFY(trajectory->xAxis->range().contains(*xMin) && trajectory->xAxis->range().contains(*xMax));
 
         QCustomPlot *timeline = m_window->timelineView()->plot();
         QVERIFY(dataCount(plottableNamed(timeline, QStringLiteral("speed"))) > 1000);
         QVERIFY(saneRange(timeline->xAxis->range()) && saneRange(timeline->yAxis->range()));
-        QVERIFY(timeline->xAxis->range().contains(run->data.truthT.back() - 1.0));
+        QVERIFY(timeline->xAxis->range().contains(run->data->truthT.back() - 1.0));
         int bands = 0;
         for (int i = 0; i < timeline->itemCount(); ++i)
             bands += timeline->item(i)->objectName().startsWith(QStringLiteral("band:"));
@@ -497,7 +497,7 @@ private slots:
             return nullptr;
         };
         QTemporaryDir dir;
-        const GeoPoint origin = m_document->run()->data.frame->origin();
+        const GeoPoint origin = m_document->run()->data->frame->origin();
         skytrace::test::TestRaster raster;
         raster.crs = QStringLiteral("EPSG:4326");
         raster.geoTransform = { origin.lon - 0.004, 4e-5, 0.0, origin.lat + 0.003, 0.0, -4e-5 };

@@ -48,7 +48,7 @@ void reanalyze(benchmark::State &state, const AnalysisRun &run, bool gatingAndSm
     project.filter.smoother = gatingAndSmoother;
     project.filter.imm.enabled = imm;
     for (auto _ : state) {
-        AnalysisResult result = analyze(run.data, project);
+        AnalysisResult result = analyze(*run.data, project);
         benchmark::DoNotOptimize(result.run(Estimator::EkfClean).stats.mean);
     }
     state.counters["points"] = double(run.result.points.size());
@@ -68,7 +68,7 @@ void BM_Prepare_Demo(benchmark::State &state)
 {
     const AnalysisRun &run = demoRun();
     for (auto _ : state) {
-        auto data = prepareData(run.experiment, run.project);
+        auto data = prepareData(*run.experiment, run.project);
         benchmark::DoNotOptimize(data.hasValue());
     }
 }

@@ -1,6 +1,7 @@
 // Issue #15's automatic tools (targets: clock-offset search ≤ 200 ms and automatic segmentation
-// ≤ 100 ms on a one-hour flight, tuning every segment of the demo ≤ 2 s). The one-hour flight: a racetrack over the demo field of CV, CA and CT legs (36,000 truth samples
-// at 10 Hz, ~3,600 RF estimates with the demo's glitches), the estimates 0.7 s late.
+// ≤ 100 ms on a one-hour flight, tuning every segment of the demo ≤ 2 s). The one-hour flight: a racetrack
+// over the demo field of CV, CA and CT legs (36,000 truth samples at 10 Hz, ~3,600 RF estimates with the
+// demo's glitches), the estimates 0.7 s late.
 
 #include "analysis/analysisrun.h"
 #include "analysis/autosegmenter.h"
@@ -61,10 +62,10 @@ void BM_OffsetSearch_OneHour(benchmark::State &state)
     const AnalysisRun &run = racetrackHour();
     OffsetEstimate e;
     for (auto _ : state) {
-        e = estimateClockOffset(run.data.truthSeries(), run.data.estimatesLocal, run.project.alignment);
+        e = estimateClockOffset(run.data->truthSeries(), run.data->estimatesLocal, run.project.alignment);
         benchmark::DoNotOptimize(e.offsetS);
     }
-    state.counters["estimates"] = double(run.data.estimatesLocal.size());
+    state.counters["estimates"] = double(run.data->estimatesLocal.size());
     state.counters["offset_s"] = e.offsetS;
     state.counters["confidence_s"] = e.confidenceS;
 }
@@ -74,11 +75,11 @@ void BM_AutoSegment_OneHour(benchmark::State &state)
     const AnalysisRun &run = racetrackHour();
     std::size_t n = 0;
     for (auto _ : state) {
-        const auto segments = autoSegment(run.data.truthT, run.data.truthX, run.data.truthY);
+        const auto segments = autoSegment(run.data->truthT, run.data->truthX, run.data->truthY);
         n = segments.size();
         benchmark::DoNotOptimize(n);
     }
-    state.counters["truth_samples"] = double(run.data.truthT.size());
+    state.counters["truth_samples"] = double(run.data->truthT.size());
     state.counters["segments"] = double(n);
 }
 
@@ -98,7 +99,7 @@ void BM_TuneAll_Demo(benchmark::State &state)
     options.tuneR = state.range(1) != 0;
     int evaluations = 0;
     for (auto _ : state) {
-        const auto fits = tuneSegments(run.data, run.project, options);
+        const auto fits = tuneSegments(*run.data, run.project, options);
         evaluations = 0;
         for (const SegmentTuning &f : fits)
             evaluations += f.evaluations;
@@ -109,7 +110,10 @@ void BM_TuneAll_Demo(benchmark::State &state)
 
 } // namespace
 
-BENCHMARK(BM_TuneAll_Demo)->ArgNames({ "likelihood", "r" })->ArgsProduct({ { 0, 1 }, { 0, 1 } })->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TuneAll_Demo)
+    ->ArgNames({ "likelihood", "r" })
+    ->ArgsProduct({ { 0, 1 }, { 0, 1 } })
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_OffsetSearch_OneHour)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_AutoSegment_OneHour)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

@@ -58,8 +58,8 @@ const Flight &flight(int hours)
 
 void counters(benchmark::State &state, const AnalysisRun &run)
 {
-    state.counters["truth"] = double(run.data.truthCount());
-    state.counters["estimates"] = double(run.data.estimateCount());
+    state.counters["truth"] = double(run.data->truthCount());
+    state.counters["estimates"] = double(run.data->estimateCount());
     state.counters["segments"] = double(run.project.segments.size());
 }
 

@@ -260,12 +260,12 @@ private slots:
             for (const Segment &s : run->project.segments) {
                 double sum = 0;
                 int n = 0;
-                for (std::size_t i = 1; i < run->data.truthT.size(); ++i)
-                    if (s.contains(run->data.truthT[i])) {
-                        const double dt = run->data.truthT[i] - run->data.truthT[i - 1];
+                for (std::size_t i = 1; i < run->data->truthT.size(); ++i)
+                    if (s.contains(run->data->truthT[i])) {
+                        const double dt = run->data->truthT[i] - run->data->truthT[i - 1];
                         if (dt > 0 && dt < 1.0) {
-                            sum += std::hypot(run->data.truthX[i] - run->data.truthX[i - 1],
-                                       run->data.truthY[i] - run->data.truthY[i - 1])
+                            sum += std::hypot(run->data->truthX[i] - run->data->truthX[i - 1],
+                                       run->data->truthY[i] - run->data->truthY[i - 1])
                                 / dt;
                             ++n;
                         }
@@ -316,9 +316,9 @@ private slots:
         auto run = runAnalysis(*loaded);
         QVERIFY2(run, qPrintable(run ? QString() : run.error().toString()));
         const auto expected = autoSegment(
-            run->data.truthT, run->data.truthX, run->data.truthY, loaded->segmentation.settings);
+            run->data->truthT, run->data->truthX, run->data->truthY, loaded->segmentation.settings);
         QCOMPARE(run->project.segments.size(), expected.size());
-        const QJsonArray segments = buildReportJson(run->project, run->experiment, run->data, run->result)
+        const QJsonArray segments = buildReportJson(run->project, *run->experiment, *run->data, run->result)
                                         .value(QStringLiteral("segments"))
                                         .toArray();
         QCOMPARE(segments.size(), qsizetype(expected.size()));

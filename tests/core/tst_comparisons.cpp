@@ -118,7 +118,7 @@ private slots:
         QFETCH(bool, everything);
         QFETCH(bool, moreExcluded);
         const AnalysisRun run = demoRun(everything, moreExcluded);
-        const QJsonObject report = buildReportJson(run.project, run.experiment, run.data, run.result);
+        const QJsonObject report = buildReportJson(run.project, *run.experiment, *run.data, run.result);
         const QJsonObject overall = report.value(QStringLiteral("overall")).toObject();
         // Kept as they were: every paired point.
         QCOMPARE(overall.value(QStringLiteral("rf_raw")).toObject().value(QStringLiteral("n")).toInt(),

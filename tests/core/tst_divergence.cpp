@@ -227,7 +227,7 @@ private slots:
         QCOMPARE(r.divergedClean, cleanDiverged);
         QVERIFY(cleanDiverged < filtered);
 
-        const QJsonObject report = buildReportJson(run->project, run->experiment, run->data, r);
+        const QJsonObject report = buildReportJson(run->project, *run->experiment, *run->data, r);
         const QJsonArray segments = report.value(QStringLiteral("segments")).toArray();
         for (int i = 0; i < segments.size(); ++i) {
             const QJsonObject o = segments[i].toObject();

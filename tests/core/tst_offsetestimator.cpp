@@ -67,7 +67,7 @@ private slots:
         AlignmentSettings alignment = run.project.alignment;
         alignment.offsetS = 0.3;
         const AlignmentResult pairs
-            = alignEstimatesToTruth(run.data.truthSeries(), run.data.estimatesLocal, alignment);
+            = alignEstimatesToTruth(run.data->truthSeries(), run.data->estimatesLocal, alignment);
         std::vector<double> errors;
         for (const PairedPoint &p : pairs.pairs)
             errors.push_back(std::hypot(p.truth.x() - p.estimate.x(), p.truth.y() - p.estimate.y()));
@@ -75,8 +75,8 @@ private slots:
         const std::size_t n = errors.size();
         const double median = n % 2 ? errors[n / 2] : 0.5 * (errors[n / 2 - 1] + errors[n / 2]);
         int count = 0;
-        QCOMPARE(pairingObjective(run.data.truthSeries(), run.data.estimatesLocal, run.project.alignment, 0.3,
-                     OffsetObjective::Median, 20, &count),
+        QCOMPARE(pairingObjective(run.data->truthSeries(), run.data->estimatesLocal, run.project.alignment,
+                     0.3, OffsetObjective::Median, 20, &count),
             median);
         QCOMPARE(count, int(n));
         double sum = 0.0;
@@ -87,11 +87,11 @@ private slots:
                 ++clean;
             }
         const double rms = std::sqrt(sum / clean);
-        QVERIFY(std::abs(pairingObjective(run.data.truthSeries(), run.data.estimatesLocal,
+        QVERIFY(std::abs(pairingObjective(run.data->truthSeries(), run.data->estimatesLocal,
                              run.project.alignment, 0.3, OffsetObjective::TrimmedRms, 20)
                     - rms)
             < 1e-9 * rms);
-        QVERIFY(std::isnan(pairingObjective(run.data.truthSeries(), run.data.estimatesLocal,
+        QVERIFY(std::isnan(pairingObjective(run.data->truthSeries(), run.data->estimatesLocal,
             run.project.alignment, 0.3, OffsetObjective::Median, int(n) + 1)));
     }
 
@@ -109,7 +109,7 @@ private slots:
         const AnalysisRun run = demoRun();
         // The RF clock runs `injected` seconds behind: +injected brings the estimates back.
         const OffsetEstimate e = estimateClockOffset(
-            run.data.truthSeries(), shifted(run.data.estimatesLocal, -injected), run.project.alignment);
+            run.data->truthSeries(), shifted(run.data->estimatesLocal, -injected), run.project.alignment);
         qInfo("demo, %g s injected: %s", injected, qPrintable(describe(e)));
         QVERIFY2(e.clear, qPrintable(describe(e)));
         QVERIFY2(std::abs(e.offsetS - injected) < 0.05, qPrintable(describe(e)));
@@ -118,8 +118,8 @@ private slots:
         QCOMPARE(int(e.gridOffsetsS.size()), 101);
         // The objective at the estimate is no worse than at the grid's points around it.
         for (double d : { -0.2, 0.2 })
-            QVERIFY(e.objectiveM <= pairingObjective(run.data.truthSeries(),
-                        shifted(run.data.estimatesLocal, -injected), run.project.alignment, e.offsetS + d,
+            QVERIFY(e.objectiveM <= pairingObjective(run.data->truthSeries(),
+                        shifted(run.data->estimatesLocal, -injected), run.project.alignment, e.offsetS + d,
                         OffsetObjective::TrimmedRms, 20));
     }
 
@@ -127,19 +127,19 @@ private slots:
     {
         const AnalysisRun run = demoRun();
         const OffsetEstimate e = estimateClockOffset(
-            run.data.truthSeries(), shifted(run.data.estimatesLocal, 2000.0), run.project.alignment);
+            run.data->truthSeries(), shifted(run.data->estimatesLocal, 2000.0), run.project.alignment);
         QVERIFY(!e.clear);
         QVERIFY(std::isnan(e.offsetS));
         QVERIFY2(e.reason.contains(QStringLiteral("do not overlap")), qPrintable(e.reason));
         // An offset beyond the search range: the best grid point is at its edge, not an answer.
         const OffsetEstimate edge = estimateClockOffset(
-            run.data.truthSeries(), shifted(run.data.estimatesLocal, -8.0), run.project.alignment);
+            run.data->truthSeries(), shifted(run.data->estimatesLocal, -8.0), run.project.alignment);
         QVERIFY(!edge.clear);
         QVERIFY2(edge.reason.contains(QStringLiteral("edge")), qPrintable(edge.reason));
         OffsetSearchSettings wide;
         wide.searchS = 10.0;
         const OffsetEstimate found = estimateClockOffset(
-            run.data.truthSeries(), shifted(run.data.estimatesLocal, -8.0), run.project.alignment, wide);
+            run.data->truthSeries(), shifted(run.data->estimatesLocal, -8.0), run.project.alignment, wide);
         QVERIFY2(found.clear && std::abs(found.offsetS - 8.0) < 0.05, qPrintable(describe(found)));
     }
 
@@ -183,18 +183,18 @@ private slots:
         QCOMPARE(loaded->alignment.searchS, 5.0);
         auto run = runAnalysis(*loaded);
         QVERIFY2(run, qPrintable(run ? QString() : run.error().toString()));
-        QVERIFY(run->data.offsetEstimate);
-        qInfo("real flight, 0.7 s injected: %s", qPrintable(describe(*run->data.offsetEstimate)));
+        QVERIFY(run->data->offsetEstimate);
+        qInfo("real flight, 0.7 s injected: %s", qPrintable(describe(*run->data->offsetEstimate)));
         if (qEnvironmentVariableIsSet("SKYTRACE_OFFSET_PROFILE"))
-            for (std::size_t i = 0; i < run->data.offsetEstimate->gridOffsetsS.size(); ++i)
-                qInfo("%g %g", run->data.offsetEstimate->gridOffsetsS[i],
-                    run->data.offsetEstimate->gridMedianM[i]);
-        QVERIFY2(std::abs(run->data.offsetS - 0.7) < 0.05, qPrintable(describe(*run->data.offsetEstimate)));
-        const QJsonObject report = buildReportJson(run->project, run->experiment, run->data, run->result);
+            for (std::size_t i = 0; i < run->data->offsetEstimate->gridOffsetsS.size(); ++i)
+                qInfo("%g %g", run->data->offsetEstimate->gridOffsetsS[i],
+                    run->data->offsetEstimate->gridMedianM[i]);
+        QVERIFY2(std::abs(run->data->offsetS - 0.7) < 0.05, qPrintable(describe(*run->data->offsetEstimate)));
+        const QJsonObject report = buildReportJson(run->project, *run->experiment, *run->data, run->result);
         const QJsonObject alignment = report.value(QStringLiteral("alignment")).toObject();
-        QCOMPARE(alignment.value(QStringLiteral("offset_s")).toDouble(), run->data.offsetS);
+        QCOMPARE(alignment.value(QStringLiteral("offset_s")).toDouble(), run->data->offsetS);
         QCOMPARE(alignment.value(QStringLiteral("offset_confidence_s")).toDouble(),
-            run->data.offsetEstimate->confidenceS);
+            run->data->offsetEstimate->confidenceS);
         QVERIFY(alignment.value(QStringLiteral("offset_auto")).toBool());
         QCOMPARE(alignment.value(QStringLiteral("offset_interval_s")).toArray().size(), 2);
 

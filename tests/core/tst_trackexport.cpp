@@ -141,9 +141,11 @@ void TestTrackExport::initTestCase()
     auto run = runAnalysis(*project);
     QVERIFY2(run, run ? "" : qPrintable(run.error().toString()));
     m_run = std::make_unique<AnalysisRun>(std::move(*run));
-    QVERIFY(!m_run->data.sensorsLocal.empty());
+    QVERIFY(!m_run->data->sensorsLocal.empty());
     // A name from a user file with XML specials must survive every format.
-    m_run->data.sensorNames[0] = QStringLiteral("S1 <north> & \"co\"");
+    auto data = std::make_shared<PreparedData>(*m_run->data); // the run's inputs are const
+    data->sensorNames[0] = QStringLiteral("S1 <north> & \"co\"");
+    m_run->data = data;
 }
 
 void TestTrackExport::roundTrip_data()
@@ -164,7 +166,7 @@ void TestTrackExport::roundTrip()
     const std::vector<ReadFeature> features = readAll(path);
     QVERIFY(!features.empty());
 
-    const PreparedData &data = m_run->data;
+    const PreparedData &data = *m_run->data;
     const LocalFrame &frame = *data.frame;
     const auto near = [&](const GeoPoint &read, double x, double y) {
         const GeoPoint expected = frame.toGeo(x, y);
@@ -196,7 +198,7 @@ void TestTrackExport::roundTrip()
     for (int i = 0; i < data.truthCount(); ++i) {
         QVERIFY2(near(truth[std::size_t(i)], data.truthX[std::size_t(i)], data.truthY[std::size_t(i)]),
             qPrintable(QStringLiteral("truth %1").arg(i)));
-        QVERIFY2(same(truth[std::size_t(i)], m_run->experiment.truth.fixes[std::size_t(i)]),
+        QVERIFY2(same(truth[std::size_t(i)], m_run->experiment->truth.fixes[std::size_t(i)]),
             qPrintable(QStringLiteral("truth %1 not exact").arg(i)));
     }
     // RF estimates: every paired point, exactly the estimate's lat/lon.
@@ -204,7 +206,7 @@ void TestTrackExport::roundTrip()
     QCOMPARE(rf.size(), points.size());
     for (std::size_t i = 0; i < points.size(); ++i) {
         QVERIFY2(near(rf[i], points[i].rf.x(), points[i].rf.y()), qPrintable(QStringLiteral("rf %1").arg(i)));
-        QVERIFY(same(rf[i], m_run->experiment.estimates.fixes[std::size_t(points[i].estimateIndex)]));
+        QVERIFY(same(rf[i], m_run->experiment->estimates.fixes[std::size_t(points[i].estimateIndex)]));
     }
     // EKF: the clean run's estimates, in order.
     std::vector<Eigen::Vector2d> expectedEkf;
@@ -228,8 +230,8 @@ void TestTrackExport::roundTrip()
     QCOMPARE(sensors.size(), data.sensorsLocal.size());
     for (std::size_t i = 0; i < sensors.size(); ++i) {
         QVERIFY(near(sensors[i], data.sensorsLocal[i].x(), data.sensorsLocal[i].y()));
-        QCOMPARE(sensors[i].lat, m_run->experiment.sensors[i].lat);
-        QCOMPARE(sensors[i].lon, m_run->experiment.sensors[i].lon);
+        QCOMPARE(sensors[i].lat, m_run->experiment->sensors[i].lat);
+        QCOMPARE(sensors[i].lon, m_run->experiment->sensors[i].lon);
     }
     QCOMPARE(sensorNames.first(), QStringLiteral("S1 <north> & \"co\""));
     // Atomic write: nothing but the file itself.
@@ -263,8 +265,8 @@ void TestTrackExport::thinnedTruth()
         if (f.name == QLatin1String("GPS truth"))
             parts = f.parts;
     QVERIFY(!parts.empty());
-    const PreparedData &data = m_run->data;
-    const std::vector<GeoFix> &fixes = m_run->experiment.truth.fixes;
+    const PreparedData &data = *m_run->data;
+    const std::vector<GeoFix> &fixes = m_run->experiment->truth.fixes;
     // Each kept point is one of the samples (exact lat/lon), in order; map it back to its index.
     std::size_t next = 0;
     std::size_t kept = 0;
@@ -312,7 +314,7 @@ void TestTrackExport::wellFormed()
         QCOMPARE(root.value(QStringLiteral("type")).toString(), QStringLiteral("FeatureCollection"));
         const QJsonArray features = root.value(QStringLiteral("features")).toArray();
         QCOMPARE(qsizetype(features.size()),
-            qsizetype(m_run->data.sensorsLocal.size() + m_run->result.points.size() + 2));
+            qsizetype(m_run->data->sensorsLocal.size() + m_run->result.points.size() + 2));
         QCOMPARE(features.at(0)
                      .toObject()
                      .value(QStringLiteral("properties"))
@@ -365,7 +367,7 @@ void TestTrackExport::toleranceFromTheProject()
     for (const ReadFeature &f : readAll(path))
         if (f.name == QLatin1String("GPS truth"))
             truth = flatten(f.parts).size();
-    QCOMPARE(int(truth), run.data.truthCount());
+    QCOMPARE(int(truth), run.data->truthCount());
 }
 
 void TestTrackExport::kmlHasSensorPlacemarks()
@@ -380,7 +382,7 @@ void TestTrackExport::kmlHasSensorPlacemarks()
     QVERIFY(kml.contains(QLatin1String("<name>S1 &lt;north&gt; &amp; &quot;co&quot;</name>"))
         || kml.contains(QLatin1String("<name>S1 &lt;north&gt; &amp; \"co\"</name>")));
     QVERIFY(kml.count(QLatin1String("<Placemark"))
-        >= int(m_run->data.sensorsLocal.size() + m_run->result.points.size()));
+        >= int(m_run->data->sensorsLocal.size() + m_run->result.points.size()));
     QVERIFY(kml.contains(QLatin1String("<LineString>")));
     QVERIFY(kml.contains(QLatin1String("<LineStyle>")));
 }

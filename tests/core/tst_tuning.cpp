@@ -189,7 +189,7 @@ private slots:
         QVERIFY(project);
         auto run = runAnalysis(*project);
         QVERIFY(run);
-        const auto fits = tuneSegments(run->data, *project, {});
+        const auto fits = tuneSegments(*run->data, *project, {});
         QCOMPARE(fits.size(), project->segments.size());
         Project tuned = *project;
         int tunedCount = 0;
@@ -205,7 +205,7 @@ private slots:
             ++tunedCount;
         }
         QVERIFY(tunedCount > 0);
-        const AnalysisResult after = analyze(run->data, tuned);
+        const AnalysisResult after = analyze(*run->data, tuned);
         const double meanBefore = run->result.run(Estimator::EkfClean).stats.mean;
         const double meanAfter = after.run(Estimator::EkfClean).stats.mean;
         QCOMPARE(after.run(Estimator::EkfClean).stats.n,

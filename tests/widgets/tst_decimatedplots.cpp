@@ -108,7 +108,7 @@ void TestDecimatedPlots::initTestCase()
     auto run = runAnalysis(*project);
     QVERIFY2(run, run ? "" : qPrintable(run.error().toString()));
     m_run = std::make_unique<AnalysisRun>(std::move(run).value());
-    QVERIFY(m_run->data.truthCount() > 35000);
+    QVERIFY(m_run->data->truthCount() > 35000);
 }
 
 void TestDecimatedPlots::figuresLookTheSame_data()
@@ -184,7 +184,7 @@ void TestDecimatedPlots::decimatedTrajectoryHoldsFewerPoints()
     QVERIFY(fine >= full * 97 / 100); // all but samples collinear to a thousandth of a pixel
     const int decimated = truthPoints(exportDecimationResolution(true, 300, true));
     qInfo("truth points handed to QCustomPlot: %d without, %d with decimation (300 dpi)", full, decimated);
-    QVERIFY(full >= m_run->data.truthCount());
+    QVERIFY(full >= m_run->data->truthCount());
     QVERIFY(decimated > 0);
     QVERIFY2(decimated * 4 < full, qPrintable(QString::number(decimated)));
 }
@@ -200,7 +200,7 @@ void TestDecimatedPlots::zoomingTheTrajectoryViewDecimatesAgain()
     view.refresh();
     QCoreApplication::processEvents();
     QCustomPlot *plot = view.plot();
-    const PreparedData &data = document.run()->data;
+    const PreparedData &data = *document.run()->data;
     QCPCurve *truth = findPlottable<QCPCurve>(plot, QStringLiteral("truth"));
     QVERIFY(truth);
     const int overview = truth->dataCount();
@@ -275,7 +275,7 @@ void TestDecimatedPlots::zoomingTheTimelineDecimatesAgain()
     view.refresh();
     QCoreApplication::processEvents();
     QCustomPlot *plot = view.plot();
-    const PreparedData &data = document.run()->data;
+    const PreparedData &data = *document.run()->data;
     QCPGraph *speed = findPlottable<QCPGraph>(plot, QStringLiteral("speed"));
     QVERIFY(speed);
     const int overview = speed->dataCount();

@@ -85,7 +85,7 @@ private slots:
         const AnalysisRun run = demoRun(true);
         const AnalysisResult &r = run.result;
         QCOMPARE(int(r.enabledEstimators().size()), kEstimatorCount);
-        const QJsonObject report = buildReportJson(run.project, run.experiment, run.data, r);
+        const QJsonObject report = buildReportJson(run.project, *run.experiment, *run.data, r);
         const QJsonObject overall = report.value(QStringLiteral("overall")).toObject();
         const QJsonArray segments = report.value(QStringLiteral("segments")).toArray();
         const QByteArray csv = pointsCsv(r);
@@ -180,7 +180,7 @@ private slots:
         const AnalysisResult &r = run.result;
         const std::vector<Estimator> enabled { Estimator::EkfRaw, Estimator::EkfClean };
         QCOMPARE(r.enabledEstimators(), enabled);
-        const QJsonObject report = buildReportJson(run.project, run.experiment, run.data, r);
+        const QJsonObject report = buildReportJson(run.project, *run.experiment, *run.data, r);
         const QJsonObject overall = report.value(QStringLiteral("overall")).toObject();
         const QStringList header = csvHeader(pointsCsv(r));
         QCOMPARE(header.size(), 18); // exactly DESIGN §9's columns
@@ -204,11 +204,11 @@ private slots:
     {
         const AnalysisRun run = demoRun(true);
         AnalysisResult staged;
-        staged.points = buildPoints(run.data, run.project);
+        staged.points = buildPoints(*run.data, run.project);
         for (const PointResult &p : staged.points)
             for (const EstimatorInfo &e : estimators())
                 QVERIFY(!p.output(e.id)); // no estimator has run yet
-        filterSegments(run.data, run.project, staged);
+        filterSegments(*run.data, run.project, staged);
         runImmOverFlight(run.project, staged);
         summarize(run.project, staged);
         QCOMPARE(staged.points.size(), run.result.points.size());

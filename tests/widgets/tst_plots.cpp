@@ -132,9 +132,9 @@ void TestPlots::trajectoryHasNamedSeries()
         { "truth", "rfClean", "rfGlitch", "ekfRaw", "ekfClean", "sensors", "start", "end" })
         QVERIFY2(findPlottable<QCPCurve>(plot, QLatin1String(name)), name);
     const auto *truth = findPlottable<QCPCurve>(plot, QStringLiteral("truth"));
-    QVERIFY(truth->dataCount() >= m_run->data.truthCount());
+    QVERIFY(truth->dataCount() >= m_run->data->truthCount());
     const auto *sensors = findPlottable<QCPCurve>(plot, QStringLiteral("sensors"));
-    QCOMPARE(sensors->dataCount(), int(m_run->data.sensorsLocal.size()));
+    QCOMPARE(sensors->dataCount(), int(m_run->data->sensorsLocal.size()));
     QCOMPARE(sensors->scatterStyle().shape(), QCPScatterStyle::ssSquare);
     // Glitches are the points over the threshold, the rest are clean.
     int over = 0;
@@ -207,9 +207,9 @@ void TestPlots::trajectoryEqualScale()
     const double my = plot.yAxis->range().size() / rect->height();
     QVERIFY2(std::abs(mx / my - 1.0) < 0.01, qPrintable(QStringLiteral("%1 vs %2").arg(mx).arg(my)));
     // The truth still fits.
-    for (int i = 0; i < m_run->data.truthCount(); i += 50) {
-        QVERIFY(plot.xAxis->range().contains(m_run->data.truthX[std::size_t(i)]));
-        QVERIFY(plot.yAxis->range().contains(m_run->data.truthY[std::size_t(i)]));
+    for (int i = 0; i < m_run->data->truthCount(); i += 50) {
+        QVERIFY(plot.xAxis->range().contains(m_run->data->truthX[std::size_t(i)]));
+        QVERIFY(plot.yAxis->range().contains(m_run->data->truthY[std::size_t(i)]));
     }
 }
 
@@ -277,7 +277,7 @@ void TestPlots::speedHasBandsAndAnnotations()
         }
     auto *graph = findPlottable<QCPGraph>(plot, QStringLiteral("speed"));
     QVERIFY(graph);
-    QCOMPARE(graph->dataCount(), m_run->data.truthCount());
+    QCOMPARE(graph->dataCount(), m_run->data->truthCount());
     QVERIFY(plot.yAxis->range().upper > 10);
 }
 
@@ -439,7 +439,7 @@ void TestPlots::basemapUnderTheTrajectory()
 {
     // A 1e-5° WGS84 raster around the demo's frame origin.
     QTemporaryDir dir;
-    const GeoPoint origin = m_run->data.frame->origin();
+    const GeoPoint origin = m_run->data->frame->origin();
     skytrace::test::TestRaster raster;
     raster.width = 800;
     raster.height = 600;
@@ -461,7 +461,7 @@ void TestPlots::basemapUnderTheTrajectory()
     QCOMPARE(map->layer()->name(), QStringLiteral("basemap"));
     QVERIFY(map->layer()->index() < plot.layer(QStringLiteral("grid"))->index());
     // The north-west corner of the raster is where the frame puts it (within a pixel).
-    const Eigen::Vector2d nw = run.data.frame->toLocal(origin.lat + 0.003, origin.lon - 0.004);
+    const Eigen::Vector2d nw = run.data->frame->toLocal(origin.lat + 0.003, origin.lon - 0.004);
     QVERIFY(std::abs(map->topLeft->coords().x() - nw.x()) < 1.5);
     QVERIFY(std::abs(map->topLeft->coords().y() - nw.y()) < 1.5);
     // Opacity 0.5 on an opaque raster.
@@ -505,8 +505,8 @@ void TestPlots::segmentGridHasOnePanelPerSegment()
         QCPAxisRect *rect = rectByTitle[segmentPanelTitle(s)];
         QVERIFY(rect);
         int truth = 0, rf = 0, ekf = 0;
-        for (std::size_t i = 0; i < m_run->data.truthT.size(); ++i)
-            truth += s.segment.contains(m_run->data.truthT[i]) ? 1 : 0;
+        for (std::size_t i = 0; i < m_run->data->truthT.size(); ++i)
+            truth += s.segment.contains(m_run->data->truthT[i]) ? 1 : 0;
         for (const PointResult &p : m_run->result.points)
             if (p.tS >= s.segment.startS && p.tS <= s.segment.endS) {
                 rf += 1;
@@ -568,7 +568,7 @@ void TestPlots::buildCost()
         for (int i = 0; i < 20; ++i)
             build();
         qInfo("%s: %.2f ms per build (%d truth samples, %zu points)", what, t.nsecsElapsed() / 20e6,
-            m_run->data.truthCount(), m_run->result.points.size());
+            m_run->data->truthCount(), m_run->result.points.size());
     };
     measure("trajectory", [&] { buildTrajectoryPlot(&plot, *m_run, PlotStyle::screen()); });
     measure("speed", [&] { buildSpeedPlot(&plot, *m_run, PlotStyle::screen()); });

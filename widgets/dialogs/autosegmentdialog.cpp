@@ -90,7 +90,7 @@ void AutoSegmentDialog::propose()
     AutoSegmentSettings settings = m_document->project().segmentation.settings;
     settings.penalty = m_penalty->value();
     settings.minDurationS = m_minDuration->value();
-    m_proposal = autoSegment(current->data.truthT, current->data.truthX, current->data.truthY, settings);
+    m_proposal = autoSegment(current->data->truthT, current->data->truthX, current->data->truthY, settings);
 
     m_table->setRowCount(int(m_proposal.size()));
     int excluded = 0;
@@ -106,7 +106,7 @@ void AutoSegmentDialog::propose()
     // The preview: the proposal analysed like the document's segmentation, drawn like the timeline.
     AnalysisRun preview = *current;
     preview.project.segments = m_proposal;
-    preview.result = analyze(preview.data, preview.project);
+    preview.result = analyze(*preview.data, preview.project);
     SpeedPlotOptions options;
     options.showAnnotations = false;
     options.showImm = false;

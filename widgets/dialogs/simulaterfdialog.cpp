@@ -52,7 +52,7 @@ SimulateRfDialog::SimulateRfDialog(Document *document, QWidget *parent)
     m_layout->addItem(tr("Square around the flight"));
     m_layout->addItem(tr("The project's sensors"));
     const auto run = document->run();
-    const bool haveSensors = run && run->experiment.sensors.size() >= 3;
+    const bool haveSensors = run && run->experiment->sensors.size() >= 3;
     if (!haveSensors) // disable the second entry
         m_layout->setItemData(ProjectSensors, 0, Qt::UserRole - 1);
     m_side->setObjectName(QStringLiteral("side"));
@@ -142,8 +142,8 @@ std::vector<Sensor> SimulateRfDialog::sensors() const
     if (!run)
         return {};
     if (usesProjectSensors())
-        return run->experiment.sensors;
-    return sim::squareLayout(run->experiment.truth, m_side->value());
+        return run->experiment->sensors;
+    return sim::squareLayout(run->experiment->truth, m_side->value());
 }
 
 QString SimulateRfDialog::outputDirectory() const
@@ -171,17 +171,17 @@ void SimulateRfDialog::updateLayout()
     m_map->clearGraphs();
     m_map->clearPlottables();
     const auto run = m_document->run();
-    if (!run || !run->data.frame)
+    if (!run || !run->data->frame)
         return;
     auto *flight = new QCPCurve(m_map->xAxis, m_map->yAxis);
     flight->setPen(QPen(QColor(0x80, 0x80, 0x80), 1.0));
-    flight->setData(QVector<double>(run->data.truthX.begin(), run->data.truthX.end()),
-        QVector<double>(run->data.truthY.begin(), run->data.truthY.end()));
+    flight->setData(QVector<double>(run->data->truthX.begin(), run->data->truthX.end()),
+        QVector<double>(run->data->truthY.begin(), run->data->truthY.end()));
     auto *sensorGraph = m_map->addGraph();
     sensorGraph->setLineStyle(QCPGraph::lsNone);
     sensorGraph->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssSquare, Qt::black, Qt::black, 8));
     for (const Sensor &s : list) {
-        const Eigen::Vector2d p = run->data.frame->toLocal(s.lat, s.lon);
+        const Eigen::Vector2d p = run->data->frame->toLocal(s.lat, s.lon);
         sensorGraph->addData(p.x(), p.y());
     }
     m_map->rescaleAxes();
@@ -198,7 +198,7 @@ Status SimulateRfDialog::apply()
         return makeError(tr("open or import a flight first"));
     const std::vector<Sensor> sensorList = sensors();
     Expected<sim::SimulationResult> result
-        = sim::simulateRfForTruth(run->experiment.truth, sensorList, settings());
+        = sim::simulateRfForTruth(run->experiment->truth, sensorList, settings());
     if (!result)
         return result.error();
 
@@ -223,8 +223,8 @@ Status SimulateRfDialog::apply()
         inputs.sensorsFile = project.sensorsFile;
         inputs.inlineSensors = project.inlineSensors;
         inputs.sensorsInline = project.sensorsInline;
-        inputs.sensors = run->experiment.sensors;
-        inputs.sensorsReport = run->experiment.sensorsReport;
+        inputs.sensors = run->experiment->sensors;
+        inputs.sensorsReport = run->experiment->sensorsReport;
     } else {
         inputs.sensorsFile.path = files.sensors;
         Expected<std::vector<Sensor>> sensorsRead
@@ -240,7 +240,7 @@ Status SimulateRfDialog::apply()
     check.sensorsFile = inputs.sensorsFile;
     check.inlineSensors = inputs.inlineSensors;
     check.sensorsInline = inputs.sensorsInline;
-    Experiment experiment = run->experiment;
+    Experiment experiment = *run->experiment;
     experiment.estimates = inputs.estimatesTrack;
     experiment.sensors = inputs.sensors;
     if (Expected<PreparedData> data = prepareData(experiment, check); !data)

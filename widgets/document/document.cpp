@@ -262,7 +262,7 @@ void Document::edited(bool reprepare)
     if (m_lastRerunMs <= m_syncBudgetMs && m_published + 1 == generation) {
         QElapsedTimer timer;
         timer.start();
-        auto run = makeAnalysisRun(*m_experiment, *m_data, m_project);
+        auto run = makeAnalysisRun(m_experiment, m_data, m_project);
         m_published = generation;
         publish(std::move(run), double(timer.nsecsElapsed()) / 1e6);
         return;

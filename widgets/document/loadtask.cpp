@@ -71,7 +71,7 @@ Expected<LoadTask::Result> loadUnguarded(
     timer.start();
     result.experiment = std::make_shared<const Experiment>(std::move(*experiment));
     result.data = std::make_shared<const PreparedData>(std::move(*data));
-    result.run = makeAnalysisRun(*result.experiment, *result.data, project);
+    result.run = makeAnalysisRun(result.experiment, result.data, project);
     result.analysisMs = double(timer.nsecsElapsed()) / 1e6;
     result.project = std::move(project);
     result.markModified = markModified;

@@ -5,14 +5,14 @@
 
 namespace skytrace {
 
-std::shared_ptr<const AnalysisRun> makeAnalysisRun(
-    const Experiment &experiment, const PreparedData &data, const Project &project)
+std::shared_ptr<const AnalysisRun> makeAnalysisRun(std::shared_ptr<const Experiment> experiment,
+    std::shared_ptr<const PreparedData> data, const Project &project)
 {
     auto run = std::make_shared<AnalysisRun>();
-    run->result = analyze(data, project);
+    run->result = analyze(*data, project);
     run->project = project;
-    run->experiment = experiment;
-    run->data = data;
+    run->experiment = std::move(experiment);
+    run->data = std::move(data);
     return run;
 }
 
@@ -62,7 +62,7 @@ void RerunWorker::loop()
         }
         QElapsedTimer timer;
         timer.start();
-        std::shared_ptr<const AnalysisRun> run = makeAnalysisRun(*job.experiment, *job.data, job.project);
+        std::shared_ptr<const AnalysisRun> run = makeAnalysisRun(job.experiment, job.data, job.project);
         const double ms = double(timer.nsecsElapsed()) / 1e6;
         {
             std::lock_guard lock(m_mutex);

@@ -53,7 +53,8 @@ private:
 };
 
 // The one place that assembles a run from its parts (shared by the worker and the synchronous path).
-std::shared_ptr<const AnalysisRun> makeAnalysisRun(
-    const Experiment &experiment, const PreparedData &data, const Project &project);
+// The inputs are shared with the new run, never copied.
+std::shared_ptr<const AnalysisRun> makeAnalysisRun(std::shared_ptr<const Experiment> experiment,
+    std::shared_ptr<const PreparedData> data, const Project &project);
 
 } // namespace skytrace

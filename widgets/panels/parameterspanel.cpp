@@ -297,8 +297,8 @@ void ParametersPanel::syncFromDocument()
     m_threshold->setValue(project.maxErrorM);
     // With "offset_s": "auto" the offset in use is the run's estimate.
     const auto run = m_document->run();
-    m_offset->setValue(project.alignment.offsetAuto && run ? run->data.offsetS : project.alignment.offsetS);
-    m_estimateOffset->setEnabled(run && !run->data.estimatesLocal.empty());
+    m_offset->setValue(project.alignment.offsetAuto && run ? run->data->offsetS : project.alignment.offsetS);
+    m_estimateOffset->setEnabled(run && !run->data->estimatesLocal.empty());
     m_alignmentMode->setCurrentIndex(m_alignmentMode->findData(int(project.alignment.mode)));
     m_noise->setCurrentIndex(m_noise->findData(int(project.filter.noise)));
     m_gating->setChecked(project.filter.gating.enabled);
@@ -495,8 +495,8 @@ void ParametersPanel::estimateClockOffset()
     AlignmentSettings alignment = m_document->project().alignment;
     OffsetSearchSettings search;
     search.searchS = alignment.searchS;
-    const OffsetEstimate estimate
-        = skytrace::estimateClockOffset(run->data.truthSeries(), run->data.estimatesLocal, alignment, search);
+    const OffsetEstimate estimate = skytrace::estimateClockOffset(
+        run->data->truthSeries(), run->data->estimatesLocal, alignment, search);
     if (!estimate.clear) {
         emit message(tr("No clear clock offset: %1").arg(estimate.reason));
         return;

@@ -58,16 +58,16 @@ CachedBasemap &cached(const BasemapSpec &spec, const LocalFrame &frame)
 
 QString basemapError(const AnalysisRun &run)
 {
-    if (!run.project.basemap || !run.data.frame)
+    if (!run.project.basemap || !run.data->frame)
         return {};
-    return cached(*run.project.basemap, *run.data.frame).error;
+    return cached(*run.project.basemap, *run.data->frame).error;
 }
 
 bool addBasemap(QCustomPlot *plot, QCPAxisRect *rect, const AnalysisRun &run)
 {
-    if (!run.project.basemap || !run.data.frame)
+    if (!run.project.basemap || !run.data->frame)
         return false;
-    const CachedBasemap &map = cached(*run.project.basemap, *run.data.frame);
+    const CachedBasemap &map = cached(*run.project.basemap, *run.data->frame);
     if (!plot->layer(QStringLiteral("basemap")))
         plot->addLayer(QStringLiteral("basemap"), plot->layer(QStringLiteral("grid")), QCustomPlot::limBelow);
     if (!map.error.isEmpty()) {

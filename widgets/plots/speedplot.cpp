@@ -177,7 +177,7 @@ int decimateSpeedCurve(QCustomPlot *plot, const AnalysisRun &run, const SpeedPlo
 {
     for (int i = 0; i < plot->graphCount(); ++i)
         if (plot->graph(i)->objectName() == QLatin1String("speed"))
-            return setDecimatedSeries(plot->graph(i), run.data.truthT, truthSpeed(run.data),
+            return setDecimatedSeries(plot->graph(i), run.data->truthT, truthSpeed(*run.data),
                 options.resolution, options.decimationMargin);
     return -1;
 }
@@ -252,7 +252,7 @@ void buildSpeedPlot(
     ya->setLabel(QStringLiteral("Speed (m/s)"));
     plot->legend->setVisible(options.showBands);
 
-    const PreparedData &data = run.data;
+    const PreparedData &data = *run.data;
     const std::vector<double> speed = truthSpeed(data);
     double vmax = 0;
     for (const double v : speed)

@@ -219,7 +219,7 @@ int decimateTrajectoryCurves(QCPAxisRect *rect, const AnalysisRun &run, const Tr
 {
     int points = 0;
     if (QCPCurve *truth = findCurve(rect, QStringLiteral("truth"))) {
-        const PreparedData &data = run.data;
+        const PreparedData &data = *run.data;
         const SegmentResult *segment
             = options.segment >= 0 && options.segment < int(run.result.segments.size())
             ? &run.result.segments[std::size_t(options.segment)]
@@ -260,7 +260,7 @@ void fillTrajectoryAxisRect(QCustomPlot *plot, QCPAxisRect *rect, const Analysis
     const PlotStyle &style, const TrajectoryPlotOptions &options)
 {
     Q_UNUSED(plot);
-    const PreparedData &data = run.data;
+    const PreparedData &data = *run.data;
     const AnalysisResult &result = run.result;
     const double threshold = glitchThreshold(result, options);
     const SegmentResult *segment = options.segment >= 0 && options.segment < int(result.segments.size())

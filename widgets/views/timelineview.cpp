@@ -119,8 +119,10 @@ bool TimelineView::showsSameAs(const AnalysisRun &run) const
     const AnalysisRun &shown = *m_shownRun;
     if (&shown == &run)
         return true;
-    if (shown.data.truthT != run.data.truthT || shown.data.truthX != run.data.truthX
-        || shown.data.truthY != run.data.truthY)
+    // Reruns of one experiment share their prepared data: the truth is compared only across a reload.
+    if (shown.data != run.data
+        && (shown.data->truthT != run.data->truthT || shown.data->truthX != run.data->truthX
+            || shown.data->truthY != run.data->truthY))
         return false;
     const auto &a = shown.result.segments;
     const auto &b = run.result.segments;

@@ -179,10 +179,14 @@ bool TrajectoryView::sameStaticContent(const AnalysisRun &run) const
     const AnalysisRun &shown = *m_shownRun;
     if (&shown == &run)
         return true;
-    const PreparedData &a = shown.data;
-    const PreparedData &b = run.data;
-    if (a.truthT != b.truthT || a.truthX != b.truthX || a.truthY != b.truthY
-        || a.sensorsLocal != b.sensorsLocal || shown.result.maxErrorM != run.result.maxErrorM
+    const PreparedData &a = *shown.data;
+    const PreparedData &b = *run.data;
+    // Reruns of one experiment share their prepared data: its contents are compared only across a
+    // reload.
+    const bool sameData = shown.data == run.data
+        || (a.truthT == b.truthT && a.truthX == b.truthX && a.truthY == b.truthY
+            && a.sensorsLocal == b.sensorsLocal);
+    if (!sameData || shown.result.maxErrorM != run.result.maxErrorM
         || shown.project.basemap != run.project.basemap)
         return false;
     const auto &sa = shown.result.segments;
@@ -281,7 +285,7 @@ void TrajectoryView::showBasemapProblem(const AnalysisRun &run)
 void TrajectoryView::addSegmentColouring(const AnalysisRun &run)
 {
     // The truth inside each filtered segment, in the segment's model colour, under the other series.
-    const PreparedData &data = run.data;
+    const PreparedData &data = *run.data;
     for (const SegmentResult &sr : run.result.segments) {
         if (sr.model == SegmentModel::Excluded)
             continue;
@@ -369,11 +373,11 @@ void TrajectoryView::updateHighlights(bool replot)
     const LinkedSelection *selection = m_document->selection();
     QVector<double> t, x, y;
     if (const auto s = selection->span()) {
-        const auto [first, last] = truthRange(run->data, s->first, s->second);
+        const auto [first, last] = truthRange(*run->data, s->first, s->second);
         for (int i = first; i < last; ++i) {
-            t << run->data.truthT[std::size_t(i)];
-            x << run->data.truthX[std::size_t(i)];
-            y << run->data.truthY[std::size_t(i)];
+            t << run->data->truthT[std::size_t(i)];
+            x << run->data->truthX[std::size_t(i)];
+            y << run->data->truthY[std::size_t(i)];
         }
     }
     span->setData(t, x, y, true);
