@@ -38,8 +38,8 @@ if(TARGET skytrace_widgets AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/guiapp.cpp)
             ${PROJECT_SOURCE_DIR}/core/io/readerregistry.cpp ${PROJECT_SOURCE_DIR}/core/analysis/estimator.cpp)
         # The table models' headers and tooltips (tr() in SegmentsModel and StatisticsModel): the
         # German UI showed them in English (issue #11 item 14).
-        list(APPEND _lupdate_sources ${PROJECT_SOURCE_DIR}/core/models/segmentsmodel.cpp
-            ${PROJECT_SOURCE_DIR}/core/models/statisticsmodel.cpp)
+        list(APPEND _lupdate_sources ${PROJECT_SOURCE_DIR}/core/tablemodels/segmentsmodel.cpp
+            ${PROJECT_SOURCE_DIR}/core/tablemodels/statisticsmodel.cpp)
         qt_add_lupdate(skytrace_app TS_FILES ${SKYTRACE_TS_FILES} SOURCES ${_lupdate_sources}
             OPTIONS -no-obsolete -locations none)
         qt_add_lrelease(skytrace_app TS_FILES ${SKYTRACE_TS_FILES} QM_FILES_OUTPUT_VARIABLE SKYTRACE_QM_FILES)

@@ -4,7 +4,7 @@
 
 #include "dialogs/exportdialog.h"
 #include "mainwindow.h"
-#include "models/segmentsmodel.h"
+#include "tablemodels/segmentsmodel.h"
 #include "panels/parameterspanel.h"
 #include "panels/segmentspanel.h"
 #include "panels/statisticspanel.h"

@@ -14,7 +14,7 @@
 #include "guiapp.h"
 #include "helpdialogs.h"
 #include "mainwindow.h"
-#include "models/segmentsmodel.h"
+#include "tablemodels/segmentsmodel.h"
 #include "panels/parameterspanel.h"
 #include "panels/segmentspanel.h"
 #include "tracking/modelregistry.h"

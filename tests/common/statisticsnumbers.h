@@ -2,7 +2,7 @@
 
 // Every number of a statistics table, to compare two states exactly (undo, reload, a cancelled load).
 
-#include "models/statisticsmodel.h"
+#include "tablemodels/statisticsmodel.h"
 
 #include <cmath>
 #include <vector>

@@ -7,7 +7,7 @@
 #include "analysis/analysisrun.h"
 #include "export/reportjson.h"
 #include "export/tableexport.h"
-#include "models/statisticsmodel.h"
+#include "tablemodels/statisticsmodel.h"
 #include "project/project.h"
 
 #include <QJsonArray>

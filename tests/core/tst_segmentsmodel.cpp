@@ -2,7 +2,7 @@
 // updates), the columns derived from a result, edits through setData() with and without a handler,
 // and the rejection of invalid input.
 
-#include "models/segmentsmodel.h"
+#include "tablemodels/segmentsmodel.h"
 
 #include <QAbstractItemModelTester>
 #include <QtTest>

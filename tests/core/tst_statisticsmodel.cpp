@@ -2,7 +2,7 @@
 // cell against the ErrorStatistics they come from, the "lower value" flag against a direct
 // comparison, and the model contract through resets and in-place updates.
 
-#include "models/statisticsmodel.h"
+#include "tablemodels/statisticsmodel.h"
 
 #include <QAbstractItemModelTester>
 #include <QtTest>

@@ -1,6 +1,6 @@
 #include "panels/lowervaluedelegate.h"
 
-#include "models/statisticsmodel.h"
+#include "tablemodels/statisticsmodel.h"
 
 namespace skytrace {
 

@@ -5,7 +5,7 @@
 #include "document/mergesegmentscommand.h"
 #include "document/removesegmentcommand.h"
 #include "document/renumbersegmentscommand.h"
-#include "models/segmentsmodel.h"
+#include "tablemodels/segmentsmodel.h"
 #include "panels/segmentmodeldelegate.h"
 
 #include <QAction>

@@ -2,7 +2,7 @@
 
 #include "document/document.h"
 #include "export/tableexport.h"
-#include "models/statisticsmodel.h"
+#include "tablemodels/statisticsmodel.h"
 #include "panels/lowervaluedelegate.h"
 
 #include <QAction>

@@ -1,4 +1,4 @@
-#include "models/segmentsmodel.h"
+#include "tablemodels/segmentsmodel.h"
 
 #include "tracking/modelregistry.h"
 

@@ -1,4 +1,4 @@
-#include "models/statisticsmodel.h"
+#include "tablemodels/statisticsmodel.h"
 
 #include <cmath>
 #include <limits>
