@@ -10,10 +10,10 @@
 #include "document/autosaver.h"
 #include "document/document.h"
 #include "document/loadtask.h"
-#include "document/setthresholdcommand.h"
+#include "document/valuecommands.h"
 #include "guiapp.h"
 #include "mainwindow.h"
-#include "models/statisticsmodel.h"
+#include "tablemodels/statisticsmodel.h"
 
 #include "statisticsnumbers.h"
 #include "testfiles.h"

@@ -7,7 +7,7 @@
 
 #include "actions.h"
 #include "document/document.h"
-#include "document/setfilterconfigcommand.h"
+#include "document/valuecommands.h"
 #include "mainwindow.h"
 #include "panels/parameterspanel.h"
 #include "panels/segmentspanel.h"

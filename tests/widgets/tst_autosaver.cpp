@@ -4,7 +4,7 @@
 
 #include "document/autosaver.h"
 #include "document/document.h"
-#include "document/setthresholdcommand.h"
+#include "document/valuecommands.h"
 
 #include <QApplication>
 #include <QFile>

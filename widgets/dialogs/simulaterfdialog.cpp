@@ -1,7 +1,7 @@
 #include "dialogs/simulaterfdialog.h"
 
 #include "document/document.h"
-#include "document/setrfinputscommand.h"
+#include "document/valuecommands.h"
 #include "io/trackreader.h"
 #include "plots/qcpinclude.h"
 

@@ -1,7 +1,8 @@
 #pragma once
 
-// The QUndoCommand::id() values of the commands that merge (consecutive edits of one value become
-// one undo step). One list so that two command types never share an id.
+// The QUndoCommand::id() values of the commands (consecutive edits of one value merge into one undo
+// step; QUndoStack merges only commands with equal ids). One list so that two command types never
+// share an id: every ChangeValueCommand (valuecommands.h) has its own.
 
 namespace skytrace {
 
@@ -13,6 +14,8 @@ enum CommandId
     SetAlignmentCommandId,
     SetFilterConfigCommandId,
     ReplaceSegmentsCommandId, // does not merge: the id identifies the command type (tests, macros)
+    SetBasemapCommandId, // never merges (NoMerge); the id keeps the value kinds apart
+    SetRfInputsCommandId,
 };
 
 } // namespace skytrace

@@ -1,7 +1,7 @@
 #include "views/trajectoryview.h"
 
 #include "document/document.h"
-#include "document/setbasemapcommand.h"
+#include "document/valuecommands.h"
 #include "plots/basemaplayer.h"
 #include "plots/plotdecimation.h"
 #include "plots/plotlayout.h"
