@@ -24,6 +24,7 @@
 #include "welcomepage.h"
 #include "windowlayout.h"
 
+#include <QApplication>
 #include <QCloseEvent>
 #include <QDir>
 #include <QDockWidget>
@@ -128,7 +129,20 @@ QString MainWindow::startFolder() const
     return documents.isEmpty() ? QDir::homePath() : documents;
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow()
+{
+    // A field with focus commits its text on focus-out. Left to ~QWidget, which closes the window,
+    // that commit would run after this object has stopped being a MainWindow, and the edit's signals
+    // would reach its slots on a half-destroyed object (UBSan: "downcast … which does not point to an
+    // object of type MainWindow", tst_workbenchfeedback under the sanitizer job). Let it commit now,
+    // then take this window's slots off the document.
+    for (QWidget *w = QApplication::focusWidget(); w; w = w->parentWidget())
+        if (w == this) {
+            QApplication::focusWidget()->clearFocus();
+            break;
+        }
+    disconnect(m_document, nullptr, this, nullptr);
+}
 
 void MainWindow::createDocks()
 {

@@ -341,6 +341,8 @@ Expected<Track> CsvTrackReader::readTrack(
                     collector, session.header, line, layout.sigma, false, decimalComma, fieldAt, fix.sigma))
                 return;
             fix.sigma *= layout.sigmaScale;
+            if (!collector.checkSigma(line, fix.sigma))
+                return;
         }
         collector.add(fix);
     });

@@ -1,6 +1,7 @@
 #include "io/fixcollector.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <new>
 
@@ -73,6 +74,16 @@ bool FixCollector::checkPosition(qint64 line, double lat, double lon)
         return false;
     }
     return true;
+}
+
+bool FixCollector::checkSigma(qint64 line, double sigma, const QString &where)
+{
+    if (std::isnan(sigma) || (sigma >= 0 && std::isfinite(sigma)))
+        return true;
+    const QString detail = QStringLiteral("the uncertainty %1 m is not a length ≥ 0").arg(sigma);
+    skipRow(line, QStringLiteral("bad uncertainty"),
+        where.isEmpty() ? detail : where + QStringLiteral(": ") + detail);
+    return false;
 }
 
 bool FixCollector::checkTime(qint64 line, TimeNs t, const QString &where)

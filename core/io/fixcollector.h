@@ -33,6 +33,9 @@ public:
     // False (and the row skipped as "time out of range") outside 1900–2099 (see timestamp.h);
     // `where` prefixes the detail when there is no line ("feature 12").
     bool checkTime(qint64 line, TimeNs t, const QString &where = {});
+    // False (and the row skipped as "bad uncertainty") when a given per-point uncertainty (m) is
+    // negative or not finite; absent (NaN) is fine. `where` as for checkTime.
+    bool checkSigma(qint64 line, double sigma, const QString &where = {});
     void add(const GeoFix &fix) { m_fixes.push_back(fix); }
     void warn(const QString &message) { m_report->warnings << message; }
 

@@ -371,8 +371,11 @@ Expected<Track> GdalReader::readTrack(
         else if (hasZ)
             fix.alt = z;
         double sigma = 0;
-        if (numberField(feature.get(), sigmaIndex, sigma))
+        if (numberField(feature.get(), sigmaIndex, sigma)) {
             fix.sigma = sigma;
+            if (!collector.checkSigma(0, sigma, where))
+                continue;
+        }
         collector.add(fix);
     }
     if (featureNumber == 0)

@@ -177,6 +177,30 @@ private slots:
         QCOMPARE(report.timeFormat, QStringLiteral("relative"));
     }
 
+    // A per-point uncertainty must be a length: a negative sigma_m is a row problem, skipped and
+    // said with file and line (an infinite one is already a bad number); an empty one is absent
+    // (issue #14 item 8).
+    void negativeUncertaintyIsARowProblem()
+    {
+        ReadReport report;
+        auto track = readCsv(QByteArray("time,lat,lon,sigma_m\n0,47.5,-122.5,3.5\n1,47.5,-122.5,-3\n"
+                                        "2,47.5,-122.5,-0.5\n3,47.5,-122.5,\n4,47.5,-122.5,0\n"),
+            &report, [] {
+                ReadOptions o;
+                o.maxBadRowFraction = 0.5;
+                return o;
+            }());
+        QVERIFY2(track, qPrintable(track ? QString() : track.error().toString()));
+        QCOMPARE(track->fixes.size(), size_t(3));
+        QCOMPARE(track->fixes[0].sigma, 3.5);
+        QVERIFY(std::isnan(track->fixes[1].sigma));
+        QCOMPARE(track->fixes[2].sigma, 0.0);
+        QCOMPARE(report.skippedByReason.value(QStringLiteral("bad uncertainty")), 2);
+        QVERIFY2(report.messages.value(0).startsWith(QLatin1String("mem.csv:3: bad uncertainty")),
+            qPrintable(report.messages.value(0)));
+        QVERIFY(report.messages.value(1).startsWith(QLatin1String("mem.csv:4: bad uncertainty")));
+    }
+
     void nanAndEmptyCells()
     {
         ReadReport report;

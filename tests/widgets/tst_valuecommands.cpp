@@ -39,6 +39,7 @@ private slots:
     void init()
     {
         m_document = std::make_unique<Document>();
+        m_document->setSyncBudgetMs(1e9); // every rerun on this thread (a slow build would defer it)
         QVERIFY(m_document->open(kDemo));
         QCOMPARE(m_document->undoStack()->count(), 0);
     }
