@@ -98,6 +98,9 @@ public:
     // of day (hasDate = false) is placed on the configured date. A local time in a daylight-saving
     // gap gets the offset from before the change (parse() refuses it instead).
     TimeNs toUtc(const CivilTime &civil) const noexcept;
+    // The same, false for a local time in a daylight-saving gap of the configured zone (out is set
+    // as above): readers skip such a row as parse() would.
+    bool toUtc(const CivilTime &civil, TimeNs &out) const noexcept { return localToUtc(civil, out); }
 
 private:
     struct LocalOffset

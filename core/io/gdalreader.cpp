@@ -348,7 +348,17 @@ Expected<Track> GdalReader::readTrack(
                     civil.nanos = qint32((ms % 1000) * kNsPerMs);
                     civil.hasZone = tz >= 2; // 0 unknown, 1 local time, 100 = UTC, 100 ± n = n·15 min
                     civil.zoneOffsetS = (tz - 100) * 15 * 60;
-                    fix.t = parser.toUtc(civil);
+                    if (!parser.toUtc(civil, fix.t)) {
+                        // As the CSV and KML readers: a local time the clocks skip is no time.
+                        collector.skipRow(0, QStringLiteral("local time in a daylight-saving gap"),
+                            where
+                                + QStringLiteral(": %1 \"%2\" does not exist in %3 (the clocks skip it)")
+                                      .arg(timeName,
+                                          excerpt(QString::fromUtf8(
+                                              OGR_F_GetFieldAsString(feature.get(), timeIndex))),
+                                          oneLine(options.timezone, 60)));
+                        continue;
+                    }
                     timeOk = true;
                 }
             } else {

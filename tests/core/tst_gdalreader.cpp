@@ -150,6 +150,52 @@ private slots:
         QCOMPARE(report.timeFormat, QStringLiteral("ogr datetime"));
     }
 
+    // An OGR DateTime in local time that falls in a daylight-saving gap of the configured zone is a
+    // row problem, as in the CSV and KML readers (it used to be shifted by the offset from before the
+    // change, silently); the times around the gap keep their exact UTC values.
+    void dateTimeInADaylightSavingGapIsARowProblem()
+    {
+        const QString path = m_dir.filePath(QStringLiteral("dst.gpkg"));
+        GDALAllRegister();
+        GDALDatasetH ds = GDALCreate(
+            GDALGetDriverByName("GPKG"), path.toUtf8().constData(), 0, 0, 0, GDT_Unknown, nullptr);
+        QVERIFY(ds);
+        OGRSpatialReferenceH wgs84 = OSRNewSpatialReference(nullptr);
+        OSRImportFromEPSG(wgs84, 4326);
+        OGRLayerH layer = GDALDatasetCreateLayer(ds, "points", wgs84, wkbPoint, nullptr);
+        OGRFieldDefnH timeDefn = OGR_Fld_Create("recorded", OFTDateTime);
+        OGR_L_CreateField(layer, timeDefn, TRUE);
+        OGR_Fld_Destroy(timeDefn);
+        // Berlin, 2021-03-28: the clocks go from 02:00 to 03:00 CET → CEST.
+        const int hms[][3] = { { 1, 59, 30 }, { 2, 30, 0 }, { 3, 0, 30 }, { 3, 1, 30 } };
+        for (int i = 0; i < 4; ++i) {
+            OGRFeatureH f = OGR_F_Create(OGR_L_GetLayerDefn(layer));
+            OGR_F_SetFieldDateTimeEx(f, 0, 2021, 3, 28, hms[i][0], hms[i][1], float(hms[i][2]), 1); // local
+            OGRGeometryH g = OGR_G_CreateGeometry(wkbPoint);
+            OGR_G_SetPoint_2D(g, 0, 13.4 + 1e-4 * i, 52.5);
+            OGR_F_SetGeometryDirectly(f, g);
+            QCOMPARE(OGR_L_CreateFeature(layer, f), OGRERR_NONE);
+            OGR_F_Destroy(f);
+        }
+        OSRRelease(wgs84);
+        GDALClose(ds);
+
+        ReadOptions options;
+        options.timezone = QStringLiteral("Europe/Berlin");
+        options.maxBadRowFraction = 0.5;
+        ReadReport report;
+        const auto track = readTrack(path, InputRole::Truth, options, &report);
+        QVERIFY2(track, qPrintable(track ? QString() : track.error().toString()));
+        QCOMPARE(track->fixes.size(), size_t(3));
+        QCOMPARE(report.skippedByReason.value(QStringLiteral("local time in a daylight-saving gap")), 1);
+        QVERIFY2(report.messages.value(0).contains(QLatin1String("feature 2")),
+            qPrintable(report.messages.value(0)));
+        QVERIFY(report.messages.value(0).contains(QLatin1String("Europe/Berlin")));
+        const TimeNs cet = TimeNs(1616893170) * kNsPerSecond; // 2021-03-28T00:59:30Z = 01:59:30 CET
+        QCOMPARE(track->fixes[0].t, cet);
+        QCOMPARE(track->fixes[1].t, cet + 60 * kNsPerSecond); // 03:00:30 CEST = 01:00:30Z
+    }
+
     void geopackageInUtmIsReprojected()
     {
         const QString path = m_dir.filePath(QStringLiteral("utm.gpkg"));
