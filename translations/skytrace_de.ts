@@ -1697,6 +1697,14 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
         <source> · rerunning…</source>
         <translation> · rechnet…</translation>
     </message>
+    <message>
+        <source>⚠ alignment not applied, showing the previous pairing · </source>
+        <translation>⚠ Zuordnung nicht übernommen, die vorige wird gezeigt · </translation>
+    </message>
+    <message>
+        <source>The alignment settings pair nothing usable: %1</source>
+        <translation>Mit diesen Zuordnungseinstellungen lässt sich nichts zuordnen: %1</translation>
+    </message>
 </context>
 <context>
     <name>skytrace::TimelineView</name>

@@ -1684,6 +1684,14 @@ Import estimates, or use Tools ▸ Simulate RF Estimates…, to see the error CD
         <source> · rerunning…</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>⚠ alignment not applied, showing the previous pairing · </source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The alignment settings pair nothing usable: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>skytrace::TimelineView</name>

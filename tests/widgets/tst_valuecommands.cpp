@@ -5,6 +5,7 @@
 
 #include "document/document.h"
 #include "document/valuecommands.h"
+#include "panels/statussummary.h"
 
 #include <QStandardPaths>
 #include <QUndoStack>
@@ -126,6 +127,29 @@ private slots:
         QCOMPARE(stack->text(1), QStringLiteral("Remove basemap"));
         stack->undo();
         QCOMPARE(m_document->project().basemap->path, spec.path);
+    }
+
+    // An alignment that pairs nothing cannot be applied: the run keeps the previous pairing, and the
+    // document and the status bar say so instead of showing the old numbers under the new settings
+    // (issue #12: "an alignment edit that fails keeps the old pairing silently"). Undo clears it.
+    void anAlignmentThatPairsNothingIsSaid()
+    {
+        StatusSummary summary(m_document.get());
+        const int paired = m_document->run()->result.paired;
+        QVERIFY(paired > 0);
+        QVERIFY(!m_document->preparationProblem());
+        QVERIFY(!summary.text().contains(QStringLiteral("⚠")));
+        AlignmentSettings none = m_document->project().alignment;
+        none.offsetS = 86400.0; // a day late: no estimate overlaps the truth
+        m_document->undoStack()->push(new SetAlignmentCommand(m_document.get(), none));
+        QVERIFY(m_document->preparationProblem());
+        QCOMPARE(m_document->run()->result.paired, paired); // the previous pairing, still shown
+        QVERIFY2(
+            summary.text().startsWith(QStringLiteral("⚠ alignment not applied")), qPrintable(summary.text()));
+        QVERIFY(summary.toolTip().contains(m_document->preparationProblem()->message));
+        m_document->undoStack()->undo();
+        QVERIFY(!m_document->preparationProblem());
+        QVERIFY(!summary.text().contains(QStringLiteral("⚠")));
     }
 
 private:

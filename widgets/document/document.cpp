@@ -103,6 +103,7 @@ void Document::install(LoadTask::Result &&result)
         segment.id = newSegmentId();
     m_experiment = std::move(result.experiment);
     m_data = std::move(result.data);
+    m_preparationProblem.reset();
     m_requested = m_published = m_requested + 1;
     m_forcedModified = result.markModified;
     m_undoStack->clear();
@@ -254,9 +255,14 @@ void Document::edited(bool reprepare)
         return;
     if (reprepare) {
         Expected<PreparedData> data = prepareData(*m_experiment, m_project);
-        // An alignment that pairs nothing keeps the previous pairing; the warning shows why.
-        if (data)
+        // An alignment that pairs nothing keeps the previous pairing, and says so
+        // (preparationProblem(), shown by the status bar) instead of showing it as the new one.
+        if (data) {
             m_data = std::make_shared<const PreparedData>(std::move(*data));
+            m_preparationProblem.reset();
+        } else {
+            m_preparationProblem = data.error();
+        }
     }
     const quint64 generation = ++m_requested;
     if (m_lastRerunMs <= m_syncBudgetMs && m_published + 1 == generation) {

@@ -99,6 +99,9 @@ public:
     // Reruns above this many milliseconds go to the worker (default: half a 60 Hz frame).
     void setSyncBudgetMs(double ms) { m_syncBudgetMs = ms; }
     double lastRerunMs() const { return m_lastRerunMs; }
+    // Why the last alignment edit could not re-pair the data (e.g. it pairs nothing), when it could
+    // not: the run then still shows the previous pairing, and the status bar says so.
+    const std::optional<Error> &preparationProblem() const { return m_preparationProblem; }
     bool isRerunPending() const { return m_requested != m_published; }
     // Blocks (spinning the event loop) until no rerun is pending; for tests and the benchmark.
     bool waitForRerun(int timeoutMs = 10000);
@@ -139,6 +142,7 @@ private:
     bool m_forcedModified = false;
     double m_syncBudgetMs = 8.0;
     double m_lastRerunMs = 0.0;
+    std::optional<Error> m_preparationProblem;
     quint64 m_requested = 0;
     quint64 m_published = 0;
     quint64 m_lastSegmentId = 0;

@@ -32,10 +32,13 @@ void StatusSummary::update()
     text += tr(" · last rerun %1 ms").arg(m_document->lastRerunMs(), 0, 'f', 1);
     if (m_document->isRerunPending())
         text += tr(" · rerunning…");
-    if (!r.warnings.isEmpty())
-        setToolTip(r.warnings.join(QLatin1Char('\n')));
-    else
-        setToolTip(QString());
+    QStringList tips = r.warnings;
+    if (const auto &problem = m_document->preparationProblem()) {
+        // The settings say one alignment, the numbers are of the previous one: never silently.
+        text = tr("⚠ alignment not applied, showing the previous pairing · ") + text;
+        tips.prepend(tr("The alignment settings pair nothing usable: %1").arg(problem->message));
+    }
+    setToolTip(tips.join(QLatin1Char('\n')));
     setText(text);
 }
 
