@@ -4,10 +4,10 @@
 
 #include "dialogs/exportdialog.h"
 #include "mainwindow.h"
-#include "tablemodels/segmentsmodel.h"
 #include "panels/parameterspanel.h"
 #include "panels/segmentspanel.h"
 #include "panels/statisticspanel.h"
+#include "tablemodels/segmentsmodel.h"
 #include "translations.h"
 
 #include <QComboBox>

@@ -7,8 +7,8 @@
 #include "analysis/analysisrun.h"
 #include "export/reportjson.h"
 #include "export/tableexport.h"
-#include "tablemodels/statisticsmodel.h"
 #include "project/project.h"
+#include "tablemodels/statisticsmodel.h"
 
 #include <QJsonArray>
 #include <QtTest>

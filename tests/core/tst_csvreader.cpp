@@ -38,6 +38,14 @@ QString tokenize(const QByteArray &data, qsizetype blockSize, char *delimiter, Q
     return records.join(QLatin1Char('\n'));
 }
 
+// Options that let a test file have up to half of its rows bad (more than the default allows).
+ReadOptions upToHalfBadRows()
+{
+    ReadOptions o;
+    o.maxBadRowFraction = 0.5;
+    return o;
+}
+
 Expected<Track> readCsv(const QByteArray &data, ReadReport *report = nullptr, const ReadOptions &options = {},
     InputRole role = InputRole::Truth)
 {
@@ -185,11 +193,7 @@ private slots:
         ReadReport report;
         auto track = readCsv(QByteArray("time,lat,lon,sigma_m\n0,47.5,-122.5,3.5\n1,47.5,-122.5,-3\n"
                                         "2,47.5,-122.5,-0.5\n3,47.5,-122.5,\n4,47.5,-122.5,0\n"),
-            &report, [] {
-                ReadOptions o;
-                o.maxBadRowFraction = 0.5;
-                return o;
-            }());
+            &report, upToHalfBadRows());
         QVERIFY2(track, qPrintable(track ? QString() : track.error().toString()));
         QCOMPARE(track->fixes.size(), size_t(3));
         QCOMPARE(track->fixes[0].sigma, 3.5);
@@ -207,11 +211,7 @@ private slots:
         auto track
             = readCsv(QByteArray("time,lat,lon,alt\n0,47.5,-122.5,NaN\n1,47.5,-122.5,\n2,47.5,-122.5,12.5\n"
                                  "3,nan,-122.5,1\n4,,-122.5,1\n"),
-                &report, [] {
-                    ReadOptions o;
-                    o.maxBadRowFraction = 0.5;
-                    return o;
-                }());
+                &report, upToHalfBadRows());
         QVERIFY2(track, qPrintable(track ? QString() : track.error().toString()));
         QCOMPARE(track->fixes.size(), size_t(3));
         QVERIFY(std::isnan(track->fixes[0].alt));

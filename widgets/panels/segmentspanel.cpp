@@ -5,8 +5,8 @@
 #include "document/mergesegmentscommand.h"
 #include "document/removesegmentcommand.h"
 #include "document/renumbersegmentscommand.h"
-#include "tablemodels/segmentsmodel.h"
 #include "panels/segmentmodeldelegate.h"
+#include "tablemodels/segmentsmodel.h"
 
 #include <QAction>
 #include <QHeaderView>

@@ -2,8 +2,8 @@
 
 #include "document/document.h"
 #include "export/tableexport.h"
-#include "tablemodels/statisticsmodel.h"
 #include "panels/lowervaluedelegate.h"
+#include "tablemodels/statisticsmodel.h"
 
 #include <QAction>
 #include <QClipboard>
