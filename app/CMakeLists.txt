@@ -33,9 +33,10 @@ if(TARGET skytrace_widgets AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/guiapp.cpp)
             endif()
         endforeach()
         # The registries' titles and labels (QT_TRANSLATE_NOOP, contexts "MotionModel", "Readers",
-        # "Estimator").
+        # "Estimator", "Strategy").
         list(APPEND _lupdate_sources ${PROJECT_SOURCE_DIR}/core/tracking/modelregistry.cpp
-            ${PROJECT_SOURCE_DIR}/core/io/readerregistry.cpp ${PROJECT_SOURCE_DIR}/core/analysis/estimator.cpp)
+            ${PROJECT_SOURCE_DIR}/core/io/readerregistry.cpp ${PROJECT_SOURCE_DIR}/core/analysis/estimator.cpp
+            ${PROJECT_SOURCE_DIR}/core/analysis/strategies.cpp)
         # The table models' headers and tooltips (tr() in SegmentsModel and StatisticsModel): the
         # German UI showed them in English (issue #11 item 14).
         list(APPEND _lupdate_sources ${PROJECT_SOURCE_DIR}/core/tablemodels/segmentsmodel.cpp

@@ -35,11 +35,15 @@ CommandLine parseCommandLine(const QStringList &arguments)
     const QCommandLineOption timings(QStringLiteral("timings"),
         QStringLiteral("Print how long each stage of the headless run took (read, prepare, analyze, tables, "
                        "tracks, each figure) and add the times to report.json as \"timings\"."));
+    const QCommandLineOption strategiesOption(QStringLiteral("strategies"),
+        QStringLiteral("Also compare the localisation strategies (the paper's, gating, IMM, automatic "
+                       "segments from the truth or the RF estimates, smoother, tuned) over the same points: "
+                       "strategies.csv, strategies.md, strategies.tex."));
     const QCommandLineOption language(QStringLiteral("lang"),
         QStringLiteral("User interface language (de, zh_CN, en; default: the system's or $SKYTRACE_LANG)."),
         QStringLiteral("LANG"));
-    parser.addOptions(
-        { helpOption, versionOption, headless, demo, project, out, formats, size, dpi, timings, language });
+    parser.addOptions({ helpOption, versionOption, headless, demo, project, out, formats, size, dpi, timings,
+        strategiesOption, language });
     parser.addPositionalArgument(QStringLiteral("file"), QStringLiteral("A project file to open in the GUI."),
         QStringLiteral("[file]"));
     // No QCoreApplication exists yet, so Qt cannot know the program's name and writes
@@ -58,6 +62,7 @@ CommandLine parseCommandLine(const QStringList &arguments)
     cl.project = parser.value(project);
     cl.outDir = parser.value(out);
     cl.timings = parser.isSet(timings);
+    cl.strategies = parser.isSet(strategiesOption);
     const QStringList positional = parser.positionalArguments();
     if (positional.size() > 1) {
         cl.error = QStringLiteral("only one project file can be given");

@@ -3,7 +3,7 @@
 // The command line of DESIGN §9: parsed into a plain struct, errors as text (exit code 1).
 //   skytrace [--demo | --project FILE | FILE] [--lang de]         GUI
 //   skytrace --headless (--project FILE | --demo) --out DIR [--formats png,pdf,svg] [--size WxH] [--dpi N]
-//            [--timings]
+//            [--timings] [--strategies]
 
 #include <QSize>
 #include <QString>
@@ -34,6 +34,7 @@ struct CommandLine
     QSizeF sizeInches { 7.16, 4.0 }; // IEEE double column
     int dpi = 300;
     bool timings = false; // --timings: stage times on stdout and in report.json ("timings")
+    bool strategies = false; // --strategies: strategies.csv/.md/.tex (analysis/strategies.h)
     QString helpText;
     QString error; // set when the arguments are wrong
 };

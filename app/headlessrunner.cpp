@@ -1,10 +1,12 @@
 #include "headlessrunner.h"
 
 #include "analysis/analysisrun.h"
+#include "analysis/strategies.h"
 #include "demolocator.h"
 #include "export/atomicwrite.h"
 #include "export/pointscsv.h"
 #include "export/reportjson.h"
+#include "export/strategytables.h"
 #include "export/tableexport.h"
 #include "export/trackexport.h"
 #include "geo/basemap.h"
@@ -134,9 +136,15 @@ int runHeadlessUnguarded(const CommandLine &options, QTextStream &out, QTextStre
     std::vector<GeoFix>().swap(inputs->truth.fixes); // (= {} would keep the capacity)
     run->tuning = completeProject(run->project, *prepared); // automatic segments, tuned noise
     run->result = analyze(*prepared, run->project);
+    times.lap(QStringLiteral("analyze"));
+    // The strategy comparison reruns the analysis several ways: it needs the pairs still.
+    std::optional<StrategyComparison> strategyComparison;
+    if (options.strategies && run->project.hasEstimates()) {
+        strategyComparison = compareStrategies(*prepared, run->project);
+        times.lap(QStringLiteral("strategies"));
+    }
     // The pairs live on in result.points; nothing after analyze() reads them (a GUI rerun would).
     std::vector<PairedPoint>().swap(prepared->alignment.pairs);
-    times.lap(QStringLiteral("analyze"));
     // A basemap that cannot be read is bad input like any other file (the figures would only
     // show it as red text): checked before anything is written.
     if (run->project.basemap && run->data->frame) {
@@ -178,7 +186,16 @@ int runHeadlessUnguarded(const CommandLine &options, QTextStream &out, QTextStre
         { QStringLiteral("segments.md"), bytes([&] { return segmentsMarkdown(r.result); }) },
         { QStringLiteral("segments.tex"), bytes([&] { return segmentsLatex(r.result); }) },
     };
-    for (const auto &[name, writeTo] : tables) {
+    std::vector<std::pair<QString, Writer>> strategyTables;
+    if (strategyComparison) {
+        const StrategyComparison &c = *strategyComparison;
+        strategyTables = { { QStringLiteral("strategies.csv"), bytes([&] { return strategiesCsv(c); }) },
+            { QStringLiteral("strategies.md"), bytes([&] { return strategiesMarkdown(c); }) },
+            { QStringLiteral("strategies.tex"), bytes([&] { return strategiesLatex(c); }) } };
+    }
+    std::vector<std::pair<QString, Writer>> allTables(std::begin(tables), std::end(tables));
+    allTables.insert(allTables.end(), strategyTables.begin(), strategyTables.end());
+    for (const auto &[name, writeTo] : allTables) {
         const Status s = writeTo(dir.absoluteFilePath(name));
         if (!s) {
             err << stage.named(s.error()).toString() << '\n';

@@ -18,6 +18,7 @@
 #include "panels/segmentspanel.h"
 #include "panels/statisticspanel.h"
 #include "panels/statussummary.h"
+#include "panels/strategiespanel.h"
 #include "views/cdfview.h"
 #include "views/timelineview.h"
 #include "views/trajectoryview.h"
@@ -175,11 +176,16 @@ void MainWindow::createDocks()
     m_parameters = new ParametersPanel(m_document, this);
     m_glitches = new GlitchesPanel(m_document, this);
     m_inspector = new InspectorPanel(m_document, this);
+    m_strategies = new StrategiesPanel(m_document, this);
     QDockWidget *segments
         = addDock(m_segments, tr("Segments"), QStringLiteral("segmentsDock"), Qt::BottomDockWidgetArea);
     QDockWidget *statistics
         = addDock(m_statistics, tr("Statistics"), QStringLiteral("statisticsDock"), Qt::BottomDockWidgetArea);
     splitDockWidget(segments, statistics, Qt::Horizontal);
+    QDockWidget *strategies
+        = addDock(m_strategies, tr("Strategies"), QStringLiteral("strategiesDock"), Qt::BottomDockWidgetArea);
+    tabifyDockWidget(statistics, strategies);
+    statistics->raise();
     QDockWidget *parameters = addDock(
         m_parameters, tr("Parameters"), QStringLiteral("parametersDock"), Qt::RightDockWidgetArea, true);
     QDockWidget *inspector

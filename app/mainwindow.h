@@ -31,6 +31,7 @@ class InspectorPanel;
 class ParametersPanel;
 class SegmentsPanel;
 class StatisticsPanel;
+class StrategiesPanel;
 class TimelineView;
 class TrajectoryView;
 struct Project;
@@ -52,6 +53,7 @@ public:
     ParametersPanel *parametersPanel() const { return m_parameters; }
     GlitchesPanel *glitchesPanel() const { return m_glitches; }
     InspectorPanel *inspectorPanel() const { return m_inspector; }
+    StrategiesPanel *strategiesPanel() const { return m_strategies; }
     Autosaver *autosaver() const { return m_autosaver; }
     Actions *actions() const { return m_actions; }
     WelcomePage *welcomePage() const { return m_welcome; }
@@ -108,6 +110,7 @@ private:
     ParametersPanel *m_parameters = nullptr;
     GlitchesPanel *m_glitches = nullptr;
     InspectorPanel *m_inspector = nullptr;
+    StrategiesPanel *m_strategies = nullptr;
     WelcomePage *m_welcome = nullptr;
     ExportProgress *m_exportProgress = nullptr;
     QStackedWidget *m_central = nullptr;

@@ -49,7 +49,8 @@ bool OutputStage::isRunOutputName(const QString &name)
     static const QStringList kFixed { QStringLiteral("report.json"), QStringLiteral("points.csv"),
         QStringLiteral("segments.csv"), QStringLiteral("overall.csv"), QStringLiteral("segments.md"),
         QStringLiteral("segments.tex"), QStringLiteral("tracks.gpx"), QStringLiteral("tracks.kml"),
-        QStringLiteral("tracks.geojson") };
+        QStringLiteral("tracks.geojson"), QStringLiteral("strategies.csv"), QStringLiteral("strategies.md"),
+        QStringLiteral("strategies.tex") };
     return kFixed.contains(name) || kFigure.match(name).hasMatch();
 }
 

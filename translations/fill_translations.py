@@ -434,6 +434,48 @@ DE = {
     'EKF std': 'EKF Std',
     'RF RMSE': 'RF RMSE',
     'EKF RMSE': 'EKF RMSE',
+    "Truth track (the UAV's GPS log)": 'Wahrheit (das GPS-Protokoll des UAV)',
+    'RF estimates only (no truth: the field case)': 'Nur RF-Schätzungen (ohne Wahrheit: der Feldeinsatz)',
+    "What the segmentation reads: the 10 Hz truth, or only the RF estimates through the IMM's mode probabilities":
+        'Was die Segmentierung liest: die 10-Hz-Wahrheit oder nur die RF-Schätzungen über die Modus-Wahrscheinlichkeiten des IMM',
+    "Another mode takes over only when its smoothed probability leads the current mode's by this much: larger values give fewer segments":
+        'Ein anderer Modus übernimmt erst, wenn seine geglättete Wahrscheinlichkeit die des aktuellen um so viel übertrifft: größere Werte ergeben weniger Segmente',
+    'Width of the moving average over the mode probabilities': 'Breite des gleitenden Mittels über die Modus-Wahrscheinlichkeiten',
+    'Source': 'Quelle',
+    'Hysteresis': 'Hysterese',
+    'Smoothing': 'Glättung',
+    ' %n estimate(s) screened out as glitches; R estimated at (%1 m)². Against the truth-based proposal: %2 % of its boundaries within 3 s, the same model %3 % of the time.':
+        [' %n Schätzung als Ausreißer aussortiert; R geschätzt zu (%1 m)². Gegenüber dem Vorschlag aus der Wahrheit: %2 % seiner Grenzen innerhalb von 3 s, dasselbe Modell während %3 % der Zeit.',
+         ' %n Schätzungen als Ausreißer aussortiert; R geschätzt zu (%1 m)². Gegenüber dem Vorschlag aus der Wahrheit: %2 % seiner Grenzen innerhalb von 3 s, dasselbe Modell während %3 % der Zeit.'],
+    'Strategies': 'Strategien',
+    'Compare': 'Vergleichen',
+    'Strategy': 'Strategie',
+    'Uses the truth for': 'Nutzt die Wahrheit für',
+    'Mean [m]': 'Mittel [m]',
+    'p90 [m]': 'p90 [m]',
+    'Max [m]': 'Max [m]',
+    'Glitch precision': 'Ausreißer-Präzision',
+    'Glitch recall': 'Ausreißer-Trefferquote',
+    'Rerun the analysis with each strategy and compare them over the points they all estimate':
+        'Die Analyse mit jeder Strategie wiederholen und sie über die Punkte vergleichen, die alle schätzen',
+    "Compare the paper's method with the alternatives over the same points.":
+        'Die Methode des Artikels mit den Alternativen über dieselben Punkte vergleichen.',
+    'Open an experiment with RF estimates first.': 'Öffnen Sie zuerst ein Experiment mit RF-Schätzungen.',
+    'Over the %1 of %2 paired points that every strategy estimates; glitches: RF error over %3 m (%4). Computed in %5 ms.':
+        'Über die %1 von %2 gepaarten Punkten, die jede Strategie schätzt; Ausreißer: RF-Fehler über %3 m (%4). Berechnet in %5 ms.',
+    'The experiment changed since this comparison: Compare again to update it.':
+        'Das Experiment hat sich seit diesem Vergleich geändert: erneut vergleichen, um ihn zu aktualisieren.',
+    'Paper: manual segments, oracle cleaning': 'Artikel: manuelle Segmente, Orakel-Bereinigung',
+    'Manual segments, NIS gating': 'Manuelle Segmente, NIS-Gating',
+    'IMM, no segments, oracle cleaning': 'IMM, ohne Segmente, Orakel-Bereinigung',
+    'Segments from the truth, oracle cleaning': 'Segmente aus der Wahrheit, Orakel-Bereinigung',
+    'Segments from the RF estimates, NIS gating': 'Segmente aus den RF-Schätzungen, NIS-Gating',
+    'Manual segments, RTS smoother': 'Manuelle Segmente, RTS-Glätter',
+    'Manual segments, q tuned against the truth': 'Manuelle Segmente, q gegen die Wahrheit abgestimmt',
+    'segments, q, r, glitches': 'Segmente, q, r, Ausreißer',
+    'segments, q, r': 'Segmente, q, r',
+    'r, glitches': 'r, Ausreißer',
+    'nothing': 'nichts',
 }
 
 # Simplified Chinese: the menus, actions and panel titles (the rest shows in English).

@@ -1,4 +1,4 @@
-<?xml version="1.0" encoding="utf-8"?>
+<?xml version='1.0' encoding='utf-8'?>
 <!DOCTYPE TS>
 <TS version="2.1" language="de">
 <context>
@@ -170,7 +170,7 @@
         <translation>F2, Doppelklick</translation>
     </message>
     <message>
-        <source>Edit a segment&apos;s cell</source>
+        <source>Edit a segment's cell</source>
         <translation>Eine Zelle des Segments bearbeiten</translation>
     </message>
     <message>
@@ -198,7 +198,7 @@
         <translation>Über Skytrace</translation>
     </message>
     <message>
-        <source>&lt;h3&gt;Skytrace %1&lt;/h3&gt;&lt;p&gt;A workbench for passive-RF UAV localization experiments: truth against RF estimates in a local metric frame, cleaning, a per-segment EKF and the figures and tables of a paper.&lt;/p&gt;&lt;p&gt;If it helps your research, cite U. Bhattacherjee et al., &lt;i&gt;Experimental Study of Outdoor UAV Localization and Tracking using Passive RF Sensing&lt;/i&gt;, and &quot;Skytrace: a workbench for passive-RF UAV localization experiments, version %1&quot;.&lt;/p&gt;</source>
+        <source>&lt;h3&gt;Skytrace %1&lt;/h3&gt;&lt;p&gt;A workbench for passive-RF UAV localization experiments: truth against RF estimates in a local metric frame, cleaning, a per-segment EKF and the figures and tables of a paper.&lt;/p&gt;&lt;p&gt;If it helps your research, cite U. Bhattacherjee et al., &lt;i&gt;Experimental Study of Outdoor UAV Localization and Tracking using Passive RF Sensing&lt;/i&gt;, and "Skytrace: a workbench for passive-RF UAV localization experiments, version %1".&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Skytrace %1&lt;/h3&gt;&lt;p&gt;Eine Werkbank für Experimente zur passiven RF-Ortung von UAVs: Referenz gegen RF-Schätzungen in einem lokalen metrischen System, Bereinigung, ein EKF je Segment und die Abbildungen und Tabellen einer Veröffentlichung.&lt;/p&gt;&lt;p&gt;Wenn es Ihrer Forschung hilft, zitieren Sie U. Bhattacherjee et al., &lt;i&gt;Experimental Study of Outdoor UAV Localization and Tracking using Passive RF Sensing&lt;/i&gt;, und „Skytrace: a workbench for passive-RF UAV localization experiments, version %1“.&lt;/p&gt;</translation>
     </message>
 </context>
@@ -408,6 +408,53 @@ Gültiger Bereich: %2 bis %3%4</translation>
     </message>
 </context>
 <context>
+    <name>Strategy</name>
+    <message>
+        <source>Paper: manual segments, oracle cleaning</source>
+        <translation>Artikel: manuelle Segmente, Orakel-Bereinigung</translation>
+    </message>
+    <message>
+        <source>segments, q, r, glitches</source>
+        <translation>Segmente, q, r, Ausreißer</translation>
+    </message>
+    <message>
+        <source>Manual segments, NIS gating</source>
+        <translation>Manuelle Segmente, NIS-Gating</translation>
+    </message>
+    <message>
+        <source>segments, q, r</source>
+        <translation>Segmente, q, r</translation>
+    </message>
+    <message>
+        <source>IMM, no segments, oracle cleaning</source>
+        <translation>IMM, ohne Segmente, Orakel-Bereinigung</translation>
+    </message>
+    <message>
+        <source>r, glitches</source>
+        <translation>r, Ausreißer</translation>
+    </message>
+    <message>
+        <source>Segments from the truth, oracle cleaning</source>
+        <translation>Segmente aus der Wahrheit, Orakel-Bereinigung</translation>
+    </message>
+    <message>
+        <source>Segments from the RF estimates, NIS gating</source>
+        <translation>Segmente aus den RF-Schätzungen, NIS-Gating</translation>
+    </message>
+    <message>
+        <source>nothing</source>
+        <translation>nichts</translation>
+    </message>
+    <message>
+        <source>Manual segments, RTS smoother</source>
+        <translation>Manuelle Segmente, RTS-Glätter</translation>
+    </message>
+    <message>
+        <source>Manual segments, q tuned against the truth</source>
+        <translation>Manuelle Segmente, q gegen die Wahrheit abgestimmt</translation>
+    </message>
+</context>
+<context>
     <name>skytrace::Actions</name>
     <message>
         <source>&amp;Import Data…</source>
@@ -518,17 +565,47 @@ Gültiger Bereich: %2 bis %3%4</translation>
     </message>
     <message numerus="yes">
         <source>%n segment(s), %1 of them excluded. EKF clean mean error: %2 m with this segmentation, %3 m with the current one.</source>
-        <translation>
-            <numerusform>%n Segment, davon %1 ausgeschlossen. Mittlerer EKF-Fehler (bereinigt): %2 m mit dieser Segmentierung, %3 m mit der aktuellen.</numerusform>
-            <numerusform>%n Segmente, davon %1 ausgeschlossen. Mittlerer EKF-Fehler (bereinigt): %2 m mit dieser Segmentierung, %3 m mit der aktuellen.</numerusform>
-        </translation>
+        <translation><numerusform>%n Segment, davon %1 ausgeschlossen. Mittlerer EKF-Fehler (bereinigt): %2 m mit dieser Segmentierung, %3 m mit der aktuellen.</numerusform><numerusform>%n Segmente, davon %1 ausgeschlossen. Mittlerer EKF-Fehler (bereinigt): %2 m mit dieser Segmentierung, %3 m mit der aktuellen.</numerusform></translation>
     </message>
     <message numerus="yes">
         <source>Segment automatically (%n segment(s))</source>
-        <translation>
-            <numerusform>Automatisch segmentieren (%n Segment)</numerusform>
-            <numerusform>Automatisch segmentieren (%n Segmente)</numerusform>
-        </translation>
+        <translation><numerusform>Automatisch segmentieren (%n Segment)</numerusform><numerusform>Automatisch segmentieren (%n Segmente)</numerusform></translation>
+    </message>
+    <message>
+        <source>Truth track (the UAV's GPS log)</source>
+        <translation>Wahrheit (das GPS-Protokoll des UAV)</translation>
+    </message>
+    <message>
+        <source>RF estimates only (no truth: the field case)</source>
+        <translation>Nur RF-Schätzungen (ohne Wahrheit: der Feldeinsatz)</translation>
+    </message>
+    <message>
+        <source>What the segmentation reads: the 10 Hz truth, or only the RF estimates through the IMM's mode probabilities</source>
+        <translation>Was die Segmentierung liest: die 10-Hz-Wahrheit oder nur die RF-Schätzungen über die Modus-Wahrscheinlichkeiten des IMM</translation>
+    </message>
+    <message>
+        <source>Another mode takes over only when its smoothed probability leads the current mode's by this much: larger values give fewer segments</source>
+        <translation>Ein anderer Modus übernimmt erst, wenn seine geglättete Wahrscheinlichkeit die des aktuellen um so viel übertrifft: größere Werte ergeben weniger Segmente</translation>
+    </message>
+    <message>
+        <source>Source</source>
+        <translation>Quelle</translation>
+    </message>
+    <message>
+        <source>Hysteresis</source>
+        <translation>Hysterese</translation>
+    </message>
+    <message>
+        <source>Smoothing</source>
+        <translation>Glättung</translation>
+    </message>
+    <message numerus="yes">
+        <source> %n estimate(s) screened out as glitches; R estimated at (%1 m)². Against the truth-based proposal: %2 % of its boundaries within 3 s, the same model %3 % of the time.</source>
+        <translation><numerusform> %n Schätzung als Ausreißer aussortiert; R geschätzt zu (%1 m)². Gegenüber dem Vorschlag aus der Wahrheit: %2 % seiner Grenzen innerhalb von 3 s, dasselbe Modell während %3 % der Zeit.</numerusform><numerusform> %n Schätzungen als Ausreißer aussortiert; R geschätzt zu (%1 m)². Gegenüber dem Vorschlag aus der Wahrheit: %2 % seiner Grenzen innerhalb von 3 s, dasselbe Modell während %3 % der Zeit.</numerusform></translation>
+    </message>
+    <message>
+        <source>Width of the moving average over the mode probabilities</source>
+        <translation>Breite des gleitenden Mittels über die Modus-Wahrscheinlichkeiten</translation>
     </message>
 </context>
 <context>
@@ -649,10 +726,7 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
     </message>
     <message numerus="yes">
         <source>Wrote %n file(s) to %1: %2</source>
-        <translation>
-            <numerusform>%n Datei nach %1 geschrieben: %2</numerusform>
-            <numerusform>%n Dateien nach %1 geschrieben: %2</numerusform>
-        </translation>
+        <translation><numerusform>%n Datei nach %1 geschrieben: %2</numerusform><numerusform>%n Dateien nach %1 geschrieben: %2</numerusform></translation>
     </message>
     <message>
         <source>Okabe–Ito (colour-blind safe)</source>
@@ -663,7 +737,7 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
         <translation>Wie im Paper (CT rot, CA grün, CV gelb)</translation>
     </message>
     <message>
-        <source>The colours of the segment bands and panels in the figures. The paper&apos;s red and green look alike to many readers with a colour-vision deficiency.</source>
+        <source>The colours of the segment bands and panels in the figures. The paper's red and green look alike to many readers with a colour-vision deficiency.</source>
         <translation>Die Farben der Segmentbänder und -felder in den Abbildungen. Rot und Grün des Papers sehen für viele Leser mit Farbsehschwäche gleich aus.</translation>
     </message>
     <message>
@@ -680,10 +754,7 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
     </message>
     <message numerus="yes">
         <source>and %n more</source>
-        <translation>
-            <numerusform>und %n weitere</numerusform>
-            <numerusform>und %n weitere</numerusform>
-        </translation>
+        <translation><numerusform>und %n weitere</numerusform><numerusform>und %n weitere</numerusform></translation>
     </message>
     <message>
         <source>Replace files?</source>
@@ -691,10 +762,7 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
     </message>
     <message numerus="yes">
         <source>%n file(s) in %1 would be replaced: %2.</source>
-        <translation>
-            <numerusform>%n Datei in %1 würde ersetzt: %2.</numerusform>
-            <numerusform>%n Dateien in %1 würden ersetzt: %2.</numerusform>
-        </translation>
+        <translation><numerusform>%n Datei in %1 würde ersetzt: %2.</numerusform><numerusform>%n Dateien in %1 würden ersetzt: %2.</numerusform></translation>
     </message>
     <message>
         <source>&amp;Replace</source>
@@ -744,17 +812,11 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
     </message>
     <message numerus="yes">
         <source>Exported %n file(s) to %1</source>
-        <translation>
-            <numerusform>%n Datei nach %1 exportiert</numerusform>
-            <numerusform>%n Dateien nach %1 exportiert</numerusform>
-        </translation>
+        <translation><numerusform>%n Datei nach %1 exportiert</numerusform><numerusform>%n Dateien nach %1 exportiert</numerusform></translation>
     </message>
     <message numerus="yes">
         <source>Export cancelled: %n file(s) written to %1</source>
-        <translation>
-            <numerusform>Export abgebrochen: %n Datei nach %1 geschrieben</numerusform>
-            <numerusform>Export abgebrochen: %n Dateien nach %1 geschrieben</numerusform>
-        </translation>
+        <translation><numerusform>Export abgebrochen: %n Datei nach %1 geschrieben</numerusform><numerusform>Export abgebrochen: %n Dateien nach %1 geschrieben</numerusform></translation>
     </message>
     <message>
         <source>Export failed: %1</source>
@@ -793,10 +855,7 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
     </message>
     <message numerus="yes">
         <source>%n point(s) over the threshold or gated</source>
-        <translation>
-            <numerusform>%n Punkt über der Schwelle oder verworfen</numerusform>
-            <numerusform>%n Punkte über der Schwelle oder verworfen</numerusform>
-        </translation>
+        <translation><numerusform>%n Punkt über der Schwelle oder verworfen</numerusform><numerusform>%n Punkte über der Schwelle oder verworfen</numerusform></translation>
     </message>
 </context>
 <context>
@@ -1121,6 +1180,10 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
         <source>Export failed</source>
         <translation>Export fehlgeschlagen</translation>
     </message>
+    <message>
+        <source>Strategies</source>
+        <translation>Strategien</translation>
+    </message>
 </context>
 <context>
     <name>skytrace::MessageBar</name>
@@ -1280,11 +1343,11 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
         <translation>Uhrenversatz %1 s ± %2 s (95-%-Bootstrap-Intervall %3 … %4 s), Median des Paarungsfehlers %5 m: übernommen</translation>
     </message>
     <message>
-        <source>Process-noise intensity along x (east) of the segment&apos;s model</source>
+        <source>Process-noise intensity along x (east) of the segment's model</source>
         <translation>Prozessrauschintensität entlang x (Ost) des Segmentmodells</translation>
     </message>
     <message>
-        <source>Process-noise intensity along y (north) of the segment&apos;s model</source>
+        <source>Process-noise intensity along y (north) of the segment's model</source>
         <translation>Prozessrauschintensität entlang y (Nord) des Segmentmodells</translation>
     </message>
     <message>
@@ -1312,7 +1375,7 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
         <translation>nach RF-Innovationen (ohne Wahrheit)</translation>
     </message>
     <message>
-        <source>What tuning minimises: the EKF clean run&apos;s mean error against the truth, or the negative log-likelihood of its innovations (docs/tuning.md)</source>
+        <source>What tuning minimises: the EKF clean run's mean error against the truth, or the negative log-likelihood of its innovations (docs/tuning.md)</source>
         <translation>Was die Abstimmung minimiert: den mittleren Fehler des bereinigten EKF-Laufs gegen die Wahrheit oder die negative Log-Likelihood seiner Innovationen (docs/tuning.md)</translation>
     </message>
     <message>
@@ -1361,10 +1424,7 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
     </message>
     <message numerus="yes">
         <source>Tuned %n segment(s): %1 summed over them %2 → %3 — Ctrl+Z to undo</source>
-        <translation>
-            <numerusform>%n Segment abgestimmt: %1 %2 → %3 — Strg+Z macht es rückgängig</numerusform>
-            <numerusform>%n Segmente abgestimmt: %1 summiert %2 → %3 — Strg+Z macht es rückgängig</numerusform>
-        </translation>
+        <translation><numerusform>%n Segment abgestimmt: %1 %2 → %3 — Strg+Z macht es rückgängig</numerusform><numerusform>%n Segmente abgestimmt: %1 summiert %2 → %3 — Strg+Z macht es rückgängig</numerusform></translation>
     </message>
 </context>
 <context>
@@ -1448,7 +1508,7 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
         <translation>Neu nummerieren</translation>
     </message>
     <message>
-        <source>Rename S… segments to S1, S2, … in time order (named ones such as &quot;take-off&quot; stay as they are)</source>
+        <source>Rename S… segments to S1, S2, … in time order (named ones such as "take-off" stay as they are)</source>
         <translation>S…-Segmente in zeitlicher Reihenfolge in S1, S2, … umbenennen (benannte wie „take-off“ bleiben)</translation>
     </message>
 </context>
@@ -1463,7 +1523,7 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
         <translation>Quadrat um den Flug</translation>
     </message>
     <message>
-        <source>The project&apos;s sensors</source>
+        <source>The project's sensors</source>
         <translation>Die Sensoren des Projekts</translation>
     </message>
     <message>
@@ -1571,17 +1631,11 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
     </message>
     <message numerus="yes">
         <source>RF and EKF over the same %n point(s)</source>
-        <translation>
-            <numerusform>RF und EKF über denselben %n Punkt</numerusform>
-            <numerusform>RF und EKF über dieselben %n Punkte</numerusform>
-        </translation>
+        <translation><numerusform>RF und EKF über denselben %n Punkt</numerusform><numerusform>RF und EKF über dieselben %n Punkte</numerusform></translation>
     </message>
     <message numerus="yes">
         <source>%n segment(s) diverged in this run</source>
-        <translation>
-            <numerusform>%n Segment ist in diesem Lauf divergiert</numerusform>
-            <numerusform>%n Segmente sind in diesem Lauf divergiert</numerusform>
-        </translation>
+        <translation><numerusform>%n Segment ist in diesem Lauf divergiert</numerusform><numerusform>%n Segmente sind in diesem Lauf divergiert</numerusform></translation>
     </message>
     <message>
         <source>Overall (clean)</source>
@@ -1600,7 +1654,7 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
         <translation>nur RF, alle gepaarten (bereinigt)</translation>
     </message>
     <message>
-        <source>The paper&apos;s RF-only figure: every paired point with error ≤ %1 m, inside segments or not; not comparable with an EKF row</source>
+        <source>The paper's RF-only figure: every paired point with error ≤ %1 m, inside segments or not; not comparable with an EKF row</source>
         <translation>Die reine RF-Zahl des Papers: jeder gepaarte Punkt mit Fehler ≤ %1 m, in Segmenten oder nicht; nicht mit einer EKF-Zeile vergleichbar</translation>
     </message>
     <message>
@@ -1608,7 +1662,7 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
         <translation>nur RF, alle gepaarten (roh)</translation>
     </message>
     <message>
-        <source>The paper&apos;s RF-only figure: every paired point, inside segments or not; not comparable with an EKF row</source>
+        <source>The paper's RF-only figure: every paired point, inside segments or not; not comparable with an EKF row</source>
         <translation>Die reine RF-Zahl des Papers: jeder gepaarte Punkt, in Segmenten oder nicht; nicht mit einer EKF-Zeile vergleichbar</translation>
     </message>
     <message>
@@ -1707,6 +1761,65 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
     </message>
 </context>
 <context>
+    <name>skytrace::StrategiesPanel</name>
+    <message>
+        <source>Compare</source>
+        <translation>Vergleichen</translation>
+    </message>
+    <message>
+        <source>Strategy</source>
+        <translation>Strategie</translation>
+    </message>
+    <message>
+        <source>Uses the truth for</source>
+        <translation>Nutzt die Wahrheit für</translation>
+    </message>
+    <message>
+        <source>Segments</source>
+        <translation>Segmente</translation>
+    </message>
+    <message>
+        <source>Mean [m]</source>
+        <translation>Mittel [m]</translation>
+    </message>
+    <message>
+        <source>p90 [m]</source>
+        <translation>p90 [m]</translation>
+    </message>
+    <message>
+        <source>Max [m]</source>
+        <translation>Max [m]</translation>
+    </message>
+    <message>
+        <source>Glitch precision</source>
+        <translation>Ausreißer-Präzision</translation>
+    </message>
+    <message>
+        <source>Glitch recall</source>
+        <translation>Ausreißer-Trefferquote</translation>
+    </message>
+    <message>
+        <source>Rerun the analysis with each strategy and compare them over the points they all estimate</source>
+        <translation>Die Analyse mit jeder Strategie wiederholen und sie über die Punkte vergleichen, die alle schätzen</translation>
+    </message>
+    <message>
+        <source>Compare the paper's method with the alternatives over the same points.</source>
+        <translation>Die Methode des Artikels mit den Alternativen über dieselben Punkte vergleichen.</translation>
+    </message>
+    <message>
+        <source>Open an experiment with RF estimates first.</source>
+        <translation>Öffnen Sie zuerst ein Experiment mit RF-Schätzungen.</translation>
+    </message>
+    <message>
+        <source>Over the %1 of %2 paired points that every strategy estimates; glitches: RF error over %3 m (%4). Computed in %5 ms.</source>
+        <translation>Über die %1 von %2 gepaarten Punkten, die jede Strategie schätzt; Ausreißer: RF-Fehler über %3 m (%4). Berechnet in %5 ms.</translation>
+    </message>
+    <message>
+        <source>The experiment changed since this comparison: Compare again to update it.</source>
+        <translation>Das Experiment hat sich seit diesem Vergleich geändert: erneut vergleichen, um ihn zu aktualisieren.</translation>
+    </message>
+</context>
+<context>
     <name>skytrace::TimelineView</name>
     <message>
         <source>Move end of %1</source>
@@ -1777,7 +1890,7 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
         <translation>Modell für den Bereich setzen</translation>
     </message>
     <message>
-        <source>Nothing to split: the span&apos;s ends are not inside segments, or too close to their boundaries</source>
+        <source>Nothing to split: the span's ends are not inside segments, or too close to their boundaries</source>
         <translation>Nichts zu teilen: die Enden des Bereichs liegen nicht in Segmenten oder zu nah an deren Grenzen</translation>
     </message>
     <message>
@@ -1786,10 +1899,7 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
     </message>
     <message numerus="yes">
         <source>Split at %1 s and %2 s (%n split(s)) — Ctrl+Z to undo</source>
-        <translation>
-            <numerusform>Geteilt bei %1 s und %2 s (%n Teilung) — Strg+Z macht es rückgängig</numerusform>
-            <numerusform>Geteilt bei %1 s und %2 s (%n Teilungen) — Strg+Z macht es rückgängig</numerusform>
-        </translation>
+        <translation><numerusform>Geteilt bei %1 s und %2 s (%n Teilung) — Strg+Z macht es rückgängig</numerusform><numerusform>Geteilt bei %1 s und %2 s (%n Teilungen) — Strg+Z macht es rückgängig</numerusform></translation>
     </message>
     <message>
         <source>Nothing to change: no segment in %1–%2 s, or all are %3 already</source>
@@ -1801,10 +1911,7 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
     </message>
     <message numerus="yes">
         <source>%n segment(s) in %1–%2 s set to %3 — Ctrl+Z to undo</source>
-        <translation>
-            <numerusform>%n Segment in %1–%2 s auf %3 gesetzt — Strg+Z macht es rückgängig</numerusform>
-            <numerusform>%n Segmente in %1–%2 s auf %3 gesetzt — Strg+Z macht es rückgängig</numerusform>
-        </translation>
+        <translation><numerusform>%n Segment in %1–%2 s auf %3 gesetzt — Strg+Z macht es rückgängig</numerusform><numerusform>%n Segmente in %1–%2 s auf %3 gesetzt — Strg+Z macht es rückgängig</numerusform></translation>
     </message>
     <message>
         <source>Span %1–%2 s: right-click inside it to zoom to it, split at both ends or set a model for it</source>

@@ -1,6 +1,7 @@
 #include "analysis/autosegmenter.h"
 
 #include "analysis/prepareddata.h"
+#include "analysis/rfsegmenter.h"
 
 #include "tracking/immmode.h"
 #include "tracking/modelregistry.h"
@@ -152,18 +153,26 @@ std::vector<std::size_t> pelt(const LineCosts &cost, std::size_t n, std::size_t 
     return cuts;
 }
 
-// The registry model with the best penalised predictive log-likelihood on the truth in [a, b).
+// The truth in [a, b) taken every labelStepS, labelled by its most likely model.
 SegmentModel bestModel(std::span<const double> t, std::span<const double> x, std::span<const double> y,
     std::size_t a, std::size_t b, const AutoSegmentSettings &settings)
 {
-    std::vector<std::size_t> picks { a };
+    std::vector<Measurement> picks { { t[a], { x[a], y[a] } } };
     for (std::size_t i = a + 1; i < b; ++i)
-        if (t[i] - t[picks.back()] >= settings.labelStepS - 1e-9)
-            picks.push_back(i);
-    const MeasurementNoise r { settings.truthSigmaM * settings.truthSigmaM,
-        settings.truthSigmaM * settings.truthSigmaM };
+        if (t[i] - picks.back().t >= settings.labelStepS - 1e-9)
+            picks.push_back({ t[i], { x[i], y[i] } });
+    const double r = settings.truthSigmaM * settings.truthSigmaM;
+    return mostLikelyModel(picks, { r, r });
+}
+
+} // namespace
+
+SegmentModel mostLikelyModel(std::span<const Measurement> z, const MeasurementNoise &r)
+{
     constexpr int kBurnIn = 3; // the first innovations measure the prior, not the model
     SegmentModel winner = MotionModel::CV;
+    if (z.empty())
+        return winner;
     double winnerScore = -std::numeric_limits<double>::infinity();
     for (const ModelInfo &m : motionModels()) {
         if (!m.inImm)
@@ -176,17 +185,16 @@ SegmentModel bestModel(std::span<const double> t, std::span<const double> x, std
             for (double third : thirds) {
                 const ProcessNoise pn { q, q, third };
                 auto mode = m.makeImmMode(pn, NoiseConvention::Continuous, r, FilterInit {});
-                mode->initialize({ x[picks[0]], y[picks[0]] });
+                mode->initialize(z[0].z);
                 double ll = 0.0;
-                for (std::size_t k = 1; k < picks.size(); ++k) {
-                    const double step
-                        = mode->step(t[picks[k]] - t[picks[k - 1]], { x[picks[k]], y[picks[k]] });
+                for (std::size_t k = 1; k < z.size(); ++k) {
+                    const double step = mode->step(z[k].t - z[k - 1].t, z[k].z);
                     if (int(k) > kBurnIn)
                         ll += step;
                 }
                 bestLogLikelihood = std::max(bestLogLikelihood, ll);
             }
-        const double n = std::max(1.0, double(picks.size()) - kBurnIn);
+        const double n = std::max(1.0, double(z.size()) - kBurnIn);
         const double score = bestLogLikelihood - 0.5 * m.stateSize() * std::log(n);
         if (score > winnerScore) {
             winnerScore = score;
@@ -195,8 +203,6 @@ SegmentModel bestModel(std::span<const double> t, std::span<const double> x, std
     }
     return winner;
 }
-
-} // namespace
 
 std::vector<Segment> autoSegment(std::span<const double> t, std::span<const double> x,
     std::span<const double> y, const AutoSegmentSettings &settings)
@@ -262,15 +268,7 @@ std::vector<Segment> autoSegment(std::span<const double> t, std::span<const doub
         = std::max<std::size_t>(1, std::size_t(std::lround(settings.smoothingS / medianStep)));
     const std::size_t minLength
         = std::max<std::size_t>(2, std::size_t(std::lround(settings.minDurationS / medianStep)));
-    int named = 0, hovers = 0, gaps = 0;
-    const auto add = [&](double start, double end, SegmentModel model, const QString &name) {
-        Segment s;
-        s.startS = start;
-        s.endS = end;
-        s.model = model;
-        s.name = name;
-        out.push_back(s);
-    };
+    AutoSegmentList list;
     for (std::size_t bi = 0; bi < blocks.size(); ++bi) {
         const Block &block = blocks[bi];
         const std::size_t m = block.end - block.begin;
@@ -298,24 +296,66 @@ std::vector<Segment> autoSegment(std::span<const double> t, std::span<const doub
             for (std::size_t i = a; i < b; ++i)
                 meanSpeed += features[0][i] / double(b - a);
             const bool hover = b - a < 2 || meanSpeed < settings.hoverSpeedMps;
-            if (hover && c > 0 && out.back().model == SegmentModel::Excluded
-                && out.back().name.startsWith(QLatin1String("hover")))
-                out.back().endS = end; // one hover, however the features wiggled inside it
-            else if (hover)
-                add(start, end, SegmentModel::Excluded, QStringLiteral("hover %1").arg(++hovers));
+            // One hover, however the features wiggled inside it; moving neighbours stay apart (PELT
+            // cut them for a reason).
+            if (hover)
+                list.hover(start, end, c > 0);
             else
-                add(start, end, bestModel(t, x, y, a, b, settings), QStringLiteral("S%1").arg(++named));
+                list.moving(start, end, bestModel(t, x, y, a, b, settings), false);
         }
         if (bi + 1 < blocks.size())
-            add(t[block.end - 1] + kSegmentGapMs, t[blocks[bi + 1].begin] - kSegmentGapMs,
-                SegmentModel::Excluded, QStringLiteral("gap %1").arg(++gaps));
+            list.gap(t[block.end - 1] + kSegmentGapMs, t[blocks[bi + 1].begin] - kSegmentGapMs);
     }
-    return out;
+    return list.take();
+}
+
+bool AutoSegmentList::continues(SegmentModel model, bool hover, bool joinable) const
+{
+    if (!joinable || m_segments.empty())
+        return false;
+    const Segment &previous = m_segments.back();
+    return previous.model == model
+        && (!hover || previous.name.startsWith(QLatin1String("hover"))); // never a hover into a gap
+}
+
+void AutoSegmentList::add(double startS, double endS, SegmentModel model, const QString &name)
+{
+    Segment s;
+    s.startS = startS;
+    s.endS = endS;
+    s.model = model;
+    s.name = name;
+    m_segments.push_back(s);
+}
+
+void AutoSegmentList::moving(double startS, double endS, SegmentModel model, bool joinable)
+{
+    if (continues(model, false, joinable))
+        m_segments.back().endS = endS;
+    else
+        add(startS, endS, model, QStringLiteral("S%1").arg(++m_named));
+}
+
+void AutoSegmentList::hover(double startS, double endS, bool joinable)
+{
+    if (continues(SegmentModel::Excluded, true, joinable))
+        m_segments.back().endS = endS;
+    else
+        add(startS, endS, SegmentModel::Excluded, QStringLiteral("hover %1").arg(++m_hovers));
+}
+
+void AutoSegmentList::gap(double startS, double endS)
+{
+    add(startS, endS, SegmentModel::Excluded, QStringLiteral("gap %1").arg(++m_gaps));
 }
 
 void applyAutoSegmentation(Project &project, const PreparedData &data)
 {
-    if (project.segmentation.automatic)
+    if (!project.segmentation.automatic)
+        return;
+    if (project.segmentation.source == SegmentationSource::Rf)
+        project.segments = autoSegmentFromRf(rfMeasurements(data), project.segmentation.rf).segments;
+    else
         project.segments = autoSegment(data.truthT, data.truthX, data.truthY, project.segmentation.settings);
 }
 

@@ -76,6 +76,8 @@ QString modelColour(SegmentModel m)
     return QStringLiteral("%1").arg(info ? info->colour : 0xFFFFFFu, 6, 16, QLatin1Char('0')).toUpper();
 }
 
+} // namespace
+
 // Segment names in a Markdown table cell: no line breaks, and the characters that would start
 // emphasis, code, links, HTML or end the cell are backslash-escaped.
 QString markdownEscape(const QString &text)
@@ -93,8 +95,6 @@ QString markdownEscape(const QString &text)
     }
     return out;
 }
-
-} // namespace
 
 QString latexEscape(const QString &text)
 {

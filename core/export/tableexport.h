@@ -15,6 +15,8 @@
 namespace skytrace {
 
 QString latexEscape(const QString &text);
+// Text in a Markdown table cell: one line, emphasis, code, links, HTML and cell ends escaped.
+QString markdownEscape(const QString &text);
 
 QByteArray segmentsCsv(const AnalysisResult &result);
 QByteArray overallCsv(const AnalysisResult &result);

@@ -534,16 +534,31 @@ Expected<Project> parseProject(const QByteArray &json, const QString &path)
     else if (segMode != QLatin1String("manual"))
         r.fail(QStringLiteral("\"segmentation.mode\" must be \"manual\" or \"auto\", got \"%1\"")
                    .arg(excerpt(segMode)));
+    const QString segSource = r.string(
+        segmentation, QStringLiteral("source"), QStringLiteral("segmentation"), QStringLiteral("truth"));
+    if (segSource == QLatin1String("rf"))
+        p.segmentation.source = SegmentationSource::Rf;
+    else if (segSource != QLatin1String("truth"))
+        r.fail(QStringLiteral("\"segmentation.source\" must be \"truth\" or \"rf\", got \"%1\"")
+                   .arg(excerpt(segSource)));
     AutoSegmentSettings &autoSeg = p.segmentation.settings;
+    RfSegmentSettings &rfSeg = p.segmentation.rf;
     autoSeg.penalty = r.bounded(segmentation, QStringLiteral("penalty"), QStringLiteral("segmentation"),
         autoSeg.penalty, 1e-3, 1e3, QStringLiteral("a number from 0.001 to 1000"));
-    autoSeg.minDurationS
-        = r.bounded(segmentation, QStringLiteral("min_duration_s"), QStringLiteral("segmentation"),
-            autoSeg.minDurationS, 0.5, 3600.0, QStringLiteral("a number of seconds from 0.5 to 3600"));
+    // min_duration_s belongs to the source in use (their defaults differ: 3 s at 10 Hz, 10 s at 1 Hz).
+    double &minDuration
+        = p.segmentation.source == SegmentationSource::Rf ? rfSeg.minDurationS : autoSeg.minDurationS;
+    minDuration = r.bounded(segmentation, QStringLiteral("min_duration_s"), QStringLiteral("segmentation"),
+        minDuration, 0.5, 3600.0, QStringLiteral("a number of seconds from 0.5 to 3600"));
+    rfSeg.hysteresis = r.bounded(segmentation, QStringLiteral("hysteresis"), QStringLiteral("segmentation"),
+        rfSeg.hysteresis, 0.0, 1.0, QStringLiteral("a probability from 0 to 1"));
+    rfSeg.smoothingS = r.bounded(segmentation, QStringLiteral("smoothing_s"), QStringLiteral("segmentation"),
+        rfSeg.smoothingS, 0.0, 600.0, QStringLiteral("a number of seconds from 0 to 600"));
     if (p.segmentation.automatic && !p.segments.empty())
         r.fail(QStringLiteral("\"segmentation.mode\" is \"auto\": \"segments\" must be empty (they are "
-                              "computed from the truth)"));
-    p.segmentationExtra = withoutKeys(segmentation, { "mode", "penalty", "min_duration_s" });
+                              "computed from the data)"));
+    p.segmentationExtra = withoutKeys(
+        segmentation, { "mode", "source", "penalty", "min_duration_s", "hysteresis", "smoothing_s" });
     if (root.contains(QStringLiteral("tuning"))) {
         const QJsonObject tuning = r.object(root, QStringLiteral("tuning"), QString());
         TuningOptions t;
@@ -730,8 +745,15 @@ QByteArray serializeProject(const Project &p, const QString &path)
         QJsonObject segmentation = p.segmentationExtra;
         segmentation.insert(QStringLiteral("mode"),
             p.segmentation.automatic ? QStringLiteral("auto") : QStringLiteral("manual"));
-        segmentation.insert(QStringLiteral("penalty"), p.segmentation.settings.penalty);
-        segmentation.insert(QStringLiteral("min_duration_s"), p.segmentation.settings.minDurationS);
+        if (p.segmentation.source == SegmentationSource::Rf) {
+            segmentation.insert(QStringLiteral("source"), QStringLiteral("rf"));
+            segmentation.insert(QStringLiteral("min_duration_s"), p.segmentation.rf.minDurationS);
+            segmentation.insert(QStringLiteral("hysteresis"), p.segmentation.rf.hysteresis);
+            segmentation.insert(QStringLiteral("smoothing_s"), p.segmentation.rf.smoothingS);
+        } else {
+            segmentation.insert(QStringLiteral("penalty"), p.segmentation.settings.penalty);
+            segmentation.insert(QStringLiteral("min_duration_s"), p.segmentation.settings.minDurationS);
+        }
         root.insert(QStringLiteral("segmentation"), segmentation);
     }
     if (p.tuning) {

@@ -1,8 +1,9 @@
 #pragma once
 
 // "segmentation" in the project file: how the segments come about. Manual (the default) is the
-// "segments" array as written; auto runs the truth-based segmenter (analysis/autosegmenter.h) with
-// these settings when the experiment is analysed and uses its segments as if they had been written.
+// "segments" array as written; auto runs the truth-based segmenter (analysis/autosegmenter.h) or,
+// with "source": "rf", the one that reads the RF estimates only (analysis/rfsegmenter.h), with these
+// settings when the experiment is analysed and uses its segments as if they had been written.
 
 namespace skytrace {
 
@@ -18,10 +19,38 @@ struct AutoSegmentSettings
     friend bool operator==(const AutoSegmentSettings &, const AutoSegmentSettings &) = default;
 };
 
+// What the automatic segmentation reads: the UAV's own GPS log (the paper's situation) or the RF
+// estimates alone (the field case, analysis/rfsegmenter.h).
+enum class SegmentationSource
+{
+    Truth,
+    Rf,
+};
+
+// The segmentation from the RF estimates (docs/autosegmentation.md §6): an outlier screen, then the
+// IMM's mode probabilities, smoothed and followed with hysteresis.
+struct RfSegmentSettings
+{
+    double smoothingS = 4.0; // centred moving average of the mode probabilities
+    double hysteresis = 0.1; // another mode must lead the current one by this much to take over
+    double minDurationS = 5.0; // shorter runs are merged into a neighbour
+    double hoverSpeedMps = 1.5; // slower than this is a hover (excluded)
+    double speedWindowS = 8.0; // the speed is the slope of line fits over this window
+    double maxGapS = 5.0; // a longer step between kept estimates is a gap (excluded)
+    double outlierK
+        = 5.0; // an estimate farther than this × the robust spread from its neighbours is a glitch
+    double outlierFloorM = 15.0; // ... and farther than this (m)
+    int outlierHalfWindow = 3; // neighbours on each side the screen compares with
+    double pStay = 0.95; // the IMM's Markov diagonal
+    friend bool operator==(const RfSegmentSettings &, const RfSegmentSettings &) = default;
+};
+
 struct SegmentationSettings
 {
     bool automatic = false; // "mode": "auto" (else "manual")
+    SegmentationSource source = SegmentationSource::Truth; // "source": "truth" | "rf"
     AutoSegmentSettings settings;
+    RfSegmentSettings rf;
     friend bool operator==(const SegmentationSettings &, const SegmentationSettings &) = default;
 };
 

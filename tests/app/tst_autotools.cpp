@@ -2,18 +2,24 @@
 // "Estimate" next to the time offset applies the clock-offset estimate as one undo step with a
 // status-bar message, and Ctrl+Z takes it back; Segments ▸ Segment Automatically… proposes segments
 // live from its penalty and minimum duration, and accepting installs them as ONE undo step that
-// Ctrl+Z undoes.
+// Ctrl+Z undoes; its second source (the RF estimates alone) proposes what autoSegmentFromRf does and
+// compares it with the truth-based proposal; the Strategies panel compares the strategies over the
+// same points on request and says when an edit has made its table old.
 
 #include "actions.h"
 #include "analysis/autosegmenter.h"
+#include "analysis/rfsegmenter.h"
+#include "analysis/strategies.h"
 #include "dialogs/autosegmentdialog.h"
 #include "document/commandids.h"
 #include "document/document.h"
 #include "mainwindow.h"
 #include "panels/parameterspanel.h"
+#include "panels/strategiespanel.h"
 
 #include "workbenchhelpers.h"
 #include <QAction>
+#include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QLabel>
 #include <QMenuBar>
@@ -116,6 +122,66 @@ private slots:
         QCOMPARE(m_document->project().segments, before);
         m_window->actions()->redo->trigger();
         QCOMPARE(m_document->project().segments, proposal);
+    }
+
+    void rfSourceProposesFromTheEstimatesAlone()
+    {
+        AutoSegmentDialog dialog(m_document, m_window.get());
+        QVERIFY(!dialog.hysteresisSpinBox()->isVisibleTo(&dialog));
+        dialog.sourceComboBox()->setCurrentIndex(1);
+        QVERIFY(dialog.hysteresisSpinBox()->isVisibleTo(&dialog));
+        QVERIFY(!dialog.penaltySpinBox()->isVisibleTo(&dialog));
+        QCOMPARE(dialog.minDurationSpinBox()->value(), RfSegmentSettings {}.minDurationS);
+        const auto run = m_document->run();
+        const RfSegmentation expected = autoSegmentFromRf(rfMeasurements(*run->data));
+        QCOMPARE(dialog.proposal(), expected.segments);
+        QVERIFY(!dialog.proposal().empty());
+        const QString summary = dialog.findChild<QLabel *>(QStringLiteral("summary"))->text();
+        QVERIFY2(summary.contains(QStringLiteral("truth-based proposal")), qPrintable(summary));
+        // Live: a larger hysteresis never proposes more segments, and the minimum duration is the
+        // RF source's own (the truth's comes back when switching back).
+        const int rows = dialog.table()->rowCount();
+        dialog.hysteresisSpinBox()->setValue(0.9);
+        QVERIFY(dialog.table()->rowCount() <= rows);
+        dialog.minDurationSpinBox()->setValue(30.0);
+        // Shorter only where the estimates stop (a block between two gaps is what it is).
+        const std::vector<Segment> &p = dialog.proposal();
+        const auto isGap
+            = [&](std::size_t i) { return i < p.size() && p[i].name.startsWith(QStringLiteral("gap")); };
+        for (std::size_t i = 0; i < p.size(); ++i)
+            QVERIFY2(p[i].endS - p[i].startS >= 29.0 || isGap(i) || isGap(i + 1) || (i > 0 && isGap(i - 1)),
+                qPrintable(p[i].name));
+        dialog.sourceComboBox()->setCurrentIndex(0);
+        QCOMPARE(dialog.minDurationSpinBox()->value(), AutoSegmentSettings {}.minDurationS);
+        dialog.sourceComboBox()->setCurrentIndex(1);
+        QCOMPARE(dialog.minDurationSpinBox()->value(), 30.0);
+        QVERIFY(dialog.apply());
+        QCOMPARE(m_document->undoStack()->count(), 1);
+        QCOMPARE(m_document->project().segments, dialog.proposal());
+    }
+
+    void strategiesPanelComparesOnRequest()
+    {
+        StrategiesPanel *panel = m_window->strategiesPanel();
+        QVERIFY(panel);
+        QCOMPARE(panel->table()->rowCount(), 0);
+        QTest::mouseClick(panel->compareButton(), Qt::LeftButton);
+        QCOMPARE(panel->table()->rowCount(), int(strategies().size()));
+        const auto run = m_document->run();
+        const StrategyComparison c = compareStrategies(*run->data, run->project);
+        for (int r = 0; r < panel->table()->rowCount(); ++r) {
+            QCOMPARE(panel->table()->item(r, 0)->text(), strategyLabel(c.rows[std::size_t(r)].strategy));
+            QCOMPARE(panel->table()->item(r, 3)->text(),
+                QString::number(c.rows[std::size_t(r)].stats.mean, 'f', 2));
+        }
+        QVERIFY(panel->summary()->text().contains(QString::number(c.common)));
+        // An edit: the table stays but says that it is old.
+        ParametersPanel *parameters = m_window->parametersPanel();
+        parameters->offsetSpinBox()->setValue(0.2);
+        QVERIFY2(
+            panel->summary()->text().startsWith(QStringLiteral("⚠")), qPrintable(panel->summary()->text()));
+        QTest::mouseClick(panel->compareButton(), Qt::LeftButton);
+        QVERIFY(!panel->summary()->text().startsWith(QStringLiteral("⚠")));
     }
 
 private:

@@ -4,6 +4,8 @@
 #include "outputstage.h"
 #ifdef SKYTRACE_WITH_GUI
 #include "analysis/analysisrun.h"
+#include "analysis/strategies.h"
+#include "export/strategytables.h"
 #include "figures/figureexporter.h"
 #endif
 
@@ -552,6 +554,31 @@ private slots:
             QJsonDocument(plainReport).toJson());
     }
 
+    // --strategies writes the three strategy tables of the demo, as compareStrategies computes them
+    // in this process; without it they are not written.
+    void strategiesInTheBinary()
+    {
+        QTemporaryDir dir;
+        const QStringList args { QStringLiteral("--headless"), QStringLiteral("--demo"),
+            QStringLiteral("--formats"), QStringLiteral("png"), QStringLiteral("--dpi"), QStringLiteral("50"),
+            QStringLiteral("--out") };
+        const Run plain = runSkytrace(args + QStringList { dir.filePath(QStringLiteral("plain")) });
+        QVERIFY2(plain.exitCode == 0, qPrintable(plain.err));
+        QVERIFY(!QFileInfo::exists(dir.filePath(QStringLiteral("plain/strategies.csv"))));
+        const Run r = runSkytrace(
+            args + QStringList { dir.filePath(QStringLiteral("s")), QStringLiteral("--strategies") });
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        for (const char *name : { "strategies.csv", "strategies.md", "strategies.tex" })
+            QVERIFY2(QFileInfo(dir.filePath(QStringLiteral("s/") + QLatin1String(name))).size() > 100, name);
+        auto project = loadProject(QStringLiteral(SKYTRACE_SOURCE_DIR "/resources/demo/demo.skytrace.json"));
+        QVERIFY(project);
+        auto run = runAnalysis(*project);
+        QVERIFY(run);
+        QFile csv(dir.filePath(QStringLiteral("s/strategies.csv")));
+        QVERIFY(csv.open(QIODevice::ReadOnly));
+        QCOMPARE(csv.readAll(), strategiesCsv(compareStrategies(*run->data, run->project)));
+    }
+
     // The output stage drops an earlier run's outputs by name: every name the exporters write is one
     // of them, and the user's own files are not.
     void outputNamesAreKnown()
@@ -559,7 +586,8 @@ private slots:
         for (const QString &name : { QStringLiteral("report.json"), QStringLiteral("points.csv"),
                  QStringLiteral("segments.csv"), QStringLiteral("overall.csv"), QStringLiteral("segments.md"),
                  QStringLiteral("segments.tex"), QStringLiteral("tracks.gpx"), QStringLiteral("tracks.kml"),
-                 QStringLiteral("tracks.geojson") })
+                 QStringLiteral("tracks.geojson"), QStringLiteral("strategies.csv"),
+                 QStringLiteral("strategies.md"), QStringLiteral("strategies.tex") })
             QVERIFY2(OutputStage::isRunOutputName(name), qPrintable(name));
 #ifdef SKYTRACE_WITH_GUI
         for (const FigureKind kind : allFigureKinds())

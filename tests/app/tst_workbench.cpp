@@ -634,8 +634,9 @@ private slots:
                           .arg(m_window->minimumSizeHint().width())
                           .arg(m_window->minimumSizeHint().height())));
             QList<QDockWidget *> docks;
+            // Docks behind another one's tab are moved outside the window by Qt: only the shown ones.
             for (QDockWidget *dock : m_window->findChildren<QDockWidget *>())
-                if (dock->isVisible() && !dock->isFloating())
+                if (dock->isVisible() && !dock->isFloating() && m_window->rect().intersects(dock->geometry()))
                     docks << dock;
             QVERIFY(docks.size() >= 4);
             const QRect central = m_window->centralWidget()->geometry();

@@ -1,18 +1,21 @@
 #include "dialogs/autosegmentdialog.h"
 
 #include "analysis/autosegmenter.h"
+#include "analysis/rfsegmenter.h"
 #include "document/document.h"
 #include "document/replacesegmentscommand.h"
 #include "plots/plotdecimation.h"
 #include "plots/qcpinclude.h"
 #include "plots/speedplot.h"
 
+#include <QComboBox>
 #include <QDialogButtonBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QHeaderView>
 #include <QLabel>
 #include <QPushButton>
+#include <QSignalBlocker>
 #include <QTableWidget>
 #include <QUndoStack>
 #include <QVBoxLayout>
@@ -24,7 +27,13 @@ namespace skytrace {
 AutoSegmentDialog::AutoSegmentDialog(Document *document, QWidget *parent)
     : QDialog(parent)
     , m_document(document)
+    , m_source(new QComboBox(this))
     , m_penalty(new QDoubleSpinBox(this))
+    , m_hysteresis(new QDoubleSpinBox(this))
+    , m_smoothing(new QDoubleSpinBox(this))
+    , m_form(new QFormLayout)
+    , m_truthMinDurationS(document->project().segmentation.settings.minDurationS)
+    , m_rfMinDurationS(document->project().segmentation.rf.minDurationS)
     , m_minDuration(new QDoubleSpinBox(this))
     , m_table(new QTableWidget(this))
     , m_summary(new QLabel(this))
@@ -32,6 +41,29 @@ AutoSegmentDialog::AutoSegmentDialog(Document *document, QWidget *parent)
 {
     setWindowTitle(tr("Segment Automatically"));
     const AutoSegmentSettings defaults = document->project().segmentation.settings;
+    const RfSegmentSettings rfDefaults = document->project().segmentation.rf;
+    m_source->setObjectName(QStringLiteral("source"));
+    m_source->addItem(tr("Truth track (the UAV's GPS log)"));
+    m_source->addItem(tr("RF estimates only (no truth: the field case)"));
+    m_source->setToolTip(
+        tr("What the segmentation reads: the 10 Hz truth, or only the RF estimates through the "
+           "IMM's mode probabilities"));
+    if (document->project().segmentation.source == SegmentationSource::Rf)
+        m_source->setCurrentIndex(1);
+    m_hysteresis->setObjectName(QStringLiteral("hysteresis"));
+    m_hysteresis->setRange(0.0, 1.0);
+    m_hysteresis->setDecimals(2);
+    m_hysteresis->setSingleStep(0.05);
+    m_hysteresis->setValue(rfDefaults.hysteresis);
+    m_hysteresis->setToolTip(
+        tr("Another mode takes over only when its smoothed probability leads the current "
+           "mode's by this much: larger values give fewer segments"));
+    m_smoothing->setObjectName(QStringLiteral("smoothing"));
+    m_smoothing->setRange(0.0, 120.0);
+    m_smoothing->setDecimals(1);
+    m_smoothing->setSuffix(QStringLiteral(" s"));
+    m_smoothing->setValue(rfDefaults.smoothingS);
+    m_smoothing->setToolTip(tr("Width of the moving average over the mode probabilities"));
     m_penalty->setObjectName(QStringLiteral("penalty"));
     m_penalty->setRange(0.05, 100.0);
     m_penalty->setDecimals(2);
@@ -43,7 +75,7 @@ AutoSegmentDialog::AutoSegmentDialog(Document *document, QWidget *parent)
     m_minDuration->setRange(0.5, 600.0);
     m_minDuration->setDecimals(1);
     m_minDuration->setSuffix(QStringLiteral(" s"));
-    m_minDuration->setValue(defaults.minDurationS);
+    m_minDuration->setValue(fromRf() ? m_rfMinDurationS : m_truthMinDurationS);
     m_minDuration->setToolTip(tr("No proposed segment is shorter (gaps in the truth excepted)"));
 
     m_table->setObjectName(QStringLiteral("proposal"));
@@ -58,15 +90,17 @@ AutoSegmentDialog::AutoSegmentDialog(Document *document, QWidget *parent)
     m_preview->setObjectName(QStringLiteral("preview"));
     m_preview->setMinimumHeight(180);
 
-    auto *form = new QFormLayout;
-    form->addRow(tr("Penalty"), m_penalty);
-    form->addRow(tr("Minimum duration"), m_minDuration);
+    m_form->addRow(tr("Source"), m_source);
+    m_form->addRow(tr("Penalty"), m_penalty);
+    m_form->addRow(tr("Hysteresis"), m_hysteresis);
+    m_form->addRow(tr("Smoothing"), m_smoothing);
+    m_form->addRow(tr("Minimum duration"), m_minDuration);
     auto *buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
     buttons->button(QDialogButtonBox::Ok)->setText(tr("Apply Segmentation"));
     connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
     connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
     auto *layout = new QVBoxLayout(this);
-    layout->addLayout(form);
+    layout->addLayout(m_form);
     layout->addWidget(m_preview, 1);
     layout->addWidget(m_table, 1);
     layout->addWidget(m_summary);
@@ -74,7 +108,30 @@ AutoSegmentDialog::AutoSegmentDialog(Document *document, QWidget *parent)
     resize(760, 640);
 
     connect(m_penalty, &QDoubleSpinBox::valueChanged, this, &AutoSegmentDialog::propose);
-    connect(m_minDuration, &QDoubleSpinBox::valueChanged, this, &AutoSegmentDialog::propose);
+    connect(m_hysteresis, &QDoubleSpinBox::valueChanged, this, &AutoSegmentDialog::propose);
+    connect(m_smoothing, &QDoubleSpinBox::valueChanged, this, &AutoSegmentDialog::propose);
+    connect(m_minDuration, &QDoubleSpinBox::valueChanged, this, [this](double v) {
+        (fromRf() ? m_rfMinDurationS : m_truthMinDurationS) = v;
+        propose();
+    });
+    connect(m_source, &QComboBox::currentIndexChanged, this, &AutoSegmentDialog::sourceChanged);
+    sourceChanged();
+}
+
+bool AutoSegmentDialog::fromRf() const { return m_source->currentIndex() == 1; }
+
+// Each source keeps its own minimum duration (3 s suits the 10 Hz truth, 5 s the 1 Hz estimates)
+// and shows only its own controls.
+void AutoSegmentDialog::sourceChanged()
+{
+    const bool rf = fromRf();
+    m_form->setRowVisible(m_penalty, !rf);
+    m_form->setRowVisible(m_hysteresis, rf);
+    m_form->setRowVisible(m_smoothing, rf);
+    {
+        const QSignalBlocker blocker(m_minDuration);
+        m_minDuration->setValue(rf ? m_rfMinDurationS : m_truthMinDurationS);
+    }
     propose();
 }
 
@@ -89,8 +146,32 @@ void AutoSegmentDialog::propose()
     }
     AutoSegmentSettings settings = m_document->project().segmentation.settings;
     settings.penalty = m_penalty->value();
-    settings.minDurationS = m_minDuration->value();
-    m_proposal = autoSegment(current->data->truthT, current->data->truthX, current->data->truthY, settings);
+    settings.minDurationS = m_truthMinDurationS;
+    const auto fromTruth = [&] {
+        return autoSegment(current->data->truthT, current->data->truthX, current->data->truthY, settings);
+    };
+    QString agreement;
+    if (fromRf()) {
+        RfSegmentSettings rf = m_document->project().segmentation.rf;
+        rf.hysteresis = m_hysteresis->value();
+        rf.smoothingS = m_smoothing->value();
+        rf.minDurationS = m_rfMinDurationS;
+        const RfSegmentation found = autoSegmentFromRf(rfMeasurements(*current->data), rf);
+        m_proposal = found.segments;
+        int outliers = 0;
+        for (char o : found.outlier)
+            outliers += o;
+        const SegmentationAgreement a = compareSegmentations(fromTruth(), m_proposal, 3.0);
+        agreement
+            = tr(" %n estimate(s) screened out as glitches; R estimated at (%1 m)². Against the "
+                 "truth-based proposal: %2 % of its boundaries within 3 s, the same model %3 % of the time.",
+                nullptr, outliers)
+                  .arg(std::sqrt(0.5 * (found.r.rx + found.r.ry)), 0, 'f', 1)
+                  .arg(100.0 * a.boundaryRecall, 0, 'f', 0)
+                  .arg(100.0 * a.labelAgreement, 0, 'f', 0);
+    } else {
+        m_proposal = fromTruth();
+    }
 
     m_table->setRowCount(int(m_proposal.size()));
     int excluded = 0;
@@ -120,10 +201,11 @@ void AutoSegmentDialog::propose()
     };
     m_summary->setText(tr("%n segment(s), %1 of them excluded. EKF clean mean error: %2 m with this "
                           "segmentation, %3 m with the current one.",
-        nullptr, int(m_proposal.size()))
+                           nullptr, int(m_proposal.size()))
                            .arg(excluded)
                            .arg(mean(preview.result.run(Estimator::EkfClean).stats),
-                               mean(current->result.run(Estimator::EkfClean).stats)));
+                               mean(current->result.run(Estimator::EkfClean).stats))
+        + agreement);
 }
 
 bool AutoSegmentDialog::apply()
