@@ -476,6 +476,11 @@ DE = {
     'segments, q, r': 'Segmente, q, r',
     'r, glitches': 'r, Ausreißer',
     'nothing': 'nichts',
+    'Adaptive R (innovations)': 'Adaptives R (Innovationen)',
+    "Every segment filter re-estimates R from its last innovations (windowed covariance matching, docs/adaptive-r.md), starting from the segment's r":
+        'Jeder Segmentfilter schätzt R aus seinen letzten Innovationen neu (gefensterte Kovarianzanpassung, docs/adaptive-r.md), ausgehend vom r des Segments',
+    'Enable adaptive R': 'Adaptives R einschalten',
+    'Disable adaptive R': 'Adaptives R ausschalten',
 }
 
 # Simplified Chinese: the menus, actions and panel titles (the rest shows in English).

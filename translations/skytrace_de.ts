@@ -1426,6 +1426,22 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
         <source>Tuned %n segment(s): %1 summed over them %2 → %3 — Ctrl+Z to undo</source>
         <translation><numerusform>%n Segment abgestimmt: %1 %2 → %3 — Strg+Z macht es rückgängig</numerusform><numerusform>%n Segmente abgestimmt: %1 summiert %2 → %3 — Strg+Z macht es rückgängig</numerusform></translation>
     </message>
+    <message>
+        <source>Adaptive R (innovations)</source>
+        <translation>Adaptives R (Innovationen)</translation>
+    </message>
+    <message>
+        <source>Every segment filter re-estimates R from its last innovations (windowed covariance matching, docs/adaptive-r.md), starting from the segment's r</source>
+        <translation>Jeder Segmentfilter schätzt R aus seinen letzten Innovationen neu (gefensterte Kovarianzanpassung, docs/adaptive-r.md), ausgehend vom r des Segments</translation>
+    </message>
+    <message>
+        <source>Enable adaptive R</source>
+        <translation>Adaptives R einschalten</translation>
+    </message>
+    <message>
+        <source>Disable adaptive R</source>
+        <translation>Adaptives R ausschalten</translation>
+    </message>
 </context>
 <context>
     <name>skytrace::RangeNotice</name>

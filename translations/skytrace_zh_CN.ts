@@ -1444,6 +1444,22 @@ Import estimates, or use Tools ▸ Simulate RF Estimates…, to see the error CD
             <numerusform />
         </translation>
     </message>
+    <message>
+        <source>Adaptive R (innovations)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Every segment filter re-estimates R from its last innovations (windowed covariance matching, docs/adaptive-r.md), starting from the segment's r</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Enable adaptive R</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Disable adaptive R</source>
+        <translation type="unfinished" />
+    </message>
 </context>
 <context>
     <name>skytrace::RangeNotice</name>

@@ -58,6 +58,7 @@ FilterSettings segmentFilterSettings(
     settings.r = r;
     settings.init = project.filter.init;
     settings.gating = project.filter.gating;
+    settings.adaptiveR = project.filter.adaptiveR;
     settings.gating.enabled = false; // the paper's runs; the gated run is separate
     settings.smoother = project.filter.smoother;
     return settings;
@@ -318,6 +319,8 @@ struct SegmentRunner
             if (settings.smoother && j < smoothed.size())
                 p.setOutput(Estimator::SmoothClean, smoothed[j].position());
         }
+        if (settings.adaptiveR.enabled && !in.cleanIdx.empty())
+            sr.rAdapted = filtered[in.cleanIdx.size() - 1].r;
     }
 };
 

@@ -100,6 +100,8 @@ struct SegmentResult
     MeasurementNoise r;
     bool qFromData = false;
     bool rFromData = false;
+    // With filter.adaptive_r: the R the clean run ended on (r is where it started).
+    std::optional<MeasurementNoise> rAdapted;
     // The paper's Tables III/IV: RF and EKF over the segment's clean points (RF: its raw points too).
     ErrorStatistics rfClean, rfRaw;
     // Each estimator over the segment's points where it has an output (n = 0 where it did not run).

@@ -181,6 +181,10 @@ QJsonObject buildReportJson(const Project &project, const Experiment &experiment
             o.insert(QStringLiteral("r"),
                 QJsonObject { { QStringLiteral("x"), s.r.rx }, { QStringLiteral("y"), s.r.ry },
                     { QStringLiteral("from_data"), s.rFromData } });
+            if (s.rAdapted)
+                o.insert(QStringLiteral("r_adapted"),
+                    QJsonObject {
+                        { QStringLiteral("x"), s.rAdapted->rx }, { QStringLiteral("y"), s.rAdapted->ry } });
         }
         // The enabled estimators that segments report, under their segment keys ("ekf": the EKF
         // clean of the paper's Tables III/IV).

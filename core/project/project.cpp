@@ -438,6 +438,14 @@ Expected<Project> parseProject(const QByteArray &json, const QString &path)
     p.filter.gating.maxConsecutive = r.integer(
         gating, QStringLiteral("max_consecutive"), QStringLiteral("filter.gating"), 3, 0, 1000000);
     p.filter.smoother = r.boolean(filter, QStringLiteral("smoother"), QStringLiteral("filter"), false);
+    const QJsonObject adaptive = r.object(filter, QStringLiteral("adaptive_r"), QStringLiteral("filter"));
+    p.filter.adaptiveR.enabled
+        = r.boolean(adaptive, QStringLiteral("enabled"), QStringLiteral("filter.adaptive_r"), false);
+    p.filter.adaptiveR.window = r.integer(adaptive, QStringLiteral("window"),
+        QStringLiteral("filter.adaptive_r"), AdaptiveR {}.window, 4, kMaxAdaptiveWindow);
+    p.filter.adaptiveR.floorM
+        = r.bounded(adaptive, QStringLiteral("floor_m"), QStringLiteral("filter.adaptive_r"),
+            AdaptiveR {}.floorM, 1e-3, 1e4, QStringLiteral("a number of metres from 0.001 to 10000"));
     const QJsonObject imm = r.object(filter, QStringLiteral("imm"), QStringLiteral("filter"));
     p.filter.imm.enabled = r.boolean(imm, QStringLiteral("enabled"), QStringLiteral("filter.imm"), false);
     p.filter.imm.pStay = r.number(imm, QStringLiteral("p_stay"), QStringLiteral("filter.imm"), 0.95);
@@ -465,8 +473,8 @@ Expected<Project> parseProject(const QByteArray &json, const QString &path)
     else
         r.fail(QStringLiteral("\"filter.r_default\" must be \"mean-square\" or \"paper-literal\", got \"%1\"")
                    .arg(excerpt(rDefault)));
-    p.filter.extra = withoutKeys(
-        filter, { "noise", "init", "gating", "smoother", "imm", "bounds", "divergence", "r_default" });
+    p.filter.extra = withoutKeys(filter,
+        { "noise", "init", "gating", "smoother", "adaptive_r", "imm", "bounds", "divergence", "r_default" });
     // Every model's checks, so that every init sigma a model uses is checked.
     for (const ModelInfo &m : motionModels()) {
         FilterSettings check;
@@ -708,6 +716,11 @@ QByteArray serializeProject(const Project &p, const QString &path)
             { QStringLiteral("probability"), p.filter.gating.probability },
             { QStringLiteral("max_consecutive"), p.filter.gating.maxConsecutive } });
     filter.insert(QStringLiteral("smoother"), p.filter.smoother);
+    if (p.filter.adaptiveR != AdaptiveR {}) // written when used, so that older files stay as they were
+        filter.insert(QStringLiteral("adaptive_r"),
+            QJsonObject { { QStringLiteral("enabled"), p.filter.adaptiveR.enabled },
+                { QStringLiteral("window"), p.filter.adaptiveR.window },
+                { QStringLiteral("floor_m"), p.filter.adaptiveR.floorM } });
     filter.insert(QStringLiteral("imm"),
         QJsonObject { { QStringLiteral("enabled"), p.filter.imm.enabled },
             { QStringLiteral("p_stay"), p.filter.imm.pStay } });

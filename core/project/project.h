@@ -108,6 +108,7 @@ struct FilterConfig
     FilterInit init;
     GatingOptions gating;
     bool smoother = false;
+    AdaptiveR adaptiveR; // "filter.adaptive_r": innovation-adaptive R in every segment filter
     ImmOptions imm;
     // "filter.bounds" (physical bounds) and "filter.divergence" (NIS window, re-initialisation).
     DivergenceCriteria divergence;

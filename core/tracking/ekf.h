@@ -108,6 +108,9 @@ public:
     const Matrix &transition() const noexcept { return m_F; }
     const Eigen::Matrix2d &measurementNoise() const noexcept { return m_R; }
 
+    // Replaces R (adaptive R); the variances must be positive.
+    void setMeasurementNoise(const MeasurementNoise &r) noexcept { m_R << r.rx, 0.0, 0.0, r.ry; }
+
     // Replaces the estimate (IMM mixing). P must be symmetric positive definite.
     void setEstimate(const State &s, const Matrix &P) noexcept
     {

@@ -77,6 +77,15 @@ std::optional<QString> validate(const FilterSettings &s)
         if (auto message = checkPositive(c.key, c.value))
             return message;
     }
+    if (s.adaptiveR.enabled) {
+        if (s.adaptiveR.window < 4 || s.adaptiveR.window > kMaxAdaptiveWindow)
+            return QStringLiteral("adaptive_r.window must be from 4 to %1, got %2")
+                .arg(kMaxAdaptiveWindow)
+                .arg(s.adaptiveR.window);
+        if (!(s.adaptiveR.floorM > 0.0) || !std::isfinite(s.adaptiveR.floorM))
+            return QStringLiteral("adaptive_r.floor_m must be a positive finite number, got %1")
+                .arg(s.adaptiveR.floorM);
+    }
     if (s.gating.enabled) {
         const double p = s.gating.probability;
         if (!(p > 0.0 && p < 1.0)) // also rejects NaN

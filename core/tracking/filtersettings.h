@@ -64,6 +64,20 @@ struct GatingOptions
     double maxTurnRateRadps = 1.5;
 };
 
+// Innovation-adaptive R ("filter.adaptive_r", issue #15; docs/adaptive-r.md): windowed covariance
+// matching (Mehra 1970; Mohamed & Schwarz 1999). After each accepted update the filter keeps ν and
+// H P⁻ Hᵀ of the last `window` updates and, once it has `window` / 2 of them, runs on
+// R̂ = mean(ν νᵀ) − mean(H P⁻ Hᵀ) per axis (diagonal, as R is), floored at floorM² so that it
+// stays positive. The segment's r (configured or the DESIGN §6 default) is where it starts.
+inline constexpr int kMaxAdaptiveWindow = 256;
+struct AdaptiveR
+{
+    bool enabled = false;
+    int window = 30; // updates, 4 … kMaxAdaptiveWindow
+    double floorM = 0.5; // σ floor per axis (m)
+    friend bool operator==(const AdaptiveR &, const AdaptiveR &) = default;
+};
+
 // Divergence criteria of one filter run ("filter.bounds" and "filter.divergence" in the project file). A run
 // has diverged where the mean NIS over `nisWindow` consecutive points exceeds its χ² bound at
 // `nisProbability` (the sum of w NIS values of a consistent filter is χ²_{2w}), or where its state leaves the
@@ -88,6 +102,7 @@ struct FilterSettings
     FilterInit init;
     GatingOptions gating;
     bool smoother = false; // also compute the RTS-smoothed run (see runSegmentFilter)
+    AdaptiveR adaptiveR;
 };
 
 // The registry's name ("CV", "CA", "CT", …).

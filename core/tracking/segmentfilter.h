@@ -40,6 +40,7 @@ struct FilterPoint
     bool gated = false; // measurement rejected by the gate: the output is the prediction
     bool reinitialized = false; // filter restarted here (s = [z, 0, …], P = P₀; gated runs: z = median of the
                                 // refused points)
+    MeasurementNoise r; // the R this point's update used (settings.r unless adaptive R moved it)
 
     Eigen::Vector2d position() const { return state.head<2>(); }
     Eigen::Matrix2d positionCovariance() const { return covariance.topLeftCorner<2, 2>(); }

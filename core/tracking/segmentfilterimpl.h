@@ -13,6 +13,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 namespace skytrace::tracking {
 
@@ -55,6 +56,51 @@ private:
     std::array<Eigen::Vector2d, kMaxRejected> m_points {};
     int m_count = 0;
     int m_next = 0;
+};
+
+// Windowed covariance matching (AdaptiveR): the last `window` accepted updates' ν² and H P⁻ Hᵀ per
+// axis, summed as they come and go; fixed storage, no allocation.
+class InnovationWindow
+{
+public:
+    explicit InnovationWindow(const AdaptiveR &options) noexcept
+        : m_window(std::clamp(options.window, 1, kMaxAdaptiveWindow))
+        , m_floor(options.floorM * options.floorM)
+    { }
+    void clear() noexcept
+    {
+        m_count = 0;
+        m_next = 0;
+        m_sum.setZero();
+    }
+    // ν of an accepted update and the prior position covariance it was measured against.
+    void push(const Eigen::Vector2d &nu, const Eigen::Matrix2d &priorPosition) noexcept
+    {
+        const Eigen::Vector2d sample = nu.cwiseProduct(nu) - priorPosition.diagonal();
+        if (m_count == m_window)
+            m_sum -= m_samples[std::size_t(m_next)];
+        else
+            ++m_count;
+        m_samples[std::size_t(m_next)] = sample;
+        m_sum += sample;
+        m_next = (m_next + 1) % m_window;
+    }
+    // R̂ once half the window is filled; nullopt before.
+    std::optional<MeasurementNoise> estimate() const noexcept
+    {
+        if (2 * m_count < m_window)
+            return std::nullopt;
+        const Eigen::Vector2d mean = m_sum / double(m_count);
+        return MeasurementNoise { std::max(m_floor, mean.x()), std::max(m_floor, mean.y()) };
+    }
+
+private:
+    int m_window;
+    double m_floor;
+    int m_count = 0;
+    int m_next = 0;
+    Eigen::Vector2d m_sum = Eigen::Vector2d::Zero();
+    std::array<Eigen::Vector2d, kMaxAdaptiveWindow> m_samples {};
 };
 
 // Scatters a model-sized estimate into the common layout; absent components stay 0.
@@ -116,8 +162,11 @@ void runModel(std::span<const Measurement> in, const FilterSettings &settings,
     };
     State prior = State::Zero();
     Matrix priorCov = Matrix::Identity();
+    InnovationWindow window(settings.adaptiveR);
+    MeasurementNoise r = settings.r;
     for (std::size_t k = 0; k < in.size(); ++k) {
         FilterPoint &out = filtered[k];
+        out.r = r;
         out.nis = std::numeric_limits<double>::quiet_NaN();
         out.gated = false;
         out.reinitialized = false;
@@ -150,7 +199,7 @@ void runModel(std::span<const Measurement> in, const FilterSettings &settings,
                 const bool agree = consecutiveGated > 0
                     && (in[k].z - in[k - 1].z).norm()
                         <= ekf.state().template segment<2>(2).norm() * (in[k].t - in[k - 1].t)
-                            + 3.0 * std::sqrt(settings.r.rx + settings.r.ry);
+                            + 3.0 * std::sqrt(r.rx + r.ry);
                 if (consecutiveGated >= gating.maxConsecutive || agree) {
                     // Start over, at a position a single glitch cannot move far.
                     restartAt(rejected.medianWith(in[k].z));
@@ -163,7 +212,14 @@ void runModel(std::span<const Measurement> in, const FilterSettings &settings,
                 consecutiveGated = 0;
                 unconfirmed = false;
                 rejected.clear();
+                if (settings.adaptiveR.enabled) // H P⁻ Hᵀ = S − R
+                    window.push(innovation.nu, innovation.S - ekf.measurementNoise());
                 ekf.update(innovation);
+                if (settings.adaptiveR.enabled)
+                    if (const auto estimate = window.estimate()) {
+                        r = *estimate; // for the next update
+                        ekf.setMeasurementNoise(r);
+                    }
                 if (outOfBounds(ekf.state())) // the update itself left the physical bounds
                     restartAt(in[k].z);
             }

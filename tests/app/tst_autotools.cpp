@@ -19,6 +19,7 @@
 
 #include "workbenchhelpers.h"
 #include <QAction>
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QLabel>
@@ -158,6 +159,22 @@ private slots:
         QVERIFY(dialog.apply());
         QCOMPARE(m_document->undoStack()->count(), 1);
         QCOMPARE(m_document->project().segments, dialog.proposal());
+    }
+
+    void adaptiveRIsOneUndoStep()
+    {
+        auto *box = m_window->parametersPanel()->findChild<QCheckBox *>(QStringLiteral("adaptiveR"));
+        QVERIFY(box && box->isEnabled() && !box->isChecked());
+        box->click();
+        QVERIFY(m_document->project().filter.adaptiveR.enabled);
+        QCOMPARE(m_document->undoStack()->count(), 1);
+        int adapted = 0;
+        for (const SegmentResult &s : m_document->run()->result.segments)
+            adapted += s.rAdapted ? 1 : 0;
+        QVERIFY(adapted > 0);
+        QTest::keyClick(m_window.get(), Qt::Key_Z, Qt::ControlModifier);
+        QVERIFY(!m_document->project().filter.adaptiveR.enabled);
+        QVERIFY(!box->isChecked());
     }
 
     void strategiesPanelComparesOnRequest()

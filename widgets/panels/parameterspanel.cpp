@@ -91,6 +91,7 @@ ParametersPanel::ParametersPanel(Document *document, QWidget *parent)
     , m_alignmentMode(new QComboBox(this))
     , m_gating(new QCheckBox(tr("NIS gating (χ², p = 0.99)"), this))
     , m_smoother(new QCheckBox(tr("RTS smoother"), this))
+    , m_adaptiveR(new QCheckBox(tr("Adaptive R (innovations)"), this))
     , m_imm(new QCheckBox(tr("IMM over CV/CA/CT (whole flight)"), this))
     , m_noise(new QComboBox(this))
 {
@@ -185,6 +186,10 @@ ParametersPanel::ParametersPanel(Document *document, QWidget *parent)
     analysisForm->addRow(tr("Process noise"), m_noise);
     analysisForm->addRow(m_gating);
     analysisForm->addRow(m_smoother);
+    m_adaptiveR->setObjectName(QStringLiteral("adaptiveR"));
+    m_adaptiveR->setToolTip(tr("Every segment filter re-estimates R from its last innovations (windowed "
+                               "covariance matching, docs/adaptive-r.md), starting from the segment's r"));
+    analysisForm->addRow(m_adaptiveR);
     m_imm->setToolTip(tr("An interacting multiple model filter over the whole flight, without "
                          "segmentation: its CDF curves and mode probabilities on the timeline"));
     analysisForm->addRow(m_imm);
@@ -233,6 +238,12 @@ ParametersPanel::ParametersPanel(Document *document, QWidget *parent)
         m_document->undoStack()->push(new SetFilterConfigCommand(
             m_document, filter, on ? tr("Enable smoother") : tr("Disable smoother")));
     });
+    connect(m_adaptiveR, &QCheckBox::toggled, this, [this](bool on) {
+        FilterConfig filter = m_document->project().filter;
+        filter.adaptiveR.enabled = on;
+        m_document->undoStack()->push(new SetFilterConfigCommand(
+            m_document, filter, on ? tr("Enable adaptive R") : tr("Disable adaptive R")));
+    });
     connect(m_imm, &QCheckBox::toggled, this, [this](bool on) {
         FilterConfig filter = m_document->project().filter;
         filter.imm.enabled = on;
@@ -276,7 +287,7 @@ void ParametersPanel::syncFromDocument()
     std::vector<QSignalBlocker> blockers;
     for (QWidget *w : std::initializer_list<QWidget *> { m_spins[0], m_spins[1], m_spins[2], m_spins[3],
              m_spins[4], m_qFromData, m_rFromData, m_threshold, m_offset, m_alignmentMode, m_gating,
-             m_smoother, m_imm, m_noise })
+             m_smoother, m_adaptiveR, m_imm, m_noise })
         blockers.emplace_back(w);
     const Project &project = m_document->project();
     // Nothing to edit without an experiment; its fields show nothing rather than defaults.
@@ -287,7 +298,7 @@ void ParametersPanel::syncFromDocument()
             showNothing(spin);
         m_alignmentMode->setCurrentIndex(-1);
         m_noise->setCurrentIndex(-1);
-        for (QCheckBox *box : { m_qFromData, m_rFromData, m_gating, m_smoother, m_imm })
+        for (QCheckBox *box : { m_qFromData, m_rFromData, m_gating, m_smoother, m_adaptiveR, m_imm })
             box->setChecked(false);
         m_segmentBox->setTitle(tr("Segment"));
         return;
@@ -301,6 +312,7 @@ void ParametersPanel::syncFromDocument()
     m_noise->setCurrentIndex(m_noise->findData(int(project.filter.noise)));
     m_gating->setChecked(project.filter.gating.enabled);
     m_smoother->setChecked(project.filter.smoother);
+    m_adaptiveR->setChecked(project.filter.adaptiveR.enabled);
     m_imm->setChecked(project.filter.imm.enabled);
 
     const int index = currentSegment();

@@ -86,6 +86,7 @@ private:
     QComboBox *m_alignmentMode;
     QCheckBox *m_gating;
     QCheckBox *m_smoother;
+    QCheckBox *m_adaptiveR;
     QCheckBox *m_imm;
     QComboBox *m_noise;
     std::vector<RangeNotice *> m_notices; // one under each numeric field
