@@ -480,6 +480,7 @@ DE = {
     "Every segment filter re-estimates R from its last innovations (windowed covariance matching, docs/adaptive-r.md), starting from the segment's r":
         'Jeder Segmentfilter schätzt R aus seinen letzten Innovationen neu (gefensterte Kovarianzanpassung, docs/adaptive-r.md), ausgehend vom r des Segments',
     'Enable adaptive R': 'Adaptives R einschalten',
+    'Comparing the strategies…': 'Die Strategien werden verglichen …',
     'Disable adaptive R': 'Adaptives R ausschalten',
 }
 

@@ -1834,6 +1834,10 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
         <source>The experiment changed since this comparison: Compare again to update it.</source>
         <translation>Das Experiment hat sich seit diesem Vergleich geändert: erneut vergleichen, um ihn zu aktualisieren.</translation>
     </message>
+    <message>
+        <source>Comparing the strategies…</source>
+        <translation>Die Strategien werden verglichen …</translation>
+    </message>
 </context>
 <context>
     <name>skytrace::TimelineView</name>

@@ -1856,6 +1856,10 @@ Import estimates, or use Tools ▸ Simulate RF Estimates…, to see the error CD
         <source>The experiment changed since this comparison: Compare again to update it.</source>
         <translation type="unfinished" />
     </message>
+    <message>
+        <source>Comparing the strategies…</source>
+        <translation type="unfinished" />
+    </message>
 </context>
 <context>
     <name>skytrace::TimelineView</name>

@@ -122,14 +122,19 @@ StrategyComparison compareStrategies(const PreparedData &data, const Project &pr
     for (const Variant &v : variants)
         results.push_back(analyze(data, v.project));
 
-    // The common points: every strategy has an estimate there.
+    // The common points: every strategy that estimates anything has an estimate there (one that
+    // estimates nothing — the project's own segments when it has none — is reported, not counted).
     const std::size_t n = results.front().points.size();
     out.paired = int(n);
+    std::vector<char> estimates(variants.size(), 0);
+    for (std::size_t v = 0; v < variants.size(); ++v)
+        for (std::size_t i = 0; i < n && !estimates[v]; ++i)
+            estimates[v] = results[v].points[i].output(variants[v].estimator) ? 1 : 0;
     std::vector<char> common(n, 1);
     for (std::size_t i = 0; i < n; ++i) {
         out.glitches += results.front().points[i].clean ? 0 : 1;
         for (std::size_t v = 0; v < variants.size(); ++v)
-            if (!results[v].points[i].output(variants[v].estimator))
+            if (estimates[v] && !results[v].points[i].output(variants[v].estimator))
                 common[i] = 0;
     }
     for (std::size_t i = 0; i < n; ++i)
@@ -147,6 +152,13 @@ StrategyComparison compareStrategies(const PreparedData &data, const Project &pr
         for (std::size_t i = 0; i < n; ++i)
             if (common[i])
                 errors.push_back(r.points[i].error(variants[v].estimator));
+        if (!estimates[v]) {
+            row.problem = variants[v].project.segments.empty()
+                ? QStringLiteral("no estimate: the project has no segments")
+                : QStringLiteral("no estimate: no segment could be filtered");
+            out.rows.push_back(row);
+            continue;
+        }
         row.stats = computeErrorStatistics(errors);
         if (out.common == 0)
             row.problem = QStringLiteral("no point that every strategy estimates");

@@ -71,7 +71,8 @@ struct StrategyComparison
 {
     std::vector<StrategyRow> rows; // in strategies() order
     int paired = 0; // paired points of the flight
-    int common = 0; // points every strategy estimates: the statistics are over these
+    int common = 0; // points every strategy estimates: the statistics are over these (a strategy
+                    // that estimates no point at all has a problem and does not count)
     int glitches = 0; // oracle glitches among the paired points
     double maxErrorM = 0.0;
 };

@@ -183,6 +183,12 @@ private slots:
         QVERIFY(panel);
         QCOMPARE(panel->table()->rowCount(), 0);
         QTest::mouseClick(panel->compareButton(), Qt::LeftButton);
+        // On a worker: the button waits, the window does not.
+        QVERIFY(panel->isComparing());
+        QVERIFY(!panel->compareButton()->isEnabled());
+        QVERIFY(!panel->compare()); // one at a time
+        QTRY_VERIFY_WITH_TIMEOUT(!panel->isComparing(), 30000);
+        QVERIFY(panel->compareButton()->isEnabled());
         QCOMPARE(panel->table()->rowCount(), int(strategies().size()));
         const auto run = m_document->run();
         const StrategyComparison c = compareStrategies(*run->data, run->project);
@@ -198,6 +204,13 @@ private slots:
         QVERIFY2(
             panel->summary()->text().startsWith(QStringLiteral("⚠")), qPrintable(panel->summary()->text()));
         QTest::mouseClick(panel->compareButton(), Qt::LeftButton);
+        // An edit while it runs: the result arrives marked as old.
+        parameters->offsetSpinBox()->setValue(0.3);
+        QTRY_VERIFY_WITH_TIMEOUT(!panel->isComparing(), 30000);
+        QVERIFY2(
+            panel->summary()->text().startsWith(QStringLiteral("⚠")), qPrintable(panel->summary()->text()));
+        QTest::mouseClick(panel->compareButton(), Qt::LeftButton);
+        QTRY_VERIFY_WITH_TIMEOUT(!panel->isComparing(), 30000);
         QVERIFY(!panel->summary()->text().startsWith(QStringLiteral("⚠")));
     }
 

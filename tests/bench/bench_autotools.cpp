@@ -1,11 +1,14 @@
 // Issue #15's automatic tools (targets: clock-offset search ≤ 200 ms and automatic segmentation
-// ≤ 100 ms on a one-hour flight, tuning every segment of the demo ≤ 2 s). The one-hour flight: a racetrack
+// ≤ 100 ms on a one-hour flight, tuning every segment of the demo ≤ 2 s; reported: the RF-only
+// segmentation and the strategy comparison of the hour). The one-hour flight: a racetrack
 // over the demo field of CV, CA and CT legs (36,000 truth samples at 10 Hz, ~3,600 RF estimates with the
 // demo's glitches), the estimates 0.7 s late.
 
 #include "analysis/analysisrun.h"
 #include "analysis/autosegmenter.h"
 #include "analysis/offsetestimator.h"
+#include "analysis/rfsegmenter.h"
+#include "analysis/strategies.h"
 #include "analysis/tuning.h"
 #include "sim/demoscenario.h"
 #include "sim/experimentsimulator.h"
@@ -83,6 +86,38 @@ void BM_AutoSegment_OneHour(benchmark::State &state)
     state.counters["segments"] = double(n);
 }
 
+// The truth-free segmentation of the same hour (its ~3,600 RF estimates).
+void BM_RfSegment_OneHour(benchmark::State &state)
+{
+    const AnalysisRun &run = racetrackHour();
+    const std::vector<Measurement> z = rfMeasurements(*run.data);
+    std::size_t n = 0;
+    for (auto _ : state) {
+        const RfSegmentation found = autoSegmentFromRf(z);
+        n = found.segments.size();
+        benchmark::DoNotOptimize(n);
+    }
+    state.counters["estimates"] = double(z.size());
+    state.counters["segments"] = double(n);
+}
+
+// The strategy comparison (seven analyses, both segmentations, oracle and likelihood tuning) of the
+// hour: what the Strategies panel's Compare and --strategies cost on a long flight.
+void BM_Strategies_OneHour(benchmark::State &state)
+{
+    const AnalysisRun &run = racetrackHour();
+    // The simulated hour has no hand-made segments: its truth-based ones stand in for them.
+    Project project = run.project;
+    project.segments = autoSegment(run.data->truthT, run.data->truthX, run.data->truthY);
+    int common = 0;
+    for (auto _ : state) {
+        const StrategyComparison c = compareStrategies(*run.data, project);
+        common = c.common;
+        benchmark::DoNotOptimize(common);
+    }
+    state.counters["common_points"] = common;
+}
+
 void BM_TuneAll_Demo(benchmark::State &state)
 {
     static const AnalysisRun run = [] {
@@ -116,4 +151,6 @@ BENCHMARK(BM_TuneAll_Demo)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_OffsetSearch_OneHour)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_AutoSegment_OneHour)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RfSegment_OneHour)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Strategies_OneHour)->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK_MAIN();

@@ -134,6 +134,23 @@ private slots:
         QCOMPARE(after.r.rx, before.r.rx);
     }
 
+    // A project without segments (a flight just opened): the strategies on its own segments say so
+    // and the others are still compared, over their common points.
+    void withoutSegmentsTheOthersAreCompared()
+    {
+        Project bare = m_project;
+        bare.segments.clear();
+        const StrategyComparison c = compareStrategies(*m_run->data, bare);
+        QVERIFY(c.common > 0);
+        for (const StrategyRow &r : c.rows) {
+            const bool own = r.strategy == Strategy::Paper || r.strategy == Strategy::Gating
+                || r.strategy == Strategy::Smoother || r.strategy == Strategy::Tuned;
+            QVERIFY2(own == !r.problem.isEmpty(), qPrintable(strategyLabel(r.strategy)));
+            QCOMPARE(r.stats.n, own ? 0 : c.common);
+        }
+        QVERIFY(QString::fromUtf8(strategiesMarkdown(c)).contains(QStringLiteral("–")));
+    }
+
     void tablesHoldTheRows()
     {
         const QString csv = QString::fromUtf8(strategiesCsv(m_comparison));

@@ -3,13 +3,13 @@
 #include "analysis/strategies.h"
 #include "document/document.h"
 
-#include <QApplication>
-#include <QElapsedTimer>
+#include <QDateTime>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
 #include <QPushButton>
 #include <QTableWidget>
+#include <QThread>
 #include <QVBoxLayout>
 
 #include <limits>
@@ -51,10 +51,19 @@ StrategiesPanel::StrategiesPanel(Document *document, QWidget *parent)
     connect(m_compare, &QPushButton::clicked, this, &StrategiesPanel::compare);
     connect(document, &Document::projectChanged, this, &StrategiesPanel::markStale);
     connect(document, &Document::projectReplaced, this, [this] {
+        m_result.reset(); // a comparison still running is of the previous experiment: dropped
         m_table->setRowCount(0);
         m_shown = false;
         m_summary->setText(tr("Compare the paper's method with the alternatives over the same points."));
     });
+}
+
+StrategiesPanel::~StrategiesPanel()
+{
+    if (m_worker) {
+        m_worker->disconnect(this);
+        m_worker->wait();
+    }
 }
 
 bool StrategiesPanel::compare()
@@ -64,13 +73,33 @@ bool StrategiesPanel::compare()
         m_summary->setText(tr("Open an experiment with RF estimates first."));
         return false;
     }
-    QApplication::setOverrideCursor(Qt::WaitCursor);
-    QElapsedTimer timer;
-    timer.start();
-    const StrategyComparison c = compareStrategies(*run->data, run->project);
-    const qint64 ms = timer.elapsed();
-    QApplication::restoreOverrideCursor();
+    if (m_worker)
+        return false;
+    m_compare->setEnabled(false);
+    m_editedSince = false;
+    m_summary->setText(tr("Comparing the strategies…"));
+    auto result = std::make_shared<std::optional<StrategyComparison>>();
+    m_result = result;
+    m_startedMs = QDateTime::currentMSecsSinceEpoch();
+    // The run is immutable and shared: the worker reads it while the user goes on editing.
+    m_worker
+        = QThread::create([run, result] { result->emplace(compareStrategies(*run->data, run->project)); });
+    m_worker->setObjectName(QStringLiteral("skytrace-strategies"));
+    connect(m_worker, &QThread::finished, this, [this] {
+        m_worker->deleteLater();
+        m_worker = nullptr;
+        m_compare->setEnabled(true);
+        if (m_result && m_result->has_value())
+            showComparison(**m_result, QDateTime::currentMSecsSinceEpoch() - m_startedMs);
+        m_result.reset();
+        emit comparisonFinished();
+    });
+    m_worker->start();
+    return true;
+}
 
+void StrategiesPanel::showComparison(const StrategyComparison &c, qint64 ms)
+{
     m_table->setRowCount(int(c.rows.size()));
     double best = std::numeric_limits<double>::infinity();
     for (const StrategyRow &row : c.rows)
@@ -111,11 +140,14 @@ bool StrategiesPanel::compare()
                            .arg(c.maxErrorM, 0, 'g', 6)
                            .arg(c.glitches)
                            .arg(ms));
-    return true;
+    if (m_editedSince)
+        markStale();
 }
 
 void StrategiesPanel::markStale()
 {
+    if (m_worker)
+        m_editedSince = true;
     if (m_shown && !m_summary->text().startsWith(QLatin1String("⚠")))
         m_summary->setText(QStringLiteral("⚠ ")
             + tr("The experiment changed since this comparison: Compare again to update it."));
