@@ -194,7 +194,7 @@ private slots:
         const StrategyComparison c = compareStrategies(*run->data, run->project);
         for (int r = 0; r < panel->table()->rowCount(); ++r) {
             QCOMPARE(panel->table()->item(r, 0)->text(), strategyLabel(c.rows[std::size_t(r)].strategy));
-            QCOMPARE(panel->table()->item(r, 3)->text(),
+            QCOMPARE(panel->table()->item(r, 1)->text(),
                 QString::number(c.rows[std::size_t(r)].stats.mean, 'f', 2));
         }
         QVERIFY(panel->summary()->text().contains(QString::number(c.common)));

@@ -25,13 +25,14 @@ StrategiesPanel::StrategiesPanel(Document *document, QWidget *parent)
 {
     m_table->setObjectName(QStringLiteral("strategiesTable"));
     m_table->setColumnCount(8);
-    m_table->setHorizontalHeaderLabels({ tr("Strategy"), tr("Uses the truth for"), tr("Segments"),
-        tr("Mean [m]"), tr("p90 [m]"), tr("Max [m]"), tr("Glitch precision"), tr("Glitch recall") });
+    // The numbers first: at laptop size the panel shows the strategy and its errors without scrolling.
+    m_table->setHorizontalHeaderLabels({ tr("Strategy"), tr("Mean [m]"), tr("p90 [m]"), tr("Max [m]"),
+        tr("Glitch precision"), tr("Glitch recall"), tr("Segments"), tr("Uses the truth for") });
     m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
     m_table->setSelectionBehavior(QAbstractItemView::SelectRows);
     m_table->verticalHeader()->hide();
     m_table->verticalHeader()->setDefaultSectionSize(m_table->fontMetrics().height() + 6);
-    m_table->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Stretch);
+    m_table->horizontalHeader()->setStretchLastSection(true);
     m_compare->setObjectName(QStringLiteral("compareStrategies"));
     m_compare->setToolTip(
         tr("Rerun the analysis with each strategy and compare them over the points they all "
@@ -112,16 +113,16 @@ void StrategiesPanel::showComparison(const StrategyComparison &c, qint64 ms)
     for (int r = 0; r < int(c.rows.size()); ++r) {
         const StrategyRow &row = c.rows[std::size_t(r)];
         const bool ok = row.stats.n > 0 && row.problem.isEmpty();
-        const QStringList cells { strategyLabel(row.strategy), strategyTruthUse(row.strategy),
-            QString::number(row.segments), ok ? number(row.stats.mean, 2) : QStringLiteral("–"),
+        const QStringList cells { strategyLabel(row.strategy),
+            ok ? number(row.stats.mean, 2) : QStringLiteral("–"),
             ok ? number(row.stats.p90, 2) : QStringLiteral("–"),
             ok ? number(row.stats.max, 2) : QStringLiteral("–"), percent(row.glitchPrecision),
-            percent(row.glitchRecall) };
+            percent(row.glitchRecall), QString::number(row.segments), strategyTruthUse(row.strategy) };
         for (int col = 0; col < cells.size(); ++col) {
             auto *item = new QTableWidgetItem(cells[col]);
-            if (col >= 2)
+            if (col >= 1 && col <= 6)
                 item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
-            if (col == 3 && ok && row.stats.mean == best) {
+            if (col == 1 && ok && row.stats.mean == best) {
                 QFont bold = item->font();
                 bold.setBold(true);
                 item->setFont(bold);
