@@ -7,6 +7,7 @@
 
 #include "analysis/analysisrun.h"
 #include "analysis/autosegmenter.h"
+#include "analysis/rfsegmenter.h"
 #include "export/reportjson.h"
 #include "geo/localframe.h"
 #include "io/trackreader.h"
@@ -287,6 +288,22 @@ private slots:
         qInfo("real flight, %d segments, EKF clean mean %.2f m (RF %.2f m):\n%s",
             int(run->project.segments.size()), run->result.run(Estimator::EkfClean).stats.mean,
             run->result.rfClean.mean, qPrintable(text));
+        // The same flight segmented from its simulated RF estimates alone (docs/autosegmentation.md §6).
+        const RfSegmentation rfOnly = autoSegmentFromRf(rfMeasurements(*run->data));
+        const SegmentationAgreement agreement
+            = compareSegmentations(run->project.segments, rfOnly.segments, 3.0);
+        QString rfText;
+        for (const Segment &s : rfOnly.segments)
+            rfText += QStringLiteral("  %1 %2 %3–%4 s\n")
+                          .arg(s.name, segmentModelName(s.model))
+                          .arg(s.startS, 0, 'f', 1)
+                          .arg(s.endS, 0, 'f', 1);
+        qInfo("from the RF estimates alone: %d segments, boundaries within 3 s of the truth-based ones %.0f "
+              "%%, "
+              "same model %.0f %% of the time:\n%s",
+            int(rfOnly.segments.size()), 100.0 * agreement.boundaryRecall, 100.0 * agreement.labelAgreement,
+            qPrintable(rfText));
+        QVERIFY(!rfOnly.segments.empty());
         QVERIFY(run->project.segments.size() >= 3);
         // The log starts on the ground: the first segment is the take-off, excluded.
         QCOMPARE(run->project.segments.front().model, SegmentModel(SegmentModel::Excluded));
