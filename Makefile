@@ -28,8 +28,8 @@ demo: build
 		echo "Opening the demo experiment in Skytrace…"; \
 		$(SKYTRACE) --demo; \
 	else \
-		QT_QPA_PLATFORM=offscreen $(SKYTRACE) --headless --demo --out $(DEMO_OUT) && \
-		echo "No display: the headless report of the demo is in ./$(DEMO_OUT)/ (report.json, points.csv, tables, figures)"; \
+		QT_QPA_PLATFORM=offscreen $(SKYTRACE) --headless --demo --strategies --out $(DEMO_OUT) && \
+		echo "No display: the headless report of the demo is in ./$(DEMO_OUT)/ (report.json, points.csv, tables, strategies, figures)"; \
 	fi
 
 bench: build
