@@ -177,7 +177,7 @@ int runHeadlessUnguarded(const CommandLine &options, QTextStream &out, QTextStre
     const auto bytes = [](auto make) -> Writer {
         return [make](const QString &path) { return writeFileAtomically(path, make()); };
     };
-    const std::pair<QString, Writer> tables[] = {
+    std::vector<std::pair<QString, Writer>> tables = {
         { QStringLiteral("report.json"),
             bytes([&] { return QJsonDocument(report).toJson(QJsonDocument::Indented); }) },
         { QStringLiteral("points.csv"), [&](const QString &path) { return writePointsCsv(r.result, path); } },
@@ -186,16 +186,13 @@ int runHeadlessUnguarded(const CommandLine &options, QTextStream &out, QTextStre
         { QStringLiteral("segments.md"), bytes([&] { return segmentsMarkdown(r.result); }) },
         { QStringLiteral("segments.tex"), bytes([&] { return segmentsLatex(r.result); }) },
     };
-    std::vector<std::pair<QString, Writer>> strategyTables;
     if (strategyComparison) {
         const StrategyComparison &c = *strategyComparison;
-        strategyTables = { { QStringLiteral("strategies.csv"), bytes([&] { return strategiesCsv(c); }) },
-            { QStringLiteral("strategies.md"), bytes([&] { return strategiesMarkdown(c); }) },
-            { QStringLiteral("strategies.tex"), bytes([&] { return strategiesLatex(c); }) } };
+        tables.emplace_back(QStringLiteral("strategies.csv"), bytes([&] { return strategiesCsv(c); }));
+        tables.emplace_back(QStringLiteral("strategies.md"), bytes([&] { return strategiesMarkdown(c); }));
+        tables.emplace_back(QStringLiteral("strategies.tex"), bytes([&] { return strategiesLatex(c); }));
     }
-    std::vector<std::pair<QString, Writer>> allTables(std::begin(tables), std::end(tables));
-    allTables.insert(allTables.end(), strategyTables.begin(), strategyTables.end());
-    for (const auto &[name, writeTo] : allTables) {
+    for (const auto &[name, writeTo] : tables) {
         const Status s = writeTo(dir.absoluteFilePath(name));
         if (!s) {
             err << stage.named(s.error()).toString() << '\n';

@@ -19,6 +19,19 @@ std::vector<double> finiteSorted(std::span<const double> values)
 }
 } // namespace
 
+double medianInPlace(std::vector<double> &values)
+{
+    if (values.empty())
+        return std::numeric_limits<double>::quiet_NaN();
+    const std::size_t mid = values.size() / 2;
+    std::nth_element(values.begin(), values.begin() + std::ptrdiff_t(mid), values.end());
+    const double upper = values[mid];
+    if (values.size() % 2 == 1)
+        return upper;
+    const double lower = *std::max_element(values.begin(), values.begin() + std::ptrdiff_t(mid));
+    return 0.5 * (lower + upper);
+}
+
 double sortedQuantile(std::span<const double> sorted, double q)
 {
     if (sorted.empty())

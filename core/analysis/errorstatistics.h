@@ -21,6 +21,10 @@ ErrorStatistics computeErrorStatistics(std::span<const double> errors);
 // Linear-interpolated quantile (type 7) of values sorted ascending; q in [0, 1].
 double sortedQuantile(std::span<const double> sorted, double q);
 
+// The median of `values` (type 7: the mean of the two middle values for an even count) without a
+// full sort; reorders them. NaN for none.
+double medianInPlace(std::vector<double> &values);
+
 // The empirical CDF as a step function: x = the sorted errors, F(x_i) = (i+1)/n.
 struct EmpiricalCdf
 {

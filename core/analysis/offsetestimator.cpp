@@ -1,5 +1,7 @@
 #include "analysis/offsetestimator.h"
 
+#include "analysis/errorstatistics.h"
+
 #include "sim/random.h"
 
 #include <algorithm>
@@ -10,20 +12,6 @@ namespace skytrace {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-// Median of `values` (reordered), type 7 (the mean of the two middle values for an even count).
-double medianInPlace(std::vector<double> &values)
-{
-    if (values.empty())
-        return OffsetEstimate::kNaN;
-    const std::size_t mid = values.size() / 2;
-    std::nth_element(values.begin(), values.begin() + std::ptrdiff_t(mid), values.end());
-    const double upper = values[mid];
-    if (values.size() % 2 == 1)
-        return upper;
-    const double lower = *std::max_element(values.begin(), values.begin() + std::ptrdiff_t(mid));
-    return 0.5 * (lower + upper);
-}
 
 // The RMS of the values up to trimFactor × their median (reordered).
 double trimmedRmsInPlace(std::vector<double> &values, double trimFactor)

@@ -1,6 +1,7 @@
 #include "analysis/rfsegmenter.h"
 
 #include "analysis/autosegmenter.h"
+#include "analysis/errorstatistics.h"
 #include "analysis/prepareddata.h"
 
 #include "tracking/immfilter.h"
@@ -18,17 +19,6 @@ constexpr double kSegmentGapS = 0.001; // a segment ends 1 ms before the next on
 constexpr double kNoValue = std::numeric_limits<double>::quiet_NaN();
 constexpr double kMinSigmaM = 0.5; // R never below (0.5 m)² per axis
 
-double median(std::vector<double> v)
-{
-    if (v.empty())
-        return kNoValue;
-    const auto mid = v.begin() + std::ptrdiff_t(v.size() / 2);
-    std::nth_element(v.begin(), mid, v.end());
-    if (v.size() % 2 == 1)
-        return *mid;
-    return 0.5 * (*mid + *std::max_element(v.begin(), mid));
-}
-
 // 1. The Hampel screen in 2-D: distance of each estimate from the per-axis median of its neighbours
 // (the estimate itself left out, so a glitch does not pull its own reference).
 std::vector<char> screenOutliers(std::span<const Measurement> m, const RfSegmentSettings &settings)
@@ -45,9 +35,10 @@ std::vector<char> screenOutliers(std::span<const Measurement> m, const RfSegment
                 xs.push_back(m[j].z.x());
                 ys.push_back(m[j].z.y());
             }
-        distance[i] = std::hypot(m[i].z.x() - median(xs), m[i].z.y() - median(ys));
+        distance[i] = std::hypot(m[i].z.x() - medianInPlace(xs), m[i].z.y() - medianInPlace(ys));
     }
-    const double spread = 1.4826 * median(distance);
+    std::vector<double> order = distance;
+    const double spread = 1.4826 * medianInPlace(order);
     const double limit = std::max(settings.outlierFloorM, settings.outlierK * spread);
     std::vector<char> outlier(n, 0);
     for (std::size_t i = 0; i < n; ++i)
@@ -70,8 +61,8 @@ MeasurementNoise estimateR(const std::vector<Measurement> &kept)
         ex.push_back(std::abs(e.x()));
         ey.push_back(std::abs(e.y()));
     }
-    const auto sigma = [](const std::vector<double> &e) {
-        const double s = 1.4826 * median(e);
+    const auto sigma = [](std::vector<double> &e) {
+        const double s = 1.4826 * medianInPlace(e);
         return std::isfinite(s) ? std::max(kMinSigmaM, s) : 10.0;
     };
     const double sx = sigma(ex), sy = sigma(ey);

@@ -147,11 +147,6 @@ StrategyComparison compareStrategies(const PreparedData &data, const Project &pr
         if (row.strategy != Strategy::Imm) // the IMM runs over the whole flight, without segments
             for (const SegmentResult &s : r.segments)
                 row.segments += s.filtered() ? 1 : 0;
-        std::vector<double> errors;
-        errors.reserve(std::size_t(out.common));
-        for (std::size_t i = 0; i < n; ++i)
-            if (common[i])
-                errors.push_back(r.points[i].error(variants[v].estimator));
         if (!estimates[v]) {
             row.problem = variants[v].project.segments.empty()
                 ? QStringLiteral("no estimate: the project has no segments")
@@ -159,6 +154,11 @@ StrategyComparison compareStrategies(const PreparedData &data, const Project &pr
             out.rows.push_back(row);
             continue;
         }
+        std::vector<double> errors;
+        errors.reserve(std::size_t(out.common));
+        for (std::size_t i = 0; i < n; ++i)
+            if (common[i])
+                errors.push_back(r.points[i].error(variants[v].estimator));
         row.stats = computeErrorStatistics(errors);
         if (out.common == 0)
             row.problem = QStringLiteral("no point that every strategy estimates");

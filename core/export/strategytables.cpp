@@ -16,15 +16,35 @@ const StrategyInfo &info(Strategy s) { return strategies()[std::size_t(s)]; }
 
 bool usable(const StrategyRow &row) { return row.problem.isEmpty() && row.stats.n > 0; }
 
-// The lowest value of a statistic over the rows that have numbers (for the bold face).
-double lowest(const StrategyComparison &c, double ErrorStatistics::*field)
+// The lowest mean, p90 and max over the rows that have numbers: those cells are set in bold.
+struct Bests
 {
-    double best = std::numeric_limits<double>::infinity();
+    double mean, p90, max;
+};
+Bests bests(const StrategyComparison &c)
+{
+    Bests b { std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+        std::numeric_limits<double>::infinity() };
     for (const StrategyRow &row : c.rows)
-        if (usable(row))
-            best = std::min(best, row.stats.*field);
-    return best;
+        if (usable(row)) {
+            b.mean = std::min(b.mean, row.stats.mean);
+            b.p90 = std::min(b.p90, row.stats.p90);
+            b.max = std::min(b.max, row.stats.max);
+        }
+    return b;
 }
+
+// A statistic's cell: `missing` without numbers, `bold` (with %1) for the best value.
+QString statCell(bool ok, double v, double best, const QString &bold, const QString &missing)
+{
+    if (!ok)
+        return missing;
+    const QString text = QString::number(v, 'f', 2);
+    return v == best ? bold.arg(text) : text;
+}
+
+// The tables are files for a paper: in English, whatever the user interface's language.
+QString label(Strategy s) { return QString::fromLatin1(info(s).label); }
 
 QString percent(const std::optional<double> &v)
 {
@@ -50,8 +70,7 @@ QByteArray strategiesCsv(const StrategyComparison &c)
     for (const StrategyRow &row : c.rows) {
         const bool ok = usable(row);
         const double nan = std::numeric_limits<double>::quiet_NaN();
-        csv += QStringList { QString::fromLatin1(info(row.strategy).key),
-            csvText(QString::fromLatin1(info(row.strategy).label)),
+        csv += QStringList { QString::fromLatin1(info(row.strategy).key), csvText(label(row.strategy)),
             csvText(QString::fromLatin1(info(row.strategy).truthUse)), QString::number(row.segments),
             QString::number(row.stats.n), csvNumber(ok ? row.stats.mean : nan, 3),
             csvNumber(ok ? row.stats.p90 : nan, 3), csvNumber(ok ? row.stats.max : nan, 3),
@@ -65,13 +84,9 @@ QByteArray strategiesCsv(const StrategyComparison &c)
 
 QByteArray strategiesMarkdown(const StrategyComparison &c)
 {
-    const double bestMean = lowest(c, &ErrorStatistics::mean), bestP90 = lowest(c, &ErrorStatistics::p90),
-                 bestMax = lowest(c, &ErrorStatistics::max);
-    const auto cell = [](bool ok, double v, double best) {
-        if (!ok)
-            return QStringLiteral("–");
-        const QString text = QString::number(v, 'f', 2);
-        return v == best ? QStringLiteral("**%1**").arg(text) : text;
+    const Bests best = bests(c);
+    const auto cell = [](bool ok, double v, double b) {
+        return statCell(ok, v, b, QStringLiteral("**%1**"), QStringLiteral("–"));
     };
     QString md = QStringLiteral("| Strategy | Uses the truth for | Segments | Mean (m) | p90 (m) | Max (m) | "
                                 "Glitch precision (%) | Glitch recall (%) |\n"
@@ -79,11 +94,10 @@ QByteArray strategiesMarkdown(const StrategyComparison &c)
     for (const StrategyRow &row : c.rows) {
         const bool ok = usable(row);
         md += QStringLiteral("| %1 | %2 | %3 | %4 | %5 | %6 | %7 | %8 |\n")
-                  .arg(markdownEscape(strategyLabel(row.strategy)),
-                      QString::fromLatin1(info(row.strategy).truthUse), QString::number(row.segments),
-                      cell(ok, row.stats.mean, bestMean), cell(ok, row.stats.p90, bestP90),
-                      cell(ok, row.stats.max, bestMax), percent(row.glitchPrecision),
-                      percent(row.glitchRecall));
+                  .arg(markdownEscape(label(row.strategy)), QString::fromLatin1(info(row.strategy).truthUse),
+                      QString::number(row.segments), cell(ok, row.stats.mean, best.mean),
+                      cell(ok, row.stats.p90, best.p90), cell(ok, row.stats.max, best.max),
+                      percent(row.glitchPrecision), percent(row.glitchRecall));
     }
     md += QLatin1Char('\n') + summaryLine(c) + QLatin1Char('\n');
     return md.toUtf8();
@@ -91,13 +105,9 @@ QByteArray strategiesMarkdown(const StrategyComparison &c)
 
 QByteArray strategiesLatex(const StrategyComparison &c)
 {
-    const double bestMean = lowest(c, &ErrorStatistics::mean), bestP90 = lowest(c, &ErrorStatistics::p90),
-                 bestMax = lowest(c, &ErrorStatistics::max);
-    const auto cell = [](bool ok, double v, double best) {
-        if (!ok)
-            return QStringLiteral("--");
-        const QString text = QString::number(v, 'f', 2);
-        return v == best ? QStringLiteral("\\textbf{%1}").arg(text) : text;
+    const Bests best = bests(c);
+    const auto cell = [](bool ok, double v, double b) {
+        return statCell(ok, v, b, QStringLiteral("\\textbf{%1}"), QStringLiteral("--"));
     };
     QString tex = QStringLiteral(
         "% Skytrace strategy comparison (needs booktabs)\n"
@@ -109,9 +119,9 @@ QByteArray strategiesLatex(const StrategyComparison &c)
     for (const StrategyRow &row : c.rows) {
         const bool ok = usable(row);
         tex += QStringLiteral("%1 & %2 & %3 & %4 & %5 & %6 & %7 \\\\\n")
-                   .arg(latexEscape(strategyLabel(row.strategy)), QString::number(row.segments),
-                       cell(ok, row.stats.mean, bestMean), cell(ok, row.stats.p90, bestP90),
-                       cell(ok, row.stats.max, bestMax), percent(row.glitchPrecision),
+                   .arg(latexEscape(label(row.strategy)), QString::number(row.segments),
+                       cell(ok, row.stats.mean, best.mean), cell(ok, row.stats.p90, best.p90),
+                       cell(ok, row.stats.max, best.max), percent(row.glitchPrecision),
                        percent(row.glitchRecall));
     }
     tex += QStringLiteral("\\bottomrule\n\\end{tabular}\n\\end{table}\n");
