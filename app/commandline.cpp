@@ -24,7 +24,8 @@ CommandLine parseCommandLine(const QStringList &arguments)
     const QCommandLineOption out({ QStringLiteral("o"), QStringLiteral("out") },
         QStringLiteral("Output folder of the headless run."), QStringLiteral("DIR"));
     const QCommandLineOption formats(QStringLiteral("formats"),
-        QStringLiteral("Figure formats, comma separated: png,pdf,svg (default all)."),
+        QStringLiteral(
+            "Figure formats, comma separated: png,pdf,svg (default all); 'none' writes no figures."),
         QStringLiteral("LIST"));
     const QCommandLineOption size(QStringLiteral("size"),
         QStringLiteral("Figure size WxH in inches (default 7.16x4, IEEE double column); "
@@ -83,11 +84,15 @@ CommandLine parseCommandLine(const QStringList &arguments)
     }
     if (parser.isSet(formats)) {
         cl.formats.clear();
-        for (const QString &f : parser.value(formats).split(QLatin1Char(','), Qt::SkipEmptyParts)) {
-            const QString format = f.trimmed().toLower();
+        const QString list = parser.value(formats).trimmed().toLower();
+        for (const QString &f : list.split(QLatin1Char(','), Qt::SkipEmptyParts)) {
+            const QString format = f.trimmed();
+            if (format == QLatin1String("none") && list == QLatin1String("none"))
+                break;
             if (format != QLatin1String("png") && format != QLatin1String("pdf")
                 && format != QLatin1String("svg")) {
-                cl.error = QStringLiteral("unknown figure format \"%1\" (png, pdf, svg)").arg(f);
+                cl.error
+                    = QStringLiteral("unknown figure format \"%1\" (png, pdf, svg, or none alone)").arg(f);
                 return cl;
             }
             if (!cl.formats.contains(format))

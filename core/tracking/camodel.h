@@ -56,6 +56,24 @@ struct CaModel
         P.template middleCols<2>(2) += T * P.template rightCols<2>();
     }
 
+    // Per-axis form (Ekf): axis a's block (p_a, v_a, a_a) of P ← F P Fᵀ + Q, the same operations as
+    // predictCovariance and Q on the whole matrix.
+    static constexpr int kAxisStates = 3;
+    static void predictAxes(
+        Eigen::Matrix3d (&P)[2], double T, const ProcessNoise &q, NoiseConvention c) noexcept
+    {
+        const double h = 0.5 * T * T;
+        const Eigen::Matrix3d b = accelerationNoiseBlock(T, c);
+        const double qi[2] = { q.qx, q.qy };
+        for (int a = 0; a < 2; ++a) {
+            P[a].row(0) += T * P[a].row(1) + h * P[a].row(2);
+            P[a].row(1) += T * P[a].row(2);
+            P[a].col(0) += T * P[a].col(1) + h * P[a].col(2);
+            P[a].col(1) += T * P[a].col(2);
+            P[a] += qi[a] * b;
+        }
+    }
+
     static Matrix Q(double T, const ProcessNoise &q, NoiseConvention c) noexcept
     {
         const Eigen::Matrix3d b = accelerationNoiseBlock(T, c);

@@ -51,6 +51,21 @@ struct CvModel
         P.template leftCols<2>() += T * P.template middleCols<2>(2);
     }
 
+    // Per-axis form (Ekf): axis a's block (p_a, v_a) of P ← F P Fᵀ + Q, the same operations as
+    // predictCovariance and Q on the whole matrix.
+    static constexpr int kAxisStates = 2;
+    static void predictAxes(
+        Eigen::Matrix2d (&P)[2], double T, const ProcessNoise &q, NoiseConvention c) noexcept
+    {
+        const Eigen::Matrix2d b = velocityNoiseBlock(T, c);
+        const double qi[2] = { q.qx, q.qy };
+        for (int a = 0; a < 2; ++a) {
+            P[a].row(0) += T * P[a].row(1);
+            P[a].col(0) += T * P[a].col(1);
+            P[a] += qi[a] * b;
+        }
+    }
+
     static Matrix Q(double T, const ProcessNoise &q, NoiseConvention c) noexcept
     {
         const Eigen::Matrix2d b = velocityNoiseBlock(T, c);

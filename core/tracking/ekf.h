@@ -6,6 +6,14 @@
 // tests): initialize() at the first point, then predict() and innovation()/update() per point; the
 // caller decides whether to update (gating). Inputs must be finite; the settings must have passed
 // validate() (positive variances), otherwise the results are NaN, never a crash.
+//
+// Per-axis form. A model whose x and y evolve alike and apart (CV, CA, Singer: state index a + 2k is
+// axis a's k-th derivative, F and Q have no x–y terms; it declares kAxisStates and predictAxes) keeps
+// P free of x–y terms as long as P₀ and R are diagonal, which they are in a segment filter. While that
+// holds the filter runs as two independent filters of kAxisStates states with a scalar measurement
+// each: the same equations, less than half the work (bench_ekf: BM_EkfStep). IMM mixing couples the
+// axes (setEstimate with x–y terms); from then on the coupled form runs, until the next initialize().
+// tst_ekf::axisFormMatchesCoupledForm checks the two forms agree to 1e-12 over long runs.
 
 #include "tracking/filtersettings.h"
 
@@ -22,6 +30,7 @@ public:
     using State = typename Model::State;
     using Matrix = typename Model::Matrix;
     using Gain = Eigen::Matrix<double, N, 2>;
+    static constexpr bool kHasAxisForm = requires { Model::kAxisStates; };
 
     struct Innovation
     {
@@ -52,6 +61,7 @@ public:
         m_s.template head<2>() = z;
         m_P = m_initialVariances.asDiagonal();
         m_F.setIdentity();
+        m_axisForm = kHasAxisForm && m_axisFormAllowed;
     }
 
     // s⁻ = f(s, T), P⁻ = F P Fᵀ + Q(T). T <= 0 (duplicate or out-of-order time) leaves s and P as they
@@ -63,6 +73,12 @@ public:
             return;
         }
         m_s = Model::propagate(m_s, T, m_q, m_F);
+        if constexpr (kHasAxisForm) {
+            if (m_axisForm) {
+                predictAxes(T);
+                return;
+            }
+        }
         Model::predictCovariance(m_P, m_F, T); // F P Fᵀ, exploiting F's sparsity
         m_P += Model::Q(T, m_q, m_convention);
         symmetrize();
@@ -72,6 +88,13 @@ public:
     {
         Innovation in;
         in.nu = z - m_s.template head<2>();
+        if (m_axisForm) {
+            const double sx = m_P(0, 0) + m_R(0, 0), sy = m_P(1, 1) + m_R(1, 1);
+            in.S << sx, 0.0, 0.0, sy;
+            in.Sinv << 1.0 / sx, 0.0, 0.0, 1.0 / sy;
+            in.nis = in.nu(0) * in.nu(0) * in.Sinv(0, 0) + in.nu(1) * in.nu(1) * in.Sinv(1, 1);
+            return in;
+        }
         in.S = m_P.template topLeftCorner<2, 2>() + m_R;
         in.Sinv = in.S.inverse(); // closed form for 2×2
         in.nis = in.nu.dot(in.Sinv * in.nu);
@@ -86,6 +109,13 @@ public:
     // BM_EkfStep; tst_ekf::updateMatchesDenseJoseph checks it against the dense form to 1e-12).
     void update(const Innovation &in) noexcept
     {
+        if constexpr (kHasAxisForm) {
+            if (m_axisForm) {
+                updateAxis(0, in);
+                updateAxis(1, in);
+                return;
+            }
+        }
         const Gain U = m_P.template leftCols<2>();
         Eigen::Matrix<double, N, 4> left; // [K L]
         auto K = left.template leftCols<2>();
@@ -116,9 +146,80 @@ public:
     {
         m_s = s;
         m_P = P;
+        m_axisForm = kHasAxisForm && m_axisFormAllowed && axesApart(P);
     }
 
+    // Whether the per-axis form runs now (see the top of the file).
+    bool axisForm() const noexcept { return m_axisForm; }
+    // Tests and benchmarks: false makes every step take the coupled form (from the next
+    // initialize() or setEstimate()).
+    void allowAxisForm(bool allowed) noexcept { m_axisFormAllowed = allowed; }
+
 private:
+    static constexpr int axisStates() noexcept
+    {
+        if constexpr (kHasAxisForm)
+            return Model::kAxisStates;
+        else
+            return 1;
+    }
+    using AxisMatrix = Eigen::Matrix<double, axisStates(), axisStates()>;
+    using AxisVector = Eigen::Matrix<double, axisStates(), 1>;
+
+    // No x–y term: P(a + 2k, b + 2l) == 0 for a ≠ b (exactly; NaN is not 0).
+    static bool axesApart(const Matrix &P) noexcept
+    {
+        if constexpr (!kHasAxisForm)
+            return false;
+        for (int i = 0; i < N; i += 2)
+            for (int j = 1; j < N; j += 2)
+                if (P(i, j) != 0.0)
+                    return false;
+        return true;
+    }
+
+    AxisMatrix axisBlock(int a) const noexcept
+    {
+        AxisMatrix b;
+        for (int k = 0; k < axisStates(); ++k)
+            for (int l = 0; l < axisStates(); ++l)
+                b(k, l) = m_P(a + 2 * k, a + 2 * l);
+        return b;
+    }
+
+    // Writes an axis block back, symmetrised as symmetrize() does.
+    void setAxisBlock(int a, const AxisMatrix &b) noexcept
+    {
+        for (int k = 0; k < axisStates(); ++k) {
+            m_P(a + 2 * k, a + 2 * k) = b(k, k);
+            for (int l = k + 1; l < axisStates(); ++l)
+                m_P(a + 2 * k, a + 2 * l) = m_P(a + 2 * l, a + 2 * k) = 0.5 * (b(k, l) + b(l, k));
+        }
+    }
+
+    void predictAxes(double T) noexcept
+    {
+        AxisMatrix blocks[2] = { axisBlock(0), axisBlock(1) };
+        Model::predictAxes(blocks, T, m_q, m_convention);
+        setAxisBlock(0, blocks[0]);
+        setAxisBlock(1, blocks[1]);
+    }
+
+    // The update's Joseph form (below) for one axis: u = P⁻ h, k = u / s, l = u − k·u₀,
+    // P = P⁻ − k (u − k r)ᵀ − l kᵀ.
+    void updateAxis(int a, const Innovation &in) noexcept
+    {
+        AxisMatrix P = axisBlock(a);
+        const AxisVector u = P.col(0);
+        const AxisVector k = u * in.Sinv(a, a);
+        for (int i = 0; i < axisStates(); ++i)
+            m_s(a + 2 * i) += k(i) * in.nu(a);
+        const AxisVector l = u - k * u(0);
+        P.noalias() -= k * (u - m_R(a, a) * k).transpose();
+        P.noalias() -= l * k.transpose();
+        setAxisBlock(a, P);
+    }
+
     // Round-off makes the products slightly asymmetric; left alone it accumulates over long runs.
     void symmetrize() noexcept
     {
@@ -133,6 +234,8 @@ private:
     State m_s;
     Matrix m_P;
     Matrix m_F;
+    bool m_axisForm = false;
+    bool m_axisFormAllowed = true;
 };
 
 } // namespace skytrace::tracking

@@ -128,6 +128,23 @@ struct SingerModel
         P.noalias() = FP * F.transpose();
     }
 
+    // Per-axis form (Ekf): axis a's block (p_a, v_a, a_a) of P ← F P Fᵀ + Q, with the transition and
+    // noise blocks computed once for both axes.
+    static constexpr int kAxisStates = 3;
+    static void predictAxes(
+        Eigen::Matrix3d (&P)[2], double T, const ProcessNoise &q, NoiseConvention) noexcept
+    {
+        const double alpha = alphaOf(q);
+        const Eigen::Matrix3d f = axisTransition(alpha, T);
+        const Eigen::Matrix3d b = axisNoise(alpha, T);
+        const double psd[2] = { 2.0 * alpha * q.qx, 2.0 * alpha * q.qy };
+        for (int a = 0; a < 2; ++a) {
+            const Eigen::Matrix3d fp = f * P[a];
+            P[a].noalias() = fp * f.transpose();
+            P[a] += psd[a] * b;
+        }
+    }
+
     static Matrix Q(double T, const ProcessNoise &q, NoiseConvention) noexcept
     {
         const double alpha = alphaOf(q);

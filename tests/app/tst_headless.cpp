@@ -119,6 +119,16 @@ QString demoVariant(const QTemporaryDir &dir, const QString &name, const QJsonOb
     return path;
 }
 
+// A minute of truth, RF estimates with clean errors and one CV segment: p.skytrace.json in dir.
+void writeOneSegmentExperiment(const QTemporaryDir &dir)
+{
+    writeFile(dir.filePath(QStringLiteral("gps.csv")), truthCsv());
+    writeFile(dir.filePath(QStringLiteral("rf.csv")), estimatesCsv(0.0001, false));
+    writeFile(dir.filePath(QStringLiteral("p.skytrace.json")),
+        projectJson(QStringLiteral("gps.csv"), QStringLiteral("rf.csv"),
+            QStringLiteral(R"(, "segments": [{"name": "S1", "start_s": 0, "end_s": 59.5, "model": "CV"}])")));
+}
+
 QJsonObject readReport(const QString &out)
 {
     QFile f(out + QStringLiteral("/report.json"));
@@ -502,12 +512,7 @@ private slots:
     void timings()
     {
         QTemporaryDir dir;
-        writeFile(dir.filePath(QStringLiteral("gps.csv")), truthCsv());
-        writeFile(dir.filePath(QStringLiteral("rf.csv")), estimatesCsv(0.0001, false));
-        writeFile(dir.filePath(QStringLiteral("p.skytrace.json")),
-            projectJson(QStringLiteral("gps.csv"), QStringLiteral("rf.csv"),
-                QStringLiteral(
-                    R"(, "segments": [{"name": "S1", "start_s": 0, "end_s": 59.5, "model": "CV"}])")));
+        writeOneSegmentExperiment(dir);
         const auto report = [](const QString &path) {
             QFile f(path);
             return f.open(QIODevice::ReadOnly) ? QJsonDocument::fromJson(f.readAll()).object()
@@ -552,6 +557,30 @@ private slots:
         // Apart from the timings the reports are the same (but for the output folder's name).
         QCOMPARE(QJsonDocument(timedReport).toJson().replace("timed", "plain"),
             QJsonDocument(plainReport).toJson());
+    }
+
+    // --formats none: every output but the figures; "none" with a format is refused.
+    void formatsNone()
+    {
+        QTemporaryDir dir;
+        writeOneSegmentExperiment(dir);
+        const QString out = dir.filePath(QStringLiteral("out"));
+        const QStringList args { QStringLiteral("--headless"), QStringLiteral("--project"),
+            dir.filePath(QStringLiteral("p.skytrace.json")), QStringLiteral("--out"), out,
+            QStringLiteral("--formats") };
+        const Run r = runSkytrace(args + QStringList { QStringLiteral("None") });
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        const QStringList files = QDir(out).entryList(QDir::Files);
+        QVERIFY2(
+            files.contains(QStringLiteral("report.json")) && files.contains(QStringLiteral("points.csv")),
+            qPrintable(files.join(u' ')));
+        for (const QString &f : files)
+            QVERIFY2(!f.endsWith(QLatin1String(".png")) && !f.endsWith(QLatin1String(".pdf"))
+                    && !f.endsWith(QLatin1String(".svg")),
+                qPrintable(f));
+        const Run mixed = runSkytrace(args + QStringList { QStringLiteral("none,png") });
+        QCOMPARE(mixed.exitCode, 1);
+        QVERIFY2(mixed.err.contains(QStringLiteral("\"none\"")), qPrintable(mixed.err));
     }
 
     // --strategies writes the three strategy tables of the demo, as compareStrategies computes them

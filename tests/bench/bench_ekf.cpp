@@ -1,6 +1,6 @@
 // Cost of the filter: one EKF step (predict + innovation + Joseph update) per model, and a whole
 // 3,600-point segment (an hour at 1 Hz) through runSegmentFilter, with and without gating/smoothing.
-// Targets on the reference machine: ≤ 100 ns per CV step, ≤ 250 ns per CT step.
+// Targets (issue #13): ≤ 40 ns per CV step, ≤ 80 ns CA, ≤ 120 ns CT (CPU time).
 
 #include "tracking/camodel.h"
 #include "tracking/ctmodel.h"
@@ -38,12 +38,16 @@ std::vector<Measurement> flight(int n)
     return m;
 }
 
-template<typename Model>
+// One step as a segment filter runs it: the per-axis form for CV and CA (P free of x–y terms), the
+// coupled form for CT. BM_EkfStepCoupled forces the coupled form (what every step was before the
+// per-axis form, and what the IMM's mixed estimates run), for a comparison in the same process.
+template<typename Model, bool kAllowAxisForm = true>
 void BM_EkfStep(benchmark::State &state)
 {
     const std::vector<Measurement> m = flight(1024);
     tracking::Ekf<Model> ekf(
         ProcessNoise { 0.5, 0.5, 0.01 }, NoiseConvention::Continuous, { 50, 50 }, FilterInit {});
+    ekf.allowAxisForm(kAllowAxisForm);
     ekf.initialize(m[0].z);
     std::size_t k = 1;
     for (auto _ : state) {
@@ -99,6 +103,13 @@ BENCHMARK(BM_Imm3600);
 BENCHMARK_TEMPLATE(BM_EkfStep, tracking::CvModel);
 BENCHMARK_TEMPLATE(BM_EkfStep, tracking::CaModel);
 BENCHMARK_TEMPLATE(BM_EkfStep, tracking::CtModel);
+template<typename Model>
+void BM_EkfStepCoupled(benchmark::State &state)
+{
+    BM_EkfStep<Model, false>(state);
+}
+BENCHMARK_TEMPLATE(BM_EkfStepCoupled, tracking::CvModel);
+BENCHMARK_TEMPLATE(BM_EkfStepCoupled, tracking::CaModel);
 BENCHMARK(BM_Segment3600)
     ->ArgNames({ "model", "gating", "smoother" })
     ->Args({ int(MotionModel::CV), 0, 0 })

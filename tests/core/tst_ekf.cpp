@@ -15,6 +15,7 @@
 #include <QTest>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 using namespace skytrace;
@@ -196,8 +197,9 @@ std::vector<Measurement> randomMeasurements(std::mt19937_64 &rng, int n, double 
 // One update of Ekf<Model> from a random symmetric positive definite P⁻ against the dense Joseph form
 // (I−KH)P⁻(I−KH)ᵀ + KRKᵀ with K = P⁻Hᵀ(HP⁻Hᵀ+R)⁻¹, written here on plain matrices; the largest
 // difference relative to the largest entry of the reference.
+// apart: P₀ without x–y terms (the per-axis form runs), else a dense P₀ (the coupled form).
 template<typename Model>
-double denseJosephDifference(std::mt19937_64 &rng)
+double denseJosephDifference(std::mt19937_64 &rng, bool apart = false)
 {
     using Matrix = typename Model::Matrix;
     using State = typename Model::State;
@@ -207,13 +209,20 @@ double denseJosephDifference(std::mt19937_64 &rng)
     for (int i = 0; i < N; ++i)
         for (int j = 0; j < N; ++j)
             A(i, j) = g(rng) * (i < 2 ? 30.0 : 3.0);
-    const Matrix P0 = A * A.transpose() + Matrix::Identity();
+    Matrix P0 = A * A.transpose() + Matrix::Identity();
+    if (apart)
+        for (int i = 0; i < N; ++i)
+            for (int j = 0; j < N; ++j)
+                if ((i + j) % 2)
+                    P0(i, j) = 0.0;
     State s0;
     for (int i = 0; i < N; ++i)
         s0(i) = g(rng) * 10.0;
     const MeasurementNoise r { 25.0 + 10.0 * std::abs(g(rng)), 9.0 + 10.0 * std::abs(g(rng)) };
     tracking::Ekf<Model> ekf(ProcessNoise {}, NoiseConvention::Continuous, r, FilterInit {});
     ekf.setEstimate(s0, P0);
+    if (ekf.axisForm() != (apart && tracking::Ekf<Model>::kHasAxisForm))
+        return std::numeric_limits<double>::infinity();
     const Eigen::Vector2d z(g(rng) * 20.0, g(rng) * 20.0);
     ekf.update(ekf.innovation(z));
 
@@ -230,6 +239,52 @@ double denseJosephDifference(std::mt19937_64 &rng)
     const double scaleP = P.cwiseAbs().maxCoeff(), scaleS = s.cwiseAbs().maxCoeff();
     return std::max((ekf.covariance() - P).cwiseAbs().maxCoeff() / scaleP,
         (ekf.state() - s).cwiseAbs().maxCoeff() / scaleS);
+}
+
+// The per-axis form against the coupled form over `steps` random steps (random T, duplicates, q, r,
+// convention; re-initialised now and then): the largest difference of state and covariance relative
+// to the largest entry of the coupled one.
+template<typename Model>
+double axisFormDifference(std::mt19937_64 &rng, int steps)
+{
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    std::normal_distribution<double> g(0.0, 1.0);
+    const ProcessNoise q { 0.01 + 5.0 * u(rng), 0.01 + 5.0 * u(rng), 2.0 + 20.0 * u(rng) };
+    const MeasurementNoise r { 1.0 + 100.0 * u(rng), 1.0 + 100.0 * u(rng) };
+    const NoiseConvention c = u(rng) < 0.5 ? NoiseConvention::Continuous : NoiseConvention::Discrete;
+    tracking::Ekf<Model> axis(q, c, r, FilterInit {}), coupled(q, c, r, FilterInit {});
+    coupled.allowAxisForm(false);
+    Eigen::Vector2d p(0.0, 0.0), v(10.0 * g(rng), 10.0 * g(rng));
+    axis.initialize(p);
+    coupled.initialize(p);
+    if (!axis.axisForm() || coupled.axisForm())
+        return std::numeric_limits<double>::infinity();
+    double worst = 0.0;
+    for (int k = 1; k < steps; ++k) {
+        const double T = u(rng) < 0.05 ? 0.0 : 0.2 + 2.0 * u(rng);
+        v += Eigen::Vector2d(g(rng), g(rng)) * std::sqrt(T);
+        p += T * v;
+        const Eigen::Vector2d z = p + Eigen::Vector2d(g(rng), g(rng)) * 8.0;
+        axis.predict(T);
+        coupled.predict(T);
+        const auto ia = axis.innovation(z), ic = coupled.innovation(z);
+        // ν = z − p cancels: compared relative to z, as the state is; S and so the NIS follow.
+        worst = std::max(
+            { worst, (ia.nu - ic.nu).cwiseAbs().maxCoeff() / std::max(1.0, z.cwiseAbs().maxCoeff()),
+                (ia.S - ic.S).cwiseAbs().maxCoeff() / ic.S.cwiseAbs().maxCoeff() });
+        axis.update(ia);
+        coupled.update(ic);
+        const double scaleP = coupled.covariance().cwiseAbs().maxCoeff();
+        const double scaleS = std::max(1.0, coupled.state().cwiseAbs().maxCoeff());
+        worst = std::max({ worst, (axis.covariance() - coupled.covariance()).cwiseAbs().maxCoeff() / scaleP,
+            (axis.state() - coupled.state()).cwiseAbs().maxCoeff() / scaleS,
+            (axis.transition() - coupled.transition()).cwiseAbs().maxCoeff() });
+        if (k % 500 == 0) {
+            axis.initialize(z);
+            coupled.initialize(z);
+        }
+    }
+    return worst;
 }
 
 bool close(double a, double b, double tol) { return std::abs(a - b) <= tol * std::max(1.0, std::abs(b)); }
@@ -373,6 +428,44 @@ private slots:
             worst = std::max(worst, denseJosephDifference<tracking::SingerModel>(rng));
         }
         QVERIFY2(worst < 1e-12, qPrintable(QString::number(worst, 'g', 3)));
+    }
+
+    // The per-axis form (CV, CA, Singer with P free of x–y terms) is the same update: against the
+    // dense Joseph form from a random decoupled P, and against the coupled form over long runs.
+    void axisFormMatchesCoupledForm()
+    {
+        std::mt19937_64 rng(20261219);
+        double dense = 0.0, run = 0.0;
+        for (int k = 0; k < 200; ++k) {
+            dense = std::max(dense, denseJosephDifference<tracking::CvModel>(rng, true));
+            dense = std::max(dense, denseJosephDifference<tracking::CaModel>(rng, true));
+            dense = std::max(dense, denseJosephDifference<tracking::SingerModel>(rng, true));
+            dense = std::max(dense, denseJosephDifference<tracking::CtModel>(rng, true));
+        }
+        for (int k = 0; k < 10; ++k) {
+            run = std::max(run, axisFormDifference<tracking::CvModel>(rng, 2000));
+            run = std::max(run, axisFormDifference<tracking::CaModel>(rng, 2000));
+            run = std::max(run, axisFormDifference<tracking::SingerModel>(rng, 2000));
+        }
+        QVERIFY2(dense < 1e-12, qPrintable(QString::number(dense, 'g', 3)));
+        QVERIFY2(run < 1e-12, qPrintable(QString::number(run, 'g', 3)));
+        qInfo("per-axis vs dense Joseph %.2g, vs coupled form over 2,000-step runs %.2g", dense, run);
+
+        // CT couples the axes through the turn: it never takes the per-axis form.
+        static_assert(!tracking::Ekf<tracking::CtModel>::kHasAxisForm);
+        // IMM mixing (an estimate with x–y terms) switches to the coupled form until initialize().
+        tracking::Ekf<tracking::CvModel> ekf;
+        ekf.initialize(Eigen::Vector2d(1.0, 2.0));
+        QVERIFY(ekf.axisForm());
+        tracking::CvModel::Matrix P = ekf.covariance();
+        P(0, 1) = P(1, 0) = 0.5;
+        ekf.setEstimate(ekf.state(), P);
+        QVERIFY(!ekf.axisForm());
+        P(0, 1) = P(1, 0) = std::numeric_limits<double>::quiet_NaN();
+        ekf.setEstimate(ekf.state(), P);
+        QVERIFY(!ekf.axisForm());
+        ekf.initialize(Eigen::Vector2d(1.0, 2.0));
+        QVERIFY(ekf.axisForm());
     }
 
     // §7: the output at the first point is z₀, with P₀ = diag(r_x, r_y, σ_v², σ_v², …).
