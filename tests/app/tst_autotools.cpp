@@ -17,6 +17,7 @@
 #include "panels/parameterspanel.h"
 #include "panels/strategiespanel.h"
 
+#include "mainwindowtest.h"
 #include "workbenchhelpers.h"
 #include <QAction>
 #include <QCheckBox>
@@ -35,37 +36,16 @@
 
 using namespace skytrace;
 
-class TestAutoTools : public QObject
+class TestAutoTools : public skytrace::test::MainWindowTest
 {
     Q_OBJECT
 
+public:
+    TestAutoTools()
+        : MainWindowTest({ .desktopSize = true, .openDemo = true })
+    { }
+
 private slots:
-    void initTestCase()
-    {
-        QVERIFY2(skytrace::test::setUpMainWindowTests(), "the demo experiment is missing");
-    }
-
-    void init()
-    {
-        m_window = std::make_unique<MainWindow>();
-        m_window->resize(1600, 1000);
-        m_window->show();
-        QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
-        m_window->activateWindow();
-        QVERIFY(QTest::qWaitForWindowActive(m_window.get()));
-        m_document = m_window->document();
-        m_document->setSyncBudgetMs(1e9); // every rerun on this thread
-        QVERIFY2(
-            m_window->openProject(skytrace::test::demoProject(), true), qPrintable(m_window->lastError()));
-        QCoreApplication::processEvents();
-    }
-
-    void cleanup()
-    {
-        m_document->undoStack()->setClean();
-        m_window.reset();
-    }
-
     void estimateAppliesTheClockOffsetAsOneUndoStep()
     {
         ParametersPanel *panel = m_window->parametersPanel();
@@ -213,10 +193,6 @@ private slots:
         QTRY_VERIFY_WITH_TIMEOUT(!panel->isComparing(), 30000);
         QVERIFY(!panel->summary()->text().startsWith(QStringLiteral("⚠")));
     }
-
-private:
-    std::unique_ptr<MainWindow> m_window;
-    Document *m_document = nullptr;
 };
 
 QTEST_MAIN(TestAutoTools)

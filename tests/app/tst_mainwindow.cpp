@@ -22,6 +22,7 @@
 #include "views/trajectoryview.h"
 
 #include "geotiff.h"
+#include "mainwindowtest.h"
 #include "smalltmpfs.h"
 #include "statisticsnumbers.h"
 #include "views/customplot.h"
@@ -79,25 +80,22 @@ int pointsInside(const AnalysisRun &run, double start, double end)
 
 } // namespace
 
-class TestMainWindow : public QObject
+class TestMainWindow : public skytrace::test::MainWindowTest
 {
     Q_OBJECT
 
-private slots:
-    void initTestCase()
-    {
-        QVERIFY2(skytrace::test::setUpMainWindowTests(), "the demo experiment is missing");
-    }
+public:
+    TestMainWindow()
+        : MainWindowTest({ .desktopSize = false, .openDemo = true })
+    { }
 
+protected slots:
+    // The base's, plus the two tables checked by QAbstractItemModelTester through every test.
     void init()
     {
-        m_window = std::make_unique<MainWindow>();
-        m_window->show();
-        QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
-        QVERIFY2(m_window->openProject(demoProject(), true), qPrintable(m_window->lastError()));
-        m_document = m_window->document();
-        m_document->setSyncBudgetMs(1e9); // deterministic: every rerun on this thread
-        QCoreApplication::processEvents();
+        MainWindowTest::init();
+        if (QTest::currentTestFailed())
+            return;
         m_segmentsTester = std::make_unique<QAbstractItemModelTester>(
             m_window->segmentsPanel()->model(), QAbstractItemModelTester::FailureReportingMode::QtTest);
         m_statisticsTester = std::make_unique<QAbstractItemModelTester>(
@@ -108,10 +106,10 @@ private slots:
     {
         m_segmentsTester.reset();
         m_statisticsTester.reset();
-        m_document->undoStack()->setClean();
-        m_window.reset();
+        MainWindowTest::cleanup();
     }
 
+private slots:
     void demoOpensWithDataInEveryView()
     {
         QCOMPARE(m_window->windowTitle(), QStringLiteral("demo[*] — Skytrace"));
@@ -636,8 +634,6 @@ private slots:
     }
 
 private:
-    std::unique_ptr<MainWindow> m_window;
-    Document *m_document = nullptr;
     std::unique_ptr<QAbstractItemModelTester> m_segmentsTester;
     std::unique_ptr<QAbstractItemModelTester> m_statisticsTester;
 };

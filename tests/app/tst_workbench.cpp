@@ -26,6 +26,7 @@
 #include "welcomepage.h"
 #include "windowlayout.h"
 
+#include "mainwindowtest.h"
 #include "workbenchhelpers.h"
 #include <QAbstractButton>
 #include <QAbstractSpinBox>
@@ -84,34 +85,11 @@ QAction *panelAction(QWidget *panel, const QString &text)
 
 } // namespace
 
-class TestWorkbench : public QObject
+class TestWorkbench : public skytrace::test::MainWindowTest
 {
     Q_OBJECT
 
 private slots:
-    void initTestCase()
-    {
-        QVERIFY2(skytrace::test::setUpMainWindowTests(), "the demo experiment is missing");
-    }
-
-    void init()
-    {
-        m_window = std::make_unique<MainWindow>();
-        m_window->resize(1600, 1000); // a desktop size, whatever the offscreen screen is
-        m_window->show();
-        QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
-        m_window->activateWindow();
-        QVERIFY(QTest::qWaitForWindowActive(m_window.get()));
-        m_document = m_window->document();
-        m_document->setSyncBudgetMs(1e9); // deterministic: every rerun on this thread
-    }
-
-    void cleanup()
-    {
-        m_document->undoStack()->setClean();
-        m_window.reset();
-    }
-
     // ---- item 1: the timeline's click selects, double-click / S / menu split ----
 
     void clickOnS2SelectsItAndSplitsNothing()
@@ -951,15 +929,6 @@ private:
         QTest::mouseMove(plot, pixelAt(plot, t));
         QTest::keyClick(plot, Qt::Key_S);
     }
-
-    void openDemo()
-    {
-        QVERIFY2(m_window->openProject(demoProject(), true), qPrintable(m_window->lastError()));
-        QCoreApplication::processEvents();
-    }
-
-    std::unique_ptr<MainWindow> m_window;
-    Document *m_document = nullptr;
 };
 
 QTEST_MAIN(TestWorkbench)

@@ -15,6 +15,7 @@
 #include "views/timelineview.h"
 #include "views/trajectoryview.h"
 
+#include "mainwindowtest.h"
 #include "workbenchhelpers.h"
 #include <QAbstractButton>
 #include <QAbstractSpinBox>
@@ -145,34 +146,11 @@ QByteArray readFile(const QString &path)
 
 } // namespace
 
-class TestWorkbenchFeedback : public QObject
+class TestWorkbenchFeedback : public skytrace::test::MainWindowTest
 {
     Q_OBJECT
 
 private slots:
-    void initTestCase()
-    {
-        QVERIFY2(skytrace::test::setUpMainWindowTests(), "the demo experiment is missing");
-    }
-
-    void init()
-    {
-        m_window = std::make_unique<MainWindow>();
-        m_window->resize(1600, 1000);
-        m_window->show();
-        QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
-        m_window->activateWindow();
-        QVERIFY(QTest::qWaitForWindowActive(m_window.get()));
-        m_document = m_window->document();
-        m_document->setSyncBudgetMs(1e9);
-    }
-
-    void cleanup()
-    {
-        m_document->undoStack()->setClean();
-        m_window.reset();
-    }
-
     // ---- item 13: export in the background, progress, the folder named, a prompt to replace ----
 
     void exportRunsInTheBackgroundAndNamesTheFolder()
@@ -576,15 +554,6 @@ private:
         QCoreApplication::processEvents();
         return found;
     }
-
-    void openDemo()
-    {
-        QVERIFY2(m_window->openProject(demoProject(), true), qPrintable(m_window->lastError()));
-        QCoreApplication::processEvents();
-    }
-
-    std::unique_ptr<MainWindow> m_window;
-    Document *m_document = nullptr;
 };
 
 QTEST_MAIN(TestWorkbenchFeedback)
