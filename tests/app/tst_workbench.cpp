@@ -52,6 +52,7 @@
 
 using namespace skytrace;
 using skytrace::test::demoProject;
+using skytrace::test::pixelAt;
 using skytrace::test::segmentIndex;
 
 namespace {
@@ -63,11 +64,6 @@ bool sendWheel(QWidget *widget, QPoint pos, int notches = 1)
         Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
     QApplication::sendEvent(widget, &wheel);
     return wheel.isAccepted();
-}
-
-QPoint pixelAt(QCustomPlot *plot, double t)
-{
-    return { int(std::lround(plot->xAxis->coordToPixel(t))), plot->axisRect()->center().y() };
 }
 
 QString parametersTitle(MainWindow &window)

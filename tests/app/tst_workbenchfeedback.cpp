@@ -43,6 +43,7 @@
 
 using namespace skytrace;
 using skytrace::test::demoProject;
+using skytrace::test::pixelAt;
 using skytrace::test::segmentIndex;
 
 namespace {
@@ -88,11 +89,6 @@ void whenPopup(std::function<void(QMenu *)> act, int timeoutMs = 20000)
         }
     });
     timer->start();
-}
-
-QPoint pixelAt(QCustomPlot *plot, double t)
-{
-    return { int(std::lround(plot->xAxis->coordToPixel(t))), plot->axisRect()->center().y() };
 }
 
 QString modelAt(const Document &document, double t)

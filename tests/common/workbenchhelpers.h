@@ -1,7 +1,9 @@
 #pragma once
 
-// Helpers of the main-window tests (tests/app): the common set-up, the demo project, finding a
-// segment by name and a plot's series by objectName, on the real document and views.
+// Helpers of the main-window tests (tests/app): the common set-up (used by MainWindowTest, the base
+// class in mainwindowtest.h, and by tests that make their own windows), the demo project, finding a
+// segment by name, a time's pixel on the timeline and a plot's series by objectName, on the real
+// document and views.
 
 #include "document/autosaver.h"
 #include "document/document.h"
@@ -11,8 +13,11 @@
 
 #include <QCoreApplication>
 #include <QFileInfo>
+#include <QPoint>
 #include <QStandardPaths>
 #include <QString>
+
+#include <cmath>
 
 namespace skytrace::test {
 
@@ -44,6 +49,12 @@ inline int segmentIndex(const Document &document, const QString &name)
         if (segments[i].name == name)
             return int(i);
     return -1;
+}
+
+// The pixel of time t on a plot whose x axis is time (the timeline), halfway up its axis rect.
+inline QPoint pixelAt(QCustomPlot *plot, double t)
+{
+    return { int(std::lround(plot->xAxis->coordToPixel(t))), plot->axisRect()->center().y() };
 }
 
 inline QCPAbstractPlottable *plottableNamed(QCustomPlot *plot, const QString &name)
