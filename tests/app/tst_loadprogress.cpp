@@ -7,16 +7,15 @@
 // cancels. Waits are QTRY_* on states, never on durations.
 
 #include "dialogs/loadprogress.h"
-#include "document/autosaver.h"
 #include "document/document.h"
 #include "document/loadtask.h"
 #include "document/valuecommands.h"
-#include "guiapp.h"
 #include "mainwindow.h"
 #include "tablemodels/statisticsmodel.h"
 
 #include "statisticsnumbers.h"
 #include "testfiles.h"
+#include "workbenchhelpers.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -36,13 +35,13 @@
 #include <memory>
 
 using namespace skytrace;
+using skytrace::test::demoProject;
 using skytrace::test::sameNumbers;
 using skytrace::test::writeTestFile;
 
 namespace {
 
 QString demoDir() { return QStringLiteral(SKYTRACE_SOURCE_DIR "/resources/demo/"); }
-QString demoProject() { return demoDir() + QStringLiteral("demo.skytrace.json"); }
 
 // Every number of the statistics of a run (exact values, compared with ==).
 std::vector<double> statisticsNumbers(const std::shared_ptr<const AnalysisRun> &run)
@@ -160,10 +159,7 @@ class TestLoadProgress : public QObject
 private slots:
     void initTestCase()
     {
-        QStandardPaths::setTestModeEnabled(true);
-        qputenv("SKYTRACE_NO_DIALOGS", "1");
-        setApplicationNames();
-        Autosaver::discardOrphans();
+        QVERIFY2(skytrace::test::setUpMainWindowTests(), "the demo experiment is missing");
         QVERIFY(m_dir.isValid());
         const QString truth = writeTestFile(m_dir, QStringLiteral("large_truth.csv"), largeTruthCsv(300000));
         m_large = writeTestFile(m_dir, QStringLiteral("large.skytrace.json"),
