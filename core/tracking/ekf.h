@@ -206,18 +206,26 @@ private:
     }
 
     // The update's Joseph form (below) for one axis: u = P⁻ h, k = u / s, l = u − k·u₀,
-    // P = P⁻ − k (u − k r)ᵀ − l kᵀ.
+    // P = P⁻ − (k (u − k r)ᵀ + l kᵀ), its upper triangle computed and mirrored (the axis's P is
+    // symmetric by construction here; the coupled form's averaging pass has nothing to average).
     void updateAxis(int a, const Innovation &in) noexcept
     {
-        AxisMatrix P = axisBlock(a);
-        const AxisVector u = P.col(0);
-        const AxisVector k = u * in.Sinv(a, a);
-        for (int i = 0; i < axisStates(); ++i)
-            m_s(a + 2 * i) += k(i) * in.nu(a);
-        const AxisVector l = u - k * u(0);
-        P.noalias() -= k * (u - m_R(a, a) * k).transpose();
-        P.noalias() -= l * k.transpose();
-        setAxisBlock(a, P);
+        constexpr int n = axisStates();
+        const double sinv = in.Sinv(a, a), r = m_R(a, a);
+        double u[n], k[n], l[n], c[n];
+        for (int i = 0; i < n; ++i) {
+            u[i] = m_P(a + 2 * i, a);
+            k[i] = u[i] * sinv;
+        }
+        for (int i = 0; i < n; ++i) {
+            l[i] = u[i] - k[i] * u[0];
+            c[i] = u[i] - r * k[i];
+            m_s(a + 2 * i) += k[i] * in.nu(a);
+        }
+        for (int j = 0; j < n; ++j)
+            for (int i = 0; i <= j; ++i)
+                m_P(a + 2 * i, a + 2 * j) = m_P(a + 2 * j, a + 2 * i)
+                    = m_P(a + 2 * i, a + 2 * j) - (k[i] * c[j] + l[i] * k[j]);
     }
 
     // Round-off makes the products slightly asymmetric; left alone it accumulates over long runs.
