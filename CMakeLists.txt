@@ -19,6 +19,8 @@ option(SKYTRACE_BUILD_GUI "Build the widgets library and the GUI" ON)
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Svg PrintSupport Test LinguistTools)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(GDAL CONFIG REQUIRED)
+# Exported figures are encoded with libpng directly (widgets/figures/pngencoder.h).
+find_package(PNG REQUIRED)
 # NLopt (libnlopt-dev): the bounded derivative-free optimiser of the covariance tuning
 # (core/analysis/tuning.cpp, BOBYQA); a tested library instead of a hand-written Nelder–Mead.
 find_package(NLopt CONFIG REQUIRED)

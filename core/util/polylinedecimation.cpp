@@ -4,6 +4,8 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
+#include <memory>
 #include <utility>
 
 namespace skytrace {
@@ -103,8 +105,16 @@ public:
         constexpr double kMaxCells = double(1 << 27);
         if (m_nx * m_ny > kMaxCells)
             m_skip = false;
-        if (m_skip)
-            m_covered.assign(std::size_t((m_nx * m_ny + 63) / 64), 0);
+        // calloc, not a zero-filled vector: a large block comes as fresh zero pages, so that a short
+        // curve on a fine grid (each panel of a segment-grid page is first decimated on the whole
+        // page's grid) costs the pages it touches, not a clear of the whole bitmap (that clear was
+        // 12 % of a one-hour segment grid's PNG export).
+        if (m_skip) {
+            m_covered.reset(static_cast<std::uint64_t *>(
+                std::calloc(std::size_t((m_nx * m_ny + 63) / 64), sizeof(std::uint64_t))));
+            if (!m_covered)
+                m_skip = false; // no memory for the bitmap: only the cell rule
+        }
     }
 
     static bool valid(const PathGrid &g)
@@ -314,7 +324,11 @@ private:
     const PathGrid &m_g;
     double m_nx = 1, m_ny = 1;
     bool m_skip = true;
-    std::vector<std::uint64_t> m_covered;
+    struct Free
+    {
+        void operator()(std::uint64_t *p) const { std::free(p); }
+    };
+    std::unique_ptr<std::uint64_t[], Free> m_covered;
     std::vector<std::size_t> m_out;
     std::vector<std::size_t> m_simplified;
     std::vector<unsigned char> m_keep;

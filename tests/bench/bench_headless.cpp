@@ -24,6 +24,7 @@
 #include <QTextStream>
 #include <benchmark/benchmark.h>
 
+#include <array>
 #include <map>
 
 using namespace skytrace;
@@ -110,6 +111,25 @@ void BM_FigureSpeed(benchmark::State &state) { figure(state, FigureKind::Speed);
 void BM_FigureCdf(benchmark::State &state) { figure(state, FigureKind::Cdf); }
 void BM_FigureSegments(benchmark::State &state) { figure(state, FigureKind::Segments); }
 
+// One figure in one format (arguments: hours, kind 0–3 = trajectory, speed, cdf, segments, format
+// 0–2 = PNG, PDF, SVG): where a figure's time goes.
+void BM_FigureFormat(benchmark::State &state)
+{
+    const Flight &f = flight(int(state.range(0)));
+    const FigureKind kind = std::array { FigureKind::Trajectory, FigureKind::Speed, FigureKind::Cdf,
+        FigureKind::Segments }[std::size_t(state.range(1))];
+    const FigureFormat format
+        = std::array { FigureFormat::Png, FigureFormat::Pdf, FigureFormat::Svg }[std::size_t(state.range(2))];
+    QTemporaryDir out;
+    for (auto _ : state) {
+        if (const Status s = FigureExporter::exportFigureFiles(kind, f.run, out.path(), { format },
+                QSizeF(7.16, 4.0), 300, nullptr, FigureExporter::kAutomaticResolution);
+            !s)
+            state.SkipWithError(qPrintable(s.error().toString()));
+    }
+    state.counters["pages"] = FigureExporter::pageCount(kind, f.run);
+}
+
 // All figures as the headless run writes them (exportAllFigures).
 void BM_Figures(benchmark::State &state)
 {
@@ -164,6 +184,10 @@ BENCHMARK(BM_FigureSpeed)->Apply(hoursDecimate);
 BENCHMARK(BM_FigureCdf)->Apply(hoursDecimate);
 BENCHMARK(BM_FigureSegments)->Apply(hoursDecimate);
 BENCHMARK(BM_Figures)->Apply(hoursDecimate);
+BENCHMARK(BM_FigureFormat)
+    ->ArgNames({ "hours", "kind", "format" })
+    ->Unit(benchmark::kMillisecond)
+    ->ArgsProduct({ { 1 }, { 0, 1, 2, 3 }, { 0, 1, 2 } });
 BENCHMARK(BM_Headless)
     ->ArgNames({ "hours", "figures" })
     ->Unit(benchmark::kMillisecond)

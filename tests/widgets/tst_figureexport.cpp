@@ -8,6 +8,8 @@
 #include "plots/qcpinclude.h"
 #include "plots/segmentgridplot.h"
 
+#include "imagecompare.h"
+
 #include <QImage>
 #include <QProcess>
 #include <QRegularExpression>
@@ -75,6 +77,8 @@ private slots:
     void unknownFormatIsAnError();
     void segmentGridIsPaginated();
     void builtOnceRendersAsBuiltAlone();
+    void demoFiguresLookAsBefore_data();
+    void demoFiguresLookAsBefore();
 
 private:
     std::unique_ptr<AnalysisRun> m_run;
@@ -366,6 +370,43 @@ void TestFigureExport::builtOnceRendersAsBuiltAlone()
         QCOMPARE(once.convertToFormat(QImage::Format_RGB32),
             QImage::fromData(*alone).convertToFormat(QImage::Format_RGB32));
     }
+}
+
+void TestFigureExport::demoFiguresLookAsBefore_data()
+{
+    QTest::addColumn<FigureKind>("kind");
+    for (FigureKind kind :
+        { FigureKind::Trajectory, FigureKind::Speed, FigureKind::Cdf, FigureKind::Segments })
+        QTest::newRow(qPrintable(figureKindName(kind))) << kind;
+}
+
+// The demo's PNG figures (7.16 × 4 in at 100 dpi, as `skytrace --headless --demo --dpi 100` writes
+// them) against the images committed in tests/data/figures/ before issue #13 changed how figures
+// are drawn (lines stroked in pieces) and encoded (libpng directly): every pixel has one of about
+// the same colour within a pixel in the other image, but for 0.05 %. Rendered by commit da7bc5e;
+// an intended change of a figure's look regenerates them (SKYTRACE_KEEP_TEST_FILES=1 keeps the new
+// renderings).
+void TestFigureExport::demoFiguresLookAsBefore()
+{
+    QFETCH(FigureKind, kind);
+    const QString name = figureKindName(kind);
+    const QString path = m_dir.filePath(QStringLiteral("demo-%1-100dpi.png").arg(name));
+    const QSizeF size = FigureExporter::figureSize(kind, *m_run, QSizeF(7.16, 4.0), 0); // as headless
+    const Status s = FigureExporter::exportFigure(kind, *m_run, path, FigureFormat::Png, size, 100);
+    QVERIFY2(s, s ? "" : qPrintable(s.error().toString()));
+    const QImage now = QImage(path).convertToFormat(QImage::Format_RGB32);
+    const QImage before
+        = QImage(QStringLiteral(SKYTRACE_SOURCE_DIR "/tests/data/figures/demo-%1-100dpi.png").arg(name))
+              .convertToFormat(QImage::Format_RGB32);
+    QVERIFY(!before.isNull());
+    QCOMPARE(now.size(), before.size());
+    const qint64 pixels = qint64(now.width()) * now.height();
+    const qint64 unmatched = test::unmatchedPixels(now, before);
+    qInfo("%s: %lld of %lld pixels differ, %lld with no match within 1 px", qPrintable(name),
+        test::differingPixels(now, before), pixels, unmatched);
+    if (qEnvironmentVariableIsSet("SKYTRACE_KEEP_TEST_FILES"))
+        m_dir.setAutoRemove(false);
+    QVERIFY2(unmatched <= pixels / 2000, qPrintable(QString::number(unmatched)));
 }
 
 QTEST_MAIN(TestFigureExport)

@@ -1,6 +1,7 @@
 #include "figures/figureexporter.h"
 
 #include "export/atomicwrite.h"
+#include "figures/pngencoder.h"
 #include "plots/cdfplot.h"
 #include "plots/plotdecimation.h"
 #include "plots/segmentcolors.h"
@@ -119,15 +120,7 @@ Expected<QByteArray> renderPng(QCustomPlot *plot, QSizeF inches, int dpi)
         painter.scale(double(w) / logical.width(), double(h) / logical.height());
         plot->toPainter(&painter, logical.width(), logical.height());
     }
-    const int dpm = int(std::lround(dpi / 0.0254));
-    image.setDotsPerMeterX(dpm);
-    image.setDotsPerMeterY(dpm);
-    QByteArray bytes;
-    QBuffer buffer(&bytes);
-    buffer.open(QIODevice::WriteOnly);
-    if (!image.convertToFormat(QImage::Format_RGB32).save(&buffer, "PNG"))
-        return makeError(QStringLiteral("PNG encoding failed"));
-    return bytes;
+    return encodePng(image, dpi);
 }
 
 Expected<QByteArray> renderPdf(QCustomPlot *plot, QSizeF inches, const QString &title)

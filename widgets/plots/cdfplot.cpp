@@ -1,5 +1,6 @@
 #include "plots/cdfplot.h"
 
+#include "plots/piecewiselines.h"
 #include "plots/plotdecimation.h"
 #include "plots/plotlayout.h"
 
@@ -156,7 +157,7 @@ void buildCdfPlot(
     }
 
     for (const CdfCurve &c : curves) {
-        QCPGraph *g = plot->addGraph(xa, ya);
+        QCPGraph *g = addGraph(xa, ya);
         g->setObjectName(c.name);
         g->setName(QStringLiteral("%1 (n = %2)").arg(c.label).arg(c.cdf->x.size()));
         const bool clean = c.pointsKey.endsWith(QLatin1String("clean"));

@@ -1,5 +1,6 @@
 #include "plots/speedplot.h"
 
+#include "plots/piecewiselines.h"
 #include "plots/plotdecimation.h"
 #include "plots/plotlayout.h"
 #include "plots/segmentcolors.h"
@@ -124,7 +125,7 @@ void addImmStrip(QCustomPlot *plot, QCPAxisRect *main, const AnalysisResult &res
                 t.push_back(point.tS);
                 p.push_back(point.immProbability[m]);
             }
-        QCPGraph *graph = plot->addGraph(xa, pa);
+        QCPGraph *graph = addGraph(xa, pa);
         graph->setObjectName(QStringLiteral("imm") + QLatin1String(mode.name));
         graph->setName(QStringLiteral("P(%1)").arg(QLatin1String(mode.name)));
         // The model's band colour, darkened to read as a line on white (CV's yellow most of all).
@@ -258,7 +259,7 @@ void buildSpeedPlot(
     for (const double v : speed)
         if (std::isfinite(v))
             vmax = std::max(vmax, v);
-    QCPGraph *graph = plot->addGraph(xa, ya);
+    QCPGraph *graph = addGraph(xa, ya);
     graph->setObjectName(QStringLiteral("speed"));
     graph->setName(QStringLiteral("GPS speed"));
     graph->setPen(QPen(style.truthColor, style.lineWidth * 0.8));

@@ -1,6 +1,7 @@
 #include "plots/trajectoryplot.h"
 
 #include "plots/basemaplayer.h"
+#include "plots/piecewiselines.h"
 #include "plots/plotdecimation.h"
 #include "plots/plotlayout.h"
 
@@ -22,7 +23,7 @@ namespace {
 
 QCPCurve *addCurve(QCPAxisRect *rect, const QString &name, const QString &legendName)
 {
-    auto *curve = new QCPCurve(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
+    QCPCurve *curve = skytrace::addCurve(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
     curve->setObjectName(name);
     curve->setName(legendName);
     curve->setAntialiased(true);
