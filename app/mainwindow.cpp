@@ -12,13 +12,8 @@
 #include "document/document.h"
 #include "fieldkeyfilter.h"
 #include "helpdialogs.h"
-#include "panels/glitchespanel.h"
-#include "panels/inspectorpanel.h"
-#include "panels/parameterspanel.h"
-#include "panels/segmentspanel.h"
-#include "panels/statisticspanel.h"
+#include "panels/panelregistry.h"
 #include "panels/statussummary.h"
-#include "panels/strategiespanel.h"
 #include "views/cdfview.h"
 #include "views/timelineview.h"
 #include "views/trajectoryview.h"
@@ -31,6 +26,7 @@
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QHash>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
@@ -96,8 +92,6 @@ MainWindow::MainWindow(QWidget *parent)
     connect(m_document, &Document::projectReplaced, this, &MainWindow::updateEmptyState);
     connect(m_timeline, &TimelineView::message, this,
         [this](const QString &text) { statusBar()->showMessage(text, 8000); });
-    connect(m_parameters, &ParametersPanel::message, this,
-        [this](const QString &text) { statusBar()->showMessage(text, 10000); });
     // A failed autosave is told once (the previous copy is kept); the status bar says when it works again.
     connect(m_autosaver, &Autosaver::failed, this, [this](const QString &message) {
         showError(tr("Autosave failed"),
@@ -150,7 +144,7 @@ void MainWindow::createDocks()
     // Panels of a fixed form (Parameters, Point) scroll inside their dock rather than being squeezed
     // until their rows overlap (1366×768).
     auto addDock = [this](QWidget *widget, const QString &title, const QString &name, Qt::DockWidgetArea area,
-                       bool scroll = false) {
+                       bool scroll) {
         auto *dock = new QDockWidget(title, this);
         dock->setObjectName(name);
         if (scroll) {
@@ -171,32 +165,39 @@ void MainWindow::createDocks()
         addDockWidget(area, dock);
         return dock;
     };
-    m_segments = new SegmentsPanel(m_document, this);
-    m_statistics = new StatisticsPanel(m_document, this);
-    m_parameters = new ParametersPanel(m_document, this);
-    m_glitches = new GlitchesPanel(m_document, this);
-    m_inspector = new InspectorPanel(m_document, this);
-    m_strategies = new StrategiesPanel(m_document, this);
-    QDockWidget *segments
-        = addDock(m_segments, tr("Segments"), QStringLiteral("segmentsDock"), Qt::BottomDockWidgetArea);
-    QDockWidget *statistics
-        = addDock(m_statistics, tr("Statistics"), QStringLiteral("statisticsDock"), Qt::BottomDockWidgetArea);
-    splitDockWidget(segments, statistics, Qt::Horizontal);
-    QDockWidget *strategies
-        = addDock(m_strategies, tr("Strategies"), QStringLiteral("strategiesDock"), Qt::BottomDockWidgetArea);
-    tabifyDockWidget(statistics, strategies);
-    statistics->raise();
-    QDockWidget *parameters = addDock(
-        m_parameters, tr("Parameters"), QStringLiteral("parametersDock"), Qt::RightDockWidgetArea, true);
-    QDockWidget *inspector
-        = addDock(m_inspector, tr("Point"), QStringLiteral("inspectorDock"), Qt::RightDockWidgetArea, true);
-    QDockWidget *glitches
-        = addDock(m_glitches, tr("Glitches"), QStringLiteral("glitchesDock"), Qt::RightDockWidgetArea);
-    splitDockWidget(parameters, inspector, Qt::Vertical);
-    tabifyDockWidget(inspector, glitches);
-    inspector->raise();
+    QHash<QString, QDockWidget *> docks;
+    QList<QDockWidget *> raised;
+    for (const PanelInfo &info : panelRegistry()) {
+        QWidget *panel = info.create(m_document, this);
+        m_panels << panel;
+        if (panel->metaObject()->indexOfSignal("message(QString)") >= 0)
+            connect(panel, SIGNAL(message(QString)), this, SLOT(showPanelMessage(QString)));
+        QDockWidget *dock = addDock(panel, panelTitle(info), panelDockName(info), info.area, info.scrolls);
+        docks.insert(QLatin1String(info.id), dock);
+        if (QDockWidget *other = info.relativeTo ? docks.value(QLatin1String(info.relativeTo)) : nullptr) {
+            switch (info.place) {
+            case PanelInfo::Place::RightOf:
+                splitDockWidget(other, dock, Qt::Horizontal);
+                break;
+            case PanelInfo::Place::Below:
+                splitDockWidget(other, dock, Qt::Vertical);
+                break;
+            case PanelInfo::Place::TabbedWith:
+                tabifyDockWidget(other, dock);
+                break;
+            case PanelInfo::Place::Alone:
+                break;
+            }
+        }
+        if (info.raised)
+            raised << dock;
+    }
+    for (QDockWidget *dock : raised)
+        dock->raise();
     m_layout = new WindowLayout(this); // sizes the docks in proportion to the window
 }
+
+void MainWindow::showPanelMessage(const QString &text) { statusBar()->showMessage(text, 10000); }
 
 void MainWindow::createMenus()
 {

@@ -1,8 +1,8 @@
 #pragma once
 
 // MainWindow: the workbench window. Thin on purpose (CONVENTIONS): it owns the Document, places the
-// views (trajectory; timeline and CDF) and the panels (segments, statistics, parameters, glitches,
-// inspector) in docks, and handles the file life cycle — open, save, save as, recent files, import,
+// views (trajectory; timeline and CDF) and, in docks, the panels of widgets/panels/panelregistry.h
+// (which it does not name), and handles the file life cycle — open, save, save as, recent files, import,
 // drag-and-drop, dirty marker, autosave and recovery. Everything else lives in the views and panels.
 // A file that cannot be opened shows a message naming file, line and problem; the open work stays.
 // What the user opens (menu, recent files, demo, import, drop) loads in the background with a
@@ -26,12 +26,6 @@ class WindowLayout;
 class CdfView;
 class ExportProgress;
 class Document;
-class GlitchesPanel;
-class InspectorPanel;
-class ParametersPanel;
-class SegmentsPanel;
-class StatisticsPanel;
-class StrategiesPanel;
 class TimelineView;
 class TrajectoryView;
 struct Project;
@@ -48,12 +42,16 @@ public:
     TrajectoryView *trajectoryView() const { return m_trajectory; }
     TimelineView *timelineView() const { return m_timeline; }
     CdfView *cdfView() const { return m_cdf; }
-    SegmentsPanel *segmentsPanel() const { return m_segments; }
-    StatisticsPanel *statisticsPanel() const { return m_statistics; }
-    ParametersPanel *parametersPanel() const { return m_parameters; }
-    GlitchesPanel *glitchesPanel() const { return m_glitches; }
-    InspectorPanel *inspectorPanel() const { return m_inspector; }
-    StrategiesPanel *strategiesPanel() const { return m_strategies; }
+    // The registry's panels, in its order, and the one of a type (nullptr if there is none).
+    const QList<QWidget *> &panels() const { return m_panels; }
+    template<typename Panel>
+    Panel *panel() const
+    {
+        for (QWidget *p : m_panels)
+            if (auto *typed = qobject_cast<Panel *>(p))
+                return typed;
+        return nullptr;
+    }
     Autosaver *autosaver() const { return m_autosaver; }
     Actions *actions() const { return m_actions; }
     WelcomePage *welcomePage() const { return m_welcome; }
@@ -99,18 +97,18 @@ private:
     void importFiles(const QStringList &files = {}, const Project *previous = nullptr);
     void showError(const QString &title, const QString &message);
 
+private slots:
+    // A panel's `message(QString)` (connected by name: the window does not know the panels' types).
+    void showPanelMessage(const QString &text);
+
+private:
     Document *m_document;
     Actions *m_actions;
     Autosaver *m_autosaver;
     TrajectoryView *m_trajectory;
     TimelineView *m_timeline;
     CdfView *m_cdf;
-    SegmentsPanel *m_segments = nullptr;
-    StatisticsPanel *m_statistics = nullptr;
-    ParametersPanel *m_parameters = nullptr;
-    GlitchesPanel *m_glitches = nullptr;
-    InspectorPanel *m_inspector = nullptr;
-    StrategiesPanel *m_strategies = nullptr;
+    QList<QWidget *> m_panels;
     WelcomePage *m_welcome = nullptr;
     ExportProgress *m_exportProgress = nullptr;
     QStackedWidget *m_central = nullptr;

@@ -248,6 +248,33 @@
     </message>
 </context>
 <context>
+    <name>Panels</name>
+    <message>
+        <source>Segments</source>
+        <translation>航段</translation>
+    </message>
+    <message>
+        <source>Statistics</source>
+        <translation>统计</translation>
+    </message>
+    <message>
+        <source>Strategies</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Parameters</source>
+        <translation>参数</translation>
+    </message>
+    <message>
+        <source>Point</source>
+        <translation>点</translation>
+    </message>
+    <message>
+        <source>Glitches</source>
+        <translation>异常点</translation>
+    </message>
+</context>
+<context>
     <name>ParametersPanel</name>
     <message>
         <source>%1
@@ -1057,26 +1084,6 @@ Import estimates, or use Tools ▸ Simulate RF Estimates…, to see the error CD
 <context>
     <name>skytrace::MainWindow</name>
     <message>
-        <source>Segments</source>
-        <translation>航段</translation>
-    </message>
-    <message>
-        <source>Statistics</source>
-        <translation>统计</translation>
-    </message>
-    <message>
-        <source>Parameters</source>
-        <translation>参数</translation>
-    </message>
-    <message>
-        <source>Point</source>
-        <translation>点</translation>
-    </message>
-    <message>
-        <source>Glitches</source>
-        <translation>异常点</translation>
-    </message>
-    <message>
         <source>&amp;File</source>
         <translation>文件(&amp;F)</translation>
     </message>
@@ -1194,10 +1201,6 @@ Import estimates, or use Tools ▸ Simulate RF Estimates…, to see the error CD
     </message>
     <message>
         <source>Export failed</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Strategies</source>
         <translation type="unfinished" />
     </message>
 </context>

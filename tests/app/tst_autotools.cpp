@@ -48,7 +48,7 @@ public:
 private slots:
     void estimateAppliesTheClockOffsetAsOneUndoStep()
     {
-        ParametersPanel *panel = m_window->parametersPanel();
+        ParametersPanel *panel = m_window->panel<ParametersPanel>();
         // A wrong offset first (the demo's clocks agree), then the estimate corrects it.
         panel->offsetSpinBox()->setValue(0.7);
         QCOMPARE(m_document->project().alignment.offsetS, 0.7);
@@ -143,7 +143,7 @@ private slots:
 
     void adaptiveRIsOneUndoStep()
     {
-        auto *box = m_window->parametersPanel()->findChild<QCheckBox *>(QStringLiteral("adaptiveR"));
+        auto *box = m_window->panel<ParametersPanel>()->findChild<QCheckBox *>(QStringLiteral("adaptiveR"));
         QVERIFY(box && box->isEnabled() && !box->isChecked());
         box->click();
         QVERIFY(m_document->project().filter.adaptiveR.enabled);
@@ -159,7 +159,7 @@ private slots:
 
     void strategiesPanelComparesOnRequest()
     {
-        StrategiesPanel *panel = m_window->strategiesPanel();
+        StrategiesPanel *panel = m_window->panel<StrategiesPanel>();
         QVERIFY(panel);
         QCOMPARE(panel->table()->rowCount(), 0);
         QTest::mouseClick(panel->compareButton(), Qt::LeftButton);
@@ -179,7 +179,7 @@ private slots:
         }
         QVERIFY(panel->summary()->text().contains(QString::number(c.common)));
         // An edit: the table stays but says that it is old.
-        ParametersPanel *parameters = m_window->parametersPanel();
+        ParametersPanel *parameters = m_window->panel<ParametersPanel>();
         parameters->offsetSpinBox()->setValue(0.2);
         QVERIFY2(
             panel->summary()->text().startsWith(QStringLiteral("⚠")), qPrintable(panel->summary()->text()));

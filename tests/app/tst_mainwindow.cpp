@@ -12,6 +12,7 @@
 #include "mainwindow.h"
 #include "panels/glitchespanel.h"
 #include "panels/inspectorpanel.h"
+#include "panels/panelregistry.h"
 #include "panels/parameterspanel.h"
 #include "panels/segmentspanel.h"
 #include "panels/statisticspanel.h"
@@ -29,6 +30,9 @@
 #include "workbenchhelpers.h"
 #include <QAbstractItemModelTester>
 #include <QComboBox>
+#include <QDockWidget>
+#include <QScrollArea>
+#include <QStatusBar>
 #include <QTableView>
 #include <QTableWidget>
 #include <QUndoStack>
@@ -96,10 +100,12 @@ protected slots:
         MainWindowTest::init();
         if (QTest::currentTestFailed())
             return;
-        m_segmentsTester = std::make_unique<QAbstractItemModelTester>(
-            m_window->segmentsPanel()->model(), QAbstractItemModelTester::FailureReportingMode::QtTest);
-        m_statisticsTester = std::make_unique<QAbstractItemModelTester>(
-            m_window->statisticsPanel()->model(), QAbstractItemModelTester::FailureReportingMode::QtTest);
+        m_segmentsTester
+            = std::make_unique<QAbstractItemModelTester>(m_window->panel<SegmentsPanel>()->model(),
+                QAbstractItemModelTester::FailureReportingMode::QtTest);
+        m_statisticsTester
+            = std::make_unique<QAbstractItemModelTester>(m_window->panel<StatisticsPanel>()->model(),
+                QAbstractItemModelTester::FailureReportingMode::QtTest);
     }
 
     void cleanup()
@@ -110,6 +116,35 @@ protected slots:
     }
 
 private slots:
+    // The docks come from the panel registry: one per row, named after it, holding the row's panel
+    // (directly or in its scroll area), with the row's translated title; panel<T>() finds each.
+    void everyRegisteredPanelHasItsDock()
+    {
+        const auto registry = panelRegistry();
+        QCOMPARE(m_window->panels().size(), qsizetype(registry.size()));
+        for (std::size_t i = 0; i < registry.size(); ++i) {
+            const PanelInfo &info = registry[i];
+            auto *dock = m_window->findChild<QDockWidget *>(panelDockName(info));
+            QVERIFY2(dock, info.id);
+            QCOMPARE(dock->windowTitle(), panelTitle(info));
+            QWidget *panel = m_window->panels().at(qsizetype(i));
+            QVERIFY2(dock->isAncestorOf(panel), info.id);
+            QCOMPARE(m_window->dockWidgetArea(dock), info.area);
+            QCOMPARE(info.scrolls, qobject_cast<QScrollArea *>(dock->widget()) != nullptr);
+        }
+        QVERIFY(m_window->panel<ParametersPanel>() && m_window->panel<SegmentsPanel>()
+            && m_window->panel<StatisticsPanel>() && m_window->panel<GlitchesPanel>()
+            && m_window->panel<InspectorPanel>());
+        // Tabbed rows share their tab bar with the row they name; the raised one is visible.
+        auto *statistics = m_window->findChild<QDockWidget *>(QStringLiteral("statisticsDock"));
+        auto *strategies = m_window->findChild<QDockWidget *>(QStringLiteral("strategiesDock"));
+        QVERIFY(m_window->tabifiedDockWidgets(statistics).contains(strategies));
+        // A panel's message reaches the status bar without the window naming the panel.
+        QMetaObject::invokeMethod(m_window->panel<ParametersPanel>(), "message",
+            Q_ARG(QString, QStringLiteral("hello from a panel")));
+        QCOMPARE(m_window->statusBar()->currentMessage(), QStringLiteral("hello from a panel"));
+    }
+
     void demoOpensWithDataInEveryView()
     {
         QCOMPARE(m_window->windowTitle(), QStringLiteral("demo[*] — Skytrace"));
@@ -148,9 +183,10 @@ private slots:
         QVERIFY(cdf->yAxis->range().lower <= 0.0 && cdf->yAxis->range().upper >= 1.0);
         QVERIFY(cdf->yAxis->range().upper < 1.2);
 
-        QVERIFY(m_window->segmentsPanel()->model()->rowCount() == int(m_document->project().segments.size()));
-        QVERIFY(m_window->statisticsPanel()->model()->rowCount() >= 3);
-        QVERIFY(m_window->glitchesPanel()->table()->rowCount() > 0);
+        QVERIFY(m_window->panel<SegmentsPanel>()->model()->rowCount()
+            == int(m_document->project().segments.size()));
+        QVERIFY(m_window->panel<StatisticsPanel>()->model()->rowCount() >= 3);
+        QVERIFY(m_window->panel<GlitchesPanel>()->table()->rowCount() > 0);
     }
 
     void draggingABoundaryMovesTheSegmentStart()
@@ -158,7 +194,7 @@ private slots:
         const int s2 = segmentIndex(*m_document, QStringLiteral("S2"));
         QVERIFY(s2 > 0);
         const double oldStart = m_document->project().segments[std::size_t(s2)].startS;
-        StatisticsModel *stats = m_window->statisticsPanel()->model();
+        StatisticsModel *stats = m_window->panel<StatisticsPanel>()->model();
         const int s1Row = statisticsRow(*stats, QStringLiteral("S1"));
         const int s2Row = statisticsRow(*stats, QStringLiteral("S2"));
         const double s1N = stats->value(s1Row, StatisticsModel::NColumn);
@@ -247,7 +283,7 @@ private slots:
         QVERIFY(std::abs(first.endS - tClick) < 0.01 || std::abs(second.startS - tClick) < 0.01);
         QCOMPARE(first.startS, original.startS);
         QCOMPARE(second.endS, original.endS);
-        QCOMPARE(m_window->segmentsPanel()->model()->rowCount(), int(count + 1));
+        QCOMPARE(m_window->panel<SegmentsPanel>()->model()->rowCount(), int(count + 1));
         QCOMPARE(m_document->run()->result.segments.size(), count + 1);
         m_document->undoStack()->undo();
         QCOMPARE(m_document->project().segments.size(), count);
@@ -259,7 +295,7 @@ private slots:
         const int s3 = segmentIndex(*m_document, QStringLiteral("S3"));
         const ErrorStatistics before
             = m_document->run()->result.segments[std::size_t(s3)].statistics(Estimator::EkfClean);
-        QTableView *view = m_window->segmentsPanel()->view();
+        QTableView *view = m_window->panel<SegmentsPanel>()->view();
         const QModelIndex index = view->model()->index(s3, SegmentsModel::ModelColumn);
         view->setCurrentIndex(index);
         view->edit(index);
@@ -284,13 +320,13 @@ private slots:
     {
         const int s3 = segmentIndex(*m_document, QStringLiteral("S3"));
         m_document->selection()->setSegment(s3);
-        StatisticsModel *stats = m_window->statisticsPanel()->model();
+        StatisticsModel *stats = m_window->panel<StatisticsPanel>()->model();
         const auto before = statisticsNumbers(*stats);
         const int row = statisticsRow(*stats, QStringLiteral("S3"));
         const double ekfMean = stats->value(row, StatisticsModel::EkfMeanColumn);
         const double rfMean = stats->value(row, StatisticsModel::RfMeanColumn);
 
-        QDoubleSpinBox *qx = m_window->parametersPanel()->spinBox(ParametersPanel::Qx);
+        QDoubleSpinBox *qx = m_window->panel<ParametersPanel>()->spinBox(ParametersPanel::Qx);
         QVERIFY(qx->isEnabled());
         const double q0 = qx->value();
         for (int i = 0; i < 5; ++i)
@@ -315,22 +351,22 @@ private slots:
     {
         const int s4 = segmentIndex(*m_document, QStringLiteral("S4"));
         m_document->selection()->setSegment(s4);
-        const auto before = statisticsNumbers(*m_window->statisticsPanel()->model());
+        const auto before = statisticsNumbers(*m_window->panel<StatisticsPanel>()->model());
         const SegmentResult used = m_document->run()->result.segments[std::size_t(s4)];
-        m_window->parametersPanel()->estimateButton()->click();
+        m_window->panel<ParametersPanel>()->estimateButton()->click();
         const Segment &seg = m_document->project().segments[std::size_t(s4)];
         QVERIFY(seg.q && seg.r);
         // Explicit values equal to the data defaults: same numbers as before.
         QCOMPARE(seg.q->qx, used.q.qx);
         QCOMPARE(seg.r->ry, used.r.ry);
-        QVERIFY(sameNumbers(statisticsNumbers(*m_window->statisticsPanel()->model()), before));
+        QVERIFY(sameNumbers(statisticsNumbers(*m_window->panel<StatisticsPanel>()->model()), before));
     }
 
     // Tune this segment / Tune all (issue #15): real clicks; one undo step each; the fitted values
     // are explicit, lower the EKF clean mean against the truth, and undo restores the defaults.
     void tuningFromTheParametersPanel()
     {
-        ParametersPanel *panel = m_window->parametersPanel();
+        ParametersPanel *panel = m_window->panel<ParametersPanel>();
         QComboBox *objective = panel->tuneObjectiveBox();
         QCOMPARE(objective->currentData().toInt(), int(TuningObjective::Oracle));
         const int s4 = segmentIndex(*m_document, QStringLiteral("S4"));
@@ -374,7 +410,7 @@ private slots:
     void thresholdEditsMergeAndUndo()
     {
         const int cleanedBefore = m_document->run()->result.cleanedAway;
-        QDoubleSpinBox *threshold = m_window->parametersPanel()->thresholdSpinBox();
+        QDoubleSpinBox *threshold = m_window->panel<ParametersPanel>()->thresholdSpinBox();
         threshold->setValue(100.0);
         threshold->setValue(150.0);
         QCOMPARE(m_document->undoStack()->count(), 1);
@@ -389,9 +425,9 @@ private slots:
     {
         const int s3 = segmentIndex(*m_document, QStringLiteral("S3"));
         m_document->selection()->setSegment(s3);
-        m_window->parametersPanel()->spinBox(ParametersPanel::Rx)->setValue(123.0);
+        m_window->panel<ParametersPanel>()->spinBox(ParametersPanel::Rx)->setValue(123.0);
         QVERIFY(m_window->isWindowModified());
-        const auto numbers = statisticsNumbers(*m_window->statisticsPanel()->model());
+        const auto numbers = statisticsNumbers(*m_window->panel<StatisticsPanel>()->model());
 
         QTemporaryDir dir;
         const QString path = dir.filePath(QStringLiteral("edited.skytrace.json"));
@@ -410,7 +446,7 @@ private slots:
 
     void invalidProjectKeepsTheOpenWork()
     {
-        const auto numbers = statisticsNumbers(*m_window->statisticsPanel()->model());
+        const auto numbers = statisticsNumbers(*m_window->panel<StatisticsPanel>()->model());
         QTemporaryDir dir;
         const QString path = dir.filePath(QStringLiteral("broken.skytrace.json"));
         QFile file(path);
@@ -422,7 +458,7 @@ private slots:
             qPrintable(m_window->lastError()));
         QVERIFY2(m_window->lastError().contains(QStringLiteral(":3")), qPrintable(m_window->lastError()));
         QCOMPARE(m_window->windowTitle(), QStringLiteral("demo[*] — Skytrace"));
-        QVERIFY(sameNumbers(statisticsNumbers(*m_window->statisticsPanel()->model()), numbers));
+        QVERIFY(sameNumbers(statisticsNumbers(*m_window->panel<StatisticsPanel>()->model()), numbers));
         QCOMPARE(m_document->project().segments.size(), std::size_t(18));
     }
 
@@ -454,14 +490,14 @@ private slots:
 
     void glitchSelectionIsLinkedEverywhere()
     {
-        QTableWidget *glitches = m_window->glitchesPanel()->table();
+        QTableWidget *glitches = m_window->panel<GlitchesPanel>()->table();
         QVERIFY(glitches->rowCount() > 0);
         glitches->selectRow(0);
         const int point = glitches->item(0, 0)->data(Qt::UserRole).toInt();
         QCOMPARE(m_document->selection()->point(), point);
         const PointResult &p = m_document->run()->result.points[std::size_t(point)];
         QVERIFY(!p.clean);
-        QVERIFY(m_window->inspectorPanel()->text().contains(QString::number(p.k)));
+        QVERIFY(m_window->panel<InspectorPanel>()->text().contains(QString::number(p.k)));
         // The trajectory is centred on it.
         QCustomPlot *trajectory = m_window->trajectoryView()->plot();
         QVERIFY(std::abs(trajectory->xAxis->range().center() - p.rf.x()) < 1e-6);
@@ -501,7 +537,7 @@ private slots:
         raster.geoTransform = { origin.lon - 0.004, 4e-5, 0.0, origin.lat + 0.003, 0.0, -4e-5 };
         const QString tif = dir.filePath(QStringLiteral("ortho.tif"));
         QVERIFY(skytrace::test::writeGeoTiff(tif, raster));
-        const auto before = statisticsNumbers(*m_window->statisticsPanel()->model());
+        const auto before = statisticsNumbers(*m_window->panel<StatisticsPanel>()->model());
 
         QVERIFY(!basemapItem());
         m_window->trajectoryView()->setBasemapFile(tif);
@@ -512,7 +548,7 @@ private slots:
         QCOMPARE(m_document->undoStack()->count(), 1);
         QVERIFY(m_window->isWindowModified());
         // The numbers do not depend on the picture.
-        QVERIFY(sameNumbers(statisticsNumbers(*m_window->statisticsPanel()->model()), before));
+        QVERIFY(sameNumbers(statisticsNumbers(*m_window->panel<StatisticsPanel>()->model()), before));
 
         // Saved with the project (relative path) and back on reopening.
         const QString saved = dir.filePath(QStringLiteral("with-basemap.skytrace.json"));
@@ -537,7 +573,7 @@ private slots:
     {
         const int s3 = segmentIndex(*m_document, QStringLiteral("S3"));
         m_document->selection()->setSegment(s3);
-        m_window->parametersPanel()->spinBox(ParametersPanel::Ry)->setValue(77.0);
+        m_window->panel<ParametersPanel>()->spinBox(ParametersPanel::Ry)->setValue(77.0);
         Autosaver *autosaver = m_window->autosaver();
         autosaver->saveNow();
         auto recovered = Autosaver::readCopy(autosaver->copyPath()); // what a crash now would leave
@@ -570,7 +606,7 @@ private slots:
 
         const int s3 = segmentIndex(*m_document, QStringLiteral("S3"));
         m_document->selection()->setSegment(s3);
-        m_window->parametersPanel()->spinBox(ParametersPanel::Ry)->setValue(77.0);
+        m_window->panel<ParametersPanel>()->spinBox(ParametersPanel::Ry)->setValue(77.0);
         QVERIFY(m_document->isModified());
         m_window->actions()->save->trigger(); // File ▸ Save
         QVERIFY2(m_window->lastError().contains(QString::fromLocal8Bit(strerror(ENOSPC))),
@@ -596,7 +632,7 @@ private slots:
         const QByteArray copyBefore = copyFile.readAll();
         copyFile.close();
         autosaveDisk.fill();
-        m_window->parametersPanel()->spinBox(ParametersPanel::Ry)->setValue(66.0);
+        m_window->panel<ParametersPanel>()->spinBox(ParametersPanel::Ry)->setValue(66.0);
         autosaver->saveNow();
         autosaver->saveNow();
         QCOMPARE(failed.count(), 1); // told once, not every interval
@@ -626,7 +662,7 @@ private slots:
             QSKIP("set SKYTRACE_SCREENSHOT=<file.png> to write a screenshot of the demo");
         m_window->resize(1600, 1000);
         m_document->selection()->setSegment(segmentIndex(*m_document, QStringLiteral("S4")));
-        QTableWidget *glitches = m_window->glitchesPanel()->table();
+        QTableWidget *glitches = m_window->panel<GlitchesPanel>()->table();
         if (glitches->rowCount() > 3)
             m_document->selection()->setPoint(glitches->item(3, 0)->data(Qt::UserRole).toInt());
         QTest::qWait(200);

@@ -81,18 +81,18 @@ private slots:
             return texts;
         };
         const QStringList pairing
-            = items(window.parametersPanel()->findChild<QComboBox *>(QStringLiteral("pairing")));
+            = items(window.panel<ParametersPanel>()->findChild<QComboBox *>(QStringLiteral("pairing")));
         QCOMPARE(pairing.size(), 3);
         for (const char *english : { "exact", "nearest", "interpolate" })
             QVERIFY2(!pairing.contains(QLatin1String(english)), qPrintable(pairing.join(u',')));
         QVERIFY2(pairing.contains(QStringLiteral("nächster")), qPrintable(pairing.join(u',')));
         const QStringList noise
-            = items(window.parametersPanel()->findChild<QComboBox *>(QStringLiteral("noise")));
+            = items(window.panel<ParametersPanel>()->findChild<QComboBox *>(QStringLiteral("noise")));
         QVERIFY2(
             noise.contains(QStringLiteral("kontinuierlich")) && noise.contains(QStringLiteral("diskret")),
             qPrintable(noise.join(u',')));
 
-        QTableView *segments = window.segmentsPanel()->view();
+        QTableView *segments = window.panel<SegmentsPanel>()->view();
         QStringList headers;
         for (int c = 0; c < segments->model()->columnCount(); ++c)
             headers << segments->model()->headerData(c, Qt::Horizontal).toString();
@@ -100,7 +100,7 @@ private slots:
                 && headers.contains(QStringLiteral("Ende [s]")),
             qPrintable(headers.join(u',')));
         QStringList statisticsHeaders;
-        QTableView *statistics = window.statisticsPanel()->findChild<QTableView *>();
+        QTableView *statistics = window.panel<StatisticsPanel>()->findChild<QTableView *>();
         for (int c = 0; c < statistics->model()->columnCount(); ++c)
             statisticsHeaders << statistics->model()->headerData(c, Qt::Horizontal).toString();
         QVERIFY2(

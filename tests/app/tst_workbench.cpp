@@ -68,7 +68,7 @@ bool sendWheel(QWidget *widget, QPoint pos, int notches = 1)
 
 QString parametersTitle(MainWindow &window)
 {
-    return window.parametersPanel()->findChild<QGroupBox *>()->title();
+    return window.panel<ParametersPanel>()->findChild<QGroupBox *>()->title();
 }
 
 QAction *panelAction(QWidget *panel, const QString &text)
@@ -99,7 +99,7 @@ private slots:
         QCOMPARE(m_document->project().segments.size(), count);
         QCOMPARE(m_document->undoStack()->count(), 0);
         QCOMPARE(m_document->selection()->segment(), s2);
-        QCOMPARE(m_window->segmentsPanel()->view()->currentIndex().row(), s2);
+        QCOMPARE(m_window->panel<SegmentsPanel>()->view()->currentIndex().row(), s2);
         QVERIFY(parametersTitle(*m_window).contains(QStringLiteral("S2")));
         QVERIFY(m_document->selection()->point() >= 0);
         QVERIFY(!m_window->isWindowModified());
@@ -156,7 +156,7 @@ private slots:
         QCOMPARE(m_document->project().segments[std::size_t(s2 + 2)].name, QStringLiteral("S2.2"));
 
         // Renumber: S… names in time order, user-named segments untouched, one undo step.
-        QAction *renumber = panelAction(m_window->segmentsPanel(), QStringLiteral("Renumber"));
+        QAction *renumber = panelAction(m_window->panel<SegmentsPanel>(), QStringLiteral("Renumber"));
         QVERIFY(renumber && renumber->isEnabled());
         renumber->trigger();
         QCOMPARE(m_document->undoStack()->count(), 3);
@@ -178,7 +178,7 @@ private slots:
     {
         openDemo();
         const int s4 = segmentIndex(*m_document, QStringLiteral("S4"));
-        QTableView *table = m_window->segmentsPanel()->view();
+        QTableView *table = m_window->panel<SegmentsPanel>()->view();
         QTest::mouseClick(table->viewport(), Qt::LeftButton, {},
             table->visualRect(table->model()->index(s4, SegmentsModel::NameColumn)).center());
         QCOMPARE(m_document->selection()->segment(), s4);
@@ -205,7 +205,7 @@ private slots:
             = table->model()->index(m_document->selection()->segment(), SegmentsModel::NameColumn);
         QVERIFY(table->model()->setData(name, QStringLiteral("cruise")));
         QCOMPARE(selectedName(), QStringLiteral("cruise"));
-        m_window->parametersPanel()->spinBox(ParametersPanel::Rx)->setValue(55.0);
+        m_window->panel<ParametersPanel>()->spinBox(ParametersPanel::Rx)->setValue(55.0);
         QCOMPARE(selectedName(), QStringLiteral("cruise"));
         QCOMPARE(m_document->project().segments[std::size_t(m_document->selection()->segment())].r->rx, 55.0);
         // The edit went to the selected segment, not to the one now at its old row.
@@ -224,7 +224,7 @@ private slots:
         QCOMPARE(m_document->selection()->segment(), s2 + 1);
         m_document->undoStack()->undo();
         QCOMPARE(m_document->selection()->segment(), s2);
-        QCOMPARE(m_window->segmentsPanel()->view()->currentIndex().row(), s2);
+        QCOMPARE(m_window->panel<SegmentsPanel>()->view()->currentIndex().row(), s2);
     }
 
     // ---- item 3: the demo is an untitled copy; dialogs start in a sensible folder ----
@@ -248,7 +248,7 @@ private slots:
         ExportDialog exportDialog(m_document->run(), m_window.get());
         QVERIFY2(exportDialog.outputFolder().startsWith(documents), qPrintable(exportDialog.outputFolder()));
 
-        m_window->parametersPanel()->thresholdSpinBox()->setValue(80.0);
+        m_window->panel<ParametersPanel>()->thresholdSpinBox()->setValue(80.0);
         QVERIFY(m_window->isWindowModified());
         QTemporaryDir dir;
         QString suggested;
@@ -274,7 +274,7 @@ private slots:
     void ctrlZInASpinBoxUndoesTheDocument()
     {
         openDemo();
-        QDoubleSpinBox *threshold = m_window->parametersPanel()->thresholdSpinBox();
+        QDoubleSpinBox *threshold = m_window->panel<ParametersPanel>()->thresholdSpinBox();
         threshold->setValue(100.0);
         QCOMPARE(m_document->undoStack()->count(), 1);
         threshold->setFocus();
@@ -293,7 +293,7 @@ private slots:
         QAction *exportFiles = m_window->actions()->exportFiles;
         exportFiles->disconnect(m_window.get()); // the dialog itself is not what this checks
         QSignalSpy exported(exportFiles, &QAction::triggered);
-        QDoubleSpinBox *threshold = m_window->parametersPanel()->thresholdSpinBox();
+        QDoubleSpinBox *threshold = m_window->panel<ParametersPanel>()->thresholdSpinBox();
         threshold->setFocus();
         threshold->selectAll();
         QTest::keyClicks(QApplication::focusWidget(), QStringLiteral("77"));
@@ -307,7 +307,7 @@ private slots:
     void ctrlZOverTypingRevertsTheTypingFirst()
     {
         openDemo();
-        QDoubleSpinBox *threshold = m_window->parametersPanel()->thresholdSpinBox();
+        QDoubleSpinBox *threshold = m_window->panel<ParametersPanel>()->thresholdSpinBox();
         const QString shown = threshold->text();
         threshold->setFocus();
         threshold->selectAll();
@@ -322,7 +322,7 @@ private slots:
     void escapeLeavesAFieldWithoutEditing()
     {
         openDemo();
-        QDoubleSpinBox *threshold = m_window->parametersPanel()->thresholdSpinBox();
+        QDoubleSpinBox *threshold = m_window->panel<ParametersPanel>()->thresholdSpinBox();
         const QString shown = threshold->text();
         threshold->setFocus();
         threshold->selectAll();
@@ -338,7 +338,7 @@ private slots:
     {
         openDemo();
         QDoubleSpinBox *offset
-            = m_window->parametersPanel()->findChild<QDoubleSpinBox *>(QStringLiteral("offset"));
+            = m_window->panel<ParametersPanel>()->findChild<QDoubleSpinBox *>(QStringLiteral("offset"));
         QVERIFY(offset);
         offset->setFocus();
         offset->selectAll();
@@ -349,7 +349,7 @@ private slots:
         QCOMPARE(m_document->undoStack()->count(), 1);
         QVERIFY(offset->hasFocus());
 
-        QDoubleSpinBox *threshold = m_window->parametersPanel()->thresholdSpinBox();
+        QDoubleSpinBox *threshold = m_window->panel<ParametersPanel>()->thresholdSpinBox();
         threshold->setFocus();
         threshold->selectAll();
         QTest::keyClicks(QApplication::focusWidget(), QStringLiteral("90"));
@@ -367,7 +367,7 @@ private slots:
     {
         openDemo();
         m_document->selection()->setSegment(segmentIndex(*m_document, QStringLiteral("S3")));
-        ParametersPanel *panel = m_window->parametersPanel();
+        ParametersPanel *panel = m_window->panel<ParametersPanel>();
         QDoubleSpinBox *qx = panel->spinBox(ParametersPanel::Qx);
         QDoubleSpinBox *offset = panel->findChild<QDoubleSpinBox *>(QStringLiteral("offset"));
         auto *pairing = panel->findChild<QComboBox *>(QStringLiteral("pairing"));
@@ -396,9 +396,9 @@ private slots:
     void nothingIsEditableWithoutAnExperiment()
     {
         QVERIFY(!m_document->hasProject());
-        ParametersPanel *panel = m_window->parametersPanel();
+        ParametersPanel *panel = m_window->panel<ParametersPanel>();
         QVERIFY(!panel->isEnabled());
-        QVERIFY(!m_window->segmentsPanel()->isEnabled());
+        QVERIFY(!m_window->panel<SegmentsPanel>()->isEnabled());
         QDoubleSpinBox *offset = panel->findChild<QDoubleSpinBox *>(QStringLiteral("offset"));
         QVERIFY(offset->text().isEmpty());
         QVERIFY(panel->thresholdSpinBox()->text().isEmpty());
@@ -432,7 +432,7 @@ private slots:
         QVERIFY(zoomed.size() < x.size() * 0.95);
         QCOMPARE(plot->yAxis->range(), y);
         // An edit reruns the analysis and redraws the curves, inside the same window.
-        m_window->parametersPanel()->thresholdSpinBox()->setValue(100.0);
+        m_window->panel<ParametersPanel>()->thresholdSpinBox()->setValue(100.0);
         QCOMPARE(m_document->run()->project.maxErrorM, 100.0);
         QCOMPARE(plot->xAxis->range(), zoomed);
         QCOMPARE(plot->yAxis->range(), y);
@@ -440,7 +440,7 @@ private slots:
         QCustomPlot *timeline = m_window->timelineView()->plot();
         sendWheel(timeline, timeline->axisRect()->center(), 2);
         const QCPRange timeZoom = timeline->xAxis->range();
-        m_window->parametersPanel()->thresholdSpinBox()->setValue(120.0);
+        m_window->panel<ParametersPanel>()->thresholdSpinBox()->setValue(120.0);
         QCOMPARE(timeline->xAxis->range(), timeZoom);
     }
 
@@ -516,7 +516,7 @@ private slots:
         ekfRaw->setChecked(true);
         m_window->cdfView()->logScaleAction()->setChecked(true);
         m_document->selection()->setSegment(segmentIndex(*m_document, QStringLiteral("S3")));
-        QDoubleSpinBox *qx = m_window->parametersPanel()->spinBox(ParametersPanel::Qx);
+        QDoubleSpinBox *qx = m_window->panel<ParametersPanel>()->spinBox(ParametersPanel::Qx);
         QVERIFY(!qx->text().isEmpty());
 
         QVERIFY(m_window->openProject(demoProject(), true)); // another experiment (the same files)
@@ -525,7 +525,7 @@ private slots:
         QCOMPARE(m_window->cdfView()->plot()->xAxis->scaleType(), QCPAxis::stLinear);
         QCOMPARE(m_document->selection()->segment(), -1);
         QVERIFY2(qx->text().isEmpty(), qPrintable(qx->text())); // not the previous segment's q
-        QVERIFY(m_window->parametersPanel()->spinBox(ParametersPanel::Rx)->text().isEmpty());
+        QVERIFY(m_window->panel<ParametersPanel>()->spinBox(ParametersPanel::Rx)->text().isEmpty());
     }
 
     void anExcludedSegmentShowsNoNoiseValues()
@@ -533,10 +533,10 @@ private slots:
         openDemo();
         m_document->selection()->setSegment(segmentIndex(*m_document, QStringLiteral("take-off")));
         for (ParametersPanel::Field field : { ParametersPanel::Qx, ParametersPanel::Qy, ParametersPanel::Rx })
-            QVERIFY2(m_window->parametersPanel()->spinBox(field)->text().isEmpty(),
-                qPrintable(m_window->parametersPanel()->spinBox(field)->text())); // not "1e-06"
+            QVERIFY2(m_window->panel<ParametersPanel>()->spinBox(field)->text().isEmpty(),
+                qPrintable(m_window->panel<ParametersPanel>()->spinBox(field)->text())); // not "1e-06"
         m_document->selection()->setSegment(segmentIndex(*m_document, QStringLiteral("S3")));
-        QVERIFY(!m_window->parametersPanel()->spinBox(ParametersPanel::Qx)->text().isEmpty());
+        QVERIFY(!m_window->panel<ParametersPanel>()->spinBox(ParametersPanel::Qx)->text().isEmpty());
     }
 
     // ---- issue #12: the motion-model registry reaches the GUI ----
@@ -550,14 +550,14 @@ private slots:
         openDemo();
         const int s3 = segmentIndex(*m_document, QStringLiteral("S3"));
         m_document->selection()->setSegment(s3);
-        QTableView *view = m_window->segmentsPanel()->view();
+        QTableView *view = m_window->panel<SegmentsPanel>()->view();
         const QModelIndex cell = view->model()->index(s3, SegmentsModel::ModelColumn);
         std::unique_ptr<QWidget> editor(
             view->itemDelegateForColumn(SegmentsModel::ModelColumn)->createEditor(view, {}, cell));
         auto *combo = qobject_cast<QComboBox *>(editor.get());
         QVERIFY(combo);
         QCOMPARE(combo->count(), int(segmentModelChoices().size()));
-        QDoubleSpinBox *third = m_window->parametersPanel()->spinBox(ParametersPanel::Third);
+        QDoubleSpinBox *third = m_window->panel<ParametersPanel>()->spinBox(ParametersPanel::Third);
         auto *form = qobject_cast<QFormLayout *>(third->parentWidget()->layout());
         QVERIFY(form);
         for (const SegmentModel model : segmentModelChoices()) {
@@ -715,7 +715,7 @@ private slots:
         openDemo();
         const int s3 = segmentIndex(*m_document, QStringLiteral("S3"));
         const std::size_t count = m_document->project().segments.size();
-        QTableView *table = m_window->segmentsPanel()->view();
+        QTableView *table = m_window->panel<SegmentsPanel>()->view();
         table->setFocus();
         table->selectRow(s3);
         QCOMPARE(m_document->selection()->segment(), s3);
@@ -814,7 +814,7 @@ private slots:
         m_document->selection()->setSegment(segmentIndex(*m_document, QStringLiteral("S2")));
         QCoreApplication::processEvents();
         for (const char *name : { "qx", "qy", "qThird", "rx", "ry", "threshold", "offset" }) {
-            auto *spin = m_window->parametersPanel()->findChild<QDoubleSpinBox *>(QLatin1String(name));
+            auto *spin = m_window->panel<ParametersPanel>()->findChild<QDoubleSpinBox *>(QLatin1String(name));
             QVERIFY2(spin, name);
             const QString expected = QStringLiteral("Valid range: %1 to %2%3")
                                          .arg(QLocale().toString(spin->minimum(), 'g', 6),

@@ -280,7 +280,7 @@ private slots:
         openDemo();
         m_document->selection()->setSegment(segmentIndex(*m_document, QStringLiteral("S1")));
         QCoreApplication::processEvents();
-        ParametersPanel *panel = m_window->parametersPanel();
+        ParametersPanel *panel = m_window->panel<ParametersPanel>();
         QDoubleSpinBox *qx = panel->spinBox(ParametersPanel::Qx);
         const double before = qx->value();
         QVERIFY(before > 0);
@@ -375,7 +375,7 @@ private slots:
     void segmentColumnsWidenToTheirContents()
     {
         openDemo();
-        QTableView *table = m_window->segmentsPanel()->view();
+        QTableView *table = m_window->panel<SegmentsPanel>()->view();
         const QAbstractItemView *view = table; // sizeHintForColumn is protected in QTableView
         QCoreApplication::processEvents();
         const int s3 = segmentIndex(*m_document, QStringLiteral("S3"));
@@ -476,7 +476,7 @@ private slots:
         QCOMPARE(plot->yAxis->range().upper, y0.upper);
 
         // It stays through a rerun that rebuilds the plot.
-        m_window->parametersPanel()->thresholdSpinBox()->setValue(70.0);
+        m_window->panel<ParametersPanel>()->thresholdSpinBox()->setValue(70.0);
         QCoreApplication::processEvents();
         QVERIFY(measureLabel(plot));
 
