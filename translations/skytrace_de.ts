@@ -1649,10 +1649,6 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
         <translation>Bereinigt</translation>
     </message>
     <message numerus="yes">
-        <source>RF and EKF over the same %n point(s)</source>
-        <translation><numerusform>RF und EKF über denselben %n Punkt</numerusform><numerusform>RF und EKF über dieselben %n Punkte</numerusform></translation>
-    </message>
-    <message numerus="yes">
         <source>%n segment(s) diverged in this run</source>
         <translation><numerusform>%n Segment ist in diesem Lauf divergiert</numerusform><numerusform>%n Segmente sind in diesem Lauf divergiert</numerusform></translation>
     </message>
@@ -1701,40 +1697,52 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
         <translation>RF min</translation>
     </message>
     <message>
-        <source>EKF min</source>
-        <translation>EKF min</translation>
-    </message>
-    <message>
         <source>RF max</source>
         <translation>RF max</translation>
-    </message>
-    <message>
-        <source>EKF max</source>
-        <translation>EKF max</translation>
     </message>
     <message>
         <source>RF mean</source>
         <translation>RF Mittel</translation>
     </message>
     <message>
-        <source>EKF mean</source>
-        <translation>EKF Mittel</translation>
-    </message>
-    <message>
         <source>RF std</source>
         <translation>RF Std</translation>
-    </message>
-    <message>
-        <source>EKF std</source>
-        <translation>EKF Std</translation>
     </message>
     <message>
         <source>RF RMSE</source>
         <translation>RF RMSE</translation>
     </message>
+    <message numerus="yes">
+        <source>RF and %1 over the same %n point(s)</source>
+        <translation><numerusform>RF und %1 über denselben %n Punkt</numerusform><numerusform>RF und %1 über dieselben %n Punkte</numerusform></translation>
+    </message>
     <message>
-        <source>EKF RMSE</source>
-        <translation>EKF RMSE</translation>
+        <source>Overall (%1)</source>
+        <translation>Gesamt (%1)</translation>
+    </message>
+    <message>
+        <source>The filter's errors: the EKF on the clean points in a segment's row, the row's estimator in an Overall row</source>
+        <translation>Die Fehler des Filters: der EKF auf den bereinigten Punkten in einer Segmentzeile, der Schätzer der Zeile in einer Gesamtzeile</translation>
+    </message>
+    <message>
+        <source>Filter min</source>
+        <translation>Filter min</translation>
+    </message>
+    <message>
+        <source>Filter max</source>
+        <translation>Filter max</translation>
+    </message>
+    <message>
+        <source>Filter mean</source>
+        <translation>Filter Mittel</translation>
+    </message>
+    <message>
+        <source>Filter std</source>
+        <translation>Filter Std</translation>
+    </message>
+    <message>
+        <source>Filter RMSE</source>
+        <translation>Filter RMSE</translation>
     </message>
 </context>
 <context>

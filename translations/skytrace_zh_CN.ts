@@ -1667,12 +1667,6 @@ Import estimates, or use Tools ▸ Simulate RF Estimates…, to see the error CD
         <translation type="unfinished" />
     </message>
     <message numerus="yes">
-        <source>RF and EKF over the same %n point(s)</source>
-        <translation type="unfinished">
-            <numerusform />
-        </translation>
-    </message>
-    <message numerus="yes">
         <source>%n segment(s) diverged in this run</source>
         <translation type="unfinished">
             <numerusform />
@@ -1723,15 +1717,7 @@ Import estimates, or use Tools ▸ Simulate RF Estimates…, to see the error CD
         <translation type="unfinished" />
     </message>
     <message>
-        <source>EKF min</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
         <source>RF max</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>EKF max</source>
         <translation type="unfinished" />
     </message>
     <message>
@@ -1739,23 +1725,45 @@ Import estimates, or use Tools ▸ Simulate RF Estimates…, to see the error CD
         <translation type="unfinished" />
     </message>
     <message>
-        <source>EKF mean</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
         <source>RF std</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>EKF std</source>
         <translation type="unfinished" />
     </message>
     <message>
         <source>RF RMSE</source>
         <translation type="unfinished" />
     </message>
+    <message numerus="yes">
+        <source>RF and %1 over the same %n point(s)</source>
+        <translation type="unfinished">
+            <numerusform />
+        </translation>
+    </message>
     <message>
-        <source>EKF RMSE</source>
+        <source>Overall (%1)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>The filter's errors: the EKF on the clean points in a segment's row, the row's estimator in an Overall row</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Filter min</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Filter max</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Filter mean</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Filter std</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Filter RMSE</source>
         <translation type="unfinished" />
     </message>
 </context>

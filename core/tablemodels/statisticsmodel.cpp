@@ -111,13 +111,16 @@ std::vector<StatisticsModel::Row> StatisticsModel::buildRows() const
                 + runVerdict(tr("Clean"), sr.consistencyClean) };
         rows.push_back(std::move(row));
     }
+    // One Overall row per estimator the project runs, each against RF over that estimator's points:
+    // the paper's EKF rows first (clean, raw, gated), then the others in the estimator table's order
+    // (RTS, IMM). The "filter" columns hold the row's estimator.
     const auto overall = [&](Estimator e, const QString &name, int diverged) {
         const Comparison *c = m_result->comparison(e);
         if (!c)
             return;
         Row row { name, QString(), -1, c->rf, c->estimator,
             diverged > 0 ? Divergence::ShownRun : Divergence::None,
-            tr("RF and EKF over the same %n point(s)", nullptr, c->n()) };
+            tr("RF and %1 over the same %n point(s)", nullptr, c->n()).arg(estimatorLabel(e)) };
         if (diverged > 0) {
             row.toolTip += QLatin1Char('\n') + tr("%n segment(s) diverged in this run", nullptr, diverged);
         }
@@ -126,6 +129,9 @@ std::vector<StatisticsModel::Row> StatisticsModel::buildRows() const
     overall(Estimator::EkfClean, tr("Overall (clean)"), m_result->divergedClean);
     overall(Estimator::EkfRaw, tr("Overall (raw)"), m_result->divergedRaw);
     overall(Estimator::EkfGated, tr("Overall (gated)"), 0);
+    for (const EstimatorInfo &info : estimators())
+        if (info.method != EstimatorMethod::Ekf && info.method != EstimatorMethod::GatedEkf)
+            overall(info.id, tr("Overall (%1)").arg(estimatorLabel(info.id)), 0);
     rows.push_back(
         { tr("RF only, all paired (clean)"), QString(), -1, m_result->rfClean, {}, Divergence::None,
             tr("The paper's RF-only figure: every paired point with error ≤ %1 m, inside segments or not; "
@@ -205,6 +211,11 @@ QVariant StatisticsModel::data(const QModelIndex &index, int role) const
 
 QVariant StatisticsModel::headerData(int section, Qt::Orientation orientation, int role) const
 {
+    const bool filterColumn = section == EkfMinColumn || section == EkfMaxColumn || section == EkfMeanColumn
+        || section == EkfStdColumn || section == EkfRmseColumn;
+    if (role == Qt::ToolTipRole && orientation == Qt::Horizontal && filterColumn)
+        return tr("The filter's errors: the EKF on the clean points in a segment's row, the row's estimator "
+                  "in an Overall row");
     if (role != Qt::DisplayRole)
         return {};
     if (orientation == Qt::Vertical)
@@ -219,23 +230,23 @@ QVariant StatisticsModel::headerData(int section, Qt::Orientation orientation, i
     case RfMinColumn:
         return tr("RF min");
     case EkfMinColumn:
-        return tr("EKF min");
+        return tr("Filter min");
     case RfMaxColumn:
         return tr("RF max");
     case EkfMaxColumn:
-        return tr("EKF max");
+        return tr("Filter max");
     case RfMeanColumn:
         return tr("RF mean");
     case EkfMeanColumn:
-        return tr("EKF mean");
+        return tr("Filter mean");
     case RfStdColumn:
         return tr("RF std");
     case EkfStdColumn:
-        return tr("EKF std");
+        return tr("Filter std");
     case RfRmseColumn:
         return tr("RF RMSE");
     case EkfRmseColumn:
-        return tr("EKF RMSE");
+        return tr("Filter RMSE");
     default:
         return {};
     }

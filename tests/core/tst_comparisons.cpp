@@ -213,7 +213,10 @@ private slots:
                 QVERIFY2(found, qPrintable(model.data(model.index(row, 0)).toString()));
             }
         }
-        QCOMPARE(overall, everything ? 3 : 2); // clean, raw (+ gated)
+        // One Overall row per estimator the project runs: clean, raw (+ gated, RTS raw and clean, IMM
+        // raw and clean).
+        QCOMPARE(overall, int(result->compared.size()));
+        QCOMPARE(overall, everything ? 7 : 2);
         QVERIFY(rfOnly >= 2); // the paper's RF-only rows, with no EKF side to be compared with
     }
 };
