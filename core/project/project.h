@@ -58,6 +58,7 @@ struct Segment
     std::optional<ProcessNoise> q; // nullopt: default from the truth in the segment (§6)
     std::optional<MeasurementNoise> r; // nullopt: default from the segment's clean errors (§6)
     QJsonObject extra;
+    QJsonObject qExtra = {}, rExtra = {}; // unknown keys of its "q" and "r" objects
     // Identity within one open document (the GUI's selection follows it across splits, renames and
     // undo); 0 = not assigned yet. Not saved and not part of operator==: it is not a setting.
     quint64 id = 0;
@@ -114,6 +115,9 @@ struct FilterConfig
     DivergenceCriteria divergence;
     MeasurementNoisePreset rDefault = MeasurementNoisePreset::MeanSquare;
     QJsonObject extra;
+    // Unknown keys of the sub-sections ("init", "gating", "adaptive_r", "imm", "bounds",
+    // "divergence"), by name: the structs of core/tracking stay free of file-format members.
+    QHash<QString, QJsonObject> sectionExtra = {};
 };
 
 // "basemap": a georeferenced raster drawn under the trajectory (path relative to the project file).
@@ -121,6 +125,7 @@ struct BasemapSpec
 {
     QString path; // absolute once loaded
     double opacity = 0.8; // 0…1
+    QJsonObject extra = {}; // unknown keys, kept on save
     friend bool operator==(const BasemapSpec &, const BasemapSpec &) = default;
 };
 

@@ -384,7 +384,7 @@ const Key<Project> kCleaningKeys[] = {
         [](auto &out, const auto &p) { out.put(p.maxErrorM); } },
 };
 
-// ---- "filter" and its sub-sections (their unknown keys are not kept: the structs have no `extra`) ------
+// ---- "filter" and its sub-sections (their unknown keys kept in FilterConfig::sectionExtra) -----------
 
 // Every initial σ is checked whatever the segments' models are (σ_a ≤ 0 used to pass and then skip
 // the CA segments); bounded because a σ of 1e308 squares to inf in the covariance.
@@ -455,6 +455,18 @@ const Key<DivergenceCriteria> kDivergenceKeys[] = {
     plain<&DivergenceCriteria::reinitialize>("reinitialize"),
 };
 
+// A filter sub-section's unknown keys, by the sub-section's key.
+void keepUnknown(FilterConfig &f, const KeyReader &in, QJsonObject unknown)
+{
+    if (!unknown.isEmpty())
+        f.sectionExtra.insert(in.key(), std::move(unknown));
+}
+
+QJsonObject unknownOf(const FilterConfig &f, const char *section)
+{
+    return f.sectionExtra.value(QLatin1String(section));
+}
+
 const Key<FilterConfig> kFilterKeys[] = {
     { "noise",
         [](const auto &in, auto &f) {
@@ -462,25 +474,46 @@ const Key<FilterConfig> kFilterKeys[] = {
                 QStringLiteral("\"continuous\" or \"discrete\""));
         },
         [](auto &out, const auto &f) { out.put(noiseConventionName(f.noise)); } },
-    { "init", [](const auto &in, auto &f) { readObject<FilterInit>(in, kInitKeys, f.init); },
-        [](auto &out, const auto &f) { writeObject<FilterInit>(out, kInitKeys, f.init); } },
-    { "gating", [](const auto &in, auto &f) { readObject<GatingOptions>(in, kGatingKeys, f.gating); },
-        [](auto &out, const auto &f) { writeObject<GatingOptions>(out, kGatingKeys, f.gating); } },
-    plain<&FilterConfig::smoother>("smoother"),
-    { "adaptive_r", [](const auto &in, auto &f) { readObject<AdaptiveR>(in, kAdaptiveRKeys, f.adaptiveR); },
+    { "init",
+        [](const auto &in, auto &f) { keepUnknown(f, in, readObject<FilterInit>(in, kInitKeys, f.init)); },
         [](auto &out, const auto &f) {
-            if (f.adaptiveR != AdaptiveR {}) // written when used, so that older files stay as they were
-                writeObject<AdaptiveR>(out, kAdaptiveRKeys, f.adaptiveR);
+            writeObject<FilterInit>(out, kInitKeys, f.init, unknownOf(f, "init"));
         } },
-    { "imm", [](const auto &in, auto &f) { readObject<ImmOptions>(in, kImmKeys, f.imm); },
-        [](auto &out, const auto &f) { writeObject<ImmOptions>(out, kImmKeys, f.imm); } },
-    { "bounds",
-        [](const auto &in, auto &f) { readObject<DivergenceCriteria>(in, kBoundsKeys, f.divergence); },
-        [](auto &out, const auto &f) { writeObject<DivergenceCriteria>(out, kBoundsKeys, f.divergence); } },
-    { "divergence",
-        [](const auto &in, auto &f) { readObject<DivergenceCriteria>(in, kDivergenceKeys, f.divergence); },
+    { "gating",
+        [](const auto &in, auto &f) {
+            keepUnknown(f, in, readObject<GatingOptions>(in, kGatingKeys, f.gating));
+        },
         [](auto &out, const auto &f) {
-            writeObject<DivergenceCriteria>(out, kDivergenceKeys, f.divergence);
+            writeObject<GatingOptions>(out, kGatingKeys, f.gating, unknownOf(f, "gating"));
+        } },
+    plain<&FilterConfig::smoother>("smoother"),
+    { "adaptive_r",
+        [](const auto &in, auto &f) {
+            keepUnknown(f, in, readObject<AdaptiveR>(in, kAdaptiveRKeys, f.adaptiveR));
+        },
+        [](auto &out, const auto &f) {
+            // Written when used (or when the file had keys of its own there), so that older files
+            // stay as they were.
+            if (f.adaptiveR != AdaptiveR {} || f.sectionExtra.contains(QStringLiteral("adaptive_r")))
+                writeObject<AdaptiveR>(out, kAdaptiveRKeys, f.adaptiveR, unknownOf(f, "adaptive_r"));
+        } },
+    { "imm", [](const auto &in, auto &f) { keepUnknown(f, in, readObject<ImmOptions>(in, kImmKeys, f.imm)); },
+        [](auto &out, const auto &f) {
+            writeObject<ImmOptions>(out, kImmKeys, f.imm, unknownOf(f, "imm"));
+        } },
+    { "bounds",
+        [](const auto &in, auto &f) {
+            keepUnknown(f, in, readObject<DivergenceCriteria>(in, kBoundsKeys, f.divergence));
+        },
+        [](auto &out, const auto &f) {
+            writeObject<DivergenceCriteria>(out, kBoundsKeys, f.divergence, unknownOf(f, "bounds"));
+        } },
+    { "divergence",
+        [](const auto &in, auto &f) {
+            keepUnknown(f, in, readObject<DivergenceCriteria>(in, kDivergenceKeys, f.divergence));
+        },
+        [](auto &out, const auto &f) {
+            writeObject<DivergenceCriteria>(out, kDivergenceKeys, f.divergence, unknownOf(f, "divergence"));
         } },
     check<FilterConfig>([](const auto &in, auto &f) {
         if (const auto problem = validate(f.divergence))
@@ -544,15 +577,17 @@ const Key<Segment> kSegmentKeys[] = {
             const QJsonObject q = in.object();
             ProcessNoise pn;
             pn.qx = pn.qy = kNaN;
-            readKeys<ProcessNoise>(in.reader(), q, in.where(), in.base(), kProcessNoiseKeys, pn);
-            if (const ModelParameter *third = thirdParameter(s.model))
+            s.qExtra = readKeys<ProcessNoise>(in.reader(), q, in.where(), in.base(), kProcessNoiseKeys, pn);
+            if (const ModelParameter *third = thirdParameter(s.model)) {
                 pn.third = in.reader().number(q, QLatin1String(third->key), in.where(), third->defaultValue);
+                s.qExtra.remove(QLatin1String(third->key));
+            }
             s.q = pn;
         },
         [](auto &out, const auto &s) {
             if (!s.q)
                 return;
-            QJsonObject q = writeKeys<ProcessNoise>(kProcessNoiseKeys, *s.q, {}, out.base());
+            QJsonObject q = writeKeys<ProcessNoise>(kProcessNoiseKeys, *s.q, s.qExtra, out.base());
             if (const ModelParameter *third = thirdParameter(s.model))
                 q.insert(QLatin1String(third->key), s.q->third);
             out.put(q);
@@ -562,12 +597,12 @@ const Key<Segment> kSegmentKeys[] = {
             if (!in.present())
                 return;
             MeasurementNoise mn { kNaN, kNaN };
-            readObject<MeasurementNoise>(in, kMeasurementNoiseKeys, mn);
+            s.rExtra = readObject<MeasurementNoise>(in, kMeasurementNoiseKeys, mn);
             s.r = mn;
         },
         [](auto &out, const auto &s) {
             if (s.r)
-                writeObject<MeasurementNoise>(out, kMeasurementNoiseKeys, *s.r);
+                writeObject<MeasurementNoise>(out, kMeasurementNoiseKeys, *s.r, s.rExtra);
         } },
 };
 
@@ -736,7 +771,7 @@ void writeTuning(KeyWriter &out, const Project &p)
         writeObject<TuningOptions>(out, kTuningKeys, *p.tuning, p.tuningExtra);
 }
 
-// ---- "basemap" (absent: none; its unknown keys are not kept: BasemapSpec has no `extra`) -----------
+// ---- "basemap" (absent: none) ------------------------------------------------------------------------
 
 const Key<BasemapSpec> kBasemapKeys[] = {
     { "path", [](const auto &in, auto &b) { b.path = readPath(in, true); },
@@ -755,14 +790,14 @@ void readBasemap(const KeyReader &in, Project &p)
     if (!in.present())
         return;
     BasemapSpec spec;
-    readObject<BasemapSpec>(in, kBasemapKeys, spec);
+    spec.extra = readObject<BasemapSpec>(in, kBasemapKeys, spec);
     p.basemap = spec;
 }
 
 void writeBasemap(KeyWriter &out, const Project &p)
 {
     if (p.basemap)
-        writeObject<BasemapSpec>(out, kBasemapKeys, *p.basemap);
+        writeObject<BasemapSpec>(out, kBasemapKeys, *p.basemap, p.basemap->extra);
 }
 
 // ---- the top level -----------------------------------------------------------------------------------

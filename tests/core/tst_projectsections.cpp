@@ -210,7 +210,7 @@ private slots:
                                             const FilterInit &i = p.filter.init;
                                             return describe(i.sigmaV, i.sigmaA, i.sigmaOmega);
                                         })
-                                     << QStringList {} << false;
+                                     << QStringList {} << true;
         QTest::addRow("filter.gating") << QStringList { QStringLiteral("filter"), QStringLiteral("gating") }
                                        << none << Edit([](Project &p) {
                                               p.filter.gating.enabled = true;
@@ -221,7 +221,7 @@ private slots:
                                               const GatingOptions &g = p.filter.gating;
                                               return describe(g.enabled, g.probability, g.maxConsecutive);
                                           })
-                                       << QStringList {} << false;
+                                       << QStringList {} << true;
         QTest::addRow("filter.adaptive_r")
             << QStringList { QStringLiteral("filter"), QStringLiteral("adaptive_r") } << Edit([](Project &p) {
                    p.filter.adaptiveR.enabled = true;
@@ -233,7 +233,7 @@ private slots:
                    const AdaptiveR &a = p.filter.adaptiveR;
                    return describe(a.enabled, a.window, a.floorM);
                })
-            << QStringList {} << false;
+            << QStringList {} << true;
         QTest::addRow("filter.imm") << QStringList { QStringLiteral("filter"), QStringLiteral("imm") } << none
                                     << Edit([](Project &p) {
                                            p.filter.imm = ImmOptions { true, 0.9 };
@@ -241,7 +241,7 @@ private slots:
                                     << Describe([](const Project &p) {
                                            return describe(p.filter.imm.enabled, p.filter.imm.pStay);
                                        })
-                                    << QStringList {} << false;
+                                    << QStringList {} << true;
         QTest::addRow("filter.bounds") << QStringList { QStringLiteral("filter"), QStringLiteral("bounds") }
                                        << none << Edit([](Project &p) {
                                               p.filter.divergence.maxSpeedMps = 55.0;
@@ -251,7 +251,7 @@ private slots:
                                               const DivergenceCriteria &d = p.filter.divergence;
                                               return describe(d.maxSpeedMps, d.maxTurnRateRadps);
                                           })
-                                       << QStringList {} << false;
+                                       << QStringList {} << true;
         QTest::addRow("filter.divergence") << QStringList {
             QStringLiteral("filter"), QStringLiteral("divergence")
         } << none << Edit([](Project &p) {
@@ -261,7 +261,7 @@ private slots:
         }) << Describe([](const Project &p) {
             const DivergenceCriteria &d = p.filter.divergence;
             return describe(d.nisWindow, d.nisProbability, d.reinitialize);
-        }) << QStringList {} << false;
+        }) << QStringList {} << true;
 
         const Edit oneSegment = [](Project &p) {
             Segment s;
@@ -292,10 +292,10 @@ private slots:
                                      << QStringList { QStringLiteral("q"), QStringLiteral("r") } << true;
         QTest::addRow("segments[0].q")
             << QStringList { QStringLiteral("segments"), QStringLiteral("0"), QStringLiteral("q") }
-            << ctSegment << ctSegment << segmentValues << QStringList {} << false;
+            << ctSegment << ctSegment << segmentValues << QStringList {} << true;
         QTest::addRow("segments[0].r")
             << QStringList { QStringLiteral("segments"), QStringLiteral("0"), QStringLiteral("r") }
-            << ctSegment << ctSegment << segmentValues << QStringList {} << false;
+            << ctSegment << ctSegment << segmentValues << QStringList {} << true;
 
         const Describe segmentationValues = [](const Project &p) {
             const SegmentationSettings &s = p.segmentation;
@@ -343,7 +343,7 @@ private slots:
             p.basemap = BasemapSpec { QStringLiteral("/data/maps/map.tif"), 0.5 };
         }) << Describe([](const Project &p) {
             return !p.basemap ? QString() : describe(p.basemap->path, p.basemap->opacity);
-        }) << QStringList {} << false;
+        }) << QStringList {} << true;
     }
 
     // The edited values differ from the defaults, survive save → load, and a second save gives the
