@@ -11,9 +11,9 @@
 // axis a's k-th derivative, F and Q have no x–y terms; it declares kAxisStates and predictAxes) keeps
 // P free of x–y terms as long as P₀ and R are diagonal, which they are in a segment filter. While that
 // holds the filter runs as two independent filters of kAxisStates states with a scalar measurement
-// each: the same equations, less than half the work (bench_ekf: BM_EkfStep). IMM mixing couples the
-// axes (setEstimate with x–y terms); from then on the coupled form runs, until the next initialize().
-// tst_ekf::axisFormMatchesCoupledForm checks the two forms agree to 1e-12 over long runs.
+// each: the same equations, a third less time (bench_ekf: BM_EkfStep vs BM_EkfStepCoupled). IMM mixing
+// couples the axes (setEstimate with x–y terms); from then on the coupled form runs, until the next
+// initialize(). tst_ekf::axisFormMatchesCoupledForm checks the two forms agree to 1e-12 over long runs.
 
 #include "tracking/filtersettings.h"
 

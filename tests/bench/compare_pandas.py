@@ -15,7 +15,6 @@ script says so and reports Skytrace alone; it uses this interpreter's pandas, el
 """
 
 import os
-import resource
 import statistics
 import subprocess
 import sys

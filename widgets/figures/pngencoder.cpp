@@ -23,10 +23,12 @@ void writeBytes(png_structp png, png_bytep data, png_size_t size)
     auto *out = static_cast<Output *>(png_get_io_ptr(png));
     try {
         out->bytes->append(reinterpret_cast<const char *>(data), qsizetype(size));
+        return;
     } catch (const std::bad_alloc &) {
         out->failure = "not enough memory for the PNG file";
-        png_error(png, out->failure); // longjmps to encodeRows' setjmp
     }
+    // Outside the handler: longjmp must not leave a catch block (the exception would never end).
+    png_error(png, out->failure); // longjmps to encodeRows' setjmp
 }
 
 void flushBytes(png_structp) { }
