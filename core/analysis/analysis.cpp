@@ -26,7 +26,13 @@ ProcessNoise defaultProcessNoiseFor(const PreparedData &data, const Segment &seg
         return std::span<const double>(v).subspan(std::size_t(first), n);
     };
     const MotionModel model = toMotionModel(segment.model).value_or(MotionModel::CV);
-    return defaultProcessNoise(model, slice(data.truthT), slice(data.truthX), slice(data.truthY));
+    const TruthNoiseMemo::Key key { first, last, model };
+    if (const auto known = data.processNoiseMemo.find(key))
+        return *known;
+    const ProcessNoise q
+        = defaultProcessNoise(model, slice(data.truthT), slice(data.truthX), slice(data.truthY));
+    data.processNoiseMemo.store(key, q);
+    return q;
 }
 
 MeasurementNoise defaultMeasurementNoiseFor(

@@ -8,12 +8,56 @@
 #include "analysis/offsetestimator.h"
 #include "data/alignment.h"
 #include "geo/localframe.h"
+#include "tracking/filtersettings.h"
+#include "tracking/motionmodel.h"
 
+#include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
+#include <tuple>
 #include <vector>
 
 namespace skytrace {
+
+// The truth-derived process noise of a truth span and a model (defaultProcessNoiseFor), remembered:
+// it depends only on the truth, and every rerun after a parameter edit asks for every segment's
+// again (a tenth of a one-hour flight's live rerun). Thread-safe: the GUI thread and the rerun
+// worker analyse one PreparedData at the same time. A copy starts empty, since a copy is made to
+// be changed (a PreparedData itself must not change once analysed).
+class TruthNoiseMemo
+{
+public:
+    using Key = std::tuple<int, int, MotionModel>; // truth index range [first, last), model
+
+    TruthNoiseMemo() = default;
+    TruthNoiseMemo(const TruthNoiseMemo &) { }
+    TruthNoiseMemo &operator=(const TruthNoiseMemo &)
+    {
+        const std::lock_guard lock(m_mutex);
+        m_values.clear();
+        return *this;
+    }
+
+    std::optional<ProcessNoise> find(const Key &key) const
+    {
+        const std::lock_guard lock(m_mutex);
+        const auto it = m_values.find(key);
+        return it == m_values.end() ? std::nullopt : std::optional(it->second);
+    }
+    void store(const Key &key, const ProcessNoise &q) const
+    {
+        const std::lock_guard lock(m_mutex);
+        if (m_values.size() >= kMaxEntries) // segment edits over a long session: never unbounded
+            m_values.clear();
+        m_values.emplace(key, q);
+    }
+
+private:
+    static constexpr std::size_t kMaxEntries = 100'000;
+    mutable std::mutex m_mutex;
+    mutable std::map<Key, ProcessNoise> m_values;
+};
 
 struct PreparedData
 {
@@ -31,6 +75,7 @@ struct PreparedData
     AlignmentResult alignment;
     double offsetS = 0.0; // the offset the pairs were made with (alignment.offset_s, or its estimate)
     std::optional<OffsetEstimate> offsetEstimate; // set when alignment.offset_s is "auto"
+    TruthNoiseMemo processNoiseMemo; // defaultProcessNoiseFor's results
 
     int truthCount() const { return int(truthT.size()); }
     // The truth as the alignment and the offset estimator read it (a view of the vectors above).

@@ -34,8 +34,9 @@ int setCdfData(QCPGraph *graph, const EmpiricalCdf &cdf, double xEnd, const CdfP
     return setDecimatedSeries(graph, x, f, options.resolution, options.decimationMargin);
 }
 
-// Where the curves end on the right: the largest error of the four main CDFs (+3 %), or the option.
-double cdfXMax(const AnalysisResult &r, const CdfPlotOptions &options)
+} // namespace
+
+double cdfCurvesEnd(const AnalysisResult &r, const CdfPlotOptions &options)
 {
     if (options.maxErrorM > 0)
         return options.maxErrorM;
@@ -46,8 +47,6 @@ double cdfXMax(const AnalysisResult &r, const CdfPlotOptions &options)
             xMax = std::max(xMax, c->x.back());
     return xMax * 1.03;
 }
-
-} // namespace
 
 std::vector<CdfCurve> cdfCurves(const AnalysisResult &r, const CdfPlotOptions &options)
 {
@@ -119,13 +118,51 @@ CdfPlotOptions cdfOptionsFor(const Project &project)
 
 int decimateCdfCurves(QCustomPlot *plot, const AnalysisRun &run, const CdfPlotOptions &options)
 {
-    const double xMax = cdfXMax(run.result, options);
+    const double xMax = cdfCurvesEnd(run.result, options);
     int points = 0;
     for (const CdfCurve &c : cdfCurves(run.result, options))
         for (int i = 0; i < plot->graphCount(); ++i)
             if (plot->graph(i)->objectName() == c.name)
                 points += setCdfData(plot->graph(i), *c.cdf, xMax, options);
     return points;
+}
+
+bool sameCdfFrame(const AnalysisResult &shown, const AnalysisResult &next, const CdfPlotOptions &options)
+{
+    if (shown.maxErrorM != next.maxErrorM && !(std::isnan(shown.maxErrorM) && std::isnan(next.maxErrorM)))
+        return false;
+    const std::vector<CdfCurve> a = cdfCurves(shown, options);
+    const std::vector<CdfCurve> b = cdfCurves(next, options);
+    if (a.size() != b.size())
+        return false;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        if (a[i].name != b[i].name || a[i].label != b[i].label || a[i].rf != b[i].rf
+            || a[i].cdf->x.size() != b[i].cdf->x.size())
+            return false;
+        if (a[i].rf && a[i].cdf->x != b[i].cdf->x)
+            return false;
+    }
+    return true;
+}
+
+bool refillCdfCurves(QCustomPlot *plot, const AnalysisRun &run, const CdfPlotOptions &options, bool rf)
+{
+    const double xMax = cdfCurvesEnd(run.result, options);
+    std::vector<std::pair<QCPGraph *, const EmpiricalCdf *>> targets;
+    for (const CdfCurve &c : cdfCurves(run.result, options)) {
+        if (c.rf && !rf)
+            continue;
+        QCPGraph *graph = nullptr;
+        for (int i = 0; i < plot->graphCount() && !graph; ++i)
+            if (plot->graph(i)->objectName() == c.name)
+                graph = plot->graph(i);
+        if (!graph)
+            return false;
+        targets.emplace_back(graph, c.cdf);
+    }
+    for (const auto &[graph, cdf] : targets)
+        setCdfData(graph, *cdf, xMax, options);
+    return true;
 }
 
 void buildCdfPlot(
@@ -146,7 +183,7 @@ void buildCdfPlot(
     xa->setLabel(QStringLiteral("Error (m)"));
     ya->setLabel(QStringLiteral("Empirical CDF"));
 
-    const double xMax = cdfXMax(r, options);
+    const double xMax = cdfCurvesEnd(r, options);
     // The ranges first: the curves are decimated to them.
     if (options.rescale) {
         double upper = xMax;

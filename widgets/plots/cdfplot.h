@@ -34,6 +34,8 @@ struct CdfPlotOptions
     // logical pixel, 0 = every point; margin: the range's size added on each side.
     double resolution = 0;
     double decimationMargin = 0;
+
+    bool operator==(const CdfPlotOptions &) const = default;
 };
 
 // The variants the project enables: the smoother's curves with the smoother, the gated run with
@@ -64,5 +66,20 @@ int decimateCdfCurves(QCustomPlot *plot, const AnalysisRun &run, const CdfPlotOp
 
 void buildCdfPlot(
     QCustomPlot *plot, const AnalysisRun &run, const PlotStyle &style, const CdfPlotOptions &options = {});
+
+// Whether a plot built for `shown` with these options draws the same RF curves, legend and
+// threshold for `next`: the same curves with the same labels and n, the same RF errors and the same
+// threshold. Then only the estimator curves differ (a filter edit) and, when an estimator's largest
+// error moves the curves' right end (cdfCurvesEnd), the flat tails of all of them; refillCdfCurves
+// updates a view in place.
+bool sameCdfFrame(const AnalysisResult &shown, const AnalysisResult &next, const CdfPlotOptions &options);
+
+// Where the curves end on the right: the largest error of the main CDFs (+3 %), or the option.
+double cdfCurvesEnd(const AnalysisResult &result, const CdfPlotOptions &options);
+
+// Sets the estimator curves of a plot built by buildCdfPlot (for a run with the same frame, see
+// sameCdfFrame) to `run`'s, and the RF curves too when `rf`, decimated as the options say. False
+// (and nothing changed) when a curve is missing from the plot.
+bool refillCdfCurves(QCustomPlot *plot, const AnalysisRun &run, const CdfPlotOptions &options, bool rf);
 
 } // namespace skytrace

@@ -24,6 +24,11 @@ namespace skytrace {
 namespace {
 
 const QString kPointItem = QStringLiteral("selection:point");
+// The RF curves (which a filter edit leaves alone) and the estimator curves on buffered layers of
+// their own: a filter edit redraws only the estimator layer. The items (threshold, selection) above.
+const QString kRfLayer = QStringLiteral("cdf:rf");
+const QString kEstimatesLayer = QStringLiteral("cdf:estimates");
+const QString kTopLayer = QStringLiteral("cdf:top");
 
 } // namespace
 
@@ -55,6 +60,11 @@ CdfView::CdfView(Document *document, QWidget *parent)
             m_plot->replot(QCustomPlot::rpQueuedReplot);
     });
     m_legendToggle = new LegendToggle(m_plot);
+    m_plot->addLayer(kRfLayer, m_plot->layer(QStringLiteral("main")), QCustomPlot::limAbove);
+    m_plot->layer(kRfLayer)->setMode(QCPLayer::lmBuffered);
+    m_plot->addLayer(kEstimatesLayer, m_plot->layer(kRfLayer), QCustomPlot::limAbove);
+    m_plot->layer(kEstimatesLayer)->setMode(QCPLayer::lmBuffered);
+    m_plot->addLayer(kTopLayer, m_plot->layer(kEstimatesLayer), QCustomPlot::limAbove);
     m_logScale->setCheckable(true);
     connect(m_logScale, &QAction::toggled, this, [this] { rebuild(true); });
     connect(document, &Document::analysisUpdated, this, &CdfView::refresh);
@@ -64,11 +74,38 @@ CdfView::CdfView(Document *document, QWidget *parent)
         m_logScale->setChecked(false);
         m_legendToggle->clear();
         m_firstBuild = true;
+        m_shownRun.reset();
     });
     connect(document->selection(), &LinkedSelection::pointChanged, this, [this] { updateHighlights(); });
 }
 
-void CdfView::refresh() { rebuild(m_firstBuild); }
+void CdfView::refresh()
+{
+    const auto run = m_document->run();
+    if (run && !m_firstBuild && refillEstimates(*run)) {
+        m_shownRun = run;
+        return;
+    }
+    rebuild(m_firstBuild);
+}
+
+bool CdfView::refillEstimates(const AnalysisRun &run)
+{
+    if (!m_shownRun || !m_emptyText.isEmpty() || run.result.paired == 0)
+        return false;
+    const CdfPlotOptions options = plotOptions(run, false);
+    if (!(cdfOptionsFor(m_shownRun->project) == cdfOptionsFor(run.project))
+        || !sameCdfFrame(m_shownRun->result, run.result, options))
+        return false;
+    // An estimator's largest error may move the curves' right end, and with it the RF curves' tails.
+    const bool tails = cdfCurvesEnd(m_shownRun->result, options) != cdfCurvesEnd(run.result, options);
+    if (!refillCdfCurves(m_plot, run, options, tails))
+        return false;
+    if (tails)
+        m_plot->layer(kRfLayer)->replot();
+    m_plot->layer(kEstimatesLayer)->replot(); // a full replot if another layer's buffer is stale
+    return true;
+}
 
 CdfPlotOptions CdfView::plotOptions(const AnalysisRun &run, bool rescale) const
 {
@@ -95,6 +132,7 @@ void CdfView::rebuild(bool rescale)
         m_plot->clearPlottables();
         m_plot->clearItems();
         m_plot->legend->setVisible(false);
+        m_shownRun = run;
         auto *text = new QCPItemText(m_plot);
         text->setObjectName(QStringLiteral("emptyState"));
         text->position->setType(QCPItemPosition::ptAxisRectRatio);
@@ -133,6 +171,16 @@ void CdfView::rebuild(bool rescale)
     line->setObjectName(kPointItem);
     line->setPen(QPen(QColor(0x00, 0x60, 0xff), 1.5, Qt::DashLine));
     line->setSelectable(false);
+    const std::vector<CdfCurve> curves = cdfCurves(run->result, options);
+    for (int i = 0; i < m_plot->graphCount(); ++i) {
+        QCPGraph *graph = m_plot->graph(i);
+        const auto curve = std::find_if(curves.begin(), curves.end(),
+            [graph](const CdfCurve &c) { return c.name == graph->objectName(); });
+        graph->setLayer(curve != curves.end() && curve->rf ? kRfLayer : kEstimatesLayer);
+    }
+    for (int i = 0; i < m_plot->itemCount(); ++i)
+        m_plot->item(i)->setLayer(kTopLayer);
+    m_shownRun = run;
     updateHighlights(false);
     m_plot->replot();
 }

@@ -10,6 +10,8 @@
 
 #include <QWidget>
 
+#include <memory>
+
 class QAction;
 class QCustomPlot;
 
@@ -48,6 +50,9 @@ protected:
 
 private:
     void rebuild(bool rescale);
+    // A filter edit: the estimator curves refilled and only their layer redrawn. False when the
+    // run needs a rebuild (other RF errors, threshold, curves or labels).
+    bool refillEstimates(const AnalysisRun &run);
     CdfPlotOptions plotOptions(const AnalysisRun &run, bool rescale) const;
     void updateHighlights(bool replot = true);
 
@@ -59,6 +64,7 @@ private:
     PlotRedecimation *m_redecimation;
     LegendToggle *m_legendToggle;
     bool m_firstBuild = true;
+    std::shared_ptr<const AnalysisRun> m_shownRun; // the run the curves were built or refilled for
 };
 
 } // namespace skytrace

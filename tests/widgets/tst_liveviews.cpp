@@ -1,0 +1,185 @@
+// The live path (issue #13): after a filter edit the views update what changed in place instead of
+// rebuilding. On the demo in a real Document: the CDF view keeps its RF curves (the same graphs, the
+// same data) and refills its estimator curves with the new run's CDFs; an edit that changes the RF
+// side (the glitch threshold) rebuilds it. The truth-noise memo of the prepared data gives what the
+// truth gives without it.
+
+#include "analysis/analysis.h"
+#include "analysis/analysisrun.h"
+#include "document/document.h"
+#include "document/editsegmentcommand.h"
+#include "document/valuecommands.h"
+#include "plots/qcpinclude.h"
+#include "tracking/noisedefaults.h"
+#include "views/cdfview.h"
+
+#include <QUndoStack>
+#include <QtTest>
+
+#include <algorithm>
+#include <map>
+
+using namespace skytrace;
+
+namespace {
+
+const QString kDemo = QStringLiteral(SKYTRACE_SOURCE_DIR "/resources/demo/demo.skytrace.json");
+
+QCPGraph *graphNamed(QCustomPlot *plot, const QString &name)
+{
+    for (int i = 0; i < plot->graphCount(); ++i)
+        if (plot->graph(i)->objectName() == name)
+            return plot->graph(i);
+    return nullptr;
+}
+
+std::vector<std::pair<double, double>> pointsOf(const QCPGraph *graph)
+{
+    std::vector<std::pair<double, double>> points;
+    for (auto it = graph->data()->constBegin(); it != graph->data()->constEnd(); ++it)
+        points.emplace_back(it->key, it->value);
+    return points;
+}
+
+// Whether every point of a graph lies on the left step function of a CDF (F = 0 before its first
+// sample): what the curve of that CDF holds, decimated or not.
+bool liesOn(const std::vector<std::pair<double, double>> &points, const EmpiricalCdf &cdf)
+{
+    for (const auto &[x, f] : points) {
+        const auto it = std::upper_bound(cdf.x.begin(), cdf.x.end(), x);
+        const double expected = it == cdf.x.begin() ? 0.0 : cdf.f(std::size_t(it - cdf.x.begin()) - 1);
+        if (expected != f)
+            return false;
+    }
+    return true;
+}
+
+// The first filtered segment's index.
+int firstFiltered(const Document &document)
+{
+    const auto &segments = document.project().segments;
+    for (std::size_t i = 0; i < segments.size(); ++i)
+        if (segments[i].model != SegmentModel::Excluded)
+            return int(i);
+    return -1;
+}
+
+// The view shown at about its size in the main window, built for the document's run.
+bool show(CdfView &view)
+{
+    view.resize(700, 450);
+    view.show();
+    if (!QTest::qWaitForWindowExposed(&view))
+        return false;
+    view.refresh();
+    QCoreApplication::processEvents();
+    return true;
+}
+
+} // namespace
+
+class TestLiveViews : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void filterEditRefillsOnlyTheEstimatorCurves()
+    {
+        Document document;
+        QVERIFY(document.open(kDemo));
+        CdfView view(&document);
+        QVERIFY(show(view));
+        QCustomPlot *plot = view.plot();
+        QCPGraph *rf = graphNamed(plot, QStringLiteral("rfClean"));
+        QCPGraph *ekf = graphNamed(plot, QStringLiteral("ekfClean"));
+        QVERIFY(rf && ekf);
+        const auto rfBefore = pointsOf(rf);
+        const auto ekfBefore = pointsOf(ekf);
+        const std::shared_ptr<const AnalysisRun> before = document.run();
+        QVERIFY(liesOn(ekfBefore, before->result.run(Estimator::EkfClean).cdf));
+
+        // A much larger q: other EKF errors, the same RF errors.
+        const int index = firstFiltered(document);
+        QVERIFY(index >= 0);
+        Segment segment = document.project().segments[std::size_t(index)];
+        segment.q = ProcessNoise { 50.0, 50.0, 0.5 };
+        document.undoStack()->push(new EditSegmentCommand(&document, index, segment, QStringLiteral("q")));
+        QVERIFY(document.waitForRerun());
+        QCoreApplication::processEvents();
+        const std::shared_ptr<const AnalysisRun> after = document.run();
+        QVERIFY(after != before);
+
+        // The same graphs (nothing rebuilt), the RF curve unchanged, the EKF curve the new run's.
+        QCOMPARE(graphNamed(plot, QStringLiteral("rfClean")), rf);
+        QCOMPARE(graphNamed(plot, QStringLiteral("ekfClean")), ekf);
+        QVERIFY(pointsOf(rf) == rfBefore);
+        const auto ekfAfter = pointsOf(ekf);
+        QVERIFY(ekfAfter != ekfBefore);
+        QVERIFY(liesOn(ekfAfter, after->result.run(Estimator::EkfClean).cdf));
+        QVERIFY(!liesOn(ekfAfter, before->result.run(Estimator::EkfClean).cdf));
+        // Every estimator curve on its own layer above the RF curves.
+        QVERIFY(ekf->layer() != rf->layer());
+        QVERIFY(ekf->layer()->index() > rf->layer()->index());
+        QCOMPARE(ekf->layer()->mode(), QCPLayer::lmBuffered);
+    }
+
+    void thresholdEditRebuildsTheCurves()
+    {
+        Document document;
+        QVERIFY(document.open(kDemo));
+        CdfView view(&document);
+        QVERIFY(show(view));
+        QCustomPlot *plot = view.plot();
+        const auto rfBefore = pointsOf(graphNamed(plot, QStringLiteral("rfClean")));
+
+        document.undoStack()->push(new SetThresholdCommand(&document, document.project().maxErrorM * 0.5));
+        QVERIFY(document.waitForRerun());
+        QCoreApplication::processEvents();
+        QCPGraph *rf = graphNamed(plot, QStringLiteral("rfClean"));
+        QVERIFY(rf);
+        const auto rfAfter = pointsOf(rf);
+        QVERIFY(rfAfter != rfBefore);
+        const std::shared_ptr<const AnalysisRun> run = document.run();
+        const auto clean = std::find_if(run->result.compared.begin(), run->result.compared.end(),
+            [](const Comparison &c) { return c.id == Estimator::EkfClean; });
+        QVERIFY(clean != run->result.compared.end());
+        QVERIFY(liesOn(rfAfter, clean->cdfRf));
+        // The legend's n follows the new clean set.
+        QVERIFY2(
+            rf->name().contains(QStringLiteral("n = %1").arg(clean->cdfRf.x.size())), qPrintable(rf->name()));
+    }
+
+    void rememberedTruthNoiseIsTheTruths()
+    {
+        Document document;
+        QVERIFY(document.open(kDemo));
+        const PreparedData &data = *document.run()->data;
+        for (const Segment &segment : document.project().segments) {
+            const auto [first, last] = truthRange(data, segment.startS, segment.endS);
+            const std::size_t n = std::size_t(std::max(0, last - first));
+            const auto slice = [&](const std::vector<double> &v) {
+                return std::span<const double>(v).subspan(std::size_t(first), n);
+            };
+            const MotionModel model = toMotionModel(segment.model).value_or(MotionModel::CV);
+            const ProcessNoise direct
+                = defaultProcessNoise(model, slice(data.truthT), slice(data.truthX), slice(data.truthY));
+            // Asked twice: computed, then remembered; both the truth's.
+            for (int pass = 0; pass < 2; ++pass) {
+                const ProcessNoise q = defaultProcessNoiseFor(data, segment);
+                QCOMPARE(q.qx, direct.qx);
+                QCOMPARE(q.qy, direct.qy);
+                QCOMPARE(q.third, direct.third);
+            }
+        }
+        // A copy (made to be changed) remembers nothing: moved truth gives its own noise.
+        PreparedData moved = data;
+        for (std::size_t i = 0; i < moved.truthX.size(); ++i)
+            moved.truthX[i] += 0.5 * moved.truthT[i] * moved.truthT[i]; // an added acceleration of 1 m/s²
+        const Segment &segment = document.project().segments[std::size_t(firstFiltered(document))];
+        QVERIFY(defaultProcessNoiseFor(moved, segment).qx != defaultProcessNoiseFor(data, segment).qx
+            || toMotionModel(segment.model) == MotionModel::CV);
+    }
+};
+
+QTEST_MAIN(TestLiveViews)
+#include "tst_liveviews.moc"
