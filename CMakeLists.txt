@@ -16,7 +16,7 @@ option(SKYTRACE_BUILD_TESTS "Build the QtTest suites" ON)
 option(SKYTRACE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(SKYTRACE_BUILD_GUI "Build the widgets library and the GUI" ON)
 
-find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Svg PrintSupport Test LinguistTools)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Concurrent Widgets Svg PrintSupport Test LinguistTools)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(GDAL CONFIG REQUIRED)
 # Exported figures are encoded with libpng directly (widgets/figures/pngencoder.h).
@@ -57,6 +57,16 @@ get_target_property(_core_links skytrace_core LINK_LIBRARIES)
 foreach(_lib IN LISTS _core_links)
     if(_lib MATCHES "Widgets|QCustomPlot|PrintSupport")
         message(FATAL_ERROR "skytrace_core must not link ${_lib} (core has no widgets; see docs/DESIGN.md §1)")
+    endif()
+endforeach()
+
+# The document library (document, undo commands, load, rerun, autosave) sits between core and the
+# widgets and must not reach up either: its tests (tests/document) run without QtWidgets.
+add_subdirectory(document)
+get_target_property(_document_links skytrace_document LINK_LIBRARIES)
+foreach(_lib IN LISTS _document_links)
+    if(_lib MATCHES "Widgets|QCustomPlot|PrintSupport")
+        message(FATAL_ERROR "skytrace_document must not link ${_lib} (see docs/ARCHITECTURE.md, Libraries)")
     endif()
 endforeach()
 

@@ -16,7 +16,7 @@ if(TARGET skytrace_widgets)
         target_compile_definitions(skytrace_app PUBLIC SKYTRACE_WITH_GUI=1)
     endif()
 endif()
-# Translations (DESIGN §1 translations/): lupdate scans the widgets, the app, the model and reader registries and the table models, lrelease compiles the
+# Translations (DESIGN §1 translations/): lupdate scans the document, the widgets, the app, the model and reader registries and the table models, lrelease compiles the
 # .ts files at build time into :/i18n. `cmake --build build --target update_translations` refreshes
 # the .ts files after strings change.
 if(TARGET skytrace_widgets AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/guiapp.cpp)
@@ -30,6 +30,17 @@ if(TARGET skytrace_widgets AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/guiapp.cpp)
                 list(APPEND _lupdate_sources ${_source})
             else()
                 list(APPEND _lupdate_sources ${_widgets_dir}/${_source})
+            endif()
+        endforeach()
+        # The document library's messages (Document, Autosaver: tr()), scanned with the widgets'
+        # before it was a library of its own.
+        get_target_property(_document_sources skytrace_document SOURCES)
+        get_target_property(_document_dir skytrace_document SOURCE_DIR)
+        foreach(_source ${_document_sources})
+            if(IS_ABSOLUTE ${_source})
+                list(APPEND _lupdate_sources ${_source})
+            else()
+                list(APPEND _lupdate_sources ${_document_dir}/${_source})
             endif()
         endforeach()
         # The registries' titles and labels (QT_TRANSLATE_NOOP, contexts "MotionModel", "Readers",

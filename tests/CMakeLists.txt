@@ -1,5 +1,6 @@
 # One QtTest executable per tst_*.cpp file; the file name (without tst_) is the test name.
-# Core tests link only skytrace_core; widget/app tests also link the widgets library.
+# Core tests link only skytrace_core, document tests skytrace_document (no widgets); widget/app tests
+# also link the widgets library.
 
 set(SKYTRACE_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set(SKYTRACE_SOURCE_DIR ${PROJECT_SOURCE_DIR})
@@ -33,6 +34,8 @@ function(skytrace_add_tests dir)
 endfunction()
 
 skytrace_add_tests(core LIBS skytrace_core)
+# The document library's tests link no widgets (the proof that it needs none).
+skytrace_add_tests(document LIBS skytrace_document)
 if(TARGET skytrace_widgets)
     skytrace_add_tests(widgets LIBS skytrace_widgets)
 endif()

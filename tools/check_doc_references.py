@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Fails if a source file cites a document, or a section of the design, that the repository lacks.
 
-Checked citations, in the code (core, widgets, app, tools, tests, packaging, the build files, .ci)
+Checked citations, in the code (core, document, widgets, app, tools, tests, packaging, the build files, .ci)
 and in README.md, CHANGELOG.md and docs/*.md:
   - "DESIGN §n", "DESIGN.md §n", "DESIGN §n–m": docs/DESIGN.md has a heading "## n." for each n;
   - a path such as docs/imm.md or resources/demo/README.md: the file exists (relative to the repo);
@@ -14,7 +14,7 @@ import sys
 import tempfile
 from pathlib import Path
 
-SOURCE_DIRS = ['core', 'widgets', 'app', 'tools', 'tests', 'packaging', '.ci']
+SOURCE_DIRS = ['core', 'document', 'widgets', 'app', 'tools', 'tests', 'packaging', '.ci']
 TOP_FILES = ['CMakeLists.txt', 'Makefile', 'README.md', 'CHANGELOG.md']
 SUFFIXES = {'.cpp', '.h', '.txt', '.py', '.sh', '.cmake', '.md', ''}
 SECTION = re.compile(r'DESIGN(?:\.md)?\s?§\s?(\d+)(?:\s?[–-]\s?(\d+))?')

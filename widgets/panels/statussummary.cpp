@@ -11,6 +11,7 @@ StatusSummary::StatusSummary(Document *document, QWidget *parent)
     setObjectName(QStringLiteral("statusSummary"));
     connect(document, &Document::analysisUpdated, this, &StatusSummary::update);
     connect(document, &Document::projectChanged, this, &StatusSummary::update);
+    connect(document, &Document::preparationProblemChanged, this, &StatusSummary::update);
     update();
 }
 

@@ -8,6 +8,8 @@
 #include <QFileInfo>
 #include <QUndoStack>
 
+#include <utility>
+
 namespace skytrace {
 
 Document::Document(QObject *parent)
@@ -103,6 +105,7 @@ void Document::install(LoadTask::Result &&result)
         segment.id = newSegmentId();
     m_experiment = std::move(result.experiment);
     m_data = std::move(result.data);
+    const bool hadProblem = m_preparationProblem.has_value();
     m_preparationProblem.reset();
     m_requested = m_published = m_requested + 1;
     m_forcedModified = result.markModified;
@@ -117,6 +120,8 @@ void Document::install(LoadTask::Result &&result)
     emit analysisUpdated();
     emit modifiedChanged(isModified());
     emit rerunFinished(m_lastRerunMs);
+    if (hadProblem)
+        emit preparationProblemChanged();
 }
 
 Status Document::save()
@@ -257,12 +262,14 @@ void Document::edited(bool reprepare)
         Expected<PreparedData> data = prepareData(*m_experiment, m_project);
         // An alignment that pairs nothing keeps the previous pairing, and says so
         // (preparationProblem(), shown by the status bar) instead of showing it as the new one.
-        if (data) {
+        const std::optional<Error> before = std::exchange(m_preparationProblem, std::nullopt);
+        if (data)
             m_data = std::make_shared<const PreparedData>(std::move(*data));
-            m_preparationProblem.reset();
-        } else {
+        else
             m_preparationProblem = data.error();
-        }
+        if (before.has_value() != m_preparationProblem.has_value()
+            || (before && before->toString() != m_preparationProblem->toString()))
+            emit preparationProblemChanged();
     }
     const quint64 generation = ++m_requested;
     if (m_lastRerunMs <= m_syncBudgetMs && m_published + 1 == generation) {

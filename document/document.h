@@ -99,8 +99,10 @@ public:
     // Reruns above this many milliseconds go to the worker (default: half a 60 Hz frame).
     void setSyncBudgetMs(double ms) { m_syncBudgetMs = ms; }
     double lastRerunMs() const { return m_lastRerunMs; }
-    // Why the last alignment edit could not re-pair the data (e.g. it pairs nothing), when it could
-    // not: the run then still shows the previous pairing, and the status bar says so.
+    // Why the last alignment edit could not re-pair the data (prepareData() failed, e.g. it pairs
+    // nothing), when it could not: the run then still shows the previous pairing, and the status bar
+    // says so (preparationProblemChanged()). A failing prepareData() during a load is the load's
+    // Error instead (loadFailed(), LoadTask::failed(), open()/load()'s Status).
     const std::optional<Error> &preparationProblem() const { return m_preparationProblem; }
     bool isRerunPending() const { return m_requested != m_published; }
     // Blocks (spinning the event loop) until no rerun is pending; for tests and the benchmark.
@@ -116,6 +118,8 @@ signals:
     void filePathChanged();
     void modifiedChanged(bool modified);
     void rerunFinished(double ms);
+    // preparationProblem() appeared, changed or went away (before the rerun of that edit).
+    void preparationProblemChanged();
     // Background loads: started (name = the file asked for), progress (overall fraction in [0, 1],
     // never decreasing; the stage, e.g. "Reading truth.csv"), then exactly one of the outcomes.
     void loadStarted(const QString &name);

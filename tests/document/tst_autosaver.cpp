@@ -1,16 +1,21 @@
 // Autosave copies are per running instance (issue #12): two instances write two copies, neither
 // offers or removes the other's while it runs, a clean close removes only its own, and the copy of
-// an instance that dies (a real child process killed with SIGKILL) is the one offered next time.
+// an instance that dies (a real child process killed with SIGKILL) is the one offered next time. A
+// write that fails is reported (failed(), then recovered()). No widgets: a QCoreApplication.
 
 #include "document/autosaver.h"
 #include "document/document.h"
 #include "document/valuecommands.h"
 
-#include <QApplication>
+#include <QCoreApplication>
+#include <QDir>
 #include <QFile>
+#include <QFileInfo>
 #include <QProcess>
+#include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTest>
+#include <QUndoStack>
 
 #include <csignal>
 #include <cstdio>
@@ -104,6 +109,37 @@ private slots:
         QVERIFY(!Autosaver::pendingRecovery());
     }
 
+    // A write that fails (here the copy's place is taken by a folder: refused even to root, unlike a
+    // read-only folder) is reported through failed() with the reason and the file, once, and the
+    // next write that works says recovered() (the main window shows both: app/mainwindow.cpp).
+    void aFailedWriteIsReported()
+    {
+        Document document;
+        QVERIFY(document.open(demoProject()));
+        Autosaver autosaver(&document);
+        document.undoStack()->push(new SetThresholdCommand(&document, 12.5));
+        QSignalSpy failed(&autosaver, &Autosaver::failed);
+        QSignalSpy recovered(&autosaver, &Autosaver::recovered);
+        QVERIFY(QDir().mkpath(autosaver.copyPath()));
+        autosaver.saveNow();
+        autosaver.saveNow();
+        QCOMPARE(failed.count(), 1); // told once, not every interval
+        const QString message = failed.at(0).at(0).toString();
+        QVERIFY2(message.contains(QFileInfo(autosaver.copyPath()).fileName()), qPrintable(message));
+        QCOMPARE(autosaver.lastError(), message);
+        QCOMPARE(recovered.count(), 0);
+
+        QVERIFY(QDir(autosaver.copyPath()).removeRecursively());
+        autosaver.saveNow();
+        QCOMPARE(recovered.count(), 1);
+        QCOMPARE(failed.count(), 1);
+        QVERIFY(autosaver.lastError().isEmpty());
+        const auto copy = Autosaver::readCopy(autosaver.copyPath());
+        QVERIFY(copy);
+        QCOMPARE(copy->maxErrorM, 12.5);
+        autosaver.discard();
+    }
+
     void killedInstanceLeavesItsCopyToTheNext()
     {
         Document running;
@@ -138,8 +174,7 @@ private slots:
 
 int main(int argc, char *argv[])
 {
-    qputenv("QT_QPA_PLATFORM", "offscreen");
-    QApplication app(argc, argv);
+    QCoreApplication app(argc, argv); // no GUI: the document library needs none
     if (qEnvironmentVariableIsSet(kCrashVariable))
         return crashingInstance();
     TestAutosaver test;

@@ -5,8 +5,8 @@
 
 #include "document/document.h"
 #include "document/valuecommands.h"
-#include "panels/statussummary.h"
 
+#include <QSignalSpy>
 #include <QStandardPaths>
 #include <QUndoStack>
 #include <QtTest>
@@ -129,32 +129,32 @@ private slots:
         QCOMPARE(m_document->project().basemap->path, spec.path);
     }
 
-    // An alignment that pairs nothing cannot be applied: the run keeps the previous pairing, and the
-    // document and the status bar say so instead of showing the old numbers under the new settings
-    // (issue #12: "an alignment edit that fails keeps the old pairing silently"). Undo clears it.
+    // An alignment that pairs nothing cannot be applied (prepareData() fails): the run keeps the
+    // previous pairing, and the document says so — preparationProblem() and its signal, which the
+    // status bar shows (tests/widgets/tst_statussummary.cpp) — instead of showing the old numbers
+    // under the new settings (issue #12: "an alignment edit that fails keeps the old pairing
+    // silently"). Undo clears it.
     void anAlignmentThatPairsNothingIsSaid()
     {
-        StatusSummary summary(m_document.get());
+        QSignalSpy changed(m_document.get(), &Document::preparationProblemChanged);
         const int paired = m_document->run()->result.paired;
         QVERIFY(paired > 0);
         QVERIFY(!m_document->preparationProblem());
-        QVERIFY(!summary.text().contains(QStringLiteral("⚠")));
         AlignmentSettings none = m_document->project().alignment;
         none.offsetS = 86400.0; // a day late: no estimate overlaps the truth
         m_document->undoStack()->push(new SetAlignmentCommand(m_document.get(), none));
         QVERIFY(m_document->preparationProblem());
+        QVERIFY(!m_document->preparationProblem()->message.isEmpty());
+        QCOMPARE(changed.count(), 1);
         QCOMPARE(m_document->run()->result.paired, paired); // the previous pairing, still shown
-        QVERIFY2(
-            summary.text().startsWith(QStringLiteral("⚠ alignment not applied")), qPrintable(summary.text()));
-        QVERIFY(summary.toolTip().contains(m_document->preparationProblem()->message));
         m_document->undoStack()->undo();
         QVERIFY(!m_document->preparationProblem());
-        QVERIFY(!summary.text().contains(QStringLiteral("⚠")));
+        QCOMPARE(changed.count(), 2);
     }
 
 private:
     std::unique_ptr<Document> m_document;
 };
 
-QTEST_MAIN(TestValueCommands)
+QTEST_GUILESS_MAIN(TestValueCommands)
 #include "tst_valuecommands.moc"
