@@ -2,12 +2,13 @@
 
 #include "analysis/analysisrun.h"
 
+#include "document/backgroundwork.h"
 #include "document/rerunworker.h"
 
 #include <QElapsedTimer>
 #include <QFileInfo>
 #include <QMetaObject>
-#include <QThread>
+#include <QtConcurrent/QtConcurrentRun>
 
 #include <new>
 #include <stdexcept>
@@ -86,7 +87,7 @@ Expected<LoadTask::Result> loadUnguarded(
 Expected<LoadTask::Result> LoadTask::run(
     const QString &path, std::optional<Project> given, bool markModified, ProgressReporter &progress)
 {
-    // The load's edge (it runs on a worker thread, where an exception would terminate the app): a file
+    // The load's edge (it runs as a background job, where an exception would terminate the app): a file
     // too large for this machine's memory is reported like any other unreadable input.
     const QString name = given ? given->filePath : path;
     try {
@@ -119,8 +120,9 @@ LoadTask::LoadTask(Project project, bool markModified, Installer install, QObjec
 LoadTask::~LoadTask()
 {
     m_progress.cancel();
-    if (m_thread)
-        m_thread->wait();
+    m_watcher.disconnect(this);
+    if (m_started)
+        m_watcher.waitForFinished();
 }
 
 namespace {
@@ -149,15 +151,15 @@ void LoadTask::post(double fraction, const QString &stage)
 
 void LoadTask::start()
 {
-    if (m_thread || m_done)
+    if (m_started || m_done)
         return;
-    m_thread.reset(QThread::create([this] { work(); }));
-    m_thread->setObjectName(QStringLiteral("skytrace-load"));
-    connect(m_thread.get(), &QThread::finished, this, &LoadTask::workerDone, Qt::QueuedConnection);
-    m_thread->start();
+    m_started = true;
+    connect(&m_watcher, &QFutureWatcherBase::finished, this, &LoadTask::workerDone);
+    // The job reads the task's inputs and its reporter; the destructor waits for it.
+    m_watcher.setFuture(QtConcurrent::run(backgroundPool(), [this, project = std::move(m_project)]() mutable {
+        return run(m_path, std::move(project), m_markModified, m_progress);
+    }));
 }
-
-void LoadTask::work() { m_result.emplace(run(m_path, std::move(m_project), m_markModified, m_progress)); }
 
 void LoadTask::cancel()
 {
@@ -166,16 +168,17 @@ void LoadTask::cancel()
         return;
     m_done = true;
     emit cancelled();
-    if (!m_thread) // never started: nothing will call workerDone()
+    if (!m_started) // never started: nothing will call workerDone()
         deleteLater();
 }
 
 void LoadTask::workerDone()
 {
-    m_thread->wait();
     if (!m_done) {
         m_done = true;
-        Expected<Result> &result = *m_result;
+        // A copy (shared inputs, the project): takeResult() would reset the future, and waiting for
+        // it in the destructor would then never end.
+        Expected<Result> result = m_watcher.result();
         if (result) {
             m_install(std::move(result).value());
             emit succeeded();

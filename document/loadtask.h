@@ -1,28 +1,30 @@
 #pragma once
 
 // LoadTask: one background load of an experiment (DESIGN §10: progress and cancel for long imports).
-// On a thread of its own it reads the project file (when given a path), the inputs
+// As a background job (backgroundwork.h: QtConcurrent on backgroundPool(), a QFutureWatcher
+// delivering the result) it reads the project file (when given a path), the inputs
 // (loadExperiment), prepares them (prepareData) and runs the first analysis, reporting progress
 // through a ProgressReporter. The Document creates and starts it (Document::openAsync / loadAsync)
 // with the function that installs a result; callers connect to the outcome signals for their part
 // (recent files, an error message). Exactly one of succeeded(), failed() or cancelled() is
 // emitted, on the GUI thread: succeeded() after the result has been installed, cancelled() at once
 // when cancel() is called — the worker then stops at its next block and its result is dropped.
-// The task deletes itself once its outcome is out and its thread has ended; the destructor cancels
-// and joins the thread (quick: readers check the cancel flag per block).
+// A failure of any stage (an unreadable file, a prepareData() that pairs nothing) is failed() with
+// the Error, which names the file. The task deletes itself once its outcome is out and its job has
+// ended; the destructor cancels and waits for the job (quick: readers check the cancel flag per
+// block).
 
 #include "analysis/analysisrun.h"
 #include "util/expected.h"
 #include "util/progress.h"
 
+#include <QFutureWatcher>
 #include <QObject>
 #include <QString>
 
 #include <functional>
 #include <memory>
 #include <optional>
-
-class QThread;
 
 namespace skytrace {
 
@@ -75,7 +77,6 @@ signals:
     void cancelled();
 
 private:
-    void work(); // on the worker thread
     void post(double fraction, const QString &stage); // the reporter's callback, on the worker
     void workerDone();
 
@@ -85,8 +86,8 @@ private:
     Installer m_install;
     QString m_name;
     ProgressReporter m_progress;
-    std::unique_ptr<QThread> m_thread;
-    std::optional<Expected<Result>> m_result; // written by the worker, read after it has ended
+    QFutureWatcher<Expected<Result>> m_watcher; // the job, once started
+    bool m_started = false;
     bool m_done = false; // GUI thread: the outcome has been emitted
 };
 

@@ -1,7 +1,9 @@
 #include "document/rerunworker.h"
 
+#include "document/backgroundwork.h"
+
 #include <QElapsedTimer>
-#include <QMetaObject>
+#include <QtConcurrent/QtConcurrentRun>
 
 namespace skytrace {
 
@@ -18,62 +20,51 @@ std::shared_ptr<const AnalysisRun> makeAnalysisRun(std::shared_ptr<const Experim
 
 RerunWorker::RerunWorker(QObject *parent)
     : QObject(parent)
-    , m_thread([this] { loop(); })
-{ }
+{
+    connect(&m_watcher, &QFutureWatcherBase::finished, this, &RerunWorker::jobFinished);
+}
 
 RerunWorker::~RerunWorker()
 {
-    {
-        std::lock_guard lock(m_mutex);
-        m_stop = true;
-        m_pending.reset();
-    }
-    m_wake.notify_all();
-    m_thread.join();
+    m_pending.reset();
+    m_watcher.disconnect(this);
+    if (m_running) // never wait on a future whose result was taken: takeResult() resets it
+        m_watcher.waitForFinished();
 }
 
 void RerunWorker::request(Job job)
 {
-    {
-        std::lock_guard lock(m_mutex);
+    if (m_running)
         m_pending = std::move(job); // replaces a job that has not started yet
-    }
-    m_wake.notify_all();
+    else
+        startJob(std::move(job));
 }
 
-bool RerunWorker::isBusy() const
+void RerunWorker::startJob(Job job)
 {
-    std::lock_guard lock(m_mutex);
-    return m_running || m_pending.has_value();
-}
-
-void RerunWorker::loop()
-{
-    for (;;) {
-        Job job;
-        {
-            std::unique_lock lock(m_mutex);
-            m_wake.wait(lock, [this] { return m_stop || m_pending.has_value(); });
-            if (m_stop)
-                return;
-            job = std::move(*m_pending);
-            m_pending.reset();
-            m_running = true;
-        }
+    m_running = true;
+    // The job owns its inputs (shared, immutable) and touches nothing of the worker.
+    m_watcher.setFuture(QtConcurrent::run(backgroundPool(), [job = std::move(job)] {
         QElapsedTimer timer;
         timer.start();
-        std::shared_ptr<const AnalysisRun> run = makeAnalysisRun(job.experiment, job.data, job.project);
-        const double ms = double(timer.nsecsElapsed()) / 1e6;
-        {
-            std::lock_guard lock(m_mutex);
-            m_running = false;
-            if (m_stop)
-                return;
-        }
-        const quint64 generation = job.generation;
-        QMetaObject::invokeMethod(
-            this, [this, run, generation, ms] { emit finished(run, generation, ms); }, Qt::QueuedConnection);
+        Outcome outcome;
+        outcome.run = makeAnalysisRun(job.experiment, job.data, job.project);
+        outcome.ms = double(timer.nsecsElapsed()) / 1e6;
+        outcome.generation = job.generation;
+        return outcome;
+    }));
+}
+
+void RerunWorker::jobFinished()
+{
+    Outcome outcome = m_watcher.result();
+    m_running = false;
+    if (m_pending) { // the next one starts before the result is handed on
+        Job next = std::move(*m_pending);
+        m_pending.reset();
+        startJob(std::move(next));
     }
+    emit finished(std::move(outcome.run), outcome.generation, outcome.ms);
 }
 
 } // namespace skytrace

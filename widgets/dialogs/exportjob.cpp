@@ -6,10 +6,12 @@
 #include "export/trackexport.h"
 #include "figures/figureexporter.h"
 
+#include "document/backgroundwork.h"
 #include "plots/qcpinclude.h"
 #include <QDir>
 #include <QMetaObject>
 #include <QTimer>
+#include <QtConcurrent/QtConcurrentRun>
 
 namespace skytrace {
 
@@ -46,8 +48,9 @@ ExportJob::ExportJob(std::shared_ptr<const AnalysisRun> run, ExportRequest reque
 ExportJob::~ExportJob()
 {
     m_cancel = true;
-    if (m_tableThread.joinable())
-        m_tableThread.join();
+    m_tables.disconnect(this);
+    if (m_running && !m_tablesDone) // the table job is out
+        m_tables.waitForFinished();
 }
 
 QStringList ExportJob::plannedFiles(const AnalysisRun &run, const ExportRequest &request)
@@ -158,14 +161,16 @@ void ExportJob::start()
     }
     m_tablesDone = !m_request.tablesAndTracks;
     if (m_request.tablesAndTracks) {
-        m_tableThread = std::thread([this, run = m_run, dir = m_request.folder.trimmed()] {
-            const Status status = writeTables(*run, dir, m_cancel, [this](const QString &name) {
-                QMetaObject::invokeMethod(
-                    this, [this, name] { tableFileWritten(name); }, Qt::QueuedConnection);
-            });
-            QMetaObject::invokeMethod(
-                this, [this, status] { tablesDone(status); }, Qt::QueuedConnection);
-        });
+        // Each file written is posted to this thread as it goes; the Status comes through the watcher
+        // (after those posts: both are events in this thread's queue, in order).
+        connect(&m_tables, &QFutureWatcherBase::finished, this, [this] { tablesDone(m_tables.result()); });
+        m_tables.setFuture(
+            QtConcurrent::run(backgroundPool(), [this, run = m_run, dir = m_request.folder.trimmed()] {
+                return writeTables(*run, dir, m_cancel, [this](const QString &name) {
+                    QMetaObject::invokeMethod(
+                        this, [this, name] { tableFileWritten(name); }, Qt::QueuedConnection);
+                });
+            }));
     }
     scheduleFigureStep();
 }
@@ -194,8 +199,6 @@ void ExportJob::tableFileWritten(const QString &name)
 
 void ExportJob::tablesDone(const Status &status)
 {
-    if (m_tableThread.joinable())
-        m_tableThread.join();
     m_tablesDone = true;
     if (!status && !isCancelled(status.error()) && !m_error) {
         m_error = status.error();

@@ -4,17 +4,19 @@
 // (issue #11 item 13). The figures need widgets (QCustomPlot), so they are built and rendered on the
 // GUI thread one step at a time — one page built, then one file per format — from zero-timeouts, and
 // the event loop runs between steps; the tables, points.csv and the tracks (pure core functions of the
-// shared, immutable AnalysisRun) are written meanwhile on a thread of the job's own. progress() tells
+// shared, immutable AnalysisRun) are written meanwhile by a background job (document/backgroundwork.h:
+// QtConcurrent, its Status delivered by a QFutureWatcher). progress() tells
 // each file written; cancel() stops after the step in progress (both sides check between files).
 // Files already written stay (each one is written atomically, so none is left half written); the
 // first failure stops the rest and is reported once both sides have stopped. The destructor cancels
-// and joins the thread. runNow() does the same work synchronously (tests, scripts).
+// and waits for the table job. runNow() does the same work synchronously (tests, scripts).
 
 #include "analysis/analysisrun.h"
 #include "figures/figurekind.h"
 #include "plots/plotstyle.h"
 #include "util/expected.h"
 
+#include <QFutureWatcher>
 #include <QObject>
 #include <QSizeF>
 #include <QStringList>
@@ -23,7 +25,6 @@
 #include <functional>
 #include <memory>
 #include <optional>
-#include <thread>
 
 class QCustomPlot;
 
@@ -105,7 +106,7 @@ private:
     bool m_figuresDone = false;
     bool m_tablesDone = false;
     std::atomic<bool> m_cancel { false };
-    std::thread m_tableThread;
+    QFutureWatcher<Status> m_tables; // the table job, once started
 };
 
 } // namespace skytrace

@@ -1,6 +1,7 @@
 #include "panels/strategiespanel.h"
 
 #include "analysis/strategies.h"
+#include "document/backgroundwork.h"
 #include "document/document.h"
 
 #include <QDateTime>
@@ -9,8 +10,8 @@
 #include <QLabel>
 #include <QPushButton>
 #include <QTableWidget>
-#include <QThread>
 #include <QVBoxLayout>
+#include <QtConcurrent/QtConcurrentRun>
 
 #include <limits>
 
@@ -50,9 +51,18 @@ StrategiesPanel::StrategiesPanel(Document *document, QWidget *parent)
     layout->addWidget(m_table);
 
     connect(m_compare, &QPushButton::clicked, this, &StrategiesPanel::compare);
+    connect(&m_watcher, &QFutureWatcherBase::finished, this, [this] {
+        const StrategyComparison comparison = m_watcher.result();
+        m_comparing = false;
+        m_compare->setEnabled(true);
+        if (!m_dropResult)
+            showComparison(comparison, QDateTime::currentMSecsSinceEpoch() - m_startedMs);
+        m_dropResult = false;
+        emit comparisonFinished();
+    });
     connect(document, &Document::projectChanged, this, &StrategiesPanel::markStale);
     connect(document, &Document::projectReplaced, this, [this] {
-        m_result.reset(); // a comparison still running is of the previous experiment: dropped
+        m_dropResult = m_comparing; // a comparison still running is of the previous experiment
         m_table->setRowCount(0);
         m_shown = false;
         m_summary->setText(tr("Compare the paper's method with the alternatives over the same points."));
@@ -61,10 +71,9 @@ StrategiesPanel::StrategiesPanel(Document *document, QWidget *parent)
 
 StrategiesPanel::~StrategiesPanel()
 {
-    if (m_worker) {
-        m_worker->disconnect(this);
-        m_worker->wait();
-    }
+    m_watcher.disconnect(this);
+    if (m_comparing)
+        m_watcher.waitForFinished();
 }
 
 bool StrategiesPanel::compare()
@@ -74,28 +83,17 @@ bool StrategiesPanel::compare()
         m_summary->setText(tr("Open an experiment with RF estimates first."));
         return false;
     }
-    if (m_worker)
+    if (m_comparing)
         return false;
+    m_comparing = true;
+    m_dropResult = false;
     m_compare->setEnabled(false);
     m_editedSince = false;
     m_summary->setText(tr("Comparing the strategies…"));
-    auto result = std::make_shared<std::optional<StrategyComparison>>();
-    m_result = result;
     m_startedMs = QDateTime::currentMSecsSinceEpoch();
-    // The run is immutable and shared: the worker reads it while the user goes on editing.
-    m_worker
-        = QThread::create([run, result] { result->emplace(compareStrategies(*run->data, run->project)); });
-    m_worker->setObjectName(QStringLiteral("skytrace-strategies"));
-    connect(m_worker, &QThread::finished, this, [this] {
-        m_worker->deleteLater();
-        m_worker = nullptr;
-        m_compare->setEnabled(true);
-        if (m_result && m_result->has_value())
-            showComparison(**m_result, QDateTime::currentMSecsSinceEpoch() - m_startedMs);
-        m_result.reset();
-        emit comparisonFinished();
-    });
-    m_worker->start();
+    // The run is immutable and shared: the job reads it while the user goes on editing.
+    m_watcher.setFuture(
+        QtConcurrent::run(backgroundPool(), [run] { return compareStrategies(*run->data, run->project); }));
     return true;
 }
 
@@ -147,7 +145,7 @@ void StrategiesPanel::showComparison(const StrategyComparison &c, qint64 ms)
 
 void StrategiesPanel::markStale()
 {
-    if (m_worker)
+    if (m_comparing)
         m_editedSince = true;
     if (m_shown && !m_summary->text().startsWith(QLatin1String("⚠")))
         m_summary->setText(QStringLiteral("⚠ ")

@@ -4,19 +4,17 @@
 // experiment — the paper's method against gating, the IMM, automatic segments from the truth and
 // from the RF estimates alone, the smoother and oracle tuning — with mean / p90 / max over the same
 // points and the glitch precision and recall of the truth-free ones. Computed on request ("Compare",
-// it reruns the analysis seven ways: 17 ms on the demo, ~0.4 s on a one-hour flight) on a worker
-// thread of its own, from the immutable run it was asked on, while the window stays live; after an
+// it reruns the analysis seven ways: 17 ms on the demo, ~0.4 s on a one-hour flight) as a background
+// job (document/backgroundwork.h), from the immutable run it was asked on, while the window stays
+// live; after an
 // edit the table says that it shows the experiment as it was, until compared again.
 
 #include "analysis/strategies.h"
 
+#include <QFutureWatcher>
 #include <QWidget>
 
-#include <memory>
-#include <optional>
-
 class QLabel;
-class QThread;
 class QPushButton;
 class QTableWidget;
 
@@ -39,7 +37,7 @@ public:
     // Starts the comparison of the document's current analysis on a worker; false when nothing is
     // open or one is already running. The table fills when it is done (comparisonFinished).
     bool compare();
-    bool isComparing() const { return m_worker != nullptr; }
+    bool isComparing() const { return m_comparing; }
 
 signals:
     void comparisonFinished();
@@ -54,9 +52,9 @@ private:
     QLabel *m_summary;
     bool m_shown = false; // the table holds a comparison
     bool m_editedSince = false; // the project changed while the comparison ran
-    QThread *m_worker = nullptr;
-    // Written by the worker, read after its finished(): the thread's end orders the two.
-    std::shared_ptr<std::optional<StrategyComparison>> m_result;
+    QFutureWatcher<StrategyComparison> m_watcher; // the comparison running, if any
+    bool m_comparing = false;
+    bool m_dropResult = false; // the experiment was replaced while it ran
     qint64 m_startedMs = 0;
 };
 
