@@ -1,0 +1,143 @@
+// Document on the demo experiment (copied to a temporary folder), without widgets: an edit pushes
+// one undo command and a rerun publishes a new run with the edited value (on this thread and through
+// the rerun worker), undo restores the previous value in a newer run, and a background result that a
+// newer edit has overtaken is dropped — only the newest edit's run is ever published.
+
+#include "document/document.h"
+#include "document/valuecommands.h"
+
+#include "demofiles.h"
+
+#include <QSignalSpy>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QUndoStack>
+#include <QtTest>
+
+#include <memory>
+
+using namespace skytrace;
+
+class TestDocument : public QObject
+{
+    Q_OBJECT
+    QTemporaryDir m_dir;
+    QString m_project;
+    std::unique_ptr<Document> m_document;
+
+private slots:
+    void initTestCase()
+    {
+        QStandardPaths::setTestModeEnabled(true);
+        QVERIFY(m_dir.isValid());
+        m_project = test::copyDemo(m_dir);
+        QVERIFY(!m_project.isEmpty());
+    }
+
+    void init()
+    {
+        m_document = std::make_unique<Document>();
+        const Status opened = m_document->open(m_project);
+        QVERIFY2(opened, opened ? "" : qPrintable(opened.error().toString()));
+        QVERIFY(m_document->hasProject());
+        QVERIFY(m_document->run()->result.paired > 0);
+        QCOMPARE(m_document->undoStack()->count(), 0);
+        QVERIFY(!m_document->isModified());
+    }
+
+    void cleanup() { m_document.reset(); }
+
+    void anEditIsOneCommandAndANewRun()
+    {
+        m_document->setSyncBudgetMs(1e9); // on this thread
+        const auto before = m_document->run();
+        const double start = m_document->project().maxErrorM;
+        QVERIFY(start != 20.0);
+        QSignalSpy updated(m_document.get(), &Document::analysisUpdated);
+        m_document->undoStack()->push(new SetThresholdCommand(m_document.get(), 20.0));
+        QCOMPARE(m_document->undoStack()->count(), 1);
+        QVERIFY(m_document->isModified());
+        QCOMPARE(updated.count(), 1);
+        const auto edited = m_document->run();
+        QVERIFY(edited != before);
+        QCOMPARE(edited->project.maxErrorM, 20.0);
+        QCOMPARE(edited->result.maxErrorM, 20.0);
+        // A parameter edit reruns analyze() only: the inputs are shared with the previous run.
+        QCOMPARE(edited->experiment, before->experiment);
+        QCOMPARE(edited->data, before->data);
+        // A lower threshold cleans away more points.
+        QVERIFY(edited->result.cleanedAway > before->result.cleanedAway);
+
+        m_document->undoStack()->undo();
+        QCOMPARE(updated.count(), 2);
+        QCOMPARE(m_document->project().maxErrorM, start);
+        QVERIFY(m_document->run() != edited);
+        QCOMPARE(m_document->run()->result.maxErrorM, start);
+        QCOMPARE(m_document->run()->result.cleanedAway, before->result.cleanedAway);
+        QVERIFY(!m_document->isModified());
+    }
+
+    void aBackgroundRerunPublishesLater()
+    {
+        m_document->setSyncBudgetMs(-1.0); // every rerun goes to the worker
+        const auto before = m_document->run();
+        QSignalSpy updated(m_document.get(), &Document::analysisUpdated);
+        m_document->undoStack()->push(new SetThresholdCommand(m_document.get(), 20.0));
+        QCOMPARE(m_document->project().maxErrorM, 20.0);
+        QVERIFY(m_document->isRerunPending());
+        QCOMPARE(m_document->run(), before); // the run lags the project until the worker is done
+        QCOMPARE(updated.count(), 0);
+        QVERIFY(m_document->waitForRerun());
+        QCOMPARE(updated.count(), 1);
+        QCOMPARE(m_document->run()->result.maxErrorM, 20.0);
+
+        m_document->undoStack()->undo();
+        QVERIFY(m_document->waitForRerun());
+        QCOMPARE(updated.count(), 2);
+        QCOMPARE(m_document->run()->result.maxErrorM, before->result.maxErrorM);
+        QCOMPARE(m_document->run()->result.cleanedAway, before->result.cleanedAway);
+    }
+
+    // Three edits before the event loop runs: the first one's job starts, the second waits and is
+    // replaced by the third. The first result comes back overtaken (its generation is not the newest)
+    // and is dropped; only the third edit's run is published.
+    void anOvertakenResultIsDropped()
+    {
+        m_document->setSyncBudgetMs(-1.0);
+        QList<double> published;
+        connect(m_document.get(), &Document::analysisUpdated, this,
+            [&] { published << m_document->run()->result.maxErrorM; });
+        QSignalSpy reruns(m_document.get(), &Document::rerunFinished);
+        QUndoStack *stack = m_document->undoStack();
+        // Consecutive threshold edits merge into one undo step, but each one is an edit (a rerun).
+        for (const double v : { 50.0, 45.0, 40.0 })
+            stack->push(new SetThresholdCommand(m_document.get(), v));
+        QCOMPARE(stack->count(), 1);
+        QVERIFY(m_document->waitForRerun());
+        QTest::qWait(50); // anything still on its way would arrive now
+        QCOMPARE(published, QList<double> { 40.0 });
+        QCOMPARE(reruns.count(), 1);
+        QCOMPARE(m_document->run()->project.maxErrorM, 40.0);
+    }
+
+    // A load that fails (here: prepareData() pairs nothing) leaves the document as it was, and the
+    // failure is an Error, not silence.
+    void aFailedLoadChangesNothing()
+    {
+        const auto before = m_document->run();
+        QJsonObject json = test::demoJson();
+        QJsonObject alignment = json[QStringLiteral("alignment")].toObject();
+        alignment[QStringLiteral("offset_s")] = 86400; // a day late: no estimate overlaps the truth
+        json[QStringLiteral("alignment")] = alignment;
+        const QString path = test::writeProject(m_dir, QStringLiteral("late.skytrace.json"), json);
+        QVERIFY(!path.isEmpty());
+        const Status opened = m_document->open(path);
+        QVERIFY(!opened);
+        QVERIFY(!opened.error().message.isEmpty());
+        QCOMPARE(m_document->run(), before);
+        QCOMPARE(m_document->filePath(), m_project);
+    }
+};
+
+QTEST_GUILESS_MAIN(TestDocument)
+#include "tst_document.moc"
