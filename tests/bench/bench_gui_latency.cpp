@@ -1,8 +1,8 @@
 // Latency of the live rerun (DESIGN §10: within one 60 Hz frame for the demo): from a parameter edit
 // (an EditSegmentCommand pushed on the undo stack, as the q spin box does) to every view and table
 // rebuilt and replotted — trajectory, timeline, CDF, segments and statistics — on the demo and on a
-// simulated one-hour flight (3,600 RF estimates, 36,000 truth samples, ~170 segments). The views are
-// shown on the offscreen platform at the sizes they have in a 1600×1000 window.
+// simulated one-hour flight (3,600 RF estimates, 36,000 truth samples, ~170 segments), and on ten hours. The
+// views are shown on the offscreen platform at the sizes they have in a 1600×1000 window.
 
 #include "benchflight.h"
 #include "benchmain.h"
@@ -87,9 +87,20 @@ void BM_EditToReplot_OneHour(benchmark::State &state)
     runEdits(state, path);
 }
 
+// Ten hours (36,000 RF estimates, 360,000 truth samples, ~1,700 segments): the rerun no longer fits
+// in a frame and runs on the worker; reported, without a target (issue #13).
+void BM_EditToReplot_TenHours(benchmark::State &state)
+{
+    static QTemporaryDir dir;
+    static const QString path
+        = bench::writeRacetrackFlight(dir.path(), 36000.0, QStringLiteral("tenhours.skytrace.json"));
+    runEdits(state, path);
+}
+
 } // namespace
 
 BENCHMARK(BM_EditToReplot_Demo)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_EditToReplot_OneHour)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+BENCHMARK(BM_EditToReplot_TenHours)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 
 SKYTRACE_BENCHMARK_MAIN_WITH_APPLICATION()
