@@ -112,6 +112,7 @@ void Document::install(LoadTask::Result &&result)
     m_undoStack->clear();
     m_selection->clear();
     m_run = std::move(result.run);
+    m_stages = m_runStages = StageGenerations::fresh();
     m_lastRerunMs = result.analysisMs;
     emit projectReplaced();
     emit filePathChanged();
@@ -147,26 +148,40 @@ Status Document::saveAs(const QString &path)
     return status;
 }
 
+Stage Document::stageOf(const Segment &before, const Segment &after)
+{
+    const bool sameSpan = before.name == after.name && before.startS == after.startS
+        && before.endS == after.endS && before.model == after.model && before.id == after.id;
+    return sameSpan ? Stage::SegmentNoise : Stage::Segments;
+}
+
 void Document::setSegment(int index, const Segment &segment)
 {
-    m_project.segments.at(std::size_t(index)) = segment;
+    Segment &target = m_project.segments.at(std::size_t(index));
+    const Stage stage = stageOf(target, segment);
+    target = segment;
     segmentsEdited();
-    edited();
+    edited(stage);
 }
 
 void Document::setSegments(const std::vector<std::pair<int, Segment>> &changes)
 {
-    for (const auto &[index, segment] : changes)
-        m_project.segments.at(std::size_t(index)) = segment;
+    Stage stage = Stage::SegmentNoise;
+    for (const auto &[index, segment] : changes) {
+        Segment &target = m_project.segments.at(std::size_t(index));
+        if (stageOf(target, segment) == Stage::Segments)
+            stage = Stage::Segments;
+        target = segment;
+    }
     segmentsEdited();
-    edited();
+    edited(stage);
 }
 
 void Document::insertSegment(int index, const Segment &segment)
 {
     m_project.segments.insert(m_project.segments.begin() + index, segment);
     segmentsEdited();
-    edited();
+    edited(Stage::Segments);
 }
 
 void Document::spliceSegments(int first, int count, const std::vector<Segment> &replacement)
@@ -175,38 +190,38 @@ void Document::spliceSegments(int first, int count, const std::vector<Segment> &
     segments.erase(segments.begin() + first, segments.begin() + first + count);
     segments.insert(segments.begin() + first, replacement.begin(), replacement.end());
     segmentsEdited();
-    edited();
+    edited(Stage::Segments);
 }
 
 void Document::removeSegment(int index)
 {
     m_project.segments.erase(m_project.segments.begin() + index);
     segmentsEdited();
-    edited();
+    edited(Stage::Segments);
 }
 
 void Document::setMaxError(double maxErrorM)
 {
     m_project.maxErrorM = maxErrorM;
-    edited();
+    edited(Stage::Threshold);
 }
 
 void Document::setAlignment(const AlignmentSettings &alignment)
 {
     m_project.alignment = alignment;
-    edited(true);
+    edited(Stage::Data);
 }
 
 void Document::setFilterConfig(const FilterConfig &filter)
 {
     m_project.filter = filter;
-    edited();
+    edited(Stage::Filter);
 }
 
 void Document::setBasemap(const std::optional<BasemapSpec> &basemap)
 {
     m_project.basemap = basemap;
-    edited();
+    edited(Stage::Basemap);
 }
 
 RfInputs Document::rfInputs() const
@@ -241,7 +256,7 @@ void Document::setRfInputs(const RfInputs &inputs)
     }
     m_selection->clear();
     emit projectReplaced();
-    edited(true);
+    edited(Stage::Data);
 }
 
 void Document::segmentsEdited()
@@ -253,12 +268,13 @@ void Document::segmentsEdited()
     emit segmentsChanged();
 }
 
-void Document::edited(bool reprepare)
+void Document::edited(Stage stage)
 {
+    m_stages.bump(stage);
     emit projectChanged();
     if (!m_experiment)
         return;
-    if (reprepare) {
+    if (stage == Stage::Data) {
         Expected<PreparedData> data = prepareData(*m_experiment, m_project);
         // An alignment that pairs nothing keeps the previous pairing, and says so
         // (preparationProblem(), shown by the status bar) instead of showing it as the new one.
@@ -286,6 +302,9 @@ void Document::edited(bool reprepare)
 void Document::publish(std::shared_ptr<const AnalysisRun> run, double ms)
 {
     m_run = std::move(run);
+    // A published run is the newest request's (older results are dropped), so it was computed from
+    // the project and data as they are now.
+    m_runStages = m_stages;
     m_lastRerunMs = ms;
     emit analysisUpdated();
     emit rerunFinished(ms);

@@ -15,6 +15,7 @@
 #include "analysis/analysisrun.h"
 #include "document/linkedselection.h"
 #include "document/loadtask.h"
+#include "document/stagegenerations.h"
 #include "util/expected.h"
 
 #include <QObject>
@@ -69,6 +70,9 @@ public:
     const Project &project() const { return m_project; }
     // The latest finished analysis; lags project() while a background rerun is pending.
     std::shared_ptr<const AnalysisRun> run() const { return m_run; }
+    // The generations of the stages run() was computed from (stagegenerations.h): what a view
+    // compares with those of the run it drew to know what to redraw.
+    const StageGenerations &runStages() const { return m_runStages; }
     QUndoStack *undoStack() const { return m_undoStack; }
     LinkedSelection *selection() const { return m_selection; }
     QString filePath() const { return m_project.filePath; }
@@ -132,7 +136,10 @@ private:
     LoadTask *startLoad(LoadTask *task);
     void install(LoadTask::Result &&result);
     void segmentsEdited();
-    void edited(bool reprepare = false);
+    // A mutation of `stage` (Stage::Data re-prepares the data): its generation bumped, then a rerun.
+    void edited(Stage stage);
+    // A segment edit touches the segmentation, or only a segment's q or r.
+    static Stage stageOf(const Segment &before, const Segment &after);
     void publish(std::shared_ptr<const AnalysisRun> run, double ms);
 
     Project m_project;
@@ -147,6 +154,8 @@ private:
     double m_syncBudgetMs = 8.0;
     double m_lastRerunMs = 0.0;
     std::optional<Error> m_preparationProblem;
+    StageGenerations m_stages; // of m_project and m_data
+    StageGenerations m_runStages; // of m_run
     quint64 m_requested = 0;
     quint64 m_published = 0;
     quint64 m_lastSegmentId = 0;

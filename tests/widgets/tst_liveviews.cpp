@@ -4,6 +4,8 @@
 // side (the glitch threshold) rebuilds it. The truth-noise memo of the prepared data gives what the
 // truth gives without it.
 
+#include "projecthelpers.h"
+
 #include "analysis/analysis.h"
 #include "analysis/analysisrun.h"
 #include "document/document.h"
@@ -54,16 +56,6 @@ bool liesOn(const std::vector<std::pair<double, double>> &points, const Empirica
     return true;
 }
 
-// The first filtered segment's index.
-int firstFiltered(const Document &document)
-{
-    const auto &segments = document.project().segments;
-    for (std::size_t i = 0; i < segments.size(); ++i)
-        if (segments[i].model != SegmentModel::Excluded)
-            return int(i);
-    return -1;
-}
-
 // The view shown at about its size in the main window, built for the document's run.
 bool show(CdfView &view)
 {
@@ -99,7 +91,7 @@ private slots:
         QVERIFY(liesOn(ekfBefore, before->result.run(Estimator::EkfClean).cdf));
 
         // A much larger q: other EKF errors, the same RF errors.
-        const int index = firstFiltered(document);
+        const int index = test::firstFilteredSegment(document.project());
         QVERIFY(index >= 0);
         Segment segment = document.project().segments[std::size_t(index)];
         segment.q = ProcessNoise { 50.0, 50.0, 0.5 };
@@ -175,7 +167,8 @@ private slots:
         PreparedData moved = data;
         for (std::size_t i = 0; i < moved.truthX.size(); ++i)
             moved.truthX[i] += 0.5 * moved.truthT[i] * moved.truthT[i]; // an added acceleration of 1 m/s²
-        const Segment &segment = document.project().segments[std::size_t(firstFiltered(document))];
+        const Segment &segment
+            = document.project().segments[std::size_t(test::firstFilteredSegment(document.project()))];
         QVERIFY(defaultProcessNoiseFor(moved, segment).qx != defaultProcessNoiseFor(data, segment).qx
             || toMotionModel(segment.model) == MotionModel::CV);
     }

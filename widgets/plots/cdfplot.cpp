@@ -127,22 +127,13 @@ int decimateCdfCurves(QCustomPlot *plot, const AnalysisRun &run, const CdfPlotOp
     return points;
 }
 
-bool sameCdfFrame(const AnalysisResult &shown, const AnalysisResult &next, const CdfPlotOptions &options)
+bool sameCdfLegend(const AnalysisResult &shown, const AnalysisResult &next, const CdfPlotOptions &options)
 {
-    if (shown.maxErrorM != next.maxErrorM && !(std::isnan(shown.maxErrorM) && std::isnan(next.maxErrorM)))
-        return false;
     const std::vector<CdfCurve> a = cdfCurves(shown, options);
     const std::vector<CdfCurve> b = cdfCurves(next, options);
-    if (a.size() != b.size())
-        return false;
-    for (std::size_t i = 0; i < a.size(); ++i) {
-        if (a[i].name != b[i].name || a[i].label != b[i].label || a[i].rf != b[i].rf
-            || a[i].cdf->x.size() != b[i].cdf->x.size())
-            return false;
-        if (a[i].rf && a[i].cdf->x != b[i].cdf->x)
-            return false;
-    }
-    return true;
+    return std::equal(a.begin(), a.end(), b.begin(), b.end(), [](const CdfCurve &x, const CdfCurve &y) {
+        return x.name == y.name && x.label == y.label && x.rf == y.rf && x.cdf->x.size() == y.cdf->x.size();
+    });
 }
 
 bool refillCdfCurves(QCustomPlot *plot, const AnalysisRun &run, const CdfPlotOptions &options, bool rf)

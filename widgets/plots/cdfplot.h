@@ -67,12 +67,12 @@ int decimateCdfCurves(QCustomPlot *plot, const AnalysisRun &run, const CdfPlotOp
 void buildCdfPlot(
     QCustomPlot *plot, const AnalysisRun &run, const PlotStyle &style, const CdfPlotOptions &options = {});
 
-// Whether a plot built for `shown` with these options draws the same RF curves, legend and
-// threshold for `next`: the same curves with the same labels and n, the same RF errors and the same
-// threshold. Then only the estimator curves differ (a filter edit) and, when an estimator's largest
-// error moves the curves' right end (cdfCurvesEnd), the flat tails of all of them; refillCdfCurves
-// updates a view in place.
-bool sameCdfFrame(const AnalysisResult &shown, const AnalysisResult &next, const CdfPlotOptions &options);
+// Whether a plot built for `shown` with these options has the curves, labels and n that it would
+// have for `next` (the legend). With the same RF errors and threshold (the caller knows: the stages
+// they come from, document/stagegenerations.h) only the estimator curves then differ (a filter
+// edit) and, when an estimator's largest error moves the curves' right end (cdfCurvesEnd), the flat
+// tails of all of them; refillCdfCurves updates a view in place.
+bool sameCdfLegend(const AnalysisResult &shown, const AnalysisResult &next, const CdfPlotOptions &options);
 
 // Where the curves end on the right: the largest error of the main CDFs (+3 %), or the option.
 double cdfCurvesEnd(const AnalysisResult &result, const CdfPlotOptions &options);

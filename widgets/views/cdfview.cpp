@@ -84,6 +84,7 @@ void CdfView::refresh()
     const auto run = m_document->run();
     if (run && !m_firstBuild && refillEstimates(*run)) {
         m_shownRun = run;
+        m_shownStages = m_document->runStages();
         return;
     }
     rebuild(m_firstBuild);
@@ -91,11 +92,14 @@ void CdfView::refresh()
 
 bool CdfView::refillEstimates(const AnalysisRun &run)
 {
-    if (!m_shownRun || !m_emptyText.isEmpty() || run.result.paired == 0)
+    // The RF curves read the data, the segments (which points are filtered) and the threshold; which
+    // curves there are, the filter options.
+    if (!m_shownRun || !m_emptyText.isEmpty() || run.result.paired == 0
+        || !m_shownStages.sameAs(
+            m_document->runStages(), { Stage::Data, Stage::Segments, Stage::Threshold, Stage::Filter }))
         return false;
     const CdfPlotOptions options = plotOptions(run, false);
-    if (!(cdfOptionsFor(m_shownRun->project) == cdfOptionsFor(run.project))
-        || !sameCdfFrame(m_shownRun->result, run.result, options))
+    if (!sameCdfLegend(m_shownRun->result, run.result, options))
         return false;
     // An estimator's largest error may move the curves' right end, and with it the RF curves' tails.
     const bool tails = cdfCurvesEnd(m_shownRun->result, options) != cdfCurvesEnd(run.result, options);
@@ -133,6 +137,7 @@ void CdfView::rebuild(bool rescale)
         m_plot->clearItems();
         m_plot->legend->setVisible(false);
         m_shownRun = run;
+        m_shownStages = m_document->runStages();
         auto *text = new QCPItemText(m_plot);
         text->setObjectName(QStringLiteral("emptyState"));
         text->position->setType(QCPItemPosition::ptAxisRectRatio);
@@ -181,6 +186,7 @@ void CdfView::rebuild(bool rescale)
     for (int i = 0; i < m_plot->itemCount(); ++i)
         m_plot->item(i)->setLayer(kTopLayer);
     m_shownRun = run;
+    m_shownStages = m_document->runStages();
     updateHighlights(false);
     m_plot->replot();
 }

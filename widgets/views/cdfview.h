@@ -8,6 +8,8 @@
 // Zoom along the error axis only (PlotNavigation); reruns keep it, a new experiment starts unzoomed
 // and linear.
 
+#include "document/stagegenerations.h"
+
 #include <QWidget>
 
 #include <memory>
@@ -65,6 +67,7 @@ private:
     LegendToggle *m_legendToggle;
     bool m_firstBuild = true;
     std::shared_ptr<const AnalysisRun> m_shownRun; // the run the curves were built or refilled for
+    StageGenerations m_shownStages; // of m_shownRun
 };
 
 } // namespace skytrace

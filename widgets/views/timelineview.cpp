@@ -103,6 +103,7 @@ void TimelineView::refresh()
     const auto run = m_document->run();
     if (run && !m_firstBuild && showsSameAs(*run)) {
         m_shownRun = run; // what the highlights read from now on
+        m_shownStages = m_document->runStages();
         return;
     }
     rebuild(m_firstBuild);
@@ -110,49 +111,18 @@ void TimelineView::refresh()
 
 bool TimelineView::showsSameAs(const AnalysisRun &run) const
 {
-    // Everything buildSpeedPlot and the highlights read: the truth, the segments' bounds, models and
-    // label texts, the point times, and the geometry the labels were fitted to.
+    // What buildSpeedPlot and the highlights read: the truth and the point times (data), the
+    // segments' bounds, models and names (segments), and the geometry the labels were fitted to;
+    // with the IMM on (in either run) also its mode probabilities, which every filter input moves.
     if (!m_shownRun || m_plot->axisRect()->rect() != m_shownRect
         || m_plot->xAxis->range().lower != m_shownRangeLower
         || m_plot->xAxis->range().upper != m_shownRangeUpper)
         return false;
-    const AnalysisRun &shown = *m_shownRun;
-    if (&shown == &run)
-        return true;
-    // Reruns of one experiment share their prepared data: the truth is compared only across a reload.
-    if (shown.data != run.data
-        && (shown.data->truthT != run.data->truthT || shown.data->truthX != run.data->truthX
-            || shown.data->truthY != run.data->truthY))
+    const StageGenerations &now = m_document->runStages();
+    if (!m_shownStages.sameAs(now, { Stage::Data, Stage::Segments }))
         return false;
-    const auto &a = shown.result.segments;
-    const auto &b = run.result.segments;
-    if (a.size() != b.size())
-        return false;
-    for (std::size_t i = 0; i < a.size(); ++i) {
-        const bool same = a[i].segment.startS == b[i].segment.startS && a[i].segment.endS == b[i].segment.endS
-            && a[i].segment.name == b[i].segment.name && a[i].model == b[i].model
-            && a[i].meanSpeed == b[i].meanSpeed && a[i].stdSpeed == b[i].stdSpeed;
-        if (!same)
-            return false;
-    }
-    const auto &p = shown.result.points;
-    const auto &q = run.result.points;
-    if (p.size() != q.size())
-        return false;
-    for (std::size_t i = 0; i < p.size(); ++i)
-        if (p[i].tS != q[i].tS)
-            return false;
-    // The IMM's mode probabilities (NaN where a point has none).
-    if (!(shown.project.filter.imm == run.project.filter.imm))
-        return false;
-    if (run.project.filter.imm.enabled)
-        for (std::size_t i = 0; i < p.size(); ++i)
-            for (std::size_t m = 0; m < p[i].immProbability.size(); ++m) {
-                const double x = p[i].immProbability[m], y = q[i].immProbability[m];
-                if (x != y && !(std::isnan(x) && std::isnan(y)))
-                    return false;
-            }
-    return true;
+    const bool imm = m_shownRun->project.filter.imm.enabled || run.project.filter.imm.enabled;
+    return !imm || m_shownStages.sameAs(now, { Stage::SegmentNoise, Stage::Threshold, Stage::Filter });
 }
 
 void TimelineView::rebuild(bool rescale)
@@ -169,6 +139,7 @@ void TimelineView::rebuild(bool rescale)
     addHighlights();
     m_firstBuild = false;
     m_shownRun = run;
+    m_shownStages = m_document->runStages();
     m_shownRect = m_plot->axisRect()->rect();
     m_shownRangeLower = m_plot->xAxis->range().lower;
     m_shownRangeUpper = m_plot->xAxis->range().upper;

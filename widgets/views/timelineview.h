@@ -18,6 +18,8 @@
 //     curve is decimated (M4) to the visible range again after each zoom (issue #13).
 // Owns its QCustomPlot; every edit goes through the document's undo stack.
 
+#include "document/stagegenerations.h"
+
 #include <QRect>
 #include <QWidget>
 
@@ -119,6 +121,7 @@ private:
     // The run the plot was last built from and the geometry the labels were laid out for: a rerun
     // that changes neither (a q, r or model-noise edit) leaves the plot as it is.
     std::shared_ptr<const AnalysisRun> m_shownRun;
+    StageGenerations m_shownStages; // of m_shownRun
     QRect m_shownRect;
     double m_shownRangeLower = 0.0, m_shownRangeUpper = 0.0;
     Grab m_drag;

@@ -160,11 +160,11 @@ void TrajectoryView::setBasemapFile(const QString &path)
 void TrajectoryView::refresh()
 {
     const auto run = m_document->run();
-    if (run && !m_firstBuild && sameStaticContent(*run)) {
+    if (run && !m_firstBuild && sameStaticContent()) {
         const TrajectoryPlotOptions options = plotOptions();
-        // Same static content means the same RF points and threshold: only the EKF changed.
+        // The same data, segments, threshold and basemap: only the EKF changed.
         if (refillTrajectoryEstimates(m_plot, *run, options, false)) {
-            m_shownRun = run;
+            m_shownStages = m_document->runStages();
             m_plot->layer(kEstimatesLayer)->replot(); // a full replot if other buffers are stale
             return;
         }
@@ -172,40 +172,11 @@ void TrajectoryView::refresh()
     rebuild(m_firstBuild);
 }
 
-bool TrajectoryView::sameStaticContent(const AnalysisRun &run) const
+bool TrajectoryView::sameStaticContent() const
 {
-    if (!m_shownRun)
-        return false;
-    const AnalysisRun &shown = *m_shownRun;
-    if (&shown == &run)
-        return true;
-    const PreparedData &a = *shown.data;
-    const PreparedData &b = *run.data;
-    // Reruns of one experiment share their prepared data: its contents are compared only across a
-    // reload.
-    const bool sameData = shown.data == run.data
-        || (a.truthT == b.truthT && a.truthX == b.truthX && a.truthY == b.truthY
-            && a.sensorsLocal == b.sensorsLocal);
-    if (!sameData || shown.result.maxErrorM != run.result.maxErrorM
-        || shown.project.basemap != run.project.basemap)
-        return false;
-    const auto &sa = shown.result.segments;
-    const auto &sb = run.result.segments;
-    if (sa.size() != sb.size())
-        return false;
-    for (std::size_t i = 0; i < sa.size(); ++i)
-        if (sa[i].segment.startS != sb[i].segment.startS || sa[i].segment.endS != sb[i].segment.endS
-            || sa[i].model != sb[i].model)
-            return false;
-    // The point highlight sits on an RF estimate and its truth.
-    const auto &pa = shown.result.points;
-    const auto &pb = run.result.points;
-    if (pa.size() != pb.size())
-        return false;
-    for (std::size_t i = 0; i < pa.size(); ++i)
-        if (pa[i].rf != pb[i].rf || pa[i].truth != pb[i].truth)
-            return false;
-    return true;
+    return m_shownStages
+        && m_shownStages->sameAs(
+            m_document->runStages(), { Stage::Data, Stage::Segments, Stage::Threshold, Stage::Basemap });
 }
 
 void TrajectoryView::fitAll() { rebuild(true); }
@@ -253,7 +224,7 @@ void TrajectoryView::rebuild(bool rescale)
         const bool ekf = name == QLatin1String("ekfRaw") || name == QLatin1String("ekfClean");
         p->setLayer(rf ? kRfLayer : ekf ? kEstimatesLayer : kTopLayer);
     }
-    m_shownRun = run;
+    m_shownStages = m_document->runStages();
     if (rescale)
         applyEqualScale(m_plot->axisRect());
     m_firstBuild = false;

@@ -11,9 +11,12 @@
 // in the other views (PlotNavigation): Home or a double-click away from the points fits the trajectory.
 // Shift+drag measures a distance in metres (DistanceMeasure); Escape or a click clears it.
 
+#include "document/stagegenerations.h"
+
 #include <QWidget>
 
 #include <memory>
+#include <optional>
 
 class QCustomPlot;
 class QAction;
@@ -62,7 +65,7 @@ private:
     void rebuild(bool rescale);
     TrajectoryPlotOptions plotOptions() const;
     void redecimate();
-    bool sameStaticContent(const AnalysisRun &run) const;
+    bool sameStaticContent() const;
     void addSegmentColouring(const AnalysisRun &run);
     void showBasemapProblem(const AnalysisRun &run);
     void addHighlights(const AnalysisRun &run);
@@ -84,9 +87,10 @@ private:
     QAction *m_chooseBasemap;
     QAction *m_removeBasemap;
     bool m_firstBuild = true;
-    // The run the static series (truth, segment colours, sensors, markers, highlights) were drawn
-    // from: a rerun that leaves them alone redraws only the buffered layer of the RF and EKF curves.
-    std::shared_ptr<const AnalysisRun> m_shownRun;
+    // The stages of the run the static series (truth, RF points, segment colours, sensors, markers,
+    // basemap) were drawn from: a rerun that leaves those stages alone redraws only the buffered
+    // layer of the EKF curves.
+    std::optional<StageGenerations> m_shownStages;
     QPoint m_pressPos;
 };
 
