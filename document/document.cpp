@@ -230,6 +230,7 @@ RfInputs Document::rfInputs() const
     inputs.estimates = m_project.estimates;
     inputs.sensorsFile = m_project.sensorsFile;
     inputs.inlineSensors = m_project.inlineSensors;
+    inputs.inlineSensorsExtra = m_project.inlineSensorsExtra;
     inputs.sensorsInline = m_project.sensorsInline;
     if (m_experiment) {
         inputs.estimatesTrack = m_experiment->estimates;
@@ -245,6 +246,7 @@ void Document::setRfInputs(const RfInputs &inputs)
     m_project.estimates = inputs.estimates;
     m_project.sensorsFile = inputs.sensorsFile;
     m_project.inlineSensors = inputs.inlineSensors;
+    m_project.inlineSensorsExtra = inputs.inlineSensorsExtra;
     m_project.sensorsInline = inputs.sensorsInline;
     if (m_experiment) {
         auto experiment = std::make_shared<Experiment>(*m_experiment);

@@ -36,6 +36,7 @@ struct RfInputs
     InputSpec estimates; // path empty: none (truth only)
     InputSpec sensorsFile;
     std::vector<Sensor> inlineSensors;
+    std::vector<QJsonObject> inlineSensorsExtra; // their unknown keys (Project::inlineSensorsExtra)
     bool sensorsInline = false;
     Track estimatesTrack;
     std::vector<Sensor> sensors;

@@ -92,6 +92,7 @@ struct FrameSettings
     double originLat = 0.0; // for Explicit
     double originLon = 0.0;
     QJsonObject extra;
+    QJsonObject originExtra; // unknown keys of an explicit "origin": {"lat", "lon", …}
 };
 
 // "filter.imm": an IMM over {CV, CA, CT} on the whole flight, beside the segmented EKF (DESIGN §7).
@@ -139,6 +140,9 @@ struct Project
     InputSpec estimates; // path empty: a truth-only experiment (no RF estimates yet)
     InputSpec sensorsFile; // used when inlineSensors is empty
     std::vector<Sensor> inlineSensors; // "sensors": [ {name, lat, lon}, ... ]
+    // The unknown keys of each inline sensor's object, by index (core's Sensor, which the readers
+    // fill too, stays free of file-format members); missing entries have none.
+    std::vector<QJsonObject> inlineSensorsExtra;
     bool sensorsInline = false;
 
     FrameSettings frame;

@@ -191,8 +191,8 @@ void readSensors(const KeyReader &in, Project &p)
     for (int i = 0; i < arr.size(); ++i) {
         Sensor sensor;
         sensor.name = QStringLiteral("S%1").arg(i + 1);
-        readKeys<Sensor>(in.reader(), arr.at(i).toObject(), QStringLiteral("%1[%2]").arg(in.where()).arg(i),
-            in.base(), kSensorKeys, sensor);
+        p.inlineSensorsExtra.push_back(readKeys<Sensor>(in.reader(), arr.at(i).toObject(),
+            QStringLiteral("%1[%2]").arg(in.where()).arg(i), in.base(), kSensorKeys, sensor));
         p.inlineSensors.push_back(sensor);
     }
 }
@@ -201,8 +201,9 @@ void writeSensors(KeyWriter &out, const Project &p)
 {
     if (p.sensorsInline) {
         QJsonArray arr;
-        for (const Sensor &s : p.inlineSensors)
-            arr.append(writeKeys<Sensor>(kSensorKeys, s, {}, out.base()));
+        for (std::size_t i = 0; i < p.inlineSensors.size(); ++i)
+            arr.append(writeKeys<Sensor>(kSensorKeys, p.inlineSensors[i],
+                i < p.inlineSensorsExtra.size() ? p.inlineSensorsExtra[i] : QJsonObject {}, out.base()));
         out.put(arr);
     } else if (!p.sensorsFile.path.isEmpty()) {
         writeInput(out, p.sensorsFile);
@@ -283,7 +284,7 @@ const Key<FrameSettings> kFrameKeys[] = {
             const QJsonValue origin = in.value();
             if (origin.isObject()) {
                 f.origin = FrameOrigin::Explicit;
-                readKeys<FrameSettings>(
+                f.originExtra = readKeys<FrameSettings>(
                     in.reader(), origin.toObject(), in.where(), in.base(), kOriginKeys, f);
                 if (!(std::abs(f.originLat) <= 90.0) || !(std::abs(f.originLon) <= 180.0))
                     in.fail(QStringLiteral(
@@ -305,7 +306,7 @@ const Key<FrameSettings> kFrameKeys[] = {
                 out.put(QStringLiteral("truth"));
                 break;
             case FrameOrigin::Explicit:
-                writeObject<FrameSettings>(out, kOriginKeys, f);
+                writeObject<FrameSettings>(out, kOriginKeys, f, f.originExtra);
                 break;
             }
         } },

@@ -145,7 +145,7 @@ private slots:
             const Sensor &s = p.inlineSensors.at(0);
             return describe(p.sensorsInline, s.name, s.lat, s.lon, s.alt);
         }) << QStringList { QStringLiteral("alt") }
-                                        << false;
+                                        << true;
         QTest::addRow("frame") << QStringList { QStringLiteral("frame") } << none << Edit([](Project &p) {
             p.frame.spec.kind = FrameSpec::Kind::Utm;
             p.frame.spec.utmZone = 17;
@@ -171,7 +171,7 @@ private slots:
             << Describe([](const Project &p) {
                    return describe(p.frame.origin, p.frame.originLat, p.frame.originLon);
                })
-            << QStringList {} << false;
+            << QStringList {} << true;
         QTest::addRow("alignment") << QStringList { QStringLiteral(
             "alignment") } << none << Edit([](Project &p) {
             p.alignment.mode = AlignmentMode::Nearest;

@@ -222,6 +222,7 @@ Status SimulateRfDialog::apply()
         const Project &project = m_document->project();
         inputs.sensorsFile = project.sensorsFile;
         inputs.inlineSensors = project.inlineSensors;
+        inputs.inlineSensorsExtra = project.inlineSensorsExtra;
         inputs.sensorsInline = project.sensorsInline;
         inputs.sensors = run->experiment->sensors;
         inputs.sensorsReport = run->experiment->sensorsReport;
@@ -239,6 +240,7 @@ Status SimulateRfDialog::apply()
     check.estimates = inputs.estimates;
     check.sensorsFile = inputs.sensorsFile;
     check.inlineSensors = inputs.inlineSensors;
+    check.inlineSensorsExtra = inputs.inlineSensorsExtra;
     check.sensorsInline = inputs.sensorsInline;
     Experiment experiment = *run->experiment;
     experiment.estimates = inputs.estimatesTrack;
