@@ -1,7 +1,8 @@
 // The live path (issue #13): after a filter edit the views update what changed in place instead of
 // rebuilding. On the demo in a real Document: the CDF view keeps its RF curves (the same graphs, the
 // same data) and refills its estimator curves with the new run's CDFs; an edit that changes the RF
-// side (the glitch threshold) rebuilds it. The truth-noise memo of the prepared data gives what the
+// side (the glitch threshold) rebuilds it; the trajectory keeps its truth and refills the EKF curve,
+// and rebuilds when a boundary moves. The truth-noise memo of the prepared data gives what the
 // truth gives without it.
 
 #include "projecthelpers.h"
@@ -14,6 +15,7 @@
 #include "plots/qcpinclude.h"
 #include "tracking/noisedefaults.h"
 #include "views/cdfview.h"
+#include "views/trajectoryview.h"
 
 #include <QUndoStack>
 #include <QtTest>
@@ -82,11 +84,13 @@ private slots:
         CdfView view(&document);
         QVERIFY(show(view));
         QCustomPlot *plot = view.plot();
-        QCPGraph *rf = graphNamed(plot, QStringLiteral("rfClean"));
-        QCPGraph *ekf = graphNamed(plot, QStringLiteral("ekfClean"));
+        // Guarded: a rebuild deletes them.
+        QPointer<QCPGraph> rf = graphNamed(plot, QStringLiteral("rfClean"));
+        QPointer<QCPGraph> ekf = graphNamed(plot, QStringLiteral("ekfClean"));
         QVERIFY(rf && ekf);
         const auto rfBefore = pointsOf(rf);
         const auto ekfBefore = pointsOf(ekf);
+        rf->setProperty("drawnBeforeTheEdit", true); // a rebuilt curve would not carry it
         const std::shared_ptr<const AnalysisRun> before = document.run();
         QVERIFY(liesOn(ekfBefore, before->result.run(Estimator::EkfClean).cdf));
 
@@ -102,8 +106,10 @@ private slots:
         QVERIFY(after != before);
 
         // The same graphs (nothing rebuilt), the RF curve unchanged, the EKF curve the new run's.
-        QCOMPARE(graphNamed(plot, QStringLiteral("rfClean")), rf);
-        QCOMPARE(graphNamed(plot, QStringLiteral("ekfClean")), ekf);
+        QVERIFY(rf && ekf);
+        QCOMPARE(graphNamed(plot, QStringLiteral("rfClean")), rf.data());
+        QCOMPARE(graphNamed(plot, QStringLiteral("ekfClean")), ekf.data());
+        QVERIFY(rf->property("drawnBeforeTheEdit").toBool());
         QVERIFY(pointsOf(rf) == rfBefore);
         const auto ekfAfter = pointsOf(ekf);
         QVERIFY(ekfAfter != ekfBefore);
@@ -113,6 +119,60 @@ private slots:
         QVERIFY(ekf->layer() != rf->layer());
         QVERIFY(ekf->layer()->index() > rf->layer()->index());
         QCOMPARE(ekf->layer()->mode(), QCPLayer::lmBuffered);
+    }
+
+    void trajectoryFilterEditRefillsOnlyTheEkf()
+    {
+        Document document;
+        QVERIFY(document.open(kDemo));
+        TrajectoryView view(&document);
+        view.resize(800, 600);
+        view.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&view));
+        view.refresh();
+        QCoreApplication::processEvents();
+        QCustomPlot *plot = view.plot();
+        const auto curve = [plot](const QString &name) -> QCPCurve * {
+            for (int i = 0; i < plot->plottableCount(); ++i)
+                if (plot->plottable(i)->objectName() == name)
+                    return qobject_cast<QCPCurve *>(plot->plottable(i));
+            return nullptr;
+        };
+        // Guarded: a rebuild deletes them.
+        QPointer<QCPCurve> truth = curve(QStringLiteral("truth"));
+        QPointer<QCPCurve> ekf = curve(QStringLiteral("ekfClean"));
+        QVERIFY(truth && ekf);
+        truth->setProperty("drawnBeforeTheEdit", true);
+        const int truthPoints = truth->dataCount();
+        std::vector<double> ekfBefore;
+        for (auto it = ekf->data()->constBegin(); it != ekf->data()->constEnd(); ++it)
+            ekfBefore.push_back(it->key);
+
+        const int index = test::firstFilteredSegment(document.project());
+        Segment segment = document.project().segments[std::size_t(index)];
+        segment.q = ProcessNoise { 50.0, 50.0, 0.5 };
+        document.undoStack()->push(new EditSegmentCommand(&document, index, segment, QStringLiteral("q")));
+        QVERIFY(document.waitForRerun());
+        QCoreApplication::processEvents();
+        // The truth is the curve drawn before (not rebuilt), the EKF curve holds the new run.
+        QVERIFY(truth && ekf);
+        QCOMPARE(curve(QStringLiteral("truth")), truth.data());
+        QVERIFY(truth->property("drawnBeforeTheEdit").toBool());
+        QCOMPARE(truth->dataCount(), truthPoints);
+        std::vector<double> ekfAfter;
+        for (auto it = ekf->data()->constBegin(); it != ekf->data()->constEnd(); ++it)
+            ekfAfter.push_back(it->key);
+        QVERIFY(ekfAfter != ekfBefore);
+
+        // A moved boundary is a segmentation change: the plot is built again.
+        Segment moved = document.project().segments[std::size_t(index)];
+        moved.endS -= 1.0;
+        document.undoStack()->push(new EditSegmentCommand(&document, index, moved, QStringLiteral("end")));
+        QVERIFY(document.waitForRerun());
+        QCoreApplication::processEvents();
+        QCPCurve *rebuilt = curve(QStringLiteral("truth"));
+        QVERIFY(rebuilt);
+        QVERIFY(!rebuilt->property("drawnBeforeTheEdit").toBool());
     }
 
     void thresholdEditRebuildsTheCurves()

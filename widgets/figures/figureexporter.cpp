@@ -87,13 +87,13 @@ void buildForExport(QCustomPlot *plot, FigureKind kind, const AnalysisRun &run, 
     if (kind == FigureKind::Trajectory) {
         TrajectoryPlotOptions options;
         options.resolution = resolution;
-        decimateTrajectoryCurves(plot->axisRect(), run, options);
+        decimateTrajectoryCurves(plot->axisRect(), trajectoryCurvesIn(plot->axisRect()), run, options);
     } else if (kind == FigureKind::Segments) {
         decimateSegmentGridCurves(plot, run, resolution);
     } else if (kind == FigureKind::Cdf) {
         CdfPlotOptions options = cdfOptionsFor(run.project);
         options.resolution = resolution;
-        decimateCdfCurves(plot, run, options);
+        decimateCdfCurves(cdfGraphsIn(plot, run.result, options), run, options);
     }
 }
 

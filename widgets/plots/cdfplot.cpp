@@ -116,17 +116,6 @@ CdfPlotOptions cdfOptionsFor(const Project &project)
     return options;
 }
 
-int decimateCdfCurves(QCustomPlot *plot, const AnalysisRun &run, const CdfPlotOptions &options)
-{
-    const double xMax = cdfCurvesEnd(run.result, options);
-    int points = 0;
-    for (const CdfCurve &c : cdfCurves(run.result, options))
-        for (int i = 0; i < plot->graphCount(); ++i)
-            if (plot->graph(i)->objectName() == c.name)
-                points += setCdfData(plot->graph(i), *c.cdf, xMax, options);
-    return points;
-}
-
 bool sameCdfLegend(const AnalysisResult &shown, const AnalysisResult &next, const CdfPlotOptions &options)
 {
     const std::vector<CdfCurve> a = cdfCurves(shown, options);
@@ -136,29 +125,55 @@ bool sameCdfLegend(const AnalysisResult &shown, const AnalysisResult &next, cons
     });
 }
 
-bool refillCdfCurves(QCustomPlot *plot, const AnalysisRun &run, const CdfPlotOptions &options, bool rf)
+namespace {
+
+// The curves of `run` into the graphs a build made: all, or (rf false) the estimators' only. -1, with
+// nothing set, when they do not match.
+int setCurves(const CdfGraphs &graphs, const AnalysisRun &run, const CdfPlotOptions &options, bool rf)
 {
+    const std::vector<CdfCurve> curves = cdfCurves(run.result, options);
+    if (curves.size() != graphs.size())
+        return -1;
+    for (std::size_t i = 0; i < curves.size(); ++i)
+        if (!graphs[i] || graphs[i]->objectName() != curves[i].name)
+            return -1;
     const double xMax = cdfCurvesEnd(run.result, options);
-    std::vector<std::pair<QCPGraph *, const EmpiricalCdf *>> targets;
-    for (const CdfCurve &c : cdfCurves(run.result, options)) {
-        if (c.rf && !rf)
-            continue;
+    int points = 0;
+    for (std::size_t i = 0; i < curves.size(); ++i)
+        if (rf || !curves[i].rf)
+            points += setCdfData(graphs[i], *curves[i].cdf, xMax, options);
+    return points;
+}
+
+} // namespace
+
+CdfGraphs cdfGraphsIn(QCustomPlot *plot, const AnalysisResult &result, const CdfPlotOptions &options)
+{
+    CdfGraphs graphs;
+    for (const CdfCurve &c : cdfCurves(result, options)) {
         QCPGraph *graph = nullptr;
         for (int i = 0; i < plot->graphCount() && !graph; ++i)
             if (plot->graph(i)->objectName() == c.name)
                 graph = plot->graph(i);
-        if (!graph)
-            return false;
-        targets.emplace_back(graph, c.cdf);
+        graphs.emplace_back(graph);
     }
-    for (const auto &[graph, cdf] : targets)
-        setCdfData(graph, *cdf, xMax, options);
-    return true;
+    return graphs;
 }
 
-void buildCdfPlot(
+int decimateCdfCurves(const CdfGraphs &graphs, const AnalysisRun &run, const CdfPlotOptions &options)
+{
+    return std::max(0, setCurves(graphs, run, options, true));
+}
+
+bool refillCdfCurves(const CdfGraphs &graphs, const AnalysisRun &run, const CdfPlotOptions &options, bool rf)
+{
+    return setCurves(graphs, run, options, rf) >= 0;
+}
+
+CdfGraphs buildCdfPlot(
     QCustomPlot *plot, const AnalysisRun &run, const PlotStyle &style, const CdfPlotOptions &options)
 {
+    CdfGraphs graphs;
     const AnalysisResult &r = run.result;
     const std::vector<CdfCurve> curves = cdfCurves(r, options);
     // Up to kMaxInsetEntries the legend sits in the lower right, where CDFs have reached 1; more
@@ -186,6 +201,7 @@ void buildCdfPlot(
 
     for (const CdfCurve &c : curves) {
         QCPGraph *g = addGraph(xa, ya);
+        graphs.emplace_back(g);
         g->setObjectName(c.name);
         g->setName(QStringLiteral("%1 (n = %2)").arg(c.label).arg(c.cdf->x.size()));
         const bool clean = c.pointsKey.endsWith(QLatin1String("clean"));
@@ -238,6 +254,7 @@ void buildCdfPlot(
     plot->legend->setVisible(options.showLegend);
     if (top)
         fitLegendColumns(plot->legend, plot->width());
+    return graphs;
 }
 
 } // namespace skytrace

@@ -12,7 +12,12 @@
 #include "analysis/analysisrun.h"
 #include "plots/plotstyle.h"
 
+#include <QPointer>
+
+#include <vector>
+
 class QCustomPlot;
+class QCPGraph;
 
 namespace skytrace {
 
@@ -60,12 +65,20 @@ std::vector<CdfCurve> cdfCurves(const AnalysisResult &result, const CdfPlotOptio
 // right corner, where it would cover them.
 inline constexpr qsizetype kMaxInsetLegendEntries = 6;
 
-// Sets the curves of a plot built by buildCdfPlot with the same options again, decimated to the
-// error axis's current range (a view on each zoom). Returns the points set.
-int decimateCdfCurves(QCustomPlot *plot, const AnalysisRun &run, const CdfPlotOptions &options);
+// The graphs a build made, one per cdfCurves(result, options) entry and in its order: what a view
+// keeps to refill and re-decimate them (null once the plot deletes them).
+using CdfGraphs = std::vector<QPointer<QCPGraph>>;
 
-void buildCdfPlot(
+CdfGraphs buildCdfPlot(
     QCustomPlot *plot, const AnalysisRun &run, const PlotStyle &style, const CdfPlotOptions &options = {});
+
+// The graphs of a plot built by buildCdfPlot, found by their objectNames: for the figure exporter,
+// which builds and re-decimates in different places.
+CdfGraphs cdfGraphsIn(QCustomPlot *plot, const AnalysisResult &result, const CdfPlotOptions &options);
+
+// Sets the curves a build made with the same options again, decimated to the error axis's current
+// range (a view on each zoom). Returns the points set.
+int decimateCdfCurves(const CdfGraphs &graphs, const AnalysisRun &run, const CdfPlotOptions &options);
 
 // Whether a plot built for `shown` with these options has the curves, labels and n that it would
 // have for `next` (the legend). With the same RF errors and threshold (the caller knows: the stages
@@ -77,9 +90,9 @@ bool sameCdfLegend(const AnalysisResult &shown, const AnalysisResult &next, cons
 // Where the curves end on the right: the largest error of the main CDFs (+3 %), or the option.
 double cdfCurvesEnd(const AnalysisResult &result, const CdfPlotOptions &options);
 
-// Sets the estimator curves of a plot built by buildCdfPlot (for a run with the same frame, see
-// sameCdfFrame) to `run`'s, and the RF curves too when `rf`, decimated as the options say. False
-// (and nothing changed) when a curve is missing from the plot.
-bool refillCdfCurves(QCustomPlot *plot, const AnalysisRun &run, const CdfPlotOptions &options, bool rf);
+// Sets the estimator curves a build made (for a run with the same legend, see sameCdfLegend) to
+// `run`'s, and the RF curves too when `rf`, decimated as the options say. False (and nothing
+// changed) when the curves do not match the graphs or a graph is gone.
+bool refillCdfCurves(const CdfGraphs &graphs, const AnalysisRun &run, const CdfPlotOptions &options, bool rf);
 
 } // namespace skytrace

@@ -48,7 +48,7 @@ int decimateSegmentGridCurves(QCustomPlot *plot, const AnalysisRun &run, double 
         if (!segment.isValid())
             continue;
         panel.segment = segment.toInt();
-        points += decimateTrajectoryCurves(rect, run, panel);
+        points += decimateTrajectoryCurves(rect, trajectoryCurvesIn(rect), run, panel);
     }
     return points;
 }

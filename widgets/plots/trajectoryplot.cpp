@@ -190,19 +190,19 @@ XY visibleMarkers(const XY &xy, QCPAxisRect *rect, double margin, double markerP
 
 // The RF and EKF curves of the rect, decimated to its ranges (options.resolution > 0). Returns the
 // points set.
-int decimateEstimates(
-    QCPAxisRect *rect, const AnalysisRun &run, const TrajectoryPlotOptions &options, bool rf)
+int decimateEstimates(QCPAxisRect *rect, const TrajectoryCurves &curves, const AnalysisRun &run,
+    const TrajectoryPlotOptions &options, bool rf)
 {
     int points = 0;
     for (const bool raw : { true, false }) {
-        if (QCPCurve *c = findCurve(rect, ekfCurveName(raw))) {
+        if (QCPCurve *c = curves.ekf(raw)) {
             const XY xy = collectEkf(run.result, options, raw);
             points += setDecimatedPath(c, std::span<const double>(xy.x.constData(), std::size_t(xy.x.size())),
                 std::span<const double>(xy.y.constData(), std::size_t(xy.y.size())), {}, 0.0,
                 options.resolution, options.decimationMargin);
         }
     }
-    if (QCPCurve *c = rf ? findCurve(rect, QStringLiteral("rfClean")) : nullptr) {
+    if (QCPCurve *c = rf ? curves.rfClean : nullptr) {
         XY clean, glitch;
         collectRf(run.result, options, clean, glitch);
         const XY shown = options.resolution > 0 ? visibleMarkers(clean, rect, options.decimationMargin,
@@ -216,10 +216,24 @@ int decimateEstimates(
 
 } // namespace
 
-int decimateTrajectoryCurves(QCPAxisRect *rect, const AnalysisRun &run, const TrajectoryPlotOptions &options)
+QCPCurve *TrajectoryCurves::ekf(bool raw) const { return raw ? ekfRaw : ekfClean; }
+
+TrajectoryCurves trajectoryCurvesIn(QCPAxisRect *rect)
+{
+    TrajectoryCurves curves;
+    curves.truth = findCurve(rect, QStringLiteral("truth"));
+    curves.rfClean = findCurve(rect, QStringLiteral("rfClean"));
+    curves.rfGlitch = findCurve(rect, QStringLiteral("rfGlitch"));
+    curves.ekfRaw = findCurve(rect, ekfCurveName(true));
+    curves.ekfClean = findCurve(rect, ekfCurveName(false));
+    return curves;
+}
+
+int decimateTrajectoryCurves(QCPAxisRect *rect, const TrajectoryCurves &curves, const AnalysisRun &run,
+    const TrajectoryPlotOptions &options)
 {
     int points = 0;
-    if (QCPCurve *truth = findCurve(rect, QStringLiteral("truth"))) {
+    if (QCPCurve *truth = curves.truth) {
         const PreparedData &data = *run.data;
         const SegmentResult *segment
             = options.segment >= 0 && options.segment < int(run.result.segments.size())
@@ -234,7 +248,7 @@ int decimateTrajectoryCurves(QCPAxisRect *rect, const AnalysisRun &run, const Tr
             kTruthMaxStepS, options.resolution, options.decimationMargin);
     }
     // Without decimation the estimates hold every point already (fillTrajectoryAxisRect).
-    return points + (options.resolution > 0 ? decimateEstimates(rect, run, options, true) : 0);
+    return points + (options.resolution > 0 ? decimateEstimates(rect, curves, run, options, true) : 0);
 }
 
 void applyEqualScale(QCPAxisRect *rect)
@@ -257,10 +271,11 @@ void applyEqualScale(QCPAxisRect *rect)
     rect->axis(QCPAxis::atRight)->setRange(ya->range());
 }
 
-void fillTrajectoryAxisRect(QCustomPlot *plot, QCPAxisRect *rect, const AnalysisRun &run,
+TrajectoryCurves fillTrajectoryAxisRect(QCustomPlot *plot, QCPAxisRect *rect, const AnalysisRun &run,
     const PlotStyle &style, const TrajectoryPlotOptions &options)
 {
     Q_UNUSED(plot);
+    TrajectoryCurves curves;
     const PreparedData &data = *run.data;
     const AnalysisResult &result = run.result;
     const double threshold = glitchThreshold(result, options);
@@ -281,8 +296,8 @@ void fillTrajectoryAxisRect(QCustomPlot *plot, QCPAxisRect *rect, const Analysis
         // Only the bounds here: the data is set, decimated, once the ranges are known (below).
         for (int i = truthBegin; i < truthEnd; ++i)
             grow(data.truthX[std::size_t(i)], data.truthY[std::size_t(i)]);
-        QCPCurve *truth = addCurve(rect, QStringLiteral("truth"), QStringLiteral("GPS truth"));
-        truth->setPen(QPen(style.truthColor, style.thinWidth));
+        curves.truth = addCurve(rect, QStringLiteral("truth"), QStringLiteral("GPS truth"));
+        curves.truth->setPen(QPen(style.truthColor, style.thinWidth));
     }
 
     if (options.showRf) {
@@ -290,13 +305,14 @@ void fillTrajectoryAxisRect(QCustomPlot *plot, QCPAxisRect *rect, const Analysis
         collectRf(result, options, clean, glitch);
         for (int i = 0; i < clean.x.size(); ++i)
             grow(clean.x[i], clean.y[i]);
-        QCPCurve *rf = addCurve(rect, QStringLiteral("rfClean"), QStringLiteral("RF estimates"));
+        QCPCurve *rf = curves.rfClean
+            = addCurve(rect, QStringLiteral("rfClean"), QStringLiteral("RF estimates"));
         rf->setLineStyle(QCPCurve::lsNone);
         rf->setScatterStyle(
             scatter(QCPScatterStyle::ssDisc, style.rfColor, style.rfColor, style.markerSize * 0.8, 0));
         setCurveData(rf, clean);
         if (options.markGlitches) {
-            QCPCurve *g = addCurve(
+            QCPCurve *g = curves.rfGlitch = addCurve(
                 rect, QStringLiteral("rfGlitch"), QStringLiteral("RF > %1 m").arg(threshold, 0, 'g', 4));
             g->setLineStyle(QCPCurve::lsNone);
             g->setScatterStyle(scatter(
@@ -320,6 +336,7 @@ void fillTrajectoryAxisRect(QCustomPlot *plot, QCPAxisRect *rect, const Analysis
             = addCurve(rect, ekfCurveName(raw), raw ? QStringLiteral("EKF raw") : QStringLiteral("EKF"));
         c->setPen(QPen(raw ? style.ekfRawColor : style.ekfCleanColor, style.lineWidth));
         setCurveData(c, xy);
+        (raw ? curves.ekfRaw : curves.ekfClean) = c;
     };
     if (options.showEkfRaw)
         ekfCurve(true);
@@ -370,22 +387,17 @@ void fillTrajectoryAxisRect(QCustomPlot *plot, QCPAxisRect *rect, const Analysis
     }
     rect->axis(QCPAxis::atTop)->setRange(xa->range());
     rect->axis(QCPAxis::atRight)->setRange(ya->range());
-    decimateTrajectoryCurves(rect, run, options);
+    decimateTrajectoryCurves(rect, curves, run, options);
+    return curves;
 }
 
-bool refillTrajectoryEstimates(
-    QCustomPlot *plot, const AnalysisRun &run, const TrajectoryPlotOptions &options, bool refillRf)
+bool refillTrajectoryEstimates(QCustomPlot *plot, const TrajectoryCurves &curves, const AnalysisRun &run,
+    const TrajectoryPlotOptions &options, bool refillRf)
 {
-    const auto find = [plot](const QString &name) -> QCPCurve * {
-        for (int i = 0; i < plot->plottableCount(); ++i)
-            if (plot->plottable(i)->objectName() == name)
-                return qobject_cast<QCPCurve *>(plot->plottable(i));
-        return nullptr;
-    };
-    QCPCurve *rf = find(QStringLiteral("rfClean"));
-    QCPCurve *glitch = find(QStringLiteral("rfGlitch"));
-    QCPCurve *ekfRaw = find(ekfCurveName(true));
-    QCPCurve *ekfClean = find(ekfCurveName(false));
+    QCPCurve *rf = curves.rfClean;
+    QCPCurve *glitch = curves.rfGlitch;
+    QCPCurve *ekfRaw = curves.ekfRaw;
+    QCPCurve *ekfClean = curves.ekfClean;
     if (options.showRf != bool(rf) || (options.showRf && options.markGlitches) != bool(glitch)
         || options.showEkfRaw != bool(ekfRaw) || options.showEkfClean != bool(ekfClean))
         return false;
@@ -404,11 +416,11 @@ bool refillTrajectoryEstimates(
     if (ekfClean)
         setCurveData(ekfClean, collectEkf(run.result, options, false));
     if (options.resolution > 0)
-        decimateEstimates(plot->axisRect(), run, options, rf && refillRf);
+        decimateEstimates(plot->axisRect(), curves, run, options, rf && refillRf);
     return true;
 }
 
-void buildTrajectoryPlot(
+TrajectoryCurves buildTrajectoryPlot(
     QCustomPlot *plot, const AnalysisRun &run, const PlotStyle &style, const TrajectoryPlotOptions &options)
 {
     QCPAxisRect *rect = prepareSingleAxisRect(plot, LegendPlacement::Top, Qt::AlignRight | Qt::AlignTop);
@@ -418,11 +430,12 @@ void buildTrajectoryPlot(
     plot->legend->setBrush(Qt::NoBrush);
     rect->axis(QCPAxis::atBottom)->setLabel(QStringLiteral("x east (m)"));
     rect->axis(QCPAxis::atLeft)->setLabel(QStringLiteral("y north (m)"));
-    fillTrajectoryAxisRect(plot, rect, run, style, options);
+    const TrajectoryCurves curves = fillTrajectoryAxisRect(plot, rect, run, style, options);
     if (options.showBasemap)
         addBasemap(plot, rect, run);
     fitLegendColumns(plot->legend, plot->width());
     plot->legend->setVisible(options.showLegend);
+    return curves;
 }
 
 } // namespace skytrace

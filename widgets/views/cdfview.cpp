@@ -49,7 +49,7 @@ CdfView::CdfView(Document *document, QWidget *parent)
     m_navigation = new PlotNavigation(m_plot, Qt::Horizontal, [this] { rebuild(true); });
     m_redecimation = new PlotRedecimation(m_plot, [this] {
         if (const auto run = m_document->run(); run && run->result.paired > 0 && !m_firstBuild) {
-            decimateCdfCurves(m_plot, *run, plotOptions(*run, false));
+            decimateCdfCurves(m_graphs, *run, plotOptions(*run, false));
             m_plot->replot(QCustomPlot::rpQueuedReplot);
         }
     });
@@ -103,7 +103,7 @@ bool CdfView::refillEstimates(const AnalysisRun &run)
         return false;
     // An estimator's largest error may move the curves' right end, and with it the RF curves' tails.
     const bool tails = cdfCurvesEnd(m_shownRun->result, options) != cdfCurvesEnd(run.result, options);
-    if (!refillCdfCurves(m_plot, run, options, tails))
+    if (!refillCdfCurves(m_graphs, run, options, tails))
         return false;
     if (tails)
         m_plot->layer(kRfLayer)->replot();
@@ -148,7 +148,7 @@ void CdfView::rebuild(bool rescale)
         return;
     }
     const CdfPlotOptions options = plotOptions(*run, rescale);
-    buildCdfPlot(m_plot, *run, PlotStyle::screen(), options);
+    m_graphs = buildCdfPlot(m_plot, *run, PlotStyle::screen(), options);
     m_legendToggle->apply();
     m_navigation->apply();
     m_firstBuild = false;
@@ -170,19 +170,17 @@ void CdfView::rebuild(bool rescale)
         m_plot->xAxis->setScaleType(QCPAxis::stLinear);
     }
     // The scale may have changed since the build decimated the curves.
-    decimateCdfCurves(m_plot, *run, options);
+    decimateCdfCurves(m_graphs, *run, options);
     m_redecimation->attach();
     auto *line = new QCPItemStraightLine(m_plot);
     line->setObjectName(kPointItem);
+    m_pointLine = line;
     line->setPen(QPen(QColor(0x00, 0x60, 0xff), 1.5, Qt::DashLine));
     line->setSelectable(false);
     const std::vector<CdfCurve> curves = cdfCurves(run->result, options);
-    for (int i = 0; i < m_plot->graphCount(); ++i) {
-        QCPGraph *graph = m_plot->graph(i);
-        const auto curve = std::find_if(curves.begin(), curves.end(),
-            [graph](const CdfCurve &c) { return c.name == graph->objectName(); });
-        graph->setLayer(curve != curves.end() && curve->rf ? kRfLayer : kEstimatesLayer);
-    }
+    for (std::size_t i = 0; i < curves.size() && i < m_graphs.size(); ++i)
+        if (m_graphs[i])
+            m_graphs[i]->setLayer(curves[i].rf ? kRfLayer : kEstimatesLayer);
     for (int i = 0; i < m_plot->itemCount(); ++i)
         m_plot->item(i)->setLayer(kTopLayer);
     m_shownRun = run;
@@ -196,10 +194,7 @@ void CdfView::updateHighlights(bool replot)
     const auto run = m_document->run();
     if (!run)
         return;
-    QCPItemStraightLine *line = nullptr;
-    for (int i = 0; i < m_plot->itemCount(); ++i)
-        if (m_plot->item(i)->objectName() == kPointItem)
-            line = qobject_cast<QCPItemStraightLine *>(m_plot->item(i));
+    QCPItemStraightLine *line = m_pointLine;
     if (!line)
         return;
     const int p = m_document->selection()->point();

@@ -10,12 +10,16 @@
 
 #include "document/stagegenerations.h"
 
+#include <QPointer>
 #include <QWidget>
 
 #include <memory>
+#include <vector>
 
 class QAction;
 class QCustomPlot;
+class QCPGraph;
+class QCPItemStraightLine;
 
 namespace skytrace {
 
@@ -68,6 +72,9 @@ private:
     bool m_firstBuild = true;
     std::shared_ptr<const AnalysisRun> m_shownRun; // the run the curves were built or refilled for
     StageGenerations m_shownStages; // of m_shownRun
+    QPointer<QCPItemStraightLine> m_pointLine;
+    std::vector<QPointer<QCPGraph>>
+        m_graphs; // what buildCdfPlot made (CdfGraphs) // the selected point's error, made by rebuild()
 };
 
 } // namespace skytrace

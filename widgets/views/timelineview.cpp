@@ -158,6 +158,7 @@ void TimelineView::addHighlights()
 {
     auto *span = new QCPItemRect(m_plot);
     span->setObjectName(kSpanItem);
+    m_spanItem = span;
     span->setPen(QPen(QColor(0x00, 0x60, 0xff, 180), 1.0));
     span->setBrush(QColor(0x00, 0x60, 0xff, 40));
     span->topLeft->setTypeY(QCPItemPosition::ptAxisRectRatio);
@@ -165,6 +166,7 @@ void TimelineView::addHighlights()
     span->setSelectable(false);
     auto *line = new QCPItemStraightLine(m_plot);
     line->setObjectName(kPointItem);
+    m_pointLine = line;
     line->setPen(QPen(QColor(0x00, 0x60, 0xff), 1.5, Qt::DashLine));
     line->setSelectable(false);
     updateHighlights(false);
@@ -175,15 +177,8 @@ void TimelineView::updateHighlights(bool replot)
     const auto run = m_document->run();
     if (!run)
         return;
-    QCPItemRect *span = nullptr;
-    QCPItemStraightLine *line = nullptr;
-    for (int i = 0; i < m_plot->itemCount(); ++i) {
-        QCPAbstractItem *item = m_plot->item(i);
-        if (item->objectName() == kSpanItem)
-            span = qobject_cast<QCPItemRect *>(item);
-        else if (item->objectName() == kPointItem)
-            line = qobject_cast<QCPItemStraightLine *>(item);
-    }
+    QCPItemRect *span = m_spanItem;
+    QCPItemStraightLine *line = m_pointLine;
     if (!span || !line)
         return;
     const LinkedSelection *selection = m_document->selection();

@@ -20,6 +20,7 @@
 
 #include "document/stagegenerations.h"
 
+#include <QPointer>
 #include <QRect>
 #include <QWidget>
 
@@ -27,6 +28,8 @@
 #include <optional>
 
 class QCustomPlot;
+class QCPItemRect;
+class QCPItemStraightLine;
 class QMenu;
 class QMouseEvent;
 
@@ -122,6 +125,9 @@ private:
     // that changes neither (a q, r or model-noise edit) leaves the plot as it is.
     std::shared_ptr<const AnalysisRun> m_shownRun;
     StageGenerations m_shownStages; // of m_shownRun
+    // The selection's highlights, made by addHighlights(): the span's band and the point's time.
+    QPointer<QCPItemRect> m_spanItem;
+    QPointer<QCPItemStraightLine> m_pointLine;
     QRect m_shownRect;
     double m_shownRangeLower = 0.0, m_shownRangeUpper = 0.0;
     Grab m_drag;

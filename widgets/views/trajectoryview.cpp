@@ -31,13 +31,9 @@ namespace skytrace {
 
 namespace {
 
-const QString kSelectedPoint = QStringLiteral("selection:point");
-const QString kSelectedSpan = QStringLiteral("selection:span");
 const QString kRfLayer = QStringLiteral("rf");
 const QString kEstimatesLayer = QStringLiteral("estimates");
 const QString kTopLayer = QStringLiteral("top");
-const QString kErrorVector = QStringLiteral("selection:errorVector");
-const QString kErrorLabel = QStringLiteral("selection:errorLabel");
 constexpr int kColourStride = 5;
 // The decimated paths reach half the visible ranges beyond each side: a pan shows them at once,
 // the re-decimation after it the detail.
@@ -163,7 +159,7 @@ void TrajectoryView::refresh()
     if (run && !m_firstBuild && sameStaticContent()) {
         const TrajectoryPlotOptions options = plotOptions();
         // The same data, segments, threshold and basemap: only the EKF changed.
-        if (refillTrajectoryEstimates(m_plot, *run, options, false)) {
+        if (refillTrajectoryEstimates(m_plot, m_curves, *run, options, false)) {
             m_shownStages = m_document->runStages();
             m_plot->layer(kEstimatesLayer)->replot(); // a full replot if other buffers are stale
             return;
@@ -196,7 +192,7 @@ void TrajectoryView::redecimate()
     const auto run = m_document->run();
     if (!run || m_firstBuild || !m_plot->axisRect())
         return;
-    decimateTrajectoryCurves(m_plot->axisRect(), *run, plotOptions());
+    decimateTrajectoryCurves(m_plot->axisRect(), m_curves, *run, plotOptions());
     m_plot->replot(QCustomPlot::rpQueuedReplot);
 }
 
@@ -207,7 +203,7 @@ void TrajectoryView::rebuild(bool rescale)
         return;
     TrajectoryPlotOptions options = plotOptions();
     options.rescale = rescale;
-    buildTrajectoryPlot(m_plot, *run, PlotStyle::screen(), options);
+    m_curves = buildTrajectoryPlot(m_plot, *run, PlotStyle::screen(), options);
     showBasemapProblem(*run);
     m_navigation->apply();
     if (m_colourBySegment->isChecked())
@@ -217,11 +213,10 @@ void TrajectoryView::rebuild(bool rescale)
     m_legendToggle->apply();
     for (int i = 0; i < m_plot->plottableCount(); ++i) {
         QCPAbstractPlottable *p = m_plot->plottable(i);
-        if (p->layer() != m_plot->layer(QStringLiteral("main")) || p->objectName() == QLatin1String("truth"))
+        if (p->layer() != m_plot->layer(QStringLiteral("main")) || p == m_curves.truth)
             continue;
-        const QString name = p->objectName();
-        const bool rf = name == QLatin1String("rfClean") || name == QLatin1String("rfGlitch");
-        const bool ekf = name == QLatin1String("ekfRaw") || name == QLatin1String("ekfClean");
+        const bool rf = p == m_curves.rfClean || p == m_curves.rfGlitch;
+        const bool ekf = p == m_curves.ekfRaw || p == m_curves.ekfClean;
         p->setLayer(rf ? kRfLayer : ekf ? kEstimatesLayer : kTopLayer);
     }
     m_shownStages = m_document->runStages();
@@ -232,7 +227,7 @@ void TrajectoryView::rebuild(bool rescale)
     // and then the curves are decimated again.
     m_redecimation->attach();
     if (rescale) {
-        decimateTrajectoryCurves(m_plot->axisRect(), *run, options);
+        decimateTrajectoryCurves(m_plot->axisRect(), m_curves, *run, options);
         m_redecimation->markDecimated();
     }
     m_plot->replot();
@@ -293,13 +288,15 @@ void TrajectoryView::addHighlights(const AnalysisRun &run)
 {
     Q_UNUSED(run);
     auto *span = new QCPCurve(m_plot->xAxis, m_plot->yAxis);
-    span->setObjectName(kSelectedSpan);
+    m_spanCurve = span;
+    span->setObjectName(QStringLiteral("selection:span"));
     span->removeFromLegend();
     span->setPen(QPen(QColor(0x00, 0x60, 0xff, 170), 4.0));
     span->setSelectable(QCP::stNone);
 
     auto *point = new QCPGraph(m_plot->xAxis, m_plot->yAxis);
-    point->setObjectName(kSelectedPoint);
+    m_pointMarkers = point;
+    point->setObjectName(QStringLiteral("selection:point"));
     point->removeFromLegend();
     point->setLineStyle(QCPGraph::lsNone);
     point->setScatterStyle(
@@ -309,13 +306,15 @@ void TrajectoryView::addHighlights(const AnalysisRun &run)
     // The error vector of the selected point: an arrow from the truth to the RF estimate, labelled
     // with its length (issue #11 item 10).
     auto *vector = new QCPItemLine(m_plot);
-    vector->setObjectName(kErrorVector);
+    m_errorVector = vector;
+    vector->setObjectName(QStringLiteral("selection:errorVector"));
     vector->setPen(QPen(QColor(0x00, 0x60, 0xff), 1.5));
     vector->setHead(QCPLineEnding(QCPLineEnding::esSpikeArrow, 10, 12));
     vector->setSelectable(false);
     vector->setLayer(kTopLayer);
     auto *label = new QCPItemText(m_plot);
-    label->setObjectName(kErrorLabel);
+    m_errorLabel = label;
+    label->setObjectName(QStringLiteral("selection:errorLabel"));
     label->setColor(QColor(0x00, 0x40, 0xc0));
     label->setBrush(QColor(255, 255, 255, 210));
     label->setPadding(QMargins(3, 1, 3, 1));
@@ -330,15 +329,8 @@ void TrajectoryView::updateHighlights(bool replot)
     const auto run = m_document->run();
     if (!run)
         return;
-    QCPCurve *span = nullptr;
-    QCPGraph *point = nullptr;
-    for (int i = 0; i < m_plot->plottableCount(); ++i) {
-        QCPAbstractPlottable *p = m_plot->plottable(i);
-        if (p->objectName() == kSelectedSpan)
-            span = qobject_cast<QCPCurve *>(p);
-        else if (p->objectName() == kSelectedPoint)
-            point = qobject_cast<QCPGraph *>(p);
-    }
+    QCPCurve *span = m_spanCurve;
+    QCPGraph *point = m_pointMarkers;
     if (!span || !point)
         return;
     const LinkedSelection *selection = m_document->selection();
@@ -353,14 +345,8 @@ void TrajectoryView::updateHighlights(bool replot)
     }
     span->setData(t, x, y, true);
     const int p = selection->point();
-    QCPItemLine *vector = nullptr;
-    QCPItemText *label = nullptr;
-    for (int i = 0; i < m_plot->itemCount(); ++i) {
-        if (m_plot->item(i)->objectName() == kErrorVector)
-            vector = qobject_cast<QCPItemLine *>(m_plot->item(i));
-        else if (m_plot->item(i)->objectName() == kErrorLabel)
-            label = qobject_cast<QCPItemText *>(m_plot->item(i));
-    }
+    QCPItemLine *vector = m_errorVector;
+    QCPItemText *label = m_errorLabel;
     const bool selected = p >= 0 && std::size_t(p) < run->result.points.size();
     if (selected) {
         const PointResult &pr = run->result.points[std::size_t(p)];

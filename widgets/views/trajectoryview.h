@@ -12,7 +12,9 @@
 // Shift+drag measures a distance in metres (DistanceMeasure); Escape or a click clears it.
 
 #include "document/stagegenerations.h"
+#include "plots/trajectoryplot.h"
 
+#include <QPointer>
 #include <QWidget>
 
 #include <memory>
@@ -20,6 +22,9 @@
 
 class QCustomPlot;
 class QAction;
+class QCPGraph;
+class QCPItemLine;
+class QCPItemText;
 
 namespace skytrace {
 
@@ -91,6 +96,13 @@ private:
     // basemap) were drawn from: a rerun that leaves those stages alone redraws only the buffered
     // layer of the EKF curves.
     std::optional<StageGenerations> m_shownStages;
+    // What the last build made: the curves a rerun refills, and the selection's highlights
+    // (the span's truth, the point's RF and truth markers, its error vector and length).
+    TrajectoryCurves m_curves;
+    QPointer<QCPCurve> m_spanCurve;
+    QPointer<QCPGraph> m_pointMarkers;
+    QPointer<QCPItemLine> m_errorVector;
+    QPointer<QCPItemText> m_errorLabel;
     QPoint m_pressPos;
 };
 
