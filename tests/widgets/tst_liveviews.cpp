@@ -2,8 +2,8 @@
 // rebuilding. On the demo in a real Document: the CDF view keeps its RF curves (the same graphs, the
 // same data) and refills its estimator curves with the new run's CDFs; an edit that changes the RF
 // side (the glitch threshold) rebuilds it; the trajectory keeps its truth and refills the EKF curve,
-// and rebuilds when a boundary moves. The truth-noise memo of the prepared data gives what the
-// truth gives without it.
+// and rebuilds when a boundary moves; the timeline's "lost track" hatching follows the verdict. The
+// truth-noise memo of the prepared data gives what the truth gives without it.
 
 #include "projecthelpers.h"
 
@@ -15,6 +15,7 @@
 #include "plots/qcpinclude.h"
 #include "tracking/noisedefaults.h"
 #include "views/cdfview.h"
+#include "views/timelineview.h"
 #include "views/trajectoryview.h"
 
 #include <QUndoStack>
@@ -173,6 +174,60 @@ private slots:
         QCPCurve *rebuilt = curve(QStringLiteral("truth"));
         QVERIFY(rebuilt);
         QVERIFY(!rebuilt->property("drawnBeforeTheEdit").toBool());
+    }
+
+    // Whether a band is hatched ("filter lost track") follows the filter's verdict: a q edit that
+    // changes it redraws the hatch, though the segments are the same.
+    void timelineHatchFollowsTheVerdict()
+    {
+        Document document;
+        QVERIFY(document.open(kDemo));
+        TimelineView view(&document);
+        view.resize(900, 300);
+        view.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&view));
+        view.refresh();
+        QCoreApplication::processEvents();
+        const auto hatched = [&view] {
+            QSet<QString> names;
+            for (int i = 0; i < view.plot()->itemCount(); ++i)
+                if (view.plot()->item(i)->objectName().startsWith(QLatin1String("diverged:")))
+                    names << view.plot()->item(i)->objectName();
+            return names;
+        };
+        const auto verdicts = [&document] {
+            QSet<QString> names;
+            const auto &segments = document.run()->result.segments;
+            for (std::size_t i = 0; i < segments.size(); ++i)
+                if (segments[i].diverged())
+                    names << QStringLiteral("diverged:%1").arg(i);
+            return names;
+        };
+        QCOMPARE(hatched(), verdicts());
+        // A q for each filtered segment in turn, far from its own, until one changes a verdict.
+        bool flipped = false;
+        for (std::size_t i = 0; i < document.project().segments.size() && !flipped; ++i) {
+            const Segment original = document.project().segments[i];
+            if (original.model == SegmentModel::Excluded)
+                continue;
+            for (const double q : { 1e-6, 1e4 }) {
+                const QSet<QString> before = verdicts();
+                Segment edited = original;
+                edited.q = ProcessNoise { q, q, q };
+                document.undoStack()->push(
+                    new EditSegmentCommand(&document, int(i), edited, QStringLiteral("q")));
+                QVERIFY(document.waitForRerun());
+                QCoreApplication::processEvents();
+                QCOMPARE(hatched(), verdicts());
+                if (verdicts() != before) {
+                    flipped = true;
+                    break;
+                }
+                document.undoStack()->undo();
+                QVERIFY(document.waitForRerun());
+            }
+        }
+        QVERIFY2(flipped, "no q edit changed a segment's verdict: the test shows nothing");
     }
 
     void thresholdEditRebuildsTheCurves()

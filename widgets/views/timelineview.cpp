@@ -112,8 +112,9 @@ void TimelineView::refresh()
 bool TimelineView::showsSameAs(const AnalysisRun &run) const
 {
     // What buildSpeedPlot and the highlights read: the truth and the point times (data), the
-    // segments' bounds, models and names (segments), and the geometry the labels were fitted to;
-    // with the IMM on (in either run) also its mode probabilities, which every filter input moves.
+    // segments' bounds, models and names (segments), the geometry the labels were fitted to and the
+    // segments that lost track; with the IMM on (in either run) also its mode probabilities, which
+    // every filter input moves.
     if (!m_shownRun || m_plot->axisRect()->rect() != m_shownRect
         || m_plot->xAxis->range().lower != m_shownRangeLower
         || m_plot->xAxis->range().upper != m_shownRangeUpper)
@@ -121,6 +122,15 @@ bool TimelineView::showsSameAs(const AnalysisRun &run) const
     const StageGenerations &now = m_document->runStages();
     if (!m_shownStages.sameAs(now, { Stage::Data, Stage::Segments }))
         return false;
+    // Which bands are hatched ("filter lost track") follows the filter's verdict, which every
+    // filter input moves: compared as the few flags it is, so that a q edit keeps the plot.
+    const auto &a = m_shownRun->result.segments;
+    const auto &b = run.result.segments;
+    if (a.size() != b.size())
+        return false;
+    for (std::size_t i = 0; i < a.size(); ++i)
+        if (a[i].diverged() != b[i].diverged())
+            return false;
     const bool imm = m_shownRun->project.filter.imm.enabled || run.project.filter.imm.enabled;
     return !imm || m_shownStages.sameAs(now, { Stage::SegmentNoise, Stage::Threshold, Stage::Filter });
 }
