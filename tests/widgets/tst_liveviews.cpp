@@ -89,7 +89,6 @@ private slots:
         QPointer<QCPGraph> rf = graphNamed(plot, QStringLiteral("rfClean"));
         QPointer<QCPGraph> ekf = graphNamed(plot, QStringLiteral("ekfClean"));
         QVERIFY(rf && ekf);
-        const auto rfBefore = pointsOf(rf);
         const auto ekfBefore = pointsOf(ekf);
         rf->setProperty("drawnBeforeTheEdit", true); // a rebuilt curve would not carry it
         const std::shared_ptr<const AnalysisRun> before = document.run();
@@ -111,7 +110,12 @@ private slots:
         QCOMPARE(graphNamed(plot, QStringLiteral("rfClean")), rf.data());
         QCOMPARE(graphNamed(plot, QStringLiteral("ekfClean")), ekf.data());
         QVERIFY(rf->property("drawnBeforeTheEdit").toBool());
-        QVERIFY(pointsOf(rf) == rfBefore);
+        // Still the RF errors (a zoom or resize may have re-decimated it meanwhile, so not compared
+        // point by point with before).
+        const auto clean = std::find_if(after->result.compared.begin(), after->result.compared.end(),
+            [](const Comparison &c) { return c.id == Estimator::EkfClean; });
+        QVERIFY(clean != after->result.compared.end());
+        QVERIFY(liesOn(pointsOf(rf), clean->cdfRf));
         const auto ekfAfter = pointsOf(ekf);
         QVERIFY(ekfAfter != ekfBefore);
         QVERIFY(liesOn(ekfAfter, after->result.run(Estimator::EkfClean).cdf));
@@ -141,10 +145,10 @@ private slots:
         };
         // Guarded: a rebuild deletes them.
         QPointer<QCPCurve> truth = curve(QStringLiteral("truth"));
+        document.setSyncBudgetMs(-1.0); // the reruns on the worker, as on a long flight
         QPointer<QCPCurve> ekf = curve(QStringLiteral("ekfClean"));
         QVERIFY(truth && ekf);
         truth->setProperty("drawnBeforeTheEdit", true);
-        const int truthPoints = truth->dataCount();
         std::vector<double> ekfBefore;
         for (auto it = ekf->data()->constBegin(); it != ekf->data()->constEnd(); ++it)
             ekfBefore.push_back(it->key);
@@ -159,7 +163,6 @@ private slots:
         QVERIFY(truth && ekf);
         QCOMPARE(curve(QStringLiteral("truth")), truth.data());
         QVERIFY(truth->property("drawnBeforeTheEdit").toBool());
-        QCOMPARE(truth->dataCount(), truthPoints);
         std::vector<double> ekfAfter;
         for (auto it = ekf->data()->constBegin(); it != ekf->data()->constEnd(); ++it)
             ekfAfter.push_back(it->key);
