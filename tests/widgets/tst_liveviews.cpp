@@ -59,10 +59,11 @@ bool liesOn(const std::vector<std::pair<double, double>> &points, const Empirica
     return true;
 }
 
-// The view shown at about its size in the main window, built for the document's run.
-bool show(CdfView &view)
+// A view shown at about its size in the main window, built for the document's run.
+template<typename View>
+bool show(View &view, QSize size = QSize(700, 450))
 {
-    view.resize(700, 450);
+    view.resize(size);
     view.show();
     if (!QTest::qWaitForWindowExposed(&view))
         return false;
@@ -131,11 +132,7 @@ private slots:
         Document document;
         QVERIFY(document.open(kDemo));
         TrajectoryView view(&document);
-        view.resize(800, 600);
-        view.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&view));
-        view.refresh();
-        QCoreApplication::processEvents();
+        QVERIFY(show(view, QSize(800, 600)));
         QCustomPlot *plot = view.plot();
         const auto curve = [plot](const QString &name) -> QCPCurve * {
             for (int i = 0; i < plot->plottableCount(); ++i)
@@ -186,11 +183,7 @@ private slots:
         Document document;
         QVERIFY(document.open(kDemo));
         TimelineView view(&document);
-        view.resize(900, 300);
-        view.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&view));
-        view.refresh();
-        QCoreApplication::processEvents();
+        QVERIFY(show(view, QSize(900, 300)));
         const auto hatched = [&view] {
             QSet<QString> names;
             for (int i = 0; i < view.plot()->itemCount(); ++i)
