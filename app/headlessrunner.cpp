@@ -122,20 +122,30 @@ int runHeadlessUnguarded(const CommandLine &options, QTextStream &out, QTextStre
         return ExitBadInput;
     }
     times.lap(QStringLiteral("prepare"));
-    auto run = std::make_unique<AnalysisRun>();
-    run->project = std::move(project).value();
+    Project analysed = std::move(project).value();
     // The run's inputs are const once shared; this run shares them with nobody, and releases parts
     // of them through its own mutable handles.
     const auto inputs = std::make_shared<Experiment>(std::move(experiment).value());
     const auto prepared = std::make_shared<PreparedData>(std::move(data).value());
-    run->experiment = inputs;
-    run->data = prepared;
     // Once in the frame the truth's fixes are not read again (the prepared data holds its times,
     // positions and altitudes): released, they are half of a long flight's memory. The track export
     // then converts the thinned truth line back from the frame (to 1e-9°, DESIGN §9).
     std::vector<GeoFix>().swap(inputs->truth.fixes); // (= {} would keep the capacity)
-    run->tuning = completeProject(run->project, *prepared); // automatic segments, tuned noise
-    run->result = analyze(*prepared, run->project);
+    // A basemap that cannot be read is bad input like any other file (the figures would only show it
+    // as red text): checked before anything is written.
+    std::shared_ptr<const RunBasemap> basemap = loadRunBasemap(analysed, *prepared);
+    if (basemap && basemap->error) {
+        Error e = *basemap->error;
+        e.message = QStringLiteral("basemap: ") + e.message;
+        err << e.toString() << '\n';
+        return ExitBadInput;
+    }
+    if (basemap)
+        times.lap(QStringLiteral("basemap"));
+    std::vector<SegmentTuning> tuning
+        = completeProject(analysed, *prepared); // automatic segments, tuned noise
+    const auto run = std::make_shared<const AnalysisRun>(
+        makeAnalysisRun(inputs, prepared, std::move(basemap), analysed, std::move(tuning)));
     times.lap(QStringLiteral("analyze"));
     // The strategy comparison reruns the analysis several ways: it needs the pairs still.
     std::optional<StrategyComparison> strategyComparison;
@@ -145,16 +155,6 @@ int runHeadlessUnguarded(const CommandLine &options, QTextStream &out, QTextStre
     }
     // The pairs live on in result.points; nothing after analyze() reads them (a GUI rerun would).
     std::vector<PairedPoint>().swap(prepared->alignment.pairs);
-    // A basemap that cannot be read is bad input like any other file (the figures would only
-    // show it as red text): checked before anything is written.
-    if (run->project.basemap && run->data->frame) {
-        if (Expected<Basemap> map = loadBasemap(run->project.basemap->path, *run->data->frame); !map) {
-            Error e = map.error();
-            e.message = QStringLiteral("basemap: ") + e.message;
-            err << e.toString() << '\n';
-            return ExitBadInput;
-        }
-    }
 
     // So is an invalid track tolerance ("export" section of the project).
     if (const Expected<TrackExportOptions> tracks = trackExportOptions(run->project); !tracks) {

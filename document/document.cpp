@@ -1,5 +1,6 @@
 #include "document/document.h"
 
+#include "document/backgroundwork.h"
 #include "document/rerunworker.h"
 
 #include <QCoreApplication>
@@ -7,6 +8,7 @@
 #include <QElapsedTimer>
 #include <QFileInfo>
 #include <QUndoStack>
+#include <QtConcurrent/QtConcurrentRun>
 
 #include <utility>
 
@@ -17,7 +19,9 @@ Document::Document(QObject *parent)
     , m_undoStack(new QUndoStack(this))
     , m_selection(new LinkedSelection(&m_project.segments, this))
     , m_worker(new RerunWorker(this))
+    , m_basemapWatcher(new QFutureWatcher<std::shared_ptr<const RunBasemap>>(this))
 {
+    connect(m_basemapWatcher, &QFutureWatcherBase::finished, this, &Document::basemapLoaded);
     connect(m_undoStack, &QUndoStack::cleanChanged, this, [this] { emit modifiedChanged(isModified()); });
     connect(m_worker, &RerunWorker::finished, this,
         [this](std::shared_ptr<const AnalysisRun> run, quint64 generation, double ms) {
@@ -112,6 +116,7 @@ void Document::install(LoadTask::Result &&result)
     m_undoStack->clear();
     m_selection->clear();
     m_run = std::move(result.run);
+    m_basemap = m_run->basemap; // a background load still running for the old project is dropped
     m_stages = m_runStages = StageGenerations::fresh();
     m_lastRerunMs = result.analysisMs;
     emit projectReplaced();
@@ -289,16 +294,51 @@ void Document::edited(Stage stage)
             || (before && before->toString() != m_preparationProblem->toString()))
             emit preparationProblemChanged();
     }
+    if (stage == Stage::Data || stage == Stage::Basemap) // the frame or the basemap may be another
+        refreshBasemap();
+    rerun();
+}
+
+void Document::rerun()
+{
     const quint64 generation = ++m_requested;
     if (m_lastRerunMs <= m_syncBudgetMs && m_published + 1 == generation) {
         QElapsedTimer timer;
         timer.start();
-        auto run = makeAnalysisRun(m_experiment, m_data, m_project);
+        auto run = std::make_shared<const AnalysisRun>(
+            makeAnalysisRun(m_experiment, m_data, m_basemap, m_project));
         m_published = generation;
         publish(std::move(run), double(timer.nsecsElapsed()) / 1e6);
         return;
     }
-    m_worker->request({ m_experiment, m_data, m_project, generation });
+    m_worker->request({ m_experiment, m_data, m_basemap, m_project, generation });
+}
+
+void Document::refreshBasemap()
+{
+    const QString wanted = m_data ? runBasemapKey(m_project, *m_data) : QString();
+    if (wanted == (m_basemap ? m_basemap->key : QString()))
+        return;
+    m_basemap.reset(); // another file, frame or opacity: none until the new one is there
+    if (wanted.isEmpty() || !m_basemapLoading.isEmpty()) // a running load is checked when it ends
+        return;
+    m_basemapLoading = wanted;
+    m_basemapWatcher->setFuture(QtConcurrent::run(
+        backgroundPool(), [project = m_project, data = m_data] { return loadRunBasemap(project, *data); }));
+}
+
+void Document::basemapLoaded()
+{
+    std::shared_ptr<const RunBasemap> loaded = m_basemapWatcher->result();
+    m_basemapLoading.clear();
+    const QString wanted = m_data ? runBasemapKey(m_project, *m_data) : QString();
+    if (!loaded || loaded->key != wanted || (m_basemap && m_basemap->key == wanted)) {
+        refreshBasemap(); // an edit made while it loaded wants another one (or none)
+        return;
+    }
+    m_basemap = std::move(loaded);
+    m_stages.bump(Stage::Basemap);
+    rerun();
 }
 
 void Document::publish(std::shared_ptr<const AnalysisRun> run, double ms)

@@ -7,7 +7,9 @@
 // analysis stage (analyze()) — synchronously when the last run fitted in a frame, otherwise in a
 // RerunWorker where the newest edit wins. Changes of the alignment also redo prepareData(); only
 // open()/load() and their background versions read files. A failed open()/load() leaves the document
-// exactly as it was. openAsync()/loadAsync() do the reading, preparing and first analysis in a
+// exactly as it was. The basemap (AnalysisRun::basemap) is read off the GUI thread: by the load, and
+// after a basemap or data edit by a background job, whose result is published with a rerun (until
+// then the runs have none). openAsync()/loadAsync() do the reading, preparing and first analysis in a
 // LoadTask on a worker thread while the open project stays usable; a successful one installs its
 // result exactly as load() does (same signals), a failed or cancelled one changes nothing. One
 // background load at a time: a new one — or a successful open()/load() — cancels the running one.
@@ -18,6 +20,7 @@
 #include "document/stagegenerations.h"
 #include "util/expected.h"
 
+#include <QFutureWatcher>
 #include <QObject>
 #include <QPointer>
 
@@ -109,7 +112,8 @@ public:
     // says so (preparationProblemChanged()). A failing prepareData() during a load is the load's
     // Error instead (loadFailed(), LoadTask::failed(), open()/load()'s Status).
     const std::optional<Error> &preparationProblem() const { return m_preparationProblem; }
-    bool isRerunPending() const { return m_requested != m_published; }
+    // A rerun is on its way: an edit's, or the one that will follow a basemap being loaded.
+    bool isRerunPending() const { return m_requested != m_published || !m_basemapLoading.isEmpty(); }
     // Blocks (spinning the event loop) until no rerun is pending; for tests and the benchmark.
     bool waitForRerun(int timeoutMs = 10000);
     // The data of the current inputs (for "estimate from truth").
@@ -141,7 +145,13 @@ private:
     void edited(Stage stage);
     // A segment edit touches the segmentation, or only a segment's q or r.
     static Stage stageOf(const Segment &before, const Segment &after);
+    // analyze() of the project as it is now, synchronously or on the worker (class comment).
+    void rerun();
     void publish(std::shared_ptr<const AnalysisRun> run, double ms);
+    // Brings m_basemap in line with the project and data: kept while its key still holds, else dropped
+    // and loaded again in a background job whose arrival is a Stage::Basemap change and a rerun.
+    void refreshBasemap();
+    void basemapLoaded();
 
     Project m_project;
     std::shared_ptr<const Experiment> m_experiment;
@@ -150,6 +160,9 @@ private:
     QUndoStack *m_undoStack = nullptr;
     LinkedSelection *m_selection = nullptr;
     RerunWorker *m_worker = nullptr;
+    std::shared_ptr<const RunBasemap> m_basemap; // of m_project and m_data, or null (none, or loading)
+    QFutureWatcher<std::shared_ptr<const RunBasemap>> *m_basemapWatcher = nullptr;
+    QString m_basemapLoading; // the key of the basemap being loaded, empty if none
     QPointer<LoadTask> m_loading; // the running background load, if any
     bool m_forcedModified = false;
     double m_syncBudgetMs = 8.0;

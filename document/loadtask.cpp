@@ -3,7 +3,6 @@
 #include "analysis/analysisrun.h"
 
 #include "document/backgroundwork.h"
-#include "document/rerunworker.h"
 
 #include <QElapsedTimer>
 #include <QFileInfo>
@@ -22,6 +21,7 @@ namespace {
 constexpr double kProjectEnd = 0.01;
 constexpr double kReadEnd = 0.85;
 constexpr double kPrepareEnd = 0.93;
+constexpr double kBasemapEnd = 0.95;
 
 } // namespace
 
@@ -66,13 +66,24 @@ Expected<LoadTask::Result> loadUnguarded(
     project.segmentation.automatic = false;
     project.tuning.reset();
 
-    ProgressReporter::Range range(&progress, kPrepareEnd, 1.0, QStringLiteral("Running the filter"));
     LoadTask::Result result;
-    QElapsedTimer timer;
-    timer.start();
     result.experiment = std::make_shared<const Experiment>(std::move(*experiment));
     result.data = std::make_shared<const PreparedData>(std::move(*data));
-    result.run = makeAnalysisRun(result.experiment, result.data, project);
+    // A basemap that cannot be read does not fail the load: the trajectory view says why.
+    std::shared_ptr<const RunBasemap> basemap;
+    if (project.basemap) {
+        ProgressReporter::Range range(
+            &progress, kPrepareEnd, kBasemapEnd, QStringLiteral("Reading the basemap"));
+        basemap = loadRunBasemap(project, *result.data);
+    }
+    if (progress.isCancelled())
+        return cancelledError(project.filePath);
+
+    ProgressReporter::Range range(&progress, kBasemapEnd, 1.0, QStringLiteral("Running the filter"));
+    QElapsedTimer timer;
+    timer.start();
+    result.run = std::make_shared<const AnalysisRun>(
+        makeAnalysisRun(result.experiment, result.data, std::move(basemap), project));
     result.analysisMs = double(timer.nsecsElapsed()) / 1e6;
     result.project = std::move(project);
     result.markModified = markModified;

@@ -7,17 +7,6 @@
 
 namespace skytrace {
 
-std::shared_ptr<const AnalysisRun> makeAnalysisRun(std::shared_ptr<const Experiment> experiment,
-    std::shared_ptr<const PreparedData> data, const Project &project)
-{
-    auto run = std::make_shared<AnalysisRun>();
-    run->result = analyze(*data, project);
-    run->project = project;
-    run->experiment = std::move(experiment);
-    run->data = std::move(data);
-    return run;
-}
-
 RerunWorker::RerunWorker(QObject *parent)
     : QObject(parent)
 {
@@ -48,7 +37,8 @@ void RerunWorker::startJob(Job job)
         QElapsedTimer timer;
         timer.start();
         Outcome outcome;
-        outcome.run = makeAnalysisRun(job.experiment, job.data, job.project);
+        outcome.run = std::make_shared<const AnalysisRun>(
+            makeAnalysisRun(job.experiment, job.data, job.basemap, job.project));
         outcome.ms = double(timer.nsecsElapsed()) / 1e6;
         outcome.generation = job.generation;
         return outcome;

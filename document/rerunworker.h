@@ -27,6 +27,7 @@ public:
     {
         std::shared_ptr<const Experiment> experiment;
         std::shared_ptr<const PreparedData> data;
+        std::shared_ptr<const RunBasemap> basemap;
         Project project;
         quint64 generation = 0;
     };
@@ -57,10 +58,5 @@ private:
     std::optional<Job> m_pending;
     bool m_running = false;
 };
-
-// The one place that assembles a run from its parts (shared by the worker and the synchronous path).
-// The inputs are shared with the new run, never copied.
-std::shared_ptr<const AnalysisRun> makeAnalysisRun(std::shared_ptr<const Experiment> experiment,
-    std::shared_ptr<const PreparedData> data, const Project &project);
 
 } // namespace skytrace

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <mutex>
 #include <vector>
 
 namespace skytrace {
@@ -33,6 +34,8 @@ struct LocalFrame::Impl
 {
     TransformPtr forward; // lon/lat degrees -> x/y metres
     TransformPtr inverse; // x/y metres -> lon/lat degrees
+    // PROJ objects are not safe to use from two threads at once: every conversion holds this.
+    std::mutex mutex;
 };
 
 LocalFrame::LocalFrame()
@@ -145,6 +148,7 @@ Eigen::Vector2d LocalFrame::toLocal(double lat, double lon) const
     double x = lon;
     double y = lat;
     double z = 0.0;
+    const std::lock_guard lock(m_impl->mutex);
     if (!m_impl->forward->Transform(1, &x, &y, &z))
         return { std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN() };
     return { x, y };
@@ -157,7 +161,10 @@ void LocalFrame::toLocal(double *latX, double *lonY, int count) const
         std::swap(latX[i], lonY[i]);
     std::vector<double> z(std::size_t(count), 0.0);
     std::vector<int> ok(std::size_t(count), 0);
-    m_impl->forward->Transform(count, latX, lonY, z.data(), nullptr, ok.data());
+    {
+        const std::lock_guard lock(m_impl->mutex);
+        m_impl->forward->Transform(count, latX, lonY, z.data(), nullptr, ok.data());
+    }
     for (int i = 0; i < count; ++i) {
         if (!ok[std::size_t(i)]) {
             latX[i] = std::numeric_limits<double>::quiet_NaN();
@@ -169,6 +176,7 @@ void LocalFrame::toLocal(double *latX, double *lonY, int count) const
 GeoPoint LocalFrame::toGeo(double x, double y) const
 {
     const double nan = std::numeric_limits<double>::quiet_NaN();
+    const std::lock_guard lock(m_impl->mutex);
     if (m_spec.kind != FrameSpec::Kind::Enu) {
         double z = 0.0;
         if (!m_impl->inverse->Transform(1, &x, &y, &z))

@@ -5,8 +5,10 @@
 // Kinds (DESIGN §3): "enu" (PROJ topocentric at the origin, ellipsoidal height 0), "utm" (zone from
 // the origin or given), "crs" (any EPSG code or PROJ string, projected in metres).
 // Every point is converted at ellipsoidal height 0 (the RF estimates have no altitude).
-// A LocalFrame is cheap to move, not copyable; it is not thread-safe (PROJ contexts), so each
-// thread that converts needs its own.
+// A LocalFrame is cheap to move, not copyable. Its const members may be called from several threads
+// at once (the shared PreparedData's frame is read by the GUI thread, the rerun worker, the basemap
+// and export jobs): the PROJ transformations, which are not thread-safe, are serialised by a mutex
+// the frame holds (one lock per call; the batch toLocal holds it once for the whole batch).
 
 #include "util/expected.h"
 

@@ -541,7 +541,7 @@ private slots:
 
         QVERIFY(!basemapItem());
         m_window->trajectoryView()->setBasemapFile(tif);
-        QCoreApplication::processEvents();
+        QVERIFY(m_document->waitForRerun()); // the basemap is read in the background
         QVERIFY(m_document->project().basemap);
         QCOMPARE(m_document->project().basemap->path, tif);
         QVERIFY(basemapItem());
@@ -557,14 +557,14 @@ private slots:
         QVERIFY(reread && reread->basemap && reread->basemap->path == tif);
 
         m_document->undoStack()->undo();
-        QCoreApplication::processEvents();
+        QVERIFY(m_document->waitForRerun()); // the basemap is read in the background
         QVERIFY(!m_document->project().basemap);
         QVERIFY(!basemapItem());
         m_document->undoStack()->redo();
-        QCoreApplication::processEvents();
+        QVERIFY(m_document->waitForRerun()); // the basemap is read in the background
         QVERIFY(basemapItem());
         m_window->trajectoryView()->setBasemapFile(QString()); // "Remove Basemap"
-        QCoreApplication::processEvents();
+        QVERIFY(m_document->waitForRerun()); // the basemap is read in the background
         QVERIFY(!basemapItem());
         QCOMPARE(m_document->undoStack()->count(), 2);
     }

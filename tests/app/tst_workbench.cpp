@@ -839,7 +839,7 @@ private slots:
         }
         TrajectoryView *view = m_window->trajectoryView();
         view->setBasemapFile(broken);
-        QCoreApplication::processEvents();
+        QVERIFY(m_document->waitForRerun()); // the basemap is read in the background
         MessageBar *bar = view->messageBar();
         QVERIFY(bar->isVisible());
         QVERIFY2(bar->text().contains(QStringLiteral("broken.tif")), qPrintable(bar->text()));
@@ -853,11 +853,11 @@ private slots:
                 remove = button;
         QVERIFY(remove);
         remove->click();
-        QCoreApplication::processEvents();
+        QVERIFY(m_document->waitForRerun()); // the basemap is read in the background
         QVERIFY(!m_document->project().basemap);
         QVERIFY(!bar->isVisible());
         m_document->undoStack()->undo(); // the broken basemap again: the bar again
-        QCoreApplication::processEvents();
+        QVERIFY(m_document->waitForRerun()); // the basemap is read in the background
         QVERIFY(bar->isVisible());
     }
 

@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <numbers>
+#include <thread>
+#include <vector>
 
 using namespace skytrace;
 
@@ -80,6 +82,63 @@ private slots:
             QCOMPARE(a[i], p.x());
             QCOMPARE(b[i], p.y());
         }
+    }
+
+    // One frame, shared by several threads converting at once (the GUI thread, the rerun worker and a
+    // basemap job read the same PreparedData): each gets what it gets alone.
+    void sharedAcrossThreads_data()
+    {
+        QTest::addColumn<int>("kind");
+        QTest::newRow("enu") << int(FrameSpec::Kind::Enu);
+        QTest::newRow("utm") << int(FrameSpec::Kind::Utm);
+    }
+
+    void sharedAcrossThreads()
+    {
+        QFETCH(int, kind);
+        FrameSpec spec;
+        spec.kind = FrameSpec::Kind(kind);
+        const auto frame = LocalFrame::create(spec, 35.77, -78.657);
+        QVERIFY(frame);
+        constexpr int kPoints = 4000;
+        const auto latOf = [](int i) { return 35.76 + 1e-5 * i; };
+        const auto lonOf = [](int i) { return -78.66 + 7e-6 * i; };
+        std::vector<Eigen::Vector2d> local(kPoints);
+        std::vector<GeoPoint> geo(kPoints);
+        for (int i = 0; i < kPoints; ++i) {
+            local[std::size_t(i)] = frame->toLocal(latOf(i), lonOf(i));
+            geo[std::size_t(i)] = frame->toGeo(local[std::size_t(i)].x(), local[std::size_t(i)].y());
+        }
+        constexpr int kThreads = 4;
+        std::vector<int> mismatches(kThreads, 0);
+        std::vector<std::thread> threads;
+        for (int t = 0; t < kThreads; ++t) {
+            threads.emplace_back([&, t] {
+                for (int round = 0; round < 3; ++round) {
+                    for (int i = 0; i < kPoints; ++i) {
+                        const Eigen::Vector2d p = frame->toLocal(latOf(i), lonOf(i));
+                        const GeoPoint g = frame->toGeo(p.x(), p.y());
+                        if (p != local[std::size_t(i)] || g.lat != geo[std::size_t(i)].lat
+                            || g.lon != geo[std::size_t(i)].lon)
+                            ++mismatches[std::size_t(t)];
+                    }
+                    std::vector<double> a(64), b(64);
+                    for (int i = 0; i < 64; ++i) {
+                        a[std::size_t(i)] = latOf(i * 50);
+                        b[std::size_t(i)] = lonOf(i * 50);
+                    }
+                    frame->toLocal(a.data(), b.data(), 64);
+                    for (int i = 0; i < 64; ++i)
+                        if (a[std::size_t(i)] != local[std::size_t(i * 50)].x()
+                            || b[std::size_t(i)] != local[std::size_t(i * 50)].y())
+                            ++mismatches[std::size_t(t)];
+                }
+            });
+        }
+        for (std::thread &thread : threads)
+            thread.join();
+        for (int t = 0; t < kThreads; ++t)
+            QCOMPARE(mismatches[std::size_t(t)], 0);
     }
 
     void utmZone()

@@ -1,12 +1,14 @@
 // Document on the demo experiment (copied to a temporary folder), without widgets: an edit pushes
 // one undo command and a rerun publishes a new run with the edited value (on this thread and through
 // the rerun worker), undo restores the previous value in a newer run, and a background result that a
-// newer edit has overtaken is dropped — only the newest edit's run is ever published.
+// newer edit has overtaken is dropped — only the newest edit's run is ever published. The basemap is
+// read by a background job, not by the edit that sets it, and shared by the runs after it.
 
 #include "document/document.h"
 #include "document/valuecommands.h"
 
 #include "demofiles.h"
+#include "geotiff.h"
 
 #include <QSignalSpy>
 #include <QStandardPaths>
@@ -118,6 +120,63 @@ private slots:
         QCOMPARE(published, QList<double> { 40.0 });
         QCOMPARE(reruns.count(), 1);
         QCOMPARE(m_document->run()->project.maxErrorM, 40.0);
+    }
+
+    // Setting a basemap does not read it: the edit's run has none, the background job's run has it
+    // (with the opacity applied), and the runs after that share it until the file, frame or opacity
+    // change. Removing it is at once. The newest of two quick edits wins.
+    void theBasemapIsReadInTheBackground()
+    {
+        const GeoPoint origin = m_document->run()->data->frame->origin();
+        test::TestRaster raster;
+        raster.crs = QStringLiteral("EPSG:4326");
+        raster.geoTransform = { origin.lon - 0.004, 4e-5, 0.0, origin.lat + 0.003, 0.0, -4e-5 };
+        const QString tif = m_dir.filePath(QStringLiteral("ortho.tif"));
+        QVERIFY(test::writeGeoTiff(tif, raster));
+        const quint64 loaded = m_document->runStages()[Stage::Basemap];
+
+        m_document->undoStack()->push(new SetBasemapCommand(m_document.get(), BasemapSpec { tif, 0.5 }));
+        QVERIFY(!m_document->run()->basemap); // the edit's own run (synchronous) has not read it
+        QVERIFY(m_document->isRerunPending());
+        QVERIFY(m_document->waitForRerun());
+        const auto basemap = m_document->run()->basemap;
+        QVERIFY(basemap);
+        QVERIFY2(!basemap->error, basemap->error ? qPrintable(basemap->error->toString()) : "");
+        QVERIFY(basemap->map.width > 0 && basemap->map.height > 0);
+        QCOMPARE(int(basemap->map.pixel(basemap->map.width / 2, basemap->map.height / 2) >> 24), 128);
+        QVERIFY(m_document->runStages()[Stage::Basemap] != loaded);
+
+        // A q edit shares the one already read.
+        const quint64 withMap = m_document->runStages()[Stage::Basemap];
+        m_document->undoStack()->push(new SetThresholdCommand(m_document.get(), 45.0));
+        QVERIFY(m_document->waitForRerun());
+        QCOMPARE(m_document->run()->basemap, basemap);
+        QCOMPARE(m_document->runStages()[Stage::Basemap], withMap);
+
+        // Two quick edits (other opacities): the last one's basemap is the one published.
+        m_document->undoStack()->push(new SetBasemapCommand(m_document.get(), BasemapSpec { tif, 0.2 }));
+        m_document->undoStack()->push(new SetBasemapCommand(m_document.get(), BasemapSpec { tif, 1.0 }));
+        QVERIFY(m_document->waitForRerun());
+        QVERIFY(m_document->run()->basemap && m_document->run()->basemap != basemap);
+        const Basemap &opaque = m_document->run()->basemap->map;
+        QCOMPARE(int(opaque.pixel(opaque.width / 2, opaque.height / 2) >> 24), 255);
+
+        // Removed: at once, no job.
+        m_document->undoStack()->push(new SetBasemapCommand(m_document.get(), std::nullopt));
+        QVERIFY(!m_document->isRerunPending());
+        QVERIFY(!m_document->run()->basemap);
+
+        // One that cannot be read is one with an error that names the file, not a failed edit.
+        const QString missing = m_dir.filePath(QStringLiteral("missing.tif"));
+        m_document->undoStack()->push(new SetBasemapCommand(m_document.get(), BasemapSpec { missing, 0.8 }));
+        QVERIFY(m_document->waitForRerun());
+        QVERIFY(m_document->run()->basemap && m_document->run()->basemap->error);
+        QVERIFY(m_document->run()->basemap->error->toString().contains(QStringLiteral("missing.tif")));
+
+        // Gone with a job still running: nothing arrives at a destroyed document.
+        m_document->undoStack()->push(new SetBasemapCommand(m_document.get(), BasemapSpec { tif, 0.7 }));
+        QVERIFY(m_document->isRerunPending());
+        m_document.reset();
     }
 
     // A load that fails (here: prepareData() pairs nothing) leaves the document as it was, and the

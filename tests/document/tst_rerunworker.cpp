@@ -32,7 +32,7 @@ class TestRerunWorker : public QObject
 
     RerunWorker::Job job(quint64 generation, double maxErrorM) const
     {
-        RerunWorker::Job j { m_demo->experiment, m_demo->data, m_demo->project, generation };
+        RerunWorker::Job j { m_demo->experiment, m_demo->data, nullptr, m_demo->project, generation };
         j.project.maxErrorM = maxErrorM;
         return j;
     }

@@ -450,6 +450,7 @@ void TestPlots::basemapUnderTheTrajectory()
 
     AnalysisRun run = *m_run;
     run.project.basemap = BasemapSpec { path, 0.5 };
+    run.basemap = loadRunBasemap(run.project, *run.data);
     QCustomPlot plot;
     plot.resize(700, 500);
     buildTrajectoryPlot(&plot, run, PlotStyle::screen());
@@ -469,9 +470,19 @@ void TestPlots::basemapUnderTheTrajectory()
     QVERIFY(std::abs(qAlpha(image.pixel(image.width() / 2, image.height() / 2)) - 128) <= 1);
     // The trajectory's series are all still there, above it.
     QVERIFY(findPlottable<QCPCurve>(plot, QStringLiteral("truth")));
+    // A rebuild of the same plot (a segment edit) draws the pixmap it already made.
+    const qint64 pixels = map->pixmap().cacheKey();
+    buildTrajectoryPlot(&plot, run, PlotStyle::screen());
+    map = nullptr;
+    for (int i = 0; i < plot.itemCount(); ++i)
+        if (plot.item(i)->objectName() == QLatin1String("basemap"))
+            map = qobject_cast<QCPItemPixmap *>(plot.item(i));
+    QVERIFY(map);
+    QCOMPARE(map->pixmap().cacheKey(), pixels);
 
     // A broken basemap is a message in the plot, not a failed figure.
     run.project.basemap = BasemapSpec { dir.filePath(QStringLiteral("missing.tif")), 0.8 };
+    run.basemap = loadRunBasemap(run.project, *run.data);
     buildTrajectoryPlot(&plot, run, PlotStyle::screen());
     QCPItemText *error = nullptr;
     for (int i = 0; i < plot.itemCount(); ++i)
@@ -480,6 +491,11 @@ void TestPlots::basemapUnderTheTrajectory()
     QVERIFY(error);
     QVERIFY(error->text().contains(QStringLiteral("missing.tif")));
     QVERIFY(findPlottable<QCPCurve>(plot, QStringLiteral("truth")));
+    // The builder reads no file: a run without a loaded basemap draws none, whatever its project says.
+    run.basemap.reset();
+    buildTrajectoryPlot(&plot, run, PlotStyle::screen());
+    for (int i = 0; i < plot.itemCount(); ++i)
+        QVERIFY(!plot.item(i)->objectName().startsWith(QLatin1String("basemap")));
 }
 
 void TestPlots::segmentGridHasOnePanelPerSegment()

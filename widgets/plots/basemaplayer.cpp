@@ -1,76 +1,52 @@
 #include "plots/basemaplayer.h"
 
-#include "geo/basemap.h"
-
 #include "plots/qcpinclude.h"
 
-#include <QDateTime>
-#include <QFileInfo>
 #include <QImage>
 #include <QPixmap>
-
-#include <optional>
+#include <QVariant>
 
 namespace skytrace {
 
 namespace {
 
-struct CachedBasemap
+// The pixmap of the basemap last drawn on this plot, kept by the plot itself: a rebuild after a
+// segment edit does not convert the run's pixels again (2048² pixels are 16 MB, ~20 ms to convert).
+// The key names the file version, frame and opacity, so equal keys are equal pixels.
+QPixmap pixmapFor(QCustomPlot *plot, const RunBasemap &basemap)
 {
-    QString key;
-    QPixmap pixmap;
-    Basemap geometry; // extent only (argb cleared)
-    QString error;
-};
-
-// One entry: a project has one basemap, and the GUI thread is the only caller (QPixmap).
-CachedBasemap &cached(const BasemapSpec &spec, const LocalFrame &frame)
-{
-    static CachedBasemap cache;
-    const QFileInfo info(spec.path);
-    const QString key = spec.path + QLatin1Char('|')
-        + QString::number(info.lastModified().toMSecsSinceEpoch()) + QLatin1Char('|') + frame.definition()
-        + QLatin1Char('|') + QString::number(spec.opacity, 'g', 6);
-    if (cache.key == key)
-        return cache;
-    cache = CachedBasemap {};
-    cache.key = key;
-    Expected<Basemap> map = loadBasemap(spec.path, frame);
-    if (!map) {
-        cache.error = map.error().toString();
-        return cache;
+    constexpr const char *kKey = "skytraceBasemapKey";
+    constexpr const char *kPixmap = "skytraceBasemapPixmap";
+    if (plot->property(kKey).toString() == basemap.key) {
+        const QPixmap kept = plot->property(kPixmap).value<QPixmap>();
+        if (!kept.isNull())
+            return kept;
     }
-    QImage image(map->width, map->height, QImage::Format_ARGB32);
-    for (int r = 0; r < map->height; ++r) {
-        auto *line = reinterpret_cast<QRgb *>(image.scanLine(r));
-        for (int c = 0; c < map->width; ++c) {
-            const QRgb px = map->pixel(c, r);
-            line[c] = qRgba(qRed(px), qGreen(px), qBlue(px), int(qAlpha(px) * spec.opacity + 0.5));
-        }
-    }
-    cache.pixmap = QPixmap::fromImage(image);
-    map->argb.clear();
-    cache.geometry = std::move(*map);
-    return cache;
+    const Basemap &map = basemap.map;
+    // The run's pixels as they are (0xAARRGGBB words are QImage's ARGB32), converted once.
+    const QImage image(reinterpret_cast<const uchar *>(map.argb.data()), map.width, map.height,
+        qsizetype(map.width) * 4, QImage::Format_ARGB32);
+    const QPixmap pixmap = QPixmap::fromImage(image);
+    plot->setProperty(kKey, basemap.key);
+    plot->setProperty(kPixmap, pixmap);
+    return pixmap;
 }
 
 } // namespace
 
 QString basemapError(const AnalysisRun &run)
 {
-    if (!run.project.basemap || !run.data->frame)
-        return {};
-    return cached(*run.project.basemap, *run.data->frame).error;
+    return run.basemap && run.basemap->error ? run.basemap->error->toString() : QString();
 }
 
 bool addBasemap(QCustomPlot *plot, QCPAxisRect *rect, const AnalysisRun &run)
 {
-    if (!run.project.basemap || !run.data->frame)
+    if (!run.basemap)
         return false;
-    const CachedBasemap &map = cached(*run.project.basemap, *run.data->frame);
+    const RunBasemap &basemap = *run.basemap;
     if (!plot->layer(QStringLiteral("basemap")))
         plot->addLayer(QStringLiteral("basemap"), plot->layer(QStringLiteral("grid")), QCustomPlot::limBelow);
-    if (!map.error.isEmpty()) {
+    if (basemap.error) {
         auto *text = new QCPItemText(plot);
         text->setObjectName(QStringLiteral("basemap:error"));
         text->setClipAxisRect(rect);
@@ -78,7 +54,7 @@ bool addBasemap(QCustomPlot *plot, QCPAxisRect *rect, const AnalysisRun &run)
         text->position->setType(QCPItemPosition::ptAxisRectRatio);
         text->position->setCoords(0.01, 0.99);
         text->setPositionAlignment(Qt::AlignLeft | Qt::AlignBottom);
-        text->setText(QStringLiteral("basemap: ") + map.error);
+        text->setText(QStringLiteral("basemap: ") + basemap.error->toString());
         text->setColor(QColor(0xb0, 0x00, 0x00));
         return false;
     }
@@ -92,9 +68,9 @@ bool addBasemap(QCustomPlot *plot, QCPAxisRect *rect, const AnalysisRun &run)
         p->setAxisRect(rect);
         p->setType(QCPItemPosition::ptPlotCoords);
     }
-    item->topLeft->setCoords(map.geometry.xMin, map.geometry.yMax);
-    item->bottomRight->setCoords(map.geometry.xMax, map.geometry.yMin);
-    item->setPixmap(map.pixmap);
+    item->topLeft->setCoords(basemap.map.xMin, basemap.map.yMax);
+    item->bottomRight->setCoords(basemap.map.xMax, basemap.map.yMin);
+    item->setPixmap(pixmapFor(plot, basemap));
     item->setScaled(true, Qt::IgnoreAspectRatio, Qt::SmoothTransformation);
     return true;
 }

@@ -1,10 +1,9 @@
 #pragma once
 
-// The project's basemap (core/geo/basemap.h) under the trajectory: loaded once per (file, its
-// modification time, frame) and kept as a pixmap with the project's opacity applied, then placed as a
-// QCPItemPixmap (objectName "basemap") on a layer "basemap" between the axis background and the
-// grid. A basemap that cannot be loaded puts a one-line message (item "basemap:error") in the corner
-// instead of failing the plot.
+// The run's basemap (AnalysisRun::basemap, loaded off the GUI thread with the project's opacity
+// applied) under the trajectory: a QCPItemPixmap (objectName "basemap") on a layer "basemap" between the axis
+// background and the grid. A basemap that cannot be loaded puts a one-line message (item "basemap:error") in
+// the corner instead of failing the plot.
 
 #include "analysis/analysisrun.h"
 
@@ -13,7 +12,7 @@ class QCPAxisRect;
 
 namespace skytrace {
 
-// Adds the basemap of run.project (if any) to rect; returns true if one was drawn.
+// Adds the basemap of the run (if any) to rect; returns true if one was drawn. Reads no file.
 bool addBasemap(QCustomPlot *plot, QCPAxisRect *rect, const AnalysisRun &run);
 
 // Why the project's basemap cannot be drawn ("file: problem"), empty if it can or there is none.
