@@ -10,7 +10,7 @@ enum CommandId
 {
     EditSegmentCommandId = 1,
     MoveBoundaryCommandId,
-    SetThresholdCommandId,
+    SetMaxErrorCommandId,
     SetAlignmentCommandId,
     SetFilterConfigCommandId,
     ReplaceSegmentsCommandId, // does not merge: the id identifies the command type (tests, macros)

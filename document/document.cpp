@@ -208,7 +208,7 @@ void Document::removeSegment(int index)
 void Document::setMaxError(double maxErrorM)
 {
     m_project.maxErrorM = maxErrorM;
-    edited(Stage::Threshold);
+    edited(Stage::MaxError);
 }
 
 void Document::setAlignment(const AlignmentSettings &alignment)

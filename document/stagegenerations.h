@@ -20,7 +20,7 @@ enum class Stage
     Data, // the inputs as read and prepared: truth, estimates, sensors, frame, pairing (alignment)
     Segments, // the segmentation: bounds, models, names
     SegmentNoise, // a segment's q or r
-    Threshold, // the glitch threshold (cleaning.max_error_m)
+    MaxError, // the max error (cleaning.max_error_m): RF errors above it are glitches
     Filter, // the filter's options (gating, smoother, IMM, initialisation, …)
     Basemap,
 };

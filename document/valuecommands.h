@@ -61,13 +61,14 @@ private:
     int m_mergeKey;
 };
 
-// The cleaning threshold max_error_m (DESIGN §4); spinning the box is one undo step.
-class SetThresholdCommand : public ChangeValueCommand<double, &Document::setMaxError>
+// The max error (cleaning.max_error_m; RF errors above it are glitches) (DESIGN §4); spinning the box is one
+// undo step.
+class SetMaxErrorCommand : public ChangeValueCommand<double, &Document::setMaxError>
 {
 public:
-    SetThresholdCommand(Document *document, double maxErrorM, QUndoCommand *parent = nullptr)
-        : ChangeValueCommand(document, SetThresholdCommandId, document->project().maxErrorM, maxErrorM,
-            QCoreApplication::translate("SetThresholdCommand", "Change glitch threshold"), 0, parent)
+    SetMaxErrorCommand(Document *document, double maxErrorM, QUndoCommand *parent = nullptr)
+        : ChangeValueCommand(document, SetMaxErrorCommandId, document->project().maxErrorM, maxErrorM,
+            QCoreApplication::translate("SetMaxErrorCommand", "Change max error"), 0, parent)
     { }
 };
 

@@ -79,4 +79,9 @@ if(Python3_FOUND)
         ${PROJECT_SOURCE_DIR})
     add_test(NAME docs_references_selftest COMMAND Python3::Interpreter
         ${PROJECT_SOURCE_DIR}/tools/check_doc_references.py --self-test)
+    # One namespace scheme (docs/ARCHITECTURE.md, "Names").
+    add_test(NAME namespaces COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/check_namespaces.py
+        ${PROJECT_SOURCE_DIR})
+    add_test(NAME namespaces_selftest COMMAND Python3::Interpreter
+        ${PROJECT_SOURCE_DIR}/tools/check_namespaces.py --self-test)
 endif()

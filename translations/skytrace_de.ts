@@ -421,10 +421,10 @@ Gültiger Bereich: %2 bis %3%4</translation>
     </message>
 </context>
 <context>
-    <name>SetThresholdCommand</name>
+    <name>SetMaxErrorCommand</name>
     <message>
-        <source>Change glitch threshold</source>
-        <translation>Ausreißerschwelle ändern</translation>
+        <source>Change max error</source>
+        <translation>Max. Fehler ändern</translation>
     </message>
 </context>
 <context>
@@ -659,12 +659,12 @@ Import estimates, or use Tools ▸ Simulate RF Estimates…, to see the error CD
 Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen simulieren…, um die Fehler-CDFs zu sehen.</translation>
     </message>
     <message>
-        <source>Wheel or Ctrl+drag: zoom the error axis · drag: pan · Home or double-click: the clean region up to 1.5 × the glitch threshold (zoom out for the rest)</source>
-        <translation>Mausrad oder Strg+Ziehen: Fehlerachse zoomen · Ziehen: verschieben · Pos1 oder Doppelklick: der bereinigte Bereich bis 1,5 × Ausreißerschwelle (für den Rest herauszoomen)</translation>
-    </message>
-    <message>
         <source>&lt;b&gt;Error %1 m&lt;/b&gt;&lt;table&gt;</source>
         <translation>&lt;b&gt;Fehler %1 m&lt;/b&gt;&lt;table&gt;</translation>
+    </message>
+    <message>
+        <source>Wheel or Ctrl+drag: zoom the error axis · drag: pan · Home or double-click: the clean region up to 1.5 × the max error (zoom out for the rest)</source>
+        <translation>Mausrad oder Strg+Ziehen: Fehlerachse zoomen · Ziehen: verschieben · Pos1 oder Doppelklick: der bereinigte Bereich bis 1,5 × max. Fehler (für den Rest herauszoomen)</translation>
     </message>
 </context>
 <context>
@@ -881,8 +881,8 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
         <translation>verworfen</translation>
     </message>
     <message numerus="yes">
-        <source>%n point(s) over the threshold or gated</source>
-        <translation><numerusform>%n Punkt über der Schwelle oder verworfen</numerusform><numerusform>%n Punkte über der Schwelle oder verworfen</numerusform></translation>
+        <source>%n point(s) over the max error or gated</source>
+        <translation><numerusform>%n Punkt über dem max. Fehler oder verworfen</numerusform><numerusform>%n Punkte über dem max. Fehler oder verworfen</numerusform></translation>
     </message>
 </context>
 <context>
@@ -1258,10 +1258,6 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
         <translation>Wird vor der Zuordnung zur Referenz zu jeder Schätzzeit addiert</translation>
     </message>
     <message>
-        <source>Glitch threshold</source>
-        <translation>Ausreißerschwelle</translation>
-    </message>
-    <message>
         <source>Time offset</source>
         <translation>Zeitversatz</translation>
     </message>
@@ -1444,6 +1440,10 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
     <message>
         <source>Disable adaptive R</source>
         <translation>Adaptives R ausschalten</translation>
+    </message>
+    <message>
+        <source>Max error</source>
+        <translation>Max. Fehler</translation>
     </message>
 </context>
 <context>

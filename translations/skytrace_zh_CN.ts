@@ -420,9 +420,9 @@ Valid range: %2 to %3%4</source>
     </message>
 </context>
 <context>
-    <name>SetThresholdCommand</name>
+    <name>SetMaxErrorCommand</name>
     <message>
-        <source>Change glitch threshold</source>
+        <source>Change max error</source>
         <translation type="unfinished" />
     </message>
 </context>
@@ -663,11 +663,11 @@ Import estimates, or use Tools ▸ Simulate RF Estimates…, to see the error CD
         <translation type="unfinished" />
     </message>
     <message>
-        <source>Wheel or Ctrl+drag: zoom the error axis · drag: pan · Home or double-click: the clean region up to 1.5 × the glitch threshold (zoom out for the rest)</source>
+        <source>&lt;b&gt;Error %1 m&lt;/b&gt;&lt;table&gt;</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <source>&lt;b&gt;Error %1 m&lt;/b&gt;&lt;table&gt;</source>
+        <source>Wheel or Ctrl+drag: zoom the error axis · drag: pan · Home or double-click: the clean region up to 1.5 × the max error (zoom out for the rest)</source>
         <translation type="unfinished" />
     </message>
 </context>
@@ -895,7 +895,7 @@ Import estimates, or use Tools ▸ Simulate RF Estimates…, to see the error CD
         <translation type="unfinished" />
     </message>
     <message numerus="yes">
-        <source>%n point(s) over the threshold or gated</source>
+        <source>%n point(s) over the max error or gated</source>
         <translation type="unfinished">
             <numerusform />
         </translation>
@@ -1274,10 +1274,6 @@ Import estimates, or use Tools ▸ Simulate RF Estimates…, to see the error CD
         <translation type="unfinished" />
     </message>
     <message>
-        <source>Glitch threshold</source>
-        <translation>异常阈值</translation>
-    </message>
-    <message>
         <source>Time offset</source>
         <translation>时间偏移</translation>
     </message>
@@ -1462,6 +1458,10 @@ Import estimates, or use Tools ▸ Simulate RF Estimates…, to see the error CD
     <message>
         <source>Disable adaptive R</source>
         <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Max error</source>
+        <translation>最大误差</translation>
     </message>
 </context>
 <context>

@@ -55,7 +55,7 @@ struct TrackFeature
         if (layer != Layer::Rf)
             return std::string(description);
         return "RF estimate, error " + fixedDecimals(rfError, 2) + " m"
-            + (kind == "rf_glitch" ? " (over the cleaning threshold)" : "");
+            + (kind == "rf_glitch" ? " (over the max error)" : "");
     }
 };
 

@@ -147,7 +147,7 @@ struct Project
 
     FrameSettings frame;
     AlignmentSettings alignment;
-    double maxErrorM = 60.0; // cleaning threshold
+    double maxErrorM = 60.0; // cleaning.max_error_m: RF errors above it are glitches
     std::optional<BasemapSpec> basemap;
     FilterConfig filter;
     std::vector<Segment> segments;

@@ -179,7 +179,7 @@ private slots:
         QVERIFY2(opened, opened ? "" : qPrintable(opened.error().toString()));
         m_document->setSyncBudgetMs(1e9); // every rerun on this thread
         // An edit, so that "modified" and the undo stack have something to keep.
-        m_document->undoStack()->push(new SetThresholdCommand(m_document.get(), 50.0));
+        m_document->undoStack()->push(new SetMaxErrorCommand(m_document.get(), 50.0));
         QVERIFY(m_document->isModified());
     }
 
@@ -240,7 +240,7 @@ private slots:
         // The same open, synchronously, from the same state (the demo with one edit).
         Document reference;
         QVERIFY(reference.open(demoProject()));
-        reference.undoStack()->push(new SetThresholdCommand(&reference, 50.0));
+        reference.undoStack()->push(new SetMaxErrorCommand(&reference, 50.0));
         SignalLog syncLog;
         syncLog.attach(&reference);
         const Status opened = reference.open(m_other);

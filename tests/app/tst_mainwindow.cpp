@@ -410,7 +410,7 @@ private slots:
     void thresholdEditsMergeAndUndo()
     {
         const int cleanedBefore = m_document->run()->result.cleanedAway;
-        QDoubleSpinBox *threshold = m_window->panel<ParametersPanel>()->thresholdSpinBox();
+        QDoubleSpinBox *threshold = m_window->panel<ParametersPanel>()->maxErrorSpinBox();
         threshold->setValue(100.0);
         threshold->setValue(150.0);
         QCOMPARE(m_document->undoStack()->count(), 1);

@@ -61,11 +61,11 @@ private slots:
         QVERIFY(docks.contains(QStringLiteral("Ausreißer")));
         // Plural forms: German has two.
         QCOMPARE(QCoreApplication::translate(
-                     "skytrace::GlitchesPanel", "%n point(s) over the threshold or gated", nullptr, 1),
-            QStringLiteral("1 Punkt über der Schwelle oder verworfen"));
+                     "skytrace::GlitchesPanel", "%n point(s) over the max error or gated", nullptr, 1),
+            QStringLiteral("1 Punkt über dem max. Fehler oder verworfen"));
         QCOMPARE(QCoreApplication::translate(
-                     "skytrace::GlitchesPanel", "%n point(s) over the threshold or gated", nullptr, 23),
-            QStringLiteral("23 Punkte über der Schwelle oder verworfen"));
+                     "skytrace::GlitchesPanel", "%n point(s) over the max error or gated", nullptr, 23),
+            QStringLiteral("23 Punkte über dem max. Fehler oder verworfen"));
     }
 
     // Issue #11 item 14: the values of the pairing and noise settings, the models' "excluded" and the

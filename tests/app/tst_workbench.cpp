@@ -248,7 +248,7 @@ private slots:
         ExportDialog exportDialog(m_document->run(), m_window.get());
         QVERIFY2(exportDialog.outputFolder().startsWith(documents), qPrintable(exportDialog.outputFolder()));
 
-        m_window->panel<ParametersPanel>()->thresholdSpinBox()->setValue(80.0);
+        m_window->panel<ParametersPanel>()->maxErrorSpinBox()->setValue(80.0);
         QVERIFY(m_window->isWindowModified());
         QTemporaryDir dir;
         QString suggested;
@@ -274,7 +274,7 @@ private slots:
     void ctrlZInASpinBoxUndoesTheDocument()
     {
         openDemo();
-        QDoubleSpinBox *threshold = m_window->panel<ParametersPanel>()->thresholdSpinBox();
+        QDoubleSpinBox *threshold = m_window->panel<ParametersPanel>()->maxErrorSpinBox();
         threshold->setValue(100.0);
         QCOMPARE(m_document->undoStack()->count(), 1);
         threshold->setFocus();
@@ -293,7 +293,7 @@ private slots:
         QAction *exportFiles = m_window->actions()->exportFiles;
         exportFiles->disconnect(m_window.get()); // the dialog itself is not what this checks
         QSignalSpy exported(exportFiles, &QAction::triggered);
-        QDoubleSpinBox *threshold = m_window->panel<ParametersPanel>()->thresholdSpinBox();
+        QDoubleSpinBox *threshold = m_window->panel<ParametersPanel>()->maxErrorSpinBox();
         threshold->setFocus();
         threshold->selectAll();
         QTest::keyClicks(QApplication::focusWidget(), QStringLiteral("77"));
@@ -307,7 +307,7 @@ private slots:
     void ctrlZOverTypingRevertsTheTypingFirst()
     {
         openDemo();
-        QDoubleSpinBox *threshold = m_window->panel<ParametersPanel>()->thresholdSpinBox();
+        QDoubleSpinBox *threshold = m_window->panel<ParametersPanel>()->maxErrorSpinBox();
         const QString shown = threshold->text();
         threshold->setFocus();
         threshold->selectAll();
@@ -322,7 +322,7 @@ private slots:
     void escapeLeavesAFieldWithoutEditing()
     {
         openDemo();
-        QDoubleSpinBox *threshold = m_window->panel<ParametersPanel>()->thresholdSpinBox();
+        QDoubleSpinBox *threshold = m_window->panel<ParametersPanel>()->maxErrorSpinBox();
         const QString shown = threshold->text();
         threshold->setFocus();
         threshold->selectAll();
@@ -349,7 +349,7 @@ private slots:
         QCOMPARE(m_document->undoStack()->count(), 1);
         QVERIFY(offset->hasFocus());
 
-        QDoubleSpinBox *threshold = m_window->panel<ParametersPanel>()->thresholdSpinBox();
+        QDoubleSpinBox *threshold = m_window->panel<ParametersPanel>()->maxErrorSpinBox();
         threshold->setFocus();
         threshold->selectAll();
         QTest::keyClicks(QApplication::focusWidget(), QStringLiteral("90"));
@@ -401,7 +401,7 @@ private slots:
         QVERIFY(!m_window->panel<SegmentsPanel>()->isEnabled());
         QDoubleSpinBox *offset = panel->findChild<QDoubleSpinBox *>(QStringLiteral("offset"));
         QVERIFY(offset->text().isEmpty());
-        QVERIFY(panel->thresholdSpinBox()->text().isEmpty());
+        QVERIFY(panel->maxErrorSpinBox()->text().isEmpty());
         sendWheel(offset, offset->rect().center());
         QTest::keyClick(offset, Qt::Key_Up);
         QCOMPARE(m_document->undoStack()->count(), 0);
@@ -432,7 +432,7 @@ private slots:
         QVERIFY(zoomed.size() < x.size() * 0.95);
         QCOMPARE(plot->yAxis->range(), y);
         // An edit reruns the analysis and redraws the curves, inside the same window.
-        m_window->panel<ParametersPanel>()->thresholdSpinBox()->setValue(100.0);
+        m_window->panel<ParametersPanel>()->maxErrorSpinBox()->setValue(100.0);
         QCOMPARE(m_document->run()->project.maxErrorM, 100.0);
         QCOMPARE(plot->xAxis->range(), zoomed);
         QCOMPARE(plot->yAxis->range(), y);
@@ -440,7 +440,7 @@ private slots:
         QCustomPlot *timeline = m_window->timelineView()->plot();
         sendWheel(timeline, timeline->axisRect()->center(), 2);
         const QCPRange timeZoom = timeline->xAxis->range();
-        m_window->panel<ParametersPanel>()->thresholdSpinBox()->setValue(120.0);
+        m_window->panel<ParametersPanel>()->maxErrorSpinBox()->setValue(120.0);
         QCOMPARE(timeline->xAxis->range(), timeZoom);
     }
 
@@ -813,7 +813,7 @@ private slots:
         openDemo();
         m_document->selection()->setSegment(segmentIndex(*m_document, QStringLiteral("S2")));
         QCoreApplication::processEvents();
-        for (const char *name : { "qx", "qy", "qThird", "rx", "ry", "threshold", "offset" }) {
+        for (const char *name : { "qx", "qy", "qThird", "rx", "ry", "maxError", "offset" }) {
             auto *spin = m_window->panel<ParametersPanel>()->findChild<QDoubleSpinBox *>(QLatin1String(name));
             QVERIFY2(spin, name);
             const QString expected = QStringLiteral("Valid range: %1 to %2%3")
@@ -891,7 +891,7 @@ private slots:
         QCustomPlot *cdf = m_window->cdfView()->plot();
         QCPItemStraightLine *threshold = nullptr;
         for (int i = 0; i < cdf->itemCount(); ++i)
-            if (cdf->item(i)->objectName() == QLatin1String("threshold"))
+            if (cdf->item(i)->objectName() == QLatin1String("maxError"))
                 threshold = qobject_cast<QCPItemStraightLine *>(cdf->item(i));
         QVERIFY(threshold);
         const double maxError = m_document->project().maxErrorM;

@@ -314,13 +314,13 @@ private slots:
         QCOMPARE(visibleNotices(panel).size(), 0);
 
         // A key the threshold's validator refuses (above 10000 m) is told too, naming the field.
-        QDoubleSpinBox *threshold = panel->thresholdSpinBox();
+        QDoubleSpinBox *threshold = panel->maxErrorSpinBox();
         threshold->setFocus();
         threshold->selectAll();
         QTest::keyClicks(QApplication::focusWidget(), QStringLiteral("99999"));
         const QList<QLabel *> thresholdNotices = visibleNotices(panel);
         QCOMPARE(thresholdNotices.size(), 1);
-        QVERIFY2(thresholdNotices.front()->text().contains(QStringLiteral("Glitch threshold")),
+        QVERIFY2(thresholdNotices.front()->text().contains(QStringLiteral("Max error")),
             qPrintable(thresholdNotices.front()->text()));
         QVERIFY(thresholdNotices.front()->text().contains(number(threshold->maximum())));
     }
@@ -476,7 +476,7 @@ private slots:
         QCOMPARE(plot->yAxis->range().upper, y0.upper);
 
         // It stays through a rerun that rebuilds the plot.
-        m_window->panel<ParametersPanel>()->thresholdSpinBox()->setValue(70.0);
+        m_window->panel<ParametersPanel>()->maxErrorSpinBox()->setValue(70.0);
         QCoreApplication::processEvents();
         QVERIFY(measureLabel(plot));
 

@@ -45,7 +45,7 @@ int crashingInstance()
     Document document;
     if (!document.open(demoProject()))
         return 2;
-    document.undoStack()->push(new SetThresholdCommand(&document, 44.0));
+    document.undoStack()->push(new SetMaxErrorCommand(&document, 44.0));
     Autosaver autosaver(&document);
     autosaver.saveNow();
     std::printf("%s\n", qPrintable(autosaver.copyPath()));
@@ -76,8 +76,8 @@ private slots:
         auto autosaverA = std::make_unique<Autosaver>(&a);
         auto autosaverB = std::make_unique<Autosaver>(&b);
         QVERIFY(autosaverA->copyPath() != autosaverB->copyPath());
-        a.undoStack()->push(new SetThresholdCommand(&a, 12.5)); // an edit: unsaved work
-        b.undoStack()->push(new SetThresholdCommand(&b, 33.0));
+        a.undoStack()->push(new SetMaxErrorCommand(&a, 12.5)); // an edit: unsaved work
+        b.undoStack()->push(new SetMaxErrorCommand(&b, 33.0));
         autosaverA->saveNow();
         autosaverB->saveNow();
         const auto copyA = Autosaver::readCopy(autosaverA->copyPath());
@@ -117,7 +117,7 @@ private slots:
         Document document;
         QVERIFY(document.open(demoProject()));
         Autosaver autosaver(&document);
-        document.undoStack()->push(new SetThresholdCommand(&document, 12.5));
+        document.undoStack()->push(new SetMaxErrorCommand(&document, 12.5));
         QSignalSpy failed(&autosaver, &Autosaver::failed);
         QSignalSpy recovered(&autosaver, &Autosaver::recovered);
         QVERIFY(QDir().mkpath(autosaver.copyPath()));
@@ -145,7 +145,7 @@ private slots:
         Document running;
         QVERIFY(running.open(demoProject()));
         Autosaver runningAutosaver(&running);
-        running.undoStack()->push(new SetThresholdCommand(&running, 21.0));
+        running.undoStack()->push(new SetMaxErrorCommand(&running, 21.0));
         runningAutosaver.saveNow();
 
         QProcess child;

@@ -56,7 +56,7 @@ private slots:
         const double start = m_document->project().maxErrorM;
         QVERIFY(start != 20.0);
         QSignalSpy updated(m_document.get(), &Document::analysisUpdated);
-        m_document->undoStack()->push(new SetThresholdCommand(m_document.get(), 20.0));
+        m_document->undoStack()->push(new SetMaxErrorCommand(m_document.get(), 20.0));
         QCOMPARE(m_document->undoStack()->count(), 1);
         QVERIFY(m_document->isModified());
         QCOMPARE(updated.count(), 1);
@@ -84,7 +84,7 @@ private slots:
         m_document->setSyncBudgetMs(-1.0); // every rerun goes to the worker
         const auto before = m_document->run();
         QSignalSpy updated(m_document.get(), &Document::analysisUpdated);
-        m_document->undoStack()->push(new SetThresholdCommand(m_document.get(), 20.0));
+        m_document->undoStack()->push(new SetMaxErrorCommand(m_document.get(), 20.0));
         QCOMPARE(m_document->project().maxErrorM, 20.0);
         QVERIFY(m_document->isRerunPending());
         QCOMPARE(m_document->run(), before); // the run lags the project until the worker is done
@@ -113,7 +113,7 @@ private slots:
         QUndoStack *stack = m_document->undoStack();
         // Consecutive threshold edits merge into one undo step, but each one is an edit (a rerun).
         for (const double v : { 50.0, 45.0, 40.0 })
-            stack->push(new SetThresholdCommand(m_document.get(), v));
+            stack->push(new SetMaxErrorCommand(m_document.get(), v));
         QCOMPARE(stack->count(), 1);
         QVERIFY(m_document->waitForRerun());
         QTest::qWait(50); // anything still on its way would arrive now
@@ -148,7 +148,7 @@ private slots:
 
         // A q edit shares the one already read.
         const quint64 withMap = m_document->runStages()[Stage::Basemap];
-        m_document->undoStack()->push(new SetThresholdCommand(m_document.get(), 45.0));
+        m_document->undoStack()->push(new SetMaxErrorCommand(m_document.get(), 45.0));
         QVERIFY(m_document->waitForRerun());
         QCOMPARE(m_document->run()->basemap, basemap);
         QCOMPARE(m_document->runStages()[Stage::Basemap], withMap);

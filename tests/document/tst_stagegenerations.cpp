@@ -90,9 +90,9 @@ private slots:
         QTest::newRow("remove") << MakeCommand([](Document *d) {
             return new RemoveSegmentCommand(d, int(d->project().segments.size()) - 1);
         }) << Stage::Segments;
-        QTest::newRow("threshold") << MakeCommand([](Document *d) {
-            return new SetThresholdCommand(d, d->project().maxErrorM * 0.8);
-        }) << Stage::Threshold;
+        QTest::newRow("max error") << MakeCommand([](Document *d) {
+            return new SetMaxErrorCommand(d, d->project().maxErrorM * 0.8);
+        }) << Stage::MaxError;
         QTest::newRow("alignment") << MakeCommand([](Document *d) {
             AlignmentSettings a = d->project().alignment;
             a.offsetS += 0.2;

@@ -52,7 +52,7 @@ private slots:
         QUndoStack *stack = m_document->undoStack();
         const double start = m_document->project().maxErrorM;
         for (const double v : { 50.0, 45.0, 40.0 })
-            stack->push(new SetThresholdCommand(m_document.get(), v));
+            stack->push(new SetMaxErrorCommand(m_document.get(), v));
         QCOMPARE(stack->count(), 1);
         QCOMPARE(m_document->project().maxErrorM, 40.0);
         QCOMPARE(m_document->run()->result.maxErrorM, 40.0); // the document reran
@@ -67,8 +67,8 @@ private slots:
     {
         QUndoStack *stack = m_document->undoStack();
         const double start = m_document->project().maxErrorM;
-        stack->push(new SetThresholdCommand(m_document.get(), start + 5));
-        stack->push(new SetThresholdCommand(m_document.get(), start));
+        stack->push(new SetMaxErrorCommand(m_document.get(), start + 5));
+        stack->push(new SetMaxErrorCommand(m_document.get(), start));
         QCOMPARE(stack->count(), 0);
         QCOMPARE(m_document->project().maxErrorM, start);
     }
@@ -101,12 +101,12 @@ private slots:
         QUndoStack *stack = m_document->undoStack();
         FilterConfig filter = m_document->project().filter;
         filter.smoother = true;
-        stack->push(new SetThresholdCommand(m_document.get(), 50.0));
+        stack->push(new SetMaxErrorCommand(m_document.get(), 50.0));
         stack->push(new SetFilterConfigCommand(m_document.get(), filter, QStringLiteral("smoother"), 0));
-        stack->push(new SetThresholdCommand(m_document.get(), 45.0));
+        stack->push(new SetMaxErrorCommand(m_document.get(), 45.0));
         QCOMPARE(stack->count(), 3);
         QCOMPARE(stack->command(1)->id(), int(SetFilterConfigCommandId));
-        QCOMPARE(stack->command(0)->id(), int(SetThresholdCommandId));
+        QCOMPARE(stack->command(0)->id(), int(SetMaxErrorCommandId));
         stack->undo();
         stack->undo();
         QVERIFY(!m_document->project().filter.smoother);

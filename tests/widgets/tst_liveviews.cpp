@@ -1,7 +1,7 @@
 // The live path (issue #13): after a filter edit the views update what changed in place instead of
 // rebuilding. On the demo in a real Document: the CDF view keeps its RF curves (the same graphs, the
 // same data) and refills its estimator curves with the new run's CDFs; an edit that changes the RF
-// side (the glitch threshold) rebuilds it; the trajectory keeps its truth and refills the EKF curve,
+// side (the max error) rebuilds it; the trajectory keeps its truth and refills the EKF curve,
 // and rebuilds when a boundary moves; the timeline's "lost track" hatching follows the verdict. The
 // truth-noise memo of the prepared data gives what the truth gives without it.
 
@@ -235,7 +235,7 @@ private slots:
         QCustomPlot *plot = view.plot();
         const auto rfBefore = pointsOf(graphNamed(plot, QStringLiteral("rfClean")));
 
-        document.undoStack()->push(new SetThresholdCommand(&document, document.project().maxErrorM * 0.5));
+        document.undoStack()->push(new SetMaxErrorCommand(&document, document.project().maxErrorM * 0.5));
         QVERIFY(document.waitForRerun());
         QCoreApplication::processEvents();
         QCPGraph *rf = graphNamed(plot, QStringLiteral("rfClean"));

@@ -568,7 +568,7 @@ void TestPlots::switchingBuildersOnOnePlot()
     QCOMPARE(plot.plottableCount(), 6);
     QCOMPARE(plot.itemCount(), 2); // the threshold line and its label, nothing of the speed plot
     for (int i = 0; i < plot.itemCount(); ++i)
-        QVERIFY(plot.item(i)->objectName().startsWith(QLatin1String("threshold")));
+        QVERIFY(plot.item(i)->objectName().startsWith(QLatin1String("maxError")));
     layOut(plot);
 }
 

@@ -72,7 +72,7 @@ void GlitchesPanel::rebuild()
         m_table->setItem(row, 4, new QTableWidgetItem(why.join(QStringLiteral(", "))));
         ++row;
     }
-    m_summary->setText(tr("%n point(s) over the threshold or gated", nullptr, row));
+    m_summary->setText(tr("%n point(s) over the max error or gated", nullptr, row));
 }
 
 } // namespace skytrace

@@ -1,6 +1,6 @@
 #pragma once
 
-// GlitchesPanel: the points whose RF error is over the glitch threshold or that the NIS gate
+// GlitchesPanel: the points whose RF error is over the max error or that the NIS gate
 // rejected, with time, k, error and why they are listed. Selecting one selects it in every view and
 // centres the views on it. Rebuilt after every rerun (a few hundred rows at most).
 

@@ -85,7 +85,7 @@ ParametersPanel::ParametersPanel(Document *document, QWidget *parent)
     , m_tuneObjective(new QComboBox(this))
     , m_tuneSegment(new QPushButton(tr("Tune this segment"), this))
     , m_tuneAll(new QPushButton(tr("Tune all"), this))
-    , m_threshold(new QDoubleSpinBox(this))
+    , m_maxError(new QDoubleSpinBox(this))
     , m_offset(new QDoubleSpinBox(this))
     , m_estimateOffset(new QPushButton(tr("Estimate"), this))
     , m_alignmentMode(new QComboBox(this))
@@ -106,7 +106,7 @@ ParametersPanel::ParametersPanel(Document *document, QWidget *parent)
     // The wheel edits only a field the user has clicked or tabbed into (the main window's
     // FieldKeyFilter ignores it over the others); scrolling the panel must not change parameters.
     for (QWidget *w : std::initializer_list<QWidget *> { m_spins[0], m_spins[1], m_spins[2], m_spins[3],
-             m_spins[4], m_threshold, m_offset, m_alignmentMode, m_noise })
+             m_spins[4], m_maxError, m_offset, m_alignmentMode, m_noise })
         w->setFocusPolicy(Qt::StrongFocus);
     m_spins[Rx]->setSuffix(QStringLiteral(" m²"));
     m_spins[Ry]->setSuffix(QStringLiteral(" m²"));
@@ -153,12 +153,12 @@ ParametersPanel::ParametersPanel(Document *document, QWidget *parent)
 
     auto *analysisBox = new QGroupBox(tr("Analysis"), this);
     auto *analysisForm = new QFormLayout(analysisBox);
-    m_threshold->setObjectName(QStringLiteral("threshold"));
-    m_threshold->setRange(1.0, 10000.0);
-    m_threshold->setDecimals(1);
-    m_threshold->setSuffix(QStringLiteral(" m"));
-    m_threshold->setKeyboardTracking(false);
-    describeField(m_threshold, tr("RF errors above this are glitches: not in the clean set"));
+    m_maxError->setObjectName(QStringLiteral("maxError"));
+    m_maxError->setRange(1.0, 10000.0);
+    m_maxError->setDecimals(1);
+    m_maxError->setSuffix(QStringLiteral(" m"));
+    m_maxError->setKeyboardTracking(false);
+    describeField(m_maxError, tr("RF errors above this are glitches: not in the clean set"));
     m_offset->setObjectName(QStringLiteral("offset"));
     m_offset->setRange(-3600.0, 3600.0);
     m_offset->setDecimals(3);
@@ -172,8 +172,8 @@ ParametersPanel::ParametersPanel(Document *document, QWidget *parent)
         m_alignmentMode->addItem(alignmentModeTitle(mode), int(mode));
     for (NoiseConvention n : { NoiseConvention::Continuous, NoiseConvention::Discrete })
         m_noise->addItem(noiseConventionTitle(n), int(n));
-    analysisForm->addRow(tr("Glitch threshold"), m_threshold);
-    addNotice(analysisForm, m_threshold, fixedName(tr("Glitch threshold")));
+    analysisForm->addRow(tr("Max error"), m_maxError);
+    addNotice(analysisForm, m_maxError, fixedName(tr("Max error")));
     m_estimateOffset->setObjectName(QStringLiteral("estimateOffset"));
     m_estimateOffset->setToolTip(tr("Find the offset within ±5 s that minimises the (glitch-robust) pairing "
                                     "error and apply it"));
@@ -204,9 +204,9 @@ ParametersPanel::ParametersPanel(Document *document, QWidget *parent)
     connect(m_estimate, &QPushButton::clicked, this, &ParametersPanel::estimateFromTruth);
     connect(m_tuneSegment, &QPushButton::clicked, this, [this] { tune(false); });
     connect(m_tuneAll, &QPushButton::clicked, this, [this] { tune(true); });
-    connect(m_threshold, &QDoubleSpinBox::valueChanged, this, [this](double value) {
+    connect(m_maxError, &QDoubleSpinBox::valueChanged, this, [this](double value) {
         if (value != m_document->project().maxErrorM)
-            m_document->undoStack()->push(new SetThresholdCommand(m_document, value));
+            m_document->undoStack()->push(new SetMaxErrorCommand(m_document, value));
     });
     connect(m_offset, &QDoubleSpinBox::valueChanged, this, [this](double value) {
         AlignmentSettings alignment = m_document->project().alignment;
@@ -257,7 +257,7 @@ ParametersPanel::ParametersPanel(Document *document, QWidget *parent)
     // A refusal is about the segment it was typed for.
     connect(document->selection(), &LinkedSelection::segmentChanged, this, [this] {
         for (RangeNotice *notice : m_notices)
-            if (notice->spinBox() != m_threshold && notice->spinBox() != m_offset)
+            if (notice->spinBox() != m_maxError && notice->spinBox() != m_offset)
                 notice->hide();
     });
     connect(document, &Document::projectReplaced, this, [this] {
@@ -286,7 +286,7 @@ void ParametersPanel::syncFromDocument()
 {
     std::vector<QSignalBlocker> blockers;
     for (QWidget *w : std::initializer_list<QWidget *> { m_spins[0], m_spins[1], m_spins[2], m_spins[3],
-             m_spins[4], m_qFromData, m_rFromData, m_threshold, m_offset, m_alignmentMode, m_gating,
+             m_spins[4], m_qFromData, m_rFromData, m_maxError, m_offset, m_alignmentMode, m_gating,
              m_smoother, m_adaptiveR, m_imm, m_noise })
         blockers.emplace_back(w);
     const Project &project = m_document->project();
@@ -294,7 +294,7 @@ void ParametersPanel::syncFromDocument()
     setEnabled(m_document->hasProject());
     if (!m_document->hasProject()) {
         for (QAbstractSpinBox *spin : std::initializer_list<QAbstractSpinBox *> {
-                 m_spins[0], m_spins[1], m_spins[2], m_spins[3], m_spins[4], m_threshold, m_offset })
+                 m_spins[0], m_spins[1], m_spins[2], m_spins[3], m_spins[4], m_maxError, m_offset })
             showNothing(spin);
         m_alignmentMode->setCurrentIndex(-1);
         m_noise->setCurrentIndex(-1);
@@ -303,7 +303,7 @@ void ParametersPanel::syncFromDocument()
         m_segmentBox->setTitle(tr("Segment"));
         return;
     }
-    m_threshold->setValue(project.maxErrorM);
+    m_maxError->setValue(project.maxErrorM);
     // With "offset_s": "auto" the offset in use is the run's estimate.
     const auto run = m_document->run();
     m_offset->setValue(project.alignment.offsetAuto && run ? run->data->offsetS : project.alignment.offsetS);

@@ -2,7 +2,7 @@
 
 // ParametersPanel: the filter parameters of the current segment (q_x, q_y, q_ω, r_x, r_y with units,
 // log-scale spin boxes; "from data" switches; "Estimate from truth") and the project-wide analysis
-// settings (glitch threshold, time offset with "Estimate" — the clock offset from the data as one
+// settings (max error, time offset with "Estimate" — the clock offset from the data as one
 // undo step, analysis/offsetestimator.h —, alignment mode, NIS gating, RTS smoother, IMM). Every change is
 // an undo command; consecutive spins of one box merge into one step. The boxes are refreshed from the
 // document after every rerun with their signals blocked, so showing a value never creates an edit.
@@ -44,7 +44,7 @@ public:
     explicit ParametersPanel(Document *document, QWidget *parent = nullptr);
 
     QDoubleSpinBox *spinBox(Field field) const;
-    QDoubleSpinBox *thresholdSpinBox() const { return m_threshold; }
+    QDoubleSpinBox *maxErrorSpinBox() const { return m_maxError; }
     QPushButton *estimateButton() const { return m_estimate; }
     QPushButton *estimateOffsetButton() const { return m_estimateOffset; }
     QPushButton *tuneSegmentButton() const { return m_tuneSegment; }
@@ -80,7 +80,7 @@ private:
     QComboBox *m_tuneObjective;
     QPushButton *m_tuneSegment;
     QPushButton *m_tuneAll;
-    QDoubleSpinBox *m_threshold;
+    QDoubleSpinBox *m_maxError;
     QDoubleSpinBox *m_offset;
     QPushButton *m_estimateOffset;
     QComboBox *m_alignmentMode;

@@ -1,7 +1,7 @@
 #pragma once
 
 // StatusSummary: the permanent status-bar text of a document — K paired points, how many the
-// cleaning threshold removed, gated points, and how long the last rerun took.
+// max error removed, gated points, and how long the last rerun took.
 
 #include <QLabel>
 

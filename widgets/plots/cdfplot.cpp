@@ -224,10 +224,10 @@ CdfGraphs buildCdfPlot(
         if (c.cdf->x.empty())
             g->removeFromLegend();
     }
-    if (options.showThreshold && std::isfinite(r.maxErrorM) && r.maxErrorM > 0) {
-        // The cleaning threshold (project max_error_m): errors beyond it are glitches.
+    if (options.showMaxError && std::isfinite(r.maxErrorM) && r.maxErrorM > 0) {
+        // The max error (project cleaning.max_error_m): errors beyond it are glitches.
         auto *line = new QCPItemStraightLine(plot);
-        line->setObjectName(QStringLiteral("threshold"));
+        line->setObjectName(QStringLiteral("maxError"));
         line->setClipAxisRect(rect);
         line->setPen(QPen(QColor(0x55, 0x55, 0x55), std::max(0.5, 0.7 * style.lineWidth), Qt::DashDotLine));
         line->point1->setAxes(xa, ya);
@@ -236,7 +236,7 @@ CdfGraphs buildCdfPlot(
         line->point2->setCoords(r.maxErrorM, 1.0);
         line->setSelectable(false);
         auto *label = new QCPItemText(plot);
-        label->setObjectName(QStringLiteral("thresholdLabel"));
+        label->setObjectName(QStringLiteral("maxErrorLabel"));
         label->setClipAxisRect(rect);
         label->position->setAxes(xa, ya);
         label->position->setCoords(r.maxErrorM, 0.7); // above the inset legend of the view
@@ -246,7 +246,7 @@ CdfGraphs buildCdfPlot(
         label->setPadding(QMargins(4, 2, 4, 2));
         label->setFont(style.smallFont());
         label->setColor(QColor(0x55, 0x55, 0x55));
-        label->setText(QStringLiteral("glitch threshold %1 m").arg(r.maxErrorM, 0, 'g', 4));
+        label->setText(QStringLiteral("max error %1 m").arg(r.maxErrorM, 0, 'g', 4));
         label->setSelectable(false);
     }
     rect->axis(QCPAxis::atTop)->setRange(xa->range());

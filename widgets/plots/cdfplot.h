@@ -30,9 +30,9 @@ struct CdfPlotOptions
     bool showLegend = true;
     double maxErrorM = -1; // x range upper bound; < 0: automatic (covers the raw RF p99)
     bool rescale = true;
-    // The cleaning threshold as a labelled vertical line (items "threshold", "thresholdLabel").
-    bool showThreshold = true;
-    // On a rescale, the x range ends at 1.5 × the threshold (the clean region, where the curves
+    // The max error as a labelled vertical line (items "maxError", "maxErrorLabel").
+    bool showMaxError = true;
+    // On a rescale, the x range ends at 1.5 × the max error (the clean region, where the curves
     // differ) instead of the largest error; the curves still run to the largest error (zoom out).
     bool focusOnClean = false;
     // The curves decimated (M4) to the error axis's resolution (plots/plotdecimation.h): samples per
@@ -81,7 +81,7 @@ CdfGraphs cdfGraphsIn(QCustomPlot *plot, const AnalysisResult &result, const Cdf
 int decimateCdfCurves(const CdfGraphs &graphs, const AnalysisRun &run, const CdfPlotOptions &options);
 
 // Whether a plot built for `shown` with these options has the curves, labels and n that it would
-// have for `next` (the legend). With the same RF errors and threshold (the caller knows: the stages
+// have for `next` (the legend). With the same RF errors and max error (the caller knows: the stages
 // they come from, document/stagegenerations.h) only the estimator curves then differ (a filter
 // edit) and, when an estimator's largest error moves the curves' right end (cdfCurvesEnd), the flat
 // tails of all of them; refillCdfCurves updates a view in place.

@@ -36,7 +36,7 @@ struct PlotStyle
     // Okabe–Ito: glitch and EKF stay apart (CIEDE2000 ΔE ≥ 20) also under deuteranopia and protanopia
     // (tests/widgets/tst_palette.cpp).
     QColor rfColor { 0x56, 0xb4, 0xe9 }; // RF estimates (clean): sky blue
-    QColor glitchColor { 0xd5, 0x5e, 0x00 }; // RF estimates over the error threshold: vermillion
+    QColor glitchColor { 0xd5, 0x5e, 0x00 }; // RF estimates over the max error: vermillion
     QColor ekfRawColor { 0xe6, 0x9f, 0x00 }; // EKF on the raw data (off by default): orange
     QColor ekfCleanColor { 0xcc, 0x79,
         0xa7 }; // EKF on the clean data: reddish purple (not the CT band's blue)

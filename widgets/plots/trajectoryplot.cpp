@@ -72,9 +72,9 @@ bool outsideShownSegment(
         && p.segment != options.segment;
 }
 
-double glitchThreshold(const AnalysisResult &result, const TrajectoryPlotOptions &options)
+double maxErrorOf(const AnalysisResult &result, const TrajectoryPlotOptions &options)
 {
-    return options.glitchThresholdM >= 0 ? options.glitchThresholdM : result.maxErrorM;
+    return options.maxErrorM >= 0 ? options.maxErrorM : result.maxErrorM;
 }
 
 // The points a panel shows: a segment's own [firstPoint, lastPoint] (points are in time order and
@@ -104,13 +104,13 @@ std::pair<int, int> shownTruth(const PreparedData &data, const SegmentResult *se
 // The RF estimates of the shown span, split into clean ones and glitches (when marked).
 void collectRf(const AnalysisResult &result, const TrajectoryPlotOptions &options, XY &clean, XY &glitch)
 {
-    const double threshold = glitchThreshold(result, options);
+    const double maxError = maxErrorOf(result, options);
     const auto [first, last] = shownPoints(result, options);
     for (std::size_t i = first; i < last; ++i) {
         const PointResult &p = result.points[i];
         if (outsideShownSegment(result, options, p))
             continue;
-        if (options.markGlitches && p.rfError > threshold)
+        if (options.markGlitches && p.rfError > maxError)
             glitch.add(p.rf.x(), p.rf.y());
         else
             clean.add(p.rf.x(), p.rf.y());
@@ -278,7 +278,7 @@ TrajectoryCurves fillTrajectoryAxisRect(QCustomPlot *plot, QCPAxisRect *rect, co
     TrajectoryCurves curves;
     const PreparedData &data = *run.data;
     const AnalysisResult &result = run.result;
-    const double threshold = glitchThreshold(result, options);
+    const double maxError = maxErrorOf(result, options);
     const SegmentResult *segment = options.segment >= 0 && options.segment < int(result.segments.size())
         ? &result.segments[std::size_t(options.segment)]
         : nullptr;
@@ -313,7 +313,7 @@ TrajectoryCurves fillTrajectoryAxisRect(QCustomPlot *plot, QCPAxisRect *rect, co
         setCurveData(rf, clean);
         if (options.markGlitches) {
             QCPCurve *g = curves.rfGlitch = addCurve(
-                rect, QStringLiteral("rfGlitch"), QStringLiteral("RF > %1 m").arg(threshold, 0, 'g', 4));
+                rect, QStringLiteral("rfGlitch"), QStringLiteral("RF > %1 m").arg(maxError, 0, 'g', 4));
             g->setLineStyle(QCPCurve::lsNone);
             g->setScatterStyle(scatter(
                 QCPScatterStyle::ssCross, style.glitchColor, QColor(), style.markerSize, style.thinWidth));

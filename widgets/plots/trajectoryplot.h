@@ -1,7 +1,7 @@
 #pragma once
 
 // Builds the trajectory figure (paper Fig. 1c / DESIGN §10 Trajectory) into a given QCustomPlot:
-// truth path, RF estimates (glitches over the threshold marked distinctly), EKF track(s), sensors as
+// truth path, RF estimates (glitches over the max error marked distinctly), EKF track(s), sensors as
 // black squares, start/end markers, equal scale. Pure: clears the plot's plottables and items and
 // refills them from the run; no state is kept. The build returns the curves a view refills
 // (TrajectoryCurves); plottables also carry objectNames ("truth", "rfClean", "rfGlitch", "ekfRaw",
@@ -23,7 +23,7 @@ struct TrajectoryPlotOptions
 {
     bool showTruth = true;
     bool showRf = true;
-    bool markGlitches = true; // RF with rfError > glitchThresholdM drawn as red crosses
+    bool markGlitches = true; // RF with rfError > maxErrorM drawn as red crosses
     bool showEkfRaw = false;
     bool showEkfClean = true;
     bool showSensors = true;
@@ -31,7 +31,7 @@ struct TrajectoryPlotOptions
     bool showLegend = true;
     bool showBasemap = true; // the project's basemap raster, if it has one (buildTrajectoryPlot only)
     bool rescale = true; // false keeps the current axis ranges (live reruns keep the zoom)
-    double glitchThresholdM = -1; // < 0: the run's max_error_m
+    double maxErrorM = -1; // < 0: the run's max_error_m
     int segment = -1; // >= 0: only this segment's time span (the grid panels)
     // Decimation of the truth and EKF paths to the axis rect's resolution (plots/plotdecimation.h):
     // samples per logical pixel, 0 = every sample. With decimation the clean RF markers outside the

@@ -25,7 +25,7 @@ namespace {
 
 const QString kPointItem = QStringLiteral("selection:point");
 // The RF curves (which a filter edit leaves alone) and the estimator curves on buffered layers of
-// their own: a filter edit redraws only the estimator layer. The items (threshold, selection) above.
+// their own: a filter edit redraws only the estimator layer. The items (max error, selection) above.
 const QString kRfLayer = QStringLiteral("cdf:rf");
 const QString kEstimatesLayer = QStringLiteral("cdf:estimates");
 const QString kTopLayer = QStringLiteral("cdf:top");
@@ -44,7 +44,7 @@ CdfView::CdfView(Document *document, QWidget *parent)
     m_plot->setObjectName(QStringLiteral("cdfPlot"));
     m_plot->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
     m_plot->setStatusTip(tr("Wheel or Ctrl+drag: zoom the error axis · drag: pan · Home or double-click: "
-                            "the clean region up to 1.5 × the glitch threshold (zoom out for the rest)"));
+                            "the clean region up to 1.5 × the max error (zoom out for the rest)"));
     m_plot->installEventFilter(this);
     m_navigation = new PlotNavigation(m_plot, Qt::Horizontal, [this] { rebuild(true); });
     m_redecimation = new PlotRedecimation(m_plot, [this] {
@@ -92,11 +92,11 @@ void CdfView::refresh()
 
 bool CdfView::refillEstimates(const AnalysisRun &run)
 {
-    // The RF curves read the data, the segments (which points are filtered) and the threshold; which
+    // The RF curves read the data, the segments (which points are filtered) and the max error; which
     // curves there are, the filter options.
     if (!m_shownRun || !m_emptyText.isEmpty() || run.result.paired == 0
         || !m_shownStages.sameAs(
-            m_document->runStages(), { Stage::Data, Stage::Segments, Stage::Threshold, Stage::Filter }))
+            m_document->runStages(), { Stage::Data, Stage::Segments, Stage::MaxError, Stage::Filter }))
         return false;
     const CdfPlotOptions options = plotOptions(run, false);
     if (!sameCdfLegend(m_shownRun->result, run.result, options))

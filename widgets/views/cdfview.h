@@ -57,7 +57,7 @@ protected:
 private:
     void rebuild(bool rescale);
     // A filter edit: the estimator curves refilled and only their layer redrawn. False when the
-    // run needs a rebuild (other RF errors, threshold, curves or labels).
+    // run needs a rebuild (other RF errors, max error, curves or labels).
     bool refillEstimates(const AnalysisRun &run);
     CdfPlotOptions plotOptions(const AnalysisRun &run, bool rescale) const;
     void updateHighlights(bool replot = true);

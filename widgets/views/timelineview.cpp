@@ -132,7 +132,7 @@ bool TimelineView::showsSameAs(const AnalysisRun &run) const
         if (a[i].diverged() != b[i].diverged())
             return false;
     const bool imm = m_shownRun->project.filter.imm.enabled || run.project.filter.imm.enabled;
-    return !imm || m_shownStages.sameAs(now, { Stage::SegmentNoise, Stage::Threshold, Stage::Filter });
+    return !imm || m_shownStages.sameAs(now, { Stage::SegmentNoise, Stage::MaxError, Stage::Filter });
 }
 
 void TimelineView::rebuild(bool rescale)

@@ -158,7 +158,7 @@ void TrajectoryView::refresh()
     const auto run = m_document->run();
     if (run && !m_firstBuild && sameStaticContent()) {
         const TrajectoryPlotOptions options = plotOptions();
-        // The same data, segments, threshold and basemap: only the EKF changed.
+        // The same data, segments, max error and basemap: only the EKF changed.
         if (refillTrajectoryEstimates(m_plot, m_curves, *run, options, false)) {
             m_shownStages = m_document->runStages();
             m_plot->layer(kEstimatesLayer)->replot(); // a full replot if other buffers are stale
@@ -172,7 +172,7 @@ bool TrajectoryView::sameStaticContent() const
 {
     return m_shownStages
         && m_shownStages->sameAs(
-            m_document->runStages(), { Stage::Data, Stage::Segments, Stage::Threshold, Stage::Basemap });
+            m_document->runStages(), { Stage::Data, Stage::Segments, Stage::MaxError, Stage::Basemap });
 }
 
 void TrajectoryView::fitAll() { rebuild(true); }
