@@ -3,7 +3,6 @@
 #include "analysis/analysisrun.h"
 #include "analysis/strategies.h"
 #include "demolocator.h"
-#include "export/atomicwrite.h"
 #include "export/pointscsv.h"
 #include "export/reportjson.h"
 #include "export/strategytables.h"
@@ -11,6 +10,7 @@
 #include "export/trackexport.h"
 #include "geo/basemap.h"
 #include "outputstage.h"
+#include "util/atomicwrite.h"
 #include "util/oneline.h"
 #ifdef SKYTRACE_WITH_GUI
 #include "figures/figureexporter.h"

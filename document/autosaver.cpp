@@ -1,7 +1,7 @@
 #include "document/autosaver.h"
 
 #include "document/document.h"
-#include "export/atomicwrite.h"
+#include "util/atomicwrite.h"
 
 #include <QCoreApplication>
 #include <QDir>

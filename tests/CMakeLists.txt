@@ -79,6 +79,11 @@ if(Python3_FOUND)
         ${PROJECT_SOURCE_DIR})
     add_test(NAME docs_references_selftest COMMAND Python3::Interpreter
         ${PROJECT_SOURCE_DIR}/tools/check_doc_references.py --self-test)
+    # The folders of core/ include each other in one direction (no cycle).
+    add_test(NAME core_folder_cycles COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/check_folder_cycles.py
+        ${PROJECT_SOURCE_DIR})
+    add_test(NAME core_folder_cycles_selftest COMMAND Python3::Interpreter
+        ${PROJECT_SOURCE_DIR}/tools/check_folder_cycles.py --self-test)
     # One namespace scheme (docs/ARCHITECTURE.md, "Names").
     add_test(NAME namespaces COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/check_namespaces.py
         ${PROJECT_SOURCE_DIR})

@@ -1,7 +1,7 @@
 #include "export/pointscsv.h"
 
-#include "export/atomicwrite.h"
 #include "export/csvtext.h"
+#include "util/atomicwrite.h"
 
 #include <algorithm>
 #include <charconv>

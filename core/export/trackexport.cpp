@@ -1,7 +1,7 @@
 #include "export/trackexport.h"
 
-#include "export/atomicwrite.h"
 #include "export/douglaspeucker.h"
+#include "util/atomicwrite.h"
 
 #include <QDir>
 #include <QJsonObject>

@@ -1,8 +1,8 @@
 #include "project/project.h"
 
-#include "export/atomicwrite.h"
 #include "project/projectsections.h"
 #include "tracking/modelregistry.h"
+#include "util/atomicwrite.h"
 #include "util/oneline.h"
 
 #include <QDir>

@@ -1,11 +1,11 @@
 #include "sim/truthrfsimulation.h"
 
-#include "export/atomicwrite.h"
 #include "geo/localframe.h"
 #include "rf/tdoamodel.h"
 #include "sim/random.h"
 #include "sim/rfdetectionsimulator.h"
 #include "sim/simulationwriter.h"
+#include "util/atomicwrite.h"
 
 #include <QDir>
 #include <QFileInfo>

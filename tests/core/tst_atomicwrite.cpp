@@ -3,8 +3,8 @@
 // run out of space: a per-process file size limit (RLIMIT_FSIZE: write() fails with EFBIG; needs no
 // privileges) and a real, full 64 KiB tmpfs (needs root to mount; skipped otherwise).
 
-#include "export/atomicwrite.h"
 #include "project/project.h"
+#include "util/atomicwrite.h"
 
 #include "smalltmpfs.h"
 

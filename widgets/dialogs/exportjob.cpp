@@ -1,10 +1,10 @@
 #include "dialogs/exportjob.h"
 
-#include "export/atomicwrite.h"
 #include "export/pointscsv.h"
 #include "export/tableexport.h"
 #include "export/trackexport.h"
 #include "figures/figureexporter.h"
+#include "util/atomicwrite.h"
 
 #include "document/backgroundwork.h"
 #include "plots/qcpinclude.h"

@@ -1,6 +1,5 @@
 #include "figures/figureexporter.h"
 
-#include "export/atomicwrite.h"
 #include "figures/pngencoder.h"
 #include "plots/cdfplot.h"
 #include "plots/plotdecimation.h"
@@ -8,6 +7,7 @@
 #include "plots/segmentgridplot.h"
 #include "plots/speedplot.h"
 #include "plots/trajectoryplot.h"
+#include "util/atomicwrite.h"
 
 #include "plots/qcpinclude.h"
 #include <QBuffer>

@@ -1,4 +1,4 @@
-#include "export/atomicwrite.h"
+#include "util/atomicwrite.h"
 
 #include <QFileInfo>
 
