@@ -5,6 +5,7 @@
 // one built for that format alone.
 
 #include "figures/figureexporter.h"
+#include "figures/pngencoder.h"
 #include "plots/qcpinclude.h"
 #include "plots/segmentgridplot.h"
 
@@ -75,6 +76,9 @@ private slots:
     void existingFileSurvivesFailedRender();
     void exportAllWritesEveryKindAndFormat();
     void unknownFormatIsAnError();
+    void pngWrittenInTheBackgroundReportsItsFailure();
+    void pngEncoderKeepsEveryPixel_data();
+    void pngEncoderKeepsEveryPixel();
     void segmentGridIsPaginated();
     void builtOnceRendersAsBuiltAlone();
     void demoFiguresLookAsBefore_data();
@@ -275,6 +279,66 @@ void TestFigureExport::exportAllWritesEveryKindAndFormat()
     QVERIFY(grid.height() > 260);
     // No temporary files left beside the figures.
     QCOMPARE(QDir(dir.path()).entryList(QDir::Files).size(), 12);
+}
+
+// The PNG pages are encoded and written by a background job while the next format paints: the
+// written list keeps the order of the formats, and a PNG that cannot be written (here its name is
+// taken by a folder) stops the export with an error naming it, and is not listed.
+void TestFigureExport::pngWrittenInTheBackgroundReportsItsFailure()
+{
+    const QStringList formats { QStringLiteral("png"), QStringLiteral("pdf"), QStringLiteral("svg") };
+    {
+        QTemporaryDir dir;
+        QStringList written;
+        QVERIFY(
+            FigureExporter::exportAllFigures(*m_run, dir.path(), formats, QSizeF(3.5, 2.6), 100, &written));
+        QCOMPARE(written.mid(0, 6),
+            QStringList({ QStringLiteral("trajectory.png"), QStringLiteral("trajectory.pdf"),
+                QStringLiteral("trajectory.svg"), QStringLiteral("speed.png"), QStringLiteral("speed.pdf"),
+                QStringLiteral("speed.svg") }));
+    }
+    QTemporaryDir dir;
+    QVERIFY(QDir(dir.path()).mkdir(QStringLiteral("speed.png")));
+    QStringList written;
+    const Status s
+        = FigureExporter::exportAllFigures(*m_run, dir.path(), formats, QSizeF(3.5, 2.6), 100, &written);
+    QVERIFY(!s);
+    QVERIFY2(s.error().file.endsWith(QLatin1String("speed.png")), qPrintable(s.error().toString()));
+    QVERIFY(!written.contains(QStringLiteral("speed.png")));
+    QVERIFY(written.contains(QStringLiteral("trajectory.png")));
+    QVERIFY(QImage(dir.filePath(QStringLiteral("trajectory.png"))).width() == 350);
+    QVERIFY(QFileInfo(dir.filePath(QStringLiteral("speed.png"))).isDir()); // left as it was
+}
+
+// The encoder writes the rows of 32-bit images as they are (libpng drops the alpha byte and orders
+// the colours) and converts other formats: decoded again, every pixel is the source's, and the
+// resolution is the one asked for.
+void TestFigureExport::pngEncoderKeepsEveryPixel_data()
+{
+    QTest::addColumn<int>("format");
+    QTest::newRow("premultiplied ARGB32 (the figures)") << int(QImage::Format_ARGB32_Premultiplied);
+    QTest::newRow("ARGB32") << int(QImage::Format_ARGB32);
+    QTest::newRow("RGB32") << int(QImage::Format_RGB32);
+    QTest::newRow("RGB888 (converted)") << int(QImage::Format_RGB888);
+}
+
+void TestFigureExport::pngEncoderKeepsEveryPixel()
+{
+    QFETCH(int, format);
+    QImage source(37, 23, QImage::Format_RGB32); // odd sizes: no row happens to be aligned
+    for (int y = 0; y < source.height(); ++y)
+        for (int x = 0; x < source.width(); ++x)
+            source.setPixel(x, y, qRgb((x * 7) & 255, (y * 11) & 255, (x * y + 3) & 255));
+    const QImage image = source.convertToFormat(QImage::Format(format));
+    const Expected<QByteArray> bytes = encodePng(image, 300);
+    QVERIFY(bytes);
+    const QImage decoded = QImage::fromData(*bytes, "PNG");
+    QCOMPARE(decoded.size(), source.size());
+    for (int y = 0; y < source.height(); ++y)
+        for (int x = 0; x < source.width(); ++x)
+            QCOMPARE(QColor(decoded.pixel(x, y)), QColor(source.pixel(x, y)));
+    QCOMPARE(qRound(decoded.dotsPerMeterX() * 0.0254), 300);
+    QVERIFY(!encodePng(QImage(), 300));
 }
 
 void TestFigureExport::unknownFormatIsAnError()

@@ -1,5 +1,6 @@
 #include "figures/figureexporter.h"
 
+#include "document/backgroundwork.h"
 #include "figures/pngencoder.h"
 #include "plots/cdfplot.h"
 #include "plots/plotdecimation.h"
@@ -13,11 +14,13 @@
 #include <QBuffer>
 #include <QDir>
 #include <QElapsedTimer>
+#include <QFuture>
 #include <QImage>
 #include <QPageLayout>
 #include <QPageSize>
 #include <QPdfWriter>
 #include <QSvgGenerator>
+#include <QtConcurrent/QtConcurrentRun>
 
 #include <cmath>
 
@@ -97,7 +100,9 @@ void buildForExport(QCustomPlot *plot, FigureKind kind, const AnalysisRun &run, 
     }
 }
 
-Expected<QByteArray> renderPng(QCustomPlot *plot, QSizeF inches, int dpi)
+// Paints the page into `image`, which is made anew unless it already has the page's size (the
+// pipeline below paints every page into one of two images instead of allocating one a page).
+Status paintPngImage(QCustomPlot *plot, QSizeF inches, int dpi, QImage &image)
 {
     const QSize logical = plot->viewport().size();
     const qint64 w = std::llround(inches.width() * dpi);
@@ -105,7 +110,10 @@ Expected<QByteArray> renderPng(QCustomPlot *plot, QSizeF inches, int dpi)
     if (w * h > kMaxPixels)
         return makeError(
             QStringLiteral("the figure would be %1 × %2 pixels; lower the DPI or the size").arg(w).arg(h));
-    QImage image(int(w), int(h), QImage::Format_ARGB32_Premultiplied);
+    if (image.size() != QSize(int(w), int(h)) || image.format() != QImage::Format_ARGB32_Premultiplied) {
+        image = QImage(); // before the new one: not both in memory
+        image = QImage(int(w), int(h), QImage::Format_ARGB32_Premultiplied);
+    }
     if (image.isNull())
         return makeError(QStringLiteral("not enough memory for a %1 × %2 pixel image").arg(w).arg(h));
     const int dpm96 = int(std::lround(kLogicalDpi / 0.0254));
@@ -120,6 +128,14 @@ Expected<QByteArray> renderPng(QCustomPlot *plot, QSizeF inches, int dpi)
         painter.scale(double(w) / logical.width(), double(h) / logical.height());
         plot->toPainter(&painter, logical.width(), logical.height());
     }
+    return Ok {};
+}
+
+Expected<QByteArray> renderPng(QCustomPlot *plot, QSizeF inches, int dpi)
+{
+    QImage image;
+    if (Status s = paintPngImage(plot, inches, dpi, image); !s)
+        return s.error();
     return encodePng(image, dpi);
 }
 
@@ -217,6 +233,65 @@ Status writeRendered(const Expected<QByteArray> &data, FigureKind kind, const QS
             path);
     return writeFileAtomically(path, *data);
 }
+
+// The PNG pages of exportFigureFiles are encoded and written by a background job while the GUI
+// thread paints the next format or page: deflate is a third to a half of a PNG page's time (perf on
+// bench_headless), and QCustomPlot's painting cannot leave the GUI thread. One job at a time (a
+// submit waits for the previous one), so at most two page images are in memory, and the pages are
+// painted into those two in turn: an image allocated per page and freed on the worker cost more in
+// page faults than the encoding saved (640 k faults against 54 k on the ten-hour segment grid).
+class PngPipeline
+{
+public:
+    PngPipeline() = default;
+    PngPipeline(const PngPipeline &) = delete;
+    PngPipeline &operator=(const PngPipeline &) = delete;
+    ~PngPipeline() { m_job.waitForFinished(); }
+
+    // The image to paint the next page into (not the one the running job encodes).
+    QImage &nextImage() { return m_images[m_next]; }
+
+    // The outcome of the previous page (an error stops the export), then nextImage() is encoded and
+    // written to `path` by a job. Its name goes into `written` now, in order, and out again if it fails.
+    Status submit(int dpi, FigureKind kind, const QString &path, const QString &name, QStringList *written)
+    {
+        if (Status s = finish(); !s)
+            return s;
+        m_name = name;
+        m_written = written;
+        if (m_written)
+            *m_written << name;
+        // A shallow copy for the job, released before the job reports (so that the next paint into
+        // this image does not detach it into a copy).
+        m_job = QtConcurrent::run(backgroundPool(), [image = m_images[m_next], dpi, kind, path]() mutable {
+            Expected<QByteArray> bytes = encodePng(std::exchange(image, QImage()), dpi);
+            const Status s = writeRendered(bytes, kind, path);
+            return s ? std::optional<Error>() : std::optional<Error>(s.error());
+        });
+        m_next = 1 - m_next;
+        return Ok {};
+    }
+
+    Status finish()
+    {
+        if (!m_job.isValid())
+            return Ok {};
+        const std::optional<Error> failed = m_job.result();
+        m_job = {};
+        if (!failed)
+            return Ok {};
+        if (m_written)
+            m_written->removeOne(m_name);
+        return *failed;
+    }
+
+private:
+    QImage m_images[2];
+    int m_next = 0;
+    QFuture<std::optional<Error>> m_job;
+    QString m_name;
+    QStringList *m_written = nullptr;
+};
 
 } // namespace
 
@@ -323,6 +398,7 @@ Status FigureExporter::exportFigureFiles(FigureKind kind, const AnalysisRun &run
     const QList<FigureFormat> &formats, QSizeF sizeInches, int dpi, QStringList *written, double resolution)
 {
     const QDir out(dir);
+    PngPipeline png;
     for (int page = 0; page < pageCount(kind, run); ++page) {
         const QSizeF size = figureSize(kind, run, sizeInches, page);
         // Built once, rendered to every format.
@@ -334,14 +410,21 @@ Status FigureExporter::exportFigureFiles(FigureKind kind, const AnalysisRun &run
         }
         for (FigureFormat format : formats) {
             const QString name = fileName(kind, format, page);
-            if (Status s = writePage(plot->get(), kind, run, format, size, dpi, out.absoluteFilePath(name));
-                !s)
+            const QString path = out.absoluteFilePath(name);
+            if (format == FigureFormat::Png) {
+                if (Status s = paintPngImage(plot->get(), size, dpi, png.nextImage()); !s)
+                    return writeRendered(s.error(), kind, path);
+                if (Status s = png.submit(dpi, kind, path, name, written); !s)
+                    return s;
+                continue;
+            }
+            if (Status s = writePage(plot->get(), kind, run, format, size, dpi, path); !s)
                 return s;
             if (written)
                 *written << name;
         }
     }
-    return Ok {};
+    return png.finish();
 }
 
 Status FigureExporter::exportAllFigures(const AnalysisRun &run, const QString &dir,

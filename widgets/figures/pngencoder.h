@@ -17,8 +17,10 @@ class QImage;
 
 namespace skytrace {
 
-// The image as a PNG file's bytes; dpi goes into pHYs. An empty or invalid image, or a libpng
-// failure (memory), is an error.
+// The image as a PNG file's bytes (8-bit RGB); dpi goes into pHYs. Alpha is dropped: an RGB32,
+// ARGB32 or premultiplied ARGB32 image (the figures, painted on opaque white) is written from its own
+// rows, any other format through a converted copy. An empty or invalid image, or a libpng failure
+// (memory), is an error.
 Expected<QByteArray> encodePng(const QImage &image, int dpi);
 
 } // namespace skytrace
