@@ -323,6 +323,7 @@ void Document::refreshBasemap()
     if (wanted.isEmpty() || !m_basemapLoading.isEmpty()) // a running load is checked when it ends
         return;
     m_basemapLoading = wanted;
+    m_basemapLoadingPath = m_project.basemap->path;
     m_basemapWatcher->setFuture(QtConcurrent::run(
         backgroundPool(), [project = m_project, data = m_data] { return loadRunBasemap(project, *data); }));
 }
@@ -331,6 +332,7 @@ void Document::basemapLoaded()
 {
     std::shared_ptr<const RunBasemap> loaded = m_basemapWatcher->result();
     m_basemapLoading.clear();
+    m_basemapLoadingPath.clear();
     const QString wanted = m_data ? runBasemapKey(m_project, *m_data) : QString();
     if (!loaded || loaded->key != wanted || (m_basemap && m_basemap->key == wanted)) {
         refreshBasemap(); // an edit made while it loaded wants another one (or none)

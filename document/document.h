@@ -112,6 +112,8 @@ public:
     // says so (preparationProblemChanged()). A failing prepareData() during a load is the load's
     // Error instead (loadFailed(), LoadTask::failed(), open()/load()'s Status).
     const std::optional<Error> &preparationProblem() const { return m_preparationProblem; }
+    // The path of the basemap a background job is reading (its run follows), empty when none is.
+    QString basemapLoading() const { return m_basemapLoadingPath; }
     // A rerun is on its way: an edit's, or the one that will follow a basemap being loaded.
     bool isRerunPending() const { return m_requested != m_published || !m_basemapLoading.isEmpty(); }
     // Blocks (spinning the event loop) until no rerun is pending; for tests and the benchmark.
@@ -163,6 +165,7 @@ private:
     std::shared_ptr<const RunBasemap> m_basemap; // of m_project and m_data, or null (none, or loading)
     QFutureWatcher<std::shared_ptr<const RunBasemap>> *m_basemapWatcher = nullptr;
     QString m_basemapLoading; // the key of the basemap being loaded, empty if none
+    QString m_basemapLoadingPath; // and its file
     QPointer<LoadTask> m_loading; // the running background load, if any
     bool m_forcedModified = false;
     double m_syncBudgetMs = 8.0;

@@ -36,6 +36,7 @@ DE = {
     'Measurement-noise variance of the RF estimates along x': 'Messrauschvarianz der RF-Schätzungen entlang x',
     'Measurement-noise variance of the RF estimates along y': 'Messrauschvarianz der RF-Schätzungen entlang y',
     'The basemap cannot be drawn: %1': 'Die Hintergrundkarte kann nicht gezeichnet werden: %1',
+    'Reading the basemap %1…': 'Hintergrundkarte %1 wird gelesen …',
     'Close': 'Schließen',
     '%1 m': '%1 m',
     'no segment': 'kein Segment',

@@ -1999,6 +1999,10 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
         <source>Click: select the nearest RF estimate · wheel or Ctrl+drag: zoom · drag: pan · Shift+drag: measure a distance (Escape clears) · Home or double-click on empty space: fit the trajectory</source>
         <translation>Klick: nächste RF-Schätzung auswählen · Mausrad oder Strg+Ziehen: zoomen · Ziehen: verschieben · Umschalt+Ziehen: Entfernung messen (Esc löscht) · Pos1 oder Doppelklick auf leere Fläche: Trajektorie einpassen</translation>
     </message>
+    <message>
+        <source>Reading the basemap %1…</source>
+        <translation>Hintergrundkarte %1 wird gelesen …</translation>
+    </message>
 </context>
 <context>
     <name>skytrace::WelcomePage</name>

@@ -2025,6 +2025,10 @@ Import estimates, or use Tools ▸ Simulate RF Estimates…, to see the error CD
         <source>Click: select the nearest RF estimate · wheel or Ctrl+drag: zoom · drag: pan · Shift+drag: measure a distance (Escape clears) · Home or double-click on empty space: fit the trajectory</source>
         <translation type="unfinished" />
     </message>
+    <message>
+        <source>Reading the basemap %1…</source>
+        <translation type="unfinished" />
+    </message>
 </context>
 <context>
     <name>skytrace::WelcomePage</name>

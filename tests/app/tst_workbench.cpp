@@ -839,8 +839,12 @@ private slots:
         }
         TrajectoryView *view = m_window->trajectoryView();
         view->setBasemapFile(broken);
-        QVERIFY(m_document->waitForRerun()); // the basemap is read in the background
         MessageBar *bar = view->messageBar();
+        // Read in the background (its outcome arrives through the event loop): said while it is.
+        QVERIFY(m_document->isRerunPending());
+        QCOMPARE(bar->text(), QStringLiteral("Reading the basemap broken.tif…"));
+        QVERIFY(m_document->waitForRerun());
+        QCoreApplication::processEvents();
         QVERIFY(bar->isVisible());
         QVERIFY2(bar->text().contains(QStringLiteral("broken.tif")), qPrintable(bar->text()));
         for (int i = 0; i < view->plot()->itemCount(); ++i)

@@ -241,7 +241,9 @@ void TrajectoryView::showBasemapProblem(const AnalysisRun &run)
     for (int i = m_plot->itemCount() - 1; i >= 0; --i)
         if (m_plot->item(i)->objectName() == QLatin1String("basemap:error"))
             m_plot->removeItem(i);
-    if (error.isEmpty())
+    if (const QString loading = m_document->basemapLoading(); error.isEmpty() && !loading.isEmpty())
+        m_messageBar->showMessage(tr("Reading the basemap %1…").arg(QFileInfo(loading).fileName()));
+    else if (error.isEmpty())
         m_messageBar->clear();
     else
         m_messageBar->showMessage(
