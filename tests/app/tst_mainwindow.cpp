@@ -24,9 +24,9 @@
 
 #include "geotiff.h"
 #include "mainwindowtest.h"
+#include "plots/qcpinclude.h"
 #include "smalltmpfs.h"
 #include "statisticsnumbers.h"
-#include "views/customplot.h"
 #include "workbenchhelpers.h"
 #include <QAbstractItemModelTester>
 #include <QComboBox>

@@ -838,6 +838,7 @@ private slots:
             f.write("this is not a GeoTIFF\n");
         }
         TrajectoryView *view = m_window->trajectoryView();
+        m_document->setSyncBudgetMs(1e9); // the edit's own run at once, also on a sanitizer build
         view->setBasemapFile(broken);
         MessageBar *bar = view->messageBar();
         // Read in the background (its outcome arrives through the event loop): said while it is.

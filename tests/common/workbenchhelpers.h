@@ -9,7 +9,7 @@
 #include "document/document.h"
 #include "guiapp.h"
 
-#include "views/customplot.h"
+#include "plots/qcpinclude.h"
 
 #include <QCoreApplication>
 #include <QFileInfo>

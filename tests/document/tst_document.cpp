@@ -136,7 +136,8 @@ private slots:
         const quint64 loaded = m_document->runStages()[Stage::Basemap];
 
         m_document->undoStack()->push(new SetBasemapCommand(m_document.get(), BasemapSpec { tif, 0.5 }));
-        QVERIFY(!m_document->run()->basemap); // the edit's own run (synchronous) has not read it
+        QVERIFY(!m_document->run()->basemap); // the edit's own run has not read it
+        QCOMPARE(m_document->basemapLoading(), tif);
         QVERIFY(m_document->isRerunPending());
         QVERIFY(m_document->waitForRerun());
         const auto basemap = m_document->run()->basemap;
@@ -161,9 +162,10 @@ private slots:
         const Basemap &opaque = m_document->run()->basemap->map;
         QCOMPARE(int(opaque.pixel(opaque.width / 2, opaque.height / 2) >> 24), 255);
 
-        // Removed: at once, no job.
+        // Removed: nothing to read (the edit's rerun may still go to the worker on a slow build).
         m_document->undoStack()->push(new SetBasemapCommand(m_document.get(), std::nullopt));
-        QVERIFY(!m_document->isRerunPending());
+        QVERIFY(m_document->basemapLoading().isEmpty());
+        QVERIFY(m_document->waitForRerun());
         QVERIFY(!m_document->run()->basemap);
 
         // One that cannot be read is one with an error that names the file, not a failed edit.

@@ -1,6 +1,6 @@
 #include "views/distancemeasure.h"
 
-#include "views/customplot.h"
+#include "plots/qcpinclude.h"
 #include <QKeyEvent>
 #include <QLocale>
 #include <QMouseEvent>

@@ -1,6 +1,6 @@
 #include "views/plotnavigation.h"
 
-#include "views/customplot.h"
+#include "plots/qcpinclude.h"
 
 #include <QKeyEvent>
 #include <QMouseEvent>

@@ -1,6 +1,6 @@
 #include "views/plotredecimation.h"
 
-#include "views/customplot.h"
+#include "plots/qcpinclude.h"
 
 namespace skytrace {
 

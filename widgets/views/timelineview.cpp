@@ -16,7 +16,7 @@
 #include "views/plotredecimation.h"
 #include "views/pointtooltip.h"
 
-#include "views/customplot.h"
+#include "plots/qcpinclude.h"
 #include <QContextMenuEvent>
 #include <QKeyEvent>
 #include <QMenu>

@@ -14,7 +14,7 @@
 #include "views/plotredecimation.h"
 #include "views/pointtooltip.h"
 
-#include "views/customplot.h"
+#include "plots/qcpinclude.h"
 #include <QAction>
 #include <QContextMenuEvent>
 #include <QFileDialog>
