@@ -49,7 +49,9 @@ void printReadWarnings(const ReadReport &report, const QString &path, QTextStrea
 }
 
 // Wall-clock time of each stage of the run (--timings), in order: on stdout as one line and in
-// report.json as "timings": {"read_ms": …, …, "total_ms": …}.
+// report.json as "timings": {"read_ms": …, …, "total_ms": …}. A stage can carry parts that ran side
+// by side on several threads (the figures): their times follow it in the line, in parentheses, and
+// are keys of their own in the JSON (e.g. "figure_speed_ms"); they may add up to more than it.
 class StageTimes
 {
 public:
@@ -61,26 +63,40 @@ public:
     // Ends the stage that started at the previous lap.
     void lap(const QString &stage)
     {
-        add(stage, double(m_lap.nsecsElapsed()) / 1e6);
+        m_stages.append({ { stage, double(m_lap.nsecsElapsed()) / 1e6 }, std::exchange(m_parts, {}) });
         m_lap.restart();
     }
-    void add(const QString &stage, double ms) { m_stages.append({ stage, ms }); }
-    void restart() { m_lap.restart(); }
+    // A part of the stage the next lap() ends.
+    void addPart(const QString &part, double ms) { m_parts.append({ part, ms }); }
 
     QJsonObject json() const
     {
         QJsonObject o;
-        for (const auto &[stage, ms] : m_stages)
-            o.insert(QString(stage).replace(QLatin1Char(' '), QLatin1Char('_')) + QStringLiteral("_ms"),
-                rounded(ms));
+        const auto insert = [&o](const Part &p) {
+            o.insert(QString(p.name).replace(QLatin1Char(' '), QLatin1Char('_')) + QStringLiteral("_ms"),
+                rounded(p.ms));
+        };
+        for (const Stage &stage : m_stages) {
+            insert(stage);
+            for (const Part &part : stage.parts)
+                insert(part);
+        }
         o.insert(QStringLiteral("total_ms"), rounded(totalMs()));
         return o;
     }
     QString line() const
     {
+        const auto text
+            = [](const Part &p) { return QStringLiteral("%1 %2").arg(p.name).arg(p.ms, 0, 'f', 1); };
         QStringList parts;
-        for (const auto &[stage, ms] : m_stages)
-            parts << QStringLiteral("%1 %2").arg(stage).arg(ms, 0, 'f', 1);
+        for (const Stage &stage : m_stages) {
+            QStringList sub;
+            for (const Part &part : stage.parts)
+                sub << text(part);
+            parts << (sub.isEmpty() ? text(stage)
+                                    : text(stage) + QStringLiteral(" (on all threads: ")
+                        + sub.join(QStringLiteral(", ")) + QLatin1Char(')'));
+        }
         parts << QStringLiteral("total %1").arg(totalMs(), 0, 'f', 1);
         return QStringLiteral("  timings (ms): ") + parts.join(QStringLiteral(", "));
     }
@@ -89,8 +105,19 @@ private:
     double totalMs() const { return double(m_total.nsecsElapsed()) / 1e6; }
     static double rounded(double ms) { return std::round(ms * 1000.0) / 1000.0; }
 
+    struct Part
+    {
+        QString name;
+        double ms = 0;
+    };
+    struct Stage : Part
+    {
+        QList<Part> parts;
+    };
+
     QElapsedTimer m_total, m_lap;
-    QList<std::pair<QString, double>> m_stages;
+    QList<Stage> m_stages;
+    QList<Part> m_parts;
 };
 
 int runHeadlessUnguarded(const CommandLine &options, QTextStream &out, QTextStream &err)
@@ -216,8 +243,9 @@ int runHeadlessUnguarded(const CommandLine &options, QTextStream &out, QTextStre
         return ExitCannotWrite;
     }
     for (const auto &[kind, ms] : figureMs)
-        times.add(QStringLiteral("figure ") + figureKindName(kind), ms);
-    times.restart();
+        times.addPart(QStringLiteral("figure ") + figureKindName(kind), ms);
+    if (!figureMs.isEmpty())
+        times.lap(QStringLiteral("figures"));
 #endif
     // Asked for: report.json again, now with the times of every stage so far.
     if (options.timings) {

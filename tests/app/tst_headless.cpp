@@ -18,6 +18,7 @@
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QThread>
 
 #include <cmath>
 
@@ -536,8 +537,11 @@ private slots:
         QVERIFY2(line.startsWith(QStringLiteral("timings (ms): read ")), qPrintable(timed.out));
         const QStringList stages { QStringLiteral("read"), QStringLiteral("prepare"),
             QStringLiteral("analyze"), QStringLiteral("tables"), QStringLiteral("tracks"),
-            QStringLiteral("figure_trajectory"), QStringLiteral("figure_speed"), QStringLiteral("figure_cdf"),
-            QStringLiteral("figure_segments") };
+            QStringLiteral("figures") };
+        // The figures' pages run side by side: each figure's time on all threads is a part of the
+        // "figures" stage, in parentheses after it.
+        const QStringList figures { QStringLiteral("figure_trajectory"), QStringLiteral("figure_speed"),
+            QStringLiteral("figure_cdf"), QStringLiteral("figure_segments") };
         QJsonObject timedReport = report(dir.filePath(QStringLiteral("timed/report.json")));
         const QJsonObject t = timedReport.take(QStringLiteral("timings")).toObject();
         double sum = 0;
@@ -552,7 +556,18 @@ private slots:
         // The stages follow each other: together no longer than the whole run until the report.
         QVERIFY2(
             sum <= t.value(QStringLiteral("total_ms")).toDouble() + 0.01, qPrintable(QString::number(sum)));
-        QVERIFY(t.value(QStringLiteral("figure_segments_ms")).toDouble() > 0);
+        const double figuresMs = t.value(QStringLiteral("figures_ms")).toDouble();
+        QVERIFY(figuresMs > 0);
+        for (const QString &figure : figures) {
+            const double ms = t.value(figure + QStringLiteral("_ms")).toDouble(-1);
+            QVERIFY2(ms > 0 && ms <= figuresMs * QThread::idealThreadCount() + 1, qPrintable(figure));
+            QVERIFY2(
+                line.contains(QString(figure).replace(QLatin1Char('_'), QLatin1Char(' ')) + QLatin1Char(' ')),
+                qPrintable(line));
+        }
+        QVERIFY2(line.contains(QStringLiteral(", figures "))
+                && line.contains(QStringLiteral(" (on all threads: figure trajectory ")),
+            qPrintable(line));
         QVERIFY(line.contains(QStringLiteral(", commit ")) && line.contains(QStringLiteral(", total ")));
         // Apart from the timings the reports are the same (but for the output folder's name).
         QCOMPARE(QJsonDocument(timedReport).toJson().replace("timed", "plain"),

@@ -187,7 +187,7 @@ BENCHMARK(BM_Figures)->Apply(hoursDecimate);
 BENCHMARK(BM_FigureFormat)
     ->ArgNames({ "hours", "kind", "format" })
     ->Unit(benchmark::kMillisecond)
-    ->ArgsProduct({ { 1 }, { 0, 1, 2, 3 }, { 0, 1, 2 } });
+    ->ArgsProduct({ { 1, 10 }, { 0, 1, 2, 3 }, { 0, 1, 2 } });
 BENCHMARK(BM_Headless)
     ->ArgNames({ "hours", "figures" })
     ->Unit(benchmark::kMillisecond)

@@ -76,7 +76,7 @@ private slots:
     void existingFileSurvivesFailedRender();
     void exportAllWritesEveryKindAndFormat();
     void unknownFormatIsAnError();
-    void pngWrittenInTheBackgroundReportsItsFailure();
+    void pagesWrittenInTheBackgroundReportTheirFailure();
     void pngEncoderKeepsEveryPixel_data();
     void pngEncoderKeepsEveryPixel();
     void segmentGridIsPaginated();
@@ -281,10 +281,12 @@ void TestFigureExport::exportAllWritesEveryKindAndFormat()
     QCOMPARE(QDir(dir.path()).entryList(QDir::Files).size(), 12);
 }
 
-// The PNG pages are encoded and written by a background job while the next format paints: the
-// written list keeps the order of the formats, and a PNG that cannot be written (here its name is
-// taken by a folder) stops the export with an error naming it, and is not listed.
-void TestFigureExport::pngWrittenInTheBackgroundReportsItsFailure()
+// The pages are painted, encoded and written by jobs on Qt's global pool while the next pages are
+// built (PagePipeline): the written list keeps the order of the figures and formats, and a PNG that
+// cannot be written (here its name is taken by a folder) stops the export with an error naming it,
+// is not listed, and the files of the pages that were out beside it are removed again: the folder
+// holds the listed files and nothing else.
+void TestFigureExport::pagesWrittenInTheBackgroundReportTheirFailure()
 {
     const QStringList formats { QStringLiteral("png"), QStringLiteral("pdf"), QStringLiteral("svg") };
     {
@@ -308,6 +310,10 @@ void TestFigureExport::pngWrittenInTheBackgroundReportsItsFailure()
     QVERIFY(written.contains(QStringLiteral("trajectory.png")));
     QVERIFY(QImage(dir.filePath(QStringLiteral("trajectory.png"))).width() == 350);
     QVERIFY(QFileInfo(dir.filePath(QStringLiteral("speed.png"))).isDir()); // left as it was
+    QStringList files = QDir(dir.path()).entryList(QDir::Files);
+    files.sort();
+    written.sort();
+    QCOMPARE(files, written);
 }
 
 // The encoder writes the rows of 32-bit images as they are (libpng drops the alpha byte and orders

@@ -1,6 +1,5 @@
 #include "figures/figureexporter.h"
 
-#include "document/backgroundwork.h"
 #include "figures/pngencoder.h"
 #include "plots/cdfplot.h"
 #include "plots/plotdecimation.h"
@@ -14,15 +13,19 @@
 #include <QBuffer>
 #include <QDir>
 #include <QElapsedTimer>
-#include <QFuture>
+#include <QFile>
 #include <QImage>
 #include <QPageLayout>
 #include <QPageSize>
 #include <QPdfWriter>
 #include <QSvgGenerator>
-#include <QtConcurrent/QtConcurrentRun>
+#include <QThreadPool>
 
+#include <atomic>
 #include <cmath>
+#include <deque>
+#include <future>
+#include <map>
 
 namespace skytrace {
 
@@ -198,10 +201,14 @@ Expected<QByteArray> renderSvg(QCustomPlot *plot, const QString &title)
     return bytes;
 }
 
-Expected<QByteArray> checkedRender(QCustomPlot *plot, FigureKind kind, const AnalysisRun &run,
-    FigureFormat format, QSizeF sizeInches, int dpi)
+QString figureTitle(FigureKind kind, const AnalysisRun &run)
 {
-    const QString title = QStringLiteral("%1 — %2").arg(figureKindTitle(kind), run.project.displayName());
+    return QStringLiteral("%1 — %2").arg(figureKindTitle(kind), run.project.displayName());
+}
+
+Expected<QByteArray> render(
+    QCustomPlot *plot, FigureFormat format, QSizeF sizeInches, int dpi, const QString &title)
+{
     switch (format) {
     case FigureFormat::Png:
         return renderPng(plot, sizeInches, dpi);
@@ -234,63 +241,137 @@ Status writeRendered(const Expected<QByteArray> &data, FigureKind kind, const QS
     return writeFileAtomically(path, *data);
 }
 
-// The PNG pages of exportFigureFiles are encoded and written by a background job while the GUI
-// thread paints the next format or page: deflate is a third to a half of a PNG page's time (perf on
-// bench_headless), and QCustomPlot's painting cannot leave the GUI thread. One job at a time (a
-// submit waits for the previous one), so at most two page images are in memory, and the pages are
-// painted into those two in turn: an image allocated per page and freed on the worker cost more in
-// page faults than the encoding saved (640 k faults against 54 k on the ten-hour segment grid).
-class PngPipeline
+// The pages of exportFigureFiles / exportAllFigures are painted, encoded and written by jobs on Qt's
+// global thread pool while the GUI thread builds the next pages (a QCustomPlot is a widget: it can
+// only be made and destroyed there).
+// - Why Qt's global pool: Qt 6.4's raster engine splits every fill of more than 96 spans across that
+//   pool and waits for the pieces (QT_THREAD_PARALLEL_FILLS in qdrawhelper.cpp), unless the painting
+//   thread is one of the pool's own threads. On this two-core VM each hand-off costs futex round
+//   trips: the ten-hour speed figure's PNG (1,715 full-height bands) took 3.2 s painted on the GUI
+//   thread and 0.35 s, the same pixels, on a pool thread (bench_headless).
+// - Threads: a page's plot is touched by its job alone, from submit until its outcome is collected
+//   (the future's handover orders the accesses); QCustomPlot::toPainter sets the viewport, lays out
+//   and draws with pixmap caching off, and sends no events. QPainter on a QImage, QPdfWriter or
+//   QSvgGenerator outside the GUI thread is supported by Qt. The plot is destroyed on the GUI thread.
+// - At most as many pages out as the pool has threads (a page image each). Outcomes are collected in
+//   submission order, so the written list keeps the order of pages and formats. After a failure no
+//   further page is started, and the files of pages that were already out are removed again: the
+//   export leaves the files it lists.
+// - Not for the GUI's export dialog (ExportJob): while the pool's threads are busy with pages, the GUI
+//   thread's own large fills would wait for them.
+class PagePipeline
 {
 public:
-    PngPipeline() = default;
-    PngPipeline(const PngPipeline &) = delete;
-    PngPipeline &operator=(const PngPipeline &) = delete;
-    ~PngPipeline() { m_job.waitForFinished(); }
-
-    // The image to paint the next page into (not the one the running job encodes).
-    QImage &nextImage() { return m_images[m_next]; }
-
-    // The outcome of the previous page (an error stops the export), then nextImage() is encoded and
-    // written to `path` by a job. Its name goes into `written` now, in order, and out again if it fails.
-    Status submit(int dpi, FigureKind kind, const QString &path, const QString &name, QStringList *written)
+    // The files of one built page, in the order of `formats`.
+    struct Page
     {
-        if (Status s = finish(); !s)
-            return s;
-        m_name = name;
-        m_written = written;
-        if (m_written)
-            *m_written << name;
-        // A shallow copy for the job, released before the job reports (so that the next paint into
-        // this image does not detach it into a copy).
-        m_job = QtConcurrent::run(backgroundPool(), [image = m_images[m_next], dpi, kind, path]() mutable {
-            Expected<QByteArray> bytes = encodePng(std::exchange(image, QImage()), dpi);
-            const Status s = writeRendered(bytes, kind, path);
-            return s ? std::optional<Error>() : std::optional<Error>(s.error());
-        });
-        m_next = 1 - m_next;
+        FigureKind kind = FigureKind::Trajectory;
+        std::unique_ptr<QCustomPlot> plot;
+        QSizeF size;
+        int dpi = 300;
+        QString title;
+        QList<FigureFormat> formats;
+        QStringList paths, names;
+    };
+
+    explicit PagePipeline(QStringList *written)
+        : m_written(written)
+        , m_maxOut(std::max(1, QThreadPool::globalInstance()->maxThreadCount()))
+    { }
+    PagePipeline(const PagePipeline &) = delete;
+    PagePipeline &operator=(const PagePipeline &) = delete;
+    ~PagePipeline() { (void)finish(); }
+
+    // Hands the page to a job, after collecting the oldest outcome while the pool is full; an earlier
+    // page's error stops the export.
+    Status submit(Page page)
+    {
+        while (!m_failed && int(m_out.size()) >= m_maxOut)
+            collectOldest();
+        if (m_failed)
+            return *m_failed;
+        auto done = std::make_shared<std::promise<Outcome>>();
+        m_out.push_back({ std::move(page), done->get_future() });
+        Page *p = &m_out.back().page; // a deque keeps its elements in place while others come and go
+        const std::shared_ptr<std::atomic_bool> stop = m_stop;
+        QThreadPool::globalInstance()->start([p, done, stop] { done->set_value(renderPage(*p, *stop)); });
         return Ok {};
     }
 
+    // Waits for every page out; the first error in submission order.
     Status finish()
     {
-        if (!m_job.isValid())
-            return Ok {};
-        const std::optional<Error> failed = m_job.result();
-        m_job = {};
-        if (!failed)
-            return Ok {};
-        if (m_written)
-            m_written->removeOne(m_name);
-        return *failed;
+        while (!m_out.empty())
+            collectOldest();
+        if (m_failed)
+            return *m_failed;
+        return Ok {};
     }
 
+    // Milliseconds the jobs spent on each kind, on their threads (pages run side by side).
+    const std::map<FigureKind, double> &jobMs() const { return m_jobMs; }
+
 private:
-    QImage m_images[2];
-    int m_next = 0;
-    QFuture<std::optional<Error>> m_job;
-    QString m_name;
+    struct Outcome
+    {
+        int done = 0; // files written, in the order of the page's formats
+        std::optional<Error> error;
+        double ms = 0;
+    };
+    struct Out
+    {
+        Page page;
+        std::future<Outcome> outcome;
+    };
+
+    static Outcome renderPage(const Page &page, const std::atomic_bool &stop)
+    {
+        QElapsedTimer timer;
+        timer.start();
+        Outcome o;
+        if (!stop) {
+            for (int i = 0; i < page.formats.size(); ++i) {
+                const Expected<QByteArray> data
+                    = render(page.plot.get(), page.formats[i], page.size, page.dpi, page.title);
+                if (const Status s = writeRendered(data, page.kind, page.paths[i]); !s) {
+                    o.error = s.error();
+                    break;
+                }
+                ++o.done;
+            }
+        }
+        o.ms = timer.nsecsElapsed() / 1e6;
+        return o;
+    }
+
+    void collectOldest()
+    {
+        // A std::future: waiting never runs the job on this thread. The job points into the element,
+        // so it is moved out only afterwards.
+        const Outcome o = m_out.front().outcome.get();
+        Out out = std::move(m_out.front());
+        m_out.pop_front();
+        m_jobMs[out.page.kind] += o.ms;
+        if (m_failed) {
+            for (int i = 0; i < o.done; ++i)
+                QFile::remove(out.page.paths[i]);
+        } else {
+            if (m_written)
+                *m_written << out.page.names.mid(0, o.done);
+            if (o.error) {
+                m_failed = o.error;
+                *m_stop = true;
+            }
+        }
+        // out.page.plot is destroyed here, on the GUI thread.
+    }
+
     QStringList *m_written = nullptr;
+    const int m_maxOut;
+    std::deque<Out> m_out;
+    std::optional<Error> m_failed;
+    std::shared_ptr<std::atomic_bool> m_stop = std::make_shared<std::atomic_bool>(false);
+    std::map<FigureKind, double> m_jobMs;
 };
 
 } // namespace
@@ -353,7 +434,7 @@ Expected<QByteArray> FigureExporter::renderFigureData(FigureKind kind, const Ana
     QCustomPlot plot;
     buildForExport(
         &plot, kind, run, sizeInches, page, resolutionFor(dpi, resolution), segmentPaletteFor(run.project));
-    return checkedRender(&plot, kind, run, format, sizeInches, dpi);
+    return render(&plot, format, sizeInches, dpi, figureTitle(kind, run));
 }
 
 Status FigureExporter::exportFigure(FigureKind kind, const AnalysisRun &run, const QString &path,
@@ -391,40 +472,58 @@ Expected<std::unique_ptr<QCustomPlot>> FigureExporter::buildPage(FigureKind kind
 Status FigureExporter::writePage(QCustomPlot *plot, FigureKind kind, const AnalysisRun &run,
     FigureFormat format, QSizeF pageSize, int dpi, const QString &path)
 {
-    return writeRendered(checkedRender(plot, kind, run, format, pageSize, dpi), kind, path);
+    return writeRendered(render(plot, format, pageSize, dpi, figureTitle(kind, run)), kind, path);
 }
 
-Status FigureExporter::exportFigureFiles(FigureKind kind, const AnalysisRun &run, const QString &dir,
-    const QList<FigureFormat> &formats, QSizeF sizeInches, int dpi, QStringList *written, double resolution)
+namespace {
+
+// Builds every page of one figure on this (the GUI) thread and hands each to the pipeline; adds the
+// building time to *buildMs.
+Status submitFigure(PagePipeline &pipeline, FigureKind kind, const AnalysisRun &run, const QDir &out,
+    const QList<FigureFormat> &formats, QSizeF sizeInches, int dpi, double resolution, double *buildMs)
 {
-    const QDir out(dir);
-    PngPipeline png;
-    for (int page = 0; page < pageCount(kind, run); ++page) {
-        const QSizeF size = figureSize(kind, run, sizeInches, page);
+    for (int page = 0; page < FigureExporter::pageCount(kind, run); ++page) {
+        QElapsedTimer timer;
+        timer.start();
+        PagePipeline::Page p;
+        p.kind = kind;
+        p.size = FigureExporter::figureSize(kind, run, sizeInches, page);
+        p.dpi = dpi;
+        p.title = figureTitle(kind, run);
+        p.formats = formats;
+        for (FigureFormat format : formats) {
+            p.names << FigureExporter::fileName(kind, format, page);
+            p.paths << out.absoluteFilePath(p.names.back());
+        }
         // Built once, rendered to every format.
-        auto plot = buildPage(kind, run, size, dpi, page, formats, resolution);
+        auto plot = FigureExporter::buildPage(kind, run, p.size, dpi, page, formats, resolution);
         if (!plot) {
             Error e = plot.error();
             e.file = out.absoluteFilePath(e.file);
             return e;
         }
-        for (FigureFormat format : formats) {
-            const QString name = fileName(kind, format, page);
-            const QString path = out.absoluteFilePath(name);
-            if (format == FigureFormat::Png) {
-                if (Status s = paintPngImage(plot->get(), size, dpi, png.nextImage()); !s)
-                    return writeRendered(s.error(), kind, path);
-                if (Status s = png.submit(dpi, kind, path, name, written); !s)
-                    return s;
-                continue;
-            }
-            if (Status s = writePage(plot->get(), kind, run, format, size, dpi, path); !s)
-                return s;
-            if (written)
-                *written << name;
-        }
+        p.plot = std::move(plot).value();
+        *buildMs += timer.nsecsElapsed() / 1e6;
+        if (Status s = pipeline.submit(std::move(p)); !s)
+            return s;
     }
-    return png.finish();
+    return Ok {};
+}
+
+} // namespace
+
+Status FigureExporter::exportFigureFiles(FigureKind kind, const AnalysisRun &run, const QString &dir,
+    const QList<FigureFormat> &formats, QSizeF sizeInches, int dpi, QStringList *written, double resolution)
+{
+    PagePipeline pipeline(written);
+    double buildMs = 0;
+    if (Status s
+        = submitFigure(pipeline, kind, run, QDir(dir), formats, sizeInches, dpi, resolution, &buildMs);
+        !s) {
+        (void)pipeline.finish(); // the pages already out are written (or removed again) first
+        return s;
+    }
+    return pipeline.finish();
 }
 
 Status FigureExporter::exportAllFigures(const AnalysisRun &run, const QString &dir,
@@ -441,17 +540,31 @@ Status FigureExporter::exportAllFigures(const AnalysisRun &run, const QString &d
     }
     if (parsed.isEmpty())
         return Ok {};
+    // One pipeline for all figures: the pages of the next figure are built while the last ones of
+    // the previous are still painted.
+    PagePipeline pipeline(written);
+    std::map<FigureKind, double> buildMs;
+    QList<FigureKind> kinds;
     for (FigureKind kind : allFigureKinds()) {
         // A truth-only experiment has no errors: no CDF figure rather than empty axes.
         if (kind == FigureKind::Cdf && run.result.paired == 0)
             continue;
-        QElapsedTimer timer;
-        timer.start();
-        if (Status s = exportFigureFiles(kind, run, dir, parsed, sizeInches, dpi, written, resolution); !s)
+        kinds << kind;
+        if (Status s = submitFigure(
+                pipeline, kind, run, QDir(dir), parsed, sizeInches, dpi, resolution, &buildMs[kind]);
+            !s) {
+            (void)pipeline.finish();
             return s;
-        if (msPerFigure)
-            msPerFigure->append({ kind, timer.nsecsElapsed() / 1e6 });
+        }
     }
+    if (Status s = pipeline.finish(); !s)
+        return s;
+    if (msPerFigure)
+        for (FigureKind kind : kinds) {
+            const auto job = pipeline.jobMs().find(kind);
+            msPerFigure->append(
+                { kind, buildMs[kind] + (job != pipeline.jobMs().end() ? job->second : 0.0) });
+        }
     return Ok {};
 }
 

@@ -60,8 +60,12 @@ public:
     // keeps the width and takes the height the rows of that page need.
     static QSizeF figureSize(FigureKind kind, const AnalysisRun &run, QSizeF requested, int page = 0);
 
-    // Every page of one figure in every format into dir (fileName), each page built once and
-    // rendered to each format; sizes from figureSize. Appends the written file names to *written.
+    // Every page of one figure in every format into dir (fileName), each page built once on this (the
+    // GUI) thread and painted, encoded and written to each format by a job on Qt's global thread pool
+    // while the next page is built (figureexporter.cpp, PagePipeline: for the headless run and the
+    // benchmarks, not for the GUI, whose own painting needs that pool); sizes from figureSize. Appends
+    // the written file names to *written, in page and format order. On failure the files it wrote are
+    // the listed ones.
     static Status exportFigureFiles(FigureKind kind, const AnalysisRun &run, const QString &dir,
         const QList<FigureFormat> &formats, QSizeF sizeInches, int dpi, QStringList *written = nullptr,
         double resolution = kAutomaticResolution);
@@ -77,9 +81,12 @@ public:
     static Status writePage(QCustomPlot *plot, FigureKind kind, const AnalysisRun &run, FigureFormat format,
         QSizeF pageSize, int dpi, const QString &path);
 
-    // All four figures (no cdf without paired estimates) in every format into dir with
-    // exportFigureFiles; formats as on the command line ("png", "pdf", "svg"). Appends the written file
-    // names to *written and, when given, the milliseconds each figure took to *msPerFigure.
+    // All four figures (no cdf without paired estimates) in every format into dir, as
+    // exportFigureFiles writes one; formats as on the command line ("png", "pdf", "svg"). Appends the
+    // written file names to *written and, when given, the milliseconds spent on each figure to
+    // *msPerFigure: its pages' building on this thread plus their painting and writing on the pool's
+    // threads, where the pages of consecutive figures run side by side (the sum can exceed the wall
+    // time).
     static Status exportAllFigures(const AnalysisRun &run, const QString &dir, const QStringList &formats,
         QSizeF sizeInches, int dpi, QStringList *written = nullptr,
         QList<std::pair<FigureKind, double>> *msPerFigure = nullptr,
