@@ -57,6 +57,28 @@ int colourfulPixels(const QImage &image)
     return n;
 }
 
+// The inflated zlib streams of a PDF written by Qt (page contents), one after the other.
+QByteArray pdfPageContent(const QByteArray &pdf)
+{
+    QByteArray content;
+    for (qsizetype at = pdf.indexOf("stream\n"); at >= 0; at = pdf.indexOf("stream\n", at)) {
+        at += 7;
+        const qsizetype end = pdf.indexOf("endstream", at);
+        if (end < 0)
+            break;
+        if (pdf.at(at) != '\x78') { // not a zlib stream (fonts, pattern data)
+            at = end + 9; // past "endstream", which holds "stream" too
+            continue;
+        }
+        // qUncompress wants the size first (a hint: it grows its buffer as needed).
+        QByteArray z("\x00\x10\x00\x00", 4);
+        z += pdf.mid(at, end - at);
+        content += qUncompress(z);
+        at = end + 9;
+    }
+    return content;
+}
+
 } // namespace
 
 class TestFigureExport : public QObject
@@ -175,6 +197,14 @@ void TestFigureExport::pdfIsValidAndRenders()
     QVERIFY(qAbs(m.captured(2).toDouble() - inches.height() * 72) < 1.0);
     // Vector: no embedded raster image.
     QVERIFY(!pdf.contains("/Subtype /Image") && !pdf.contains("/Subtype/Image"));
+    // The dotted grid is stroked as a dashed PDF line, not written as one filled path a dot (which Qt
+    // does for a pen that is not opaque: OpaqueGridPens).
+    const QByteArray content = pdfPageContent(pdf);
+    QVERIFY(!content.isEmpty());
+    QVERIFY2(QRegularExpression(QStringLiteral("\\[[0-9.]+( [0-9.]+)+ ?\\] ?[0-9.]+ +d\\b"))
+                 .match(QString::fromLatin1(content))
+                 .hasMatch(),
+        "no dashed stroke in the page content");
 
     const QString pdftoppm = QStandardPaths::findExecutable(QStringLiteral("pdftoppm"));
     if (pdftoppm.isEmpty())

@@ -142,8 +142,62 @@ Expected<QByteArray> renderPng(QCustomPlot *plot, QSizeF inches, int dpi)
     return encodePng(image, dpi);
 }
 
+// Qt's PDF engine writes a stroke as a PDF stroke only for an opaque pen; any other pen it turns into
+// filled outlines, every dot of a dotted line a path of its own. The grid's dotted 40/255 black made a
+// ten-hour segment-grid page a 3.4 MB content stream (122 k path points, most of the page's time in
+// stroking and deflate) and a 470 kB file. While a PDF is painted, every grid pen that is not opaque
+// takes the colour it has over the plot's white background, opaque: the same colour
+// wherever the grid crosses the background, a hair lighter where it crosses a band or a basemap.
+// 72 kB and a fifth of the time for that page. SVG keeps the transparency (it strokes dots natively).
+class OpaqueGridPens
+{
+public:
+    explicit OpaqueGridPens(QCustomPlot *plot)
+    {
+        const QColor background(Qt::white); // renderFigure's
+        for (QCPAxisRect *rect : plot->axisRects())
+            for (QCPAxis *axis : rect->axes()) {
+                QCPGrid *grid = axis->grid();
+                m_saved.push_back({ grid, grid->pen(), grid->subGridPen(), grid->zeroLinePen() });
+                grid->setPen(opaque(grid->pen(), background));
+                grid->setSubGridPen(opaque(grid->subGridPen(), background));
+                grid->setZeroLinePen(opaque(grid->zeroLinePen(), background));
+            }
+    }
+    OpaqueGridPens(const OpaqueGridPens &) = delete;
+    OpaqueGridPens &operator=(const OpaqueGridPens &) = delete;
+    ~OpaqueGridPens()
+    {
+        for (const Saved &s : m_saved) {
+            s.grid->setPen(s.pen);
+            s.grid->setSubGridPen(s.subGridPen);
+            s.grid->setZeroLinePen(s.zeroLinePen);
+        }
+    }
+
+private:
+    static QPen opaque(QPen pen, const QColor &background)
+    {
+        const QColor c = pen.color();
+        if (pen.style() == Qt::NoPen || pen.brush().style() != Qt::SolidPattern || c.alpha() == 255)
+            return pen;
+        const double a = c.alphaF();
+        pen.setColor(QColor::fromRgbF(float(a * c.redF() + (1 - a) * background.redF()),
+            float(a * c.greenF() + (1 - a) * background.greenF()),
+            float(a * c.blueF() + (1 - a) * background.blueF())));
+        return pen;
+    }
+    struct Saved
+    {
+        QCPGrid *grid;
+        QPen pen, subGridPen, zeroLinePen;
+    };
+    std::vector<Saved> m_saved;
+};
+
 Expected<QByteArray> renderPdf(QCustomPlot *plot, QSizeF inches, const QString &title)
 {
+    const OpaqueGridPens opaqueGrid(plot);
     const QSize logical = plot->viewport().size();
     QByteArray bytes;
     QBuffer buffer(&bytes);
