@@ -1,6 +1,11 @@
 #include "plots/piecewiselines.h"
 
+#include <QDataStream>
+#include <QHash>
+#include <QPaintEngine>
+
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace skytrace {
@@ -68,6 +73,108 @@ void drawPolylineInPieces(QCPPainter *painter, const QVector<QPointF> &lines)
     }
 }
 
+namespace {
+
+// The sprites of one symbol (style, pen, brush, painter scale and hints), one per phase.
+struct SpriteSet
+{
+    int cx = 0, cy = 0; // where the symbol's centre is in a sprite, at phase 0
+    std::array<QImage, kSpritePhases * kSpritePhases> images;
+};
+
+QByteArray spriteKey(const QCPPainter *painter, const QCPScatterStyle &style, double sx, double sy)
+{
+    QByteArray key;
+    QDataStream out(&key, QIODevice::WriteOnly);
+    out << int(style.shape()) << style.size() << painter->pen() << painter->brush() << sx << sy
+        << int(painter->modes()) << int(painter->renderHints());
+    return key;
+}
+
+SpriteSet paintSprites(
+    const QCPPainter *painter, const QCPScatterStyle &style, double sx, double sy, int w, int h)
+{
+    SpriteSet set;
+    set.cx = w / 2;
+    set.cy = h / 2;
+    for (int qy = 0; qy < kSpritePhases; ++qy)
+        for (int qx = 0; qx < kSpritePhases; ++qx) {
+            QImage &sprite = set.images[std::size_t(qy * kSpritePhases + qx)];
+            sprite = QImage(w, h, QImage::Format_ARGB32_Premultiplied);
+            sprite.fill(Qt::transparent);
+            QCPPainter p(&sprite);
+            p.setModes(painter->modes());
+            p.setRenderHints(painter->renderHints());
+            p.setAntialiasing(true); // QCPPainter's own flag: its drawLine rounds the ends without it
+            p.setTransform(QTransform(
+                sx, 0, 0, sy, set.cx + double(qx) / kSpritePhases, set.cy + double(qy) / kSpritePhases));
+            p.setPen(painter->pen());
+            p.setBrush(painter->brush());
+            style.drawShape(&p, 0, 0);
+        }
+    return set;
+}
+
+// The sprites of the symbols this thread drew last (segment-grid panels and pages share theirs); a
+// few dozen sets of 16 small images at most, per thread.
+const SpriteSet &cachedSprites(
+    const QCPPainter *painter, const QCPScatterStyle &style, double sx, double sy, int w, int h)
+{
+    constexpr int kMaxSets = 32;
+    thread_local QHash<QByteArray, SpriteSet> cache;
+    const QByteArray key = spriteKey(painter, style, sx, sy);
+    if (const auto it = cache.constFind(key); it != cache.constEnd())
+        return *it;
+    if (cache.size() >= kMaxSets)
+        cache.clear();
+    return *cache.insert(key, paintSprites(painter, style, sx, sy, w, h));
+}
+
+} // namespace
+
+bool drawScattersAsSprites(QCPPainter *painter, const QCPScatterStyle &style, const QVector<QPointF> &points)
+{
+    const QPaintEngine *engine = painter->paintEngine();
+    const QTransform toDevice = painter->transform();
+    const QCPScatterStyle::ScatterShape shape = style.shape();
+    if (points.size() < kMinSpriteSymbols || painter->modes().testFlag(QCPPainter::pmVectorized) || !engine
+        || engine->type() != QPaintEngine::Raster || toDevice.type() > QTransform::TxScale
+        || !painter->antialiasing() // QCPPainter rounds the symbols' lines to whole units then
+        || shape == QCPScatterStyle::ssNone || shape == QCPScatterStyle::ssPixmap
+        || shape == QCPScatterStyle::ssCustom || !(style.size() > 0))
+        return false;
+    // Room for the symbol, its pen and the antialiased fringe, at the painter's scale.
+    const double sx = toDevice.m11(), sy = toDevice.m22();
+    const double extent = style.size() + 2.0 * std::max(1.0, painter->pen().widthF());
+    const int w = int(std::ceil(extent * std::abs(sx))) + 4;
+    const int h = int(std::ceil(extent * std::abs(sy))) + 4;
+    if (w > 256 || h > 256)
+        return false;
+    const SpriteSet &sprites = cachedSprites(painter, style, sx, sy, w, h);
+    const int cx = sprites.cx, cy = sprites.cy;
+    // Device position of each point, rounded to a phase; copied with the painter's clip and opacity.
+    const auto split = [](double d, int &whole, int &phase) {
+        const double scaled = std::floor(d * kSpritePhases + 0.5);
+        whole = int(std::floor(scaled / kSpritePhases));
+        phase = int(scaled - double(whole) * kSpritePhases);
+    };
+    painter->save();
+    painter->resetTransform();
+    for (const QPointF &point : points) {
+        if (isBreak(point))
+            continue;
+        const QPointF d = toDevice.map(point);
+        if (!(std::abs(d.x()) < 1e7 && std::abs(d.y()) < 1e7))
+            continue; // far outside any image: clipped anyway
+        int ix = 0, iy = 0, qx = 0, qy = 0;
+        split(d.x(), ix, qx);
+        split(d.y(), iy, qy);
+        painter->drawImage(QPoint(ix - cx, iy - cy), sprites.images[std::size_t(qy * kSpritePhases + qx)]);
+    }
+    painter->restore();
+    return true;
+}
+
 // QCPGraph::drawLinePlot and QCPCurve::drawCurveLine, with the pieces where they are allowed.
 template<typename Plottable>
 void drawLine(const Plottable &plottable, QCPPainter *painter, const QVector<QPointF> &lines)
@@ -86,9 +193,32 @@ void PiecewiseGraph::drawLinePlot(QCPPainter *painter, const QVector<QPointF> &l
     drawLine(*this, painter, lines);
 }
 
+// QCPGraph::drawScatterPlot, with sprites where they are allowed.
+void PiecewiseGraph::drawScatterPlot(
+    QCPPainter *painter, const QVector<QPointF> &scatters, const QCPScatterStyle &style) const
+{
+    applyScattersAntialiasingHint(painter);
+    style.applyTo(painter, mPen);
+    if (!drawScattersAsSprites(painter, style, scatters))
+        for (const QPointF &p : scatters)
+            style.drawShape(painter, p.x(), p.y());
+}
+
 void PiecewiseCurve::drawCurveLine(QCPPainter *painter, const QVector<QPointF> &lines) const
 {
     drawLine(*this, painter, lines);
+}
+
+// QCPCurve::drawScatterPlot, with sprites where they are allowed.
+void PiecewiseCurve::drawScatterPlot(
+    QCPPainter *painter, const QVector<QPointF> &points, const QCPScatterStyle &style) const
+{
+    applyScattersAntialiasingHint(painter);
+    style.applyTo(painter, mPen);
+    if (!drawScattersAsSprites(painter, style, points))
+        for (const QPointF &p : points)
+            if (!isBreak(p))
+                style.drawShape(painter, p);
 }
 
 QCPGraph *addGraph(QCPAxis *key, QCPAxis *value) { return new PiecewiseGraph(key, value); }

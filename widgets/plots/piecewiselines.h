@@ -14,6 +14,16 @@
 // join is drawn as the polyline draws it; only the antialiased fringe of the shared segments is
 // blended twice (tst_decimatedplots compares the figures with the single-polyline ones).
 //
+// They also draw many scatter symbols on a raster painter as copies of one small image (sprites):
+// QPainter::drawEllipse builds, strokes and fills a Bezier path for every symbol, and the ten-hour
+// trajectory's 33,600 RF discs were most of its PNG time. The symbol is painted, as QCustomPlot paints
+// it, into an image for each of kSpritePhases² sub-pixel offsets, and each point gets the copy of its
+// offset at its device position rounded to 1/kSpritePhases px: the same blending, every symbol within
+// 1/(2·kSpritePhases) px of where QCustomPlot would draw it. A thread keeps the sprites of the last
+// few dozen symbols (the panels and pages of the segment grid share theirs). Vector output, fewer
+// than kMinSpriteSymbols symbols, pixmap and custom symbols, symbols without antialiasing and a
+// rotating or shearing painter keep QCustomPlot's drawing.
+//
 // Builders and views create them instead of QCPGraph / QCPCurve: addGraph() / addCurve() below.
 
 #include "plots/qcpinclude.h"
@@ -22,6 +32,14 @@ namespace skytrace {
 
 // Vertices per piece (a piece starts at the previous one's second-to-last vertex).
 inline constexpr int kLinePieceVertices = 64;
+// Sub-pixel offsets of a sprite along each axis, and the fewest symbols drawn as sprites.
+inline constexpr int kSpritePhases = 4;
+inline constexpr int kMinSpriteSymbols = 8;
+
+// Draws the symbols at `points` (the painter's coordinates; NaN points skipped) with the painter's
+// pen and brush as copies of sprites, and returns true, when that is allowed (see above); false, and
+// nothing drawn, otherwise.
+bool drawScattersAsSprites(QCPPainter *painter, const QCPScatterStyle &style, const QVector<QPointF> &points);
 
 // Whether a line drawn with this painter's pen may be drawn in pieces (see above).
 bool drawsLineInPieces(const QCPPainter *painter);
@@ -42,6 +60,8 @@ public:
 
 protected:
     void drawLinePlot(QCPPainter *painter, const QVector<QPointF> &lines) const override;
+    void drawScatterPlot(
+        QCPPainter *painter, const QVector<QPointF> &scatters, const QCPScatterStyle &style) const override;
 };
 
 class PiecewiseCurve : public QCPCurve
@@ -57,6 +77,8 @@ public:
 
 protected:
     void drawCurveLine(QCPPainter *painter, const QVector<QPointF> &lines) const override;
+    void drawScatterPlot(
+        QCPPainter *painter, const QVector<QPointF> &points, const QCPScatterStyle &style) const override;
 };
 
 // A PiecewiseGraph / PiecewiseCurve on these axes (owned by their plot, as QCustomPlot::addGraph's).
