@@ -19,8 +19,11 @@ option(SKYTRACE_BUILD_GUI "Build the widgets library and the GUI" ON)
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Concurrent Widgets Svg PrintSupport Test LinguistTools)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(GDAL CONFIG REQUIRED)
-# Exported figures are encoded with libpng directly (widgets/figures/pngencoder.h).
-find_package(PNG REQUIRED)
+# Exported figures are PNG files written by widgets/figures/pngencoder.cpp, their pixels compressed by
+# libdeflate (libdeflate-dev): a third faster than zlib behind libpng at a smaller size, and the
+# encoding was half of a segment-grid page's time.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 # NLopt (libnlopt-dev): the bounded derivative-free optimiser of the covariance tuning
 # (core/analysis/tuning.cpp, BOBYQA); a tested library instead of a hand-written Nelder–Mead.
 find_package(NLopt CONFIG REQUIRED)

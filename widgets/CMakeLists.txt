@@ -13,6 +13,6 @@ endif()
 add_library(skytrace_widgets STATIC ${SKYTRACE_WIDGETS_SOURCES})
 target_include_directories(skytrace_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(skytrace_widgets PUBLIC skytrace_document skytrace_core Qt6::Widgets Qt6::Svg Qt6::PrintSupport
-    QCustomPlotQt6::QCustomPlotQt6 PNG::PNG)
+    QCustomPlotQt6::QCustomPlotQt6 PkgConfig::LIBDEFLATE)
 target_compile_definitions(skytrace_widgets PUBLIC QCUSTOMPLOT_USE_LIBRARY)
 skytrace_set_warnings(skytrace_widgets)

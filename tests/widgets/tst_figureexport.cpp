@@ -346,7 +346,7 @@ void TestFigureExport::pagesWrittenInTheBackgroundReportTheirFailure()
     QCOMPARE(files, written);
 }
 
-// The encoder writes the rows of 32-bit images as they are (libpng drops the alpha byte and orders
+// The encoder writes the rows of 32-bit images as they are (it drops the alpha byte and orders
 // the colours) and converts other formats: decoded again, every pixel is the source's, and the
 // resolution is the one asked for.
 void TestFigureExport::pngEncoderKeepsEveryPixel_data()
