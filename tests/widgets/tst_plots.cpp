@@ -12,6 +12,7 @@
 #include "tracking/modelregistry.h"
 
 #include <QElapsedTimer>
+#include <QPaintEngine>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -23,6 +24,70 @@
 using namespace skytrace;
 
 namespace {
+
+// A paint device that records the rectangles drawn on it with the pen each had.
+class RectRecorder : public QPaintDevice
+{
+public:
+    struct Rect
+    {
+        QRectF rect;
+        Qt::PenStyle pen;
+    };
+    QList<Rect> rects;
+
+    QPaintEngine *paintEngine() const override { return &m_engine; }
+
+protected:
+    int metric(PaintDeviceMetric m) const override
+    {
+        switch (m) {
+        case PdmWidth:
+            return 1000;
+        case PdmHeight:
+            return 400;
+        case PdmDpiX:
+        case PdmDpiY:
+        case PdmPhysicalDpiX:
+        case PdmPhysicalDpiY:
+            return 96;
+        case PdmDepth:
+            return 32;
+        default:
+            return QPaintDevice::metric(m);
+        }
+    }
+
+private:
+    class Engine : public QPaintEngine
+    {
+    public:
+        explicit Engine(RectRecorder *owner)
+            : QPaintEngine(QPaintEngine::AllFeatures)
+            , m_owner(owner)
+        { }
+        bool begin(QPaintDevice *) override { return true; }
+        bool end() override { return true; }
+        void updateState(const QPaintEngineState &state) override
+        {
+            if (state.state() & DirtyPen)
+                m_pen = state.pen().style();
+        }
+        void drawRects(const QRectF *rects, int count) override
+        {
+            for (int i = 0; i < count; ++i)
+                m_owner->rects.append({ rects[i], m_pen });
+        }
+        void drawPixmap(const QRectF &, const QPixmap &, const QRectF &) override { }
+        void drawPolygon(const QPointF *, int, PolygonDrawMode) override { }
+        Type type() const override { return QPaintEngine::User; }
+
+    private:
+        RectRecorder *m_owner;
+        Qt::PenStyle m_pen = Qt::SolidLine;
+    };
+    mutable Engine m_engine { this };
+};
 
 template<typename T>
 T *findPlottable(QCustomPlot &plot, const QString &name)
@@ -63,6 +128,7 @@ private slots:
     void trajectoryLegendEntriesNeverOverlap();
     void rebuildReplacesAndKeepsAxisRect();
     void speedHasBandsAndAnnotations();
+    void narrowBandsHaveNoOutline();
     void cdfCurvesEndAtOne();
     void cdfVariantsFollowTheProject();
     void cdfComparesLikeWithLike();
@@ -231,6 +297,44 @@ void TestPlots::rebuildReplacesAndKeepsAxisRect()
     QCOMPARE(plot.axisRect(), rect);
     QCOMPARE(plot.xAxis, x);
     QCOMPARE(plot.xAxis->range(), QCPRange(-10, 10)); // the zoom survives a live rerun
+}
+
+// A band is outlined where it is at least 2 logical pixels wide at the scale it is drawn, and only
+// filled where it is narrower (the outlines would merge into a wash over the colours): decided when
+// drawn, so zooming out drops the outlines and zooming in brings them back.
+void TestPlots::narrowBandsHaveNoOutline()
+{
+    QCustomPlot plot;
+    plot.resize(1000, 400);
+    SpeedPlotOptions options;
+    options.showAnnotations = false;
+    buildSpeedPlot(&plot, *m_run, PlotStyle::screen(), options);
+    plot.replot(); // lays out
+    const auto outlinedBands = [&plot] {
+        RectRecorder recorder;
+        {
+            QCPPainter painter(&recorder);
+            plot.toPainter(&painter, 1000, 400);
+        }
+        int outlined = 0, filled = 0;
+        for (const RectRecorder::Rect &r : recorder.rects)
+            if (r.rect.height() > 100) { // the full-height bands (not the legend's swatches)
+                ++filled;
+                outlined += r.pen != Qt::NoPen ? 1 : 0;
+            }
+        return std::pair(outlined, filled);
+    };
+    const auto [outlinedWide, drawnWide] = outlinedBands();
+    QVERIFY2(drawnWide > 5 && outlinedWide > 5,
+        qPrintable(QStringLiteral("%1 %2").arg(outlinedWide).arg(drawnWide)));
+    QCPAxis *time = plot.axisRect()->axis(QCPAxis::atBottom);
+    const QCPRange whole = time->range();
+    time->setRange(whole.lower, whole.lower + whole.size() * 200); // every band below 2 px
+    const auto [outlinedNarrow, drawnNarrow] = outlinedBands();
+    QVERIFY(drawnNarrow > 5);
+    QCOMPARE(outlinedNarrow, 0);
+    time->setRange(whole);
+    QCOMPARE(outlinedBands().first, outlinedWide);
 }
 
 void TestPlots::speedHasBandsAndAnnotations()

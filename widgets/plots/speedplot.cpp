@@ -236,6 +236,39 @@ bool fitSpeedLabels(QCustomPlot *plot)
     return hideOverlappingLabels(plot, [x](double t) { return x->coordToPixel(t); });
 }
 
+namespace {
+
+// A segment's band: a QCPItemRect that leaves out its outline where it is narrower than
+// kMinOutlinedBandPx logical pixels at the scale it is drawn: there the outlines of neighbouring
+// bands would merge into a grey wash over the bands' colours (a ten-hour flight's 1,715 bands across
+// a figure), and stroking them was most of that figure's PNG time. Decided when drawn, so a view
+// zoomed in outlines the bands again, and a figure looks the same in every format (logical pixels).
+class BandRect : public QCPItemRect
+{
+public:
+    using QCPItemRect::QCPItemRect;
+    static constexpr double kMinOutlinedBandPx = 2.0;
+
+protected:
+    void draw(QCPPainter *painter) override
+    {
+        // QCPItemRect::draw, with the pen left out on narrow bands.
+        const QPointF p1 = topLeft->pixelPosition();
+        const QPointF p2 = bottomRight->pixelPosition();
+        if (p1.toPoint() == p2.toPoint())
+            return;
+        const QRectF rect = QRectF(p1, p2).normalized();
+        const double clipPad = mainPen().widthF();
+        if (!rect.adjusted(-clipPad, -clipPad, clipPad, clipPad).intersects(clipRect()))
+            return;
+        painter->setPen(rect.width() < kMinOutlinedBandPx ? QPen(Qt::NoPen) : mainPen());
+        painter->setBrush(mainBrush());
+        painter->drawRect(rect);
+    }
+};
+
+} // namespace
+
 void buildSpeedPlot(
     QCustomPlot *plot, const AnalysisRun &run, const PlotStyle &style, const SpeedPlotOptions &options)
 {
@@ -315,7 +348,7 @@ void buildSpeedPlot(
 
     // A full-height rectangle over a segment's time span on the bands layer.
     const auto bandRect = [&](const QString &name, const SegmentResult &s) {
-        auto *item = new QCPItemRect(plot);
+        auto *item = new BandRect(plot);
         item->setObjectName(name);
         item->setLayer(QStringLiteral("bands"));
         item->setClipAxisRect(rect);
