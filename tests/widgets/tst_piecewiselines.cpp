@@ -9,8 +9,10 @@
 #include "plots/piecewiselines.h"
 #include "plots/qcpinclude.h"
 
+#include <QBuffer>
 #include <QImage>
 #include <QRandomGenerator>
+#include <QSvgGenerator>
 #include <QtTest>
 
 using namespace skytrace;
@@ -101,6 +103,7 @@ private slots:
     void spritesLandWhereQCustomPlotDraws_data();
     void spritesLandWhereQCustomPlotDraws();
     void spritesOnlyWhereAllowed();
+    void vectorDiscsAreOnePath();
 };
 
 void TestPiecewiseLines::spritesLandWhereQCustomPlotDraws_data()
@@ -166,6 +169,45 @@ void TestPiecewiseLines::spritesOnlyWhereAllowed()
     QVERIFY(drawScattersAsSprites(&painter, disc, many));
     painter.setMode(QCPPainter::pmVectorized); // PDF and SVG
     QVERIFY(!drawScattersAsSprites(&painter, disc, many));
+}
+
+// On a vector painter, discs filled and stroked in one opaque colour are one path (one SVG element)
+// instead of one each; other symbols, translucent fills and raster painters are left to QCustomPlot.
+void TestPiecewiseLines::vectorDiscsAreOnePath()
+{
+    QVector<QPointF> points;
+    for (int i = 0; i < 100; ++i)
+        points << QPointF(5 + i * 1.7, 5 + (i % 10) * 9.0);
+    const auto svgPaths = [&points](const QCPScatterStyle &style, bool *onePath) {
+        QByteArray bytes;
+        QBuffer buffer(&bytes);
+        buffer.open(QIODevice::WriteOnly);
+        QSvgGenerator generator;
+        generator.setOutputDevice(&buffer);
+        generator.setSize(QSize(200, 100));
+        {
+            QCPPainter painter(&generator);
+            painter.setMode(QCPPainter::pmVectorized);
+            style.applyTo(&painter, QPen(Qt::black));
+            *onePath = drawDiscsAsOnePath(&painter, style, points);
+            if (!*onePath)
+                for (const QPointF &p : points)
+                    style.drawShape(&painter, p);
+        }
+        return int(bytes.count("<path") + bytes.count("<ellipse") + bytes.count("<circle"));
+    };
+    const QColor blue(86, 180, 233);
+    bool onePath = false;
+    QCOMPARE(svgPaths(QCPScatterStyle(QCPScatterStyle::ssDisc, blue, blue, 4), &onePath), 1);
+    QVERIFY(onePath);
+    QCOMPARE(svgPaths(QCPScatterStyle(QCPScatterStyle::ssDisc, Qt::black, blue, 4), &onePath), 100);
+    QVERIFY(!onePath); // an outline of another colour: each disc's covers the one below
+    QCOMPARE(svgPaths(QCPScatterStyle(QCPScatterStyle::ssDisc, blue, QColor(86, 180, 233, 100), 4), &onePath),
+        100);
+    QVERIFY(!onePath); // translucent: overlaps would blend once instead of twice
+    QImage image(50, 50, QImage::Format_ARGB32_Premultiplied);
+    QCPPainter raster(&image);
+    QVERIFY(!drawDiscsAsOnePath(&raster, QCPScatterStyle(QCPScatterStyle::ssDisc, blue, blue, 4), points));
 }
 
 QTEST_MAIN(TestPiecewiseLines)

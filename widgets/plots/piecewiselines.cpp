@@ -3,6 +3,7 @@
 #include <QDataStream>
 #include <QHash>
 #include <QPaintEngine>
+#include <QPainterPath>
 
 #include <algorithm>
 #include <array>
@@ -175,6 +176,27 @@ bool drawScattersAsSprites(QCPPainter *painter, const QCPScatterStyle &style, co
     return true;
 }
 
+bool drawDiscsAsOnePath(QCPPainter *painter, const QCPScatterStyle &style, const QVector<QPointF> &points)
+{
+    const QPen &pen = painter->pen();
+    const QBrush &brush = painter->brush();
+    if (points.size() < kMinSpriteSymbols || !painter->modes().testFlag(QCPPainter::pmVectorized)
+        || style.shape() != QCPScatterStyle::ssDisc || brush.style() != Qt::SolidPattern
+        || brush.color().alpha() != 255
+        || (pen.style() != Qt::NoPen
+            && (pen.style() != Qt::SolidLine || pen.brush().style() != Qt::SolidPattern
+                || pen.color() != brush.color())))
+        return false;
+    QPainterPath path;
+    path.setFillRule(Qt::WindingFill);
+    const double r = style.size() / 2.0; // QCPScatterStyle::drawShape's disc
+    for (const QPointF &p : points)
+        if (!isBreak(p))
+            path.addEllipse(p, r, r);
+    painter->drawPath(path);
+    return true;
+}
+
 // QCPGraph::drawLinePlot and QCPCurve::drawCurveLine, with the pieces where they are allowed.
 template<typename Plottable>
 void drawLine(const Plottable &plottable, QCPPainter *painter, const QVector<QPointF> &lines)
@@ -199,7 +221,7 @@ void PiecewiseGraph::drawScatterPlot(
 {
     applyScattersAntialiasingHint(painter);
     style.applyTo(painter, mPen);
-    if (!drawScattersAsSprites(painter, style, scatters))
+    if (!drawScattersAsSprites(painter, style, scatters) && !drawDiscsAsOnePath(painter, style, scatters))
         for (const QPointF &p : scatters)
             style.drawShape(painter, p.x(), p.y());
 }
@@ -215,7 +237,7 @@ void PiecewiseCurve::drawScatterPlot(
 {
     applyScattersAntialiasingHint(painter);
     style.applyTo(painter, mPen);
-    if (!drawScattersAsSprites(painter, style, points))
+    if (!drawScattersAsSprites(painter, style, points) && !drawDiscsAsOnePath(painter, style, points))
         for (const QPointF &p : points)
             if (!isBreak(p))
                 style.drawShape(painter, p);

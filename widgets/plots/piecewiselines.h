@@ -24,6 +24,11 @@
 // than kMinSpriteSymbols symbols, pixmap and custom symbols, symbols without antialiasing and a
 // rotating or shearing painter keep QCustomPlot's drawing.
 //
+// On a vector painter (PDF, SVG) many discs whose pen is their fill's opaque colour are one path of
+// circles, filled and stroked once: Qt's PDF engine writes the colour and state again for every
+// ellipse (the ten-hour trajectory's 28,800 visible discs were a 12.9 MB content stream) and the SVG
+// generator an element with its style each. Overlapping discs of one colour look the same either way.
+//
 // Builders and views create them instead of QCPGraph / QCPCurve: addGraph() / addCurve() below.
 
 #include "plots/qcpinclude.h"
@@ -40,6 +45,9 @@ inline constexpr int kMinSpriteSymbols = 8;
 // pen and brush as copies of sprites, and returns true, when that is allowed (see above); false, and
 // nothing drawn, otherwise.
 bool drawScattersAsSprites(QCPPainter *painter, const QCPScatterStyle &style, const QVector<QPointF> &points);
+// Draws the discs at `points` as one path and returns true when that is allowed (see above: a vector
+// painter, at least kMinSpriteSymbols discs, an opaque fill and no pen or a solid one of its colour).
+bool drawDiscsAsOnePath(QCPPainter *painter, const QCPScatterStyle &style, const QVector<QPointF> &points);
 
 // Whether a line drawn with this painter's pen may be drawn in pieces (see above).
 bool drawsLineInPieces(const QCPPainter *painter);
