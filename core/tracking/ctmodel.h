@@ -81,16 +81,23 @@ struct CtModel
 
     static Matrix Q(double T, const ProcessNoise &q, NoiseConvention c) noexcept
     {
-        const Eigen::Matrix2d b = velocityNoiseBlock(T, c);
         Matrix m = Matrix::Zero();
+        addQ(m, T, q, c);
+        return m;
+    }
+
+    // P += Q(T) through Q's seven non-zero entries (Ekf::predict; adding Q's zeros changes nothing).
+    static void addQ(Matrix &P, double T, const ProcessNoise &q, NoiseConvention c) noexcept
+    {
+        const Eigen::Matrix2d b = velocityNoiseBlock(T, c);
         const double qi[2] = { q.qx, q.qy };
         for (int i = 0; i < 2; ++i) {
-            m(i, i) = qi[i] * b(0, 0);
-            m(i, i + 2) = m(i + 2, i) = qi[i] * b(0, 1);
-            m(i + 2, i + 2) = qi[i] * b(1, 1);
+            P(i, i) += qi[i] * b(0, 0);
+            P(i, i + 2) += qi[i] * b(0, 1);
+            P(i + 2, i) += qi[i] * b(0, 1);
+            P(i + 2, i + 2) += qi[i] * b(1, 1);
         }
-        m(4, 4) = turnRateNoise(T, q.third, c);
-        return m;
+        P(4, 4) += turnRateNoise(T, q.third, c);
     }
 
     static State initialVariances(const MeasurementNoise &r, const FilterInit &init) noexcept

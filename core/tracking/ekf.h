@@ -80,7 +80,10 @@ public:
             }
         }
         Model::predictCovariance(m_P, m_F, T); // F P Fᵀ, exploiting F's sparsity
-        m_P += Model::Q(T, m_q, m_convention);
+        if constexpr (requires(Matrix & P) { Model::addQ(P, T, m_q, m_convention); })
+            Model::addQ(m_P, T, m_q, m_convention); // Q's non-zero entries only: the same sums
+        else
+            m_P += Model::Q(T, m_q, m_convention);
         symmetrize();
     }
 

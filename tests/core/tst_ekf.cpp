@@ -335,6 +335,25 @@ class TestEkf : public QObject
 {
     Q_OBJECT
 private slots:
+    // Ekf::predict adds CT's Q through its non-zero entries (CtModel::addQ): exactly P + Q(T).
+    void ctAddQIsPPlusQ()
+    {
+        std::mt19937 rng(3);
+        std::uniform_real_distribution<double> u(-5.0, 5.0);
+        for (NoiseConvention c : { NoiseConvention::Continuous, NoiseConvention::Discrete })
+            for (double T : { 0.2, 1.0, 3.7 }) {
+                tracking::CtModel::Matrix P;
+                for (int i = 0; i < P.size(); ++i)
+                    P.data()[i] = u(rng);
+                const ProcessNoise q { 0.7, 1.3, 0.02 };
+                tracking::CtModel::Matrix added = P;
+                tracking::CtModel::addQ(added, T, q, c);
+                const tracking::CtModel::Matrix sum = P + tracking::CtModel::Q(T, q, c);
+                QVERIFY(added == sum); // every entry, bit for bit
+                QVERIFY(added != P);
+            }
+    }
+
     void matchesTextbook_data()
     {
         QTest::addColumn<MotionModel>("model");
