@@ -18,10 +18,12 @@
 #include <QPageLayout>
 #include <QPageSize>
 #include <QPdfWriter>
+#include <QSemaphore>
 #include <QSvgGenerator>
 #include <QThreadPool>
 
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <deque>
 #include <future>
@@ -307,10 +309,10 @@ Status writeRendered(const Expected<QByteArray> &data, FigureKind kind, const QS
 //   (the future's handover orders the accesses); QCustomPlot::toPainter sets the viewport, lays out
 //   and draws with pixmap caching off, and sends no events. QPainter on a QImage, QPdfWriter or
 //   QSvgGenerator outside the GUI thread is supported by Qt. The plot is destroyed on the GUI thread.
-// - At most as many pages out as the pool has threads (a page image each). Outcomes are collected in
-//   submission order, so the written list keeps the order of pages and formats. After a failure no
-//   further page is started, and the files of pages that were already out are removed again: the
-//   export leaves the files it lists.
+// - At most as many pages painting as the pool has threads (a page image each); a thread takes the
+//   next page as soon as its job ends. Outcomes are collected in submission order, so the written
+//   list keeps the order of pages and formats. After a failure no further page is painted, and the
+//   files of pages that were already out are removed again: the export leaves the files it lists.
 // - Not for the GUI's export dialog (ExportJob): while the pool's threads are busy with pages, the GUI
 //   thread's own large fills would wait for them.
 class PagePipeline
@@ -330,25 +332,34 @@ public:
 
     explicit PagePipeline(QStringList *written)
         : m_written(written)
-        , m_maxOut(std::max(1, QThreadPool::globalInstance()->maxThreadCount()))
+        , m_running(
+              std::make_shared<QSemaphore>(std::max(1, QThreadPool::globalInstance()->maxThreadCount())))
     { }
     PagePipeline(const PagePipeline &) = delete;
     PagePipeline &operator=(const PagePipeline &) = delete;
     ~PagePipeline() { (void)finish(); }
 
-    // Hands the page to a job, after collecting the oldest outcome while the pool is full; an earlier
-    // page's error stops the export.
+    // Hands the page to a job once a thread of the pool is free (a long page, the ten-hour
+    // trajectory, does not hold back the pages after it: outcomes are collected in order, but a
+    // thread is taken again as soon as its job ends); an earlier page's error stops the export.
     Status submit(Page page)
     {
-        while (!m_failed && int(m_out.size()) >= m_maxOut)
+        collectFinished();
+        while (!m_failed && m_out.size() >= kMaxUncollected)
             collectOldest();
         if (m_failed)
             return *m_failed;
+        m_running->acquire();
         auto done = std::make_shared<std::promise<Outcome>>();
         m_out.push_back({ std::move(page), done->get_future() });
         Page *p = &m_out.back().page; // a deque keeps its elements in place while others come and go
-        const std::shared_ptr<std::atomic_bool> stop = m_stop;
-        QThreadPool::globalInstance()->start([p, done, stop] { done->set_value(renderPage(*p, *stop)); });
+        QThreadPool::globalInstance()->start([p, done, stop = m_stop, running = m_running] {
+            Outcome o = renderPage(*p, *stop);
+            if (o.error)
+                *stop = true; // the pages after it are not painted (they are removed when collected)
+            done->set_value(std::move(o));
+            running->release();
+        });
         return Ok {};
     }
 
@@ -398,6 +409,14 @@ private:
         return o;
     }
 
+    // The outcomes at the front that are in.
+    void collectFinished()
+    {
+        while (!m_out.empty()
+            && m_out.front().outcome.wait_for(std::chrono::seconds(0)) == std::future_status::ready)
+            collectOldest();
+    }
+
     void collectOldest()
     {
         // A std::future: waiting never runs the job on this thread. The job points into the element,
@@ -420,8 +439,11 @@ private:
         // out.page.plot is destroyed here, on the GUI thread.
     }
 
+    // Finished pages waiting behind an unfinished one keep their plots until collected: a bound.
+    static constexpr std::size_t kMaxUncollected = 16;
+
     QStringList *m_written = nullptr;
-    const int m_maxOut;
+    const std::shared_ptr<QSemaphore> m_running; // a permit per thread of the pool
     std::deque<Out> m_out;
     std::optional<Error> m_failed;
     std::shared_ptr<std::atomic_bool> m_stop = std::make_shared<std::atomic_bool>(false);
