@@ -130,6 +130,24 @@ void BM_FigureFormat(benchmark::State &state)
     state.counters["pages"] = FigureExporter::pageCount(kind, f.run);
 }
 
+// One PNG file of one figure as the export dialog's step writes it (FigureExporter::exportFigure:
+// built and rendered from the GUI thread, the painting on a pool thread while it waits; arguments:
+// hours, kind 0–3).
+void BM_ExportDialogPng(benchmark::State &state)
+{
+    const Flight &f = flight(int(state.range(0)));
+    const FigureKind kind = std::array { FigureKind::Trajectory, FigureKind::Speed, FigureKind::Cdf,
+        FigureKind::Segments }[std::size_t(state.range(1))];
+    QTemporaryDir out;
+    const QSizeF size = FigureExporter::figureSize(kind, f.run, QSizeF(7.16, 4.0), 0);
+    for (auto _ : state) {
+        if (const Status s = FigureExporter::exportFigure(
+                kind, f.run, out.filePath(QStringLiteral("figure.png")), FigureFormat::Png, size, 300);
+            !s)
+            state.SkipWithError(qPrintable(s.error().toString()));
+    }
+}
+
 // All figures as the headless run writes them (exportAllFigures).
 void BM_Figures(benchmark::State &state)
 {
@@ -188,6 +206,10 @@ BENCHMARK(BM_FigureFormat)
     ->ArgNames({ "hours", "kind", "format" })
     ->Unit(benchmark::kMillisecond)
     ->ArgsProduct({ { 1, 10 }, { 0, 1, 2, 3 }, { 0, 1, 2 } });
+BENCHMARK(BM_ExportDialogPng)
+    ->ArgNames({ "hours", "kind" })
+    ->Unit(benchmark::kMillisecond)
+    ->ArgsProduct({ { 1, 10 }, { 0, 1, 3 } });
 BENCHMARK(BM_Headless)
     ->ArgNames({ "hours", "figures" })
     ->Unit(benchmark::kMillisecond)

@@ -16,6 +16,8 @@
 #include <QRegularExpression>
 #include <QStandardPaths>
 #include <QTemporaryDir>
+#include <QThread>
+#include <QThreadPool>
 #include <QXmlStreamReader>
 #include <QtTest>
 
@@ -99,6 +101,7 @@ private slots:
     void exportAllWritesEveryKindAndFormat();
     void unknownFormatIsAnError();
     void pagesWrittenInTheBackgroundReportTheirFailure();
+    void pngPaintedOnAPoolThread();
     void pngEncoderKeepsEveryPixel_data();
     void pngEncoderKeepsEveryPixel();
     void segmentGridIsPaginated();
@@ -344,6 +347,46 @@ void TestFigureExport::pagesWrittenInTheBackgroundReportTheirFailure()
     files.sort();
     written.sort();
     QCOMPARE(files, written);
+}
+
+namespace {
+
+// An item that notes the thread that draws it.
+class ThreadNotingItem : public QCPItemText
+{
+public:
+    using QCPItemText::QCPItemText;
+    QThread *drawnOn = nullptr;
+
+protected:
+    void draw(QCPPainter *painter) override
+    {
+        drawnOn = QThread::currentThread();
+        QCPItemText::draw(painter);
+    }
+};
+
+} // namespace
+
+// A PNG written from the GUI thread (the export dialog's step) is painted on a thread of Qt's global
+// pool while the GUI thread waits (Qt's raster engine then fills without handing pieces to that
+// pool); a PDF is written on the calling thread.
+void TestFigureExport::pngPaintedOnAPoolThread()
+{
+    QTemporaryDir dir;
+    const QSizeF size(3.5, 2.6);
+    auto plot = FigureExporter::buildPage(FigureKind::Speed, *m_run, size, 100, 0, { FigureFormat::Png }, 0);
+    QVERIFY(plot);
+    auto *item = new ThreadNotingItem(plot->get());
+    item->setText(QStringLiteral("thread"));
+    QVERIFY(FigureExporter::writePage(plot->get(), FigureKind::Speed, *m_run, FigureFormat::Png, size, 100,
+        dir.filePath(QStringLiteral("speed.png"))));
+    QVERIFY(item->drawnOn && item->drawnOn != QThread::currentThread());
+    QVERIFY(QThreadPool::globalInstance()->contains(item->drawnOn));
+    QVERIFY(!QImage(dir.filePath(QStringLiteral("speed.png"))).isNull());
+    QVERIFY(FigureExporter::writePage(plot->get(), FigureKind::Speed, *m_run, FigureFormat::Pdf, size, 100,
+        dir.filePath(QStringLiteral("speed.pdf"))));
+    QCOMPARE(item->drawnOn, QThread::currentThread());
 }
 
 // The encoder writes the rows of 32-bit images as they are (it drops the alpha byte and orders

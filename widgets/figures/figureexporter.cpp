@@ -20,6 +20,7 @@
 #include <QPdfWriter>
 #include <QSemaphore>
 #include <QSvgGenerator>
+#include <QThread>
 #include <QThreadPool>
 
 #include <atomic>
@@ -136,12 +137,27 @@ Status paintPngImage(QCustomPlot *plot, QSizeF inches, int dpi, QImage &image)
     return Ok {};
 }
 
+// Paints and encodes a PNG page. Called outside Qt's global pool (the export dialog's steps and
+// renderFigureData, on the GUI thread), it does so on one of the pool's threads and waits: Qt 6.4's
+// raster engine splits large fills across that pool unless the painter is one of its threads, and
+// the hand-offs made the ten-hour speed figure 3.2 s instead of 0.35 s (see PagePipeline below).
+// The calling thread is blocked meanwhile, so nothing else touches the plot; the wait is a
+// std::future's, which never runs the job on the waiting thread.
 Expected<QByteArray> renderPng(QCustomPlot *plot, QSizeF inches, int dpi)
 {
-    QImage image;
-    if (Status s = paintPngImage(plot, inches, dpi, image); !s)
-        return s.error();
-    return encodePng(image, dpi);
+    const auto paintAndEncode = [plot, inches, dpi]() -> Expected<QByteArray> {
+        QImage image;
+        if (Status s = paintPngImage(plot, inches, dpi, image); !s)
+            return s.error();
+        return encodePng(image, dpi);
+    };
+    QThreadPool *pool = QThreadPool::globalInstance();
+    if (pool->contains(QThread::currentThread()))
+        return paintAndEncode();
+    std::promise<Expected<QByteArray>> done;
+    std::future<Expected<QByteArray>> result = done.get_future();
+    pool->start([&] { done.set_value(paintAndEncode()); });
+    return result.get();
 }
 
 // Qt's PDF engine writes a stroke as a PDF stroke only for an opaque pen; any other pen it turns into
