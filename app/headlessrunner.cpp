@@ -19,7 +19,9 @@
 #include <QDir>
 #include <QElapsedTimer>
 #include <QJsonDocument>
+#include <QRegularExpression>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <new>
@@ -279,7 +281,7 @@ int runHeadlessUnguarded(const CommandLine &options, QTextStream &out, QTextStre
         << " m), " << r.result.segments.size() << " segments\n";
     if (!r.project.hasEstimates()) { // truth only: no errors to print
         out << "  truth only: no RF estimates (trajectory, speed and segment figures)\n";
-        out << "  wrote " << written.join(QStringLiteral(", ")) << " to " << stage.outPath() << '\n';
+        out << "  wrote " << summarizeFileNames(written) << " to " << stage.outPath() << '\n';
         if (options.timings)
             out << times.line() << '\n';
         return ExitOk;
@@ -297,13 +299,45 @@ int runHeadlessUnguarded(const CommandLine &options, QTextStream &out, QTextStre
                    .arg(clean->rf.p90, 0, 'f', 2)
                    .arg(clean->estimator.mean, 0, 'f', 2)
                    .arg(clean->estimator.p90, 0, 'f', 2);
-    out << "  wrote " << written.join(QStringLiteral(", ")) << " to " << stage.outPath() << '\n';
+    out << "  wrote " << summarizeFileNames(written) << " to " << stage.outPath() << '\n';
     if (options.timings)
         out << times.line() << '\n';
     return ExitOk;
 }
 
 } // namespace
+
+QString summarizeFileNames(const QStringList &names)
+{
+    static const QRegularExpression laterPage(QStringLiteral("^(.+)-([0-9]+)\\.[^.]+$"));
+    const auto stemOf = [](const QString &name) {
+        const qsizetype dot = name.lastIndexOf(QLatin1Char('.'));
+        return dot < 0 ? name : name.left(dot);
+    };
+    QStringList parts;
+    for (qsizetype i = 0; i < names.size();) {
+        // names[i] and what follows it with its stem (other formats) or as a later page of it.
+        const QString stem = stemOf(names[i]);
+        qsizetype end = i + 1;
+        int pages = 1;
+        for (; end < names.size(); ++end) {
+            if (stemOf(names[end]) == stem)
+                continue;
+            const QRegularExpressionMatch m = laterPage.match(names[end]);
+            if (!m.hasMatch() || m.captured(1) != stem)
+                break;
+            pages = std::max(pages, m.captured(2).toInt());
+        }
+        if (pages > 1) {
+            parts << QStringLiteral("%1 … %2 (%3 pages)").arg(names[i], names[end - 1]).arg(pages);
+        } else {
+            for (qsizetype k = i; k < end; ++k)
+                parts << names[k];
+        }
+        i = end;
+    }
+    return parts.join(QStringLiteral(", "));
+}
 
 int runHeadless(const CommandLine &options, QTextStream &out, QTextStream &err)
 {

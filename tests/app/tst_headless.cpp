@@ -1,6 +1,7 @@
 // End-to-end tests of `skytrace --headless`: the real binary, real files on disk, exit codes and the
 // one-line messages of DESIGN §9.
 
+#include "headlessrunner.h"
 #include "outputstage.h"
 #ifdef SKYTRACE_WITH_GUI
 #include "analysis/analysisrun.h"
@@ -572,6 +573,27 @@ private slots:
         // Apart from the timings the reports are the same (but for the output folder's name).
         QCOMPARE(QJsonDocument(timedReport).toJson().replace("timed", "plain"),
             QJsonDocument(plainReport).toJson());
+    }
+
+    // The "wrote …" line: a figure written as several pages is one entry with its first and last
+    // file; tables that share its stem and one-page figures are listed as they are.
+    void writtenLineSummarizesPages()
+    {
+        QStringList names { QStringLiteral("report.json"), QStringLiteral("segments.csv"),
+            QStringLiteral("segments.md"), QStringLiteral("segments.tex"), QStringLiteral("tracks.gpx"),
+            QStringLiteral("speed.png"), QStringLiteral("speed.pdf") };
+        for (int page = 1; page <= 12; ++page)
+            for (const char *ext : { "png", "pdf" })
+                names << (page == 1 ? QStringLiteral("segments.%1").arg(QLatin1String(ext))
+                                    : QStringLiteral("segments-%1.%2").arg(page).arg(QLatin1String(ext)));
+        QCOMPARE(summarizeFileNames(names),
+            QStringLiteral("report.json, segments.csv, segments.md, segments.tex, tracks.gpx, speed.png, "
+                           "speed.pdf, segments.png … segments-12.pdf (12 pages)"));
+        // One page: every name.
+        const QStringList onePage { QStringLiteral("cdf.png"), QStringLiteral("segments.png"),
+            QStringLiteral("segments.svg") };
+        QCOMPARE(summarizeFileNames(onePage), onePage.join(QStringLiteral(", ")));
+        QCOMPARE(summarizeFileNames({}), QString());
     }
 
     // --formats none: every output but the figures; "none" with a format is refused.
