@@ -4,8 +4,8 @@
 // (issue #11 item 13). The figures need widgets (QCustomPlot), so they are built and rendered from the
 // GUI thread one step at a time — one page built, then one file per format — from zero-timeouts, and
 // the event loop runs between steps (a PNG step paints on a thread of Qt's global pool while the GUI
-// thread waits: figureexporter.cpp, renderPng); the tables, points.csv and the tracks (pure core functions of the
-// shared, immutable AnalysisRun) are written meanwhile by a background job (document/backgroundwork.h:
+// thread waits: figureexporter.cpp, renderPng); the tables, points.csv and the tracks (pure core functions of
+// the shared, immutable AnalysisRun) are written meanwhile by a background job (document/backgroundwork.h:
 // QtConcurrent, its Status delivered by a QFutureWatcher). progress() tells
 // each file written; cancel() stops after the step in progress (both sides check between files).
 // Files already written stay (each one is written atomically, so none is left half written); the

@@ -106,9 +106,8 @@ void buildForExport(QCustomPlot *plot, FigureKind kind, const AnalysisRun &run, 
     }
 }
 
-// Paints the page into `image`, which is made anew unless it already has the page's size (the
-// pipeline below paints every page into one of two images instead of allocating one a page).
-Status paintPngImage(QCustomPlot *plot, QSizeF inches, int dpi, QImage &image)
+// The page painted into a new image (white, premultiplied ARGB32) at dpi, or an Error.
+Expected<QImage> paintPngImage(QCustomPlot *plot, QSizeF inches, int dpi)
 {
     const QSize logical = plot->viewport().size();
     const qint64 w = std::llround(inches.width() * dpi);
@@ -116,10 +115,7 @@ Status paintPngImage(QCustomPlot *plot, QSizeF inches, int dpi, QImage &image)
     if (w * h > kMaxPixels)
         return makeError(
             QStringLiteral("the figure would be %1 × %2 pixels; lower the DPI or the size").arg(w).arg(h));
-    if (image.size() != QSize(int(w), int(h)) || image.format() != QImage::Format_ARGB32_Premultiplied) {
-        image = QImage(); // before the new one: not both in memory
-        image = QImage(int(w), int(h), QImage::Format_ARGB32_Premultiplied);
-    }
+    QImage image(int(w), int(h), QImage::Format_ARGB32_Premultiplied);
     if (image.isNull())
         return makeError(QStringLiteral("not enough memory for a %1 × %2 pixel image").arg(w).arg(h));
     const int dpm96 = int(std::lround(kLogicalDpi / 0.0254));
@@ -134,7 +130,7 @@ Status paintPngImage(QCustomPlot *plot, QSizeF inches, int dpi, QImage &image)
         painter.scale(double(w) / logical.width(), double(h) / logical.height());
         plot->toPainter(&painter, logical.width(), logical.height());
     }
-    return Ok {};
+    return image;
 }
 
 // Paints and encodes a PNG page. Called outside Qt's global pool (the export dialog's steps and
@@ -146,10 +142,10 @@ Status paintPngImage(QCustomPlot *plot, QSizeF inches, int dpi, QImage &image)
 Expected<QByteArray> renderPng(QCustomPlot *plot, QSizeF inches, int dpi)
 {
     const auto paintAndEncode = [plot, inches, dpi]() -> Expected<QByteArray> {
-        QImage image;
-        if (Status s = paintPngImage(plot, inches, dpi, image); !s)
-            return s.error();
-        return encodePng(image, dpi);
+        const Expected<QImage> image = paintPngImage(plot, inches, dpi);
+        if (!image)
+            return image.error();
+        return encodePng(*image, dpi);
     };
     QThreadPool *pool = QThreadPool::globalInstance();
     if (pool->contains(QThread::currentThread()))
@@ -166,7 +162,7 @@ Expected<QByteArray> renderPng(QCustomPlot *plot, QSizeF inches, int dpi)
 // stroking and deflate) and a 470 kB file. While a PDF is painted, every grid pen that is not opaque
 // takes the colour it has over the plot's white background, opaque: the same colour
 // wherever the grid crosses the background, a hair lighter where it crosses a band or a basemap.
-// 72 kB and a fifth of the time for that page. SVG keeps the transparency (it strokes dots natively).
+// 72 kB for that page. SVG keeps the transparency (it strokes dots natively).
 class OpaqueGridPens
 {
 public:
