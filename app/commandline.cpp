@@ -1,7 +1,11 @@
 #include "commandline.h"
 
+#include "export/figurelimits.h"
+
 #include <QCommandLineParser>
 #include <QRegularExpression>
+
+#include <cmath>
 
 namespace skytrace {
 
@@ -123,6 +127,23 @@ CommandLine parseCommandLine(const QStringList &arguments)
         cl.dpi = parser.value(dpi).toInt(&ok);
         if (!ok || cl.dpi < 50 || cl.dpi > 2400) {
             cl.error = QStringLiteral("--dpi must be an integer between 50 and 2400");
+            return cl;
+        }
+    }
+    // A PNG page too large to paint is refused here, before the analysis runs.
+    if (cl.headless && cl.formats.contains(QLatin1String("png"))) {
+        const long long w = std::llround(cl.sizeInches.width() * cl.dpi);
+        const long long h = std::llround(cl.sizeInches.height() * cl.dpi);
+        if (w * h > kMaxFigurePixels) {
+            cl.error
+                = QStringLiteral("--size %1x%2 at --dpi %3 would make %4 × %5 pixel PNG pages (at most %6 "
+                                 "million pixels): lower --dpi or --size")
+                      .arg(cl.sizeInches.width())
+                      .arg(cl.sizeInches.height())
+                      .arg(cl.dpi)
+                      .arg(w)
+                      .arg(h)
+                      .arg(kMaxFigurePixels / 1'000'000);
             return cl;
         }
     }

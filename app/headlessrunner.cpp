@@ -122,6 +122,19 @@ private:
     QList<Part> m_parts;
 };
 
+// The files a run reads: none of them may be replaced by one of its outputs.
+std::vector<OutputStage::Input> runInputs(const Project &project, const QString &projectPath)
+{
+    std::vector<OutputStage::Input> inputs { { QStringLiteral("project"), projectPath },
+        { QStringLiteral("truth"), project.truth.path },
+        { QStringLiteral("estimates"), project.estimates.path } };
+    if (!project.sensorsInline)
+        inputs.push_back({ QStringLiteral("sensors"), project.sensorsFile.path });
+    if (project.basemap)
+        inputs.push_back({ QStringLiteral("basemap"), project.basemap->path });
+    return inputs;
+}
+
 int runHeadlessUnguarded(const CommandLine &options, QTextStream &out, QTextStream &err)
 {
     StageTimes times;
@@ -137,6 +150,13 @@ int runHeadlessUnguarded(const CommandLine &options, QTextStream &out, QTextStre
     if (!project) {
         err << project.error().toString() << '\n';
         return ExitBadInput;
+    }
+    // --out checked before any work: where it leads, and that no output would replace an input.
+    OutputStage stage(options.outDir);
+    QStringList outNotes;
+    if (const Status s = stage.prepare(runInputs(*project, projectPath), &outNotes); !s) {
+        err << s.error().toString() << '\n';
+        return ExitCannotWrite;
     }
     // runAnalysis, stage by stage.
     auto experiment = loadExperiment(*project);
@@ -191,8 +211,7 @@ int runHeadlessUnguarded(const CommandLine &options, QTextStream &out, QTextStre
         return ExitBadInput;
     }
 
-    OutputStage stage(options.outDir);
-    if (const Status s = stage.open(); !s) {
+    if (const Status s = stage.open(&outNotes); !s) {
         err << s.error().toString() << '\n';
         return ExitCannotWrite;
     }
@@ -268,6 +287,8 @@ int runHeadlessUnguarded(const CommandLine &options, QTextStream &out, QTextStre
     }
     for (const QString &w : commitWarnings)
         err << "warning: " << oneLine(w) << '\n';
+    for (const QString &note : outNotes)
+        err << "note: " << oneLine(note) << '\n';
     times.lap(QStringLiteral("commit"));
 
     printReadWarnings(r.experiment->truthReport, r.project.truth.path, err);

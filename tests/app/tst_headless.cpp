@@ -645,8 +645,9 @@ private slots:
         QCOMPARE(csv.readAll(), strategiesCsv(compareStrategies(*run->data, run->project)));
     }
 
-    // The output stage drops an earlier run's outputs by name: every name the exporters write is one
-    // of them, and the user's own files are not.
+    // The output stage knows the outputs' names (an input with such a name in --out refuses the run;
+    // the manifest lists nothing else): every name the exporters write is one of them, and the user's
+    // own files are not.
     void outputNamesAreKnown()
     {
         for (const QString &name : { QStringLiteral("report.json"), QStringLiteral("points.csv"),

@@ -5,6 +5,7 @@
 // device must be refused, never read).
 
 #include "geotiff.h"
+#include "hostilerun.h"
 #include "smalltmpfs.h"
 #include "specialfiles.h"
 
@@ -26,83 +27,8 @@
 
 namespace {
 
+using namespace skytrace::test;
 using skytrace::test::SmallTmpfs;
-
-const QString kBinary = QStringLiteral(SKYTRACE_BINARY_DIR "/app/skytrace");
-
-struct Run
-{
-    int exitCode = -1; // -1: did not finish within the time limit (killed), -2: crashed
-    QString err;
-    qint64 ms = 0;
-};
-
-Run runSkytrace(const QStringList &args, int timeoutMs = 60000)
-{
-    QProcess p;
-    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-    env.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
-    p.setProcessEnvironment(env);
-    QElapsedTimer timer;
-    timer.start();
-    p.start(kBinary, args);
-    Run r;
-    if (!p.waitForFinished(timeoutMs)) {
-        p.kill();
-        p.waitForFinished();
-        r.err = QString::fromUtf8(p.readAllStandardError());
-        return r;
-    }
-    r.ms = timer.elapsed();
-    r.exitCode = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -2;
-    r.err = QString::fromUtf8(p.readAllStandardError());
-    return r;
-}
-
-void writeFile(const QString &path, const QByteArray &data)
-{
-    QFile f(path);
-    if (!f.open(QIODevice::WriteOnly) || f.write(data) != data.size())
-        qFatal("cannot write %s", qPrintable(path));
-}
-
-// A straight 60 s flight near Raleigh, truth at 10 Hz, estimates at 1 Hz (as tst_headless).
-QByteArray truthCsv(int badRows = 0, const QByteArray &badTime = {})
-{
-    QByteArray csv = "time,lat,lon,alt\n";
-    for (int i = 0; i <= 600; ++i) {
-        const double t = i * 0.1;
-        const QByteArray time = i >= 300 && i < 300 + badRows
-            ? badTime
-            : QStringLiteral("2024-05-14T14:00:%1Z").arg(t, 6, 'f', 3, QLatin1Char('0')).toUtf8();
-        csv += time + ",35.77," + QByteArray::number(-78.66 + t * 10.0 / 90000.0, 'f', 9) + ",100\n";
-    }
-    return csv;
-}
-
-QByteArray estimatesCsv()
-{
-    QByteArray csv = "time,lat,lon\n";
-    for (int i = 1; i < 60; ++i) {
-        const double t = i + 0.05;
-        csv += QStringLiteral("2024-05-14T14:00:%1Z,35.7701,%2\n")
-                   .arg(t, 6, 'f', 3, QLatin1Char('0'))
-                   .arg(-78.66 + t * 10.0 / 90000.0, 0, 'f', 9)
-                   .toUtf8();
-    }
-    return csv;
-}
-
-// `truth` is a path, or a whole JSON object when it starts with '{'.
-QByteArray projectJson(const QString &truth, const QString &extra = {})
-{
-    const QString truthJson
-        = truth.startsWith(QLatin1Char('{')) ? truth : QStringLiteral(R"({"path": "%1"})").arg(truth);
-    return QStringLiteral(R"({"skytrace": 1, "truth": %1, "estimates": {"path": "rf.csv"},
-        "sensors": [{"name": "A", "lat": 35.769, "lon": -78.661}, {"name": "B", "lat": 35.771, "lon": -78.659}]%2})")
-        .arg(truthJson, extra)
-        .toUtf8();
-}
 
 // A GeoPackage point track (the test flight at 1 Hz) whose stored feature_count is forged to 2^62.
 bool writeForgedGeoPackage(const QString &path)
@@ -192,41 +118,15 @@ bool zipFile(const QString &zip, const QString &member, const QString &source)
     return VSIFCloseL(f) == 0 && ok;
 }
 
-// Checks the bad-input contract on one run's stderr.
-void checkOneLine(const Run &r, const QString &file, const QString &problem)
-{
-    const QStringList lines = r.err.split(QLatin1Char('\n'), Qt::SkipEmptyParts);
-    QVERIFY2(
-        lines.size() == 1, qPrintable(QStringLiteral("%1 lines: %2").arg(lines.size()).arg(r.err.left(600))));
-    const QString &line = lines.front();
-    QVERIFY2(r.err.endsWith(QLatin1Char('\n')) && r.err.count(QLatin1Char('\n')) == 1,
-        qPrintable(r.err.left(600)));
-    QVERIFY2(line.size() <= 300,
-        qPrintable(QStringLiteral("%1 characters: %2").arg(line.size()).arg(line.left(400))));
-    for (const QChar c : line)
-        QVERIFY2(c.unicode() >= 0x20 && c.unicode() != 0x7f, qPrintable(line));
-    QVERIFY2(line.contains(file), qPrintable(QStringLiteral("does not name %1: %2").arg(file, line)));
-    QVERIFY2(line.contains(problem, Qt::CaseInsensitive),
-        qPrintable(QStringLiteral("does not say %1: %2").arg(problem, line)));
-}
-
 } // namespace
 
 class TestHostile : public QObject
 {
     Q_OBJECT
-    QTemporaryDir m_root;
-    int m_case = 0;
+    CaseFolders m_root;
 
     // A fresh folder with a good truth and estimates file.
-    QString caseDir()
-    {
-        const QString dir = m_root.filePath(QString::number(++m_case));
-        QDir().mkpath(dir);
-        writeFile(dir + QStringLiteral("/gps.csv"), truthCsv());
-        writeFile(dir + QStringLiteral("/rf.csv"), estimatesCsv());
-        return dir;
-    }
+    QString caseDir() { return m_root.next(); }
 
 private slots:
     void initTestCase()
@@ -568,9 +468,12 @@ private slots:
     }
 
     // kill -9 at 50 moments spread over a run into an existing --out (the folder of an earlier run
-    // with other settings and formats, plus a file and a folder of the user's): afterwards --out
-    // holds exactly the earlier run's outputs or exactly the new run's, never a mix, and the user's
-    // file and folder are still there (issue #14 item 7; the outputs are swapped in, OutputStage).
+    // with other settings and formats, plus a file and a folder of the user's): afterwards every file
+    // in --out is complete, the earlier run's or the new run's, and the user's file and folder are
+    // there (issue #14 item 7). --out holds exactly one run's outputs except after a kill inside the
+    // final loop of renames (microseconds of a run: DESIGN §9, issue #29 traded the folder swap's
+    // all-or-nothing set for never touching what is not ours); such a mix is counted and the next run
+    // leaves exactly its own outputs.
     void killedRunNeverMixesOutputs()
     {
         const QString d = caseDir();
@@ -581,8 +484,8 @@ private slots:
             return QStringList { QStringLiteral("--headless"), QStringLiteral("--project"), d + project,
                 QStringLiteral("--out"), out, QStringLiteral("--formats"), formats };
         };
-        const QStringList oldArgs = args(
-            QStringLiteral("/old.skytrace.json"), d + QStringLiteral("/ref-old"), QStringLiteral("png"));
+        const QString refOld = d + QStringLiteral("/ref-old");
+        const QStringList oldArgs = args(QStringLiteral("/old.skytrace.json"), refOld, QStringLiteral("png"));
         // Each run's files, name → bytes.
         const auto snapshot = [](const QString &folder) {
             QMap<QString, QByteArray> files;
@@ -595,10 +498,11 @@ private slots:
         };
         QVERIFY(runSkytrace(oldArgs).exitCode == 0);
         const QString refNew = d + QStringLiteral("/ref-new");
-        const Run full
-            = runSkytrace(args(QStringLiteral("/new.skytrace.json"), refNew, QStringLiteral("svg")));
+        const QStringList newArgsRef
+            = args(QStringLiteral("/new.skytrace.json"), refNew, QStringLiteral("svg"));
+        const Run full = runSkytrace(newArgsRef);
         QVERIFY2(full.exitCode == 0, qPrintable(full.err));
-        QMap<QString, QByteArray> before = snapshot(d + QStringLiteral("/ref-old"));
+        QMap<QString, QByteArray> before = snapshot(refOld);
         QMap<QString, QByteArray> after = snapshot(refNew);
         const QByteArray notes = "the user's own notes\n";
         before.insert(QStringLiteral("notes.txt"), notes);
@@ -615,11 +519,22 @@ private slots:
         const QString parent = d + QStringLiteral("/trials");
         const QString out = parent + QStringLiteral("/out");
         int ended[2] = { 0, 0 };
+        int mixed = 0;
         for (int trial = 0; trial < trials; ++trial) {
             QDir(parent).removeRecursively();
             QVERIFY(QDir().mkpath(out + QStringLiteral("/mine")));
-            for (auto it = before.begin(); it != before.end(); ++it)
-                writeFile(out + QLatin1Char('/') + it.key(), it.value());
+            // The earlier run's files as that run left them: hard links keep the identity its
+            // manifest recorded (device, inode, size, time), the manifest itself is copied.
+            for (const QString &name :
+                QDir(refOld).entryList(QDir::Files | QDir::Hidden | QDir::NoDotAndDotDot)) {
+                const QByteArray from = QFile::encodeName(refOld + QLatin1Char('/') + name);
+                const QByteArray to = QFile::encodeName(out + QLatin1Char('/') + name);
+                if (name.startsWith(QLatin1Char('.')))
+                    QVERIFY(QFile::copy(QString::fromUtf8(from), QString::fromUtf8(to)));
+                else
+                    QVERIFY(::link(from.constData(), to.constData()) == 0);
+            }
+            writeFile(out + QStringLiteral("/notes.txt"), notes);
             writeFile(out + QStringLiteral("/mine/data.txt"), notes);
             // Moments from the start of the process to twice a whole run, every other one near the
             // end, where the outputs are put in place.
@@ -637,41 +552,31 @@ private slots:
                 p.waitForFinished();
             }
             const QMap<QString, QByteArray> now = snapshot(out);
+            for (auto it = now.begin(); it != now.end(); ++it)
+                QVERIFY2(before.value(it.key()) == it.value() || after.value(it.key()) == it.value(),
+                    qPrintable(QStringLiteral("trial %1 (kill after %2 ms): %3 is neither run's")
+                                   .arg(trial)
+                                   .arg(delayMs)
+                                   .arg(it.key())));
             const bool isOld = now == before;
             const bool isNew = now == after;
             if (!isOld && !isNew) {
-                QStringList differ;
-                for (auto it = now.begin(); it != now.end(); ++it)
-                    differ << QStringLiteral("%1 (%2)").arg(it.key(),
-                        before.value(it.key()) == it.value()      ? QStringLiteral("old")
-                            : after.value(it.key()) == it.value() ? QStringLiteral("new")
-                                                                  : QStringLiteral("neither"));
-                QFAIL(qPrintable(QStringLiteral("trial %1 (kill after %2 ms): a mix: %3")
-                                     .arg(trial)
-                                     .arg(delayMs)
-                                     .arg(differ.join(QStringLiteral(", ")))));
+                ++mixed;
+                const Run again
+                    = runSkytrace(args(QStringLiteral("/new.skytrace.json"), out, QStringLiteral("svg")));
+                QVERIFY2(again.exitCode == 0, qPrintable(again.err));
+                QVERIFY2(snapshot(out) == after,
+                    qPrintable(QStringLiteral("trial %1: the next run left a mix").arg(trial)));
+            } else {
+                ++ended[isNew ? 1 : 0];
             }
-            ++ended[isNew ? 1 : 0];
-            // The user's folder is in --out, or (a kill in the instant after the swap) in the
-            // previous folder, which keeps its hidden staging name.
-            const bool folderKept = QFile::exists(out + QStringLiteral("/mine/data.txt"))
-                || !QDir(parent)
-                        .entryList({ QStringLiteral(".out.skytrace-staging-*") }, QDir::Dirs | QDir::Hidden)
-                        .isEmpty();
-            QVERIFY2(
-                folderKept, qPrintable(QStringLiteral("trial %1: the user's folder was lost").arg(trial)));
-            for (const QString &name :
-                QDir(parent).entryList(QDir::AllEntries | QDir::Hidden | QDir::NoDotAndDotDot))
-                QVERIFY2(
-                    name == QLatin1String("out") || name.startsWith(QLatin1String(".out.skytrace-staging-")),
-                    qPrintable(name));
+            QCOMPARE(readFileBytes(out + QStringLiteral("/mine/data.txt")), notes);
         }
-        qInfo("%d killed runs: %d left the earlier outputs, %d the new ones", trials, ended[0], ended[1]);
-        // The kills did land before the swap; after it too unless this machine is far slower now than
-        // for the reference run (not a failure of what is tested: no trial saw a mix).
+        qInfo("%d killed runs: %d left the earlier outputs, %d the new ones, %d a mix (then repaired)",
+            trials, ended[0], ended[1], mixed);
         QVERIFY(ended[0] > 0);
         if (ended[1] == 0)
-            qWarning("no kill landed after the swap: the runs were slower than the reference run");
+            qWarning("no kill landed after the commit: the runs were slower than the reference run");
     }
 
     // --out . (the folder the user is in) is filled, not swapped away: the folder is still the same

@@ -1,5 +1,6 @@
 #include "figures/figureexporter.h"
 
+#include "export/figurelimits.h"
 #include "figures/pngencoder.h"
 #include "plots/cdfplot.h"
 #include "plots/plotdecimation.h"
@@ -35,7 +36,7 @@ namespace skytrace {
 namespace {
 
 constexpr double kLogicalDpi = 96.0; // the plot is laid out in 1/96 in units, fonts in points
-constexpr qint64 kMaxPixels = 200'000'000;
+constexpr qint64 kMaxPixels = kMaxFigurePixels;
 
 void layOut(QCustomPlot *plot, const QSize &size)
 {
