@@ -29,9 +29,14 @@ pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 find_package(NLopt CONFIG REQUIRED)
 find_package(QCustomPlotQt6 CONFIG)
 
-# Flags for our own code only (targets call skytrace_set_warnings).
+# Flags for our own code only (targets call skytrace_set_warnings). CI builds with
+# SKYTRACE_WERROR=ON (.ci/run): a warning fails the build there.
+option(SKYTRACE_WERROR "Treat compiler warnings in Skytrace's own code as errors" OFF)
 function(skytrace_set_warnings target)
     target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
+    if(SKYTRACE_WERROR)
+        target_compile_options(${target} PRIVATE -Werror)
+    endif()
     target_compile_definitions(${target} PRIVATE
         QT_NO_CAST_FROM_ASCII QT_NO_CAST_TO_ASCII QT_NO_FOREACH
         QT_DISABLE_DEPRECATED_BEFORE=0x060400 QT_NO_URL_CAST_FROM_STRING)

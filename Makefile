@@ -14,8 +14,9 @@ all: build
 deps:
 	@bash packaging/install-deps.sh
 
+# SKYTRACE_WERROR=ON (set by .ci/run) makes compiler warnings errors.
 configure: deps
-	@cmake --preset default >/dev/null
+	@cmake --preset default -DSKYTRACE_WERROR=$${SKYTRACE_WERROR:-OFF} >/dev/null
 
 build: configure
 	@cmake --build $(BUILD_DIR) --parallel $(JOBS)

@@ -4,7 +4,7 @@
 set -euo pipefail
 
 packages=(
-    build-essential cmake ninja-build pkg-config
+    build-essential cmake ninja-build pkg-config clang-format
     qt6-base-dev qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools qt6-svg-dev
     libqcustomplot-dev libeigen3-dev libgdal-dev gdal-bin libnlopt-dev libbenchmark-dev libdeflate-dev
     fonts-dejavu-core xvfb xauth
