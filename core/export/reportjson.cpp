@@ -10,6 +10,11 @@
 namespace skytrace {
 
 namespace {
+
+// A segment boundary to the microsecond, so that it is written as the short decimal it stands for
+// (65.1, not the 65.10000000000001 that 65.101 − 1 ms leaves in a double); the truth is sampled far
+// more coarsely than that. Times too large for a microsecond grid in a double are written as they are.
+double boundarySeconds(double s) { return std::abs(s) < 1e9 ? std::round(s * 1e6) / 1e6 : s; }
 QJsonValue number(double v) { return std::isfinite(v) ? QJsonValue(v) : QJsonValue(QJsonValue::Null); }
 
 QJsonObject readReportJson(const QString &path, const ReadReport &r)
@@ -164,7 +169,8 @@ QJsonObject buildReportJson(const Project &project, const Experiment &experiment
     for (const SegmentResult &s : result.segments) {
         QJsonObject o { { QStringLiteral("name"), s.segment.name },
             { QStringLiteral("model"), segmentModelName(s.model) },
-            { QStringLiteral("start_s"), s.segment.startS }, { QStringLiteral("end_s"), s.segment.endS },
+            { QStringLiteral("start_s"), boundarySeconds(s.segment.startS) },
+            { QStringLiteral("end_s"), boundarySeconds(s.segment.endS) },
             { QStringLiteral("k_first"), s.firstPoint >= 0 ? QJsonValue(s.firstPoint + 1) : QJsonValue() },
             { QStringLiteral("k_last"), s.lastPoint >= 0 ? QJsonValue(s.lastPoint + 1) : QJsonValue() },
             { QStringLiteral("n"), s.n }, { QStringLiteral("n_clean"), s.nClean },

@@ -11,6 +11,8 @@
 #include "tablemodels/statisticsmodel.h"
 
 #include <QJsonArray>
+#include <QJsonDocument>
+#include <QRegularExpression>
 #include <QtTest>
 
 #include <algorithm>
@@ -110,6 +112,26 @@ private slots:
             if (s.statistics(Estimator::EkfRaw).n > 0)
                 QCOMPARE(s.rfRaw.n, s.statistics(Estimator::EkfRaw).n);
         }
+    }
+
+    // Segment boundaries are written as the short decimals they stand for: a segment ending 1 ms
+    // before 26.101 s ends at 26.1 in report.json, not at 26.099999999999998 (issue #27).
+    void segmentBoundariesAreShortDecimals()
+    {
+        Expected<Project> project = loadProject(kDemoProject);
+        QVERIFY(project);
+        project->segments[0].endS = 26.101 - 0.001;
+        project->segments[1].startS = 26.101;
+        QVERIFY(project->segments[0].endS != 26.1);
+        Expected<AnalysisRun> run = runAnalysis(*project);
+        QVERIFY(run);
+        const QByteArray json
+            = QJsonDocument(buildReportJson(run->project, *run->experiment, *run->data, run->result))
+                  .toJson();
+        const QString text = QString::fromUtf8(json);
+        QVERIFY(text.contains(QRegularExpression(QStringLiteral("\"end_s\": 26\\.1[,\n]"))));
+        QVERIFY(text.contains(QRegularExpression(QStringLiteral("\"start_s\": 26\\.101[,\n]"))));
+        QVERIFY(!json.contains("26.099999999999998"));
     }
 
     void reportPairsHaveEqualN_data() { cases_data(); }
