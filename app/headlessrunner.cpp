@@ -293,8 +293,9 @@ int runHeadlessUnguarded(const CommandLine &options, QTextStream &out, QTextStre
 
     printReadWarnings(r.experiment->truthReport, r.project.truth.path, err);
     printReadWarnings(r.experiment->estimatesReport, r.project.estimates.path, err);
-    if (!r.project.sensorsInline)
-        printReadWarnings(r.experiment->sensorsReport, r.project.sensorsFile.path, err);
+    // Inline sensors are the project file's: their warnings (a sensor dropped as "no fix") name it.
+    printReadWarnings(r.experiment->sensorsReport,
+        r.project.sensorsInline ? r.project.filePath : r.project.sensorsFile.path, err);
     for (const QString &w : r.result.warnings)
         err << "warning: " << oneLine(w) << '\n';
     out << "Skytrace: " << r.project.displayName() << ": K = " << r.result.paired << " paired points ("

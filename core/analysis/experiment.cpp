@@ -1,5 +1,6 @@
 #include "analysis/experiment.h"
 
+#include "analysis/plausibility.h"
 #include "io/trackreader.h"
 #include "util/progress.h"
 
@@ -68,6 +69,9 @@ Expected<Experiment> loadExperiment(const Project &project, ProgressReporter *pr
     if (ProgressReporter::isCancelled(progress))
         return cancelledError(project.truth.path);
     if (project.hasEstimates()) {
+        if (const std::optional<QString> problem
+            = estimatesAreTruthFileProblem(project.truth.path, project.estimates.path))
+            return makeError(*problem, project.estimates.path);
         ProgressReporter::Range range(
             progress, plan.bounds[1], plan.bounds[2], readingStage(project.estimates.path));
         ReadOptions options = readOptionsFor(project.estimates);
@@ -76,6 +80,8 @@ Expected<Experiment> loadExperiment(const Project &project, ProgressReporter *pr
         if (!estimates)
             return estimates.error();
         e.estimates = std::move(estimates).value();
+        if (const std::optional<QString> warning = gpsLikeEstimatesWarning(e.estimates))
+            e.estimatesReport.warnings << *warning;
     }
     if (ProgressReporter::isCancelled(progress))
         return cancelledError(project.estimates.path);
@@ -91,6 +97,11 @@ Expected<Experiment> loadExperiment(const Project &project, ProgressReporter *pr
             return sensors.error();
         e.sensors = std::move(sensors).value();
     }
+    // A sensor at 0, 0 or on another continent would move the frame origin by thousands of km.
+    dropImplausibleSensors(e.sensors, e.truth,
+        project.sensorsInline ? (project.filePath.isEmpty() ? QStringLiteral("project") : project.filePath)
+                              : project.sensorsFile.path,
+        e.sensorsReport);
     if (progress)
         progress->finish();
     return e;

@@ -5,6 +5,10 @@
 // computation. On failure the Error names the file, the line and the problem (exit code 2 headless).
 // With a ProgressReporter, each file gets its share of the range by size ("Reading truth.csv", then
 // the estimates, then the sensors); after a cancel the Error is cancelledError().
+// Plausibility (analysis/plausibility.h): estimates that are the truth's own file are an Error;
+// estimates that look like a GPS log get a warning in estimatesReport; sensors at 0, 0 or more than
+// 100 km from the truth are dropped with a warning in sensorsReport (also for inline sensors, named
+// after the project file).
 
 #include "data/track.h"
 #include "io/readoptions.h"

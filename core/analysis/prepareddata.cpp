@@ -1,5 +1,7 @@
 #include "analysis/prepareddata.h"
 
+#include "analysis/plausibility.h"
+
 #include <cmath>
 
 namespace skytrace {
@@ -14,13 +16,15 @@ Expected<PreparedData> prepareData(const Experiment &experiment, const Project &
     switch (project.frame.origin) {
     case FrameOrigin::Sensors:
         if (!experiment.sensors.empty()) {
-            double sumLat = 0, sumLon = 0;
-            for (const Sensor &s : experiment.sensors) {
-                sumLat += s.lat;
-                sumLon += s.lon;
-            }
-            originLat = sumLat / double(experiment.sensors.size());
-            originLon = sumLon / double(experiment.sensors.size());
+            // The circular mean of the longitudes: sensors on both sides of 180° have their middle
+            // near 180°, not at 0° on the far side of the Earth.
+            std::vector<GeoPoint> positions;
+            positions.reserve(experiment.sensors.size());
+            for (const Sensor &s : experiment.sensors)
+                positions.push_back({ s.lat, s.lon });
+            const GeoPoint middle = meanPosition(positions);
+            originLat = middle.lat;
+            originLon = middle.lon;
         }
         break;
     case FrameOrigin::Truth:
@@ -80,18 +84,27 @@ Expected<PreparedData> prepareData(const Experiment &experiment, const Project &
         search.searchS = alignment.searchS;
         OffsetEstimate estimate
             = estimateClockOffset(data.truthSeries(), data.estimatesLocal, alignment, search);
-        if (!estimate.clear)
+        if (!estimate.clear) {
+            // Estimates far from the flight have no clear offset either: say what is really wrong.
+            const AlignmentResult unshifted
+                = alignEstimatesToTruth(data.truthSeries(), data.estimatesLocal, alignment);
+            if (std::optional<Error> implausible = checkEstimatesAgainstTruth(experiment, unshifted.pairs))
+                return *implausible;
             return makeError(
                 QStringLiteral("\"alignment.offset_s\" is \"auto\" but the clock offset has no clear "
                                "optimum: %1; set a number instead")
                     .arg(estimate.reason),
                 project.filePath);
+        }
         alignment.offsetS = estimate.offsetS;
         data.offsetEstimate = std::move(estimate);
     }
     data.offsetS = alignment.offsetS;
     data.alignment = alignEstimatesToTruth(data.truthSeries(), data.estimatesLocal, alignment);
     if (data.alignment.pairs.empty() && !data.estimatesLocal.empty()) {
+        // Estimates thousands of km away pair with nothing either: that is the problem to name.
+        if (std::optional<Error> implausible = checkEstimatesAgainstTruth(experiment, {}))
+            return *implausible;
         const TimeNs offset = secondsToNs(alignment.offsetS);
         const TimeNs first = saturatingAdd(data.estimatesLocal.front().t, offset);
         const TimeNs last = saturatingAdd(data.estimatesLocal.back().t, offset);
@@ -112,6 +125,10 @@ Expected<PreparedData> prepareData(const Experiment &experiment, const Project &
     // A truth-only project has no estimates file: nothing to pair, and that is not an error.
     if (data.estimatesLocal.empty() && project.hasEstimates())
         return makeError(QStringLiteral("no usable estimates"), experiment.estimates.sourcePath);
+    // Estimates far from the truth (swapped or negated columns, a wrong CRS) or equal to it (the GPS
+    // log as estimates) would give absurd errors, or none: refused.
+    if (std::optional<Error> implausible = checkEstimatesAgainstTruth(experiment, data.alignment.pairs))
+        return *implausible;
     return data;
 }
 

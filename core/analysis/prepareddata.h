@@ -87,11 +87,13 @@ struct PreparedData
     double toSeconds(TimeNs t) const { return secondsBetween(t0, t); } // no int64 overflow
 };
 
-// Frame origin (sensors' mean lat/lon, else first truth fix, or explicit), conversion, alignment.
-// With "offset_s": "auto" the clock offset is estimated first (estimateClockOffset) and the pairs
-// are made with it. Errors: invalid frame, no truth, estimates that do not overlap the truth in time,
-// an automatic offset without a clear optimum. A project
-// without estimates (truth only) prepares the truth and pairs nothing.
+// Frame origin (sensors' mean lat/lon — the circular mean of the longitudes, see meanPosition() —,
+// else first truth fix, or explicit), conversion, alignment. With "offset_s": "auto" the clock offset
+// is estimated first (estimateClockOffset) and the pairs are made with it. Errors: invalid frame, no
+// truth, estimates that do not overlap the truth in time, an automatic offset without a clear
+// optimum, estimates a median of more than 10 km from the truth or equal to it
+// (checkEstimatesAgainstTruth, analysis/plausibility.h). A project without estimates (truth only)
+// prepares the truth and pairs nothing.
 Expected<PreparedData> prepareData(const Experiment &experiment, const Project &project);
 
 } // namespace skytrace

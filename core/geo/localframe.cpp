@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <mutex>
+#include <optional>
 #include <vector>
 
 namespace skytrace {
@@ -28,7 +29,80 @@ OGRSpatialReference wgs84()
     return srs;
 }
 
+// Why a CRS cannot be the frame's plane (x east, y north, metres), or nullopt for a projected CRS in
+// metres (a compound CRS counts by its horizontal part, as GDAL's IsProjected() does).
+std::optional<QString> notAPlaneInMetres(const OGRSpatialReference &srs)
+{
+    if (srs.IsGeographic())
+        return srs.GetAxesCount() == 3 ? QStringLiteral("geographic 3-D (degrees and height)")
+                                       : QStringLiteral("geographic (degrees)");
+    if (srs.IsGeocentric())
+        return QStringLiteral("geocentric (X, Y, Z from the Earth's centre, not a plane)");
+    if (srs.IsProjected()) {
+        const char *unit = nullptr;
+        const double toMetres = srs.GetLinearUnits(&unit);
+        if (std::abs(toMetres - 1.0) > 1e-12)
+            return QStringLiteral("in %1, not metres")
+                .arg(unit && *unit ? QString::fromUtf8(unit) : QStringLiteral("units of %1 m").arg(toMetres));
+        return std::nullopt;
+    }
+    if (srs.IsLocal())
+        return QStringLiteral("an engineering CRS (not tied to the Earth)");
+    if (srs.IsVertical())
+        return QStringLiteral("vertical (heights only)");
+    return QStringLiteral("not a projected CRS");
+}
+
 } // namespace
+
+double meanLongitude(std::span<const double> lonDeg)
+{
+    if (lonDeg.empty())
+        return std::numeric_limits<double>::quiet_NaN();
+    const auto plainMean = [&] {
+        double sum = 0.0; // in the given order: the same bits as the mean before the antimeridian fix
+        for (const double lon : lonDeg)
+            sum += lon;
+        return sum / double(lonDeg.size());
+    };
+    if (!std::all_of(lonDeg.begin(), lonDeg.end(), [](double lon) { return std::isfinite(lon); }))
+        return plainMean();
+    std::vector<double> sorted(lonDeg.begin(), lonDeg.end());
+    std::sort(sorted.begin(), sorted.end());
+    // The widest gap between neighbours on the circle, the one across ±180° first (a tie keeps the
+    // plain mean); the points sit on the rest of the circle, the shortest arc holding them all.
+    double widest = sorted.front() + 360.0 - sorted.back();
+    std::size_t cut = 0;
+    for (std::size_t i = 1; i < sorted.size(); ++i) {
+        if (sorted[i] - sorted[i - 1] > widest) {
+            widest = sorted[i] - sorted[i - 1];
+            cut = i;
+        }
+    }
+    if (cut == 0)
+        return plainMean();
+    // The arc crosses ±180°: longitudes west of the gap are counted 360° further east.
+    const double east = sorted[cut];
+    double sum = 0.0;
+    for (const double lon : lonDeg)
+        sum += lon < east ? lon + 360.0 : lon;
+    const double mean = sum / double(lonDeg.size());
+    return mean > 180.0 ? mean - 360.0 : mean;
+}
+
+GeoPoint meanPosition(std::span<const GeoPoint> points)
+{
+    if (points.empty())
+        return { std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN() };
+    double sumLat = 0.0;
+    std::vector<double> lons;
+    lons.reserve(points.size());
+    for (const GeoPoint &p : points) {
+        sumLat += p.lat;
+        lons.push_back(p.lon);
+    }
+    return { sumLat / double(points.size()), meanLongitude(lons) };
+}
 
 struct LocalFrame::Impl
 {
@@ -119,14 +193,10 @@ Expected<LocalFrame> LocalFrame::create(const FrameSpec &spec, double originLat,
                 return makeError(
                     QStringLiteral("unknown coordinate reference system \"%1\"%2")
                         .arg(spec.crs, detail.isEmpty() ? QString() : QStringLiteral(" (%1)").arg(detail)));
-            if (target.IsGeographic())
-                return makeError(QStringLiteral(
-                    "coordinate reference system \"%1\" is geographic; a projected CRS in metres is "
-                    "needed")
-                                     .arg(spec.crs));
-            if (target.IsProjected() && std::abs(target.GetLinearUnits() - 1.0) > 1e-12)
-                return makeError(
-                    QStringLiteral("coordinate reference system \"%1\" is not in metres").arg(spec.crs));
+            if (const std::optional<QString> problem = notAPlaneInMetres(target))
+                return makeError(QStringLiteral("\"frame.crs\" \"%1\" is %2; a projected CRS in metres is "
+                                                "needed (e.g. a UTM zone, EPSG:326xx north, 327xx south)")
+                                     .arg(oneLine(spec.crs, 80), *problem));
         }
         target.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
         frame.m_impl->forward.reset(OGRCreateCoordinateTransformation(&source, &target));

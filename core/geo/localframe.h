@@ -3,7 +3,9 @@
 // LocalFrame converts WGS84 lat/lon to a local metric frame (x = east, y = north, metres) and back,
 // through GDAL/PROJ. The transformations are created once in create() and reused for every point.
 // Kinds (DESIGN §3): "enu" (PROJ topocentric at the origin, ellipsoidal height 0), "utm" (zone from
-// the origin or given), "crs" (any EPSG code or PROJ string, projected in metres).
+// the origin or given), "crs" (any EPSG code or PROJ string of a projected CRS in metres; a
+// geographic, geocentric, engineering or vertical CRS, or one in feet, is refused: its coordinates
+// are no east/north plane in metres, and the errors would be nonsense).
 // Every point is converted at ellipsoidal height 0 (the RF estimates have no altitude).
 // A LocalFrame is cheap to move, not copyable. Its const members may be called from several threads
 // at once (the shared PreparedData's frame is read by the GUI thread, the rerun worker, the basemap
@@ -16,6 +18,7 @@
 #include <QString>
 
 #include <memory>
+#include <span>
 
 namespace skytrace {
 
@@ -38,6 +41,15 @@ struct GeoPoint
     double lat = 0.0;
     double lon = 0.0;
 };
+
+// The middle of positions for a frame origin: the arithmetic mean of the latitudes and the circular
+// mean of the longitudes (degrees, in [-180, 180]). Longitudes are averaged on the shortest arc that
+// holds them all (cut at the widest gap between neighbours on the circle): across the antimeridian
+// (179.999 and -179.999) the plain mean, 0, is on the far side of the Earth. When no longitude
+// crosses ±180° on that arc the result is exactly the plain mean, to the bit (outputs stay the same).
+// NaN for no points.
+double meanLongitude(std::span<const double> lonDeg);
+GeoPoint meanPosition(std::span<const GeoPoint> points);
 
 class LocalFrame
 {

@@ -5,6 +5,7 @@
 #include "sim/random.h"
 #include "sim/rfdetectionsimulator.h"
 #include "sim/trajectory.h"
+#include "sim/truthrfsimulation.h"
 
 #include <algorithm>
 #include <cmath>
@@ -114,13 +115,9 @@ Expected<SimulationResult> ExperimentSimulator::run(const Scenario &scenario)
     if (!(scenario.truth.rateHz > 0.0) || !(scenario.rf.meanIntervalS > 0.0))
         return makeError(QStringLiteral("scenario %1: sampling rates must be positive").arg(scenario.name));
 
-    double latSum = 0.0;
-    double lonSum = 0.0;
-    for (const Sensor &s : scenario.sensors) {
-        latSum += s.lat;
-        lonSum += s.lon;
-    }
-    auto frame = LocalFrame::create(FrameSpec {}, latSum / sensorCount, lonSum / sensorCount);
+    // The sensors' centre as the analysis takes it (a circular mean of longitudes: any longitude).
+    const GeoPoint centre = centreOf(scenario.sensors);
+    auto frame = LocalFrame::create(FrameSpec {}, centre.lat, centre.lon);
     if (!frame)
         return frame.error();
 

@@ -4,9 +4,13 @@
 
 #include "analysis/analysis.h"
 #include "analysis/analysisrun.h"
+#include "analysis/plausibility.h"
 #include "project/project.h"
+#include "testfiles.h"
 
 #include <QtTest>
+
+#include <numbers>
 
 #include <cmath>
 
@@ -43,6 +47,44 @@ AnalysisRun demoRun(bool gating, bool imm = false)
     return std::move(*run);
 }
 
+// A straight 60 s flight east along 35.77°N at 10 m/s (truth 10 Hz) and its RF estimates at 1 Hz,
+// 0.0001° (11.1 m) north of it, with the estimate's lat/lon made by `fault` (as read, if none).
+Track flightTruth()
+{
+    Track t;
+    t.sourcePath = QStringLiteral("/data/gps.csv");
+    for (int i = 0; i <= 600; ++i)
+        t.fixes.push_back({ secondsToNs(1.7e9 + i * 0.1), 35.77, -78.66 + i * 0.1 * 10.0 / 90000.0 });
+    return t;
+}
+template<typename Fault>
+Track flightEstimates(Fault fault)
+{
+    Track t;
+    t.sourcePath = QStringLiteral("/data/rf.csv");
+    for (int i = 1; i < 60; ++i) {
+        GeoFix f { secondsToNs(1.7e9 + i + 0.05), 35.7701, -78.66 + (i + 0.05) * 10.0 / 90000.0 };
+        fault(f);
+        t.fixes.push_back(f);
+    }
+    return t;
+}
+Experiment flight(Track estimates)
+{
+    Experiment e;
+    e.truth = flightTruth();
+    e.estimates = std::move(estimates);
+    return e;
+}
+Project flightProject()
+{
+    Project p;
+    p.filePath = QStringLiteral("/data/p.skytrace.json");
+    p.truth.path = QStringLiteral("/data/gps.csv");
+    p.estimates.path = QStringLiteral("/data/rf.csv");
+    return p;
+}
+
 } // namespace
 
 class TestAnalysis : public QObject
@@ -55,7 +97,203 @@ private slots:
     void gatingAddsARunAndKeepsThePapersRuns();
     void immRunsOverTheWholeFlight();
     void gatedRunIsNoWorseThanRawAtItsWorst();
+    void sensorsAcrossTheAntimeridianCentreTheFrame();
+    void implausibleSensorsAreDropped();
+    void inlineSensorAtNullIslandIsDroppedByLoadExperiment();
+    void farEstimatesAreRefusedWithTheirLikelyCause_data();
+    void farEstimatesAreRefusedWithTheirLikelyCause();
+    void estimatesThatAreTheTruthAreRefused();
 };
+
+// Case 1 of issue #29: the sensors' mean longitude across ±180° is 180°, not 0° on the far side of
+// the Earth; the flight's errors are the meridian arc of 0.0001° (WGS84 M Δφ) there as anywhere.
+void TestAnalysis::sensorsAcrossTheAntimeridianCentreTheFrame()
+{
+    const auto shifted = [](Track t) {
+        for (GeoFix &f : t.fixes)
+            f.lon = std::remainder(f.lon + 78.66 + 179.997, 360.0);
+        return t;
+    };
+    Experiment e = flight(shifted(flightEstimates([](GeoFix &) {})));
+    e.truth = shifted(e.truth);
+    e.sensors = { { QStringLiteral("A"), 35.769, 179.999 }, { QStringLiteral("B"), 35.771, -179.999 } };
+    const Expected<PreparedData> data = prepareData(e, flightProject());
+    QVERIFY2(data, qPrintable(data ? QString() : data.error().toString()));
+    QVERIFY2(std::abs(std::remainder(data->frame->origin().lon - 180.0, 360.0)) < 1e-9,
+        qPrintable(QString::number(data->frame->origin().lon, 'f', 9)));
+    QCOMPARE(data->alignment.pairs.size(), std::size_t(59));
+    const double a = 6378137.0, f = 1.0 / 298.257223563, e2 = f * (2 - f);
+    const double s = std::sin(35.77005 * std::numbers::pi / 180.0);
+    const double arc = a * (1 - e2) / std::pow(1 - e2 * s * s, 1.5) * 0.0001 * std::numbers::pi / 180.0;
+    for (const PairedPoint &p : data->alignment.pairs)
+        QVERIFY2(std::abs((p.estimate - p.truth).norm() - arc) < 0.01,
+            qPrintable(QStringLiteral("%1 m, not %2 m").arg((p.estimate - p.truth).norm()).arg(arc)));
+}
+
+// Case 2: sensors at 0, 0 or more than 100 km from the truth's extent are dropped with one warning;
+// the limit is checked against an independent distance (along the meridian, R Δφ on the sphere).
+void TestAnalysis::implausibleSensorsAreDropped()
+{
+    const Track truth = flightTruth();
+    const double degreesPerKm = 1.0 / (6371.0088 * std::numbers::pi / 180.0);
+    std::vector<Sensor> sensors = { { QStringLiteral("A"), 35.769, -78.661 },
+        { QStringLiteral("north 99 km"), 35.77 + 99.0 * degreesPerKm, -78.657 },
+        { QStringLiteral("north 101 km"), 35.77 + 101.0 * degreesPerKm, -78.657 },
+        { QStringLiteral("Z"), 0.0, 0.0 }, { QStringLiteral("Paris"), 48.85, 2.35 } };
+    ReadReport report;
+    QCOMPARE(dropImplausibleSensors(sensors, truth, QStringLiteral("/data/sensors.csv"), report), 3);
+    QCOMPARE(sensors.size(), std::size_t(2));
+    QCOMPARE(sensors[0].name, QStringLiteral("A"));
+    QCOMPARE(sensors[1].name, QStringLiteral("north 99 km"));
+    QCOMPARE(report.warnings.size(), 1);
+    const QString &w = report.warnings.front();
+    QVERIFY2(
+        w.startsWith(QStringLiteral("/data/sensors.csv: 3 sensors dropped: \"north 101 km\" 101.0 km from "
+                                    "the flight, \"Z\" at 0, 0 (no fix), \"Paris\" ")),
+        qPrintable(w));
+    // Nothing to drop: no warning.
+    ReadReport quiet;
+    QCOMPARE(dropImplausibleSensors(sensors, truth, QStringLiteral("/data/sensors.csv"), quiet), 0);
+    QVERIFY(quiet.warnings.isEmpty());
+    QCOMPARE(sensors.size(), std::size_t(2));
+    QCOMPARE(sensors[0].name, QStringLiteral("A")); // kept as they were
+    QCOMPARE(sensors[1].name, QStringLiteral("north 99 km"));
+    // Across ±180° the extent is measured the short way round.
+    Track across = truth;
+    for (GeoFix &f : across.fixes)
+        f.lon = std::remainder(f.lon + 78.66 + 179.999, 360.0);
+    std::vector<Sensor> near
+        = { { QStringLiteral("E"), 35.77, -179.99 }, { QStringLiteral("W"), 35.77, 179.99 } };
+    QCOMPARE(dropImplausibleSensors(near, across, QStringLiteral("s.csv"), quiet), 0);
+}
+
+// Inline sensors are dropped alike, the warning naming the project file (in the sensors' report).
+void TestAnalysis::inlineSensorAtNullIslandIsDroppedByLoadExperiment()
+{
+    QTemporaryDir dir;
+    QByteArray csv = "time,lat,lon\n";
+    for (const GeoFix &f : flightTruth().fixes)
+        csv += QByteArray::number(double(f.t) / 1e9, 'f', 3) + ",35.77," + QByteArray::number(f.lon, 'f', 9)
+            + '\n';
+    Project project = flightProject();
+    project.filePath = dir.filePath(QStringLiteral("p.skytrace.json"));
+    project.truth.path = test::writeTestFile(dir, QStringLiteral("gps.csv"), csv);
+    project.truth.timeFormat = QStringLiteral("epoch_s");
+    project.estimates.path.clear();
+    project.sensorsInline = true;
+    project.inlineSensors = { { QStringLiteral("A"), 35.769, -78.661 }, { QStringLiteral("Z"), 0.0, 0.0 } };
+    const Expected<Experiment> e = loadExperiment(project);
+    QVERIFY2(e, qPrintable(e ? QString() : e.error().toString()));
+    QCOMPARE(e->sensors.size(), std::size_t(1));
+    QCOMPARE(e->sensorsReport.warnings,
+        QStringList { project.filePath + QStringLiteral(": sensor \"Z\" at 0, 0 (no fix): dropped") });
+    QCOMPARE(project.inlineSensors.size(), std::size_t(2)); // the project keeps what the user wrote
+}
+
+// Case 4: estimates thousands of km from the truth are refused, naming the estimates file, the median
+// distance and the hypothesis that brings them back.
+void TestAnalysis::farEstimatesAreRefusedWithTheirLikelyCause_data()
+{
+    QTest::addColumn<int>("fault");
+    QTest::addColumn<double>("offsetS"); // added to every estimate's time
+    QTest::addColumn<QString>("problem");
+    QTest::newRow("swapped") << 0 << 0.0
+                             << QStringLiteral("lat and lon look swapped (swapped back, they are 11.1 m");
+    QTest::newRow("lon negated") << 1 << 0.0 << QStringLiteral("the longitude's sign looks wrong");
+    QTest::newRow("lat negated") << 2 << 0.0 << QStringLiteral("the latitude's sign looks wrong");
+    QTest::newRow("lat in both") << 3 << 0.0 << QStringLiteral("lat equals lon in every row");
+    QTest::newRow("near 0, 0") << 4 << 0.0 << QStringLiteral("near 0°, 0°: degrees read as metres");
+    QTest::newRow("elsewhere") << 5 << 0.0 << QStringLiteral("check the columns or the CRS");
+    QTest::newRow("swapped, a day later")
+        << 0 << 86400.0 << QStringLiteral("(median positions) and pair with none of it in time");
+    QTest::newRow("10.5 km north") << 6 << 0.0
+                                   << QStringLiteral("a median 10.5 km from the truth at the same times");
+}
+void TestAnalysis::farEstimatesAreRefusedWithTheirLikelyCause()
+{
+    QFETCH(int, fault);
+    QFETCH(double, offsetS);
+    QFETCH(QString, problem);
+    const Experiment e = flight(flightEstimates([&](GeoFix &f) {
+        f.t += secondsToNs(offsetS);
+        switch (fault) {
+        case 0:
+            std::swap(f.lat, f.lon);
+            break;
+        case 1:
+            f.lon = -f.lon;
+            break;
+        case 2:
+            f.lat = -f.lat;
+            break;
+        case 3:
+            f.lon = f.lat;
+            break;
+        case 4: // EPSG:3857 metres that were degrees, back in degrees
+            f.lat = f.lat / 6378137.0 * 180.0 / std::numbers::pi;
+            f.lon = f.lon / 6378137.0 * 180.0 / std::numbers::pi;
+            break;
+        case 5:
+            f.lat = -33.9;
+            f.lon = 151.2;
+            break;
+        case 6:
+            f.lat += 10.5 / 6371.0088 * 180.0 / std::numbers::pi;
+            break;
+        }
+    }));
+    const Expected<PreparedData> data = prepareData(e, flightProject());
+    QVERIFY(!data);
+    QCOMPARE(data.error().file, QStringLiteral("/data/rf.csv"));
+    QVERIFY2(data.error().message.contains(problem), qPrintable(data.error().message));
+    QVERIFY2(data.error().message.contains(QStringLiteral("not estimates of this flight")),
+        qPrintable(data.error().message));
+
+    // 9.5 km north is an RF system on a bad day, not another place.
+    const Experiment near
+        = flight(flightEstimates([](GeoFix &f) { f.lat += 9.5 / 6371.0088 * 180.0 / std::numbers::pi; }));
+    QVERIFY(prepareData(near, flightProject()));
+}
+
+// Case 5: the truth as the estimates: the same file (by name or link) is refused before reading, a
+// copy when ≥ 90 % of the pairs are within 5 cm; a GPS track 0.5 m off gets only a warning.
+void TestAnalysis::estimatesThatAreTheTruthAreRefused()
+{
+    QTemporaryDir dir;
+    const QString truth = test::writeTestFile(dir, QStringLiteral("gps.csv"), "time,lat,lon\n");
+    QVERIFY(isSameFile(truth, truth));
+    QVERIFY(isSameFile(truth, dir.filePath(QStringLiteral("./gps.csv"))));
+    QVERIFY(QFile::link(truth, dir.filePath(QStringLiteral("link.csv"))));
+    QVERIFY(isSameFile(truth, dir.filePath(QStringLiteral("link.csv"))));
+    const QString copy = test::writeTestFile(dir, QStringLiteral("copy.csv"), "time,lat,lon\n");
+    QVERIFY(!isSameFile(truth, copy));
+    QVERIFY(!isSameFile(truth, QString()) && !isSameFile(truth, dir.filePath(QStringLiteral("missing.csv"))));
+    QVERIFY(estimatesAreTruthFileProblem(truth, dir.filePath(QStringLiteral("link.csv"))));
+    QVERIFY(!estimatesAreTruthFileProblem(truth, copy));
+
+    // A copy of the truth's fixes: every error 0.
+    Experiment e = flight(Track {});
+    e.estimates = e.truth;
+    e.estimates.sourcePath = QStringLiteral("/data/rf.csv");
+    const Expected<PreparedData> copied = prepareData(e, flightProject());
+    QVERIFY(!copied);
+    QCOMPARE(copied.error().file, QStringLiteral("/data/rf.csv"));
+    QVERIFY2(
+        copied.error().message.startsWith(QStringLiteral("the estimates coincide with the truth (601 of 601 "
+                                                         "paired points within 5 cm, median error 0.000 m)")),
+        qPrintable(copied.error().message));
+    QVERIFY(gpsLikeEstimatesWarning(e.estimates));
+
+    // Another receiver's track, 0.5 m north: accepted (looksLikeGpsTrack warns when it is read).
+    for (GeoFix &f : e.estimates.fixes)
+        f.lat += 0.5 / 111'000.0;
+    QVERIFY(prepareData(e, flightProject()));
+    const std::optional<QString> warning = gpsLikeEstimatesWarning(e.estimates);
+    QVERIFY(warning
+        && warning->startsWith(QStringLiteral("/data/rf.csv: the estimates look like a GPS track (10 Hz")));
+    // The 1 Hz RF estimates are not GPS-like.
+    QVERIFY(!gpsLikeEstimatesWarning(flightEstimates([](GeoFix &) {})));
+}
 
 // The NIS-gated run restarted at the point that failed the gate, which could be a glitch itself: on
 // the demo its max error was 222.6 m against the ungated raw run's 195.3 m. Restarting at the median

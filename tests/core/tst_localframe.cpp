@@ -172,6 +172,114 @@ private slots:
         QVERIFY(geographic.error().message.contains(QStringLiteral("geographic")));
         QVERIFY(!LocalFrame::create(FrameSpec {}, 95, 8));
     }
+
+    // frame.crs must be a plane in metres (issue #29): EPSG:4978 (geocentric) was taken as one, and
+    // its X, Y (metres from the Earth's centre) were used as east and north.
+    void crsThatIsNoPlaneInMetresIsRefused_data()
+    {
+        QTest::addColumn<QString>("crs");
+        QTest::addColumn<QString>("problem");
+        QTest::newRow("geocentric") << QStringLiteral("EPSG:4978") << QStringLiteral("geocentric");
+        QTest::newRow("geographic 2-D") << QStringLiteral("EPSG:4326") << QStringLiteral("geographic");
+        QTest::newRow("geographic 3-D") << QStringLiteral("EPSG:4979") << QStringLiteral("geographic 3-D");
+        QTest::newRow("projected in US feet")
+            << QStringLiteral("EPSG:2264") << QStringLiteral("not metres"); // NC State Plane, ftUS
+        QTest::newRow("engineering") << QStringLiteral(R"(LOCAL_CS["site grid",UNIT["metre",1]])")
+                                     << QStringLiteral("engineering");
+        QTest::newRow("vertical") << QStringLiteral("EPSG:5773") << QStringLiteral("vertical");
+        QTest::newRow("geocentric PROJ string")
+            << QStringLiteral("+proj=geocent +datum=WGS84 +units=m") << QStringLiteral("geocentric");
+    }
+    void crsThatIsNoPlaneInMetresIsRefused()
+    {
+        QFETCH(QString, crs);
+        QFETCH(QString, problem);
+        FrameSpec spec;
+        spec.kind = FrameSpec::Kind::Crs;
+        spec.crs = crs;
+        const auto frame = LocalFrame::create(spec, 35.77, -78.66);
+        QVERIFY2(!frame, qPrintable(crs));
+        const QString message = frame.error().message;
+        QVERIFY2(message.contains(QStringLiteral("\"frame.crs\"")) && message.contains(problem)
+                && message.contains(QStringLiteral("projected CRS in metres")),
+            qPrintable(message));
+    }
+
+    void projectedCrsInMetresIsAccepted_data()
+    {
+        QTest::addColumn<QString>("crs");
+        QTest::newRow("utm") << QStringLiteral("EPSG:32617");
+        QTest::newRow("web mercator") << QStringLiteral("EPSG:3857");
+        QTest::newRow("state plane metres") << QStringLiteral("EPSG:32119"); // NC State Plane, m
+        QTest::newRow("compound utm + height") << QStringLiteral("EPSG:32617+5773");
+    }
+    void projectedCrsInMetresIsAccepted()
+    {
+        QFETCH(QString, crs);
+        FrameSpec spec;
+        spec.kind = FrameSpec::Kind::Crs;
+        spec.crs = crs;
+        const auto frame = LocalFrame::create(spec, 35.77, -78.66);
+        QVERIFY2(frame, qPrintable(frame ? QString() : frame.error().toString()));
+        // 0.001° north is about 111 m in any of them (scale factors differ by < 0.1 %, Mercator's
+        // 1/cos 35.77° = 1.23 aside).
+        const double dy = (frame->toLocal(35.771, -78.66) - frame->toLocal(35.77, -78.66)).norm();
+        QVERIFY2(dy > 110.0 && dy < 111.5 * 1.24, qPrintable(QString::number(dy)));
+    }
+
+    // The circular mean of longitudes against an independent one: the direction of the summed unit
+    // vectors (atan2 of the summed sines and cosines), which agrees with the mean on the shortest arc
+    // to the third order of the spread (< 1e-9° for a spread of a few hundredths of a degree).
+    void meanLongitudeIsCircular_data()
+    {
+        QTest::addColumn<std::vector<double>>("lons");
+        QTest::newRow("across 180") << std::vector<double> { 179.999, -179.999 };
+        QTest::newRow("across 180, uneven") << std::vector<double> { 179.98, 179.995, -179.99, -179.97 };
+        QTest::newRow("west of 180 only") << std::vector<double> { 179.97, 179.99, 179.995 };
+        QTest::newRow("across 0") << std::vector<double> { -0.01, 0.02, 0.005 };
+        QTest::newRow("Raleigh") << std::vector<double> { -78.661, -78.659, -78.66 };
+        QTest::newRow("one") << std::vector<double> { -179.5 };
+        QTest::newRow("on 180 and -180") << std::vector<double> { 180.0, -180.0 };
+    }
+    void meanLongitudeIsCircular()
+    {
+        QFETCH(std::vector<double>, lons);
+        double sumSin = 0.0, sumCos = 0.0;
+        for (const double lon : lons) {
+            sumSin += std::sin(lon * std::numbers::pi / 180.0);
+            sumCos += std::cos(lon * std::numbers::pi / 180.0);
+        }
+        const double expected = std::atan2(sumSin, sumCos) * 180.0 / std::numbers::pi;
+        const double mean = meanLongitude(lons);
+        QVERIFY2(mean >= -180.0 && mean <= 180.0, qPrintable(QString::number(mean, 'g', 17)));
+        // As directions: 180 and -180 are one meridian.
+        const double difference = std::remainder(mean - expected, 360.0);
+        QVERIFY2(std::abs(difference) < 1e-9,
+            qPrintable(QStringLiteral("%1 against %2").arg(mean, 0, 'g', 17).arg(expected, 0, 'g', 17)));
+    }
+
+    // Away from ±180° the mean is exactly the plain one (the frame origin, and so every output, keeps
+    // its bits), and meanPosition() averages the latitudes plainly.
+    void meanPositionAwayFromTheAntimeridianIsThePlainMean()
+    {
+        const std::vector<GeoPoint> sensors { { 35.769, -78.661 }, { 35.771, -78.659 },
+            { 35.7703, -78.6571 } };
+        double sumLat = 0, sumLon = 0;
+        for (const GeoPoint &s : sensors) {
+            sumLat += s.lat;
+            sumLon += s.lon;
+        }
+        const GeoPoint mean = meanPosition(sensors);
+        QCOMPARE(mean.lat, sumLat / 3.0); // bitwise: QCOMPARE on doubles is fuzzy, so compare again
+        QVERIFY(mean.lat == sumLat / 3.0 && mean.lon == sumLon / 3.0);
+        QVERIFY(std::isnan(meanPosition({}).lat) && std::isnan(meanLongitude({})));
+        // Across 180°: the middle of 179.999 and -179.999 is 180 (the plain mean, 0, is 20,000 km away).
+        const GeoPoint across
+            = meanPosition(std::vector<GeoPoint> { { 35.769, 179.999 }, { 35.771, -179.999 } });
+        QVERIFY2(std::abs(std::remainder(across.lon - 180.0, 360.0)) < 1e-9,
+            qPrintable(QString::number(across.lon)));
+        QVERIFY(std::abs(across.lat - 35.77) < 1e-12);
+    }
 };
 
 QTEST_GUILESS_MAIN(TestLocalFrame)

@@ -1,5 +1,6 @@
 #include "dialogs/importdialog.h"
 
+#include "analysis/plausibility.h"
 #include "io/readerregistry.h"
 #include "io/trackreader.h"
 
@@ -359,8 +360,10 @@ void ImportDialog::crossCheck()
     const RoleUi truth = m_ui.value(int(InputRole::Truth));
     const RoleUi estimates = m_ui.value(int(InputRole::Estimates));
     if (estimates.check) {
+        // The run's rules (analysis/plausibility.h): the same file (path or link) is refused, a
+        // GPS-like track (estimates.check->gpsLike, looksLikeGpsTrack) warned about.
         if (truth.path && estimates.path
-            && QFileInfo(truth.path->text().trimmed()) == QFileInfo(estimates.path->text().trimmed()))
+            && isSameFile(truth.path->text().trimmed(), estimates.path->text().trimmed()))
             m_crossProblem = tr("the estimates are the truth file itself");
         else if (truth.check)
             m_crossProblem = timeSpanProblem(*truth.check, *estimates.check).value_or(QString());
