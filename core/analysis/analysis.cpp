@@ -4,6 +4,7 @@
 #include "tracking/immfilter.h"
 #include "tracking/noisedefaults.h"
 #include "tracking/segmentfilter.h"
+#include "util/oneline.h"
 
 #include <algorithm>
 #include <cmath>
@@ -152,13 +153,29 @@ void runImmOverFlight(const Project &project, AnalysisResult &result)
         return;
     }
     std::vector<ImmPoint> out;
+    // The points up to the first non-finite estimate (a NaN never leaves the IMM again): the rest
+    // have no output, and a warning says where it stopped.
+    const auto finitePrefix = [&](const char *run, const auto &k) {
+        for (std::size_t i = 0; i < out.size(); ++i)
+            if (!out[i].state.allFinite() || !out[i].covariance.allFinite()) {
+                result.warnings << QStringLiteral("IMM (%1 run) stopped: non-finite state at k = %2; the "
+                                                  "points from there have no IMM output")
+                                       .arg(QLatin1String(run))
+                                       .arg(k(i));
+                return i;
+            }
+        return out.size();
+    };
     runImm(rawIn, settings, out);
-    for (std::size_t i = 0; i < out.size(); ++i)
+    const std::size_t rawEnd = finitePrefix("raw", [&](std::size_t i) { return result.points[i].k; });
+    for (std::size_t i = 0; i < rawEnd; ++i)
         result.points[i].setOutput(Estimator::ImmRaw, out[i].position());
     if (cleanIn.size() < 2)
         return;
     runImm(cleanIn, settings, out);
-    for (std::size_t j = 0; j < out.size(); ++j) {
+    const std::size_t cleanEnd
+        = finitePrefix("clean", [&](std::size_t j) { return result.points[std::size_t(cleanIdx[j])].k; });
+    for (std::size_t j = 0; j < cleanEnd; ++j) {
         PointResult &p = result.points[std::size_t(cleanIdx[j])];
         p.setOutput(Estimator::ImmClean, out[j].position());
         p.immProbability = out[j].modeProbability;
@@ -181,7 +198,9 @@ RunConsistency runChecked(std::span<const Measurement> in, const FilterSettings 
 {
     runSegmentFilter(in, settings, filtered, smoothed);
     RunConsistency first = assessConsistency(filtered, settings.model, criteria);
-    if (!criteria.reinitialize || !first.diverged())
+    // A run that stopped on a non-finite state is not restarted: what made it (the settings, a
+    // measurement) is there again at the restart, which would go on one point at a time.
+    if (!criteria.reinitialize || !first.diverged() || first.reason == DivergenceReason::NonFinite)
         return first;
     const int n = int(in.size());
     int at = first.firstIndex;
@@ -199,14 +218,19 @@ RunConsistency runChecked(std::span<const Measurement> in, const FilterSettings 
             (*smoothed)[std::size_t(at)].reinitialized = true;
         }
         ++restarts;
-        const int next = firstDivergence(scratch.filtered, settings.model, criteria);
+        RunConsistency found;
+        const int next = firstDivergence(scratch.filtered, settings.model, criteria, &found);
+        if (found.reason == DivergenceReason::NonFinite)
+            break; // stopped (see above); the points from there have no estimate
         at = next < 0 ? -1 : at + std::max(next, 1);
     }
     RunConsistency c = assessConsistency(filtered, settings.model, criteria);
-    c.reason = first.reason;
-    c.firstIndex = first.firstIndex;
-    c.value = first.value;
-    c.bound = first.bound;
+    if (c.reason != DivergenceReason::NonFinite) { // else the non-finite state is what the run reports
+        c.reason = first.reason;
+        c.firstIndex = first.firstIndex;
+        c.value = first.value;
+        c.bound = first.bound;
+    }
     c.reinitializations = restarts;
     return c;
 }
@@ -292,8 +316,9 @@ struct SegmentRunner
         }
     }
 
-    // EKF gated: every point again, the NIS gate refusing what it finds inconsistent.
-    void runGated(const SegmentInput &in, const FilterSettings &settings)
+    // EKF gated: every point again, the NIS gate refusing what it finds inconsistent. Returns the k
+    // where the run stopped on a non-finite state, -1 if it did not.
+    int runGated(const SegmentInput &in, const FilterSettings &settings)
     {
         const DivergenceCriteria &criteria = project.filter.divergence;
         FilterSettings gatedSettings = settings;
@@ -309,6 +334,8 @@ struct SegmentRunner
             if (p.gated)
                 ++result.gatedCount;
         }
+        const int stopped = firstNonFinite(filtered);
+        return stopped < 0 ? -1 : result.points[std::size_t(in.rawIdx[std::size_t(stopped)])].k;
     }
 
     // EKF clean (and RTS clean): the segment's clean points only (a separate filter, DESIGN §5).
@@ -329,6 +356,84 @@ struct SegmentRunner
             sr.rAdapted = filtered[in.cleanIdx.size() - 1].r;
     }
 };
+
+// The per-segment warnings of one analysis, in segment order: a line each ("segment "S1": …"), or —
+// for a kind of warning that more than kListed segments share — one line for them all, with their
+// count and the first names, where the first of them was (10,000 segments outside the data were
+// 10,000 lines on stderr).
+class SegmentWarnings
+{
+public:
+    static constexpr int kListed = 3;
+
+    // `kind` is what the segments of one kind share, the line of many; empty: the text itself, but
+    // for the value of a message "…, got <value>" (validate()'s).
+    void add(const QString &segment, const QString &text, const QString &kind = {})
+    {
+        const qsizetype got = text.lastIndexOf(QLatin1String(", got "));
+        const QString key = !kind.isEmpty() ? kind : got > 0 ? text.left(got) : text;
+        auto it = m_kinds.find(key);
+        if (it == m_kinds.end())
+            it = m_kinds.emplace(key, Kind {}).first;
+        if (int(it->second.names.size()) < kListed)
+            it->second.names << QStringLiteral("\"%1\"").arg(excerpt(segment));
+        ++it->second.count;
+        m_entries.push_back({ segment, text, key });
+    }
+
+    void appendTo(QStringList &warnings) const
+    {
+        std::map<QString, bool> summarized;
+        for (const Entry &e : m_entries) {
+            const Kind &kind = m_kinds.at(e.kind);
+            if (kind.count <= kListed) {
+                warnings << QStringLiteral("segment \"%1\": %2").arg(e.segment, e.text);
+                continue;
+            }
+            if (summarized[e.kind])
+                continue;
+            summarized[e.kind] = true;
+            warnings << QStringLiteral("%1 segments (%2 and %3 more): %4")
+                            .arg(kind.count)
+                            .arg(kind.names.join(QStringLiteral(", ")))
+                            .arg(kind.count - kListed)
+                            .arg(e.kind);
+        }
+    }
+
+private:
+    struct Kind
+    {
+        int count = 0;
+        QStringList names; // the first kListed, quoted
+    };
+    struct Entry
+    {
+        QString segment, text, kind;
+    };
+    std::map<QString, Kind> m_kinds;
+    std::vector<Entry> m_entries;
+};
+
+// The warning of a segment whose runs stopped on a non-finite state (-1: that run did not).
+void warnNonFinite(SegmentWarnings &warnings, const QString &segment, int rawK, int cleanK, int gatedK)
+{
+    QStringList runs;
+    const auto run = [&](const char *name, int k) {
+        if (k > 0)
+            runs << QStringLiteral("%1 run at k = %2").arg(QLatin1String(name)).arg(k);
+    };
+    run("raw", rawK);
+    run("clean", cleanK);
+    run("gated", gatedK);
+    if (runs.isEmpty())
+        return;
+    const QString consequence = QStringLiteral("the points from there have no EKF output");
+    warnings.add(segment,
+        QStringLiteral("the EKF stopped on a non-finite state (%1); %2")
+            .arg(runs.join(QStringLiteral(", ")), consequence),
+        QStringLiteral("the EKF stopped on a non-finite state; %1").arg(consequence));
+}
 
 // An estimator's errors over points [first, last] where it has an output.
 std::vector<double> errorsOf(
@@ -365,6 +470,7 @@ void filterSegments(const PreparedData &data, const Project &project, AnalysisRe
 {
     const bool segmentsValid = !project.validateSegments();
     SegmentRunner runner { project, result, {}, {}, {} };
+    SegmentWarnings warnings;
     SegmentInput in;
     result.segments.reserve(project.segments.size());
     for (std::size_t si = 0; si < project.segments.size(); ++si) {
@@ -424,18 +530,24 @@ void filterSegments(const PreparedData &data, const Project &project, AnalysisRe
                 sr.warning = *problem;
         }
         if (!sr.warning.isEmpty())
-            result.warnings << QStringLiteral("segment \"%1\": %2").arg(seg.name, sr.warning);
+            warnings.add(seg.name, sr.warning);
 
         if (model && sr.warning.isEmpty()) {
             runner.runRaw(in, settings, sr);
+            int gatedK = -1;
             if (estimatorEnabled(Estimator::EkfGated, project.filter))
-                runner.runGated(in, settings);
+                gatedK = runner.runGated(in, settings);
             if (in.clean.size() >= 2) {
                 runner.runClean(in, settings, sr);
             } else {
                 sr.warning = QStringLiteral("fewer than 2 clean points: the clean run was not filtered");
-                result.warnings << QStringLiteral("segment \"%1\": %2").arg(seg.name, sr.warning);
+                warnings.add(seg.name, sr.warning);
             }
+            const auto stoppedK = [](const RunConsistency &c) {
+                return c.reason == DivergenceReason::NonFinite ? c.firstK : -1;
+            };
+            warnNonFinite(
+                warnings, seg.name, stoppedK(sr.consistencyRaw), stoppedK(sr.consistencyClean), gatedK);
         }
         if (sr.consistencyRaw.diverged())
             ++result.divergedRaw;
@@ -443,6 +555,7 @@ void filterSegments(const PreparedData &data, const Project &project, AnalysisRe
             ++result.divergedClean;
         result.segments.push_back(std::move(sr));
     }
+    warnings.appendTo(result.warnings);
 }
 
 void summarize(const Project &project, AnalysisResult &result)

@@ -463,8 +463,31 @@ bool TimeParser::isInDstGap(std::string_view text) const noexcept
         : m_settings.format == TimeFormat::Iso || m_settings.format == TimeFormat::DateTime
         ? parseIsoLike(text, civil)
         : false;
+    if (parsed && !civil.hasDate)
+        civil.localSeconds += qint64(m_sequenceDay) * kSecondsPerDay;
     TimeNs ignored = 0;
     return parsed && !civil.hasZone && !localToUtc(civil, ignored);
+}
+
+bool TimeParser::parseInSequence(std::string_view text, TimeNs &out) noexcept
+{
+    constexpr int kMaxSequenceDays = 1'000'000; // 2700 years: far beyond 2099, and no int overflow
+    if (m_settings.format != TimeFormat::Hms)
+        return parse(text, out);
+    CivilTime civil;
+    if (!parseHms(text, civil))
+        return false;
+    constexpr qint64 kHalfDayNs = 12 * 3600 * kNsPerSecond;
+    const qint64 timeOfDay = civil.localSeconds * kNsPerSecond + civil.nanos; // < 2 days: no overflow
+    if (m_previousTimeOfDayNs >= 0) {
+        if (timeOfDay < m_previousTimeOfDayNs - kHalfDayNs)
+            m_sequenceDay = std::min(m_sequenceDay + 1, kMaxSequenceDays); // beyond: out of range anyway
+        else if (timeOfDay > m_previousTimeOfDayNs + kHalfDayNs && m_sequenceDay > 0)
+            --m_sequenceDay;
+    }
+    m_previousTimeOfDayNs = timeOfDay;
+    civil.localSeconds += qint64(m_sequenceDay) * kSecondsPerDay;
+    return localToUtc(civil, out);
 }
 
 bool TimeParser::parse(std::string_view text, TimeNs &out) const noexcept

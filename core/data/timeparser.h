@@ -73,8 +73,18 @@ public:
     // refused, never moved silently by an hour or to UTC.
     bool parse(std::string_view text, TimeNs &out) const noexcept;
 
-    // Whether a value parse() refused is such a local time in a daylight-saving gap (for the
-    // reader's message); false for anything else.
+    // parse() for the values of one column in file order, which the readers call. Times of day
+    // (format hms) are on the configured date until one is more than 12 h before the one before it:
+    // midnight has passed, and it and those after it are on the next day (a flight 23:59:30 → 00:00:30
+    // lasts a minute, not the day from 00:00:30 to 23:59:30 in the wrong order). One more than 12 h
+    // after the one before steps back a day (a row out of order across midnight), never before the
+    // configured date. Other formats carry their date: parse() itself.
+    bool parseInSequence(std::string_view text, TimeNs &out) noexcept;
+    // The day of the last value parseInSequence() read: 0 = the configured date, 1 = the day after…
+    int sequenceDay() const noexcept { return m_sequenceDay; }
+
+    // Whether a value parse() (or parseInSequence(), on its day) refused is such a local time in a
+    // daylight-saving gap (for the reader's message); false for anything else.
     bool isInDstGap(std::string_view text) const noexcept;
 
     // Building blocks, exposed for the readers and tests.
@@ -120,6 +130,9 @@ private:
     qint64 m_dateLocalSeconds = 0; // the configured date at 00:00 as local seconds
     // Local quarter hour → offset: zones change at whole quarter hours (Lord Howe by 30 minutes).
     mutable std::unordered_map<qint64, LocalOffset> m_offsetCache;
+    // parseInSequence(): the previous time of day (ns after midnight; -1 before the first) and its day.
+    qint64 m_previousTimeOfDayNs = -1;
+    int m_sequenceDay = 0;
 };
 
 } // namespace skytrace

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <initializer_list>
+#include <iterator>
+#include <utility>
 
 namespace skytrace {
 
@@ -83,6 +85,33 @@ QString ColumnMatcher::normalize(const QString &header, QString *unit)
     return name.toLower();
 }
 
+std::optional<QString> ColumnMatcher::mappingProblem(const QHash<QString, QString> &explicitColumns)
+{
+    // Sorted: a QHash's order changes from run to run, the message must not.
+    QStringList keys = explicitColumns.keys();
+    keys.sort();
+    for (qsizetype i = 0; i < keys.size(); ++i) {
+        const QString role = keys[i].trimmed().toLower();
+        const QString column = explicitColumns.value(keys[i]);
+        if (column.trimmed().isEmpty()) // no mapping (match() skips it)
+            continue;
+        for (qsizetype j = i + 1; j < keys.size(); ++j) {
+            const QString other = explicitColumns.value(keys[j]);
+            if (other.trimmed().isEmpty())
+                continue;
+            if (keys[j].trimmed().toLower() == role)
+                return QStringLiteral("role %1 is given twice (\"%2\" and \"%3\"); give each role one column")
+                    .arg(excerpt(role), excerpt(keys[i]), excerpt(keys[j]));
+            if (other == column)
+                return QStringLiteral(
+                    "column \"%1\" is given for both %2 and %3; each role needs a column of "
+                    "its own")
+                    .arg(excerpt(column), excerpt(role), excerpt(keys[j].trimmed().toLower()));
+        }
+    }
+    return std::nullopt;
+}
+
 QStringList ColumnMatcher::roleNames()
 {
     return { QStringLiteral("time"), QStringLiteral("lat"), QStringLiteral("lon"), QStringLiteral("alt"),
@@ -130,7 +159,10 @@ Expected<ColumnLayout> ColumnMatcher::match(
         layout.alt = findColumn(columns, kAltAliases);
     }
 
+    if (const auto problem = mappingProblem(explicitColumns))
+        return makeError(*problem);
     // Explicit mapping: raw header text first, then the normalized name.
+    QStringList givenRoles;
     for (auto it = explicitColumns.cbegin(); it != explicitColumns.cend(); ++it) {
         const QString roleName = it.key().trimmed().toLower();
         const QString wanted = it.value();
@@ -164,6 +196,29 @@ Expected<ColumnLayout> ColumnMatcher::match(
         } else {
             return makeError(QStringLiteral("unknown column role \"%1\" (use %2)")
                                  .arg(excerpt(it.key()), roleNames().join(QStringLiteral(", "))));
+        }
+        givenRoles << roleName;
+    }
+    // One column, one role: two roles on a column (two spellings of its name, or one given and one
+    // found by its name) read lat and lon from one column and printed a track along a diagonal.
+    const std::pair<const char *, int> roles[] = { { "time", layout.time }, { "lat", layout.lat },
+        { "lon", layout.lon }, { "alt", layout.alt }, { "sigma", layout.sigma }, { "name", layout.name } };
+    for (std::size_t i = 0; i < std::size(roles); ++i) {
+        for (std::size_t j = i + 1; j < std::size(roles); ++j) {
+            if (roles[i].second < 0 || roles[i].second != roles[j].second)
+                continue;
+            const QString a = QLatin1String(roles[i].first), b = QLatin1String(roles[j].first);
+            const QString column = excerpt(header.value(roles[i].second));
+            const bool aGiven = givenRoles.contains(a), bGiven = givenRoles.contains(b);
+            if (aGiven == bGiven)
+                return makeError(QStringLiteral("column \"%1\" is given for both %2 and %3; each role needs "
+                                                "a column of its own")
+                                     .arg(column, a, b));
+            const QString &given = aGiven ? a : b, &found = aGiven ? b : a;
+            return makeError(
+                QStringLiteral("column \"%1\" is given for %2 but is the %3 column (found by its "
+                               "name); each role needs a column of its own: map %3 too")
+                    .arg(column, given, found));
         }
     }
     if (layout.alt >= 0)

@@ -14,6 +14,8 @@
 #include <QString>
 #include <QStringList>
 
+#include <optional>
+
 namespace skytrace {
 
 struct ColumnLayout
@@ -44,6 +46,12 @@ public:
 
     // The role names accepted in explicit mappings.
     static QStringList roleNames();
+
+    // An explicit mapping that gives one column (the same text) to two roles, or one role twice
+    // (keys equal but for case and blanks): "column "lat" is given for both lat and lon; …", else
+    // nullopt. match() refuses these too, and also a column that one role is given and another found
+    // by its name; this is the check of the mapping alone (the project file's "columns").
+    static std::optional<QString> mappingProblem(const QHash<QString, QString> &explicitColumns);
 };
 
 } // namespace skytrace

@@ -262,6 +262,7 @@ Expected<Track> CsvTrackReader::readTrack(
 
     collector.reserve(session.estimatedRows(device->size()));
     const QString timeFormatName = TimeParser::formatName(parser.format());
+    DayRollover rollover; // times of day that pass midnight (TimeParser::parseInSequence)
     const Status streamed = session.forEachRow([&](qint64 line, int count, auto fieldAt) {
         collector.countRow();
         if (!checkRagged(collector, line, count, headerCount, fieldAt))
@@ -312,7 +313,10 @@ Expected<Track> CsvTrackReader::readTrack(
                     = ms > dji.ms ? std::numeric_limits<TimeNs>::max() : std::numeric_limits<TimeNs>::min();
             fix.t = saturatingAdd(dji.utc, sinceAnchor);
         } else {
-            timeOk = parser.parse(timeCell, fix.t);
+            const int day = parser.sequenceDay();
+            timeOk = parser.parseInSequence(timeCell, fix.t);
+            if (parser.sequenceDay() > day && rollover.at == 0)
+                rollover = { line, parser.sequenceDay() };
         }
         if (!timeOk && !layout.djiTime && parser.isInDstGap(timeCell)) {
             collector.skipRow(line, QStringLiteral("local time in a daylight-saving gap"),
@@ -350,6 +354,7 @@ Expected<Track> CsvTrackReader::readTrack(
         return streamed.error();
     if (dji.error)
         return *dji.error;
+    rollover.note(collector, options.date, QStringLiteral("line %1").arg(rollover.at));
     return collector.finishTrack();
 }
 

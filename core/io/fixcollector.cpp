@@ -167,4 +167,13 @@ Expected<Track> FixCollector::finishTrack()
     return track;
 }
 
+void DayRollover::note(FixCollector &collector, const QDate &date, const QString &where) const
+{
+    if (at == 0)
+        return;
+    collector.warn(QStringLiteral("%1: the times of day pass midnight at %2; the rows from there are taken "
+                                  "as on the next day (%3)")
+                       .arg(collector.path(), where, date.addDays(day).toString(Qt::ISODate)));
+}
+
 } // namespace skytrace

@@ -11,6 +11,7 @@
 #include "io/readoptions.h"
 #include "util/expected.h"
 
+#include <QDate>
 #include <QString>
 
 #include <vector>
@@ -56,6 +57,15 @@ private:
     qint64 m_firstBadLine = 0;
     QString m_firstBadMessage;
     qint64 m_firstNoFixLine = 0;
+};
+
+// Where the times of day of a file first passed midnight (TimeParser::parseInSequence), for the note
+// its reader adds to the report: the user sees that the rows from there were put on the next day.
+struct DayRollover
+{
+    qint64 at = 0; // the line (or feature number) of the first value on the next day; 0: none
+    int day = 0; // its day after the configured date (1)
+    void note(FixCollector &collector, const QDate &date, const QString &where) const;
 };
 
 } // namespace skytrace

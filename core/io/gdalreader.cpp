@@ -22,8 +22,10 @@
 #include <initializer_list>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <type_traits>
+#include <utility>
 
 namespace skytrace {
 
@@ -88,6 +90,23 @@ Expected<int> findField(const std::vector<FieldInfo> &fields, const ReadOptions 
             if (ColumnMatcher::normalize(fields[i].name) == QLatin1String(alias))
                 return int(i);
     return -1;
+}
+
+// One field, one role (as ColumnMatcher::match for CSV columns): the first field that two of
+// `roles` (role, field index; -1 none) share, as a message; nullopt when none is shared.
+std::optional<QString> sameFieldProblem(const std::vector<FieldInfo> &fields, const ReadOptions &options,
+    std::initializer_list<std::pair<const char *, int>> roles)
+{
+    if (const auto problem = ColumnMatcher::mappingProblem(options.columns))
+        return problem;
+    for (auto a = roles.begin(); a != roles.end(); ++a)
+        for (auto b = a + 1; b != roles.end(); ++b)
+            if (a->second >= 0 && a->second == b->second)
+                return QStringLiteral("field \"%1\" would be both %2 and %3; each role needs a field of its "
+                                      "own (map them in \"columns\")")
+                    .arg(excerpt(fields[size_t(a->second)].name), QLatin1String(a->first),
+                        QLatin1String(b->first));
+    return std::nullopt;
 }
 
 bool isPointLayer(OGRLayerH layer)
@@ -256,6 +275,9 @@ Expected<Track> GdalReader::readTrack(
         return makeError((!altField ? altField.error() : sigmaField.error()).message, path);
     const int altIndex = *altField;
     const int sigmaIndex = *sigmaField;
+    if (const auto problem = sameFieldProblem(
+            fields, options, { { "time", timeIndex }, { "alt", altIndex }, { "sigma", sigmaIndex } }))
+        return makeError(*problem, path);
     double altScale = 1.0;
     if (altIndex >= 0) {
         QString unit;
@@ -304,6 +326,7 @@ Expected<Track> GdalReader::readTrack(
 
     OGR_L_ResetReading(layer);
     qint64 featureNumber = 0;
+    DayRollover rollover; // times of day that pass midnight (TimeParser::parseInSequence)
     for (;;) {
         FeaturePtr feature(OGR_L_GetNextFeature(layer));
         if (!feature)
@@ -362,7 +385,10 @@ Expected<Track> GdalReader::readTrack(
                     timeOk = true;
                 }
             } else {
-                timeOk = parser.parse(OGR_F_GetFieldAsString(feature.get(), timeIndex), fix.t);
+                const int day = parser.sequenceDay();
+                timeOk = parser.parseInSequence(OGR_F_GetFieldAsString(feature.get(), timeIndex), fix.t);
+                if (parser.sequenceDay() > day && rollover.at == 0)
+                    rollover = { featureNumber, parser.sequenceDay() };
             }
         }
         if (!timeOk) {
@@ -394,6 +420,7 @@ Expected<Track> GdalReader::readTrack(
             path);
     if (options.progress)
         options.progress->finish();
+    rollover.note(collector, options.date, QStringLiteral("feature %1").arg(rollover.at));
     return collector.finishTrack();
 }
 
@@ -413,6 +440,9 @@ Expected<std::vector<Sensor>> GdalReader::readSensors(
     auto altField = findField(fields, options, "alt", kAltFields);
     if (!nameField || !altField)
         return makeError((!nameField ? nameField.error() : altField.error()).message, path);
+    if (const auto problem
+        = sameFieldProblem(fields, options, { { "name", *nameField }, { "alt", *altField } }))
+        return makeError(*problem, path);
     FixCollector collector(path, options.maxBadRowFraction, report);
     collector.report().preset = QStringLiteral("sensors");
     std::vector<Sensor> sensors;

@@ -66,15 +66,41 @@ std::optional<QString> Project::validateSegments() const
                 .arg(segments[i - 1].startS)
                 .arg(segments[i - 1].endS);
         // Bounded as well as positive: a q or r of 1e308 overflows the covariances to inf and the
-        // filter's output to NaN.
-        const auto inRange = [](double v) { return v > 0.0 && v <= kMaxNoiseValue; };
-        if (s.q
-            && (!inRange(s.q->qx) || !inRange(s.q->qy) || (thirdParameter(s.model) && !inRange(s.q->third))))
+        // filter's output to NaN (the ranges: tracking/filtersettings.h).
+        const auto positive = [](double v) { return v > 0.0 && v <= kMaxNoiseValue; };
+        const ModelParameter *third = thirdParameter(s.model);
+        if (s.q && (!positive(s.q->qx) || !positive(s.q->qy) || (third && !positive(s.q->third))))
             return QStringLiteral("%1: q values must be positive numbers of at most %2")
                 .arg(who, QString::number(kMaxNoiseValue));
-        if (s.r && (!inRange(s.r->rx) || !inRange(s.r->ry)))
+        if (s.r && (!positive(s.r->rx) || !positive(s.r->ry)))
             return QStringLiteral("%1: r values must be positive numbers of at most %2")
                 .arg(who, QString::number(kMaxNoiseValue));
+        // Within the ranges where the filter stays finite and the value means something: the
+        // third parameter's is its model's (Singer's τ, singermodel.h).
+        const auto outOfRange = [&](const char *key, double v, double lowest, double highest) {
+            return v >= lowest && v <= highest ? std::optional<QString>()
+                                               : QStringLiteral("%1: %2 must be from %3 to %4, got %5")
+                                                     .arg(who, QLatin1String(key), QString::number(lowest),
+                                                         QString::number(highest), QString::number(v));
+        };
+        std::optional<QString> problem;
+        if (s.q) {
+            if (!problem)
+                problem = outOfRange("q.x", s.q->qx, kMinProcessNoise, kMaxProcessNoise);
+            if (!problem)
+                problem = outOfRange("q.y", s.q->qy, kMinProcessNoise, kMaxProcessNoise);
+            if (!problem && third)
+                problem = outOfRange(QByteArray("q.").append(third->key).constData(), s.q->third,
+                    third->lowest, third->highest);
+        }
+        if (s.r) {
+            if (!problem)
+                problem = outOfRange("r.x", s.r->rx, kMinMeasurementNoise, kMaxMeasurementNoise);
+            if (!problem)
+                problem = outOfRange("r.y", s.r->ry, kMinMeasurementNoise, kMaxMeasurementNoise);
+        }
+        if (problem)
+            return problem;
     }
     return std::nullopt;
 }

@@ -25,11 +25,16 @@
 
 namespace skytrace {
 
-// Largest values the project accepts (larger ones are refused with the key named): beyond them the
-// filter's covariances overflow to inf and its output turns to NaN.
-inline constexpr double kMaxNoiseValue = 1e12; // a segment's q (per axis, and q_omega) and r (m²)
+// Limits of the values the project accepts (others are refused with the key named): beyond them the
+// filter's covariances overflow to inf and its output turns to NaN, or a value means nothing. The
+// ranges of q, r and a model's third parameter are tracking's (filtersettings.h, the registry).
+inline constexpr double kMaxNoiseValue = kMaxProcessNoise; // a segment's q (per axis, and q_omega) and r (m²)
+static_assert(kMaxProcessNoise == kMaxMeasurementNoise);
 inline constexpr double kMaxInitSigma = 1e6; // filter.init sigma_v (m/s), sigma_a (m/s²), sigma_omega (rad/s)
+inline constexpr double kMinInitSigma = 1e-6; // the same, from below: a σ of 1e-300 squares to 0
 inline constexpr double kMaxAltitudeM = 1e5; // |alt| of an inline sensor (m)
+// cleaning.max_error_m (m): 10,000 km, more than any error in a frame (1.5 × it is the CDF's axis).
+inline constexpr double kMaxErrorM = 1e7;
 
 // One input file and how to read it.
 struct InputSpec

@@ -1,6 +1,7 @@
 #include "project/projectsections.h"
 
 #include "data/timeparser.h"
+#include "io/columnmatcher.h"
 #include "tracking/modelregistry.h"
 #include "util/oneline.h"
 
@@ -116,6 +117,9 @@ const Key<InputSection> kInputKeys[] = {
                 else
                     s.spec.columns.insert(it.key(), it.value().toString());
             }
+            // Refused here, naming the project: the reader would refuse it against the data file.
+            if (const auto problem = ColumnMatcher::mappingProblem(s.spec.columns))
+                in.fail(QStringLiteral("\"%1\": %2").arg(in.where(), *problem));
         },
         [](auto &out, const auto &s) {
             QJsonObject columns;
@@ -379,8 +383,12 @@ const Key<Project> kCleaningKeys[] = {
     { "max_error_m",
         [](const auto &in, auto &p) {
             p.maxErrorM = in.number(p.maxErrorM);
-            if (!(p.maxErrorM > 0))
-                in.fail(QStringLiteral("\"cleaning.max_error_m\" must be a positive number of metres"));
+            // Bounded: 1.5 × it is the CDF's axis, and it bounds the default r (a mean square error).
+            if (!(p.maxErrorM > 0 && p.maxErrorM <= kMaxErrorM))
+                in.fail(
+                    QStringLiteral("\"cleaning.max_error_m\" must be a positive number of metres of at most "
+                                   "%1, got %2")
+                        .arg(QString::number(kMaxErrorM), QString::number(p.maxErrorM)));
         },
         [](auto &out, const auto &p) { out.put(p.maxErrorM); } },
 };
@@ -388,15 +396,13 @@ const Key<Project> kCleaningKeys[] = {
 // ---- "filter" and its sub-sections (their unknown keys kept in FilterConfig::sectionExtra) -----------
 
 // Every initial σ is checked whatever the segments' models are (σ_a ≤ 0 used to pass and then skip
-// the CA segments); bounded because a σ of 1e308 squares to inf in the covariance.
+// the CA segments); bounded because a σ of 1e308 squares to inf in the covariance, and one of 1e-300
+// to 0 (a singular prior: that component "known" exactly).
 double readInitSigma(const KeyReader &in, double current)
 {
-    const QString sigma
-        = QStringLiteral("a positive number of at most %1").arg(QString::number(kMaxInitSigma));
-    const double v = in.bounded(current, 0.0, kMaxInitSigma, sigma);
-    if (v == 0.0)
-        in.fail(QStringLiteral("\"%1\" must be %2, got 0").arg(in.where(), sigma));
-    return v;
+    return in.bounded(current, kMinInitSigma, kMaxInitSigma,
+        QStringLiteral("a positive number from %1 to %2")
+            .arg(QString::number(kMinInitSigma), QString::number(kMaxInitSigma)));
 }
 
 const Key<FilterInit> kInitKeys[] = {
@@ -410,7 +416,14 @@ const Key<FilterInit> kInitKeys[] = {
 
 const Key<GatingOptions> kGatingKeys[] = {
     plain<&GatingOptions::enabled>("enabled"),
-    plain<&GatingOptions::probability>("probability"),
+    { "probability", // checked here, not only when the gate is on: the GUI may turn it on
+        [](const auto &in, auto &g) {
+            g.probability = in.number(g.probability);
+            if (!(g.probability > 0.0 && g.probability < 1.0))
+                in.fail(QStringLiteral("\"%1\" must lie strictly between 0 and 1, got %2")
+                            .arg(in.where(), QString::number(g.probability)));
+        },
+        [](auto &out, const auto &g) { out.put(g.probability); } },
     { "max_consecutive",
         [](const auto &in, auto &g) { g.maxConsecutive = in.integer(g.maxConsecutive, 0, 1000000); },
         [](auto &out, const auto &g) { out.put(g.maxConsecutive); } },

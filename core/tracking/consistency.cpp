@@ -70,6 +70,8 @@ QString divergenceReasonKey(DivergenceReason reason)
         return QStringLiteral("speed");
     case DivergenceReason::TurnRate:
         return QStringLiteral("turn_rate");
+    case DivergenceReason::NonFinite:
+        return QStringLiteral("non_finite");
     }
     return {};
 }
@@ -92,11 +94,15 @@ QString RunConsistency::description() const
             .arg(value, 0, 'f', 2)
             .arg(bound)
             .arg(firstK);
+    case DivergenceReason::NonFinite:
+        return QStringLiteral("non-finite state at k = %1").arg(firstK);
     }
     return {};
 }
 
 namespace {
+
+bool isFinite(const FilterPoint &p) noexcept { return p.state.allFinite() && p.covariance.allFinite(); }
 
 // bounds[m] = χ²_{2m}(p)/m, the bound of the mean of m NIS values, for m = 1…kMaxNisWindow.
 const std::array<double, kMaxNisWindow + 1> &meanNisBounds(double p) noexcept
@@ -139,6 +145,9 @@ int firstDivergence(std::span<const FilterPoint> run, MotionModel model, const D
     };
     for (int k = 0; k < int(run.size()); ++k) {
         const FilterPoint &p = run[std::size_t(k)];
+        if (!isFinite(p)) // before the bounds: a NaN speed is no speed above a bound
+            return report(k, DivergenceReason::NonFinite, std::numeric_limits<double>::quiet_NaN(),
+                std::numeric_limits<double>::quiet_NaN());
         const double speed = p.velocity().norm();
         if (!(speed <= criteria.maxSpeedMps))
             return report(k, DivergenceReason::Speed, speed, criteria.maxSpeedMps);
@@ -194,7 +203,22 @@ RunConsistency assessConsistency(
         c.nisOutside95 = double(outside) / c.nisCount;
     }
     firstDivergence(run, model, criteria, &c);
+    if (c.reason != DivergenceReason::NonFinite) {
+        if (const int k = firstNonFinite(run); k >= 0) {
+            c.reason = DivergenceReason::NonFinite;
+            c.firstIndex = k;
+            c.value = c.bound = std::numeric_limits<double>::quiet_NaN();
+        }
+    }
     return c;
+}
+
+int firstNonFinite(std::span<const FilterPoint> run) noexcept
+{
+    for (std::size_t k = 0; k < run.size(); ++k)
+        if (!isFinite(run[k]))
+            return int(k);
+    return -1;
 }
 
 } // namespace skytrace

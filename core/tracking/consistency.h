@@ -33,9 +33,10 @@ enum class DivergenceReason
     None,
     Nis, // windowed mean NIS above its bound
     Speed, // |v| above maxSpeedMps
-    TurnRate // |ω| above maxTurnRateRadps
+    TurnRate, // |ω| above maxTurnRateRadps
+    NonFinite // the state or covariance is NaN or infinite: the run stopped there (runSegmentFilter)
 };
-// "nis", "speed", "turn_rate" (report.json); "" for None.
+// "nis", "speed", "turn_rate", "non_finite" (report.json); "" for None.
 QString divergenceReasonKey(DivergenceReason reason);
 
 // The consistency summary of one run over one segment: mean NIS, the share of NIS values outside the
@@ -56,17 +57,24 @@ struct RunConsistency
     int reinitializations = 0; // restarts made because of divergence (criteria.reinitialize)
     int firstK = -1; // the 1-based k of firstIndex (set by the analysis, which knows the points)
     bool diverged() const noexcept { return reason != DivergenceReason::None; }
-    // e.g. "windowed mean NIS 37.2 > 4.53 (chi-square bound) at k = 57" (ASCII); empty when not diverged.
+    // e.g. "windowed mean NIS 37.2 > 4.53 (chi-square bound) at k = 57", "non-finite state at k = 2"
+    // (ASCII); empty when not diverged.
     QString description() const;
 };
 
-// Summarises a run; `model` tells which state components exist (ω only for CT).
+// Summarises a run; `model` tells which state components exist (ω only for CT). A run with a
+// non-finite point is diverged with reason NonFinite at the first one, whatever diverged before it:
+// the points from there have no estimate, which the summary must not hide behind an earlier NIS.
 RunConsistency assessConsistency(
     std::span<const FilterPoint> run, MotionModel model, const DivergenceCriteria &criteria) noexcept;
 
-// Index of the first point from which the run is diverged (see DivergenceCriteria), or -1; for the
-// NIS criterion the last point of the first offending window. Sets reason/value/bound when found.
+// Index of the first point from which the run is diverged (see DivergenceCriteria; a non-finite
+// state or covariance is NonFinite), or -1; for the NIS criterion the last point of the first
+// offending window. Sets reason/value/bound when found.
 int firstDivergence(std::span<const FilterPoint> run, MotionModel model, const DivergenceCriteria &criteria,
     RunConsistency *out = nullptr) noexcept;
+
+// Index of the first point whose state or covariance is not finite, or -1.
+int firstNonFinite(std::span<const FilterPoint> run) noexcept;
 
 } // namespace skytrace

@@ -20,6 +20,8 @@
 #include <Eigen/Core>
 #include <Eigen/LU>
 
+#include <limits>
+
 namespace skytrace::tracking {
 
 template<typename Model>
@@ -87,19 +89,29 @@ public:
         symmetrize();
     }
 
+    // An S that is not positive definite as computed has no usable inverse: S⁻¹ is NaN, and so is
+    // the update, which stops a segment's run (runSegmentFilter) instead of updating with a gain of
+    // the wrong sign. It happens when P⁻ is so much larger than R along one direction that R is lost
+    // in P⁻'s rounding (CT: the position variance that ω's uncertainty drives over an hour-long step,
+    // 1e21 m² against an r of 1 m²), never for a well-conditioned S.
     Innovation innovation(const Eigen::Vector2d &z) const noexcept
     {
+        constexpr double nan = std::numeric_limits<double>::quiet_NaN();
         Innovation in;
         in.nu = z - m_s.template head<2>();
         if (m_axisForm) {
             const double sx = m_P(0, 0) + m_R(0, 0), sy = m_P(1, 1) + m_R(1, 1);
             in.S << sx, 0.0, 0.0, sy;
-            in.Sinv << 1.0 / sx, 0.0, 0.0, 1.0 / sy;
+            in.Sinv << (sx > 0.0 ? 1.0 / sx : nan), 0.0, 0.0, (sy > 0.0 ? 1.0 / sy : nan);
             in.nis = in.nu(0) * in.nu(0) * in.Sinv(0, 0) + in.nu(1) * in.nu(1) * in.Sinv(1, 1);
             return in;
         }
         in.S = m_P.template topLeftCorner<2, 2>() + m_R;
-        in.Sinv = in.S.inverse(); // closed form for 2×2
+        const double det = in.S(0, 0) * in.S(1, 1) - in.S(0, 1) * in.S(1, 0);
+        if (det > 0.0 && in.S(0, 0) > 0.0)
+            in.Sinv = in.S.inverse(); // closed form for 2×2
+        else
+            in.Sinv.setConstant(nan);
         in.nis = in.nu.dot(in.Sinv * in.nu);
         return in;
     }

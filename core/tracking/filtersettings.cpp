@@ -3,6 +3,7 @@
 #include "tracking/modelregistry.h"
 
 #include <cmath>
+#include <limits>
 
 namespace skytrace {
 
@@ -56,26 +57,33 @@ std::optional<QString> validate(const FilterSettings &s)
 {
     const ModelInfo &model = modelInfo(s.model);
     const QByteArray thirdKey = model.third ? QByteArray("q.") + model.third->key : QByteArray();
+    const double inf = std::numeric_limits<double>::infinity();
     const struct
     {
         const char *key;
         double value;
         bool used;
+        double lowest, highest; // beyond the positive finite numbers
     } checks[] = {
-        { "q.x", s.q.qx, true },
-        { "q.y", s.q.qy, true },
-        { thirdKey.constData(), s.q.third, model.third.has_value() },
-        { "r.x", s.r.rx, true },
-        { "r.y", s.r.ry, true },
-        { "init.sigma_v", s.init.sigmaV, true },
-        { "init.sigma_a", s.init.sigmaA, model.usesSigmaA },
-        { "init.sigma_omega", s.init.sigmaOmega, model.usesSigmaOmega },
+        { "q.x", s.q.qx, true, kMinProcessNoise, kMaxProcessNoise },
+        { "q.y", s.q.qy, true, kMinProcessNoise, kMaxProcessNoise },
+        { thirdKey.constData(), s.q.third, model.third.has_value(), model.third ? model.third->lowest : 0.0,
+            model.third ? model.third->highest : inf },
+        { "r.x", s.r.rx, true, kMinMeasurementNoise, kMaxMeasurementNoise },
+        { "r.y", s.r.ry, true, kMinMeasurementNoise, kMaxMeasurementNoise },
+        { "init.sigma_v", s.init.sigmaV, true, 0.0, inf },
+        { "init.sigma_a", s.init.sigmaA, model.usesSigmaA, 0.0, inf },
+        { "init.sigma_omega", s.init.sigmaOmega, model.usesSigmaOmega, 0.0, inf },
     };
     for (const auto &c : checks) {
         if (!c.used)
             continue;
         if (auto message = checkPositive(c.key, c.value))
             return message;
+        if (!(c.value >= c.lowest && c.value <= c.highest))
+            return QStringLiteral("%1 must be from %2 to %3, got %4")
+                .arg(QLatin1StringView(c.key), QString::number(c.lowest), QString::number(c.highest),
+                    QString::number(c.value));
     }
     if (s.adaptiveR.enabled) {
         if (s.adaptiveR.window < 4 || s.adaptiveR.window > kMaxAdaptiveWindow)

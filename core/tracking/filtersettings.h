@@ -33,6 +33,21 @@ struct ProcessNoise
     double third = 0.01;
 };
 
+// The values validate() and the project file accept for q (q.x, q.y, and a third parameter that is a
+// variance, CT's q_ω) and r (m²). Numerically a step stays finite far beyond them: F P Fᵀ + Q and the
+// update need Q and R finite and R positive, and the coupled form's 2×2 S⁻¹ (det S ≈ r_x r_y) and the
+// NIS (ν²/r for ν up to 10⁷ m) do not overflow for r ≥ 1e-150; q and r of 1e308 overflow P to inf.
+// The bounds are tighter, at what a setting can mean: a q below 1e-12 is no process noise at all, an r
+// below 1e-8 m² an RF position better than 0.1 mm, and above 1e12 (a σ of 10⁶ m) neither is a
+// flight's. The defaults from the data (noisedefaults.h) are floored well inside, also after tuning
+// (6 decades down from the floors: q 1e-9, r 1e-6). Whether a run stays finite depends on the data
+// too (a step of hours makes CT's S singular in double precision): what the key ranges cannot
+// exclude, runSegmentFilter stops and reports.
+inline constexpr double kMinProcessNoise = 1e-12;
+inline constexpr double kMaxProcessNoise = 1e12;
+inline constexpr double kMinMeasurementNoise = 1e-8; // m²
+inline constexpr double kMaxMeasurementNoise = 1e12; // m²
+
 // Measurement noise variances of the RF position estimate, m².
 struct MeasurementNoise
 {
@@ -116,8 +131,9 @@ QString noiseConventionName(NoiseConvention convention);
 std::optional<NoiseConvention> parseNoiseConvention(const QString &text);
 
 // nullopt if the settings can be run; otherwise one sentence naming the first offending field by its
-// project-file key (e.g. "q.x must be a positive finite number, got 0"). Only the parameters the model
-// uses are checked (its registry entry: the third q parameter, init.sigma_a, init.sigma_omega).
+// project-file key (e.g. "q.x must be a positive finite number, got 0", "q.tau must be from 0.001 to
+// 1e+06, got 1e-300"). Only the parameters the model uses are checked (its registry entry: the third q
+// parameter and its range, init.sigma_a, init.sigma_omega); q and r within the k…Noise ranges above.
 std::optional<QString> validate(const FilterSettings &settings);
 // The same for the divergence criteria, with the project-file keys ("bounds.max_speed_mps", …).
 std::optional<QString> validate(const DivergenceCriteria &criteria);

@@ -54,7 +54,7 @@ constexpr std::array<ModelInfo, kMotionModelCount> kModels { {
     { MotionModel::Singer, "Singer", QT_TRANSLATE_NOOP("MotionModel", "Singer acceleration (Singer)"),
         commonIndexOf<tracking::SingerModel>(), "m²/s⁴", "m²/s⁴",
         ModelParameter { "tau", QT_TRANSLATE_NOOP("MotionModel", "τ (manoeuvre time)"), "s", "s", 20.0, 0.1,
-            1e4, 2, false },
+            1e4, 2, false, tracking::SingerModel::kMinTau, tracking::SingerModel::kMaxTau },
         true, false, TruthNoise::AccelerationVariance, 0x9DC3E6, 0xD55E00, ProcessNoise { 1.0, 1.0, 20.0 },
         false, &tracking::runModel<tracking::SingerModel>, &makeMode<tracking::SingerModel> },
 } };

@@ -35,6 +35,10 @@ struct ModelParameter
     int decimals = 4;
     // True: the default from truth is var ω of the truth track (DESIGN §6); false: defaultValue.
     bool fromTruthTurnRate = false;
+    // The values validate() and the project file accept: those on which the model's F and Q are
+    // finite (see the model's header), within what the parameter can mean (a variance: the q range of
+    // filtersettings.h).
+    double lowest = kMinProcessNoise, highest = kMaxProcessNoise;
 };
 
 // What DESIGN §6 derives a model's default q.x, q.y from.

@@ -54,7 +54,11 @@ struct FilterPoint
 // copied from the forward run), and is cleared otherwise. Vectors are resized, never shrunk in
 // capacity: reuse them across calls and the only allocations are the first calls' (also for the
 // smoother's internal per-thread buffers). Preconditions: validate(settings) returned nullopt and all
-// inputs are finite; otherwise the outputs are unspecified (NaN), but the call is still safe.
+// inputs are finite. Should a step's state or covariance still not be finite (NaN or ±inf: a
+// measurement that is not, or settings that were not validated), the run stops there: that point and
+// every later one get a NaN state and covariance (no estimate; FilterPoint::position() is NaN), the
+// smoothed run covers the points before it only, and assessConsistency() reports the run as diverged
+// with DivergenceReason::NonFinite at that point. The call is always safe.
 // Thread-safe: concurrent calls on different output vectors are fine.
 void runSegmentFilter(std::span<const Measurement> measurements, const FilterSettings &settings,
     std::vector<FilterPoint> &filtered, std::vector<FilterPoint> *smoothed) noexcept;

@@ -126,6 +126,26 @@ inline constexpr int kOmegaIndex = [] {
     return -1;
 }();
 
+// A point after the run stopped on a non-finite estimate: no estimate (NaN state and covariance).
+inline void markNonFinite(FilterPoint &out, const MeasurementNoise &r) noexcept
+{
+    constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+    out.state.setConstant(nan);
+    out.covariance.setConstant(nan);
+    out.nis = nan;
+    out.gated = false;
+    out.reinitialized = false;
+    out.r = r;
+}
+
+// Whether the estimate is made of numbers: a NaN or an infinity in the state or the covariance
+// never leaves it again (every later step multiplies it in).
+template<typename Model>
+bool finiteEstimate(const Ekf<Model> &ekf) noexcept
+{
+    return ekf.state().allFinite() && ekf.covariance().allFinite();
+}
+
 // runSegmentFilter for one model (the registry's ModelInfo::run).
 template<typename Model>
 void runModel(std::span<const Measurement> in, const FilterSettings &settings,
@@ -164,6 +184,7 @@ void runModel(std::span<const Measurement> in, const FilterSettings &settings,
     Matrix priorCov = Matrix::Identity();
     InnovationWindow window(settings.adaptiveR);
     MeasurementNoise r = settings.r;
+    std::size_t stoppedAt = in.size(); // the first point whose estimate was not finite
     for (std::size_t k = 0; k < in.size(); ++k) {
         FilterPoint &out = filtered[k];
         out.r = r;
@@ -176,6 +197,10 @@ void runModel(std::span<const Measurement> in, const FilterSettings &settings,
             restart = true;
         } else {
             ekf.predict(in[k].t - in[k - 1].t);
+            if (!finiteEstimate(ekf)) { // checked before a restart could hide it
+                stoppedAt = k;
+                break;
+            }
             if (smooth) {
                 prior = ekf.state();
                 priorCov = ekf.covariance();
@@ -215,6 +240,10 @@ void runModel(std::span<const Measurement> in, const FilterSettings &settings,
                 if (settings.adaptiveR.enabled) // H P⁻ Hᵀ = S − R
                     window.push(innovation.nu, innovation.S - ekf.measurementNoise());
                 ekf.update(innovation);
+                if (!finiteEstimate(ekf)) {
+                    stoppedAt = k;
+                    break;
+                }
                 if (settings.adaptiveR.enabled)
                     if (const auto estimate = window.estimate()) {
                         r = *estimate; // for the next update
@@ -230,6 +259,9 @@ void runModel(std::span<const Measurement> in, const FilterSettings &settings,
         if (smooth)
             smoother.push(prior, priorCov, ekf.transition(), ekf.state(), ekf.covariance(), restart);
     }
+    // Stopped: that point and every later one have no estimate (NaN), not the NaN of a filter run on.
+    for (std::size_t k = stoppedAt; k < in.size(); ++k)
+        markNonFinite(filtered[k], r);
 
     if (!smoothed)
         return;
@@ -237,11 +269,14 @@ void runModel(std::span<const Measurement> in, const FilterSettings &settings,
         smoothed->clear();
         return;
     }
-    smoother.smooth();
+    smoother.smooth(); // over the points before the stop: a NaN would reach every point backwards
     smoothed->resize(in.size());
     for (std::size_t k = 0; k < in.size(); ++k) {
         FilterPoint &out = (*smoothed)[k];
-        writeEstimate<Model>(smoother.state(k), smoother.covariance(k), out);
+        if (k < smoother.size())
+            writeEstimate<Model>(smoother.state(k), smoother.covariance(k), out);
+        else
+            markNonFinite(out, r);
         out.nis = filtered[k].nis;
         out.gated = filtered[k].gated;
         out.reinitialized = filtered[k].reinitialized;

@@ -20,6 +20,16 @@
 // below kClosedFormThreshold the same integral is evaluated by 8-point Gauss–Legendre quadrature,
 // exact to rounding there (the integrand is smooth, the error term (αT)¹⁶/16!). The model is defined
 // in continuous time: both noise conventions use this Q.
+//
+// The range of τ (kMinTau…kMaxTau, what validate() and the project file accept). The closed form
+// divides by α⁵ and its bracket holds 2(αT)³/3, so F and Q are finite while α⁵ is (α < 2.9e61,
+// τ > 3.5e-62 s) and αT < 5e102; below that τ, α⁵ = inf and q11 = inf/inf is NaN from the first
+// prediction on (τ = 1e-300 made every EKF output from k = 2 NaN). For α → 0 (τ → ∞) the quadrature
+// path is bounded (φ → [u²/2, u, 1], psd 2ασ_m² → 0): finite for every large τ, the model tends to a
+// noiseless CA. The bounds are where τ still means something: below 1 ms the acceleration decorrelates
+// faster than any time stamp resolves (the model is CV with white acceleration, α⁵ ≤ 1e15 far from
+// overflow); above 10⁶ s (11.6 days) exp(−T/τ) over a whole flight is 1 to within a few per cent and the
+// model is CA.
 
 #include "tracking/filtersettings.h"
 
@@ -36,6 +46,7 @@ struct SingerModel
     static constexpr MotionModel kModel = MotionModel::Singer;
     static constexpr std::array<int, N> kCommonIndex { 0, 1, 2, 3, 4, 5 };
     static constexpr double kClosedFormThreshold = 0.5; // αT
+    static constexpr double kMinTau = 1e-3, kMaxTau = 1e6; // s (see the top of the file)
     using State = Eigen::Matrix<double, N, 1>;
     using Matrix = Eigen::Matrix<double, N, N>;
 

@@ -5,6 +5,7 @@
 #include "io/csvtrackreader.h"
 
 #include <QBuffer>
+#include <QDateTime>
 #include <QTest>
 
 #include <cmath>
@@ -289,6 +290,87 @@ private slots:
         QCOMPARE(track->fixes.size(), size_t(2));
         QCOMPARE(track->fixes[0].sourceLine, 2);
         QCOMPARE(track->fixes[1].sourceLine, 4);
+    }
+
+    // hh:mm:ss on a configured date across midnight: the flight 23:59:30 → 00:00:30 is one minute in
+    // file order (it was sorted into 00:00:00 … 23:59:59.9, its second half first, and lasted a day),
+    // with a note saying where the day changed.
+    void timesOfDayAcrossMidnight()
+    {
+        QByteArray data("time,lat,lon\n");
+        for (int i = 0; i <= 600; ++i) {
+            const int tenths = (23 * 3600 + 59 * 60 + 30) * 10 + i; // 23:59:30.0 + i/10 s
+            const int s = (tenths / 10) % 86400;
+            data += QStringLiteral("%1:%2:%3.%4,35.77,%5\n")
+                        .arg(s / 3600, 2, 10, QLatin1Char('0'))
+                        .arg(s / 60 % 60, 2, 10, QLatin1Char('0'))
+                        .arg(s % 60, 2, 10, QLatin1Char('0'))
+                        .arg(tenths % 10)
+                        .arg(-78.66 + i * 1e-6, 0, 'f', 6)
+                        .toUtf8();
+        }
+        for (const char *format : { "hms", "auto" }) {
+            ReadOptions options;
+            options.timeFormat = QLatin1String(format);
+            options.date = QDate(2024, 5, 14);
+            ReadReport report;
+            auto track = readCsv(data, &report, options);
+            QVERIFY2(track, qPrintable(track ? QString() : track.error().toString()));
+            QCOMPARE(track->fixes.size(), size_t(601));
+            QVERIFY(!report.wasSorted);
+            const qint64 start
+                = QDateTime(QDate(2024, 5, 14), QTime(23, 59, 30), Qt::UTC).toMSecsSinceEpoch();
+            QCOMPARE(track->fixes.front().t, start * kNsPerMs);
+            QCOMPARE(track->fixes.back().t - track->fixes.front().t, 60 * kNsPerSecond);
+            for (size_t i = 0; i < track->fixes.size(); ++i)
+                QCOMPARE(track->fixes[i].sourceLine, qint64(i) + 2); // file order kept
+            QCOMPARE(report.warnings,
+                QStringList { QStringLiteral("mem.csv: the times of day pass midnight at line 302; the rows "
+                                             "from there are taken as on the next day (2024-05-15)") });
+        }
+    }
+
+    // One column for two roles read lat and lon from one column: refused with the column and both
+    // roles, whether both were given or one was given and the other found by its name.
+    void oneColumnForTwoRolesIsRefused_data()
+    {
+        QTest::addColumn<QString>("columns"); // role=column, …
+        QTest::addColumn<QString>("expected");
+        QTest::newRow("both given") << "lat=lat,lon=lat"
+                                    << "mem.csv:1: column \"lat\" is given for both lat and lon; each role "
+                                       "needs a column of its own";
+        QTest::newRow("two spellings of one column")
+            << "lat=lat,lon=LAT"
+            << "mem.csv:1: column \"lat\" is given for both lat and lon; each role needs a column of its own";
+        QTest::newRow("given for one, found for the other")
+            << "lon=lat"
+            << "mem.csv:1: column \"lat\" is given for lon but is the lat column (found by its name); each "
+               "role needs a column of its own: map lat too";
+        QTest::newRow("time and alt")
+            << "alt=time"
+            << "mem.csv:1: column \"time\" is given for alt but is the time column "
+               "(found by its name); each role needs a column of its own: map time too";
+        QTest::newRow("one role twice")
+            << "lat=lat,Lat=lon"
+            << "mem.csv:1: role lat is given twice (\"Lat\" and \"lat\"); give each "
+               "role one column";
+    }
+    void oneColumnForTwoRolesIsRefused()
+    {
+        QFETCH(QString, columns);
+        QFETCH(QString, expected);
+        ReadOptions options;
+        for (const QString &pair : columns.split(QLatin1Char(','))) {
+            const QStringList kv = pair.split(QLatin1Char('='));
+            options.columns.insert(kv.at(0), kv.at(1));
+        }
+        auto track = readCsv("time,lat,lon,x\n0,35.77,-78.66,1\n1,35.77,-78.66,2\n", nullptr, options);
+        QVERIFY(!track);
+        QCOMPARE(track.error().toString(), expected);
+        // A column for a role and the detected columns for the others is fine.
+        ReadOptions fine;
+        fine.columns.insert(QStringLiteral("alt"), QStringLiteral("x"));
+        QVERIFY(readCsv("time,lat,lon,x\n0,35.77,-78.66,1\n1,35.77,-78.66,2\n", nullptr, fine));
     }
 
     void largeFileAcrossBlocks()

@@ -244,6 +244,92 @@ private slots:
         QCOMPARE(p.error().file, QStringLiteral("x.skytrace.json"));
     }
 
+    // Issue #29: values that were accepted and then made the filter NaN or the run absurd; each is
+    // refused with one message naming the file, the key and the range.
+    void valuesOutsideTheirRange_data()
+    {
+        QTest::addColumn<QString>("json"); // inserted after "estimates"
+        QTest::addColumn<QString>("expected");
+        const QString segment
+            = QStringLiteral(R"("segments": [{"name": "A", "start_s": 0, "end_s": 9, %1}])");
+        QTest::newRow("Singer tau 1e-300")
+            << segment.arg(QStringLiteral(R"("model": "Singer", "q": {"x": 1, "y": 1, "tau": 1e-300})"))
+            << "segments[0] \"A\": q.tau must be from 0.001 to 1e+06, got 1e-300";
+        QTest::newRow("Singer tau 2e6")
+            << segment.arg(QStringLiteral(R"("model": "Singer", "q": {"x": 1, "y": 1, "tau": 2e6})"))
+            << "segments[0] \"A\": q.tau must be from 0.001 to 1e+06, got 2e+06";
+        QTest::newRow("q.x 1e-300") << segment.arg(QStringLiteral(R"("q": {"x": 1e-300, "y": 1})"))
+                                    << "segments[0] \"A\": q.x must be from 1e-12 to 1e+12, got 1e-300";
+        QTest::newRow("CT q.omega 1e-20")
+            << segment.arg(QStringLiteral(R"("model": "CT", "q": {"x": 1, "y": 1, "omega": 1e-20})"))
+            << "segments[0] \"A\": q.omega must be from 1e-12 to 1e+12, got 1e-20";
+        QTest::newRow("r.y 1e-300") << segment.arg(QStringLiteral(R"("r": {"x": 1, "y": 1e-300})"))
+                                    << "segments[0] \"A\": r.y must be from 1e-08 to 1e+12, got 1e-300";
+        QTest::newRow("max_error_m 1e300") << R"("cleaning": {"max_error_m": 1e300})"
+                                           << "\"cleaning.max_error_m\" must be a positive number of metres "
+                                              "of at most 1e+07, got 1e+300";
+        QTest::newRow("gating probability 5, gating off")
+            << R"("filter": {"gating": {"enabled": false, "probability": 5}})"
+            << "\"filter.gating.probability\" must lie strictly between 0 and 1, got 5";
+        QTest::newRow("gating probability 0")
+            << R"("filter": {"gating": {"probability": 0}})"
+            << "\"filter.gating.probability\" must lie strictly between 0 and 1, got 0";
+        QTest::newRow("sigma_v 1e-300") << R"("filter": {"init": {"sigma_v": 1e-300}})"
+                                        << "\"filter.init.sigma_v\" must be a positive number from 1e-06 to "
+                                           "1e+06, got 1e-300";
+        QTest::newRow("two roles, one column (estimates)")
+            << R"("estimates": {"path": "b", "columns": {"lat": "lat", "lon": "lat"}})"
+            << "\"estimates.columns\": column \"lat\" is given for both lat and lon";
+        QTest::newRow("two roles, one column (truth)")
+            << R"("truth": {"path": "a", "columns": {"time": "t", "alt": "h", "sigma": "t"}})"
+            << "\"truth.columns\": column \"t\" is given for both sigma and time";
+        QTest::newRow("one role twice") << R"("truth": {"path": "a", "columns": {"lat": "x", "LAT": "y"}})"
+                                        << "\"truth.columns\": role lat is given twice";
+    }
+    void valuesOutsideTheirRange()
+    {
+        QFETCH(QString, json);
+        QFETCH(QString, expected);
+        QString text = QStringLiteral(R"({"skytrace": 1, "truth": "a", "estimates": "b", %1})").arg(json);
+        // A replaced input: the key once.
+        for (const char *input : { "truth", "estimates" })
+            if (json.startsWith(QStringLiteral("\"%1\"").arg(QLatin1String(input))))
+                text = QStringLiteral(R"({"skytrace": 1, %1, "%2": "x"})")
+                           .arg(json,
+                               QLatin1String(input) == QLatin1String("truth") ? QStringLiteral("estimates")
+                                                                              : QStringLiteral("truth"));
+        auto p = parseProject(text.toUtf8(), QStringLiteral("x.skytrace.json"));
+        QVERIFY2(!p, qPrintable(text));
+        QVERIFY2(p.error().message.contains(expected), qPrintable(p.error().toString()));
+        QCOMPARE(p.error().file, QStringLiteral("x.skytrace.json"));
+        QVERIFY(!p.error().toString().contains(QLatin1Char('\n')));
+    }
+
+    // The ends of the ranges themselves are accepted, and saved back as they were.
+    void smallestAndLargestInRangeAccepted()
+    {
+        auto p = parseProject(
+            R"({"skytrace": 1, "truth": {"path": "a", "columns": {"lat": "y", "lon": "x", "time": ""}},
+                "estimates": {"path": "b", "columns": {"lat": "lat"}}, "cleaning": {"max_error_m": 1e7},
+                "filter": {"gating": {"probability": 0.999999}},
+                "segments": [{"name": "A", "start_s": 0, "end_s": 9, "model": "Singer",
+                              "q": {"x": 1e-12, "y": 1e12, "tau": 0.001}, "r": {"x": 1e-8, "y": 1e12}},
+                             {"name": "B", "start_s": 10, "end_s": 19, "model": "Singer",
+                              "q": {"x": 1, "y": 1, "tau": 1e6}},
+                             {"name": "C", "start_s": 20, "end_s": 29, "model": "CT",
+                              "q": {"x": 1, "y": 1, "omega": 1e-12}}]})",
+            QStringLiteral("x.skytrace.json"));
+        QVERIFY2(p, qPrintable(p ? QString() : p.error().toString()));
+        QCOMPARE(p->segments.at(0).q->third, 1e-3);
+        QCOMPARE(p->segments.at(0).r->rx, 1e-8);
+        QCOMPARE(p->segments.at(1).q->third, 1e6);
+        QCOMPARE(p->maxErrorM, 1e7);
+        const Expected<Project> again = parseProject(
+            serializeProject(*p, QStringLiteral("x.skytrace.json")), QStringLiteral("x.skytrace.json"));
+        QVERIFY(again);
+        QCOMPARE(again->segments, p->segments);
+    }
+
     void largestAcceptedValues()
     {
         auto p = parseProject(

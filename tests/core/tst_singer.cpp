@@ -13,9 +13,11 @@
 #include "tracking/singermodel.h"
 
 #include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 #include <QTest>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 using namespace skytrace;
@@ -211,6 +213,127 @@ private slots:
         QCOMPARE(singer.qx, ca.qx);
         QCOMPARE(singer.qy, ca.qy);
         QCOMPARE(singer.third, modelInfo(MotionModel::Singer).third->defaultValue);
+    }
+
+    // The accepted τ range (singermodel.h): F and the process noise are finite, and Q positive
+    // semidefinite, at both ends for steps from 1 ns to 1e9 s and the largest accepted σ_m²; the
+    // closed form's 1/α⁵ is what overflows below it (τ = 1e-300 made every EKF output from k = 2 NaN).
+    void acceptedTauKeepsTheModelFinite()
+    {
+        QCOMPARE(modelInfo(MotionModel::Singer).third->lowest, SingerModel::kMinTau);
+        QCOMPARE(modelInfo(MotionModel::Singer).third->highest, SingerModel::kMaxTau);
+        for (double tau : { SingerModel::kMinTau, 1.0, SingerModel::kMaxTau }) {
+            for (double T : { 1e-9, 1e-3, 1.0, 3600.0, 1e9 }) {
+                const ProcessNoise q { kMaxProcessNoise, kMinProcessNoise, tau };
+                const auto F = SingerModel::F(T, q);
+                const auto Q = SingerModel::Q(T, q, NoiseConvention::Continuous);
+                const QString where = QStringLiteral("tau %1, T %2").arg(tau).arg(T);
+                QVERIFY2(F.allFinite() && Q.allFinite(), qPrintable(where));
+                const Eigen::SelfAdjointEigenSolver<SingerModel::Matrix> eig(Q);
+                QVERIFY2(eig.eigenvalues().minCoeff() >= -1e-9 * std::max(1.0, eig.eigenvalues().maxCoeff()),
+                    qPrintable(where));
+            }
+        }
+        // The quick end against Simpson (αT = 1000: the closed form, far from its threshold).
+        const double err = maxRelative(SingerModel::axisNoise(1.0 / SingerModel::kMinTau, 1.0),
+            simpsonNoise(1.0 / SingerModel::kMinTau, 1.0));
+        QVERIFY2(err < 1e-4, qPrintable(QString::number(err)));
+        // Beyond the range: what made the NaN.
+        QVERIFY(!SingerModel::axisNoise(1e300, 1.0).allFinite());
+    }
+
+    // validate() and the project file refuse τ outside the range, naming the key and the range; zero
+    // and negative τ keep their message.
+    void tauOutsideTheRangeIsRefused_data()
+    {
+        QTest::addColumn<double>("tau");
+        QTest::addColumn<QString>("message"); // of validate(); empty: accepted
+        QTest::newRow("1e-300") << 1e-300 << QStringLiteral("q.tau must be from 0.001 to 1e+06, got 1e-300");
+        QTest::newRow("just below 1 ms")
+            << 9.99e-4 << QStringLiteral("q.tau must be from 0.001 to 1e+06, got 0.000999");
+        QTest::newRow("1 ms") << 1e-3 << QString();
+        QTest::newRow("1e6 s") << 1e6 << QString();
+        QTest::newRow("1e7 s") << 1e7 << QStringLiteral("q.tau must be from 0.001 to 1e+06, got 1e+07");
+        QTest::newRow("0") << 0.0 << QStringLiteral("q.tau must be a positive finite number, got 0");
+    }
+    void tauOutsideTheRangeIsRefused()
+    {
+        QFETCH(double, tau);
+        QFETCH(QString, message);
+        FilterSettings s;
+        s.model = MotionModel::Singer;
+        s.q.third = tau;
+        QCOMPARE(validate(s).value_or(QString()), message);
+        const QByteArray json
+            = QStringLiteral(R"({"skytrace": 1, "truth": "t.csv", "segments": [{"name": "S1",
+            "start_s": 0, "end_s": 10, "model": "Singer", "q": {"x": 1, "y": 1, "tau": %1}}]})")
+                  .arg(tau, 0, 'g', 17)
+                  .toUtf8();
+        const Expected<Project> p = parseProject(json, QStringLiteral("/tmp/x.skytrace.json"));
+        QCOMPARE(bool(p), message.isEmpty());
+        if (!p && tau > 0)
+            QVERIFY2(p.error().message.contains(
+                         QStringLiteral("segments[0] \"S1\": q.tau must be from 0.001 to 1e+06")),
+                qPrintable(p.error().toString()));
+    }
+
+    // The second line of defence: settings that were not validated (τ = 1e-300) make the state NaN
+    // at the second point. The run stops there — the points from it have no estimate, the smoothed
+    // run keeps the points before — and is diverged with reason non_finite at that point.
+    void nonFiniteStateStopsTheRun()
+    {
+        std::vector<Measurement> in;
+        for (int k = 0; k < 20; ++k)
+            in.push_back({ double(k), Eigen::Vector2d(3.0 * k, -k) });
+        FilterSettings s;
+        s.model = MotionModel::Singer;
+        s.q = ProcessNoise { 1.0, 1.0, 1e-300 };
+        s.r = MeasurementNoise { 4.0, 4.0 };
+        s.smoother = true;
+        QVERIFY(validate(s)); // refused: run anyway
+        std::vector<FilterPoint> filtered, smoothed;
+        runSegmentFilter(in, s, filtered, &smoothed);
+        QCOMPARE(filtered.size(), in.size());
+        QCOMPARE(smoothed.size(), in.size());
+        QVERIFY(filtered[0].state.allFinite() && smoothed[0].state.allFinite());
+        QCOMPARE(filtered[0].position(), in[0].z);
+        for (std::size_t k = 1; k < in.size(); ++k) {
+            QVERIFY(filtered[k].state.array().isNaN().all() && filtered[k].covariance.array().isNaN().all());
+            QVERIFY(smoothed[k].state.array().isNaN().all());
+            QVERIFY(!filtered[k].reinitialized && !filtered[k].gated);
+        }
+        QCOMPARE(firstNonFinite(filtered), 1);
+        RunConsistency c = assessConsistency(filtered, s.model, DivergenceCriteria {});
+        QVERIFY(c.diverged());
+        QCOMPARE(c.reason, DivergenceReason::NonFinite);
+        QCOMPARE(c.firstIndex, 1);
+        QCOMPARE(divergenceReasonKey(c.reason), QStringLiteral("non_finite"));
+        c.firstK = 2;
+        QCOMPARE(c.description(), QStringLiteral("non-finite state at k = 2"));
+        // The gated run stops too (a restart used to hide the NaN behind the measurement itself).
+        s.gating.enabled = true;
+        runSegmentFilter(in, s, filtered, nullptr);
+        QCOMPARE(firstNonFinite(filtered), 1);
+    }
+
+    // A run that diverged by NIS first and then went non-finite reports the non-finite state: its
+    // points from there have no estimate, which an earlier NIS divergence must not hide.
+    void nonFiniteOutranksAnEarlierDivergence()
+    {
+        std::vector<FilterPoint> run(30);
+        for (std::size_t k = 0; k < run.size(); ++k) {
+            run[k].nis = k == 0 ? std::numeric_limits<double>::quiet_NaN() : 1000.0; // diverged by NIS
+            run[k].covariance.setIdentity();
+        }
+        for (std::size_t k = 20; k < run.size(); ++k)
+            run[k].state.setConstant(std::numeric_limits<double>::quiet_NaN());
+        const DivergenceCriteria criteria;
+        RunConsistency first;
+        QVERIFY(firstDivergence(run, MotionModel::CV, criteria, &first) < 20);
+        QCOMPARE(first.reason, DivergenceReason::Nis);
+        const RunConsistency c = assessConsistency(run, MotionModel::CV, criteria);
+        QCOMPARE(c.reason, DivergenceReason::NonFinite);
+        QCOMPARE(c.firstIndex, 20);
     }
 };
 

@@ -367,6 +367,79 @@ private slots:
         const std::vector<std::string_view> hms = { "02:47:58" };
         QVERIFY(!q->resolve(hms)); // times of day need a date
     }
+
+    // hh:mm:ss on a configured date, read in file order: a flight 23:59:30 → 00:00:30 was 0 … 86,399.5 s
+    // with its second half first (sorted); the times after midnight are on the next day.
+    void timesOfDayRollOverMidnight_data()
+    {
+        QTest::addColumn<QString>("zone");
+        QTest::addColumn<QString>("timeList"); // in file order, separated by blanks
+        QTest::addColumn<QList<qint64>>("seconds"); // expected, from 2024-05-14T00:00:00 local
+        QTest::addColumn<QList<int>>("days"); // sequenceDay() after each
+        const QString utc = QStringLiteral("UTC");
+        QTest::newRow("a minute across midnight")
+            << utc << QStringLiteral("23:59:30 23:59:59.5 00:00:00 00:00:30")
+            << QList<qint64> { 86370, 86399, 86400, 86430 } << QList<int> { 0, 0, 1, 1 };
+        QTest::newRow("out of order within a day: no rollover")
+            << utc << QStringLiteral("10:00:05 10:00:00 22:00:00") << QList<qint64> { 36005, 36000, 79200 }
+            << QList<int> { 0, 0, 0 };
+        // A row out of order across midnight goes back to its day; the day never goes below the date.
+        QTest::newRow("a row late across midnight")
+            << utc << QStringLiteral("23:59:58 00:00:01 23:59:59 00:00:02")
+            << QList<qint64> { 86398, 86401, 86399, 86402 } << QList<int> { 0, 1, 0, 1 };
+        QTest::newRow("starting after midnight, a time before it stays on the date")
+            << utc << QStringLiteral("00:00:10 23:59:50") << QList<qint64> { 10, 86390 }
+            << QList<int> { 0, 0 };
+        // Rows at most 12 h apart tell a long log from rows out of order.
+        QTest::newRow("two midnights")
+            << utc << QStringLiteral("23:00:00 06:00:00 17:00:00 23:30:00 00:30:00")
+            << QList<qint64> { 82800, 86400 + 21600, 86400 + 61200, 86400 + 84600, 2 * 86400 + 1800 }
+            << QList<int> { 0, 1, 1, 1, 2 };
+        // A zone: the next day's offset is the next day's (Berlin's clocks went forward on 2024-03-31
+        // at 02:00; the date here is the day before).
+        QTest::newRow("Berlin across midnight into the change")
+            << QStringLiteral("Europe/Berlin") << QStringLiteral("23:59:00 03:00:00")
+            << QList<qint64> { 86340 - 3600, 86400 + 3 * 3600 - 7200 } << QList<int> { 0, 1 };
+    }
+
+    void timesOfDayRollOverMidnight()
+    {
+        QFETCH(QString, zone);
+        QFETCH(QString, timeList);
+        QFETCH(QList<qint64>, seconds);
+        QFETCH(QList<int>, days);
+        const QStringList times = timeList.split(QLatin1Char(' '));
+        QCOMPARE(times.size(), seconds.size());
+        const bool berlin = zone != QLatin1String("UTC");
+        const QDate date = berlin ? QDate(2024, 3, 30) : QDate(2024, 5, 14);
+        TimeParser p = makeParser(TimeFormat::Hms, zone, date);
+        const qint64 midnight = date.startOfDay(Qt::UTC).toSecsSinceEpoch();
+        for (qsizetype i = 0; i < times.size(); ++i) {
+            const std::string text = times[i].toStdString();
+            TimeNs t = 0;
+            QVERIFY2(p.parseInSequence(text, t), qPrintable(times[i]));
+            QCOMPARE(p.sequenceDay(), days[i]);
+            // Whole seconds, but for the one half second.
+            QCOMPARE(t / kNsPerSecond, midnight + seconds[i]);
+        }
+        // parse() itself keeps to the date: it has no sequence.
+        TimeNs t = 0;
+        QVERIFY(p.parse(times.last().toStdString(), t));
+        TimeNs first = 0;
+        QVERIFY(makeParser(TimeFormat::Hms, zone, date).parseInSequence(times.last().toStdString(), first));
+        QCOMPARE(t, first);
+    }
+
+    // Values that carry their date are not touched by the sequence.
+    void sequenceKeepsDatedValues()
+    {
+        TimeParser p = makeParser(TimeFormat::Iso);
+        TimeNs a = 0, b = 0;
+        QVERIFY(p.parseInSequence("2021-09-06T23:59:59Z", a));
+        QVERIFY(p.parseInSequence("2021-09-06T00:00:01Z", b));
+        QCOMPARE(p.sequenceDay(), 0);
+        QCOMPARE(a - b, (86400 - 2) * kNsPerSecond);
+    }
 };
 
 QTEST_GUILESS_MAIN(TestTimeParser)
