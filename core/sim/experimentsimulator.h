@@ -49,7 +49,7 @@ struct SimulationResult
     double flightDurationS = 0.0;
     int detections = 0; // RF detections attempted (before dropouts)
     int droppedDetections = 0; // lost to dropouts (random stretches and rfDropout legs)
-    int unsolved = 0; // the solver did not converge
+    int unsolved = 0; // the solver did not converge (simulateRfForTruth: or its σ was over 1 km)
 };
 
 class ExperimentSimulator

@@ -9,9 +9,12 @@
 
 #include <QDir>
 #include <QFileInfo>
+#include <QLocale>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <numbers>
 
 namespace skytrace::sim {
 
@@ -40,7 +43,107 @@ double groundAltitude(const Track &truth)
     return 0.0;
 }
 
+template<typename Point>
+GeoPoint centreOfPoints(const std::vector<Point> &points)
+{
+    std::vector<GeoPoint> positions;
+    positions.reserve(points.size());
+    for (const Point &p : points)
+        positions.push_back({ p.lat, p.lon });
+    return meanPosition(positions);
+}
+
+// Great-circle distance on the mean Earth sphere (m): plenty for "within 100 km" on any longitude.
+double groundDistanceM(double lat1, double lon1, double lat2, double lon2)
+{
+    constexpr double kEarthRadiusM = 6371008.8;
+    constexpr double kRad = std::numbers::pi / 180.0;
+    const double sinLat = std::sin(0.5 * (lat2 - lat1) * kRad);
+    const double sinLon = std::sin(0.5 * (lon2 - lon1) * kRad);
+    const double a = sinLat * sinLat + std::cos(lat1 * kRad) * std::cos(lat2 * kRad) * sinLon * sinLon;
+    return 2.0 * kEarthRadiusM * std::asin(std::min(1.0, std::sqrt(a)));
+}
+
+QString sensorLabel(const std::vector<Sensor> &sensors, std::size_t i)
+{
+    const QString &name = sensors[i].name;
+    return name.isEmpty() ? QStringLiteral("sensor #%1").arg(i + 1)
+                          : QStringLiteral("sensor \"%1\"").arg(name);
+}
+
+// A range's limit as written in a message: "0.1", "100000" (never "1e+05").
+QString limitText(double value) { return QString::number(value, 'f', QLocale::FloatingPointShortest); }
+
+// "8890 km"; a distance too large to mean anything is not spelled out digit by digit.
+QString kmText(double metres)
+{
+    if (!(metres < 1e9))
+        return QStringLiteral("over 1000000 km");
+    return QStringLiteral("%1 km").arg(metres / 1000.0, 0, 'f', 0);
+}
+
 } // namespace
+
+GeoPoint centreOf(const std::vector<Sensor> &sensors) { return centreOfPoints(sensors); }
+
+GeoPoint centreOf(const std::vector<GeoFix> &fixes) { return centreOfPoints(fixes); }
+
+Status checkSettings(const TruthRfSettings &settings)
+{
+    if (!(settings.rateHz >= kMinRateHz && settings.rateHz <= kMaxRateHz))
+        return makeError(QStringLiteral("RF simulation: the rate %1 Hz is outside %2 to %3 Hz")
+                             .arg(settings.rateHz)
+                             .arg(limitText(kMinRateHz), limitText(kMaxRateHz)));
+    if (!(settings.timingSigmaNs >= 0.0 && settings.timingSigmaNs <= kMaxTimingSigmaNs))
+        return makeError(QStringLiteral("RF simulation: the timing σ %1 ns is outside 0 to %2 ns")
+                             .arg(settings.timingSigmaNs)
+                             .arg(limitText(kMaxTimingSigmaNs)));
+    if (!(settings.glitchRate >= 0.0 && settings.glitchRate <= 1.0))
+        return makeError(
+            QStringLiteral("RF simulation: the glitch rate %1 is outside 0 to 1").arg(settings.glitchRate));
+    if (!(settings.multipathRate >= 0.0 && settings.multipathRate <= 1.0))
+        return makeError(QStringLiteral("RF simulation: the multipath rate %1 is outside 0 to 1")
+                             .arg(settings.multipathRate));
+    return Ok {};
+}
+
+Status checkSensorsForFlight(
+    const std::vector<Sensor> &sensors, const Track &truth, const QString &sensorsFile)
+{
+    const auto fail = [&](const QString &message) -> Status { return makeError(message, sensorsFile); };
+    if (sensors.size() < 3)
+        return fail(QStringLiteral("%1 sensors; the RF simulation needs at least 3").arg(sensors.size()));
+    if (sensors.size() > std::size_t(rf::kMaxSensors))
+        return fail(QStringLiteral("%1 sensors; the RF simulation takes at most %2")
+                        .arg(sensors.size())
+                        .arg(rf::kMaxSensors));
+    const double ground = groundAltitude(truth);
+    for (std::size_t i = 0; i < sensors.size(); ++i) {
+        const Sensor &s = sensors[i];
+        if (!(std::abs(s.lat) <= 90.0 && std::abs(s.lon) <= 180.0))
+            return fail(QStringLiteral("%1 has no valid position").arg(sensorLabel(sensors, i)));
+        if (s.lat == 0.0 && s.lon == 0.0)
+            return fail(QStringLiteral("%1 is at 0, 0 (a missing position?)").arg(sensorLabel(sensors, i)));
+        for (std::size_t k = 0; k < i; ++k)
+            if (groundDistanceM(s.lat, s.lon, sensors[k].lat, sensors[k].lon) < 0.01)
+                return fail(QStringLiteral("%1 and %2 are at the same place")
+                                .arg(sensorLabel(sensors, k), sensorLabel(sensors, i)));
+        if (truth.fixes.empty())
+            continue;
+        // The nearest fix only when none is near enough (the usual sensor stops at the first fix).
+        const double height = std::isfinite(s.alt) ? s.alt - ground : 0.0;
+        double distance = std::numeric_limits<double>::infinity();
+        for (const GeoFix &f : truth.fixes) {
+            distance = std::min(distance, std::hypot(groundDistanceM(s.lat, s.lon, f.lat, f.lon), height));
+            if (distance <= kMaxSensorDistanceM)
+                break;
+        }
+        if (!(distance <= kMaxSensorDistanceM))
+            return fail(QStringLiteral("%1 is %2 from the flight; every sensor must be within %3 of it")
+                            .arg(sensorLabel(sensors, i), kmText(distance), kmText(kMaxSensorDistanceM)));
+    }
+    return Ok {};
+}
 
 RfOptions TruthRfSettings::rfOptions() const
 {
@@ -59,14 +162,10 @@ RfOptions TruthRfSettings::rfOptions() const
 
 std::vector<Sensor> squareLayout(const Track &truth, double sideM)
 {
-    double lat = 0.0;
-    double lon = 0.0;
-    for (const GeoFix &f : truth.fixes) {
-        lat += f.lat;
-        lon += f.lon;
-    }
-    const double n = double(std::max<std::size_t>(truth.fixes.size(), 1));
-    auto frame = LocalFrame::create(FrameSpec {}, lat / n, lon / n);
+    if (truth.fixes.empty())
+        return {};
+    const GeoPoint centre = centreOf(truth.fixes);
+    auto frame = LocalFrame::create(FrameSpec {}, centre.lat, centre.lon);
     if (!frame)
         return {};
     const double h = 0.5 * sideM;
@@ -80,18 +179,28 @@ std::vector<Sensor> squareLayout(const Track &truth, double sideM)
     return sensors;
 }
 
-Expected<std::vector<Sensor>> sensorLayout(const QString &spec, const Track &truth)
+std::optional<double> squareLayoutSide(const QString &spec)
 {
     const QStringList parts = spec.trimmed().toLower().split(QLatin1Char(':'));
     bool ok = false;
     const double side = parts.size() == 2 ? parts[1].toDouble(&ok) : 0.0;
-    if (parts.size() != 2 || parts[0] != QLatin1String("square") || !ok || !(side >= 10.0 && side <= 1e5))
-        return makeError(
-            QStringLiteral("sensor layout \"%1\" not understood; use square:SIDE_M (10 to 100000)")
-                .arg(spec));
+    if (parts.size() != 2 || parts[0] != QLatin1String("square") || !ok
+        || !(side >= kMinLayoutSideM && side <= kMaxLayoutSideM))
+        return std::nullopt;
+    return side;
+}
+
+Expected<std::vector<Sensor>> sensorLayout(const QString &spec, const Track &truth)
+{
+    const std::optional<double> side = squareLayoutSide(spec);
+    if (!side)
+        return makeError(QStringLiteral("sensor layout \"%1\" not understood; use square:SIDE_M with SIDE_M "
+                                        "from %2 to %3 m")
+                             .arg(spec)
+                             .arg(limitText(kMinLayoutSideM), limitText(kMaxLayoutSideM)));
     if (truth.fixes.empty())
         return makeError(QStringLiteral("no truth fixes to centre the sensor layout on"), truth.sourcePath);
-    return squareLayout(truth, side);
+    return squareLayout(truth, *side);
 }
 
 Expected<SimulationResult> simulateRfForTruth(
@@ -99,23 +208,13 @@ Expected<SimulationResult> simulateRfForTruth(
 {
     if (truth.fixes.size() < 2)
         return makeError(QStringLiteral("the truth track needs at least 2 fixes"), truth.sourcePath);
-    if (sensors.size() < 3)
-        return makeError(
-            QStringLiteral("the RF simulation needs at least 3 sensors, got %1").arg(sensors.size()));
-    if (!(settings.rateHz > 0.0 && settings.rateHz <= 100.0) || !(settings.timingSigmaNs >= 0.0)
-        || !(settings.glitchRate >= 0.0 && settings.glitchRate <= 1.0)
-        || !(settings.multipathRate >= 0.0 && settings.multipathRate <= 1.0))
-        return makeError(QStringLiteral("RF simulation: the rate must be in (0, 100] Hz, the timing σ ≥ 0, "
-                                        "the glitch and multipath rates in [0, 1]"));
+    if (Status valid = checkSettings(settings); !valid)
+        return valid.error();
+    if (Status valid = checkSensorsForFlight(sensors, truth); !valid)
+        return valid.error();
 
-    double latSum = 0.0;
-    double lonSum = 0.0;
-    for (const Sensor &s : sensors) {
-        latSum += s.lat;
-        lonSum += s.lon;
-    }
-    auto frame
-        = LocalFrame::create(FrameSpec {}, latSum / double(sensors.size()), lonSum / double(sensors.size()));
+    const GeoPoint centre = centreOf(sensors);
+    auto frame = LocalFrame::create(FrameSpec {}, centre.lat, centre.lon);
     if (!frame)
         return frame.error();
 
@@ -170,6 +269,13 @@ Expected<SimulationResult> simulateRfForTruth(
     result.truth = truth;
     result.flightDurationS = path.durationS;
     simulateRfDetections(path, *frame, *model, settings.rfOptions(), streams, result);
+    // A solution the network itself rates worse than a kilometre is the far branch of the hyperbolae
+    // (seen 130 km off with 15 ns of noise): a receiver discards it, so it counts as unsolved. After
+    // the detections, so that no random stream moves.
+    const auto far = std::remove_if(result.estimates.begin(), result.estimates.end(),
+        [](const SimulatedEstimate &e) { return !(e.fix.sigma <= kMaxEstimateSigmaM); });
+    result.unsolved += int(result.estimates.end() - far);
+    result.estimates.erase(far, result.estimates.end());
     return result;
 }
 

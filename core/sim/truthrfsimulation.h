@@ -7,15 +7,19 @@
 // simulation frame is the ENU frame at the sensors' mean position, the project default (DESIGN §3).
 // Altitudes: the ground is the first fix's altitude (the take-off point; 0 when the log has none);
 // sensors without an altitude stand on 2 m masts on it; fixes without one fly 30 m above it.
-// Everything fails as an Error: fewer than 3 sensors, a truth track with fewer than 2 fixes, a layout
-// text that does not parse, files that cannot be written.
+// Everything fails as an Error: sensors that cannot locate this flight (checkSensorsForFlight),
+// settings outside their ranges, a truth track with fewer than 2 fixes, a layout text that does not
+// parse, files that cannot be written. Positions are averaged with the circular mean of the
+// longitudes (centreOf), so that a flight or a network across the antimeridian is centred on itself.
 
+#include "geo/localframe.h"
 #include "project/project.h"
 #include "sim/experimentsimulator.h"
 #include "util/expected.h"
 
 #include <QString>
 
+#include <optional>
 #include <vector>
 
 namespace skytrace::sim {
@@ -32,12 +36,45 @@ struct TruthRfSettings
     RfOptions rfOptions() const;
 };
 
-// "square:300": four sensors on the corners of a square of that side (m), centred on the flight's
-// mean position, named RF1…RF4 (south-west, south-east, north-east, north-west).
+// The accepted ranges of the settings (skytrace-sim's; the dialog's spin boxes have the same): beyond them a
+// simulation makes no estimates (a rate so low that no detection falls in the flight) or absurd ones.
+inline constexpr double kMinRateHz = 0.1;
+inline constexpr double kMaxRateHz = 20.0;
+inline constexpr double kMaxTimingSigmaNs = 1000.0; // 300 m of range noise per sensor
+inline constexpr double kMinLayoutSideM = 10.0;
+inline constexpr double kMaxLayoutSideM = 100000.0;
+// Estimates whose own σ (√trace of the CRLB at the solution) is larger are counted as unsolved.
+inline constexpr double kMaxEstimateSigmaM = 1000.0;
+// A sensor farther than this from every fix of the flight is a wrong file or a missing position.
+inline constexpr double kMaxSensorDistanceM = 100000.0;
+
+// The settings within their ranges; the Error says which is not (not about a file).
+Status checkSettings(const TruthRfSettings &settings);
+
+// Whether `sensors` can locate `truth`: 3 to rf::kMaxSensors of them, each with a valid position that
+// is not 0, 0 (a missing position written as zeros), no two at the same place, each within
+// kMaxSensorDistanceM of the flight (horizontally from its nearest fix, vertically from its ground).
+// The Error names `sensorsFile` (when given) and the sensor.
+Status checkSensorsForFlight(
+    const std::vector<Sensor> &sensors, const Track &truth, const QString &sensorsFile = {});
+
+// The middle of the sensors or of the fixes (geo's meanPosition: the circular mean of the
+// longitudes, so on any longitude); NaN for none.
+GeoPoint centreOf(const std::vector<Sensor> &sensors);
+GeoPoint centreOf(const std::vector<GeoFix> &fixes);
+
+// "square:300": four sensors on the corners of a square of that side (m, kMinLayoutSideM to
+// kMaxLayoutSideM), centred on the flight's middle (centreOf: on any longitude), named
+// RF1…RF4 (south-west, south-east, north-east, north-west).
 Expected<std::vector<Sensor>> sensorLayout(const QString &spec, const Track &truth);
+// The side of a "square:SIDE_M" layout text; nullopt when it does not parse or is out of range.
+std::optional<double> squareLayoutSide(const QString &spec);
 std::vector<Sensor> squareLayout(const Track &truth, double sideM);
 
 // The estimates for `truth` seen by `sensors`; result.truth is `truth`, result.segments is empty.
+// Checks the settings and the sensors (checkSensorsForFlight, naming no file) first. The result may
+// hold no estimate (every detection dropped or unsolved — a solution with σ over kMaxEstimateSigmaM
+// counts as unsolved): the caller decides what that means.
 Expected<SimulationResult> simulateRfForTruth(
     const Track &truth, const std::vector<Sensor> &sensors, const TruthRfSettings &settings);
 
