@@ -3,6 +3,8 @@
 // segmentation and the strategy comparison of the hour). The one-hour flight: a racetrack
 // over the demo field of CV, CA and CT legs (36,000 truth samples at 10 Hz, ~3,600 RF estimates with the
 // demo's glitches), the estimates 0.7 s late.
+// Issue #29: automatic segmentation of smooth flights of 1 h to 24 h (target: 3 h under 2 s, the time
+// per sample growing at most 1.3× per doubling) and of the 17.9 M-row flight (one iteration each).
 
 #include "analysis/analysisrun.h"
 #include "analysis/autosegmenter.h"
@@ -17,6 +19,10 @@
 #include <QTemporaryDir>
 
 #include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
 
 using namespace skytrace;
 
@@ -58,6 +64,135 @@ const AnalysisRun &racetrackHour()
         return std::move(analysed).value();
     }();
     return run;
+}
+
+struct Truth
+{
+    std::vector<double> t, x, y;
+};
+
+// A survey flown smoothly, the case PELT could not prune (issue #29): lawnmower lines of 10 min at
+// 14 m/s (8.4 km), the speed drifting ±5 cm/s over a minute and the heading wandering 0.1 °/s, joined
+// by 180° turns of 60 s (3.3 °/s) whose rate ramps in and out over 5 s; 2 cm of GPS noise. Each line
+// and each turn is one segment of the optimum. Truth arrays directly: the segmenter's input, no files.
+Truth smoothSurvey(std::size_t samples)
+{
+    constexpr double dt = 0.1, line = 600.0, turn = 60.0, ramp = 5.0;
+    constexpr double rate = std::numbers::pi / (turn - ramp); // the ramps turn half as fast
+    Truth f;
+    f.t.resize(samples);
+    f.x.resize(samples);
+    f.y.resize(samples);
+    std::mt19937_64 random(29);
+    std::normal_distribution<double> noise(0.0, 0.02);
+    double x = 0.0, y = 0.0, heading = 0.0;
+    for (std::size_t i = 0; i < samples; ++i) {
+        const double t = double(i) * dt;
+        f.t[i] = t;
+        f.x[i] = x + noise(random);
+        f.y[i] = y + noise(random);
+        const double lap = std::fmod(t, line + turn), u = lap - line;
+        const double sign = std::fmod(std::floor(t / (line + turn)), 2.0) == 0.0 ? 1.0 : -1.0;
+        double omega = 0.0017 * std::sin(2.0 * std::numbers::pi * t / 45.0);
+        if (u >= 0.0)
+            omega = sign * rate * std::min({ 1.0, u / ramp, (turn - u) / ramp });
+        const double speed = 14.0 + 0.05 * std::sin(2.0 * std::numbers::pi * t / 60.0);
+        x += speed * std::cos(heading) * dt;
+        y += speed * std::sin(heading) * dt;
+        heading += omega * dt;
+    }
+    return f;
+}
+
+// The worst case of the unbounded search: one wide orbit (0.57 °/s at 14 m/s, a radius of 1.4 km) for
+// the whole flight, the speed drifting ±5 cm/s, 2 cm of GPS noise — one segment, so no candidate is
+// ever pruned.
+Truth orbit(std::size_t samples)
+{
+    constexpr double dt = 0.1, rate = 0.01;
+    Truth f;
+    f.t.resize(samples);
+    f.x.resize(samples);
+    f.y.resize(samples);
+    std::mt19937_64 random(29);
+    std::normal_distribution<double> noise(0.0, 0.02);
+    double x = 0.0, y = 0.0, heading = 0.0;
+    for (std::size_t i = 0; i < samples; ++i) {
+        const double t = double(i) * dt;
+        f.t[i] = t;
+        f.x[i] = x + noise(random);
+        f.y[i] = y + noise(random);
+        const double speed = 14.0 + 0.05 * std::sin(2.0 * std::numbers::pi * t / 60.0);
+        x += speed * std::cos(heading) * dt;
+        y += speed * std::sin(heading) * dt;
+        heading += rate * dt;
+    }
+    return f;
+}
+
+// tests/bench/make_big_flight.py's racetrack (30 s legs at 10 m/s, 12 s half turns; its 17.9 M rows
+// are the scale check of issue #14), positions rounded to 1 mm as its 8-decimal degrees are.
+Truth bigRacetrack(std::size_t samples)
+{
+    constexpr double speed = 10.0, leg = 30.0, turn = 12.0, lap = 2.0 * (leg + turn);
+    const double radius = speed * turn / std::numbers::pi;
+    Truth f;
+    f.t.resize(samples);
+    f.x.resize(samples);
+    f.y.resize(samples);
+    for (std::size_t i = 0; i < samples; ++i) {
+        const double t = double(i) / 10.0;
+        double u = std::fmod(t, lap), x, y;
+        if (u < leg) {
+            x = -150.0 + speed * u;
+            y = -radius;
+        } else if ((u -= leg) < turn) {
+            const double a = -std::numbers::pi / 2 + std::numbers::pi * u / turn;
+            x = 150.0 + radius * std::cos(a);
+            y = radius * std::sin(a);
+        } else if ((u -= turn) < leg) {
+            x = 150.0 - speed * u;
+            y = radius;
+        } else {
+            const double a = std::numbers::pi / 2 + std::numbers::pi * (u - leg) / turn;
+            x = -150.0 + radius * std::cos(a);
+            y = radius * std::sin(a);
+        }
+        f.t[i] = t;
+        f.x[i] = std::round(x * 1000.0) / 1000.0;
+        f.y[i] = std::round(y * 1000.0) / 1000.0;
+    }
+    return f;
+}
+
+void runAutoSegment(benchmark::State &state, const Truth &f)
+{
+    std::size_t n = 0;
+    for (auto _ : state) {
+        const auto segments = autoSegment(f.t, f.x, f.y);
+        n = segments.size();
+        benchmark::DoNotOptimize(n);
+    }
+    state.counters["truth_samples"] = double(f.t.size());
+    state.counters["segments"] = double(n);
+    // Seconds per sample: what must grow at most 1.3× per doubling of the flight.
+    state.counters["s_per_sample"] = benchmark::Counter(
+        double(f.t.size()), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+// Arguments: hours at 10 Hz; the survey (0) or the orbit (1).
+void BM_AutoSegment_Smooth(benchmark::State &state)
+{
+    const std::size_t samples = std::size_t(state.range(0)) * 36'000;
+    runAutoSegment(state, state.range(1) ? orbit(samples) : smoothSurvey(samples));
+}
+
+// The 17.9 M-row flight (20.7 days at 10 Hz): make_big_flight.py's racetrack (0) and the smooth
+// survey (1).
+void BM_AutoSegment_BigFlight(benchmark::State &state)
+{
+    constexpr std::size_t rows = 17'900'000;
+    runAutoSegment(state, state.range(0) ? smoothSurvey(rows) : bigRacetrack(rows));
 }
 
 void BM_OffsetSearch_OneHour(benchmark::State &state)
@@ -151,6 +286,17 @@ BENCHMARK(BM_TuneAll_Demo)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_OffsetSearch_OneHour)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_AutoSegment_OneHour)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_AutoSegment_Smooth)
+    ->ArgNames({ "hours", "orbit" })
+    ->ArgsProduct({ { 1, 3, 10, 24 }, { 0, 1 } })
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(2.0);
+BENCHMARK(BM_AutoSegment_BigFlight)
+    ->ArgName("smooth")
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1);
 BENCHMARK(BM_RfSegment_OneHour)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Strategies_OneHour)->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK_MAIN();

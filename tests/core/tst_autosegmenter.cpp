@@ -3,7 +3,10 @@
 // for ≥ 90 % of them (and few boundaries are proposed where nothing switched), and the labels are
 // right for ≥ 80 % of the flown time; gaps become excluded segments; the penalty and the minimum
 // duration act as documented; the project's "segmentation": {"mode": "auto"} fills report.json's
-// segments like hand-made ones.
+// segments like hand-made ones. The bounded search (issue #29) finds the exact optimum of step 3 —
+// checked against an independent optimal partitioning — on those flights, the real one and a smooth
+// survey whose lines are ten times its look-back, stays between the exact and the bounded optimum
+// where it cannot, and a cancelled call stops at once.
 
 #include "analysis/analysisrun.h"
 #include "analysis/autosegmenter.h"
@@ -17,7 +20,9 @@
 #include "sim/trajectory.h"
 #include "sim/truthrfsimulation.h"
 #include "tracking/modelregistry.h"
+#include "util/progress.h"
 
+#include <QElapsedTimer>
 #include <QJsonArray>
 #include <QJsonObject>
 #include <QMap>
@@ -25,6 +30,8 @@
 #include <QTest>
 
 #include <cmath>
+#include <numbers>
+#include <random>
 
 using namespace skytrace;
 
@@ -57,6 +64,139 @@ Flight simulate(const sim::Scenario &scenario)
     }
     f.trajectory = sim::Trajectory(Eigen::Vector2d::Zero(), 0.0, scenario.startHeadingDeg, scenario.legs);
     return f;
+}
+
+Flight fromTrack(const Track &track)
+{
+    auto frame = LocalFrame::create(FrameSpec {}, track.fixes.front().lat, track.fixes.front().lon);
+    Flight f;
+    for (const GeoFix &fix : track.fixes) {
+        const Eigen::Vector2d p = frame->toLocal(fix.lat, fix.lon);
+        f.t.push_back(nsToSeconds(fix.t - track.fixes.front().t));
+        f.x.push_back(p.x());
+        f.y.push_back(p.y());
+    }
+    return f;
+}
+
+// bench_autotools' smooth survey (lawnmower lines of 10 min at 14 m/s, 60 s half turns, 2 cm of GPS
+// noise) at 10 Hz: the optimum's lines are ten times the default look-back.
+Flight smoothSurvey(double durationS)
+{
+    constexpr double dt = 0.1, line = 600.0, turn = 60.0, ramp = 5.0;
+    constexpr double rate = std::numbers::pi / (turn - ramp);
+    Flight f;
+    std::mt19937_64 random(29);
+    std::normal_distribution<double> noise(0.0, 0.02);
+    double x = 0.0, y = 0.0, heading = 0.0;
+    for (std::size_t i = 0; double(i) * dt < durationS; ++i) {
+        const double t = double(i) * dt;
+        f.t.push_back(t);
+        f.x.push_back(x + noise(random));
+        f.y.push_back(y + noise(random));
+        const double u = std::fmod(t, line + turn) - line;
+        const double sign = std::fmod(std::floor(t / (line + turn)), 2.0) == 0.0 ? 1.0 : -1.0;
+        double omega = 0.0017 * std::sin(2.0 * std::numbers::pi * t / 45.0);
+        if (u >= 0.0)
+            omega = sign * rate * std::min({ 1.0, u / ramp, (turn - u) / ramp });
+        const double speed = 14.0 + 0.05 * std::sin(2.0 * std::numbers::pi * t / 60.0);
+        x += speed * std::cos(heading) * dt;
+        y += speed * std::sin(heading) * dt;
+        heading += omega * dt;
+    }
+    return f;
+}
+
+// Step 3's objective, computed apart from the segmenter: optimal partitioning (every start of the
+// last segment weighed at every sample, no pruning) over the same cost, from cumulative sums in long
+// double with the times counted from the block's start; with maxLength, only segmentations whose
+// segments are at most that long.
+struct Partition
+{
+    std::vector<std::size_t> cuts;
+    double objective = 0.0;
+};
+
+class ReferenceCosts
+{
+public:
+    ReferenceCosts(const std::vector<double> &t, const AutoSegmentFeatures &features, std::size_t block)
+    {
+        const AutoSegmentFeatures::Block &b = features.blocks[block];
+        const std::size_t n = b.end - b.begin;
+        m_sums.assign(n + 1, {});
+        for (std::size_t k = 0; k < n; ++k) {
+            const double u = t[b.begin + k] - t[b.begin];
+            auto &s = m_sums[k + 1];
+            s = m_sums[k];
+            s[0] += 1;
+            s[1] += u;
+            s[2] += u * u;
+            for (std::size_t f = 0; f < 3; ++f) {
+                const double y = features.features[f][b.begin + k] / b.scale[f];
+                s[3 + f] += y;
+                s[6 + f] += u * y;
+                s[9 + f] += y * y;
+            }
+        }
+    }
+
+    double operator()(std::size_t a, std::size_t b) const
+    {
+        std::array<double, 12> d;
+        for (std::size_t i = 0; i < d.size(); ++i)
+            d[i] = m_sums[b][i] - m_sums[a][i];
+        const double uu = d[2] - d[1] * d[1] / d[0];
+        double cost = 0;
+        for (std::size_t f = 0; f < 3; ++f) {
+            const double yy = d[9 + f] - d[3 + f] * d[3 + f] / d[0];
+            const double uy = d[6 + f] - d[1] * d[3 + f] / d[0];
+            cost += uu > 1e-12 ? yy - uy * uy / uu : yy;
+        }
+        return std::max(0.0, cost);
+    }
+
+private:
+    std::vector<std::array<double, 12>> m_sums;
+};
+
+Partition optimalPartition(const ReferenceCosts &cost, std::size_t n, std::size_t minLength, double penalty,
+    std::size_t maxLength = std::numeric_limits<std::size_t>::max())
+{
+    std::vector<double> best(n + 1, std::numeric_limits<double>::infinity());
+    std::vector<std::size_t> previous(n + 1, 0);
+    best[0] = 0.0;
+    for (std::size_t end = minLength; end <= n; ++end)
+        for (std::size_t start = end - std::min(end, maxLength); start + minLength <= end; ++start) {
+            if (start != 0 && start < minLength)
+                continue;
+            const double value = best[start] + cost(start, end) + penalty;
+            if (value < best[end]) {
+                best[end] = value;
+                previous[end] = start;
+            }
+        }
+    Partition p { { n }, best[n] };
+    for (std::size_t end = n; end > 0;)
+        p.cuts.push_back(end = previous[end]);
+    std::reverse(p.cuts.begin(), p.cuts.end());
+    return p;
+}
+
+double objectiveOf(const ReferenceCosts &cost, const std::vector<std::size_t> &cuts, double penalty)
+{
+    double sum = 0.0;
+    for (std::size_t c = 0; c + 1 < cuts.size(); ++c)
+        sum += cost(cuts[c], cuts[c + 1]) + penalty;
+    return sum;
+}
+
+QString cutList(const std::vector<std::size_t> &cuts)
+{
+    QStringList s;
+    for (std::size_t c : cuts)
+        s << QString::number(c);
+    return s.join(QLatin1Char(' '));
 }
 
 const Segment *segmentAt(const std::vector<Segment> &segments, double t)
@@ -308,6 +448,202 @@ private slots:
         // The log starts on the ground: the first segment is the take-off, excluded.
         QCOMPARE(run->project.segments.front().model, SegmentModel(SegmentModel::Excluded));
         QVERIFY(run->result.run(Estimator::EkfClean).stats.n > 100);
+    }
+
+    void boundedSearchFindsTheExactOptimum_data()
+    {
+        QTest::addColumn<QString>("kind");
+        QTest::addColumn<int>("seed");
+        QTest::addColumn<double>("minimumS");
+        for (int seed = 1; seed <= 50; ++seed)
+            QTest::addRow("random flight %d", seed) << QStringLiteral("random") << seed << 3.0;
+        QTest::newRow("with a gap") << QStringLiteral("gap") << 7 << 3.0;
+        QTest::newRow("real flight") << QStringLiteral("real") << 0 << 3.0;
+        QTest::newRow("smooth survey, 20 min") << QStringLiteral("survey") << 0 << 3.0;
+        // Where PELT's pruning without the delay (see autosegmenter.cpp, Candidate) missed the optimum.
+        for (int seed : { 3, 8, 33, 49 })
+            QTest::addRow("random flight %d, 30 s minimum", seed) << QStringLiteral("random") << seed << 30.0;
+    }
+
+    // The search with its bounded look-back, joins and second pass finds what optimal partitioning
+    // finds, and so does the exact (unbounded) PELT, cut for cut — the survey's lines included, which
+    // are ten times the look-back (so its bounded optimum differs, and the later passes put it right)
+    // — and the same segments.
+    void boundedSearchFindsTheExactOptimum()
+    {
+        QFETCH(QString, kind);
+        QFETCH(int, seed);
+        QFETCH(double, minimumS);
+        AutoSegmentSettings settings;
+        settings.minDurationS = minimumS;
+        Flight f;
+        if (kind == QLatin1String("real")) {
+            auto track = readTrack(
+                QStringLiteral(SKYTRACE_TEST_DATA_DIR "/flights/dji-air2s-airdata.csv"), InputRole::Truth);
+            QVERIFY(track);
+            f = fromTrack(*track);
+        } else if (kind == QLatin1String("survey")) {
+            f = smoothSurvey(1200.0);
+        } else {
+            sim::Scenario scenario
+                = sim::randomFlightScenario(quint64(seed), kind == QLatin1String("gap") ? 180.0 : 240.0);
+            if (kind == QLatin1String("gap"))
+                scenario.truth.gaps = { { 60.0, 63.0 } };
+            f = simulate(scenario);
+        }
+        const AutoSegmentFeatures features = autoSegmentFeatures(f.t, f.x, f.y, settings);
+        QVERIFY(!features.blocks.empty());
+        const AutoSegmentSearch fast;
+        AutoSegmentSearch exact;
+        exact.maxLookbackS = std::numeric_limits<double>::infinity();
+        const std::size_t lookback = std::size_t(std::lround(fast.maxLookbackS / features.stepS));
+        std::size_t longest = 0;
+        for (std::size_t b = 0; b < features.blocks.size(); ++b) {
+            const AutoSegmentFeatures::Block &block = features.blocks[b];
+            const AutoSegmentCuts found = autoSegmentChangePoints(f.t, features, b, fast);
+            const AutoSegmentCuts pelt = autoSegmentChangePoints(f.t, features, b, exact);
+            if (!block.searched) {
+                QCOMPARE(found.cuts, pelt.cuts);
+                continue;
+            }
+            const ReferenceCosts cost(f.t, features, b);
+            const Partition optimum
+                = optimalPartition(cost, block.end - block.begin, features.minLength, block.penalty);
+            QVERIFY2(found.cuts == optimum.cuts,
+                qPrintable(QStringLiteral("block %1\nfound   %2 (%3)\noptimum %4 (%5)")
+                               .arg(b)
+                               .arg(cutList(found.cuts))
+                               .arg(found.objective, 0, 'f', 4)
+                               .arg(cutList(optimum.cuts))
+                               .arg(optimum.objective, 0, 'f', 4)));
+            QCOMPARE(pelt.cuts, optimum.cuts);
+            // The objective it states is that of its cuts.
+            QVERIFY(std::abs(found.objective - optimum.objective) <= 1e-9 * optimum.objective);
+            for (std::size_t c = 0; c + 1 < optimum.cuts.size(); ++c)
+                longest = std::max(longest, optimum.cuts[c + 1] - optimum.cuts[c]);
+        }
+        if (kind == QLatin1String("survey"))
+            QVERIFY2(longest > lookback, qPrintable(QStringLiteral("%1 %2").arg(longest).arg(lookback)));
+        const std::vector<Segment> a = autoSegment(f.t, f.x, f.y, settings, fast),
+                                   b = autoSegment(f.t, f.x, f.y, settings, exact);
+        QCOMPARE(a.size(), b.size());
+        for (std::size_t i = 0; i < a.size(); ++i) {
+            QCOMPARE(a[i].name, b[i].name);
+            QCOMPARE(a[i].startS, b[i].startS);
+            QCOMPARE(a[i].endS, b[i].endS);
+            QCOMPARE(a[i].model, b[i].model);
+        }
+    }
+
+    // With a look-back as short as allowed (4 minimum durations: 12 s, shorter than many legs and
+    // hovers), the stated bound: the exact optimum ≤ the result ≤ the optimum over segmentations
+    // with no segment longer than the look-back, both from optimal partitioning; equal to the exact
+    // optimum where that has no longer segment.
+    void shortLookBackStaysWithinTheStatedBound()
+    {
+        AutoSegmentSearch shortSearch;
+        shortSearch.maxLookbackS = 12.0;
+        int blocks = 0, bound = 0, exact = 0, improved = 0;
+        double excess = 0.0; // the largest (result − optimum) / (bounded optimum − optimum)
+        for (quint64 seed = 1; seed <= 20; ++seed) {
+            const Flight f = simulate(sim::randomFlightScenario(seed, 240.0));
+            const AutoSegmentFeatures features = autoSegmentFeatures(f.t, f.x, f.y);
+            const std::size_t lookback = 4 * features.minLength;
+            for (std::size_t b = 0; b < features.blocks.size(); ++b) {
+                const AutoSegmentFeatures::Block &block = features.blocks[b];
+                if (!block.searched)
+                    continue;
+                ++blocks;
+                const std::size_t n = block.end - block.begin;
+                const ReferenceCosts cost(f.t, features, b);
+                const AutoSegmentCuts found = autoSegmentChangePoints(f.t, features, b, shortSearch);
+                const Partition optimum = optimalPartition(cost, n, features.minLength, block.penalty);
+                const Partition bounded
+                    = optimalPartition(cost, n, features.minLength, block.penalty, lookback);
+                const double tolerance = 1e-9 * optimum.objective;
+                const double objective = objectiveOf(cost, found.cuts, block.penalty);
+                QVERIFY(std::abs(objective - found.objective) <= tolerance);
+                QVERIFY2(
+                    objective >= optimum.objective - tolerance && objective <= bounded.objective + tolerance,
+                    qPrintable(QStringLiteral("seed %1: %2 ≤ %3 ≤ %4")
+                                   .arg(seed)
+                                   .arg(optimum.objective)
+                                   .arg(objective)
+                                   .arg(bounded.objective)));
+                std::size_t longest = 0;
+                for (std::size_t c = 0; c + 1 < optimum.cuts.size(); ++c)
+                    longest = std::max(longest, optimum.cuts[c + 1] - optimum.cuts[c]);
+                if (longest <= lookback) {
+                    ++bound;
+                    QCOMPARE(found.cuts, optimum.cuts);
+                }
+                exact += found.cuts == optimum.cuts ? 1 : 0;
+                improved += objective < bounded.objective - tolerance ? 1 : 0;
+                if (bounded.objective > optimum.objective + tolerance)
+                    excess = std::max(
+                        excess, (objective - optimum.objective) / (bounded.objective - optimum.objective));
+            }
+        }
+        qInfo("look-back 12 s: %d blocks, %d of them without an optimal segment longer, %d found exactly, %d "
+              "below the bounded optimum; at worst %.1f %% of the way from the optimum to the bounded one",
+            blocks, bound, exact, improved, 100.0 * excess);
+        QVERIFY(improved > 0); // the joins did something
+    }
+
+    void cancelledSearchStopsAtOnce_data()
+    {
+        QTest::addColumn<double>("lookbackS");
+        QTest::newRow("bounded") << 60.0;
+        QTest::newRow("exact (quadratic here: 36,000 samples)") << std::numeric_limits<double>::infinity();
+    }
+
+    // A reporter that cancels itself at a tenth of the work: no segment, and no report after the
+    // cancel (the search looks at the flag every 2^20 cost evaluations, a few milliseconds, and
+    // reports only then; the exact search would need ~8 s more here). Not cancelled, a reporter
+    // changes nothing and goes from 0 to 1.
+    void cancelledSearchStopsAtOnce()
+    {
+        QFETCH(double, lookbackS);
+        const Flight f = smoothSurvey(3600.0);
+        double cancelledAt = -1.0;
+        int after = 0;
+        ProgressReporter cancelling([&](double fraction, const QString &) {
+            if (cancelling.isCancelled())
+                ++after;
+            else if (fraction >= 0.1) {
+                cancelledAt = fraction;
+                cancelling.cancel();
+            }
+        });
+        AutoSegmentSearch search;
+        search.maxLookbackS = lookbackS;
+        search.progress = &cancelling;
+        QElapsedTimer timer;
+        timer.start();
+        QVERIFY(autoSegment(f.t, f.x, f.y, {}, search).empty());
+        qInfo("cancelled at %.3f, returned after %lld ms", cancelledAt, timer.elapsed());
+        QVERIFY(cancelledAt >= 0.1 && cancelledAt < 0.5);
+        QCOMPARE(after, 0);
+        // Cancelled before it starts: nothing past the features.
+        ProgressReporter cancelled;
+        cancelled.cancel();
+        search.progress = &cancelled;
+        QVERIFY(autoSegment(f.t, f.x, f.y, {}, search).empty());
+        QVERIFY(cancelled.fraction() <= 0.05);
+        if (std::isinf(lookbackS))
+            return;
+        std::vector<double> fractions;
+        ProgressReporter watching([&](double fraction, const QString &) { fractions.push_back(fraction); });
+        search.progress = &watching;
+        const std::vector<Segment> watched = autoSegment(f.t, f.x, f.y, {}, search);
+        QVERIFY(!watched.empty());
+        const std::vector<Segment> plain = autoSegment(f.t, f.x, f.y);
+        QCOMPARE(watched.size(), plain.size());
+        for (std::size_t i = 0; i < plain.size(); ++i)
+            QCOMPARE(watched[i].startS, plain[i].startS);
+        QVERIFY(fractions.size() > 10);
+        QVERIFY(std::is_sorted(fractions.begin(), fractions.end()));
+        QCOMPARE(fractions.back(), 1.0);
     }
 
     void headlessAutoModeFillsTheReport()
