@@ -31,25 +31,6 @@ namespace skytrace {
 
 namespace {
 
-// One warning line per input file that had skipped rows, then the reader's own notes (sorted,
-// duplicates dropped, rows without fix): the run succeeds, but the user sees what was left out.
-void printReadWarnings(const ReadReport &report, const QString &path, QTextStream &err)
-{
-    if (report.rowsSkipped > 0) {
-        QStringList reasons;
-        for (auto it = report.skippedByReason.begin(); it != report.skippedByReason.end(); ++it)
-            reasons << QStringLiteral("%1: %2").arg(it.key()).arg(it.value());
-        const Error e = makeError(QStringLiteral("%1 of %2 rows skipped (%3); the first: %4")
-                                      .arg(report.rowsSkipped)
-                                      .arg(report.rowsRead)
-                                      .arg(reasons.join(QStringLiteral(", ")), report.messages.value(0)),
-            path);
-        err << "warning: " << e.toString() << '\n';
-    }
-    for (const QString &w : report.warnings)
-        err << "warning: " << oneLine(w) << '\n';
-}
-
 // Wall-clock time of each stage of the run (--timings), in order: on stdout as one line and in
 // report.json as "timings": {"read_ms": …, …, "total_ms": …}. A stage can carry parts that ran side
 // by side on several threads (the figures): their times follow it in the line, in parentheses, and
@@ -291,11 +272,8 @@ int runHeadlessUnguarded(const CommandLine &options, QTextStream &out, QTextStre
         err << "note: " << oneLine(note) << '\n';
     times.lap(QStringLiteral("commit"));
 
-    printReadWarnings(r.experiment->truthReport, r.project.truth.path, err);
-    printReadWarnings(r.experiment->estimatesReport, r.project.estimates.path, err);
-    // Inline sensors are the project file's: their warnings (a sensor dropped as "no fix") name it.
-    printReadWarnings(r.experiment->sensorsReport,
-        r.project.sensorsInline ? r.project.filePath : r.project.sensorsFile.path, err);
+    for (const QString &w : inputWarnings(*r.experiment, r.project))
+        err << "warning: " << w << '\n';
     for (const QString &w : r.result.warnings)
         err << "warning: " << oneLine(w) << '\n';
     out << "Skytrace: " << r.project.displayName() << ": K = " << r.result.paired << " paired points ("

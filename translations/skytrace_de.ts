@@ -1786,6 +1786,10 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
         <source>The alignment settings pair nothing usable: %1</source>
         <translation>Mit diesen Zuordnungseinstellungen lässt sich nichts zuordnen: %1</translation>
     </message>
+    <message numerus="yes">
+        <source>⚠ %n input warning(s) (hover for details) · </source>
+        <translation><numerusform>⚠ %n Eingabewarnung (Details im Tooltip) · </numerusform><numerusform>⚠ %n Eingabewarnungen (Details im Tooltip) · </numerusform></translation>
+    </message>
 </context>
 <context>
     <name>skytrace::StrategiesPanel</name>

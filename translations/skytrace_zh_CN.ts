@@ -1808,6 +1808,12 @@ Import estimates, or use Tools ▸ Simulate RF Estimates…, to see the error CD
         <source>The alignment settings pair nothing usable: %1</source>
         <translation type="unfinished" />
     </message>
+    <message numerus="yes">
+        <source>⚠ %n input warning(s) (hover for details) · </source>
+        <translation type="unfinished">
+            <numerusform />
+        </translation>
+    </message>
 </context>
 <context>
     <name>skytrace::StrategiesPanel</name>

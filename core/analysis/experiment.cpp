@@ -2,6 +2,7 @@
 
 #include "analysis/plausibility.h"
 #include "io/trackreader.h"
+#include "util/oneline.h"
 #include "util/progress.h"
 
 #include <QFileInfo>
@@ -105,6 +106,37 @@ Expected<Experiment> loadExperiment(const Project &project, ProgressReporter *pr
     if (progress)
         progress->finish();
     return e;
+}
+
+namespace {
+
+void addReadWarnings(const ReadReport &report, const QString &path, QStringList &out)
+{
+    if (report.rowsSkipped > 0) {
+        QStringList reasons;
+        for (auto it = report.skippedByReason.begin(); it != report.skippedByReason.end(); ++it)
+            reasons << QStringLiteral("%1: %2").arg(it.key()).arg(it.value());
+        out << makeError(QStringLiteral("%1 of %2 rows skipped (%3); the first: %4")
+                             .arg(report.rowsSkipped)
+                             .arg(report.rowsRead)
+                             .arg(reasons.join(QStringLiteral(", ")), report.messages.value(0)),
+            path)
+                   .toString();
+    }
+    for (const QString &w : report.warnings)
+        out << oneLine(w);
+}
+
+} // namespace
+
+QStringList inputWarnings(const Experiment &experiment, const Project &project)
+{
+    QStringList out;
+    addReadWarnings(experiment.truthReport, project.truth.path, out);
+    addReadWarnings(experiment.estimatesReport, project.estimates.path, out);
+    addReadWarnings(
+        experiment.sensorsReport, project.sensorsInline ? project.filePath : project.sensorsFile.path, out);
+    return out;
 }
 
 } // namespace skytrace

@@ -15,6 +15,8 @@
 #include "project/project.h"
 #include "util/expected.h"
 
+#include <QStringList>
+
 #include <vector>
 
 namespace skytrace {
@@ -34,5 +36,12 @@ struct Experiment
 ReadOptions readOptionsFor(const InputSpec &input);
 
 Expected<Experiment> loadExperiment(const Project &project, ProgressReporter *progress = nullptr);
+
+// What reading the inputs left out or noticed, one line each (no "warning: " prefix): per input file
+// that had skipped rows, a line with the count by reason and the first problem; then the readers' own
+// notes (duplicates dropped, rows or sensors without fix, times past midnight, a GPS-like track).
+// Inline sensors' notes name the project file. The headless run prints them; the GUI's status
+// summary counts them and lists them in its tooltip.
+QStringList inputWarnings(const Experiment &experiment, const Project &project);
 
 } // namespace skytrace

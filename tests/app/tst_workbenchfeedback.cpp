@@ -23,6 +23,7 @@
 #include <QDialog>
 #include <QDir>
 #include <QDoubleSpinBox>
+#include <QFileInfo>
 #include <QImage>
 #include <QLabel>
 #include <QLineEdit>
@@ -148,6 +149,35 @@ class TestWorkbenchFeedback : public skytrace::test::MainWindowTest
 
 private slots:
     // ---- item 13: export in the background, progress, the folder named, a prompt to replace ----
+
+    // What reading the inputs left out reaches the GUI as it reaches the headless run (issue #29):
+    // a sensor at 0, 0 is dropped, and the status summary says so and lists it in its tooltip.
+    void inputWarningsReachTheStatusBar()
+    {
+        QTemporaryDir dir;
+        QVERIFY(dir.isValid());
+        const QString demo = QFileInfo(demoProject()).absolutePath();
+        QFile::copy(demo + QStringLiteral("/truth.csv"), dir.filePath(QStringLiteral("gps.csv")));
+        QFile::copy(demo + QStringLiteral("/estimates.csv"), dir.filePath(QStringLiteral("rf.csv")));
+        QFile sensors(demo + QStringLiteral("/sensors.csv"));
+        QVERIFY(sensors.open(QIODevice::ReadOnly));
+        writeFile(dir.filePath(QStringLiteral("sensors.csv")), sensors.readAll() + "Z,0,0,0\n");
+        writeFile(dir.filePath(QStringLiteral("p.skytrace.json")),
+            R"({"skytrace": 1, "truth": {"path": "gps.csv"}, "estimates": {"path": "rf.csv"},
+                "sensors": {"path": "sensors.csv"}})");
+        QVERIFY2(m_window->openProject(dir.filePath(QStringLiteral("p.skytrace.json")), true),
+            qPrintable(m_window->lastError()));
+        QCoreApplication::processEvents();
+        auto *summary = m_window->findChild<QLabel *>(QStringLiteral("statusSummary"));
+        QVERIFY(summary);
+        QVERIFY2(
+            summary->text().startsWith(QStringLiteral("⚠ 1 input warning")), qPrintable(summary->text()));
+        QVERIFY2(summary->toolTip().contains(QStringLiteral("sensors.csv")), qPrintable(summary->toolTip()));
+        QVERIFY2(summary->toolTip().contains(QStringLiteral("at 0, 0")), qPrintable(summary->toolTip()));
+        // The demo itself reads without a note.
+        openDemo();
+        QVERIFY2(!summary->text().contains(QStringLiteral("input warning")), qPrintable(summary->text()));
+    }
 
     void exportRunsInTheBackgroundAndNamesTheFolder()
     {

@@ -1,5 +1,6 @@
 #include "panels/statussummary.h"
 
+#include "analysis/experiment.h"
 #include "document/document.h"
 
 namespace skytrace {
@@ -33,7 +34,12 @@ void StatusSummary::update()
     text += tr(" · last rerun %1 ms").arg(m_document->lastRerunMs(), 0, 'f', 1);
     if (m_document->isRerunPending())
         text += tr(" · rerunning…");
-    QStringList tips = r.warnings;
+    // What reading the inputs left out (skipped rows, a sensor without fix, …): counted here, listed
+    // in the tooltip, as the headless run prints them.
+    QStringList tips = inputWarnings(*run->experiment, run->project);
+    if (!tips.isEmpty())
+        text = tr("⚠ %n input warning(s) (hover for details) · ", nullptr, int(tips.size())) + text;
+    tips += r.warnings;
     if (const auto &problem = m_document->preparationProblem()) {
         // The settings say one alignment, the numbers are of the previous one: never silently.
         text = tr("⚠ alignment not applied, showing the previous pairing · ") + text;
