@@ -8,6 +8,7 @@ from pathlib import Path
 
 DE = {
     'Tune this segment': 'Dieses Segment abstimmen',
+    'Proposing segments…': 'Segmente werden vorgeschlagen …',
     '⚠ %n input warning(s) (hover for details) · ': ['⚠ %n Eingabewarnung (Details im Tooltip) · ', '⚠ %n Eingabewarnungen (Details im Tooltip) · '],
     'Tune all': 'Alle abstimmen',
     'against the truth': 'gegen die Wahrheit',

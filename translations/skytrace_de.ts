@@ -634,6 +634,10 @@ Gültiger Bereich: %2 bis %3%4</translation>
         <source>Width of the moving average over the mode probabilities</source>
         <translation>Breite des gleitenden Mittels über die Modus-Wahrscheinlichkeiten</translation>
     </message>
+    <message>
+        <source>Proposing segments…</source>
+        <translation>Segmente werden vorgeschlagen …</translation>
+    </message>
 </context>
 <context>
     <name>skytrace::Autosaver</name>

@@ -639,6 +639,10 @@ Valid range: %2 to %3%4</source>
         <source>Width of the moving average over the mode probabilities</source>
         <translation type="unfinished" />
     </message>
+    <message>
+        <source>Proposing segments…</source>
+        <translation type="unfinished" />
+    </message>
 </context>
 <context>
     <name>skytrace::Autosaver</name>

@@ -73,6 +73,7 @@ private slots:
         QVERIFY(action);
         const std::vector<Segment> before = m_document->project().segments;
         AutoSegmentDialog dialog(m_document, m_window.get());
+        QTRY_VERIFY_WITH_TIMEOUT(!dialog.isProposing(), 20000);
         QTableWidget *table = dialog.table();
         const auto run = m_document->run();
         AutoSegmentSettings settings;
@@ -84,12 +85,14 @@ private slots:
         // Live controls: a far larger penalty proposes fewer segments at once.
         const int rows = table->rowCount();
         dialog.penaltySpinBox()->setValue(50.0);
+        QTRY_VERIFY_WITH_TIMEOUT(!dialog.isProposing(), 20000);
         QVERIFY2(
             table->rowCount() < rows, qPrintable(QStringLiteral("%1 → %2").arg(rows).arg(table->rowCount())));
         settings.penalty = 50.0;
         QCOMPARE(table->rowCount(),
             int(autoSegment(run->data->truthT, run->data->truthX, run->data->truthY, settings).size()));
         dialog.minDurationSpinBox()->setValue(20.0);
+        QTRY_VERIFY_WITH_TIMEOUT(!dialog.isProposing(), 20000);
         for (const Segment &s : dialog.proposal())
             QVERIFY(s.endS - s.startS >= 19.0 || s.name.startsWith(QStringLiteral("gap")));
         const std::vector<Segment> proposal = dialog.proposal();
@@ -105,11 +108,36 @@ private slots:
         QCOMPARE(m_document->project().segments, proposal);
     }
 
+    // The proposal is computed off the GUI thread: settings changed while one is computed cancel it,
+    // and what arrives is the newest settings' proposal; Apply waits for it (issue #29).
+    void proposalIsComputedInTheBackground()
+    {
+        AutoSegmentDialog dialog(m_document, m_window.get());
+        QVERIFY(dialog.isProposing()); // the constructor started it and returned
+        QVERIFY(!dialog.apply());
+        for (const double penalty : { 2.0, 5.0, 20.0, 50.0 })
+            dialog.penaltySpinBox()->setValue(penalty);
+        QTRY_VERIFY_WITH_TIMEOUT(!dialog.isProposing(), 20000);
+        const auto run = m_document->run();
+        AutoSegmentSettings settings;
+        settings.penalty = 50.0;
+        QCOMPARE(dialog.proposal(),
+            autoSegment(run->data->truthT, run->data->truthX, run->data->truthY, settings));
+        QCOMPARE(dialog.table()->rowCount(), int(dialog.proposal().size()));
+        // Closed while computing: the destructor cancels and waits.
+        {
+            AutoSegmentDialog closing(m_document, m_window.get());
+            closing.penaltySpinBox()->setValue(3.0);
+        }
+    }
+
     void rfSourceProposesFromTheEstimatesAlone()
     {
         AutoSegmentDialog dialog(m_document, m_window.get());
+        QTRY_VERIFY_WITH_TIMEOUT(!dialog.isProposing(), 20000);
         QVERIFY(!dialog.hysteresisSpinBox()->isVisibleTo(&dialog));
         dialog.sourceComboBox()->setCurrentIndex(1);
+        QTRY_VERIFY_WITH_TIMEOUT(!dialog.isProposing(), 20000);
         QVERIFY(dialog.hysteresisSpinBox()->isVisibleTo(&dialog));
         QVERIFY(!dialog.penaltySpinBox()->isVisibleTo(&dialog));
         QCOMPARE(dialog.minDurationSpinBox()->value(), RfSegmentSettings {}.minDurationS);
@@ -123,8 +151,10 @@ private slots:
         // RF source's own (the truth's comes back when switching back).
         const int rows = dialog.table()->rowCount();
         dialog.hysteresisSpinBox()->setValue(0.9);
+        QTRY_VERIFY_WITH_TIMEOUT(!dialog.isProposing(), 20000);
         QVERIFY(dialog.table()->rowCount() <= rows);
         dialog.minDurationSpinBox()->setValue(30.0);
+        QTRY_VERIFY_WITH_TIMEOUT(!dialog.isProposing(), 20000);
         // Shorter only where the estimates stop (a block between two gaps is what it is).
         const std::vector<Segment> &p = dialog.proposal();
         const auto isGap
@@ -133,8 +163,10 @@ private slots:
             QVERIFY2(p[i].endS - p[i].startS >= 29.0 || isGap(i) || isGap(i + 1) || (i > 0 && isGap(i - 1)),
                 qPrintable(p[i].name));
         dialog.sourceComboBox()->setCurrentIndex(0);
+        QTRY_VERIFY_WITH_TIMEOUT(!dialog.isProposing(), 20000);
         QCOMPARE(dialog.minDurationSpinBox()->value(), AutoSegmentSettings {}.minDurationS);
         dialog.sourceComboBox()->setCurrentIndex(1);
+        QTRY_VERIFY_WITH_TIMEOUT(!dialog.isProposing(), 20000);
         QCOMPARE(dialog.minDurationSpinBox()->value(), 30.0);
         QVERIFY(dialog.apply());
         QCOMPARE(m_document->undoStack()->count(), 1);

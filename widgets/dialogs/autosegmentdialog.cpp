@@ -2,11 +2,13 @@
 
 #include "analysis/autosegmenter.h"
 #include "analysis/rfsegmenter.h"
+#include "document/backgroundwork.h"
 #include "document/document.h"
 #include "document/replacesegmentscommand.h"
 #include "plots/plotdecimation.h"
 #include "plots/qcpinclude.h"
 #include "plots/speedplot.h"
+#include "util/progress.h"
 
 #include <QComboBox>
 #include <QDialogButtonBox>
@@ -19,10 +21,70 @@
 #include <QTableWidget>
 #include <QUndoStack>
 #include <QVBoxLayout>
+#include <QtConcurrent/QtConcurrentRun>
 
 #include <cmath>
 
 namespace skytrace {
+
+// What one background job proposes, with the preview's analysis and the numbers the summary shows.
+struct AutoSegmentProposal
+{
+    std::shared_ptr<const AnalysisRun> current; // the run it was computed from
+    std::vector<Segment> segments;
+    AnalysisResult preview; // the current run's data analysed with the proposal
+    bool fromRf = false;
+    int outliers = 0;
+    double rSigmaM = 0.0;
+    SegmentationAgreement agreement;
+};
+
+namespace {
+
+struct ProposalRequest
+{
+    std::shared_ptr<const AnalysisRun> current;
+    AutoSegmentSettings truth;
+    bool fromRf = false;
+    RfSegmentSettings rf;
+};
+
+// The job: a function of its inputs (null when cancelled).
+std::shared_ptr<const AutoSegmentProposal> computeProposal(
+    const ProposalRequest &request, ProgressReporter *progress)
+{
+    auto out = std::make_shared<AutoSegmentProposal>();
+    const AnalysisRun &current = *request.current;
+    out->current = request.current;
+    out->fromRf = request.fromRf;
+    AutoSegmentSearch search;
+    search.progress = progress;
+    const auto fromTruth = [&] {
+        return autoSegment(
+            current.data->truthT, current.data->truthX, current.data->truthY, request.truth, search);
+    };
+    if (request.fromRf) {
+        const RfSegmentation found = autoSegmentFromRf(rfMeasurements(*current.data), request.rf);
+        out->segments = found.segments;
+        for (char o : found.outlier)
+            out->outliers += o;
+        out->rSigmaM = std::sqrt(0.5 * (found.r.rx + found.r.ry));
+        const std::vector<Segment> truth = fromTruth();
+        if (ProgressReporter::isCancelled(progress))
+            return nullptr;
+        out->agreement = compareSegmentations(truth, out->segments, 3.0);
+    } else {
+        out->segments = fromTruth();
+    }
+    if (ProgressReporter::isCancelled(progress))
+        return nullptr;
+    Project project = current.project;
+    project.segments = out->segments;
+    out->preview = analyze(*current.data, project);
+    return out;
+}
+
+} // namespace
 
 AutoSegmentDialog::AutoSegmentDialog(Document *document, QWidget *parent)
     : QDialog(parent)
@@ -96,7 +158,8 @@ AutoSegmentDialog::AutoSegmentDialog(Document *document, QWidget *parent)
     m_form->addRow(tr("Smoothing"), m_smoothing);
     m_form->addRow(tr("Minimum duration"), m_minDuration);
     auto *buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
-    buttons->button(QDialogButtonBox::Ok)->setText(tr("Apply Segmentation"));
+    m_apply = buttons->button(QDialogButtonBox::Ok);
+    m_apply->setText(tr("Apply Segmentation"));
     connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
     connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
     auto *layout = new QVBoxLayout(this);
@@ -115,8 +178,30 @@ AutoSegmentDialog::AutoSegmentDialog(Document *document, QWidget *parent)
         propose();
     });
     connect(m_source, &QComboBox::currentIndexChanged, this, &AutoSegmentDialog::sourceChanged);
+    m_watcher = new QFutureWatcher<std::shared_ptr<const AutoSegmentProposal>>(this);
+    connect(m_watcher, &QFutureWatcherBase::finished, this, [this] {
+        const std::shared_ptr<const AutoSegmentProposal> done = m_watcher->result();
+        m_progress.reset();
+        m_busy = false;
+        if (m_restart) { // settings changed meanwhile: this one is stale
+            startProposal();
+            return;
+        }
+        if (done)
+            showProposal(*done);
+    });
     sourceChanged();
 }
+
+AutoSegmentDialog::~AutoSegmentDialog()
+{
+    if (m_progress)
+        m_progress->cancel();
+    if (m_watcher->isRunning())
+        m_watcher->waitForFinished();
+}
+
+bool AutoSegmentDialog::isProposing() const { return m_busy; }
 
 bool AutoSegmentDialog::fromRf() const { return m_source->currentIndex() == 1; }
 
@@ -137,41 +222,60 @@ void AutoSegmentDialog::sourceChanged()
 
 void AutoSegmentDialog::propose()
 {
-    m_proposal.clear();
-    m_table->setRowCount(0);
-    const std::shared_ptr<const AnalysisRun> current = m_document->run();
-    if (!current) {
-        m_summary->setText(tr("Open an experiment first."));
+    if (m_busy) {
+        // The running job is for settings that are gone: stopped at its next poll, then restarted.
+        m_restart = true;
+        if (m_progress)
+            m_progress->cancel();
         return;
     }
-    AutoSegmentSettings settings = m_document->project().segmentation.settings;
-    settings.penalty = m_penalty->value();
-    settings.minDurationS = m_truthMinDurationS;
-    const auto fromTruth = [&] {
-        return autoSegment(current->data->truthT, current->data->truthX, current->data->truthY, settings);
-    };
+    startProposal();
+}
+
+void AutoSegmentDialog::startProposal()
+{
+    m_restart = false;
+    const std::shared_ptr<const AnalysisRun> current = m_document->run();
+    if (!current) {
+        m_proposal.clear();
+        m_table->setRowCount(0);
+        m_summary->setText(tr("Open an experiment first."));
+        m_apply->setEnabled(false);
+        emit proposalReady();
+        return;
+    }
+    ProposalRequest request;
+    request.current = current;
+    request.truth = m_document->project().segmentation.settings;
+    request.truth.penalty = m_penalty->value();
+    request.truth.minDurationS = m_truthMinDurationS;
+    request.fromRf = fromRf();
+    request.rf = m_document->project().segmentation.rf;
+    request.rf.hysteresis = m_hysteresis->value();
+    request.rf.smoothingS = m_smoothing->value();
+    request.rf.minDurationS = m_rfMinDurationS;
+    m_apply->setEnabled(false);
+    m_summary->setText(tr("Proposing segments…"));
+    m_busy = true;
+    m_progress = std::make_shared<ProgressReporter>();
+    m_watcher->setFuture(QtConcurrent::run(backgroundPool(),
+        [request, progress = m_progress] { return computeProposal(request, progress.get()); }));
+}
+
+void AutoSegmentDialog::showProposal(const AutoSegmentProposal &found)
+{
+    m_proposal = found.segments;
+    m_table->setRowCount(0);
+    const std::shared_ptr<const AnalysisRun> &current = found.current;
     QString agreement;
-    if (fromRf()) {
-        RfSegmentSettings rf = m_document->project().segmentation.rf;
-        rf.hysteresis = m_hysteresis->value();
-        rf.smoothingS = m_smoothing->value();
-        rf.minDurationS = m_rfMinDurationS;
-        const RfSegmentation found = autoSegmentFromRf(rfMeasurements(*current->data), rf);
-        m_proposal = found.segments;
-        int outliers = 0;
-        for (char o : found.outlier)
-            outliers += o;
-        const SegmentationAgreement a = compareSegmentations(fromTruth(), m_proposal, 3.0);
+    if (found.fromRf)
         agreement
             = tr(" %n estimate(s) screened out as glitches; R estimated at (%1 m)². Against the "
                  "truth-based proposal: %2 % of its boundaries within 3 s, the same model %3 % of the time.",
-                nullptr, outliers)
-                  .arg(std::sqrt(0.5 * (found.r.rx + found.r.ry)), 0, 'f', 1)
-                  .arg(100.0 * a.boundaryRecall, 0, 'f', 0)
-                  .arg(100.0 * a.labelAgreement, 0, 'f', 0);
-    } else {
-        m_proposal = fromTruth();
-    }
+                nullptr, found.outliers)
+                  .arg(found.rSigmaM, 0, 'f', 1)
+                  .arg(100.0 * found.agreement.boundaryRecall, 0, 'f', 0)
+                  .arg(100.0 * found.agreement.labelAgreement, 0, 'f', 0);
 
     m_table->setRowCount(int(m_proposal.size()));
     int excluded = 0;
@@ -187,7 +291,7 @@ void AutoSegmentDialog::propose()
     // The preview: the proposal analysed like the document's segmentation, drawn like the timeline.
     AnalysisRun preview = *current;
     preview.project.segments = m_proposal;
-    preview.result = analyze(*preview.data, preview.project);
+    preview.result = found.preview;
     SpeedPlotOptions options;
     options.showAnnotations = false;
     options.showImm = false;
@@ -206,11 +310,13 @@ void AutoSegmentDialog::propose()
                            .arg(mean(preview.result.run(Estimator::EkfClean).stats),
                                mean(current->result.run(Estimator::EkfClean).stats))
         + agreement);
+    m_apply->setEnabled(!m_proposal.empty());
+    emit proposalReady();
 }
 
 bool AutoSegmentDialog::apply()
 {
-    if (m_proposal.empty())
+    if (m_proposal.empty() || isProposing())
         return false;
     m_document->undoStack()->push(new ReplaceSegmentsCommand(m_document, m_proposal,
         tr("Segment automatically (%n segment(s))", nullptr, int(m_proposal.size()))));
