@@ -137,6 +137,12 @@ struct Run
 
 RfSegmentation autoSegmentFromRf(std::span<const Measurement> measurements, const RfSegmentSettings &settings)
 {
+    return autoSegmentFromRf(measurements, settings, ImmSettings {});
+}
+
+RfSegmentation autoSegmentFromRf(
+    std::span<const Measurement> measurements, const RfSegmentSettings &settings, const ImmSettings &immBase)
+{
     RfSegmentation out;
     const std::size_t n = measurements.size();
     Probabilities nanProbabilities;
@@ -159,20 +165,41 @@ RfSegmentation autoSegmentFromRf(std::span<const Measurement> measurements, cons
         return out;
     out.r = estimateR(kept);
 
-    ImmSettings imm;
+    ImmSettings imm = immBase;
     imm.r = out.r;
     imm.pStay = settings.pStay;
     if (validate(imm))
         return out;
-    std::vector<ImmPoint> filtered;
+    std::vector<ImmPoint> filtered, backward;
     runImm(kept, imm, filtered);
+    // The same IMM backwards in time (t → −t; every mode set is symmetric under it: a turn at +ω₀
+    // runs backwards as one at −ω₀, an acceleration as a deceleration): its mode probabilities at an
+    // estimate use the estimates after it, the forward run's those before it.
+    std::vector<Measurement> reversed(kept.rbegin(), kept.rend());
+    for (Measurement &m : reversed)
+        m.t = -m.t;
+    runImm(reversed, imm, backward);
+    std::reverse(backward.begin(), backward.end());
 
     std::vector<double> t(kept.size());
     const std::vector<double> speed = fittedSpeed(kept, 0.5 * settings.speedWindowS);
     std::vector<ProbabilityVector> probability(kept.size());
+    // Per estimate μ ∝ μ_forward · μ_backward / μ̄ (μ̄ the flight's mean, standing for the prior the
+    // two runs share): the two-filter form of the smoothed mode probability, without the lag of the
+    // forward run (on the 50 flights of tst_rfsegmenter: 53 % of the flown time right against 49 %,
+    // boundaries within 3 s 40 % against 34 %; docs/imm.md).
+    ProbabilityVector prior = ProbabilityVector::Zero();
+    for (const ImmPoint &p : filtered)
+        prior += Eigen::Map<const ProbabilityVector>(p.modeProbability.data());
     for (std::size_t k = 0; k < kept.size(); ++k) {
         t[k] = kept[k].t;
-        probability[k] = Eigen::Map<const ProbabilityVector>(filtered[k].modeProbability.data());
+        const ProbabilityVector f = Eigen::Map<const ProbabilityVector>(filtered[k].modeProbability.data());
+        const ProbabilityVector b = Eigen::Map<const ProbabilityVector>(backward[k].modeProbability.data());
+        ProbabilityVector c = ProbabilityVector::Zero();
+        for (int i = 0; i < kMotionModelCount; ++i)
+            if (prior[i] > 0.0)
+                c[i] = f[i] * b[i] / prior[i];
+        probability[k] = c.sum() > 0.0 && c.allFinite() ? (c / c.sum()).eval() : f;
     }
 
     // Blocks between gaps; within each, smoothing, hysteresis, runs.

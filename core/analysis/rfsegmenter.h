@@ -6,11 +6,12 @@
 //    neighbours than outlierK × the flight's robust spread of those distances (and outlierFloorM) is
 //    taken for a glitch and left out;
 // 2. R per axis from the kept estimates' residuals against the line through their neighbours (MAD);
-// 3. the IMM (tracking/immfilter.h) over the kept estimates with that R and its default q per mode;
-// 4. its mode probabilities, smoothed by a centred moving average over smoothingS; per estimate the
-//    leading mode, followed with hysteresis (another mode takes over only when it leads by
-//    `hysteresis`); where the speed (line fits of the kept estimates over speedWindowS) is below
-//    hoverSpeedMps a hover (excluded);
+// 3. the IMM (tracking/immfilter.h) over the kept estimates with that R and its defaults: CV, turns at
+//    fixed rates ±ω₀ (their probabilities are CT's) and CA, a per-second Markov chain of p_stay;
+// 4. its mode probabilities, from a run forward and one backward in time (μ_f · μ_b / μ̄), smoothed
+//    by a centred moving average over smoothingS; per estimate the leading mode, followed with hysteresis
+//    (another mode takes over only when it leads by `hysteresis`); where the speed (line fits of the kept
+//    estimates over speedWindowS) is below hoverSpeedMps a hover (excluded);
 // 5. runs shorter than minDurationS merged into their longer neighbour, each run labelled with the
 //    mode of highest mean probability over it; steps longer than maxGapS are excluded gaps.
 // Pure computation; never fails (too few estimates give no segment at all).
@@ -41,6 +42,13 @@ struct RfSegmentation
 // measurements: time-sorted (t in seconds from t0, positions in the local frame).
 RfSegmentation autoSegmentFromRf(
     std::span<const Measurement> measurements, const RfSegmentSettings &settings = {});
+
+struct ImmSettings;
+
+// The same with the IMM's mode set, q and turn rates taken from `imm` (its r and p_stay are replaced by
+// the estimated R and settings.pStay); the one above passes ImmSettings {} (tst_rfsegmenter's grid).
+RfSegmentation autoSegmentFromRf(
+    std::span<const Measurement> measurements, const RfSegmentSettings &settings, const ImmSettings &imm);
 
 struct PreparedData;
 

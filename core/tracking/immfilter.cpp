@@ -7,13 +7,15 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <utility>
 
 namespace skytrace {
 
 namespace {
 
-// At most every model is a mode; arrays are sized for that and the first `n` entries used.
-constexpr int kMaxModes = kMotionModelCount;
+// At most every model is a mode (Nested), or CV, two turns per rate and CA (FixedTurns); arrays are
+// sized for that and the first `n` entries used.
+constexpr int kMaxModes = std::max(kMotionModelCount, 2 + 2 * kMaxImmTurnRates + 2 * kMaxImmSpeedChanges);
 template<typename T>
 using PerMode = std::array<T, kMaxModes>;
 
@@ -44,11 +46,17 @@ std::vector<MotionModel> immModels()
 
 } // namespace
 
-std::array<ProcessNoise, kMotionModelCount> defaultImmProcessNoise()
+std::array<ProcessNoise, kMotionModelCount> defaultImmProcessNoise(ImmModeSet modeSet)
 {
     std::array<ProcessNoise, kMotionModelCount> q;
     for (const ModelInfo &m : motionModels())
         q[std::size_t(m.id)] = m.immQ;
+    if (modeSet == ImmModeSet::FixedTurns) {
+        // Without CT's ω to absorb the end of a speed change, CA must be looser to let CV take over
+        // soon after it (docs/imm.md: 30 against 10 brings the delay into CV from 6.2 to 4.6 s).
+        ProcessNoise &ca = q[std::size_t(MotionModel::CA)];
+        ca.qx = ca.qy = 30.0;
+    }
     return q;
 }
 
@@ -71,6 +79,34 @@ std::optional<QString> validate(const ImmSettings &s)
             return QStringLiteral("imm: %1 must be a positive finite number, got %2")
                 .arg(QLatin1StringView(key), QString::number(value));
     }
+    if (s.modeSet == ImmModeSet::FixedTurns) {
+        if (s.turnRates.empty() || int(s.turnRates.size()) > kMaxImmTurnRates)
+            return QStringLiteral("imm: turn_rates must have 1 to %1 values, got %2")
+                .arg(kMaxImmTurnRates)
+                .arg(s.turnRates.size());
+        for (double w : s.turnRates)
+            if (!(std::isfinite(w) && w > 0.0))
+                return QStringLiteral("imm: turn_rates must be positive finite numbers (rad/s), got %1")
+                    .arg(QString::number(w));
+        if (int(s.speedChanges.size()) > kMaxImmSpeedChanges)
+            return QStringLiteral("imm: speed_changes must have at most %1 values, got %2")
+                .arg(kMaxImmSpeedChanges)
+                .arg(s.speedChanges.size());
+        for (double a : s.speedChanges)
+            if (!(std::isfinite(a) && a > 0.0))
+                return QStringLiteral("imm: speed_changes must be positive finite numbers (m/s²), got %1")
+                    .arg(QString::number(a));
+        if (s.speedChanges.empty() && !s.caMode)
+            return QStringLiteral("imm: without CA a speed change needs speed_changes");
+        FilterSettings turn;
+        turn.model = MotionModel::CV;
+        turn.noise = s.noise;
+        turn.q = s.q[std::size_t(MotionModel::CT)];
+        turn.r = s.r;
+        turn.init = s.init;
+        if (auto problem = validate(turn))
+            return QStringLiteral("imm (CT at fixed rates): %1").arg(*problem);
+    }
     if (!(s.pStay > 0.0 && s.pStay < 1.0))
         return QStringLiteral("imm: p_stay must lie strictly between 0 and 1, got %1")
             .arg(QString::number(s.pStay));
@@ -87,19 +123,43 @@ void runImm(std::span<const Measurement> in, const ImmSettings &s, std::vector<I
     padVariance(kAx) = padVariance(kAy) = s.init.sigmaA * s.init.sigmaA;
     padVariance(kOmega) = s.init.sigmaOmega * s.init.sigmaOmega;
 
-    // The modes: the registry's inImm models, a fixed list; three small allocations per run.
-    static const std::vector<MotionModel> models = immModels();
-    const int n = int(models.size());
+    // The modes and the model each reports as: a fixed list of small allocations per run.
     PerMode<std::unique_ptr<ImmMode>> modes;
-    for (int i = 0; i < n; ++i) {
-        const MotionModel m = models[std::size_t(i)];
-        modes[std::size_t(i)] = modelInfo(m).makeImmMode(s.q[std::size_t(m)], s.noise, s.r, s.init);
+    PerMode<MotionModel> reportedAs {};
+    int n = 0;
+    const auto add = [&](MotionModel m, std::unique_ptr<ImmMode> mode) {
+        reportedAs[std::size_t(n)] = m;
+        modes[std::size_t(n++)] = std::move(mode);
+    };
+    const auto registryMode
+        = [&](MotionModel m) { return modelInfo(m).makeImmMode(s.q[std::size_t(m)], s.noise, s.r, s.init); };
+    if (s.modeSet == ImmModeSet::Nested) {
+        static const std::vector<MotionModel> models = immModels();
+        for (MotionModel m : models)
+            add(m, registryMode(m));
+    } else {
+        add(MotionModel::CV, registryMode(MotionModel::CV));
+        for (double w : s.turnRates)
+            for (double sign : { 1.0, -1.0 })
+                add(MotionModel::CT,
+                    std::make_unique<FixedTurnMode>(
+                        sign * w, s.q[std::size_t(MotionModel::CT)], s.noise, s.r, s.init));
+        for (double a : s.speedChanges)
+            for (double sign : { 1.0, -1.0 })
+                add(MotionModel::CA,
+                    std::make_unique<FixedSpeedChangeMode>(
+                        sign * a, s.q[std::size_t(MotionModel::CT)], s.noise, s.r, s.init));
+        if (s.caMode)
+            add(MotionModel::CA, registryMode(MotionModel::CA));
     }
-    // Markov matrix, row = from, column = to.
+    // Markov matrix over a step of T s, row = from, column = to: the per-second chain to the power T.
     PerMode<PerMode<double>> p {};
-    for (int i = 0; i < n; ++i)
-        for (int j = 0; j < n; ++j)
-            p[i][j] = i == j ? s.pStay : (1.0 - s.pStay) / (n - 1);
+    const auto markov = [&](double T) {
+        const double stay = T > 0.0 ? std::pow(s.pStay, T) : 1.0;
+        for (int i = 0; i < n; ++i)
+            for (int j = 0; j < n; ++j)
+                p[i][j] = i == j ? stay : (1.0 - stay) / (n - 1);
+    };
 
     PerMode<double> mu {};
     for (int i = 0; i < n; ++i)
@@ -115,6 +175,8 @@ void runImm(std::span<const Measurement> in, const ImmSettings &s, std::vector<I
                 modes[i]->exportEstimate(padVariance, xs[i], Ps[i]);
             }
         } else {
+            const double T = in[k].t - in[k - 1].t;
+            markov(T);
             // Mixing: c_j = Σ_i p_ij μ_i, μ_i|j = p_ij μ_i / c_j, each mode starts from the mixture.
             PerMode<double> c {};
             for (int j = 0; j < n; ++j)
@@ -125,10 +187,10 @@ void runImm(std::span<const Measurement> in, const ImmSettings &s, std::vector<I
             for (int j = 0; j < n; ++j) {
                 PerMode<double> w {};
                 for (int i = 0; i < n; ++i)
-                    w[i] = p[i][j] * mu[i] / c[j];
+                    // c_j = 0 only for T = 0 (no switching) and μ_j = 0: any mixture will do.
+                    w[i] = c[j] > 0.0 ? p[i][j] * mu[i] / c[j] : mu[i];
                 combine(n, xs, Ps, w, mixedX[j], mixedP[j]);
             }
-            const double T = in[k].t - in[k - 1].t;
             double maxLog = -std::numeric_limits<double>::infinity();
             for (int j = 0; j < n; ++j) {
                 modes[j]->importEstimate(mixedX[j], mixedP[j]);
@@ -149,7 +211,7 @@ void runImm(std::span<const Measurement> in, const ImmSettings &s, std::vector<I
         combine(n, xs, Ps, mu, o.state, o.covariance);
         o.modeProbability.fill(0.0);
         for (int i = 0; i < n; ++i)
-            o.modeProbability[std::size_t(models[std::size_t(i)])] = mu[i];
+            o.modeProbability[std::size_t(reportedAs[std::size_t(i)])] += mu[i];
     }
 }
 

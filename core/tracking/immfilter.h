@@ -1,12 +1,19 @@
 #pragma once
 
-// Interacting multiple model filter (DESIGN §7 "imm") over the registry's models marked inImm ({CV, CA,
-// CT}): their EKFs run side by side on the whole flight, with no segmentation, and are mixed at every
-// point through a Markov chain whose rows ("from" mode) keep the mode with probability pStay and share
-// the rest equally. Mixing
-// happens in the common state [x, y, vx, vy, ax, ay, ω]; a mode's missing components are padded with
-// 0 and the prior variance (σ_a² for a, σ_ω² for ω), as the design says. Output per measurement: the
-// combined estimate and the mode probabilities. A plain function of its inputs, like runSegmentFilter.
+// Interacting multiple model filter (DESIGN §7 "imm"; docs/imm.md): EKFs of several motion modes run
+// side by side on the whole flight, with no segmentation, and are mixed at every point through a
+// Markov chain. Two mode sets:
+// - Nested: the registry's models marked inImm ({CV, CA, CT with ω in the state}); CA with a = 0 and CT
+//   with ω = 0 are CV, so a straight leg after a manoeuvre is fitted as well by the richer mode.
+// - FixedTurns (the default): CV, coordinated turns at fixed rates ±ω₀ for every ω₀ of turnRates
+//   (Bar-Shalom's IMM-CT: linear, exact transition; they do not contain CV) and CA for speed changes.
+//   The fixed-rate turn modes' probabilities add up to CT's in ImmPoint::modeProbability.
+// The chain is per second: a mode is kept over a step of T seconds with probability pStay^T, the rest
+// shared equally by the other modes, so switching does not depend on the sample rate. Mixing happens
+// in the common state [x, y, vx, vy, ax, ay, ω]; a mode's missing components are padded with 0 and the
+// prior variance (σ_a² for a, σ_ω² for ω; a fixed-rate turn mode reports ω = ±ω₀ with variance 0).
+// Output per measurement: the combined estimate and the mode probabilities. A plain function of its
+// inputs, like runSegmentFilter.
 
 #include "tracking/commonstate.h"
 #include "tracking/filtersettings.h"
@@ -21,26 +28,50 @@
 
 namespace skytrace {
 
-// The registry's immQ of every model, indexed by int(MotionModel).
-std::array<ProcessNoise, kMotionModelCount> defaultImmProcessNoise();
+enum class ImmModeSet
+{
+    Nested, // the registry's inImm models: CV, CA, CT
+    FixedTurns, // CV, CT at ±ω₀ for each ω₀ of ImmSettings::turnRates, CA
+};
+
+// The default q per mode, indexed by int(MotionModel): the registry's immQ for Nested; for FixedTurns
+// the same except CA's x, y (30 m²/s⁵ instead of 10, docs/imm.md).
+std::array<ProcessNoise, kMotionModelCount> defaultImmProcessNoise(
+    ImmModeSet modeSet = ImmModeSet::FixedTurns);
+
+// At most this many turn rates in ImmSettings::turnRates and speed changes in speedChanges (each
+// gives two modes).
+inline constexpr int kMaxImmTurnRates = 3;
+inline constexpr int kMaxImmSpeedChanges = 2;
 
 struct ImmSettings
 {
     NoiseConvention noise = NoiseConvention::Continuous;
-    // Process noise per mode, indexed by int(MotionModel) (models not in the IMM ignore theirs). The
-    // defaults (the registry's immQ, docs/imm.md) are tight on each mode's own motion: the modes are
-    // nested (CA with a = 0 and CT with ω = 0 are CV), so they are told apart only that way.
+    ImmModeSet modeSet = ImmModeSet::FixedTurns;
+    // Process noise per mode, indexed by int(MotionModel) (models not in the IMM ignore theirs; for
+    // FixedTurns q[CT]'s x, y are the fixed-rate turn modes' and its third is unused). The defaults
+    // (docs/imm.md) are those of FixedTurns; a Nested IMM should take defaultImmProcessNoise(Nested).
     std::array<ProcessNoise, kMotionModelCount> q = defaultImmProcessNoise();
     MeasurementNoise r;
     FilterInit init;
-    double pStay = 0.95; // Markov matrix diagonal; off-diagonal (1 − pStay)/(modes − 1)
+    // Probability of keeping the mode over one second: over a step of T s the Markov matrix diagonal
+    // is pStay^T, the off-diagonal (1 − pStay^T)/(modes − 1). (At 1 Hz the per-step matrix of before.)
+    double pStay = 0.99;
+    // FixedTurns: |ω₀| (rad/s) of the fixed-rate turn modes, each run at +ω₀ and −ω₀ (1 to
+    // kMaxImmTurnRates values; default docs/imm.md).
+    std::vector<double> turnRates { 0.3 };
+    // FixedTurns: |a₀| (m/s²) of speed-change modes along the velocity at ±a₀ (0 to
+    // kMaxImmSpeedChanges values; q as the turns'), reported as CA, and whether CA itself is a mode.
+    std::vector<double> speedChanges {};
+    bool caMode = true;
 };
 
 struct ImmPoint
 {
     CommonState state = CommonState::Zero();
     CommonCovariance covariance = CommonCovariance::Zero();
-    // After this point's update, indexed by int(MotionModel); sums to 1 (0 for models not in the IMM).
+    // After this point's update, indexed by int(MotionModel); sums to 1 (0 for models not in the IMM;
+    // CT is the sum over the fixed-rate turn modes of FixedTurns).
     std::array<double, kMotionModelCount> modeProbability {};
 
     Eigen::Vector2d position() const { return state.head<2>(); }

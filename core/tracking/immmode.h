@@ -6,6 +6,7 @@
 
 #include "tracking/commonstate.h"
 #include "tracking/ekf.h"
+#include "tracking/processnoiseblocks.h"
 
 #include <cmath>
 #include <numbers>
@@ -78,6 +79,178 @@ public:
 
 private:
     tracking::Ekf<Model> m_ekf;
+};
+
+// A mode on s = [x, y, vx, vy] with a known manoeuvre (FixedTurnMode, FixedSpeedChangeMode): CV's
+// process noise (white acceleration per axis, q.x and q.y; the third is unused), a Kalman update in
+// Joseph form as the EKF's, export with zero acceleration and ω and the pad variances.
+class FourStateMode : public ImmMode
+{
+public:
+    using State = Eigen::Vector4d;
+    using Matrix = Eigen::Matrix4d;
+
+    FourStateMode(const ProcessNoise &q, NoiseConvention noise, const MeasurementNoise &r,
+        const FilterInit &init) noexcept
+        : m_q(q)
+        , m_noise(noise)
+        , m_r(r)
+        , m_sigmaV2(init.sigmaV * init.sigmaV)
+    { }
+
+    void initialize(const Eigen::Vector2d &z) noexcept override
+    {
+        m_s.setZero();
+        m_s.head<2>() = z;
+        m_P = State(m_r.rx, m_r.ry, m_sigmaV2, m_sigmaV2).asDiagonal();
+    }
+
+    void importEstimate(const CommonState &x, const CommonCovariance &P) noexcept override
+    {
+        m_s = x.head<4>();
+        m_P = P.topLeftCorner<4, 4>();
+    }
+
+    double step(double T, const Eigen::Vector2d &z) noexcept override
+    {
+        if (T > 0.0) {
+            Matrix F = Matrix::Identity();
+            m_s = propagate(m_s, T, F);
+            m_P = F * m_P * F.transpose();
+            const Eigen::Matrix2d blk = tracking::velocityNoiseBlock(T, m_noise);
+            const double qi[2] = { m_q.qx, m_q.qy };
+            for (int i = 0; i < 2; ++i) {
+                m_P(i, i) += qi[i] * blk(0, 0);
+                m_P(i, i + 2) += qi[i] * blk(0, 1);
+                m_P(i + 2, i) += qi[i] * blk(0, 1);
+                m_P(i + 2, i + 2) += qi[i] * blk(1, 1);
+            }
+        }
+        Eigen::Matrix2d R;
+        R << m_r.rx, 0.0, 0.0, m_r.ry;
+        const Eigen::Vector2d nu = z - m_s.head<2>();
+        const Eigen::Matrix2d S = m_P.topLeftCorner<2, 2>() + R;
+        const Eigen::Matrix2d Sinv = S.inverse();
+        const double nis = nu.dot(Sinv * nu);
+        const Eigen::Matrix<double, 4, 2> K = m_P.leftCols<2>() * Sinv;
+        m_s += K * nu;
+        Matrix IKH = Matrix::Identity();
+        IKH.leftCols<2>() -= K;
+        m_P = IKH * m_P * IKH.transpose() + K * R * K.transpose();
+        m_P = 0.5 * (m_P + m_P.transpose()).eval();
+        return -0.5 * nis - std::log(2.0 * std::numbers::pi) - 0.5 * std::log(S.determinant());
+    }
+
+    void exportEstimate(
+        const CommonState &padVariance, CommonState &x, CommonCovariance &P) const noexcept override
+    {
+        x.setZero();
+        P = padVariance.asDiagonal();
+        P.topLeftCorner<4, 4>() = m_P;
+        x.head<4>() = m_s;
+        exportManoeuvre(x, P);
+    }
+
+protected:
+    // s⁻ = f(s, T) and F = ∂f/∂s.
+    virtual State propagate(const State &s, double T, Matrix &F) const noexcept = 0;
+    // The known manoeuvre into the common state's a and ω (with zero variance).
+    virtual void exportManoeuvre(CommonState &x, CommonCovariance &P) const noexcept = 0;
+
+private:
+    ProcessNoise m_q;
+    NoiseConvention m_noise;
+    MeasurementNoise m_r;
+    double m_sigmaV2;
+    State m_s = State::Zero();
+    Matrix m_P = Matrix::Identity();
+};
+
+// A coordinated turn at a fixed, known rate ω₀ (Bar-Shalom's IMM-CT): the velocity rotates by ω₀T per
+// step, so the model is linear and its transition exact,
+//   p' = p + A v,  v' = B v,  A = [[S/ω₀, −(1−C)/ω₀], [(1−C)/ω₀, S/ω₀]],  B = [[C, −S], [S, C]],
+// with S = sin(ω₀T), C = cos(ω₀T). Unlike the CT model with ω in the state it does not contain CV
+// (ω₀ ≠ 0): on a straight leg it is wrong by the centripetal v·ω₀ every step, which is what lets the
+// IMM's probabilities leave it after a turn. Exported with ω = ω₀.
+class FixedTurnMode final : public FourStateMode
+{
+public:
+    FixedTurnMode(double omega, const ProcessNoise &q, NoiseConvention noise, const MeasurementNoise &r,
+        const FilterInit &init) noexcept
+        : FourStateMode(q, noise, r, init)
+        , m_omega(omega)
+    { }
+
+protected:
+    State propagate(const State &s, double T, Matrix &F) const noexcept override
+    {
+        const double u = m_omega * T, S = std::sin(u), C = std::cos(u);
+        const double a = S / m_omega, b = (C > 0.0 ? S * S / (1.0 + C) : 1.0 - C) / m_omega;
+        F(0, 2) = a;
+        F(0, 3) = -b;
+        F(1, 2) = b;
+        F(1, 3) = a;
+        F(2, 2) = C;
+        F(2, 3) = -S;
+        F(3, 2) = S;
+        F(3, 3) = C;
+        return F * s;
+    }
+
+    void exportManoeuvre(CommonState &x, CommonCovariance &P) const noexcept override
+    {
+        x(kOmega) = m_omega;
+        P(kOmega, kOmega) = 0.0;
+    }
+
+private:
+    double m_omega;
+};
+
+// A speed change at a fixed, known rate a₀ (m/s², negative: slowing down) along the velocity:
+//   p' = p + v T + ½ a₀ T² û,  v' = v + a₀ T û,  û = v/|v|,
+// an EKF (∂û/∂v = (I − ûûᵀ)/|v|); below 0.1 m/s, where û is undefined, it predicts as CV. Like
+// FixedTurnMode it does not contain CV: on a leg of constant speed it is wrong by a₀ every step.
+// Exported with a = a₀ û.
+class FixedSpeedChangeMode final : public FourStateMode
+{
+public:
+    FixedSpeedChangeMode(double accel, const ProcessNoise &q, NoiseConvention noise,
+        const MeasurementNoise &r, const FilterInit &init) noexcept
+        : FourStateMode(q, noise, r, init)
+        , m_accel(accel)
+    { }
+
+protected:
+    State propagate(const State &s, double T, Matrix &F) const noexcept override
+    {
+        F(0, 2) = F(1, 3) = T;
+        State out = s;
+        out.head<2>() += T * s.segment<2>(2);
+        const Eigen::Vector2d v = s.segment<2>(2);
+        const double speed = v.norm();
+        if (!(speed > kMinSpeed))
+            return out;
+        const Eigen::Vector2d u = v / speed;
+        const Eigen::Matrix2d J = (Eigen::Matrix2d::Identity() - u * u.transpose()) / speed;
+        out.head<2>() += 0.5 * m_accel * T * T * u;
+        out.segment<2>(2) += m_accel * T * u;
+        F.block<2, 2>(0, 2) += 0.5 * m_accel * T * T * J;
+        F.block<2, 2>(2, 2) += m_accel * T * J;
+        m_lastDirection = u;
+        return out;
+    }
+
+    void exportManoeuvre(CommonState &x, CommonCovariance &P) const noexcept override
+    {
+        x.segment<2>(kAx) = m_accel * m_lastDirection;
+        P.block<2, 2>(kAx, kAx).setZero();
+    }
+
+private:
+    static constexpr double kMinSpeed = 0.1;
+    double m_accel;
+    mutable Eigen::Vector2d m_lastDirection = Eigen::Vector2d::Zero();
 };
 
 } // namespace skytrace

@@ -1,6 +1,6 @@
-// The IMM over {CV, CA, CT} (DESIGN §7 "imm") on a simulated flight: straight, a constant turn, straight
-// again. The CT mode must dominate on the turn, and the combined track must beat the worst single model
-// run over the same unsegmented flight.
+// The nested IMM over {CV, CA, CT} (DESIGN §7 "imm") on a simulated flight: straight, a constant turn,
+// straight again. The CT mode must dominate on the turn, and the combined track must beat the worst single
+// model run over the same unsegmented flight.
 
 #include "tracking/immfilter.h"
 #include "tracking/segmentfilter.h"
@@ -73,11 +73,23 @@ struct LegFlight
     std::vector<int> mode; // int(MotionModel) of the leg each measurement lies in
 };
 
-LegFlight simulateLegs(std::mt19937_64 &rng)
+enum class TurnRates
+{
+    Fixed, // ±0.2 rad/s, as the measurements of docs/imm.md before the fixed-rate turn modes
+    Random, // |ω| ~ U(0.1, 0.4) rad/s, either direction, per turn leg
+};
+
+LegFlight simulateLegs(std::mt19937_64 &rng, TurnRates rates)
 {
     std::normal_distribution<double> g(0, 1);
-    const Leg legs[] = { { 0, 30, 0, 0 }, { 2, 30, 0.2, 0 }, { 1, 10, 0, 1.5 }, { 0, 30, 0, 0 },
-        { 2, 30, -0.2, 0 }, { 1, 10, 0, -1.5 }, { 0, 20, 0, 0 } };
+    std::uniform_real_distribution<double> u(0.1, 0.4);
+    std::bernoulli_distribution coin(0.5);
+    Leg legs[] = { { 0, 30, 0, 0 }, { 2, 30, 0.2, 0 }, { 1, 10, 0, 1.5 }, { 0, 30, 0, 0 }, { 2, 30, -0.2, 0 },
+        { 1, 10, 0, -1.5 }, { 0, 20, 0, 0 } };
+    if (rates == TurnRates::Random)
+        for (Leg &leg : legs)
+            if (leg.mode == 2)
+                leg.omega = (coin(rng) ? 1.0 : -1.0) * u(rng);
     LegFlight f;
     double t = 0, x = 0, y = 0, v = 8, heading = 0.3;
     for (const Leg &leg : legs) {
@@ -105,14 +117,14 @@ struct Switching
 };
 
 // A switch the IMM never recognises counts as the whole leg.
-Switching measureSwitching(const ImmSettings &settings, int flights)
+Switching measureSwitching(const ImmSettings &settings, int flights, TurnRates rates = TurnRates::Random)
 {
     std::mt19937_64 rng(4242);
     Switching out;
     int switches = 0, into[kMotionModelCount] {}, points[kMotionModelCount] {};
     std::vector<ImmPoint> imm;
     for (int run = 0; run < flights; ++run) {
-        const LegFlight f = simulateLegs(rng);
+        const LegFlight f = simulateLegs(rng, rates);
         runImm(f.meas, settings, imm);
         for (std::size_t k = 1; k < f.meas.size(); ++k) {
             const int m = f.mode[k];
@@ -147,6 +159,8 @@ private slots:
     void turnIsRecognisedAndCombinedBeatsWorst()
     {
         ImmSettings settings;
+        settings.modeSet = ImmModeSet::Nested;
+        settings.pStay = 0.95;
         settings.r = { 25, 25 };
         settings.q = { ProcessNoise { 0.1, 0.1, 0.0 }, ProcessNoise { 0.1, 0.1, 0.0 },
             ProcessNoise { 0.1, 0.1, 1e-3 } };
@@ -207,30 +221,70 @@ private slots:
         QVERIFY(immSse < worstSse);
     }
 
-    // The default per-mode q (ImmSettings) against the earlier uniform q = 0.5: switches recognised
-    // sooner and every mode identified better. The issue asked for P(true mode) > 0.8 within 5 s of a
-    // switch on average; at 1 Hz and σ = 5 m no q on the grid of docs/imm.md gets there (best 8.0 s):
-    // after a manoeuvre the richer mode fits a straight leg as well as CV does, and only the Occam
-    // factor of its extra states moves the probability back. The bounds below are the measured values
-    // with a margin, so that a regression fails.
+    // Switching on CV → CT → CA legs with the turn rates drawn from 0.1–0.4 rad/s in either direction
+    // (equal to no mode's ω₀). The default FixedTurns IMM (CV, CT at ±0.3 rad/s, CA; docs/imm.md)
+    // against the nested {CV, CA, CT} with its tuned q and with the earlier uniform q = 0.5: the issue
+    // (#27) asks for P(true mode) > 0.8 within 5 s of a switch on average for CV and CT legs. The
+    // nested IMM is also measured on the earlier flights with ±0.2 rad/s turns (docs/imm.md's 7.9 s).
+    // The bounds are the measured values with a margin, so that a regression fails.
     void switching()
     {
-        ImmSettings tuned;
-        tuned.r = { 25, 25 };
-        ImmSettings uniform = tuned;
+        ImmSettings fixedTurns;
+        fixedTurns.r = { 25, 25 };
+        ImmSettings nested = fixedTurns;
+        nested.modeSet = ImmModeSet::Nested;
+        nested.q = defaultImmProcessNoise(ImmModeSet::Nested);
+        nested.pStay = 0.95;
+        ImmSettings uniform = nested;
         uniform.q = { ProcessNoise { 0.5, 0.5, 0.0 }, ProcessNoise { 0.5, 0.5, 0.0 },
             ProcessNoise { 0.5, 0.5, 0.001 } };
-        const Switching a = measureSwitching(tuned, 50), b = measureSwitching(uniform, 50);
-        for (const auto &[name, s] : { std::pair { "default", a }, std::pair { "uniform 0.5", b } })
-            qInfo("%s q: mean delay to P(true) > 0.8: %.2f s (into CV %.1f, CA %.1f, CT %.1f); mean "
+        const Switching a = measureSwitching(fixedTurns, 50), b = measureSwitching(nested, 50),
+                        c = measureSwitching(uniform, 50), d = measureSwitching(nested, 50, TurnRates::Fixed);
+        for (const auto &[name, s] : { std::pair { "FixedTurns (default)", a }, std::pair { "nested", b },
+                 std::pair { "nested, uniform q 0.5", c }, std::pair { "nested, turns at ±0.2 rad/s", d } })
+            qInfo("%s: mean delay to P(true) > 0.8: %.2f s (into CV %.1f, CA %.1f, CT %.1f); mean "
                   "P(true) CV %.2f, CA %.2f, CT %.2f",
                 name, s.meanDelay, s.delayInto[0], s.delayInto[1], s.delayInto[2], s.meanTrue[0],
                 s.meanTrue[1], s.meanTrue[2]);
+        QVERIFY(a.delayInto[int(MotionModel::CV)] <= 5.0);
+        QVERIFY(a.delayInto[int(MotionModel::CT)] <= 5.0);
+        QVERIFY(a.delayInto[int(MotionModel::CA)] < 6.0);
         QVERIFY(a.meanDelay < b.meanDelay - 1.0);
-        QVERIFY(a.meanDelay < 9.0);
-        QVERIFY(a.meanTrue[0] > 0.7);
-        QVERIFY(a.meanTrue[2] > 0.65);
-        QVERIFY(a.meanTrue[0] > b.meanTrue[0] && a.meanTrue[2] > b.meanTrue[2]);
+        QVERIFY(a.meanTrue[0] > 0.8);
+        QVERIFY(a.meanTrue[2] > 0.5);
+        QVERIFY(a.meanTrue[1] > b.meanTrue[1]);
+        // The nested IMM as before (docs/imm.md): 7.9 s on the ±0.2 rad/s flights.
+        QVERIFY(d.meanDelay < c.meanDelay - 1.0);
+        QVERIFY(d.meanDelay < 9.0);
+    }
+
+    // The grid of docs/imm.md over the FixedTurns mode set (slow; runs only with SKYTRACE_IMM_GRID=1):
+    // one line per point, "grid" then ω₀ list, q_CV, q_turn, q_CA, p_stay, delays CV/CT/CA, mean.
+    void grid()
+    {
+        if (qEnvironmentVariableIntValue("SKYTRACE_IMM_GRID") == 0)
+            QSKIP("set SKYTRACE_IMM_GRID=1 to run the grid of docs/imm.md");
+        const std::vector<std::vector<double>> rates { { 0.2 }, { 0.25 }, { 0.3 }, { 0.35 }, { 0.15, 0.3 } };
+        for (const auto &w : rates)
+            for (double qCv : { 0.001, 0.01 })
+                for (double qTurn : { 0.001, 0.01, 0.1 })
+                    for (double qCa : { 10.0, 30.0, 100.0 })
+                        for (double pStay : { 0.95, 0.98, 0.99 }) {
+                            ImmSettings s;
+                            s.r = { 25, 25 };
+                            s.turnRates = w;
+                            s.q[int(MotionModel::CV)] = { qCv, qCv, 0 };
+                            s.q[int(MotionModel::CT)] = { qTurn, qTurn, 1e-3 };
+                            s.q[int(MotionModel::CA)] = { qCa, qCa, 0 };
+                            s.pStay = pStay;
+                            const Switching a = measureSwitching(s, 50);
+                            QString ws;
+                            for (double x : w)
+                                ws += QString::number(x) + QLatin1Char('/');
+                            qInfo("grid %s %g %g %g %g  %.2f %.2f %.2f  %.2f  P %.2f %.2f %.2f",
+                                qPrintable(ws), qCv, qTurn, qCa, pStay, a.delayInto[0], a.delayInto[2],
+                                a.delayInto[1], a.meanDelay, a.meanTrue[0], a.meanTrue[2], a.meanTrue[1]);
+                        }
     }
 
     void validation()
@@ -245,9 +299,58 @@ private slots:
         QCOMPARE(validate(s).value_or(QString()),
             QStringLiteral("imm: p_stay must lie strictly between 0 and 1, got 1"));
         s = ImmSettings {};
+        s.turnRates.clear();
+        QCOMPARE(validate(s).value_or(QString()),
+            QStringLiteral("imm: turn_rates must have 1 to 3 values, got 0"));
+        s.turnRates = { 0.3, -0.1 };
+        QCOMPARE(validate(s).value_or(QString()),
+            QStringLiteral("imm: turn_rates must be positive finite numbers (rad/s), got -0.1"));
+        s = ImmSettings {};
+        s.caMode = false;
+        QCOMPARE(validate(s).value_or(QString()),
+            QStringLiteral("imm: without CA a speed change needs speed_changes"));
+        s.speedChanges = { 1.0 };
+        QVERIFY(!validate(s));
+        s = ImmSettings {};
         s.init.sigmaA = -1;
         QCOMPARE(validate(s).value_or(QString()),
             QStringLiteral("imm (CA): init.sigma_a must be a positive finite number, got -1"));
+    }
+
+    // FixedTurns with every kind of mode (three turn rates, speed changes, CA): the probabilities of the
+    // fixed-rate modes are reported as CT and CA and sum to 1 with CV's; a duplicate time (T = 0, no
+    // switching) and a turn at exactly a mode's rate keep everything finite, and that turn is CT.
+    void fixedTurnsReportsPerModel()
+    {
+        ImmSettings s;
+        s.r = { 25, 25 };
+        s.turnRates = { 0.1, 0.2, 0.3 };
+        s.speedChanges = { 0.5, 1.0 };
+        QVERIFY(!validate(s));
+        std::vector<Measurement> m;
+        double x = 0, y = 0, heading = 0, v = 10;
+        for (int k = 0; k < 80; ++k) {
+            m.push_back({ double(k), Eigen::Vector2d(x, y) });
+            if (k == 40)
+                m.push_back({ double(k), Eigen::Vector2d(x + 1, y - 1) }); // duplicate time
+            const double w = k >= 20 ? 0.2 : 0.0;
+            for (int i = 0; i < 100; ++i) {
+                x += v * 0.01 * std::cos(heading);
+                y += v * 0.01 * std::sin(heading);
+                heading += w * 0.01;
+            }
+        }
+        std::vector<ImmPoint> out;
+        runImm(m, s, out);
+        QCOMPARE(out.size(), m.size());
+        for (const ImmPoint &p : out) {
+            QVERIFY(p.state.allFinite() && p.covariance.allFinite());
+            const auto &mu = p.modeProbability;
+            QVERIFY(std::abs(mu[0] + mu[1] + mu[2] - 1) < 1e-12);
+            QCOMPARE(mu[int(MotionModel::Singer)], 0.0);
+        }
+        QVERIFY(out.back().modeProbability[int(MotionModel::CT)] > 0.9);
+        QVERIFY(std::abs(out.back().state(kOmega) - 0.2) < 0.02);
     }
 
     void emptyInput()

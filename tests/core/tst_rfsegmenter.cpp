@@ -13,6 +13,9 @@
 #include "sim/experimentsimulator.h"
 #include "sim/randomflight.h"
 #include "sim/trajectory.h"
+#include "tracking/immfilter.h"
+
+#include <Eigen/Cholesky>
 
 #include <QFile>
 #include <QMap>
@@ -81,6 +84,46 @@ Segment segment(double start, double end, SegmentModel model)
     s.endS = end;
     s.model = model;
     return s;
+}
+
+// The 50 simulated flights of fiftySimulatedFlights (seeds 1–50, 240 s), simulated once.
+const std::vector<RfFlight> &fiftyFlights()
+{
+    static const std::vector<RfFlight> flights = [] {
+        std::vector<RfFlight> out;
+        for (quint64 seed = 1; seed <= 50; ++seed)
+            out.push_back(simulateRf(seed, 240.0));
+        return out;
+    }();
+    return flights;
+}
+
+struct LegAgreement
+{
+    double recall = 0, precision = 0, labels = 0; // means over the flights, against the legs, 3 s
+};
+
+LegAgreement agreementWithLegs(const RfSegmentSettings &settings, const ImmSettings &imm)
+{
+    LegAgreement out;
+    const std::vector<RfFlight> &flights = fiftyFlights();
+    for (const RfFlight &f : flights) {
+        const RfSegmentation rf = autoSegmentFromRf(f.estimates, settings, imm);
+        const SegmentationAgreement a = compareSegmentations(legsAsSegments(f.trajectory), rf.segments, 3.0);
+        out.recall += a.boundaryRecall / double(flights.size());
+        out.precision += a.boundaryPrecision / double(flights.size());
+        out.labels += a.labelAgreement / double(flights.size());
+    }
+    return out;
+}
+
+// The IMM the segmentation ran with before the fixed-rate turn modes (docs/imm.md).
+ImmSettings nestedImm()
+{
+    ImmSettings imm;
+    imm.modeSet = ImmModeSet::Nested;
+    imm.q = defaultImmProcessNoise(ImmModeSet::Nested);
+    return imm;
 }
 
 } // namespace
@@ -187,8 +230,119 @@ private slots:
         // The IMM's modes carry information the constant answer does not (docs/autosegmentation.md
         // §6 has the figures and why they are far below the truth-based ones: 1 Hz, metres of noise,
         // legs of 3–20 s).
-        QVERIFY2(legLabels / flights >= baseline + 0.08, qPrintable(summary));
-        QVERIFY2(legRecall / flights >= 0.3, qPrintable(summary));
+        QVERIFY2(legLabels / flights >= baseline + 0.17, qPrintable(summary));
+        QVERIFY2(legRecall / flights >= 0.37, qPrintable(summary));
+        // The nested {CV, CA, CT} IMM in the same segmentation (forward–backward included), for
+        // docs/imm.md: on these flights the mode set hardly matters (labels 0.533 against 0.534); the
+        // forward–backward combination is what moved them from 0.49.
+        const LegAgreement nested = agreementWithLegs(RfSegmentSettings {}, nestedImm());
+        qInfo("with the nested IMM: boundaries within 3 s %.3f (precision %.3f), labels %.3f", nested.recall,
+            nested.precision, nested.labels);
+        QVERIFY(legLabels / flights > nested.labels - 0.01);
+        QVERIFY(legRecall / flights > nested.recall - 0.01);
+    }
+
+    // The grid of docs/imm.md for the segmentation (slow-ish; runs only with SKYTRACE_RF_GRID=1): one
+    // line per point, "grid" then mode set, p_stay, smoothing, hysteresis, min duration, recall,
+    // precision, labels.
+    void grid()
+    {
+        if (qEnvironmentVariableIntValue("SKYTRACE_RF_GRID") == 0)
+            QSKIP("set SKYTRACE_RF_GRID=1 to run the grid of docs/imm.md");
+        const std::vector<std::vector<double>> rates { { 0.2 }, { 0.3 }, { 0.15, 0.3 } };
+        for (const auto &w : rates)
+            for (double qCa : { 1.0, 3.0, 10.0, 30.0 })
+                for (double qTurn : { 0.001, 0.01 })
+                    for (double pStay : { 0.95, 0.99 })
+                        for (double minDuration : { 3.0, 5.0 }) {
+                            RfSegmentSettings s;
+                            s.pStay = pStay;
+                            s.minDurationS = minDuration;
+                            ImmSettings imm;
+                            imm.turnRates = w;
+                            imm.q[int(MotionModel::CA)] = { qCa, qCa, 0 };
+                            imm.q[int(MotionModel::CT)] = { qTurn, qTurn, 1e-3 };
+                            const LegAgreement a = agreementWithLegs(s, imm);
+                            QString ws;
+                            for (double x : w)
+                                ws += QString::number(x) + QLatin1Char('/');
+                            qInfo("grid %s %g %g %g %g  %.3f %.3f %.3f", qPrintable(ws), qCa, qTurn, pStay,
+                                minDuration, a.recall, a.precision, a.labels);
+                        }
+    }
+
+    // The computation of docs/imm.md for the segmentation (runs with SKYTRACE_RF_GRID=1): how far each
+    // leg of the 50 flights is from the best straight line at constant speed through its estimate times
+    // (the leg's boundaries known), in units of the estimated R: ‖P⊥ p‖² / (2σ²) with P⊥ removing a
+    // constant and a linear term per axis from the true positions p. That is the expected log-likelihood
+    // ratio between the leg's true motion and CV after the whole leg, a bound on what any IMM can gather
+    // (it knows neither the boundaries nor the parameters, and pays for its process noise). Also the
+    // time labelled per (true, given) label, CV CA CT - excluded.
+    void separability()
+    {
+        if (qEnvironmentVariableIntValue("SKYTRACE_RF_GRID") == 0)
+            QSKIP("set SKYTRACE_RF_GRID=1 to run the computation of docs/imm.md");
+        double m[5][5] {};
+        const auto idx
+            = [](const Segment *x) { return x ? (x->model.isExcluded() ? 4 : x->model.index()) : -1; };
+        const auto at = [](const std::vector<Segment> &v, double t) -> const Segment * {
+            for (const Segment &x : v)
+                if (x.contains(t))
+                    return &x;
+            return nullptr;
+        };
+        QMap<QString, std::vector<std::pair<int, double>>> legsByModel; // (samples, LLR)
+        for (const RfFlight &f : fiftyFlights()) {
+            const RfSegmentation rf = autoSegmentFromRf(f.estimates);
+            const auto legs = legsAsSegments(f.trajectory);
+            for (double t = 0; t < 240; t += 0.5) {
+                const int a = idx(at(legs, t)), b = idx(at(rf.segments, t));
+                if (a >= 0 && b >= 0)
+                    m[a][b] += 0.5;
+            }
+            const double sigma2 = 0.5 * (rf.r.rx + rf.r.ry);
+            for (const Segment &leg : legs) {
+                if (leg.model.isExcluded())
+                    continue;
+                std::vector<double> ts;
+                for (const Measurement &e : f.estimates)
+                    if (leg.contains(e.t))
+                        ts.push_back(e.t);
+                const int n = int(ts.size());
+                if (n < 3)
+                    continue;
+                Eigen::MatrixXd A(n, 2), P(n, 2);
+                for (int i = 0; i < n; ++i) {
+                    A(i, 0) = 1.0;
+                    A(i, 1) = ts[std::size_t(i)] - ts[0];
+                    P.row(i) = f.trajectory.stateAt(ts[std::size_t(i)]).position.transpose();
+                }
+                const Eigen::MatrixXd residual = P - A * (A.transpose() * A).ldlt().solve(A.transpose() * P);
+                legsByModel[segmentModelName(leg.model)].push_back(
+                    { n, residual.squaredNorm() / (2.0 * sigma2) });
+            }
+        }
+        for (auto it = legsByModel.cbegin(); it != legsByModel.cend(); ++it) {
+            double samples = 0, llr = 0, perSample = 0;
+            int below = 0;
+            std::vector<double> all;
+            for (auto [n, l] : it.value()) {
+                samples += n;
+                llr += l;
+                perSample += l / n;
+                below += l < std::log(4.0) ? 1 : 0;
+                all.push_back(l);
+            }
+            const double k = double(it.value().size());
+            std::nth_element(all.begin(), all.begin() + std::ptrdiff_t(all.size() / 2), all.end());
+            qInfo("separability %s: %zu legs, mean %.1f samples, LLR against CV after the leg: mean %.1f, "
+                  "median %.2f nats (%.2f per sample); below ln 4 (P < 0.8 with even odds): %.0f %%",
+                qPrintable(it.key()), it.value().size(), samples / k, llr / k, all[all.size() / 2],
+                perSample / k, 100.0 * below / k);
+        }
+        for (int i = 0; i < 5; ++i)
+            qInfo("labelled time, true %d: %.0f %.0f %.0f %.0f %.0f s", i, m[i][0], m[i][1], m[i][2], m[i][3],
+                m[i][4]);
     }
 
     void excludedHoverAndGaps()
