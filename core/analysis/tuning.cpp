@@ -161,12 +161,26 @@ SegmentTuning tuneFilter(std::span<const Measurement> z, std::span<const Eigen::
         lower[i] = x[i] - span;
         upper[i] = x[i] + span;
     }
+    // Never outside what the project file accepts (DESIGN §8), or a tuned project would not load
+    // again: q and r within their key ranges, the third parameter within its own.
+    const auto within = [&](std::size_t i, double lowest, double highest) {
+        lower[i] = std::max(lower[i], std::log(lowest));
+        upper[i] = std::min(upper[i], std::log(highest));
+        x[i] = std::clamp(x[i], lower[i], upper[i]);
+    };
+    within(0, kMinProcessNoise, kMaxProcessNoise);
+    within(1, kMinProcessNoise, kMaxProcessNoise);
     if (p.layout.third) { // the registry's range, where it is one (a minimum of 0 is no bound in log)
         if (third->minimum > 0.0)
             lower[2] = std::max(lower[2], std::log(third->minimum));
         if (third->maximum > third->minimum)
             upper[2] = std::min(upper[2], std::log(third->maximum));
-        x[2] = std::clamp(x[2], lower[2], upper[2]);
+        within(2, third->lowest, third->highest);
+    }
+    if (p.layout.r) {
+        const std::size_t first = p.layout.third ? 3 : 2;
+        within(first, kMinMeasurementNoise, kMaxMeasurementNoise);
+        within(first + 1, kMinMeasurementNoise, kMaxMeasurementNoise);
     }
 
     nlopt_opt opt = nlopt_create(NLOPT_LN_BOBYQA, unsigned(x.size()));

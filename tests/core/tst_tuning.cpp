@@ -171,6 +171,22 @@ private slots:
             QVERIFY(fitted >= 50.0 * (1 - 1e-9) && fitted <= 5000.0 * (1 + 1e-9)); // one decade around 500
     }
 
+    // A fit never leaves the ranges the project file accepts (else a tuned project would not load):
+    // on a straight flight the oracle wants q ever smaller, from a start already near the floor.
+    void fitStaysWithinTheKeyRanges()
+    {
+        std::vector<Eigen::Vector2d> truth;
+        const auto z = simulateCv(1e-16, 25.0, 200, 9, &truth);
+        TuningOptions options;
+        options.rangeDecades = 3.0;
+        const SegmentTuning fit = tuneFilter(z, truth, cvSettings(1e-11, 25.0), options);
+        QVERIFY2(fit.tuned(), qPrintable(fit.problem));
+        qInfo("fitted q %g, %g", fit.q.qx, fit.q.qy);
+        FilterSettings fitted = cvSettings(1.0, 25.0);
+        fitted.q = fit.q;
+        QVERIFY2(!validate(fitted), qPrintable(validate(fitted).value_or(QString())));
+    }
+
     void tooFewPointsAndExcludedAreReported()
     {
         const auto z = simulateCv(0.5, 25.0, 3, 1);
