@@ -278,7 +278,11 @@ int runHeadlessUnguarded(const CommandLine &options, QTextStream &out, QTextStre
         err << "warning: " << oneLine(w) << '\n';
     out << "Skytrace: " << r.project.displayName() << ": K = " << r.result.paired << " paired points ("
         << r.result.unpaired << " unpaired, " << r.result.cleanedAway << " over " << r.project.maxErrorM
-        << " m), " << r.result.segments.size() << " segments\n";
+        << " m";
+    if (r.result.maxPredictedSigmaM)
+        out << ", " << r.result.cleanedByGeometry << QStringLiteral(" over the predicted-σ limit of ")
+            << *r.result.maxPredictedSigmaM << " m";
+    out << "), " << r.result.segments.size() << " segments\n";
     if (!r.project.hasEstimates()) { // truth only: no errors to print
         out << "  truth only: no RF estimates (trajectory, speed and segment figures)\n";
         out << "  wrote " << summarizeFileNames(written) << " to " << stage.outPath() << '\n';

@@ -1050,6 +1050,18 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
         <source>%1 error</source>
         <translation>Fehler %1</translation>
     </message>
+    <message>
+        <source>unbounded (singular geometry)</source>
+        <translation>unbeschränkt (singuläre Geometrie)</translation>
+    </message>
+    <message>
+        <source> (over the limit of %1 m: cleaned away)</source>
+        <translation> (über der Grenze von %1 m: aussortiert)</translation>
+    </message>
+    <message>
+        <source>predicted σ</source>
+        <translation>vorhergesagtes σ</translation>
+    </message>
 </context>
 <context>
     <name>skytrace::LoadProgress</name>

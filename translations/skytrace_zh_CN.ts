@@ -1066,6 +1066,18 @@ Import estimates, or use Tools ▸ Simulate RF Estimates…, to see the error CD
         <source>%1 error</source>
         <translation type="unfinished" />
     </message>
+    <message>
+        <source>unbounded (singular geometry)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source> (over the limit of %1 m: cleaned away)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>predicted σ</source>
+        <translation type="unfinished" />
+    </message>
 </context>
 <context>
     <name>skytrace::LoadProgress</name>

@@ -1,5 +1,6 @@
 #include "analysis/analysis.h"
 
+#include "rf/tdoacrlb.h"
 #include "tracking/consistency.h"
 #include "tracking/immfilter.h"
 #include "tracking/noisedefaults.h"
@@ -17,6 +18,54 @@ std::pair<int, int> truthRange(const PreparedData &data, double startS, double e
     const auto first = std::lower_bound(data.truthT.begin(), data.truthT.end(), startS);
     const auto last = std::upper_bound(first, data.truthT.end(), endS);
     return { int(first - data.truthT.begin()), int(last - data.truthT.begin()) };
+}
+
+PredictedSigma::PredictedSigma(const PreparedData &data, double timingSigmaNs)
+    : m_data(&data)
+    , m_timingSigmaNs(timingSigmaNs)
+{
+    const double ground
+        = !data.truthAlt.empty() && std::isfinite(data.truthAlt.front()) ? data.truthAlt.front() : 0.0;
+    double sum = 0.0;
+    m_sensors.reserve(data.sensorsLocal.size());
+    for (std::size_t i = 0; i < data.sensorsLocal.size(); ++i) {
+        const double alt = i < data.sensorsAlt.size() ? data.sensorsAlt[i] : std::nan("");
+        const double z = std::isfinite(alt) ? alt : ground + kMastM;
+        m_sensors.push_back({ data.sensorsLocal[i].x(), data.sensorsLocal[i].y(), z });
+        sum += z;
+    }
+    m_nominalAltitude = (m_sensors.empty() ? ground : sum / double(m_sensors.size())) + kNominalHeightM;
+}
+
+double PredictedSigma::altitudeAt(double tS) const
+{
+    const std::vector<double> &t = m_data->truthT;
+    const std::vector<double> &alt = m_data->truthAlt;
+    if (t.empty() || alt.size() != t.size())
+        return m_nominalAltitude;
+    const auto hi = std::size_t(std::lower_bound(t.begin(), t.end(), tS) - t.begin());
+    double z = std::nan("");
+    if (hi >= t.size())
+        z = alt.back();
+    else if (hi == 0 || t[hi] == tS)
+        z = alt[hi];
+    else {
+        const std::size_t lo = hi - 1;
+        const double f = t[hi] > t[lo] ? (tS - t[lo]) / (t[hi] - t[lo]) : 0.0;
+        z = alt[lo] + f * (alt[hi] - alt[lo]);
+    }
+    return std::isfinite(z) ? z : m_nominalAltitude;
+}
+
+double PredictedSigma::at(const Eigen::Vector2d &position, double tS) const
+{
+    if (!available())
+        return std::nan("");
+    const Eigen::Matrix2d c = rf::TdoaCrlb::horizontalCovariance(
+        m_sensors, Eigen::Vector3d(position.x(), position.y(), altitudeAt(tS)), m_timingSigmaNs);
+    const double trace = c.trace();
+    // A singular geometry: the bound is infinite (a NaN from inf − inf counts as that too).
+    return std::isnan(trace) || trace < 0 ? std::numeric_limits<double>::infinity() : std::sqrt(trace);
 }
 
 ProcessNoise defaultProcessNoiseFor(const PreparedData &data, const Segment &segment)
@@ -463,6 +512,18 @@ std::vector<PointResult> buildPoints(const PreparedData &data, const Project &pr
         p.rfError = (p.rf - p.truth).norm();
         p.clean = p.rfError <= project.maxErrorM;
     }
+    // The geometry rule (issue #27): only when set, so that a project without it computes nothing more.
+    if (project.maxPredictedSigmaM) {
+        const PredictedSigma predicted(data, project.timingSigmaNsOrDefault());
+        if (predicted.available()) {
+            for (PointResult &p : points) {
+                p.predictedSigmaM = predicted.at(p.rf, p.tS);
+                p.overPredictedSigma = !(p.predictedSigmaM <= *project.maxPredictedSigmaM);
+                if (p.overPredictedSigma)
+                    p.clean = false;
+            }
+        }
+    }
     return points;
 }
 
@@ -620,8 +681,11 @@ AnalysisResult analyze(const PreparedData &data, const Project &project)
     result.maxErrorM = project.maxErrorM;
     result.points = buildPoints(data, project);
     result.paired = int(result.points.size());
-    result.cleanedAway = int(std::count_if(
-        result.points.begin(), result.points.end(), [](const PointResult &p) { return !p.clean; }));
+    result.maxPredictedSigmaM = project.maxPredictedSigmaM;
+    result.cleanedAway = int(std::count_if(result.points.begin(), result.points.end(),
+        [&](const PointResult &p) { return !(p.rfError <= project.maxErrorM); }));
+    result.cleanedByGeometry = int(std::count_if(result.points.begin(), result.points.end(),
+        [](const PointResult &p) { return p.overPredictedSigma; }));
 
     if (const auto problem = project.validateSegments())
         result.warnings << *problem + QStringLiteral("; no segment was filtered");

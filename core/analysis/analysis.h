@@ -25,6 +25,36 @@ void runImmOverFlight(const Project &project, AnalysisResult &result);
 // comparisons, from the outputs on result.points.
 void summarize(const Project &project, AnalysisResult &result);
 
+// The σ an estimate's position can have from the sensor geometry alone (issue #27): sqrt of the
+// trace of the horizontal TDoA CRLB (rf::TdoaCrlb, known emitter altitude) at the ESTIMATE's own
+// position — no truth needed, as in the field — for the project's cleaning.timing_sigma_ns per
+// sensor. A solution on the far branch of the hyperbolae lies where the geometry is poor and is
+// rated accordingly. Altitudes as the RF simulator sets them (sim/truthrfsimulation.h): a sensor
+// without one stands on a 2 m mast on the ground (the first truth fix's altitude, 0 without one);
+// the emitter flies at the truth's altitude at the estimate's time (linear between the samples,
+// the same datum as the sensors'), else kNominalHeightM above the sensors' mean. Unavailable (NaN)
+// with fewer than 3 sensors; +inf where the geometry is singular.
+class PredictedSigma
+{
+public:
+    static constexpr double kMastM = 2.0;
+    static constexpr double kNominalHeightM = 36.0; // as skytrace-sim's diagnostics (the demo's flight)
+
+    PredictedSigma(const PreparedData &data, double timingSigmaNs);
+    bool available() const { return m_sensors.size() >= 3; }
+    const std::vector<Eigen::Vector3d> &sensors() const { return m_sensors; }
+    // The emitter altitude used at t seconds from t0.
+    double altitudeAt(double tS) const;
+    // σ (m) of an estimate at `position` (frame, m) at time tS; NaN when unavailable.
+    double at(const Eigen::Vector2d &position, double tS) const;
+
+private:
+    const PreparedData *m_data;
+    std::vector<Eigen::Vector3d> m_sensors;
+    double m_timingSigmaNs;
+    double m_nominalAltitude = 0.0;
+};
+
 // Truth samples of [startS, endS] as index range [first, last) into PreparedData::truthT.
 std::pair<int, int> truthRange(const PreparedData &data, double startS, double endS);
 

@@ -64,7 +64,11 @@ struct PointResult
     Eigen::Vector2d truth = Eigen::Vector2d::Zero();
     Eigen::Vector2d rf = Eigen::Vector2d::Zero();
     double rfError = 0.0;
-    bool clean = false; // rfError <= max_error_m
+    bool clean = false; // rfError <= max_error_m (and, with that rule, predicted σ within its limit)
+    // With cleaning.max_predicted_sigma_m: the σ predicted from the sensor geometry at the estimate
+    // (analysis.h, PredictedSigma; NaN without the rule) and whether it exceeds the limit.
+    bool overPredictedSigma = false;
+    double predictedSigmaM = std::numeric_limits<double>::quiet_NaN();
     int segment = -1; // index into AnalysisResult::segments, -1 = in no segment
 
     // Each estimator's position (estimator.h); absent where it has none: outside segments and in
@@ -196,6 +200,10 @@ struct AnalysisResult
     int paired = 0;
     int unpaired = 0;
     int cleanedAway = 0; // paired points with error > max_error_m
+    // With cleaning.max_predicted_sigma_m: paired points whose predicted σ exceeds it (some may be
+    // over max_error_m too; the clean set leaves out both).
+    int cleanedByGeometry = 0;
+    std::optional<double> maxPredictedSigmaM;
     int gatedCount = 0;
     double maxErrorM = 60.0;
     QStringList warnings;

@@ -10,6 +10,13 @@ Expected<PreparedData> prepareData(const Experiment &experiment, const Project &
 {
     if (experiment.truth.fixes.empty())
         return makeError(QStringLiteral("no usable truth samples"), experiment.truth.sourcePath);
+    // The geometry rule (issue #27) predicts each estimate's σ from the sensors: without them it
+    // cannot run, and a rule that silently does nothing would hide that.
+    if (project.maxPredictedSigmaM && experiment.sensors.size() < 3)
+        return makeError(QStringLiteral("\"cleaning.max_predicted_sigma_m\" needs sensor positions (at least "
+                                        "3 to predict a TDoA position's σ; the experiment has %1)")
+                             .arg(experiment.sensors.size()),
+            project.filePath);
 
     double originLat = experiment.truth.fixes.front().lat;
     double originLon = experiment.truth.fixes.front().lon;
@@ -76,6 +83,7 @@ Expected<PreparedData> prepareData(const Experiment &experiment, const Project &
     for (const Sensor &s : experiment.sensors) {
         data.sensorsLocal.push_back(data.frame->toLocal(s.lat, s.lon));
         data.sensorNames.push_back(s.name);
+        data.sensorsAlt.push_back(s.alt);
     }
 
     AlignmentSettings alignment = project.alignment;

@@ -71,6 +71,7 @@ struct PreparedData
     std::vector<LocalSample> estimatesLocal;
     std::vector<Eigen::Vector2d> sensorsLocal;
     std::vector<QString> sensorNames;
+    std::vector<double> sensorsAlt; // each sensor's altitude as read (m, NaN where the input has none)
 
     AlignmentResult alignment;
     double offsetS = 0.0; // the offset the pairs were made with (alignment.offset_s, or its estimate)

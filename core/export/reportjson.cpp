@@ -85,14 +85,17 @@ QJsonObject buildReportJson(const Project &project, const Experiment &experiment
     inputs.insert(QStringLiteral("sensors"), sensors);
     root.insert(QStringLiteral("inputs"), inputs);
 
-    root.insert(QStringLiteral("counts"),
-        QJsonObject { { QStringLiteral("truth_samples"), result.truthSamples },
-            { QStringLiteral("estimates"), result.estimates }, { QStringLiteral("paired"), result.paired },
-            { QStringLiteral("unpaired"), result.unpaired },
-            { QStringLiteral("unpaired_outside_truth"), data.alignment.outsideTruthSpan },
-            { QStringLiteral("cleaned_away"), result.cleanedAway },
-            { QStringLiteral("gated"), result.gatedCount },
-            { QStringLiteral("sensors"), int(data.sensorsLocal.size()) } });
+    QJsonObject counts { { QStringLiteral("truth_samples"), result.truthSamples },
+        { QStringLiteral("estimates"), result.estimates }, { QStringLiteral("paired"), result.paired },
+        { QStringLiteral("unpaired"), result.unpaired },
+        { QStringLiteral("unpaired_outside_truth"), data.alignment.outsideTruthSpan },
+        { QStringLiteral("cleaned_away"), result.cleanedAway },
+        { QStringLiteral("gated"), result.gatedCount },
+        { QStringLiteral("sensors"), int(data.sensorsLocal.size()) } };
+    // The geometry rule's own count (issue #27), beside the error rule's: only when the rule is on.
+    if (result.maxPredictedSigmaM)
+        counts.insert(QStringLiteral("cleaned_by_geometry"), result.cleanedByGeometry);
+    root.insert(QStringLiteral("counts"), counts);
     root.insert(QStringLiteral("frame"),
         QJsonObject { { QStringLiteral("description"), data.frame->description() },
             { QStringLiteral("definition"), data.frame->definition() },
@@ -113,8 +116,12 @@ QJsonObject buildReportJson(const Project &project, const Experiment &experiment
         alignment.insert(QStringLiteral("offset_median_error_m"), number(estimate->medianErrorM));
     }
     root.insert(QStringLiteral("alignment"), alignment);
-    root.insert(
-        QStringLiteral("cleaning"), QJsonObject { { QStringLiteral("max_error_m"), project.maxErrorM } });
+    QJsonObject cleaning { { QStringLiteral("max_error_m"), project.maxErrorM } };
+    if (project.maxPredictedSigmaM)
+        cleaning.insert(QStringLiteral("max_predicted_sigma_m"), *project.maxPredictedSigmaM);
+    if (project.maxPredictedSigmaM || project.timingSigmaNs)
+        cleaning.insert(QStringLiteral("timing_sigma_ns"), project.timingSigmaNsOrDefault());
+    root.insert(QStringLiteral("cleaning"), cleaning);
     root.insert(QStringLiteral("filter"),
         QJsonObject { { QStringLiteral("noise"), noiseConventionName(project.filter.noise) },
             { QStringLiteral("gating"), project.filter.gating.enabled },

@@ -35,6 +35,10 @@ inline constexpr double kMinInitSigma = 1e-6; // the same, from below: a σ of 1
 inline constexpr double kMaxAltitudeM = 1e5; // |alt| of an inline sensor (m)
 // cleaning.max_error_m (m): 10,000 km, more than any error in a frame (1.5 × it is the CDF's axis).
 inline constexpr double kMaxErrorM = 1e7;
+// cleaning.timing_sigma_ns: the arrival-time σ per sensor behind the predicted σ of an estimate
+// (issue #27); the default is the RF simulator's (sim::TruthRfSettings), the upper bound its range.
+inline constexpr double kDefaultTimingSigmaNs = 15.0;
+inline constexpr double kMaxCleaningTimingSigmaNs = 1000.0;
 
 // One input file and how to read it.
 struct InputSpec
@@ -153,6 +157,14 @@ struct Project
     FrameSettings frame;
     AlignmentSettings alignment;
     double maxErrorM = 60.0; // cleaning.max_error_m: RF errors above it are glitches
+    // cleaning.max_predicted_sigma_m (issue #27, off when absent): estimates whose σ predicted from the
+    // sensor geometry at their own position (analysis.h, PredictedSigma) exceeds it are cleaned away
+    // too. Needs the sensors' positions (prepareData refuses it without).
+    std::optional<double> maxPredictedSigmaM;
+    // cleaning.timing_sigma_ns: the arrival-time σ of that prediction; absent = kDefaultTimingSigmaNs
+    // (written back only when set).
+    std::optional<double> timingSigmaNs;
+    double timingSigmaNsOrDefault() const { return timingSigmaNs.value_or(kDefaultTimingSigmaNs); }
     std::optional<BasemapSpec> basemap;
     FilterConfig filter;
     std::vector<Segment> segments;

@@ -391,6 +391,31 @@ const Key<Project> kCleaningKeys[] = {
                         .arg(QString::number(kMaxErrorM), QString::number(p.maxErrorM)));
         },
         [](auto &out, const auto &p) { out.put(p.maxErrorM); } },
+    // Issue #27's geometry rule: both keys optional, written back only when set (a project without
+    // them reads and writes as before).
+    { "max_predicted_sigma_m",
+        [](const auto &in, auto &p) {
+            if (in.present())
+                p.maxPredictedSigmaM = in.bounded(0.0, std::numeric_limits<double>::min(), kMaxErrorM,
+                    QStringLiteral("a positive number of metres of at most %1")
+                        .arg(QString::number(kMaxErrorM)));
+        },
+        [](auto &out, const auto &p) {
+            if (p.maxPredictedSigmaM)
+                out.put(*p.maxPredictedSigmaM);
+        } },
+    { "timing_sigma_ns",
+        [](const auto &in, auto &p) {
+            if (in.present())
+                p.timingSigmaNs = in.bounded(kDefaultTimingSigmaNs, std::numeric_limits<double>::min(),
+                    kMaxCleaningTimingSigmaNs,
+                    QStringLiteral("a positive number of nanoseconds of at most %1")
+                        .arg(QString::number(kMaxCleaningTimingSigmaNs)));
+        },
+        [](auto &out, const auto &p) {
+            if (p.timingSigmaNs)
+                out.put(*p.timingSigmaNs);
+        } },
 };
 
 // ---- "filter" and its sub-sections (their unknown keys kept in FilterConfig::sectionExtra) -----------

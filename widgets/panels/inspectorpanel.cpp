@@ -1,5 +1,6 @@
 #include "panels/inspectorpanel.h"
 
+#include "analysis/analysis.h"
 #include "document/document.h"
 #include "panels/displaynames.h"
 #include "tracking/modelregistry.h"
@@ -72,7 +73,18 @@ void InspectorPanel::update()
     row(tr("segment"), segment);
     row(tr("truth"), position(p.truth));
     row(tr("RF"), position(p.rf));
-    row(tr("RF error"), metres(p.rfError) + (p.clean ? QString() : tr(" (glitch)")));
+    row(tr("RF error"),
+        metres(p.rfError) + (p.rfError <= run->result.maxErrorM ? QString() : tr(" (glitch)")));
+    // The σ the sensor geometry predicts at the estimate (issue #27), whether or not the geometry
+    // rule (cleaning.max_predicted_sigma_m) is on; the rule's verdict beside it when it is.
+    if (const PredictedSigma predicted(*run->data, run->project.timingSigmaNsOrDefault());
+        predicted.available()) {
+        const double sigma = predicted.at(p.rf, p.tS);
+        QString value = std::isinf(sigma) ? tr("unbounded (singular geometry)") : metres(sigma);
+        if (run->result.maxPredictedSigmaM && p.overPredictedSigma)
+            value += tr(" (over the limit of %1 m: cleaned away)").arg(*run->result.maxPredictedSigmaM);
+        row(tr("predicted σ"), value);
+    }
     // Every estimator the run has (estimator.h), in its order.
     for (const Estimator e : run->result.enabledEstimators())
         row(tr("%1 error").arg(estimatorLabel(e)), metres(p.error(e)));

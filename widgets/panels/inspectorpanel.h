@@ -1,7 +1,8 @@
 #pragma once
 
 // InspectorPanel: everything known about the selected point — k, time (s and UTC), segment and
-// model, truth/RF/EKF positions, RF and EKF errors, NIS and NEES, clean/gated flags.
+// model, truth/RF/EKF positions, RF and EKF errors, the σ predicted from the sensor geometry (with
+// sensors), NIS and NEES, clean/gated flags.
 
 #include <QWidget>
 
