@@ -25,7 +25,8 @@ struct Run
     qint64 ms = 0;
 };
 
-inline Run runSkytrace(const QStringList &args, int timeoutMs = 60000)
+// Runs `program` (offscreen) with a time limit.
+inline Run runProgram(const QString &program, const QStringList &args, int timeoutMs = 60000)
 {
     QProcess p;
     QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
@@ -33,7 +34,7 @@ inline Run runSkytrace(const QStringList &args, int timeoutMs = 60000)
     p.setProcessEnvironment(env);
     QElapsedTimer timer;
     timer.start();
-    p.start(kBinary, args);
+    p.start(program, args);
     Run r;
     if (!p.waitForFinished(timeoutMs)) {
         p.kill();
@@ -45,6 +46,11 @@ inline Run runSkytrace(const QStringList &args, int timeoutMs = 60000)
     r.exitCode = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -2;
     r.err = QString::fromUtf8(p.readAllStandardError());
     return r;
+}
+
+inline Run runSkytrace(const QStringList &args, int timeoutMs = 60000)
+{
+    return runProgram(kBinary, args, timeoutMs);
 }
 
 inline void writeFile(const QString &path, const QByteArray &data)

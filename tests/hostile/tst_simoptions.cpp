@@ -26,24 +26,7 @@ namespace {
 
 const QString kSimBinary = QStringLiteral(SKYTRACE_BINARY_DIR "/tools/skytrace-sim");
 
-Run runSim(const QStringList &args, int timeoutMs = 120000)
-{
-    QProcess p;
-    QElapsedTimer timer;
-    timer.start();
-    p.start(kSimBinary, args);
-    Run r;
-    if (!p.waitForFinished(timeoutMs)) {
-        p.kill();
-        p.waitForFinished();
-        r.err = QString::fromUtf8(p.readAllStandardError());
-        return r;
-    }
-    r.ms = timer.elapsed();
-    r.exitCode = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -2;
-    r.err = QString::fromUtf8(p.readAllStandardError());
-    return r;
-}
+Run runSim(const QStringList &args) { return runProgram(kSimBinary, args, 120000); }
 
 // Great-circle distance on the mean Earth sphere (m), written here independently of the simulator.
 double haversineM(double lat1, double lon1, double lat2, double lon2)
