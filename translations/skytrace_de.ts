@@ -329,6 +329,14 @@ Gültiger Bereich: %2 bis %3%4</translation>
         <source>lost track</source>
         <translation>Spur verloren</translation>
     </message>
+    <message>
+        <source>inconsistent (NIS)</source>
+        <translation>inkonsistent (NIS)</translation>
+    </message>
+    <message>
+        <source>outliers (raw run)</source>
+        <translation>Ausreißer (Rohlauf)</translation>
+    </message>
 </context>
 <context>
     <name>QObject</name>
@@ -884,9 +892,13 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
         <source>gated</source>
         <translation>verworfen</translation>
     </message>
+    <message>
+        <source>NIS outlier (raw run)</source>
+        <translation>NIS-Ausreißer (Rohlauf)</translation>
+    </message>
     <message numerus="yes">
-        <source>%n point(s) over the max error or gated</source>
-        <translation><numerusform>%n Punkt über dem max. Fehler oder verworfen</numerusform><numerusform>%n Punkte über dem max. Fehler oder verworfen</numerusform></translation>
+        <source>%n point(s) over the max error, gated or NIS outliers</source>
+        <translation><numerusform>%n Punkt über dem max. Fehler, verworfen oder NIS-Ausreißer</numerusform><numerusform>%n Punkte über dem max. Fehler, verworfen oder NIS-Ausreißer</numerusform></translation>
     </message>
 </context>
 <context>
@@ -1649,24 +1661,12 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
         <translation>kein NIS</translation>
     </message>
     <message>
-        <source>%1 run: consistent (%2)</source>
-        <translation>%1-Lauf: konsistent (%2)</translation>
-    </message>
-    <message>
-        <source>%1 run: DIVERGED — %2 (%3)</source>
-        <translation>%1-Lauf: DIVERGIERT — %2 (%3)</translation>
-    </message>
-    <message>
         <source>Raw</source>
         <translation>Roh</translation>
     </message>
     <message>
         <source>Clean</source>
         <translation>Bereinigt</translation>
-    </message>
-    <message numerus="yes">
-        <source>%n segment(s) diverged in this run</source>
-        <translation><numerusform>%n Segment ist in diesem Lauf divergiert</numerusform><numerusform>%n Segmente sind in diesem Lauf divergiert</numerusform></translation>
     </message>
     <message>
         <source>Overall (clean)</source>
@@ -1759,6 +1759,26 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
     <message>
         <source>Filter RMSE</source>
         <translation>Filter RMSE</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n outlier(s)</source>
+        <translation><numerusform>%n Ausreißer</numerusform><numerusform>%n Ausreißer</numerusform></translation>
+    </message>
+    <message>
+        <source>%1 run: LOST TRACK — %2 (%3; %4)</source>
+        <translation>%1-Lauf: SPUR VERLOREN — %2 (%3; %4)</translation>
+    </message>
+    <message>
+        <source>%1 run: inconsistent — %2 (%3; %4)</source>
+        <translation>%1-Lauf: inkonsistent — %2 (%3; %4)</translation>
+    </message>
+    <message>
+        <source>%1 run: consistent (%2; %3)</source>
+        <translation>%1-Lauf: konsistent (%2; %3)</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n segment(s) lost track in this run</source>
+        <translation><numerusform>%n Segment hat in diesem Lauf die Spur verloren</numerusform><numerusform>%n Segmente haben in diesem Lauf die Spur verloren</numerusform></translation>
     </message>
 </context>
 <context>

@@ -328,6 +328,14 @@ Valid range: %2 to %3%4</source>
         <source>lost track</source>
         <translation type="unfinished" />
     </message>
+    <message>
+        <source>inconsistent (NIS)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>outliers (raw run)</source>
+        <translation type="unfinished" />
+    </message>
 </context>
 <context>
     <name>QObject</name>
@@ -898,8 +906,12 @@ Import estimates, or use Tools ▸ Simulate RF Estimates…, to see the error CD
         <source>gated</source>
         <translation type="unfinished" />
     </message>
+    <message>
+        <source>NIS outlier (raw run)</source>
+        <translation type="unfinished" />
+    </message>
     <message numerus="yes">
-        <source>%n point(s) over the max error or gated</source>
+        <source>%n point(s) over the max error, gated or NIS outliers</source>
         <translation type="unfinished">
             <numerusform />
         </translation>
@@ -1667,26 +1679,12 @@ Import estimates, or use Tools ▸ Simulate RF Estimates…, to see the error CD
         <translation type="unfinished" />
     </message>
     <message>
-        <source>%1 run: consistent (%2)</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>%1 run: DIVERGED — %2 (%3)</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
         <source>Raw</source>
         <translation type="unfinished" />
     </message>
     <message>
         <source>Clean</source>
         <translation type="unfinished" />
-    </message>
-    <message numerus="yes">
-        <source>%n segment(s) diverged in this run</source>
-        <translation type="unfinished">
-            <numerusform />
-        </translation>
     </message>
     <message>
         <source>Overall (clean)</source>
@@ -1781,6 +1779,30 @@ Import estimates, or use Tools ▸ Simulate RF Estimates…, to see the error CD
     <message>
         <source>Filter RMSE</source>
         <translation type="unfinished" />
+    </message>
+    <message numerus="yes">
+        <source>%n outlier(s)</source>
+        <translation type="unfinished">
+            <numerusform />
+        </translation>
+    </message>
+    <message>
+        <source>%1 run: LOST TRACK — %2 (%3; %4)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>%1 run: inconsistent — %2 (%3; %4)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>%1 run: consistent (%2; %3)</source>
+        <translation type="unfinished" />
+    </message>
+    <message numerus="yes">
+        <source>%n segment(s) lost track in this run</source>
+        <translation type="unfinished">
+            <numerusform />
+        </translation>
     </message>
 </context>
 <context>

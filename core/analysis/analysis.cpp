@@ -233,26 +233,44 @@ void runImmOverFlight(const Project &project, AnalysisResult &result)
 
 namespace {
 
-// One run of a segment's filter with its consistency summary. With criteria.reinitialize the run
-// restarts (s = [z, 0, …], P = P₀) at every point where it is found diverged and goes on from there;
-// the summary keeps the first divergence and counts the restarts.
+// One run of a segment's filter with its consistency summary (consistency.h: outliers, inconsistent,
+// lost track, judged with the run's outlier screen). With criteria.reinitialize the run restarts
+// (s = [z, 0, …], P = P₀) at every point where it lost track and goes on from there; the summary keeps
+// the first loss and counts the restarts.
 struct CheckedRunBuffers
 {
-    std::vector<FilterPoint> filtered, smoothed;
+    std::vector<FilterPoint> filtered, smoothed, screen;
 };
+
+// The run's outlier screen over `in` into scratch.screen; the run itself when it is gated that way.
+std::span<const FilterPoint> screenRun(std::span<const Measurement> in, const FilterSettings &settings,
+    const DivergenceCriteria &criteria, std::span<const FilterPoint> run, CheckedRunBuffers &scratch)
+{
+    FilterSettings screen = outlierScreenSettings(settings, criteria);
+    screen.smoother = settings.smoother; // compared as equal when the run is the screen
+    if (settings.gating.enabled && settings.gating.probability == screen.gating.probability
+        && settings.gating.maxConsecutive == screen.gating.maxConsecutive
+        && settings.gating.maxSpeedMps == screen.gating.maxSpeedMps
+        && settings.gating.maxTurnRateRadps == screen.gating.maxTurnRateRadps)
+        return run;
+    screen.smoother = false;
+    runSegmentFilter(in, screen, scratch.screen, nullptr);
+    return scratch.screen;
+}
 
 RunConsistency runChecked(std::span<const Measurement> in, const FilterSettings &settings,
     const DivergenceCriteria &criteria, std::vector<FilterPoint> &filtered,
     std::vector<FilterPoint> *smoothed, CheckedRunBuffers &scratch)
 {
     runSegmentFilter(in, settings, filtered, smoothed);
-    RunConsistency first = assessConsistency(filtered, settings.model, criteria);
+    const auto screen = screenRun(in, settings, criteria, filtered, scratch);
+    RunConsistency first = assessConsistency(filtered, screen, settings.model, criteria);
     // A run that stopped on a non-finite state is not restarted: what made it (the settings, a
     // measurement) is there again at the restart, which would go on one point at a time.
-    if (!criteria.reinitialize || !first.diverged() || first.reason == DivergenceReason::NonFinite)
+    if (!criteria.reinitialize || !first.lost() || first.lostTrack.reason == DivergenceReason::NonFinite)
         return first;
     const int n = int(in.size());
-    int at = first.firstIndex;
+    int at = first.lostTrack.index;
     int restarts = 0;
     while (at >= 0 && at < n) {
         at = std::max(at, 1); // a restart at the first point would not progress
@@ -262,24 +280,26 @@ RunConsistency runChecked(std::span<const Measurement> in, const FilterSettings 
         runSegmentFilter(tail, settings, scratch.filtered, smoothed ? &scratch.smoothed : nullptr);
         std::copy(scratch.filtered.begin(), scratch.filtered.end(), filtered.begin() + at);
         filtered[std::size_t(at)].reinitialized = true;
+        filtered[std::size_t(at)].restart = RestartCause::Other;
         if (smoothed && !scratch.smoothed.empty()) {
             std::copy(scratch.smoothed.begin(), scratch.smoothed.end(), smoothed->begin() + at);
             (*smoothed)[std::size_t(at)].reinitialized = true;
+            (*smoothed)[std::size_t(at)].restart = RestartCause::Other;
         }
         ++restarts;
-        RunConsistency found;
-        const int next = firstDivergence(scratch.filtered, settings.model, criteria, &found);
+        const auto tailRunScreen = screenRun(tail, settings, criteria, scratch.filtered, scratch);
+        const ConsistencyFinding found
+            = findLostTrack(scratch.filtered, tailRunScreen, settings.model, criteria);
         if (found.reason == DivergenceReason::NonFinite)
             break; // stopped (see above); the points from there have no estimate
-        at = next < 0 ? -1 : at + std::max(next, 1);
+        at = found ? at + std::max(found.index, 1) : -1;
     }
-    RunConsistency c = assessConsistency(filtered, settings.model, criteria);
-    if (c.reason != DivergenceReason::NonFinite) { // else the non-finite state is what the run reports
-        c.reason = first.reason;
-        c.firstIndex = first.firstIndex;
-        c.value = first.value;
-        c.bound = first.bound;
-    }
+    // The summary of the run as it now is, against the screen of the whole segment; the loss reported
+    // is the first one (what the restarts answered), unless the run then stopped on a non-finite state.
+    RunConsistency c = assessConsistency(
+        filtered, screenRun(in, settings, criteria, filtered, scratch), settings.model, criteria);
+    if (c.lostTrack.reason != DivergenceReason::NonFinite)
+        c.lostTrack = first.lostTrack;
     c.reinitializations = restarts;
     return c;
 }
@@ -335,11 +355,12 @@ struct SegmentInput
     }
 };
 
-// The k of the point where a run first diverged, from the run's index into its input.
+// The k of the points where a run's findings were first seen, from the run's indices into its input.
 void setFirstK(RunConsistency &c, const std::vector<int> &idx, const std::vector<PointResult> &points)
 {
-    if (c.firstIndex >= 0)
-        c.firstK = points[std::size_t(idx[std::size_t(c.firstIndex)])].k;
+    for (ConsistencyFinding *f : { &c.lostTrack, &c.inconsistent })
+        if (f->index >= 0)
+            f->firstK = points[std::size_t(idx[std::size_t(f->index)])].k;
 }
 
 // What a segment's runs share: scratch buffers reused across segments.
@@ -356,6 +377,8 @@ struct SegmentRunner
         sr.consistencyRaw = runChecked(in.raw, settings, project.filter.divergence, filtered,
             settings.smoother ? &smoothed : nullptr, scratch);
         setFirstK(sr.consistencyRaw, in.rawIdx, result.points);
+        for (const int j : sr.consistencyRaw.outlierIndex)
+            result.points[std::size_t(in.rawIdx[std::size_t(j)])].outlierRaw = true;
         for (std::size_t j = 0; j < in.rawIdx.size(); ++j) {
             PointResult &p = result.points[std::size_t(in.rawIdx[j])];
             p.setOutput(Estimator::EkfRaw, filtered[j].position());
@@ -605,15 +628,20 @@ void filterSegments(const PreparedData &data, const Project &project, AnalysisRe
                 warnings.add(seg.name, sr.warning);
             }
             const auto stoppedK = [](const RunConsistency &c) {
-                return c.reason == DivergenceReason::NonFinite ? c.firstK : -1;
+                return c.lostTrack.reason == DivergenceReason::NonFinite ? c.lostTrack.firstK : -1;
             };
             warnNonFinite(
                 warnings, seg.name, stoppedK(sr.consistencyRaw), stoppedK(sr.consistencyClean), gatedK);
         }
-        if (sr.consistencyRaw.diverged())
-            ++result.divergedRaw;
-        if (sr.consistencyClean.diverged())
-            ++result.divergedClean;
+        const auto count = [](const RunConsistency &c, int &lost, int &inconsistent) {
+            if (c.lost())
+                ++lost;
+            else if (c.inconsistent)
+                ++inconsistent;
+        };
+        count(sr.consistencyRaw, result.divergedRaw, result.inconsistentRaw);
+        count(sr.consistencyClean, result.divergedClean, result.inconsistentClean);
+        result.outliersRaw += sr.consistencyRaw.outliers;
         result.segments.push_back(std::move(sr));
     }
     warnings.appendTo(result.warnings);

@@ -90,6 +90,7 @@ struct PointResult
     double nisClean = std::numeric_limits<double>::quiet_NaN();
     double neesClean = std::numeric_limits<double>::quiet_NaN(); // position NEES against truth
     bool gated = false; // rejected by the NIS gate of the gated run (on the raw data, where the glitches are)
+    bool outlierRaw = false; // refused by the raw run's outlier screen (consistency.h): an outlier by NIS
 };
 
 struct SegmentResult
@@ -114,11 +115,16 @@ struct SegmentResult
     ErrorStatistics &statistics(Estimator e) noexcept { return estimatorStatistics[index(e)]; }
     double meanSpeed = 0, stdSpeed = 0; // truth speed inside (m/s)
     double meanAccel = 0, stdAccel = 0; // truth |a| inside (m/s²)
-    // Consistency and divergence of the raw and the clean run (ran = false where a run does not exist).
+    // The verdicts on the raw and the clean run (ran = false where a run does not exist).
     RunConsistency consistencyRaw, consistencyClean;
     QString warning; // why the segment was not filtered, or other notes
     bool filtered() const { return warning.isEmpty() && model != SegmentModel::Excluded; }
-    bool diverged() const { return consistencyRaw.diverged() || consistencyClean.diverged(); }
+    // A run of the segment lost track (the timeline hatches it).
+    bool lostTrack() const { return consistencyRaw.lost() || consistencyClean.lost(); }
+    bool inconsistent() const
+    {
+        return bool(consistencyRaw.inconsistent) || bool(consistencyClean.inconsistent);
+    }
 };
 
 // One RF-vs-estimator comparison over exactly the same points: the RF errors and the estimator's
@@ -192,8 +198,11 @@ struct AnalysisResult
                 return &c;
         return nullptr;
     }
-    int divergedRaw = 0; // segments whose raw run diverged
+    int divergedRaw = 0; // segments whose raw run lost track
     int divergedClean = 0;
+    int inconsistentRaw = 0; // segments whose raw run is inconsistent (and did not lose track)
+    int inconsistentClean = 0;
+    int outliersRaw = 0; // measurements the raw runs' outlier screens refused
 
     int truthSamples = 0;
     int estimates = 0;

@@ -35,18 +35,22 @@ QJsonObject readReportJson(const QString &path, const ReadReport &r)
     return o;
 }
 
-// segments[i].consistency.raw / .clean: null fields where the run does not exist.
+// segments[i].consistency.raw / .clean: the run's three findings (consistency.h); first_k, reason and
+// detail of the primary one (lost track, else inconsistent); null fields where the run does not exist.
+// "diverged" is the retired verdict, kept equal to lost_track for one version.
 QJsonObject consistencyToJson(const RunConsistency &c)
 {
     const auto orNull = [&](QJsonValue v) { return c.ran ? v : QJsonValue(QJsonValue::Null); };
+    const ConsistencyFinding &f = c.primary();
     return { { QStringLiteral("nis_mean"), orNull(number(c.nisMean)) },
         { QStringLiteral("nis_outside_95"), orNull(number(c.nisOutside95)) },
-        { QStringLiteral("diverged"), orNull(c.diverged()) },
+        { QStringLiteral("outliers"), orNull(c.outliers) },
+        { QStringLiteral("inconsistent"), orNull(bool(c.inconsistent)) },
+        { QStringLiteral("lost_track"), orNull(c.lost()) }, { QStringLiteral("diverged"), orNull(c.lost()) },
         { QStringLiteral("reason"),
-            c.diverged() ? QJsonValue(divergenceReasonKey(c.reason)) : QJsonValue(QJsonValue::Null) },
-        { QStringLiteral("first_k"), c.firstK > 0 ? QJsonValue(c.firstK) : QJsonValue(QJsonValue::Null) },
-        { QStringLiteral("detail"),
-            c.diverged() ? QJsonValue(c.description()) : QJsonValue(QJsonValue::Null) },
+            f ? QJsonValue(divergenceReasonKey(f.reason)) : QJsonValue(QJsonValue::Null) },
+        { QStringLiteral("first_k"), f.firstK > 0 ? QJsonValue(f.firstK) : QJsonValue(QJsonValue::Null) },
+        { QStringLiteral("detail"), f ? QJsonValue(f.description()) : QJsonValue(QJsonValue::Null) },
         { QStringLiteral("reinitializations"), orNull(c.reinitializations) } };
 }
 } // namespace
@@ -134,6 +138,7 @@ QJsonObject buildReportJson(const Project &project, const Experiment &experiment
             { QStringLiteral("divergence"),
                 QJsonObject { { QStringLiteral("nis_window"), project.filter.divergence.nisWindow },
                     { QStringLiteral("nis_probability"), project.filter.divergence.nisProbability },
+                    { QStringLiteral("false_alarm"), project.filter.divergence.falseAlarm },
                     { QStringLiteral("reinitialize"), project.filter.divergence.reinitialize } } } });
 
     QJsonObject overall { { QStringLiteral("rf_raw"), statisticsToJson(result.rfRaw) },
@@ -167,9 +172,16 @@ QJsonObject buildReportJson(const Project &project, const Experiment &experiment
                 { QStringLiteral("rf"), statisticsToJson(c.rf) },
                 { c.estimatorKey, statisticsToJson(c.estimator) } });
     overall.insert(QStringLiteral("compared"), compared);
-    overall.insert(QStringLiteral("diverged_segments"),
-        QJsonObject { { QStringLiteral("raw"), result.divergedRaw },
-            { QStringLiteral("clean"), result.divergedClean } });
+    // Segments whose run lost track; inconsistent ones (that did not); the raw runs' outliers.
+    // "diverged_segments" is the retired name of lost_track_segments, kept for one version.
+    const QJsonObject lost { { QStringLiteral("raw"), result.divergedRaw },
+        { QStringLiteral("clean"), result.divergedClean } };
+    overall.insert(QStringLiteral("lost_track_segments"), lost);
+    overall.insert(QStringLiteral("diverged_segments"), lost);
+    overall.insert(QStringLiteral("inconsistent_segments"),
+        QJsonObject { { QStringLiteral("raw"), result.inconsistentRaw },
+            { QStringLiteral("clean"), result.inconsistentClean } });
+    overall.insert(QStringLiteral("outliers_raw"), result.outliersRaw);
     root.insert(QStringLiteral("overall"), overall);
 
     QJsonArray segments;

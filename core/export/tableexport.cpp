@@ -32,8 +32,8 @@ std::vector<const SegmentResult *> tableSegments(const AnalysisResult &result)
 
 QString fmt(double v) { return std::isfinite(v) ? QString::number(v, 'f', 2) : QString(); }
 
-// Divergence marks of a segment in the tables: † its clean run (the numbers shown) diverged, ‡ its raw
-// run (not shown here) did. The notes under the table give each verdict.
+// Marks of a segment in the tables: † its clean run (the numbers shown) lost track, ‡ its raw run (not
+// shown here) did. The notes under the table give each finding (lost track, inconsistent).
 struct DivergenceMarks
 {
     bool clean = false;
@@ -42,20 +42,24 @@ struct DivergenceMarks
 };
 DivergenceMarks marksOf(const SegmentResult &s)
 {
-    return { s.consistencyClean.diverged(), s.consistencyRaw.diverged() };
+    return { s.consistencyClean.lost(), s.consistencyRaw.lost() };
 }
 
-// One line per diverged run: "S2 (clean run): windowed mean NIS … at k = 57".
+// One line per finding: "S2 (clean run) lost track: innovations above … from k = 57",
+// "S3 (raw run) inconsistent: mean NIS 3.10 > 2.41 …".
 QStringList divergenceNotes(const std::vector<const SegmentResult *> &segs)
 {
     QStringList notes;
-    for (const SegmentResult *s : segs) {
-        if (s->consistencyClean.diverged())
-            notes << QStringLiteral("%1 (clean run): %2")
-                         .arg(s->segment.name, s->consistencyClean.description());
-        if (s->consistencyRaw.diverged())
-            notes << QStringLiteral("%1 (raw run): %2").arg(s->segment.name, s->consistencyRaw.description());
-    }
+    for (const SegmentResult *s : segs)
+        for (const auto &[run, c] :
+            { std::pair { "clean", &s->consistencyClean }, { "raw", &s->consistencyRaw } }) {
+            if (c->lost())
+                notes << QStringLiteral("%1 (%2 run) lost track: %3")
+                             .arg(s->segment.name, QLatin1String(run), c->lostTrack.description());
+            else if (c->inconsistent)
+                notes << QStringLiteral("%1 (%2 run) inconsistent: %3")
+                             .arg(s->segment.name, QLatin1String(run), c->inconsistent.description());
+        }
     return notes;
 }
 
@@ -225,7 +229,8 @@ QByteArray segmentsMarkdown(const AnalysisResult &result)
     }
     const QStringList notes = divergenceNotes(segs);
     if (!notes.isEmpty()) {
-        md += QStringLiteral("\n† the EKF diverged on the clean run shown; ‡ on the raw run:\n\n");
+        md += QStringLiteral(
+            "\n† the EKF lost track on the clean run shown; ‡ on the raw run. Findings:\n\n");
         for (const QString &note : notes)
             md += QStringLiteral("- %1\n").arg(markdownEscape(note));
     }
@@ -288,8 +293,9 @@ QByteArray segmentsLatex(const AnalysisResult &result, int segmentsPerTable)
         const QStringList notes = divergenceNotes(std::vector<const SegmentResult *>(
             segs.begin() + std::ptrdiff_t(from), segs.begin() + std::ptrdiff_t(to)));
         if (!notes.isEmpty()) {
-            tex += QStringLiteral("\\par\\smallskip{\\footnotesize \\dag{} the EKF diverged on the clean run "
-                                  "shown; \\ddag{} on the raw run.");
+            tex += QStringLiteral(
+                "\\par\\smallskip{\\footnotesize \\dag{} the EKF lost track on the clean run "
+                "shown; \\ddag{} on the raw run.");
             for (const QString &note : notes)
                 tex += QStringLiteral(" %1.").arg(latexEscape(note));
             tex += QStringLiteral("\\par}\n");

@@ -491,6 +491,7 @@ const Key<DivergenceCriteria> kDivergenceKeys[] = {
         },
         [](auto &out, const auto &d) { out.put(d.nisWindow); } },
     plain<&DivergenceCriteria::nisProbability>("nis_probability"),
+    plain<&DivergenceCriteria::falseAlarm>("false_alarm"),
     plain<&DivergenceCriteria::reinitialize>("reinitialize"),
 };
 

@@ -85,9 +85,14 @@ QString runVerdict(const QString &run, const RunConsistency &c)
               .arg(c.nisMean, 0, 'f', 2)
               .arg(100.0 * c.nisOutside95, 0, 'f', 0)
         : StatisticsModel::tr("no NIS");
-    if (!c.diverged())
-        return StatisticsModel::tr("%1 run: consistent (%2)").arg(run, nis);
-    return StatisticsModel::tr("%1 run: DIVERGED — %2 (%3)").arg(run, c.description(), nis);
+    const QString outliers = StatisticsModel::tr("%n outlier(s)", nullptr, c.outliers);
+    if (c.lost())
+        return StatisticsModel::tr("%1 run: LOST TRACK — %2 (%3; %4)")
+            .arg(run, c.lostTrack.description(), nis, outliers);
+    if (c.inconsistent)
+        return StatisticsModel::tr("%1 run: inconsistent — %2 (%3; %4)")
+            .arg(run, c.inconsistent.description(), nis, outliers);
+    return StatisticsModel::tr("%1 run: consistent (%2; %3)").arg(run, nis, outliers);
 }
 
 } // namespace
@@ -101,10 +106,10 @@ std::vector<StatisticsModel::Row> StatisticsModel::buildRows() const
         const SegmentResult &sr = m_result->segments[i];
         if (sr.model == SegmentModel::Excluded || sr.n == 0)
             continue;
-        // The row shows the clean run: its divergence is the one that qualifies these numbers.
-        const Divergence mark = sr.consistencyClean.diverged() ? Divergence::ShownRun
-            : sr.consistencyRaw.diverged()                     ? Divergence::OtherRun
-                                                               : Divergence::None;
+        // The row shows the clean run: its loss of track is the one that qualifies these numbers.
+        const Divergence mark = sr.consistencyClean.lost() ? Divergence::ShownRun
+            : sr.consistencyRaw.lost()                     ? Divergence::OtherRun
+                                                           : Divergence::None;
         Row row { sr.segment.name, segmentModelName(sr.model), int(i), sr.rfClean,
             sr.statistics(Estimator::EkfClean), mark,
             runVerdict(tr("Raw"), sr.consistencyRaw) + QLatin1Char('\n')
@@ -122,7 +127,7 @@ std::vector<StatisticsModel::Row> StatisticsModel::buildRows() const
             diverged > 0 ? Divergence::ShownRun : Divergence::None,
             tr("RF and %1 over the same %n point(s)", nullptr, c->n()).arg(estimatorLabel(e)) };
         if (diverged > 0) {
-            row.toolTip += QLatin1Char('\n') + tr("%n segment(s) diverged in this run", nullptr, diverged);
+            row.toolTip += QLatin1Char('\n') + tr("%n segment(s) lost track in this run", nullptr, diverged);
         }
         rows.push_back(std::move(row));
     };

@@ -119,6 +119,9 @@ std::optional<QString> validate(const DivergenceCriteria &c)
     if (!(c.nisProbability > 0.0 && c.nisProbability < 1.0))
         return QStringLiteral("divergence.nis_probability must lie strictly between 0 and 1, got %1")
             .arg(QString::number(c.nisProbability));
+    if (!(c.falseAlarm > 0.0 && c.falseAlarm <= 0.5))
+        return QStringLiteral("divergence.false_alarm must be above 0 and at most 0.5, got %1")
+            .arg(QString::number(c.falseAlarm));
     return std::nullopt;
 }
 

@@ -93,18 +93,22 @@ struct AdaptiveR
     friend bool operator==(const AdaptiveR &, const AdaptiveR &) = default;
 };
 
-// Divergence criteria of one filter run ("filter.bounds" and "filter.divergence" in the project file). A run
-// has diverged where the mean NIS over `nisWindow` consecutive points exceeds its χ² bound at
-// `nisProbability` (the sum of w NIS values of a consistent filter is χ²_{2w}), or where its state leaves the
-// physical bounds: speed above maxSpeedMps, |ω| above maxTurnRateRadps (CT).
+// The verdict criteria of one filter run ("filter.bounds" and "filter.divergence" in the project file;
+// the tests and their false-alarm rates in consistency.h and docs/verdicts.md). A NIS above
+// χ²₂(nisProbability) is an outlier; the inconsistency test on the other NIS values has a false-alarm
+// probability of at most `falseAlarm` per segment, whatever its length, its window test using windows
+// of `nisWindow` values; the track is lost where the state leaves the physical bounds (speed above
+// maxSpeedMps, |ω| above maxTurnRateRadps for CT) for more than a transient, stops being finite, or the
+// outlier screen gives it up twice within nisWindow points.
 inline constexpr int kMaxNisWindow = 64;
 struct DivergenceCriteria
 {
     double maxSpeedMps = 40.0;
     double maxTurnRateRadps = 1.5;
     int nisWindow = 10; // 1…kMaxNisWindow
-    double nisProbability = 0.999;
-    bool reinitialize = false; // restart the run at the point where it diverged (off: the paper's runs)
+    double nisProbability = 0.999; // the outlier gate
+    double falseAlarm = 0.01; // per segment, (0, 0.5]
+    bool reinitialize = false; // restart the run where it lost track (off: the paper's runs)
     friend bool operator==(const DivergenceCriteria &, const DivergenceCriteria &) = default;
 };
 

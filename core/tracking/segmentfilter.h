@@ -28,6 +28,17 @@ struct Measurement
     Eigen::Vector2d z = Eigen::Vector2d::Zero();
 };
 
+// Why a gated run restarted at a point (FilterPoint::restart; GatingOptions).
+enum class RestartCause : unsigned char
+{
+    None,
+    Refused, // refused points that agree with each other, or maxConsecutive refusals: the track is lost
+    Unconfirmed, // the point after a (re)initialisation refuted it
+    Speed, // the prediction or the update left the speed bound
+    TurnRate, // … the turn-rate bound
+    Other // a restart made outside the filter (the analysis' re-initialisation option)
+};
+
 // The filter's output at one measurement. The estimate is in the common layout
 // [x, y, vx, vy, ax, ay, ω]; components the model does not have are 0 with zero (co)variance.
 struct FilterPoint
@@ -40,6 +51,7 @@ struct FilterPoint
     bool gated = false; // measurement rejected by the gate: the output is the prediction
     bool reinitialized = false; // filter restarted here (s = [z, 0, …], P = P₀; gated runs: z = median of the
                                 // refused points)
+    RestartCause restart = RestartCause::None; // why it was reinitialized (None where it was not)
     MeasurementNoise r; // the R this point's update used (settings.r unless adaptive R moved it)
 
     Eigen::Vector2d position() const { return state.head<2>(); }

@@ -135,6 +135,7 @@ inline void markNonFinite(FilterPoint &out, const MeasurementNoise &r) noexcept
     out.nis = nan;
     out.gated = false;
     out.reinitialized = false;
+    out.restart = RestartCause::None;
     out.r = r;
 }
 
@@ -171,14 +172,16 @@ void runModel(std::span<const Measurement> in, const FilterSettings &settings,
     bool unconfirmed = true; // (re)initialised and no update accepted since
     RejectedPoints rejected;
     // Physical bounds of a gated run's prediction (GatingOptions).
+    // RestartCause::None inside them (and for ungated runs), else which bound the state left.
     const auto outOfBounds = [&](const State &s) noexcept {
         if (!gating.enabled)
-            return false;
+            return RestartCause::None;
         if (!(s.template segment<2>(2).norm() <= gating.maxSpeedMps))
-            return true;
+            return RestartCause::Speed;
         if constexpr (kOmegaIndex<Model> >= 0)
-            return !(std::abs(s(kOmegaIndex<Model>)) <= gating.maxTurnRateRadps);
-        return false;
+            if (!(std::abs(s(kOmegaIndex<Model>)) <= gating.maxTurnRateRadps))
+                return RestartCause::TurnRate;
+        return RestartCause::None;
     };
     State prior = State::Zero();
     Matrix priorCov = Matrix::Identity();
@@ -191,6 +194,7 @@ void runModel(std::span<const Measurement> in, const FilterSettings &settings,
         out.nis = std::numeric_limits<double>::quiet_NaN();
         out.gated = false;
         out.reinitialized = false;
+        out.restart = RestartCause::None;
         bool restart = false;
         if (k == 0) {
             ekf.initialize(in[k].z);
@@ -207,16 +211,19 @@ void runModel(std::span<const Measurement> in, const FilterSettings &settings,
             }
             const auto innovation = ekf.innovation(in[k].z);
             out.nis = innovation.nis;
-            const auto restartAt = [&](const Eigen::Vector2d &z) noexcept {
+            const auto restartAt = [&](const Eigen::Vector2d &z, RestartCause cause) noexcept {
                 ekf.initialize(z);
                 out.reinitialized = true;
+                out.restart = cause;
                 consecutiveGated = 0;
                 rejected.clear();
                 restart = true;
             };
-            if (outOfBounds(ekf.state()) || (innovation.nis > gate && unconfirmed)) {
+            if (const RestartCause bound = outOfBounds(ekf.state());
+                bound != RestartCause::None || (innovation.nis > gate && unconfirmed)) {
                 // Lost (the prediction is not physical) or started on a point the next one refutes.
-                restartAt(rejected.medianWith(in[k].z));
+                restartAt(rejected.medianWith(in[k].z),
+                    bound != RestartCause::None ? bound : RestartCause::Unconfirmed);
             } else if (innovation.nis > gate) {
                 // Two refused points in a row that agree with each other (no farther apart than the
                 // track's speed and 3σ of the noise allow) are the target elsewhere, not two glitches:
@@ -227,7 +234,7 @@ void runModel(std::span<const Measurement> in, const FilterSettings &settings,
                             + 3.0 * std::sqrt(r.rx + r.ry);
                 if (consecutiveGated >= gating.maxConsecutive || agree) {
                     // Start over, at a position a single glitch cannot move far.
-                    restartAt(rejected.medianWith(in[k].z));
+                    restartAt(rejected.medianWith(in[k].z), RestartCause::Refused);
                 } else {
                     ++consecutiveGated;
                     rejected.push(in[k].z);
@@ -249,8 +256,9 @@ void runModel(std::span<const Measurement> in, const FilterSettings &settings,
                         r = *estimate; // for the next update
                         ekf.setMeasurementNoise(r);
                     }
-                if (outOfBounds(ekf.state())) // the update itself left the physical bounds
-                    restartAt(in[k].z);
+                // The update itself left the physical bounds.
+                if (const RestartCause bound = outOfBounds(ekf.state()); bound != RestartCause::None)
+                    restartAt(in[k].z, bound);
             }
         }
         if (restart)
@@ -280,6 +288,7 @@ void runModel(std::span<const Measurement> in, const FilterSettings &settings,
         out.nis = filtered[k].nis;
         out.gated = filtered[k].gated;
         out.reinitialized = filtered[k].reinitialized;
+        out.restart = filtered[k].restart;
     }
 }
 

@@ -279,7 +279,7 @@ private slots:
 
     // The second line of defence: settings that were not validated (τ = 1e-300) make the state NaN
     // at the second point. The run stops there — the points from it have no estimate, the smoothed
-    // run keeps the points before — and is diverged with reason non_finite at that point.
+    // run keeps the points before — and has lost track with reason non_finite at that point.
     void nonFiniteStateStopsTheRun()
     {
         std::vector<Measurement> in;
@@ -303,37 +303,44 @@ private slots:
             QVERIFY(!filtered[k].reinitialized && !filtered[k].gated);
         }
         QCOMPARE(firstNonFinite(filtered), 1);
-        RunConsistency c = assessConsistency(filtered, s.model, DivergenceCriteria {});
-        QVERIFY(c.diverged());
-        QCOMPARE(c.reason, DivergenceReason::NonFinite);
-        QCOMPARE(c.firstIndex, 1);
-        QCOMPARE(divergenceReasonKey(c.reason), QStringLiteral("non_finite"));
-        c.firstK = 2;
-        QCOMPARE(c.description(), QStringLiteral("non-finite state at k = 2"));
+        RunConsistency c = assessConsistency(filtered, {}, s.model, DivergenceCriteria {});
+        QVERIFY(c.lost());
+        QCOMPARE(c.lostTrack.reason, DivergenceReason::NonFinite);
+        QCOMPARE(c.lostTrack.index, 1);
+        QCOMPARE(divergenceReasonKey(c.lostTrack.reason), QStringLiteral("non_finite"));
+        c.lostTrack.firstK = 2;
+        QCOMPARE(c.lostTrack.description(), QStringLiteral("non-finite state at k = 2"));
         // The gated run stops too (a restart used to hide the NaN behind the measurement itself).
         s.gating.enabled = true;
         runSegmentFilter(in, s, filtered, nullptr);
         QCOMPARE(firstNonFinite(filtered), 1);
     }
 
-    // A run that diverged by NIS first and then went non-finite reports the non-finite state: its
-    // points from there have no estimate, which an earlier NIS divergence must not hide.
-    void nonFiniteOutranksAnEarlierDivergence()
+    // A run whose screen gave the track up first and which then went non-finite reports the earlier
+    // loss: where the track was lost is what the user must see, the non-finite state comes after it.
+    // Alone, the non-finite state is the loss.
+    void theFirstLossIsReported()
     {
         std::vector<FilterPoint> run(30);
         for (std::size_t k = 0; k < run.size(); ++k) {
-            run[k].nis = k == 0 ? std::numeric_limits<double>::quiet_NaN() : 1000.0; // diverged by NIS
+            run[k].nis = k == 0 ? std::numeric_limits<double>::quiet_NaN() : 1.0;
             run[k].covariance.setIdentity();
         }
         for (std::size_t k = 20; k < run.size(); ++k)
             run[k].state.setConstant(std::numeric_limits<double>::quiet_NaN());
+        std::vector<FilterPoint> screen(run.begin(), run.begin() + 20);
+        for (const int k : { 5, 9 }) {
+            screen[std::size_t(k - 1)].gated = true;
+            screen[std::size_t(k)].reinitialized = true;
+            screen[std::size_t(k)].restart = RestartCause::Refused;
+        }
         const DivergenceCriteria criteria;
-        RunConsistency first;
-        QVERIFY(firstDivergence(run, MotionModel::CV, criteria, &first) < 20);
-        QCOMPARE(first.reason, DivergenceReason::Nis);
-        const RunConsistency c = assessConsistency(run, MotionModel::CV, criteria);
-        QCOMPARE(c.reason, DivergenceReason::NonFinite);
-        QCOMPARE(c.firstIndex, 20);
+        RunConsistency c = assessConsistency(run, screen, MotionModel::CV, criteria);
+        QCOMPARE(c.lostTrack.reason, DivergenceReason::Innovations);
+        QCOMPARE(c.lostTrack.index, 4);
+        c = assessConsistency(run, {}, MotionModel::CV, criteria);
+        QCOMPARE(c.lostTrack.reason, DivergenceReason::NonFinite);
+        QCOMPARE(c.lostTrack.index, 20);
     }
 };
 

@@ -105,10 +105,8 @@ private slots:
         auto result = sampleResult();
         RunConsistency diverged;
         diverged.ran = true;
-        diverged.reason = DivergenceReason::Speed;
-        diverged.value = 46.2;
-        diverged.bound = 40;
-        diverged.firstK = 34;
+        diverged.lostTrack = { DivergenceReason::Speed, 33, 34, 46.2, 40 };
+        diverged.outliers = 2;
         RunConsistency fine;
         fine.ran = true;
         fine.nisMean = 1.5;
@@ -130,8 +128,19 @@ private slots:
         QCOMPARE(mark(2), D::ShownRun); // overall clean: one segment's clean run diverged
         QCOMPARE(mark(4), D::None); // RF only
         const QString tip = model.data(model.index(0, 3), Qt::ToolTipRole).toString();
-        QVERIFY2(tip.contains(QStringLiteral("speed 46.2 m/s > 40 m/s at k = 34")), qPrintable(tip));
+        QVERIFY2(
+            tip.contains(QStringLiteral("LOST TRACK — speed above 40 m/s from k = 34")), qPrintable(tip));
         QVERIFY(tip.contains(QStringLiteral("mean NIS 1.50")));
+        QVERIFY(tip.contains(QStringLiteral("2 outlier")));
+        // An inconsistent run is said so, and is not marked as lost.
+        RunConsistency inconsistent = fine;
+        inconsistent.inconsistent = { DivergenceReason::NisMeanHigh, -1, -1, 3.1, 2.4 };
+        result->segments[2].consistencyClean = inconsistent;
+        model.setResult(result);
+        QCOMPARE(mark(1), D::OtherRun);
+        const QString tip2 = model.data(model.index(1, 3), Qt::ToolTipRole).toString();
+        QVERIFY2(tip2.contains(QStringLiteral("Clean run: inconsistent — mean NIS 3.10 > 2.40")),
+            qPrintable(tip2));
         // The name stays the name: selection and lookups by name keep working.
         QCOMPARE(model.data(model.index(0, 0)).toString(), QStringLiteral("S1"));
     }

@@ -232,7 +232,7 @@ private slots:
     }
 
     // The second line of defence, in the analysis itself: a run whose state turns non-finite (here a
-    // NaN estimate, which no reader lets through) stops there; its segment is diverged with the reason
+    // NaN estimate, which no reader lets through) stops there; its segment lost track with the reason
     // "non-finite state at k = …", the run's warnings say so in one line, and the points from there
     // have no EKF output instead of a NaN in the statistics.
     void nonFiniteStateStopsTheSegment()
@@ -265,11 +265,11 @@ private slots:
         project.segments.push_back(s);
         const AnalysisResult result = analyze(data, project);
         const SegmentResult &sr = result.segments.at(0);
-        QCOMPARE(sr.consistencyRaw.reason, DivergenceReason::NonFinite);
-        QCOMPARE(sr.consistencyRaw.firstK, 13);
-        QCOMPARE(sr.consistencyRaw.description(), QStringLiteral("non-finite state at k = 13"));
+        QCOMPARE(sr.consistencyRaw.lostTrack.reason, DivergenceReason::NonFinite);
+        QCOMPARE(sr.consistencyRaw.lostTrack.firstK, 13);
+        QCOMPARE(sr.consistencyRaw.lostTrack.description(), QStringLiteral("non-finite state at k = 13"));
         QCOMPARE(result.divergedRaw, 1);
-        QVERIFY(!sr.consistencyClean.diverged()); // the NaN point is no clean point
+        QVERIFY(!sr.consistencyClean.lost()); // the NaN point is no clean point
         QVERIFY(result.warnings.contains(QStringLiteral(
             "segment \"S1\": the EKF stopped on a non-finite state (raw run at k = 13); the points from "
             "there have no EKF output")));

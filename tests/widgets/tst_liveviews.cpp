@@ -12,9 +12,11 @@
 #include "document/document.h"
 #include "document/editsegmentcommand.h"
 #include "document/valuecommands.h"
+#include "plots/cdfplot.h"
 #include "plots/qcpinclude.h"
 #include "tracking/noisedefaults.h"
 #include "views/cdfview.h"
+#include "views/plotnavigation.h"
 #include "views/timelineview.h"
 #include "views/trajectoryview.h"
 
@@ -195,7 +197,7 @@ private slots:
             QSet<QString> names;
             const auto &segments = document.run()->result.segments;
             for (std::size_t i = 0; i < segments.size(); ++i)
-                if (segments[i].diverged())
+                if (segments[i].lostTrack())
                     names << QStringLiteral("diverged:%1").arg(i);
             return names;
         };
@@ -250,6 +252,70 @@ private slots:
         // The legend's n follows the new clean set.
         QVERIFY2(
             rf->name().contains(QStringLiteral("n = %1").arg(clean->cdfRf.x.size())), qPrintable(rf->name()));
+    }
+
+    // Ticking or unticking a filter option changes the curves (and, past kMaxInsetLegendEntries, the
+    // layout: the legend moves above the plot in a new axis rect). Unzoomed, the range follows the
+    // data: the automatic one of the new run. Zoomed, the user's zoom stays. Never QCustomPlot's
+    // default 0–5 × 0–5 of a new axis rect (issue #28 item 1).
+    void filterOptionTogglesKeepTheCdfRange()
+    {
+        Document document;
+        QVERIFY(document.open(kDemo));
+        CdfView view(&document);
+        QVERIFY(show(view));
+        QCustomPlot *plot = view.plot();
+        const QCPRange automatic = plot->xAxis->range();
+        const double maxError = document.project().maxErrorM;
+        QCOMPARE(automatic.lower, 0.0);
+        QVERIFY2(automatic.upper > maxError, qPrintable(QString::number(automatic.upper)));
+        QCOMPARE(plot->yAxis->range(), QCPRange(0, 1.02));
+        const auto toggle = [&document](auto change) {
+            FilterConfig filter = document.project().filter;
+            change(filter);
+            document.undoStack()->push(
+                new SetFilterConfigCommand(&document, filter, QStringLiteral("toggle")));
+            if (!document.waitForRerun())
+                return false;
+            QCoreApplication::processEvents();
+            return true;
+        };
+        const auto smoother = [](FilterConfig &f) { f.smoother = !f.smoother; };
+        const auto gating = [](FilterConfig &f) { f.gating.enabled = !f.gating.enabled; };
+        const auto imm = [](FilterConfig &f) { f.imm.enabled = !f.imm.enabled; };
+
+        // Unzoomed: every toggle shows the automatic range, on and off.
+        QVERIFY(toggle(smoother));
+        QCOMPARE(plot->xAxis->range(), automatic);
+        QCOMPARE(plot->yAxis->range(), QCPRange(0, 1.02));
+        QVERIFY(toggle(gating));
+        QVERIFY(toggle(imm));
+        QCOMPARE(plot->xAxis->range(), automatic);
+        QCOMPARE(plot->yAxis->range(), QCPRange(0, 1.02));
+        QVERIFY(toggle(smoother));
+        QVERIFY(toggle(gating));
+        QVERIFY(toggle(imm));
+        QCOMPARE(plot->xAxis->range(), automatic);
+        QCOMPARE(plot->yAxis->range(), QCPRange(0, 1.02));
+        QVERIFY(plot->legend->itemCount() <= kMaxInsetLegendEntries);
+
+        // Zoomed in: the zoom survives the option toggles (and the layout changes they make).
+        const QCPRange zoom(5.0, 25.0);
+        plot->xAxis->setRange(zoom);
+        QVERIFY(toggle(gating));
+        QCOMPARE(plot->xAxis->range(), zoom);
+        QCOMPARE(plot->yAxis->range(), QCPRange(0, 1.02));
+        QVERIFY(toggle(gating));
+        QCOMPARE(plot->xAxis->range(), zoom);
+        QCOMPARE(plot->yAxis->range(), QCPRange(0, 1.02));
+        // Wheel and drag still reach the axis of the (possibly new) axis rect.
+        QCOMPARE(plot->axisRect()->rangeZoomAxis(Qt::Horizontal), plot->xAxis);
+
+        // Home: the automatic range again, which the next toggle follows.
+        view.navigation()->resetView();
+        QCOMPARE(plot->xAxis->range(), automatic);
+        QVERIFY(toggle(imm));
+        QCOMPARE(plot->xAxis->range(), automatic);
     }
 
     void rememberedTruthNoiseIsTheTruths()

@@ -352,9 +352,9 @@ void TestPlots::speedHasBandsAndAnnotations()
     for (int i = 0; i < plot.itemCount(); ++i) {
         auto *band = qobject_cast<QCPItemRect *>(plot.item(i));
         if (band && band->objectName().startsWith(QLatin1String("diverged:"))) {
-            // A hatch over the band of a segment whose filter run diverged.
+            // A hatch over the band of a segment whose filter run lost track.
             const int index = band->objectName().mid(9).toInt();
-            QVERIFY(segs[std::size_t(index)].diverged());
+            QVERIFY(segs[std::size_t(index)].lostTrack());
             QCOMPARE(band->brush().style(), Qt::BDiagPattern);
             ++hatched;
             continue;
@@ -367,9 +367,9 @@ void TestPlots::speedHasBandsAndAnnotations()
     }
     int diverged = 0;
     for (const SegmentResult &s : segs)
-        diverged += s.diverged() ? 1 : 0;
+        diverged += s.lostTrack() ? 1 : 0;
     QCOMPARE(hatched, diverged);
-    QVERIFY(diverged > 0); // the demo's raw runs see its glitches
+    QVERIFY(diverged > 0); // the demo's S2 raw run loses track
     // The labels carry the segment's mean ± std.
     for (int i = 0; i < plot.itemCount(); ++i)
         if (auto *label = qobject_cast<QCPItemText *>(plot.item(i))) {

@@ -54,7 +54,7 @@ void GlitchesPanel::rebuild()
     int row = 0;
     for (std::size_t i = 0; i < points.size(); ++i) {
         const PointResult &p = points[i];
-        if (p.clean && !p.gated)
+        if (p.clean && !p.gated && !p.outlierRaw)
             continue;
         m_table->insertRow(row);
         auto *k = new QTableWidgetItem(QString::number(p.k));
@@ -69,10 +69,12 @@ void GlitchesPanel::rebuild()
             why << tr("over %1 m").arg(run->result.maxErrorM);
         if (p.gated)
             why << tr("gated");
+        if (p.outlierRaw)
+            why << tr("NIS outlier (raw run)");
         m_table->setItem(row, 4, new QTableWidgetItem(why.join(QStringLiteral(", "))));
         ++row;
     }
-    m_summary->setText(tr("%n point(s) over the max error or gated", nullptr, row));
+    m_summary->setText(tr("%n point(s) over the max error, gated or NIS outliers", nullptr, row));
 }
 
 } // namespace skytrace

@@ -166,7 +166,7 @@ void addBandLegend(QCustomPlot *plot, QCPAxis *xa, QCPAxis *ya, const std::vecto
     if (uses(SegmentModel::Excluded))
         add(QStringLiteral("excluded"), QStringLiteral("excluded"),
             segmentBandColor(SegmentModel::Excluded, palette), edge);
-    if (std::any_of(segments.begin(), segments.end(), [](const SegmentResult &s) { return s.diverged(); }))
+    if (std::any_of(segments.begin(), segments.end(), [](const SegmentResult &s) { return s.lostTrack(); }))
         add(QStringLiteral("diverged"), QStringLiteral("filter lost track"),
             QBrush(QColor(60, 60, 60, 140), Qt::BDiagPattern), edge);
     fitLegendColumns(plot->legend, plot->width());
@@ -369,7 +369,7 @@ void buildSpeedPlot(
             band->setBrush(segmentBandColor(s.model, style.segmentPalette));
             band->setPen(s.model == SegmentModel::Excluded ? Qt::NoPen : QPen(QColor(0, 0, 0, 60), 0.5));
             band->setSelectable(false);
-            if (s.diverged()) {
+            if (s.lostTrack()) {
                 // A run of this segment lost track (RunConsistency): hatch the band over its colour.
                 QCPItemRect *hatch = bandRect(QStringLiteral("diverged:%1").arg(i), s);
                 hatch->setBrush(QBrush(QColor(60, 60, 60, 110), Qt::BDiagPattern));

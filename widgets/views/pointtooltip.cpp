@@ -70,9 +70,15 @@ QString segmentToolTip(const AnalysisRun &run, int index)
     html += row(QCoreApplication::translate("PointToolTip", "RF mean error (clean)"), meanOf(s.rfClean));
     html += row(QCoreApplication::translate("PointToolTip", "EKF mean error (clean)"),
         meanOf(s.statistics(Estimator::EkfClean)));
-    if (s.diverged())
+    if (s.lostTrack())
         html += row(QCoreApplication::translate("PointToolTip", "filter"),
             QCoreApplication::translate("PointToolTip", "lost track"));
+    else if (s.inconsistent())
+        html += row(QCoreApplication::translate("PointToolTip", "filter"),
+            QCoreApplication::translate("PointToolTip", "inconsistent (NIS)"));
+    if (const int outliers = s.consistencyRaw.outliers; outliers > 0)
+        html += row(
+            QCoreApplication::translate("PointToolTip", "outliers (raw run)"), QString::number(outliers));
     return html + QStringLiteral("</table>");
 }
 

@@ -129,7 +129,7 @@ bool TimelineView::showsSameAs(const AnalysisRun &run) const
     if (a.size() != b.size())
         return false;
     for (std::size_t i = 0; i < a.size(); ++i)
-        if (a[i].diverged() != b[i].diverged())
+        if (a[i].lostTrack() != b[i].lostTrack())
             return false;
     const bool imm = m_shownRun->project.filter.imm.enabled || run.project.filter.imm.enabled;
     return !imm || m_shownStages.sameAs(now, { Stage::SegmentNoise, Stage::MaxError, Stage::Filter });
