@@ -486,6 +486,7 @@ DE = {
     'Segments from the RF estimates, NIS gating': 'Segmente aus den RF-Schätzungen, NIS-Gating',
     'Manual segments, RTS smoother': 'Manuelle Segmente, RTS-Glätter',
     'Manual segments, q tuned against the truth': 'Manuelle Segmente, q gegen die Wahrheit abgestimmt',
+    'Online IMM: NIS gating, adaptive R, no truth': 'Online-IMM: NIS-Tor, adaptives R, ohne Wahrheit',
     'segments, q, r, glitches': 'Segmente, q, r, Ausreißer',
     'segments, q, r': 'Segmente, q, r',
     'r, glitches': 'r, Ausreißer',

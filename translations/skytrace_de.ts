@@ -488,6 +488,10 @@ Gültiger Bereich: %2 bis %3%4</translation>
         <source>Manual segments, q tuned against the truth</source>
         <translation>Manuelle Segmente, q gegen die Wahrheit abgestimmt</translation>
     </message>
+    <message>
+        <source>Online IMM: NIS gating, adaptive R, no truth</source>
+        <translation>Online-IMM: NIS-Tor, adaptives R, ohne Wahrheit</translation>
+    </message>
 </context>
 <context>
     <name>skytrace::Actions</name>

@@ -487,6 +487,10 @@ Valid range: %2 to %3%4</source>
         <source>Manual segments, q tuned against the truth</source>
         <translation type="unfinished" />
     </message>
+    <message>
+        <source>Online IMM: NIS gating, adaptive R, no truth</source>
+        <translation type="unfinished" />
+    </message>
 </context>
 <context>
     <name>skytrace::Actions</name>

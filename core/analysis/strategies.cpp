@@ -4,6 +4,7 @@
 #include "analysis/autosegmenter.h"
 #include "analysis/rfsegmenter.h"
 #include "analysis/tuning.h"
+#include "tracking/immfilter.h"
 #include "tracking/modelregistry.h"
 
 #include <QCoreApplication>
@@ -32,8 +33,11 @@ constexpr StrategyInfo kStrategies[] = {
         QT_TRANSLATE_NOOP("Strategy", "segments, q, r, glitches"), false },
     { Strategy::Tuned, "tuned", QT_TRANSLATE_NOOP("Strategy", "Manual segments, q tuned against the truth"),
         QT_TRANSLATE_NOOP("Strategy", "segments, q, r, glitches"), false },
+    { Strategy::Online, "online",
+        QT_TRANSLATE_NOOP("Strategy", "Online IMM: NIS gating, adaptive R, no truth"),
+        QT_TRANSLATE_NOOP("Strategy", "nothing"), true },
 };
-static_assert(std::size(kStrategies) == std::size_t(Strategy::Tuned) + 1);
+static_assert(std::size(kStrategies) == std::size_t(Strategy::Online) + 1);
 
 // One strategy's analysis: the project variant, and the estimator whose errors count.
 struct Variant
@@ -42,6 +46,46 @@ struct Variant
     Project project;
     Estimator estimator;
 };
+
+// The online strategy over the paper variant's points: the gated, R-adaptive IMM on every paired
+// estimate in time order, its positions as the ImmRaw outputs, its refusals as `gated`.
+AnalysisResult runOnline(const AnalysisResult &paper, const Project &project)
+{
+    AnalysisResult out = paper;
+    ImmSettings settings;
+    settings.noise = project.filter.noise;
+    settings.init = project.filter.init;
+    settings.pStay = kOnlinePStay;
+    for (ProcessNoise &q : settings.q) {
+        q.qx *= kOnlineQScale;
+        q.qy *= kOnlineQScale;
+    }
+    settings.turnRates = { 0.1, 0.3, 0.6 };
+    settings.r = { kOnlinePriorSigmaM * kOnlinePriorSigmaM, kOnlinePriorSigmaM * kOnlinePriorSigmaM };
+    settings.gating.enabled = true;
+    settings.gating.probability = kOnlineGateProbability;
+    settings.gating.maxConsecutive = project.filter.gating.maxConsecutive;
+    settings.adaptiveR.enabled = true;
+    settings.adaptiveR.window = kOnlineRWindow;
+    std::vector<Measurement> in;
+    in.reserve(out.points.size());
+    for (PointResult &p : out.points) {
+        in.push_back({ p.tS, p.rf });
+        p.gated = false;
+        p.outputs[index(Estimator::ImmRaw)].reset();
+    }
+    if (in.size() < 2 || validate(settings))
+        return out;
+    std::vector<ImmPoint> imm;
+    runImm(in, settings, imm);
+    for (std::size_t i = 0; i < imm.size(); ++i) {
+        if (!imm[i].state.allFinite())
+            break; // the points from a non-finite estimate have none
+        out.points[i].setOutput(Estimator::ImmRaw, imm[i].position());
+        out.points[i].gated = imm[i].gated;
+    }
+    return out;
+}
 
 } // namespace
 
@@ -116,11 +160,13 @@ StrategyComparison compareStrategies(const PreparedData &data, const Project &pr
             tuned.segments[std::size_t(fit.segment)]
                 = fit.apply(tuned.segments[std::size_t(fit.segment)], false);
     variants.push_back({ Strategy::Tuned, tuned, Estimator::EkfClean });
+    variants.push_back({ Strategy::Online, base, Estimator::ImmRaw });
 
     std::vector<AnalysisResult> results;
     results.reserve(variants.size());
     for (const Variant &v : variants)
-        results.push_back(analyze(data, v.project));
+        results.push_back(
+            v.strategy == Strategy::Online ? runOnline(results.front(), project) : analyze(data, v.project));
 
     // The common points: every strategy that estimates anything has an estimate there (one that
     // estimates nothing — the project's own segments when it has none — is reported, not counted).
@@ -144,7 +190,8 @@ StrategyComparison compareStrategies(const PreparedData &data, const Project &pr
         StrategyRow row;
         row.strategy = variants[v].strategy;
         const AnalysisResult &r = results[v];
-        if (row.strategy != Strategy::Imm) // the IMM runs over the whole flight, without segments
+        // The IMMs run over the whole flight, without segments.
+        if (row.strategy != Strategy::Imm && row.strategy != Strategy::Online)
             for (const SegmentResult &s : r.segments)
                 row.segments += s.filtered() ? 1 : 0;
         if (!estimates[v]) {

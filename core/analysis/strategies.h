@@ -17,6 +17,9 @@
 //                (the field case)
 //   smoother     the project's segments, oracle cleaning, RTS smoother
 //   tuned        the project's segments, q fitted against the truth per segment (oracle tuning)
+//   online       causal and truth-free: the IMM (FixedTurns) over the whole flight on every estimate,
+//                gated on its mixture's NIS with restarts, its R adapted online (robustly, from a
+//                prior of σ = kOnlinePriorSigmaM): no smoother, no future point, nothing from the truth
 // Pure computation: the project is not changed.
 
 #include "analysis/errorstatistics.h"
@@ -40,7 +43,17 @@ enum class Strategy
     AutoRf,
     Smoother,
     Tuned,
+    Online,
 };
+
+// The online strategy's IMM (docs/strategies.md, chosen by a grid on three simulated flights, not on
+// the demo): R = σ² per axis until half its adaptive window (60 innovations) is filled, the IMM's
+// default q scaled by 0.3, p_stay 0.95, turn modes at ±0.1, ±0.3, ±0.6 rad/s, the gate at 0.999.
+inline constexpr double kOnlinePriorSigmaM = 10.0;
+inline constexpr double kOnlineQScale = 0.3;
+inline constexpr double kOnlinePStay = 0.95;
+inline constexpr int kOnlineRWindow = 60;
+inline constexpr double kOnlineGateProbability = 0.999;
 
 struct StrategyInfo
 {

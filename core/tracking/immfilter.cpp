@@ -1,12 +1,15 @@
 #include "tracking/immfilter.h"
 
+#include "tracking/chisquare.h"
 #include "tracking/immmode.h"
 #include "tracking/modelregistry.h"
+#include "tracking/segmentfilterimpl.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <utility>
 
 namespace skytrace {
@@ -43,6 +46,67 @@ std::vector<MotionModel> immModels()
             out.push_back(m.id);
     return out;
 }
+
+// Modes less probable than this (predicted) do not count for the gate.
+constexpr double kMinGatingWeight = 1e-3;
+
+// Robust innovation-adaptive R for the IMM: per axis, the R̂ for which the median over the last
+// `window` innovations of ν²/(H P⁻ Hᵀ + R̂) is χ²₁(0.5), refused innovations included (bisection in
+// log R̂: the median is monotone in it). The median is not moved by glitches (up to half the window),
+// and counting the refused points keeps the gate from censoring the large innovations that would
+// raise R: covariance matching on the accepted ones alone shrinks R until the gate refuses good
+// points (on the demo 73 of 240 refused), and mean(ν²) − mean(H P⁻ Hᵀ) with glitches in the window
+// runs negative and to the floor.
+class RobustRWindow
+{
+public:
+    explicit RobustRWindow(const AdaptiveR &options) noexcept
+        : m_window(std::clamp(options.window, 4, kMaxAdaptiveWindow))
+        , m_floor(options.floorM * options.floorM)
+    { }
+    void push(const Eigen::Vector2d &nu, const Eigen::Matrix2d &priorPosition) noexcept
+    {
+        m_nu2[std::size_t(m_next)] = nu.cwiseProduct(nu);
+        m_prior[std::size_t(m_next)] = priorPosition.diagonal();
+        m_next = (m_next + 1) % m_window;
+        m_count = std::min(m_count + 1, m_window);
+    }
+    std::optional<MeasurementNoise> estimate() const noexcept
+    {
+        if (2 * m_count < m_window)
+            return std::nullopt;
+        constexpr double kMedianChiSquare1 = 0.454936423119573; // χ²₁(0.5)
+        std::array<double, kMaxAdaptiveWindow> v {};
+        double r[2];
+        for (int axis = 0; axis < 2; ++axis) {
+            const auto medianRatio = [&](double R) {
+                for (int i = 0; i < m_count; ++i)
+                    v[std::size_t(i)]
+                        = m_nu2[std::size_t(i)](axis) / (std::max(m_prior[std::size_t(i)](axis), 0.0) + R);
+                std::nth_element(v.begin(), v.begin() + m_count / 2, v.begin() + m_count);
+                return v[std::size_t(m_count / 2)];
+            };
+            double lo = std::log(m_floor), hi = std::log(kMaxMeasurementNoise);
+            if (medianRatio(m_floor) <= kMedianChiSquare1) {
+                r[axis] = m_floor;
+                continue;
+            }
+            for (int it = 0; it < 60 && hi - lo > 1e-6; ++it) {
+                const double mid = 0.5 * (lo + hi);
+                (medianRatio(std::exp(mid)) > kMedianChiSquare1 ? lo : hi) = mid;
+            }
+            r[axis] = std::exp(0.5 * (lo + hi));
+        }
+        return MeasurementNoise { r[0], r[1] };
+    }
+
+private:
+    int m_window;
+    double m_floor;
+    int m_count = 0;
+    int m_next = 0;
+    std::array<Eigen::Vector2d, kMaxAdaptiveWindow> m_nu2 {}, m_prior {};
+};
 
 } // namespace
 
@@ -167,13 +231,33 @@ void runImm(std::span<const Measurement> in, const ImmSettings &s, std::vector<I
     PerMode<CommonState> xs;
     PerMode<CommonCovariance> Ps;
     PerMode<double> logLikelihood {};
+    PerMode<Eigen::Vector2d> nu;
+    PerMode<Eigen::Matrix2d> S;
+
+    const double gate = s.gating.enabled ? chiSquareQuantile(2, s.gating.probability)
+                                         : std::numeric_limits<double>::infinity();
+    tracking::RejectedPoints rejected;
+    RobustRWindow window(s.adaptiveR);
+    MeasurementNoise r = s.r;
+    int consecutiveGated = 0;
+    bool unconfirmed = true;
+    const auto start = [&](const Eigen::Vector2d &z) {
+        for (int i = 0; i < n; ++i) {
+            mu[i] = 1.0 / n;
+            modes[i]->initialize(z);
+            modes[i]->exportEstimate(padVariance, xs[i], Ps[i]);
+        }
+        consecutiveGated = 0;
+        rejected.clear();
+        unconfirmed = true;
+    };
 
     for (std::size_t k = 0; k < in.size(); ++k) {
+        ImmPoint &o = out[k];
+        o.nis = std::numeric_limits<double>::quiet_NaN();
+        o.gated = o.reinitialized = false;
         if (k == 0) {
-            for (int i = 0; i < n; ++i) {
-                modes[i]->initialize(in[0].z);
-                modes[i]->exportEstimate(padVariance, xs[i], Ps[i]);
-            }
+            start(in[0].z);
         } else {
             const double T = in[k].t - in[k - 1].t;
             markov(T);
@@ -194,20 +278,77 @@ void runImm(std::span<const Measurement> in, const ImmSettings &s, std::vector<I
             double maxLog = -std::numeric_limits<double>::infinity();
             for (int j = 0; j < n; ++j) {
                 modes[j]->importEstimate(mixedX[j], mixedP[j]);
-                logLikelihood[j] = modes[j]->step(T, in[k].z);
-                modes[j]->exportEstimate(padVariance, xs[j], Ps[j]);
+                modes[j]->predict(T);
+                logLikelihood[j] = modes[j]->innovate(in[k].z, nu[j], S[j]);
                 maxLog = std::max(maxLog, logLikelihood[j]);
             }
-            // μ_j ∝ Λ_j c_j, in log space: a glitch makes every Λ underflow to 0 otherwise.
-            double sum = 0.0;
-            for (int j = 0; j < n; ++j) {
-                mu[j] = c[j] * std::exp(logLikelihood[j] - maxLog);
-                sum += mu[j];
+            bool refuse = false;
+            Eigen::Vector2d mixNu = Eigen::Vector2d::Zero();
+            Eigen::Matrix2d mixS = Eigen::Matrix2d::Zero();
+            if (s.gating.enabled || s.adaptiveR.enabled) {
+                // The mixture's predicted measurement: ẑ = Σ c_j ẑ_j, S = Σ c_j (S_j + (ẑ_j − ẑ)(ẑ_j − ẑ)ᵀ),
+                // with ẑ_j = z − ν_j.
+                for (int j = 0; j < n; ++j)
+                    mixNu += c[j] * nu[j];
+                for (int j = 0; j < n; ++j) {
+                    const Eigen::Vector2d d = nu[j] - mixNu;
+                    mixS += c[j] * (S[j] + d * d.transpose());
+                }
+                o.nis = mixNu.dot(mixS.ldlt().solve(mixNu));
+                refuse = o.nis > gate;
+                // A refused point that agrees with the one refused just before it (no farther apart
+                // than the track's speed and 3σ of the noise allow) is the target manoeuvring, not a
+                // second glitch: it is used.
+                if (refuse && consecutiveGated > 0) {
+                    Eigen::Vector2d v = Eigen::Vector2d::Zero();
+                    for (int j = 0; j < n; ++j)
+                        v += c[j] * mixedX[j].segment<2>(kVx);
+                    if ((in[k].z - in[k - 1].z).norm() <= v.norm() * T + 3.0 * std::sqrt(r.rx + r.ry))
+                        refuse = false;
+                }
             }
-            for (int j = 0; j < n; ++j)
-                mu[j] /= sum;
+            if (refuse && (unconfirmed || consecutiveGated >= s.gating.maxConsecutive)) {
+                // Started on a point the next one refutes, or refused too often: start over at a
+                // position a single glitch cannot move far.
+                start(rejected.medianWith(in[k].z));
+                o.reinitialized = true;
+            } else if (refuse) {
+                // Every mode keeps its prediction; μ its predicted value c.
+                ++consecutiveGated;
+                rejected.push(in[k].z);
+                o.gated = true;
+                for (int j = 0; j < n; ++j) {
+                    mu[j] = c[j];
+                    modes[j]->exportEstimate(padVariance, xs[j], Ps[j]);
+                }
+            } else {
+                for (int j = 0; j < n; ++j) {
+                    modes[j]->update();
+                    modes[j]->exportEstimate(padVariance, xs[j], Ps[j]);
+                }
+                // μ_j ∝ Λ_j c_j, in log space: a glitch makes every Λ underflow to 0 otherwise.
+                double sum = 0.0;
+                for (int j = 0; j < n; ++j) {
+                    mu[j] = c[j] * std::exp(logLikelihood[j] - maxLog);
+                    sum += mu[j];
+                }
+                for (int j = 0; j < n; ++j)
+                    mu[j] /= sum;
+                consecutiveGated = 0;
+                unconfirmed = false;
+                rejected.clear();
+            }
+            if (s.adaptiveR.enabled && !o.reinitialized) {
+                Eigen::Matrix2d R;
+                R << r.rx, 0.0, 0.0, r.ry;
+                window.push(mixNu, mixS - R); // H P⁻ Hᵀ of the mixture = S − R
+                if (const auto estimate = window.estimate()) {
+                    r = *estimate; // for the next step
+                    for (int j = 0; j < n; ++j)
+                        modes[j]->setMeasurementNoise(r);
+                }
+            }
         }
-        ImmPoint &o = out[k];
         combine(n, xs, Ps, mu, o.state, o.covariance);
         o.modeProbability.fill(0.0);
         for (int i = 0; i < n; ++i)

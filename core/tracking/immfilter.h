@@ -22,6 +22,7 @@
 #include <QString>
 
 #include <array>
+#include <limits>
 #include <optional>
 #include <span>
 #include <vector>
@@ -64,6 +65,16 @@ struct ImmSettings
     // kMaxImmSpeedChanges values; q as the turns'), reported as CA, and whether CA itself is a mode.
     std::vector<double> speedChanges {};
     bool caMode = true;
+    // NIS gate on the mixture's predicted measurement (moment-matched over the modes with the mixing
+    // weights): a refused point is not used for the update (every mode keeps its prediction, the mode
+    // probabilities their predicted values); after maxConsecutive refusals in a row, or when the
+    // first point after a (re)start is refused, every mode restarts at the median of the refused
+    // points and the current one. Off by default (the IMM of the paper-shaped runs sees what it is
+    // given); maxSpeedMps and maxTurnRateRadps are not used.
+    GatingOptions gating;
+    // Robust innovation-adaptive R: per axis the median of ν² over the last `window` innovations,
+    // refused ones included, less the mean prior position variance (immfilter.cpp, RobustRWindow).
+    AdaptiveR adaptiveR;
 };
 
 struct ImmPoint
@@ -73,6 +84,11 @@ struct ImmPoint
     // After this point's update, indexed by int(MotionModel); sums to 1 (0 for models not in the IMM;
     // CT is the sum over the fixed-rate turn modes of FixedTurns).
     std::array<double, kMotionModelCount> modeProbability {};
+    // With ImmSettings::gating: the mixture's NIS (NaN at the first point and at restarts), whether
+    // the point was refused, whether the modes restarted there.
+    double nis = std::numeric_limits<double>::quiet_NaN();
+    bool gated = false;
+    bool reinitialized = false;
 
     Eigen::Vector2d position() const { return state.head<2>(); }
     Eigen::Matrix2d positionCovariance() const { return covariance.topLeftCorner<2, 2>(); }

@@ -20,8 +20,23 @@ public:
     virtual void initialize(const Eigen::Vector2d &z) noexcept = 0;
     // The mixed estimate in, restricted to the model's components.
     virtual void importEstimate(const CommonState &x, const CommonCovariance &P) noexcept = 0;
+    // Predict over T s (T <= 0: no prediction).
+    virtual void predict(double T) noexcept = 0;
+    // The innovation of z against the prediction (kept for update()): ν, S and log N(ν; 0, S).
+    virtual double innovate(const Eigen::Vector2d &z, Eigen::Vector2d &nu, Eigen::Matrix2d &S) noexcept = 0;
+    // The update with the innovation of the last innovate().
+    virtual void update() noexcept = 0;
+    virtual void setMeasurementNoise(const MeasurementNoise &r) noexcept = 0;
     // Predict and update; returns log N(ν; 0, S).
-    virtual double step(double T, const Eigen::Vector2d &z) noexcept = 0;
+    double step(double T, const Eigen::Vector2d &z) noexcept
+    {
+        Eigen::Vector2d nu;
+        Eigen::Matrix2d S;
+        predict(T);
+        const double logLikelihood = innovate(z, nu, S);
+        update();
+        return logLikelihood;
+    }
     // The estimate out, padded with 0 and `padVariance` for the components the model lacks.
     virtual void exportEstimate(
         const CommonState &padVariance, CommonState &x, CommonCovariance &P) const noexcept = 0;
@@ -50,15 +65,17 @@ public:
         m_ekf.setEstimate(s, S);
     }
 
-    double step(double T, const Eigen::Vector2d &z) noexcept override
+    void predict(double T) noexcept override { m_ekf.predict(T); }
+    double innovate(const Eigen::Vector2d &z, Eigen::Vector2d &nu, Eigen::Matrix2d &S) noexcept override
     {
-        m_ekf.predict(T);
-        const auto in = m_ekf.innovation(z);
-        const double logLikelihood
-            = -0.5 * in.nis - std::log(2.0 * std::numbers::pi) - 0.5 * std::log(in.S.determinant());
-        m_ekf.update(in);
-        return logLikelihood;
+        m_innovation = m_ekf.innovation(z);
+        nu = m_innovation.nu;
+        S = m_innovation.S;
+        return -0.5 * m_innovation.nis - std::log(2.0 * std::numbers::pi)
+            - 0.5 * std::log(m_innovation.S.determinant());
     }
+    void update() noexcept override { m_ekf.update(m_innovation); }
+    void setMeasurementNoise(const MeasurementNoise &r) noexcept override { m_ekf.setMeasurementNoise(r); }
 
     void exportEstimate(
         const CommonState &padVariance, CommonState &x, CommonCovariance &P) const noexcept override
@@ -79,6 +96,7 @@ public:
 
 private:
     tracking::Ekf<Model> m_ekf;
+    typename tracking::Ekf<Model>::Innovation m_innovation {};
 };
 
 // A mode on s = [x, y, vx, vy] with a known manoeuvre (FixedTurnMode, FixedSpeedChangeMode): CV's
@@ -111,35 +129,46 @@ public:
         m_P = P.topLeftCorner<4, 4>();
     }
 
-    double step(double T, const Eigen::Vector2d &z) noexcept override
+    void predict(double T) noexcept override
     {
-        if (T > 0.0) {
-            Matrix F = Matrix::Identity();
-            m_s = propagate(m_s, T, F);
-            m_P = F * m_P * F.transpose();
-            const Eigen::Matrix2d blk = tracking::velocityNoiseBlock(T, m_noise);
-            const double qi[2] = { m_q.qx, m_q.qy };
-            for (int i = 0; i < 2; ++i) {
-                m_P(i, i) += qi[i] * blk(0, 0);
-                m_P(i, i + 2) += qi[i] * blk(0, 1);
-                m_P(i + 2, i) += qi[i] * blk(0, 1);
-                m_P(i + 2, i + 2) += qi[i] * blk(1, 1);
-            }
+        if (!(T > 0.0))
+            return;
+        Matrix F = Matrix::Identity();
+        m_s = propagate(m_s, T, F);
+        m_P = F * m_P * F.transpose();
+        const Eigen::Matrix2d blk = tracking::velocityNoiseBlock(T, m_noise);
+        const double qi[2] = { m_q.qx, m_q.qy };
+        for (int i = 0; i < 2; ++i) {
+            m_P(i, i) += qi[i] * blk(0, 0);
+            m_P(i, i + 2) += qi[i] * blk(0, 1);
+            m_P(i + 2, i) += qi[i] * blk(0, 1);
+            m_P(i + 2, i + 2) += qi[i] * blk(1, 1);
         }
-        Eigen::Matrix2d R;
-        R << m_r.rx, 0.0, 0.0, m_r.ry;
-        const Eigen::Vector2d nu = z - m_s.head<2>();
-        const Eigen::Matrix2d S = m_P.topLeftCorner<2, 2>() + R;
-        const Eigen::Matrix2d Sinv = S.inverse();
-        const double nis = nu.dot(Sinv * nu);
-        const Eigen::Matrix<double, 4, 2> K = m_P.leftCols<2>() * Sinv;
-        m_s += K * nu;
+    }
+
+    double innovate(const Eigen::Vector2d &z, Eigen::Vector2d &nu, Eigen::Matrix2d &S) noexcept override
+    {
+        m_nu = z - m_s.head<2>();
+        m_S = m_P.topLeftCorner<2, 2>() + measurementNoise();
+        m_Sinv = m_S.inverse();
+        nu = m_nu;
+        S = m_S;
+        const double nis = m_nu.dot(m_Sinv * m_nu);
+        return -0.5 * nis - std::log(2.0 * std::numbers::pi) - 0.5 * std::log(m_S.determinant());
+    }
+
+    void update() noexcept override
+    {
+        const Eigen::Matrix2d R = measurementNoise();
+        const Eigen::Matrix<double, 4, 2> K = m_P.leftCols<2>() * m_Sinv;
+        m_s += K * m_nu;
         Matrix IKH = Matrix::Identity();
         IKH.leftCols<2>() -= K;
         m_P = IKH * m_P * IKH.transpose() + K * R * K.transpose();
         m_P = 0.5 * (m_P + m_P.transpose()).eval();
-        return -0.5 * nis - std::log(2.0 * std::numbers::pi) - 0.5 * std::log(S.determinant());
     }
+
+    void setMeasurementNoise(const MeasurementNoise &r) noexcept override { m_r = r; }
 
     void exportEstimate(
         const CommonState &padVariance, CommonState &x, CommonCovariance &P) const noexcept override
@@ -158,12 +187,20 @@ protected:
     virtual void exportManoeuvre(CommonState &x, CommonCovariance &P) const noexcept = 0;
 
 private:
+    Eigen::Matrix2d measurementNoise() const noexcept
+    {
+        Eigen::Matrix2d R;
+        R << m_r.rx, 0.0, 0.0, m_r.ry;
+        return R;
+    }
     ProcessNoise m_q;
     NoiseConvention m_noise;
     MeasurementNoise m_r;
     double m_sigmaV2;
     State m_s = State::Zero();
     Matrix m_P = Matrix::Identity();
+    Eigen::Vector2d m_nu = Eigen::Vector2d::Zero();
+    Eigen::Matrix2d m_S = Eigen::Matrix2d::Identity(), m_Sinv = Eigen::Matrix2d::Identity();
 };
 
 // A coordinated turn at a fixed, known rate ω₀ (Bar-Shalom's IMM-CT): the velocity rotates by ω₀T per

@@ -156,6 +156,65 @@ class TestImm : public QObject
 {
     Q_OBJECT
 private slots:
+    // The gated, R-adaptive IMM of the online strategy (issue #27): on the turn flight with a glitch
+    // 150–400 m away at every 10th point and R starting 4× too large, it refuses at least 90 % of the
+    // glitches and at most 5 % of the rest, and its error on the good points is within 40 % of the
+    // ungated IMM's given the true R and no glitches; the output at k does not depend on later points
+    // (causal).
+    void gatedAdaptiveImmRefusesGlitchesAndIsCausal()
+    {
+        std::mt19937_64 rng(2027);
+        const Flight f = simulate(rng);
+        std::uniform_real_distribution<double> u(0.0, 1.0);
+        std::vector<Measurement> glitchy = f.meas;
+        std::vector<bool> glitch(glitchy.size(), false);
+        for (std::size_t k = 5; k < glitchy.size(); k += 10) {
+            const double a = 2 * M_PI * u(rng), d = 150 + 250 * u(rng);
+            glitchy[k].z = f.truth[k] + d * Eigen::Vector2d(std::cos(a), std::sin(a));
+            glitch[k] = true;
+        }
+        ImmSettings plain;
+        plain.r = { 25.0, 25.0 };
+        std::vector<ImmPoint> reference, out;
+        runImm(f.meas, plain, reference);
+        ImmSettings online = plain;
+        online.r = { 100.0, 100.0 };
+        online.gating.enabled = true;
+        online.gating.probability = 0.999;
+        online.adaptiveR.enabled = true;
+        online.adaptiveR.window = 60;
+        runImm(glitchy, online, out);
+        int glitches = 0, refusedGlitches = 0, good = 0, refusedGood = 0;
+        double sseOnline = 0, sseReference = 0;
+        for (std::size_t k = 0; k < out.size(); ++k) {
+            if (glitch[k]) {
+                ++glitches;
+                refusedGlitches += out[k].gated;
+                continue;
+            }
+            ++good;
+            refusedGood += out[k].gated;
+            sseOnline += (out[k].position() - f.truth[k]).squaredNorm();
+            sseReference += (reference[k].position() - f.truth[k]).squaredNorm();
+        }
+        const double rmseOnline = std::sqrt(sseOnline / good), rmseReference = std::sqrt(sseReference / good);
+        qInfo(
+            "gated adaptive IMM: %d of %d glitches refused, %d of %d good points; RMSE %.2f m against %.2f m "
+            "(ungated, true R, no glitches)",
+            refusedGlitches, glitches, refusedGood, good, rmseOnline, rmseReference);
+        QVERIFY(refusedGlitches >= 0.9 * glitches);
+        QVERIFY(refusedGood <= 0.05 * good);
+        QVERIFY(rmseOnline <= 1.4 * rmseReference);
+        // Causal: change every point from 100 on; the outputs before it stay bit for bit.
+        std::vector<Measurement> changed = glitchy;
+        for (std::size_t k = 100; k < changed.size(); ++k)
+            changed[k].z += Eigen::Vector2d(500.0, -300.0);
+        std::vector<ImmPoint> other;
+        runImm(changed, online, other);
+        for (std::size_t k = 0; k < 100; ++k)
+            QCOMPARE(other[k].position(), out[k].position());
+    }
+
     void turnIsRecognisedAndCombinedBeatsWorst()
     {
         ImmSettings settings;

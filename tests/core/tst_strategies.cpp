@@ -134,6 +134,31 @@ private slots:
         QCOMPARE(after.r.rx, before.r.rx);
     }
 
+    // The online strategy is truth-free: its outputs are the same whatever the truth (only its
+    // errors move), and it reports its refusals against the oracle.
+    void onlineStrategyTakesNothingFromTheTruth()
+    {
+        const StrategyRow &online = row(m_comparison, Strategy::Online);
+        QVERIFY(online.problem.isEmpty());
+        QCOMPARE(online.segments, 0);
+        QVERIFY(online.glitchPrecision && online.glitchRecall);
+        QCOMPARE(strategyTruthUse(Strategy::Online), QStringLiteral("nothing"));
+        qInfo("online: mean %.2f m against the paper's %.2f m over %d common points; glitch precision %.2f, "
+              "recall %.2f",
+            online.stats.mean, row(m_comparison, Strategy::Paper).stats.mean, m_comparison.common,
+            *online.glitchPrecision, *online.glitchRecall);
+        // Shift the truth by 50 m: the common points and every error move by about 50 m, the online
+        // estimates do not (its mean error over the same points changes by the shift, not by a refit).
+        PreparedData shifted = *m_run->data;
+        for (double &x : shifted.truthX)
+            x += 50.0;
+        for (PairedPoint &p : shifted.alignment.pairs)
+            p.truth.x() += 50.0;
+        const StrategyComparison moved = compareStrategies(shifted, m_project);
+        QVERIFY(row(moved, Strategy::Online).stats.mean > online.stats.mean + 20.0);
+        QCOMPARE(row(moved, Strategy::Online).rejected, online.rejected);
+    }
+
     // A project without segments (a flight just opened): the strategies on its own segments say so
     // and the others are still compared, over their common points.
     void withoutSegmentsTheOthersAreCompared()
