@@ -60,12 +60,12 @@ private slots:
         QVERIFY2(docks.contains(QStringLiteral("Segmente")), qPrintable(docks.join(u',')));
         QVERIFY(docks.contains(QStringLiteral("Ausreißer")));
         // Plural forms: German has two.
-        QCOMPARE(QCoreApplication::translate(
-                     "skytrace::GlitchesPanel", "%n point(s) over the max error or gated", nullptr, 1),
-            QStringLiteral("1 Punkt über dem max. Fehler oder verworfen"));
-        QCOMPARE(QCoreApplication::translate(
-                     "skytrace::GlitchesPanel", "%n point(s) over the max error or gated", nullptr, 23),
-            QStringLiteral("23 Punkte über dem max. Fehler oder verworfen"));
+        QCOMPARE(QCoreApplication::translate("skytrace::GlitchesPanel",
+                     "%n point(s) over the max error, gated or NIS outliers", nullptr, 1),
+            QStringLiteral("1 Punkt über dem max. Fehler, verworfen oder NIS-Ausreißer"));
+        QCOMPARE(QCoreApplication::translate("skytrace::GlitchesPanel",
+                     "%n point(s) over the max error, gated or NIS outliers", nullptr, 23),
+            QStringLiteral("23 Punkte über dem max. Fehler, verworfen oder NIS-Ausreißer"));
     }
 
     // Issue #11 item 14: the values of the pairing and noise settings, the models' "excluded" and the
