@@ -52,6 +52,9 @@ if(TARGET skytrace_widgets AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/guiapp.cpp)
         # German UI showed them in English (issue #11 item 14).
         list(APPEND _lupdate_sources ${PROJECT_SOURCE_DIR}/core/tablemodels/segmentsmodel.cpp
             ${PROJECT_SOURCE_DIR}/core/tablemodels/statisticsmodel.cpp)
+        # The import dialog's data-quality lines and the clock mismatch of truth and estimates
+        # (QObject::tr in io/inputquality.cpp, issue #26).
+        list(APPEND _lupdate_sources ${PROJECT_SOURCE_DIR}/core/io/inputquality.cpp)
         qt_add_lupdate(skytrace_app TS_FILES ${SKYTRACE_TS_FILES} SOURCES ${_lupdate_sources}
             OPTIONS -no-obsolete -locations none)
         qt_add_lrelease(skytrace_app TS_FILES ${SKYTRACE_TS_FILES} QM_FILES_OUTPUT_VARIABLE SKYTRACE_QM_FILES)

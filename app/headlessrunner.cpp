@@ -209,7 +209,8 @@ int runHeadlessUnguarded(const CommandLine &options, QTextStream &out, QTextStre
     std::vector<std::pair<QString, Writer>> tables = {
         { QStringLiteral("report.json"),
             bytes([&] { return QJsonDocument(report).toJson(QJsonDocument::Indented); }) },
-        { QStringLiteral("points.csv"), [&](const QString &path) { return writePointsCsv(r.result, path); } },
+        { QStringLiteral("points.csv"),
+            [&](const QString &path) { return writePointsCsv(r.result, path, r.experiment.get()); } },
         { QStringLiteral("segments.csv"), bytes([&] { return segmentsCsv(r.result); }) },
         { QStringLiteral("overall.csv"), bytes([&] { return overallCsv(r.result); }) },
         { QStringLiteral("segments.md"), bytes([&] { return segmentsMarkdown(r.result); }) },

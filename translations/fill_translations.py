@@ -497,6 +497,35 @@ DE = {
     'Enable adaptive R': 'Adaptives R einschalten',
     'Comparing the strategies…': 'Die Strategien werden verglichen …',
     'Disable adaptive R': 'Adaptives R ausschalten',
+    # Issue #26: testbed formats, time zones, per-estimate attributes; the import dialog's data checks.
+    'RF σ (from the file)': 'RF-σ (aus der Datei)',
+    'valid sensors': 'gültige Sensoren',
+    'sensors': 'Sensoren',
+    'Time zone:': 'Zeitzone:',
+    "timezone: the zone of local times without one of their own (UTC, an offset like -04:00 or a name like America/New_York); auto = the format's own (America/New_York for the AERPAW vehicle log), else UTC":
+        'timezone: die Zeitzone von Ortszeiten ohne eigene Zone (UTC, ein Versatz wie -04:00 oder ein Name wie America/New_York); auto = die des Formats (America/New_York für das AERPAW-Fahrzeugprotokoll), sonst UTC',
+    ' · local times in %1': ' · Ortszeiten in %1',
+    ' · no header: columns by position (0 = the first)': ' · keine Kopfzeile: Spalten nach Position (0 = die erste)',
+    "Set the truth's time zone to %1": 'Zeitzone der Wahrheit auf %1 setzen',
+    "Set the estimates' time zone to %1": 'Zeitzone der Schätzungen auf %1 setzen',
+    '%1 of %2 rows invalid (%3 %, more than the %4 % allowed)': '%1 von %2 Zeilen ungültig (%3 %, mehr als die erlaubten %4 %)',
+    '%1 rows, %2 kept': '%1 Zeilen, %2 behalten',
+    '%1 invalid (%2 %, max %3 %)': '%1 ungültig (%2 %, max. %3 %)',
+    '%1 rows without GPS fix dropped': '%1 Zeilen ohne GPS-Fix verworfen',
+    'start %1 UTC': 'Beginn %1 UTC',
+    'span %1 s': 'Dauer %1 s',
+    '%1 Hz': '%1 Hz',
+    'preset %1': 'Vorlage %1',
+    'time base/format %1': 'Zeitbasis/-format %1',
+    'local times in %1': 'Ortszeiten in %1',
+    '%1 and %2 do not overlap in time; they would after shifting the estimates by %3 h: set the clock offset to %4 s':
+        '%1 und %2 überschneiden sich zeitlich nicht; sie täten es, wenn die Schätzungen um %3 h verschoben würden: den Uhrenversatz auf %4 s setzen',
+    '%1 and %2 do not overlap in time; they would after shifting the truth by %3 h: its times were read in %4; set its time zone to %5':
+        '%1 und %2 überschneiden sich zeitlich nicht; sie täten es, wenn die Wahrheit um %3 h verschoben würde: ihre Zeiten wurden in %4 gelesen; ihre Zeitzone auf %5 setzen',
+    '%1 and %2 do not overlap in time; they would after shifting the estimates by %3 h: their times were read in %4; set their time zone to %5':
+        '%1 und %2 überschneiden sich zeitlich nicht; sie täten es, wenn die Schätzungen um %3 h verschoben würden: ihre Zeiten wurden in %4 gelesen; ihre Zeitzone auf %5 setzen',
+    'the estimates (%1 – %2 UTC) do not overlap the truth (%3 – %4 UTC) in time; check the time zone or the files':
+        'die Schätzungen (%1 – %2 UTC) überschneiden sich zeitlich nicht mit der Wahrheit (%3 – %4 UTC); Zeitzone oder Dateien prüfen',
 }
 
 # Simplified Chinese: the menus, actions and panel titles (the rest shows in English).

@@ -337,6 +337,18 @@ Gültiger Bereich: %2 bis %3%4</translation>
         <source>outliers (raw run)</source>
         <translation>Ausreißer (Rohlauf)</translation>
     </message>
+    <message>
+        <source>RF σ (from the file)</source>
+        <translation>RF-σ (aus der Datei)</translation>
+    </message>
+    <message>
+        <source>valid sensors</source>
+        <translation>gültige Sensoren</translation>
+    </message>
+    <message>
+        <source>sensors</source>
+        <translation>Sensoren</translation>
+    </message>
 </context>
 <context>
     <name>QObject</name>
@@ -367,6 +379,62 @@ Gültiger Bereich: %2 bis %3%4</translation>
     <message>
         <source>All files (*)</source>
         <translation>Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>%1 of %2 rows invalid (%3 %, more than the %4 % allowed)</source>
+        <translation>%1 von %2 Zeilen ungültig (%3 %, mehr als die erlaubten %4 %)</translation>
+    </message>
+    <message>
+        <source>%1 rows, %2 kept</source>
+        <translation>%1 Zeilen, %2 behalten</translation>
+    </message>
+    <message>
+        <source>%1 invalid (%2 %, max %3 %)</source>
+        <translation>%1 ungültig (%2 %, max. %3 %)</translation>
+    </message>
+    <message>
+        <source>%1 rows without GPS fix dropped</source>
+        <translation>%1 Zeilen ohne GPS-Fix verworfen</translation>
+    </message>
+    <message>
+        <source>start %1 UTC</source>
+        <translation>Beginn %1 UTC</translation>
+    </message>
+    <message>
+        <source>span %1 s</source>
+        <translation>Dauer %1 s</translation>
+    </message>
+    <message>
+        <source>%1 Hz</source>
+        <translation>%1 Hz</translation>
+    </message>
+    <message>
+        <source>preset %1</source>
+        <translation>Vorlage %1</translation>
+    </message>
+    <message>
+        <source>time base/format %1</source>
+        <translation>Zeitbasis/-format %1</translation>
+    </message>
+    <message>
+        <source>local times in %1</source>
+        <translation>Ortszeiten in %1</translation>
+    </message>
+    <message>
+        <source>%1 and %2 do not overlap in time; they would after shifting the estimates by %3 h: set the clock offset to %4 s</source>
+        <translation>%1 und %2 überschneiden sich zeitlich nicht; sie täten es, wenn die Schätzungen um %3 h verschoben würden: den Uhrenversatz auf %4 s setzen</translation>
+    </message>
+    <message>
+        <source>%1 and %2 do not overlap in time; they would after shifting the truth by %3 h: its times were read in %4; set its time zone to %5</source>
+        <translation>%1 und %2 überschneiden sich zeitlich nicht; sie täten es, wenn die Wahrheit um %3 h verschoben würde: ihre Zeiten wurden in %4 gelesen; ihre Zeitzone auf %5 setzen</translation>
+    </message>
+    <message>
+        <source>%1 and %2 do not overlap in time; they would after shifting the estimates by %3 h: their times were read in %4; set their time zone to %5</source>
+        <translation>%1 und %2 überschneiden sich zeitlich nicht; sie täten es, wenn die Schätzungen um %3 h verschoben würden: ihre Zeiten wurden in %4 gelesen; ihre Zeitzone auf %5 setzen</translation>
+    </message>
+    <message>
+        <source>the estimates (%1 – %2 UTC) do not overlap the truth (%3 – %4 UTC) in time; check the time zone or the files</source>
+        <translation>die Schätzungen (%1 – %2 UTC) überschneiden sich zeitlich nicht mit der Wahrheit (%3 – %4 UTC); Zeitzone oder Dateien prüfen</translation>
     </message>
 </context>
 <context>
@@ -995,6 +1063,30 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
         <source>not readable</source>
         <translation>nicht lesbar</translation>
     </message>
+    <message>
+        <source>timezone: the zone of local times without one of their own (UTC, an offset like -04:00 or a name like America/New_York); auto = the format's own (America/New_York for the AERPAW vehicle log), else UTC</source>
+        <translation>timezone: die Zeitzone von Ortszeiten ohne eigene Zone (UTC, ein Versatz wie -04:00 oder ein Name wie America/New_York); auto = die des Formats (America/New_York für das AERPAW-Fahrzeugprotokoll), sonst UTC</translation>
+    </message>
+    <message>
+        <source>Time zone:</source>
+        <translation>Zeitzone:</translation>
+    </message>
+    <message>
+        <source> · local times in %1</source>
+        <translation> · Ortszeiten in %1</translation>
+    </message>
+    <message>
+        <source> · no header: columns by position (0 = the first)</source>
+        <translation> · keine Kopfzeile: Spalten nach Position (0 = die erste)</translation>
+    </message>
+    <message>
+        <source>Set the truth's time zone to %1</source>
+        <translation>Zeitzone der Wahrheit auf %1 setzen</translation>
+    </message>
+    <message>
+        <source>Set the estimates' time zone to %1</source>
+        <translation>Zeitzone der Schätzungen auf %1 setzen</translation>
+    </message>
 </context>
 <context>
     <name>skytrace::InspectorPanel</name>
@@ -1077,6 +1169,18 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
     <message>
         <source>predicted σ</source>
         <translation>vorhergesagtes σ</translation>
+    </message>
+    <message>
+        <source>RF σ (from the file)</source>
+        <translation>RF-σ (aus der Datei)</translation>
+    </message>
+    <message>
+        <source>valid sensors</source>
+        <translation>gültige Sensoren</translation>
+    </message>
+    <message>
+        <source>sensors</source>
+        <translation>Sensoren</translation>
     </message>
 </context>
 <context>

@@ -336,6 +336,18 @@ Valid range: %2 to %3%4</source>
         <source>outliers (raw run)</source>
         <translation type="unfinished" />
     </message>
+    <message>
+        <source>RF σ (from the file)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>valid sensors</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>sensors</source>
+        <translation type="unfinished" />
+    </message>
 </context>
 <context>
     <name>QObject</name>
@@ -365,6 +377,62 @@ Valid range: %2 to %3%4</source>
     </message>
     <message>
         <source>All files (*)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>%1 of %2 rows invalid (%3 %, more than the %4 % allowed)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>%1 rows, %2 kept</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>%1 invalid (%2 %, max %3 %)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>%1 rows without GPS fix dropped</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>start %1 UTC</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>span %1 s</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>%1 Hz</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>preset %1</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>time base/format %1</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>local times in %1</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>%1 and %2 do not overlap in time; they would after shifting the estimates by %3 h: set the clock offset to %4 s</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>%1 and %2 do not overlap in time; they would after shifting the truth by %3 h: its times were read in %4; set its time zone to %5</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>%1 and %2 do not overlap in time; they would after shifting the estimates by %3 h: their times were read in %4; set their time zone to %5</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>the estimates (%1 – %2 UTC) do not overlap the truth (%3 – %4 UTC) in time; check the time zone or the files</source>
         <translation type="unfinished" />
     </message>
 </context>
@@ -1011,6 +1079,30 @@ Import estimates, or use Tools ▸ Simulate RF Estimates…, to see the error CD
         <source>not readable</source>
         <translation type="unfinished" />
     </message>
+    <message>
+        <source>timezone: the zone of local times without one of their own (UTC, an offset like -04:00 or a name like America/New_York); auto = the format's own (America/New_York for the AERPAW vehicle log), else UTC</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Time zone:</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source> · local times in %1</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source> · no header: columns by position (0 = the first)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Set the truth's time zone to %1</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Set the estimates' time zone to %1</source>
+        <translation type="unfinished" />
+    </message>
 </context>
 <context>
     <name>skytrace::InspectorPanel</name>
@@ -1092,6 +1184,18 @@ Import estimates, or use Tools ▸ Simulate RF Estimates…, to see the error CD
     </message>
     <message>
         <source>predicted σ</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>RF σ (from the file)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>valid sensors</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>sensors</source>
         <translation type="unfinished" />
     </message>
 </context>

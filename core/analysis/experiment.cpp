@@ -17,11 +17,28 @@ ReadOptions readOptionsFor(const InputSpec &input)
     ReadOptions o;
     o.format = input.format;
     o.columns = input.columns;
+    o.columnIndices = input.columnIndices;
+    o.header = input.header;
     o.timeFormat = input.timeFormat;
     o.timezone = input.timezone;
     o.date = input.date;
     o.maxBadRowFraction = input.maxBadRows;
     return o;
+}
+
+EstimateAttributes estimateAttributes(const Experiment &experiment, int index)
+{
+    EstimateAttributes out;
+    const std::vector<GeoFix> &fixes = experiment.estimates.fixes;
+    if (index < 0 || std::size_t(index) >= fixes.size())
+        return out;
+    const GeoFix &fix = fixes[std::size_t(index)];
+    out.sigmaM = fix.sigma;
+    if (const FixDetail *detail = experiment.estimates.detailFor(fix)) {
+        out.validSensors = detail->validSensors;
+        out.sensorNames = detail->sensorNames;
+    }
+    return out;
 }
 
 namespace {

@@ -35,6 +35,18 @@ struct Experiment
 
 ReadOptions readOptionsFor(const InputSpec &input);
 
+// What the estimates file says about one estimate beyond its position and time (the Point
+// inspector, the hover read-out and points.csv show it): its σ (from a sigma_m or CEP column) and
+// the sensors of a Keysight N6854A geolocation (FixDetail).
+struct EstimateAttributes
+{
+    double sigmaM = kNaN; // NaN: not given
+    int validSensors = -1; // -1: not given
+    QString sensorNames; // empty: not given
+};
+// Of estimate `index` (PointResult::estimateIndex); all absent when out of range.
+EstimateAttributes estimateAttributes(const Experiment &experiment, int index);
+
 Expected<Experiment> loadExperiment(const Project &project, ProgressReporter *progress = nullptr);
 
 // What reading the inputs left out or noticed, one line each (no "warning: " prefix): per input file

@@ -1,10 +1,36 @@
 #include "analysis/prepareddata.h"
 
 #include "analysis/plausibility.h"
+#include "io/inputquality.h"
 
 #include <cmath>
 
 namespace skytrace {
+
+namespace {
+
+// Truth and estimates (shifted by `offset`) that do not overlap in time but would after a whole-hour
+// shift: a zone read wrongly, said with both files, the hours and the setting that fixes it; else
+// nullopt.
+std::optional<Error> clockMismatchError(
+    const Experiment &experiment, const Project &project, const PreparedData &data, TimeNs offset)
+{
+    if (data.truthTimes.empty() || data.estimatesLocal.empty())
+        return std::nullopt;
+    const TimedInput truth = timedInput(experiment.truth.sourcePath,
+        { data.truthTimes.front(), data.truthTimes.back() }, experiment.truthReport);
+    const TimedInput estimates = timedInput(experiment.estimates.sourcePath,
+        { saturatingAdd(data.estimatesLocal.front().t, offset),
+            saturatingAdd(data.estimatesLocal.back().t, offset) },
+        experiment.estimatesReport);
+    const std::optional<ClockMismatch> mismatch = clockMismatch(truth, estimates);
+    if (!mismatch)
+        return std::nullopt;
+    return makeError(clockMismatchMessage(*mismatch, truth, estimates),
+        project.filePath.isEmpty() ? experiment.estimates.sourcePath : project.filePath);
+}
+
+} // namespace
 
 Expected<PreparedData> prepareData(const Experiment &experiment, const Project &project)
 {
@@ -98,6 +124,8 @@ Expected<PreparedData> prepareData(const Experiment &experiment, const Project &
                 = alignEstimatesToTruth(data.truthSeries(), data.estimatesLocal, alignment);
             if (std::optional<Error> implausible = checkEstimatesAgainstTruth(experiment, unshifted.pairs))
                 return *implausible;
+            if (std::optional<Error> zone = clockMismatchError(experiment, project, data, 0))
+                return *zone;
             return makeError(
                 QStringLiteral("\"alignment.offset_s\" is \"auto\" but the clock offset has no clear "
                                "optimum: %1; set a number instead")
@@ -117,6 +145,9 @@ Expected<PreparedData> prepareData(const Experiment &experiment, const Project &
         const TimeNs first = saturatingAdd(data.estimatesLocal.front().t, offset);
         const TimeNs last = saturatingAdd(data.estimatesLocal.back().t, offset);
         const bool disjoint = last < data.truthTimes.front() || first > data.truthTimes.back();
+        if (disjoint)
+            if (std::optional<Error> zone = clockMismatchError(experiment, project, data, offset))
+                return *zone;
         const QString span
             = QStringLiteral("estimates span %1 – %2 UTC, truth spans %3 – %4 UTC")
                   .arg(formatUtcMs(first), formatUtcMs(last), formatUtcMs(data.truthTimes.front()),

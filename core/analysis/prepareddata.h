@@ -91,10 +91,11 @@ struct PreparedData
 // Frame origin (sensors' mean lat/lon — the circular mean of the longitudes, see meanPosition() —,
 // else first truth fix, or explicit), conversion, alignment. With "offset_s": "auto" the clock offset
 // is estimated first (estimateClockOffset) and the pairs are made with it. Errors: invalid frame, no
-// truth, estimates that do not overlap the truth in time, an automatic offset without a clear
-// optimum, estimates a median of more than 10 km from the truth or equal to it
-// (checkEstimatesAgainstTruth, analysis/plausibility.h). A project without estimates (truth only)
-// prepares the truth and pairs nothing.
+// truth, estimates that do not overlap the truth in time (naming the project, both files, the hours
+// and the zone to set when a whole-hour shift would make them overlap: io/inputquality.h,
+// clockMismatch), an automatic offset without a clear optimum, estimates a median of more than
+// 10 km from the truth or equal to it (checkEstimatesAgainstTruth, analysis/plausibility.h). A
+// project without estimates (truth only) prepares the truth and pairs nothing.
 Expected<PreparedData> prepareData(const Experiment &experiment, const Project &project);
 
 } // namespace skytrace

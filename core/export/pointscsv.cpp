@@ -36,9 +36,37 @@ void addColumns(QStringList &columns, Estimator e)
     columns << key + QStringLiteral("_x_m") << key + QStringLiteral("_y_m") << key + QStringLiteral("_err_m");
 }
 
+// Which of the estimates' own attributes some paired estimate has (its column is written then).
+struct InputColumns
+{
+    bool sigma = false;
+    bool validSensors = false;
+    bool sensorNames = false;
+};
+
+InputColumns inputColumns(const AnalysisResult &result, const Experiment *inputs)
+{
+    InputColumns out;
+    if (!inputs)
+        return out;
+    const std::vector<GeoFix> &fixes = inputs->estimates.fixes;
+    for (const PointResult &p : result.points) {
+        if (p.estimateIndex < 0 || std::size_t(p.estimateIndex) >= fixes.size())
+            continue;
+        out.sigma = out.sigma || std::isfinite(fixes[std::size_t(p.estimateIndex)].sigma);
+        if (out.sigma && inputs->estimates.details.empty())
+            break;
+    }
+    for (const FixDetail &d : inputs->estimates.details) {
+        out.validSensors = out.validSensors || d.validSensors >= 0;
+        out.sensorNames = out.sensorNames || !d.sensorNames.isEmpty();
+    }
+    return out;
+}
+
 } // namespace
 
-QStringList pointsCsvColumns(const AnalysisResult &result)
+QStringList pointsCsvColumns(const AnalysisResult &result, const Experiment *inputs)
 {
     QStringList columns { QStringLiteral("k"), QStringLiteral("t_s"), QStringLiteral("time_utc"),
         QStringLiteral("segment"), QStringLiteral("model"), QStringLiteral("gps_x_m"),
@@ -49,14 +77,21 @@ QStringList pointsCsvColumns(const AnalysisResult &result)
     columns << QStringLiteral("gated");
     for (const Estimator e : extraEstimators(result))
         addColumns(columns, e);
+    const InputColumns input = inputColumns(result, inputs);
+    if (input.sigma)
+        columns << QStringLiteral("rf_sigma_m");
+    if (input.validSensors)
+        columns << QStringLiteral("rf_valid_sensors");
+    if (input.sensorNames)
+        columns << QStringLiteral("rf_sensor_names");
     return columns;
 }
 
 namespace {
 
-QByteArray header(const AnalysisResult &result)
+QByteArray header(const AnalysisResult &result, const Experiment *inputs)
 {
-    return pointsCsvColumns(result).join(QLatin1Char(',')).toUtf8() + '\n';
+    return pointsCsvColumns(result, inputs).join(QLatin1Char(',')).toUtf8() + '\n';
 }
 
 // Rows written straight into bytes (std::to_chars, no QString per cell: a long flight has millions):
@@ -64,8 +99,10 @@ QByteArray header(const AnalysisResult &result)
 class RowWriter
 {
 public:
-    explicit RowWriter(const AnalysisResult &result)
+    RowWriter(const AnalysisResult &result, const Experiment *inputs)
         : m_extra(extraEstimators(result))
+        , m_inputs(inputs)
+        , m_inputColumns(inputColumns(result, inputs))
     {
         for (const SegmentResult &s : result.segments)
             m_segments.push_back({ csvText(s.segment.name).toUtf8(), segmentModelName(s.model).toUtf8() });
@@ -102,6 +139,22 @@ public:
         m_row += p.gated ? ",1" : ",0";
         for (const Estimator e : m_extra)
             estimator(p, e);
+        if (m_inputs && (m_inputColumns.sigma || m_inputColumns.validSensors || m_inputColumns.sensorNames)) {
+            const EstimateAttributes a = estimateAttributes(*m_inputs, p.estimateIndex);
+            if (m_inputColumns.sigma) {
+                m_row += ',';
+                number(a.sigmaM);
+            }
+            if (m_inputColumns.validSensors) {
+                m_row += ',';
+                if (a.validSensors >= 0)
+                    integer(a.validSensors);
+            }
+            if (m_inputColumns.sensorNames) {
+                m_row += ',';
+                m_row += csvText(a.sensorNames).toUtf8();
+            }
+        }
         m_row += '\n';
         return m_row;
     }
@@ -137,30 +190,32 @@ private:
     }
 
     std::vector<Estimator> m_extra;
+    const Experiment *m_inputs;
+    InputColumns m_inputColumns;
     std::vector<std::pair<QByteArray, QByteArray>> m_segments;
     QByteArray m_row;
 };
 
 } // namespace
 
-QByteArray pointsCsv(const AnalysisResult &result)
+QByteArray pointsCsv(const AnalysisResult &result, const Experiment *inputs)
 {
-    QByteArray out = header(result);
+    QByteArray out = header(result, inputs);
     out.reserve(out.size() + qsizetype(result.points.size()) * 200);
-    RowWriter writer(result);
+    RowWriter writer(result, inputs);
     for (const PointResult &p : result.points)
         out += writer.row(p);
     return out;
 }
 
-Status writePointsCsv(const AnalysisResult &result, const QString &path)
+Status writePointsCsv(const AnalysisResult &result, const QString &path, const Experiment *inputs)
 {
     AtomicFile file(path);
     if (Status s = file.open(); !s)
         return s;
-    const QByteArray head = header(result);
+    const QByteArray head = header(result, inputs);
     file.append(head.constData(), head.size());
-    RowWriter writer(result);
+    RowWriter writer(result, inputs);
     for (const PointResult &p : result.points) {
         const QByteArray &line = writer.row(p);
         file.append(line.constData(), line.size());

@@ -1,10 +1,13 @@
 #include "io/columnmatcher.h"
 
+#include "data/timeparser.h"
+#include "io/numberparser.h"
 #include "util/oneline.h"
 
 #include <algorithm>
 #include <initializer_list>
 #include <iterator>
+#include <tuple>
 #include <utility>
 
 namespace skytrace {
@@ -64,10 +67,50 @@ constexpr std::initializer_list<const char *> kAltAliases
 constexpr std::initializer_list<const char *> kSigmaAliases = { "sigma_m", "cep_m", "sigma", "cep" };
 constexpr std::initializer_list<const char *> kNameAliases
     = { "name", "id", "sensor", "sensor_name", "sensor_id" };
+constexpr std::initializer_list<const char *> kValidSensorsAliases = { "valid sensors", "valid_sensors" };
+constexpr std::initializer_list<const char *> kSensorNamesAliases = { "sensor names", "sensor_names" };
+
+// The AERPAW vehicle log (`*vehicleOut*.txt`, no header): sample, lon, lat, alt, "(r,p,y)", "(vx,vy,vz)",
+// battery, local time, two integers.
+constexpr int kVehicleFields = 10;
+constexpr int kVehicleLon = 1, kVehicleLat = 2, kVehicleAlt = 3, kVehicleTime = 7;
+constexpr int kVehicleAttitude = 4, kVehicleVelocity = 5;
+constexpr const char *kVehicleZone = "America/New_York"; // the testbed's (Raleigh, NC)
+
+bool isTuple(const QString &cell)
+{
+    const QString c = cell.trimmed();
+    return c.size() >= 2 && c.startsWith(QLatin1Char('(')) && c.endsWith(QLatin1Char(')'));
+}
+
+bool isNumber(const QString &cell)
+{
+    const QByteArray utf8 = cell.toUtf8();
+    double value = 0;
+    return parseNumber(std::string_view(utf8.constData(), size_t(utf8.size())), false, value)
+        == NumberStatus::Ok;
+}
+
+bool isTime(const QString &cell)
+{
+    const QByteArray utf8 = cell.trimmed().toUtf8();
+    const std::string_view text(utf8.constData(), size_t(utf8.size()));
+    TimeParser::CivilTime civil;
+    return !text.empty() && (TimeParser::parseIsoLike(text, civil) || TimeParser::parseHms(text, civil));
+}
+
+bool isVehicleLog(const CsvHead &head)
+{
+    return head.headerless && head.firstRow.size() == kVehicleFields
+        && isTuple(head.firstRow[kVehicleAttitude]) && isTuple(head.firstRow[kVehicleVelocity]);
+}
 
 } // namespace
 
-int ColumnLayout::maxIndex() const { return std::max({ time, lat, lon, alt, sigma, name, djiDateTime }); }
+int ColumnLayout::maxIndex() const
+{
+    return std::max({ time, lat, lon, alt, sigma, name, validSensors, sensorNames, djiDateTime });
+}
 
 QString ColumnMatcher::normalize(const QString &header, QString *unit)
 {
@@ -85,28 +128,66 @@ QString ColumnMatcher::normalize(const QString &header, QString *unit)
     return name.toLower();
 }
 
-std::optional<QString> ColumnMatcher::mappingProblem(const QHash<QString, QString> &explicitColumns)
+QString ColumnMatcher::presetTimezone(const QString &preset)
 {
-    // Sorted: a QHash's order changes from run to run, the message must not.
-    QStringList keys = explicitColumns.keys();
-    keys.sort();
-    for (qsizetype i = 0; i < keys.size(); ++i) {
-        const QString role = keys[i].trimmed().toLower();
-        const QString column = explicitColumns.value(keys[i]);
-        if (column.trimmed().isEmpty()) // no mapping (match() skips it)
+    if (preset == QLatin1String("aerpaw-vehicle"))
+        return QLatin1String(kVehicleZone);
+    if (preset == QLatin1String("keysight-n6854a"))
+        return QStringLiteral("UTC"); // the N6854A writes UTC
+    return {};
+}
+
+QString ColumnMatcher::indexName(int index) { return QStringLiteral("column %1").arg(index); }
+
+bool ColumnMatcher::looksLikeData(const QStringList &cells)
+{
+    bool number = false;
+    for (const QString &cell : cells) {
+        if (cell.trimmed().isEmpty() || isTuple(cell) || isTime(cell))
             continue;
-        for (qsizetype j = i + 1; j < keys.size(); ++j) {
-            const QString other = explicitColumns.value(keys[j]);
-            if (other.trimmed().isEmpty())
-                continue;
-            if (keys[j].trimmed().toLower() == role)
+        if (!isNumber(cell))
+            return false;
+        number = true;
+    }
+    return number;
+}
+
+std::optional<QString> ColumnMatcher::mappingProblem(
+    const QHash<QString, QString> &explicitColumns, const QHash<QString, int> &explicitIndices)
+{
+    // One list of (role key, column) with the index mappings spelled as "column N": sorted, since a
+    // QHash's order changes from run to run and the message must not.
+    struct Given
+    {
+        QString key;
+        QString column;
+        bool byIndex = false;
+    };
+    std::vector<Given> given;
+    for (auto it = explicitColumns.cbegin(); it != explicitColumns.cend(); ++it)
+        if (!it.value().trimmed().isEmpty()) // no mapping (match() skips it)
+            given.push_back({ it.key(), it.value(), false });
+    for (auto it = explicitIndices.cbegin(); it != explicitIndices.cend(); ++it) {
+        if (it.value() < 0)
+            return QStringLiteral("the column index %1 given for %2 is negative (0 is the first column)")
+                .arg(it.value())
+                .arg(excerpt(it.key().trimmed().toLower()));
+        given.push_back({ it.key(), indexName(it.value()), true });
+    }
+    std::sort(given.begin(), given.end(), [](const Given &a, const Given &b) {
+        return std::tie(a.key, a.byIndex, a.column) < std::tie(b.key, b.byIndex, b.column);
+    });
+    for (std::size_t i = 0; i < given.size(); ++i) {
+        const QString role = given[i].key.trimmed().toLower();
+        for (std::size_t j = i + 1; j < given.size(); ++j) {
+            if (given[j].key.trimmed().toLower() == role)
                 return QStringLiteral("role %1 is given twice (\"%2\" and \"%3\"); give each role one column")
-                    .arg(excerpt(role), excerpt(keys[i]), excerpt(keys[j]));
-            if (other == column)
-                return QStringLiteral(
-                    "column \"%1\" is given for both %2 and %3; each role needs a column of "
-                    "its own")
-                    .arg(excerpt(column), excerpt(role), excerpt(keys[j].trimmed().toLower()));
+                    .arg(excerpt(role), excerpt(given[i].key), excerpt(given[j].key));
+            if (given[j].column == given[i].column && given[j].byIndex == given[i].byIndex)
+                return QStringLiteral("%1 is given for both %2 and %3; each role needs a column of its own")
+                    .arg(given[i].byIndex ? given[i].column
+                                          : QStringLiteral("column \"%1\"").arg(excerpt(given[i].column)),
+                        excerpt(role), excerpt(given[j].key.trimmed().toLower()));
         }
     }
     return std::nullopt;
@@ -115,17 +196,26 @@ std::optional<QString> ColumnMatcher::mappingProblem(const QHash<QString, QStrin
 QStringList ColumnMatcher::roleNames()
 {
     return { QStringLiteral("time"), QStringLiteral("lat"), QStringLiteral("lon"), QStringLiteral("alt"),
-        QStringLiteral("sigma"), QStringLiteral("name") };
+        QStringLiteral("sigma"), QStringLiteral("name"), QStringLiteral("valid_sensors"),
+        QStringLiteral("sensor_names") };
 }
 
 Expected<ColumnLayout> ColumnMatcher::match(
     const QStringList &header, InputRole role, const QHash<QString, QString> &explicitColumns)
 {
+    return match(CsvHead { header, false, {} }, role, explicitColumns, {});
+}
+
+Expected<ColumnLayout> ColumnMatcher::match(const CsvHead &head, InputRole role,
+    const QHash<QString, QString> &explicitColumns, const QHash<QString, int> &explicitIndices)
+{
+    const QStringList &header = head.header;
     std::vector<Normalized> columns;
     columns.reserve(size_t(header.size()));
     for (const QString &h : header) {
         Normalized n;
-        n.name = normalize(h, &n.unit);
+        if (!head.headerless) // "column 2" is no name to detect a role by
+            n.name = normalize(h, &n.unit);
         columns.push_back(n);
     }
 
@@ -133,7 +223,20 @@ Expected<ColumnLayout> ColumnMatcher::match(
     const bool dji = findColumnWithUnit(columns, "time", "millisecond") >= 0
         && findColumnWithUnit(columns, "datetime", "utc") >= 0 && findColumn(columns, { "latitude" }) >= 0
         && findColumn(columns, { "longitude" }) >= 0;
-    if (dji && role != InputRole::Sensors) {
+    // Keysight N6854A geolocation export: "Meas ID,Algorithm,…,Latitude,Longitude,Elevation,RHO,CEP,
+    // Total Sensors,Valid Sensors,Overloaded Sensors,Sensor Names,Time,Comment", Time in UTC.
+    const bool keysight = findColumn(columns, { "meas id" }) >= 0 && findColumn(columns, { "cep" }) >= 0
+        && findColumn(columns, { "latitude" }) >= 0 && findColumn(columns, { "longitude" }) >= 0
+        && findColumn(columns, { "time" }) >= 0;
+    if (isVehicleLog(head) && role != InputRole::Sensors) {
+        layout.preset = QStringLiteral("aerpaw-vehicle");
+        layout.lon = kVehicleLon;
+        layout.lat = kVehicleLat;
+        layout.alt = kVehicleAlt;
+        layout.time = kVehicleTime;
+    } else if (head.headerless) {
+        layout.preset = QStringLiteral("headerless");
+    } else if (dji && role != InputRole::Sensors) {
         layout.preset = QStringLiteral("dji-airdata");
         layout.time = findColumnWithUnit(columns, "time", "millisecond");
         layout.djiDateTime = findColumnWithUnit(columns, "datetime", "utc");
@@ -144,6 +247,15 @@ Expected<ColumnLayout> ColumnMatcher::match(
         layout.alt = findColumn(columns, { "altitude_above_sealevel" });
         if (layout.alt < 0)
             layout.alt = findColumn(columns, { "height_above_takeoff" });
+    } else if (keysight && role != InputRole::Sensors) {
+        layout.preset = QStringLiteral("keysight-n6854a");
+        layout.time = findColumn(columns, { "time" });
+        layout.lat = findColumn(columns, { "latitude" });
+        layout.lon = findColumn(columns, { "longitude" });
+        layout.alt = findColumn(columns, { "elevation" });
+        layout.sigma = findColumn(columns, { "cep" });
+        layout.validSensors = findColumn(columns, kValidSensorsAliases);
+        layout.sensorNames = findColumn(columns, kSensorNamesAliases);
     } else {
         if (role == InputRole::Sensors) {
             layout.preset = QStringLiteral("sensors");
@@ -151,6 +263,10 @@ Expected<ColumnLayout> ColumnMatcher::match(
         } else {
             layout.time = findColumn(columns, kTimeAliases);
             layout.sigma = findColumn(columns, kSigmaAliases);
+            if (role == InputRole::Estimates) {
+                layout.validSensors = findColumn(columns, kValidSensorsAliases);
+                layout.sensorNames = findColumn(columns, kSensorNamesAliases);
+            }
             layout.preset = role == InputRole::Estimates || layout.sigma >= 0 ? QStringLiteral("estimates")
                                                                               : QStringLiteral("generic");
         }
@@ -159,26 +275,46 @@ Expected<ColumnLayout> ColumnMatcher::match(
         layout.alt = findColumn(columns, kAltAliases);
     }
 
-    if (const auto problem = mappingProblem(explicitColumns))
+    if (const auto problem = mappingProblem(explicitColumns, explicitIndices))
         return makeError(*problem);
-    // Explicit mapping: raw header text first, then the normalized name.
+    // Explicit mapping: by index, or by name (raw header text first, then the normalized name).
     QStringList givenRoles;
+    struct Wanted
+    {
+        QString role; // the key as given
+        int index;
+    };
+    std::vector<Wanted> wanted;
+    for (auto it = explicitIndices.cbegin(); it != explicitIndices.cend(); ++it) {
+        if (it.value() >= int(header.size()))
+            return makeError(QStringLiteral("column index %1 given for %2 is not in the file (it has %3 "
+                                            "columns, 0 to %4)")
+                                 .arg(it.value())
+                                 .arg(excerpt(it.key().trimmed().toLower()))
+                                 .arg(header.size())
+                                 .arg(header.size() - 1));
+        wanted.push_back({ it.key(), it.value() });
+    }
     for (auto it = explicitColumns.cbegin(); it != explicitColumns.cend(); ++it) {
-        const QString roleName = it.key().trimmed().toLower();
-        const QString wanted = it.value();
-        if (wanted.trimmed().isEmpty())
+        const QString name = it.value();
+        if (name.trimmed().isEmpty())
             continue;
-        int index = int(header.indexOf(wanted));
+        int index = int(header.indexOf(name));
         if (index < 0) {
-            const QString n = normalize(wanted);
+            const QString n = normalize(name);
             for (size_t i = 0; i < columns.size() && index < 0; ++i)
-                if (columns[i].name == n
-                    || header[qsizetype(i)].trimmed().compare(wanted.trimmed(), Qt::CaseInsensitive) == 0)
+                if ((!columns[i].name.isEmpty() && columns[i].name == n)
+                    || header[qsizetype(i)].trimmed().compare(name.trimmed(), Qt::CaseInsensitive) == 0)
                     index = int(i);
         }
         if (index < 0)
             return makeError(QStringLiteral("column \"%1\" given for %2 is not in the header (columns: %3)")
-                                 .arg(excerpt(wanted), roleName, headerList(header)));
+                                 .arg(excerpt(name), it.key().trimmed().toLower(), headerList(header)));
+        wanted.push_back({ it.key(), index });
+    }
+    for (const Wanted &w : wanted) {
+        const QString roleName = w.role.trimmed().toLower();
+        const int index = w.index;
         if (roleName == QLatin1String("time")) {
             layout.time = index;
             layout.djiTime = false;
@@ -193,16 +329,21 @@ Expected<ColumnLayout> ColumnMatcher::match(
             layout.sigma = index;
         } else if (roleName == QLatin1String("name")) {
             layout.name = index;
+        } else if (roleName == QLatin1String("valid_sensors")) {
+            layout.validSensors = index;
+        } else if (roleName == QLatin1String("sensor_names")) {
+            layout.sensorNames = index;
         } else {
             return makeError(QStringLiteral("unknown column role \"%1\" (use %2)")
-                                 .arg(excerpt(it.key()), roleNames().join(QStringLiteral(", "))));
+                                 .arg(excerpt(w.role), roleNames().join(QStringLiteral(", "))));
         }
         givenRoles << roleName;
     }
     // One column, one role: two roles on a column (two spellings of its name, or one given and one
     // found by its name) read lat and lon from one column and printed a track along a diagonal.
     const std::pair<const char *, int> roles[] = { { "time", layout.time }, { "lat", layout.lat },
-        { "lon", layout.lon }, { "alt", layout.alt }, { "sigma", layout.sigma }, { "name", layout.name } };
+        { "lon", layout.lon }, { "alt", layout.alt }, { "sigma", layout.sigma }, { "name", layout.name },
+        { "valid_sensors", layout.validSensors }, { "sensor_names", layout.sensorNames } };
     for (std::size_t i = 0; i < std::size(roles); ++i) {
         for (std::size_t j = i + 1; j < std::size(roles); ++j) {
             if (roles[i].second < 0 || roles[i].second != roles[j].second)
@@ -221,11 +362,33 @@ Expected<ColumnLayout> ColumnMatcher::match(
                     .arg(column, given, found));
         }
     }
+    layout.timezone = presetTimezone(layout.preset);
     if (layout.alt >= 0)
         layout.altScale = unitScale(columns[size_t(layout.alt)].unit);
-    if (layout.sigma >= 0)
-        layout.sigmaScale = unitScale(columns[size_t(layout.sigma)].unit);
+    if (layout.sigma >= 0) {
+        // A CEP column holds the circular error probable: its σ is CEP / √(2 ln 2).
+        const QString &sigmaName = columns[size_t(layout.sigma)].name;
+        const bool cep = sigmaName == QLatin1String("cep") || sigmaName == QLatin1String("cep_m");
+        layout.sigmaScale = unitScale(columns[size_t(layout.sigma)].unit) / (cep ? kCepPerSigma : 1.0);
+    }
 
+    if (head.headerless) {
+        // A file without a header has no names to find a role by: each needs its index.
+        const auto missing = [&](const char *roleKey) {
+            return makeError(QStringLiteral("the file has no header (its first row is data: %1), so its "
+                                            "columns are known by position only: map role \"%2\" by "
+                                            "index, e.g. \"columns\": {\"time\": 0, \"lat\": 1, \"lon\": "
+                                            "2} (0 is the first column)")
+                                 .arg(excerptList(head.firstRow), QLatin1String(roleKey)));
+        };
+        if (role != InputRole::Sensors && layout.time < 0)
+            return missing("time");
+        if (layout.lat < 0)
+            return missing("lat");
+        if (layout.lon < 0)
+            return missing("lon");
+        return layout;
+    }
     auto missing = [&](const char *what, const char *roleKey, std::initializer_list<const char *> aliases) {
         return makeError(
             QStringLiteral("no %1 column (expected one of: %2; or map role \"%3\" explicitly); "

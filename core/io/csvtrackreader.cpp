@@ -11,6 +11,7 @@
 
 #include <QFile>
 
+#include <cmath>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -66,8 +67,10 @@ struct CsvSession
 {
     QString path;
     std::unique_ptr<CsvReader> csv;
-    QStringList header;
-    qint64 headerLine = 0;
+    QStringList header; // for a file without a header ColumnMatcher::indexName(i)
+    qint64 headerLine = 0; // the first line (the first data row's when there is no header)
+    bool headerless = false;
+    QStringList firstRow; // the first data row when headerless
     std::vector<StashRow> stash;
     bool ended = false; // the stash holds every row
 
@@ -86,8 +89,22 @@ struct CsvSession
             return makeError(QStringLiteral("the file is empty (no header, no data)"), path);
         }
         headerLine = csv->line();
-        for (int i = 0; i < csv->size(); ++i)
+        StashRow first;
+        first.line = csv->line();
+        for (int i = 0; i < csv->size(); ++i) {
             header << QString::fromUtf8(csv->field(i).data(), qsizetype(csv->field(i).size())).trimmed();
+            first.fields.emplace_back(csv->field(i));
+        }
+        // No header (the AERPAW vehicle log, any file of numbers): the first row is data, and the
+        // columns have only their positions for names.
+        headerless = options.header ? !*options.header : ColumnMatcher::looksLikeData(header);
+        if (headerless) {
+            firstRow = header;
+            header.clear();
+            for (qsizetype i = 0; i < firstRow.size(); ++i)
+                header << ColumnMatcher::indexName(int(i));
+            stash.push_back(std::move(first));
+        }
         while (int(stash.size()) < kStashRows) {
             if (!csv->next()) {
                 if (csv->error())
@@ -105,6 +122,21 @@ struct CsvSession
             stash.push_back(std::move(row));
         }
         return Ok {};
+    }
+
+    CsvHead head() const { return { header, headerless, firstRow }; }
+
+    // The layout of the columns, with the file and the header's line in the Error.
+    Expected<ColumnLayout> layout(InputRole role, const ReadOptions &options) const
+    {
+        auto layoutOr = ColumnMatcher::match(head(), role, options.columns, options.columnIndices);
+        if (!layoutOr) {
+            Error e = layoutOr.error();
+            e.file = path;
+            e.line = headerLine;
+            return e;
+        }
+        return layoutOr;
     }
 
     Error withFile(Error e) const
@@ -147,6 +179,23 @@ struct CsvSession
         return size_t(double(deviceSize) / std::max(perRow, 8.0) * 1.05) + 16;
     }
 };
+
+// The zone times of `format` are read in when they carry none of their own (ReadReport::timezone):
+// `zone` for dates and times of day without a zone, empty for absolute times (epoch, relative, ISO
+// with Z or an offset; judged by the first sample that parses).
+QString localTimesZone(TimeFormat format, const std::vector<std::string_view> &samples, const QString &zone)
+{
+    if (format != TimeFormat::Iso && format != TimeFormat::DateTime && format != TimeFormat::Hms)
+        return {};
+    for (const std::string_view sample : samples) {
+        TimeParser::CivilTime civil;
+        if (TimeParser::parseIsoLike(sample, civil))
+            return civil.hasZone ? QString() : zone;
+        if (TimeParser::parseHms(sample, civil))
+            return zone;
+    }
+    return zone;
+}
 
 // Ragged = fewer fields than the header, or more with a non-empty extra one.
 template<typename FieldAt>
@@ -210,13 +259,9 @@ Expected<Track> CsvTrackReader::readTrack(
     session.path = path;
     if (Status s = session.open(device, options); !s)
         return s.error();
-    auto layoutOr = ColumnMatcher::match(session.header, role, options.columns);
-    if (!layoutOr) {
-        Error e = layoutOr.error();
-        e.file = path;
-        e.line = session.headerLine;
-        return e;
-    }
+    auto layoutOr = session.layout(role, options);
+    if (!layoutOr)
+        return layoutOr.error();
     const ColumnLayout layout = *layoutOr;
     if (session.stash.empty())
         return session.headerOnly();
@@ -228,7 +273,8 @@ Expected<Track> CsvTrackReader::readTrack(
     const bool decimalComma = session.csv->delimiter() != ',';
     const int headerCount = int(session.header.size());
 
-    auto parserOr = makeTimeParser(options, path);
+    const QString zone = effectiveTimezone(options, layout.timezone);
+    auto parserOr = makeTimeParser(options, path, layout.timezone);
     if (!parserOr)
         return parserOr.error();
     TimeParser parser = std::move(parserOr).value();
@@ -258,11 +304,14 @@ Expected<Track> CsvTrackReader::readTrack(
                                      cellText(samples.empty() ? std::string_view() : samples.front())),
                 path, session.stash.front().line);
         rep.timeFormat = TimeParser::formatName(parser.format());
+        rep.timezone = localTimesZone(parser.format(), samples, zone);
     }
 
     collector.reserve(session.estimatedRows(device->size()));
     const QString timeFormatName = TimeParser::formatName(parser.format());
     DayRollover rollover; // times of day that pass midnight (TimeParser::parseInSequence)
+    std::vector<FixDetail> details; // in file order, so sorted by line
+    QString lastSensorNames;
     const Status streamed = session.forEachRow([&](qint64 line, int count, auto fieldAt) {
         collector.countRow();
         if (!checkRagged(collector, line, count, headerCount, fieldAt))
@@ -321,8 +370,7 @@ Expected<Track> CsvTrackReader::readTrack(
         if (!timeOk && !layout.djiTime && parser.isInDstGap(timeCell)) {
             collector.skipRow(line, QStringLiteral("local time in a daylight-saving gap"),
                 QStringLiteral("%1 \"%2\" does not exist in %3 (the clocks skip it)")
-                    .arg(session.header.value(layout.time), cellText(timeCell),
-                        oneLine(options.timezone, 60)));
+                    .arg(session.header.value(layout.time), cellText(timeCell), oneLine(zone, 60)));
             return;
         }
         if (!timeOk) {
@@ -348,6 +396,35 @@ Expected<Track> CsvTrackReader::readTrack(
             if (!collector.checkSigma(line, fix.sigma))
                 return;
         }
+        if (layout.validSensors >= 0 || layout.sensorNames >= 0) {
+            FixDetail detail;
+            detail.sourceLine = line;
+            if (layout.validSensors >= 0) {
+                double valid = kNaN;
+                if (!numberCell(collector, session.header, line, layout.validSensors, false, decimalComma,
+                        fieldAt, valid))
+                    return;
+                if (!std::isnan(valid) && !(valid >= 0 && valid <= 1e6 && valid == std::floor(valid))) {
+                    collector.skipRow(line, QStringLiteral("bad sensor count"),
+                        QStringLiteral("%1 %2 is not a number of sensors")
+                            .arg(session.header.value(layout.validSensors))
+                            .arg(valid));
+                    return;
+                }
+                detail.validSensors = std::isnan(valid) ? -1 : int(valid);
+            }
+            if (layout.sensorNames >= 0) {
+                const std::string_view cell = fieldAt(layout.sensorNames);
+                detail.sensorNames = QString::fromUtf8(cell.data(), qsizetype(cell.size())).trimmed();
+                // The same sensors row after row: one shared string (QString is implicitly shared).
+                if (detail.sensorNames == lastSensorNames)
+                    detail.sensorNames = lastSensorNames;
+                else
+                    lastSensorNames = detail.sensorNames;
+            }
+            if (detail.validSensors >= 0 || !detail.sensorNames.isEmpty())
+                details.push_back(std::move(detail));
+        }
         collector.add(fix);
     });
     if (!streamed)
@@ -355,7 +432,10 @@ Expected<Track> CsvTrackReader::readTrack(
     if (dji.error)
         return *dji.error;
     rollover.note(collector, options.date, QStringLiteral("line %1").arg(rollover.at));
-    return collector.finishTrack();
+    auto track = collector.finishTrack();
+    if (track)
+        track->details = std::move(details);
+    return track;
 }
 
 Expected<std::vector<Sensor>> CsvTrackReader::readSensors(
@@ -376,13 +456,9 @@ Expected<std::vector<Sensor>> CsvTrackReader::readSensors(
     session.path = path;
     if (Status s = session.open(device, options); !s)
         return s.error();
-    auto layoutOr = ColumnMatcher::match(session.header, InputRole::Sensors, options.columns);
-    if (!layoutOr) {
-        Error e = layoutOr.error();
-        e.file = path;
-        e.line = session.headerLine;
-        return e;
-    }
+    auto layoutOr = session.layout(InputRole::Sensors, options);
+    if (!layoutOr)
+        return layoutOr.error();
     const ColumnLayout layout = *layoutOr;
     if (session.stash.empty())
         return session.headerOnly();
@@ -460,12 +536,14 @@ Expected<CsvPreview> CsvTrackReader::preview(
             fields.emplace_back(session.csv->field(i));
         addRow(session.csv->line(), fields);
     }
-    auto layout = ColumnMatcher::match(session.header, role, options.columns);
+    out.headerless = session.headerless;
+    auto layout = ColumnMatcher::match(session.head(), role, options.columns, options.columnIndices);
     if (!layout) {
         out.problem = layout.error().message;
         return out;
     }
     out.preset = layout->preset;
+    out.timezone = effectiveTimezone(options, layout->timezone);
     auto roleColumn = [&](const char *role, int index) {
         if (index >= 0)
             out.columns.insert(QLatin1String(role), session.header.value(index));
@@ -476,18 +554,25 @@ Expected<CsvPreview> CsvTrackReader::preview(
     roleColumn("alt", layout->alt);
     roleColumn("sigma", layout->sigma);
     roleColumn("name", layout->name);
+    roleColumn("valid_sensors", layout->validSensors);
+    roleColumn("sensor_names", layout->sensorNames);
     if (layout->djiTime) {
         out.timeFormat = QStringLiteral("dji");
+        out.timezone.clear(); // datetime(utc)
     } else if (layout->time >= 0) {
         std::vector<std::string_view> samples;
         for (const StashRow &r : session.stash)
             if (int(r.fields.size()) > layout->time)
                 samples.emplace_back(r.fields[size_t(layout->time)]);
-        if (const auto format = TimeParser::detectFormat(samples))
+        if (const auto format = TimeParser::detectFormat(samples)) {
             out.timeFormat = TimeParser::formatName(*format);
-        else if (!samples.empty())
+            out.timezone = localTimesZone(*format, samples, out.timezone); // empty for absolute times
+        } else if (!samples.empty()) {
             out.problem = QStringLiteral("time format of column \"%1\" not recognised")
                               .arg(session.header.value(layout->time));
+        }
+    } else {
+        out.timezone.clear(); // no times
     }
     return out;
 }

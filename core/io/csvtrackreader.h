@@ -30,8 +30,12 @@ struct CsvPreview
     QList<QStringList> rows;
     QList<qint64> lines; // source line of each row
     QString preset; // detected preset, empty when the header matches none
+    bool headerless = false; // the first row is data; `header` then holds ColumnMatcher::indexName(i)
     QHash<QString, QString> columns; // role → header column, as detected
     QString timeFormat; // detected time format name, empty when unknown
+    // The zone its times without one are read in (ReadOptions::timezone, or the format's own for
+    // "auto"); empty when its times are absolute (epoch, with a zone, DJI's UTC) or unknown.
+    QString timezone;
     QString problem; // why detection failed (a missing column, ...), else empty
 };
 

@@ -76,6 +76,17 @@ QString fieldList(const std::vector<FieldInfo> &fields)
 Expected<int> findField(const std::vector<FieldInfo> &fields, const ReadOptions &options, const char *role,
     std::initializer_list<const char *> aliases)
 {
+    if (const auto index = options.columnIndices.constFind(QLatin1String(role));
+        index != options.columnIndices.cend()) {
+        if (*index >= 0 && std::size_t(*index) < fields.size())
+            return *index;
+        return makeError(
+            QStringLiteral("field index %1 given for %2 is not in the layer (fields 0 to %3: %4)")
+                .arg(*index)
+                .arg(QLatin1String(role))
+                .arg(qsizetype(fields.size()) - 1)
+                .arg(fieldList(fields)));
+    }
     const QString wanted = options.columns.value(QLatin1String(role)).trimmed();
     if (!wanted.isEmpty()) {
         for (size_t i = 0; i < fields.size(); ++i)
@@ -97,7 +108,7 @@ Expected<int> findField(const std::vector<FieldInfo> &fields, const ReadOptions 
 std::optional<QString> sameFieldProblem(const std::vector<FieldInfo> &fields, const ReadOptions &options,
     std::initializer_list<std::pair<const char *, int>> roles)
 {
-    if (const auto problem = ColumnMatcher::mappingProblem(options.columns))
+    if (const auto problem = ColumnMatcher::mappingProblem(options.columns, options.columnIndices))
         return problem;
     for (auto a = roles.begin(); a != roles.end(); ++a)
         for (auto b = a + 1; b != roles.end(); ++b)
@@ -285,6 +296,13 @@ Expected<Track> GdalReader::readTrack(
         if (unit == QLatin1String("feet") || unit == QLatin1String("ft"))
             altScale = 0.3048;
     }
+    // A CEP field holds the circular error probable: its σ is CEP / √(2 ln 2) (as for CSV columns).
+    double sigmaScale = 1.0;
+    if (sigmaIndex >= 0) {
+        const QString name = ColumnMatcher::normalize(fields[size_t(sigmaIndex)].name);
+        if (name == QLatin1String("cep") || name == QLatin1String("cep_m"))
+            sigmaScale = 1.0 / kCepPerSigma;
+    }
 
     auto parserOr = makeTimeParser(options, path);
     if (!parserOr)
@@ -379,7 +397,7 @@ Expected<Track> GdalReader::readTrack(
                                       .arg(timeName,
                                           excerpt(QString::fromUtf8(
                                               OGR_F_GetFieldAsString(feature.get(), timeIndex))),
-                                          oneLine(options.timezone, 60)));
+                                          oneLine(effectiveTimezone(options), 60)));
                         continue;
                     }
                     timeOk = true;
@@ -408,7 +426,7 @@ Expected<Track> GdalReader::readTrack(
             fix.alt = z;
         double sigma = 0;
         if (numberField(feature.get(), sigmaIndex, sigma)) {
-            fix.sigma = sigma;
+            fix.sigma = sigma * sigmaScale;
             if (!collector.checkSigma(0, sigma, where))
                 continue;
         }

@@ -1,7 +1,9 @@
 #include "io/inputquality.h"
 
+#include "io/columnmatcher.h"
 #include "io/trackreader.h"
 
+#include <QFileInfo>
 #include <QObject>
 
 #include <algorithm>
@@ -83,12 +85,15 @@ QString InputCheck::summary() const
         parts << QObject::tr("preset %1").arg(report.preset);
     if (!report.timeFormat.isEmpty())
         parts << QObject::tr("time base/format %1").arg(report.timeFormat);
+    if (!report.timezone.isEmpty())
+        parts << QObject::tr("local times in %1").arg(report.timezone);
     return parts.join(QStringLiteral(" · "));
 }
 
 Expected<InputCheck> checkInputFile(const QString &path, InputRole role, const ReadOptions &options)
 {
     InputCheck check;
+    check.path = path;
     check.maxBadRows = options.maxBadRowFraction;
     ReadOptions unlimited = options;
     unlimited.maxBadRowFraction = 1.0;
@@ -115,10 +120,85 @@ Expected<InputCheck> checkInputFile(const QString &path, InputRole role, const R
     return check;
 }
 
+TimedInput timedInput(const QString &path, TimeSpan span, const ReadReport &report)
+{
+    return { path, span, report.timezone, ColumnMatcher::presetTimezone(report.preset) };
+}
+
+std::optional<ClockMismatch> clockMismatch(const TimedInput &truth, const TimedInput &estimates)
+{
+    const std::optional<int> hours = wholeHourShift(truth.span, estimates.span);
+    if (!hours)
+        return std::nullopt;
+    ClockMismatch m;
+    m.hours = *hours;
+    m.offsetS = -3600.0 * *hours; // the truth later = the estimates earlier
+    const auto zoneFor = [](const TimedInput &input, int h) {
+        return input.zone.isEmpty() ? QString()
+                                    : zoneForShift(input.zone, h, input.span.first, input.formatZone);
+    };
+    const QString truthZone = zoneFor(truth, *hours), estimatesZone = zoneFor(estimates, -*hours);
+    // The estimates' clock is the one off when only their times were read in a zone, or when both
+    // were and only theirs would then be in their format's own.
+    // Neither read in a zone (epoch times, times with their zone): a clock offset of the estimates.
+    const bool estimatesOff = (truthZone.isEmpty() && estimatesZone.isEmpty())
+        || (!estimatesZone.isEmpty()
+            && (truthZone.isEmpty()
+                || (estimatesZone == estimates.formatZone && truthZone != truth.formatZone)));
+    m.truthShifted = !estimatesOff;
+    m.hours = estimatesOff ? -*hours : *hours;
+    m.zone = estimatesOff ? estimatesZone : truthZone;
+    return m;
+}
+
+QString clockMismatchMessage(const ClockMismatch &m, const TimedInput &truth, const TimedInput &estimates)
+{
+    const QString truthName = QFileInfo(truth.path).fileName(),
+                  estimatesName = QFileInfo(estimates.path).fileName();
+    const QString what = m.truthShifted ? QStringLiteral("the truth") : QStringLiteral("the estimates");
+    const QString hours
+        = QStringLiteral("%1%2 h").arg(m.hours > 0 ? QStringLiteral("+") : QString()).arg(m.hours);
+    QString fix;
+    if (!m.zone.isEmpty())
+        fix = QStringLiteral("its times were read in %1; set its zone (\"timezone\": \"%2\")")
+                  .arg((m.truthShifted ? truth : estimates).zone, m.zone);
+    else
+        fix = QStringLiteral("set \"alignment.offset_s\": %1").arg(m.offsetS, 0, 'f', 0);
+    return QStringLiteral("%1 and %2 do not overlap in time; they would after shifting %3 by %4: %5")
+        .arg(truthName, estimatesName, what, hours, fix);
+}
+
+std::optional<ClockMismatch> clockMismatch(const InputCheck &truth, const InputCheck &estimates)
+{
+    if (truth.fixes == 0 || estimates.fixes == 0)
+        return std::nullopt;
+    return clockMismatch(timedInput(truth.path, { truth.first, truth.last }, truth.report),
+        timedInput(estimates.path, { estimates.first, estimates.last }, estimates.report));
+}
+
 std::optional<QString> timeSpanProblem(const InputCheck &truth, const InputCheck &estimates)
 {
     if (truth.fixes == 0 || estimates.fixes == 0)
         return std::nullopt;
+    if (const std::optional<ClockMismatch> m = clockMismatch(truth, estimates)) {
+        const QString truthName = QFileInfo(truth.path).fileName();
+        const QString estimatesName = QFileInfo(estimates.path).fileName();
+        const QString hours
+            = QStringLiteral("%1%2").arg(m->hours > 0 ? QStringLiteral("+") : QString()).arg(m->hours);
+        const QString zone = (m->truthShifted ? truth : estimates).report.timezone;
+        if (m->zone.isEmpty())
+            return QObject::tr("%1 and %2 do not overlap in time; they would after shifting the estimates "
+                               "by %3 h: set the clock offset to %4 s")
+                .arg(truthName, estimatesName, hours)
+                .arg(m->offsetS, 0, 'f', 0);
+        return m->truthShifted
+            ? QObject::tr("%1 and %2 do not overlap in time; they would after shifting the truth by %3 h: "
+                          "its times were read in %4; set its time zone to %5")
+                  .arg(truthName, estimatesName, hours, zone, m->zone)
+            : QObject::tr("%1 and %2 do not overlap in time; they would after shifting the estimates by %3 "
+                          "h: their times were read in %4; set their time zone to %5")
+                  .arg(truthName, estimatesName, hours, zone, m->zone);
+    }
     if (estimates.last < truth.first || estimates.first > truth.last)
         return QObject::tr("the estimates (%1 – %2 UTC) do not overlap the truth (%3 – %4 UTC) in time; "
                            "check the time zone or the files")

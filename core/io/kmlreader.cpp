@@ -245,7 +245,7 @@ Expected<Track> KmlReader::readTrack(
             if (parser.isInDstGap(whenText)) {
                 collector.skipRow(t.whenLine, QStringLiteral("local time in a daylight-saving gap"),
                     QStringLiteral("<when> \"%1\" does not exist in %2 (the clocks skip it)")
-                        .arg(excerpt(t.when), oneLine(options.timezone, 60)));
+                        .arg(excerpt(t.when), oneLine(effectiveTimezone(options), 60)));
                 continue;
             }
             collector.skipRow(t.whenLine, QStringLiteral("bad time"),

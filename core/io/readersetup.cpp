@@ -4,7 +4,16 @@
 
 namespace skytrace {
 
-Expected<TimeParser> makeTimeParser(const ReadOptions &options, const QString &path)
+QString effectiveTimezone(const ReadOptions &options, const QString &formatZone)
+{
+    const QString zone = options.timezone.trimmed();
+    if (zone.isEmpty() || zone.compare(QLatin1String("auto"), Qt::CaseInsensitive) == 0)
+        return formatZone.isEmpty() ? QStringLiteral("UTC") : formatZone;
+    return options.timezone;
+}
+
+Expected<TimeParser> makeTimeParser(
+    const ReadOptions &options, const QString &path, const QString &formatZone)
 {
     const auto format = TimeParser::formatFromName(options.timeFormat);
     if (!format)
@@ -13,7 +22,7 @@ Expected<TimeParser> makeTimeParser(const ReadOptions &options, const QString &p
             path);
     TimeParser::Settings settings;
     settings.format = *format;
-    settings.timezone = options.timezone;
+    settings.timezone = effectiveTimezone(options, formatZone);
     settings.date = options.date;
     if (options.timeBase.isValid())
         settings.relativeBase = saturatingMul(options.timeBase.toMSecsSinceEpoch(), kNsPerMs);

@@ -12,6 +12,12 @@
 
 namespace skytrace {
 
-Expected<TimeParser> makeTimeParser(const ReadOptions &options, const QString &path);
+// The zone times without one of their own are read in: options.timezone, or `formatZone` (the
+// format's own, e.g. America/New_York for the AERPAW vehicle log; UTC when empty) when that is
+// "auto" or empty.
+QString effectiveTimezone(const ReadOptions &options, const QString &formatZone = {});
+
+Expected<TimeParser> makeTimeParser(
+    const ReadOptions &options, const QString &path, const QString &formatZone = {});
 
 } // namespace skytrace

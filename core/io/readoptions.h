@@ -11,6 +11,8 @@
 #include <QString>
 #include <QStringList>
 
+#include <optional>
+
 namespace skytrace {
 
 class ProgressReporter;
@@ -27,10 +29,19 @@ QString inputRoleName(InputRole role); // "truth", "estimates", "sensors"
 struct ReadOptions
 {
     QString format = QStringLiteral("auto"); // auto|csv|gpx|kml|geojson|gpkg|shp
-    // Explicit column (or field) per role, overriding detection. Roles: time, lat, lon, alt, sigma, name.
+    // Explicit column (or field) per role, overriding detection. Roles: time, lat, lon, alt, sigma, name,
+    // valid_sensors, sensor_names (ColumnMatcher::roleNames()).
     QHash<QString, QString> columns;
+    // The same by position, 0 = the first column (or field): how a file without a header is mapped.
+    // A role is given by name or by index, not both.
+    QHash<QString, int> columnIndices;
+    // CSV: whether the first row is a header. nullopt = detect: a first row of numbers, times and
+    // "(…)" tuples only is data, and the columns are then known by index alone.
+    std::optional<bool> header;
     QString timeFormat = QStringLiteral("auto"); // auto|iso|datetime|epoch_s|epoch_ms|hms|relative
-    QString timezone = QStringLiteral("UTC"); // for times without a zone: UTC, +02:00, Europe/Berlin
+    // For times without a zone: UTC, +02:00, Europe/Berlin; "auto" = the format's own (America/New_York
+    // for the AERPAW vehicle log, whose times are the testbed's local time), else UTC.
+    QString timezone = QStringLiteral("auto");
     QDate date; // for hms times; also the base of relative times
     QDateTime timeBase; // base of relative times (overrides `date`)
     QString delimiter; // CSV: empty = detect among , ; TAB |
@@ -46,8 +57,13 @@ struct ReadReport
 {
     static constexpr int kMaxMessages = 20;
 
-    QString preset; // generic | dji-airdata | estimates | sensors | gpx | ogr | kml
+    // generic | dji-airdata | keysight-n6854a | aerpaw-vehicle | estimates | sensors | headerless (CSV),
+    // gpx | ogr | kml
+    QString preset;
     QString timeFormat; // the format used (detected or given)
+    // The zone the times without one of their own were read in ("America/New_York"); empty when the
+    // times are absolute (epoch, relative, with a zone, DJI AirData's UTC) or the reader does not say.
+    QString timezone;
     QString timeAnchor; // what absolute time was anchored on, where a format needs one (DJI AirData)
     QChar delimiter; // CSV only
     qint64 rowsRead = 0; // data rows (or features / track points) seen

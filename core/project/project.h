@@ -46,8 +46,11 @@ struct InputSpec
     QString path; // absolute (resolved against the project file's folder)
     QString format = QStringLiteral("auto");
     QHash<QString, QString> columns; // role ("time", "lat", ...) -> column name
+    QHash<QString, int> columnIndices; // role -> column index (0 = the first): files without a header
+    std::optional<bool> header; // "header": false = the first row is data; absent = detect
     QString timeFormat = QStringLiteral("auto");
-    QString timezone = QStringLiteral("UTC");
+    // "auto": the format's own zone (America/New_York for the AERPAW vehicle log), else UTC.
+    QString timezone = QStringLiteral("auto");
     QDate date; // for hh:mm:ss times
     double maxBadRows = 0.05; // fraction of invalid rows that makes the file an error
     QJsonObject extra; // unknown keys, kept on save

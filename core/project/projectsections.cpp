@@ -2,6 +2,7 @@
 
 #include "data/timeparser.h"
 #include "io/columnmatcher.h"
+#include "io/readersetup.h"
 #include "tracking/modelregistry.h"
 #include "util/oneline.h"
 
@@ -50,6 +51,9 @@ E readName(const KeyReader &in, E current, QString (*name)(E), std::optional<E> 
 }
 
 // ---- inputs: "truth", "estimates", "sensors" (a file) -----------------------------------------------
+
+// The largest column index "columns" accepts: far beyond any file's, small enough for an int.
+constexpr int kMaxColumnIndex = 1'000'000;
 
 // An input while it is read: whether the project needs it (its path) is not a setting.
 struct InputSection
@@ -101,31 +105,52 @@ const Key<InputSection> kInputKeys[] = {
         if (!timeFormat)
             in.fail(QStringLiteral("\"%1.time_format\" must be one of %2, got \"%3\"")
                         .arg(key, TimeParser::formatNames(), excerpt(s.spec.timeFormat)));
+        ReadOptions zone; // "auto" is a zone a reader decides on: checked as UTC (its fallback)
+        zone.timezone = s.spec.timezone;
         TimeParser::Settings zoneOnly;
-        zoneOnly.timezone = s.spec.timezone;
+        zoneOnly.timezone = effectiveTimezone(zone);
         if (const auto parser = TimeParser::create(zoneOnly); !parser)
             in.fail(QStringLiteral("\"%1.timezone\": %2").arg(key, parser.error().message));
         if (timeFormat == TimeFormat::Hms && !s.spec.date.isValid())
             in.fail(QStringLiteral("\"%1.date\" is needed when \"%1.time_format\" is \"hms\"").arg(key));
     }),
+    // Role → a column name, or its index (0 = the first column; a file without a header has no names).
     { "columns",
         [](const auto &in, auto &s) {
             const QJsonObject columns = in.object();
             for (auto it = columns.begin(); it != columns.end(); ++it) {
-                if (!it.value().isString())
-                    in.fail(QStringLiteral("\"%1.%2\" must be a column name").arg(in.where(), it.key()));
+                const QJsonValue v = it.value();
+                if (v.isString())
+                    s.spec.columns.insert(it.key(), v.toString());
+                else if (v.isDouble() && v.toDouble() >= 0 && v.toDouble() <= kMaxColumnIndex
+                    && v.toDouble() == std::floor(v.toDouble()))
+                    s.spec.columnIndices.insert(it.key(), int(v.toDouble()));
                 else
-                    s.spec.columns.insert(it.key(), it.value().toString());
+                    in.fail(QStringLiteral("\"%1.%2\" must be a column name or a column index from 0 (the "
+                                           "first column) to %3")
+                                .arg(in.where(), excerpt(it.key()))
+                                .arg(kMaxColumnIndex));
             }
             // Refused here, naming the project: the reader would refuse it against the data file.
-            if (const auto problem = ColumnMatcher::mappingProblem(s.spec.columns))
+            if (const auto problem = ColumnMatcher::mappingProblem(s.spec.columns, s.spec.columnIndices))
                 in.fail(QStringLiteral("\"%1\": %2").arg(in.where(), *problem));
         },
         [](auto &out, const auto &s) {
             QJsonObject columns;
             for (auto it = s.spec.columns.begin(); it != s.spec.columns.end(); ++it)
                 columns.insert(it.key(), it.value());
+            for (auto it = s.spec.columnIndices.begin(); it != s.spec.columnIndices.end(); ++it)
+                columns.insert(it.key(), it.value());
             out.put(columns);
+        } },
+    { "header",
+        [](const auto &in, auto &s) {
+            if (in.present() && !in.value().isNull())
+                s.spec.header = in.boolean(true);
+        },
+        [](auto &out, const auto &s) {
+            if (s.spec.header)
+                out.put(*s.spec.header);
         } },
 };
 

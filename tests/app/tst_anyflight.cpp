@@ -10,13 +10,16 @@
 #include "document/splitsegmentcommand.h"
 #include "guiapp.h"
 #include "mainwindow.h"
+#include "panels/inspectorpanel.h"
 #include "views/cdfview.h"
+#include "views/pointtooltip.h"
 
 #include "testfiles.h"
 #include "workbenchhelpers.h"
 
 #include <QAction>
 #include <QApplication>
+#include <QComboBox>
 #include <QDialogButtonBox>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
@@ -316,6 +319,108 @@ private slots:
         dialog.setFile(InputRole::Estimates, demoDir() + QStringLiteral("estimates.csv"));
         QVERIFY2(dialog.isAcceptable(), qPrintable(dialog.blockers()));
         QVERIFY(dialog.warnings().isEmpty());
+    }
+
+    // Issue #26: the AERPAW vehicle log (no header, US Eastern local time) with Keysight estimates
+    // (UTC). Its zone is the format's (shown), editable; set to UTC the clocks are 4 h apart, which
+    // the dialog says with the zone that fixes it — and one click sets that zone.
+    void importDialogProposesTheZoneOfAVehicleLog()
+    {
+        const QString data = QStringLiteral(SKYTRACE_TEST_DATA_DIR "/aerpaw/");
+        ImportDialog dialog;
+        dialog.setFile(InputRole::Truth, data + QStringLiteral("air2s_vehicleOut.txt"));
+        dialog.setFile(InputRole::Estimates, data + QStringLiteral("AADM_air2s.csv"));
+        QVERIFY2(dialog.isAcceptable(), qPrintable(dialog.blockers()));
+        QVERIFY2(dialog.quality(InputRole::Truth).contains(QStringLiteral("local times in America/New_York")),
+            qPrintable(dialog.quality(InputRole::Truth)));
+        QVERIFY2(dialog.quality(InputRole::Truth).contains(QStringLiteral("preset aerpaw-vehicle")),
+            qPrintable(dialog.quality(InputRole::Truth)));
+        QCOMPARE(dialog.project().truth.timezone, QStringLiteral("auto"));
+        auto *apply = dialog.findChild<QPushButton *>(QStringLiteral("applyProposedZone"));
+        QVERIFY(apply && apply->isHidden());
+
+        auto *zone = dialog.findChild<QComboBox *>(QStringLiteral("truthTimeZone"));
+        QVERIFY(zone);
+        zone->setCurrentText(QStringLiteral("UTC"));
+        QTest::keyClick(zone->lineEdit(), Qt::Key_Return);
+        QVERIFY(!dialog.isAcceptable());
+        QVERIFY2(
+            dialog.blockers().contains(QStringLiteral(
+                "air2s_vehicleOut.txt and AADM_air2s.csv do not overlap in time; they would after shifting "
+                "the truth by +4 h: its times were read in UTC; set its time zone to America/New_York")),
+            qPrintable(dialog.blockers()));
+        InputRole role = InputRole::Sensors;
+        QCOMPARE(dialog.proposedZone(&role), QStringLiteral("America/New_York"));
+        QCOMPARE(role, InputRole::Truth);
+        QVERIFY(!apply->isHidden());
+        QTest::mouseClick(apply, Qt::LeftButton);
+        QVERIFY2(dialog.isAcceptable(), qPrintable(dialog.blockers()));
+        QVERIFY(apply->isHidden());
+        QCOMPARE(zone->currentText(), QStringLiteral("America/New_York"));
+        QCOMPARE(dialog.project().truth.timezone, QStringLiteral("America/New_York"));
+    }
+
+    // What the Keysight file says about each estimate (its CEP as σ, the sensors that took part) is
+    // in the Point inspector and the hover read-out of that point.
+    void keysightAttributesInTheInspectorAndHover()
+    {
+        const QString data = QStringLiteral(SKYTRACE_TEST_DATA_DIR "/aerpaw/");
+        Project project;
+        project.truth.path = data + QStringLiteral("air2s_vehicleOut.txt");
+        project.estimates.path = data + QStringLiteral("AADM_air2s.csv");
+        project.frame.origin = FrameOrigin::Truth;
+        project.alignment.maxGapS = 1.5; // the fixture's log is at 1 Hz
+        Document document;
+        QVERIFY(document.load(project));
+        InspectorPanel inspector(&document);
+        document.selection()->setPoint(0); // k = 1: "…,7.87,4,3,0,"LW1,CC2,LW2",2021-09-06 02:48:09.500,"
+        const QString text = inspector.text();
+        for (const QString &expected : { QStringLiteral("RF σ (from the file)"), QStringLiteral("6.68 m"),
+                 QStringLiteral("valid sensors</b>&nbsp;</td><td>3"), QStringLiteral("LW1,CC2,LW2") })
+            QVERIFY2(text.contains(expected), qPrintable(expected + QStringLiteral(" not in ") + text));
+        const QString hover = pointToolTip(*document.run(), 0);
+        for (const QString &expected : { QStringLiteral("RF σ (from the file)"), QStringLiteral("6.7 m"),
+                 QStringLiteral("valid sensors"), QStringLiteral("LW1,CC2,LW2") })
+            QVERIFY2(hover.contains(expected), qPrintable(expected + QStringLiteral(" not in ") + hover));
+        // The demo's estimates have a σ but no sensors: no sensor rows.
+        QVERIFY(document.open(demoDir() + QStringLiteral("demo.skytrace.json")));
+        const QString demoHover = pointToolTip(*document.run(), 0);
+        QVERIFY(demoHover.contains(QStringLiteral("RF σ (from the file)")));
+        QVERIFY(!demoHover.contains(QStringLiteral("valid sensors")));
+    }
+
+    // A CSV without a header is mapped by position: the combos list its columns by index, and the
+    // project keeps the indices ("columns": {"time": 0, …}).
+    void importDialogMapsAHeaderlessFileByPosition()
+    {
+        QTemporaryDir dir;
+        QByteArray csv;
+        for (int i = 0; i < 30; ++i)
+            csv += QStringLiteral("%1.5,%2,-78.69\n")
+                       .arg(1715695200 + i)
+                       .arg(35.77 + i * 1e-5, 0, 'f', 6)
+                       .toUtf8();
+        const QString truth = writeTestFile(dir, QStringLiteral("log.txt"), csv);
+        ImportDialog dialog;
+        dialog.setFile(InputRole::Truth, truth);
+        QVERIFY(!dialog.isAcceptable());
+        QVERIFY2(dialog.problem(InputRole::Truth).contains(QStringLiteral("no header")),
+            qPrintable(dialog.problem(InputRole::Truth)));
+        auto *lat = dialog.findChild<QComboBox *>(QStringLiteral("truth_lat"));
+        QVERIFY(lat);
+        QCOMPARE(lat->count(), 1 + 3); // auto, column 0 … column 2
+        QCOMPARE(lat->itemText(2), QStringLiteral("column 1"));
+
+        Project mapped;
+        mapped.truth.path = truth;
+        mapped.truth.columnIndices
+            = { { QStringLiteral("time"), 0 }, { QStringLiteral("lat"), 1 }, { QStringLiteral("lon"), 2 } };
+        dialog.setInputs(mapped);
+        QVERIFY2(dialog.isAcceptable(), qPrintable(dialog.blockers()));
+        QCOMPARE(lat->currentText(), QStringLiteral("column 1"));
+        const Project project = dialog.project();
+        QCOMPARE(project.truth.columnIndices, mapped.truth.columnIndices);
+        QVERIFY(project.truth.columns.isEmpty());
     }
 
     void failedOpenHidesTheProgressBeforeTheMessage()

@@ -285,6 +285,23 @@ private slots:
             << "\"truth.columns\": column \"t\" is given for both sigma and time";
         QTest::newRow("one role twice") << R"("truth": {"path": "a", "columns": {"lat": "x", "LAT": "y"}})"
                                         << "\"truth.columns\": role lat is given twice";
+        // Columns by position (a file without a header, issue #26).
+        QTest::newRow("one index, two roles") << R"("truth": {"path": "a", "columns": {"lat": 2, "lon": 2}})"
+                                              << "\"truth.columns\": column 2 is given for both lat and lon";
+        QTest::newRow("one role by name and by index")
+            << R"("truth": {"path": "a", "columns": {"lat": 2, "LAT": "y"}})"
+            << "\"truth.columns\": role lat is given twice";
+        QTest::newRow("negative index") << R"("truth": {"path": "a", "columns": {"lat": -1}})"
+                                        << "\"truth.columns.lat\" must be a column name or a column index "
+                                           "from 0 (the first column) to 1000000";
+        QTest::newRow("fractional index") << R"("truth": {"path": "a", "columns": {"lon": 1.5}})"
+                                          << "\"truth.columns.lon\" must be a column name or a column index";
+        QTest::newRow("index 1e300") << R"("truth": {"path": "a", "columns": {"lon": 1e300}})"
+                                     << "\"truth.columns.lon\" must be a column name or a column index";
+        QTest::newRow("index true") << R"("truth": {"path": "a", "columns": {"time": true}})"
+                                    << "\"truth.columns.time\" must be a column name or a column index";
+        QTest::newRow("header not a flag") << R"("truth": {"path": "a", "header": "no"})"
+                                           << "\"truth.header\"";
     }
     void valuesOutsideTheirRange()
     {

@@ -97,12 +97,20 @@ private slots:
             in.timezone = QStringLiteral("Europe/Berlin");
             in.maxBadRows = 0.2;
             in.columns.insert(QStringLiteral("time"), QStringLiteral("ts"));
+            // By position too (a file without a header): "columns": {"lat": 2, "lon": 1, …}.
+            in.columnIndices.insert(QStringLiteral("lat"), 2);
+            in.columnIndices.insert(QStringLiteral("lon"), 1);
+            in.header = false;
         };
         const auto inputValues = [](const InputSpec &in) {
             return describe(in.path, in.format, in.timeFormat, in.date.toString(Qt::ISODate), in.timezone,
-                in.maxBadRows, in.columns.value(QStringLiteral("time")));
+                in.maxBadRows, in.columns.value(QStringLiteral("time")),
+                in.columnIndices.value(QStringLiteral("lat"), -1),
+                in.columnIndices.value(QStringLiteral("lon"), -1), in.header.has_value(),
+                in.header.value_or(true));
         };
-        const QStringList inputDefaults { QStringLiteral("date"), QStringLiteral("max_bad_rows") };
+        const QStringList inputDefaults { QStringLiteral("date"), QStringLiteral("max_bad_rows"),
+            QStringLiteral("header") };
 
         QTest::addRow("top level") << QStringList {} << none << Edit([](Project &p) {
             p.estimates.path = QStringLiteral("/data/exp/rf.csv");

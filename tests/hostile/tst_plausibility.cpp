@@ -3,9 +3,9 @@
 // exit 0 and wrong numbers before: sensors on both sides of 180° (the frame origin on the far side of
 // the Earth), a sensor at 0, 0 (the origin 4,000 km away), a geocentric frame.crs used as a plane,
 // estimates thousands of km from the truth (swapped or negated columns, a GeoJSON declaring EPSG:3857
-// over degrees, one column mapped twice), the truth given as the estimates. Now the run refuses
-// (exit 2, one line naming the file and the reason) or warns and gives the numbers of the same
-// experiment without the fault.
+// over degrees, one column mapped twice), the truth given as the estimates, a truth whose local times
+// were read in the wrong zone (no pair at all). Now the run refuses (exit 2, one line naming the file
+// and the reason) or warns and gives the numbers of the same experiment without the fault.
 
 #include "hostilerun.h"
 
@@ -403,6 +403,40 @@ private slots:
                                .arg(expected, 0, 'f', 6)));
         }
         checkWarning(r, file, problem);
+    }
+
+    // Clocks across zones (issue #26): the AERPAW vehicle log (US Eastern local time) with its zone
+    // set to UTC, against Keysight estimates in UTC. Both readers accept their file; the run paired
+    // nothing and said only "no overlap". Now: exit 2, one line naming both files, the 4 hours and
+    // the zone that fixes it; with the zone left at "auto" (the format's own) the run goes through.
+    void clocksAcrossZones_data()
+    {
+        QTest::addColumn<QString>("zone");
+        QTest::addColumn<int>("exitCode");
+        QTest::newRow("zone read as UTC") << QStringLiteral("UTC") << 2;
+        QTest::newRow("the format's zone") << QStringLiteral("auto") << 0;
+    }
+    void clocksAcrossZones()
+    {
+        QFETCH(QString, zone);
+        QFETCH(int, exitCode);
+        const QString dir = caseDir();
+        const QString data = QStringLiteral(SKYTRACE_TEST_DATA_DIR "/aerpaw/");
+        writeFile(dir + QStringLiteral("/p.skytrace.json"),
+            QStringLiteral(R"({"skytrace": 1, "truth": {"path": "%1air2s_vehicleOut.txt", "timezone": "%2"},
+                "estimates": "%1AADM_air2s.csv", "frame": {"origin": "truth"}, "alignment": {"max_gap_s": 1.5}})")
+                .arg(data, zone)
+                .toUtf8());
+        const Run r = run(dir, dir + QStringLiteral("/out"));
+        QVERIFY2(r.exitCode == exitCode,
+            qPrintable(QStringLiteral("exit %1: %2").arg(r.exitCode).arg(r.err.left(600))));
+        if (exitCode == 0)
+            return;
+        checkOneLine(r, QStringLiteral("air2s_vehicleOut.txt and AADM_air2s.csv"),
+            QStringLiteral(
+                "do not overlap in time; they would after shifting the truth by +4 h: its times were read in "
+                "UTC; set its zone (\"timezone\": \"America/New_York\")"));
+        QVERIFY2(r.err.startsWith(dir + QStringLiteral("/p.skytrace.json: ")), qPrintable(r.err));
     }
 };
 

@@ -119,16 +119,17 @@ Status ExportJob::writeTables(const AnalysisRun &run, const QString &dir, const 
 {
     const QDir out(dir);
     const AnalysisResult &r = run.result;
-    const std::pair<QString, QByteArray (*)(const AnalysisResult &)> tables[] = {
-        { QStringLiteral("points.csv"), &pointsCsv },
-        { QStringLiteral("segments.csv"), &segmentsCsv },
-        { QStringLiteral("overall.csv"), &overallCsv },
-        { QStringLiteral("segments.md"), &segmentsMarkdown },
+    const std::pair<QString, std::function<QByteArray()>> tables[] = {
+        // With the inputs: the estimates' own σ and sensors follow the computed columns.
+        { QStringLiteral("points.csv"), [&] { return pointsCsv(r, run.experiment.get()); } },
+        { QStringLiteral("segments.csv"), [&] { return segmentsCsv(r); } },
+        { QStringLiteral("overall.csv"), [&] { return overallCsv(r); } },
+        { QStringLiteral("segments.md"), [&] { return segmentsMarkdown(r); } },
     };
     for (const auto &[name, make] : tables) {
         if (cancel)
             return cancelledError();
-        if (Status s = writeFileAtomically(out.absoluteFilePath(name), make(r)); !s)
+        if (Status s = writeFileAtomically(out.absoluteFilePath(name), make()); !s)
             return s;
         report(name);
     }

@@ -78,6 +78,7 @@ ImportDialog::ImportDialog(QWidget *parent)
     , m_tabs(new QTabWidget(this))
     , m_summary(new QLabel(this))
     , m_buttons(new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this))
+    , m_applyZone(new QPushButton(this))
 {
     setWindowTitle(tr("Import Experiment"));
     for (InputRole role : kRoles)
@@ -87,8 +88,19 @@ ImportDialog::ImportDialog(QWidget *parent)
     m_summary->setTextInteractionFlags(Qt::TextSelectableByMouse);
     auto *layout = new QVBoxLayout(this);
     layout->addWidget(m_tabs);
+    m_applyZone->setObjectName(QStringLiteral("applyProposedZone"));
+    m_applyZone->hide();
+    connect(m_applyZone, &QPushButton::clicked, this, [this] {
+        if (m_proposedZone.isEmpty())
+            return;
+        if (QComboBox *zone = m_ui[int(m_zoneRole)].timezone) {
+            zone->setCurrentText(m_proposedZone);
+            refreshPreview(m_zoneRole);
+        }
+    });
     auto *bottom = new QHBoxLayout;
     bottom->addWidget(m_summary, 1);
+    bottom->addWidget(m_applyZone);
     bottom->addWidget(m_buttons);
     layout->addLayout(bottom);
     connect(m_buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
@@ -141,6 +153,19 @@ QWidget *ImportDialog::createRolePage(InputRole role)
     ui.maxBadRows->setSuffix(QStringLiteral(" %"));
     ui.maxBadRows->setValue(100.0 * InputSpec().maxBadRows);
     ui.maxBadRows->setToolTip(tr("max_bad_rows: the share of invalid rows that makes the file unusable"));
+    if (role != InputRole::Sensors) {
+        ui.timezone = new QComboBox(page);
+        ui.timezone->setObjectName(inputRoleName(role) + QStringLiteral("TimeZone"));
+        ui.timezone->setEditable(true);
+        ui.timezone->setInsertPolicy(QComboBox::NoInsert);
+        ui.timezone->addItems({ QStringLiteral("auto"), QStringLiteral("UTC"),
+            QStringLiteral("America/New_York"), QStringLiteral("America/Chicago"),
+            QStringLiteral("America/Denver"), QStringLiteral("America/Los_Angeles"),
+            QStringLiteral("Europe/London"), QStringLiteral("Europe/Berlin") });
+        ui.timezone->setToolTip(tr("timezone: the zone of local times without one of their own (UTC, an "
+                                   "offset like -04:00 or a name like America/New_York); auto = the "
+                                   "format's own (America/New_York for the AERPAW vehicle log), else UTC"));
+    }
     ui.path->setPlaceholderText(isRequired(role)
             ? tr("required")
             : tr("optional — leave empty for an experiment without %1").arg(roleTitle(role).toLower()));
@@ -150,6 +175,13 @@ QWidget *ImportDialog::createRolePage(InputRole role)
     fileRow->addWidget(browse);
     fileRow->addWidget(new QLabel(tr("Max. invalid rows:"), page));
     fileRow->addWidget(ui.maxBadRows);
+    if (ui.timezone) {
+        fileRow->addWidget(new QLabel(tr("Time zone:"), page));
+        fileRow->addWidget(ui.timezone);
+        connect(ui.timezone, &QComboBox::activated, this, [this, role] { refreshPreview(role); });
+        connect(ui.timezone->lineEdit(), &QLineEdit::editingFinished, this,
+            [this, role] { refreshPreview(role); });
+    }
     auto *mapping = new QHBoxLayout;
     mapping->addWidget(new QLabel(tr("Columns:"), page));
     for (const QString &column : columnRoles(role)) {
@@ -224,8 +256,11 @@ void ImportDialog::setInputs(const Project &project)
             const QSignalBlocker blocker(ui.maxBadRows);
             ui.maxBadRows->setValue(100.0 * spec.maxBadRows);
         }
+        if (ui.timezone)
+            ui.timezone->setCurrentText(spec.timezone);
         setFile(role, spec.path);
-        // The mapping the user chose: the combos hold the header after the first preview.
+        // The mapping the user chose: the combos hold the header after the first preview (entry 0 is
+        // "auto", entry i + 1 column i).
         bool mapped = false;
         for (auto it = spec.columns.cbegin(); it != spec.columns.cend(); ++it) {
             if (QComboBox *combo = ui.columns.value(it.key())) {
@@ -234,6 +269,12 @@ void ImportDialog::setInputs(const Project &project)
                     combo->setCurrentIndex(index);
                     mapped = true;
                 }
+            }
+        }
+        for (auto it = spec.columnIndices.cbegin(); it != spec.columnIndices.cend(); ++it) {
+            if (QComboBox *combo = ui.columns.value(it.key()); combo && it.value() + 1 < combo->count()) {
+                combo->setCurrentIndex(it.value() + 1);
+                mapped = true;
             }
         }
         if (mapped)
@@ -245,10 +286,17 @@ ReadOptions ImportDialog::readOptions(InputRole role) const
 {
     const RoleUi ui = m_ui.value(int(role));
     ReadOptions options;
-    for (auto it = ui.columns.cbegin(); it != ui.columns.cend(); ++it)
-        if (it.value()->currentIndex() > 0)
+    for (auto it = ui.columns.cbegin(); it != ui.columns.cend(); ++it) {
+        if (it.value()->currentIndex() <= 0)
+            continue;
+        if (ui.headerless) // no names: by position
+            options.columnIndices.insert(it.key(), it.value()->currentIndex() - 1);
+        else
             options.columns.insert(it.key(), it.value()->currentText());
+    }
     options.maxBadRowFraction = ui.maxBadRows->value() / 100.0;
+    if (ui.timezone && !ui.timezone->currentText().trimmed().isEmpty())
+        options.timezone = ui.timezone->currentText().trimmed();
     return options;
 }
 
@@ -300,6 +348,12 @@ void ImportDialog::refreshPreview(InputRole role)
         updateButtons();
         return;
     }
+    if (preview->headerless != ui.headerless) {
+        // The file's kind changed under the combos: they mapped names, now positions (or back).
+        ui.headerless = preview->headerless;
+        for (QComboBox *combo : std::as_const(ui.columns))
+            combo->clear();
+    }
     ui.preview->setColumnCount(int(preview->header.size()));
     ui.preview->setHorizontalHeaderLabels(preview->header);
     ui.preview->setRowCount(int(preview->rows.size()));
@@ -313,10 +367,15 @@ void ImportDialog::refreshPreview(InputRole role)
     ui.preview->resizeColumnsToContents();
     const QString delimiter
         = preview->delimiter == QLatin1Char('\t') ? QStringLiteral("TAB") : QString(preview->delimiter);
-    ui.detected->setText(
-        tr("Detected preset: %1 · time format: %2 · delimiter: %3")
-            .arg(preview->preset.isEmpty() ? tr("none") : preview->preset,
-                preview->timeFormat.isEmpty() ? tr("unknown") : preview->timeFormat, delimiter));
+    QString detected
+        = tr("Detected preset: %1 · time format: %2 · delimiter: %3")
+              .arg(preview->preset.isEmpty() ? tr("none") : preview->preset,
+                  preview->timeFormat.isEmpty() ? tr("unknown") : preview->timeFormat, delimiter);
+    if (!preview->timezone.isEmpty())
+        detected += tr(" · local times in %1").arg(preview->timezone);
+    if (preview->headerless)
+        detected += tr(" · no header: columns by position (0 = the first)");
+    ui.detected->setText(detected);
     for (auto it = ui.columns.begin(); it != ui.columns.end(); ++it) {
         QComboBox *combo = it.value();
         const QString chosen = combo->currentIndex() > 0 ? combo->currentText() : QString();
@@ -356,6 +415,7 @@ void ImportDialog::checkWholeFile(InputRole role, const QString &path, const Rea
 void ImportDialog::crossCheck()
 {
     m_crossProblem.clear();
+    m_proposedZone.clear();
     QStringList notes;
     const RoleUi truth = m_ui.value(int(InputRole::Truth));
     const RoleUi estimates = m_ui.value(int(InputRole::Estimates));
@@ -365,14 +425,32 @@ void ImportDialog::crossCheck()
         if (truth.path && estimates.path
             && isSameFile(truth.path->text().trimmed(), estimates.path->text().trimmed()))
             m_crossProblem = tr("the estimates are the truth file itself");
-        else if (truth.check)
+        else if (truth.check) {
             m_crossProblem = timeSpanProblem(*truth.check, *estimates.check).value_or(QString());
+            if (const std::optional<ClockMismatch> m = clockMismatch(*truth.check, *estimates.check);
+                m && !m->zone.isEmpty()) {
+                m_zoneRole = m->truthShifted ? InputRole::Truth : InputRole::Estimates;
+                m_proposedZone = m->zone;
+            }
+        }
         if (estimates.check->gpsLike)
             notes << tr("The RF estimates look like a GPS track (%1 Hz, sub-metre smooth): is this the "
                         "flight log? RF estimates come at ~1 Hz with errors of metres.")
                          .arg(1.0 / estimates.check->medianIntervalS, 0, 'g', 3);
     }
     m_warnings = notes.join(QLatin1Char('\n'));
+    m_applyZone->setVisible(!m_proposedZone.isEmpty());
+    if (!m_proposedZone.isEmpty())
+        m_applyZone->setText(m_zoneRole == InputRole::Truth
+                ? tr("Set the truth's time zone to %1").arg(m_proposedZone)
+                : tr("Set the estimates' time zone to %1").arg(m_proposedZone));
+}
+
+QString ImportDialog::proposedZone(InputRole *role) const
+{
+    if (role)
+        *role = m_zoneRole;
+    return m_proposedZone;
 }
 
 void ImportDialog::updateButtons()
@@ -437,9 +515,11 @@ Project ImportDialog::project() const
         const QString path = ui.path->text().trimmed();
         spec.path = path.isEmpty() ? QString() : QFileInfo(path).absoluteFilePath();
         spec.maxBadRows = ui.maxBadRows->value() / 100.0;
-        for (auto it = ui.columns.cbegin(); it != ui.columns.cend(); ++it)
-            if (it.value()->currentIndex() > 0)
-                spec.columns.insert(it.key(), it.value()->currentText());
+        const ReadOptions options = readOptions(role);
+        spec.columns = options.columns;
+        spec.columnIndices = options.columnIndices;
+        if (ui.timezone)
+            spec.timezone = options.timezone;
     }
     return project;
 }

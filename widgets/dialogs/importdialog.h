@@ -3,11 +3,14 @@
 // ImportDialog: starts a new project from its input files — the truth (UAV GPS, required), the RF
 // estimates (optional: without them the experiment is truth only) and the sensors (optional; the
 // frame origin is then the first truth fix). For each file it shows the first rows, the detected
-// preset, time format and delimiter, and a column mapping (one combo per role, "auto" = detected)
-// that overrides the detection. Before OK it checks the data (checkInputFile): the share of
-// invalid rows against that input's max_bad_rows (editable), rows without GPS fix dropped, the
-// resolved start time (UTC) and time base/format, the time-span overlap of truth and estimates, and
-// an estimates file that looks like a GPS track. Problems are shown inline under the preview as
+// preset, time format, time zone and delimiter, a column mapping (one combo per role, "auto" =
+// detected) that overrides the detection — by position for a file without a header — and the time
+// zone of its local times (editable; "auto" = the format's own, America/New_York for the AERPAW
+// vehicle log). Before OK it checks the data (checkInputFile): the share of invalid rows against
+// that input's max_bad_rows (editable), rows without GPS fix dropped, the resolved start time (UTC)
+// and time base/format, the time-span overlap of truth and estimates (clocks that differ by whole
+// hours, a zone read wrongly, are named with the zone that fixes it, which one click sets), and an
+// estimates file that looks like a GPS track. Problems are shown inline under the preview as
 // "file:line: problem" and summed up beside the buttons: OK is disabled while there is one, and
 // the summary says what is missing or wrong. The dialog only builds the Project; reading the whole
 // files into the document is the caller's job (Document::load).
@@ -26,6 +29,7 @@ class QDoubleSpinBox;
 class QDialogButtonBox;
 class QLabel;
 class QLineEdit;
+class QPushButton;
 class QTableWidget;
 class QTabWidget;
 
@@ -55,6 +59,8 @@ public:
     QString quality(InputRole role) const;
     // Notes that do not block (an estimates file that looks like a GPS track, a partial overlap).
     QString warnings() const;
+    // The zone the clock mismatch of truth and estimates proposes for `role`'s input, empty if none.
+    QString proposedZone(InputRole *role = nullptr) const;
 
 private:
     struct RoleUi
@@ -65,7 +71,9 @@ private:
         QLabel *problem = nullptr;
         QLabel *quality = nullptr;
         QDoubleSpinBox *maxBadRows = nullptr; // percent
+        QComboBox *timezone = nullptr; // editable; none for the sensors (no times)
         QHash<QString, QComboBox *> columns; // role column ("time", "lat", ...) → combo
+        bool headerless = false; // the file's last preview had no header: the combos map by position
         bool ok = false;
         std::optional<InputCheck> check; // the last successful data check
     };
@@ -85,6 +93,9 @@ private:
     QDialogButtonBox *m_buttons;
     QString m_crossProblem; // truth and estimates do not overlap in time
     QString m_warnings;
+    QPushButton *m_applyZone; // sets the zone that the clock mismatch proposes (hidden without one)
+    InputRole m_zoneRole = InputRole::Truth;
+    QString m_proposedZone;
 };
 
 } // namespace skytrace

@@ -75,6 +75,15 @@ void InspectorPanel::update()
     row(tr("RF"), position(p.rf));
     row(tr("RF error"),
         metres(p.rfError) + (p.rfError <= run->result.maxErrorM ? QString() : tr(" (glitch)")));
+    // What the estimates file says about it: its σ (sigma_m, or a CEP / 1.1774) and the sensors of a
+    // Keysight N6854A geolocation.
+    const EstimateAttributes input = estimateAttributes(*run->experiment, p.estimateIndex);
+    if (std::isfinite(input.sigmaM))
+        row(tr("RF σ (from the file)"), metres(input.sigmaM));
+    if (input.validSensors >= 0)
+        row(tr("valid sensors"), QString::number(input.validSensors));
+    if (!input.sensorNames.isEmpty())
+        row(tr("sensors"), input.sensorNames);
     // The σ the sensor geometry predicts at the estimate (issue #27), whether or not the geometry
     // rule (cleaning.max_predicted_sigma_m) is on; the rule's verdict beside it when it is.
     if (const PredictedSigma predicted(*run->data, run->project.timingSigmaNsOrDefault());

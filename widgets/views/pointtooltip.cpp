@@ -43,6 +43,17 @@ QString pointToolTip(const AnalysisRun &run, int index)
     html += row(p.clean ? QCoreApplication::translate("PointToolTip", "RF error")
                         : QCoreApplication::translate("PointToolTip", "RF error (glitch)"),
         metres(p.rfError));
+    // What the estimates file says about the estimate (a Keysight N6854A's CEP and sensors).
+    const EstimateAttributes input = estimateAttributes(*run.experiment, p.estimateIndex);
+    if (std::isfinite(input.sigmaM))
+        html
+            += row(QCoreApplication::translate("PointToolTip", "RF σ (from the file)"), metres(input.sigmaM));
+    if (input.validSensors >= 0)
+        html += row(QCoreApplication::translate("PointToolTip", "valid sensors"),
+            QString::number(input.validSensors));
+    if (!input.sensorNames.isEmpty())
+        html
+            += row(QCoreApplication::translate("PointToolTip", "sensors"), input.sensorNames.toHtmlEscaped());
     for (const EstimatorInfo &e : estimators())
         if (const double error = p.error(e.id); std::isfinite(error))
             html += row(estimatorLabel(e.id), metres(error));
