@@ -1,7 +1,7 @@
 #include "export/trackexport.h"
 
-#include "export/douglaspeucker.h"
 #include "util/atomicwrite.h"
+#include "util/douglaspeucker.h"
 
 #include <QDir>
 #include <QJsonObject>
@@ -131,12 +131,11 @@ std::vector<TrackFeature> collectFeatures(const AnalysisRun &run, const TrackExp
         f.exact = truthKnown;
         const int n = data.truthCount();
         const auto addPart = [&](int first, int last) {
-            for (int i :
-                douglasPeucker(data.truthX.data(), data.truthY.data(), first, last, options.truthToleranceM))
+            for (const std::size_t i : douglasPeucker(data.truthX.data(), data.truthY.data(),
+                     std::size_t(first), std::size_t(last), options.truthToleranceM))
                 f.points.push_back(truthKnown
-                        ? GeoPoint { experiment.truth.fixes[std::size_t(i)].lat,
-                            experiment.truth.fixes[std::size_t(i)].lon }
-                        : frame.toGeo(data.truthX[std::size_t(i)], data.truthY[std::size_t(i)]));
+                        ? GeoPoint { experiment.truth.fixes[i].lat, experiment.truth.fixes[i].lon }
+                        : frame.toGeo(data.truthX[i], data.truthY[i]));
             f.partEnds.push_back(f.points.size());
         };
         int first = 0;

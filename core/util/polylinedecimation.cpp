@@ -1,5 +1,7 @@
 #include "util/polylinedecimation.h"
 
+#include "util/douglaspeucker.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -205,49 +207,16 @@ private:
         m_lastEmitted = i;
     }
 
-    // Douglas–Peucker of the run [a, end) in cell units with a tolerance of half a cell, in chunks of
-    // kChunk samples (their ends kept) so that no input makes it quadratic in the run's length.
+    // Douglas–Peucker (util/douglaspeucker.h) of the run [a, end) in cell units with a tolerance of
+    // half a cell, in chunks of 2,048 samples so that no input makes it quadratic in the run's length.
     // Leaves the kept indices, a and end - 1 included, in m_simplified.
     void simplify(std::size_t a, std::size_t end)
     {
         constexpr std::size_t kChunk = 2048;
         constexpr double kTolerance = 0.5; // cells
         m_simplified.clear();
-        m_simplified.push_back(a);
-        for (std::size_t first = a; first + 1 < end; first += kChunk) {
-            const std::size_t last = std::min(end - 1, first + kChunk);
-            m_keep.assign(last - first + 1, 0);
-            m_keep.front() = m_keep.back() = 1;
-            m_stack.clear();
-            m_stack.emplace_back(first, last);
-            while (!m_stack.empty()) {
-                const auto [i, j] = m_stack.back();
-                m_stack.pop_back();
-                const double ui = m_x[i] / m_g.cellX, vi = m_y[i] / m_g.cellY;
-                const double du = m_x[j] / m_g.cellX - ui, dv = m_y[j] / m_g.cellY - vi;
-                const double len2 = du * du + dv * dv;
-                double worst = kTolerance * kTolerance;
-                std::size_t at = 0;
-                for (std::size_t k = i + 1; k < j; ++k) {
-                    const double pu = m_x[k] / m_g.cellX - ui, pv = m_y[k] / m_g.cellY - vi;
-                    const double s = len2 > 0 ? std::clamp((pu * du + pv * dv) / len2, 0.0, 1.0) : 0.0;
-                    const double eu = pu - s * du, ev = pv - s * dv;
-                    const double d2 = eu * eu + ev * ev;
-                    if (d2 > worst) {
-                        worst = d2;
-                        at = k;
-                    }
-                }
-                if (at) {
-                    m_keep[at - first] = 1;
-                    m_stack.emplace_back(i, at);
-                    m_stack.emplace_back(at, j);
-                }
-            }
-            for (std::size_t k = first + 1; k <= last; ++k)
-                if (m_keep[k - first])
-                    m_simplified.push_back(k);
-        }
+        douglasPeucker(m_x.data(), m_y.data(), a, end, kTolerance, m_simplified, m_scratch, 1.0 / m_g.cellX,
+            1.0 / m_g.cellY, kChunk);
     }
 
     // Whether the segment a→b is drawn: it crosses the rectangle and, with skipCoveredCells, enters
@@ -331,8 +300,7 @@ private:
     std::unique_ptr<std::uint64_t[], Free> m_covered;
     std::vector<std::size_t> m_out;
     std::vector<std::size_t> m_simplified;
-    std::vector<unsigned char> m_keep;
-    std::vector<std::pair<std::size_t, std::size_t>> m_stack;
+    DouglasPeuckerScratch m_scratch;
     std::size_t m_lastEmitted = kPolylineBreak;
 };
 

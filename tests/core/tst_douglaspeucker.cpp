@@ -1,9 +1,10 @@
-// Douglas–Peucker thinning of the track export (core/export/douglaspeucker.*): every point of the
+// Douglas–Peucker thinning (core/util/douglaspeucker.*, used by the track export and the path
+// decimation): every point of the
 // line lies within the tolerance of the kept polyline (checked by brute force, independently of the
 // algorithm), the ends are kept, and a line that loops over itself for a long time — the shape that
 // made the unchunked algorithm quadratic — is thinned correctly too.
 
-#include "export/douglaspeucker.h"
+#include "util/douglaspeucker.h"
 
 #include <QTest>
 
@@ -25,14 +26,13 @@ double distanceToSegment(double px, double py, double ax, double ay, double bx, 
 
 // The largest distance of any point to the polyline through the kept points, segment by segment.
 double worstDeviation(
-    const std::vector<double> &x, const std::vector<double> &y, const std::vector<int> &kept)
+    const std::vector<double> &x, const std::vector<double> &y, const std::vector<std::size_t> &kept)
 {
     double worst = 0;
     for (std::size_t j = 0; j + 1 < kept.size(); ++j)
-        for (int i = kept[j] + 1; i < kept[j + 1]; ++i)
-            worst = std::max(worst,
-                distanceToSegment(x[std::size_t(i)], y[std::size_t(i)], x[std::size_t(kept[j])],
-                    y[std::size_t(kept[j])], x[std::size_t(kept[j + 1])], y[std::size_t(kept[j + 1])]));
+        for (std::size_t i = kept[j] + 1; i < kept[j + 1]; ++i)
+            worst = std::max(
+                worst, distanceToSegment(x[i], y[i], x[kept[j]], y[kept[j]], x[kept[j + 1]], y[kept[j + 1]]));
     return worst;
 }
 
@@ -52,9 +52,9 @@ private slots:
             y.push_back(y.back() + step(rng));
         }
         for (const double tolerance : { 0.05, 0.1, 1.0, 5.0 }) {
-            const std::vector<int> kept = douglasPeucker(x.data(), y.data(), 0, int(x.size()), tolerance);
-            QCOMPARE(kept.front(), 0);
-            QCOMPARE(kept.back(), int(x.size()) - 1);
+            const std::vector<std::size_t> kept = douglasPeucker(x.data(), y.data(), 0, x.size(), tolerance);
+            QCOMPARE(kept.front(), std::size_t(0));
+            QCOMPARE(kept.back(), x.size() - 1);
             QVERIFY(std::is_sorted(kept.begin(), kept.end()));
             QVERIFY2(worstDeviation(x, y, kept) <= tolerance * (1 + 1e-12),
                 qPrintable(QString::number(tolerance)));
@@ -86,9 +86,9 @@ private slots:
             x.push_back(px + noise(rng));
             y.push_back(py + noise(rng));
         }
-        const std::vector<int> kept = douglasPeucker(x.data(), y.data(), 0, int(x.size()), 0.1);
-        QCOMPARE(kept.front(), 0);
-        QCOMPARE(kept.back(), int(x.size()) - 1);
+        const std::vector<std::size_t> kept = douglasPeucker(x.data(), y.data(), 0, x.size(), 0.1);
+        QCOMPARE(kept.front(), std::size_t(0));
+        QCOMPARE(kept.back(), x.size() - 1);
         QVERIFY(worstDeviation(x, y, kept) <= 0.1 * (1 + 1e-12));
         QVERIFY2(kept.size() < x.size() / 2, qPrintable(QString::number(kept.size())));
     }
@@ -97,12 +97,32 @@ private slots:
     {
         const std::vector<double> x { 0, 1, 2 }, y { 0, 0, 0 };
         QVERIFY(douglasPeucker(x.data(), y.data(), 0, 0, 1.0).empty());
-        QCOMPARE(douglasPeucker(x.data(), y.data(), 0, 1, 1.0), std::vector<int> { 0 });
-        QCOMPARE(douglasPeucker(x.data(), y.data(), 0, 3, 1.0), (std::vector<int> { 0, 2 }));
-        QCOMPARE(douglasPeucker(x.data(), y.data(), 0, 3, 0.0), (std::vector<int> { 0, 1, 2 }));
+        QCOMPARE(douglasPeucker(x.data(), y.data(), 0, 1, 1.0), std::vector<std::size_t> { 0 });
+        QCOMPARE(douglasPeucker(x.data(), y.data(), 0, 3, 1.0), (std::vector<std::size_t> { 0, 2 }));
+        QCOMPARE(douglasPeucker(x.data(), y.data(), 0, 3, 0.0), (std::vector<std::size_t> { 0, 1, 2 }));
         // A point without a position is dropped, not kept.
         const std::vector<double> xn { 0, NAN, 2 }, yn { 0, 5, 0 };
-        QCOMPARE(douglasPeucker(xn.data(), yn.data(), 0, 3, 1.0), (std::vector<int> { 0, 2 }));
+        QCOMPARE(douglasPeucker(xn.data(), yn.data(), 0, 3, 1.0), (std::vector<std::size_t> { 0, 2 }));
+    }
+
+    // The decimation's use: distances in scaled units (cells of 0.5 × 2 m here), in chunks.
+    void scaledUnitsAndChunks()
+    {
+        const std::vector<double> x { 0, 10, 20 }, y { 0, 0.8, 0 };
+        std::vector<std::size_t> kept;
+        DouglasPeuckerScratch scratch;
+        douglasPeucker(x.data(), y.data(), 0, 3, 1.0, kept, scratch, 1.0, 1.0);
+        QCOMPARE(kept, (std::vector<std::size_t> { 0, 2 })); // 0.8 m < 1
+        kept.clear();
+        douglasPeucker(x.data(), y.data(), 0, 3, 1.0, kept, scratch, 0.5, 2.0);
+        QCOMPARE(kept, (std::vector<std::size_t> { 0, 1, 2 })); // 1.6 cells > 1
+        // A straight line in chunks of 3 steps keeps exactly the chunk ends.
+        std::vector<double> lx(10), ly(10, 0.0);
+        for (std::size_t i = 0; i < lx.size(); ++i)
+            lx[i] = double(i);
+        kept.clear();
+        douglasPeucker(lx.data(), ly.data(), 0, lx.size(), 0.1, kept, scratch, 1.0, 1.0, 3);
+        QCOMPARE(kept, (std::vector<std::size_t> { 0, 3, 6, 9 }));
     }
 };
 
