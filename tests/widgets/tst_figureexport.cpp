@@ -526,9 +526,10 @@ void TestFigureExport::demoFiguresLookAsBefore_data()
 // The demo's PNG figures (7.16 × 4 in at 100 dpi, as `skytrace --headless --demo --dpi 100` writes
 // them) against the images committed in tests/data/figures/ before issue #13 changed how figures
 // are drawn (lines stroked in pieces) and encoded (libpng directly): every pixel has one of about
-// the same colour within a pixel in the other image, but for 0.05 %. Rendered by commit da7bc5e;
-// an intended change of a figure's look regenerates them (SKYTRACE_KEEP_TEST_FILES=1 keeps the new
-// renderings).
+// the same colour within a pixel in the other image, but for 0.05 %. Rendered by commit da7bc5e
+// (the speed figure again after the verdicts of issue #27: only S2's band is hatched now, for a
+// lost track, where nine were for "diverged"); an intended change of a figure's look regenerates
+// them (SKYTRACE_KEEP_TEST_FILES=1 keeps the new renderings).
 void TestFigureExport::demoFiguresLookAsBefore()
 {
     QFETCH(FigureKind, kind);
