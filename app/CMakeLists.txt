@@ -4,7 +4,7 @@ file(GLOB SKYTRACE_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.c
 list(FILTER SKYTRACE_APP_SOURCES EXCLUDE REGEX "/main\\.cpp$")
 # Without the GUI only the command line, the headless runner and the demo locator are built.
 if(NOT TARGET skytrace_widgets OR NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/guiapp.cpp)
-    list(FILTER SKYTRACE_APP_SOURCES INCLUDE REGEX "/(commandline|headlessrunner|outputstage|demolocator)\\.(cpp|h)$")
+    list(FILTER SKYTRACE_APP_SOURCES INCLUDE REGEX "/(commandline|headlessrunner|campaignrunner|outputstage|demolocator)\\.(cpp|h)$")
 endif()
 
 add_library(skytrace_app STATIC ${SKYTRACE_APP_SOURCES})

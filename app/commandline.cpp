@@ -15,7 +15,8 @@ CommandLine parseCommandLine(const QStringList &arguments)
     QCommandLineParser parser;
     parser.setApplicationDescription(QStringLiteral(
         "Skytrace — workbench for passive-RF UAV localization experiments.\n"
-        "Without --headless, opens the GUI. Exit codes: 0 ok, 1 usage, 2 bad input, 3 cannot write output."));
+        "Without --headless, opens the GUI. Exit codes: 0 ok, 1 usage, 2 bad input, 3 cannot write output, "
+        "4 some flights of a campaign failed."));
     const QCommandLineOption helpOption(
         { QStringLiteral("h"), QStringLiteral("help") }, QStringLiteral("Show this help and exit."));
     const QCommandLineOption versionOption(
@@ -44,11 +45,20 @@ CommandLine parseCommandLine(const QStringList &arguments)
         QStringLiteral("Also compare the localisation strategies (the paper's, gating, IMM, automatic "
                        "segments from the truth or the RF estimates, smoother, tuned) over the same points: "
                        "strategies.csv, strategies.md, strategies.tex."));
+    const QCommandLineOption campaign(QStringLiteral("campaign"),
+        QStringLiteral(
+            "With --headless: analyse every flight of a campaign (a *.skytrace-campaign.json, or a "
+            "folder of flight folders) into DIR/<flight>/ and write campaign.csv, .md, .tex and "
+            ".json into DIR (docs/campaigns.md)."),
+        QStringLiteral("FILE|DIR"));
+    const QCommandLineOption jobs(QStringLiteral("jobs"),
+        QStringLiteral("Flights of a campaign analysed at a time (default: one per processor core)."),
+        QStringLiteral("N"));
     const QCommandLineOption language(QStringLiteral("lang"),
         QStringLiteral("User interface language (de, zh_CN, en; default: the system's or $SKYTRACE_LANG)."),
         QStringLiteral("LANG"));
     parser.addOptions({ helpOption, versionOption, headless, demo, project, out, formats, size, dpi, timings,
-        strategiesOption, language });
+        strategiesOption, campaign, jobs, language });
     parser.addPositionalArgument(QStringLiteral("file"), QStringLiteral("A project file to open in the GUI."),
         QStringLiteral("[file]"));
     // No QCoreApplication exists yet, so Qt cannot know the program's name and writes
@@ -68,6 +78,7 @@ CommandLine parseCommandLine(const QStringList &arguments)
     cl.outDir = parser.value(out);
     cl.timings = parser.isSet(timings);
     cl.strategies = parser.isSet(strategiesOption);
+    cl.campaign = parser.value(campaign);
     const QStringList positional = parser.positionalArguments();
     if (positional.size() > 1) {
         cl.error = QStringLiteral("only one project file can be given");
@@ -85,6 +96,36 @@ CommandLine parseCommandLine(const QStringList &arguments)
     if (cl.demo && !cl.project.isEmpty()) {
         cl.error = QStringLiteral("--demo and --project exclude each other");
         return cl;
+    }
+    if (parser.isSet(campaign)) {
+        if (cl.demo || !cl.project.isEmpty()) {
+            cl.error = QStringLiteral("--campaign excludes --project and --demo");
+            return cl;
+        }
+        if (!cl.headless) {
+            cl.error = QStringLiteral("--campaign needs --headless (the GUI opens one flight at a time)");
+            return cl;
+        }
+        if (cl.campaign.isEmpty()) {
+            cl.error = QStringLiteral("--campaign needs a campaign file or a folder of flights");
+            return cl;
+        }
+        if (cl.timings) {
+            cl.error = QStringLiteral("--timings is for a single run, not a campaign");
+            return cl;
+        }
+    }
+    if (parser.isSet(jobs)) {
+        if (!parser.isSet(campaign)) {
+            cl.error = QStringLiteral("--jobs is for --campaign");
+            return cl;
+        }
+        bool ok = false;
+        cl.jobs = parser.value(jobs).toInt(&ok);
+        if (!ok || cl.jobs < 1 || cl.jobs > 256) {
+            cl.error = QStringLiteral("--jobs must be an integer between 1 and 256");
+            return cl;
+        }
     }
     if (parser.isSet(formats)) {
         cl.formats.clear();
@@ -148,8 +189,8 @@ CommandLine parseCommandLine(const QStringList &arguments)
         }
     }
     if (cl.headless) {
-        if (!cl.demo && cl.project.isEmpty()) {
-            cl.error = QStringLiteral("--headless needs --project FILE or --demo");
+        if (!cl.demo && cl.project.isEmpty() && cl.campaign.isEmpty()) {
+            cl.error = QStringLiteral("--headless needs --project FILE, --demo or --campaign FILE|DIR");
             return cl;
         }
         if (cl.outDir.isEmpty()) {

@@ -4,6 +4,8 @@
 //   skytrace [--demo | --project FILE | FILE] [--lang de]         GUI
 //   skytrace --headless (--project FILE | --demo) --out DIR [--formats png,pdf,svg] [--size WxH] [--dpi N]
 //            [--timings] [--strategies]
+//   skytrace --headless --campaign FILE|DIR --out DIR [--jobs N] [--formats …] [--size …] [--dpi N]
+//            [--strategies]                                    many flights (campaignrunner.h)
 
 #include <QSize>
 #include <QString>
@@ -18,7 +20,8 @@ enum ExitCode
     ExitOk = 0,
     ExitUsage = 1,
     ExitBadInput = 2,
-    ExitCannotWrite = 3
+    ExitCannotWrite = 3,
+    ExitSomeFlightsFailed = 4 // a campaign: some flights failed (their rows say why), the rest written
 };
 
 struct CommandLine
@@ -35,6 +38,8 @@ struct CommandLine
     int dpi = 300;
     bool timings = false; // --timings: stage times on stdout and in report.json ("timings")
     bool strategies = false; // --strategies: strategies.csv/.md/.tex (analysis/strategies.h)
+    QString campaign; // --campaign: a *.skytrace-campaign.json or a folder of flights
+    int jobs = 0; // --jobs: flights analysed at a time (0: not given, one per processor core)
     QString helpText;
     QString error; // set when the arguments are wrong
 };

@@ -2,6 +2,7 @@
 
 #include "analysis/analysisrun.h"
 #include "analysis/strategies.h"
+#include "campaignrunner.h"
 #include "demolocator.h"
 #include "export/pointscsv.h"
 #include "export/reportjson.h"
@@ -28,8 +29,6 @@
 #include <stdexcept>
 
 namespace skytrace {
-
-namespace {
 
 // Wall-clock time of each stage of the run (--timings), in order: on stdout as one line and in
 // report.json as "timings": {"read_ms": …, …, "total_ms": …}. A stage can carry parts that ran side
@@ -103,8 +102,7 @@ private:
     QList<Part> m_parts;
 };
 
-// The files a run reads: none of them may be replaced by one of its outputs.
-std::vector<OutputStage::Input> runInputs(const Project &project, const QString &projectPath)
+std::vector<OutputStage::Input> headlessRunInputs(const Project &project, const QString &projectPath)
 {
     std::vector<OutputStage::Input> inputs { { QStringLiteral("project"), projectPath },
         { QStringLiteral("truth"), project.truth.path },
@@ -115,6 +113,130 @@ std::vector<OutputStage::Input> runInputs(const Project &project, const QString 
         inputs.push_back({ QStringLiteral("basemap"), project.basemap->path });
     return inputs;
 }
+
+Expected<HeadlessAnalysis> analyseForHeadless(Project project, bool strategies, StageTimes *times)
+{
+    const auto lap = [times](const char *stage) {
+        if (times)
+            times->lap(QLatin1String(stage));
+    };
+    // runAnalysis, stage by stage.
+    auto experiment = loadExperiment(project);
+    if (!experiment)
+        return experiment.error();
+    lap("read");
+    auto data = prepareData(*experiment, project);
+    if (!data)
+        return data.error();
+    lap("prepare");
+    Project analysed = std::move(project);
+    // The run's inputs are const once shared; this run shares them with nobody, and releases parts
+    // of them through its own mutable handles.
+    const auto inputs = std::make_shared<Experiment>(std::move(experiment).value());
+    const auto prepared = std::make_shared<PreparedData>(std::move(data).value());
+    // Once in the frame the truth's fixes are not read again (the prepared data holds its times,
+    // positions and altitudes): released, they are half of a long flight's memory. The track export
+    // then converts the thinned truth line back from the frame (to 1e-9°, DESIGN §9).
+    std::vector<GeoFix>().swap(inputs->truth.fixes); // (= {} would keep the capacity)
+    // A basemap that cannot be read is bad input like any other file (the figures would only show it
+    // as red text): checked before anything is written.
+    std::shared_ptr<const RunBasemap> basemap = loadRunBasemap(analysed, *prepared);
+    if (basemap && basemap->error) {
+        Error e = *basemap->error;
+        e.message = QStringLiteral("basemap: ") + e.message;
+        return e;
+    }
+    if (basemap)
+        lap("basemap");
+    std::vector<SegmentTuning> tuning
+        = completeProject(analysed, *prepared); // automatic segments, tuned noise
+    HeadlessAnalysis out;
+    out.run = std::make_shared<const AnalysisRun>(
+        makeAnalysisRun(inputs, prepared, std::move(basemap), analysed, std::move(tuning)));
+    lap("analyze");
+    // The strategy comparison reruns the analysis several ways: it needs the pairs still.
+    if (strategies && out.run->project.hasEstimates()) {
+        out.strategies = compareStrategies(*prepared, out.run->project);
+        lap("strategies");
+    }
+    // The pairs live on in result.points; nothing after analyze() reads them (a GUI rerun would).
+    std::vector<PairedPoint>().swap(prepared->alignment.pairs);
+
+    // So is an invalid track tolerance ("export" section of the project).
+    if (const Expected<TrackExportOptions> tracks = trackExportOptions(out.run->project); !tracks)
+        return tracks.error();
+    return out;
+}
+
+Status writeHeadlessOutputs(const HeadlessAnalysis &analysis, const CommandLine &options,
+    const OutputStage &stage, QStringList *written, StageTimes *times)
+{
+    const auto lap = [times](const QString &stageName) {
+        if (times)
+            times->lap(stageName);
+    };
+    const QDir dir(stage.path());
+    const AnalysisRun &r = *analysis.run;
+    const QJsonObject report = buildReportJson(r.project, *r.experiment, *r.data, r.result, r.tuning);
+    // One file at a time, each made when it is written (points.csv streamed): a long flight's tables
+    // are never all in memory together.
+    using Writer = std::function<Status(const QString &path)>;
+    const auto bytes = [](auto make) -> Writer {
+        return [make](const QString &path) { return writeFileAtomically(path, make()); };
+    };
+    std::vector<std::pair<QString, Writer>> tables = {
+        { QStringLiteral("report.json"),
+            bytes([&] { return QJsonDocument(report).toJson(QJsonDocument::Indented); }) },
+        { QStringLiteral("points.csv"),
+            [&](const QString &path) { return writePointsCsv(r.result, path, r.experiment.get()); } },
+        { QStringLiteral("segments.csv"), bytes([&] { return segmentsCsv(r.result); }) },
+        { QStringLiteral("overall.csv"), bytes([&] { return overallCsv(r.result); }) },
+        { QStringLiteral("segments.md"), bytes([&] { return segmentsMarkdown(r.result); }) },
+        { QStringLiteral("segments.tex"), bytes([&] { return segmentsLatex(r.result); }) },
+    };
+    if (analysis.strategies) {
+        const StrategyComparison &c = *analysis.strategies;
+        tables.emplace_back(QStringLiteral("strategies.csv"), bytes([&] { return strategiesCsv(c); }));
+        tables.emplace_back(QStringLiteral("strategies.md"), bytes([&] { return strategiesMarkdown(c); }));
+        tables.emplace_back(QStringLiteral("strategies.tex"), bytes([&] { return strategiesLatex(c); }));
+    }
+    for (const auto &[name, writeTo] : tables) {
+        if (const Status s = writeTo(dir.absoluteFilePath(name)); !s)
+            return stage.named(s.error());
+        *written << name;
+    }
+    lap(QStringLiteral("tables"));
+    // Tracks back in WGS84 (GPX, KML, GeoJSON) and the figures in every requested format.
+    if (const Status s = exportAllTracks(r, dir.absolutePath(), written); !s)
+        return stage.named(s.error());
+    lap(QStringLiteral("tracks"));
+#ifdef SKYTRACE_WITH_GUI
+    QList<std::pair<FigureKind, double>> figureMs;
+    if (const Status s = FigureExporter::exportAllFigures(
+            r, dir.absolutePath(), options.formats, options.sizeInches, options.dpi, written, &figureMs);
+        !s)
+        return stage.named(s.error());
+    if (times) {
+        for (const auto &[kind, ms] : figureMs)
+            times->addPart(QStringLiteral("figure ") + figureKindName(kind), ms);
+        if (!figureMs.isEmpty())
+            times->lap(QStringLiteral("figures"));
+    }
+#endif
+    // Asked for: report.json again, now with the times of every stage so far.
+    if (options.timings && times) {
+        QJsonObject timed = report;
+        timed.insert(QStringLiteral("timings"), times->json());
+        if (const Status s = writeFileAtomically(dir.absoluteFilePath(QStringLiteral("report.json")),
+                QJsonDocument(timed).toJson(QJsonDocument::Indented));
+            !s)
+            return stage.named(s.error());
+        times->lap(QStringLiteral("timed report"));
+    }
+    return Ok {};
+}
+
+namespace {
 
 int runHeadlessUnguarded(const CommandLine &options, QTextStream &out, QTextStream &err)
 {
@@ -135,132 +257,23 @@ int runHeadlessUnguarded(const CommandLine &options, QTextStream &out, QTextStre
     // --out checked before any work: where it leads, and that no output would replace an input.
     OutputStage stage(options.outDir);
     QStringList outNotes;
-    if (const Status s = stage.prepare(runInputs(*project, projectPath), &outNotes); !s) {
+    if (const Status s = stage.prepare(headlessRunInputs(*project, projectPath), &outNotes); !s) {
         err << s.error().toString() << '\n';
         return ExitCannotWrite;
     }
-    // runAnalysis, stage by stage.
-    auto experiment = loadExperiment(*project);
-    if (!experiment) {
-        err << experiment.error().toString() << '\n';
+    auto analysis = analyseForHeadless(std::move(project).value(), options.strategies, &times);
+    if (!analysis) {
+        err << analysis.error().toString() << '\n';
         return ExitBadInput;
     }
-    times.lap(QStringLiteral("read"));
-    auto data = prepareData(*experiment, *project);
-    if (!data) {
-        err << data.error().toString() << '\n';
-        return ExitBadInput;
-    }
-    times.lap(QStringLiteral("prepare"));
-    Project analysed = std::move(project).value();
-    // The run's inputs are const once shared; this run shares them with nobody, and releases parts
-    // of them through its own mutable handles.
-    const auto inputs = std::make_shared<Experiment>(std::move(experiment).value());
-    const auto prepared = std::make_shared<PreparedData>(std::move(data).value());
-    // Once in the frame the truth's fixes are not read again (the prepared data holds its times,
-    // positions and altitudes): released, they are half of a long flight's memory. The track export
-    // then converts the thinned truth line back from the frame (to 1e-9°, DESIGN §9).
-    std::vector<GeoFix>().swap(inputs->truth.fixes); // (= {} would keep the capacity)
-    // A basemap that cannot be read is bad input like any other file (the figures would only show it
-    // as red text): checked before anything is written.
-    std::shared_ptr<const RunBasemap> basemap = loadRunBasemap(analysed, *prepared);
-    if (basemap && basemap->error) {
-        Error e = *basemap->error;
-        e.message = QStringLiteral("basemap: ") + e.message;
-        err << e.toString() << '\n';
-        return ExitBadInput;
-    }
-    if (basemap)
-        times.lap(QStringLiteral("basemap"));
-    std::vector<SegmentTuning> tuning
-        = completeProject(analysed, *prepared); // automatic segments, tuned noise
-    const auto run = std::make_shared<const AnalysisRun>(
-        makeAnalysisRun(inputs, prepared, std::move(basemap), analysed, std::move(tuning)));
-    times.lap(QStringLiteral("analyze"));
-    // The strategy comparison reruns the analysis several ways: it needs the pairs still.
-    std::optional<StrategyComparison> strategyComparison;
-    if (options.strategies && run->project.hasEstimates()) {
-        strategyComparison = compareStrategies(*prepared, run->project);
-        times.lap(QStringLiteral("strategies"));
-    }
-    // The pairs live on in result.points; nothing after analyze() reads them (a GUI rerun would).
-    std::vector<PairedPoint>().swap(prepared->alignment.pairs);
-
-    // So is an invalid track tolerance ("export" section of the project).
-    if (const Expected<TrackExportOptions> tracks = trackExportOptions(run->project); !tracks) {
-        err << tracks.error().toString() << '\n';
-        return ExitBadInput;
-    }
-
     if (const Status s = stage.open(&outNotes); !s) {
         err << s.error().toString() << '\n';
         return ExitCannotWrite;
     }
-    const QDir dir(stage.path());
     QStringList written;
-    const AnalysisRun &r = *run;
-    const QJsonObject report = buildReportJson(r.project, *r.experiment, *r.data, r.result, r.tuning);
-    // One file at a time, each made when it is written (points.csv streamed): a long flight's tables
-    // are never all in memory together.
-    using Writer = std::function<Status(const QString &path)>;
-    const auto bytes = [](auto make) -> Writer {
-        return [make](const QString &path) { return writeFileAtomically(path, make()); };
-    };
-    std::vector<std::pair<QString, Writer>> tables = {
-        { QStringLiteral("report.json"),
-            bytes([&] { return QJsonDocument(report).toJson(QJsonDocument::Indented); }) },
-        { QStringLiteral("points.csv"),
-            [&](const QString &path) { return writePointsCsv(r.result, path, r.experiment.get()); } },
-        { QStringLiteral("segments.csv"), bytes([&] { return segmentsCsv(r.result); }) },
-        { QStringLiteral("overall.csv"), bytes([&] { return overallCsv(r.result); }) },
-        { QStringLiteral("segments.md"), bytes([&] { return segmentsMarkdown(r.result); }) },
-        { QStringLiteral("segments.tex"), bytes([&] { return segmentsLatex(r.result); }) },
-    };
-    if (strategyComparison) {
-        const StrategyComparison &c = *strategyComparison;
-        tables.emplace_back(QStringLiteral("strategies.csv"), bytes([&] { return strategiesCsv(c); }));
-        tables.emplace_back(QStringLiteral("strategies.md"), bytes([&] { return strategiesMarkdown(c); }));
-        tables.emplace_back(QStringLiteral("strategies.tex"), bytes([&] { return strategiesLatex(c); }));
-    }
-    for (const auto &[name, writeTo] : tables) {
-        const Status s = writeTo(dir.absoluteFilePath(name));
-        if (!s) {
-            err << stage.named(s.error()).toString() << '\n';
-            return ExitCannotWrite;
-        }
-        written << name;
-    }
-    times.lap(QStringLiteral("tables"));
-    // Tracks back in WGS84 (GPX, KML, GeoJSON) and the figures in every requested format.
-    if (const Status s = exportAllTracks(r, dir.absolutePath(), &written); !s) {
-        err << stage.named(s.error()).toString() << '\n';
+    if (const Status s = writeHeadlessOutputs(*analysis, options, stage, &written, &times); !s) {
+        err << s.error().toString() << '\n';
         return ExitCannotWrite;
-    }
-    times.lap(QStringLiteral("tracks"));
-#ifdef SKYTRACE_WITH_GUI
-    QList<std::pair<FigureKind, double>> figureMs;
-    if (const Status s = FigureExporter::exportAllFigures(
-            r, dir.absolutePath(), options.formats, options.sizeInches, options.dpi, &written, &figureMs);
-        !s) {
-        err << stage.named(s.error()).toString() << '\n';
-        return ExitCannotWrite;
-    }
-    for (const auto &[kind, ms] : figureMs)
-        times.addPart(QStringLiteral("figure ") + figureKindName(kind), ms);
-    if (!figureMs.isEmpty())
-        times.lap(QStringLiteral("figures"));
-#endif
-    // Asked for: report.json again, now with the times of every stage so far.
-    if (options.timings) {
-        QJsonObject timed = report;
-        timed.insert(QStringLiteral("timings"), times.json());
-        if (const Status s = writeFileAtomically(dir.absoluteFilePath(QStringLiteral("report.json")),
-                QJsonDocument(timed).toJson(QJsonDocument::Indented));
-            !s) {
-            err << stage.named(s.error()).toString() << '\n';
-            return ExitCannotWrite;
-        }
-        times.lap(QStringLiteral("timed report"));
     }
     QStringList commitWarnings;
     if (const Status s = stage.commit(written, &commitWarnings); !s) {
@@ -273,6 +286,7 @@ int runHeadlessUnguarded(const CommandLine &options, QTextStream &out, QTextStre
         err << "note: " << oneLine(note) << '\n';
     times.lap(QStringLiteral("commit"));
 
+    const AnalysisRun &r = *analysis->run;
     for (const QString &w : inputWarnings(*r.experiment, r.project))
         err << "warning: " << w << '\n';
     for (const QString &w : r.result.warnings)
@@ -346,6 +360,8 @@ QString summarizeFileNames(const QStringList &names)
 
 int runHeadless(const CommandLine &options, QTextStream &out, QTextStream &err)
 {
+    if (!options.campaign.isEmpty())
+        return runCampaign(options, out, err);
     // The run's edge: an input too large for this machine's memory ends the run with one line,
     // never with std::terminate (a reservation the size of a forged count used to abort).
     try {
