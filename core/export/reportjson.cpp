@@ -21,6 +21,10 @@ QJsonObject readReportJson(const QString &path, const ReadReport &r)
 {
     QJsonObject o { { QStringLiteral("path"), path }, { QStringLiteral("preset"), r.preset },
         { QStringLiteral("time_format"), r.timeFormat }, { QStringLiteral("time_anchor"), r.timeAnchor },
+        // The zone its local times were read in; null when its times are absolute (epoch, with a
+        // zone of their own).
+        { QStringLiteral("timezone"),
+            r.timezone.isEmpty() ? QJsonValue(QJsonValue::Null) : QJsonValue(r.timezone) },
         { QStringLiteral("rows_read"), double(r.rowsRead) },
         { QStringLiteral("rows_kept"), double(r.rowsKept) },
         { QStringLiteral("rows_skipped"), double(r.rowsSkipped) },
