@@ -8,7 +8,7 @@ packages=(
     qt6-base-dev qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools qt6-svg-dev
     libqcustomplot-dev libeigen3-dev libgdal-dev gdal-bin libnlopt-dev libbenchmark-dev libdeflate-dev
     fonts-dejavu-core xvfb xauth
-    poppler-utils texlive-latex-base texlive-latex-recommended
+    poppler-utils texlive-latex-base texlive-latex-recommended texlive-publishers
     appstream desktop-file-utils
 )
 

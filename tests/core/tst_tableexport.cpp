@@ -1,6 +1,8 @@
 // The tables of DESIGN §9: CSV neutralised against formula injection with numbers left plain, LaTeX
 // escaping, the LaTeX fragment compiled by pdflatex (when installed) with the bold cells checked
-// against the lower value of each RF/EKF pair taken from the results, and the long table split.
+// against the lower value of each RF/EKF pair taken from the results, the long table split, and every
+// part of the demo's and of a 48-segment flight's tables compiled into two-column papers (article on
+// letter and A4 paper, IEEEtran) with no overfull box, the first page rendered.
 
 #include "analysis/analysisrun.h"
 #include "export/csvtext.h"
@@ -15,7 +17,9 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <algorithm>
 #include <cmath>
+#include <numeric>
 
 using namespace skytrace;
 
@@ -134,7 +138,7 @@ std::vector<std::map<QString, std::vector<TexCell>>> parseTexTables(const QStrin
         QStringLiteral("^\\\\textbf\\{(min|max|mean|std) \\(m\\)\\}(.*)\\\\\\\\$"));
     const QRegularExpression boldRe(QStringLiteral("^\\\\textbf\\{([-0-9.]+)\\}$"));
     for (const QString &line : tex.split(QLatin1Char('\n'))) {
-        if (line.startsWith(QLatin1String("\\begin{table}")))
+        if (line.startsWith(QLatin1String("\\begin{table"))) // table or table*
             tables.emplace_back();
         const auto m = rowRe.match(line.trimmed());
         if (!m.hasMatch() || tables.empty())
@@ -154,7 +158,105 @@ std::vector<std::map<QString, std::vector<TexCell>>> parseTexTables(const QStrin
     return tables;
 }
 
+// A long flight's result: 48 segments of every model, names from "S7" to a pasted path, numbers from
+// 0.05 to 59.99 m, bold on either side, and findings (lost track, inconsistent) on some runs.
+AnalysisResult longFlightResult()
+{
+    AnalysisResult r;
+    r.maxErrorM = 60;
+    const SegmentModel models[] = { MotionModel::CV, MotionModel::CA, MotionModel::CT, MotionModel::Singer };
+    for (int i = 0; i < 48; ++i) {
+        SegmentResult s;
+        s.segment.name = QStringLiteral("S%1").arg(i + 1);
+        if (i == 4)
+            s.segment.name = QStringLiteral("Hover over field 3");
+        else if (i == 11)
+            s.segment.name = QStringLiteral("S_1 & 50% $#{}");
+        else if (i == 20)
+            s.segment.name
+                = QStringLiteral("/home/pilot/flights/2024-05-14/approach_from_the_north_segment.csv");
+        else if (i == 27)
+            s.segment.name = QStringLiteral("Loop %1 %3"); // not a placeholder
+        else if (i == 33)
+            s.segment.name = QStringLiteral("Return to home (RTH) after the low-battery warning");
+        s.segment.startS = 20.0 * i;
+        s.segment.endS = 20.0 * i + 19.9;
+        s.model = models[i % 4];
+        s.segment.model = s.model;
+        s.firstPoint = 20 * i;
+        s.lastPoint = 20 * i + 19;
+        s.n = i == 40 ? 1234 : 8 + (37 * i) % 150;
+        s.nClean = s.n - i % 3;
+        const double k = 1.0 + 0.37 * (i % 11);
+        s.rfClean = stats(0.05 * k, 59.99 - k, 9.5 * k, 5.25 + k);
+        s.statistics(Estimator::EkfClean) = stats(0.04 * k + (i % 2) * 0.1, 55.3 + k / 3, 10.84 - k, 4.8 + k);
+        if (i % 7 == 3) {
+            s.consistencyClean.lostTrack.reason = DivergenceReason::Speed;
+            s.consistencyClean.lostTrack.bound = 40;
+            s.consistencyClean.lostTrack.firstK = 20 * i + 7;
+        }
+        if (i % 5 == 2) {
+            s.consistencyRaw.lostTrack.reason = DivergenceReason::Innovations;
+            s.consistencyRaw.lostTrack.bound = 20;
+            s.consistencyRaw.lostTrack.firstK = 20 * i + 3;
+        }
+        if (i % 6 == 1) {
+            s.consistencyRaw.inconsistent.reason = DivergenceReason::NisMeanLow;
+            s.consistencyRaw.inconsistent.value = 0.7;
+            s.consistencyRaw.inconsistent.bound = 0.95;
+        }
+        r.segments.push_back(s);
+        if (i % 9 == 8) { // an excluded stretch: not in the tables
+            SegmentResult gap;
+            gap.segment.name = QStringLiteral("gap %1").arg(i);
+            gap.model = SegmentModel::Excluded;
+            r.segments.push_back(gap);
+        }
+    }
+    return r;
+}
+
 QString demoProjectPath() { return QStringLiteral(SKYTRACE_SOURCE_DIR "/resources/demo/demo.skytrace.json"); }
+
+// pdflatex on paper.tex in dir, without stopping for input and halting on the first error: whether it
+// succeeded, and what it printed.
+std::pair<bool, QByteArray> runPdflatex(const QString &pdflatex, const QString &dir)
+{
+    QProcess p;
+    p.setWorkingDirectory(dir);
+    p.start(pdflatex,
+        { QStringLiteral("-interaction=nonstopmode"), QStringLiteral("-halt-on-error"),
+            QStringLiteral("paper.tex") });
+    const bool finished = p.waitForFinished(120000);
+    return { finished && p.exitStatus() == QProcess::NormalExit && p.exitCode() == 0,
+        p.readAllStandardOutput() };
+}
+
+bool kpsewhichFinds(const QString &file)
+{
+    if (QStandardPaths::findExecutable(QStringLiteral("kpsewhich")).isEmpty())
+        return false;
+    QProcess k;
+    k.start(QStringLiteral("kpsewhich"), { file });
+    return k.waitForFinished(30000) && k.exitCode() == 0 && !k.readAllStandardOutput().trimmed().isEmpty();
+}
+
+// The segments of each table of a Markdown or LaTeX output: the number of RF columns per table.
+std::vector<int> markdownTableSegments(const QString &md)
+{
+    std::vector<int> out;
+    for (const QString &line : md.split(QLatin1Char('\n')))
+        if (line.startsWith(QLatin1String("| Err. stats. |")))
+            out.push_back(int(line.count(QLatin1String(" RF |"))));
+    return out;
+}
+std::vector<int> latexTableSegments(const QString &tex)
+{
+    std::vector<int> out;
+    for (const auto &table : parseTexTables(tex))
+        out.push_back(int(table.at(QStringLiteral("mean")).size() / 2));
+    return out;
+}
 
 } // namespace
 
@@ -177,6 +279,9 @@ private slots:
     void latexBoldIsLowerOfPair();
     void latexSplitsLongTables();
     void latexCompiles();
+    void latexFitsTwoColumnPapers_data();
+    void latexFitsTwoColumnPapers();
+    void markdownSplitsLikeLatex();
 };
 
 void TestTableExport::csvTextNeutralisesFormulas_data()
@@ -376,17 +481,24 @@ void TestTableExport::markdownEscapesNames()
     const QString md = QString::fromUtf8(segmentsMarkdown(syntheticResult()));
     QVERIFY(md.contains(QLatin1String("S\\_1 & 50% $\\#{}")));
     QVERIFY(md.contains(QLatin1String("a\\\\b~c^d\\<e\\>\\|f")));
-    // Every table line has the same number of cells (no name broke the table).
+    // Every line of a table has the same number of cells (no name broke the table), and the tables
+    // hold the five segments between them.
     int cells = -1;
+    int segments = 0;
     for (const QString &line : md.split(QLatin1Char('\n'))) {
-        if (!line.startsWith(QLatin1Char('|')))
+        if (!line.startsWith(QLatin1Char('|'))) {
+            cells = -1;
             continue;
+        }
         const int n = int(line.count(QRegularExpression(QStringLiteral("(?<!\\\\)\\|"))));
-        if (cells < 0)
+        if (cells < 0) {
             cells = n;
+            QCOMPARE(n % 2, 0);
+            segments += (n - 2) / 2;
+        }
         QCOMPARE(n, cells);
     }
-    QCOMPARE(cells, 2 + 2 * 5);
+    QCOMPARE(segments, 5);
 }
 
 void TestTableExport::latexBoldIsLowerOfPair()
@@ -451,15 +563,25 @@ void TestTableExport::latexSplitsLongTables()
     const auto base = r.segments;
     for (int i = 0; i < 2; ++i)
         r.segments.insert(r.segments.end(), base.begin(), base.end()); // 15 segments
-    r.segments.resize(11); // like the paper: 6 + 5
+    r.segments.resize(11);
+    // As many a part as fit a column, the parts as even as that allows (the names are wide: 2 a part).
     const QString tex = QString::fromUtf8(segmentsLatex(r));
-    QCOMPARE(tex.count(QLatin1String("\\begin{table}")), 2);
-    QCOMPARE(tex.count(QLatin1String("\\end{table}")), 2);
-    const auto tables = parseTexTables(tex);
-    QCOMPARE(tables.size(), std::size_t(2));
-    QCOMPARE(tables[0].at(QStringLiteral("mean")).size(), std::size_t(12));
-    QCOMPARE(tables[1].at(QStringLiteral("mean")).size(), std::size_t(10));
-    QCOMPARE(QString::fromUtf8(segmentsLatex(r, 11)).count(QLatin1String("\\begin{table}")), 1);
+    const std::vector<int> parts = latexTableSegments(tex);
+    QCOMPARE(parts, std::vector<int>({ 2, 2, 2, 2, 2, 1 }));
+    QCOMPARE(tex.count(QLatin1String("\\begin{table}")), 6);
+    QCOMPARE(tex.count(QLatin1String("\\end{table}")), 6);
+    QVERIFY(tex.contains(QLatin1String("part 6 of 6.}")));
+    QCOMPARE(latexTableSegments(QString::fromUtf8(segmentsLatex(r, 1))), std::vector<int>(11, 1));
+    // A larger maximum than fits changes nothing; a smaller one splits further.
+    QCOMPARE(segmentsLatex(r, 11), segmentsLatex(r));
+    r.segments = base;
+    for (SegmentResult &s : r.segments)
+        s.segment.name = QStringLiteral("S%1").arg(&s - r.segments.data() + 1);
+    QCOMPARE(latexTableSegments(QString::fromUtf8(segmentsLatex(r))), std::vector<int>({ 3, 2 }));
+    QCOMPARE(latexTableSegments(QString::fromUtf8(segmentsLatex(r, 2))), std::vector<int>({ 2, 2, 1 }));
+    // No segment at all: one empty table, as before.
+    r.segments.clear();
+    QCOMPARE(latexTableSegments(QString::fromUtf8(segmentsLatex(r))), std::vector<int>({ 0 }));
 }
 
 void TestTableExport::latexCompiles()
@@ -487,14 +609,8 @@ void TestTableExport::latexCompiles()
             doc.write("\\usepackage{multirow}\n");
         doc.write("\\usepackage[table]{xcolor}\n\\begin{document}\n\\input{segments.tex}\n\\end{document}\n");
     }
-    QProcess p;
-    p.setWorkingDirectory(dir.path());
-    p.start(pdflatex,
-        { QStringLiteral("-interaction=nonstopmode"), QStringLiteral("-halt-on-error"),
-            QStringLiteral("paper.tex") });
-    QVERIFY(p.waitForFinished(120000));
-    const QByteArray log = p.readAllStandardOutput();
-    QVERIFY2(p.exitCode() == 0, log.right(2000).constData());
+    const auto [compiled, log] = runPdflatex(pdflatex, dir.path());
+    QVERIFY2(compiled, log.right(2000).constData());
     QVERIFY(QFileInfo(dir.filePath(QStringLiteral("paper.pdf"))).size() > 1000);
     QVERIFY(!log.contains("Undefined control sequence"));
     QVERIFY(!log.contains("Missing character"));
@@ -509,11 +625,244 @@ void TestTableExport::latexCompiles()
     const QString text = QString::fromUtf8(t.readAllStandardOutput());
     // (OT1 draws \\_ as a rule, which pdftotext reads as a space.)
     QVERIFY2(text.contains(QRegularExpression(QStringLiteral("S[_ ]1 & 50% \\$#\\{\\}"))), qPrintable(text));
-    QVERIFY2(
-        text.contains(QLatin1String("=HYPERLINK(\"x\")")) || text.contains(QStringLiteral("=HYPERLINK(”x”)")),
+    // (A name too long for its share of the column wraps: compared without the line breaks.)
+    const QString squeezed = QString(text).remove(QRegularExpression(QStringLiteral("\\s")));
+    QVERIFY2(squeezed.contains(QLatin1String("=HYPERLINK(\"x\")"))
+            || squeezed.contains(QStringLiteral("=HYPERLINK(”x”)")),
         qPrintable(text));
     QVERIFY2(text.contains(QLatin1String("a\\b")), qPrintable(text));
     QVERIFY2(text.contains(QLatin1String("d<e>|f")), qPrintable(text));
+}
+
+// Each part of segments.tex fits one column of a two-column paper: compiled as it is written (the demo's
+// and a 48-segment flight's) in article on letter and A4 paper and in IEEEtran, pdflatex reports no
+// overfull box; each part's natural width, measured by TeX, is within the column and close to what
+// the exporter computed; the first page renders with ink on it.
+void TestTableExport::latexFitsTwoColumnPapers_data()
+{
+    QTest::addColumn<QString>("flight");
+    QTest::addColumn<QString>("documentClass");
+    QTest::addColumn<QString>("classFile");
+    for (const char *flight : { "demo", "48 segments" }) {
+        QTest::addRow("%s, article", flight)
+            << QString::fromLatin1(flight) << QStringLiteral("\\documentclass[twocolumn]{article}")
+            << QStringLiteral("article.cls");
+        QTest::addRow("%s, article a4", flight)
+            << QString::fromLatin1(flight) << QStringLiteral("\\documentclass[a4paper,twocolumn]{article}")
+            << QStringLiteral("article.cls");
+        QTest::addRow("%s, IEEEtran", flight)
+            << QString::fromLatin1(flight) << QStringLiteral("\\documentclass[conference]{IEEEtran}")
+            << QStringLiteral("IEEEtran.cls");
+    }
+}
+
+void TestTableExport::latexFitsTwoColumnPapers()
+{
+    QFETCH(QString, flight);
+    QFETCH(QString, documentClass);
+    QFETCH(QString, classFile);
+    const QString pdflatex = QStandardPaths::findExecutable(QStringLiteral("pdflatex"));
+    if (pdflatex.isEmpty())
+        QSKIP("pdflatex not installed");
+    if (classFile != QLatin1String("article.cls") && !kpsewhichFinds(classFile))
+        QSKIP(qPrintable(classFile + QStringLiteral(" not installed (Debian: texlive-publishers)")));
+
+    AnalysisResult r;
+    if (flight == QLatin1String("demo")) {
+        auto project = loadProject(demoProjectPath());
+        QVERIFY2(project, project ? "" : qPrintable(project.error().toString()));
+        auto run = runAnalysis(*project);
+        QVERIFY2(run, run ? "" : qPrintable(run.error().toString()));
+        r = std::move(run->result);
+    } else {
+        r = longFlightResult();
+    }
+    const QByteArray fragment = segmentsLatex(r);
+    const QString tex = QString::fromUtf8(fragment);
+    QVERIFY(!tex.contains(QLatin1String("resizebox")));
+
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    {
+        QFile f(dir.filePath(QStringLiteral("segments.tex")));
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(fragment);
+        QFile doc(dir.filePath(QStringLiteral("paper.tex")));
+        QVERIFY(doc.open(QIODevice::WriteOnly));
+        const QByteArray text
+            = "Passive RF localisation of small drones is judged against the GPS log of the "
+              "flight, segment by segment, with the filter tuned to each manoeuvre. ";
+        QByteArray paragraphs;
+        for (int i = 0; i < 6; ++i)
+            paragraphs += text.repeated(6) + "\n\n";
+        // The paper's preamble and body, with the tabular environment wrapped so that TeX reports the
+        // natural width of each part (the box it sets is the same).
+        doc.write(documentClass.toUtf8()
+            + "\n\\usepackage{booktabs}\n\\usepackage[table]{xcolor}\n\\begin{document}\n"
+              "\\title{Skytrace tables}\\author{Test}\\maketitle\n"
+              "\\newsavebox\\partbox\n\\let\\plaintabular\\tabular\n\\let\\endplaintabular\\endtabular\n"
+              "\\renewenvironment{tabular}{\\begin{lrbox}{\\partbox}\\plaintabular}"
+              "{\\endplaintabular\\end{lrbox}\\typeout{part-width=\\the\\wd\\partbox}\\usebox\\partbox}\n"
+              "\\typeout{column-width=\\the\\columnwidth}\n"
+            + paragraphs.left(paragraphs.indexOf("\n\n") + 2) + "\\input{segments.tex}\n"
+            + paragraphs.repeated(3) + "\\end{document}\n");
+    }
+    // SKYTRACE_TEST_KEEP=DIR keeps the fragment, the paper and its first page to look at.
+    const QString keepDir = qEnvironmentVariable("SKYTRACE_TEST_KEEP");
+    const auto keep = [&](const QString &file) {
+        if (keepDir.isEmpty())
+            return;
+        QDir().mkpath(keepDir);
+        const QString to = QDir(keepDir).filePath(
+            QString::fromLatin1(QTest::currentDataTag())
+                .replace(QRegularExpression(QStringLiteral("[^A-Za-z0-9]+")), QStringLiteral("-"))
+            + QLatin1Char('-') + file);
+        QFile::remove(to);
+        QFile::copy(dir.filePath(file), to);
+    };
+    const auto [compiled, output] = runPdflatex(pdflatex, dir.path());
+    QVERIFY2(compiled, output.right(2000).constData());
+    keep(QStringLiteral("segments.tex"));
+    keep(QStringLiteral("paper.pdf"));
+    QFile logFile(dir.filePath(QStringLiteral("paper.log")));
+    QVERIFY(logFile.open(QIODevice::ReadOnly));
+    const QString log = QString::fromUtf8(logFile.readAll());
+
+    // No overfull box at all (the table running over the other column), no float TeX could not place.
+    QStringList overfull;
+    for (const QString &line : log.split(QLatin1Char('\n')))
+        if (line.startsWith(QLatin1String("Overfull \\hbox")))
+            overfull << line;
+    QVERIFY2(overfull.isEmpty(), qPrintable(overfull.join(QLatin1Char('\n'))));
+    QVERIFY(!log.contains(QLatin1String("Float too large")));
+    QVERIFY(!log.contains(QLatin1String("Too many unprocessed floats")));
+
+    // Each part within the column, and the exporter's width within a point of TeX's.
+    const auto column = QRegularExpression(QStringLiteral("column-width=([0-9.]+)pt")).match(log);
+    QVERIFY(column.hasMatch());
+    const double columnWidth = column.captured(1).toDouble();
+    std::vector<double> measured;
+    for (auto it = QRegularExpression(QStringLiteral("part-width=([0-9.]+)pt")).globalMatch(log);
+         it.hasNext();)
+        measured.push_back(it.next().captured(1).toDouble());
+    std::vector<double> computed;
+    for (auto it = QRegularExpression(QStringLiteral("^%% Part \\d+ of \\d+: .*, ([0-9.]+)pt wide\\.$"),
+             QRegularExpression::MultilineOption)
+                       .globalMatch(tex);
+         it.hasNext();)
+        computed.push_back(it.next().captured(1).toDouble());
+    const std::vector<int> parts = latexTableSegments(tex);
+    QCOMPARE(measured.size(), parts.size());
+    QCOMPARE(computed.size(), parts.size());
+    QCOMPARE(std::accumulate(parts.begin(), parts.end(), 0),
+        int(std::count_if(r.segments.begin(), r.segments.end(),
+            [](const SegmentResult &s) { return s.model != SegmentModel::Excluded; })));
+    QVERIFY(parts.size() > 1);
+    QCOMPARE(tex.count(QLatin1String("\\begin{table*}")), 0); // no part needs both columns here
+    for (std::size_t i = 0; i < parts.size(); ++i) {
+        qInfo("part %d: %d segments, %.2f pt (computed %.1f pt) of a %.1f pt column", int(i + 1), parts[i],
+            measured[i], computed[i], columnWidth);
+        QVERIFY(measured[i] <= columnWidth);
+        QVERIFY(measured[i] <= kSegmentsColumnWidthPt);
+        // Never wider than computed; in Computer Modern (article) within 3 pt of it (ligatures and
+        // kerns the exporter leaves out). IEEEtran sets Times, narrower.
+        const QString message = QStringLiteral("part %1: TeX %2 pt, computed %3 pt")
+                                    .arg(i + 1)
+                                    .arg(measured[i])
+                                    .arg(computed[i]);
+        QVERIFY2(measured[i] <= computed[i] + 0.3, qPrintable(message));
+        if (classFile == QLatin1String("article.cls"))
+            QVERIFY2(computed[i] - measured[i] <= 3.0, qPrintable(message));
+    }
+
+    // The first page, rendered: a PNG with ink on it.
+    const QString pdftoppm = QStandardPaths::findExecutable(QStringLiteral("pdftoppm"));
+    if (pdftoppm.isEmpty())
+        QSKIP("pdftoppm not installed: the page was not rendered");
+    // pdftoppm on the first page into <stem>.<format>.
+    const auto render = [&](const QStringList &options, const QString &stem) {
+        QProcess r;
+        r.setWorkingDirectory(dir.path());
+        r.start(pdftoppm,
+            QStringList { QStringLiteral("-f"), QStringLiteral("1"), QStringLiteral("-l"),
+                QStringLiteral("1"), QStringLiteral("-singlefile") }
+                + options + QStringList { QStringLiteral("paper.pdf"), stem });
+        return r.waitForFinished(60000) && r.exitStatus() == QProcess::NormalExit && r.exitCode() == 0;
+    };
+    QVERIFY(render(
+        { QStringLiteral("-r"), QStringLiteral("110"), QStringLiteral("-png") }, QStringLiteral("page")));
+    QFile png(dir.filePath(QStringLiteral("page.png")));
+    QVERIFY(png.open(QIODevice::ReadOnly));
+    keep(QStringLiteral("page.png"));
+    const QByteArray pngBytes = png.readAll();
+    QVERIFY(pngBytes.startsWith("\x89PNG\r\n\x1a\n"));
+    QVERIFY2(pngBytes.size() > 20000, qPrintable(QString::number(pngBytes.size())));
+    // The same page as a PPM (a text header, then RGB bytes): text and the models' colours of the
+    // table's header on it.
+    QVERIFY(render({ QStringLiteral("-r"), QStringLiteral("30") }, QStringLiteral("small")));
+    QFile ppm(dir.filePath(QStringLiteral("small.ppm")));
+    QVERIFY(ppm.open(QIODevice::ReadOnly));
+    const QByteArray small = ppm.readAll();
+    const auto header = QRegularExpression(QStringLiteral("^P6\\s+(\\d+)\\s+(\\d+)\\s+255\\s"))
+                            .match(QString::fromLatin1(small.left(64)));
+    QVERIFY(header.hasMatch());
+    const qsizetype pixels = header.captured(1).toLongLong() * header.captured(2).toLongLong();
+    QVERIFY(small.size() >= 3 * pixels + header.capturedLength());
+    qsizetype dark = 0;
+    qsizetype coloured = 0;
+    for (qsizetype i = small.size() - 3 * pixels; i < small.size(); i += 3) {
+        const int r = uchar(small[i]), g = uchar(small[i + 1]), b = uchar(small[i + 2]);
+        dark += std::max({ r, g, b }) < 200;
+        coloured += std::max({ r, g, b }) - std::min({ r, g, b }) > 60;
+    }
+    QVERIFY2(dark > pixels / 50, qPrintable(QStringLiteral("%1 dark of %2").arg(dark).arg(pixels)));
+    QVERIFY2(
+        coloured > pixels / 1000, qPrintable(QStringLiteral("%1 coloured of %2").arg(coloured).arg(pixels)));
+}
+
+// segments.md is split as segments.tex is: the same segments in each part, each part a table of its
+// own with the notes of its segments under it.
+void TestTableExport::markdownSplitsLikeLatex()
+{
+    const AnalysisResult r = longFlightResult();
+    const QString md = QString::fromUtf8(segmentsMarkdown(r));
+    const QString tex = QString::fromUtf8(segmentsLatex(r));
+    const std::vector<int> parts = markdownTableSegments(md);
+    QVERIFY(parts.size() > 1);
+    QCOMPARE(parts, latexTableSegments(tex));
+    QCOMPARE(markdownTableSegments(QString::fromUtf8(segmentsMarkdown(r, 2))),
+        latexTableSegments(QString::fromUtf8(segmentsLatex(r, 2))));
+    // Each part: "**Part i of n**", its table, then the findings of its own segments.
+    const QStringList chunks
+        = md.split(QRegularExpression(QStringLiteral("\\n\\*\\*Part \\d+ of \\d+\\*\\*\\n")));
+    QCOMPARE(chunks.size(), qsizetype(parts.size()) + 1);
+    QVERIFY(md.contains(QStringLiteral("**Part %1 of %1**").arg(parts.size())));
+    const QStringList texParts = tex.split(QRegularExpression(QStringLiteral("\\\\begin\\{table\\*?\\}")));
+    QCOMPARE(texParts.size(), qsizetype(parts.size()) + 1);
+    int findings = 0;
+    for (qsizetype i = 1; i < chunks.size(); ++i) {
+        const QString &chunk = chunks[i];
+        // The table's lines: a header, the alignment row and the four statistics, with equal cell counts.
+        QStringList table;
+        for (const QString &line : chunk.split(QLatin1Char('\n')))
+            if (line.startsWith(QLatin1Char('|')))
+                table << line;
+        QCOMPARE(table.size(), qsizetype(6));
+        for (const QString &line : table)
+            QCOMPARE(line.count(QLatin1Char('|')), table[0].count(QLatin1Char('|')));
+        // The same findings as the LaTeX part (one "- " line each, one sentence each there).
+        const qsizetype notes = chunk.count(QRegularExpression(
+            QStringLiteral("^- .*(lost track|inconsistent)"), QRegularExpression::MultilineOption));
+        QCOMPARE(notes,
+            texParts[i].count(QRegularExpression(QStringLiteral("run\\) (lost track|inconsistent):"))));
+        QCOMPARE(chunk.contains(QStringLiteral("Findings:")), notes > 0);
+        findings += int(notes);
+    }
+    QVERIFY(findings > 10);
+    QVERIFY(md.contains(QStringLiteral("| Loop %1 %3‡ (Singer, n = ")));
+    QVERIFY(tex.contains(QLatin1String("\\textbf{Loop \\%1 \\%3}")));
+    QCOMPARE(
+        md.count(QLatin1String("Findings:")), tex.count(QLatin1String("the EKF lost track on the clean")));
 }
 
 QTEST_GUILESS_MAIN(TestTableExport)
