@@ -14,6 +14,7 @@
 #include "helpdialogs.h"
 #include "panels/panelregistry.h"
 #include "panels/statussummary.h"
+#include "segmentactions.h"
 #include "views/cdfview.h"
 #include "views/timelineview.h"
 #include "views/trajectoryview.h"
@@ -61,6 +62,7 @@ MainWindow::MainWindow(QWidget *parent)
     , m_trajectory(new TrajectoryView(m_document, this))
     , m_timeline(new TimelineView(m_document, this))
     , m_cdf(new CdfView(m_document, this))
+    , m_segmentActions(new SegmentActions(m_document, m_timeline, this))
 {
     setObjectName(QStringLiteral("mainWindow"));
     setAcceptDrops(true);
@@ -91,6 +93,8 @@ MainWindow::MainWindow(QWidget *parent)
     connect(m_document, &Document::modifiedChanged, this, &MainWindow::updateTitle);
     connect(m_document, &Document::projectReplaced, this, &MainWindow::updateEmptyState);
     connect(m_timeline, &TimelineView::message, this,
+        [this](const QString &text) { statusBar()->showMessage(text, 8000); });
+    connect(m_segmentActions, &SegmentActions::message, this,
         [this](const QString &text) { statusBar()->showMessage(text, 8000); });
     // A failed autosave is told once (the previous copy is kept); the status bar says when it works again.
     connect(m_autosaver, &Autosaver::failed, this, [this](const QString &message) {
@@ -218,6 +222,8 @@ void MainWindow::createMenus()
     QMenu *segments = menuBar()->addMenu(tr("&Segments"));
     segments->setObjectName(QStringLiteral("segmentsMenu"));
     segments->addAction(m_actions->segmentAutomatically);
+    segments->addSeparator();
+    m_segmentActions->addTo(segments);
     QMenu *tools = menuBar()->addMenu(tr("&Tools"));
     tools->addAction(m_actions->simulateRf);
     QMenu *view = menuBar()->addMenu(tr("&View"));
@@ -373,7 +379,8 @@ bool MainWindow::save()
 bool MainWindow::saveAs()
 {
     const QString suggested = m_document->filePath().isEmpty()
-        ? QDir(startFolder()).filePath(m_document->displayName() + QStringLiteral(".skytrace.json"))
+        ? QDir(startFolder())
+              .filePath(m_document->project().suggestedName() + QStringLiteral(".skytrace.json"))
         : m_document->filePath();
     QString path = m_savePathProvider
         ? m_savePathProvider(suggested)

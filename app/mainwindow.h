@@ -26,6 +26,7 @@ class WindowLayout;
 class CdfView;
 class ExportProgress;
 class Document;
+class SegmentActions;
 class TimelineView;
 class TrajectoryView;
 struct Project;
@@ -54,6 +55,7 @@ public:
     }
     Autosaver *autosaver() const { return m_autosaver; }
     Actions *actions() const { return m_actions; }
+    SegmentActions *segmentActions() const { return m_segmentActions; } // the Segments menu's edits
     WelcomePage *welcomePage() const { return m_welcome; }
     ExportProgress *exportProgress() const { return m_exportProgress; }
 
@@ -108,6 +110,7 @@ private:
     TrajectoryView *m_trajectory;
     TimelineView *m_timeline;
     CdfView *m_cdf;
+    SegmentActions *m_segmentActions;
     QList<QWidget *> m_panels;
     WelcomePage *m_welcome = nullptr;
     ExportProgress *m_exportProgress = nullptr;

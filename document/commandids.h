@@ -16,6 +16,7 @@ enum CommandId
     ReplaceSegmentsCommandId, // does not merge: the id identifies the command type (tests, macros)
     SetBasemapCommandId, // never merges (NoMerge); the id keeps the value kinds apart
     SetRfInputsCommandId,
+    SetInputPathsCommandId, // never merges
 };
 
 } // namespace skytrace

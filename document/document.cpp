@@ -2,11 +2,17 @@
 
 #include "document/backgroundwork.h"
 #include "document/rerunworker.h"
+#include "document/valuecommands.h"
+#include "sim/truthrfsimulation.h"
+#include "util/folders.h"
 
 #include <QCoreApplication>
 #include <QDeadlineTimer>
+#include <QDir>
 #include <QElapsedTimer>
+#include <QFile>
 #include <QFileInfo>
+#include <QStringList>
 #include <QUndoStack>
 #include <QtConcurrent/QtConcurrentRun>
 
@@ -137,8 +143,63 @@ Status Document::save()
     return saveAs(m_project.filePath);
 }
 
+namespace {
+
+// `path` in `folder`, or "<stem>-2<suffix>", "-3", … when that name is taken.
+QString freeName(const QDir &folder, const QString &path)
+{
+    const QFileInfo file(path);
+    QString candidate = folder.absoluteFilePath(file.fileName());
+    const QString suffix = file.suffix().isEmpty() ? QString() : QLatin1Char('.') + file.suffix();
+    for (int i = 2; QFileInfo::exists(candidate); ++i)
+        candidate = folder.absoluteFilePath(
+            QStringLiteral("%1-%2%3").arg(file.completeBaseName()).arg(i).arg(suffix));
+    return candidate;
+}
+
+} // namespace
+
+Status Document::keepSimulatedInputs(const QString &projectPath)
+{
+    const QString simulated = sim::temporarySimulationFolder();
+    const InputPaths before = inputPaths();
+    InputPaths after = before;
+    Project named;
+    named.filePath = QFileInfo(projectPath).absoluteFilePath();
+    const QDir folder(QFileInfo(projectPath)
+                          .absoluteDir()
+                          .absoluteFilePath(named.displayName() + QStringLiteral("-simulated")));
+    QStringList copies; // removed again if a later copy fails
+    for (QString *path : { &after.truth, &after.estimates, &after.sensors }) {
+        if (!isInsideFolder(*path, simulated))
+            continue;
+        Status copied = [&]() -> Status {
+            if (!folder.exists() && !QDir().mkpath(folder.absolutePath()))
+                return makeError(
+                    tr("cannot create the folder for the simulated inputs"), folder.absolutePath());
+            const QString copy = freeName(folder, *path);
+            if (!QFile::copy(*path, copy))
+                return makeError(
+                    tr("cannot copy %1 beside the project").arg(QFileInfo(*path).fileName()), copy);
+            copies << copy;
+            *path = copy;
+            return Ok {};
+        }();
+        if (!copied) {
+            for (const QString &copy : copies)
+                QFile::remove(copy);
+            return copied;
+        }
+    }
+    if (after != before)
+        m_undoStack->push(new SetInputPathsCommand(this, after));
+    return Ok {};
+}
+
 Status Document::saveAs(const QString &path)
 {
+    if (Status kept = keepSimulatedInputs(path); !kept)
+        return kept;
     Status status = saveProject(m_project, path);
     if (!status)
         return status;
@@ -264,6 +325,25 @@ void Document::setRfInputs(const RfInputs &inputs)
     m_selection->clear();
     emit projectReplaced();
     edited(Stage::Data);
+}
+
+InputPaths Document::inputPaths() const
+{
+    return { m_project.truth.path, m_project.estimates.path,
+        m_project.sensorsInline ? QString() : m_project.sensorsFile.path };
+}
+
+void Document::setInputPaths(const InputPaths &paths)
+{
+    m_project.truth.path = paths.truth;
+    m_project.estimates.path = paths.estimates;
+    if (!m_project.sensorsInline)
+        m_project.sensorsFile.path = paths.sensors;
+    // No stage: the files hold what was read. The rerun gives run().project the new paths (the
+    // report's inputs, the input warnings).
+    emit projectChanged();
+    if (m_experiment)
+        rerun();
 }
 
 void Document::segmentsEdited()

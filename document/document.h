@@ -47,6 +47,16 @@ struct RfInputs
     ReadReport sensorsReport;
 };
 
+// Where the project's input files are (empty: none, or inline sensors): what Save changes when it
+// copies simulated inputs out of the temporary folder.
+struct InputPaths
+{
+    QString truth;
+    QString estimates;
+    QString sensors;
+    friend bool operator==(const InputPaths &, const InputPaths &) = default;
+};
+
 class Document : public QObject
 {
     Q_OBJECT
@@ -67,6 +77,11 @@ public:
     // Stops the running background load (loadCancelled() at once); nothing changes.
     void cancelLoad();
     bool isLoading() const { return m_loading != nullptr; }
+    // Writes the project file. Inputs that "Simulate RF estimates…" wrote into its temporary folder
+    // (sim::temporarySimulationFolder(), used while the project had no file) are first copied into
+    // "<project name>-simulated" beside the project file and the project pointed at the copies — one
+    // undo step (SetInputPathsCommand) — so that the saved project never depends on the temporary
+    // folder. On a failed copy nothing is saved or changed.
     Status save();
     Status saveAs(const QString &path);
 
@@ -103,6 +118,10 @@ public:
     // sensors; views refit and the selection is cleared as for a new experiment).
     RfInputs rfInputs() const;
     void setRfInputs(const RfInputs &inputs);
+    // The input files' paths now, and pointing the project at other files of the same content
+    // (copies): no stage changes, nothing is read again; the rerun carries the new paths.
+    InputPaths inputPaths() const;
+    void setInputPaths(const InputPaths &paths);
 
     // Reruns above this many milliseconds go to the worker (default: half a 60 Hz frame).
     void setSyncBudgetMs(double ms) { m_syncBudgetMs = ms; }
@@ -143,6 +162,8 @@ private:
     LoadTask *startLoad(LoadTask *task);
     void install(LoadTask::Result &&result);
     void segmentsEdited();
+    // Save's first step (see save()): the simulated inputs copied beside `projectPath`, one undo step.
+    Status keepSimulatedInputs(const QString &projectPath);
     // A mutation of `stage` (Stage::Data re-prepares the data): its generation bumped, then a rerun.
     void edited(Stage stage);
     // A segment edit touches the segmentation, or only a segment's q or r.

@@ -1,5 +1,6 @@
 #include "document/editsegmentcommand.h"
 
+#include "data/timestamp.h"
 #include "document/commandids.h"
 #include "document/document.h"
 
@@ -13,7 +14,15 @@ EditSegmentCommand::EditSegmentCommand(
     , m_before(document->project().segments.at(std::size_t(index)))
     , m_after(std::move(after))
     , m_mergeKey(mergeKey)
-{ }
+{
+    // A time this edit sets (a dragged end, a typed one) at the nanosecond, as its decimal: no float
+    // noise such as 49.599000000000004 for a drag up to the next start less 1 ms (issue #28). Times
+    // it keeps stay exactly as they were (a sample's time: which points the segment holds).
+    if (m_after.startS != m_before.startS)
+        m_after.startS = roundedToNs(m_after.startS);
+    if (m_after.endS != m_before.endS)
+        m_after.endS = roundedToNs(m_after.endS);
+}
 
 void EditSegmentCommand::undo() { m_document->setSegment(m_index, m_before); }
 

@@ -1,5 +1,6 @@
 #include "document/moveboundarycommand.h"
 
+#include "data/timestamp.h"
 #include "document/commandids.h"
 #include "document/document.h"
 
@@ -44,7 +45,8 @@ MoveBoundaryCommand::MoveBoundaryCommand(
     const Project &project = document->project();
     const Segment &seg = project.segments.at(std::size_t(index));
     m_oldStart = seg.startS;
-    m_newStart = clampedStart(project, index, newStartS);
+    // At a nanosecond, as its decimal (a drag's time comes from a pixel): no float noise in the file.
+    m_newStart = roundedToNs(clampedStart(project, index, newStartS));
     m_movesPrevious = adjacentToPrevious(project, index);
     if (m_movesPrevious) {
         m_oldPreviousEnd = project.segments[std::size_t(index - 1)].endS;
@@ -55,7 +57,9 @@ MoveBoundaryCommand::MoveBoundaryCommand(
 
 void MoveBoundaryCommand::undo() { apply(m_oldStart, m_oldPreviousEnd); }
 
-void MoveBoundaryCommand::redo() { apply(m_newStart, m_newStart - m_gap); }
+// The gap as the decimal it was (48.5 − 48.499 is 0.000999999999997669 in doubles: the end would be
+// 49.599000000000004 after a drag to 49.6; issue #28).
+void MoveBoundaryCommand::redo() { apply(m_newStart, roundedToNs(m_newStart - m_gap)); }
 
 void MoveBoundaryCommand::apply(double startS, double previousEndS)
 {

@@ -1,5 +1,6 @@
 #include "document/splitsegmentcommand.h"
 
+#include "data/timestamp.h"
 #include "document/document.h"
 
 #include <QCoreApplication>
@@ -35,7 +36,7 @@ SplitSegmentCommand::SplitSegmentCommand(Document *document, int index, double a
     , m_original(document->project().segments.at(std::size_t(index)))
 {
     m_first = m_original;
-    m_first.endS = atS - kGapS;
+    m_first.endS = roundedToNs(atS - kGapS); // the decimal: 74.599, not 74.59899999999999
     m_second = m_original;
     m_second.startS = atS;
     m_second.name = nameForSecondPart(m_original.name, document->project().segments);

@@ -120,4 +120,16 @@ public:
     { }
 };
 
+// The input files' paths, pointed at copies of the same files (Save copying simulated inputs out of
+// the temporary folder, Document::saveAs); undo points back at the originals.
+class SetInputPathsCommand : public ChangeValueCommand<InputPaths, &Document::setInputPaths>
+{
+public:
+    SetInputPathsCommand(Document *document, InputPaths after, QUndoCommand *parent = nullptr)
+        : ChangeValueCommand(document, SetInputPathsCommandId, document->inputPaths(), std::move(after),
+            QCoreApplication::translate("SetInputPathsCommand", "Copy simulated inputs beside the project"),
+            NoMerge, parent)
+    { }
+};
+
 } // namespace skytrace

@@ -15,9 +15,6 @@ DE = {
     'by RF innovations (no truth)': 'nach RF-Innovationen (ohne Wahrheit)',
     "What tuning minimises: the EKF clean run's mean error against the truth, or the negative log-likelihood of its innovations (docs/tuning.md)":
         'Was die Abstimmung minimiert: den mittleren Fehler des bereinigten EKF-Laufs gegen die Wahrheit oder die negative Log-Likelihood seiner Innovationen (docs/tuning.md)',
-    'Fit q and r of this segment (NLopt BOBYQA, within 3 decades of the current values) and set them as explicit values; one undo step':
-        'q und r dieses Segments anpassen (NLopt BOBYQA, innerhalb von 3 Dekaden um die aktuellen Werte) und als explizite Werte setzen; ein Rückgängig-Schritt',
-    'Fit q and r of every filtered segment; one undo step': 'q und r aller gefilterten Segmente anpassen; ein Rückgängig-Schritt',
     'Tune': 'Abstimmen',
     '%1 m': '%1 m',
     '%1 was not tuned: %2': '%1 wurde nicht abgestimmt: %2',
@@ -28,6 +25,34 @@ DE = {
     'Tuned %1: %2 %3 → %4 — Ctrl+Z to undo': '%1 abgestimmt: %2 %3 → %4 — Strg+Z macht es rückgängig',
     'Tune all segments': 'Alle Segmente abstimmen',
     'Tuned %n segment(s): %1 summed over them %2 → %3 — Ctrl+Z to undo': ['%n Segment abgestimmt: %1 %2 → %3 — Strg+Z macht es rückgängig', '%n Segmente abgestimmt: %1 summiert %2 → %3 — Strg+Z macht es rückgängig'],
+    # issue #28: too few points to tune, insignificant clock offsets, simulated inputs saved beside the project, the Segments menu
+    '%1 clean points, %2 needed to fit %3 values': '%1 bereinigte Punkte, %2 nötig, um %3 Werte anzupassen',
+    '%1: %2': '%1: %2',
+    '%n more': ['%n weiteres', '%n weitere'],
+    'No segment could be tuned: %1': 'Kein Segment konnte abgestimmt werden: %1',
+    '%1 · Not tuned: %2': '%1 · Nicht abgestimmt: %2',
+    'Fit q (against the truth) or q and r (by RF innovations) of this segment (NLopt BOBYQA, within 3 decades of the current values) and set them as explicit values; one undo step. A segment needs 2 + 5 clean points per fitted value (12 for CV\'s q, 22 with r)':
+        'q (gegen die Wahrheit) oder q und r (nach RF-Innovationen) dieses Segments anpassen (NLopt BOBYQA, innerhalb von 3 Dekaden um die aktuellen Werte) und als explizite Werte setzen; ein Rückgängig-Schritt. Ein Segment braucht 2 + 5 bereinigte Punkte je angepasstem Wert (12 für das q von CV, 22 mit r)',
+    'Fit q (and r by RF innovations) of every filtered segment with enough clean points; one undo step':
+        'q (und nach RF-Innovationen r) aller gefilterten Segmente mit genug bereinigten Punkten anpassen; ein Rückgängig-Schritt',
+    'No significant clock offset: %1 s ± %2 s, its 95 % bootstrap interval %3 … %4 s contains 0':
+        'Kein signifikanter Uhrenversatz: %1 s ± %2 s, sein 95-%-Bootstrap-Intervall %3 … %4 s enthält 0',
+    '%1; the offset stays 0 s': '%1; der Versatz bleibt 0 s',
+    '%1: offset set to 0 s': '%1: Versatz auf 0 s gesetzt',
+    ' Minimum duration %1 s, not %2 s: the time in which the RF estimates give %3, the fewest a segment is tuned on.':
+        ' Mindestdauer %1 s statt %2 s: die Zeit, in der die RF-Schätzungen %3 liefern, die wenigsten, auf denen ein Segment abgestimmt wird.',
+    'No proposed segment is shorter (gaps in the truth excepted); raised where the RF estimates are too sparse for a segment to be tuned':
+        'Kein vorgeschlagenes Segment ist kürzer (Lücken der Referenz ausgenommen); erhöht, wo die RF-Schätzungen für die Abstimmung eines Segments zu spärlich sind',
+    'cannot create the folder for the simulated inputs': 'der Ordner für die simulierten Eingaben kann nicht angelegt werden',
+    'cannot copy %1 beside the project': '%1 kann nicht neben das Projekt kopiert werden',
+    'Copy simulated inputs beside the project': 'Simulierte Eingaben neben das Projekt kopieren',
+    '&Split Segment': 'Segment &teilen',
+    '&Merge with Next': 'Mit nächstem &zusammenführen',
+    'Split the selected segment at the selected point, or in its middle': 'Das ausgewählte Segment am ausgewählten Punkt teilen, sonst in seiner Mitte',
+    'Merge the selected segment with the next one': 'Das ausgewählte Segment mit dem nächsten zusammenführen',
+    'Set &Model': '&Modell setzen',
+    'Merged %1 with %2 — Ctrl+Z to undo': '%1 mit %2 zusammengeführt — Strg+Z macht es rückgängig',
+    '%1 set to %2 — Ctrl+Z to undo': '%1 auf %2 gesetzt — Strg+Z macht es rückgängig',
     'cannot create the autosave folder': 'der Ordner für automatische Sicherungen kann nicht angelegt werden',
     'Autosave failed': 'Automatische Sicherung fehlgeschlagen',
     'Your unsaved changes could not be backed up: %1. Save the project to another place.': 'Ihre ungespeicherten Änderungen konnten nicht gesichert werden: %1. Speichern Sie das Projekt an einem anderen Ort.',
@@ -67,7 +92,6 @@ DE = {
     'Segment Automatically': 'Automatisch segmentieren',
     'Open or import a flight first.': 'Öffnen oder importieren Sie zuerst einen Flug.',
     'Multiplier of the BIC-like penalty per segment: larger values give fewer segments': 'Faktor der BIC-artigen Strafe je Segment: größere Werte ergeben weniger Segmente',
-    'No proposed segment is shorter (gaps in the truth excepted)': 'Kein vorgeschlagenes Segment ist kürzer (Lücken der Referenz ausgenommen)',
     'Name': 'Name',
     'Start (s)': 'Beginn (s)',
     'End (s)': 'Ende (s)',

@@ -282,6 +282,18 @@ Valid range: %2 to %3%4</source>
         <translation>%1
 Gültiger Bereich: %2 bis %3%4</translation>
     </message>
+    <message>
+        <source>%1 clean points, %2 needed to fit %3 values</source>
+        <translation>%1 bereinigte Punkte, %2 nötig, um %3 Werte anzupassen</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n more</source>
+        <translation><numerusform>%n weiteres</numerusform><numerusform>%n weitere</numerusform></translation>
+    </message>
 </context>
 <context>
     <name>PointToolTip</name>
@@ -497,6 +509,13 @@ Gültiger Bereich: %2 bis %3%4</translation>
     </message>
 </context>
 <context>
+    <name>SetInputPathsCommand</name>
+    <message>
+        <source>Copy simulated inputs beside the project</source>
+        <translation>Simulierte Eingaben neben das Projekt kopieren</translation>
+    </message>
+</context>
+<context>
     <name>SetMaxErrorCommand</name>
     <message>
         <source>Change max error</source>
@@ -631,10 +650,6 @@ Gültiger Bereich: %2 bis %3%4</translation>
         <translation>Faktor der BIC-artigen Strafe je Segment: größere Werte ergeben weniger Segmente</translation>
     </message>
     <message>
-        <source>No proposed segment is shorter (gaps in the truth excepted)</source>
-        <translation>Kein vorgeschlagenes Segment ist kürzer (Lücken der Referenz ausgenommen)</translation>
-    </message>
-    <message>
         <source>Name</source>
         <translation>Name</translation>
     </message>
@@ -718,6 +733,14 @@ Gültiger Bereich: %2 bis %3%4</translation>
         <source>Proposing segments…</source>
         <translation>Segmente werden vorgeschlagen …</translation>
     </message>
+    <message>
+        <source>No proposed segment is shorter (gaps in the truth excepted); raised where the RF estimates are too sparse for a segment to be tuned</source>
+        <translation>Kein vorgeschlagenes Segment ist kürzer (Lücken der Referenz ausgenommen); erhöht, wo die RF-Schätzungen für die Abstimmung eines Segments zu spärlich sind</translation>
+    </message>
+    <message>
+        <source> Minimum duration %1 s, not %2 s: the time in which the RF estimates give %3, the fewest a segment is tuned on.</source>
+        <translation> Mindestdauer %1 s statt %2 s: die Zeit, in der die RF-Schätzungen %3 liefern, die wenigsten, auf denen ein Segment abgestimmt wird.</translation>
+    </message>
 </context>
 <context>
     <name>skytrace::Autosaver</name>
@@ -763,6 +786,14 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
     <message>
         <source>the project has no file name yet; use Save As</source>
         <translation>das Projekt hat noch keinen Dateinamen; bitte „Speichern unter“ verwenden</translation>
+    </message>
+    <message>
+        <source>cannot create the folder for the simulated inputs</source>
+        <translation>der Ordner für die simulierten Eingaben kann nicht angelegt werden</translation>
+    </message>
+    <message>
+        <source>cannot copy %1 beside the project</source>
+        <translation>%1 kann nicht neben das Projekt kopiert werden</translation>
     </message>
 </context>
 <context>
@@ -1514,14 +1545,6 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
         <translation>Was die Abstimmung minimiert: den mittleren Fehler des bereinigten EKF-Laufs gegen die Wahrheit oder die negative Log-Likelihood seiner Innovationen (docs/tuning.md)</translation>
     </message>
     <message>
-        <source>Fit q and r of this segment (NLopt BOBYQA, within 3 decades of the current values) and set them as explicit values; one undo step</source>
-        <translation>q und r dieses Segments anpassen (NLopt BOBYQA, innerhalb von 3 Dekaden um die aktuellen Werte) und als explizite Werte setzen; ein Rückgängig-Schritt</translation>
-    </message>
-    <message>
-        <source>Fit q and r of every filtered segment; one undo step</source>
-        <translation>q und r aller gefilterten Segmente anpassen; ein Rückgängig-Schritt</translation>
-    </message>
-    <message>
         <source>Tune</source>
         <translation>Abstimmen</translation>
     </message>
@@ -1581,6 +1604,34 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
         <source>Max error</source>
         <translation>Max. Fehler</translation>
     </message>
+    <message>
+        <source>Fit q (against the truth) or q and r (by RF innovations) of this segment (NLopt BOBYQA, within 3 decades of the current values) and set them as explicit values; one undo step. A segment needs 2 + 5 clean points per fitted value (12 for CV's q, 22 with r)</source>
+        <translation>q (gegen die Wahrheit) oder q und r (nach RF-Innovationen) dieses Segments anpassen (NLopt BOBYQA, innerhalb von 3 Dekaden um die aktuellen Werte) und als explizite Werte setzen; ein Rückgängig-Schritt. Ein Segment braucht 2 + 5 bereinigte Punkte je angepasstem Wert (12 für das q von CV, 22 mit r)</translation>
+    </message>
+    <message>
+        <source>Fit q (and r by RF innovations) of every filtered segment with enough clean points; one undo step</source>
+        <translation>q (und nach RF-Innovationen r) aller gefilterten Segmente mit genug bereinigten Punkten anpassen; ein Rückgängig-Schritt</translation>
+    </message>
+    <message>
+        <source>No segment could be tuned: %1</source>
+        <translation>Kein Segment konnte abgestimmt werden: %1</translation>
+    </message>
+    <message>
+        <source>%1 · Not tuned: %2</source>
+        <translation>%1 · Nicht abgestimmt: %2</translation>
+    </message>
+    <message>
+        <source>No significant clock offset: %1 s ± %2 s, its 95 % bootstrap interval %3 … %4 s contains 0</source>
+        <translation>Kein signifikanter Uhrenversatz: %1 s ± %2 s, sein 95-%-Bootstrap-Intervall %3 … %4 s enthält 0</translation>
+    </message>
+    <message>
+        <source>%1; the offset stays 0 s</source>
+        <translation>%1; der Versatz bleibt 0 s</translation>
+    </message>
+    <message>
+        <source>%1: offset set to 0 s</source>
+        <translation>%1: Versatz auf 0 s gesetzt</translation>
+    </message>
 </context>
 <context>
     <name>skytrace::RangeNotice</name>
@@ -1603,6 +1654,41 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
     <message>
         <source>%1: “%2” is not a number (valid range %3) — kept %4</source>
         <translation>%1: „%2“ ist keine Zahl (gültiger Bereich %3) — %4 beibehalten</translation>
+    </message>
+</context>
+<context>
+    <name>skytrace::SegmentActions</name>
+    <message>
+        <source>&amp;Split Segment</source>
+        <translation>Segment &amp;teilen</translation>
+    </message>
+    <message>
+        <source>&amp;Merge with Next</source>
+        <translation>Mit nächstem &amp;zusammenführen</translation>
+    </message>
+    <message>
+        <source>Split the selected segment at the selected point, or in its middle</source>
+        <translation>Das ausgewählte Segment am ausgewählten Punkt teilen, sonst in seiner Mitte</translation>
+    </message>
+    <message>
+        <source>Merge the selected segment with the next one</source>
+        <translation>Das ausgewählte Segment mit dem nächsten zusammenführen</translation>
+    </message>
+    <message>
+        <source>Set &amp;Model</source>
+        <translation>&amp;Modell setzen</translation>
+    </message>
+    <message>
+        <source>Merged %1 with %2 — Ctrl+Z to undo</source>
+        <translation>%1 mit %2 zusammengeführt — Strg+Z macht es rückgängig</translation>
+    </message>
+    <message>
+        <source>Set %1 to %2</source>
+        <translation>%1 auf %2 setzen</translation>
+    </message>
+    <message>
+        <source>%1 set to %2 — Ctrl+Z to undo</source>
+        <translation>%1 auf %2 gesetzt — Strg+Z macht es rückgängig</translation>
     </message>
 </context>
 <context>

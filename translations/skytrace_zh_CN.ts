@@ -281,6 +281,20 @@
 Valid range: %2 to %3%4</source>
         <translation type="unfinished" />
     </message>
+    <message>
+        <source>%1 clean points, %2 needed to fit %3 values</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation type="unfinished" />
+    </message>
+    <message numerus="yes">
+        <source>%n more</source>
+        <translation type="unfinished">
+            <numerusform />
+        </translation>
+    </message>
 </context>
 <context>
     <name>PointToolTip</name>
@@ -496,6 +510,13 @@ Valid range: %2 to %3%4</source>
     </message>
 </context>
 <context>
+    <name>SetInputPathsCommand</name>
+    <message>
+        <source>Copy simulated inputs beside the project</source>
+        <translation type="unfinished" />
+    </message>
+</context>
+<context>
     <name>SetMaxErrorCommand</name>
     <message>
         <source>Change max error</source>
@@ -630,10 +651,6 @@ Valid range: %2 to %3%4</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <source>No proposed segment is shorter (gaps in the truth excepted)</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
         <source>Name</source>
         <translation type="unfinished" />
     </message>
@@ -723,6 +740,14 @@ Valid range: %2 to %3%4</source>
         <source>Proposing segments…</source>
         <translation type="unfinished" />
     </message>
+    <message>
+        <source>No proposed segment is shorter (gaps in the truth excepted); raised where the RF estimates are too sparse for a segment to be tuned</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source> Minimum duration %1 s, not %2 s: the time in which the RF estimates give %3, the fewest a segment is tuned on.</source>
+        <translation type="unfinished" />
+    </message>
 </context>
 <context>
     <name>skytrace::Autosaver</name>
@@ -766,6 +791,14 @@ Import estimates, or use Tools ▸ Simulate RF Estimates…, to see the error CD
     <name>skytrace::Document</name>
     <message>
         <source>the project has no file name yet; use Save As</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>cannot create the folder for the simulated inputs</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>cannot copy %1 beside the project</source>
         <translation type="unfinished" />
     </message>
 </context>
@@ -1530,14 +1563,6 @@ Import estimates, or use Tools ▸ Simulate RF Estimates…, to see the error CD
         <translation type="unfinished" />
     </message>
     <message>
-        <source>Fit q and r of this segment (NLopt BOBYQA, within 3 decades of the current values) and set them as explicit values; one undo step</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Fit q and r of every filtered segment; one undo step</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
         <source>Tune</source>
         <translation type="unfinished" />
     </message>
@@ -1599,6 +1624,34 @@ Import estimates, or use Tools ▸ Simulate RF Estimates…, to see the error CD
         <source>Max error</source>
         <translation>最大误差</translation>
     </message>
+    <message>
+        <source>Fit q (against the truth) or q and r (by RF innovations) of this segment (NLopt BOBYQA, within 3 decades of the current values) and set them as explicit values; one undo step. A segment needs 2 + 5 clean points per fitted value (12 for CV's q, 22 with r)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Fit q (and r by RF innovations) of every filtered segment with enough clean points; one undo step</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>No segment could be tuned: %1</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>%1 · Not tuned: %2</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>No significant clock offset: %1 s ± %2 s, its 95 % bootstrap interval %3 … %4 s contains 0</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>%1; the offset stays 0 s</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>%1: offset set to 0 s</source>
+        <translation type="unfinished" />
+    </message>
 </context>
 <context>
     <name>skytrace::RangeNotice</name>
@@ -1620,6 +1673,41 @@ Import estimates, or use Tools ▸ Simulate RF Estimates…, to see the error CD
     </message>
     <message>
         <source>%1: “%2” is not a number (valid range %3) — kept %4</source>
+        <translation type="unfinished" />
+    </message>
+</context>
+<context>
+    <name>skytrace::SegmentActions</name>
+    <message>
+        <source>&amp;Split Segment</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>&amp;Merge with Next</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Split the selected segment at the selected point, or in its middle</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Merge the selected segment with the next one</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Set &amp;Model</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Merged %1 with %2 — Ctrl+Z to undo</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Set %1 to %2</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>%1 set to %2 — Ctrl+Z to undo</source>
         <translation type="unfinished" />
     </message>
 </context>

@@ -2,6 +2,8 @@
 
 #include "analysis/prepareddata.h"
 #include "analysis/rfsegmenter.h"
+#include "analysis/tuning.h"
+#include "data/timestamp.h"
 
 #include "tracking/immmode.h"
 #include "tracking/modelregistry.h"
@@ -9,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <optional>
 #include <queue>
@@ -710,7 +713,8 @@ std::vector<Segment> autoSegment(std::span<const double> t, std::span<const doub
                 progress->report(from + (0.8 + 0.2 * double(c) / double(cuts.size())) * (to - from));
             const std::size_t a = block.begin + cuts[c], b = block.begin + cuts[c + 1];
             const double start = t[a];
-            const double end = b < block.end ? t[b] - kSegmentGapMs : blockEnd;
+            // The gap as its decimal (roundedToNs): no float noise in the saved boundary.
+            const double end = b < block.end ? roundedToNs(t[b] - kSegmentGapMs) : blockEnd;
             double meanSpeed = 0.0;
             for (std::size_t i = a; i < b; ++i)
                 meanSpeed += features.features[0][i] / double(b - a);
@@ -723,7 +727,8 @@ std::vector<Segment> autoSegment(std::span<const double> t, std::span<const doub
                 list.moving(start, end, bestModel(t, x, y, a, b, settings), false);
         }
         if (bi + 1 < features.blocks.size())
-            list.gap(t[block.end - 1] + kSegmentGapMs, t[features.blocks[bi + 1].begin] - kSegmentGapMs);
+            list.gap(roundedToNs(t[block.end - 1] + kSegmentGapMs),
+                roundedToNs(t[features.blocks[bi + 1].begin] - kSegmentGapMs));
         if (progress)
             progress->report(to);
     }
@@ -770,14 +775,58 @@ void AutoSegmentList::gap(double startS, double endS)
     add(startS, endS, SegmentModel::Excluded, QStringLiteral("gap %1").arg(++m_gaps));
 }
 
+double segmentDurationForPoints(const PreparedData &data, double maxErrorM, int points)
+{
+    std::vector<double> t;
+    t.reserve(data.alignment.pairs.size());
+    for (const PairedPoint &pair : data.alignment.pairs)
+        if ((pair.estimate - pair.truth).norm() <= maxErrorM)
+            t.push_back(data.toSeconds(pair.t));
+    if (t.size() < 2 || points <= 0)
+        return 0.0;
+    std::vector<double> steps(t.size() - 1);
+    for (std::size_t i = 1; i < t.size(); ++i)
+        steps[i - 1] = t[i] - t[i - 1];
+    std::vector<double> sorted = steps;
+    std::nth_element(sorted.begin(), sorted.begin() + std::ptrdiff_t(sorted.size() / 2), sorted.end());
+    const double longest = 10.0 * sorted[sorted.size() / 2];
+    double covered = 0.0;
+    int kept = 0;
+    for (double d : steps)
+        if (d <= longest) {
+            covered += d;
+            ++kept;
+        }
+    if (kept == 0 || !(covered > 0.0))
+        return 0.0;
+    return double(points) * covered / double(kept);
+}
+
+SegmentationSettings withMinimumPoints(
+    SegmentationSettings settings, const PreparedData &data, double maxErrorM, int points)
+{
+    settings.settings.minDurationS
+        = std::max(settings.settings.minDurationS, segmentDurationForPoints(data, maxErrorM, points));
+    settings.rf.minDurationS = std::max(settings.rf.minDurationS,
+        segmentDurationForPoints(data, std::numeric_limits<double>::infinity(), points));
+    return settings;
+}
+
+int minimumAutoSegmentPoints(const Project &project)
+{
+    return minimumTuningPointsForAnyModel(project.tuning && project.tuning->tuneR);
+}
+
 void applyAutoSegmentation(Project &project, const PreparedData &data)
 {
     if (!project.segmentation.automatic)
         return;
-    if (project.segmentation.source == SegmentationSource::Rf)
-        project.segments = autoSegmentFromRf(rfMeasurements(data), project.segmentation.rf).segments;
+    const SegmentationSettings settings
+        = withMinimumPoints(project.segmentation, data, project.maxErrorM, minimumAutoSegmentPoints(project));
+    if (settings.source == SegmentationSource::Rf)
+        project.segments = autoSegmentFromRf(rfMeasurements(data), settings.rf).segments;
     else
-        project.segments = autoSegment(data.truthT, data.truthX, data.truthY, project.segmentation.settings);
+        project.segments = autoSegment(data.truthT, data.truthX, data.truthY, settings.settings);
 }
 
 } // namespace skytrace

@@ -110,9 +110,30 @@ private:
 
 struct PreparedData;
 
+// How long a segment must be to hold `points` clean estimates (paired, error within maxErrorM) at
+// their mean rate: points / rate, the rate being the clean estimates' steps per second of the time
+// they cover, steps longer than 10 × the median step left out (gaps, where a segment has none
+// anyway). 0 with fewer than two clean estimates. The floor of the automatic segmentations' minimum
+// duration (issue #28: 3 s at 1 Hz gave segments of 2–5 points, which tuning fitted to their
+// noise): a segment of it holds as many estimates as tuning needs on average — where detections are
+// sparser than the flight's mean it can still hold fewer, and tuning then says so.
+double segmentDurationForPoints(const PreparedData &data, double maxErrorM, int points);
+
+// The segmentation settings with their minimum durations raised to segmentDurationForPoints: the
+// truth source's for `points` clean estimates, the RF source's (which reads no truth) for `points` of
+// all the paired estimates.
+SegmentationSettings withMinimumPoints(
+    SegmentationSettings settings, const PreparedData &data, double maxErrorM, int points);
+
+// The clean estimates an automatically proposed segment should hold: what tuning needs to fit the
+// process noise of any model (minimumTuningPointsForAnyModel, analysis/tuning.h), with r too when
+// the project's "tuning" fits it.
+int minimumAutoSegmentPoints(const Project &project);
+
 // The segments of a project whose "segmentation.mode" is "auto": autoSegment over the prepared truth
-// with the project's settings, or with "source": "rf" autoSegmentFromRf over the paired estimates.
-// Leaves the project unchanged when the mode is manual.
+// with the project's settings, or with "source": "rf" autoSegmentFromRf over the paired estimates,
+// the minimum durations raised to hold minimumAutoSegmentPoints(project) estimates
+// (withMinimumPoints). Leaves the project unchanged when the mode is manual.
 void applyAutoSegmentation(Project &project, const PreparedData &data);
 
 } // namespace skytrace

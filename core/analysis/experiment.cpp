@@ -2,6 +2,7 @@
 
 #include "analysis/plausibility.h"
 #include "io/trackreader.h"
+#include "util/folders.h"
 #include "util/oneline.h"
 #include "util/progress.h"
 
@@ -153,6 +154,23 @@ QStringList inputWarnings(const Experiment &experiment, const Project &project)
     addReadWarnings(experiment.estimatesReport, project.estimates.path, out);
     addReadWarnings(
         experiment.sensorsReport, project.sensorsInline ? project.filePath : project.sensorsFile.path, out);
+    // A file in a temporary folder may be gone at the next start (the system empties it), and the
+    // project with it (issue #28: simulated estimates saved as ../../skytrace-simulated/…). Not when
+    // the project file is in that folder too: then all of it is temporary, and nothing saved
+    // elsewhere depends on it.
+    const std::optional<QString> projectFolder
+        = project.filePath.isEmpty() ? std::nullopt : temporaryFolderHolding(project.filePath);
+    const std::pair<const char *, QString> files[]
+        = { { "truth", project.truth.path }, { "estimates", project.estimates.path },
+              { "sensors", project.sensorsInline ? QString() : project.sensorsFile.path },
+              { "basemap", project.basemap ? project.basemap->path : QString() } };
+    for (const auto &[what, path] : files)
+        if (const std::optional<QString> folder = temporaryFolderHolding(path);
+            folder && folder != projectFolder)
+            out << oneLine(QStringLiteral("%1: the %2 file is in the temporary folder %3, which the system "
+                                          "may empty; keep it elsewhere (saving copies simulated estimates "
+                                          "beside the project)")
+                               .arg(QFileInfo(path).fileName(), QLatin1String(what), *folder));
     return out;
 }
 

@@ -52,8 +52,10 @@ Expected<Experiment> loadExperiment(const Project &project, ProgressReporter *pr
 // What reading the inputs left out or noticed, one line each (no "warning: " prefix): per input file
 // that had skipped rows, a line with the count by reason and the first problem; then the readers' own
 // notes (duplicates dropped, rows or sensors without fix, times past midnight, a GPS-like track).
-// Inline sensors' notes name the project file. The headless run prints them; the GUI's status
-// summary counts them and lists them in its tooltip.
+// Inline sensors' notes name the project file. Last, a line per input file (truth, estimates,
+// sensors, basemap) in a temporary folder (util/folders.h), which the system may empty, unless the
+// project file is in that folder as well. The headless run prints them; the GUI's status summary
+// counts them and lists them in its tooltip.
 QStringList inputWarnings(const Experiment &experiment, const Project &project);
 
 } // namespace skytrace

@@ -3,6 +3,7 @@
 #include "analysis/autosegmenter.h"
 #include "analysis/errorstatistics.h"
 #include "analysis/prepareddata.h"
+#include "data/timestamp.h"
 
 #include "tracking/immfilter.h"
 #include "tracking/modelregistry.h"
@@ -295,9 +296,12 @@ RfSegmentation autoSegmentFromRf(
             const double blockStart = bi == 0 ? std::min(bt[0], measurements.front().t) : bt[0];
             const double blockEnd
                 = bi + 1 == blocks.size() ? std::max(bt[m - 1], measurements.back().t) : bt[m - 1];
-            const double start = i == 0 ? blockStart : 0.5 * (bt[r.begin - 1] + bt[r.begin]);
-            const double end
-                = i + 1 == runs.size() ? blockEnd : 0.5 * (bt[r.end - 1] + bt[r.end]) - kSegmentGapS;
+            // Between two estimates, at a nanosecond (roundedToNs): no float noise in the saved
+            // boundary.
+            const double start = i == 0 ? blockStart : roundedToNs(0.5 * (bt[r.begin - 1] + bt[r.begin]));
+            const double end = i + 1 == runs.size()
+                ? blockEnd
+                : roundedToNs(roundedToNs(0.5 * (bt[r.end - 1] + bt[r.end])) - kSegmentGapS);
             // Neighbours with one label after relabelling are one segment.
             if (r.label == kHover)
                 list.hover(start, end, i > 0);
@@ -305,7 +309,8 @@ RfSegmentation autoSegmentFromRf(
                 list.moving(start, end, MotionModel(r.label), i > 0);
         }
         if (bi + 1 < blocks.size())
-            list.gap(bt[m - 1] + kSegmentGapS, t[blocks[bi + 1].first] - kSegmentGapS);
+            list.gap(
+                roundedToNs(bt[m - 1] + kSegmentGapS), roundedToNs(t[blocks[bi + 1].first] - kSegmentGapS));
     }
     out.segments = list.take();
     return out;

@@ -18,7 +18,7 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 // Updates right after a (re)start carry the prior's scale, not the noise's: the likelihood skips
 // the first two of each run.
-constexpr int kBurnIn = 2;
+constexpr int kBurnIn = kTuningBurnIn;
 
 // Which parameters are fitted, in the order of the optimiser's vector.
 struct Layout
@@ -111,6 +111,19 @@ double nloptObjective(unsigned n, const double *x, double *gradient, void *data)
 
 } // namespace
 
+int tunedParameters(MotionModel model, bool tuneR)
+{
+    return 2 + (modelInfo(model).third ? 1 : 0) + (tuneR ? 2 : 0);
+}
+
+int minimumTuningPointsForAnyModel(bool tuneR)
+{
+    int most = 0;
+    for (const ModelInfo &info : motionModels())
+        most = std::max(most, minimumTuningPoints(tunedParameters(info.id, tuneR)));
+    return most;
+}
+
 Segment SegmentTuning::apply(const Segment &segment, bool withR) const
 {
     Segment out = segment;
@@ -135,8 +148,15 @@ SegmentTuning tuneFilter(std::span<const Measurement> z, std::span<const Eigen::
     SegmentTuning out;
     out.q = start.q;
     out.r = start.r;
-    if (z.size() < 4) {
-        out.problem = QStringLiteral("%1 points; at least 4 are needed to tune").arg(z.size());
+    out.points = int(z.size());
+    const ModelParameter *third = thirdParameter(start.model);
+    const Layout layout { third != nullptr && start.q.third > 0.0, options.tuneR };
+    out.parameters = layout.size();
+    if (out.points < minimumTuningPoints(out.parameters)) {
+        out.problem = QStringLiteral("%1 points; at least %2 are needed to tune %3 parameters")
+                          .arg(out.points)
+                          .arg(minimumTuningPoints(out.parameters))
+                          .arg(out.parameters);
         return out;
     }
     if (options.objective == TuningObjective::Oracle && truth.size() != z.size()) {
@@ -147,9 +167,7 @@ SegmentTuning tuneFilter(std::span<const Measurement> z, std::span<const Eigen::
         out.problem = *invalid;
         return out;
     }
-    const ModelParameter *third = thirdParameter(start.model);
-    Problem p { options.objective, z, truth, { third != nullptr && start.q.third > 0.0, options.tuneR },
-        start, {}, 0 };
+    Problem p { options.objective, z, truth, layout, start, {}, 0 };
     p.settings.gating.enabled = false;
     p.settings.smoother = false;
     out.before = evaluate(p);

@@ -24,6 +24,27 @@
 
 namespace skytrace {
 
+// The fewest points a fit of `parameters` noise values is made on: ten observations per fitted
+// value (the rule of thumb of regression), each update giving two (the x and y components of its
+// innovation, or of its error for the oracle), after the first kTuningBurnIn updates that the
+// likelihood skips: 2 + 5 × parameters (12 for CV's q, 17 for CT's, 22 and 27 with r). On fewer the
+// optimiser fits the noise of the few points: simulated CV at 1 Hz (q 0.5 m²/s³, r 25 m²), likelihood
+// with r, 300 seeds: the fit ran away (q 100× up or r 100× down) in 69 % of the fits on 4 points,
+// 4 % on 8 and none on 22 (docs/tuning.md).
+inline constexpr int kTuningBurnIn = 2;
+inline constexpr int kTuningObservationsPerParameter = 10;
+constexpr int minimumTuningPoints(int parameters)
+{
+    return kTuningBurnIn + (kTuningObservationsPerParameter * parameters + 1) / 2;
+}
+
+// How many values tuning fits for a model: q.x, q.y, the model's third parameter (CT's ω, Singer's
+// τ) if it has one, and r.x, r.y when `tuneR`.
+int tunedParameters(MotionModel model, bool tuneR);
+// The most any registry model needs: the points an automatically proposed segment should hold so that
+// it can be tuned whichever model it gets.
+int minimumTuningPointsForAnyModel(bool tuneR);
+
 struct SegmentTuning
 {
     int segment = -1; // index into Project::segments
@@ -32,7 +53,16 @@ struct SegmentTuning
     double before = 0.0; // the objective at the start values (metres for Oracle, nats for the likelihood)
     double after = 0.0; // and at the fitted ones (<= before)
     int evaluations = 0;
+    int points = 0; // the clean points the filter ran on
+    int parameters = 0; // how many values the fit adjusts (tunedParameters)
     QString problem; // why the segment was not tuned (excluded, too few points, …); empty when it was
+
+    // Not tuned because it has fewer than minimumTuningPoints(parameters) points (then `problem`
+    // says so in English; the GUI words it from the numbers).
+    bool tooFewPoints() const
+    {
+        return !tuned() && parameters > 0 && points < minimumTuningPoints(parameters);
+    }
 
     bool tuned() const { return problem.isEmpty(); }
     // The segment with the fitted q (and r when tuned): explicit values, as if typed in.

@@ -74,6 +74,17 @@ inline TimeNs secondsToNs(double s) noexcept
     return TimeNs(std::llround(ns));
 }
 
+// A time in seconds at the nearest nanosecond, as the nearest double to that decimal (a division:
+// nsToSeconds' × 1e-9 may land an ulp beside it): a boundary computed by arithmetic (a start less the
+// 1 ms gap) is then the decimal it stands for — 49.599, not 49.599000000000004 — in memory and, as
+// JSON writes the shortest decimal, in the project file (issue #28). Times of 104 days or more (where
+// a double no longer holds every nanosecond) and non-finite ones unchanged.
+inline double roundedToNs(double s) noexcept
+{
+    constexpr double kExactS = 9.0e6; // 9e15 ns < 2^53
+    return std::abs(s) < kExactS ? double(secondsToNs(s)) / 1e9 : s;
+}
+
 } // namespace skytrace
 
 #include <QString>

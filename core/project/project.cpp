@@ -31,6 +31,14 @@ std::optional<SegmentModel> parseSegmentModel(const QString &text)
     return std::nullopt;
 }
 
+QString Project::suggestedName() const
+{
+    if (filePath.isEmpty() && !truth.path.isEmpty())
+        if (const QString flight = QFileInfo(truth.path).completeBaseName(); !flight.isEmpty())
+            return flight;
+    return displayName();
+}
+
 QString Project::displayName() const
 {
     if (filePath.isEmpty())

@@ -184,6 +184,9 @@ struct Project
 
     // Display name: the file name without ".skytrace.json", or "Untitled".
     QString displayName() const;
+    // The name to save it under: displayName() once it has a file, before that the flight's (the
+    // truth file's base name: "dji-air2s-airdata" for dji-air2s-airdata.csv), else "Untitled".
+    QString suggestedName() const;
 
     // Segments sorted, non-overlapping, valid times and noise values: nullopt if fine, else a message
     // naming the segment ("segments[2] \"S3\": end_s 10 is before start_s 12").

@@ -279,6 +279,11 @@ Expected<SimulationResult> simulateRfForTruth(
     return result;
 }
 
+QString temporarySimulationFolder()
+{
+    return QDir(QDir::tempPath()).absoluteFilePath(QStringLiteral("skytrace-simulated"));
+}
+
 RfSimulationFiles rfSimulationFiles(const QString &directory, const QString &stem, bool unique)
 {
     const QDir dir(directory);

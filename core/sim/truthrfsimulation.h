@@ -78,6 +78,11 @@ std::vector<Sensor> squareLayout(const Track &truth, double sideM);
 Expected<SimulationResult> simulateRfForTruth(
     const Track &truth, const std::vector<Sensor> &sensors, const TruthRfSettings &settings);
 
+// Where the GUI writes a simulation for a project that has no file yet: "skytrace-simulated" in the
+// system's temporary folder. Saving the project copies what it holds beside the project
+// (Document::saveAs), so that a saved project never points into it.
+QString temporarySimulationFolder();
+
 // The files of a simulation next to each other: <stem>-rf-estimates.csv and <stem>-rf-sensors.csv.
 struct RfSimulationFiles
 {

@@ -11,6 +11,8 @@
 #include "guiapp.h"
 #include "mainwindow.h"
 #include "panels/inspectorpanel.h"
+#include "sim/truthrfsimulation.h"
+#include "util/folders.h"
 #include "views/cdfview.h"
 #include "views/pointtooltip.h"
 
@@ -272,6 +274,93 @@ private slots:
         document->undoStack()->redo();
         QVERIFY(document->waitForRerun());
         QCOMPARE(document->run()->result.paired, paired);
+    }
+
+    // "Simulate RF estimates…" on an untitled project writes into the temporary folder, which the
+    // input warnings point out; Save As copies those files into "<name>-simulated" beside the
+    // project and points the project at them (one undo step), so that the saved project reads them
+    // from there: no ../../skytrace-simulated/… in it, no warning left (issue #28 item 4).
+    void savingCopiesSimulatedInputsBesideTheProject()
+    {
+        Document document;
+        document.setSyncBudgetMs(1e9);
+        Project project;
+        project.truth.path = flightCsv();
+        QVERIFY(document.load(project, true));
+        {
+            SimulateRfDialog dialog(&document);
+            dialog.findChild<QDoubleSpinBox *>(QStringLiteral("side"))->setValue(400.0);
+            dialog.findChild<QSpinBox *>(QStringLiteral("seed"))->setValue(5);
+            const Status simulated = dialog.apply();
+            QVERIFY2(simulated, qPrintable(simulated ? QString() : simulated.error().toString()));
+        }
+        QVERIFY(document.waitForRerun());
+        const QString temporary = sim::temporarySimulationFolder();
+        const InputPaths simulated = document.inputPaths();
+        QVERIFY2(isInsideFolder(simulated.estimates, temporary), qPrintable(simulated.estimates));
+        QVERIFY2(isInsideFolder(simulated.sensors, temporary), qPrintable(simulated.sensors));
+        const auto temporaryWarnings = [&document] {
+            QStringList out;
+            for (const QString &w : inputWarnings(*document.run()->experiment, document.run()->project))
+                if (w.contains(QStringLiteral("temporary folder")))
+                    out << w;
+            return out;
+        };
+        const QStringList before = temporaryWarnings();
+        QCOMPARE(before.size(), 2);
+        // A project file in the temporary folder too: all of it is temporary, no warning.
+        Project inTemp = document.run()->project;
+        inTemp.filePath = QDir(QDir::tempPath()).filePath(QStringLiteral("scratch.skytrace.json"));
+        for (const QString &w : inputWarnings(*document.run()->experiment, inTemp))
+            QVERIFY2(!w.contains(QStringLiteral("temporary folder")), qPrintable(w));
+        QVERIFY2(before[0].startsWith(QFileInfo(simulated.estimates).fileName()
+                     + QStringLiteral(": the estimates file is in the temporary folder ")),
+            qPrintable(before[0]));
+
+        // Saved outside any temporary folder (the build tree).
+        QTemporaryDir dir(QStringLiteral(SKYTRACE_BINARY_DIR "/tst_anyflight-XXXXXX"));
+        QVERIFY(dir.isValid());
+        QVERIFY(!temporaryFolderHolding(dir.path()));
+        const QString path = dir.filePath(QStringLiteral("air2s.skytrace.json"));
+        const int steps = document.undoStack()->count();
+        QVERIFY(document.saveAs(path));
+        QVERIFY(document.waitForRerun());
+        QCOMPARE(document.undoStack()->count(), steps + 1);
+        QVERIFY(!document.isModified());
+        const QString beside = dir.filePath(QStringLiteral("air2s-simulated"));
+        const InputPaths saved = document.inputPaths();
+        QCOMPARE(saved.truth, simulated.truth); // not simulated: where it was
+        QCOMPARE(saved.estimates, QDir(beside).filePath(QFileInfo(simulated.estimates).fileName()));
+        QCOMPARE(saved.sensors, QDir(beside).filePath(QFileInfo(simulated.sensors).fileName()));
+        for (const auto &[copy, original] : { std::pair { saved.estimates, simulated.estimates },
+                 std::pair { saved.sensors, simulated.sensors } }) {
+            QFile a(copy), b(original);
+            QVERIFY(a.open(QIODevice::ReadOnly) && b.open(QIODevice::ReadOnly));
+            QCOMPARE(a.readAll(), b.readAll());
+        }
+        const QJsonObject json = readJson(path);
+        QCOMPARE(json.value(QStringLiteral("estimates")).toObject().value(QStringLiteral("path")).toString(),
+            QStringLiteral("air2s-simulated/") + QFileInfo(simulated.estimates).fileName());
+        QVERIFY(!QJsonDocument(json).toJson().contains("skytrace-simulated"));
+        QVERIFY2(temporaryWarnings().isEmpty(), qPrintable(temporaryWarnings().join(QLatin1Char('\n'))));
+        const int paired = document.run()->result.paired;
+
+        // The saved project reads its copies.
+        Document reopened;
+        QVERIFY(reopened.open(path));
+        QCOMPARE(reopened.project().estimates.path, saved.estimates);
+        QCOMPARE(reopened.run()->result.paired, paired);
+
+        // Undo points back at the temporary files (and the project is modified again).
+        document.undoStack()->undo();
+        QVERIFY(document.waitForRerun());
+        QCOMPARE(document.inputPaths(), simulated);
+        QVERIFY(document.isModified());
+        QCOMPARE(document.run()->result.paired, paired);
+        // Saving again copies again, beside the first copies.
+        QVERIFY(document.save());
+        QVERIFY(isInsideFolder(document.inputPaths().estimates, beside));
+        QVERIFY(document.inputPaths().estimates != saved.estimates);
     }
 
     void importDialogRefusesTooManyBadRows()

@@ -1,6 +1,7 @@
 // The GUI of issue #15's automatic tools on the real main window (offscreen): the Parameters panel's
 // "Estimate" next to the time offset applies the clock-offset estimate as one undo step with a
-// status-bar message, and Ctrl+Z takes it back; Segments ▸ Segment Automatically… proposes segments
+// status-bar message when its 95 % interval excludes 0 (else it sets 0 and says so), and Ctrl+Z takes
+// it back; Segments ▸ Segment Automatically… proposes segments
 // live from its penalty and minimum duration, and accepting installs them as ONE undo step that
 // Ctrl+Z undoes; its second source (the RF estimates alone) proposes what autoSegmentFromRf does and
 // compares it with the truth-based proposal; the Strategies panel compares the strategies over the
@@ -22,12 +23,15 @@
 #include <QAction>
 #include <QCheckBox>
 #include <QComboBox>
+#include <QDateTime>
 #include <QDoubleSpinBox>
+#include <QFile>
 #include <QLabel>
 #include <QMenuBar>
 #include <QPushButton>
 #include <QStatusBar>
 #include <QTableWidget>
+#include <QTemporaryDir>
 #include <QUndoStack>
 #include <QtTest>
 
@@ -35,6 +39,18 @@
 #include <memory>
 
 using namespace skytrace;
+
+namespace {
+
+// What the dialog proposes with: the minimum durations raised to hold the clean estimates tuning
+// needs (issue #28 item 3), as the project's own automatic segmentation does.
+SegmentationSettings raised(const AnalysisRun &run, SegmentationSettings settings = {})
+{
+    return withMinimumPoints(
+        settings, *run.data, run.project.maxErrorM, minimumAutoSegmentPoints(run.project));
+}
+
+} // namespace
 
 class TestAutoTools : public skytrace::test::MainWindowTest
 {
@@ -46,25 +62,73 @@ public:
     { }
 
 private slots:
-    void estimateAppliesTheClockOffsetAsOneUndoStep()
+    // The demo's clocks agree: the estimate's 95 % interval holds 0, so "Estimate" sets no offset of
+    // its own but 0 (one undo step from a wrong one, none from 0) and says so (issue #28 item 7).
+    void estimateSetsNoInsignificantOffset()
     {
         ParametersPanel *panel = m_window->panel<ParametersPanel>();
-        // A wrong offset first (the demo's clocks agree), then the estimate corrects it.
-        panel->offsetSpinBox()->setValue(0.7);
+        panel->offsetSpinBox()->setValue(0.7); // a wrong offset first
         QCOMPARE(m_document->project().alignment.offsetS, 0.7);
         QCOMPARE(m_document->undoStack()->count(), 1);
         QVERIFY(panel->estimateOffsetButton()->isEnabled());
         QTest::mouseClick(panel->estimateOffsetButton(), Qt::LeftButton);
-        const double estimated = m_document->project().alignment.offsetS;
-        QVERIFY2(std::abs(estimated) < 0.05, qPrintable(QString::number(estimated)));
-        QCOMPARE(panel->offsetSpinBox()->value(), estimated);
+        QCOMPARE(m_document->project().alignment.offsetS, 0.0);
+        QCOMPARE(panel->offsetSpinBox()->value(), 0.0);
         QCOMPARE(m_document->undoStack()->count(), 2);
-        const QString message = m_window->statusBar()->currentMessage();
-        QVERIFY2(message.contains(QStringLiteral("Clock offset")) && message.contains(QStringLiteral("±")),
+        QString message = m_window->statusBar()->currentMessage();
+        qInfo("%s", qPrintable(message));
+        QVERIFY2(message.startsWith(QStringLiteral("No significant clock offset: "))
+                && message.contains(QStringLiteral("contains 0: offset set to 0 s")),
             qPrintable(message));
+        // Again: nothing to change, no step.
+        QTest::mouseClick(panel->estimateOffsetButton(), Qt::LeftButton);
+        QCOMPARE(m_document->undoStack()->count(), 2);
+        message = m_window->statusBar()->currentMessage();
+        QVERIFY2(message.endsWith(QStringLiteral("contains 0; the offset stays 0 s")), qPrintable(message));
         QTest::keyClick(m_window.get(), Qt::Key_Z, Qt::ControlModifier);
         QCOMPARE(m_document->project().alignment.offsetS, 0.7);
         QCOMPARE(panel->offsetSpinBox()->value(), 0.7);
+    }
+
+    // Estimates whose clock runs 1.2 s behind: the interval excludes 0, the estimate is applied as
+    // one undo step, and Ctrl+Z takes it back.
+    void estimateAppliesASignificantOffsetAsOneUndoStep()
+    {
+        QTemporaryDir dir;
+        QFile in(QStringLiteral(SKYTRACE_SOURCE_DIR "/resources/demo/estimates.csv"));
+        QVERIFY(in.open(QIODevice::ReadOnly));
+        QByteArray shifted = in.readLine(); // the header
+        while (!in.atEnd()) {
+            const QByteArray line = in.readLine();
+            const qsizetype comma = line.indexOf(',');
+            const QDateTime t
+                = QDateTime::fromString(QString::fromLatin1(line.left(comma)), Qt::ISODateWithMs);
+            QVERIFY(t.isValid());
+            shifted += t.addMSecs(-1200).toString(Qt::ISODateWithMs).toLatin1() + line.mid(comma);
+        }
+        QFile out(dir.filePath(QStringLiteral("estimates.csv")));
+        QVERIFY(out.open(QIODevice::WriteOnly));
+        out.write(shifted);
+        out.close();
+        auto project = loadProject(QStringLiteral(SKYTRACE_SOURCE_DIR "/resources/demo/demo.skytrace.json"));
+        QVERIFY(project);
+        project->estimates.path = out.fileName();
+        QVERIFY(m_document->load(*project));
+
+        ParametersPanel *panel = m_window->panel<ParametersPanel>();
+        QCOMPARE(m_document->undoStack()->count(), 0);
+        QTest::mouseClick(panel->estimateOffsetButton(), Qt::LeftButton);
+        const double estimated = m_document->project().alignment.offsetS;
+        QVERIFY2(std::abs(std::abs(estimated) - 1.2) < 0.05, qPrintable(QString::number(estimated)));
+        QCOMPARE(panel->offsetSpinBox()->value(), estimated);
+        QCOMPARE(m_document->undoStack()->count(), 1);
+        const QString message = m_window->statusBar()->currentMessage();
+        qInfo("%s", qPrintable(message));
+        QVERIFY2(message.startsWith(QStringLiteral("Clock offset "))
+                && message.endsWith(QStringLiteral(": applied")),
+            qPrintable(message));
+        QTest::keyClick(m_window.get(), Qt::Key_Z, Qt::ControlModifier);
+        QCOMPARE(m_document->project().alignment.offsetS, 0.0);
     }
 
     void segmentAutomaticallyIsOneUndoStep()
@@ -76,12 +140,19 @@ private slots:
         QTRY_VERIFY_WITH_TIMEOUT(!dialog.isProposing(), 20000);
         QTableWidget *table = dialog.table();
         const auto run = m_document->run();
-        AutoSegmentSettings settings;
+        AutoSegmentSettings settings = raised(*run).settings;
+        // The demo's ~0.85 clean estimates a second need far more than 3 s for 17 of them.
+        QVERIFY2(settings.minDurationS > 15.0, qPrintable(QString::number(settings.minDurationS)));
         QCOMPARE(dialog.proposal().size(),
             autoSegment(run->data->truthT, run->data->truthX, run->data->truthY, settings).size());
         QCOMPARE(table->rowCount(), int(dialog.proposal().size()));
-        QVERIFY(
-            dialog.findChild<QLabel *>(QStringLiteral("summary"))->text().contains(QStringLiteral("EKF")));
+        const QString summary = dialog.findChild<QLabel *>(QStringLiteral("summary"))->text();
+        QVERIFY2(summary.contains(QStringLiteral("EKF")), qPrintable(summary));
+        QVERIFY2(
+            summary.contains(QStringLiteral(" Minimum duration %1 s, not 3.0 s: the time in which the RF "
+                                            "estimates give 17, the fewest a segment is tuned on.")
+                                 .arg(settings.minDurationS, 0, 'f', 1)),
+            qPrintable(summary));
         // Live controls: a far larger penalty proposes fewer segments at once.
         const int rows = table->rowCount();
         dialog.penaltySpinBox()->setValue(50.0);
@@ -119,7 +190,7 @@ private slots:
             dialog.penaltySpinBox()->setValue(penalty);
         QTRY_VERIFY_WITH_TIMEOUT(!dialog.isProposing(), 20000);
         const auto run = m_document->run();
-        AutoSegmentSettings settings;
+        AutoSegmentSettings settings = raised(*run).settings;
         settings.penalty = 50.0;
         QCOMPARE(dialog.proposal(),
             autoSegment(run->data->truthT, run->data->truthX, run->data->truthY, settings));
@@ -142,7 +213,7 @@ private slots:
         QVERIFY(!dialog.penaltySpinBox()->isVisibleTo(&dialog));
         QCOMPARE(dialog.minDurationSpinBox()->value(), RfSegmentSettings {}.minDurationS);
         const auto run = m_document->run();
-        const RfSegmentation expected = autoSegmentFromRf(rfMeasurements(*run->data));
+        const RfSegmentation expected = autoSegmentFromRf(rfMeasurements(*run->data), raised(*run).rf);
         QCOMPARE(dialog.proposal(), expected.segments);
         QVERIFY(!dialog.proposal().empty());
         const QString summary = dialog.findChild<QLabel *>(QStringLiteral("summary"))->text();

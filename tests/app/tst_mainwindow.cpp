@@ -9,6 +9,7 @@
 #include "document/autosaver.h"
 #include "document/document.h"
 #include "guiapp.h"
+#include "helpdialogs.h"
 #include "mainwindow.h"
 #include "panels/glitchespanel.h"
 #include "panels/inspectorpanel.h"
@@ -16,8 +17,10 @@
 #include "panels/parameterspanel.h"
 #include "panels/segmentspanel.h"
 #include "panels/statisticspanel.h"
+#include "segmentactions.h"
 #include "tablemodels/segmentsmodel.h"
 #include "tablemodels/statisticsmodel.h"
+#include "tracking/modelregistry.h"
 #include "views/cdfview.h"
 #include "views/timelineview.h"
 #include "views/trajectoryview.h"
@@ -31,6 +34,7 @@
 #include <QAbstractItemModelTester>
 #include <QComboBox>
 #include <QDockWidget>
+#include <QMenu>
 #include <QScrollArea>
 #include <QStatusBar>
 #include <QTableView>
@@ -363,48 +367,170 @@ private slots:
     }
 
     // Tune this segment / Tune all (issue #15): real clicks; one undo step each; the fitted values
-    // are explicit, lower the EKF clean mean against the truth, and undo restores the defaults.
+    // are explicit, lower the EKF clean mean against the truth, and undo restores the defaults. A
+    // segment with fewer clean points than the fit needs (2 + 5 per value, issue #28 item 3) is left
+    // alone and the message says why; against the truth only q is fitted.
     void tuningFromTheParametersPanel()
     {
         ParametersPanel *panel = m_window->panel<ParametersPanel>();
         QComboBox *objective = panel->tuneObjectiveBox();
         QCOMPARE(objective->currentData().toInt(), int(TuningObjective::Oracle));
+        const double meanBefore = m_document->run()->result.run(Estimator::EkfClean).stats.mean;
+        QSignalSpy messages(panel, &ParametersPanel::message);
+
+        // S4 (CA) has 10 clean points, its q 12: not tuned, and no undo step.
         const int s4 = segmentIndex(*m_document, QStringLiteral("S4"));
         m_document->selection()->setSegment(s4);
-        const double meanBefore = m_document->run()->result.run(Estimator::EkfClean).stats.mean;
-        const double s4Before
-            = m_document->run()->result.segments[std::size_t(s4)].statistics(Estimator::EkfClean).mean;
-        QSignalSpy messages(panel, &ParametersPanel::message);
+        QTest::mouseClick(panel->tuneSegmentButton(), Qt::LeftButton);
+        QCOMPARE(m_document->undoStack()->count(), 0);
+        QCOMPARE(messages.count(), 1);
+        QCOMPARE(messages.last().first().toString(),
+            QStringLiteral("S4 was not tuned: 10 clean points, 12 needed to fit 2 values"));
+
+        // S1 (CT, 21 clean points, 17 needed for q.x, q.y, q ω).
+        const int s1 = segmentIndex(*m_document, QStringLiteral("S1"));
+        m_document->selection()->setSegment(s1);
+        const double s1Before
+            = m_document->run()->result.segments[std::size_t(s1)].statistics(Estimator::EkfClean).mean;
         QTest::mouseClick(panel->tuneSegmentButton(), Qt::LeftButton);
         QCOMPARE(m_document->undoStack()->count(), 1);
-        QVERIFY(m_document->project().segments[std::size_t(s4)].q
-            && m_document->project().segments[std::size_t(s4)].r);
-        QVERIFY(m_document->run()->result.segments[std::size_t(s4)].statistics(Estimator::EkfClean).mean
-            < s4Before);
-        QCOMPARE(messages.count(), 1);
-        QVERIFY2(messages.last().first().toString().startsWith(QStringLiteral("Tuned S4: mean error")),
+        QVERIFY(m_document->project().segments[std::size_t(s1)].q);
+        QVERIFY(!m_document->project().segments[std::size_t(s1)].r); // the truth does not fit r
+        QVERIFY(m_document->run()->result.segments[std::size_t(s1)].statistics(Estimator::EkfClean).mean
+            < s1Before);
+        QCOMPARE(messages.count(), 2);
+        QVERIFY2(messages.last().first().toString().startsWith(QStringLiteral("Tuned S1: mean error")),
             qPrintable(messages.last().first().toString()));
 
         QTest::mouseClick(panel->tuneAllButton(), Qt::LeftButton);
         QCOMPARE(m_document->undoStack()->count(), 2);
-        for (const Segment &seg : m_document->project().segments)
-            QCOMPARE(seg.q.has_value(), toMotionModel(seg.model).has_value());
+        const auto &fits = m_document->run()->result.segments;
+        QStringList tooFew;
+        for (std::size_t i = 0; i < m_document->project().segments.size(); ++i) {
+            const Segment &seg = m_document->project().segments[i];
+            const auto model = toMotionModel(seg.model);
+            const int needed = model ? minimumTuningPoints(tunedParameters(*model, false)) : 0;
+            const bool enough = model && fits[i].statistics(Estimator::EkfClean).n >= needed;
+            QVERIFY2(seg.q.has_value() == enough, qPrintable(seg.name));
+            if (model && !enough)
+                tooFew << seg.name;
+        }
+        QCOMPARE(tooFew,
+            QStringList(
+                { QStringLiteral("S3"), QStringLiteral("S4"), QStringLiteral("S6"), QStringLiteral("S10") }));
+        const QString all = messages.last().first().toString();
+        QVERIFY2(all.startsWith(QStringLiteral("Tuned 7 segment(s): mean error")), qPrintable(all));
+        QVERIFY2(all.contains(QStringLiteral(" · Not tuned: S3: 10 clean points, 12 needed to fit 2 values; "
+                                             "S4: 10 clean points, 12 needed to fit 2 values; S6: 4 clean "
+                                             "points, 12 needed to fit 2 values; S10: 11 clean points, 12 "
+                                             "needed to fit 2 values")),
+            qPrintable(all));
         const double meanAfter = m_document->run()->result.run(Estimator::EkfClean).stats.mean;
         QVERIFY2(
             meanAfter < meanBefore, qPrintable(QStringLiteral("%1 vs %2").arg(meanAfter).arg(meanBefore)));
-        QCOMPARE(m_document->selection()->segment(), s4); // the selection stays on S4
+        QCOMPARE(m_document->selection()->segment(), s1); // the selection stays on S1
 
-        // Without the truth: the likelihood objective, also one step.
+        // Without the truth: q and r by the innovations, 22 (27 for CT) clean points each, more than
+        // any demo segment has: nothing tuned, no step, and the message says why.
         objective->setCurrentIndex(objective->findData(int(TuningObjective::InnovationLikelihood)));
         QTest::mouseClick(panel->tuneAllButton(), Qt::LeftButton);
-        QCOMPARE(m_document->undoStack()->count(), 3);
-        QVERIFY(messages.last().first().toString().contains(QStringLiteral("log-likelihood")));
+        QCOMPARE(m_document->undoStack()->count(), 2);
+        QVERIFY2(messages.last().first().toString().startsWith(
+                     QStringLiteral("No segment could be tuned: S1: 21 clean points, 27 needed to fit 5 "
+                                    "values; S2: 17 clean points, 27 needed to fit 5 values;")),
+            qPrintable(messages.last().first().toString()));
+        QVERIFY(messages.last().first().toString().endsWith(QStringLiteral("; 7 more")));
 
-        for (int i = 0; i < 3; ++i)
+        for (int i = 0; i < 2; ++i)
             m_document->undoStack()->undo();
         for (const Segment &seg : m_document->project().segments)
             QVERIFY(!seg.q && !seg.r);
         QCOMPARE(m_document->run()->result.run(Estimator::EkfClean).stats.mean, meanBefore);
+    }
+
+    // Segments ▸ Split Segment / Merge with Next / Set Model act on the selected segment from the
+    // keyboard, through the commands the timeline's menu pushes; each is one undo step, and the
+    // shortcuts are in Help ▸ Keyboard Shortcuts (issue #28 item 7).
+    void segmentsMenuEditsTheSelectedSegment()
+    {
+        QMenu *menu = m_window->findChild<QMenu *>(QStringLiteral("segmentsMenu"));
+        QVERIFY(menu);
+        SegmentActions *actions = m_window->segmentActions();
+        QVERIFY(menu->actions().contains(actions->split()));
+        QVERIFY(menu->actions().contains(actions->merge()));
+        QVERIFY(menu->findChild<QMenu *>(QStringLiteral("setModelMenu")));
+        QCOMPARE(actions->models().size(), segmentModelChoices().size());
+        m_document->selection()->setSegment(-1);
+        QVERIFY(!actions->split()->isEnabled() && !actions->merge()->isEnabled());
+        QTest::keyClick(m_window.get(), Qt::Key_I, Qt::ControlModifier); // nothing selected: nothing
+        QCOMPARE(m_document->undoStack()->count(), 0);
+
+        // Split S2 at the selected point inside it.
+        const int s2 = segmentIndex(*m_document, QStringLiteral("S2"));
+        const Segment before = m_document->project().segments[std::size_t(s2)];
+        const auto &points = m_document->run()->result.points;
+        int point = -1;
+        for (std::size_t i = 0; i < points.size() && point < 0; ++i)
+            if (points[i].tS > before.startS + 5.0 && points[i].tS < before.endS - 5.0)
+                point = int(i);
+        QVERIFY(point >= 0);
+        const double at = points[std::size_t(point)].tS;
+        m_document->selection()->setSegment(s2);
+        m_document->selection()->setPoint(point);
+        QVERIFY(actions->split()->isEnabled());
+        const std::size_t count = m_document->project().segments.size();
+        QTest::keyClick(m_window.get(), Qt::Key_I, Qt::ControlModifier);
+        QCOMPARE(m_document->undoStack()->count(), 1);
+        QCOMPARE(m_document->project().segments.size(), count + 1);
+        QCOMPARE(m_document->project().segments[std::size_t(s2) + 1].startS, at);
+        QVERIFY2(m_window->statusBar()->currentMessage().startsWith(QStringLiteral("Split S2 at")),
+            qPrintable(m_window->statusBar()->currentMessage()));
+        m_document->undoStack()->undo();
+        QCOMPARE(m_document->project().segments[std::size_t(s2)], before);
+
+        // Without a point inside it: in its middle.
+        m_document->selection()->setPoint(-1);
+        m_document->selection()->setSegment(s2);
+        actions->split()->trigger();
+        QCOMPARE(
+            m_document->project().segments[std::size_t(s2) + 1].startS, 0.5 * (before.startS + before.endS));
+        m_document->undoStack()->undo();
+
+        // Merge S2 with S3.
+        const Segment next = m_document->project().segments[std::size_t(s2) + 1];
+        m_document->selection()->setSegment(s2);
+        QVERIFY(actions->merge()->isEnabled());
+        QTest::keyClick(m_window.get(), Qt::Key_J, Qt::ControlModifier);
+        QCOMPARE(m_document->project().segments.size(), count - 1);
+        QCOMPARE(m_document->project().segments[std::size_t(s2)].startS, before.startS);
+        QCOMPARE(m_document->project().segments[std::size_t(s2)].endS, next.endS);
+        QVERIFY2(m_window->statusBar()->currentMessage().startsWith(QStringLiteral("Merged S2 with S3")),
+            qPrintable(m_window->statusBar()->currentMessage()));
+        m_document->undoStack()->undo();
+        QCOMPARE(m_document->project().segments.size(), count);
+
+        // Set model: Ctrl+1 … for the registry's models in order, Ctrl+0 excludes; the menu shows the
+        // model the segment has.
+        m_document->selection()->setSegment(s2);
+        const std::vector<SegmentModel> choices = segmentModelChoices();
+        QCOMPARE(choices.front(), SegmentModel(MotionModel::CV));
+        QVERIFY(before.model != choices.front());
+        const int steps = m_document->undoStack()->index();
+        QTest::keyClick(m_window.get(), Qt::Key_1, Qt::ControlModifier);
+        QCOMPARE(m_document->project().segments[std::size_t(s2)].model, choices.front());
+        QVERIFY(actions->models().front()->isChecked());
+        QTest::keyClick(m_window.get(), Qt::Key_0, Qt::ControlModifier);
+        QCOMPARE(m_document->project().segments[std::size_t(s2)].model, SegmentModel(SegmentModel::Excluded));
+        QVERIFY(actions->models().back()->isChecked());
+        QCOMPARE(m_document->undoStack()->index(), steps + 2);
+        m_document->undoStack()->undo();
+        m_document->undoStack()->undo();
+        QCOMPARE(m_document->project().segments[std::size_t(s2)], before);
+
+        const QString help = keyboardShortcutsText(m_window.get());
+        for (const QString &expected : { QStringLiteral("Split Segment"), QStringLiteral("Merge with Next") })
+            QVERIFY2(help.contains(expected), qPrintable(help));
+        QVERIFY(help.contains(QKeySequence(Qt::CTRL | Qt::Key_I).toString(QKeySequence::NativeText)));
     }
 
     void thresholdEditsMergeAndUndo()

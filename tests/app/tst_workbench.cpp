@@ -259,6 +259,8 @@ private slots:
         });
         m_window->actions()->save->trigger(); // Save asks for a place
         QVERIFY2(QFileInfo(suggested).absolutePath() == documents, qPrintable(suggested));
+        // Named after the flight (its truth file, the demo's truth.csv), not "Untitled" (issue #28).
+        QCOMPARE(QFileInfo(suggested).fileName(), QStringLiteral("truth.skytrace.json"));
         QVERIFY(QFileInfo::exists(chosen));
         QCOMPARE(m_document->filePath(), chosen);
         QVERIFY(!m_window->isWindowModified());

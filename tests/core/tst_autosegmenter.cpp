@@ -10,6 +10,7 @@
 
 #include "analysis/analysisrun.h"
 #include "analysis/autosegmenter.h"
+#include "analysis/prepareddata.h"
 #include "analysis/rfsegmenter.h"
 #include "export/reportjson.h"
 #include "geo/localframe.h"
@@ -30,6 +31,7 @@
 #include <QTest>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <random>
 
@@ -374,6 +376,94 @@ private slots:
             qPrintable(QStringLiteral("%1 vs %2").arg(autoSum / both).arg(handSum / both)));
     }
 
+    // The floor of the minimum duration (issue #28 item 3): points over the clean estimates' mean
+    // rate, gaps (steps over 10× the median) and glitches left out. Estimates every 2 s from 0 to
+    // 200 s, a 300 s gap, every 2 s from 500 to 600 s, and a glitch at 301 s: 0.5 clean per second.
+    void minimumDurationHoldsTheTuningPoints()
+    {
+        PreparedData data;
+        data.t0 = 0;
+        const auto add = [&data](double t, double error) {
+            PairedPoint p;
+            p.t = TimeNs(std::llround(t * 1e9));
+            p.truth = Eigen::Vector2d(t, 0.0);
+            p.estimate = p.truth + Eigen::Vector2d(error, 0.0);
+            data.alignment.pairs.push_back(p);
+        };
+        for (int k = 0; k <= 100; ++k)
+            add(2.0 * k, 3.0);
+        add(301.0, 500.0); // a glitch: not clean, and its steps are no gap
+        for (int k = 0; k <= 50; ++k)
+            add(500.0 + 2.0 * k, 3.0);
+        QCOMPARE(segmentDurationForPoints(data, 60.0, 17), 34.0);
+        // Without the clean rule the glitch splits the gap into two steps of 101 and 199 s (still
+        // gaps): the same rate.
+        QCOMPARE(segmentDurationForPoints(data, std::numeric_limits<double>::infinity(), 17), 34.0);
+        QCOMPARE(segmentDurationForPoints(PreparedData {}, 60.0, 17), 0.0);
+
+        SegmentationSettings settings;
+        settings.settings.minDurationS = 3.0;
+        settings.rf.minDurationS = 50.0;
+        const SegmentationSettings raised = withMinimumPoints(settings, data, 60.0, 17);
+        QCOMPARE(raised.settings.minDurationS, 34.0); // raised
+        QCOMPARE(raised.rf.minDurationS, 50.0); // already longer
+        // What tuning needs for the process noise of any model (CT's q.x, q.y, q ω), and with r.
+        Project project;
+        QCOMPARE(minimumAutoSegmentPoints(project), 17);
+        project.tuning = TuningOptions {};
+        project.tuning->tuneR = true;
+        QCOMPARE(minimumAutoSegmentPoints(project), 27);
+    }
+
+    // On the demo (about 0.85 clean estimates a second) the default 3 s minimum proposes segments of
+    // a few estimates, which tuning would fit to their noise; the raised minimum gives every moving
+    // segment at least the 12 a CV or CA q needs and most of them the 17 of CT's (the rate is the
+    // flight's mean: where detections are sparser a segment holds fewer, and tuning says so).
+    void demoAutomaticSegmentsCanBeTuned()
+    {
+        auto demo = loadProject(QStringLiteral(SKYTRACE_SOURCE_DIR "/resources/demo/demo.skytrace.json"));
+        QVERIFY(demo);
+        demo->segments.clear();
+        demo->segmentation.automatic = true;
+        auto run = runAnalysis(*demo);
+        QVERIFY2(run, qPrintable(run ? QString() : run.error().toString()));
+        const int needed = minimumAutoSegmentPoints(*demo);
+        const auto clean = [&](const Segment &s) {
+            int n = 0;
+            for (const PairedPoint &p : run->data->alignment.pairs)
+                n += s.contains(run->data->toSeconds(p.t))
+                    && (p.estimate - p.truth).norm() <= demo->maxErrorM;
+            return n;
+        };
+        const auto summary = [&](const std::vector<Segment> &segments, int *fewest, int *below) {
+            QString text;
+            *fewest = std::numeric_limits<int>::max();
+            *below = 0;
+            for (const Segment &s : segments)
+                if (s.model != SegmentModel::Excluded) {
+                    const int n = clean(s);
+                    *fewest = std::min(*fewest, n);
+                    *below += n < needed ? 1 : 0;
+                    text += QStringLiteral(" %1 %2 s: %3")
+                                .arg(s.name)
+                                .arg(s.endS - s.startS, 0, 'f', 1)
+                                .arg(n);
+                }
+            return text;
+        };
+        int fewest = 0, below = 0, fewestBefore = 0, belowBefore = 0;
+        const QString after = summary(run->project.segments, &fewest, &below);
+        const QString before = summary(
+            autoSegment(run->data->truthT, run->data->truthX, run->data->truthY, demo->segmentation.settings),
+            &fewestBefore, &belowBefore);
+        qInfo("clean estimates per moving segment, %d needed; 3 s minimum:%s", needed, qPrintable(before));
+        qInfo("raised to %.1f s:%s", segmentDurationForPoints(*run->data, demo->maxErrorM, needed),
+            qPrintable(after));
+        QVERIFY2(fewestBefore < 12, qPrintable(before)); // what the issue saw
+        QVERIFY2(fewest >= 12, qPrintable(after));
+        QVERIFY2(below <= 2 && below < belowBefore, qPrintable(after));
+    }
+
     void realFlightWithSimulatedEstimates()
     {
         const QString csv = QStringLiteral(SKYTRACE_TEST_DATA_DIR "/flights/dji-air2s-airdata.csv");
@@ -668,8 +758,12 @@ private slots:
         QVERIFY(loaded->segments.empty());
         auto run = runAnalysis(*loaded);
         QVERIFY2(run, qPrintable(run ? QString() : run.error().toString()));
-        const auto expected = autoSegment(
-            run->data->truthT, run->data->truthX, run->data->truthY, loaded->segmentation.settings);
+        // The minimum duration raised to what the estimates' rate needs for tuning (issue #28).
+        const SegmentationSettings used = withMinimumPoints(
+            loaded->segmentation, *run->data, loaded->maxErrorM, minimumAutoSegmentPoints(*loaded));
+        QVERIFY(used.settings.minDurationS > loaded->segmentation.settings.minDurationS);
+        const auto expected
+            = autoSegment(run->data->truthT, run->data->truthX, run->data->truthY, used.settings);
         QCOMPARE(run->project.segments.size(), expected.size());
         const QJsonArray segments = buildReportJson(run->project, *run->experiment, *run->data, run->result)
                                         .value(QStringLiteral("segments"))

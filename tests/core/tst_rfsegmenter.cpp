@@ -389,8 +389,11 @@ private slots:
         QCOMPARE(reloaded->segmentation.settings.minDurationS, AutoSegmentSettings {}.minDurationS);
         auto run = runAnalysis(*reloaded);
         QVERIFY(run);
-        const RfSegmentation expected
-            = autoSegmentFromRf(rfMeasurements(*run->data), reloaded->segmentation.rf);
+        // With the minimum duration raised to what the estimates' rate needs for tuning (issue #28).
+        const SegmentationSettings used = withMinimumPoints(
+            reloaded->segmentation, *run->data, reloaded->maxErrorM, minimumAutoSegmentPoints(*reloaded));
+        QVERIFY(used.rf.minDurationS > 7.0);
+        const RfSegmentation expected = autoSegmentFromRf(rfMeasurements(*run->data), used.rf);
         QCOMPARE(run->project.segments, expected.segments);
         QCOMPARE(int(run->result.segments.size()), int(expected.segments.size()));
     }

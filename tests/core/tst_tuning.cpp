@@ -1,7 +1,7 @@
 // Covariance tuning (issue #15): the innovation likelihood recovers a simulated q (and r) within a
 // factor of 2 from a start 30× off; the likelihood of the filter equals an independent Kalman
 // filter's, computed here from P⁻ and R directly; the oracle lowers the demo's EKF clean mean error;
-// bounds, too few points and excluded segments are handled.
+// bounds, too few points (fewer than 2 + 5 per fitted value) and excluded segments are handled.
 
 #include "analysis/analysisrun.h"
 #include "analysis/tuning.h"
@@ -187,18 +187,92 @@ private slots:
         QVERIFY2(!validate(fitted), qPrintable(validate(fitted).value_or(QString())));
     }
 
-    void tooFewPointsAndExcludedAreReported()
+    // The minimum is 2 + 5 per fitted value (tuning.h): one point fewer is refused with the reason,
+    // the start values kept; the minimum itself is tuned (issue #28 item 3).
+    void tooFewPointsAreRefusedWithTheReason_data()
     {
-        const auto z = simulateCv(0.5, 25.0, 3, 1);
-        const SegmentTuning fit
-            = tuneFilter(z, {}, cvSettings(0.5, 25.0), { TuningObjective::InnovationLikelihood });
-        QVERIFY(!fit.tuned());
-        QVERIFY(fit.problem.contains(QStringLiteral("at least 4")));
-        QCOMPARE(fit.q.qx, 0.5);
+        QTest::addColumn<int>("model");
+        QTest::addColumn<bool>("tuneR");
+        QTest::addColumn<int>("parameters");
+        QTest::addColumn<int>("minimum");
+        QTest::addRow("CV q") << int(MotionModel::CV) << false << 2 << 12;
+        QTest::addRow("CV q, r") << int(MotionModel::CV) << true << 4 << 22;
+        QTest::addRow("CA q, r") << int(MotionModel::CA) << true << 4 << 22;
+        QTest::addRow("CT q") << int(MotionModel::CT) << false << 3 << 17;
+        QTest::addRow("CT q, r") << int(MotionModel::CT) << true << 5 << 27;
     }
 
-    // On the demo: every filtered segment tuned by the oracle, applied, rerun. The EKF clean mean
-    // over the same points goes down; excluded segments stay untouched.
+    void tooFewPointsAreRefusedWithTheReason()
+    {
+        QFETCH(int, model);
+        QFETCH(bool, tuneR);
+        QFETCH(int, parameters);
+        QFETCH(int, minimum);
+        QCOMPARE(tunedParameters(MotionModel(model), tuneR), parameters);
+        QCOMPARE(minimumTuningPoints(parameters), minimum);
+        FilterSettings start = cvSettings(0.5, 25.0);
+        start.model = MotionModel(model);
+        for (const TuningObjective objective :
+            { TuningObjective::Oracle, TuningObjective::InnovationLikelihood }) {
+            TuningOptions options;
+            options.objective = objective;
+            options.tuneR = tuneR;
+            std::vector<Eigen::Vector2d> truth;
+            const auto z = simulateCv(0.5, 25.0, minimum, 1, &truth);
+            const auto few = std::span(z).first(std::size_t(minimum - 1));
+            const SegmentTuning refused
+                = tuneFilter(few, std::span(truth).first(std::size_t(minimum - 1)), start, options);
+            QVERIFY(!refused.tuned());
+            QVERIFY(refused.tooFewPoints());
+            QCOMPARE(refused.points, minimum - 1);
+            QCOMPARE(refused.parameters, parameters);
+            QCOMPARE(refused.problem,
+                QStringLiteral("%1 points; at least %2 are needed to tune %3 parameters")
+                    .arg(minimum - 1)
+                    .arg(minimum)
+                    .arg(parameters));
+            QCOMPARE(refused.q.qx, 0.5); // the start values
+            QCOMPARE(refused.r.rx, 25.0);
+            QCOMPARE(refused.evaluations, 0);
+            const SegmentTuning fit = tuneFilter(z, truth, start, options);
+            QVERIFY2(fit.tuned(), qPrintable(fit.problem));
+            QVERIFY(!fit.tooFewPoints());
+        }
+    }
+
+    // Why the minimum: on a handful of points the likelihood with r ran away (r 100× down or q 100×
+    // up: the filter follows the points; 69 % of the fits on 4 points before the minimum, tuning.h),
+    // on the minimum it does not. Simulated CV at 1 Hz, q 0.5 m²/s³, r 25 m², started 3× off.
+    void fewPointsRunAwayTheMinimumDoesNot()
+    {
+        const double q = 0.5, r = 25.0;
+        const auto runaways = [&](int n) {
+            int count = 0;
+            for (unsigned seed = 1; seed <= 100; ++seed) {
+                const auto z = simulateCv(q, r, n, seed);
+                TuningOptions options;
+                options.objective = TuningObjective::InnovationLikelihood;
+                options.tuneR = true;
+                const FilterSettings start = cvSettings(q * 3, r / 3);
+                const SegmentTuning fit = tuneFilter(z, {}, start, options);
+                if (!fit.tuned())
+                    return -1;
+                const bool away = fit.q.qx > 100 * start.q.qx || fit.q.qy > 100 * start.q.qy
+                    || fit.r.rx < start.r.rx / 100 || fit.r.ry < start.r.ry / 100;
+                count += away ? 1 : 0;
+            }
+            return count;
+        };
+        const int minimum = minimumTuningPoints(tunedParameters(MotionModel::CV, true));
+        const int atMinimum = runaways(minimum);
+        qInfo("runaway fits of 100: %d on %d points", atMinimum, minimum);
+        QVERIFY2(atMinimum >= 0 && atMinimum <= 2, qPrintable(QString::number(atMinimum)));
+        QCOMPARE(runaways(4), -1); // refused, not fitted
+    }
+
+    // On the demo: every filtered segment with enough clean points tuned by the oracle, applied,
+    // rerun. The EKF clean mean over the same points goes down; excluded segments and those with too
+    // few points (S3, S4, S6, S10: 4–11 of the 12 or 17 needed) stay untouched, with the reason.
     void oracleLowersTheDemoCleanMean()
     {
         auto project = loadProject(QStringLiteral(SKYTRACE_SOURCE_DIR "/resources/demo/demo.skytrace.json"));
@@ -208,11 +282,18 @@ private slots:
         const auto fits = tuneSegments(*run->data, *project, {});
         QCOMPARE(fits.size(), project->segments.size());
         Project tuned = *project;
-        int tunedCount = 0;
+        int tunedCount = 0, tooFew = 0;
         for (const SegmentTuning &fit : fits) {
             const Segment &seg = project->segments[std::size_t(fit.segment)];
             if (!toMotionModel(seg.model)) {
                 QVERIFY(!fit.tuned());
+                continue;
+            }
+            const int needed = minimumTuningPoints(tunedParameters(*toMotionModel(seg.model), false));
+            QCOMPARE(fit.tooFewPoints(), fit.points < needed);
+            if (fit.points < needed) {
+                QVERIFY(!fit.tuned());
+                ++tooFew;
                 continue;
             }
             QVERIFY2(fit.tuned(), qPrintable(seg.name + QStringLiteral(": ") + fit.problem));
@@ -221,13 +302,15 @@ private slots:
             ++tunedCount;
         }
         QVERIFY(tunedCount > 0);
+        QVERIFY(tooFew > 0);
         const AnalysisResult after = analyze(*run->data, tuned);
         const double meanBefore = run->result.run(Estimator::EkfClean).stats.mean;
         const double meanAfter = after.run(Estimator::EkfClean).stats.mean;
         QCOMPARE(after.run(Estimator::EkfClean).stats.n,
             run->result.run(Estimator::EkfClean).stats.n); // the same points
-        qInfo("demo EKF clean mean: %.3f m with the defaults, %.3f m tuned (%.1f %%), %d segments",
-            meanBefore, meanAfter, 100.0 * (meanAfter - meanBefore) / meanBefore, tunedCount);
+        qInfo("demo EKF clean mean: %.3f m with the defaults, %.3f m tuned (%.1f %%), %d segments "
+              "tuned, %d with too few points",
+            meanBefore, meanAfter, 100.0 * (meanAfter - meanBefore) / meanBefore, tunedCount, tooFew);
         QVERIFY(meanAfter < meanBefore);
     }
 };

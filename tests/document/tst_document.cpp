@@ -5,11 +5,14 @@
 // read by a background job, not by the edit that sets it, and shared by the runs after it.
 
 #include "document/document.h"
+#include "document/moveboundarycommand.h"
+#include "document/splitsegmentcommand.h"
 #include "document/valuecommands.h"
 
 #include "demofiles.h"
 #include "geotiff.h"
 
+#include <QFile>
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTemporaryDir>
@@ -197,6 +200,48 @@ private slots:
         QVERIFY(!opened.error().message.isEmpty());
         QCOMPARE(m_document->run(), before);
         QCOMPARE(m_document->filePath(), m_project);
+    }
+
+    // A dragged boundary and a split keep the 1 ms gap as the decimal it is, in memory and in the
+    // saved file: 49.599 and 74.599, not 49.599000000000004 (48.5 − 48.499 is 0.000999999999997669)
+    // and 74.59899999999999 (issue #28 item 7).
+    void boundariesAreTheirDecimals()
+    {
+        m_document->setSyncBudgetMs(1e9);
+        const auto index = [this](const QString &name) {
+            const auto &segments = m_document->project().segments;
+            for (std::size_t i = 0; i < segments.size(); ++i)
+                if (segments[i].name == name)
+                    return int(i);
+            return -1;
+        };
+        const int s2 = index(QStringLiteral("S2")), s3 = index(QStringLiteral("S3"));
+        QVERIFY(s2 > 0 && s3 > 0);
+        QCOMPARE(m_document->project().segments[std::size_t(s2 - 1)].endS, 48.499);
+        QCOMPARE(m_document->project().segments[std::size_t(s2)].startS, 48.5);
+        QVERIFY(49.6 - (48.5 - 48.499) != 49.599); // what the arithmetic alone gives
+        QVERIFY(74.6 - 0.001 != 74.599);
+
+        m_document->undoStack()->push(new MoveBoundaryCommand(m_document.get(), s2, 49.6, 1));
+        QCOMPARE(m_document->project().segments[std::size_t(s2)].startS, 49.6);
+        QCOMPARE(m_document->project().segments[std::size_t(s2 - 1)].endS, 49.599);
+        m_document->undoStack()->push(new SplitSegmentCommand(m_document.get(), s3, 74.6));
+        QCOMPARE(m_document->project().segments[std::size_t(s3)].endS, 74.599);
+        QCOMPARE(m_document->project().segments[std::size_t(s3 + 1)].startS, 74.6);
+
+        const QString path = m_dir.filePath(QStringLiteral("dragged.skytrace.json"));
+        QVERIFY(m_document->saveAs(path));
+        QFile file(path);
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        const QByteArray text = file.readAll();
+        for (const char *expected :
+            { "\"end_s\": 49.599,", "\"start_s\": 49.6\n", "\"end_s\": 74.599,", "\"start_s\": 74.6\n" })
+            QVERIFY2(text.contains(expected), expected);
+        QVERIFY2(!text.contains("0000000") && !text.contains("9999999"), text.constData()); // no noise
+        Document reopened;
+        QVERIFY(reopened.open(path));
+        QCOMPARE(reopened.project().segments[std::size_t(s2 - 1)].endS, 49.599);
+        QCOMPARE(reopened.project().segments[std::size_t(s3)].endS, 74.599);
     }
 };
 

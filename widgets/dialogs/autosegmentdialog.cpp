@@ -37,6 +37,11 @@ struct AutoSegmentProposal
     int outliers = 0;
     double rSigmaM = 0.0;
     SegmentationAgreement agreement;
+    // The minimum duration used when the dialog's (asked) was too short for `points` clean
+    // estimates (else 0).
+    double raisedMinDurationS = 0.0;
+    double askedMinDurationS = 0.0;
+    int points = 0;
 };
 
 namespace {
@@ -47,6 +52,9 @@ struct ProposalRequest
     AutoSegmentSettings truth;
     bool fromRf = false;
     RfSegmentSettings rf;
+    double raisedMinDurationS = 0.0; // see AutoSegmentProposal
+    double askedMinDurationS = 0.0;
+    int points = 0;
 };
 
 // The job: a function of its inputs (null when cancelled).
@@ -57,6 +65,9 @@ std::shared_ptr<const AutoSegmentProposal> computeProposal(
     const AnalysisRun &current = *request.current;
     out->current = request.current;
     out->fromRf = request.fromRf;
+    out->raisedMinDurationS = request.raisedMinDurationS;
+    out->askedMinDurationS = request.askedMinDurationS;
+    out->points = request.points;
     AutoSegmentSearch search;
     search.progress = progress;
     const auto fromTruth = [&] {
@@ -138,7 +149,8 @@ AutoSegmentDialog::AutoSegmentDialog(Document *document, QWidget *parent)
     m_minDuration->setDecimals(1);
     m_minDuration->setSuffix(QStringLiteral(" s"));
     m_minDuration->setValue(fromRf() ? m_rfMinDurationS : m_truthMinDurationS);
-    m_minDuration->setToolTip(tr("No proposed segment is shorter (gaps in the truth excepted)"));
+    m_minDuration->setToolTip(tr("No proposed segment is shorter (gaps in the truth excepted); raised "
+                                 "where the RF estimates are too sparse for a segment to be tuned"));
 
     m_table->setObjectName(QStringLiteral("proposal"));
     m_table->setColumnCount(5);
@@ -254,6 +266,20 @@ void AutoSegmentDialog::startProposal()
     request.rf.hysteresis = m_hysteresis->value();
     request.rf.smoothingS = m_smoothing->value();
     request.rf.minDurationS = m_rfMinDurationS;
+    // Never segments too short to tune (issue #28): at least the time the clean estimates take to
+    // give what tuning needs, as the project's own automatic segmentation does.
+    request.points = minimumAutoSegmentPoints(current->project);
+    SegmentationSettings asked;
+    asked.settings = request.truth;
+    asked.rf = request.rf;
+    const SegmentationSettings raised
+        = withMinimumPoints(asked, *current->data, current->project.maxErrorM, request.points);
+    request.truth = raised.settings;
+    request.rf = raised.rf;
+    request.askedMinDurationS = request.fromRf ? asked.rf.minDurationS : asked.settings.minDurationS;
+    const double used = request.fromRf ? raised.rf.minDurationS : raised.settings.minDurationS;
+    if (used > request.askedMinDurationS)
+        request.raisedMinDurationS = used;
     m_apply->setEnabled(false);
     m_summary->setText(tr("Proposing segments…"));
     m_busy = true;
@@ -268,14 +294,20 @@ void AutoSegmentDialog::showProposal(const AutoSegmentProposal &found)
     m_table->setRowCount(0);
     const std::shared_ptr<const AnalysisRun> &current = found.current;
     QString agreement;
+    if (found.raisedMinDurationS > 0.0)
+        agreement += tr(" Minimum duration %1 s, not %2 s: the time in which the RF estimates give "
+                        "%3, the fewest a segment is tuned on.")
+                         .arg(found.raisedMinDurationS, 0, 'f', 1)
+                         .arg(found.askedMinDurationS, 0, 'f', 1)
+                         .arg(found.points);
     if (found.fromRf)
         agreement
-            = tr(" %n estimate(s) screened out as glitches; R estimated at (%1 m)². Against the "
-                 "truth-based proposal: %2 % of its boundaries within 3 s, the same model %3 % of the time.",
+            += tr(" %n estimate(s) screened out as glitches; R estimated at (%1 m)². Against the "
+                  "truth-based proposal: %2 % of its boundaries within 3 s, the same model %3 % of the time.",
                 nullptr, found.outliers)
-                  .arg(found.rSigmaM, 0, 'f', 1)
-                  .arg(100.0 * found.agreement.boundaryRecall, 0, 'f', 0)
-                  .arg(100.0 * found.agreement.labelAgreement, 0, 'f', 0);
+                   .arg(found.rSigmaM, 0, 'f', 1)
+                   .arg(100.0 * found.agreement.boundaryRecall, 0, 'f', 0)
+                   .arg(100.0 * found.agreement.labelAgreement, 0, 'f', 0);
 
     m_table->setRowCount(int(m_proposal.size()));
     int excluded = 0;

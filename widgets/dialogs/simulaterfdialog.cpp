@@ -151,7 +151,7 @@ QString SimulateRfDialog::outputDirectory() const
     const QString project = m_document->filePath();
     if (!project.isEmpty())
         return QFileInfo(project).absolutePath();
-    return QDir(QDir::tempPath()).absoluteFilePath(QStringLiteral("skytrace-simulated"));
+    return sim::temporarySimulationFolder(); // copied beside the project when it is saved
 }
 
 void SimulateRfDialog::updateLayout()
@@ -202,10 +202,7 @@ Status SimulateRfDialog::apply()
     if (!result)
         return result.error();
 
-    QString stem = m_document->filePath().isEmpty() ? QFileInfo(run->project.truth.path).completeBaseName()
-                                                    : m_document->displayName();
-    if (stem.isEmpty())
-        stem = QStringLiteral("flight");
+    const QString stem = m_document->project().suggestedName();
     const sim::RfSimulationFiles files = sim::rfSimulationFiles(outputDirectory(), stem, true);
     if (Status written = sim::writeRfSimulation(*result, files); !written)
         return written;

@@ -24,6 +24,7 @@
 #include <QLocale>
 #include <QPushButton>
 #include <QSignalBlocker>
+#include <QStringList>
 #include <QUndoStack>
 #include <QVBoxLayout>
 
@@ -70,6 +71,37 @@ void describeField(QDoubleSpinBox *spin, const QString &what)
     const auto number = [](double v) { return QLocale().toString(v, 'g', 6); };
     spin->setToolTip(QCoreApplication::translate("ParametersPanel", "%1\nValid range: %2 to %3%4")
                          .arg(what, number(spin->minimum()), number(spin->maximum()), spin->suffix()));
+}
+
+// Why a segment was not tuned, worded for the user: too few points from the numbers, anything else
+// (an invalid start, the optimiser) as the core says it.
+QString notTunedReason(const SegmentTuning &fit)
+{
+    if (fit.tooFewPoints())
+        return QCoreApplication::translate("ParametersPanel", "%1 clean points, %2 needed to fit %3 values")
+            .arg(fit.points)
+            .arg(minimumTuningPoints(fit.parameters))
+            .arg(fit.parameters);
+    return fit.problem;
+}
+
+// The filtered segments a tuning left alone, with their reasons ("S3: 10 clean points, 12 needed to
+// fit 2 values; …"), the first few of them; empty when it tuned every filtered segment.
+QString notTunedList(const std::vector<SegmentTuning> &fits, const std::vector<Segment> &segments)
+{
+    constexpr int kListed = 4;
+    QStringList listed;
+    int count = 0;
+    for (const SegmentTuning &fit : fits) {
+        if (fit.tuned() || !toMotionModel(segments[std::size_t(fit.segment)].model))
+            continue; // tuned, or excluded (nothing to tune)
+        if (++count <= kListed)
+            listed << QCoreApplication::translate("ParametersPanel", "%1: %2")
+                          .arg(segments[std::size_t(fit.segment)].name, notTunedReason(fit));
+    }
+    if (count > kListed)
+        listed << QCoreApplication::translate("ParametersPanel", "%n more", nullptr, count - kListed);
+    return listed.join(QStringLiteral("; "));
 }
 
 } // namespace
@@ -142,9 +174,12 @@ ParametersPanel::ParametersPanel(Document *document, QWidget *parent)
                                    "or the negative log-likelihood of its innovations (docs/tuning.md)"));
     m_tuneSegment->setObjectName(QStringLiteral("tuneSegment"));
     m_tuneAll->setObjectName(QStringLiteral("tuneAll"));
-    m_tuneSegment->setToolTip(tr("Fit q and r of this segment (NLopt BOBYQA, within 3 decades of the "
-                                 "current values) and set them as explicit values; one undo step"));
-    m_tuneAll->setToolTip(tr("Fit q and r of every filtered segment; one undo step"));
+    m_tuneSegment->setToolTip(
+        tr("Fit q (against the truth) or q and r (by RF innovations) of this segment (NLopt BOBYQA, "
+           "within 3 decades of the current values) and set them as explicit values; one undo step. "
+           "A segment needs 2 + 5 clean points per fitted value (12 for CV's q, 22 with r)"));
+    m_tuneAll->setToolTip(tr("Fit q (and r by RF innovations) of every filtered segment with enough "
+                             "clean points; one undo step"));
     auto *tuneRow = new QHBoxLayout;
     tuneRow->addWidget(m_tuneSegment);
     tuneRow->addWidget(m_tuneAll);
@@ -457,7 +492,12 @@ void ParametersPanel::tune(bool all)
     const Project &project = m_document->project();
     TuningOptions options;
     options.objective = TuningObjective(m_tuneObjective->currentData().toInt());
-    options.tuneR = true;
+    // The truth judges the filtered positions, which q and r move (but for the start) only through
+    // their ratio, the gain: fitted together against it they slide along that ratio to wherever the
+    // optimiser stops (the demo before: r 0.09 m² on S10, 3,090 m² on S7; simulated CV, 300 seeds:
+    // q 100× up or r 100× down in ~30 % of the fits, on 4 points as on 40). So the truth fits q, the
+    // innovations (whose spread is r's) q and r.
+    options.tuneR = options.objective == TuningObjective::InnovationLikelihood;
     QApplication::setOverrideCursor(Qt::WaitCursor);
     const std::vector<SegmentTuning> fits = all ? tuneSegments(*data, project, options)
                                                 : std::vector { tuneSegment(*data, project, index, options) };
@@ -472,16 +512,20 @@ void ParametersPanel::tune(bool all)
         if (!fit.tuned())
             continue;
         Segment &seg = segments[std::size_t(fit.segment)];
-        seg = fit.apply(seg, true);
+        seg = fit.apply(seg, options.tuneR);
         ++tuned;
         before += fit.before;
         after += fit.after;
     }
+    const QString notTuned = notTunedList(fits, project.segments);
     if (tuned == 0) {
-        emit message(fits.size() == 1
-                ? tr("%1 was not tuned: %2")
-                      .arg(project.segments[std::size_t(index)].name, fits.front().problem)
-                : tr("No segment could be tuned"));
+        if (fits.size() == 1)
+            emit message(tr("%1 was not tuned: %2")
+                             .arg(project.segments[std::size_t(index)].name, notTunedReason(fits.front())));
+        else if (notTuned.isEmpty())
+            emit message(tr("No segment could be tuned"));
+        else
+            emit message(tr("No segment could be tuned: %1").arg(notTuned));
         return;
     }
     const QString what = oracle ? tr("mean error") : tr("innovation −log-likelihood");
@@ -493,8 +537,10 @@ void ParametersPanel::tune(bool all)
         return;
     }
     m_document->undoStack()->push(new ReplaceSegmentsCommand(m_document, segments, tr("Tune all segments")));
-    emit message(tr("Tuned %n segment(s): %1 summed over them %2 → %3 — Ctrl+Z to undo", nullptr, tuned)
-                     .arg(what, value(before), value(after)));
+    const QString done
+        = tr("Tuned %n segment(s): %1 summed over them %2 → %3 — Ctrl+Z to undo", nullptr, tuned)
+              .arg(what, value(before), value(after));
+    emit message(notTuned.isEmpty() ? done : tr("%1 · Not tuned: %2").arg(done, notTuned));
 }
 
 void ParametersPanel::estimateClockOffset()
@@ -509,6 +555,26 @@ void ParametersPanel::estimateClockOffset()
         run->data->truthSeries(), run->data->estimatesLocal, alignment, search);
     if (!estimate.clear) {
         emit message(tr("No clear clock offset: %1").arg(estimate.reason));
+        return;
+    }
+    // An estimate whose 95 % interval holds 0 does not tell the clocks apart (issue #28: −0.059 s
+    // was applied though its own interval contained 0): the clocks agree, the offset is 0.
+    if (estimate.lowS <= 0.0 && estimate.highS >= 0.0) {
+        const QString why
+            = tr("No significant clock offset: %1 s ± %2 s, its 95 % bootstrap interval %3 … %4 s "
+                 "contains 0")
+                  .arg(estimate.offsetS, 0, 'f', 3)
+                  .arg(estimate.confidenceS, 0, 'f', 3)
+                  .arg(estimate.lowS, 0, 'f', 3)
+                  .arg(estimate.highS, 0, 'f', 3);
+        if (alignment.offsetS == 0.0 && !alignment.offsetAuto) {
+            emit message(tr("%1; the offset stays 0 s").arg(why));
+            return;
+        }
+        alignment.offsetS = 0.0;
+        alignment.offsetAuto = false;
+        m_document->undoStack()->push(new SetAlignmentCommand(m_document, alignment));
+        emit message(tr("%1: offset set to 0 s").arg(why));
         return;
     }
     alignment.offsetS = std::round(estimate.offsetS * 1000.0) / 1000.0; // the box's 3 decimals

@@ -48,6 +48,14 @@ double cdfCurvesEnd(const AnalysisResult &r, const CdfPlotOptions &options)
     return xMax * 1.03;
 }
 
+double cdfRescaleUpper(const AnalysisResult &r, const CdfPlotOptions &options)
+{
+    const double xMax = cdfCurvesEnd(r, options);
+    if (options.focusOnClean && std::isfinite(r.maxErrorM) && r.maxErrorM > 0)
+        return std::min(xMax, 1.5 * r.maxErrorM);
+    return xMax;
+}
+
 std::vector<CdfCurve> cdfCurves(const AnalysisResult &r, const CdfPlotOptions &options)
 {
     // Which enabled estimators the options show (EKF raw and clean always).
@@ -180,6 +188,11 @@ CdfGraphs buildCdfPlot(
     // (gating, smoother and IMM on: 11 curves) would cover the curves (issue #11 item 12), so the
     // legend goes above the plot in as many columns as the width holds.
     const bool top = qsizetype(curves.size()) > kMaxInsetLegendEntries;
+    // Without a rescale the ranges are the caller's: kept across a new axis rect (the other legend
+    // placement), which would start at QCustomPlot's 0–5 × 0–5.
+    const bool keepRanges = !options.rescale && plot->axisRectCount() == 1 && plot->xAxis && plot->yAxis;
+    const QCPRange keptX = keepRanges ? plot->xAxis->range() : QCPRange();
+    const QCPRange keptY = keepRanges ? plot->yAxis->range() : QCPRange();
     QCPAxisRect *rect = prepareSingleAxisRect(
         plot, top ? LegendPlacement::Top : LegendPlacement::Inset, Qt::AlignRight | Qt::AlignBottom);
     styleAxisRect(rect, style);
@@ -192,11 +205,11 @@ CdfGraphs buildCdfPlot(
     const double xMax = cdfCurvesEnd(r, options);
     // The ranges first: the curves are decimated to them.
     if (options.rescale) {
-        double upper = xMax;
-        if (options.focusOnClean && std::isfinite(r.maxErrorM) && r.maxErrorM > 0)
-            upper = std::min(xMax, 1.5 * r.maxErrorM);
-        xa->setRange(0, upper);
+        xa->setRange(0, cdfRescaleUpper(r, options));
         ya->setRange(0, 1.02);
+    } else if (keepRanges) {
+        xa->setRange(keptX);
+        ya->setRange(keptY);
     }
 
     for (const CdfCurve &c : curves) {

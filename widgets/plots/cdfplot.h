@@ -29,6 +29,9 @@ struct CdfPlotOptions
     bool showAllPaired = true; // the paper's RF-only curves over every paired point
     bool showLegend = true;
     double maxErrorM = -1; // x range upper bound; < 0: automatic (covers the raw RF p99)
+    // The x range set to the automatic one (cdfRescaleUpper) and y to 0–1.02; false keeps the
+    // plot's ranges (a view's zoom), also when the build replaces the axis rect (another legend
+    // placement).
     bool rescale = true;
     // The max error as a labelled vertical line (items "maxError", "maxErrorLabel").
     bool showMaxError = true;
@@ -89,6 +92,10 @@ bool sameCdfLegend(const AnalysisResult &shown, const AnalysisResult &next, cons
 
 // Where the curves end on the right: the largest error of the main CDFs (+3 %), or the option.
 double cdfCurvesEnd(const AnalysisResult &result, const CdfPlotOptions &options);
+
+// The upper end of the x range a rescale sets (from 0): cdfCurvesEnd, or with focusOnClean at most
+// 1.5 × the max error.
+double cdfRescaleUpper(const AnalysisResult &result, const CdfPlotOptions &options);
 
 // Sets the estimator curves a build made (for a run with the same legend, see sameCdfLegend) to
 // `run`'s, and the RF curves too when `rf`, decimated as the options say. False (and nothing

@@ -82,15 +82,42 @@ CdfView::CdfView(Document *document, QWidget *parent)
 void CdfView::refresh()
 {
     const auto run = m_document->run();
-    if (run && !m_firstBuild && refillEstimates(*run)) {
+    // Unzoomed, the range follows the run; a zoom is the user's and stays (issue #28 item 1: a
+    // filter option ticked showed a new axis rect's 0–5 × 0–5).
+    const bool follow = m_firstBuild || !zoomed();
+    if (run && !m_firstBuild && refillEstimates(*run, follow)) {
         m_shownRun = run;
         m_shownStages = m_document->runStages();
         return;
     }
-    rebuild(m_firstBuild);
+    rebuild(follow);
 }
 
-bool CdfView::refillEstimates(const AnalysisRun &run)
+std::pair<double, double> CdfView::automaticRange(const AnalysisRun &run) const
+{
+    const double upper = cdfRescaleUpper(run.result, plotOptions(run, true));
+    if (!m_logScale->isChecked())
+        return { 0.0, upper };
+    // Logarithmic: from just below the smallest positive error of the raw RF and clean EKF curves.
+    double lo = 1e9;
+    for (double x : run.result.cdfRfRaw.x)
+        if (x > 0)
+            lo = std::min(lo, x);
+    const EmpiricalCdf &ekf = run.result.run(Estimator::EkfClean).cdf;
+    if (!ekf.x.empty() && ekf.x.front() > 0)
+        lo = std::min(lo, ekf.x.front());
+    return { std::max(0.1, lo * 0.8), std::max(1.0, upper) };
+}
+
+bool CdfView::zoomed() const
+{
+    if (m_firstBuild || !m_emptyText.isEmpty() || !m_plot->xAxis)
+        return false;
+    const QCPRange range = m_plot->xAxis->range();
+    return std::make_pair(range.lower, range.upper) != m_automaticRange;
+}
+
+bool CdfView::refillEstimates(const AnalysisRun &run, bool follow)
 {
     // The RF curves read the data, the segments (which points are filtered) and the max error; which
     // curves there are, the filter options.
@@ -103,8 +130,20 @@ bool CdfView::refillEstimates(const AnalysisRun &run)
         return false;
     // An estimator's largest error may move the curves' right end, and with it the RF curves' tails.
     const bool tails = cdfCurvesEnd(m_shownRun->result, options) != cdfCurvesEnd(run.result, options);
-    if (!refillCdfCurves(m_graphs, run, options, tails))
+    // Unzoomed, the automatic range of this run (the curves' end may have moved it): every curve
+    // decimated for it, and the axes redrawn.
+    const std::pair<double, double> range = follow ? automaticRange(run) : m_automaticRange;
+    const bool moved = follow && range != m_automaticRange;
+    if (moved)
+        m_plot->xAxis->setRange(range.first, range.second);
+    if (!refillCdfCurves(m_graphs, run, options, tails || moved))
         return false;
+    if (moved) {
+        m_automaticRange = range;
+        m_redecimation->markDecimated();
+        m_plot->replot();
+        return true;
+    }
     if (tails)
         m_plot->layer(kRfLayer)->replot();
     m_plot->layer(kEstimatesLayer)->replot(); // a full replot if another layer's buffer is stale
@@ -152,22 +191,15 @@ void CdfView::rebuild(bool rescale)
     m_legendToggle->apply();
     m_navigation->apply();
     m_firstBuild = false;
-    if (m_logScale->isChecked() && rescale) {
-        m_plot->xAxis->setScaleType(QCPAxis::stLogarithmic);
-        m_plot->xAxis->setTicker(QSharedPointer<QCPAxisTickerLog>::create());
-        double lo = 1e9;
-        for (double x : run->result.cdfRfRaw.x)
-            if (x > 0)
-                lo = std::min(lo, x);
-        const EmpiricalCdf &ekf = run->result.run(Estimator::EkfClean).cdf;
-        if (!ekf.x.empty() && ekf.x.front() > 0)
-            lo = std::min(lo, ekf.x.front());
-        m_plot->xAxis->setRange(std::max(0.1, lo * 0.8), std::max(1.0, m_plot->xAxis->range().upper));
-    } else if (m_logScale->isChecked()) {
+    if (m_logScale->isChecked()) {
         m_plot->xAxis->setScaleType(QCPAxis::stLogarithmic);
         m_plot->xAxis->setTicker(QSharedPointer<QCPAxisTickerLog>::create());
     } else {
         m_plot->xAxis->setScaleType(QCPAxis::stLinear);
+    }
+    if (rescale) {
+        m_automaticRange = automaticRange(*run);
+        m_plot->xAxis->setRange(m_automaticRange.first, m_automaticRange.second);
     }
     // The scale may have changed since the build decimated the curves.
     decimateCdfCurves(m_graphs, *run, options);

@@ -6,7 +6,9 @@
 // a hover read-out of every curve's F at the pointer and a marker at the selected point's errors.
 // Without paired estimates (a truth-only experiment) it says so in the plot instead.
 // Zoom along the error axis only (PlotNavigation); reruns keep it, a new experiment starts unzoomed
-// and linear.
+// and linear. Unzoomed (the range the view last set itself: the first build, Home, the log axis), a
+// rerun shows the new run's automatic range, so that the range follows the data (a filter option
+// ticked, the max error moved) and never stays behind it.
 
 #include "document/stagegenerations.h"
 
@@ -14,6 +16,7 @@
 #include <QWidget>
 
 #include <memory>
+#include <utility>
 #include <vector>
 
 class QAction;
@@ -57,9 +60,14 @@ protected:
 private:
     void rebuild(bool rescale);
     // A filter edit: the estimator curves refilled and only their layer redrawn. False when the
-    // run needs a rebuild (other RF errors, max error, curves or labels).
-    bool refillEstimates(const AnalysisRun &run);
+    // run needs a rebuild (other RF errors, max error, curves or labels). `follow`: the range
+    // becomes the run's automatic one.
+    bool refillEstimates(const AnalysisRun &run, bool follow);
     CdfPlotOptions plotOptions(const AnalysisRun &run, bool rescale) const;
+    // The error range a rescale shows for the run (linear or logarithmic, as the axis is).
+    std::pair<double, double> automaticRange(const AnalysisRun &run) const;
+    // Whether the error range is other than the one the view last set itself (the user zoomed).
+    bool zoomed() const;
     void updateHighlights(bool replot = true);
 
     Document *m_document;
@@ -70,6 +78,7 @@ private:
     PlotRedecimation *m_redecimation;
     LegendToggle *m_legendToggle;
     bool m_firstBuild = true;
+    std::pair<double, double> m_automaticRange { 0, 0 }; // the x range the view last set itself
     std::shared_ptr<const AnalysisRun> m_shownRun; // the run the curves were built or refilled for
     StageGenerations m_shownStages; // of m_shownRun
     QPointer<QCPItemStraightLine> m_pointLine;
