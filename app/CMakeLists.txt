@@ -44,8 +44,9 @@ if(TARGET skytrace_widgets AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/guiapp.cpp)
             endif()
         endforeach()
         # The registries' titles and labels (QT_TRANSLATE_NOOP, contexts "MotionModel", "Readers",
-        # "Estimator", "Strategy").
+        # "Estimator", "Strategy", "Figures").
         list(APPEND _lupdate_sources ${PROJECT_SOURCE_DIR}/core/tracking/modelregistry.cpp
+            ${PROJECT_SOURCE_DIR}/core/export/figurenames.cpp
             ${PROJECT_SOURCE_DIR}/core/io/readerregistry.cpp ${PROJECT_SOURCE_DIR}/core/analysis/estimator.cpp
             ${PROJECT_SOURCE_DIR}/core/analysis/strategies.cpp)
         # The table models' headers and tooltips (tr() in SegmentsModel and StatisticsModel): the

@@ -4,10 +4,8 @@
 #include "analysis/strategies.h"
 #include "campaignrunner.h"
 #include "demolocator.h"
-#include "export/pointscsv.h"
+#include "export/outputfiles.h"
 #include "export/reportjson.h"
-#include "export/strategytables.h"
-#include "export/tableexport.h"
 #include "export/trackexport.h"
 #include "geo/basemap.h"
 #include "outputstage.h"
@@ -168,6 +166,16 @@ Expected<HeadlessAnalysis> analyseForHeadless(Project project, bool strategies, 
     return out;
 }
 
+namespace {
+
+// The --timings stage of an output group.
+QString groupStage(OutputGroup group)
+{
+    return group == OutputGroup::Tables ? QStringLiteral("tables") : QStringLiteral("tracks");
+}
+
+} // namespace
+
 Status writeHeadlessOutputs(const HeadlessAnalysis &analysis, const CommandLine &options,
     const OutputStage &stage, QStringList *written, StageTimes *times)
 {
@@ -178,38 +186,25 @@ Status writeHeadlessOutputs(const HeadlessAnalysis &analysis, const CommandLine 
     const QDir dir(stage.path());
     const AnalysisRun &r = *analysis.run;
     const QJsonObject report = buildReportJson(r.project, *r.experiment, *r.data, r.result, r.tuning);
-    // One file at a time, each made when it is written (points.csv streamed): a long flight's tables
-    // are never all in memory together.
-    using Writer = std::function<Status(const QString &path)>;
-    const auto bytes = [](auto make) -> Writer {
-        return [make](const QString &path) { return writeFileAtomically(path, make()); };
+    // The output-file table (export/outputfiles.h), one file at a time, each made when it is written
+    // (points.csv streamed): a long flight's tables are never all in memory together.
+    const OutputSources sources {
+        .run = r, .report = &report, .strategies = analysis.strategies ? &*analysis.strategies : nullptr
     };
-    std::vector<std::pair<QString, Writer>> tables = {
-        { QStringLiteral("report.json"),
-            bytes([&] { return QJsonDocument(report).toJson(QJsonDocument::Indented); }) },
-        { QStringLiteral("points.csv"),
-            [&](const QString &path) { return writePointsCsv(r.result, path, r.experiment.get()); } },
-        { QStringLiteral("segments.csv"), bytes([&] { return segmentsCsv(r.result); }) },
-        { QStringLiteral("overall.csv"), bytes([&] { return overallCsv(r.result); }) },
-        { QStringLiteral("segments.md"), bytes([&] { return segmentsMarkdown(r.result); }) },
-        { QStringLiteral("segments.tex"), bytes([&] { return segmentsLatex(r.result); }) },
-    };
-    if (analysis.strategies) {
-        const StrategyComparison &c = *analysis.strategies;
-        tables.emplace_back(QStringLiteral("strategies.csv"), bytes([&] { return strategiesCsv(c); }));
-        tables.emplace_back(QStringLiteral("strategies.md"), bytes([&] { return strategiesMarkdown(c); }));
-        tables.emplace_back(QStringLiteral("strategies.tex"), bytes([&] { return strategiesLatex(c); }));
-    }
-    for (const auto &[name, writeTo] : tables) {
-        if (const Status s = writeTo(dir.absoluteFilePath(name)); !s)
+    std::optional<OutputGroup> group;
+    for (const OutputFile &file : outputFiles()) {
+        if (!file.always() && !file.applies(sources))
+            continue;
+        if (group && *group != file.group)
+            lap(groupStage(*group));
+        group = file.group;
+        if (const Status s = file.write(sources, dir); !s)
             return stage.named(s.error());
-        *written << name;
+        for (const char *name : file.names)
+            *written << QString::fromLatin1(name);
     }
-    lap(QStringLiteral("tables"));
-    // Tracks back in WGS84 (GPX, KML, GeoJSON) and the figures in every requested format.
-    if (const Status s = exportAllTracks(r, dir.absolutePath(), written); !s)
-        return stage.named(s.error());
-    lap(QStringLiteral("tracks"));
+    if (group)
+        lap(groupStage(*group));
 #ifdef SKYTRACE_WITH_GUI
     QList<std::pair<FigureKind, double>> figureMs;
     if (const Status s = FigureExporter::exportAllFigures(

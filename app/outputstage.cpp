@@ -1,5 +1,7 @@
 #include "outputstage.h"
 
+#include "export/figurenames.h"
+#include "export/outputfiles.h"
 #include "util/atomicwrite.h"
 
 #include <QDir>
@@ -161,16 +163,10 @@ QString OutputStage::manifestName() { return QStringLiteral(".skytrace-outputs.j
 
 bool OutputStage::isRunOutputName(const QString &name)
 {
-    // The figure stems are figureKindName()'s (tst_headless checks that they agree); spelled out
-    // here because a build without the GUI writes no figures yet must still recognise them.
-    static const QRegularExpression kFigure(
-        QStringLiteral("^(trajectory|speed|cdf|segments)(-[0-9]+)?\\.(png|pdf|svg)$"));
-    static const QStringList kFixed { QStringLiteral("report.json"), QStringLiteral("points.csv"),
-        QStringLiteral("segments.csv"), QStringLiteral("overall.csv"), QStringLiteral("segments.md"),
-        QStringLiteral("segments.tex"), QStringLiteral("tracks.gpx"), QStringLiteral("tracks.kml"),
-        QStringLiteral("tracks.geojson"), QStringLiteral("strategies.csv"), QStringLiteral("strategies.md"),
-        QStringLiteral("strategies.tex") };
-    return kFixed.contains(name) || kFigure.match(name).hasMatch();
+    // The output-file table's and the figures' names (core: a build without the GUI writes no figures
+    // yet must still recognise them).
+    static const QStringList kFiles = allOutputFileNames();
+    return kFiles.contains(name) || isFigureFileName(name);
 }
 
 Status OutputStage::prepare(const std::vector<Input> &inputs, QStringList *notes)
@@ -235,9 +231,7 @@ Status OutputStage::prepare(const std::vector<Input> &inputs, QStringList *notes
     }
     // Of the outputs, those every run writes: a folder of such a name is refused before any work.
     if (out.isDir())
-        return checkTargets({ QStringLiteral("report.json"), QStringLiteral("points.csv"),
-            QStringLiteral("segments.csv"), QStringLiteral("overall.csv"), QStringLiteral("segments.md"),
-            QStringLiteral("segments.tex") });
+        return checkTargets(alwaysOutputFileNames());
     return Ok {};
 }
 

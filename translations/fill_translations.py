@@ -25,6 +25,11 @@ DE = {
     'Tuned %1: %2 %3 → %4 — Ctrl+Z to undo': '%1 abgestimmt: %2 %3 → %4 — Strg+Z macht es rückgängig',
     'Tune all segments': 'Alle Segmente abstimmen',
     'Tuned %n segment(s): %1 summed over them %2 → %3 — Ctrl+Z to undo': ['%n Segment abgestimmt: %1 %2 → %3 — Strg+Z macht es rückgängig', '%n Segmente abgestimmt: %1 summiert %2 → %3 — Strg+Z macht es rückgängig'],
+    # issue #30: figure titles from the figure names (core/export/figurenames.cpp, context "Figures")
+    'Trajectory': 'Trajektorie',
+    'Speed and segments': 'Geschwindigkeit und Segmente',
+    'Error CDF': 'Fehler-CDF',
+    'Segment grid': 'Segmentraster',
     # issue #28: too few points to tune, insignificant clock offsets, simulated inputs saved beside the project, the Segments menu
     '%1 clean points, %2 needed to fit %3 values': '%1 bereinigte Punkte, %2 nötig, um %3 Werte anzupassen',
     '%1: %2': '%1: %2',

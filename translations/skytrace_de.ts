@@ -60,6 +60,25 @@
     </message>
 </context>
 <context>
+    <name>Figures</name>
+    <message>
+        <source>Trajectory</source>
+        <translation>Trajektorie</translation>
+    </message>
+    <message>
+        <source>Speed and segments</source>
+        <translation>Geschwindigkeit und Segmente</translation>
+    </message>
+    <message>
+        <source>Error CDF</source>
+        <translation>Fehler-CDF</translation>
+    </message>
+    <message>
+        <source>Segment grid</source>
+        <translation>Segmentraster</translation>
+    </message>
+</context>
+<context>
     <name>HelpDialogs</name>
     <message>
         <source>&lt;h3&gt;Application&lt;/h3&gt;</source>

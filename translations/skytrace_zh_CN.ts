@@ -60,6 +60,25 @@
     </message>
 </context>
 <context>
+    <name>Figures</name>
+    <message>
+        <source>Trajectory</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Speed and segments</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Error CDF</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Segment grid</source>
+        <translation type="unfinished" />
+    </message>
+</context>
+<context>
     <name>HelpDialogs</name>
     <message>
         <source>&lt;h3&gt;Application&lt;/h3&gt;</source>

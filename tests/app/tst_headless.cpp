@@ -665,7 +665,8 @@ private slots:
 #endif
         for (const QString &name : { QStringLiteral("notes.txt"), QStringLiteral("trajectory.jpg"),
                  QStringLiteral("my-trajectory.png"), QStringLiteral("report.json.bak"),
-                 QStringLiteral("cdf-.png") })
+                 QStringLiteral("cdf-.png"), QStringLiteral("segments-1.png"),
+                 QStringLiteral("segments-02.png"), QStringLiteral("speed.PNG") })
             QVERIFY2(!OutputStage::isRunOutputName(name), qPrintable(name));
     }
 

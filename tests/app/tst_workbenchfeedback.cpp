@@ -218,8 +218,8 @@ private slots:
         const QStringList files = QDir(folder).entryList(QDir::Files);
         for (const char *name : { "trajectory.png", "trajectory.pdf", "trajectory.svg", "speed.png",
                  "speed.pdf", "speed.svg", "cdf.png", "cdf.pdf", "cdf.svg", "segments.png", "segments.pdf",
-                 "segments.svg", "points.csv", "segments.csv", "overall.csv", "segments.md", "segments.tex",
-                 "tracks.gpx", "tracks.kml", "tracks.geojson" })
+                 "segments.svg", "report.json", "points.csv", "segments.csv", "overall.csv", "segments.md",
+                 "segments.tex", "tracks.gpx", "tracks.kml", "tracks.geojson" })
             QVERIFY2(files.contains(QLatin1String(name)), name);
         QVERIFY(!QImage(QDir(folder).filePath(QStringLiteral("speed.png"))).isNull());
         const QString message = m_window->statusBar()->currentMessage();

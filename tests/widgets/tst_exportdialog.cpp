@@ -2,12 +2,14 @@
 // open: PNG pixel size = inches × dpi, SVG is XML, tables and tracks are there.
 
 #include "dialogs/exportdialog.h"
+#include "export/reportjson.h"
 #include "figures/figureexporter.h"
 #include "plots/segmentcolors.h"
 
 #include <QApplication>
 #include <QFile>
 #include <QImage>
+#include <QJsonDocument>
 #include <QJsonObject>
 #include <QTemporaryDir>
 #include <QTest>
@@ -61,6 +63,13 @@ private slots:
         QVERIFY(paths > 10);
         for (const char *name : { "points.csv", "segments.tex", "segments.md", "overall.csv" })
             QVERIFY2(QFile::exists(dir.filePath(QLatin1String(name))), name);
+        // report.json too, the one the headless run writes for this run (export/outputfiles.h).
+        QFile report(dir.filePath(QStringLiteral("report.json")));
+        QVERIFY(report.open(QIODevice::ReadOnly));
+        QCOMPARE(QJsonDocument::fromJson(report.readAll()).object(),
+            buildReportJson(m_run->project, *m_run->experiment, *m_run->data, m_run->result, m_run->tuning));
+        QCOMPARE(written->first(), QStringLiteral("speed.png")); // figures first, then the table rows
+        QVERIFY(written->contains(QStringLiteral("report.json")));
         const QStringList kml = written->filter(QStringLiteral(".kml"));
         QVERIFY(!kml.isEmpty());
         QVERIFY(QFile::exists(dir.filePath(kml.front())));

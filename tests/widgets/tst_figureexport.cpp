@@ -5,6 +5,7 @@
 // one built for that format alone.
 
 #include "figures/figureexporter.h"
+#include "figures/figureregistry.h"
 #include "figures/pngencoder.h"
 #include "plots/qcpinclude.h"
 #include "plots/segmentgridplot.h"
@@ -127,9 +128,21 @@ void TestFigureExport::initTestCase()
 
 void TestFigureExport::kindsAndFormats()
 {
-    QCOMPARE(allFigureKinds().size(), 4);
-    for (FigureKind k : allFigureKinds())
+    QCOMPARE(allFigureKinds().size(), int(figureNames().size()));
+    for (FigureKind k : allFigureKinds()) {
         QCOMPARE(parseFigureKind(figureKindName(k)), k);
+        // Every figure has its registry row, with a builder.
+        QCOMPARE(figureInfo(k).kind, k);
+        QVERIFY(figureInfo(k).build != nullptr);
+        QVERIFY(!figureKindTitle(k).isEmpty());
+        // File names: the first page is the stem, later ones numbered from 2; all recognised.
+        QCOMPARE(figureFileName(k, FigureFormat::Svg, 0), figureKindName(k) + QStringLiteral(".svg"));
+        QCOMPARE(figureFileName(k, FigureFormat::Png, 2), figureKindName(k) + QStringLiteral("-3.png"));
+        QVERIFY(isFigureFileName(figureFileName(k, FigureFormat::Pdf, 11)));
+        QVERIFY(!isFigureFileName(figureKindName(k) + QStringLiteral("-1.png")));
+        QVERIFY(!isFigureFileName(figureKindName(k) + QStringLiteral("-02.png")));
+        QVERIFY(!isFigureFileName(figureKindName(k) + QStringLiteral(".PNG")));
+    }
     QCOMPARE(parseFigureFormat(QStringLiteral("PDF")), FigureFormat::Pdf);
     QCOMPARE(parseFigureFormat(QStringLiteral("eps")), std::nullopt);
     const auto presets = figureSizePresets();

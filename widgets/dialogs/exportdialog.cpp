@@ -4,6 +4,7 @@
 
 #include <QCheckBox>
 #include <QComboBox>
+#include <QCoreApplication>
 #include <QDialogButtonBox>
 #include <QDir>
 #include <QDoubleSpinBox>
@@ -44,11 +45,11 @@ ExportDialog::ExportDialog(std::shared_ptr<const AnalysisRun> run, QWidget *pare
 
     auto *figures = new QGroupBox(tr("Figures"), this);
     auto *figureLayout = new QHBoxLayout(figures);
-    for (FigureKind kind : allFigureKinds()) {
-        auto *box = new QCheckBox(figureKindTitle(kind), figures);
+    for (const FigureName &figure : figureNames()) {
+        auto *box = new QCheckBox(QCoreApplication::translate("Figures", figure.title), figures);
         box->setChecked(true);
         figureLayout->addWidget(box);
-        m_figureBoxes.append({ kind, box });
+        m_figureBoxes.append({ figure.kind, box });
     }
     layout->addWidget(figures);
 

@@ -13,7 +13,7 @@
 
 #include "analysis/analysisrun.h"
 #include "dialogs/exportjob.h"
-#include "figures/figurekind.h"
+#include "figures/figureregistry.h"
 
 #include <QDialog>
 

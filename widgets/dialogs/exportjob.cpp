@@ -1,8 +1,6 @@
 #include "dialogs/exportjob.h"
 
-#include "export/pointscsv.h"
-#include "export/tableexport.h"
-#include "export/trackexport.h"
+#include "export/outputfiles.h"
 #include "figures/figureexporter.h"
 #include "util/atomicwrite.h"
 
@@ -14,21 +12,6 @@
 #include <QtConcurrent/QtConcurrentRun>
 
 namespace skytrace {
-
-namespace {
-
-const TrackFormat kTrackFormats[] = { TrackFormat::Gpx, TrackFormat::Kml, TrackFormat::GeoJson };
-
-QStringList tableFileNames()
-{
-    QStringList names { QStringLiteral("points.csv"), QStringLiteral("segments.csv"),
-        QStringLiteral("overall.csv"), QStringLiteral("segments.md"), QStringLiteral("segments.tex") };
-    for (TrackFormat format : kTrackFormats)
-        names << QStringLiteral("tracks.") + trackFormatSuffix(format);
-    return names;
-}
-
-} // namespace
 
 ExportJob::ExportJob(std::shared_ptr<const AnalysisRun> run, ExportRequest request, QObject *parent)
     : QObject(parent)
@@ -61,7 +44,7 @@ QStringList ExportJob::plannedFiles(const AnalysisRun &run, const ExportRequest 
             for (FigureFormat format : request.formats)
                 names << FigureExporter::fileName(kind, format, page);
     if (request.tablesAndTracks)
-        names << tableFileNames();
+        names << outputFileNames({ .run = run });
     return names;
 }
 
@@ -117,36 +100,21 @@ bool ExportJob::figureStep()
 Status ExportJob::writeTables(const AnalysisRun &run, const QString &dir, const std::atomic<bool> &cancel,
     const std::function<void(const QString &)> &report)
 {
+    // The output-file table (export/outputfiles.h), as the headless run writes it: report.json,
+    // points.csv, the tables and the tracks (no strategy tables: the GUI shows those in its panel).
+    const OutputSources sources { .run = run };
     const QDir out(dir);
-    const AnalysisResult &r = run.result;
-    const std::pair<QString, std::function<QByteArray()>> tables[] = {
-        // With the inputs: the estimates' own σ and sensors follow the computed columns.
-        { QStringLiteral("points.csv"), [&] { return pointsCsv(r, run.experiment.get()); } },
-        { QStringLiteral("segments.csv"), [&] { return segmentsCsv(r); } },
-        { QStringLiteral("overall.csv"), [&] { return overallCsv(r); } },
-        { QStringLiteral("segments.md"), [&] { return segmentsMarkdown(r); } },
-    };
-    for (const auto &[name, make] : tables) {
+    for (const OutputFile &file : outputFiles()) {
+        if (!file.always() && !file.applies(sources))
+            continue;
         if (cancel)
             return cancelledError();
-        if (Status s = writeFileAtomically(out.absoluteFilePath(name), make()); !s)
+        if (Status s = file.write(sources, out); !s)
             return s;
-        report(name);
+        for (const char *name : file.names)
+            report(QString::fromLatin1(name));
     }
-    if (cancel)
-        return cancelledError();
-    if (Status s
-        = writeFileAtomically(out.absoluteFilePath(QStringLiteral("segments.tex")), segmentsLatex(r));
-        !s)
-        return s;
-    report(QStringLiteral("segments.tex"));
-    if (cancel)
-        return cancelledError();
-    QStringList tracks;
-    const Status s = exportAllTracks(run, out.absolutePath(), &tracks);
-    for (const QString &name : tracks)
-        report(name);
-    return s;
+    return Ok {};
 }
 
 void ExportJob::start()

@@ -4,16 +4,16 @@
 // (issue #11 item 13). The figures need widgets (QCustomPlot), so they are built and rendered from the
 // GUI thread one step at a time — one page built, then one file per format — from zero-timeouts, and
 // the event loop runs between steps (a PNG step paints on a thread of Qt's global pool while the GUI
-// thread waits: figureexporter.cpp, renderPng); the tables, points.csv and the tracks (pure core functions of
-// the shared, immutable AnalysisRun) are written meanwhile by a background job (document/backgroundwork.h:
-// QtConcurrent, its Status delivered by a QFutureWatcher). progress() tells
-// each file written; cancel() stops after the step in progress (both sides check between files).
-// Files already written stay (each one is written atomically, so none is left half written); the
+// thread waits: figureexporter.cpp, renderPng); report.json, points.csv, the tables and the tracks
+// (export/outputfiles.h: pure core functions of the shared, immutable AnalysisRun) are written meanwhile by a
+// background job (document/backgroundwork.h: QtConcurrent, its Status delivered by a QFutureWatcher).
+// progress() tells each file written; cancel() stops after the step in progress (both sides check between
+// files). Files already written stay (each one is written atomically, so none is left half written); the
 // first failure stops the rest and is reported once both sides have stopped. The destructor cancels
 // and waits for the table job. runNow() does the same work synchronously (tests, scripts).
 
 #include "analysis/analysisrun.h"
-#include "figures/figurekind.h"
+#include "export/figurenames.h"
 #include "plots/plotstyle.h"
 #include "util/expected.h"
 
@@ -39,7 +39,8 @@ struct ExportRequest
     QSizeF sizeInches { 7.16, 4.5 };
     int dpi = 300;
     SegmentPalette palette = SegmentPalette::OkabeIto; // the figures' segment colours
-    bool tablesAndTracks = true; // tables (CSV, Markdown, LaTeX), points.csv, tracks (GPX, KML, GeoJSON)
+    bool tablesAndTracks
+        = true; // report.json, points.csv, tables (CSV, Markdown, LaTeX), tracks (GPX, KML, GeoJSON)
 };
 
 class ExportJob : public QObject

@@ -1,13 +1,10 @@
 #include "figures/figureexporter.h"
 
 #include "export/figurelimits.h"
+#include "figures/figureregistry.h"
 #include "figures/pngencoder.h"
-#include "plots/cdfplot.h"
 #include "plots/plotdecimation.h"
 #include "plots/segmentcolors.h"
-#include "plots/segmentgridplot.h"
-#include "plots/speedplot.h"
-#include "plots/trajectoryplot.h"
 #include "util/atomicwrite.h"
 
 #include "plots/qcpinclude.h"
@@ -35,26 +32,8 @@ namespace skytrace {
 
 namespace {
 
-constexpr double kLogicalDpi = 96.0; // the plot is laid out in 1/96 in units, fonts in points
+constexpr double kLogicalDpi = kFigureLogicalDpi;
 constexpr qint64 kMaxPixels = kMaxFigurePixels;
-
-void layOut(QCustomPlot *plot, const QSize &size)
-{
-    plot->setViewport(QRect(QPoint(0, 0), size));
-    QCPLayoutGrid *layout = plot->plotLayout();
-    layout->update(QCPLayoutElement::upPreparation);
-    layout->update(QCPLayoutElement::upMargins);
-    layout->update(QCPLayoutElement::upLayout);
-}
-
-int segmentGridColumnsFor(double widthInches) { return widthInches < 5.0 ? 3 : 4; }
-
-// The filtered segments on a page of the segment grid.
-int panelsOnPage(const AnalysisRun &run, int page)
-{
-    const int all = segmentGridPanelCount(run.result);
-    return std::clamp(all - page * kSegmentGridPanelsPerPage, 0, kSegmentGridPanelsPerPage);
-}
 
 // The decimation resolution: the finer of half a PNG pixel at dpi and 4 samples a point (PDF, SVG),
 // whatever formats are asked for, so that a file is the same whichever others are written with it
@@ -66,45 +45,24 @@ double resolutionFor(int dpi, double requested)
 
 // Builds the figure at its final logical size and settles what depends on pixel sizes (equal scale,
 // which speed labels fit across their bands), then decimates the long polylines for the final
-// ranges and axis rect sizes.
+// ranges and axis rect sizes: the registry row's build, settle and redecimate (figureregistry.h).
 void buildForExport(QCustomPlot *plot, FigureKind kind, const AnalysisRun &run, QSizeF inches, int page,
     double resolution, SegmentPalette palette)
 {
+    const FigureInfo &figure = figureInfo(kind);
     const QSize logical(std::max(1, int(std::lround(inches.width() * kLogicalDpi))),
         std::max(1, int(std::lround(inches.height() * kLogicalDpi))));
     plot->resize(logical);
     PlotStyle style = PlotStyle::printStyle(inches.width());
     style.segmentPalette = palette;
     FigureExporter::renderFigure(kind, run, plot, style, page, resolution);
-    layOut(plot, logical);
-    if (kind == FigureKind::Speed) {
-        // Now with the axis rect's real width (labels and decimation).
-        FigureExporter::renderFigure(kind, run, plot, style, 0, resolution);
-        layOut(plot, logical);
-    }
-    if (kind == FigureKind::Trajectory || kind == FigureKind::Segments) {
-        // Twice: the new ranges can change the tick labels and so the margins.
-        for (int pass = 0; pass < 2; ++pass) {
-            for (QCPAxisRect *rect : plot->axisRects())
-                applyEqualScale(rect);
-            layOut(plot, logical);
-        }
-    }
-    if (resolution <= 0)
-        return;
+    layOutFigure(plot, logical);
+    if (figure.settle)
+        figure.settle(plot, run, style, logical, resolution);
     // The builders decimated for the ranges and sizes they knew (never coarser than the final ones);
     // now for the final ones.
-    if (kind == FigureKind::Trajectory) {
-        TrajectoryPlotOptions options;
-        options.resolution = resolution;
-        decimateTrajectoryCurves(plot->axisRect(), trajectoryCurvesIn(plot->axisRect()), run, options);
-    } else if (kind == FigureKind::Segments) {
-        decimateSegmentGridCurves(plot, run, resolution);
-    } else if (kind == FigureKind::Cdf) {
-        CdfPlotOptions options = cdfOptionsFor(run.project);
-        options.resolution = resolution;
-        decimateCdfCurves(cdfGraphsIn(plot, run.result, options), run, options);
-    }
+    if (resolution > 0 && figure.redecimate)
+        figure.redecimate(plot, run, resolution);
 }
 
 // The page painted into a new image (white, premultiplied ARGB32) at dpi, or an Error.
@@ -469,50 +427,18 @@ void FigureExporter::renderFigure(FigureKind kind, const AnalysisRun &run, QCust
     const PlotStyle &style, int page, double resolution)
 {
     plot->setBackground(Qt::white);
-    switch (kind) {
-    case FigureKind::Trajectory: {
-        TrajectoryPlotOptions options;
-        options.resolution = resolution;
-        buildTrajectoryPlot(plot, run, style, options);
-        break;
-    }
-    case FigureKind::Speed: {
-        SpeedPlotOptions options;
-        options.resolution = resolution;
-        buildSpeedPlot(plot, run, style, options);
-        break;
-    }
-    case FigureKind::Cdf: {
-        CdfPlotOptions options = cdfOptionsFor(run.project);
-        options.resolution = resolution;
-        buildCdfPlot(plot, run, style, options);
-        break;
-    }
-    case FigureKind::Segments: {
-        SegmentGridPlotOptions options;
-        options.resolution = resolution;
-        options.columns = segmentGridColumnsFor(plot->width() / kLogicalDpi);
-        options.firstPanel = page * kSegmentGridPanelsPerPage;
-        options.maxPanels = kSegmentGridPanelsPerPage;
-        buildSegmentGridPlot(plot, run, style, options);
-        break;
-    }
-    }
+    figureInfo(kind).build(plot, run, style, page, resolution);
 }
 
 int FigureExporter::pageCount(FigureKind kind, const AnalysisRun &run)
 {
-    if (kind != FigureKind::Segments)
-        return 1;
-    const int panels = segmentGridPanelCount(run.result);
-    return std::max(1, (panels + kSegmentGridPanelsPerPage - 1) / kSegmentGridPanelsPerPage);
+    const FigureInfo &figure = figureInfo(kind);
+    return figure.pages ? std::max(1, figure.pages(run)) : 1;
 }
 
 QString FigureExporter::fileName(FigureKind kind, FigureFormat format, int page)
 {
-    const QString stem
-        = page > 0 ? QStringLiteral("%1-%2").arg(figureKindName(kind)).arg(page + 1) : figureKindName(kind);
-    return stem + QLatin1Char('.') + figureFormatSuffix(format);
+    return figureFileName(kind, format, page);
 }
 
 Expected<QByteArray> FigureExporter::renderFigureData(FigureKind kind, const AnalysisRun &run,
@@ -534,13 +460,8 @@ Status FigureExporter::exportFigure(FigureKind kind, const AnalysisRun &run, con
 
 QSizeF FigureExporter::figureSize(FigureKind kind, const AnalysisRun &run, QSizeF requested, int page)
 {
-    if (kind != FigureKind::Segments)
-        return requested;
-    const double width = requested.width();
-    const int columns = segmentGridColumnsFor(width);
-    const int rows = std::max(1, (panelsOnPage(run, page) + columns - 1) / columns);
-    // Square-ish panels plus a title line each.
-    return { width, std::clamp(rows * (width / columns * 0.92 + 0.16), 1.0, 20.0) };
+    const FigureInfo &figure = figureInfo(kind);
+    return figure.pageSize ? figure.pageSize(run, requested, page) : requested;
 }
 
 Expected<std::unique_ptr<QCustomPlot>> FigureExporter::buildPage(FigureKind kind, const AnalysisRun &run,
@@ -635,8 +556,7 @@ Status FigureExporter::exportAllFigures(const AnalysisRun &run, const QString &d
     std::map<FigureKind, double> buildMs;
     QList<FigureKind> kinds;
     for (FigureKind kind : allFigureKinds()) {
-        // A truth-only experiment has no errors: no CDF figure rather than empty axes.
-        if (kind == FigureKind::Cdf && run.result.paired == 0)
+        if (const FigureInfo &figure = figureInfo(kind); figure.skip && figure.skip(run))
             continue;
         kinds << kind;
         if (Status s = submitFigure(

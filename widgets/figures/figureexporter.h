@@ -10,7 +10,7 @@
 // Needs a QApplication (widgets); the headless run uses the offscreen platform.
 
 #include "analysis/analysisrun.h"
-#include "figures/figurekind.h"
+#include "export/figurenames.h"
 #include "plots/plotstyle.h"
 #include "util/expected.h"
 
@@ -37,10 +37,10 @@ public:
     static void renderFigure(FigureKind kind, const AnalysisRun &run, QCustomPlot *plot,
         const PlotStyle &style, int page = 0, double resolution = 0);
 
-    // Pages of a figure: the segment grid has one per kSegmentGridPanelsPerPage filtered segments
-    // (at least one), the others one.
+    // Pages of a figure (the registry row's; the segment grid has one per kSegmentGridPanelsPerPage
+    // filtered segments, at least one), the others one.
     static int pageCount(FigureKind kind, const AnalysisRun &run);
-    // The file name of a page: "segments.png" for the first, "segments-2.png", "segments-3.png", …
+    // The file name of a page (figureFileName): "segments.png", "segments-2.png", …
     static QString fileName(FigureKind kind, FigureFormat format, int page = 0);
 
     // resolution (here and below): < 0 decimates the long polylines for the format(s) and DPI
@@ -56,8 +56,8 @@ public:
         FigureFormat format, QSizeF sizeInches, int dpi, int page = 0,
         double resolution = kAutomaticResolution);
 
-    // The size exportAllFigures uses for a kind: `requested` for all but the segment grid, which
-    // keeps the width and takes the height the rows of that page need.
+    // The size exportAllFigures uses for a page: the registry row's pageSize, else `requested` (the
+    // segment grid keeps the width and takes the height the rows of that page need).
     static QSizeF figureSize(FigureKind kind, const AnalysisRun &run, QSizeF requested, int page = 0);
 
     // Every page of one figure in every format into dir (fileName), each page built once on this (the
@@ -81,7 +81,8 @@ public:
     static Status writePage(QCustomPlot *plot, FigureKind kind, const AnalysisRun &run, FigureFormat format,
         QSizeF pageSize, int dpi, const QString &path);
 
-    // All four figures (no cdf without paired estimates) in every format into dir, as
+    // Every figure of the registry (less those its row skips for the run, such as the CDF without
+    // paired estimates) in every format into dir, as
     // exportFigureFiles writes one; formats as on the command line ("png", "pdf", "svg"). Appends the
     // written file names to *written and, when given, the milliseconds spent on each figure to
     // *msPerFigure: its pages' building on this thread plus their painting and writing on the pool's
