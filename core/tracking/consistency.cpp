@@ -287,9 +287,18 @@ RunConsistency assessConsistency(std::span<const FilterPoint> run, std::span<con
         c.nisMean = sum / c.nisCount;
         c.nisOutside95 = double(outside) / c.nisCount;
     }
-    for (int k = 0; k < int(screen.size()); ++k)
-        if (screen[std::size_t(k)].gated)
+    double tested = 0;
+    for (int k = 0; k < int(screen.size()); ++k) {
+        const FilterPoint &p = screen[std::size_t(k)];
+        if (p.gated)
             c.outlierIndex.push_back(k);
+        if (accepted(p)) {
+            ++c.testedNisCount;
+            tested += p.nis;
+        }
+    }
+    if (c.testedNisCount > 0)
+        c.testedNisMean = tested / c.testedNisCount;
     c.outliers = int(c.outlierIndex.size());
     c.lostTrack = findLostTrack(run, screen, model, criteria);
     c.inconsistent = findInconsistency(screen, criteria);

@@ -83,6 +83,10 @@ struct RunConsistency
     int nisCount = 0;
     double nisMean = std::numeric_limits<double>::quiet_NaN();
     double nisOutside95 = std::numeric_limits<double>::quiet_NaN();
+    // What the mean test of `inconsistent` reads: the NIS of the points the outlier screen accepted
+    // (not its restarts; differs from nisMean where the screen restarted on a start-up transient).
+    int testedNisCount = 0;
+    double testedNisMean = std::numeric_limits<double>::quiet_NaN();
     int outliers = 0; // measurements the outlier screen refused
     std::vector<int> outlierIndex; // their indices into the run
     ConsistencyFinding inconsistent;

@@ -201,6 +201,31 @@ private slots:
         QCOMPARE(c.nisOutside95, 2.0 / 7.0); // 0.01 below, 7.5 above
     }
 
+    // The mean the inconsistency test reads is the screen's accepted points' (RunConsistency::
+    // testedNisMean, which the NIS figure shows): a screen that restarted on a start-up transient
+    // leaves it out, while nisMean is the run's own.
+    void testedMeanIsTheScreensAcceptedPoints()
+    {
+        const auto run = runWithNis(std::vector<double> { kNaN, 20.0, 9.0, 1.0, 1.0, 0.5, 0.5 });
+        auto screen = run;
+        screen[1].reinitialized = true; // refused while unconfirmed: a restart
+        screen[1].restart = RestartCause::Unconfirmed;
+        screen[2].nis = kNaN; // the restart's first point has no innovation
+        screen[5].gated = true;
+        const RunConsistency c = assessConsistency(run, screen, MotionModel::CV, {});
+        QCOMPARE(c.nisCount, 6);
+        QCOMPARE(c.nisMean, 32.0 / 6.0);
+        QCOMPARE(c.testedNisCount, 3); // k = 3, 4, 6
+        QCOMPARE(c.testedNisMean, 2.5 / 3.0);
+        // No accepted point: no tested mean.
+        auto none = screen;
+        for (FilterPoint &p : none)
+            p.gated = true;
+        const RunConsistency d = assessConsistency(run, none, MotionModel::CV, {});
+        QCOMPARE(d.testedNisCount, 0);
+        QVERIFY(std::isnan(d.testedNisMean));
+    }
+
     void lostTrackAgainstClosedForms()
     {
         const DivergenceCriteria criteria; // w = 10: two give-ups within 20 points
