@@ -30,6 +30,7 @@ DE = {
     'Speed and segments': 'Geschwindigkeit und Segmente',
     'Error CDF': 'Fehler-CDF',
     'Segment grid': 'Segmentraster',
+    'NIS per segment': 'NIS je Segment',
     # issue #28: too few points to tune, insignificant clock offsets, simulated inputs saved beside the project, the Segments menu
     '%1 clean points, %2 needed to fit %3 values': '%1 bereinigte Punkte, %2 nötig, um %3 Werte anzupassen',
     '%1: %2': '%1: %2',

@@ -77,6 +77,10 @@
         <source>Segment grid</source>
         <translation>Segmentraster</translation>
     </message>
+    <message>
+        <source>NIS per segment</source>
+        <translation>NIS je Segment</translation>
+    </message>
 </context>
 <context>
     <name>HelpDialogs</name>

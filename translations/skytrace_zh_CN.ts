@@ -77,6 +77,10 @@
         <source>Segment grid</source>
         <translation type="unfinished" />
     </message>
+    <message>
+        <source>NIS per segment</source>
+        <translation type="unfinished" />
+    </message>
 </context>
 <context>
     <name>HelpDialogs</name>

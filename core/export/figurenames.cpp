@@ -19,6 +19,8 @@ constexpr std::array kFigures {
     FigureName { .kind = FigureKind::Segments,
         .name = "segments",
         .title = QT_TRANSLATE_NOOP("Figures", "Segment grid") },
+    FigureName {
+        .kind = FigureKind::Nis, .name = "nis", .title = QT_TRANSLATE_NOOP("Figures", "NIS per segment") },
 };
 
 constexpr std::array kFormats { std::pair { FigureFormat::Png, "png" },

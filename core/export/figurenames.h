@@ -18,7 +18,8 @@ enum class FigureKind
     Trajectory,
     Speed,
     Cdf,
-    Segments
+    Segments,
+    Nis
 };
 enum class FigureFormat
 {

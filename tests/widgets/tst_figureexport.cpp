@@ -7,8 +7,10 @@
 #include "figures/figureexporter.h"
 #include "figures/figureregistry.h"
 #include "figures/pngencoder.h"
+#include "plots/nisplot.h"
 #include "plots/qcpinclude.h"
 #include "plots/segmentgridplot.h"
+#include "tracking/chisquare.h"
 
 #include "imagecompare.h"
 
@@ -107,6 +109,8 @@ private slots:
     void pngEncoderKeepsEveryPixel();
     void segmentGridIsPaginated();
     void builtOnceRendersAsBuiltAlone();
+    void nisFigureShowsEachSegmentsConsistency();
+    void nisFigureSkippedWithoutFilteredSegments();
     void demoFiguresLookAsBefore_data();
     void demoFiguresLookAsBefore();
 
@@ -316,7 +320,7 @@ void TestFigureExport::exportAllWritesEveryKindAndFormat()
         { QStringLiteral("png"), QStringLiteral("pdf"), QStringLiteral("svg") }, QSizeF(3.5, 2.6), 100,
         &written);
     QVERIFY2(s, s ? "" : qPrintable(s.error().toString()));
-    QCOMPARE(written.size(), 12);
+    QCOMPARE(written.size(), 15); // five figures, one page each, three formats
     for (const QString &name : written)
         QVERIFY2(QFileInfo(dir.filePath(name)).size() > 1000, qPrintable(name));
     // The segment grid keeps the width and takes the height its rows need.
@@ -324,7 +328,7 @@ void TestFigureExport::exportAllWritesEveryKindAndFormat()
     QCOMPARE(grid.width(), 350);
     QVERIFY(grid.height() > 260);
     // No temporary files left beside the figures.
-    QCOMPARE(QDir(dir.path()).entryList(QDir::Files).size(), 12);
+    QCOMPARE(QDir(dir.path()).entryList(QDir::Files).size(), 15);
 }
 
 // The pages are painted, encoded and written by jobs on Qt's global pool while the next pages are
@@ -528,11 +532,91 @@ void TestFigureExport::builtOnceRendersAsBuiltAlone()
     }
 }
 
+// The NIS figure (figureregistry.cpp's row, plots/nisplot.h): one filled dot per filtered segment at
+// its clean run's mean NIS, one hollow at the raw run's, over the interval of the verdict's mean test
+// (α/4 in each tail, α = 0.01), recomputed here from the χ² quantiles; segment names on the x axis.
+// Where the verdict found the clean run's mean outside that interval, the dot is outside its bar.
+void TestFigureExport::nisFigureShowsEachSegmentsConsistency()
+{
+    const AnalysisResult &result = m_run->result;
+    const double alpha = m_run->project.filter.divergence.falseAlarm;
+    QCOMPARE(alpha, 0.01);
+    const std::vector<SegmentNis> rows = segmentNis(result, alpha);
+    int expected = 0;
+    for (const SegmentResult &s : result.segments)
+        expected += s.filtered() && s.consistencyClean.testedNisCount > 0 ? 1 : 0;
+    QCOMPARE(int(rows.size()), expected);
+    QCOMPARE(expected, 11); // the demo's filtered segments
+    int rawAbove = 0;
+    for (const SegmentNis &r : rows) {
+        const SegmentResult &s = result.segments[std::size_t(r.segment)];
+        QCOMPARE(r.name, s.segment.name);
+        QCOMPARE(r.clean, s.consistencyClean.testedNisMean);
+        QCOMPARE(r.n, s.consistencyClean.testedNisCount);
+        QCOMPARE(r.raw, s.consistencyRaw.nisMean);
+        const int dof = 2 * r.n;
+        QVERIFY(std::abs(r.lower - chiSquareQuantile(dof, alpha / 4) / r.n) < 1e-9);
+        QVERIFY(std::abs(r.upper - chiSquareQuantile(dof, 1 - alpha / 4) / r.n) < 1e-9);
+        const DivergenceReason reason = s.consistencyClean.inconsistent.reason;
+        // The dot is outside its bar exactly where the verdict found the mean outside (the same test).
+        QCOMPARE(r.clean < r.lower, reason == DivergenceReason::NisMeanLow);
+        QCOMPARE(r.clean > r.upper, reason == DivergenceReason::NisMeanHigh);
+        if (reason == DivergenceReason::NisMeanLow || reason == DivergenceReason::NisMeanHigh)
+            QVERIFY(std::abs(r.clean - s.consistencyClean.inconsistent.value) < 1e-12);
+        QVERIFY(r.lower < 2.0 && 2.0 < r.upper);
+        rawAbove += r.raw > r.upper ? 1 : 0;
+    }
+    // The glitches push the raw run's NIS up in most segments that have them (8 of the 11).
+    QVERIFY2(rawAbove >= 4, qPrintable(QString::number(rawAbove)));
+
+    QCustomPlot plot;
+    plot.resize(700, 400);
+    FigureExporter::renderFigure(FigureKind::Nis, *m_run, &plot, PlotStyle::printStyle(7.16));
+    QCPGraph *clean = nullptr;
+    QCPGraph *raw = nullptr;
+    for (int i = 0; i < plot.graphCount(); ++i) {
+        if (plot.graph(i)->objectName() == QLatin1String("nisClean"))
+            clean = plot.graph(i);
+        if (plot.graph(i)->objectName() == QLatin1String("nisRaw"))
+            raw = plot.graph(i);
+    }
+    QVERIFY(clean && raw);
+    QCOMPARE(clean->dataCount(), expected);
+    for (int i = 0; i < clean->dataCount(); ++i) {
+        QCOMPARE(clean->data()->at(i)->key, double(i + 1));
+        QCOMPARE(clean->data()->at(i)->value, rows[std::size_t(i)].clean);
+    }
+    QVERIFY(raw->dataCount() > 0);
+    QCOMPARE(plot.yAxis->scaleType(), QCPAxis::stLogarithmic);
+    const auto ticker = plot.xAxis->ticker().dynamicCast<QCPAxisTickerText>();
+    QVERIFY(ticker);
+    QCOMPARE(ticker->ticks().value(1.0), rows.front().name);
+    QCOMPARE(plot.xAxis->label(), QStringLiteral("Segment"));
+}
+
+// With no filtered segment the registry row skips the figure: "all figures" write no nis.*.
+void TestFigureExport::nisFigureSkippedWithoutFilteredSegments()
+{
+    AnalysisRun run = *m_run;
+    QVERIFY(!figureInfo(FigureKind::Nis).skip(run));
+    for (SegmentResult &s : run.result.segments)
+        s.model = SegmentModel::Excluded;
+    QVERIFY(segmentNis(run.result, 0.01).empty());
+    QVERIFY(figureInfo(FigureKind::Nis).skip(run));
+    QTemporaryDir dir;
+    QStringList written;
+    const Status s = FigureExporter::exportAllFigures(
+        run, dir.path(), { QStringLiteral("png") }, QSizeF(3.5, 2.6), 72, &written);
+    QVERIFY2(s, s ? "" : qPrintable(s.error().toString()));
+    QVERIFY(!written.contains(QStringLiteral("nis.png")));
+    QVERIFY(written.contains(QStringLiteral("speed.png")));
+}
+
 void TestFigureExport::demoFiguresLookAsBefore_data()
 {
     QTest::addColumn<FigureKind>("kind");
     for (FigureKind kind :
-        { FigureKind::Trajectory, FigureKind::Speed, FigureKind::Cdf, FigureKind::Segments })
+        { FigureKind::Trajectory, FigureKind::Speed, FigureKind::Cdf, FigureKind::Segments, FigureKind::Nis })
         QTest::newRow(qPrintable(figureKindName(kind))) << kind;
 }
 

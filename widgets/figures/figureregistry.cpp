@@ -1,6 +1,7 @@
 #include "figures/figureregistry.h"
 
 #include "plots/cdfplot.h"
+#include "plots/nisplot.h"
 #include "plots/segmentgridplot.h"
 #include "plots/speedplot.h"
 #include "plots/trajectoryplot.h"
@@ -116,6 +117,19 @@ void redecimateSegmentGrid(QCustomPlot *plot, const AnalysisRun &run, double res
     decimateSegmentGridCurves(plot, run, resolution);
 }
 
+// --- NIS per segment ---
+
+void buildNis(QCustomPlot *plot, const AnalysisRun &run, const PlotStyle &style, int, double)
+{
+    buildNisPlot(plot, run, style);
+}
+
+// No filtered segment with a clean run: no figure rather than empty axes.
+bool noSegmentNis(const AnalysisRun &run)
+{
+    return segmentNis(run.result, run.project.filter.divergence.falseAlarm).empty();
+}
+
 // --- The registry: one row a figure, in figureNames() order ---
 
 constexpr std::array kFigureRegistry {
@@ -131,6 +145,7 @@ constexpr std::array kFigureRegistry {
         .build = buildSegmentGrid,
         .settle = settleEqualScale,
         .redecimate = redecimateSegmentGrid },
+    FigureInfo { .kind = FigureKind::Nis, .build = buildNis, .skip = noSegmentNis },
 };
 
 } // namespace
