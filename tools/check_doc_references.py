@@ -6,7 +6,10 @@ and in README.md, CHANGELOG.md and docs/*.md:
   - "DESIGN §n", "DESIGN.md §n", "DESIGN §n–m": docs/DESIGN.md has a heading "## n." for each n;
   - a path such as docs/imm.md or resources/demo/README.md: the file exists (relative to the repo);
   - a bare document name (README.md, CHANGELOG.md, CONVENTIONS.md, …): it exists at the top level or
-    in docs/.
+    in docs/;
+  - every file or folder the "Where to add…" table of docs/ARCHITECTURE.md names in `code` (a
+    `dir/name.*` glob matches a file, a `file.cpp::function` names its file; `<name>` placeholders
+    and paths outside the repository are skipped): a newcomer following a row finds every file.
 Usage: check_doc_references.py [REPO]   (exit 1 and one line per problem: file:line: what)
        check_doc_references.py --self-test   (checks that a missing citation is caught)"""
 import re
@@ -71,6 +74,41 @@ def check(repo):
                 name = m.group(1)
                 if not ((repo / name).exists() or (repo / 'docs' / name).exists()):
                     problems.append(f'{rel}:{lineno}: cites {name}, which the repository lacks')
+    problems += where_to_add(repo)
+    return problems
+
+
+WHERE_TO_ADD = re.compile(r'^## Where to add', re.M)
+CODE = re.compile(r'`([^`\s]+)`')
+REPO_ROOTS = ('core/', 'document/', 'widgets/', 'app/', 'tools/', 'tests/', 'docs/', 'translations/',
+              'packaging/', 'resources/', '.ci/')
+
+
+def where_to_add(repo):
+    """The files the "Where to add…" table of docs/ARCHITECTURE.md names must exist."""
+    architecture = repo / 'docs' / 'ARCHITECTURE.md'
+    if not architecture.is_file():
+        return []
+    text = architecture.read_text(encoding='utf-8')
+    start = WHERE_TO_ADD.search(text)
+    if not start:
+        return ['docs/ARCHITECTURE.md: no "Where to add…" section']
+    problems = []
+    first_line = text.count('\n', 0, start.start()) + 1
+    lines = text[start.start():].splitlines()
+    for offset, line in enumerate(lines[1:], 1):
+        if line.startswith('## '):
+            break
+        if not line.startswith('|'):
+            continue
+        for m in CODE.finditer(line):
+            target = m.group(1).split('::')[0].rstrip('.,;:)')
+            if not target.startswith(REPO_ROOTS) or '<' in target or '{' in target:
+                continue
+            found = list(repo.glob(target)) if '*' in target else ([repo / target] if (repo / target).exists() else [])
+            if not found:
+                problems.append(f'docs/ARCHITECTURE.md:{first_line + offset}: the "Where to add…" table names '
+                                f'{target}, which the repository lacks')
     return problems
 
 
@@ -86,6 +124,12 @@ def self_test():
         found = check(repo)
         assert len(found) == 3 and 'DESIGN §3' in found[0] and 'docs/gone.md' in found[1] \
             and 'NOTES.md' in found[2], found
+        (repo / 'core' / 'b.h').unlink()
+        (repo / 'core' / 'x.h').write_text('')
+        (repo / 'docs' / 'ARCHITECTURE.md').write_text(
+            '## Where to add…\n| a | `core/x.*`, `core/x.h::f`, `core/<name>.h` | `core/gone.cpp` |\n## Next\n`core/also.h`\n')
+        found = check(repo)
+        assert len(found) == 1 and 'core/gone.cpp' in found[0] and ':2:' in found[0], found
     print('self-test passed')
     return 0
 
