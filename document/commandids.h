@@ -19,4 +19,24 @@ enum CommandId
     SetInputPathsCommandId, // never merges
 };
 
+// Which consecutive EditSegmentCommands of one segment merge into one undo step: the edits of one
+// Parameters panel field while its spin box is dragged or typed, the moves of one drag of a band's
+// end in the timeline. Other edits (None) never merge.
+enum class SegmentEditMerge
+{
+    None,
+    Qx, // the Parameters panel's fields
+    Qy,
+    QThird,
+    Rx,
+    Ry,
+    EndDrag, // a drag of a segment's end; `drag` tells one drag from the next
+};
+struct SegmentMergeKey
+{
+    SegmentEditMerge kind = SegmentEditMerge::None;
+    int drag = 0; // EndDrag: the drag's number (TimelineView counts them)
+    friend bool operator==(const SegmentMergeKey &, const SegmentMergeKey &) = default;
+};
+
 } // namespace skytrace

@@ -6,8 +6,8 @@
 
 namespace skytrace {
 
-EditSegmentCommand::EditSegmentCommand(
-    Document *document, int index, Segment after, const QString &text, int mergeKey, QUndoCommand *parent)
+EditSegmentCommand::EditSegmentCommand(Document *document, int index, Segment after, const QString &text,
+    SegmentMergeKey mergeKey, QUndoCommand *parent)
     : QUndoCommand(text, parent)
     , m_document(document)
     , m_index(index)
@@ -28,7 +28,10 @@ void EditSegmentCommand::undo() { m_document->setSegment(m_index, m_before); }
 
 void EditSegmentCommand::redo() { m_document->setSegment(m_index, m_after); }
 
-int EditSegmentCommand::id() const { return m_mergeKey >= 0 ? EditSegmentCommandId : -1; }
+int EditSegmentCommand::id() const
+{
+    return m_mergeKey.kind != SegmentEditMerge::None ? EditSegmentCommandId : -1;
+}
 
 bool EditSegmentCommand::mergeWith(const QUndoCommand *other)
 {

@@ -2,9 +2,11 @@
 
 // EditSegmentCommand: replaces one segment's settings (name, times, model, q, r) by new ones. Used by
 // the Segments table, the Parameters spin boxes, the timeline's context menu and "estimate from
-// truth". With a merge key (e.g. "q.x"), consecutive edits of the same key of the same segment merge
-// into one undo step, so spinning a value is undone at once; -1 never merges.
+// truth". With a merge key (commandids.h: a Parameters field, one drag of an end), consecutive edits
+// of the same key of the same segment merge into one undo step, so spinning a value is undone at
+// once; SegmentEditMerge::None never merges.
 
+#include "document/commandids.h"
 #include "project/project.h"
 
 #include <QUndoCommand>
@@ -16,8 +18,8 @@ class Document;
 class EditSegmentCommand : public QUndoCommand
 {
 public:
-    EditSegmentCommand(Document *document, int index, Segment after, const QString &text, int mergeKey = -1,
-        QUndoCommand *parent = nullptr);
+    EditSegmentCommand(Document *document, int index, Segment after, const QString &text,
+        SegmentMergeKey mergeKey = {}, QUndoCommand *parent = nullptr);
 
     void undo() override;
     void redo() override;
@@ -29,7 +31,7 @@ private:
     int m_index;
     Segment m_before;
     Segment m_after;
-    int m_mergeKey;
+    SegmentMergeKey m_mergeKey;
 };
 
 } // namespace skytrace

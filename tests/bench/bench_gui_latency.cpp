@@ -64,8 +64,8 @@ void runEdits(benchmark::State &state, const QString &projectPath)
     for (auto _ : state) {
         q = q == 0.5 ? 2.0 : 0.5;
         segment.q = ProcessNoise { q, q, 0.01 };
-        bench.document.undoStack()->push(
-            new EditSegmentCommand(&bench.document, index, segment, QStringLiteral("q"), 0));
+        bench.document.undoStack()->push(new EditSegmentCommand(
+            &bench.document, index, segment, QStringLiteral("q"), { .kind = SegmentEditMerge::Qx }));
         bench.document.waitForRerun();
         QCoreApplication::processEvents(); // the widgets' paint events
     }

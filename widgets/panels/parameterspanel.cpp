@@ -28,6 +28,8 @@
 #include <QUndoStack>
 #include <QVBoxLayout>
 
+#include <iterator>
+
 namespace skytrace {
 
 namespace {
@@ -449,8 +451,12 @@ void ParametersPanel::editField(Field field, double value)
         seg.r = r;
         break;
     }
-    m_document->undoStack()->push(new EditSegmentCommand(
-        m_document, index, seg, tr("Change %1 of %2").arg(labels[field], seg.name), int(field)));
+    // One undo step while one field of one segment is spun or typed (commandids.h).
+    static constexpr SegmentEditMerge kMerge[] = { SegmentEditMerge::Qx, SegmentEditMerge::Qy,
+        SegmentEditMerge::QThird, SegmentEditMerge::Rx, SegmentEditMerge::Ry };
+    static_assert(std::size(kMerge) == Ry + 1);
+    m_document->undoStack()->push(new EditSegmentCommand(m_document, index, seg,
+        tr("Change %1 of %2").arg(labels[field], seg.name), SegmentMergeKey { .kind = kMerge[field] }));
 }
 
 void ParametersPanel::setFromData(bool q, bool fromData)

@@ -34,7 +34,6 @@ namespace {
 
 const QString kSpanItem = QStringLiteral("selection:span");
 const QString kPointItem = QStringLiteral("selection:point");
-constexpr int kEndDragMergeKey = 100;
 constexpr int kClickPixels = 4; // a press and release closer than this is a click, not a drag
 
 } // namespace
@@ -299,8 +298,9 @@ void TimelineView::dragTo(double timeS)
         if (end == seg.endS)
             return;
         seg.endS = end;
-        m_document->undoStack()->push(new EditSegmentCommand(m_document, m_drag.segment, seg,
-            tr("Move end of %1").arg(seg.name), kEndDragMergeKey + m_dragId));
+        m_document->undoStack()->push(
+            new EditSegmentCommand(m_document, m_drag.segment, seg, tr("Move end of %1").arg(seg.name),
+                SegmentMergeKey { .kind = SegmentEditMerge::EndDrag, .drag = m_dragId }));
     }
 }
 
