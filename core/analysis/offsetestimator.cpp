@@ -2,7 +2,7 @@
 
 #include "analysis/errorstatistics.h"
 
-#include "sim/random.h"
+#include "util/random.h"
 
 #include <algorithm>
 #include <cmath>
@@ -200,7 +200,7 @@ OffsetEstimate estimateClockOffset(const TruthSeries &truth, const std::vector<L
     for (std::size_t i = 0; i < estimates.size(); ++i)
         if (!std::isnan(errors[std::size_t(window)][i]))
             paired.push_back(int(i));
-    sim::Random random(settings.seed);
+    Random random(settings.seed);
     std::vector<int> draw(paired.size());
     std::vector<double> values, medians(errors.size());
     std::vector<double> optima;

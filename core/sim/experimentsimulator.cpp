@@ -2,10 +2,10 @@
 
 #include "geo/localframe.h"
 #include "rf/tdoamodel.h"
-#include "sim/random.h"
 #include "sim/rfdetectionsimulator.h"
 #include "sim/trajectory.h"
 #include "sim/truthrfsimulation.h"
+#include "util/random.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
 #include "sim/randomflight.h"
 
-#include "sim/random.h"
+#include "util/random.h"
 
 #include <algorithm>
 

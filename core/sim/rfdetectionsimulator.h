@@ -12,8 +12,8 @@
 #include "geo/localframe.h"
 #include "rf/tdoamodel.h"
 #include "sim/experimentsimulator.h"
-#include "sim/random.h"
 #include "sim/scenario.h"
+#include "util/random.h"
 
 #include <Eigen/Core>
 

@@ -2,10 +2,10 @@
 
 #include "geo/localframe.h"
 #include "rf/tdoamodel.h"
-#include "sim/random.h"
 #include "sim/rfdetectionsimulator.h"
 #include "sim/simulationwriter.h"
 #include "util/atomicwrite.h"
+#include "util/random.h"
 
 #include <QDir>
 #include <QFileInfo>

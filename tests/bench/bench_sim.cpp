@@ -6,8 +6,8 @@
 #include "rf/tdoamodel.h"
 #include "sim/demoscenario.h"
 #include "sim/experimentsimulator.h"
-#include "sim/random.h"
 #include "sim/simulationwriter.h"
+#include "util/random.h"
 
 #include <benchmark/benchmark.h>
 
@@ -29,7 +29,7 @@ void BM_MultilaterationSolve(benchmark::State &state)
     options.timingSigmaNs = 15.0;
     const rf::MultilaterationSolver solver(options);
     // A fixed set of noisy measurements at points over the flight area.
-    sim::Random random(1);
+    Random random(1);
     std::vector<rf::MeasurementVector> measurements;
     for (int i = 0; i < 256; ++i) {
         const Eigen::Vector3d p(random.uniform(-250, 250), random.uniform(-250, 250), 130.0);

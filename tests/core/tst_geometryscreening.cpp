@@ -130,7 +130,7 @@ Simulated simulate(quint64 seed, const Project &project)
         const Eigen::Vector2d p = flight.at(t);
         return Eigen::Vector3d(p.x(), p.y(), kFlightAlt);
     };
-    sim::Random root(seed);
+    Random root(seed);
     sim::RfStreams streams { root.split(4), root.split(5), root.split(6), root.split(7), root.split(8),
         root.split(9) };
     sim::SimulationResult result;

@@ -3,9 +3,9 @@
 
 #include "geo/localframe.h"
 #include "sim/experimentsimulator.h"
-#include "sim/random.h"
 #include "sim/simulationwriter.h"
 #include "sim/trajectory.h"
+#include "util/random.h"
 
 #include <QDir>
 #include <QFile>

@@ -1,17 +1,17 @@
 #pragma once
 
-// Random is the simulator's own pseudo-random generator: xoshiro256** seeded through SplitMix64, with
-// uniform and Box–Muller normal variates. Standard-library distributions differ between
-// implementations; the integer and uniform streams here are identical for a seed on every platform.
-// Normal variates go through std::log, std::sin and std::cos, which mainstream C libraries round alike
-// in practice (not by guarantee); the simulator's 8-decimal output absorbs ulp-level differences.
+// Random is Skytrace's own pseudo-random generator (the simulator's noise, the clock-offset bootstrap):
+// xoshiro256** seeded through SplitMix64, with uniform and Box–Muller normal variates. Standard-library
+// distributions differ between implementations; the integer and uniform streams here are identical for a seed
+// on every platform. Normal variates go through std::log, std::sin and std::cos, which mainstream C libraries
+// round alike in practice (not by guarantee); the simulator's 8-decimal output absorbs ulp-level differences.
 // Cheap to copy; a copy continues the same sequence independently.
 
 #include <QtGlobal>
 
 #include <array>
 
-namespace skytrace::sim {
+namespace skytrace {
 
 class Random
 {
@@ -39,4 +39,4 @@ private:
     bool m_hasSpare = false;
 };
 
-} // namespace skytrace::sim
+} // namespace skytrace

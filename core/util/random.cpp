@@ -1,9 +1,9 @@
-#include "sim/random.h"
+#include "util/random.h"
 
 #include <cmath>
 #include <numbers>
 
-namespace skytrace::sim {
+namespace skytrace {
 
 namespace {
 
@@ -74,4 +74,4 @@ Random Random::split(quint64 stream) noexcept
     return Random(splitMix64(x));
 }
 
-} // namespace skytrace::sim
+} // namespace skytrace
