@@ -422,22 +422,12 @@ void MainWindow::importFiles(const QStringList &files, const Project *previous)
     if (dialog.exec() != QDialog::Accepted)
         return;
     const Project project = dialog.project();
-    LoadTask *task = m_document->loadAsync(project, true);
+    // The document starts a new experiment as one CV segment over the whole flight (undoable).
+    LoadTask *task = m_document->importAsync(project);
     connect(task, &LoadTask::failed, this, [this, project](const Error &error) {
         showError(tr("Cannot import"), error.toString());
         // Back to the dialog with the inputs as they were, to fix what the message names.
         QTimer::singleShot(0, this, [this, project] { importFiles({}, &project); });
-    });
-    connect(task, &LoadTask::succeeded, this, [this] {
-        // A new experiment starts as one CV segment over the whole flight, ready to be split.
-        if (m_document->project().segments.empty() && m_document->preparedData()
-            && !m_document->preparedData()->truthT.empty()) {
-            Segment whole;
-            whole.name = QStringLiteral("S1");
-            whole.startS = 0.0;
-            whole.endS = m_document->preparedData()->truthT.back();
-            m_document->insertSegment(0, whole);
-        }
     });
 }
 

@@ -1,6 +1,7 @@
 #include "document/document.h"
 
 #include "document/backgroundwork.h"
+#include "document/replacesegmentscommand.h"
 #include "document/rerunworker.h"
 #include "document/valuecommands.h"
 #include "sim/truthrfsimulation.h"
@@ -73,6 +74,29 @@ LoadTask *Document::loadAsync(Project project, bool markModified)
     return startLoad(new LoadTask(
         std::move(project), markModified, [this](LoadTask::Result &&result) { install(std::move(result)); },
         this));
+}
+
+LoadTask *Document::importAsync(Project project)
+{
+    return startLoad(new LoadTask(
+        std::move(project), true,
+        [this](LoadTask::Result &&result) {
+            install(std::move(result));
+            addWholeFlightSegment();
+        },
+        this));
+}
+
+bool Document::addWholeFlightSegment()
+{
+    if (!m_project.segments.empty() || !m_data || m_data->truthT.empty())
+        return false;
+    Segment whole;
+    whole.name = QStringLiteral("S1");
+    whole.startS = 0.0;
+    whole.endS = m_data->truthT.back();
+    m_undoStack->push(new ReplaceSegmentsCommand(this, { whole }, tr("Whole flight as S1")));
+    return true;
 }
 
 LoadTask *Document::startLoad(LoadTask *task)

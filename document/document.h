@@ -74,6 +74,12 @@ public:
     // gone after its outcome) emits the outcome of this load only; connect to it right away.
     LoadTask *openAsync(const QString &path);
     LoadTask *loadAsync(Project project, bool markModified = false);
+    // A new experiment from the import dialog: loadAsync(project, true), then, once installed,
+    // addWholeFlightSegment() (a new experiment starts as one CV segment over the whole flight).
+    LoadTask *importAsync(Project project);
+    // With no segment yet and a truth: one CV segment "S1" over the whole flight, as one undo step
+    // ("Whole flight as S1"). Returns whether it added it.
+    bool addWholeFlightSegment();
     // Stops the running background load (loadCancelled() at once); nothing changes.
     void cancelLoad();
     bool isLoading() const { return m_loading != nullptr; }

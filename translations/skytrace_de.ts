@@ -818,6 +818,10 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
         <source>cannot copy %1 beside the project</source>
         <translation>%1 kann nicht neben das Projekt kopiert werden</translation>
     </message>
+    <message>
+        <source>Whole flight as S1</source>
+        <translation>Ganzer Flug als S1</translation>
+    </message>
 </context>
 <context>
     <name>skytrace::ExportDialog</name>

@@ -824,6 +824,10 @@ Import estimates, or use Tools ▸ Simulate RF Estimates…, to see the error CD
         <source>cannot copy %1 beside the project</source>
         <translation type="unfinished" />
     </message>
+    <message>
+        <source>Whole flight as S1</source>
+        <translation type="unfinished" />
+    </message>
 </context>
 <context>
     <name>skytrace::ExportDialog</name>

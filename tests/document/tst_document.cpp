@@ -5,6 +5,7 @@
 // read by a background job, not by the edit that sets it, and shared by the runs after it.
 
 #include "document/document.h"
+#include "document/loadtask.h"
 #include "document/moveboundarycommand.h"
 #include "document/splitsegmentcommand.h"
 #include "document/valuecommands.h"
@@ -200,6 +201,38 @@ private slots:
         QVERIFY(!opened.error().message.isEmpty());
         QCOMPARE(m_document->run(), before);
         QCOMPARE(m_document->filePath(), m_project);
+    }
+
+    // A new experiment from the import dialog starts as one CV segment over the whole flight, made by
+    // the document as one undo step (issue #30: the rule was in MainWindow and bypassed undo); opening
+    // a project keeps what it has, and an experiment that has segments gets none added.
+    void anImportStartsAsOneUndoableSegment()
+    {
+        Expected<Project> project = loadProject(m_project);
+        QVERIFY(project);
+        project->segments.clear();
+        project->filePath.clear();
+        LoadTask *task = m_document->importAsync(*project);
+        QSignalSpy succeeded(task, &LoadTask::succeeded);
+        QTRY_COMPARE_WITH_TIMEOUT(succeeded.count(), 1, 30000);
+        QVERIFY(m_document->waitForRerun());
+        QCOMPARE(int(m_document->project().segments.size()), 1);
+        const Segment &whole = m_document->project().segments.front();
+        QCOMPARE(whole.name, QStringLiteral("S1"));
+        QCOMPARE(whole.model, SegmentModel(MotionModel::CV));
+        QCOMPARE(whole.startS, 0.0);
+        QCOMPARE(whole.endS, m_document->preparedData()->truthT.back());
+        QCOMPARE(m_document->undoStack()->count(), 1);
+        QCOMPARE(m_document->undoStack()->undoText(), QStringLiteral("Whole flight as S1"));
+        QVERIFY(m_document->isModified());
+        m_document->undoStack()->undo();
+        QVERIFY(m_document->project().segments.empty());
+        QVERIFY(m_document->addWholeFlightSegment()); // again, by hand
+        QVERIFY(m_document->waitForRerun());
+        QCOMPARE(int(m_document->project().segments.size()), 1);
+        // With segments: nothing added.
+        QVERIFY(!m_document->addWholeFlightSegment());
+        QCOMPARE(int(m_document->project().segments.size()), 1);
     }
 
     // A dragged boundary and a split keep the 1 ms gap as the decimal it is, in memory and in the
