@@ -546,6 +546,21 @@ Gültiger Bereich: %2 bis %3%4</translation>
     </message>
 </context>
 <context>
+    <name>SpanEdits</name>
+    <message>
+        <source>Split at %1 s and %2 s</source>
+        <translation>Teilen bei %1 s und %2 s</translation>
+    </message>
+    <message>
+        <source>Set %1 to %2 s to %3</source>
+        <translation>%1 bis %2 s auf %3 setzen</translation>
+    </message>
+    <message>
+        <source>Set %1 to %2</source>
+        <translation>%1 auf %2 setzen</translation>
+    </message>
+</context>
+<context>
     <name>SplitSegmentCommand</name>
     <message>
         <source>Split %1 at %2 s</source>
@@ -2185,10 +2200,6 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
         <source>Nothing to split: the span's ends are not inside segments, or too close to their boundaries</source>
         <translation>Nichts zu teilen: die Enden des Bereichs liegen nicht in Segmenten oder zu nah an deren Grenzen</translation>
     </message>
-    <message>
-        <source>Split at %1 s and %2 s</source>
-        <translation>Teilen bei %1 s und %2 s</translation>
-    </message>
     <message numerus="yes">
         <source>Split at %1 s and %2 s (%n split(s)) — Ctrl+Z to undo</source>
         <translation><numerusform>Geteilt bei %1 s und %2 s (%n Teilung) — Strg+Z macht es rückgängig</numerusform><numerusform>Geteilt bei %1 s und %2 s (%n Teilungen) — Strg+Z macht es rückgängig</numerusform></translation>
@@ -2196,10 +2207,6 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
     <message>
         <source>Nothing to change: no segment in %1–%2 s, or all are %3 already</source>
         <translation>Nichts zu ändern: kein Segment in %1–%2 s, oder alle sind schon %3</translation>
-    </message>
-    <message>
-        <source>Set %1 to %2 s to %3</source>
-        <translation>%1 bis %2 s auf %3 setzen</translation>
     </message>
     <message numerus="yes">
         <source>%n segment(s) in %1–%2 s set to %3 — Ctrl+Z to undo</source>

@@ -547,6 +547,21 @@ Valid range: %2 to %3%4</source>
     </message>
 </context>
 <context>
+    <name>SpanEdits</name>
+    <message>
+        <source>Split at %1 s and %2 s</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Set %1 to %2 s to %3</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Set %1 to %2</source>
+        <translation type="unfinished" />
+    </message>
+</context>
+<context>
     <name>SplitSegmentCommand</name>
     <message>
         <source>Split %1 at %2 s</source>
@@ -2213,10 +2228,6 @@ Import estimates, or use Tools ▸ Simulate RF Estimates…, to see the error CD
         <source>Nothing to split: the span's ends are not inside segments, or too close to their boundaries</source>
         <translation type="unfinished" />
     </message>
-    <message>
-        <source>Split at %1 s and %2 s</source>
-        <translation type="unfinished" />
-    </message>
     <message numerus="yes">
         <source>Split at %1 s and %2 s (%n split(s)) — Ctrl+Z to undo</source>
         <translation type="unfinished">
@@ -2225,10 +2236,6 @@ Import estimates, or use Tools ▸ Simulate RF Estimates…, to see the error CD
     </message>
     <message>
         <source>Nothing to change: no segment in %1–%2 s, or all are %3 already</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Set %1 to %2 s to %3</source>
         <translation type="unfinished" />
     </message>
     <message numerus="yes">

@@ -6,6 +6,7 @@
 #include "document/moveboundarycommand.h"
 #include "document/removesegmentcommand.h"
 #include "document/renumbersegmentscommand.h"
+#include "document/spanedits.h"
 #include "document/splitsegmentcommand.h"
 #include "plots/plotdecimation.h"
 #include "plots/plotlayout.h"
@@ -441,55 +442,14 @@ bool TimelineView::zoomToSpan(double fromS, double toS)
     return true;
 }
 
-int TimelineView::pushSpanSplits(double fromS, double toS)
-{
-    int pushed = 0;
-    // The later end first: splitting there leaves the segment holding the earlier end where it is.
-    for (const double t : { toS, fromS }) {
-        const int index = segmentAt(t);
-        if (index < 0
-            || !SplitSegmentCommand::canSplit(m_document->project().segments[std::size_t(index)], t))
-            continue;
-        m_document->undoStack()->push(new SplitSegmentCommand(m_document, index, t));
-        ++pushed;
-    }
-    return pushed;
-}
-
-namespace {
-
-// How many of the span's ends can be split: inside a segment, both parts long enough.
-int possibleSplits(const std::vector<Segment> &segments, double fromS, double toS)
-{
-    int n = 0;
-    for (const double t : { fromS, toS })
-        for (const Segment &seg : segments)
-            if (seg.contains(t) && SplitSegmentCommand::canSplit(seg, t))
-                ++n;
-    return n;
-}
-
-// A segment belongs to the span once it is split at the span's ends: its middle is inside. (An end
-// too close to a boundary to split there leaves that boundary as the span's end.)
-bool insideSpan(const Segment &seg, double fromS, double toS)
-{
-    const double middle = 0.5 * (seg.startS + seg.endS);
-    return middle >= fromS && middle <= toS;
-}
-
-} // namespace
-
 bool TimelineView::splitAtSpanEnds(double fromS, double toS)
 {
-    if (possibleSplits(m_document->project().segments, fromS, toS) == 0) {
+    const int splits = skytrace::splitAtSpanEnds(m_document, fromS, toS);
+    if (splits == 0) {
         emit message(tr("Nothing to split: the span's ends are not inside segments, or too close to their "
                         "boundaries"));
         return false;
     }
-    QUndoStack *stack = m_document->undoStack();
-    stack->beginMacro(tr("Split at %1 s and %2 s").arg(fromS, 0, 'f', 1).arg(toS, 0, 'f', 1));
-    const int splits = pushSpanSplits(fromS, toS);
-    stack->endMacro();
     emit message(tr("Split at %1 s and %2 s (%n split(s)) — Ctrl+Z to undo", nullptr, splits)
                      .arg(fromS, 0, 'f', 1)
                      .arg(toS, 0, 'f', 1));
@@ -499,33 +459,14 @@ bool TimelineView::splitAtSpanEnds(double fromS, double toS)
 bool TimelineView::setModelForSpan(double fromS, double toS, int model)
 {
     const SegmentModel target = SegmentModel::fromIndex(model);
-    // Anything to change? A segment overlapping the span with another model.
-    bool any = false;
-    for (const Segment &seg : m_document->project().segments)
-        any = any || (seg.startS < toS && seg.endS > fromS && seg.model != target);
-    if (!any) {
+    const int changed = skytrace::setModelForSpan(m_document, fromS, toS, target);
+    if (changed < 0) {
         emit message(tr("Nothing to change: no segment in %1–%2 s, or all are %3 already")
                          .arg(fromS, 0, 'f', 1)
                          .arg(toS, 0, 'f', 1)
                          .arg(segmentModelName(target)));
         return false;
     }
-    QUndoStack *stack = m_document->undoStack();
-    stack->beginMacro(
-        tr("Set %1 to %2 s to %3").arg(fromS, 0, 'f', 1).arg(toS, 0, 'f', 1).arg(segmentModelName(target)));
-    pushSpanSplits(fromS, toS);
-    int changed = 0;
-    for (std::size_t i = 0; i < m_document->project().segments.size(); ++i) {
-        const Segment &seg = m_document->project().segments[i];
-        if (!insideSpan(seg, fromS, toS) || seg.model == target)
-            continue;
-        Segment edited = seg;
-        edited.model = target;
-        stack->push(new EditSegmentCommand(
-            m_document, int(i), edited, tr("Set %1 to %2").arg(seg.name, segmentModelName(target))));
-        ++changed;
-    }
-    stack->endMacro();
     emit message(tr("%n segment(s) in %1–%2 s set to %3 — Ctrl+Z to undo", nullptr, changed)
                      .arg(fromS, 0, 'f', 1)
                      .arg(toS, 0, 'f', 1)

@@ -64,8 +64,9 @@ public:
     QString toolTipAt(const QPoint &pos) const;
     static constexpr int kPointPixels = 6;
 
-    // The span actions (issue #11 item 14) on [fromS, toS]; each edit is one undo step and says what
-    // it did through message(). False (and a message) if there was nothing to do.
+    // The span actions (issue #11 item 14) on [fromS, toS]; each edit is one undo step
+    // (document/spanedits.h) and says what it did through message(). False (and a message) if there
+    // was nothing to do.
     bool zoomToSpan(double fromS, double toS);
     bool splitAtSpanEnds(double fromS, double toS);
     bool setModelForSpan(double fromS, double toS, int model);
@@ -103,9 +104,6 @@ private:
     void dragTo(double timeS);
     void showContextMenu(const QPoint &pos, const QPoint &globalPos);
     void addSpanActions(QMenu *menu, double fromS, double toS);
-    // Pushes the splits at the span's ends that are possible (inside a segment, both parts long
-    // enough), for a macro in progress; returns how many.
-    int pushSpanSplits(double fromS, double toS);
     void splitAtCursor();
     void selectAt(double timeS);
     void setModel(int segment, int model);
