@@ -98,6 +98,8 @@ public:
     // The generations of the stages run() was computed from (stagegenerations.h): what a view
     // compares with those of the run it drew to know what to redraw.
     const StageGenerations &runStages() const { return m_runStages; }
+    // The generations of the project and data as they are now (every edit bumps one).
+    const StageGenerations &stages() const { return m_stages; }
     QUndoStack *undoStack() const { return m_undoStack; }
     LinkedSelection *selection() const { return m_selection; }
     QString filePath() const { return m_project.filePath; }

@@ -25,6 +25,14 @@ DE = {
     'Tuned %1: %2 %3 → %4 — Ctrl+Z to undo': '%1 abgestimmt: %2 %3 → %4 — Strg+Z macht es rückgängig',
     'Tune all segments': 'Alle Segmente abstimmen',
     'Tuned %n segment(s): %1 summed over them %2 → %3 — Ctrl+Z to undo': ['%n Segment abgestimmt: %1 %2 → %3 — Strg+Z macht es rückgängig', '%n Segmente abgestimmt: %1 summiert %2 → %3 — Strg+Z macht es rückgängig'],
+    # issue #30: tuning and the clock-offset estimate in the background
+    'Stop tuning after the segment being fitted; nothing is changed': 'Die Abstimmung nach dem laufenden Segment beenden; nichts wird geändert',
+    'Tuning…': 'Abstimmung …',
+    'Tuned %1 (%2 of %3)': '%1 abgestimmt (%2 von %3)',
+    'The project changed while tuning: nothing applied (tune again)': 'Das Projekt hat sich während der Abstimmung geändert: nichts übernommen (erneut abstimmen)',
+    'Tuning cancelled: nothing changed': 'Abstimmung abgebrochen: nichts geändert',
+    'The data changed while the clock offset was estimated: nothing applied': 'Die Daten haben sich während der Schätzung des Uhrenversatzes geändert: nichts übernommen',
+    'Estimating…': 'Schätze …',
     # issue #30: figure titles from the figure names (core/export/figurenames.cpp, context "Figures")
     'Trajectory': 'Trajektorie',
     'Speed and segments': 'Geschwindigkeit und Segmente',

@@ -1674,6 +1674,38 @@ Importieren Sie Schätzungen oder verwenden Sie Werkzeuge ▸ RF-Schätzungen si
         <source>%1: offset set to 0 s</source>
         <translation>%1: Versatz auf 0 s gesetzt</translation>
     </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <source>Stop tuning after the segment being fitted; nothing is changed</source>
+        <translation>Die Abstimmung nach dem laufenden Segment beenden; nichts wird geändert</translation>
+    </message>
+    <message>
+        <source>The data changed while the clock offset was estimated: nothing applied</source>
+        <translation>Die Daten haben sich während der Schätzung des Uhrenversatzes geändert: nichts übernommen</translation>
+    </message>
+    <message>
+        <source>Tuning…</source>
+        <translation>Abstimmung …</translation>
+    </message>
+    <message>
+        <source>Tuned %1 (%2 of %3)</source>
+        <translation>%1 abgestimmt (%2 von %3)</translation>
+    </message>
+    <message>
+        <source>The project changed while tuning: nothing applied (tune again)</source>
+        <translation>Das Projekt hat sich während der Abstimmung geändert: nichts übernommen (erneut abstimmen)</translation>
+    </message>
+    <message>
+        <source>Tuning cancelled: nothing changed</source>
+        <translation>Abstimmung abgebrochen: nichts geändert</translation>
+    </message>
+    <message>
+        <source>Estimating…</source>
+        <translation>Schätze …</translation>
+    </message>
 </context>
 <context>
     <name>skytrace::RangeNotice</name>

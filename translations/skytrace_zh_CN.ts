@@ -1694,6 +1694,38 @@ Import estimates, or use Tools ▸ Simulate RF Estimates…, to see the error CD
         <source>%1: offset set to 0 s</source>
         <translation type="unfinished" />
     </message>
+    <message>
+        <source>Cancel</source>
+        <translation>取消</translation>
+    </message>
+    <message>
+        <source>Stop tuning after the segment being fitted; nothing is changed</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>The data changed while the clock offset was estimated: nothing applied</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Tuning…</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Tuned %1 (%2 of %3)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>The project changed while tuning: nothing applied (tune again)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Tuning cancelled: nothing changed</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Estimating…</source>
+        <translation type="unfinished" />
+    </message>
 </context>
 <context>
     <name>skytrace::RangeNotice</name>

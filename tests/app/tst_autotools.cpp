@@ -61,6 +61,14 @@ public:
         : MainWindowTest({ .desktopSize = true, .openDemo = true })
     { }
 
+    // The estimate runs in the background (ParametersPanel::estimateClockOffset): until its result is
+    // handled and the rerun it starts has published.
+    void waitForOffsetEstimate(ParametersPanel *panel)
+    {
+        QTRY_VERIFY_WITH_TIMEOUT(!panel->isEstimatingOffset(), 30000);
+        QVERIFY(m_document->waitForRerun());
+    }
+
 private slots:
     // The demo's clocks agree: the estimate's 95 % interval holds 0, so "Estimate" sets no offset of
     // its own but 0 (one undo step from a wrong one, none from 0) and says so (issue #28 item 7).
@@ -72,6 +80,7 @@ private slots:
         QCOMPARE(m_document->undoStack()->count(), 1);
         QVERIFY(panel->estimateOffsetButton()->isEnabled());
         QTest::mouseClick(panel->estimateOffsetButton(), Qt::LeftButton);
+        waitForOffsetEstimate(panel);
         QCOMPARE(m_document->project().alignment.offsetS, 0.0);
         QCOMPARE(panel->offsetSpinBox()->value(), 0.0);
         QCOMPARE(m_document->undoStack()->count(), 2);
@@ -82,6 +91,7 @@ private slots:
             qPrintable(message));
         // Again: nothing to change, no step.
         QTest::mouseClick(panel->estimateOffsetButton(), Qt::LeftButton);
+        waitForOffsetEstimate(panel);
         QCOMPARE(m_document->undoStack()->count(), 2);
         message = m_window->statusBar()->currentMessage();
         QVERIFY2(message.endsWith(QStringLiteral("contains 0; the offset stays 0 s")), qPrintable(message));
@@ -118,6 +128,7 @@ private slots:
         ParametersPanel *panel = m_window->panel<ParametersPanel>();
         QCOMPARE(m_document->undoStack()->count(), 0);
         QTest::mouseClick(panel->estimateOffsetButton(), Qt::LeftButton);
+        waitForOffsetEstimate(panel);
         const double estimated = m_document->project().alignment.offsetS;
         QVERIFY2(std::abs(std::abs(estimated) - 1.2) < 0.05, qPrintable(QString::number(estimated)));
         QCOMPARE(panel->offsetSpinBox()->value(), estimated);

@@ -370,6 +370,35 @@ private slots:
     // are explicit, lower the EKF clean mean against the truth, and undo restores the defaults. A
     // segment with fewer clean points than the fit needs (2 + 5 per value, issue #28 item 3) is left
     // alone and the message says why; against the truth only q is fitted.
+    // Tuning runs in the background with progress and Cancel (issue #30): a cancelled tuning changes
+    // nothing; one overtaken by an edit applies nothing and says so.
+    void tuningCanBeCancelledAndIsNotAppliedToAnEditedProject()
+    {
+        ParametersPanel *panel = m_window->panel<ParametersPanel>();
+        QSignalSpy messages(panel, &ParametersPanel::message);
+        m_document->selection()->setSegment(segmentIndex(*m_document, QStringLiteral("S1")));
+        QTest::mouseClick(panel->tuneAllButton(), Qt::LeftButton);
+        QVERIFY(panel->isTuning());
+        QVERIFY(panel->cancelTuneButton()->isVisible());
+        QVERIFY(panel->tuneProgressBar()->isVisible());
+        QTest::mouseClick(panel->cancelTuneButton(), Qt::LeftButton);
+        QTRY_VERIFY_WITH_TIMEOUT(!panel->isTuning(), 30000);
+        QCOMPARE(messages.last().first().toString(), QStringLiteral("Tuning cancelled: nothing changed"));
+        QCOMPARE(m_document->undoStack()->count(), 0);
+        QVERIFY(!panel->cancelTuneButton()->isVisible());
+
+        // An edit while it runs: the fits are of the project before it.
+        QTest::mouseClick(panel->tuneAllButton(), Qt::LeftButton);
+        QVERIFY(panel->isTuning());
+        panel->maxErrorSpinBox()->setValue(55.0);
+        QTRY_VERIFY_WITH_TIMEOUT(!panel->isTuning(), 30000);
+        QCOMPARE(messages.last().first().toString(),
+            QStringLiteral("The project changed while tuning: nothing applied (tune again)"));
+        QCOMPARE(m_document->undoStack()->count(), 1); // the max error alone
+        for (const Segment &seg : m_document->project().segments)
+            QVERIFY(!seg.q && !seg.r);
+    }
+
     void tuningFromTheParametersPanel()
     {
         ParametersPanel *panel = m_window->panel<ParametersPanel>();
@@ -382,8 +411,13 @@ private slots:
         const int s4 = segmentIndex(*m_document, QStringLiteral("S4"));
         m_document->selection()->setSegment(s4);
         QTest::mouseClick(panel->tuneSegmentButton(), Qt::LeftButton);
+        // In the background (document/tunejob.h): the buttons are off until it ends.
+        QVERIFY(panel->isTuning());
+        QVERIFY(!panel->tuneAllButton()->isEnabled());
+        QTRY_COMPARE_WITH_TIMEOUT(messages.count(), 1, 30000);
+        QVERIFY(!panel->isTuning());
+        QVERIFY(panel->tuneAllButton()->isEnabled());
         QCOMPARE(m_document->undoStack()->count(), 0);
-        QCOMPARE(messages.count(), 1);
         QCOMPARE(messages.last().first().toString(),
             QStringLiteral("S4 was not tuned: 10 clean points, 12 needed to fit 2 values"));
 
@@ -393,16 +427,19 @@ private slots:
         const double s1Before
             = m_document->run()->result.segments[std::size_t(s1)].statistics(Estimator::EkfClean).mean;
         QTest::mouseClick(panel->tuneSegmentButton(), Qt::LeftButton);
+        QTRY_COMPARE_WITH_TIMEOUT(messages.count(), 2, 30000);
+        QVERIFY(m_document->waitForRerun());
         QCOMPARE(m_document->undoStack()->count(), 1);
         QVERIFY(m_document->project().segments[std::size_t(s1)].q);
         QVERIFY(!m_document->project().segments[std::size_t(s1)].r); // the truth does not fit r
         QVERIFY(m_document->run()->result.segments[std::size_t(s1)].statistics(Estimator::EkfClean).mean
             < s1Before);
-        QCOMPARE(messages.count(), 2);
         QVERIFY2(messages.last().first().toString().startsWith(QStringLiteral("Tuned S1: mean error")),
             qPrintable(messages.last().first().toString()));
 
         QTest::mouseClick(panel->tuneAllButton(), Qt::LeftButton);
+        QTRY_COMPARE_WITH_TIMEOUT(messages.count(), 3, 30000);
+        QVERIFY(m_document->waitForRerun());
         QCOMPARE(m_document->undoStack()->count(), 2);
         const auto &fits = m_document->run()->result.segments;
         QStringList tooFew;
@@ -434,6 +471,7 @@ private slots:
         // any demo segment has: nothing tuned, no step, and the message says why.
         objective->setCurrentIndex(objective->findData(int(TuningObjective::InnovationLikelihood)));
         QTest::mouseClick(panel->tuneAllButton(), Qt::LeftButton);
+        QTRY_COMPARE_WITH_TIMEOUT(messages.count(), 4, 30000);
         QCOMPARE(m_document->undoStack()->count(), 2);
         QVERIFY2(messages.last().first().toString().startsWith(
                      QStringLiteral("No segment could be tuned: S1: 21 clean points, 27 needed to fit 5 "

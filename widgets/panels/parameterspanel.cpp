@@ -3,9 +3,11 @@
 #include "analysis/analysis.h"
 #include "analysis/offsetestimator.h"
 #include "analysis/tuning.h"
+#include "document/backgroundwork.h"
 #include "document/document.h"
 #include "document/editsegmentcommand.h"
 #include "document/replacesegmentscommand.h"
+#include "document/tunejob.h"
 #include "document/valuecommands.h"
 #include "panels/displaynames.h"
 #include "panels/logspinbox.h"
@@ -22,11 +24,13 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QLocale>
+#include <QProgressBar>
 #include <QPushButton>
 #include <QSignalBlocker>
 #include <QStringList>
 #include <QUndoStack>
 #include <QVBoxLayout>
+#include <QtConcurrent/QtConcurrentRun>
 
 #include <iterator>
 
@@ -119,6 +123,8 @@ ParametersPanel::ParametersPanel(Document *document, QWidget *parent)
     , m_tuneObjective(new QComboBox(this))
     , m_tuneSegment(new QPushButton(tr("Tune this segment"), this))
     , m_tuneAll(new QPushButton(tr("Tune all"), this))
+    , m_tuneProgress(new QProgressBar(this))
+    , m_cancelTune(new QPushButton(tr("Cancel"), this))
     , m_maxError(new QDoubleSpinBox(this))
     , m_offset(new QDoubleSpinBox(this))
     , m_estimateOffset(new QPushButton(tr("Estimate"), this))
@@ -187,6 +193,16 @@ ParametersPanel::ParametersPanel(Document *document, QWidget *parent)
     tuneRow->addWidget(m_tuneAll);
     segmentForm->addRow(tr("Tune"), m_tuneObjective);
     segmentForm->addRow(tuneRow);
+    // While tuning runs in the background: which segment, how many of how many, and Cancel.
+    m_tuneProgress->setObjectName(QStringLiteral("tuneProgress"));
+    m_cancelTune->setObjectName(QStringLiteral("cancelTune"));
+    m_cancelTune->setToolTip(tr("Stop tuning after the segment being fitted; nothing is changed"));
+    auto *progressRow = new QHBoxLayout;
+    progressRow->addWidget(m_tuneProgress, 1);
+    progressRow->addWidget(m_cancelTune);
+    m_tuneProgress->setVisible(false);
+    m_cancelTune->setVisible(false);
+    segmentForm->addRow(progressRow);
 
     auto *analysisBox = new QGroupBox(tr("Analysis"), this);
     auto *analysisForm = new QFormLayout(analysisBox);
@@ -241,6 +257,20 @@ ParametersPanel::ParametersPanel(Document *document, QWidget *parent)
     connect(m_estimate, &QPushButton::clicked, this, &ParametersPanel::estimateFromTruth);
     connect(m_tuneSegment, &QPushButton::clicked, this, [this] { tune(false); });
     connect(m_tuneAll, &QPushButton::clicked, this, [this] { tune(true); });
+    connect(m_cancelTune, &QPushButton::clicked, this, [this] {
+        if (m_tuneJob)
+            m_tuneJob->cancel();
+    });
+    connect(&m_offsetWatcher, &QFutureWatcherBase::finished, this, [this] {
+        m_estimatingOffset = false;
+        m_estimateOffset->setText(tr("Estimate"));
+        syncFromDocument();
+        if (m_document->stages()[Stage::Data] != m_offsetDataGeneration) {
+            emit message(tr("The data changed while the clock offset was estimated: nothing applied"));
+            return;
+        }
+        applyClockOffset(m_offsetWatcher.result());
+    });
     connect(m_maxError, &QDoubleSpinBox::valueChanged, this, [this](double value) {
         if (value != m_document->project().maxErrorM)
             m_document->undoStack()->push(new SetMaxErrorCommand(m_document, value));
@@ -344,7 +374,7 @@ void ParametersPanel::syncFromDocument()
     // With "offset_s": "auto" the offset in use is the run's estimate.
     const auto run = m_document->run();
     m_offset->setValue(project.alignment.offsetAuto && run ? run->data->offsetS : project.alignment.offsetS);
-    m_estimateOffset->setEnabled(run && !run->data->estimatesLocal.empty());
+    m_estimateOffset->setEnabled(run && !run->data->estimatesLocal.empty() && !m_estimatingOffset);
     m_alignmentMode->setCurrentIndex(m_alignmentMode->findData(int(project.alignment.mode)));
     m_noise->setCurrentIndex(m_noise->findData(int(project.filter.noise)));
     m_gating->setChecked(project.filter.gating.enabled);
@@ -355,6 +385,8 @@ void ParametersPanel::syncFromDocument()
     const int index = currentSegment();
     const bool enabled = index >= 0 && project.segments[std::size_t(index)].model != SegmentModel::Excluded;
     m_segmentBox->setEnabled(enabled);
+    m_tuneSegment->setEnabled(!m_tuneJob); // one tuning at a time
+    m_tuneAll->setEnabled(!m_tuneJob);
     if (index < 0) {
         m_segmentBox->setTitle(tr("Segment (select one)"));
         for (LogSpinBox *spin : m_spins)
@@ -493,7 +525,7 @@ void ParametersPanel::tune(bool all)
 {
     const auto data = m_document->preparedData();
     const int index = currentSegment();
-    if (!data || (!all && index < 0))
+    if (m_tuneJob || !data || (!all && index < 0))
         return;
     const Project &project = m_document->project();
     TuningOptions options;
@@ -504,10 +536,54 @@ void ParametersPanel::tune(bool all)
     // q 100× up or r 100× down in ~30 % of the fits, on 4 points as on 40). So the truth fits q, the
     // innovations (whose spread is r's) q and r.
     options.tuneR = options.objective == TuningObjective::InnovationLikelihood;
-    QApplication::setOverrideCursor(Qt::WaitCursor);
-    const std::vector<SegmentTuning> fits = all ? tuneSegments(*data, project, options)
-                                                : std::vector { tuneSegment(*data, project, index, options) };
-    QApplication::restoreOverrideCursor();
+    std::vector<int> segments;
+    if (all)
+        for (int i = 0; i < int(project.segments.size()); ++i)
+            segments.push_back(i);
+    else
+        segments.push_back(index);
+    auto *job = new TuneJob(data, project, m_document->stages(), segments, options, this);
+    m_tuneJob = job;
+    m_tuneProgress->setRange(0, int(segments.size()));
+    m_tuneProgress->setValue(0);
+    m_tuneProgress->setFormat(tr("Tuning…"));
+    m_tuneProgress->setVisible(true);
+    m_cancelTune->setVisible(true);
+    m_cancelTune->setEnabled(true);
+    syncFromDocument(); // the tune buttons off while it runs
+    connect(job, &TuneJob::progress, this, [this](int done, int total, const QString &name) {
+        m_tuneProgress->setValue(done);
+        m_tuneProgress->setFormat(tr("Tuned %1 (%2 of %3)").arg(name).arg(done).arg(total));
+    });
+    connect(job, &TuneJob::finished, this, [this, job, all, index](const std::vector<SegmentTuning> &fits) {
+        if (job->isStale(m_document->stages()))
+            emit message(tr("The project changed while tuning: nothing applied (tune again)"));
+        else
+            applyTuning(*job, fits, all, index);
+        tuneEnded();
+    });
+    connect(job, &TuneJob::cancelled, this, [this] {
+        emit message(tr("Tuning cancelled: nothing changed"));
+        tuneEnded();
+    });
+    job->start();
+}
+
+void ParametersPanel::tuneEnded()
+{
+    if (m_tuneJob)
+        m_tuneJob->deleteLater();
+    m_tuneJob = nullptr;
+    m_tuneProgress->setVisible(false);
+    m_cancelTune->setVisible(false);
+    syncFromDocument();
+}
+
+void ParametersPanel::applyTuning(
+    const TuneJob &job, const std::vector<SegmentTuning> &fits, bool all, int index)
+{
+    const Project &project = job.project();
+    const TuningOptions &options = job.options();
     const bool oracle = options.objective == TuningObjective::Oracle;
     const auto value
         = [oracle](double v) { return oracle ? tr("%1 m").arg(v, 0, 'f', 2) : QString::number(v, 'f', 1); };
@@ -552,13 +628,24 @@ void ParametersPanel::tune(bool all)
 void ParametersPanel::estimateClockOffset()
 {
     const auto run = m_document->run();
-    if (!run)
+    if (!run || m_estimatingOffset)
         return;
+    m_estimatingOffset = true;
     AlignmentSettings alignment = m_document->project().alignment;
     OffsetSearchSettings search;
     search.searchS = alignment.searchS;
-    const OffsetEstimate estimate = skytrace::estimateClockOffset(
-        run->data->truthSeries(), run->data->estimatesLocal, alignment, search);
+    // In the background (backgroundwork.h): the run's data is immutable and shared.
+    m_offsetDataGeneration = m_document->stages()[Stage::Data];
+    m_offsetWatcher.setFuture(QtConcurrent::run(backgroundPool(), [data = run->data, alignment, search] {
+        return skytrace::estimateClockOffset(data->truthSeries(), data->estimatesLocal, alignment, search);
+    }));
+    m_estimateOffset->setText(tr("Estimating…"));
+    syncFromDocument();
+}
+
+void ParametersPanel::applyClockOffset(const OffsetEstimate &estimate)
+{
+    AlignmentSettings alignment = m_document->project().alignment;
     if (!estimate.clear) {
         emit message(tr("No clear clock offset: %1").arg(estimate.reason));
         return;

@@ -10,6 +10,10 @@
 // (RangeNotice) until the next valid edit. A field without a value (no experiment, no segment selected, an
 // excluded segment, a rerun still pending) shows nothing; without an experiment the whole panel is disabled.
 
+#include "analysis/offsetestimator.h"
+#include "analysis/tuning.h"
+
+#include <QFutureWatcher>
 #include <QWidget>
 
 #include <vector>
@@ -19,6 +23,7 @@ class QComboBox;
 class QDoubleSpinBox;
 class QGroupBox;
 class QLabel;
+class QProgressBar;
 class QPushButton;
 
 namespace skytrace {
@@ -26,6 +31,7 @@ namespace skytrace {
 class Document;
 class LogSpinBox;
 class RangeNotice;
+class TuneJob;
 
 class ParametersPanel : public QWidget
 {
@@ -49,6 +55,10 @@ public:
     QPushButton *estimateOffsetButton() const { return m_estimateOffset; }
     QPushButton *tuneSegmentButton() const { return m_tuneSegment; }
     QPushButton *tuneAllButton() const { return m_tuneAll; }
+    QPushButton *cancelTuneButton() const { return m_cancelTune; }
+    QProgressBar *tuneProgressBar() const { return m_tuneProgress; }
+    bool isTuning() const { return m_tuneJob != nullptr; }
+    bool isEstimatingOffset() const { return m_estimatingOffset; }
     QComboBox *tuneObjectiveBox() const { return m_tuneObjective; }
     QDoubleSpinBox *offsetSpinBox() const { return m_offset; }
 
@@ -66,8 +76,14 @@ private:
     void estimateFromTruth();
     void estimateClockOffset();
     // q and r of the selected segment / of every filtered segment fitted (analysis/tuning.h) by the
-    // chosen objective, as one undo step; the status bar says by how much the objective fell.
+    // chosen objective in the background (document/tunejob.h: progress and Cancel under the buttons),
+    // then applied as one undo step unless an edit came meanwhile; the status bar says by how much the
+    // objective fell.
     void tune(bool all);
+    void applyTuning(const TuneJob &job, const std::vector<SegmentTuning> &fits, bool all, int index);
+    void tuneEnded();
+    // The clock-offset estimate's result, computed in the background (estimateClockOffset).
+    void applyClockOffset(const OffsetEstimate &estimate);
     int currentSegment() const;
 
     Document *m_document;
@@ -80,6 +96,12 @@ private:
     QComboBox *m_tuneObjective;
     QPushButton *m_tuneSegment;
     QPushButton *m_tuneAll;
+    QProgressBar *m_tuneProgress;
+    QPushButton *m_cancelTune;
+    TuneJob *m_tuneJob = nullptr; // the tuning running, if any (a child: deleted with the panel)
+    QFutureWatcher<OffsetEstimate> m_offsetWatcher; // the clock-offset estimate running, if any
+    quint64 m_offsetDataGeneration = 0; // the data it was started on
+    bool m_estimatingOffset = false; // until its result is handled
     QDoubleSpinBox *m_maxError;
     QDoubleSpinBox *m_offset;
     QPushButton *m_estimateOffset;
