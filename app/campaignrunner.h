@@ -11,7 +11,8 @@
 // A flight that fails is a row with its one-line reason; the others go on. stderr: one progress line
 // per finished flight, warnings prefixed with the flight. Exit 0 when every flight ran, 4 when some
 // failed (the tables are written), 2 for a campaign that cannot be read, 3 when an output cannot be
-// written (the run stops).
+// written (the run stops). With --shard i/N only every N-th flight from the i-th is analysed, and D
+// gets campaign-shard.json (export/campaignshard.h) instead of the tables.
 
 #include "commandline.h"
 
@@ -20,5 +21,12 @@
 namespace skytrace {
 
 int runCampaign(const CommandLine &options, QTextStream &out, QTextStream &err);
+
+// `skytrace --merge-campaign D1 D2 … --out D` (docs/campaigns.md): the shard files of all the
+// `--shard i/N` runs of one campaign → D/campaign.csv, .md, .tex, .json, the very bytes one run of
+// the whole campaign writes. Bad input (a missing shard file or shard, shards of other campaigns or
+// cuts, a flight in the wrong shard) is one line naming the file, exit 2; exit 3 when D cannot be
+// written; 4 when some flights failed (as the run).
+int runMergeCampaign(const CommandLine &options, QTextStream &out, QTextStream &err);
 
 } // namespace skytrace

@@ -54,11 +54,19 @@ CommandLine parseCommandLine(const QStringList &arguments)
     const QCommandLineOption jobs(QStringLiteral("jobs"),
         QStringLiteral("Flights of a campaign analysed at a time (default: one per processor core)."),
         QStringLiteral("N"));
+    const QCommandLineOption shard(QStringLiteral("shard"),
+        QStringLiteral("With --campaign: analyse only every N-th flight from the i-th (i from 1 to N) and "
+                       "write DIR/campaign-shard.json for --merge-campaign."),
+        QStringLiteral("i/N"));
+    const QCommandLineOption merge(QStringLiteral("merge-campaign"),
+        QStringLiteral("Merge the output folders of all the --shard runs of one campaign (given after it) "
+                       "into the campaign's tables in --out DIR: those one run would have written."),
+        QStringLiteral("DIR"));
     const QCommandLineOption language(QStringLiteral("lang"),
         QStringLiteral("User interface language (de, zh_CN, en; default: the system's or $SKYTRACE_LANG)."),
         QStringLiteral("LANG"));
     parser.addOptions({ helpOption, versionOption, headless, demo, project, out, formats, size, dpi, timings,
-        strategiesOption, campaign, jobs, language });
+        strategiesOption, campaign, jobs, shard, merge, language });
     parser.addPositionalArgument(QStringLiteral("file"), QStringLiteral("A project file to open in the GUI."),
         QStringLiteral("[file]"));
     // No QCoreApplication exists yet, so Qt cannot know the program's name and writes
@@ -80,6 +88,23 @@ CommandLine parseCommandLine(const QStringList &arguments)
     cl.strategies = parser.isSet(strategiesOption);
     cl.campaign = parser.value(campaign);
     const QStringList positional = parser.positionalArguments();
+    if (parser.isSet(merge)) {
+        // skytrace --merge-campaign D1 D2 … --out D: the folders after the first are positional.
+        cl.mergeCampaign = parser.values(merge) + positional;
+        if (cl.help || cl.version)
+            return cl;
+        if (cl.demo || !cl.project.isEmpty() || parser.isSet(campaign) || parser.isSet(shard)
+            || parser.isSet(jobs) || cl.timings || cl.strategies) {
+            cl.error = QStringLiteral("--merge-campaign takes shard folders and --out only");
+            return cl;
+        }
+        if (cl.outDir.isEmpty()) {
+            cl.error = QStringLiteral("--merge-campaign needs --out DIR");
+            return cl;
+        }
+        cl.headless = true;
+        return cl;
+    }
     if (positional.size() > 1) {
         cl.error = QStringLiteral("only one project file can be given");
         return cl;
@@ -114,6 +139,23 @@ CommandLine parseCommandLine(const QStringList &arguments)
             cl.error = QStringLiteral("--timings is for a single run, not a campaign");
             return cl;
         }
+    }
+    if (parser.isSet(shard)) {
+        if (!parser.isSet(campaign)) {
+            cl.error = QStringLiteral("--shard is for --campaign");
+            return cl;
+        }
+        static const QRegularExpression re(QStringLiteral("^\\s*([0-9]{1,6})\\s*/\\s*([0-9]{1,6})\\s*$"));
+        const auto m = re.match(parser.value(shard));
+        const int i = m.hasMatch() ? m.captured(1).toInt() : 0;
+        const int n = m.hasMatch() ? m.captured(2).toInt() : 0;
+        if (!m.hasMatch() || n < 1 || i < 1 || i > n) {
+            cl.error = QStringLiteral("--shard must be i/N with 1 ≤ i ≤ N, e.g. 2/8, got \"%1\"")
+                           .arg(parser.value(shard));
+            return cl;
+        }
+        cl.shardIndex = i;
+        cl.shardCount = n;
     }
     if (parser.isSet(jobs)) {
         if (!parser.isSet(campaign)) {

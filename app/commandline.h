@@ -5,7 +5,8 @@
 //   skytrace --headless (--project FILE | --demo) --out DIR [--formats png,pdf,svg] [--size WxH] [--dpi N]
 //            [--timings] [--strategies]
 //   skytrace --headless --campaign FILE|DIR --out DIR [--jobs N] [--formats …] [--size …] [--dpi N]
-//            [--strategies]                                    many flights (campaignrunner.h)
+//            [--strategies] [--shard i/N]                      many flights (campaignrunner.h)
+//   skytrace --merge-campaign D1 D2 … --out DIR                the tables of a campaign's shards
 
 #include <QSize>
 #include <QString>
@@ -40,6 +41,8 @@ struct CommandLine
     bool strategies = false; // --strategies: strategies.csv/.md/.tex (analysis/strategies.h)
     QString campaign; // --campaign: a *.skytrace-campaign.json or a folder of flights
     int jobs = 0; // --jobs: flights analysed at a time (0: not given, one per processor core)
+    int shardIndex = 0, shardCount = 0; // --shard i/N (1 ≤ i ≤ N); 0/0: the whole campaign
+    QStringList mergeCampaign; // --merge-campaign D1 D2 …: shard output folders (or their shard files)
     QString helpText;
     QString error; // set when the arguments are wrong
 };

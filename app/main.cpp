@@ -1,6 +1,7 @@
 // skytrace: the GUI, or with --headless the batch analysis (DESIGN §9). Kept thin: parsing in
 // commandline.cpp, the batch run in headlessrunner.cpp, the window in mainwindow.cpp.
 
+#include "campaignrunner.h"
 #include "commandline.h"
 #include "headlessrunner.h"
 #include "skytrace_version.h"
@@ -30,7 +31,8 @@ int main(int argc, char *argv[])
     // Decide the platform before any QGuiApplication exists: headless always renders offscreen.
     bool headless = false;
     for (int i = 1; i < argc; ++i)
-        headless = headless || std::strcmp(argv[i], "--headless") == 0;
+        headless = headless || std::strcmp(argv[i], "--headless") == 0
+            || std::strcmp(argv[i], "--merge-campaign") == 0;
     if (headless && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
         qputenv("QT_QPA_PLATFORM", "offscreen");
     // Batch and CI environments often have no XDG_RUNTIME_DIR; Qt then warns on stderr, which would
@@ -58,6 +60,10 @@ int main(int argc, char *argv[])
     if (cl.version) {
         out << "skytrace " << SKYTRACE_VERSION << '\n';
         return ExitOk;
+    }
+    if (!cl.mergeCampaign.isEmpty()) {
+        QCoreApplication app(argc, argv);
+        return runMergeCampaign(cl, out, err);
     }
 #ifdef SKYTRACE_WITH_GUI
     return runGuiApplication(argc, argv, cl);

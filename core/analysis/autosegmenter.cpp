@@ -517,6 +517,21 @@ SegmentModel mostLikelyModel(std::span<const Measurement> z, const MeasurementNo
     return winner;
 }
 
+double autoSegmentMaxGapS(std::span<const double> t, const AutoSegmentSettings &settings)
+{
+    if (settings.maxGapS)
+        return *settings.maxGapS;
+    std::vector<double> steps;
+    steps.reserve(t.size());
+    for (std::size_t i = 1; i < t.size(); ++i)
+        steps.push_back(t[i] - t[i - 1]);
+    if (steps.empty())
+        return kDefaultMaxGapS;
+    const auto middle = steps.begin() + std::ptrdiff_t(steps.size() / 2);
+    std::nth_element(steps.begin(), middle, steps.end());
+    return std::max(kDefaultMaxGapS, kDefaultMaxGapFactor * *middle);
+}
+
 AutoSegmentFeatures autoSegmentFeatures(std::span<const double> t, std::span<const double> x,
     std::span<const double> y, const AutoSegmentSettings &settings)
 {
@@ -524,12 +539,13 @@ AutoSegmentFeatures autoSegmentFeatures(std::span<const double> t, std::span<con
     AutoSegmentFeatures out;
     if (n < 2)
         return out;
+    const double maxGapS = autoSegmentMaxGapS(t.first(n), settings);
 
     // 1. Blocks between gaps.
     std::vector<Block> &blocks = out.blocks;
     Block current { 0, 1 };
     for (std::size_t i = 1; i < n; ++i) {
-        if (t[i] - t[i - 1] > settings.maxGapS) {
+        if (t[i] - t[i - 1] > maxGapS) {
             blocks.push_back(current);
             current = { i, i + 1 };
         } else {
@@ -569,7 +585,7 @@ AutoSegmentFeatures autoSegmentFeatures(std::span<const double> t, std::span<con
     out.stepS = [&] {
         std::vector<double> d;
         for (std::size_t i = 1; i < n; ++i)
-            if (t[i] - t[i - 1] <= settings.maxGapS)
+            if (t[i] - t[i - 1] <= maxGapS)
                 d.push_back(t[i] - t[i - 1]);
         if (d.empty())
             return 0.1;

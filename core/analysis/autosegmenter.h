@@ -2,7 +2,8 @@
 
 // Automatic segmentation of the flight from the 10 Hz truth track (issue #15; docs/autosegmentation.md
 // has the method and why its penalty is what it is):
-// 1. the track is cut at truth gaps longer than maxGapS (each gap becomes an excluded segment);
+// 1. the track is cut at truth gaps longer than maxGapS (each gap becomes an excluded segment; unset:
+//    max(1 s, 3 × the median step), autoSegmentMaxGapS);
 // 2. per sample, speed, heading rate and tangential acceleration from local linear fits over
 //    smoothingS; each feature is scaled by its noise level (MAD of lag-window second differences);
 // 3. PELT finds the change points of a piecewise-linear model of the three features, with a
@@ -50,6 +51,10 @@ struct AutoSegmentSearch
 std::vector<Segment> autoSegment(std::span<const double> t, std::span<const double> x,
     std::span<const double> y, const AutoSegmentSettings &settings = {},
     const AutoSegmentSearch &search = {});
+
+// The gap limit step 1 cuts at: settings.maxGapS when set, else max(kDefaultMaxGapS, kDefaultMaxGapFactor
+// × the median step between the samples of t) — 1 s for a 10 Hz log, 3 s for a 1 Hz one.
+double autoSegmentMaxGapS(std::span<const double> t, const AutoSegmentSettings &settings);
 
 // Steps 1 and 2 apart, for the tests' exact reference and the benchmarks: the gap-free blocks of the
 // truth with what step 3 minimises over each. The cost of samples [a, b) of a block is, summed over

@@ -2,6 +2,7 @@
 
 #include "util/oneline.h"
 
+#include <QCryptographicHash>
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
@@ -179,6 +180,15 @@ QString skippedWarning(const QString &root, const QStringList &skipped)
         .arg(shown.join(QStringLiteral(", ")));
 }
 
+std::optional<TuningProtocol> protocolFromName(const QString &name)
+{
+    if (name == QLatin1String("in_sample"))
+        return TuningProtocol::InSample;
+    if (name == QLatin1String("leave_one_flight_out"))
+        return TuningProtocol::LeaveOneFlightOut;
+    return std::nullopt;
+}
+
 // A "settings" object (shared, or one flight's override): project sections only, each an object.
 std::optional<QString> checkSettings(const QJsonValue &value, const QString &where)
 {
@@ -194,13 +204,17 @@ std::optional<QString> checkSettings(const QJsonValue &value, const QString &whe
     }
     const QJsonObject tuning = o.value(QStringLiteral("tuning")).toObject();
     if (tuning.contains(QStringLiteral("protocol"))) {
-        const QString protocol = tuning.value(QStringLiteral("protocol")).toString();
-        if (protocol == QLatin1String("leave_one_flight_out"))
-            return QStringLiteral("\"%1.tuning.protocol\": \"leave_one_flight_out\" is not implemented yet "
-                                  "(only \"in_sample\": each flight tuned on itself)")
+        if (where != QLatin1String("settings"))
+            return QStringLiteral("\"%1.tuning.protocol\": the protocol is the campaign's, for all its "
+                                  "flights: set it in \"settings.tuning\"")
                 .arg(where);
-        if (protocol != QLatin1String("in_sample"))
-            return QStringLiteral("\"%1.tuning.protocol\" must be \"in_sample\"").arg(where);
+        const QJsonValue protocol = tuning.value(QStringLiteral("protocol"));
+        if (!protocolFromName(protocol.toString()))
+            return QStringLiteral(
+                "\"%1.tuning.protocol\" must be \"in_sample\" or \"leave_one_flight_out\", got %2")
+                .arg(where,
+                    protocol.isString() ? QStringLiteral("\"%1\"").arg(oneLine(protocol.toString(), 40))
+                                        : QStringLiteral("no string"));
     }
     return std::nullopt;
 }
@@ -241,6 +255,7 @@ Expected<Campaign> loadCampaignFile(const QString &path)
 
     Campaign c;
     c.filePath = QFileInfo(path).absoluteFilePath();
+    c.digest = QString::fromLatin1(QCryptographicHash::hash(json, QCryptographicHash::Sha256).toHex());
     c.name = QFileInfo(path).fileName();
     if (c.name.endsWith(kSuffix, Qt::CaseInsensitive))
         c.name.chop(kSuffix.size());
@@ -354,6 +369,24 @@ Expected<Campaign> loadCampaignFile(const QString &path)
                 return makeError(*problem, path);
         }
     }
+    c.protocol = protocolFromName(shared.value(QStringLiteral("tuning"))
+                                      .toObject()
+                                      .value(QStringLiteral("protocol"))
+                                      .toString(QStringLiteral("in_sample")))
+                     .value_or(TuningProtocol::InSample);
+    if (c.protocol == TuningProtocol::LeaveOneFlightOut) {
+        if (c.flights.size() < 2)
+            return makeError(QStringLiteral("\"settings.tuning.protocol\": leave_one_flight_out fits each "
+                                            "flight on the others: it needs at least two flights"),
+                path);
+        for (auto it = overrides.begin(); it != overrides.end(); ++it)
+            if (it->toObject().contains(QStringLiteral("tuning")))
+                return makeError(QStringLiteral("\"overrides.%1.tuning\": leave_one_flight_out fits one q "
+                                                "per model over all the flights, with the same tuning "
+                                                "settings: set them in \"settings.tuning\" only")
+                                     .arg(it.key()),
+                    path);
+    }
     for (CampaignFlight &f : c.flights) {
         f.settings = shared;
         for (const QString &section : settingsSections()) {
@@ -398,6 +431,12 @@ Expected<Campaign> loadCampaign(const QString &fileOrFolder)
                                "with a \"name\"")
                     .arg(bad),
                 f.path);
+    // A folder's identity: where it is and which flights it holds.
+    QCryptographicHash hash(QCryptographicHash::Sha256);
+    hash.addData(root.toUtf8());
+    for (const CampaignFlight &f : c.flights)
+        hash.addData(QByteArray(1, '\0') + f.path.toUtf8());
+    c.digest = QString::fromLatin1(hash.result().toHex());
     return c;
 }
 
@@ -504,8 +543,52 @@ FlightSummary failedFlight(const QString &name, const QString &reason)
     return s;
 }
 
-const std::vector<CampaignColumn> &campaignColumns()
+namespace {
+
+// campaignColumns(true): the in-sample EKF's columns after every campaign's.
+const std::vector<CampaignColumn> &leaveOneFlightOutColumns()
 {
+    // The in-sample EKF of a leave-one-flight-out campaign (over the same points as the held-out one).
+    static const auto inSample = [](const FlightSummary &s) -> const FlightSummary & {
+        static const FlightSummary none = failedFlight(QStringLiteral("(none)"), QStringLiteral("none"));
+        return s.inSample ? *s.inSample : none;
+    };
+    static const std::vector<CampaignColumn> withInSample = [] {
+        std::vector<CampaignColumn> columns = campaignColumns(false);
+        const CampaignColumn more[] = {
+            { "ekf_insample_raw_mean_m", "EKF in-sample raw mean (m)", false,
+                [](const FlightSummary &s) { return inSample(s).ekfRaw.mean; } },
+            { "ekf_insample_raw_p90_m", "EKF in-sample raw p90 (m)", false,
+                [](const FlightSummary &s) { return inSample(s).ekfRaw.p90; } },
+            { "ekf_insample_raw_max_m", "EKF in-sample raw max (m)", false,
+                [](const FlightSummary &s) { return inSample(s).ekfRaw.max; } },
+            { "improvement_insample_raw_pct", "raw improvement in-sample (%)", false,
+                [](const FlightSummary &s) {
+                    return improvementPercent(inSample(s).rfRaw, inSample(s).ekfRaw);
+                } },
+            { "ekf_insample_clean_mean_m", "EKF in-sample clean mean (m)", false,
+                [](const FlightSummary &s) { return inSample(s).ekfClean.mean; } },
+            { "ekf_insample_clean_p90_m", "EKF in-sample clean p90 (m)", false,
+                [](const FlightSummary &s) { return inSample(s).ekfClean.p90; } },
+            { "ekf_insample_clean_max_m", "EKF in-sample clean max (m)", false,
+                [](const FlightSummary &s) { return inSample(s).ekfClean.max; } },
+            { "improvement_insample_clean_pct", "clean improvement in-sample (%)", false,
+                [](const FlightSummary &s) {
+                    return improvementPercent(inSample(s).rfClean, inSample(s).ekfClean);
+                } },
+        };
+        columns.insert(columns.end(), std::begin(more), std::end(more));
+        return columns;
+    }();
+    return withInSample;
+}
+
+} // namespace
+
+const std::vector<CampaignColumn> &campaignColumns(bool leaveOneFlightOut)
+{
+    if (leaveOneFlightOut)
+        return leaveOneFlightOutColumns();
     static const std::vector<CampaignColumn> columns = {
         { "k", "k", true, [](const FlightSummary &s) { return s.ok() ? double(s.k) : std::nan(""); } },
         { "n_raw", "n raw", true,
@@ -567,32 +650,52 @@ AcrossFlights acrossFlights(std::vector<double> values)
     return a;
 }
 
-CampaignSummary summarizeCampaign(QString name, std::vector<FlightSummary> flights)
+namespace {
+
+// Every point of every flight that did not fail, as one flight (`of` picks the summary: the flight's
+// own, or its in-sample one).
+FlightSummary pooledFlights(
+    const std::vector<FlightSummary> &flights, const FlightSummary *(*of)(const FlightSummary &))
 {
-    CampaignSummary c;
-    c.name = std::move(name);
-    c.flights = std::move(flights);
-    FlightSummary &pooled = c.pooled;
+    FlightSummary pooled;
     pooled.name = QStringLiteral("(pooled)");
-    for (const FlightSummary &f : c.flights) {
-        if (!f.ok()) {
-            ++c.failed;
+    const auto append = [](std::vector<double> &to, const std::vector<double> &from) {
+        to.insert(to.end(), from.begin(), from.end());
+    };
+    for (const FlightSummary &flight : flights) {
+        const FlightSummary *f = flight.ok() ? of(flight) : nullptr;
+        if (!f)
             continue;
-        }
-        pooled.k += f.k;
-        const auto append = [](std::vector<double> &to, const std::vector<double> &from) {
-            to.insert(to.end(), from.begin(), from.end());
-        };
-        append(pooled.rfRawErrors, f.rfRawErrors);
-        append(pooled.ekfRawErrors, f.ekfRawErrors);
-        append(pooled.rfCleanErrors, f.rfCleanErrors);
-        append(pooled.ekfCleanErrors, f.ekfCleanErrors);
+        pooled.k += f->k;
+        append(pooled.rfRawErrors, f->rfRawErrors);
+        append(pooled.ekfRawErrors, f->ekfRawErrors);
+        append(pooled.rfCleanErrors, f->rfCleanErrors);
+        append(pooled.ekfCleanErrors, f->ekfCleanErrors);
     }
     pooled.rfRaw = computeErrorStatistics(pooled.rfRawErrors);
     pooled.ekfRaw = computeErrorStatistics(pooled.ekfRawErrors);
     pooled.rfClean = computeErrorStatistics(pooled.rfCleanErrors);
     pooled.ekfClean = computeErrorStatistics(pooled.ekfCleanErrors);
-    for (const CampaignColumn &column : campaignColumns()) {
+    return pooled;
+}
+
+} // namespace
+
+CampaignSummary summarizeCampaign(
+    QString name, std::vector<FlightSummary> flights, TuningProtocol protocol, const TuningOptions &tuning)
+{
+    CampaignSummary c;
+    c.name = std::move(name);
+    c.protocol = protocol;
+    c.tuning = tuning;
+    c.flights = std::move(flights);
+    for (const FlightSummary &f : c.flights)
+        c.failed += f.ok() ? 0 : 1;
+    c.pooled = pooledFlights(c.flights, [](const FlightSummary &f) { return &f; });
+    if (c.leaveOneFlightOut())
+        c.pooled.inSample = std::make_shared<const FlightSummary>(
+            pooledFlights(c.flights, [](const FlightSummary &f) { return f.inSample.get(); }));
+    for (const CampaignColumn &column : c.columns()) {
         if (column.count) {
             c.across.push_back({ 0, std::nan(""), std::nan(""), std::nan("") });
             continue;

@@ -13,6 +13,7 @@
 
 #include "analysis/analysisresult.h"
 #include "analysis/errorstatistics.h"
+#include "analysis/tuning.h"
 #include "project/project.h"
 #include "util/expected.h"
 
@@ -20,6 +21,7 @@
 #include <QString>
 #include <QStringList>
 
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -40,10 +42,21 @@ struct CampaignFlight
     std::optional<Error> problem; // a listed folder that cannot be a flight: its row fails
 };
 
+// "settings.tuning.protocol": how a campaign's q and r are fitted (docs/campaigns.md).
+enum class TuningProtocol
+{
+    InSample, // each flight tuned on itself, as its project's "tuning" does (the default)
+    LeaveOneFlightOut // q (and r) per model fitted on the other flights (analysis/leaveoneflightout.h)
+};
+
 struct Campaign
 {
     QString filePath; // the campaign file; empty when a folder was given
     QString name;
+    TuningProtocol protocol = TuningProtocol::InSample;
+    // SHA-256 (hex) of the campaign file's bytes, or of a folder's path and its flights': what tells
+    // the shards of one campaign from another's (--merge-campaign).
+    QString digest;
     std::vector<CampaignFlight> flights; // in the campaign's order (a root's sub-folders by name)
     QStringList warnings; // sub-folders that are no flights
 };
@@ -59,6 +72,14 @@ Expected<Project> flightProject(const CampaignFlight &flight);
 // Whether a folder is a flight in the dataset layout: it holds a `*vehicleOut*.txt`.
 bool isFlightFolder(const QString &folder);
 
+// One motion model's q (and r) fitted over the segments of one or more flights (tuneSeries).
+struct ModelFit
+{
+    MotionModel model = MotionModel::CV;
+    SegmentTuning fit; // fit.series: the segments, fit.points: their clean points
+    int flights = 0; // the flights those segments are of
+};
+
 // One flight's numbers: RF and EKF over the same points, the raw run's (filtered segments) and the
 // clean run's (their clean points), and the errors behind them for the pooled rows.
 struct FlightSummary
@@ -69,6 +90,10 @@ struct FlightSummary
     int k = 0; // paired points
     ErrorStatistics rfRaw, ekfRaw, rfClean, ekfClean;
     std::vector<double> rfRawErrors, ekfRawErrors, rfCleanErrors, ekfCleanErrors;
+    // Leave-one-flight-out: the numbers above are the held-out run's (q, r fitted on the other
+    // flights: heldOutFits); inSample the same flight with them fitted on itself (inSampleFits).
+    std::shared_ptr<const FlightSummary> inSample;
+    std::vector<ModelFit> heldOutFits, inSampleFits;
     bool ok() const { return error.isEmpty(); }
 };
 
@@ -86,7 +111,9 @@ struct CampaignColumn
     bool count; // k and n: summed in the pooled row, not averaged across flights
     double (*value)(const FlightSummary &);
 };
-const std::vector<CampaignColumn> &campaignColumns();
+// The columns of every campaign; with leave-one-flight-out tuning followed by the in-sample EKF's
+// (`ekf_insample_raw_mean_m`, …, `improvement_insample_clean_pct`), the others being held out.
+const std::vector<CampaignColumn> &campaignColumns(bool leaveOneFlightOut = false);
 
 // The mean across flights of one column with its 95 % percentile-bootstrap interval (flights drawn
 // with replacement, kBootstrapResamples times, std::mt19937_64 seeded with kBootstrapSeed).
@@ -100,11 +127,18 @@ AcrossFlights acrossFlights(std::vector<double> values);
 struct CampaignSummary
 {
     QString name;
+    TuningProtocol protocol = TuningProtocol::InSample;
+    TuningOptions tuning; // leave-one-flight-out: the fits' settings
     std::vector<FlightSummary> flights; // in the campaign's order
     FlightSummary pooled; // every point of every flight that did not fail
-    std::vector<AcrossFlights> across; // per campaignColumns() entry (counts: n = 0)
+    std::vector<AcrossFlights> across; // per columns() entry (counts: n = 0)
     int failed = 0;
+    bool leaveOneFlightOut() const { return protocol == TuningProtocol::LeaveOneFlightOut; }
+    const std::vector<CampaignColumn> &columns() const { return campaignColumns(leaveOneFlightOut()); }
 };
-CampaignSummary summarizeCampaign(QString name, std::vector<FlightSummary> flights);
+// Pooled and across-flight rows; with leave-one-flight-out the flights' inSample pooled likewise
+// (pooled.inSample).
+CampaignSummary summarizeCampaign(QString name, std::vector<FlightSummary> flights,
+    TuningProtocol protocol = TuningProtocol::InSample, const TuningOptions &tuning = {});
 
 } // namespace skytrace

@@ -53,38 +53,44 @@ void fromVector(const double *x, const Layout &layout, FilterSettings &s)
     }
 }
 
+// One filter run of a problem: its measurements, the truth at them, its settings (the fitted values
+// shared with the problem's other runs, the rest its own).
+struct Run
+{
+    std::span<const Measurement> z;
+    std::span<const Eigen::Vector2d> truth;
+    FilterSettings settings;
+    std::vector<FilterPoint> filtered; // reused across evaluations
+};
+
 struct Problem
 {
     TuningObjective objective;
-    std::span<const Measurement> z;
-    std::span<const Eigen::Vector2d> truth;
+    std::vector<Run> runs;
     Layout layout;
-    FilterSettings settings;
-    std::vector<FilterPoint> filtered; // reused across evaluations
     int evaluations = 0;
 };
 
-double evaluate(Problem &p)
+// One run's part of the objective: the sum of its errors and their count (oracle), or its negative
+// log-likelihood and the updates in it; false when the run is not usable.
+bool evaluateRun(TuningObjective objective, Run &run, double &sum, int &used)
 {
-    ++p.evaluations;
-    runSegmentFilter(p.z, p.settings, p.filtered, nullptr);
-    if (p.filtered.size() != p.z.size() || p.z.size() < 2)
-        return kInf;
-    double sum = 0.0;
-    if (p.objective == TuningObjective::Oracle) {
-        for (std::size_t k = 0; k < p.z.size(); ++k)
-            sum += (p.filtered[k].position() - p.truth[k]).norm();
-        sum /= double(p.z.size());
-        return std::isfinite(sum) ? sum : kInf;
+    runSegmentFilter(run.z, run.settings, run.filtered, nullptr);
+    if (run.filtered.size() != run.z.size() || run.z.size() < 2)
+        return false;
+    if (objective == TuningObjective::Oracle) {
+        for (std::size_t k = 0; k < run.z.size(); ++k)
+            sum += (run.filtered[k].position() - run.truth[k]).norm();
+        used += int(run.z.size());
+        return true;
     }
     // Innovation likelihood. The filter keeps the posterior P⁺ and the NIS; with H = [I 0] and
     // S = P⁻ + R, the update gives P⁺_pp = R − R S⁻¹ R, so S = R (R − P⁺_pp)⁻¹ R and
     // ln det S = 2 ln det R − ln det(R − P⁺_pp) (exact for the Joseph form too).
-    const Eigen::Matrix2d r = Eigen::Vector2d(p.settings.r.rx, p.settings.r.ry).asDiagonal();
-    const double logDetR = std::log(p.settings.r.rx * p.settings.r.ry);
+    const Eigen::Matrix2d r = Eigen::Vector2d(run.settings.r.rx, run.settings.r.ry).asDiagonal();
+    const double logDetR = std::log(run.settings.r.rx * run.settings.r.ry);
     int sinceStart = 0;
-    int used = 0;
-    for (const FilterPoint &f : p.filtered) {
+    for (const FilterPoint &f : run.filtered) {
         if (f.reinitialized || !std::isfinite(f.nis)) {
             sinceStart = 0;
             continue;
@@ -93,10 +99,25 @@ double evaluate(Problem &p)
             continue;
         const double det = (r - f.positionCovariance()).determinant();
         if (!(det > 0.0))
-            return kInf;
+            return false;
         sum += 0.5 * (f.nis + 2.0 * logDetR - std::log(det));
         ++used;
     }
+    return true;
+}
+
+// The objective over all the runs: the mean error over all their points (oracle), the sum of their
+// negative log-likelihoods; +inf when a run is not usable.
+double evaluate(Problem &p)
+{
+    ++p.evaluations;
+    double sum = 0.0;
+    int used = 0;
+    for (Run &run : p.runs)
+        if (!evaluateRun(p.objective, run, sum, used))
+            return kInf;
+    if (p.objective == TuningObjective::Oracle)
+        sum /= double(used);
     return used > 0 && std::isfinite(sum) ? sum : kInf;
 }
 
@@ -105,74 +126,24 @@ double nloptObjective(unsigned n, const double *x, double *gradient, void *data)
     (void)n;
     (void)gradient; // derivative-free
     auto &p = *static_cast<Problem *>(data);
-    fromVector(x, p.layout, p.settings);
+    for (Run &run : p.runs)
+        fromVector(x, p.layout, run.settings);
     return evaluate(p);
 }
 
-} // namespace
-
-int tunedParameters(MotionModel model, bool tuneR)
+// The fit of a problem from the log-parameters x (the start values: `start` holds the model, its
+// third parameter and the values the result reports when nothing better is found); `out` has the
+// points and parameters already.
+void optimise(Problem &p, std::vector<double> x, const FilterSettings &start, const TuningOptions &options,
+    SegmentTuning &out)
 {
-    return 2 + (modelInfo(model).third ? 1 : 0) + (tuneR ? 2 : 0);
-}
-
-int minimumTuningPointsForAnyModel(bool tuneR)
-{
-    int most = 0;
-    for (const ModelInfo &info : motionModels())
-        most = std::max(most, minimumTuningPoints(tunedParameters(info.id, tuneR)));
-    return most;
-}
-
-Segment SegmentTuning::apply(const Segment &segment, bool withR) const
-{
-    Segment out = segment;
-    if (!tuned())
-        return out;
-    out.q = q;
-    if (withR)
-        out.r = r;
-    return out;
-}
-
-double tuningObjective(TuningObjective objective, std::span<const Measurement> z,
-    std::span<const Eigen::Vector2d> truth, const FilterSettings &settings)
-{
-    Problem p { objective, z, truth, {}, settings, {}, 0 };
-    return evaluate(p);
-}
-
-SegmentTuning tuneFilter(std::span<const Measurement> z, std::span<const Eigen::Vector2d> truth,
-    const FilterSettings &start, const TuningOptions &options)
-{
-    SegmentTuning out;
-    out.q = start.q;
-    out.r = start.r;
-    out.points = int(z.size());
     const ModelParameter *third = thirdParameter(start.model);
-    const Layout layout { third != nullptr && start.q.third > 0.0, options.tuneR };
-    out.parameters = layout.size();
-    if (out.points < minimumTuningPoints(out.parameters)) {
-        out.problem = QStringLiteral("%1 points; at least %2 are needed to tune %3 parameters")
-                          .arg(out.points)
-                          .arg(minimumTuningPoints(out.parameters))
-                          .arg(out.parameters);
-        return out;
+    for (Run &run : p.runs) {
+        run.settings.gating.enabled = false;
+        run.settings.smoother = false;
     }
-    if (options.objective == TuningObjective::Oracle && truth.size() != z.size()) {
-        out.problem = QStringLiteral("the oracle objective needs the truth at every point");
-        return out;
-    }
-    if (const auto invalid = validate(start)) {
-        out.problem = *invalid;
-        return out;
-    }
-    Problem p { options.objective, z, truth, layout, start, {}, 0 };
-    p.settings.gating.enabled = false;
-    p.settings.smoother = false;
     out.before = evaluate(p);
 
-    std::vector<double> x = toVector(start, p.layout);
     const double span = options.rangeDecades * std::log(10.0);
     std::vector<double> lower(x.size()), upper(x.size());
     for (std::size_t i = 0; i < x.size(); ++i) {
@@ -217,17 +188,167 @@ SegmentTuning tuneFilter(std::span<const Measurement> z, std::span<const Eigen::
 
     if (status < 0 && status != NLOPT_ROUNDOFF_LIMITED) {
         out.problem = QStringLiteral("the optimiser failed (NLopt status %1)").arg(int(status));
-        return out;
+        return;
     }
     if (!(best < out.before)) { // the start was already the best the optimiser found
         out.after = out.before;
-        return out;
+        return;
     }
     FilterSettings fitted = start;
     fromVector(x.data(), p.layout, fitted);
     out.q = fitted.q;
     out.r = fitted.r;
     out.after = best;
+    out.fitted = true;
+}
+
+// Why a fit of `points` points of `parameters` values is not made, or empty.
+QString tooFew(int points, int parameters)
+{
+    if (points >= minimumTuningPoints(parameters))
+        return {};
+    return QStringLiteral("%1 points; at least %2 are needed to tune %3 parameters")
+        .arg(points)
+        .arg(minimumTuningPoints(parameters))
+        .arg(parameters);
+}
+
+} // namespace
+
+int tunedParameters(MotionModel model, bool tuneR)
+{
+    return 2 + (modelInfo(model).third ? 1 : 0) + (tuneR ? 2 : 0);
+}
+
+int minimumTuningPointsForAnyModel(bool tuneR)
+{
+    int most = 0;
+    for (const ModelInfo &info : motionModels())
+        most = std::max(most, minimumTuningPoints(tunedParameters(info.id, tuneR)));
+    return most;
+}
+
+Segment SegmentTuning::apply(const Segment &segment, bool withR) const
+{
+    Segment out = segment;
+    if (!tuned())
+        return out;
+    out.q = q;
+    if (withR)
+        out.r = r;
+    return out;
+}
+
+double tuningObjective(TuningObjective objective, std::span<const Measurement> z,
+    std::span<const Eigen::Vector2d> truth, const FilterSettings &settings)
+{
+    Problem p { objective, {}, {}, 0 };
+    p.runs.push_back({ z, truth, settings, {} });
+    return evaluate(p);
+}
+
+SegmentTuning tuneFilter(std::span<const Measurement> z, std::span<const Eigen::Vector2d> truth,
+    const FilterSettings &start, const TuningOptions &options)
+{
+    SegmentTuning out;
+    out.q = start.q;
+    out.r = start.r;
+    out.points = int(z.size());
+    const ModelParameter *third = thirdParameter(start.model);
+    const Layout layout { third != nullptr && start.q.third > 0.0, options.tuneR };
+    out.parameters = layout.size();
+    if (const QString few = tooFew(out.points, out.parameters); !few.isEmpty()) {
+        out.problem = few;
+        return out;
+    }
+    if (options.objective == TuningObjective::Oracle && truth.size() != z.size()) {
+        out.problem = QStringLiteral("the oracle objective needs the truth at every point");
+        return out;
+    }
+    if (const auto invalid = validate(start)) {
+        out.problem = *invalid;
+        return out;
+    }
+    Problem p { options.objective, {}, layout, 0 };
+    p.runs.push_back({ z, truth, start, {} });
+    out.series = 1;
+    optimise(p, toVector(start, layout), start, options, out);
+    return out;
+}
+
+std::optional<TuningSeries> tuningSeries(const PreparedData &data, const Project &project, int index)
+{
+    if (index < 0 || std::size_t(index) >= project.segments.size())
+        return std::nullopt;
+    const Segment &seg = project.segments[std::size_t(index)];
+    const std::optional<MotionModel> model = toMotionModel(seg.model);
+    if (!model)
+        return std::nullopt;
+    TuningSeries series;
+    series.segment = index;
+    // The segment's clean points, as the EKF clean run sees them (pairs are sorted by time).
+    for (const PairedPoint &pair : data.alignment.pairs) {
+        const double t = data.toSeconds(pair.t);
+        if (t < seg.startS)
+            continue;
+        if (t > seg.endS)
+            break;
+        if ((pair.estimate - pair.truth).norm() > project.maxErrorM)
+            continue;
+        series.z.push_back({ t, pair.estimate });
+        series.truth.push_back(pair.truth);
+    }
+    const ProcessNoise q = seg.q ? *seg.q : defaultProcessNoiseFor(data, seg);
+    const MeasurementNoise r = seg.r ? *seg.r : defaultMeasurementNoiseFor(data, project, seg);
+    series.start = segmentFilterSettings(project, *model, q, r);
+    return series;
+}
+
+SegmentTuning tuneSeries(std::span<const TuningSeries *const> series, const TuningOptions &options)
+{
+    SegmentTuning out;
+    if (series.empty()) {
+        out.problem = QStringLiteral("no segment to tune");
+        return out;
+    }
+    const FilterSettings &first = series.front()->start;
+    const ModelParameter *third = thirdParameter(first.model);
+    const Layout layout { third != nullptr && first.q.third > 0.0, options.tuneR };
+    out.parameters = layout.size();
+    Problem p { options.objective, {}, layout, 0 };
+    // The start: the geometric mean of the runs' own start values, weighted by their points.
+    std::vector<double> x(std::size_t(layout.size()), 0.0);
+    for (const TuningSeries *s : series) {
+        if (s->start.model != first.model)
+            qFatal("tuneSeries: series of different models");
+        if (s->z.size() <= std::size_t(kBurnIn)) // nothing to fit on, whatever the objective
+            continue;
+        if (options.objective == TuningObjective::Oracle && s->truth.size() != s->z.size()) {
+            out.problem = QStringLiteral("the oracle objective needs the truth at every point");
+            return out;
+        }
+        if (const auto invalid = validate(s->start)) {
+            out.problem = *invalid;
+            return out;
+        }
+        const std::vector<double> own = toVector(s->start, layout);
+        for (std::size_t i = 0; i < x.size(); ++i)
+            x[i] += double(s->z.size()) * own[i];
+        out.points += int(s->z.size());
+        p.runs.push_back({ s->z, s->truth, s->start, {} });
+    }
+    out.series = int(p.runs.size());
+    if (const QString few = tooFew(out.points, out.parameters); !few.isEmpty()) {
+        out.problem = few;
+        return out;
+    }
+    for (double &v : x)
+        v /= double(out.points);
+    FilterSettings start = first;
+    fromVector(x.data(), layout, start);
+    out.q = start.q;
+    out.r = start.r;
+    optimise(p, std::move(x), start, options, out);
     return out;
 }
 
@@ -240,29 +361,12 @@ SegmentTuning tuneSegment(
         out.problem = QStringLiteral("no segment %1").arg(index);
         return out;
     }
-    const Segment &seg = project.segments[std::size_t(index)];
-    const std::optional<MotionModel> model = toMotionModel(seg.model);
-    if (!model) {
+    const std::optional<TuningSeries> series = tuningSeries(data, project, index);
+    if (!series) {
         out.problem = QStringLiteral("excluded");
         return out;
     }
-    // The segment's clean points, as the EKF clean run sees them (pairs are sorted by time).
-    std::vector<Measurement> z;
-    std::vector<Eigen::Vector2d> truth;
-    for (const PairedPoint &pair : data.alignment.pairs) {
-        const double t = data.toSeconds(pair.t);
-        if (t < seg.startS)
-            continue;
-        if (t > seg.endS)
-            break;
-        if ((pair.estimate - pair.truth).norm() > project.maxErrorM)
-            continue;
-        z.push_back({ t, pair.estimate });
-        truth.push_back(pair.truth);
-    }
-    const ProcessNoise q = seg.q ? *seg.q : defaultProcessNoiseFor(data, seg);
-    const MeasurementNoise r = seg.r ? *seg.r : defaultMeasurementNoiseFor(data, project, seg);
-    SegmentTuning fit = tuneFilter(z, truth, segmentFilterSettings(project, *model, q, r), options);
+    SegmentTuning fit = tuneFilter(series->z, series->truth, series->start, options);
     fit.segment = index;
     return fit;
 }

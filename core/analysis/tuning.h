@@ -19,6 +19,7 @@
 
 #include <QString>
 
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -55,6 +56,8 @@ struct SegmentTuning
     int evaluations = 0;
     int points = 0; // the clean points the filter ran on
     int parameters = 0; // how many values the fit adjusts (tunedParameters)
+    int series = 0; // the filter runs the fit was made over (1 for a segment; tuneSeries: several)
+    bool fitted = false; // q and r are values the optimiser found better than the start
     QString problem; // why the segment was not tuned (excluded, too few points, …); empty when it was
 
     // Not tuned because it has fewer than minimumTuningPoints(parameters) points (then `problem`
@@ -77,6 +80,29 @@ double tuningObjective(TuningObjective objective, std::span<const Measurement> z
 // Fits one filter: `start` gives the model, convention, init and the start values of q and r.
 SegmentTuning tuneFilter(std::span<const Measurement> z, std::span<const Eigen::Vector2d> truth,
     const FilterSettings &start, const TuningOptions &options);
+
+// One filtered segment as tuning sees it: its clean points (as the EKF clean run), the truth at them,
+// and its filter (model, convention, init, its q and r: explicit or the DESIGN §6 defaults).
+struct TuningSeries
+{
+    int segment = -1; // index into Project::segments
+    std::vector<Measurement> z;
+    std::vector<Eigen::Vector2d> truth;
+    FilterSettings start;
+};
+// Segment `index`'s series; nullopt for an excluded segment (or no such segment).
+std::optional<TuningSeries> tuningSeries(const PreparedData &data, const Project &project, int index);
+
+// One q (and r with options.tuneR) for many segments of one model (all of `series` must be of the
+// same model), e.g. of many flights (leave-one-flight-out, docs/campaigns.md): the objective summed
+// over the runs — the oracle's mean error over all their points, the sum of their negative
+// log-likelihoods — each run keeping its own init, convention and (without tuneR) its own r. Starts
+// from the geometric mean of the runs' start values weighted by their points, bounded as tuneFilter;
+// `before` is the objective with every run at its own start values, and when nothing better is found
+// `fitted` is false (the runs keep their own). Runs of at most kTuningBurnIn points are left out; the
+// minimum is minimumTuningPoints over all the points. For one series the same fit as tuneFilter but
+// for the start (its own values).
+SegmentTuning tuneSeries(std::span<const TuningSeries *const> series, const TuningOptions &options);
 
 // Tunes segment `index` of the project on its clean points.
 SegmentTuning tuneSegment(

@@ -770,6 +770,17 @@ const Key<SegmentationSettings> kSegmentationKeys[] = {
             value = in.bounded(value, 0.5, 3600.0, QStringLiteral("a number of seconds from 0.5 to 3600"));
         },
         [](auto &out, const auto &s) { out.put(minDuration(s)); } },
+    // The truth segmentation's gap limit; absent: it follows the truth's sampling (segmentationsettings.h).
+    { "max_gap_s",
+        [](const auto &in, auto &s) {
+            if (in.present())
+                s.settings.maxGapS = in.bounded(kDefaultMaxGapS, 1e-3, kMaxSegmentationGapS,
+                    QStringLiteral("a number of seconds from 0.001 to %1").arg(kMaxSegmentationGapS));
+        },
+        [](auto &out, const auto &s) {
+            if (!fromRf(s) && s.settings.maxGapS)
+                out.put(*s.settings.maxGapS);
+        } },
     { "hysteresis",
         [](const auto &in, auto &s) {
             s.rf.hysteresis

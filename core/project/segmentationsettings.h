@@ -5,7 +5,16 @@
 // with "source": "rf", the one that reads the RF estimates only (analysis/rfsegmenter.h), with these
 // settings when the experiment is analysed and uses its segments as if they had been written.
 
+#include <optional>
+
 namespace skytrace {
+
+// The gap limit of the truth segmentation when "max_gap_s" is not set: kDefaultMaxGapFactor × the
+// truth's median step, at least kDefaultMaxGapS (1 s at 10 Hz as always; 3 s for a 1 Hz vehicle log,
+// whose dropped fixes of 2 s would otherwise each cut the flight).
+inline constexpr double kDefaultMaxGapS = 1.0;
+inline constexpr double kDefaultMaxGapFactor = 3.0;
+inline constexpr double kMaxSegmentationGapS = 86400.0; // the key's upper bound ("max_gap_s")
 
 struct AutoSegmentSettings
 {
@@ -13,7 +22,9 @@ struct AutoSegmentSettings
     double minDurationS = 3.0; // shortest segment the change-point search proposes
     double smoothingS = 1.6; // width of the local fits that give the features
     double hoverSpeedMps = 1.0; // a segment slower than this on average is excluded (hover)
-    double maxGapS = 1.0; // a longer step between truth samples is a gap (excluded)
+    // A longer step between truth samples is a gap (excluded); unset: max(kDefaultMaxGapS,
+    // kDefaultMaxGapFactor × the median step), autoSegmentMaxGapS (analysis/autosegmenter.h).
+    std::optional<double> maxGapS;
     double labelStepS = 0.5; // the model filters see the truth at this spacing
     double truthSigmaM = 0.3; // measurement noise of the truth for those filters (m, per axis)
     friend bool operator==(const AutoSegmentSettings &, const AutoSegmentSettings &) = default;

@@ -422,6 +422,300 @@ private slots:
             1);
     }
 
+    // Leave-one-flight-out: no flight's own data enters its fit. A campaign of f1, f2, f3 and one
+    // whose f3 has drastically other estimates (another seed, half of them glitches, 4× the timing
+    // noise): f3's held-out q and r do not move (they are f1's and f2's), its in-sample ones do, and
+    // so do f1's held-out ones (f3 is in their training). The held-out values are what the flight's
+    // own run used (its report.json), its row is that report, the in-sample columns sit beside.
+    void leaveOneFlightOutKeepsTheFlightOut()
+    {
+        // Automatic segments (several models) instead of the simulations' one segment.
+        const auto autoProject = [this](const QString &sim) {
+            QJsonObject p = readJson(path(sim + QStringLiteral("/dji-air2s-airdata-rf.skytrace.json")));
+            p.insert(QStringLiteral("segments"), QJsonArray {});
+            writeFile(path(sim + QStringLiteral("/auto.skytrace.json")), QJsonDocument(p).toJson());
+            return sim + QStringLiteral("/auto.skytrace.json");
+        };
+        const Run sim = runProgram(kSim,
+            { QStringLiteral("--truth"), kFlight, QStringLiteral("--out"), path(QStringLiteral("sims/f3x")),
+                QStringLiteral("--quiet"), QStringLiteral("--seed"), QStringLiteral("4"),
+                QStringLiteral("--glitch-rate"), QStringLiteral("0.5"), QStringLiteral("--timing-sigma-ns"),
+                QStringLiteral("60") });
+        QVERIFY2(sim.exitCode == 0, qPrintable(sim.err));
+        const auto write = [&](const QString &file, const QString &third) {
+            QJsonArray flights;
+            for (const QString &f : { QStringLiteral("sims/f1"), QStringLiteral("sims/f2"), third })
+                flights.append(QJsonObject { { QStringLiteral("path"), autoProject(f) },
+                    { QStringLiteral("name"), QStringLiteral("f%1").arg(flights.size() + 1) } });
+            const QJsonObject campaign { { QStringLiteral("skytrace_campaign"), 1 },
+                { QStringLiteral("flights"), flights },
+                { QStringLiteral("settings"),
+                    QJsonObject { { QStringLiteral("segmentation"),
+                                      QJsonObject { { QStringLiteral("mode"), QStringLiteral("auto") } } },
+                        { QStringLiteral("cleaning"), QJsonObject { { QStringLiteral("max_error_m"), 50 } } },
+                        { QStringLiteral("tuning"),
+                            QJsonObject {
+                                { QStringLiteral("protocol"), QStringLiteral("leave_one_flight_out") },
+                                { QStringLiteral("objective"), QStringLiteral("likelihood") },
+                                { QStringLiteral("r"), true } } } } } };
+            writeFile(path(file), QJsonDocument(campaign).toJson());
+            return path(file);
+        };
+        const QString outA = path(QStringLiteral("lofo-a")), outB = path(QStringLiteral("lofo-b"));
+        const Run a = campaign(
+            write(QStringLiteral("lofo-a.skytrace-campaign.json"), QStringLiteral("sims/f3")), outA, 2);
+        QVERIFY2(a.exitCode == 0, qPrintable(a.err));
+        const Run b = campaign(
+            write(QStringLiteral("lofo-b.skytrace-campaign.json"), QStringLiteral("sims/f3x")), outB, 2);
+        QVERIFY2(b.exitCode == 0, qPrintable(b.err));
+        const QJsonObject ca = readJson(outA + QStringLiteral("/campaign.json"));
+        const QJsonObject cb = readJson(outB + QStringLiteral("/campaign.json"));
+        QCOMPARE(ca.value(QStringLiteral("tuning")).toObject().value(QStringLiteral("protocol")).toString(),
+            QStringLiteral("leave_one_flight_out"));
+        const auto flight = [](const QJsonObject &c, int i) {
+            return c.value(QStringLiteral("flights")).toArray()[i].toObject();
+        };
+        const auto fits = [&](const QJsonObject &c, int i, const char *which) {
+            return flight(c, i)
+                .value(QStringLiteral("tuning"))
+                .toObject()
+                .value(QLatin1String(which))
+                .toArray();
+        };
+        // Two models fitted, each on the two other flights, with r.
+        const QJsonArray heldA = fits(ca, 2, "held_out");
+        QVERIFY(heldA.size() >= 2);
+        for (const QJsonValue &v : heldA) {
+            const QJsonObject fit = v.toObject();
+            QVERIFY2(fit.value(QStringLiteral("fitted")).toBool(), QJsonDocument(fit).toJson().constData());
+            QCOMPARE(fit.value(QStringLiteral("flights")).toInt(), 2);
+            QVERIFY(fit.value(QStringLiteral("r")).isObject());
+        }
+        // f3 held out: not one bit moves. f3 in-sample and f1 held out: they do.
+        QCOMPARE(fits(cb, 2, "held_out"), heldA);
+        const auto qx = [](const QJsonArray &a) {
+            return a[0]
+                .toObject()
+                .value(QStringLiteral("q"))
+                .toObject()
+                .value(QStringLiteral("x"))
+                .toDouble();
+        };
+        const auto rx = [](const QJsonArray &a) {
+            return a[0]
+                .toObject()
+                .value(QStringLiteral("r"))
+                .toObject()
+                .value(QStringLiteral("x"))
+                .toDouble();
+        };
+        QVERIFY(fits(ca, 2, "in_sample") != fits(cb, 2, "in_sample"));
+        QVERIFY(qx(fits(ca, 2, "in_sample")) != qx(fits(cb, 2, "in_sample")));
+        QVERIFY(rx(fits(ca, 2, "in_sample")) != rx(fits(cb, 2, "in_sample")));
+        QVERIFY(qx(fits(ca, 0, "held_out")) != qx(fits(cb, 0, "held_out")));
+        QVERIFY(rx(fits(ca, 0, "held_out")) != rx(fits(cb, 0, "held_out")));
+        // An in-sample fit sees its own flight only: f1's does not move.
+        QCOMPARE(fits(cb, 0, "in_sample"), fits(ca, 0, "in_sample"));
+
+        // The held-out run used those values: f3's report.json segments carry them.
+        const QJsonObject report = readJson(outA + QStringLiteral("/f3/report.json"));
+        int checked = 0;
+        for (const QJsonValue &v : report.value(QStringLiteral("segments")).toArray()) {
+            const QJsonObject seg = v.toObject();
+            for (const QJsonValue &f : heldA) {
+                if (f.toObject().value(QStringLiteral("model")) != seg.value(QStringLiteral("model")))
+                    continue;
+                for (const char *key : { "q", "r" })
+                    for (const char *axis : { "x", "y" })
+                        QCOMPARE(
+                            seg.value(QLatin1String(key)).toObject().value(QLatin1String(axis)).toDouble(),
+                            f.toObject()
+                                .value(QLatin1String(key))
+                                .toObject()
+                                .value(QLatin1String(axis))
+                                .toDouble());
+                ++checked;
+            }
+        }
+        QVERIFY(checked >= 4);
+        // Its row is its report; the in-sample numbers are over the same points.
+        const QJsonObject row = flight(ca, 2);
+        const QJsonObject compared
+            = report.value(QStringLiteral("overall")).toObject().value(QStringLiteral("compared")).toObject();
+        for (const char *stat : { "mean", "p90", "max" })
+            QCOMPARE(row.value(QStringLiteral("clean"))
+                         .toObject()
+                         .value(QStringLiteral("ekf"))
+                         .toObject()
+                         .value(QLatin1String(stat))
+                         .toDouble(),
+                compared.value(QStringLiteral("clean"))
+                    .toObject()
+                    .value(QStringLiteral("ekf"))
+                    .toObject()
+                    .value(QLatin1String(stat))
+                    .toDouble());
+        const QJsonObject inSample = row.value(QStringLiteral("in_sample")).toObject();
+        QCOMPARE(inSample.value(QStringLiteral("clean")).toObject().value(QStringLiteral("n")),
+            row.value(QStringLiteral("clean")).toObject().value(QStringLiteral("n")));
+        QCOMPARE(inSample.value(QStringLiteral("clean")).toObject().value(QStringLiteral("rf")),
+            row.value(QStringLiteral("clean")).toObject().value(QStringLiteral("rf")));
+        // The tables: the in-sample columns after the held-out ones.
+        const QStringList csv = QString::fromUtf8(readFileBytes(outA + QStringLiteral("/campaign.csv")))
+                                    .split(QLatin1Char('\n'));
+        QVERIFY2(csv[0].endsWith(
+                     QLatin1String(",improvement_clean_pct,ekf_insample_raw_mean_m,ekf_insample_raw_p90_m,"
+                                   "ekf_insample_raw_max_m,improvement_insample_raw_pct,"
+                                   "ekf_insample_clean_mean_m,ekf_insample_clean_p90_m,"
+                                   "ekf_insample_clean_max_m,improvement_insample_clean_pct,note")),
+            qPrintable(csv[0]));
+        const QStringList header = csv[0].split(QLatin1Char(','));
+        QCOMPARE(csv[3].split(QLatin1Char(','))[header.indexOf(QStringLiteral("ekf_insample_clean_mean_m"))],
+            QString::number(inSample.value(QStringLiteral("clean"))
+                                .toObject()
+                                .value(QStringLiteral("ekf"))
+                                .toObject()
+                                .value(QStringLiteral("mean"))
+                                .toDouble(),
+                'f', 3));
+        QVERIFY(
+            readFileBytes(outA + QStringLiteral("/campaign.md")).contains("EKF in-sample clean mean (m)"));
+        qInfo("%s", readFileBytes(outA + QStringLiteral("/campaign.md")).constData());
+
+        // Bad input: one flight, the protocol per flight, a protocol that is none.
+        const QString one = path(QStringLiteral("lofo-one.skytrace-campaign.json"));
+        writeFile(one,
+            R"({"skytrace_campaign": 1, "flights": [{"path": "sims/f1/auto.skytrace.json", "name": "f1"}],
+                           "settings": {"tuning": {"protocol": "leave_one_flight_out"}}})");
+        Run r = campaign(one, path(QStringLiteral("o-lofo")));
+        QCOMPARE(r.exitCode, 2);
+        checkOneLine(r, one, QStringLiteral("at least two flights"));
+        const QString over = path(QStringLiteral("lofo-over.skytrace-campaign.json"));
+        writeFile(over,
+            R"({"skytrace_campaign": 1, "flights": [{"path": "sims/f1/auto.skytrace.json", "name": "f1"},
+                           {"path": "sims/f2/auto.skytrace.json", "name": "f2"}],
+                           "settings": {"tuning": {"protocol": "leave_one_flight_out"}},
+                           "overrides": {"f2": {"tuning": {"r": true}}}})");
+        r = campaign(over, path(QStringLiteral("o-lofo")));
+        QCOMPARE(r.exitCode, 2);
+        checkOneLine(r, over, QStringLiteral("\"overrides.f2.tuning\": leave_one_flight_out fits one q"));
+        writeFile(over, R"({"skytrace_campaign": 1, "flights": ["aadm"],
+                           "settings": {"tuning": {"protocol": "k_fold"}}})");
+        r = campaign(over, path(QStringLiteral("o-lofo")));
+        QCOMPARE(r.exitCode, 2);
+        checkOneLine(
+            r, over, QStringLiteral("must be \"in_sample\" or \"leave_one_flight_out\", got \"k_fold\""));
+        QVERIFY(!QFileInfo::exists(path(QStringLiteral("o-lofo"))));
+    }
+
+    // --shard i/N analyses every N-th flight; --merge-campaign of all the shards writes the very
+    // bytes of one run of the whole campaign (in any order of the folders). Bad shards are one line
+    // naming the file.
+    void shardsMergeIntoTheTablesOfOneRun()
+    {
+        const QString one = path(QStringLiteral("jobs1"));
+        if (!QFileInfo::exists(one + QStringLiteral("/campaign.json")))
+            QVERIFY(campaign(m_campaign, one, 1).exitCode == 0);
+        const QString s1 = path(QStringLiteral("shard1")), s2 = path(QStringLiteral("shard2"));
+        const Run a = campaign(m_campaign, s1, 2, { QStringLiteral("--shard"), QStringLiteral("1/2") });
+        QVERIFY2(a.exitCode == 0, qPrintable(a.err));
+        const Run b = campaign(m_campaign, s2, 1, { QStringLiteral("--shard"), QStringLiteral("2/2") });
+        QVERIFY2(b.exitCode == 0, qPrintable(b.err));
+        // Shard 1/2: f1 and f3; 2/2: f2. No tables in a shard's folder.
+        QVERIFY(QFileInfo::exists(s1 + QStringLiteral("/f1/report.json")));
+        QVERIFY(QFileInfo::exists(s1 + QStringLiteral("/f3/report.json")));
+        QVERIFY(!QFileInfo::exists(s1 + QStringLiteral("/f2")));
+        QVERIFY(QFileInfo::exists(s2 + QStringLiteral("/f2/report.json")));
+        QVERIFY(!QFileInfo::exists(s2 + QStringLiteral("/f1")));
+        QVERIFY(!QFileInfo::exists(s1 + QStringLiteral("/campaign.csv")));
+        QCOMPARE(readFileBytes(s1 + QStringLiteral("/f3/report.json")),
+            readFileBytes(one + QStringLiteral("/f3/report.json")));
+        const auto merge = [](const QStringList &args) {
+            return runSkytrace(QStringList { QStringLiteral("--merge-campaign") } + args);
+        };
+        for (const QStringList &order : { QStringList { s1, s2 }, QStringList { s2, s1 } }) {
+            const QString merged = path(QStringLiteral("merged-%1").arg(order.front() == s1 ? 12 : 21));
+            const Run m = merge(order + QStringList { QStringLiteral("--out"), merged });
+            QVERIFY2(m.exitCode == 0, qPrintable(m.err));
+            for (const char *name : kCampaignFiles) {
+                const QByteArray x = readFileBytes(one + QLatin1Char('/') + QLatin1String(name));
+                QVERIFY2(!x.isEmpty(), name);
+                QVERIFY2(x == readFileBytes(merged + QLatin1Char('/') + QLatin1String(name)), name);
+            }
+        }
+        const QString out = path(QStringLiteral("o-merge"));
+        // A shard missing, one twice, a folder without a shard file.
+        Run r = merge({ s1, QStringLiteral("--out"), out });
+        QCOMPARE(r.exitCode, 2);
+        checkOneLine(r, s1 + QStringLiteral("/campaign-shard.json"),
+            QStringLiteral("shard 2/2 of campaign \"air2s\" is missing"));
+        r = merge({ s1, s1, s2, QStringLiteral("--out"), out });
+        QCOMPARE(r.exitCode, 2);
+        checkOneLine(r, s1 + QStringLiteral("/campaign-shard.json"), QStringLiteral("shard 1/2 twice"));
+        r = merge({ s1, one, QStringLiteral("--out"), out });
+        QCOMPARE(r.exitCode, 2);
+        checkOneLine(
+            r, one + QStringLiteral("/campaign-shard.json"), QStringLiteral("no campaign-shard.json"));
+        // A shard of another campaign (other settings: another file), of another cut.
+        QJsonObject other = readJson(m_campaign);
+        other.insert(QStringLiteral("settings"), QJsonObject {});
+        const QString otherFile = path(QStringLiteral("other.skytrace-campaign.json"));
+        writeFile(otherFile, QJsonDocument(other).toJson());
+        const QString o2 = path(QStringLiteral("other-shard2"));
+        QVERIFY(
+            campaign(otherFile, o2, 2, { QStringLiteral("--shard"), QStringLiteral("2/2") }).exitCode == 0);
+        r = merge({ s1, o2, QStringLiteral("--out"), out });
+        QCOMPARE(r.exitCode, 2);
+        checkOneLine(
+            r, o2 + QStringLiteral("/campaign-shard.json"), QStringLiteral("a shard of another campaign"));
+        const QString t3 = path(QStringLiteral("third-shard3"));
+        QVERIFY(
+            campaign(m_campaign, t3, 2, { QStringLiteral("--shard"), QStringLiteral("3/3") }).exitCode == 0);
+        r = merge({ s1, t3, QStringLiteral("--out"), out });
+        QCOMPARE(r.exitCode, 2);
+        checkOneLine(r, t3 + QStringLiteral("/campaign-shard.json"),
+            QStringLiteral("shard 3/3 of a campaign cut into 3"));
+        // A shard file that lost a flight, or holds another's.
+        QJsonObject shard = readJson(s1 + QStringLiteral("/campaign-shard.json"));
+        QJsonArray summaries = shard.value(QStringLiteral("summaries")).toArray();
+        summaries.removeLast();
+        shard.insert(QStringLiteral("summaries"), summaries);
+        const QString cut = path(QStringLiteral("cut-shard"));
+        QDir().mkpath(cut);
+        writeFile(cut + QStringLiteral("/campaign-shard.json"), QJsonDocument(shard).toJson());
+        r = merge({ cut, s2, QStringLiteral("--out"), out });
+        QCOMPARE(r.exitCode, 2);
+        checkOneLine(
+            r, cut + QStringLiteral("/campaign-shard.json"), QStringLiteral("shard 1/2 lacks flight \"f3\""));
+        summaries.append(readJson(s2 + QStringLiteral("/campaign-shard.json"))
+                             .value(QStringLiteral("summaries"))
+                             .toArray()
+                             .first());
+        shard.insert(QStringLiteral("summaries"), summaries);
+        writeFile(cut + QStringLiteral("/campaign-shard.json"), QJsonDocument(shard).toJson());
+        r = merge({ cut, s2, QStringLiteral("--out"), out });
+        QCOMPARE(r.exitCode, 2);
+        checkOneLine(r, cut + QStringLiteral("/campaign-shard.json"),
+            QStringLiteral("shard 1/2 holds flight \"f2\" where flight \"f3\" should be"));
+        writeFile(cut + QStringLiteral("/campaign-shard.json"), "{\"skytrace_campaign_shard\": 1, ");
+        r = merge({ cut, s2, QStringLiteral("--out"), out });
+        QCOMPARE(r.exitCode, 2);
+        checkOneLine(
+            r, cut + QStringLiteral("/campaign-shard.json"), QStringLiteral("not a campaign shard file"));
+        QVERIFY(!QFileInfo::exists(out));
+        // Usage: a bad i/N; --shard without --campaign; merge without --out.
+        for (const char *bad : { "0/2", "3/2", "1/0", "two", "1/2/3" })
+            QCOMPARE(
+                campaign(m_campaign, out, 1, { QStringLiteral("--shard"), QLatin1String(bad) }).exitCode, 1);
+        QCOMPARE(
+            runSkytrace({ QStringLiteral("--headless"), QStringLiteral("--demo"), QStringLiteral("--out"),
+                            out, QStringLiteral("--shard"), QStringLiteral("1/2") })
+                .exitCode,
+            1);
+        QCOMPARE(merge({ s1, s2 }).exitCode, 1);
+        QVERIFY(!QFileInfo::exists(out));
+    }
+
     // The bootstrap is deterministic and brackets the mean; one flight gives a point interval.
     void bootstrapInterval()
     {

@@ -295,6 +295,63 @@ private slots:
         QCOMPARE(segments.front().model, SegmentModel(SegmentModel::Excluded));
     }
 
+    // The gap limit follows the truth's sampling when "max_gap_s" is not set: max(1 s, 3 × the median
+    // step). A 1 Hz log with dropped fixes (steps of 2 s) and one real dropout of 12 s: only the
+    // dropout is a gap; the fixed 1 s of before cut the flight at every dropped fix. At 10 Hz the
+    // limit stays 1 s.
+    void gapLimitFollowsTheSampling()
+    {
+        const Flight tenHz = simulate(sim::randomFlightScenario(7, 240.0));
+        QCOMPARE(autoSegmentMaxGapS(tenHz.t, {}), 1.0);
+        Flight oneHz;
+        std::vector<double> dropped; // the middles of the 2 s steps
+        for (std::size_t i = 0; i < tenHz.t.size(); i += 10) {
+            const double t = tenHz.t[i];
+            const bool dropout = t > 100.0 && t < 112.0; // one step of 12 s
+            const bool skipped = !dropout && i % 370 == 180; // a dropped fix now and then: a 2 s step
+            if (skipped)
+                dropped.push_back(t);
+            if (dropout || skipped)
+                continue;
+            oneHz.t.push_back(t);
+            oneHz.x.push_back(tenHz.x[i]);
+            oneHz.y.push_back(tenHz.y[i]);
+        }
+        QVERIFY(dropped.size() >= 4);
+        // The median step, counted apart: 1 s (all but a handful of the steps).
+        std::vector<double> steps;
+        for (std::size_t i = 1; i < oneHz.t.size(); ++i)
+            steps.push_back(oneHz.t[i] - oneHz.t[i - 1]);
+        std::sort(steps.begin(), steps.end());
+        QVERIFY(std::abs(steps[steps.size() / 2] - 1.0) < 1e-9);
+        QVERIFY(std::abs(autoSegmentMaxGapS(oneHz.t, {}) - 3.0) < 1e-9);
+        const auto gaps = [](const std::vector<Segment> &segments) {
+            return std::count_if(segments.begin(), segments.end(),
+                [](const Segment &s) { return s.name.startsWith(QStringLiteral("gap")); });
+        };
+        const std::vector<Segment> byDefault = autoSegment(oneHz.t, oneHz.x, oneHz.y);
+        QCOMPARE(gaps(byDefault), 1);
+        const Segment *dropout = segmentAt(byDefault, 106.0);
+        QVERIFY(dropout && dropout->name.startsWith(QStringLiteral("gap")));
+        for (double t : dropped)
+            QVERIFY2(!segmentAt(byDefault, t)->name.startsWith(QStringLiteral("gap")),
+                qPrintable(QString::number(t)));
+        // The key set to the old fixed second: every dropped fix is a gap again, and so is every
+        // 1 Hz step that the simulated clock's jitter makes a little longer than 1 s.
+        AutoSegmentSettings fixed;
+        fixed.maxGapS = 1.0;
+        QCOMPARE(autoSegmentMaxGapS(oneHz.t, fixed), 1.0);
+        const std::vector<Segment> cut = autoSegment(oneHz.t, oneHz.x, oneHz.y, fixed);
+        const auto longSteps = std::count_if(steps.begin(), steps.end(), [](double d) { return d > 1.0; });
+        qInfo("1 Hz: %zu dropped fixes, %td steps over 1 s; gaps: %td by default, %td with 1 s",
+            dropped.size(), longSteps, gaps(byDefault), gaps(cut));
+        QVERIFY(gaps(cut) >= qsizetype(dropped.size()) + 1);
+        QVERIFY(gaps(cut) <= longSteps);
+        // And wide enough, no gap at all.
+        fixed.maxGapS = 15.0;
+        QCOMPARE(gaps(autoSegment(oneHz.t, oneHz.x, oneHz.y, fixed)), 0);
+    }
+
     void penaltyAndMinimumDurationAct()
     {
         const Flight f = simulate(sim::randomFlightScenario(3, 240.0));
@@ -783,6 +840,23 @@ private slots:
         auto bad
             = parseProject(R"({"skytrace": 1, "truth": "t.csv", "segmentation": {"mode": "magic"}})", path);
         QVERIFY(!bad && bad.error().message.contains(QStringLiteral("segmentation.mode")));
+        // "max_gap_s": read, written back only when set, out of range named.
+        auto gap = parseProject(
+            R"({"skytrace": 1, "truth": "t.csv", "segmentation": {"mode": "auto", "max_gap_s": 2.5}})", path);
+        QVERIFY2(gap, qPrintable(gap ? QString() : gap.error().toString()));
+        QCOMPARE(gap->segmentation.settings.maxGapS.value_or(-1.0), 2.5);
+        QVERIFY(!loaded->segmentation.settings.maxGapS);
+        for (const char *value : { "0", "-1", "1e9", "\"wide\"" }) {
+            const QByteArray json
+                = QByteArray(
+                      R"({"skytrace": 1, "truth": "t.csv", "segmentation": {"mode": "auto", "max_gap_s": )")
+                + value + "}}";
+            auto refused = parseProject(json, path);
+            QVERIFY2(!refused, value);
+            QVERIFY2(refused.error().message.contains(QStringLiteral("segmentation.max_gap_s")),
+                qPrintable(refused.error().toString()));
+            QCOMPARE(refused.error().file, path);
+        }
     }
 };
 

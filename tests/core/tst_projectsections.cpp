@@ -308,7 +308,7 @@ private slots:
         const Describe segmentationValues = [](const Project &p) {
             const SegmentationSettings &s = p.segmentation;
             return describe(s.automatic, s.source, s.settings.penalty, s.settings.minDurationS,
-                s.rf.minDurationS, s.rf.hysteresis, s.rf.smoothingS);
+                s.settings.maxGapS.value_or(-1.0), s.rf.minDurationS, s.rf.hysteresis, s.rf.smoothingS);
         };
         QTest::addRow("segmentation")
             << QStringList { QStringLiteral("segmentation") }
@@ -316,10 +316,11 @@ private slots:
                    p.segmentation.automatic = true;
                    p.segmentation.settings.penalty = 2.0;
                    p.segmentation.settings.minDurationS = 7.0;
+                   p.segmentation.settings.maxGapS = 2.5;
                })
             << segmentationValues
             << QStringList { QStringLiteral("source"), QStringLiteral("hysteresis"),
-                   QStringLiteral("smoothing_s") }
+                   QStringLiteral("smoothing_s"), QStringLiteral("max_gap_s") }
             << true;
         QTest::addRow("segmentation rf")
             << QStringList { QStringLiteral("segmentation") } << Edit([](Project &p) {

@@ -151,6 +151,68 @@ private slots:
             QVERIFY2(fitted > r / 2 && fitted < r * 2, qPrintable(QString::number(fitted)));
     }
 
+    // One q for many runs (leave-one-flight-out, docs/campaigns.md): three CV runs of one simulated
+    // q, of different lengths and starts, fitted together by the likelihood, recover it; the
+    // objective reached is the sum of the runs' own likelihoods at the fitted values, computed run by
+    // run (and the oracle's is the mean over all their points); a run's own r stays its own.
+    void seriesAreFittedTogether()
+    {
+        const double q = 0.5, r = 25.0;
+        std::vector<TuningSeries> series(3);
+        const int lengths[] = { 300, 700, 1000 };
+        const double starts[] = { 10.0, 0.05, 3.0 }; // each run's own start, far from q
+        for (std::size_t i = 0; i < series.size(); ++i) {
+            series[i].z = simulateCv(q, r, lengths[i], unsigned(20 + i), &series[i].truth);
+            series[i].start = cvSettings(starts[i], r);
+        }
+        series[2].start.r = { 2 * r, 2 * r }; // r not tuned: its own
+        const std::vector<const TuningSeries *> all { &series[0], &series[1], &series[2] };
+        TuningOptions options;
+        options.objective = TuningObjective::InnovationLikelihood;
+        const SegmentTuning fit = tuneSeries(all, options);
+        QVERIFY2(fit.tuned() && fit.fitted, qPrintable(fit.problem));
+        QCOMPARE(fit.points, 2000);
+        QCOMPARE(fit.series, 3);
+        QCOMPARE(fit.parameters, 2);
+        for (double fitted : { fit.q.qx, fit.q.qy })
+            QVERIFY2(fitted > q / 2 && fitted < q * 2, qPrintable(QString::number(fitted)));
+        double sumAfter = 0.0, sumBefore = 0.0;
+        for (const TuningSeries &s : series) {
+            FilterSettings at = s.start;
+            at.q = fit.q;
+            sumAfter += referenceNll(s.z, at, kTuningBurnIn);
+            sumBefore += referenceNll(s.z, s.start, kTuningBurnIn);
+        }
+        QVERIFY2(std::abs(fit.after - sumAfter) <= 1e-6 * std::abs(sumAfter),
+            qPrintable(QStringLiteral("%1 vs %2").arg(fit.after, 0, 'g', 12).arg(sumAfter, 0, 'g', 12)));
+        QVERIFY(std::abs(fit.before - sumBefore) <= 1e-6 * std::abs(sumBefore));
+        QVERIFY(fit.after < fit.before);
+
+        // The oracle: the mean error over all 2000 points, not the mean of the runs' means.
+        options.objective = TuningObjective::Oracle;
+        const SegmentTuning oracle = tuneSeries(all, options);
+        QVERIFY2(oracle.tuned() && oracle.fitted, qPrintable(oracle.problem));
+        double errors = 0.0;
+        for (const TuningSeries &s : series) {
+            FilterSettings at = s.start;
+            at.q = oracle.q;
+            errors += double(s.z.size()) * tuningObjective(TuningObjective::Oracle, s.z, s.truth, at);
+        }
+        QVERIFY(std::abs(oracle.after - errors / 2000.0) <= 1e-9 * oracle.after);
+
+        // Too few points over all the runs: the reason, nothing fitted; an empty list likewise.
+        std::vector<TuningSeries> shortOnes(2);
+        for (std::size_t i = 0; i < 2; ++i) {
+            shortOnes[i].z = simulateCv(q, r, 5, unsigned(40 + i), &shortOnes[i].truth);
+            shortOnes[i].start = cvSettings(q, r);
+        }
+        const std::vector<const TuningSeries *> few { &shortOnes[0], &shortOnes[1] };
+        const SegmentTuning none = tuneSeries(few, options);
+        QVERIFY(!none.tuned() && !none.fitted);
+        QVERIFY2(none.problem.contains(QStringLiteral("10 points; at least 12")), qPrintable(none.problem));
+        QVERIFY(!tuneSeries({}, options).tuned());
+    }
+
     void oracleBeatsAWrongStartAndStaysInBounds()
     {
         std::vector<Eigen::Vector2d> truth;
