@@ -19,9 +19,6 @@
 
 namespace skytrace {
 
-// σ of a circular Gaussian from its circular error probable: CEP = √(2 ln 2) σ ≈ 1.1774 σ.
-inline constexpr double kCepPerSigma = 1.1774100225154747;
-
 struct ColumnLayout
 {
     // generic | dji-airdata | keysight-n6854a | estimates | sensors | aerpaw-vehicle | headerless
@@ -37,8 +34,8 @@ struct ColumnLayout
     int djiDateTime = -1; // DJI: datetime(utc), read from the first row with a GPS fix only
     bool djiTime = false; // time = first row's datetime(utc) + time(millisecond)
     bool djiNoFixRows = false; // rows at lat = lon = 0 are "no fix yet", dropped and counted
-    double altScale = 1.0; // to metres (feet columns: 0.3048)
-    double sigmaScale = 1.0; // to a σ in metres (a CEP column: 1 / kCepPerSigma)
+    double altScale = 1.0; // to metres (metresPerUnit: feet columns 0.3048)
+    double sigmaScale = 1.0; // to a σ in metres (sigmaPerValue: a CEP column 1 / kCepPerSigma)
     // The zone of the format's times without a zone of their own (the AERPAW vehicle log's are the
     // testbed's local time); empty = UTC. ReadOptions::timezone "auto" takes it.
     QString timezone;
@@ -67,6 +64,8 @@ public:
 
     // The role names accepted in explicit mappings.
     static QStringList roleNames();
+    // The layout's column of one of them (-1 = none, or not a role).
+    static int roleColumn(const ColumnLayout &layout, const QString &role);
 
     // The zone of a preset's times without one of their own (ColumnLayout::timezone): America/New_York
     // for aerpaw-vehicle, UTC for keysight-n6854a, empty (UTC unless configured) for the others.

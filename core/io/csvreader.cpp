@@ -156,127 +156,161 @@ char CsvReader::detectDelimiter(std::string_view sample)
     return best < 0 ? ',' : kCandidates[size_t(best)];
 }
 
-CsvReader::Parse CsvReader::parseRecord()
-{
-    const char *const base = m_buffer.data();
-    const char *p = base + m_pos;
-    const char *const end = base + m_end;
-    qint64 line = m_nextLine;
+namespace {
 
-    // Blank lines and comments between records.
+// How far a step of parseRecord got: done, or the buffer ends before the step could (more data
+// needed, or the data's end), or the data is broken.
+enum class Scan
+{
+    Ok,
+    NeedMore,
+    End,
+    Failed
+};
+
+// Blank lines and comments between records, counted into `line`.
+Scan skipGaps(const char *&p, const char *end, bool eof, qint64 &line)
+{
     for (;;) {
         if (p == end)
-            return m_eof ? Parse::End : Parse::NeedMore;
+            return eof ? Scan::End : Scan::NeedMore;
         const char c = *p;
         if (c == '\n') {
             ++p;
             ++line;
         } else if (c == '\r') {
-            if (p + 1 == end && !m_eof)
-                return Parse::NeedMore;
+            if (p + 1 == end && !eof)
+                return Scan::NeedMore;
             ++p;
             if (p != end && *p == '\n')
                 ++p;
             ++line;
         } else if (c == '#') {
             const void *nl = std::memchr(p, '\n', size_t(end - p));
-            if (!nl) {
-                if (!m_eof)
-                    return Parse::NeedMore;
-                p = end;
-            } else {
-                p = static_cast<const char *>(nl) + 1;
-                ++line;
-            }
+            if (!nl && !eof)
+                return Scan::NeedMore;
+            p = nl ? static_cast<const char *>(nl) + 1 : end;
+            line += nl != nullptr;
         } else {
-            break;
+            return Scan::Ok;
         }
     }
+}
 
+// Where a field's text is: in the buffer from `begin`, or (a quoted field with doubled quotes,
+// unescaped) in the scratch string.
+struct FieldText
+{
+    qsizetype begin = 0;
+    qsizetype size = 0;
+    bool inScratch = false;
+};
+
+// A quoted field from its opening quote: its text, newlines inside counted into `line`, and
+// whatever stands between the closing quote and the delimiter dropped (lenient: "a" x,).
+Scan quotedField(const char *&p, const char *base, const char *end, bool eof, char delim, qint64 &line,
+    std::string &scratch, FieldText &f)
+{
+    ++p;
+    f.begin = p - base;
+    bool escaped = false;
+    const char *segment = p;
+    for (;;) {
+        const char *q = static_cast<const char *>(std::memchr(p, '"', size_t(end - p)));
+        if (!q)
+            return eof ? Scan::Failed : Scan::NeedMore;
+        line += std::count(p, q, '\n');
+        if (q + 1 == end && !eof)
+            return Scan::NeedMore;
+        if (q + 1 == end || q[1] != '"') { // the closing quote
+            if (escaped)
+                scratch.append(p, size_t(q - p));
+            f.size = escaped ? qsizetype(scratch.size()) - f.begin : q - segment;
+            p = q + 1;
+            break;
+        }
+        // A doubled quote: the field continues in the scratch string, unescaped.
+        if (!escaped) {
+            escaped = f.inScratch = true;
+            f.begin = qsizetype(scratch.size());
+            scratch.append(segment, size_t(q + 1 - segment));
+        } else {
+            scratch.append(p, size_t(q + 1 - p));
+        }
+        p = q + 2;
+    }
+    while (p != end && *p != delim && *p != '\n' && *p != '\r')
+        ++p;
+    return p == end && !eof ? Scan::NeedMore : Scan::Ok;
+}
+
+Scan plainField(const char *&p, const char *base, const char *end, bool eof, char delim, FieldText &f)
+{
+    const char *s = p;
+    while (s != end) {
+        const char c = *s;
+        if (c == delim || c == '\n' || c == '\r')
+            break;
+        ++s;
+    }
+    if (s == end && !eof)
+        return Scan::NeedMore;
+    f.begin = p - base;
+    f.size = s - p;
+    p = s;
+    return Scan::Ok;
+}
+
+// After a field: another follows (`more`), or the record ends (its line end counted).
+Scan fieldEnd(const char *&p, const char *end, bool eof, char delim, qint64 &line, bool &more)
+{
+    more = false;
+    if (p == end)
+        return Scan::Ok; // last record without a newline
+    if (*p == delim) {
+        ++p;
+        more = true;
+        return Scan::Ok;
+    }
+    if (*p == '\r') {
+        if (p + 1 == end && !eof)
+            return Scan::NeedMore;
+        ++p;
+        if (p != end && *p == '\n')
+            ++p;
+    } else {
+        ++p; // '\n'
+    }
+    ++line;
+    return Scan::Ok;
+}
+
+} // namespace
+
+CsvReader::Parse CsvReader::parseRecord()
+{
+    const char *const base = m_buffer.data();
+    const char *p = base + m_pos;
+    const char *const end = base + m_end;
+    qint64 line = m_nextLine;
+    if (const Scan gap = skipGaps(p, end, m_eof, line); gap != Scan::Ok)
+        return gap == Scan::End ? Parse::End : Parse::NeedMore;
     const qint64 recordLine = line;
-    const char delim = m_delimiter;
     m_fields.clear();
     m_scratch.clear();
-    for (;;) {
-        Field f;
-        if (p != end && *p == '"') {
-            ++p;
-            f.quoted = true;
-            f.begin = p - base;
-            bool escaped = false;
-            const char *segment = p;
-            for (;;) {
-                const char *q = static_cast<const char *>(std::memchr(p, '"', size_t(end - p)));
-                if (!q) {
-                    if (!m_eof)
-                        return Parse::NeedMore;
-                    m_error = makeError(QStringLiteral("unterminated quoted field (the quote opens here)"),
-                        QString(), recordLine);
-                    return Parse::Failed;
-                }
-                for (const char *s = p; s < q; ++s)
-                    line += *s == '\n';
-                if (q + 1 == end && !m_eof)
-                    return Parse::NeedMore;
-                if (q + 1 != end && q[1] == '"') { // doubled quote
-                    if (!escaped) {
-                        escaped = true;
-                        f.inScratch = true;
-                        const qsizetype at = qsizetype(m_scratch.size());
-                        m_scratch.append(segment, size_t(q + 1 - segment));
-                        f.begin = at;
-                    } else {
-                        m_scratch.append(p, size_t(q + 1 - p));
-                    }
-                    p = q + 2;
-                    continue;
-                }
-                if (escaped) {
-                    m_scratch.append(p, size_t(q - p));
-                    f.size = qsizetype(m_scratch.size()) - f.begin;
-                } else {
-                    f.size = q - segment;
-                }
-                p = q + 1;
-                break;
-            }
-            // Be lenient about text between the closing quote and the delimiter ("a" x,): drop it.
-            while (p != end && *p != delim && *p != '\n' && *p != '\r')
-                ++p;
-            if (p == end && !m_eof)
-                return Parse::NeedMore;
-        } else {
-            const char *s = p;
-            while (s != end) {
-                const char c = *s;
-                if (c == delim || c == '\n' || c == '\r')
-                    break;
-                ++s;
-            }
-            if (s == end && !m_eof)
-                return Parse::NeedMore;
-            f.begin = p - base;
-            f.size = s - p;
-            p = s;
+    for (bool more = true; more;) {
+        FieldText text;
+        const bool quoted = p != end && *p == '"';
+        const Scan scan = quoted ? quotedField(p, base, end, m_eof, m_delimiter, line, m_scratch, text)
+                                 : plainField(p, base, end, m_eof, m_delimiter, text);
+        if (scan == Scan::Failed) {
+            m_error = makeError(
+                QStringLiteral("unterminated quoted field (the quote opens here)"), QString(), recordLine);
+            return Parse::Failed;
         }
-        m_fields.push_back(f);
-        if (p == end)
-            break; // last record without a newline
-        if (*p == delim) {
-            ++p;
-            continue;
-        }
-        if (*p == '\r') {
-            if (p + 1 == end && !m_eof)
-                return Parse::NeedMore;
-            ++p;
-            if (p != end && *p == '\n')
-                ++p;
-        } else {
-            ++p; // '\n'
-        }
-        ++line;
-        break;
+        if (scan == Scan::NeedMore || fieldEnd(p, end, m_eof, m_delimiter, line, more) == Scan::NeedMore)
+            return Parse::NeedMore;
+        m_fields.push_back({ text.begin, text.size, quoted, text.inScratch });
     }
     m_pos = p - base;
     m_nextLine = line;

@@ -3,10 +3,10 @@
 #include "data/timeparser.h"
 #include "io/columnmatcher.h"
 #include "io/csvreader.h"
-#include "io/fixcollector.h"
 #include "io/inputfile.h"
 #include "io/numberparser.h"
 #include "io/readersetup.h"
+#include "io/trackassembler.h"
 #include "util/oneline.h"
 
 #include <QFile>
@@ -30,11 +30,7 @@ struct StashRow
     std::vector<std::string> fields;
 };
 
-QString cellText(std::string_view cell)
-{
-    // Only the start of a huge cell is decoded: the message quotes 40 characters of it.
-    return excerpt(QString::fromUtf8(cell.data(), qsizetype(std::min<size_t>(cell.size(), 400))));
-}
+QString cellText(std::string_view cell) { return excerpt(RowFacts::cellText(cell)); }
 
 bool isBlankRecord(const CsvReader &csv)
 {
@@ -199,7 +195,7 @@ QString localTimesZone(TimeFormat format, const std::vector<std::string_view> &s
 
 // Ragged = fewer fields than the header, or more with a non-empty extra one.
 template<typename FieldAt>
-bool checkRagged(FixCollector &collector, qint64 line, int count, int headerCount, FieldAt fieldAt)
+bool checkRagged(TrackAssembler &assembler, qint64 line, int count, int headerCount, FieldAt fieldAt)
 {
     bool ragged = count < headerCount;
     for (int i = headerCount; i < count && !ragged; ++i) {
@@ -210,14 +206,13 @@ bool checkRagged(FixCollector &collector, qint64 line, int count, int headerCoun
             }
     }
     if (ragged)
-        collector.skipRow(line, QStringLiteral("ragged row"),
-            QStringLiteral("%1 fields, the header has %2").arg(count).arg(headerCount));
+        assembler.skip(line, RowProblem::RaggedRow, { .count = count, .expected = headerCount });
     return !ragged;
 }
 
 // A number cell; records the problem and returns false when the row must be skipped.
 template<typename FieldAt>
-bool numberCell(FixCollector &collector, const QStringList &header, qint64 line, int column, bool required,
+bool numberCell(TrackAssembler &assembler, const QStringList &header, qint64 line, int column, bool required,
     bool decimalComma, FieldAt fieldAt, double &out)
 {
     const std::string_view cell = fieldAt(column);
@@ -228,16 +223,198 @@ bool numberCell(FixCollector &collector, const QStringList &header, qint64 line,
         out = kNaN;
         if (!required)
             return true;
-        collector.skipRow(
-            line, QStringLiteral("missing value"), QStringLiteral("%1 is empty").arg(header.value(column)));
+        assembler.skip(line, RowProblem::MissingValue, { .field = header.value(column) });
         return false;
     case NumberStatus::Bad:
         break;
     }
-    collector.skipRow(line, QStringLiteral("bad number"),
-        QStringLiteral("%1 \"%2\" is not a number").arg(header.value(column), cellText(cell)));
+    assembler.skip(
+        line, RowProblem::BadNumber, { .field = header.value(column), .value = RowFacts::cellText(cell) });
     return false;
 }
+
+// The time set-up of a CSV track: the parser in the preset's zone, the format detected from the
+// stashed rows (or DJI AirData's own, see DjiAnchor), and what the report says of them.
+Status setUpTime(const CsvSession &session, const ColumnLayout &layout, TrackAssembler &assembler)
+{
+    ReadReport &rep = assembler.report();
+    rep.preset = layout.preset;
+    rep.delimiter = QLatin1Char(session.csv->delimiter());
+    assembler.setUnits(layout.altScale, layout.sigmaScale);
+    const QString column = session.header.value(layout.time);
+    if (Status s = assembler.setUpTime(column, layout.timezone); !s)
+        return s;
+    if (layout.djiTime) {
+        rep.timeFormat
+            = QStringLiteral("dji: datetime(utc) of the first row with a GPS fix + time(millisecond)");
+        return Ok {};
+    }
+    std::vector<std::string_view> samples;
+    for (const StashRow &r : session.stash)
+        if (int(r.fields.size()) > layout.time)
+            samples.emplace_back(r.fields[size_t(layout.time)]);
+    if (Status s = assembler.resolveTimeFormat(
+            samples, QStringLiteral("time column \"%1\"").arg(column), session.stash.front().line);
+        !s)
+        return s;
+    rep.timezone = localTimesZone(assembler.timeFormat(), samples, assembler.timezone());
+    return Ok {};
+}
+
+// DJI AirData (DESIGN §2): absolute time = datetime(utc) of the first row WITH a GPS fix +
+// (time(millisecond) − that row's time(millisecond)). datetime(utc) is truncated to the second
+// and, before the first fix, runs on another clock: anchoring on the log's first row put the
+// shared air-2s log 0.6 s behind AirData's own GPX of the same flight. The anchor is found while
+// streaming (the first fix may be thousands of rows in), so rows are timed relative to it.
+struct DjiAnchor
+{
+    bool set = false;
+    TimeNs utc = 0; // datetime(utc) of the anchor row
+    TimeNs ms = 0; // its time(millisecond), in ns
+    std::optional<Error> error;
+
+    // False when the row has no anchor to be timed by (error says why).
+    bool anchor(std::string_view cell, qint64 line, TimeNs rowMs, const QString &path, ReadReport &report)
+    {
+        TimeParser::CivilTime civil;
+        if (!TimeParser::parseIsoLike(cell, civil)) {
+            error = makeError(QStringLiteral("DJI AirData: the first row with a GPS fix needs datetime(utc) "
+                                             "(got \"%1\"); the absolute time is anchored on it")
+                                  .arg(cellText(cell)),
+                path, line);
+            return false;
+        }
+        set = true;
+        utc = saturatingAdd(
+            saturatingMul(civil.localSeconds - (civil.hasZone ? civil.zoneOffsetS : 0), kNsPerSecond),
+            civil.nanos);
+        ms = rowMs;
+        report.timeAnchor = QStringLiteral("line %1: datetime(utc) %2 at time(millisecond) %3")
+                                .arg(line)
+                                .arg(cellText(cell))
+                                .arg(double(rowMs) / double(kNsPerMs), 0, 'f', 0);
+        return true;
+    }
+
+    TimeNs timeOf(TimeNs rowMs) const
+    {
+        // Saturated: an absurd time(millisecond) becomes an out-of-range time, refused as such.
+        TimeNs sinceAnchor = 0;
+        if (__builtin_sub_overflow(rowMs, ms, &sinceAnchor))
+            sinceAnchor
+                = rowMs > ms ? std::numeric_limits<TimeNs>::max() : std::numeric_limits<TimeNs>::min();
+        return saturatingAdd(utc, sinceAnchor);
+    }
+};
+
+// The CSV adapter of a track: a record's cells into the assembler's steps, in the order their
+// problems are reported (ragged, lat, lon, no fix, position, time, alt, σ, sensors).
+class CsvTrackRows
+{
+public:
+    CsvTrackRows(const CsvSession &session, const ColumnLayout &layout, TrackAssembler &assembler)
+        : m_header(session.header)
+        , m_layout(layout)
+        , m_assembler(assembler)
+        , m_decimalComma(session.csv->delimiter() != ',')
+        , m_headerCount(int(session.header.size()))
+    { }
+
+    template<typename FieldAt>
+    void row(qint64 line, int count, FieldAt fieldAt)
+    {
+        m_assembler.countRow();
+        GeoFix fix;
+        fix.sourceLine = line;
+        if (!checkRagged(m_assembler, line, count, m_headerCount, fieldAt)
+            || !number(line, m_layout.lat, true, fieldAt, fix.lat)
+            || !number(line, m_layout.lon, true, fieldAt, fix.lon))
+            return;
+        if (m_layout.djiNoFixRows && fix.lat == 0.0 && fix.lon == 0.0)
+            return m_assembler.dropNoFix(line);
+        if (!m_assembler.position(line, fix.lat, fix.lon) || !time(line, fieldAt, fix.t)
+            || !number(line, m_layout.alt, false, fieldAt, fix.alt)
+            || !number(line, m_layout.sigma, false, fieldAt, fix.sigma) || !m_assembler.fixChecked(line, fix))
+            return;
+        if ((m_layout.validSensors >= 0 || m_layout.sensorNames >= 0) && !keepDetail(line, fieldAt))
+            return;
+        m_assembler.keep(fix);
+    }
+
+    const std::optional<Error> &djiError() const { return m_dji.error; }
+    std::vector<FixDetail> takeDetails() { return std::move(m_details); }
+
+private:
+    // An absent optional column (index −1) reads as NaN.
+    template<typename FieldAt>
+    bool number(qint64 line, int column, bool required, FieldAt fieldAt, double &out)
+    {
+        if (column < 0)
+            return true;
+        return numberCell(m_assembler, m_header, line, column, required, m_decimalComma, fieldAt, out);
+    }
+
+    template<typename FieldAt>
+    bool time(qint64 line, FieldAt fieldAt, TimeNs &t)
+    {
+        const std::string_view cell = fieldAt(m_layout.time);
+        if (!m_layout.djiTime)
+            return m_assembler.time(line, RowTime::fromText(cell), t);
+        TimeNs ms = 0;
+        if (!TimeParser::parseDecimal(cell, kNsPerMs, ms)) {
+            m_assembler.skip(line, RowProblem::BadTime,
+                { .field = m_header.value(m_layout.time),
+                    .value = RowFacts::cellText(cell),
+                    .format = QStringLiteral("millisecond") });
+            return false;
+        }
+        if (!m_dji.set
+            && (m_dji.error
+                || !m_dji.anchor(
+                    fieldAt(m_layout.djiDateTime), line, ms, m_assembler.path(), m_assembler.report())))
+            return false;
+        t = m_dji.timeOf(ms);
+        return m_assembler.timeInRange(line, t);
+    }
+
+    // The Keysight columns kept per estimate (FixDetail); false when the row must be skipped.
+    template<typename FieldAt>
+    bool keepDetail(qint64 line, FieldAt fieldAt)
+    {
+        FixDetail detail;
+        detail.sourceLine = line;
+        double valid = kNaN;
+        if (!number(line, m_layout.validSensors, false, fieldAt, valid))
+            return false;
+        if (!std::isnan(valid) && !(valid >= 0 && valid <= 1e6 && valid == std::floor(valid))) {
+            m_assembler.skip(line, RowProblem::BadSensorCount,
+                { .field = m_header.value(m_layout.validSensors), .number = valid });
+            return false;
+        }
+        detail.validSensors = std::isnan(valid) ? -1 : int(valid);
+        if (m_layout.sensorNames >= 0) {
+            const std::string_view cell = fieldAt(m_layout.sensorNames);
+            detail.sensorNames = QString::fromUtf8(cell.data(), qsizetype(cell.size())).trimmed();
+            // The same sensors row after row: one shared string (QString is implicitly shared).
+            if (detail.sensorNames == m_lastSensorNames)
+                detail.sensorNames = m_lastSensorNames;
+            else
+                m_lastSensorNames = detail.sensorNames;
+        }
+        if (detail.validSensors >= 0 || !detail.sensorNames.isEmpty())
+            m_details.push_back(std::move(detail));
+        return true;
+    }
+
+    const QStringList &m_header;
+    const ColumnLayout &m_layout;
+    TrackAssembler &m_assembler;
+    const bool m_decimalComma;
+    const int m_headerCount;
+    DjiAnchor m_dji;
+    std::vector<FixDetail> m_details; // in file order, so sorted by line
+    QString m_lastSensorNames;
+};
 
 } // namespace
 
@@ -259,182 +436,25 @@ Expected<Track> CsvTrackReader::readTrack(
     session.path = path;
     if (Status s = session.open(device, options); !s)
         return s.error();
-    auto layoutOr = session.layout(role, options);
-    if (!layoutOr)
-        return layoutOr.error();
-    const ColumnLayout layout = *layoutOr;
+    auto layout = session.layout(role, options);
+    if (!layout)
+        return layout.error();
     if (session.stash.empty())
         return session.headerOnly();
-
-    FixCollector collector(path, options.maxBadRowFraction, report);
-    ReadReport &rep = collector.report();
-    rep.preset = layout.preset;
-    rep.delimiter = QLatin1Char(session.csv->delimiter());
-    const bool decimalComma = session.csv->delimiter() != ',';
-    const int headerCount = int(session.header.size());
-
-    const QString zone = effectiveTimezone(options, layout.timezone);
-    auto parserOr = makeTimeParser(options, path, layout.timezone);
-    if (!parserOr)
-        return parserOr.error();
-    TimeParser parser = std::move(parserOr).value();
-    // DJI AirData (DESIGN §2): absolute time = datetime(utc) of the first row WITH a GPS fix +
-    // (time(millisecond) − that row's time(millisecond)). datetime(utc) is truncated to the second
-    // and, before the first fix, runs on another clock: anchoring on the log's first row put the
-    // shared air-2s log 0.6 s behind AirData's own GPX of the same flight. The anchor is found while
-    // streaming (the first fix may be thousands of rows in), so rows are timed relative to it.
-    struct DjiAnchor
-    {
-        bool set = false;
-        TimeNs utc = 0; // datetime(utc) of the anchor row
-        TimeNs ms = 0; // its time(millisecond), in ns
-        std::optional<Error> error;
-    } dji;
-    if (layout.djiTime) {
-        rep.timeFormat
-            = QStringLiteral("dji: datetime(utc) of the first row with a GPS fix + time(millisecond)");
-    } else {
-        std::vector<std::string_view> samples;
-        for (const StashRow &r : session.stash)
-            if (int(r.fields.size()) > layout.time)
-                samples.emplace_back(r.fields[size_t(layout.time)]);
-        if (Status s = parser.resolve(samples); !s)
-            return makeError(QStringLiteral("time column \"%1\": %2 (first value \"%3\")")
-                                 .arg(session.header.value(layout.time), s.error().message,
-                                     cellText(samples.empty() ? std::string_view() : samples.front())),
-                path, session.stash.front().line);
-        rep.timeFormat = TimeParser::formatName(parser.format());
-        rep.timezone = localTimesZone(parser.format(), samples, zone);
-    }
-
-    collector.reserve(session.estimatedRows(device->size()));
-    const QString timeFormatName = TimeParser::formatName(parser.format());
-    DayRollover rollover; // times of day that pass midnight (TimeParser::parseInSequence)
-    std::vector<FixDetail> details; // in file order, so sorted by line
-    QString lastSensorNames;
-    const Status streamed = session.forEachRow([&](qint64 line, int count, auto fieldAt) {
-        collector.countRow();
-        if (!checkRagged(collector, line, count, headerCount, fieldAt))
-            return;
-        GeoFix fix;
-        fix.sourceLine = line;
-        if (!numberCell(collector, session.header, line, layout.lat, true, decimalComma, fieldAt, fix.lat)
-            || !numberCell(collector, session.header, line, layout.lon, true, decimalComma, fieldAt, fix.lon))
-            return;
-        if (layout.djiNoFixRows && fix.lat == 0.0 && fix.lon == 0.0) {
-            collector.dropNoFix(line);
-            return;
-        }
-        if (!collector.checkPosition(line, fix.lat, fix.lon))
-            return;
-        const std::string_view timeCell = fieldAt(layout.time);
-        bool timeOk = false;
-        if (layout.djiTime) {
-            TimeNs ms = 0;
-            timeOk = TimeParser::parseDecimal(timeCell, kNsPerMs, ms);
-            if (timeOk && !dji.set) {
-                if (dji.error)
-                    return;
-                const std::string_view cell = fieldAt(layout.djiDateTime);
-                TimeParser::CivilTime civil;
-                if (!TimeParser::parseIsoLike(cell, civil)) {
-                    dji.error = makeError(
-                        QStringLiteral("DJI AirData: the first row with a GPS fix needs datetime(utc) "
-                                       "(got \"%1\"); the absolute time is anchored on it")
-                            .arg(cellText(cell)),
-                        path, line);
-                    return;
-                }
-                dji.set = true;
-                dji.utc = saturatingAdd(
-                    saturatingMul(civil.localSeconds - (civil.hasZone ? civil.zoneOffsetS : 0), kNsPerSecond),
-                    civil.nanos);
-                dji.ms = ms;
-                rep.timeAnchor = QStringLiteral("line %1: datetime(utc) %2 at time(millisecond) %3")
-                                     .arg(line)
-                                     .arg(cellText(cell))
-                                     .arg(double(ms) / double(kNsPerMs), 0, 'f', 0);
-            }
-            // Saturated: an absurd time(millisecond) becomes an out-of-range time, refused below.
-            TimeNs sinceAnchor = 0;
-            if (__builtin_sub_overflow(ms, dji.ms, &sinceAnchor))
-                sinceAnchor
-                    = ms > dji.ms ? std::numeric_limits<TimeNs>::max() : std::numeric_limits<TimeNs>::min();
-            fix.t = saturatingAdd(dji.utc, sinceAnchor);
-        } else {
-            const int day = parser.sequenceDay();
-            timeOk = parser.parseInSequence(timeCell, fix.t);
-            if (parser.sequenceDay() > day && rollover.at == 0)
-                rollover = { line, parser.sequenceDay() };
-        }
-        if (!timeOk && !layout.djiTime && parser.isInDstGap(timeCell)) {
-            collector.skipRow(line, QStringLiteral("local time in a daylight-saving gap"),
-                QStringLiteral("%1 \"%2\" does not exist in %3 (the clocks skip it)")
-                    .arg(session.header.value(layout.time), cellText(timeCell), oneLine(zone, 60)));
-            return;
-        }
-        if (!timeOk) {
-            collector.skipRow(line, QStringLiteral("bad time"),
-                QStringLiteral("%1 \"%2\" does not parse as a time (format %3)")
-                    .arg(session.header.value(layout.time), cellText(timeCell),
-                        layout.djiTime ? QStringLiteral("millisecond") : timeFormatName));
-            return;
-        }
-        if (!collector.checkTime(line, fix.t))
-            return;
-        if (layout.alt >= 0) {
-            if (!numberCell(
-                    collector, session.header, line, layout.alt, false, decimalComma, fieldAt, fix.alt))
-                return;
-            fix.alt *= layout.altScale;
-        }
-        if (layout.sigma >= 0) {
-            if (!numberCell(
-                    collector, session.header, line, layout.sigma, false, decimalComma, fieldAt, fix.sigma))
-                return;
-            fix.sigma *= layout.sigmaScale;
-            if (!collector.checkSigma(line, fix.sigma))
-                return;
-        }
-        if (layout.validSensors >= 0 || layout.sensorNames >= 0) {
-            FixDetail detail;
-            detail.sourceLine = line;
-            if (layout.validSensors >= 0) {
-                double valid = kNaN;
-                if (!numberCell(collector, session.header, line, layout.validSensors, false, decimalComma,
-                        fieldAt, valid))
-                    return;
-                if (!std::isnan(valid) && !(valid >= 0 && valid <= 1e6 && valid == std::floor(valid))) {
-                    collector.skipRow(line, QStringLiteral("bad sensor count"),
-                        QStringLiteral("%1 %2 is not a number of sensors")
-                            .arg(session.header.value(layout.validSensors))
-                            .arg(valid));
-                    return;
-                }
-                detail.validSensors = std::isnan(valid) ? -1 : int(valid);
-            }
-            if (layout.sensorNames >= 0) {
-                const std::string_view cell = fieldAt(layout.sensorNames);
-                detail.sensorNames = QString::fromUtf8(cell.data(), qsizetype(cell.size())).trimmed();
-                // The same sensors row after row: one shared string (QString is implicitly shared).
-                if (detail.sensorNames == lastSensorNames)
-                    detail.sensorNames = lastSensorNames;
-                else
-                    lastSensorNames = detail.sensorNames;
-            }
-            if (detail.validSensors >= 0 || !detail.sensorNames.isEmpty())
-                details.push_back(std::move(detail));
-        }
-        collector.add(fix);
-    });
+    TrackAssembler assembler(path, options, report);
+    if (Status s = setUpTime(session, *layout, assembler); !s)
+        return s.error();
+    assembler.reserve(session.estimatedRows(device->size()));
+    CsvTrackRows rows(session, *layout, assembler);
+    const Status streamed = session.forEachRow(
+        [&rows](qint64 line, int count, auto fieldAt) { rows.row(line, count, fieldAt); });
     if (!streamed)
         return streamed.error();
-    if (dji.error)
-        return *dji.error;
-    rollover.note(collector, options.date, QStringLiteral("line %1").arg(rollover.at));
-    auto track = collector.finishTrack();
+    if (rows.djiError())
+        return *rows.djiError();
+    auto track = assembler.finishTrack();
     if (track)
-        track->details = std::move(details);
+        track->details = rows.takeDetails();
     return track;
 }
 
@@ -462,26 +482,26 @@ Expected<std::vector<Sensor>> CsvTrackReader::readSensors(
     const ColumnLayout layout = *layoutOr;
     if (session.stash.empty())
         return session.headerOnly();
-    FixCollector collector(path, options.maxBadRowFraction, report);
-    ReadReport &rep = collector.report();
+    TrackAssembler assembler(path, options.maxBadRowFraction, report);
+    ReadReport &rep = assembler.report();
     rep.preset = layout.preset;
     rep.delimiter = QLatin1Char(session.csv->delimiter());
     const bool decimalComma = session.csv->delimiter() != ',';
     const int headerCount = int(session.header.size());
     std::vector<Sensor> sensors;
     const Status streamed = session.forEachRow([&](qint64 line, int count, auto fieldAt) {
-        collector.countRow();
-        if (!checkRagged(collector, line, count, headerCount, fieldAt))
+        assembler.countRow();
+        if (!checkRagged(assembler, line, count, headerCount, fieldAt))
             return;
         Sensor sensor;
-        if (!numberCell(collector, session.header, line, layout.lat, true, decimalComma, fieldAt, sensor.lat)
+        if (!numberCell(assembler, session.header, line, layout.lat, true, decimalComma, fieldAt, sensor.lat)
             || !numberCell(
-                collector, session.header, line, layout.lon, true, decimalComma, fieldAt, sensor.lon)
-            || !collector.checkPosition(line, sensor.lat, sensor.lon))
+                assembler, session.header, line, layout.lon, true, decimalComma, fieldAt, sensor.lon)
+            || !assembler.position(line, sensor.lat, sensor.lon))
             return;
         if (layout.alt >= 0) {
             if (!numberCell(
-                    collector, session.header, line, layout.alt, false, decimalComma, fieldAt, sensor.alt))
+                    assembler, session.header, line, layout.alt, false, decimalComma, fieldAt, sensor.alt))
                 return;
             sensor.alt *= layout.altScale;
         }
@@ -495,27 +515,17 @@ Expected<std::vector<Sensor>> CsvTrackReader::readSensors(
     });
     if (!streamed)
         return streamed.error();
-    if (Status s = collector.checkRows(qint64(sensors.size())); !s)
+    if (Status s = assembler.checkRows(qint64(sensors.size())); !s)
         return s.error();
     rep.rowsKept = qint64(sensors.size());
     return sensors;
 }
 
-Expected<CsvPreview> CsvTrackReader::preview(
-    const QString &path, int maxRows, InputRole role, const ReadOptions &options)
+namespace {
+
+// The first maxRows rows as text: the stash first, then from the stream.
+void addPreviewRows(CsvSession &session, int maxRows, CsvPreview &out)
 {
-    if (Status s = checkInputFile(path); !s)
-        return s.error();
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly))
-        return makeError(QStringLiteral("cannot open: %1").arg(file.errorString()), path);
-    CsvSession session;
-    session.path = path;
-    if (Status s = session.open(&file, options); !s)
-        return s.error();
-    CsvPreview out;
-    out.delimiter = QLatin1Char(session.csv->delimiter());
-    out.header = session.header;
     auto addRow = [&out](qint64 line, const std::vector<std::string> &fields) {
         QStringList row;
         for (const std::string &f : fields)
@@ -536,44 +546,65 @@ Expected<CsvPreview> CsvTrackReader::preview(
             fields.emplace_back(session.csv->field(i));
         addRow(session.csv->line(), fields);
     }
-    out.headerless = session.headerless;
-    auto layout = ColumnMatcher::match(session.head(), role, options.columns, options.columnIndices);
-    if (!layout) {
-        out.problem = layout.error().message;
-        return out;
-    }
-    out.preset = layout->preset;
-    out.timezone = effectiveTimezone(options, layout->timezone);
-    auto roleColumn = [&](const char *role, int index) {
+}
+
+// The detected preset, the column of each role, the time format and zone.
+void describeLayout(
+    const CsvSession &session, const ColumnLayout &layout, const ReadOptions &options, CsvPreview &out)
+{
+    out.preset = layout.preset;
+    out.timezone = effectiveTimezone(options, layout.timezone);
+    for (const QString &role : ColumnMatcher::roleNames()) {
+        const int index = ColumnMatcher::roleColumn(layout, role);
         if (index >= 0)
-            out.columns.insert(QLatin1String(role), session.header.value(index));
-    };
-    roleColumn("time", layout->time);
-    roleColumn("lat", layout->lat);
-    roleColumn("lon", layout->lon);
-    roleColumn("alt", layout->alt);
-    roleColumn("sigma", layout->sigma);
-    roleColumn("name", layout->name);
-    roleColumn("valid_sensors", layout->validSensors);
-    roleColumn("sensor_names", layout->sensorNames);
-    if (layout->djiTime) {
+            out.columns.insert(role, session.header.value(index));
+    }
+    if (layout.djiTime) {
         out.timeFormat = QStringLiteral("dji");
         out.timezone.clear(); // datetime(utc)
-    } else if (layout->time >= 0) {
-        std::vector<std::string_view> samples;
-        for (const StashRow &r : session.stash)
-            if (int(r.fields.size()) > layout->time)
-                samples.emplace_back(r.fields[size_t(layout->time)]);
-        if (const auto format = TimeParser::detectFormat(samples)) {
-            out.timeFormat = TimeParser::formatName(*format);
-            out.timezone = localTimesZone(*format, samples, out.timezone); // empty for absolute times
-        } else if (!samples.empty()) {
-            out.problem = QStringLiteral("time format of column \"%1\" not recognised")
-                              .arg(session.header.value(layout->time));
-        }
-    } else {
-        out.timezone.clear(); // no times
+        return;
     }
+    if (layout.time < 0) {
+        out.timezone.clear(); // no times
+        return;
+    }
+    std::vector<std::string_view> samples;
+    for (const StashRow &r : session.stash)
+        if (int(r.fields.size()) > layout.time)
+            samples.emplace_back(r.fields[size_t(layout.time)]);
+    if (const auto format = TimeParser::detectFormat(samples)) {
+        out.timeFormat = TimeParser::formatName(*format);
+        out.timezone = localTimesZone(*format, samples, out.timezone); // empty for absolute times
+    } else if (!samples.empty()) {
+        out.problem = QStringLiteral("time format of column \"%1\" not recognised")
+                          .arg(session.header.value(layout.time));
+    }
+}
+
+} // namespace
+
+Expected<CsvPreview> CsvTrackReader::preview(
+    const QString &path, int maxRows, InputRole role, const ReadOptions &options)
+{
+    if (Status s = checkInputFile(path); !s)
+        return s.error();
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly))
+        return makeError(QStringLiteral("cannot open: %1").arg(file.errorString()), path);
+    CsvSession session;
+    session.path = path;
+    if (Status s = session.open(&file, options); !s)
+        return s.error();
+    CsvPreview out;
+    out.delimiter = QLatin1Char(session.csv->delimiter());
+    out.header = session.header;
+    addPreviewRows(session, maxRows, out);
+    out.headerless = session.headerless;
+    auto layout = ColumnMatcher::match(session.head(), role, options.columns, options.columnIndices);
+    if (!layout)
+        out.problem = layout.error().message;
+    else
+        describeLayout(session, *layout, options, out);
     return out;
 }
 

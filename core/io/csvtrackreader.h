@@ -3,7 +3,8 @@
 // CsvTrackReader reads truth / estimate tracks and sensor lists from CSV/TSV (DESIGN §2) with
 // the streaming CsvReader: the header is matched by ColumnMatcher (presets, explicit mapping),
 // the time column by TimeParser (format detected from the first values or given), every row goes
-// through FixCollector's policy (skip + count bad rows, reject the file when too many are bad).
+// through the TrackAssembler's row policy (skip + count bad rows, reject the file when too many
+// are bad).
 // With a delimiter other than ',' a ',' inside a number is its decimal separator ("47,5").
 // ReadOptions::progress hears the bytes consumed per 4 MiB block and can stop the read there.
 // Stateless: each call opens, reads and closes the file. Errors name file, line and problem.

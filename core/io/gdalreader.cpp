@@ -2,10 +2,9 @@
 
 #include "data/timeparser.h"
 #include "io/columnmatcher.h"
-#include "io/fixcollector.h"
 #include "io/inputfile.h"
 #include "io/readerregistry.h"
-#include "io/readersetup.h"
+#include "io/trackassembler.h"
 
 #include "util/gdalhandles.h"
 #include "util/oneline.h"
@@ -161,18 +160,6 @@ struct OpenedLayer
     GIntBig featureCount = -1; // -1 = unknown without a scan (then no fraction is reported)
 };
 
-// Every kProgressEvery features: the fraction of the layer read; false when the read must stop.
-constexpr qint64 kProgressEvery = 4096;
-
-bool continueReading(ProgressReporter *progress, qint64 featureNumber, GIntBig count)
-{
-    if (!progress || featureNumber % kProgressEvery != 0)
-        return true;
-    if (count > 0)
-        progress->report(double(featureNumber) / double(count));
-    return !progress->isCancelled();
-}
-
 Expected<OpenedLayer> openLayer(const QString &path, const ReadOptions &options, bool forSensors)
 {
     if (Status s = checkInputFile(path); !s)
@@ -251,6 +238,190 @@ bool numberField(OGRFeatureH feature, int index, double &out)
 constexpr std::initializer_list<const char *> kAltFields
     = { "ele", "alt", "altitude", "height", "elevation" };
 
+// The fields of a track layer: its time, altitude and σ, and their units.
+struct TrackFields
+{
+    int time = -1;
+    int alt = -1; // -1 = none
+    int sigma = -1;
+    QString timeName;
+    bool ogrDateTime = false; // an OGR Date/DateTime field, else text through TimeParser
+    double altScale = 1.0; // to metres
+    double sigmaScale = 1.0; // to a σ in metres (a CEP field: 1 / kCepPerSigma)
+};
+
+// The fields of the roles time (mapped, or by name, else the first DateTime field), alt and sigma;
+// the Error names no file.
+Expected<TrackFields> trackFields(const std::vector<FieldInfo> &fields, const ReadOptions &options)
+{
+    auto timeField = findField(fields, options, "time", { "time", "timestamp", "datetime", "t" });
+    if (!timeField)
+        return timeField.error();
+    TrackFields out;
+    out.time = *timeField;
+    for (size_t i = 0; i < fields.size() && out.time < 0; ++i)
+        if (fields[i].type == OFTDateTime)
+            out.time = int(i);
+    if (out.time < 0)
+        return makeError(QStringLiteral("no time field (expected time, timestamp, datetime or a DateTime "
+                                        "field; or map role \"time\"); the layer has: %1")
+                             .arg(fieldList(fields)));
+    auto altField = findField(fields, options, "alt", kAltFields);
+    auto sigmaField = findField(fields, options, "sigma", { "sigma_m", "cep_m", "sigma", "cep" });
+    if (!altField || !sigmaField)
+        return !altField ? altField.error() : sigmaField.error();
+    out.alt = *altField;
+    out.sigma = *sigmaField;
+    if (const auto problem = sameFieldProblem(
+            fields, options, { { "time", out.time }, { "alt", out.alt }, { "sigma", out.sigma } }))
+        return makeError(*problem);
+    const FieldInfo &time = fields[size_t(out.time)];
+    out.timeName = time.name;
+    out.ogrDateTime = time.type == OFTDateTime || time.type == OFTDate;
+    QString unit;
+    if (out.alt >= 0) {
+        ColumnMatcher::normalize(fields[size_t(out.alt)].name, &unit);
+        out.altScale = metresPerUnit(unit);
+    }
+    if (out.sigma >= 0) {
+        const QString name = ColumnMatcher::normalize(fields[size_t(out.sigma)].name, &unit);
+        out.sigmaScale = sigmaPerValue(name, unit);
+    }
+    return out;
+}
+
+// A text time field: its format detected from the first values.
+Status resolveTextTimes(OGRLayerH layer, const TrackFields &fields, TrackAssembler &assembler)
+{
+    std::vector<std::string> texts;
+    OGR_L_ResetReading(layer);
+    while (texts.size() < 20) {
+        FeaturePtr f(OGR_L_GetNextFeature(layer));
+        if (!f)
+            break;
+        if (OGR_F_IsFieldSetAndNotNull(f.get(), fields.time))
+            texts.emplace_back(OGR_F_GetFieldAsString(f.get(), fields.time));
+    }
+    const std::vector<std::string_view> samples(texts.begin(), texts.end());
+    return assembler.resolveTimeFormat(samples, QStringLiteral("time field \"%1\"").arg(fields.timeName));
+}
+
+// The fields of the track layer, the time set up and the report's preset and format.
+Expected<TrackFields> setUpTrack(
+    const OpenedLayer &opened, const ReadOptions &options, TrackAssembler &assembler)
+{
+    auto fields = trackFields(layerFields(opened.layer), options);
+    if (!fields) {
+        Error e = fields.error();
+        e.file = assembler.path();
+        return e;
+    }
+    if (Status s = assembler.setUpTime(fields->timeName); !s)
+        return s.error();
+    if (fields->ogrDateTime)
+        assembler.setTimeFormatName(QStringLiteral("ogr datetime"));
+    else if (Status s = resolveTextTimes(opened.layer, *fields, assembler); !s)
+        return s.error();
+    assembler.report().preset = opened.gpx ? QStringLiteral("gpx") : QStringLiteral("ogr");
+    // The count is the file's own claim (a GeoPackage stores it): never reserve more features than
+    // the file's bytes can hold (no format stores a timed point in under 16 bytes).
+    if (opened.featureCount > 0)
+        assembler.reserve(
+            size_t(std::min<qint64>(opened.featureCount, QFileInfo(assembler.path()).size() / 16)));
+    return fields;
+}
+
+// The time of a feature: an OGR DateTime (with milliseconds and zone flag) as a civil time, a text
+// field's value as text.
+RowTime featureTime(OGRFeatureH feature, const TrackFields &fields)
+{
+    RowTime time;
+    if (!OGR_F_IsFieldSetAndNotNull(feature, fields.time))
+        return time;
+    time.text = OGR_F_GetFieldAsString(feature, fields.time);
+    if (!fields.ogrDateTime)
+        return RowTime::fromText(time.text);
+    int y = 0, mo = 0, d = 0, h = 0, mi = 0, tz = 0;
+    float sec = 0;
+    if (!OGR_F_GetFieldAsDateTimeEx(feature, fields.time, &y, &mo, &d, &h, &mi, &sec, &tz) || mo < 1 || d < 1)
+        return time;
+    const qint64 ms = std::llround(double(sec) * 1000.0);
+    TimeParser::CivilTime civil;
+    civil.localSeconds
+        = TimeParser::daysFromCivil(y, unsigned(mo), unsigned(d)) * 86400 + h * 3600 + mi * 60 + ms / 1000;
+    civil.nanos = qint32((ms % 1000) * kNsPerMs);
+    civil.hasZone = tz >= 2; // 0 unknown, 1 local time, 100 = UTC, 100 ± n = n·15 min
+    civil.zoneOffsetS = (tz - 100) * 15 * 60;
+    return RowTime::fromCivil(civil, time.text);
+}
+
+// The OGR adapter: a feature as a row (false, and skipped, when it is not a usable point). The
+// altitude is the alt field's, else the geometry's Z; altitude and σ in metres.
+bool featureRow(TrackAssembler &assembler, OGRFeatureH feature, OGRCoordinateTransformationH toWgs84,
+    const TrackFields &fields, SourceRow &row)
+{
+    double z = 0;
+    bool hasZ = false;
+    QString problem;
+    if (!pointOf(feature, toWgs84, row.lat, row.lon, z, hasZ, problem)) {
+        assembler.skip(row.place, RowProblem::BadGeometry, { .value = problem });
+        return false;
+    }
+    row.time = featureTime(feature, fields);
+    double value = 0;
+    if (numberField(feature, fields.alt, value))
+        row.alt = value * fields.altScale;
+    else if (hasZ)
+        row.alt = z;
+    if (numberField(feature, fields.sigma, value))
+        row.sigma = value * fields.sigmaScale;
+    return true;
+}
+
+// The name and altitude fields of a sensor layer (-1 = none); the Error names no file.
+struct SensorFields
+{
+    int name = -1;
+    int alt = -1;
+};
+
+Expected<SensorFields> sensorFields(const std::vector<FieldInfo> &fields, const ReadOptions &options)
+{
+    auto nameField
+        = findField(fields, options, "name", { "name", "id", "sensor", "sensor_name", "sensor_id" });
+    auto altField = findField(fields, options, "alt", kAltFields);
+    if (!nameField || !altField)
+        return !nameField ? nameField.error() : altField.error();
+    if (const auto problem
+        = sameFieldProblem(fields, options, { { "name", *nameField }, { "alt", *altField } }))
+        return makeError(*problem);
+    return SensorFields { *nameField, *altField };
+}
+
+// A feature as a sensor (its name empty when it has none); false, and skipped, when it is not a
+// usable point.
+bool featureSensor(TrackAssembler &assembler, OGRFeatureH feature, OGRCoordinateTransformationH toWgs84,
+    const SensorFields &fields, const RowPlace &place, Sensor &sensor)
+{
+    double z = 0;
+    bool hasZ = false;
+    QString problem;
+    if (!pointOf(feature, toWgs84, sensor.lat, sensor.lon, z, hasZ, problem)) {
+        assembler.skip(place, RowProblem::BadGeometry, { .value = problem });
+        return false;
+    }
+    if (!assembler.position(place, sensor.lat, sensor.lon))
+        return false;
+    double alt = 0;
+    if (numberField(feature, fields.alt, alt))
+        sensor.alt = alt;
+    else if (hasZ)
+        sensor.alt = z;
+    if (fields.name >= 0 && OGR_F_IsFieldSetAndNotNull(feature, fields.name))
+        sensor.name = QString::fromUtf8(OGR_F_GetFieldAsString(feature, fields.name)).trimmed();
+    return true;
+}
+
 } // namespace
 
 void GdalReader::ensureRegistered() { ensureGdalRegistered(); }
@@ -258,188 +429,35 @@ void GdalReader::ensureRegistered() { ensureGdalRegistered(); }
 Expected<Track> GdalReader::readTrack(
     const QString &path, InputRole role, const ReadOptions &options, ReadReport *report)
 {
+    Q_UNUSED(role);
     QuietGdalErrors quiet;
     if (ProgressReporter::isCancelled(options.progress))
         return cancelledError(path);
     auto opened = openLayer(path, options, false);
     if (!opened)
         return opened.error();
+    TrackAssembler assembler(path, options, report);
+    auto fields = setUpTrack(*opened, options, assembler);
+    if (!fields)
+        return fields.error();
     OGRLayerH layer = opened->layer;
-    const std::vector<FieldInfo> fields = layerFields(layer);
-
-    auto timeField = findField(fields, options, "time", { "time", "timestamp", "datetime", "t" });
-    if (!timeField)
-        return makeError(timeField.error().message, path);
-    int timeIndex = *timeField;
-    for (size_t i = 0; i < fields.size() && timeIndex < 0; ++i)
-        if (fields[i].type == OFTDateTime)
-            timeIndex = int(i);
-    if (timeIndex < 0)
-        return makeError(
-            QStringLiteral("no time field (expected time, timestamp, datetime or a DateTime field; "
-                           "or map role \"time\"); the layer has: %1")
-                .arg(fieldList(fields)),
-            path);
-    auto altField = findField(fields, options, "alt", kAltFields);
-    auto sigmaField = findField(fields, options, "sigma", { "sigma_m", "cep_m", "sigma", "cep" });
-    if (!altField || !sigmaField)
-        return makeError((!altField ? altField.error() : sigmaField.error()).message, path);
-    const int altIndex = *altField;
-    const int sigmaIndex = *sigmaField;
-    if (const auto problem = sameFieldProblem(
-            fields, options, { { "time", timeIndex }, { "alt", altIndex }, { "sigma", sigmaIndex } }))
-        return makeError(*problem, path);
-    double altScale = 1.0;
-    if (altIndex >= 0) {
-        QString unit;
-        ColumnMatcher::normalize(fields[size_t(altIndex)].name, &unit);
-        if (unit == QLatin1String("feet") || unit == QLatin1String("ft"))
-            altScale = 0.3048;
-    }
-    // A CEP field holds the circular error probable: its σ is CEP / √(2 ln 2) (as for CSV columns).
-    double sigmaScale = 1.0;
-    if (sigmaIndex >= 0) {
-        const QString name = ColumnMatcher::normalize(fields[size_t(sigmaIndex)].name);
-        if (name == QLatin1String("cep") || name == QLatin1String("cep_m"))
-            sigmaScale = 1.0 / kCepPerSigma;
-    }
-
-    auto parserOr = makeTimeParser(options, path);
-    if (!parserOr)
-        return parserOr.error();
-    TimeParser parser = std::move(parserOr).value();
-    const OGRFieldType timeType = fields[size_t(timeIndex)].type;
-    const bool ogrDateTime = timeType == OFTDateTime || timeType == OFTDate;
-    const QString timeName = fields[size_t(timeIndex)].name;
-    if (!ogrDateTime) {
-        // Detect the text format from the first values.
-        std::vector<std::string> texts;
-        OGR_L_ResetReading(layer);
-        while (texts.size() < 20) {
-            FeaturePtr f(OGR_L_GetNextFeature(layer));
-            if (!f)
-                break;
-            if (OGR_F_IsFieldSetAndNotNull(f.get(), timeIndex))
-                texts.emplace_back(OGR_F_GetFieldAsString(f.get(), timeIndex));
-        }
-        std::vector<std::string_view> samples(texts.begin(), texts.end());
-        if (Status s = parser.resolve(samples); !s)
-            return makeError(
-                QStringLiteral("time field \"%1\": %2 (first value \"%3\")")
-                    .arg(timeName, s.error().message,
-                        texts.empty() ? QString() : excerpt(QString::fromStdString(texts.front()))),
-                path);
-    }
-
-    FixCollector collector(path, options.maxBadRowFraction, report);
-    ReadReport &rep = collector.report();
-    rep.preset = opened->gpx ? QStringLiteral("gpx") : QStringLiteral("ogr");
-    rep.timeFormat = ogrDateTime ? QStringLiteral("ogr datetime") : TimeParser::formatName(parser.format());
-    Q_UNUSED(role);
-    const GIntBig count = opened->featureCount;
-    // The count is the file's own claim (a GeoPackage stores it): never reserve more features than
-    // the file's bytes can hold (no format stores a timed point in under 16 bytes).
-    if (count > 0)
-        collector.reserve(size_t(std::min<qint64>(count, QFileInfo(path).size() / 16)));
-
     OGR_L_ResetReading(layer);
     qint64 featureNumber = 0;
-    DayRollover rollover; // times of day that pass midnight (TimeParser::parseInSequence)
-    for (;;) {
-        FeaturePtr feature(OGR_L_GetNextFeature(layer));
-        if (!feature)
-            break;
+    while (FeaturePtr feature = FeaturePtr(OGR_L_GetNextFeature(layer))) {
         ++featureNumber;
-        if (!continueReading(options.progress, featureNumber, count))
+        if (!assembler.continueReading(featureNumber, opened->featureCount))
             return cancelledError(path);
-        collector.countRow();
-        const QString where = QStringLiteral("feature %1").arg(featureNumber);
-        GeoFix fix;
-        fix.sourceLine = featureNumber;
-        double z = 0;
-        bool hasZ = false;
-        QString problem;
-        if (!pointOf(feature.get(), opened->toWgs84.get(), fix.lat, fix.lon, z, hasZ, problem)) {
-            collector.skipRow(0, QStringLiteral("bad geometry"), where + QStringLiteral(": ") + problem);
-            continue;
-        }
-        if (!std::isfinite(fix.lat) || !std::isfinite(fix.lon)) {
-            collector.skipRow(
-                0, QStringLiteral("bad number"), where + QStringLiteral(": coordinates are not numbers"));
-            continue;
-        }
-        if (!(fix.lat >= -90.0 && fix.lat <= 90.0) || !(fix.lon >= -180.0 && fix.lon <= 180.0)) {
-            collector.skipRow(0,
-                fix.lat < -90.0 || fix.lat > 90.0 ? QStringLiteral("latitude out of range")
-                                                  : QStringLiteral("longitude out of range"),
-                where + QStringLiteral(": %1, %2").arg(fix.lat).arg(fix.lon));
-            continue;
-        }
-        bool timeOk = false;
-        if (OGR_F_IsFieldSetAndNotNull(feature.get(), timeIndex)) {
-            if (ogrDateTime) {
-                int y = 0, mo = 0, d = 0, h = 0, mi = 0, tz = 0;
-                float sec = 0;
-                if (OGR_F_GetFieldAsDateTimeEx(feature.get(), timeIndex, &y, &mo, &d, &h, &mi, &sec, &tz)
-                    && mo >= 1 && d >= 1) {
-                    const qint64 ms = std::llround(double(sec) * 1000.0);
-                    TimeParser::CivilTime civil;
-                    civil.localSeconds = TimeParser::daysFromCivil(y, unsigned(mo), unsigned(d)) * 86400
-                        + h * 3600 + mi * 60 + ms / 1000;
-                    civil.nanos = qint32((ms % 1000) * kNsPerMs);
-                    civil.hasZone = tz >= 2; // 0 unknown, 1 local time, 100 = UTC, 100 ± n = n·15 min
-                    civil.zoneOffsetS = (tz - 100) * 15 * 60;
-                    if (!parser.toUtc(civil, fix.t)) {
-                        // As the CSV and KML readers: a local time the clocks skip is no time.
-                        collector.skipRow(0, QStringLiteral("local time in a daylight-saving gap"),
-                            where
-                                + QStringLiteral(": %1 \"%2\" does not exist in %3 (the clocks skip it)")
-                                      .arg(timeName,
-                                          excerpt(QString::fromUtf8(
-                                              OGR_F_GetFieldAsString(feature.get(), timeIndex))),
-                                          oneLine(effectiveTimezone(options), 60)));
-                        continue;
-                    }
-                    timeOk = true;
-                }
-            } else {
-                const int day = parser.sequenceDay();
-                timeOk = parser.parseInSequence(OGR_F_GetFieldAsString(feature.get(), timeIndex), fix.t);
-                if (parser.sequenceDay() > day && rollover.at == 0)
-                    rollover = { featureNumber, parser.sequenceDay() };
-            }
-        }
-        if (!timeOk) {
-            collector.skipRow(0, QStringLiteral("bad time"),
-                where
-                    + QStringLiteral(": %1 \"%2\" is not a time")
-                          .arg(timeName,
-                              excerpt(QString::fromUtf8(OGR_F_GetFieldAsString(feature.get(), timeIndex)))));
-            continue;
-        }
-        if (!collector.checkTime(0, fix.t, where))
-            continue;
-        double alt = 0;
-        if (numberField(feature.get(), altIndex, alt))
-            fix.alt = alt * altScale;
-        else if (hasZ)
-            fix.alt = z;
-        double sigma = 0;
-        if (numberField(feature.get(), sigmaIndex, sigma)) {
-            fix.sigma = sigma * sigmaScale;
-            if (!collector.checkSigma(0, sigma, where))
-                continue;
-        }
-        collector.add(fix);
+        assembler.countRow();
+        SourceRow row;
+        row.place = RowPlace::feature(featureNumber);
+        if (featureRow(assembler, feature.get(), opened->toWgs84.get(), *fields, row))
+            assembler.add(row);
     }
     if (featureNumber == 0)
         return makeError(
             QStringLiteral("the layer \"%1\" has no features").arg(QString::fromUtf8(OGR_L_GetName(layer))),
             path);
-    if (options.progress)
-        options.progress->finish();
-    rollover.note(collector, options.date, QStringLiteral("feature %1").arg(rollover.at));
-    return collector.finishTrack();
+    return assembler.finishTrack();
 }
 
 Expected<std::vector<Sensor>> GdalReader::readSensors(
@@ -452,56 +470,30 @@ Expected<std::vector<Sensor>> GdalReader::readSensors(
     if (!opened)
         return opened.error();
     OGRLayerH layer = opened->layer;
-    const std::vector<FieldInfo> fields = layerFields(layer);
-    auto nameField
-        = findField(fields, options, "name", { "name", "id", "sensor", "sensor_name", "sensor_id" });
-    auto altField = findField(fields, options, "alt", kAltFields);
-    if (!nameField || !altField)
-        return makeError((!nameField ? nameField.error() : altField.error()).message, path);
-    if (const auto problem
-        = sameFieldProblem(fields, options, { { "name", *nameField }, { "alt", *altField } }))
-        return makeError(*problem, path);
-    FixCollector collector(path, options.maxBadRowFraction, report);
-    collector.report().preset = QStringLiteral("sensors");
+    const auto fields = sensorFields(layerFields(layer), options);
+    if (!fields)
+        return makeError(fields.error().message, path);
+    TrackAssembler assembler(path, options, report);
+    assembler.report().preset = QStringLiteral("sensors");
     std::vector<Sensor> sensors;
     OGR_L_ResetReading(layer);
     qint64 featureNumber = 0;
-    for (;;) {
-        FeaturePtr feature(OGR_L_GetNextFeature(layer));
-        if (!feature)
-            break;
+    while (FeaturePtr feature = FeaturePtr(OGR_L_GetNextFeature(layer))) {
         ++featureNumber;
-        if (!continueReading(options.progress, featureNumber, opened->featureCount))
+        if (!assembler.continueReading(featureNumber, opened->featureCount))
             return cancelledError(path);
-        collector.countRow();
-        const QString where = QStringLiteral("feature %1").arg(featureNumber);
+        assembler.countRow();
         Sensor sensor;
-        double z = 0;
-        bool hasZ = false;
-        QString problem;
-        if (!pointOf(feature.get(), opened->toWgs84.get(), sensor.lat, sensor.lon, z, hasZ, problem)) {
-            collector.skipRow(0, QStringLiteral("bad geometry"), where + QStringLiteral(": ") + problem);
+        if (!featureSensor(assembler, feature.get(), opened->toWgs84.get(), *fields,
+                RowPlace::feature(featureNumber), sensor))
             continue;
-        }
-        if (!(sensor.lat >= -90.0 && sensor.lat <= 90.0) || !(sensor.lon >= -180.0 && sensor.lon <= 180.0)) {
-            collector.skipRow(0, QStringLiteral("position out of range"),
-                where + QStringLiteral(": %1, %2").arg(sensor.lat).arg(sensor.lon));
-            continue;
-        }
-        double alt = 0;
-        if (numberField(feature.get(), *altField, alt))
-            sensor.alt = alt;
-        else if (hasZ)
-            sensor.alt = z;
-        if (*nameField >= 0 && OGR_F_IsFieldSetAndNotNull(feature.get(), *nameField))
-            sensor.name = QString::fromUtf8(OGR_F_GetFieldAsString(feature.get(), *nameField)).trimmed();
         if (sensor.name.isEmpty())
             sensor.name = QStringLiteral("S%1").arg(sensors.size() + 1);
         sensors.push_back(sensor);
     }
-    if (Status s = collector.checkRows(qint64(sensors.size())); !s)
+    if (Status s = assembler.checkRows(qint64(sensors.size())); !s)
         return s.error();
-    collector.report().rowsKept = qint64(sensors.size());
+    assembler.report().rowsKept = qint64(sensors.size());
     if (options.progress)
         options.progress->finish();
     return sensors;

@@ -1,8 +1,8 @@
 #pragma once
 
-// What every reader (CSV, GDAL, KML) sets up from ReadOptions before its first row, written once:
-// the time parser (format by name, zone, date of hms times, base of relative times) with an Error
-// naming the file when the options cannot make one.
+// What the readers set up from ReadOptions before their first row, written once (and called by
+// TrackAssembler::setUpTime): the time parser (format by name, zone, date of hms times, base of
+// relative times) with an Error naming the file when the options cannot make one.
 
 #include "data/timeparser.h"
 #include "io/readoptions.h"
