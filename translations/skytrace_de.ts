@@ -498,6 +498,14 @@ Gültiger Bereich: %2 bis %3%4</translation>
         <source>Shapefile</source>
         <translation>Shapefile</translation>
     </message>
+    <message>
+        <source>PX4 ULog flight log</source>
+        <translation>PX4-ULog-Fluglog</translation>
+    </message>
+    <message>
+        <source>ArduPilot DataFlash log</source>
+        <translation>ArduPilot-DataFlash-Log</translation>
+    </message>
 </context>
 <context>
     <name>RemoveSegmentCommand</name>

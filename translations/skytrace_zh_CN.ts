@@ -499,6 +499,14 @@ Valid range: %2 to %3%4</source>
         <source>Shapefile</source>
         <translation type="unfinished" />
     </message>
+    <message>
+        <source>PX4 ULog flight log</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>ArduPilot DataFlash log</source>
+        <translation type="unfinished" />
+    </message>
 </context>
 <context>
     <name>RemoveSegmentCommand</name>

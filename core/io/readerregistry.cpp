@@ -1,8 +1,10 @@
 #include "io/readerregistry.h"
 
 #include "io/csvtrackreader.h"
+#include "io/dataflashreader.h"
 #include "io/gdalreader.h"
 #include "io/kmlreader.h"
+#include "io/ulogreader.h"
 
 #include <QFileInfo>
 #include <QtGlobal>
@@ -19,6 +21,8 @@ constexpr const char *kGeoJsonExtensions[] = { "geojson", "json" };
 constexpr const char *kGeoJsonAliases[] = { "json" };
 constexpr const char *kGpkgExtensions[] = { "gpkg" };
 constexpr const char *kShpExtensions[] = { "shp" };
+constexpr const char *kUlogExtensions[] = { "ulg" };
+constexpr const char *kDataflashExtensions[] = { "bin" };
 
 Expected<Track> readCsvTrack(const QString &path, InputRole role, const ReadOptions &o, ReadReport *r)
 {
@@ -95,6 +99,22 @@ const ReaderInfo kReaders[] = {
         .textPreview = false,
         .readTrack = readOgrTrack,
         .readSensors = readOgrSensors },
+    { .format = "ulog",
+        .title = QT_TRANSLATE_NOOP("Readers", "PX4 ULog flight log"),
+        .extensions = kUlogExtensions,
+        .aliases = {},
+        .gdalDriver = nullptr,
+        .textPreview = false,
+        .readTrack = UlogReader::readTrack,
+        .readSensors = UlogReader::readSensors },
+    { .format = "dataflash",
+        .title = QT_TRANSLATE_NOOP("Readers", "ArduPilot DataFlash log"),
+        .extensions = kDataflashExtensions,
+        .aliases = {},
+        .gdalDriver = nullptr,
+        .textPreview = false,
+        .readTrack = DataflashReader::readTrack,
+        .readSensors = DataflashReader::readSensors },
 };
 
 bool contains(std::span<const char *const> names, const QString &name)

@@ -63,6 +63,60 @@ const QByteArray kKmlTrack
       "47.5002 12</gx:coord>\n"
       "</gx:Track></Placemark></Document></kml>\n";
 
+// The same three fixes as a PX4 ULog (vehicle_gps_position, int32 1e-7°, time_utc_usec) and as an
+// ArduPilot DataFlash log (GPS: week 2174, 96448 s into it = 02:47:10 UTC with the 18 leap seconds).
+template<typename T>
+void put(QByteArray &b, T v)
+{
+    b.append(reinterpret_cast<const char *>(&v), sizeof v);
+}
+
+QByteArray ulogTrack()
+{
+    QByteArray b("ULog\x01\x12\x35\x01", 8);
+    put<quint64>(b, 0);
+    const auto message = [&b](char type, const QByteArray &body) {
+        put<quint16>(b, quint16(body.size()));
+        b.append(type);
+        b.append(body);
+    };
+    message('F',
+        "vehicle_gps_position:uint64_t timestamp;uint64_t time_utc_usec;int32_t lat;int32_t lon;"
+        "int32_t alt;uint8_t fix_type;");
+    message('A', QByteArray("\0\0\0", 3) + "vehicle_gps_position");
+    for (int i = 0; i < 3; ++i) {
+        QByteArray d("\0\0", 2);
+        put<quint64>(d, 1'000'000 * quint64(i + 1));
+        put<quint64>(d, (1630896430 + quint64(i)) * 1'000'000);
+        put<qint32>(d, 475000000 + 1000 * i);
+        put<qint32>(d, -1225000000 - 1000 * i);
+        put<qint32>(d, 10000 + 1000 * i);
+        put<quint8>(d, 3);
+        message('D', d);
+    }
+    return b;
+}
+
+QByteArray dataflashTrack()
+{
+    QByteArray b("\xa3\x95\x80\x82", 4);
+    b.append(char(3 + 8 + 1 + 4 + 2 + 4 + 4 + 4));
+    b.append(QByteArray("GPS").leftJustified(4, '\0'));
+    b.append(QByteArray("QBIHLLe").leftJustified(16, '\0'));
+    b.append(QByteArray("TimeUS,Status,GMS,GWk,Lat,Lng,Alt").leftJustified(64, '\0'));
+    for (int i = 0; i < 3; ++i) {
+        b.append("\xa3\x95\x82", 3);
+        put<quint64>(b, 1'000'000 * quint64(i + 1));
+        put<quint8>(b, 3);
+        put<quint32>(b, 96'448'000 + 1000 * quint32(i));
+        put<quint16>(b, 2174);
+        put<qint32>(b, 475000000 + 1000 * i);
+        put<qint32>(b, -1225000000 - 1000 * i);
+        put<qint32>(b, 1000 + 100 * i);
+    }
+    return b;
+}
+
 } // namespace
 
 class TestReaderRegistry : public QObject
@@ -82,6 +136,10 @@ class TestReaderRegistry : public QObject
             return test::writeTestFile(m_dir, QStringLiteral("track.kml"), kKmlTrack);
         if (format == QLatin1String("geojson"))
             return test::writeTestFile(m_dir, QStringLiteral("track.geojson"), kGeoJsonTrack);
+        if (format == QLatin1String("ulog"))
+            return test::writeTestFile(m_dir, QStringLiteral("track.ulg"), ulogTrack());
+        if (format == QLatin1String("dataflash"))
+            return test::writeTestFile(m_dir, QStringLiteral("track.bin"), dataflashTrack());
         const ReaderInfo *reader = readerForFormat(format);
         if (!reader || !reader->gdalDriver)
             return {};
@@ -181,6 +239,12 @@ private slots:
             QVERIFY(readTrack(path, InputRole::Truth, explicitFormat));
 
             const auto sensors = readSensors(path);
+            // A flight log holds no sensor positions: its reader says so.
+            if (format == QLatin1String("ulog") || format == QLatin1String("dataflash")) {
+                QVERIFY(!sensors);
+                QVERIFY(sensors.error().toString().contains(QStringLiteral("holds no sensor positions")));
+                continue;
+            }
             QVERIFY2(sensors,
                 qPrintable(sensors ? QString() : format + QStringLiteral(": ") + sensors.error().toString()));
             QCOMPARE(sensors->size(), size_t(3));
