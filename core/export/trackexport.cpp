@@ -16,7 +16,6 @@ namespace skytrace {
 namespace {
 
 constexpr double kTruthGapS = 2.0; // a longer GPS dropout splits the truth line
-constexpr double kMaxTrackToleranceM = 1000.0;
 
 enum class Layer
 {
@@ -619,21 +618,8 @@ QString trackFormatSuffix(TrackFormat format)
 Expected<TrackExportOptions> trackExportOptions(const Project &project)
 {
     TrackExportOptions options;
-    const QJsonValue section = project.extra.value(QStringLiteral("export"));
-    if (section.isUndefined() || section.isNull())
-        return options;
-    const QString invalid = QStringLiteral(
-        "\"export.track_tolerance_m\" must be a number of metres from 0 (every truth sample) to %1, got %2");
-    if (!section.isObject())
-        return makeError(QStringLiteral("\"export\" must be an object"), project.filePath);
-    const QJsonValue v = section.toObject().value(QStringLiteral("track_tolerance_m"));
-    if (v.isUndefined() || v.isNull())
-        return options;
-    if (!v.isDouble())
-        return makeError(invalid.arg(kMaxTrackToleranceM).arg(v.toVariant().toString()), project.filePath);
-    options.truthToleranceM = v.toDouble();
-    if (!(options.truthToleranceM >= 0.0 && options.truthToleranceM <= kMaxTrackToleranceM))
-        return makeError(invalid.arg(kMaxTrackToleranceM).arg(options.truthToleranceM), project.filePath);
+    if (project.exportSettings)
+        options.truthToleranceM = project.exportSettings->trackToleranceOrDefault();
     return options;
 }
 

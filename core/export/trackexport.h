@@ -32,15 +32,13 @@ enum class TrackFormat
 
 QString trackFormatSuffix(TrackFormat format); // "gpx", "kml", "geojson"
 
-inline constexpr double kDefaultTrackToleranceM = 0.1;
-
 struct TrackExportOptions
 {
     double truthToleranceM = kDefaultTrackToleranceM; // Douglas–Peucker tolerance; 0 = lossless
 };
 
-// The project's "export" section: {"track_tolerance_m": 0.1}. Kept in Project::extra (the project
-// file round-trips it untouched); an invalid value is an Error naming the project file.
+// The project's "export" section: {"track_tolerance_m": 0.1} (Project::exportSettings, checked when
+// the project is read). Never an Error now; Expected for the callers that still test it.
 Expected<TrackExportOptions> trackExportOptions(const Project &project);
 
 // With the project's options.

@@ -142,6 +142,24 @@ struct BasemapSpec
     friend bool operator==(const BasemapSpec &, const BasemapSpec &) = default;
 };
 
+// "export": how the outputs look (issue #30: read and checked at load like every other section, no
+// longer taken from the unknown keys by the exporters). Absent keys keep the defaults and are not
+// written back.
+inline constexpr double kDefaultTrackToleranceM = 0.1;
+inline constexpr double kMaxTrackToleranceM = 1000.0;
+struct ExportSettings
+{
+    // "track_tolerance_m": the GPS truth line of tracks.* thinned to this many metres (Douglas–Peucker;
+    // 0 = every sample), 0 … kMaxTrackToleranceM.
+    std::optional<double> trackToleranceM;
+    // "segment_colours": "okabe-ito" (colour-blind safe, the default) or "paper" (CT red, CA green,
+    // CV yellow): the headless figures' and the Export dialog's default segment colours.
+    std::optional<QString> segmentColours;
+    QJsonObject extra = {}; // unknown keys, kept on save
+    double trackToleranceOrDefault() const { return trackToleranceM.value_or(kDefaultTrackToleranceM); }
+    bool paperColours() const { return segmentColours == QStringLiteral("paper"); }
+};
+
 struct Project
 {
     static constexpr int kVersion = 1;
@@ -169,6 +187,7 @@ struct Project
     std::optional<double> timingSigmaNs;
     double timingSigmaNsOrDefault() const { return timingSigmaNs.value_or(kDefaultTimingSigmaNs); }
     std::optional<BasemapSpec> basemap;
+    std::optional<ExportSettings> exportSettings; // "export"; absent: the defaults
     FilterConfig filter;
     std::vector<Segment> segments;
     SegmentationSettings segmentation; // "segmentation": manual, or auto (segments from the truth)

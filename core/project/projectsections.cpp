@@ -876,6 +876,52 @@ void writeBasemap(KeyWriter &out, const Project &p)
         writeObject<BasemapSpec>(out, kBasemapKeys, *p.basemap, p.basemap->extra);
 }
 
+// ---- "export" (absent: the defaults) -----------------------------------------------------------------
+
+const Key<ExportSettings> kExportKeys[] = {
+    { "track_tolerance_m",
+        [](const auto &in, auto &e) {
+            if (in.present())
+                e.trackToleranceM = in.bounded(kDefaultTrackToleranceM, 0.0, kMaxTrackToleranceM,
+                    QStringLiteral("a number of metres from 0 (every truth sample) to %1")
+                        .arg(QString::number(kMaxTrackToleranceM)));
+        },
+        [](auto &out, const auto &e) {
+            if (e.trackToleranceM)
+                out.put(*e.trackToleranceM);
+        } },
+    { "segment_colours",
+        [](const auto &in, auto &e) {
+            if (!in.present())
+                return;
+            const QString name = in.string(QString());
+            if (name != QLatin1String("okabe-ito") && name != QLatin1String("paper"))
+                in.fail(QStringLiteral(
+                    "\"export.segment_colours\" must be \"okabe-ito\" or \"paper\", got \"%1\"")
+                            .arg(name));
+            e.segmentColours = name;
+        },
+        [](auto &out, const auto &e) {
+            if (e.segmentColours)
+                out.put(*e.segmentColours);
+        } },
+};
+
+void readExport(const KeyReader &in, Project &p)
+{
+    if (!in.present())
+        return;
+    ExportSettings settings;
+    settings.extra = readObject<ExportSettings>(in, kExportKeys, settings);
+    p.exportSettings = settings;
+}
+
+void writeExport(KeyWriter &out, const Project &p)
+{
+    if (p.exportSettings)
+        writeObject<ExportSettings>(out, kExportKeys, *p.exportSettings, p.exportSettings->extra);
+}
+
 // ---- the top level -----------------------------------------------------------------------------------
 
 const Key<Project> kProjectKeys[] = {
@@ -914,6 +960,7 @@ const Key<Project> kProjectKeys[] = {
     { "segmentation", readSegmentation, writeSegmentation }, // after "segments": auto needs them empty
     { "tuning", readTuning, writeTuning },
     { "basemap", readBasemap, writeBasemap },
+    { "export", readExport, writeExport },
 };
 
 } // namespace

@@ -117,7 +117,7 @@ private slots:
         }) << Describe([](const Project &p) { return describe(p.hasEstimates()); })
                                    << QStringList { QStringLiteral("estimates"), QStringLiteral("sensors"),
                                           QStringLiteral("basemap"), QStringLiteral("tuning"),
-                                          QStringLiteral("segmentation") }
+                                          QStringLiteral("segmentation"), QStringLiteral("export") }
                                    << true;
         QTest::addRow("truth") << QStringList { QStringLiteral("truth") } << none
                                << Edit([input](Project &p) {
@@ -353,6 +353,17 @@ private slots:
         }) << Describe([](const Project &p) {
             return !p.basemap ? QString() : describe(p.basemap->path, p.basemap->opacity);
         }) << QStringList {} << true;
+        QTest::addRow("export") << QStringList { QStringLiteral("export") } << Edit([](Project &p) {
+            p.exportSettings = ExportSettings {};
+        }) << Edit([](Project &p) {
+            p.exportSettings
+                = ExportSettings { .trackToleranceM = 0.0, .segmentColours = QStringLiteral("paper") };
+        }) << Describe([](const Project &p) {
+            return !p.exportSettings ? QString()
+                                     : describe(p.exportSettings->trackToleranceM.value_or(-1),
+                                         p.exportSettings->segmentColours.value_or(QStringLiteral("-")));
+        }) << QStringList { QStringLiteral("track_tolerance_m"), QStringLiteral("segment_colours") }
+                                << true;
     }
 
     // The edited values differ from the defaults, survive save → load, and a second save gives the

@@ -343,24 +343,30 @@ void TestTrackExport::toleranceFromTheProject()
 {
     Project project = m_run->project;
     QCOMPARE(trackExportOptions(project)->truthToleranceM, kDefaultTrackToleranceM);
-    project.extra.insert(
-        QStringLiteral("export"), QJsonObject { { QStringLiteral("track_tolerance_m"), 0 } });
+    project.exportSettings = ExportSettings { .trackToleranceM = 0.0 };
     QCOMPARE(trackExportOptions(project)->truthToleranceM, 0.0);
+    // A bad value is refused when the project is read (issue #30: the "export" keys are checked with
+    // the others), naming the key and the file.
+    QJsonObject json = QJsonDocument::fromJson(serializeProject(m_run->project, project.filePath)).object();
     for (const QJsonValue &bad : { QJsonValue(-0.5), QJsonValue(1e6), QJsonValue(QStringLiteral("fine")) }) {
-        project.extra.insert(
-            QStringLiteral("export"), QJsonObject { { QStringLiteral("track_tolerance_m"), bad } });
-        const auto options = trackExportOptions(project);
-        QVERIFY(!options);
-        QVERIFY2(options.error().toString().contains(QStringLiteral("export.track_tolerance_m")),
-            qPrintable(options.error().toString()));
-        QVERIFY(options.error().toString().contains(project.filePath));
+        json.insert(QStringLiteral("export"), QJsonObject { { QStringLiteral("track_tolerance_m"), bad } });
+        const auto read = parseProject(QJsonDocument(json).toJson(), project.filePath);
+        QVERIFY(!read);
+        QVERIFY2(read.error().toString().contains(QStringLiteral("export.track_tolerance_m")),
+            qPrintable(read.error().toString()));
+        QVERIFY(read.error().toString().contains(project.filePath));
     }
-    project.extra.insert(QStringLiteral("export"), 3);
-    QVERIFY(!trackExportOptions(project));
+    json.insert(QStringLiteral("export"),
+        QJsonObject { { QStringLiteral("segment_colours"), QStringLiteral("rainbow") } });
+    const auto colours = parseProject(QJsonDocument(json).toJson(), project.filePath);
+    QVERIFY(!colours);
+    QVERIFY2(colours.error().toString().contains(QStringLiteral("export.segment_colours")),
+        qPrintable(colours.error().toString()));
+    json.insert(QStringLiteral("export"), 3);
+    QVERIFY(!parseProject(QJsonDocument(json).toJson(), project.filePath));
     // Lossless from the project: every sample written.
     AnalysisRun run = *m_run;
-    run.project.extra.insert(
-        QStringLiteral("export"), QJsonObject { { QStringLiteral("track_tolerance_m"), 0 } });
+    run.project.exportSettings = ExportSettings { .trackToleranceM = 0.0 };
     const QString path = m_dir.filePath(QStringLiteral("lossless.geojson"));
     QVERIFY(exportTracks(run, path, TrackFormat::GeoJson));
     std::size_t truth = 0;

@@ -118,9 +118,7 @@ private slots:
         // The project's "export": {"segment_colours": "paper"} is the dialog's default, and what the
         // headless figures use.
         auto run = std::make_shared<AnalysisRun>(*m_run);
-        QJsonObject section;
-        section.insert(QStringLiteral("segment_colours"), QStringLiteral("paper"));
-        run->project.extra.insert(QStringLiteral("export"), section);
+        run->project.exportSettings = ExportSettings { .segmentColours = QStringLiteral("paper") };
         ExportDialog dialog(run);
         QCOMPARE(dialog.request().palette, SegmentPalette::Paper);
         const auto png = FigureExporter::renderFigureData(

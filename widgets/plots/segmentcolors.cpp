@@ -31,9 +31,8 @@ QString segmentPaletteKey(SegmentPalette palette)
 
 SegmentPalette segmentPaletteFor(const Project &project)
 {
-    const QJsonValue section = project.extra.value(QStringLiteral("export"));
-    const QString key = section.toObject().value(QStringLiteral("segment_colours")).toString();
-    return key == segmentPaletteKey(SegmentPalette::Paper) ? SegmentPalette::Paper : SegmentPalette::OkabeIto;
+    return project.exportSettings && project.exportSettings->paperColours() ? SegmentPalette::Paper
+                                                                            : SegmentPalette::OkabeIto;
 }
 
 } // namespace skytrace

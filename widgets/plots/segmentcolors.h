@@ -6,7 +6,8 @@
 // modelColor() the solid colour for lines and legend swatches. The LaTeX tables keep the paper's, and
 // so do figures drawn with SegmentPalette::Paper (the registry's table colour: CT red, CA green, CV
 // yellow). The project's "export": {"segment_colours": "paper"} picks it for the headless figures and
-// as the export dialog's default (segmentPaletteFor; anything else is Okabe–Ito).
+// as the export dialog's default (segmentPaletteFor; checked when the project is read, anything but
+// "okabe-ito" or "paper" refused there).
 
 #include "plots/plotstyle.h"
 #include "project/project.h"
