@@ -41,6 +41,7 @@ DE = {
     'NIS per segment': 'NIS je Segment',
     'PX4 ULog flight log': 'PX4-ULog-Fluglog',
     'ArduPilot DataFlash log': 'ArduPilot-DataFlash-Log',
+    'MAVLink telemetry log': 'MAVLink-Telemetrielog',
     'Whole flight as S1': 'Ganzer Flug als S1',
     # issue #28: too few points to tune, insignificant clock offsets, simulated inputs saved beside the project, the Segments menu
     '%1 clean points, %2 needed to fit %3 values': '%1 bereinigte Punkte, %2 nötig, um %3 Werte anzupassen',

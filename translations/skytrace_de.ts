@@ -506,6 +506,10 @@ Gültiger Bereich: %2 bis %3%4</translation>
         <source>ArduPilot DataFlash log</source>
         <translation>ArduPilot-DataFlash-Log</translation>
     </message>
+    <message>
+        <source>MAVLink telemetry log</source>
+        <translation>MAVLink-Telemetrielog</translation>
+    </message>
 </context>
 <context>
     <name>RemoveSegmentCommand</name>

@@ -507,6 +507,10 @@ Valid range: %2 to %3%4</source>
         <source>ArduPilot DataFlash log</source>
         <translation type="unfinished" />
     </message>
+    <message>
+        <source>MAVLink telemetry log</source>
+        <translation type="unfinished" />
+    </message>
 </context>
 <context>
     <name>RemoveSegmentCommand</name>

@@ -4,6 +4,7 @@
 #include "io/dataflashreader.h"
 #include "io/gdalreader.h"
 #include "io/kmlreader.h"
+#include "io/tlogreader.h"
 #include "io/ulogreader.h"
 
 #include <QFileInfo>
@@ -23,6 +24,7 @@ constexpr const char *kGpkgExtensions[] = { "gpkg" };
 constexpr const char *kShpExtensions[] = { "shp" };
 constexpr const char *kUlogExtensions[] = { "ulg" };
 constexpr const char *kDataflashExtensions[] = { "bin" };
+constexpr const char *kTlogExtensions[] = { "tlog" };
 
 Expected<Track> readCsvTrack(const QString &path, InputRole role, const ReadOptions &o, ReadReport *r)
 {
@@ -115,6 +117,14 @@ const ReaderInfo kReaders[] = {
         .textPreview = false,
         .readTrack = DataflashReader::readTrack,
         .readSensors = DataflashReader::readSensors },
+    { .format = "tlog",
+        .title = QT_TRANSLATE_NOOP("Readers", "MAVLink telemetry log"),
+        .extensions = kTlogExtensions,
+        .aliases = {},
+        .gdalDriver = nullptr,
+        .textPreview = false,
+        .readTrack = TlogReader::readTrack,
+        .readSensors = TlogReader::readSensors },
 };
 
 bool contains(std::span<const char *const> names, const QString &name)

@@ -1,44 +1,9 @@
 #include "io/ulogreader.h"
 
-#include "io/inputfile.h"
+#include "io/mappedfile.h"
 #include "io/trackassembler.h"
 
-#include <QFile>
-
 namespace skytrace {
-
-namespace {
-
-// The bytes of a file, mapped (or read when it cannot be mapped), for as long as it lives.
-class LogBytes
-{
-public:
-    Status open(const QString &path)
-    {
-        if (Status s = checkInputFile(path); !s)
-            return s;
-        m_file.setFileName(path);
-        if (!m_file.open(QIODevice::ReadOnly))
-            return makeError(QStringLiteral("cannot open: %1").arg(m_file.errorString()), path);
-        if (m_file.size() == 0)
-            return makeError(QStringLiteral("the file is empty"), path);
-        if (uchar *map = m_file.map(0, m_file.size())) {
-            m_bytes = { map, size_t(m_file.size()) };
-            return Ok {};
-        }
-        m_copy = m_file.readAll();
-        m_bytes = { reinterpret_cast<const std::uint8_t *>(m_copy.constData()), size_t(m_copy.size()) };
-        return Ok {};
-    }
-    std::span<const std::uint8_t> bytes() const noexcept { return m_bytes; }
-
-private:
-    QFile m_file;
-    QByteArray m_copy;
-    std::span<const std::uint8_t> m_bytes;
-};
-
-} // namespace
 
 Expected<Track> UlogReader::readTrack(
     const QString &path, InputRole role, const ReadOptions &options, ReadReport *report)
@@ -50,7 +15,7 @@ Expected<Track> UlogReader::readTrack(
 Expected<Track> UlogReader::readTrack(
     const QString &path, const UlogGpsOptions &gps, const ReadOptions &options, ReadReport *report)
 {
-    LogBytes file;
+    MappedFile file;
     if (Status s = file.open(path); !s)
         return s.error();
     auto log = readUlogGps(file.bytes(), path, gps);

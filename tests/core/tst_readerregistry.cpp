@@ -140,6 +140,13 @@ class TestReaderRegistry : public QObject
             return test::writeTestFile(m_dir, QStringLiteral("track.ulg"), ulogTrack());
         if (format == QLatin1String("dataflash"))
             return test::writeTestFile(m_dir, QStringLiteral("track.bin"), dataflashTrack());
+        if (format == QLatin1String("tlog")) // SYSTEM_TIME and three GLOBAL_POSITION_INT, MAVLink v1
+            return test::writeTestFile(m_dir, QStringLiteral("track.tlog"),
+                QByteArray::fromHex("0005cb4aaa588660fe0c00010102608658aa4acb0500f4010000d5e60005cb4aaa6075a0"
+                                    "fe1c01010121e8030000c0ec4f1cc0fbfbb610270000000000000000000000000000eb7e"
+                                    "0005cb4aaa6fb7e0fe1c02010121d0070000a8f04f1cd8f7fbb6f82a0000000000000000"
+                                    "0000000000001aa30005cb4aaa7efa20fe1c03010121b80b000090f44f1cf0f3fbb6e02e"
+                                    "0000000000000000000000000000153f"));
         const ReaderInfo *reader = readerForFormat(format);
         if (!reader || !reader->gdalDriver)
             return {};
@@ -240,7 +247,8 @@ private slots:
 
             const auto sensors = readSensors(path);
             // A flight log holds no sensor positions: its reader says so.
-            if (format == QLatin1String("ulog") || format == QLatin1String("dataflash")) {
+            if (format == QLatin1String("ulog") || format == QLatin1String("dataflash")
+                || format == QLatin1String("tlog")) {
                 QVERIFY(!sensors);
                 QVERIFY(sensors.error().toString().contains(QStringLiteral("holds no sensor positions")));
                 continue;

@@ -21,7 +21,7 @@ target_link_libraries(skytrace_fuzz_core PUBLIC Qt6::Core Eigen3::Eigen GDAL::GD
 skytrace_set_warnings(skytrace_fuzz_core)
 
 set(SKYTRACE_FUZZERS csv_tokenizer track_reader sensor_reader time_parser project_roundtrip kml_reader
-    ulog_parser dataflash_parser)
+    ulog_parser dataflash_parser tlog_parser)
 foreach(_name IN LISTS SKYTRACE_FUZZERS)
     add_executable(fuzz_${_name} fuzz_${_name}.cpp)
     target_link_libraries(fuzz_${_name} PRIVATE skytrace_fuzz_core)

@@ -12,7 +12,7 @@ SECONDS_EACH=${1:-${FUZZ_SECONDS:-600}}
 shift || true
 BUILD_FUZZ=${BUILD_FUZZ:-build-fuzz}
 JOBS=${JOBS:-2}
-ALL=(csv_tokenizer track_reader sensor_reader time_parser project_roundtrip kml_reader ulog_parser dataflash_parser)
+ALL=(csv_tokenizer track_reader sensor_reader time_parser project_roundtrip kml_reader ulog_parser dataflash_parser tlog_parser)
 HARNESSES=("$@")
 [ $# -gt 0 ] || HARNESSES=("${ALL[@]}")
 
