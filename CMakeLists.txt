@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(Skytrace VERSION 0.1.0 LANGUAGES CXX
+project(Skytrace VERSION 0.2.0 LANGUAGES CXX
         DESCRIPTION "Workbench for passive-RF UAV localization experiments")
 
 set(CMAKE_CXX_STANDARD 20)
