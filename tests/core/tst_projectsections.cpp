@@ -356,8 +356,9 @@ private slots:
         QTest::addRow("export") << QStringList { QStringLiteral("export") } << Edit([](Project &p) {
             p.exportSettings = ExportSettings {};
         }) << Edit([](Project &p) {
-            p.exportSettings
-                = ExportSettings { .trackToleranceM = 0.0, .segmentColours = QStringLiteral("paper") };
+            p.exportSettings = ExportSettings {};
+            p.exportSettings->trackToleranceM = 0.0;
+            p.exportSettings->segmentColours = QStringLiteral("paper");
         }) << Describe([](const Project &p) {
             return !p.exportSettings ? QString()
                                      : describe(p.exportSettings->trackToleranceM.value_or(-1),

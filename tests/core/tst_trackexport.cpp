@@ -343,7 +343,9 @@ void TestTrackExport::toleranceFromTheProject()
 {
     Project project = m_run->project;
     QCOMPARE(trackExportOptions(project)->truthToleranceM, kDefaultTrackToleranceM);
-    project.exportSettings = ExportSettings { .trackToleranceM = 0.0 };
+    ExportSettings lossless;
+    lossless.trackToleranceM = 0.0;
+    project.exportSettings = lossless;
     QCOMPARE(trackExportOptions(project)->truthToleranceM, 0.0);
     // A bad value is refused when the project is read (issue #30: the "export" keys are checked with
     // the others), naming the key and the file.
@@ -366,7 +368,7 @@ void TestTrackExport::toleranceFromTheProject()
     QVERIFY(!parseProject(QJsonDocument(json).toJson(), project.filePath));
     // Lossless from the project: every sample written.
     AnalysisRun run = *m_run;
-    run.project.exportSettings = ExportSettings { .trackToleranceM = 0.0 };
+    run.project.exportSettings = lossless;
     const QString path = m_dir.filePath(QStringLiteral("lossless.geojson"));
     QVERIFY(exportTracks(run, path, TrackFormat::GeoJson));
     std::size_t truth = 0;

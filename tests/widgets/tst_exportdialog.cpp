@@ -118,7 +118,9 @@ private slots:
         // The project's "export": {"segment_colours": "paper"} is the dialog's default, and what the
         // headless figures use.
         auto run = std::make_shared<AnalysisRun>(*m_run);
-        run->project.exportSettings = ExportSettings { .segmentColours = QStringLiteral("paper") };
+        ExportSettings paperExport;
+        paperExport.segmentColours = QStringLiteral("paper");
+        run->project.exportSettings = paperExport;
         ExportDialog dialog(run);
         QCOMPARE(dialog.request().palette, SegmentPalette::Paper);
         const auto png = FigureExporter::renderFigureData(
