@@ -1,7 +1,6 @@
 #include "io/dataflashreader.h"
 
 #include "io/mappedfile.h"
-#include "io/trackassembler.h"
 
 namespace skytrace {
 
@@ -21,37 +20,24 @@ Expected<Track> DataflashReader::readTrack(
     auto log = readDataflashGps(file.bytes(), path, gps);
     if (!log)
         return log.error();
-    TrackAssembler assembler(path, options, report);
-    assembler.report().preset = QStringLiteral("dataflash");
-    assembler.report().timeFormat = QStringLiteral("utc");
-    assembler.report().timeAnchor = log->timeBase;
-    for (const QString &w : log->summary.warnings)
-        assembler.warn(path + QStringLiteral(": ") + w);
     const QString source = log->message == "POS" ? QStringLiteral("POS")
                                                  : QStringLiteral("GPS instance %1").arg(log->instance);
-    if (log->noFix > 0)
-        assembler.warn(
-            QStringLiteral("%1: %2 of the %3 messages of %4 have no 3-D fix (%5) and were dropped")
-                .arg(path)
-                .arg(log->noFix)
-                .arg(log->samples)
-                .arg(source,
-                    log->message == "POS" ? QStringLiteral("lat = lon = 0") : QStringLiteral("Status < 3")));
-    assembler.reserve(log->fixes.size());
-    for (const GeoFix &fix : log->fixes) {
-        assembler.countRow();
-        SourceRow row;
-        row.place = RowPlace(fix.sourceLine); // the byte offset of its message
-        row.lat = fix.lat;
-        row.lon = fix.lon;
-        row.alt = fix.alt;
-        row.time = RowTime::fromUtc(fix.t);
-        assembler.add(row);
-    }
-    if (log->fixes.empty())
-        return makeError(
-            QStringLiteral("no usable GPS fix in %1 (%2 messages)").arg(source).arg(log->samples), path);
-    return assembler.finishTrack();
+    return assembleFlightLogTrack(path, options, report,
+        { .preset = "dataflash",
+            .timeBase = log->timeBase,
+            .warnings = log->summary.warnings,
+            .noFixWarning = log->noFix > 0
+                ? QStringLiteral("%1: %2 of the %3 messages of %4 have no 3-D fix (%5) and were dropped")
+                      .arg(path)
+                      .arg(log->noFix)
+                      .arg(log->samples)
+                      .arg(source,
+                          log->message == "POS" ? QStringLiteral("lat = lon = 0")
+                                                : QStringLiteral("Status < 3"))
+                : QString(),
+            .fixes = log->fixes,
+            .noFixError
+            = QStringLiteral("no usable GPS fix in %1 (%2 messages)").arg(source).arg(log->samples) });
 }
 
 Expected<std::vector<Sensor>> DataflashReader::readSensors(
